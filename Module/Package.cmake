@@ -1,0 +1,21 @@
+# The CMake package for C++ users: find_package(vtkRAP) gives the module
+# targets RAP::Filters and RAP::Rendering (and finds VTK and Eigen for them).
+include(CMakePackageConfigHelpers)
+# The VTK modules RAP::Filters and RAP::Rendering link (see their vtk.module).
+set(rap_package_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  FiltersCore FiltersGeneral FiltersGeometry ImagingCore IOImage
+  RenderingCore RenderingOpenGL2)
+set(rap_config_dir "${CMAKE_BINARY_DIR}/${rap_cmake_destination}")
+configure_package_config_file(
+  "${CMAKE_CURRENT_LIST_DIR}/vtkRAPConfig.cmake.in"
+  "${rap_config_dir}/vtkRAPConfig.cmake"
+  INSTALL_DESTINATION "${rap_cmake_destination}")
+write_basic_package_version_file(
+  "${rap_config_dir}/vtkRAPConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}"
+  COMPATIBILITY SameMinorVersion)
+install(
+  FILES       "${rap_config_dir}/vtkRAPConfig.cmake"
+              "${rap_config_dir}/vtkRAPConfigVersion.cmake"
+  DESTINATION "${rap_cmake_destination}")

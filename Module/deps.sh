@@ -1,0 +1,19 @@
+#!/bin/sh
+# Installs what vtkRAP needs from Debian 12's archive (as root). Safe to run
+# again: packages already present are left alone and apt is not even called.
+set -eu
+packages="cmake make g++ libvtk9-dev python3-vtk9 libeigen3-dev libopencv-dev \
+libgtest-dev xvfb xauth"
+missing=""
+for p in $packages; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $p"
+  fi
+done
+if [ -n "$missing" ]; then
+  echo "vtkRAP: installing$missing" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends $missing
+fi
