@@ -1,0 +1,18 @@
+# RAP::Filters. Module/RemoteModule.cmake includes this file with
+# rap_list_sources_only set, to reuse the lists in the one-module remote build.
+set(rap_filters_classes
+  vtkRAPFlowerSource)
+# VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
+set(rap_filters_nowrap_classes
+  rapPolyData
+  rapSurfaceMesh)
+
+if (rap_list_sources_only)
+  return ()
+endif ()
+
+vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
+vtk_module_add_module(RAP::Filters
+  CLASSES ${rap_filters_classes}
+  NOWRAP_CLASSES ${rap_filters_nowrap_classes})
+vtk_module_link(RAP::Filters PUBLIC Eigen3::Eigen)

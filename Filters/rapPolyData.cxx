@@ -1,0 +1,189 @@
+#include "rapPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+
+namespace rap
+{
+
+bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
+{
+  this->FaceCell.clear();
+  this->NumberOfPolygonCells = 0;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    error = "the mesh is empty (no points)";
+    return false;
+  }
+  vtkPoints* vtkpts = input->GetPoints();
+  const vtkIdType np = input->GetNumberOfPoints();
+  std::vector<Vec3> points(static_cast<size_t>(np));
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    vtkpts->GetPoint(i, points[i].data());
+  }
+
+  std::vector<Triangle> triangles;
+  std::vector<vtkIdType> triangleCell;
+  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkCellArray* polys = input->GetPolys();
+  if (polys && polys->GetNumberOfCells() > 0)
+  {
+    this->NumberOfPolygonCells += polys->GetNumberOfCells();
+    auto it = vtk::TakeSmartPointer(polys->NewIterator());
+    vtkIdType index = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
+          static_cast<int>(ids[k + 1]) });
+        triangleCell.push_back(polyOffset + index);
+      }
+    }
+  }
+  vtkCellArray* strips = input->GetStrips();
+  if (strips && strips->GetNumberOfCells() > 0)
+  {
+    const vtkIdType stripOffset = polyOffset + (polys ? polys->GetNumberOfCells() : 0);
+    this->NumberOfPolygonCells += strips->GetNumberOfCells();
+    auto it = vtk::TakeSmartPointer(strips->NewIterator());
+    vtkIdType index = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k + 2 < n; ++k)
+      {
+        // Strips alternate orientation.
+        if (k % 2 == 0)
+        {
+          triangles.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]),
+            static_cast<int>(ids[k + 2]) });
+        }
+        else
+        {
+          triangles.push_back({ static_cast<int>(ids[k + 1]), static_cast<int>(ids[k]),
+            static_cast<int>(ids[k + 2]) });
+        }
+        triangleCell.push_back(stripOffset + index);
+      }
+    }
+  }
+  if (triangles.empty())
+  {
+    error = "the mesh has no polygons (" + std::to_string(input->GetNumberOfCells()) +
+      " cells, none of them triangles, quads or polygons)";
+    return false;
+  }
+  if (!this->Mesh.Build(std::move(points), std::move(triangles), error))
+  {
+    return false;
+  }
+  this->FaceCell.resize(this->Mesh.NumberOfFaces());
+  for (int f = 0; f < this->Mesh.NumberOfFaces(); ++f)
+  {
+    this->FaceCell[f] = triangleCell[this->Mesh.OriginalTriangle(f)];
+  }
+  return true;
+}
+
+std::string PolyDataMesh::Warnings() const
+{
+  std::string w;
+  if (this->Mesh.DroppedTriangles() > 0)
+  {
+    w += std::to_string(this->Mesh.DroppedTriangles()) + " zero-area triangles were ignored";
+  }
+  if (this->Mesh.FlippedTriangles() > 0)
+  {
+    w += (w.empty() ? "" : "; ") + std::to_string(this->Mesh.FlippedTriangles()) +
+      " triangles were reoriented to match their neighbours";
+  }
+  return w;
+}
+
+bool ReadVectors(vtkDataArray* array, std::vector<Vec3>& values, std::string& error)
+{
+  values.clear();
+  if (!array)
+  {
+    error = "no array";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 3)
+  {
+    error = "array '" + std::string(array->GetName() ? array->GetName() : "") + "' has " +
+      std::to_string(array->GetNumberOfComponents()) + " components; vectors need 3";
+    return false;
+  }
+  const vtkIdType n = array->GetNumberOfTuples();
+  values.resize(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    array->GetTuple(i, values[i].data());
+    if (!values[i].allFinite())
+    {
+      error = "array '" + std::string(array->GetName() ? array->GetName() : "") +
+        "' has a NaN or infinite value at tuple " + std::to_string(i);
+      values.clear();
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ReadSymmetricTensors(
+  vtkDataArray* array, std::vector<Eigen::Matrix3d>& values, std::string& error)
+{
+  values.clear();
+  if (!array)
+  {
+    error = "no array";
+    return false;
+  }
+  const int comps = array->GetNumberOfComponents();
+  const std::string name = array->GetName() ? array->GetName() : "";
+  if (comps != 6 && comps != 9)
+  {
+    error = "array '" + name + "' has " + std::to_string(comps) +
+      " components; symmetric tensors need 6 (XX YY ZZ XY YZ XZ) or 9";
+    return false;
+  }
+  const vtkIdType n = array->GetNumberOfTuples();
+  values.resize(static_cast<size_t>(n));
+  double t[9];
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    array->GetTuple(i, t);
+    Eigen::Matrix3d& m = values[i];
+    if (comps == 6)
+    {
+      m << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
+    }
+    else
+    {
+      m << t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8];
+      m = 0.5 * (m + m.transpose()).eval();
+    }
+    if (!m.allFinite())
+    {
+      error = "array '" + name + "' has a NaN or infinite value at tuple " + std::to_string(i);
+      values.clear();
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace rap

@@ -1,0 +1,57 @@
+/**
+ * @file    rapPolyData.h
+ * @brief   Conversions between vtkPolyData and the VTK-free rap::SurfaceMesh.
+ *
+ * The only place where vtkRAP filters turn VTK cells into triangles: polygons
+ * (triangles, quads, larger polygons) are fan-triangulated, triangle strips
+ * are split, vertices and lines are ignored. Each mesh face remembers the
+ * input cell it came from so that cell arrays can be mapped back.
+ */
+#ifndef rapPolyData_h
+#define rapPolyData_h
+
+#include "rapSurfaceMesh.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+#include "vtkType.h"             // for vtkIdType
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkPolyData;
+
+namespace rap
+{
+
+struct VTKRAPFILTERS_EXPORT PolyDataMesh
+{
+  SurfaceMesh Mesh;
+  /** Input cell id of each mesh face. */
+  std::vector<vtkIdType> FaceCell;
+  /** Number of polygon cells (not lines or vertices) in the input. */
+  vtkIdType NumberOfPolygonCells = 0;
+
+  /**
+   * Build from the input's points and polygon cells. Returns false with a
+   * one-line error (empty input, no polygons, NaN points, non-manifold, ...).
+   */
+  bool Build(vtkPolyData* input, std::string& error);
+
+  /** Warnings worth reporting after a successful Build (dropped / flipped triangles). */
+  std::string Warnings() const;
+};
+
+/**
+ * Read a point array as 3-vectors (3 components) or symmetric 3x3 tensors
+ * (6 components in VTK's order XX, YY, ZZ, XY, YZ, XZ, or 9 row-major).
+ * Returns false with an error when the number of components is wrong or a
+ * value is NaN; values then holds nothing.
+ */
+VTKRAPFILTERS_EXPORT bool ReadVectors(
+  vtkDataArray* array, std::vector<Vec3>& values, std::string& error);
+VTKRAPFILTERS_EXPORT bool ReadSymmetricTensors(
+  vtkDataArray* array, std::vector<Eigen::Matrix3d>& values, std::string& error);
+
+} // namespace rap
+
+#endif

@@ -1,0 +1,654 @@
+#include "rapSurfaceMesh.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace rap
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+
+double AngleBetween(const Vec3& a, const Vec3& b)
+{
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+}
+
+double WrapAngle(double a)
+{
+  a = std::fmod(a, kTwoPi);
+  if (a <= -kPi)
+  {
+    a += kTwoPi;
+  }
+  else if (a > kPi)
+  {
+    a -= kTwoPi;
+  }
+  return a;
+}
+
+bool SurfaceMesh::Build(
+  std::vector<Vec3> points, std::vector<Triangle> triangles, std::string& error)
+{
+  *this = SurfaceMesh();
+  this->Points = std::move(points);
+  const int nv = static_cast<int>(this->Points.size());
+  for (int v = 0; v < nv; ++v)
+  {
+    if (!this->Points[v].allFinite())
+    {
+      error = "point " + std::to_string(v) + " has a NaN or infinite coordinate";
+      return false;
+    }
+  }
+
+  // Drop triangles that have no area: their cotangent weights do not exist.
+  double diag2 = 0.0;
+  if (nv > 0)
+  {
+    Vec3 lo = this->Points[0], hi = this->Points[0];
+    for (const Vec3& p : this->Points)
+    {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    diag2 = (hi - lo).squaredNorm();
+  }
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    const Triangle& tri = triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (tri[k] < 0 || tri[k] >= nv)
+      {
+        error = "triangle " + std::to_string(t) + " refers to point " + std::to_string(tri[k]) +
+          ", which does not exist";
+        return false;
+      }
+    }
+    bool degenerate = tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2];
+    if (!degenerate)
+    {
+      const Vec3& a = this->Points[tri[0]];
+      const Vec3& b = this->Points[tri[1]];
+      const Vec3& c = this->Points[tri[2]];
+      const double twiceArea = (b - a).cross(c - a).norm();
+      const double longest =
+        std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+      degenerate = !(twiceArea > 1e-12 * longest) || !(twiceArea > 1e-24 * diag2);
+    }
+    if (degenerate)
+    {
+      ++this->NumberDropped;
+      continue;
+    }
+    this->Triangles.push_back(tri);
+    this->FaceOrigin.push_back(static_cast<int>(t));
+  }
+  if (this->Triangles.empty())
+  {
+    error = triangles.empty() ? "the mesh has no triangles"
+                              : "every triangle of the mesh has zero area";
+    return false;
+  }
+  if (!this->BuildConnectivity(error) || !this->OrientConsistently(error) ||
+    !this->BuildFans(error))
+  {
+    return false;
+  }
+  this->BuildGeometry();
+  return true;
+}
+
+bool SurfaceMesh::BuildConnectivity(std::string& error)
+{
+  const int nh = 3 * this->NumberOfFaces();
+  // Sort half-edges by their undirected edge to pair them without a hash map.
+  std::vector<std::pair<long long, int>> keys(nh);
+  const long long nv = static_cast<long long>(this->Points.size());
+  for (int h = 0; h < nh; ++h)
+  {
+    const long long a = this->From(h), b = this->To(h);
+    keys[h] = { std::min(a, b) * nv + std::max(a, b), h };
+  }
+  std::sort(keys.begin(), keys.end());
+  this->HalfEdgeTwin.assign(nh, -1);
+  this->HalfEdgeEdge.assign(nh, -1);
+  this->EdgeHalfEdge.clear();
+  for (int i = 0; i < nh;)
+  {
+    int j = i;
+    while (j < nh && keys[j].first == keys[i].first)
+    {
+      ++j;
+    }
+    if (j - i > 2)
+    {
+      const int h = keys[i].second;
+      error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
+        std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
+      return false;
+    }
+    const int e = static_cast<int>(this->EdgeHalfEdge.size());
+    this->EdgeHalfEdge.push_back(keys[i].second);
+    this->HalfEdgeEdge[keys[i].second] = e;
+    if (j - i == 2)
+    {
+      this->HalfEdgeTwin[keys[i].second] = keys[i + 1].second;
+      this->HalfEdgeTwin[keys[i + 1].second] = keys[i].second;
+      this->HalfEdgeEdge[keys[i + 1].second] = e;
+    }
+    i = j;
+  }
+  return true;
+}
+
+bool SurfaceMesh::OrientConsistently(std::string& error)
+{
+  const int nf = this->NumberOfFaces();
+  // flip[f]: 0 keep, 1 flip, -1 not visited. Two faces are consistent when their
+  // shared half-edges run in opposite directions.
+  std::vector<int> flip(nf, -1);
+  std::vector<int> stack;
+  std::vector<int> component;
+  for (int seed = 0; seed < nf; ++seed)
+  {
+    if (flip[seed] >= 0)
+    {
+      continue;
+    }
+    component.clear();
+    flip[seed] = 0;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      component.push_back(f);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int h = 3 * f + k;
+        const int t = this->HalfEdgeTwin[h];
+        if (t < 0)
+        {
+          continue;
+        }
+        const int g = t / 3;
+        const int same = this->From(h) == this->From(t) ? 1 : 0;
+        const int want = flip[f] ^ same;
+        if (flip[g] < 0)
+        {
+          flip[g] = want;
+          stack.push_back(g);
+        }
+        else if (flip[g] != want)
+        {
+          error = "the surface is not orientable (a Moebius-like band around triangle " +
+            std::to_string(this->FaceOrigin[f]) + ")";
+          return false;
+        }
+      }
+    }
+    // Keep the orientation most of the component's triangles already have.
+    const size_t flipped =
+      std::count_if(component.begin(), component.end(), [&](int f) { return flip[f] == 1; });
+    if (2 * flipped > component.size())
+    {
+      for (int f : component)
+      {
+        flip[f] ^= 1;
+      }
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    if (flip[f] == 1)
+    {
+      std::swap(this->Triangles[f][1], this->Triangles[f][2]);
+      ++this->NumberFlipped;
+    }
+  }
+  return this->NumberFlipped == 0 || this->BuildConnectivity(error);
+}
+
+bool SurfaceMesh::BuildFans(std::string& error)
+{
+  const int nv = this->NumberOfVertices();
+  const int nh = 3 * this->NumberOfFaces();
+  std::vector<int> outStart(nv + 1, 0);
+  for (int h = 0; h < nh; ++h)
+  {
+    ++outStart[this->From(h) + 1];
+  }
+  std::partial_sum(outStart.begin(), outStart.end(), outStart.begin());
+  std::vector<int> outgoing(nh);
+  {
+    std::vector<int> fill(outStart.begin(), outStart.end() - 1);
+    for (int h = 0; h < nh; ++h)
+    {
+      outgoing[fill[this->From(h)]++] = h;
+    }
+  }
+
+  this->Boundary.assign(nv, 0);
+  this->SpokeStart.assign(nv + 1, 0);
+  this->SpokeVertex.clear();
+  this->SpokeFaceIds.clear();
+  std::vector<int> fan;
+  for (int v = 0; v < nv; ++v)
+  {
+    this->SpokeStart[v] = static_cast<int>(this->SpokeVertex.size());
+    const int count = outStart[v + 1] - outStart[v];
+    if (count == 0)
+    {
+      ++this->NumberIsolated;
+      continue;
+    }
+    int start = outgoing[outStart[v]];
+    int boundaryStarts = 0;
+    for (int i = outStart[v]; i < outStart[v + 1]; ++i)
+    {
+      if (this->HalfEdgeTwin[outgoing[i]] < 0)
+      {
+        start = outgoing[i];
+        ++boundaryStarts;
+      }
+    }
+    if (boundaryStarts > 1)
+    {
+      error = "non-manifold vertex " + std::to_string(v) + ": its triangles form " +
+        std::to_string(boundaryStarts) + " separate fans";
+      return false;
+    }
+    fan.clear();
+    int h = start;
+    int last = -1;
+    do
+    {
+      fan.push_back(h);
+      const int back = this->HalfEdgeTwin[Prev(h)];
+      if (back < 0)
+      {
+        last = Prev(h);
+        break;
+      }
+      h = back;
+    } while (h != start && static_cast<int>(fan.size()) <= count);
+    if (static_cast<int>(fan.size()) != count)
+    {
+      error = "non-manifold vertex " + std::to_string(v) +
+        ": its triangles do not form one fan around it";
+      return false;
+    }
+    for (int hk : fan)
+    {
+      this->SpokeVertex.push_back(this->To(hk));
+      this->SpokeFaceIds.push_back(FaceOf(hk));
+    }
+    if (last >= 0)
+    {
+      this->Boundary[v] = 1;
+      this->SpokeVertex.push_back(this->From(last));
+      this->SpokeFaceIds.push_back(-1);
+    }
+  }
+  this->SpokeStart[nv] = static_cast<int>(this->SpokeVertex.size());
+  return true;
+}
+
+void SurfaceMesh::BuildGeometry()
+{
+  const int nv = this->NumberOfVertices();
+  const int nf = this->NumberOfFaces();
+  this->FaceNormals.resize(nf);
+  this->FaceAreas.resize(nf);
+  this->CornerAngles.resize(3 * nf);
+  std::vector<double> cotOpposite(3 * nf);
+  double edgeSum = 0.0;
+  for (int f = 0; f < nf; ++f)
+  {
+    const Triangle& t = this->Triangles[f];
+    const Vec3 n = (this->Points[t[1]] - this->Points[t[0]])
+                     .cross(this->Points[t[2]] - this->Points[t[0]]);
+    this->FaceAreas[f] = 0.5 * n.norm();
+    this->FaceNormals[f] = n.normalized();
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3& p = this->Points[t[k]];
+      const Vec3 a = this->Points[t[(k + 1) % 3]] - p;
+      const Vec3 b = this->Points[t[(k + 2) % 3]] - p;
+      this->CornerAngles[3 * f + k] = AngleBetween(a, b);
+      // Corner k is opposite half-edge (k + 1) % 3.
+      cotOpposite[3 * f + (k + 1) % 3] = a.dot(b) / a.cross(b).norm();
+      edgeSum += a.norm();
+    }
+  }
+  this->MeanEdge = edgeSum / (3.0 * nf);
+
+  this->EdgeCotanWeights.assign(this->EdgeHalfEdge.size(), 0.0);
+  for (int h = 0; h < 3 * nf; ++h)
+  {
+    this->EdgeCotanWeights[this->HalfEdgeEdge[h]] += 0.5 * cotOpposite[h];
+  }
+
+  this->VertexNormals.assign(nv, Vec3::Zero());
+  this->VertexAreas.assign(nv, 0.0);
+  this->AngleSums.assign(nv, 0.0);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = this->Triangles[f][k];
+      this->VertexNormals[v] += this->CornerAngles[3 * f + k] * this->FaceNormals[f];
+      this->VertexAreas[v] += this->FaceAreas[f] / 3.0;
+      this->AngleSums[v] += this->CornerAngles[3 * f + k];
+    }
+  }
+  this->AngleScales.assign(nv, 1.0);
+  this->SpokeTheta.assign(this->SpokeVertex.size(), 0.0);
+  this->SpokePsi.assign(this->SpokeVertex.size(), 0.0);
+  for (int v = 0; v < nv; ++v)
+  {
+    const double norm = this->VertexNormals[v].norm();
+    this->VertexNormals[v] = norm > 0.0 ? Vec3(this->VertexNormals[v] / norm) : Vec3::UnitZ();
+    if (!this->IsUsedVertex(v))
+    {
+      continue;
+    }
+    const double s = (this->Boundary[v] ? kPi : kTwoPi) / this->AngleSums[v];
+    this->AngleScales[v] = s;
+    double theta = 0.0;
+    const int begin = this->SpokeStart[v];
+    for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+    {
+      this->SpokeTheta[begin + k] = theta;
+      const int f = this->SpokeFaceIds[begin + k];
+      if (f >= 0)
+      {
+        const Triangle& t = this->Triangles[f];
+        const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        theta += s * this->CornerAngles[3 * f + corner];
+      }
+    }
+    // Angles of the spokes projected to the tangent plane, increasing. A fan
+    // that folds over itself in projection falls back to the frame angles,
+    // which keeps the direction maps bijective.
+    Vec3 b1, b2;
+    this->TangentBasis(v, b1, b2);
+    bool monotone = true;
+    double previous = 0.0;
+    for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+    {
+      const Vec3 e = this->Points[this->Spoke(v, k)] - this->Points[v];
+      double psi = std::atan2(e.dot(b2), e.dot(b1));
+      if (psi < 0.0)
+      {
+        psi += kTwoPi;
+      }
+      if (k == 0)
+      {
+        psi = 0.0;
+      }
+      else if (!(psi > previous))
+      {
+        monotone = false;
+      }
+      this->SpokePsi[begin + k] = psi;
+      previous = psi;
+    }
+    if (!monotone)
+    {
+      for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+      {
+        this->SpokePsi[begin + k] = this->SpokeTheta[begin + k];
+      }
+    }
+  }
+}
+
+int SurfaceMesh::NumberOfBoundaryEdges() const
+{
+  return static_cast<int>(
+    std::count(this->HalfEdgeTwin.begin(), this->HalfEdgeTwin.end(), -1));
+}
+
+int SurfaceMesh::EulerCharacteristic() const
+{
+  int used = 0;
+  for (int v = 0; v < this->NumberOfVertices(); ++v)
+  {
+    used += this->IsUsedVertex(v) ? 1 : 0;
+  }
+  return used - this->NumberOfEdges() + this->NumberOfFaces();
+}
+
+int SurfaceMesh::FaceComponents(std::vector<int>& faceComponent) const
+{
+  const int nf = this->NumberOfFaces();
+  faceComponent.assign(nf, -1);
+  int count = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < nf; ++seed)
+  {
+    if (faceComponent[seed] >= 0)
+    {
+      continue;
+    }
+    faceComponent[seed] = count;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const int t = this->HalfEdgeTwin[3 * f + k];
+        if (t >= 0 && faceComponent[t / 3] < 0)
+        {
+          faceComponent[t / 3] = count;
+          stack.push_back(t / 3);
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+int SurfaceMesh::FindHalfEdge(int a, int b) const
+{
+  const int k = this->SpokeIndex(a, b);
+  if (k < 0)
+  {
+    return -1;
+  }
+  const int f = this->SpokeFace(a, k);
+  if (f >= 0)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (this->From(3 * f + c) == a && this->To(3 * f + c) == b)
+      {
+        return 3 * f + c;
+      }
+    }
+  }
+  return -1;
+}
+
+int SurfaceMesh::SpokeIndex(int v, int w) const
+{
+  for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+  {
+    if (this->Spoke(v, k) == w)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
+
+double SurfaceMesh::BoundsDiagonal() const
+{
+  if (this->Points.empty())
+  {
+    return 0.0;
+  }
+  Vec3 lo = this->Points[0], hi = this->Points[0];
+  for (const Vec3& p : this->Points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+void SurfaceMesh::TangentBasis(int v, Vec3& b1, Vec3& b2) const
+{
+  const Vec3& n = this->VertexNormals[v];
+  b1 = this->Points[this->Spoke(v, 0)] - this->Points[v];
+  b1 = (b1 - b1.dot(n) * n).normalized();
+  b2 = n.cross(b1);
+}
+
+bool SurfaceMesh::DirectionAngle(int v, const Vec3& direction, double& angle) const
+{
+  if (!this->IsUsedVertex(v))
+  {
+    return false;
+  }
+  Vec3 b1, b2;
+  this->TangentBasis(v, b1, b2);
+  const double x = direction.dot(b1), y = direction.dot(b2);
+  if (!(std::hypot(x, y) > 1e-12 * direction.norm()))
+  {
+    return false;
+  }
+  const int begin = this->SpokeStart[v];
+  const int spokes = this->NumberOfSpokes(v);
+  const bool boundary = this->Boundary[v] != 0;
+  const double thetaEnd = boundary ? kPi : kTwoPi;
+  // Piecewise-linear map from the tangent-plane angle psi of the projected
+  // spokes to the intrinsic frame angle theta: spokes map exactly, and
+  // DirectionVector is its exact inverse.
+  auto toFrame = [&](double psi, double& out) -> bool {
+    for (int k = 0; k < spokes; ++k)
+    {
+      const double p0 = this->SpokePsi[begin + k];
+      const double p1 = k + 1 < spokes ? this->SpokePsi[begin + k + 1] : kTwoPi;
+      const double t0 = this->SpokeTheta[begin + k];
+      const double t1 = k + 1 < spokes ? this->SpokeTheta[begin + k + 1] : thetaEnd;
+      if (boundary && k + 1 == spokes)
+      {
+        return false; // the gap outside a boundary fan
+      }
+      if (psi >= p0 && psi <= p1)
+      {
+        out = t0 + (p1 > p0 ? (psi - p0) / (p1 - p0) : 0.0) * (t1 - t0);
+        return true;
+      }
+    }
+    return false;
+  };
+  double psi = std::atan2(y, x);
+  if (psi < 0.0)
+  {
+    psi += kTwoPi;
+  }
+  double phi = 0.0;
+  if (!toFrame(psi, phi))
+  {
+    // Boundary gap: the opposite direction lies in the fan (or use the
+    // nearer end of the fan when the fan is narrower than a half turn).
+    const double opposite = psi >= kPi ? psi - kPi : psi + kPi;
+    if (toFrame(opposite, phi))
+    {
+      phi += kPi;
+    }
+    else
+    {
+      const double last = this->SpokePsi[begin + spokes - 1];
+      phi = (psi - last < kTwoPi - psi) ? kPi : 0.0;
+    }
+  }
+  angle = std::fmod(phi, kTwoPi);
+  if (angle < 0.0)
+  {
+    angle += kTwoPi;
+  }
+  return true;
+}
+
+Vec3 SurfaceMesh::DirectionVector(int v, double angle) const
+{
+  if (!this->IsUsedVertex(v))
+  {
+    return Vec3::UnitX();
+  }
+  double a = std::fmod(angle, kTwoPi);
+  if (a < 0.0)
+  {
+    a += kTwoPi;
+  }
+  double sign = 1.0;
+  const bool boundary = this->Boundary[v] != 0;
+  if (boundary && a > kPi)
+  {
+    a -= kPi;
+    sign = -1.0;
+  }
+  const int begin = this->SpokeStart[v];
+  const int spokes = this->NumberOfSpokes(v);
+  const double thetaEnd = boundary ? kPi : kTwoPi;
+  const int sectors = boundary ? spokes - 1 : spokes;
+  double psi = 0.0;
+  for (int k = 0; k < sectors; ++k)
+  {
+    const double t0 = this->SpokeTheta[begin + k];
+    const double t1 = k + 1 < spokes ? this->SpokeTheta[begin + k + 1] : thetaEnd;
+    if (a <= t1 || k + 1 == sectors)
+    {
+      const double p0 = this->SpokePsi[begin + k];
+      const double p1 = k + 1 < spokes ? this->SpokePsi[begin + k + 1] : kTwoPi;
+      psi = p0 + (t1 > t0 ? (a - t0) / (t1 - t0) : 0.0) * (p1 - p0);
+      break;
+    }
+  }
+  Vec3 b1, b2;
+  this->TangentBasis(v, b1, b2);
+  return sign * (std::cos(psi) * b1 + std::sin(psi) * b2);
+}
+
+double SurfaceMesh::TransportAngle(int h) const
+{
+  const int i = this->From(h);
+  const int j = this->To(h);
+  const double thetaIJ = this->SpokeAngle(i, this->SpokeIndex(i, j));
+  const double thetaJI = this->SpokeAngle(j, this->SpokeIndex(j, i));
+  return thetaJI + kPi - thetaIJ;
+}
+
+int SurfaceMesh::FaceIndex(int f, const std::vector<std::complex<double>>& z, int symmetry) const
+{
+  // Holonomy of the face: sum of s_v * alpha_v - pi (derivation in algorithms.md).
+  double holonomy = -kPi;
+  double jumps = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int v = this->Triangles[f][k];
+    holonomy += this->AngleScales[v] * this->CornerAngles[3 * f + k];
+    const int h = 3 * f + k;
+    const int j = this->To(h);
+    jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * this->TransportAngle(h));
+  }
+  return static_cast<int>(std::lround((jumps + symmetry * holonomy) / kTwoPi));
+}
+
+} // namespace rap
