@@ -1,0 +1,22 @@
+# RAP::Rendering. Module/RemoteModule.cmake includes this file with
+# rap_list_sources_only set, to reuse the lists in the one-module remote build.
+set(rap_rendering_classes
+  vtkRAPIllusion
+  vtkRAPMapper
+  vtkRAPPatternSource)
+set(rap_rendering_nowrap_classes
+  rapOffscreenWindow
+  rapPatterns)
+
+if (rap_list_sources_only)
+  return ()
+endif ()
+
+vtk_module_add_module(RAP::Rendering
+  CLASSES ${rap_rendering_classes}
+  NOWRAP_CLASSES ${rap_rendering_nowrap_classes})
+# rapOffscreenWindow connects to the X display itself (see its header).
+find_package(X11)
+if (X11_FOUND)
+  vtk_module_link(RAP::Rendering PRIVATE X11::X11)
+endif ()

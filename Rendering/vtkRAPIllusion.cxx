@@ -1,0 +1,268 @@
+#include "vtkRAPIllusion.h"
+
+#include "vtkRAPMapper.h"
+#include "vtkRAPPatternSource.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "rapOffscreenWindow.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkRAPIllusion);
+
+vtkRAPIllusion::vtkRAPIllusion()
+  : FieldSource(FIELD_VECTORS)
+  , FieldArrayName(nullptr)
+  , Symmetry(2)
+  , PatternType(vtkRAPPatternSource::QUAD)
+  , RAPSize(48.0)
+  , Azimuth(0.0)
+  , Elevation(0.0)
+  , Zoom(1.0)
+  , ShadingMode(vtkRAPMapper::PHONG)
+  , FlowAdjust(true)
+  , BackgroundFlow(true)
+  , UnsharpMask(false)
+  , LIC(false)
+{
+  this->SetNumberOfInputPorts(1);
+  this->ImageSize[0] = 1920;
+  this->ImageSize[1] = 1080;
+}
+
+vtkRAPIllusion::~vtkRAPIllusion()
+{
+  this->SetFieldArrayName(nullptr);
+}
+
+int vtkRAPIllusion::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+vtkPolyData* vtkRAPIllusion::GetProcessedMesh()
+{
+  return this->ProcessedMesh;
+}
+
+std::string vtkRAPIllusion::GetUnavailableStages() const
+{
+  std::ostringstream out;
+  const char* sep = "";
+  auto add = [&](const char* what) {
+    out << sep << what;
+    sep = "; ";
+  };
+  switch (this->FieldSource)
+  {
+    case FIELD_TENSORS:
+      add("the tensor field source needs vtkTensorFieldPropagate, which vtkRAP does not have yet");
+      break;
+    case FIELD_CREST:
+      add("the crest field source needs vtkCrestLines, which vtkRAP does not have yet");
+      break;
+    case FIELD_CURVATURE:
+      add("the curvature field source needs vtkPrincipalCurvatures, which vtkRAP does not have "
+          "yet");
+      break;
+    case FIELD_CURVES:
+      add("the curves field source needs vtkTensorFieldPropagate, which vtkRAP does not have yet");
+      break;
+    default:
+      break;
+  }
+  if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
+  {
+    add("symmetry must be 1, 2 or 4");
+  }
+  if (this->UnsharpMask)
+  {
+    add("depth unsharp masking is not available yet");
+  }
+  if (this->LIC)
+  {
+    add("LIC is not available yet");
+  }
+  if (this->ShadingMode == vtkRAPMapper::GOOCH)
+  {
+    // Available: the mapper does CIELAB Gooch shading itself.
+  }
+  return out.str();
+}
+
+std::string vtkRAPIllusion::GetSkippedStages() const
+{
+  std::string skipped;
+  if (this->FlowAdjust)
+  {
+    skipped += "flow adjustment (vtkFlowAdjust is not available yet)";
+  }
+  if (this->BackgroundFlow)
+  {
+    skipped += std::string(skipped.empty() ? "" : "; ") +
+      "background flow (not available yet)";
+  }
+  return skipped;
+}
+
+void vtkRAPIllusion::Fail(const std::string& message)
+{
+  this->LastErrorText = message;
+  vtkErrorMacro(<< message);
+}
+
+int vtkRAPIllusion::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->ImageSize[0] - 1, 0, this->ImageSize[1] - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 3);
+  return 1;
+}
+
+int vtkRAPIllusion::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->LastErrorText.clear();
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  this->ProcessedMesh = vtkSmartPointer<vtkPolyData>::New();
+  output->Initialize();
+
+  if (this->ImageSize[0] < 16 || this->ImageSize[1] < 16 || this->ImageSize[0] > 16384 ||
+    this->ImageSize[1] > 16384)
+  {
+    this->Fail("image size " + std::to_string(this->ImageSize[0]) + "x" +
+      std::to_string(this->ImageSize[1]) + " is outside 16x16 to 16384x16384");
+    return 0;
+  }
+  const std::string missing = this->GetUnavailableStages();
+  if (!missing.empty())
+  {
+    this->Fail(missing);
+    return 0;
+  }
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    this->Fail("the mesh is empty (no points)");
+    return 0;
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    this->Fail("the mesh has no polygons (" + std::to_string(input->GetNumberOfCells()) +
+      " cells, none of them triangles, quads or polygons)");
+    return 0;
+  }
+
+  // Stage 1: the field.
+  this->SetProgressText("field");
+  this->UpdateProgress(0.0);
+  this->ProcessedMesh->ShallowCopy(input);
+  const char* fieldName = this->FieldArrayName;
+  vtkDataArray* field = fieldName ? input->GetPointData()->GetArray(fieldName) : nullptr;
+  if (!field)
+  {
+    std::string available;
+    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    {
+      const char* name = input->GetPointData()->GetArrayName(i);
+      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+    }
+    this->Fail(std::string("the mesh has no point array '") + (fieldName ? fieldName : "") +
+      "' (point arrays: " + (available.empty() ? "none" : available) + ")");
+    return 0;
+  }
+  if (field->GetNumberOfComponents() != 3)
+  {
+    this->Fail(std::string("point array '") + fieldName + "' has " +
+      std::to_string(field->GetNumberOfComponents()) + " components; vectors need 3");
+    return 0;
+  }
+  this->UpdateProgress(0.3);
+
+  // Stage 2: RAP placement and rendering.
+  this->SetProgressText("render");
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(this->ProcessedMesh);
+  mapper->SetDirectionArrayName(fieldName);
+  mapper->GetDefaultPatternSource()->SetPatternType(this->PatternType);
+  mapper->SetShadingMode(this->ShadingMode);
+  mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
+
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(0.0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetBackground(0.5, 0.5, 0.5);
+  std::string windowError;
+  vtkSmartPointer<vtkRenderWindow> window = rap::NewOffscreenRenderWindow(windowError);
+  if (!window)
+  {
+    this->Fail("cannot render: " + windowError);
+    return 0;
+  }
+  window->SetMultiSamples(8);
+  window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+  window->AddRenderer(renderer);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 1.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCamera();
+  camera->Azimuth(this->Azimuth);
+  camera->Elevation(this->Elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(this->Zoom);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  this->UpdateProgress(0.9);
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  output->ShallowCopy(grab->GetOutput());
+  output->GetPointData()->GetScalars()->SetName("Illusion");
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FieldSource: " << this->FieldSource << "\n";
+  os << indent << "FieldArrayName: " << (this->FieldArrayName ? this->FieldArrayName : "(none)")
+     << "\n";
+  os << indent << "Symmetry: " << this->Symmetry << "\n";
+  os << indent << "PatternType: " << vtkRAPPatternSource::GetPatternTypeName(this->PatternType)
+     << "\n";
+  os << indent << "RAPSize: " << this->RAPSize << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "Azimuth: " << this->Azimuth << "\n";
+  os << indent << "Elevation: " << this->Elevation << "\n";
+  os << indent << "Zoom: " << this->Zoom << "\n";
+  os << indent << "ShadingMode: " << this->ShadingMode << "\n";
+  os << indent << "FlowAdjust: " << this->FlowAdjust << "\n";
+  os << indent << "BackgroundFlow: " << this->BackgroundFlow << "\n";
+  os << indent << "UnsharpMask: " << this->UnsharpMask << "\n";
+  os << indent << "LIC: " << this->LIC << "\n";
+}

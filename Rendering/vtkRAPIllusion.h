@@ -1,0 +1,161 @@
+/**
+ * @class   vtkRAPIllusion
+ * @brief   The whole illusion chain in one algorithm: surface in, picture out.
+ *
+ * vtkRAPIllusion wires vtkRAP's default chain for the command-line program and
+ * for scripts: it takes a surface (input port 0, vtkPolyData) and produces the
+ * rendered illusion as an RGB vtkImageData of ImageSize pixels, rendered
+ * offscreen. GetProcessedMesh() returns the surface with every array the chain
+ * computed (for export).
+ *
+ * Stages, in order: the field (FieldSource: a point vector array of the input,
+ * or one of the later sources), RAP placement (vtkRAPMapper, pattern from
+ * PatternType), rendering with the camera looking along -Z with +Y up at the
+ * reset camera, then moved by Azimuth, Elevation and Zoom; mid-grey
+ * background, on which the illusion is strongest.
+ *
+ * Stages that vtkRAP does not have yet are reported with a clear error when
+ * they are asked for (GetUnavailableStages(); RequestData then fails); those
+ * on by default (flow adjustment, background flow) are skipped with a note
+ * (GetSkippedStages()) instead.
+ *
+ * Progress: UpdateProgress with ProgressText naming the running stage.
+ *
+ * @sa vtkRAPMapper vtkRAPPatternSource
+ */
+#ifndef vtkRAPIllusion_h
+#define vtkRAPIllusion_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkRAPRenderingModule.h" // for export macro
+#include "vtkSmartPointer.h"       // for vtkSmartPointer
+
+#include <string> // for std::string
+
+class vtkPolyData;
+
+class VTKRAPRENDERING_EXPORT vtkRAPIllusion : public vtkImageAlgorithm
+{
+public:
+  static vtkRAPIllusion* New();
+  vtkTypeMacro(vtkRAPIllusion, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum FieldSources
+  {
+    FIELD_VECTORS = 0,   ///< point 3-vector array FieldArrayName
+    FIELD_TENSORS = 1,   ///< point symmetric tensor array FieldArrayName
+    FIELD_CREST = 2,     ///< crest lines propagated over the surface
+    FIELD_CURVATURE = 3, ///< principal curvature directions
+    FIELD_CURVES = 4     ///< user polylines (input port 1) propagated
+  };
+
+  ///@{
+  /** Where the field comes from (default FIELD_VECTORS) and the array it reads. */
+  vtkSetClampMacro(FieldSource, int, FIELD_VECTORS, FIELD_CURVES);
+  vtkGetMacro(FieldSource, int);
+  vtkSetStringMacro(FieldArrayName);
+  vtkGetStringMacro(FieldArrayName);
+  ///@}
+
+  ///@{
+  /** Symmetry of the field: 1 vector, 2 line (default), 4 cross. */
+  vtkSetMacro(Symmetry, int);
+  vtkGetMacro(Symmetry, int);
+  ///@}
+
+  ///@{
+  /** Pattern type, a vtkRAPPatternSource type (default QUAD). */
+  vtkSetMacro(PatternType, int);
+  vtkGetMacro(PatternType, int);
+  ///@}
+
+  ///@{
+  /** Wanted RAP length on screen in pixels (default 48). */
+  vtkSetClampMacro(RAPSize, double, 4.0, 4096.0);
+  vtkGetMacro(RAPSize, double);
+  ///@}
+
+  ///@{
+  /** Picture size in pixels (default 1920 x 1080). */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /** Camera moves from the default view, degrees and factor (defaults 0, 0, 1). */
+  vtkSetMacro(Azimuth, double);
+  vtkGetMacro(Azimuth, double);
+  vtkSetMacro(Elevation, double);
+  vtkGetMacro(Elevation, double);
+  vtkSetClampMacro(Zoom, double, 1e-3, 1e3);
+  vtkGetMacro(Zoom, double);
+  ///@}
+
+  ///@{
+  /** Shading, a vtkRAPMapper mode (default PHONG). */
+  vtkSetMacro(ShadingMode, int);
+  vtkGetMacro(ShadingMode, int);
+  ///@}
+
+  ///@{
+  /** Enhancements (defaults: flow adjustment and background on, the others off). */
+  vtkSetMacro(FlowAdjust, bool);
+  vtkGetMacro(FlowAdjust, bool);
+  vtkSetMacro(BackgroundFlow, bool);
+  vtkGetMacro(BackgroundFlow, bool);
+  vtkSetMacro(UnsharpMask, bool);
+  vtkGetMacro(UnsharpMask, bool);
+  vtkSetMacro(LIC, bool);
+  vtkGetMacro(LIC, bool);
+  ///@}
+
+  /** The surface with every array the chain computed (after Update). */
+  vtkPolyData* GetProcessedMesh();
+
+  /** The last error, one line (empty after a successful update). */
+  const char* GetLastErrorText() const { return this->LastErrorText.c_str(); }
+
+  /**
+   * Stages requested by the current settings that vtkRAP does not provide yet,
+   * as one line ("" when every requested stage exists).
+   */
+  std::string GetUnavailableStages() const;
+
+  /** Default-on stages that were skipped because vtkRAP lacks them, one line. */
+  std::string GetSkippedStages() const;
+
+  vtkRAPIllusion(const vtkRAPIllusion&) = delete;
+  void operator=(const vtkRAPIllusion&) = delete;
+
+protected:
+  vtkRAPIllusion();
+  ~vtkRAPIllusion() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /** Record a one-line error and raise it with vtkErrorMacro. */
+  void Fail(const std::string& message);
+
+  int FieldSource;
+  char* FieldArrayName;
+  int Symmetry;
+  int PatternType;
+  double RAPSize;
+  int ImageSize[2];
+  double Azimuth;
+  double Elevation;
+  double Zoom;
+  int ShadingMode;
+  bool FlowAdjust;
+  bool BackgroundFlow;
+  bool UnsharpMask;
+  bool LIC;
+
+  vtkSmartPointer<vtkPolyData> ProcessedMesh;
+  std::string LastErrorText;
+};
+
+#endif

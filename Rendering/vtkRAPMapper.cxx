@@ -1,0 +1,897 @@
+#include "vtkRAPMapper.h"
+
+#include "vtkRAPPatternSource.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+#include <vector>
+
+vtkStandardNewMacro(vtkRAPMapper);
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// Corner key for sharing vertices whose render attributes agree.
+struct CornerKey
+{
+  vtkIdType Point;
+  float S, T, Slice;
+  bool operator==(const CornerKey& o) const
+  {
+    return Point == o.Point && std::memcmp(&S, &o.S, sizeof(float)) == 0 &&
+      std::memcmp(&T, &o.T, sizeof(float)) == 0 && Slice == o.Slice;
+  }
+};
+struct CornerKeyHash
+{
+  size_t operator()(const CornerKey& k) const
+  {
+    unsigned int s, t;
+    std::memcpy(&s, &k.S, sizeof s);
+    std::memcpy(&t, &k.T, sizeof t);
+    size_t h = static_cast<size_t>(k.Point) * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<size_t>(s) + 0x7F4A7C15u + (h << 6) + (h >> 2));
+    h ^= (static_cast<size_t>(t) + 0x165667B1u + (h << 6) + (h >> 2));
+    h ^= (static_cast<size_t>(k.Slice + 2.0f) + (h << 6) + (h >> 2));
+    return h;
+  }
+};
+
+// GLSL for the RAP colour, shading and CIELAB Gooch rotation.
+const char* const kFragmentDeclarations = R"(
+in vec3 rapCoordVSOutput;
+uniform sampler3D rapPatterns;
+uniform int rapHavePatterns;
+uniform float rapScale;
+uniform float rapSlices;
+uniform int rapShading;
+uniform float rapFloor;
+uniform float rapGoochAngle;
+uniform vec3 rapNeutral;
+vec3 rapToLinear(vec3 c)
+{
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
+}
+vec3 rapToSRGB(vec3 c)
+{
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+const vec3 rapWhite = vec3(0.95047, 1.0, 1.08883);
+float rapLabF(float t)
+{
+  return t > 216.0 / 24389.0 ? pow(t, 1.0 / 3.0) : (24389.0 / 27.0 * t + 16.0) / 116.0;
+}
+float rapLabFInv(float f)
+{
+  float f3 = f * f * f;
+  return f3 > 216.0 / 24389.0 ? f3 : (116.0 * f - 16.0) * 27.0 / 24389.0;
+}
+vec3 rapRGBToLab(vec3 srgb)
+{
+  vec3 l = rapToLinear(srgb);
+  vec3 xyz = mat3(0.4124, 0.2126, 0.0193, 0.3576, 0.7152, 0.1192, 0.1805, 0.0722, 0.9505) * l;
+  vec3 f = vec3(rapLabF(xyz.x / rapWhite.x), rapLabF(xyz.y / rapWhite.y), rapLabF(xyz.z / rapWhite.z));
+  return vec3(116.0 * f.y - 16.0, 500.0 * (f.x - f.y), 200.0 * (f.y - f.z));
+}
+vec3 rapLabToLinear(vec3 lab)
+{
+  float fy = (lab.x + 16.0) / 116.0;
+  vec3 xyz = rapWhite * vec3(rapLabFInv(fy + lab.y / 500.0), rapLabFInv(fy), rapLabFInv(fy - lab.z / 200.0));
+  return mat3(3.2406, -0.9689, 0.0557, -1.5372, 1.8758, -0.2040, -0.4986, 0.0415, 1.0570) * xyz;
+}
+vec3 rapGooch(vec3 srgb, float turn)
+{
+  vec3 lab = rapRGBToLab(srgb);
+  float c = cos(turn), s = sin(turn);
+  vec2 ab = vec2(c * lab.y - s * lab.z, s * lab.y + c * lab.z);
+  // Keep L* and the new hue; shrink chroma until the colour is inside the gamut.
+  float lo = 0.0, hi = 1.0;
+  vec3 lin = rapLabToLinear(vec3(lab.x, ab));
+  if (any(lessThan(lin, vec3(0.0))) || any(greaterThan(lin, vec3(1.0))))
+  {
+    for (int i = 0; i < 12; ++i)
+    {
+      float mid = 0.5 * (lo + hi);
+      vec3 m = rapLabToLinear(vec3(lab.x, mid * ab));
+      if (any(lessThan(m, vec3(0.0))) || any(greaterThan(m, vec3(1.0)))) { hi = mid; } else { lo = mid; }
+    }
+    lin = rapLabToLinear(vec3(lab.x, lo * ab));
+  }
+  return rapToSRGB(lin);
+}
+)";
+}
+
+
+/**
+ * The OpenGL2 mapper that draws vtkRAPMapper's render data: VTK's polydata
+ * mapper plus the RAP shader code and the 3D pattern texture.
+ */
+class vtkRAPOpenGLDelegate : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkRAPOpenGLDelegate* New();
+  vtkTypeMacro(vtkRAPOpenGLDelegate, vtkOpenGLPolyDataMapper);
+
+  // Uniform values, set by vtkRAPMapper before each render.
+  float Scale = 1.0f;
+  int Shading = 1;
+  float Floor = 0.55f;
+  float GoochTurn = 0.0f;
+  float Neutral[3] = { 0.5f, 0.5f, 0.5f };
+
+  /** Upload the pattern volume if it changed; nullptr clears it. */
+  void SetPatterns(vtkImageData* image, vtkRenderer* ren);
+
+  void ReleaseGraphicsResources(vtkWindow* win) override
+  {
+    if (this->PatternTexture)
+    {
+      this->PatternTexture->ReleaseGraphicsResources(win);
+    }
+    this->PatternTexture = nullptr;
+    this->PatternImage = nullptr;
+    this->Superclass::ReleaseGraphicsResources(win);
+  }
+
+protected:
+  vtkRAPOpenGLDelegate()
+  {
+    this->MapDataArrayToVertexAttribute(
+      "rapCoordMC", "RAPCoordinate", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  }
+
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
+  {
+    if (this->PatternTexture)
+    {
+      this->PatternTexture->Deactivate();
+    }
+    this->Superclass::RenderPieceFinish(ren, actor);
+  }
+
+  vtkSmartPointer<vtkTextureObject> PatternTexture;
+  vtkImageData* PatternImage = nullptr;
+  vtkMTimeType PatternImageTime = 0;
+  int Slices = 0;
+};
+vtkStandardNewMacro(vtkRAPOpenGLDelegate);
+
+void vtkRAPOpenGLDelegate::SetPatterns(vtkImageData* image, vtkRenderer* ren)
+{
+  if (!image)
+  {
+    this->PatternTexture = nullptr;
+    this->PatternImage = nullptr;
+    this->Slices = 0;
+    return;
+  }
+  if (this->PatternTexture && this->PatternImage == image &&
+    image->GetMTime() == this->PatternImageTime)
+  {
+    return;
+  }
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    return;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* texels = image->GetPointData()->GetScalars();
+  std::vector<unsigned char> rgba(static_cast<size_t>(dims[0]) * dims[1] * dims[2] * 4, 255);
+  const int comps = texels->GetNumberOfComponents();
+  const unsigned char* src = static_cast<unsigned char*>(texels->GetVoidPointer(0));
+  for (size_t i = 0; i < rgba.size() / 4; ++i)
+  {
+    for (int c = 0; c < comps; ++c)
+    {
+      rgba[4 * i + c] = src[comps * i + c];
+    }
+  }
+  if (this->PatternTexture)
+  {
+    this->PatternTexture->ReleaseGraphicsResources(renWin);
+  }
+  this->PatternTexture = vtkSmartPointer<vtkTextureObject>::New();
+  this->PatternTexture->SetContext(renWin);
+  this->PatternTexture->SetWrapS(vtkTextureObject::Repeat);
+  this->PatternTexture->SetWrapT(vtkTextureObject::Repeat);
+  this->PatternTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+  this->PatternTexture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->PatternTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!this->PatternTexture->Create3DFromRaw(
+        dims[0], dims[1], dims[2], 4, VTK_UNSIGNED_CHAR, rgba.data()))
+  {
+    vtkErrorMacro("vtkRAPMapper: could not create the pattern texture");
+    this->PatternTexture = nullptr;
+    this->Slices = 0;
+    return;
+  }
+  this->PatternImage = image;
+  this->PatternImageTime = image->GetMTime();
+  this->Slices = dims[2];
+}
+
+vtkRAPMapper::vtkRAPMapper()
+  : CornerCoordinatesArrayName(nullptr)
+  , SliceArrayName(nullptr)
+  , DirectionArrayName(nullptr)
+  , SignArrayName(nullptr)
+  , SingularArrayName(nullptr)
+  , PatternScale(1.0)
+  , CurrentLevel(0)
+  , ShadingMode(PHONG)
+  , ShadingFloor(0.55)
+  , GoochAngle(50.0)
+  , TileObjectSize(0.0)
+  , LastBadPatterns(nullptr)
+  , PatternSlices(0)
+  , Delegate(vtkSmartPointer<vtkRAPOpenGLDelegate>::New())
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetCornerCoordinatesArrayName("RAPCornerCoordinates");
+  this->SetSliceArrayName("RAPSlice");
+  this->SetDirectionArrayName("RAPDirection");
+  this->SetSignArrayName("RAPSign");
+  this->SetSingularArrayName("RAPSingular");
+  this->ScreenSizeRange[0] = this->ScreenSizeRange[1] = 0.0;
+  this->NeutralColor[0] = this->NeutralColor[1] = this->NeutralColor[2] = 0.5;
+  this->ScalarVisibilityOff();
+  this->Delegate->ScalarVisibilityOff();
+  this->Delegate->StaticOn();
+}
+
+vtkRAPMapper::~vtkRAPMapper()
+{
+  this->SetCornerCoordinatesArrayName(nullptr);
+  this->SetSliceArrayName(nullptr);
+  this->SetDirectionArrayName(nullptr);
+  this->SetSignArrayName(nullptr);
+  this->SetSingularArrayName(nullptr);
+}
+
+int vtkRAPMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+void vtkRAPMapper::SetPatternConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkRAPMapper::SetPatternData(vtkImageData* patterns)
+{
+  this->SetInputDataInternal(1, patterns);
+}
+
+vtkRAPPatternSource* vtkRAPMapper::GetDefaultPatternSource()
+{
+  return this->DefaultPatterns;
+}
+
+vtkIdType vtkRAPMapper::GetNumberOfRenderedPoints()
+{
+  return this->RenderData->GetNumberOfPoints();
+}
+
+vtkIdType vtkRAPMapper::GetNumberOfRenderedTriangles()
+{
+  return this->RenderData->GetNumberOfPolys();
+}
+
+void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
+{
+  this->RenderData->Initialize();
+  this->RenderDataTime.Modified();
+  this->TileObjectSize = 0.0;
+
+  vtkPoints* inPoints = input->GetPoints();
+  vtkCellArray* polys = input->GetPolys();
+  if (!inPoints || input->GetNumberOfPoints() == 0 || !polys || polys->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("vtkRAPMapper: the input has no polygons to texture ("
+      << input->GetNumberOfPoints() << " points, " << input->GetNumberOfCells()
+      << " cells, none of them polygons)");
+    return;
+  }
+  const int slices = std::max(this->PatternSlices, 1);
+  vtkPointData* pd = input->GetPointData();
+  vtkCellData* cd = input->GetCellData();
+  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+
+  auto findArray = [&](const char* name, bool pointsAllowed, bool cellsAllowed, int minComps,
+                     int maxComps, const char* what, bool& onPoints) -> vtkDataArray* {
+    onPoints = false;
+    if (!name || !*name)
+    {
+      return nullptr;
+    }
+    vtkDataArray* a = cellsAllowed ? cd->GetArray(name) : nullptr;
+    if (!a && pointsAllowed)
+    {
+      a = pd->GetArray(name);
+      onPoints = a != nullptr;
+    }
+    if (a &&
+      (a->GetNumberOfComponents() < minComps || a->GetNumberOfComponents() > maxComps))
+    {
+      vtkErrorMacro("vtkRAPMapper: " << what << " array '" << name << "' has "
+                                     << a->GetNumberOfComponents() << " components; expected "
+                                     << (minComps == maxComps ? std::to_string(minComps)
+                                                              : std::to_string(minComps) + " to " +
+                                             std::to_string(maxComps))
+                                     << ". Ignoring it.");
+      return nullptr;
+    }
+    return a;
+  };
+
+  bool onPoints = false;
+  vtkDataArray* corners = findArray(this->CornerCoordinatesArrayName, false, true, 6,
+    VTK_INT_MAX, "corner coordinate", onPoints);
+  if (corners && corners->GetNumberOfComponents() % 2 != 0)
+  {
+    vtkErrorMacro("vtkRAPMapper: corner coordinate array '"
+      << this->CornerCoordinatesArrayName << "' has " << corners->GetNumberOfComponents()
+      << " components; it needs (s, t) pairs. Ignoring it.");
+    corners = nullptr;
+  }
+  vtkDataArray* tcoords = pd->GetTCoords();
+  if (tcoords && tcoords->GetNumberOfComponents() < 2)
+  {
+    vtkErrorMacro("vtkRAPMapper: the texture coordinates have "
+      << tcoords->GetNumberOfComponents() << " component; RAP coordinates need 2. Ignoring them.");
+    tcoords = nullptr;
+  }
+  vtkDataArray* sliceArray = findArray(this->SliceArrayName, false, true, 1, 1, "slice", onPoints);
+  bool directionOnPoints = false;
+  vtkDataArray* direction =
+    findArray(this->DirectionArrayName, true, true, 3, 3, "direction", directionOnPoints);
+  bool signOnPoints = false;
+  vtkDataArray* sign = findArray(this->SignArrayName, true, true, 1, 1, "sign", signOnPoints);
+  vtkDataArray* singular =
+    findArray(this->SingularArrayName, false, true, 1, 1, "singular flag", onPoints);
+
+  vtkDataArray* normals = pd->GetNormals();
+  vtkSmartPointer<vtkPolyData> withNormals;
+  if (!normals || normals->GetNumberOfComponents() != 3)
+  {
+    // Smooth normals on the input topology: no splitting, no reordering, so
+    // that cell corners keep their order.
+    vtkNew<vtkPolyData> copy;
+    copy->SetPoints(inPoints);
+    copy->SetPolys(polys);
+    vtkNew<vtkPolyDataNormals> normalFilter;
+    normalFilter->SetInputData(copy);
+    normalFilter->SplittingOff();
+    normalFilter->ConsistencyOff();
+    normalFilter->ComputeCellNormalsOff();
+    normalFilter->Update();
+    withNormals = normalFilter->GetOutput();
+    normals = withNormals->GetPointData()->GetNormals();
+  }
+
+  const vtkIdType numPolys = polys->GetNumberOfCells();
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> outNormals;
+  outNormals->SetName("Normals");
+  outNormals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> outCoords;
+  outCoords->SetName("RAPCoordinate");
+  outCoords->SetNumberOfComponents(3);
+  vtkNew<vtkCellArray> outTris;
+  outPoints->Allocate(polys->GetNumberOfConnectivityIds());
+  outNormals->Allocate(3 * polys->GetNumberOfConnectivityIds());
+  outCoords->Allocate(3 * polys->GetNumberOfConnectivityIds());
+  outTris->AllocateEstimate(numPolys * 2, 3);
+
+  std::unordered_map<CornerKey, vtkIdType, CornerKeyHash> shared;
+  shared.reserve(static_cast<size_t>(polys->GetNumberOfConnectivityIds()));
+
+  vtkIdType withoutCoordinates = 0;
+  double sizeWeight = 0.0;
+  double sizeSum = 0.0;
+  std::vector<Eigen::Vector2d> q;
+  std::vector<Eigen::Vector3d> p;
+  std::vector<vtkIdType> ids;
+  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType polyIndex = 0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++polyIndex)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    iter->GetCurrentCell(npts, pts);
+    if (npts < 3)
+    {
+      continue;
+    }
+    const vtkIdType cellId = polyOffset + polyIndex;
+    q.assign(npts, Eigen::Vector2d::Zero());
+    p.resize(npts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      inPoints->GetPoint(pts[k], p[k].data());
+    }
+    bool pattern = true;
+    if (corners && corners->GetNumberOfComponents() >= 2 * npts)
+    {
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        q[k] = { corners->GetComponent(cellId, 2 * k), corners->GetComponent(cellId, 2 * k + 1) };
+      }
+    }
+    else if (tcoords)
+    {
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        q[k] = { tcoords->GetComponent(pts[k], 0), tcoords->GetComponent(pts[k], 1) };
+      }
+    }
+    else if (npts == 4)
+    {
+      q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
+    }
+    else
+    {
+      pattern = false;
+      ++withoutCoordinates;
+    }
+    for (const Eigen::Vector2d& c : q)
+    {
+      pattern = pattern && c.allFinite();
+    }
+    if (pattern && singular && singular->GetComponent(cellId, 0) != 0.0)
+    {
+      pattern = false;
+    }
+
+    // Affine fit P ~ Pc + J (Q - Qc): J maps coordinate directions to space.
+    Eigen::Vector3d pc = Eigen::Vector3d::Zero();
+    Eigen::Vector2d qc = Eigen::Vector2d::Zero();
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      pc += p[k];
+      qc += q[k];
+    }
+    pc /= static_cast<double>(npts);
+    qc /= static_cast<double>(npts);
+    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+    Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      a += (q[k] - qc) * (q[k] - qc).transpose();
+      b += (p[k] - pc) * (q[k] - qc).transpose();
+    }
+    Eigen::Matrix<double, 3, 2> jac = Eigen::Matrix<double, 3, 2>::Zero();
+    if (pattern && std::abs(a.determinant()) > 1e-20 * (a.squaredNorm() + 1e-300))
+    {
+      jac = b * a.inverse();
+    }
+    else
+    {
+      pattern = false;
+    }
+
+    double slice = 0.0;
+    if (pattern && sliceArray)
+    {
+      slice = std::round(sliceArray->GetComponent(cellId, 0));
+      if (!(slice >= 0.0))
+      {
+        pattern = false;
+      }
+      slice = std::fmod(slice, static_cast<double>(slices));
+    }
+    else if (pattern && direction)
+    {
+      Eigen::Vector3d w = Eigen::Vector3d::Zero();
+      if (directionOnPoints)
+      {
+        Eigen::Vector3d first = Eigen::Vector3d::Zero();
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          Eigen::Vector3d d;
+          direction->GetTuple(pts[k], d.data());
+          w += d;
+          if (k == 0)
+          {
+            first = d;
+          }
+        }
+        if (w.norm() < 1e-6 * first.norm())
+        {
+          w = first;
+        }
+      }
+      else
+      {
+        direction->GetTuple(cellId, w.data());
+      }
+      const Eigen::Matrix2d g = jac.transpose() * jac;
+      const Eigen::Vector2d dq = g.ldlt().solve(jac.transpose() * w);
+      if (w.allFinite() && dq.allFinite() && dq.norm() > 0.0)
+      {
+        const double angle = std::atan2(dq.y(), dq.x());
+        slice = std::fmod(std::round(angle / (2.0 * kPi) * slices) + slices, slices);
+      }
+      else
+      {
+        pattern = false;
+      }
+    }
+    if (pattern && sign)
+    {
+      double s = 0.0;
+      if (signOnPoints)
+      {
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          s += sign->GetComponent(pts[k], 0);
+        }
+      }
+      else
+      {
+        s = sign->GetComponent(cellId, 0);
+      }
+      if (s < 0.0)
+      {
+        slice = std::fmod(slice + slices / 2, static_cast<double>(slices));
+      }
+    }
+    if (pattern)
+    {
+      // World area of one unit of coordinate area: a tile's area.
+      const double tileArea = jac.col(0).cross(jac.col(1)).norm();
+      double worldArea = 0.0;
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        worldArea += 0.5 * (p[k] - p[0]).cross(p[k + 1] - p[0]).norm();
+      }
+      if (tileArea > 0.0)
+      {
+        sizeSum += worldArea * std::sqrt(tileArea);
+        sizeWeight += worldArea;
+      }
+    }
+    const float sliceValue = pattern ? static_cast<float>(slice) : -1.0f;
+
+    ids.resize(npts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      const CornerKey key{ pts[k], static_cast<float>(pattern ? q[k].x() : 0.0),
+        static_cast<float>(pattern ? q[k].y() : 0.0), sliceValue };
+      auto it = shared.find(key);
+      if (it == shared.end())
+      {
+        const vtkIdType id = outPoints->InsertNextPoint(p[k].data());
+        double n[3];
+        normals->GetTuple(pts[k], n);
+        outNormals->InsertNextTuple(n);
+        const float c[3] = { key.S, key.T, sliceValue };
+        outCoords->InsertNextTypedTuple(c);
+        it = shared.emplace(key, id).first;
+      }
+      ids[k] = it->second;
+    }
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      const vtkIdType tri[3] = { ids[0], ids[k], ids[k + 1] };
+      outTris->InsertNextCell(3, tri);
+    }
+  }
+  if (withoutCoordinates > 0)
+  {
+    vtkErrorMacro("vtkRAPMapper: "
+      << withoutCoordinates << " of " << numPolys
+      << " polygons have no RAP coordinates (no cell array '"
+      << (this->CornerCoordinatesArrayName ? this->CornerCoordinatesArrayName : "")
+      << "', no texture coordinates, and they are not quads); they get the neutral colour. "
+         "vtkRAPOrient computes coordinates for triangle meshes.");
+  }
+  this->TileObjectSize = sizeWeight > 0.0 ? sizeSum / sizeWeight : 0.0;
+  this->RenderData->SetPoints(outPoints);
+  this->RenderData->SetPolys(outTris);
+  this->RenderData->GetPointData()->SetNormals(outNormals);
+  this->RenderData->GetPointData()->AddArray(outCoords);
+}
+
+vtkImageData* vtkRAPMapper::UpdatePatterns()
+{
+  vtkImageData* image = nullptr;
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    this->GetInputAlgorithm(1, 0)->Update();
+    image = vtkImageData::SafeDownCast(this->GetInputDataObject(1, 0));
+  }
+  else
+  {
+    this->DefaultPatterns->Update();
+    image = this->DefaultPatterns->GetOutput();
+  }
+  vtkDataArray* texels = image ? image->GetPointData()->GetScalars() : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!texels || dims[0] < 2 || dims[1] < 2 || dims[2] < 1 ||
+    texels->GetDataType() != VTK_UNSIGNED_CHAR ||
+    (texels->GetNumberOfComponents() != 3 && texels->GetNumberOfComponents() != 4))
+  {
+    if (this->LastBadPatterns != image)
+    {
+      vtkErrorMacro("vtkRAPMapper: the pattern input must be a 3D image of unsigned char RGB or "
+                    "RGBA scalars, one slice per direction; rendering without patterns");
+      this->LastBadPatterns = image;
+    }
+    this->PatternSlices = 0;
+    return nullptr;
+  }
+  this->LastBadPatterns = nullptr;
+  this->PatternSlices = dims[2];
+  return image;
+}
+
+double vtkRAPMapper::EstimateTileScreenSize(vtkRenderer* ren, vtkActor* actor)
+{
+  vtkCamera* cam = ren ? ren->GetActiveCamera() : nullptr;
+  if (!cam || !(this->TileObjectSize > 0.0))
+  {
+    return 0.0;
+  }
+  double bounds[6];
+  if (actor)
+  {
+    actor->GetBounds(bounds);
+  }
+  else
+  {
+    this->GetBounds(bounds);
+  }
+  double scale = 1.0;
+  if (actor)
+  {
+    vtkMatrix4x4* m = actor->GetMatrix();
+    double det = 0.0;
+    const double(*e)[4] = m->Element;
+    det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    scale = std::cbrt(std::abs(det));
+  }
+  const int* size = ren->GetSize();
+  double pixelsPerUnit = 0.0;
+  if (cam->GetParallelProjection())
+  {
+    pixelsPerUnit = size[1] / (2.0 * cam->GetParallelScale());
+  }
+  else
+  {
+    const double* pos = cam->GetPosition();
+    const double* dop = cam->GetDirectionOfProjection();
+    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]) };
+    const double depth = (centre[0] - pos[0]) * dop[0] + (centre[1] - pos[1]) * dop[1] +
+      (centre[2] - pos[2]) * dop[2];
+    if (!(depth > 0.0))
+    {
+      return 0.0;
+    }
+    pixelsPerUnit =
+      size[1] / (2.0 * depth * std::tan(0.5 * cam->GetViewAngle() * kPi / 180.0));
+  }
+  return this->TileObjectSize * scale / this->PatternScale * pixelsPerUnit;
+}
+
+void vtkRAPMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
+{
+  vtkPolyData* input = this->GetInput();
+  if (!input)
+  {
+    vtkErrorMacro("vtkRAPMapper: no input");
+    return;
+  }
+  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  if (!this->Static)
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  input = this->GetInput();
+  if (!input)
+  {
+    return;
+  }
+  const int slicesBefore = this->PatternSlices;
+  vtkImageData* patterns = this->UpdatePatterns();
+  if (this->RenderDataTime < input->GetMTime() || this->RenderDataTime < this->GetMTime() ||
+    slicesBefore != this->PatternSlices)
+  {
+    this->BuildRenderData(input);
+  }
+  if (this->RenderData->GetNumberOfPolys() == 0)
+  {
+    return;
+  }
+
+  this->CurrentLevel = 0;
+  if (this->ScreenSizeRange[0] > 0.0)
+  {
+    const double lo = this->ScreenSizeRange[0];
+    const double hi = std::max(this->ScreenSizeRange[1], 2.0 * lo);
+    double pixels = this->EstimateTileScreenSize(ren, actor);
+    // Only finer levels nest inside the coordinates' own tiles.
+    while (pixels > hi && this->CurrentLevel < 20)
+    {
+      pixels *= 0.5;
+      ++this->CurrentLevel;
+    }
+  }
+
+  vtkRAPOpenGLDelegate* gl = this->Delegate;
+  if (gl->GetInput() != this->RenderData)
+  {
+    gl->SetInputData(this->RenderData);
+  }
+  gl->SetPatterns(patterns, ren);
+  gl->Scale = static_cast<float>(this->PatternScale * std::ldexp(1.0, this->CurrentLevel));
+  gl->Shading = this->ShadingMode;
+  gl->Floor = static_cast<float>(this->ShadingFloor);
+  gl->GoochTurn = static_cast<float>(this->GoochAngle * kPi / 180.0);
+  for (int i = 0; i < 3; ++i)
+  {
+    gl->Neutral[i] = static_cast<float>(this->NeutralColor[i]);
+  }
+  // Forward what the outer mapper's users may set on it.
+  gl->SetResolveCoincidentTopology(this->GetResolveCoincidentTopology());
+  gl->SetClippingPlanes(this->GetClippingPlanes());
+  gl->RenderPiece(ren, actor);
+}
+
+void vtkRAPOpenGLDelegate::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
+{
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec",
+    "//VTK::TCoord::Dec\nin vec3 rapCoordMC;\nout vec3 rapCoordVSOutput;\n");
+  vtkShaderProgram::Substitute(
+    vs, "//VTK::TCoord::Impl", "//VTK::TCoord::Impl\n  rapCoordVSOutput = rapCoordMC;\n");
+
+  // Normals exist in the fragment shader only when the actor is lit.
+  const bool lit = this->LastBoundBO &&
+    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0;
+  std::string impl = R"(//VTK::TCoord::Impl
+  {
+    vec3 rapColour = rapNeutral;
+    float rapPhase = -1.0;
+    if (rapHavePatterns != 0 && rapCoordVSOutput.z > -0.5)
+    {
+      float rapSlice = floor(rapCoordVSOutput.z + 0.5);
+      vec4 rapTexel = texture(rapPatterns,
+        vec3(rapCoordVSOutput.xy * rapScale, (rapSlice + 0.5) / rapSlices));
+      rapColour = rapTexel.rgb;
+      rapPhase = rapTexel.a;
+    }
+    float rapLight = 1.0;
+)";
+  if (lit)
+  {
+    impl += "    rapLight = clamp(dot(normalize(normalVCVSOutput), vec3(0.0, 0.0, 1.0)), 0.0, 1.0);\n";
+  }
+  impl += R"(
+    if (rapShading == 1)
+    {
+      rapColour *= rapFloor + (1.0 - rapFloor) * rapLight;
+    }
+    else if (rapShading == 2 && rapPhase > 0.6 && rapPhase < 0.9)
+    {
+      // Light band: chroma towards warm where lit, towards cool where not.
+      rapColour = rapGooch(rapColour, rapGoochAngle * (1.0 - 2.0 * rapLight));
+    }
+    gl_FragData[0] = vec4(rapColour, gl_FragData[0].a);
+  }
+)";
+  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec",
+    std::string("//VTK::TCoord::Dec\n") + kFragmentDeclarations);
+  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", impl);
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+  this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+}
+
+void vtkRAPOpenGLDelegate::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
+  vtkShaderProgram* program = cellBO.Program;
+  if (!program)
+  {
+    return;
+  }
+  const bool have = this->PatternTexture && this->Slices > 0;
+  if (have)
+  {
+    this->PatternTexture->Activate();
+    program->SetUniformi("rapPatterns", this->PatternTexture->GetTextureUnit());
+  }
+  program->SetUniformi("rapHavePatterns", have ? 1 : 0);
+  program->SetUniformf("rapScale", this->Scale);
+  program->SetUniformf("rapSlices", static_cast<float>(std::max(this->Slices, 1)));
+  program->SetUniformi("rapShading", this->Shading);
+  program->SetUniformf("rapFloor", this->Floor);
+  program->SetUniformf("rapGoochAngle", this->GoochTurn);
+  program->SetUniform3f("rapNeutral", this->Neutral);
+}
+
+void vtkRAPMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  this->Delegate->ReleaseGraphicsResources(win);
+  this->Superclass::ReleaseGraphicsResources(win);
+}
+
+void vtkRAPMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto name = [](const char* s) { return s ? s : "(none)"; };
+  os << indent << "CornerCoordinatesArrayName: " << name(this->CornerCoordinatesArrayName) << "\n";
+  os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
+  os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
+  os << indent << "SignArrayName: " << name(this->SignArrayName) << "\n";
+  os << indent << "SingularArrayName: " << name(this->SingularArrayName) << "\n";
+  os << indent << "PatternScale: " << this->PatternScale << "\n";
+  os << indent << "ScreenSizeRange: (" << this->ScreenSizeRange[0] << ", "
+     << this->ScreenSizeRange[1] << ")\n";
+  os << indent << "CurrentLevel: " << this->CurrentLevel << "\n";
+  os << indent << "ShadingMode: "
+     << (this->ShadingMode == NONE ? "NONE" : (this->ShadingMode == PHONG ? "PHONG" : "GOOCH"))
+     << "\n";
+  os << indent << "ShadingFloor: " << this->ShadingFloor << "\n";
+  os << indent << "GoochAngle: " << this->GoochAngle << "\n";
+  os << indent << "NeutralColor: (" << this->NeutralColor[0] << ", " << this->NeutralColor[1]
+     << ", " << this->NeutralColor[2] << ")\n";
+  os << indent << "TileObjectSize: " << this->TileObjectSize << "\n";
+}

@@ -1,0 +1,200 @@
+/**
+ * @class   vtkRAPMapper
+ * @brief   Renders repeated asymmetric patterns (RAPs) on the cells of a surface.
+ *
+ * vtkRAPMapper is a polydata mapper for the OpenGL2 back end (it renders
+ * through an internal vtkOpenGLPolyDataMapper with its own shader code and a
+ * 3D pattern texture). It textures every polygon with
+ * one tile of the RAP volume texture (vtkRAPPatternSource, input port 1, or a
+ * default one). Each cell needs RAP coordinates for its corners and a
+ * direction slice; the mapper takes them, in this order of preference, from:
+ *
+ * - coordinates: a cell array of per-corner (s, t) pairs
+ *   (CornerCoordinatesArrayName, default "RAPCornerCoordinates", at least
+ *   2 x corners components, as vtkRAPOrient writes for triangle meshes);
+ *   else the point texture coordinates (a user's own UV map); else, for quads,
+ *   the quad's own corners (0,0), (1,0), (1,1), (0,1) in cell order (the
+ *   paper's one RAP per quad). Cells with none of these get the neutral colour.
+ * - slice: a cell array (SliceArrayName, default "RAPSlice", 0 to
+ *   NumberOfDirections - 1, negative for no pattern); else the angle of a
+ *   direction array (DirectionArrayName, default "RAPDirection", point or cell
+ *   3-vectors) mapped into the cell's (s, t) frame; else slice 0, motion
+ *   along +s.
+ * - sign: a point or cell array (SignArrayName, default "RAPSign"); a negative
+ *   value reverses the motion (the slice turns by 180 degrees). Per-point signs
+ *   are resolved per cell by the sign of their sum.
+ * - singular cells: a cell array (SingularArrayName, default "RAPSingular");
+ *   non-zero cells get the neutral colour.
+ *
+ * Shading: NONE (the pattern colours as they are), PHONG (default; colours
+ * scaled by ShadingFloor + (1 - ShadingFloor) * Lambert(headlight), a positive
+ * factor per pixel, so the four bands keep their luminance order) and GOOCH
+ * (CIELAB Gooch: every band keeps its L*, the light band's chroma turns
+ * towards warm where lit and cool where not, by up to GoochAngle degrees).
+ * Shading needs the actor's lighting on; with it off, colours are unshaded.
+ *
+ * Screen size: PatternScale multiplies the coordinates (tiles per coordinate
+ * unit, default 1). With ScreenSizeRange (min, max pixels) set, each render
+ * measures the on-screen tile size and picks a nested level, multiplying the
+ * coordinates by 2^level so that a tile stays inside the range as the camera
+ * zooms (max is raised to 2 min if it is smaller, so a level always fits).
+ *
+ * Bad input (no polygons, arrays with the wrong number of components) raises
+ * a vtkErrorMacro and renders the plain surface in the neutral colour or
+ * nothing; it never crashes.
+ *
+ * @sa vtkRAPPatternSource vtkRAPOrient
+ */
+#ifndef vtkRAPMapper_h
+#define vtkRAPMapper_h
+
+#include "vtkPolyDataMapper.h"
+#include "vtkRAPRenderingModule.h" // for export macro
+
+#include "vtkNew.h"          // for vtkNew
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+class vtkImageData;
+class vtkPolyData;
+class vtkRAPOpenGLDelegate;
+class vtkRAPPatternSource;
+
+class VTKRAPRENDERING_EXPORT vtkRAPMapper : public vtkPolyDataMapper
+{
+public:
+  static vtkRAPMapper* New();
+  vtkTypeMacro(vtkRAPMapper, vtkPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The pattern volume (input port 1): a 3D image of RGBA unsigned char
+   * tiles, one slice per direction, like vtkRAPPatternSource's output. When
+   * nothing is connected the mapper uses its own default vtkRAPPatternSource.
+   */
+  void SetPatternConnection(vtkAlgorithmOutput* output);
+  void SetPatternData(vtkImageData* patterns);
+  /** The default pattern source, used when port 1 is empty (to change its settings). */
+  vtkRAPPatternSource* GetDefaultPatternSource();
+  ///@}
+
+  ///@{
+  /** Array names (defaults in the class description). */
+  vtkSetStringMacro(CornerCoordinatesArrayName);
+  vtkGetStringMacro(CornerCoordinatesArrayName);
+  vtkSetStringMacro(SliceArrayName);
+  vtkGetStringMacro(SliceArrayName);
+  vtkSetStringMacro(DirectionArrayName);
+  vtkGetStringMacro(DirectionArrayName);
+  vtkSetStringMacro(SignArrayName);
+  vtkGetStringMacro(SignArrayName);
+  vtkSetStringMacro(SingularArrayName);
+  vtkGetStringMacro(SingularArrayName);
+  ///@}
+
+  ///@{
+  /** Tiles per unit of RAP coordinates (default 1). */
+  vtkSetClampMacro(PatternScale, double, 1e-6, 1e6);
+  vtkGetMacro(PatternScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * On-screen tile size range in pixels (default 0, 0: off). See the class
+   * description.
+   */
+  vtkSetVector2Macro(ScreenSizeRange, double);
+  vtkGetVector2Macro(ScreenSizeRange, double);
+  ///@}
+
+  /** Nested level chosen at the last render (0 without screen size control). */
+  vtkGetMacro(CurrentLevel, int);
+
+  /**
+   * On-screen size in pixels of one tile at level 0 for this renderer's camera
+   * and the actor's transform (measured at the centre of the bounds). Returns
+   * 0 when it cannot be measured (no cells with coordinates, no camera).
+   */
+  double EstimateTileScreenSize(vtkRenderer* ren, vtkActor* actor);
+
+  /** Mean object-space size of one tile at PatternScale 1 (after the last build). */
+  vtkGetMacro(TileObjectSize, double);
+
+  enum ShadingModes
+  {
+    NONE = 0,
+    PHONG = 1,
+    GOOCH = 2
+  };
+
+  ///@{
+  /** Shading (default PHONG). */
+  vtkSetClampMacro(ShadingMode, int, NONE, GOOCH);
+  vtkGetMacro(ShadingMode, int);
+  void SetShadingModeToNone() { this->SetShadingMode(NONE); }
+  void SetShadingModeToPhong() { this->SetShadingMode(PHONG); }
+  void SetShadingModeToGooch() { this->SetShadingMode(GOOCH); }
+  ///@}
+
+  ///@{
+  /** Darkest Phong factor, reached where the surface faces away from the light (default 0.55). */
+  vtkSetClampMacro(ShadingFloor, double, 0.0, 1.0);
+  vtkGetMacro(ShadingFloor, double);
+  ///@}
+
+  ///@{
+  /** Largest chroma rotation of the light band in GOOCH shading, degrees (default 50). */
+  vtkSetClampMacro(GoochAngle, double, 0.0, 180.0);
+  vtkGetMacro(GoochAngle, double);
+  ///@}
+
+  ///@{
+  /** Colour of cells without a pattern (singular or without coordinates; default 0.5 grey). */
+  vtkSetVector3Macro(NeutralColor, double);
+  vtkGetVector3Macro(NeutralColor, double);
+  ///@}
+
+  /** Number of vertices and triangles sent to OpenGL at the last build. */
+  vtkIdType GetNumberOfRenderedPoints();
+  vtkIdType GetNumberOfRenderedTriangles();
+
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* win) override;
+
+  vtkRAPMapper(const vtkRAPMapper&) = delete;
+  void operator=(const vtkRAPMapper&) = delete;
+
+protected:
+  vtkRAPMapper();
+  ~vtkRAPMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /** Rebuild the per-corner render data from the input. */
+  void BuildRenderData(vtkPolyData* input);
+  /** The pattern volume to use, or nullptr (with an error) if it is unusable. */
+  vtkImageData* UpdatePatterns();
+
+  char* CornerCoordinatesArrayName;
+  char* SliceArrayName;
+  char* DirectionArrayName;
+  char* SignArrayName;
+  char* SingularArrayName;
+  double PatternScale;
+  double ScreenSizeRange[2];
+  int CurrentLevel;
+  int ShadingMode;
+  double ShadingFloor;
+  double GoochAngle;
+  double NeutralColor[3];
+  double TileObjectSize;
+
+  vtkNew<vtkPolyData> RenderData;
+  vtkTimeStamp RenderDataTime;
+  vtkNew<vtkRAPPatternSource> DefaultPatterns;
+  vtkImageData* LastBadPatterns;
+  int PatternSlices;
+  vtkSmartPointer<vtkRAPOpenGLDelegate> Delegate;
+};
+
+#endif
