@@ -1,0 +1,6 @@
+# rap-illusion: the command-line program (the main job of vtkRAP).
+add_executable(rap-illusion rap-illusion.cxx)
+target_link_libraries(rap-illusion PRIVATE RAP::Filters RAP::Rendering
+  VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage VTK::FiltersGeometry)
+vtk_module_autoinit(TARGETS rap-illusion MODULES RAP::Rendering VTK::RenderingOpenGL2)
+install(TARGETS rap-illusion RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

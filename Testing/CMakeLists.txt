@@ -1,0 +1,62 @@
+# Tests: GoogleTest executables registered with CTest, a Python test of the
+# vtkrap package, and a configure test of the remote-module build. Rendering
+# tests need an X display: Testing/run.sh starts Xvfb for the whole run.
+if (NOT TARGET RAP::Rendering)
+  # Inside a VTK source tree (the remote module VTK::RAP) VTK adds this folder
+  # as the module's tests; these tests belong to the standalone build.
+  return ()
+endif ()
+find_package(GTest REQUIRED)
+
+add_library(rapTestSupport STATIC
+  Support/rapTestMeshes.cxx
+  Support/rapTestImages.cxx
+  Support/rapRenderFixture.cxx)
+target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
+target_link_libraries(rapTestSupport PUBLIC
+  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore)
+
+# rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
+function (rap_add_test name)
+  cmake_parse_arguments(arg "RENDERING" "" "LIBRARIES" ${ARGN})
+  add_executable(${name} Cxx/${name}.cxx)
+  target_link_libraries(${name} PRIVATE rapTestSupport GTest::gtest_main ${arg_LIBRARIES})
+  add_test(NAME ${name} COMMAND ${name})
+  if (arg_RENDERING)
+    vtk_module_autoinit(TARGETS ${name} MODULES RAP::Rendering VTK::RenderingOpenGL2)
+    set_tests_properties(${name} PROPERTIES LABELS "rendering")
+  endif ()
+endfunction ()
+
+rap_add_test(TestSurfaceMesh)
+rap_add_test(TestPatterns)
+rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
+rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
+rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
+target_compile_definitions(TestRapIllusionProgram PRIVATE
+  RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
+add_dependencies(TestRapIllusionProgram rap-illusion)
+
+if (RAP_WRAP_PYTHON)
+  add_test(NAME TestPythonPackage
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_vtkrap.py")
+  set_tests_properties(TestPythonPackage PROPERTIES
+    LABELS "rendering;python"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+endif ()
+
+# The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
+add_test(NAME TestRemoteModuleConfigure
+  COMMAND "${CMAKE_COMMAND}"
+    "-DRAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/RemoteModule"
+    "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RemoteModule/run.cmake")
+
+# The installed CMake package works for another project.
+add_test(NAME TestInstalledPackage
+  COMMAND "${CMAKE_COMMAND}"
+    "-DRAP_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Consumer"
+    "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")

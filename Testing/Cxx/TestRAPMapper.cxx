@@ -1,0 +1,451 @@
+// vtkRAPMapper rendered offscreen and decoded: motion direction, sign flips,
+// all 36 slices, band proportions, triangle meshes, screen-size levels,
+// shading that keeps the band order, and bad input.
+#include "rapRenderFixture.h"
+#include "vtkRAPMapper.h"
+#include "vtkRAPPatternSource.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace rap;
+using namespace rap::test;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+
+// n x n unit quads on [0, n]^2, z = 0, with a uniform point direction array.
+vtkSmartPointer<vtkPolyData> QuadGrid(int n, double angle)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> direction;
+  direction->SetName("RAPDirection");
+  direction->SetNumberOfComponents(3);
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      points->InsertNextPoint(i, j, 0.0);
+      direction->InsertNextTuple3(std::cos(angle), std::sin(angle), 0.0);
+    }
+  }
+  vtkNew<vtkCellArray> quads;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType q[4] = { j * (n + 1) + i, j * (n + 1) + i + 1, (j + 1) * (n + 1) + i + 1,
+        (j + 1) * (n + 1) + i };
+      quads->InsertNextCell(4, q);
+    }
+  }
+  poly->SetPoints(points);
+  poly->SetPolys(quads);
+  poly->GetPointData()->AddArray(direction);
+  return poly;
+}
+
+// The same square split into triangles, with texture coordinates = (x, y).
+vtkSmartPointer<vtkPolyData> TriangleGrid(int n, double angle)
+{
+  auto poly = QuadGrid(n, angle);
+  vtkNew<vtkCellArray> tris;
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("TCoords");
+  tcoords->SetNumberOfComponents(2);
+  for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    poly->GetPoint(p, x);
+    tcoords->InsertNextTuple2(x[0], x[1]);
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d };
+      tris->InsertNextCell(3, t0);
+      tris->InsertNextCell(3, t1);
+    }
+  }
+  poly->SetPolys(tris);
+  poly->GetPointData()->SetTCoords(tcoords);
+  return poly;
+}
+
+std::array<Colour, 4> DefaultColours()
+{
+  return PatternStyle().Colours;
+}
+
+class RAPMapperTest : public OffscreenRenderTest
+{
+protected:
+  // Median decoded angle error (degrees) of windows of `block` pixels, by
+  // default one unit quad of the 6 x 6 grids the tests show in 512 pixels.
+  double MedianError(const RGBImage& image, double expected, double block = 512.0 / 6.0)
+  {
+    const std::vector<double> angles = BlockMotionAngles(image, block, DefaultColours());
+    EXPECT_GT(angles.size(), 4u);
+    std::vector<double> errors;
+    for (double a : angles)
+    {
+      errors.push_back(AngleDifference(a, expected) / kDegree);
+    }
+    return Median(errors);
+  }
+};
+}
+
+TEST_F(RAPMapperTest, UniformFieldOnQuadsDecodesToItsDirection)
+{
+  for (double degrees : { 0.0, 30.0, 100.0, 250.0 })
+  {
+    vtkNew<vtkRAPMapper> mapper;
+    mapper->SetInputData(QuadGrid(6, degrees * kDegree));
+    mapper->SetShadingModeToNone();
+    this->Renderer->RemoveAllViewProps();
+    this->AddActor(mapper);
+    this->LookDown(3.0, 3.0, 3.0);
+    const RGBImage image = this->Render();
+    EXPECT_LE(this->MedianError(image, degrees * kDegree), 5.0) << degrees << " degrees";
+  }
+}
+
+TEST_F(RAPMapperTest, NegativeSignReversesTheMotion)
+{
+  auto grid = QuadGrid(6, 30.0 * kDegree);
+  vtkNew<vtkDoubleArray> sign;
+  sign->SetName("RAPSign");
+  sign->SetNumberOfTuples(grid->GetNumberOfCells());
+  sign->Fill(-1.0);
+  grid->GetCellData()->AddArray(sign);
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(grid);
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(3.0, 3.0, 3.0);
+  EXPECT_LE(this->MedianError(this->Render(), 210.0 * kDegree), 5.0);
+
+  // Per-point signs work the same way.
+  grid->GetCellData()->RemoveArray("RAPSign");
+  vtkNew<vtkDoubleArray> pointSign;
+  pointSign->SetName("RAPSign");
+  pointSign->SetNumberOfTuples(grid->GetNumberOfPoints());
+  pointSign->Fill(-2.0);
+  grid->GetPointData()->AddArray(pointSign);
+  grid->Modified();
+  EXPECT_LE(this->MedianError(this->Render(), 210.0 * kDegree), 5.0);
+}
+
+TEST_F(RAPMapperTest, EachSliceRendersAtItsNominalAngle)
+{
+  this->SetSize(256, 256);
+  auto grid = QuadGrid(4, 0.0);
+  grid->GetPointData()->RemoveArray("RAPDirection");
+  vtkNew<vtkDoubleArray> slice;
+  slice->SetName("RAPSlice");
+  slice->SetNumberOfTuples(grid->GetNumberOfCells());
+  grid->GetCellData()->AddArray(slice);
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(grid);
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(2.0, 2.0, 2.0);
+  for (int k = 0; k < 36; ++k)
+  {
+    slice->Fill(k);
+    grid->Modified();
+    const RGBImage image = this->Render();
+    const Motion m = DecodeMotion(image, 0, 0, image.Width, image.Height, DefaultColours());
+    EXPECT_LT(AngleDifference(m.Angle, k * 10.0 * kDegree) / kDegree, 5.0)
+      << "slice " << k << " decoded " << m.Angle / kDegree;
+  }
+}
+
+TEST_F(RAPMapperTest, BandProportionsMatchTheTile)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(QuadGrid(8, 0.0));
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(4.0, 4.0, 4.0);
+  const std::array<double, 5> rendered = BandFractions(this->Render(), DefaultColours());
+
+  PatternStyle style;
+  std::vector<std::uint8_t> rgba;
+  RasterizePattern(style, 0.0, 64, rgba);
+  RGBImage tile;
+  tile.Width = tile.Height = 64;
+  for (size_t i = 0; i < rgba.size(); i += 4)
+  {
+    tile.Data.insert(tile.Data.end(), &rgba[i], &rgba[i] + 3);
+  }
+  const std::array<double, 5> expected = BandFractions(tile, DefaultColours());
+  for (int b = 0; b < 4; ++b)
+  {
+    EXPECT_GT(rendered[b], 0.05) << "band " << b;
+    EXPECT_NEAR(rendered[b], expected[b], 0.03) << "band " << b;
+  }
+}
+
+TEST_F(RAPMapperTest, TrianglesWithTextureOrCornerCoordinatesRenderTheSame)
+{
+  vtkNew<vtkRAPMapper> quads;
+  quads->SetInputData(QuadGrid(6, 60.0 * kDegree));
+  quads->SetShadingModeToNone();
+  vtkActor* actor = this->AddActor(quads);
+  this->LookDown(3.0, 3.0, 3.0);
+  const std::array<double, 5> quadBands = BandFractions(this->Render(), DefaultColours());
+
+  vtkNew<vtkRAPMapper> tris;
+  tris->SetInputData(TriangleGrid(6, 60.0 * kDegree));
+  tris->SetShadingModeToNone();
+  actor->SetMapper(tris);
+  const RGBImage fromTCoords = this->Render();
+  EXPECT_LE(this->MedianError(fromTCoords, 60.0 * kDegree), 5.0);
+  const std::array<double, 5> triBands = BandFractions(fromTCoords, DefaultColours());
+  for (int b = 0; b < 4; ++b)
+  {
+    EXPECT_NEAR(triBands[b], quadBands[b], 0.01);
+  }
+
+  // Per-corner coordinates take precedence over texture coordinates.
+  auto withCorners = TriangleGrid(6, 60.0 * kDegree);
+  vtkNew<vtkFloatArray> corners;
+  corners->SetName("RAPCornerCoordinates");
+  corners->SetNumberOfComponents(6);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  withCorners->GetPolys()->InitTraversal();
+  while (withCorners->GetPolys()->GetNextCell(npts, pts))
+  {
+    float c[6];
+    for (int k = 0; k < 3; ++k)
+    {
+      double x[3];
+      withCorners->GetPoint(pts[k], x);
+      // Rotate the coordinates a quarter turn: motion along +s now runs along +y.
+      c[2 * k] = static_cast<float>(x[1]);
+      c[2 * k + 1] = static_cast<float>(-x[0]);
+    }
+    corners->InsertNextTypedTuple(c);
+  }
+  withCorners->GetCellData()->AddArray(corners);
+  withCorners->GetPointData()->RemoveArray("RAPDirection");
+  tris->SetInputData(withCorners);
+  EXPECT_LE(this->MedianError(this->Render(), 90.0 * kDegree), 5.0);
+}
+
+TEST_F(RAPMapperTest, ScreenSizeStaysInRangeWhenZooming)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(QuadGrid(8, 0.0));
+  mapper->SetShadingModeToNone();
+  mapper->SetScreenSizeRange(20.0, 48.0);
+  vtkActor* actor = this->AddActor(mapper);
+  this->LookDown(4.0, 4.0, 4.0);
+  const RGBImage before = this->Render();
+  EXPECT_NEAR(mapper->GetTileObjectSize(), 1.0, 1e-9);
+  const double sizeBefore = MeasurePeriod(before, 0.0, DefaultColours());
+  EXPECT_EQ(mapper->GetCurrentLevel(), 1) << "a unit quad is 64 px on screen";
+  EXPECT_GE(sizeBefore, 20.0);
+  EXPECT_LE(sizeBefore, 48.0);
+  EXPECT_NEAR(mapper->EstimateTileScreenSize(this->Renderer, actor), 64.0, 0.5);
+
+  this->Renderer->GetActiveCamera()->Zoom(4.0);
+  const RGBImage after = this->Render();
+  const double sizeAfter = MeasurePeriod(after, 0.0, DefaultColours());
+  EXPECT_EQ(mapper->GetCurrentLevel(), 3);
+  EXPECT_GE(sizeAfter, 20.0);
+  EXPECT_LE(sizeAfter, 48.0);
+  EXPECT_LE(this->MedianError(after, 0.0), 5.0);
+}
+
+TEST_F(RAPMapperTest, PhongScalesEachPixelByOnePositiveFactor)
+{
+  // A sphere: every lit pixel is its unshaded colour times one factor in
+  // [floor, 1], so neighbouring bands keep their luminance order.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  sphere->SetRadius(1.0);
+  sphere->Update();
+  vtkPolyData* mesh = sphere->GetOutput();
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    tcoords->InsertNextTuple2(4.0 * x[0], 4.0 * x[1]);
+  }
+  mesh->GetPointData()->SetTCoords(tcoords);
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(0.0, 0.0, 1.2);
+  const RGBImage flat = this->Render();
+  mapper->SetShadingModeToPhong();
+  mapper->SetShadingFloor(0.4);
+  const RGBImage lit = this->Render();
+
+  int checked = 0;
+  for (int y = 0; y < flat.Height; y += 3)
+  {
+    for (int x = 0; x < flat.Width; x += 3)
+    {
+      const std::uint8_t* f = flat.At(x, y);
+      const std::uint8_t* l = lit.At(x, y);
+      const int maxChannel = std::max({ f[0], f[1], f[2] });
+      if (maxChannel < 150 || (f[0] == 127 && f[1] == 127 && f[2] == 127))
+      {
+        continue; // dark or background pixels carry no reliable ratio
+      }
+      const int c = f[0] == maxChannel ? 0 : (f[1] == maxChannel ? 1 : 2);
+      const double factor = double(l[c]) / f[c];
+      EXPECT_GE(factor, 0.4 - 0.02);
+      EXPECT_LE(factor, 1.0 + 0.02);
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_NEAR(l[k], factor * f[k], 3.0);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST_F(RAPMapperTest, WorksBesideOtherActorsAndAfterCameraMoves)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(QuadGrid(6, 0.0));
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(5.0, 5.0, 0.5);
+  sphere->SetRadius(0.8);
+  vtkNew<vtkPolyDataMapper> plain;
+  plain->SetInputConnection(sphere->GetOutputPort());
+  vtkActor* other = this->AddActor(plain);
+  other->GetProperty()->SetColor(1.0, 0.0, 0.0);
+  other->GetProperty()->LightingOff();
+  this->LookDown(3.0, 3.0, 3.0);
+  RGBImage image = this->Render();
+  // The red sphere covers the top-right corner; the pattern the rest.
+  const std::uint8_t* red = image.At(image.Width * 5 / 6, image.Height * 5 / 6);
+  EXPECT_GT(red[0], 200);
+  EXPECT_LT(red[1], 40);
+  EXPECT_LE(this->MedianError(image, 0.0), 5.0);
+
+  // Interaction: pan the camera and render again.
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  camera->SetFocalPoint(2.0, 2.0, 0.0);
+  camera->SetPosition(2.0, 2.0, 10.0);
+  image = this->Render();
+  EXPECT_LE(this->MedianError(image, 0.0), 5.0);
+}
+
+TEST_F(RAPMapperTest, BadInputGivesErrorsAndAPlainRender)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetNeutralColor(1.0, 0.0, 1.0);
+  mapper->SetShadingModeToNone();
+  this->CatchErrors(mapper);
+  this->AddActor(mapper);
+  this->LookDown(3.0, 3.0, 3.0);
+
+  // A mesh without polygons: an error, nothing drawn.
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(6, 6, 0);
+  vtkNew<vtkCellArray> line;
+  const vtkIdType ids[2] = { 0, 1 };
+  line->InsertNextCell(2, ids);
+  lines->SetPoints(points);
+  lines->SetLines(line);
+  mapper->SetInputData(lines);
+  RGBImage image = this->Render();
+  ASSERT_EQ(this->Errors.size(), 1u);
+  EXPECT_NE(this->Errors[0].find("no polygons"), std::string::npos) << this->Errors[0];
+  EXPECT_NEAR(image.At(256, 256)[0], 127.5, 1.0);
+
+  // An empty mesh: nothing drawn (VTK culls a prop without bounds), no crash.
+  this->Errors.clear();
+  vtkNew<vtkPolyData> empty;
+  mapper->SetInputData(empty);
+  image = this->Render();
+  EXPECT_NEAR(image.At(256, 256)[0], 127.5, 1.0);
+
+  // Corner coordinates with an odd number of components: error, neutral fill.
+  this->Errors.clear();
+  auto grid = TriangleGrid(6, 0.0);
+  grid->GetPointData()->SetTCoords(nullptr);
+  vtkNew<vtkFloatArray> bad;
+  bad->SetName("RAPCornerCoordinates");
+  bad->SetNumberOfComponents(7);
+  bad->SetNumberOfTuples(grid->GetNumberOfCells());
+  bad->Fill(0.0);
+  grid->GetCellData()->AddArray(bad);
+  mapper->SetInputData(grid);
+  image = this->Render();
+  ASSERT_GE(this->Errors.size(), 1u);
+  EXPECT_NE(this->Errors[0].find("7 components"), std::string::npos) << this->Errors[0];
+  const std::uint8_t* px = image.At(256, 256);
+  EXPECT_EQ(px[0], 255);
+  EXPECT_EQ(px[1], 0);
+  EXPECT_EQ(px[2], 255);
+
+  // A direction array of 2-vectors: an error, and slice 0 instead.
+  this->Errors.clear();
+  auto quads = QuadGrid(6, 90.0 * kDegree);
+  vtkNew<vtkDoubleArray> flat;
+  flat->SetName("RAPDirection");
+  flat->SetNumberOfComponents(2);
+  flat->SetNumberOfTuples(quads->GetNumberOfPoints());
+  flat->Fill(1.0);
+  quads->GetPointData()->AddArray(flat);
+  mapper->SetInputData(quads);
+  image = this->Render();
+  ASSERT_EQ(this->Errors.size(), 1u) << this->Errors.back();
+  EXPECT_NE(this->Errors[0].find("direction array 'RAPDirection' has 2 components"),
+    std::string::npos)
+    << this->Errors[0];
+  EXPECT_LE(this->MedianError(image, 0.0), 5.0);
+
+  // A pattern input that is not unsigned char: an error, the neutral colour.
+  this->Errors.clear();
+  vtkNew<vtkImageData> floats;
+  floats->SetDimensions(8, 8, 2);
+  floats->AllocateScalars(VTK_FLOAT, 4);
+  mapper->SetPatternData(floats);
+  image = this->Render();
+  ASSERT_GE(this->Errors.size(), 1u);
+  EXPECT_TRUE(std::any_of(this->Errors.begin(), this->Errors.end(),
+    [](const std::string& e) { return e.find("pattern input") != std::string::npos; }));
+  px = image.At(256, 256);
+  EXPECT_EQ(px[0], 255);
+  EXPECT_EQ(px[1], 0);
+}

@@ -1,0 +1,210 @@
+// rap-illusion end to end: the default picture, and one clear line (no file,
+// no crash) for each kind of bad input.
+#include "rapTestImages.h"
+
+#include "vtkCellArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace rap;
+
+namespace
+{
+struct Result
+{
+  int Status = -1;
+  std::string Out;
+  std::string Err;
+};
+
+std::string ReadFile(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat info;
+  return stat(path.c_str(), &info) == 0;
+}
+
+class RapIllusionProgram : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    char pattern[] = "/tmp/rap-illusion-test-XXXXXX";
+    ASSERT_NE(mkdtemp(pattern), nullptr);
+    this->Dir = pattern;
+  }
+  void TearDown() override
+  {
+    const std::string command = "rm -rf '" + this->Dir + "'";
+    EXPECT_EQ(std::system(command.c_str()), 0);
+  }
+
+  Result Run(const std::string& args)
+  {
+    const std::string out = this->Dir + "/stdout.txt", err = this->Dir + "/stderr.txt";
+    const std::string command = "cd '" + this->Dir + "' && '" RAP_ILLUSION_EXE "' " + args +
+      " > '" + out + "' 2> '" + err + "'";
+    const int raw = std::system(command.c_str());
+    Result r;
+    r.Status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    r.Out = ReadFile(out);
+    r.Err = ReadFile(err);
+    return r;
+  }
+
+  // Bad input: non-zero status (not a crash), exactly one line on stderr that
+  // names the problem, and no picture written.
+  void ExpectCleanFailure(const std::string& args, const std::string& phrase, int status = 1)
+  {
+    const Result r = this->Run("-q " + args);
+    EXPECT_EQ(r.Status, status) << args << "\n" << r.Err;
+    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << args << "\n" << r.Err;
+    EXPECT_EQ(r.Err.rfind("rap-illusion: error: ", 0), 0u) << r.Err;
+    EXPECT_NE(r.Err.find(phrase), std::string::npos) << args << "\n" << r.Err;
+    EXPECT_FALSE(Exists(this->Dir + "/illusion.png")) << args;
+    EXPECT_FALSE(Exists(this->Dir + "/out.png")) << args;
+  }
+
+  std::string Dir;
+};
+}
+
+TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
+{
+  const Result r = this->Run("");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  EXPECT_NE(r.Err.find("wrote illusion.png (1920x1080)"), std::string::npos) << r.Err;
+  const test::RGBImage image = test::ReadPNG(this->Dir + "/illusion.png");
+  EXPECT_EQ(image.Width, 1920);
+  EXPECT_EQ(image.Height, 1080);
+  const std::array<double, 5> bands = test::BandFractions(image, PatternStyle().Colours);
+  // The four RAP colours are all there, each in a real share of the picture.
+  for (int b = 0; b < 4; ++b)
+  {
+    EXPECT_GT(bands[b], 0.005) << "band " << b;
+  }
+  // Not trivial: the flower covers a good part of the frame, the rest is grey.
+  const double covered = bands[0] + bands[1] + bands[2] + bands[3];
+  EXPECT_GT(covered, 0.08);
+  EXPECT_LT(covered, 0.9);
+  // And it moves: the decoded flow along the petals points outwards.
+  const test::Motion right = test::DecodeMotion(
+    image, 1160, 500, 1300, 580, PatternStyle().Colours);
+  EXPECT_GT(right.Pairs, 1000);
+  EXPECT_LT(std::abs(right.Angle), 0.6) << right.Angle;
+}
+
+TEST_F(RapIllusionProgram, OptionsShapeThePicture)
+{
+  const Result r =
+    this->Run("-q -o out.png --size 320x240 --pattern circle --shading gooch --zoom 1.5 "
+              "--elevation 20 --export mesh.vtp");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  EXPECT_TRUE(r.Err.empty()) << r.Err;
+  const test::RGBImage image = test::ReadPNG(this->Dir + "/out.png");
+  EXPECT_EQ(image.Width, 320);
+  EXPECT_EQ(image.Height, 240);
+  EXPECT_TRUE(Exists(this->Dir + "/mesh.vtp"));
+  const Result help = this->Run("--help");
+  EXPECT_EQ(help.Status, 0);
+  for (const char* option : { "--output", "--size", "--azimuth", "--elevation", "--zoom",
+         "--field", "--symmetry", "--pattern", "--rap-size", "--no-flow-adjust",
+         "--no-background", "--shading", "--unsharp", "--lic", "--export" })
+  {
+    EXPECT_NE(help.Out.find(option), std::string::npos) << option;
+  }
+}
+
+TEST_F(RapIllusionProgram, MissingFile)
+{
+  this->ExpectCleanFailure("nothere.vtp", "cannot open 'nothere.vtp': no such file");
+}
+
+TEST_F(RapIllusionProgram, UnknownExtension)
+{
+  std::ofstream(this->Dir + "/mesh.xyz") << "1 2 3\n";
+  this->ExpectCleanFailure("mesh.xyz", "unknown mesh file type '.xyz'");
+}
+
+TEST_F(RapIllusionProgram, UnreadableFile)
+{
+  std::ofstream(this->Dir + "/garbage.vtp") << "this is not XML at all\n";
+  this->ExpectCleanFailure("garbage.vtp", "cannot read 'garbage.vtp'");
+  std::ofstream(this->Dir + "/garbage.vtk") << "# not a vtk file\n";
+  this->ExpectCleanFailure("garbage.vtk", "garbage.vtk");
+}
+
+TEST_F(RapIllusionProgram, EmptyMesh)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(empty);
+  writer->SetFileName((this->Dir + "/empty.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  this->ExpectCleanFailure("empty.vtp", "empty mesh");
+}
+
+TEST_F(RapIllusionProgram, MeshWithoutPolygons)
+{
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType ids[2] = { 0, 1 };
+  cells->InsertNextCell(2, ids);
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(lines);
+  writer->SetFileName((this->Dir + "/lines.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  this->ExpectCleanFailure("lines.vtp", "has no polygons");
+}
+
+TEST_F(RapIllusionProgram, MissingArray)
+{
+  this->ExpectCleanFailure("--field vectors:Nope", "no point array 'Nope'");
+}
+
+TEST_F(RapIllusionProgram, MalformedOptions)
+{
+  this->ExpectCleanFailure("--size 12by4", "--size expects WxH", 2);
+  this->ExpectCleanFailure("--zoom fast", "--zoom expects a number", 2);
+  this->ExpectCleanFailure("--symmetry 3", "--symmetry expects 1, 2 or 4", 2);
+  this->ExpectCleanFailure("--pattern hexagon", "--pattern expects", 2);
+  this->ExpectCleanFailure("--field vectors:", "--field expects", 2);
+  this->ExpectCleanFailure("--bogus", "unknown option '--bogus'", 2);
+  this->ExpectCleanFailure("-o out.jpg", "must be a .png file", 2);
+  this->ExpectCleanFailure("--rap-size", "--rap-size expects a number", 2);
+}
+
+TEST_F(RapIllusionProgram, StagesNotYetAvailableSaySo)
+{
+  this->ExpectCleanFailure("--lic", "LIC is not available yet");
+  this->ExpectCleanFailure("--unsharp", "unsharp");
+}
+
+TEST_F(RapIllusionProgram, UnwritableOutputLeavesNoFile)
+{
+  this->ExpectCleanFailure("-o missing-dir/out.png", "cannot write 'missing-dir/out.png'");
+}

@@ -1,0 +1,64 @@
+"""The vtkrap package under Debian's python3: import, and filters in a VTK pipeline."""
+import sys
+import unittest
+
+import vtkrap
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+
+
+class VtkrapPackage(unittest.TestCase):
+    def test_exports_the_wrapped_classes(self):
+        for name in ("vtkRAPFlowerSource", "vtkRAPPatternSource", "vtkRAPMapper",
+                     "vtkRAPIllusion"):
+            self.assertIn(name, vtkrap.__all__)
+            self.assertTrue(hasattr(vtkrap, name))
+
+    def test_flower_in_a_pipeline(self):
+        flower = vtkrap.vtkRAPFlowerSource()
+        flower.SetNumberOfPetals(6)
+        triangles = vtkTriangleFilter()
+        triangles.SetInputConnection(flower.GetOutputPort())
+        triangles.Update()
+        mesh = triangles.GetOutput()
+        nt, np = flower.GetThetaResolution(), flower.GetPhiResolution()
+        self.assertEqual(mesh.GetNumberOfPoints(), (nt - 1) * np + 2)
+        self.assertEqual(mesh.GetNumberOfPolys(), 2 * np * (nt - 1))
+        self.assertEqual(mesh.GetPointData().GetArray("PetalDirection").GetNumberOfComponents(), 3)
+
+    def test_pattern_source(self):
+        patterns = vtkrap.vtkRAPPatternSource()
+        patterns.SetResolution(16)
+        patterns.SetPatternTypeToCircle()
+        patterns.Update()
+        self.assertEqual(patterns.GetOutput().GetDimensions(), (16, 16, 36))
+
+    def test_illusion_renders_a_picture(self):
+        flower = vtkrap.vtkRAPFlowerSource()
+        illusion = vtkrap.vtkRAPIllusion()
+        illusion.SetInputConnection(flower.GetOutputPort())
+        illusion.SetFieldArrayName("PetalDirection")
+        illusion.SetImageSize(320, 200)
+        stages = []
+        illusion.AddObserver(vtkCommand.ProgressEvent,
+                             lambda obj, event: stages.append(obj.GetProgressText()))
+        illusion.Update()
+        self.assertEqual(illusion.GetLastErrorText(), "")
+        self.assertEqual(illusion.GetOutput().GetDimensions(), (320, 200, 1))
+        self.assertIn("render", stages)
+        self.assertGreater(illusion.GetProcessedMesh().GetNumberOfPoints(), 0)
+
+    def test_bad_array_name_is_an_error_not_a_crash(self):
+        flower = vtkrap.vtkRAPFlowerSource()
+        illusion = vtkrap.vtkRAPIllusion()
+        illusion.SetInputConnection(flower.GetOutputPort())
+        illusion.SetFieldArrayName("Nope")
+        illusion.SetImageSize(64, 64)
+        illusion.GlobalWarningDisplayOff()
+        illusion.Update()
+        self.assertIn("no point array 'Nope'", illusion.GetLastErrorText())
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() else 1)

@@ -1,0 +1,220 @@
+#include "rapTestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace rap
+{
+namespace test
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+}
+
+SurfaceMesh MeshData::Build() const
+{
+  SurfaceMesh mesh;
+  std::string error;
+  const bool ok = mesh.Build(this->Points, this->Triangles, error);
+  EXPECT_TRUE(ok) << error;
+  return mesh;
+}
+
+MeshData PlaneGrid(int n, double size)
+{
+  MeshData m;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.Points.emplace_back(size * i / n, size * j / n, 0.0);
+    }
+  }
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      // Alternate the diagonal so the grid has no preferred direction.
+      if ((i + j) % 2 == 0)
+      {
+        m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+        m.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+      else
+      {
+        m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i, j + 1) });
+        m.Triangles.push_back({ id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+    }
+  }
+  return m;
+}
+
+MeshData Icosphere(int level, double radius)
+{
+  MeshData m;
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  const double base[12][3] = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
+    { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 },
+    { -t, 0, -1 }, { -t, 0, 1 } };
+  for (const auto& p : base)
+  {
+    m.Points.push_back(Vec3(p[0], p[1], p[2]).normalized());
+  }
+  m.Triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 },
+    { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
+    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
+    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (int l = 0; l < level; ++l)
+  {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = middle.find(key);
+      if (it != middle.end())
+      {
+        return it->second;
+      }
+      m.Points.push_back((m.Points[a] + m.Points[b]).normalized());
+      const int id = static_cast<int>(m.Points.size()) - 1;
+      middle[key] = id;
+      return id;
+    };
+    std::vector<Triangle> next;
+    for (const Triangle& f : m.Triangles)
+    {
+      const int a = mid(f[0], f[1]), b = mid(f[1], f[2]), c = mid(f[2], f[0]);
+      next.push_back({ f[0], a, c });
+      next.push_back({ f[1], b, a });
+      next.push_back({ f[2], c, b });
+      next.push_back({ a, b, c });
+    }
+    m.Triangles.swap(next);
+  }
+  for (Vec3& p : m.Points)
+  {
+    p *= radius;
+  }
+  return m;
+}
+
+MeshData Torus(int nu, int nv, double R, double r)
+{
+  MeshData m;
+  for (int i = 0; i < nu; ++i)
+  {
+    const double u = 2.0 * kPi * i / nu;
+    for (int j = 0; j < nv; ++j)
+    {
+      const double v = 2.0 * kPi * j / nv;
+      m.Points.emplace_back(
+        (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  }
+  auto id = [nu, nv](int i, int j) { return ((i + nu) % nu) * nv + ((j + nv) % nv); };
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      m.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return m;
+}
+
+MeshData Disk(int rings)
+{
+  MeshData m;
+  m.Points.emplace_back(0.0, 0.0, 0.0);
+  std::vector<int> start = { 0 };
+  std::vector<int> count = { 1 };
+  for (int k = 1; k <= rings; ++k)
+  {
+    start.push_back(static_cast<int>(m.Points.size()));
+    count.push_back(6 * k);
+    for (int i = 0; i < 6 * k; ++i)
+    {
+      const double a = 2.0 * kPi * i / (6 * k);
+      const double rad = static_cast<double>(k) / rings;
+      m.Points.emplace_back(rad * std::cos(a), rad * std::sin(a), 0.0);
+    }
+  }
+  // Stitch ring k-1 to ring k by walking both rings in angle order.
+  for (int i = 0; i < 6; ++i)
+  {
+    m.Triangles.push_back({ 0, start[1] + i, start[1] + (i + 1) % 6 });
+  }
+  for (int k = 2; k <= rings; ++k)
+  {
+    const int n0 = count[k - 1], n1 = count[k];
+    int i0 = 0, i1 = 0;
+    while (i0 < n0 || i1 < n1)
+    {
+      const double a0 = static_cast<double>(i0 + 1) / n0;
+      const double a1 = static_cast<double>(i1 + 1) / n1;
+      const int inner = start[k - 1] + i0 % n0;
+      const int outer = start[k] + i1 % n1;
+      if (i1 < n1 && (i0 >= n0 || a1 <= a0))
+      {
+        m.Triangles.push_back({ inner, outer, start[k] + (i1 + 1) % n1 });
+        ++i1;
+      }
+      else
+      {
+        m.Triangles.push_back({ inner, outer, start[k - 1] + (i0 + 1) % n0 });
+        ++i0;
+      }
+    }
+  }
+  return m;
+}
+
+MeshData Cylinder(int nu, int nv, double R, double h)
+{
+  MeshData m;
+  for (int j = 0; j <= nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const double u = 2.0 * kPi * i / nu;
+      m.Points.emplace_back(R * std::cos(u), R * std::sin(u), h * j / nv - 0.5 * h);
+    }
+  }
+  auto id = [nu](int i, int j) { return j * nu + (i + nu) % nu; };
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      m.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return m;
+}
+
+MeshData Ellipsoid(int level, double a, double b, double c)
+{
+  MeshData m = Icosphere(level, 1.0);
+  for (Vec3& p : m.Points)
+  {
+    p = Vec3(a * p.x(), b * p.y(), c * p.z());
+  }
+  return m;
+}
+
+void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation)
+{
+  for (Vec3& p : mesh.Points)
+  {
+    p = rotation * p + translation;
+  }
+}
+
+} // namespace test
+} // namespace rap

@@ -1,0 +1,43 @@
+// Procedural test meshes (VTK-free) with known geometry and topology, shared
+// by the tests of every stage. All are consistently oriented, outward normals.
+#ifndef rapTestMeshes_h
+#define rapTestMeshes_h
+
+#include "rapSurfaceMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace rap
+{
+namespace test
+{
+
+struct MeshData
+{
+  std::vector<Vec3> Points;
+  std::vector<Triangle> Triangles;
+  /** Build a SurfaceMesh, failing the current test on error. */
+  SurfaceMesh Build() const;
+};
+
+/** n x n grid of squares on [0, size]^2 in the z = 0 plane, each split in two. */
+MeshData PlaneGrid(int n, double size = 1.0);
+/** Icosphere of the given radius, subdivided `level` times (20 * 4^level faces). */
+MeshData Icosphere(int level, double radius = 1.0);
+/** Torus with major radius R, minor r, nu x nv samples (triangulated grid). */
+MeshData Torus(int nu, int nv, double R = 1.0, double r = 0.35);
+/** Disk of radius 1 in z = 0: `rings` rings, triangles of about equal size. */
+MeshData Disk(int rings);
+/** Open cylinder of radius R along Z, height h, nu around x nv along. */
+MeshData Cylinder(int nu, int nv, double R = 1.0, double h = 2.0);
+/** Ellipsoid with semi-axes a, b, c (a deformed icosphere). */
+MeshData Ellipsoid(int level, double a, double b, double c);
+
+/** Rotate-then-translate all points (for invariance tests). */
+void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation);
+
+} // namespace test
+} // namespace rap
+
+#endif
