@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <unordered_map>
 #include <vector>
 
@@ -67,17 +68,23 @@ struct CornerKeyHash
   }
 };
 
-// GLSL for the RAP colour, shading and CIELAB Gooch rotation.
+// GLSL declarations for the RAP colour.
 const char* const kFragmentDeclarations = R"(
 in vec3 rapCoordVSOutput;
-uniform sampler3D rapPatterns;
+uniform sampler2D rapPatterns;
 uniform int rapHavePatterns;
 uniform float rapScale;
-uniform float rapSlices;
-uniform int rapShading;
+uniform vec2 rapTileSize;
+uniform float rapAtlasColumns;
+uniform vec2 rapAtlasSize;
 uniform float rapFloor;
 uniform float rapGoochAngle;
 uniform vec3 rapNeutral;
+)";
+
+// GLSL for the CIELAB Gooch rotation, compiled in only for GOOCH shading
+// (software rasterisers run both sides of a branch).
+const char* const kGoochFunctions = R"(
 vec3 rapToLinear(vec3 c)
 {
   return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c));
@@ -175,6 +182,13 @@ protected:
   void ReplaceShaderValues(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override
+  {
+    // The shading mode is compiled into the shader.
+    auto it = this->ShaderShading.find(&cellBO);
+    return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor) ||
+      it == this->ShaderShading.end() || it->second != this->Shading;
+  }
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
   {
     if (this->PatternTexture)
@@ -188,6 +202,10 @@ protected:
   vtkImageData* PatternImage = nullptr;
   vtkMTimeType PatternImageTime = 0;
   int Slices = 0;
+  std::map<const vtkOpenGLHelper*, int> ShaderShading;
+  int TileSize[2] = { 1, 1 };
+  int AtlasColumns = 1;
+  int AtlasSize[2] = { 1, 1 };
 };
 vtkStandardNewMacro(vtkRAPOpenGLDelegate);
 
@@ -213,14 +231,32 @@ void vtkRAPOpenGLDelegate::SetPatterns(vtkImageData* image, vtkRenderer* ren)
   int dims[3];
   image->GetDimensions(dims);
   vtkDataArray* texels = image->GetPointData()->GetScalars();
-  std::vector<unsigned char> rgba(static_cast<size_t>(dims[0]) * dims[1] * dims[2] * 4, 255);
+  // A 2D atlas of the slices, each padded by one texel copied from the
+  // opposite edge, so that bilinear filtering wraps periodically inside a
+  // tile: 4 texel reads per fragment instead of a 3D texture's 8.
+  const int w = dims[0], h = dims[1], slices = dims[2];
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(slices))));
+  const int rows = (slices + columns - 1) / columns;
+  const int atlasW = columns * (w + 2), atlasH = rows * (h + 2);
+  std::vector<unsigned char> atlas(static_cast<size_t>(atlasW) * atlasH * 4, 255);
   const int comps = texels->GetNumberOfComponents();
   const unsigned char* src = static_cast<unsigned char*>(texels->GetVoidPointer(0));
-  for (size_t i = 0; i < rgba.size() / 4; ++i)
+  for (int k = 0; k < slices; ++k)
   {
-    for (int c = 0; c < comps; ++c)
+    const int x0 = (k % columns) * (w + 2), y0 = (k / columns) * (h + 2);
+    for (int y = -1; y <= h; ++y)
     {
-      rgba[4 * i + c] = src[comps * i + c];
+      const int sy = (y + h) % h;
+      for (int x = -1; x <= w; ++x)
+      {
+        const int sx = (x + w) % w;
+        const unsigned char* in = src + ((static_cast<size_t>(k) * h + sy) * w + sx) * comps;
+        unsigned char* out = &atlas[((static_cast<size_t>(y0 + y + 1)) * atlasW + x0 + x + 1) * 4];
+        for (int c = 0; c < comps; ++c)
+        {
+          out[c] = in[c];
+        }
+      }
     }
   }
   if (this->PatternTexture)
@@ -229,19 +265,23 @@ void vtkRAPOpenGLDelegate::SetPatterns(vtkImageData* image, vtkRenderer* ren)
   }
   this->PatternTexture = vtkSmartPointer<vtkTextureObject>::New();
   this->PatternTexture->SetContext(renWin);
-  this->PatternTexture->SetWrapS(vtkTextureObject::Repeat);
-  this->PatternTexture->SetWrapT(vtkTextureObject::Repeat);
-  this->PatternTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+  this->PatternTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->PatternTexture->SetWrapT(vtkTextureObject::ClampToEdge);
   this->PatternTexture->SetMinificationFilter(vtkTextureObject::Linear);
   this->PatternTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!this->PatternTexture->Create3DFromRaw(
-        dims[0], dims[1], dims[2], 4, VTK_UNSIGNED_CHAR, rgba.data()))
+  if (!this->PatternTexture->Create2DFromRaw(atlasW, atlasH, 4, VTK_UNSIGNED_CHAR, atlas.data()))
   {
-    vtkErrorMacro("vtkRAPMapper: could not create the pattern texture");
+    vtkErrorMacro("vtkRAPMapper: could not create the pattern texture ("
+      << atlasW << " x " << atlasH << " texels)");
     this->PatternTexture = nullptr;
     this->Slices = 0;
     return;
   }
+  this->TileSize[0] = w;
+  this->TileSize[1] = h;
+  this->AtlasColumns = columns;
+  this->AtlasSize[0] = atlasW;
+  this->AtlasSize[1] = atlasH;
   this->PatternImage = image;
   this->PatternImageTime = image->GetMTime();
   this->Slices = dims[2];
@@ -257,7 +297,7 @@ vtkRAPMapper::vtkRAPMapper()
   , CurrentLevel(0)
   , ShadingMode(PHONG)
   , ShadingFloor(0.55)
-  , GoochAngle(50.0)
+  , GoochAngle(35.0)
   , TileObjectSize(0.0)
   , LastBadPatterns(nullptr)
   , PatternSlices(0)
@@ -811,8 +851,10 @@ void vtkRAPOpenGLDelegate::ReplaceShaderValues(
     if (rapHavePatterns != 0 && rapCoordVSOutput.z > -0.5)
     {
       float rapSlice = floor(rapCoordVSOutput.z + 0.5);
-      vec4 rapTexel = texture(rapPatterns,
-        vec3(rapCoordVSOutput.xy * rapScale, (rapSlice + 0.5) / rapSlices));
+      vec2 rapTile = vec2(mod(rapSlice, rapAtlasColumns), floor(rapSlice / rapAtlasColumns));
+      vec2 rapST = fract(rapCoordVSOutput.xy * rapScale);
+      vec2 rapTexelXY = rapTile * (rapTileSize + 2.0) + 1.0 + rapST * rapTileSize;
+      vec4 rapTexel = texture(rapPatterns, rapTexelXY / rapAtlasSize);
       rapColour = rapTexel.rgb;
       rapPhase = rapTexel.a;
     }
@@ -822,21 +864,23 @@ void vtkRAPOpenGLDelegate::ReplaceShaderValues(
   {
     impl += "    rapLight = clamp(dot(normalize(normalVCVSOutput), vec3(0.0, 0.0, 1.0)), 0.0, 1.0);\n";
   }
-  impl += R"(
-    if (rapShading == 1)
-    {
-      rapColour *= rapFloor + (1.0 - rapFloor) * rapLight;
-    }
-    else if (rapShading == 2 && rapPhase > 0.6 && rapPhase < 0.9)
-    {
-      // Light band: chroma towards warm where lit, towards cool where not.
-      rapColour = rapGooch(rapColour, rapGoochAngle * (1.0 - 2.0 * rapLight));
-    }
-    gl_FragData[0] = vec4(rapColour, gl_FragData[0].a);
+  if (this->Shading == vtkRAPMapper::PHONG)
+  {
+    impl += "    rapColour *= rapFloor + (1.0 - rapFloor) * rapLight;\n";
   }
-)";
+  else if (this->Shading == vtkRAPMapper::GOOCH)
+  {
+    // Light band: chroma towards warm where lit, towards cool where not.
+    impl += "    if (rapPhase > 0.6 && rapPhase < 0.9)\n"
+            "    {\n"
+            "      rapColour = rapGooch(rapColour, rapGoochAngle * (1.0 - 2.0 * rapLight));\n"
+            "    }\n";
+  }
+  impl += "    gl_FragData[0] = vec4(rapColour, gl_FragData[0].a);\n  }\n";
+  this->ShaderShading[this->LastBoundBO] = this->Shading;
   vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec",
-    std::string("//VTK::TCoord::Dec\n") + kFragmentDeclarations);
+    std::string("//VTK::TCoord::Dec\n") + kFragmentDeclarations +
+      (this->Shading == vtkRAPMapper::GOOCH ? kGoochFunctions : ""));
   vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", impl);
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
@@ -860,8 +904,13 @@ void vtkRAPOpenGLDelegate::SetMapperShaderParameters(
   }
   program->SetUniformi("rapHavePatterns", have ? 1 : 0);
   program->SetUniformf("rapScale", this->Scale);
-  program->SetUniformf("rapSlices", static_cast<float>(std::max(this->Slices, 1)));
-  program->SetUniformi("rapShading", this->Shading);
+  const float tile[2] = { static_cast<float>(this->TileSize[0]),
+    static_cast<float>(this->TileSize[1]) };
+  const float atlas[2] = { static_cast<float>(this->AtlasSize[0]),
+    static_cast<float>(this->AtlasSize[1]) };
+  program->SetUniform2f("rapTileSize", tile);
+  program->SetUniformf("rapAtlasColumns", static_cast<float>(this->AtlasColumns));
+  program->SetUniform2f("rapAtlasSize", atlas);
   program->SetUniformf("rapFloor", this->Floor);
   program->SetUniformf("rapGoochAngle", this->GoochTurn);
   program->SetUniform3f("rapNeutral", this->Neutral);

@@ -3,8 +3,8 @@
  * @brief   Renders repeated asymmetric patterns (RAPs) on the cells of a surface.
  *
  * vtkRAPMapper is a polydata mapper for the OpenGL2 back end (it renders
- * through an internal vtkOpenGLPolyDataMapper with its own shader code and a
- * 3D pattern texture). It textures every polygon with
+ * through an internal vtkOpenGLPolyDataMapper with its own shader code and the
+ * pattern slices packed into one 2D texture atlas). It textures every polygon with
  * one tile of the RAP volume texture (vtkRAPPatternSource, input port 1, or a
  * default one). Each cell needs RAP coordinates for its corners and a
  * direction slice; the mapper takes them, in this order of preference, from:
@@ -143,7 +143,7 @@ public:
   ///@}
 
   ///@{
-  /** Largest chroma rotation of the light band in GOOCH shading, degrees (default 50). */
+  /** Largest chroma rotation of the light band in GOOCH shading, degrees (default 35). */
   vtkSetClampMacro(GoochAngle, double, 0.0, 180.0);
   vtkGetMacro(GoochAngle, double);
   ///@}

@@ -60,3 +60,9 @@ add_test(NAME TestInstalledPackage
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Consumer"
     "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
+
+# Benchmarks (not tests): programs that print timings as ratios against a
+# baseline measured in the same run. See each file's header for its usage.
+add_executable(bench-mapper Benchmarks/BenchMapper.cxx)
+target_link_libraries(bench-mapper PRIVATE RAP::Rendering VTK::RenderingCore)
+vtk_module_autoinit(TARGETS bench-mapper MODULES RAP::Rendering VTK::RenderingOpenGL2)

@@ -93,6 +93,46 @@ vtkSmartPointer<vtkPolyData> TriangleGrid(int n, double angle)
   return poly;
 }
 
+
+// CIELAB (D65) of an sRGB pixel, for the Gooch test.
+std::array<double, 3> Lab(const std::uint8_t* rgb)
+{
+  double lin[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    const double v = rgb[c] / 255.0;
+    lin[c] = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  }
+  const double x = (0.4124 * lin[0] + 0.3576 * lin[1] + 0.1805 * lin[2]) / 0.95047;
+  const double y = 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2];
+  const double z = (0.0193 * lin[0] + 0.1192 * lin[1] + 0.9505 * lin[2]) / 1.08883;
+  auto f = [](double t) {
+    return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0;
+  };
+  return { 116.0 * f(y) - 16.0, 500.0 * (f(x) - f(y)), 200.0 * (f(y) - f(z)) };
+}
+
+vtkSmartPointer<vtkPolyData> TexturedSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  sphere->SetRadius(1.0);
+  sphere->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(sphere->GetOutput());
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    tcoords->InsertNextTuple2(4.0 * x[0], 4.0 * x[1]);
+  }
+  mesh->GetPointData()->SetTCoords(tcoords);
+  return mesh;
+}
+
 std::array<Colour, 4> DefaultColours()
 {
   return PatternStyle().Colours;
@@ -286,21 +326,7 @@ TEST_F(RAPMapperTest, PhongScalesEachPixelByOnePositiveFactor)
 {
   // A sphere: every lit pixel is its unshaded colour times one factor in
   // [floor, 1], so neighbouring bands keep their luminance order.
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(24);
-  sphere->SetRadius(1.0);
-  sphere->Update();
-  vtkPolyData* mesh = sphere->GetOutput();
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetNumberOfComponents(2);
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    mesh->GetPoint(p, x);
-    tcoords->InsertNextTuple2(4.0 * x[0], 4.0 * x[1]);
-  }
-  mesh->GetPointData()->SetTCoords(tcoords);
+  vtkSmartPointer<vtkPolyData> mesh = TexturedSphere();
   vtkNew<vtkRAPMapper> mapper;
   mapper->SetInputData(mesh);
   mapper->SetShadingModeToNone();
@@ -335,6 +361,64 @@ TEST_F(RAPMapperTest, PhongScalesEachPixelByOnePositiveFactor)
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+TEST_F(RAPMapperTest, GoochKeepsLightnessAndTurnsTheLightBand)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(TexturedSphere());
+  mapper->SetShadingModeToNone();
+  mapper->SetGoochAngle(50.0);
+  this->AddActor(mapper);
+  this->LookDown(0.0, 0.0, 1.2);
+  const RGBImage flat = this->Render();
+  mapper->SetShadingModeToGooch();
+  const RGBImage gooch = this->Render();
+
+  const std::array<Colour, 4> colours = DefaultColours();
+  std::vector<double> centreTurn, rimTurn;
+  int others = 0;
+  for (int y = 0; y < flat.Height; y += 2)
+  {
+    for (int x = 0; x < flat.Width; x += 2)
+    {
+      const int band = ClassifyBand(flat.At(x, y), colours, 30.0);
+      if (band < 0)
+      {
+        continue;
+      }
+      const std::array<double, 3> before = Lab(flat.At(x, y));
+      const std::array<double, 3> after = Lab(gooch.At(x, y));
+      // Every band keeps its lightness: the luminance order is untouched.
+      EXPECT_NEAR(after[0], before[0], 2.5) << "band " << band << " at " << x << ", " << y;
+      if (band != BandLight)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          EXPECT_NEAR(gooch.At(x, y)[c], flat.At(x, y)[c], 2.0);
+        }
+        ++others;
+        continue;
+      }
+      const double turn = std::remainder(std::atan2(after[2], after[1]) -
+          std::atan2(before[2], before[1]), 2.0 * kPi) / kDegree;
+      const double r = std::hypot(x - 256.0, y - 256.0) / (256.0 / 1.2);
+      if (r < 0.3)
+      {
+        centreTurn.push_back(turn);
+      }
+      else if (r > 0.9 && r < 0.98)
+      {
+        rimTurn.push_back(turn);
+      }
+    }
+  }
+  EXPECT_GT(others, 1000);
+  ASSERT_GT(centreTurn.size(), 50u);
+  ASSERT_GT(rimTurn.size(), 20u);
+  // Lit (facing the headlight): towards warm, negative turn; grazing: cool.
+  EXPECT_LT(Median(centreTurn), -30.0);
+  EXPECT_GT(Median(rimTurn), 10.0);
 }
 
 TEST_F(RAPMapperTest, WorksBesideOtherActorsAndAfterCameraMoves)
