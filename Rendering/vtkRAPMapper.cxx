@@ -785,12 +785,17 @@ void vtkRAPMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
   {
     return;
   }
-  const int slicesBefore = this->PatternSlices;
   vtkImageData* patterns = this->UpdatePatterns();
-  if (this->RenderDataTime < input->GetMTime() || this->RenderDataTime < this->GetMTime() ||
-    slicesBefore != this->PatternSlices)
+  // Rebuild only when the input or what the render data depends on changed
+  // (not for shading or screen-size settings, which are uniforms).
+  auto name = [](const char* s) { return std::string(s ? s : "") + '\n'; };
+  const std::string key = name(this->CornerCoordinatesArrayName) + name(this->SliceArrayName) +
+    name(this->DirectionArrayName) + name(this->SignArrayName) + name(this->SingularArrayName) +
+    std::to_string(this->PatternSlices);
+  if (this->RenderDataTime < input->GetMTime() || key != this->RenderDataKey)
   {
     this->BuildRenderData(input);
+    this->RenderDataKey = key;
   }
   if (this->RenderData->GetNumberOfPolys() == 0)
   {

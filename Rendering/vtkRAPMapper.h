@@ -54,6 +54,8 @@
 #include "vtkNew.h"          // for vtkNew
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <string> // for std::string
+
 class vtkImageData;
 class vtkPolyData;
 class vtkRAPOpenGLDelegate;
@@ -191,6 +193,7 @@ protected:
 
   vtkNew<vtkPolyData> RenderData;
   vtkTimeStamp RenderDataTime;
+  std::string RenderDataKey;
   vtkNew<vtkRAPPatternSource> DefaultPatterns;
   vtkImageData* LastBadPatterns;
   int PatternSlices;
