@@ -43,6 +43,13 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(TestPythonPackage PROPERTIES
     LABELS "rendering;python"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # The example scripts run as tests so that they cannot rot.
+  add_test(NAME ExampleFlowerScene
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flower_scene.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/flower_scene.png")
+  set_tests_properties(ExampleFlowerScene PROPERTIES
+    LABELS "rendering;python;example"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
 endif ()
 
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
