@@ -4,7 +4,11 @@ set(rap_filters_classes
   vtkRAPFlowerSource)
 # VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
 set(rap_filters_nowrap_classes
+  rapLinearSolver
+  rapOrientation
+  rapOrientedTiling
   rapPolyData
+  rapStripeParameterization
   rapSurfaceMesh)
 
 if (rap_list_sources_only)

@@ -11,7 +11,8 @@ find_package(GTest REQUIRED)
 add_library(rapTestSupport STATIC
   Support/rapTestMeshes.cxx
   Support/rapTestImages.cxx
-  Support/rapRenderFixture.cxx)
+  Support/rapRenderFixture.cxx
+  Support/rapTilingChecks.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
   RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore)
@@ -30,6 +31,7 @@ endfunction ()
 
 rap_add_test(TestSurfaceMesh)
 rap_add_test(TestPatterns)
+rap_add_test(TestOrientation)
 rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
 rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)

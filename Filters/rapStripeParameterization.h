@@ -1,0 +1,103 @@
+/**
+ * @class   rap::StripeParameterization
+ * @brief   VTK-free field-aligned periodic (u, v) coordinates on a triangle
+ *          mesh: stripe patterns (Knoeppel, Crane, Pinkall, Schroeder 2015).
+ *
+ * Input: per vertex a unit tangent direction X (the oriented field), per
+ * half-edge the quarter turns q_h by which X of its start continues as X of its
+ * end (0 where the field is continuous; 2 across a sign flip; odd across a
+ * quarter-turn jump of a cross field), and a target spacing h.
+ *
+ * Each vertex carries two stripe phases, psi_u along X and psi_v along
+ * Y = n x X (a "sheet" each). Along edge ij a phase should advance by
+ * omega_ij = (2 pi / h) (<D_i, e_ij> + <D_j, e_ij>) / 2, D the sheet's direction at
+ * each end; across a flip the far end's phase is conjugated and across a quarter
+ * turn the u sheet continues as the v sheet. The phases minimise
+ * sum_ij w_ij |psi_j - exp(i omega_ij) psi_i|^2 (w the cotangent weights, clamped
+ * to a small positive floor, without the faces listed as skipped) relative to the
+ * lumped mass: the smallest eigenvector of a real symmetric 2 x 2-block matrix
+ * (conjugation is real-linear only), found by inverse iteration with one
+ * factorisation per connected set of sheets (u and v separately unless quarter
+ * turns join them). The iterates are normalised pointwise (|psi| = 1 at every
+ * vertex) between solves, the unit-modulus problem the eigenvector relaxes:
+ * on an icosphere with latitude lines this keeps the spacing near the target
+ * everywhere (5th percentile of period / target 0.89 against 0.70 for plain
+ * inverse iteration), where the plain eigenvector fades away from the equator.
+ *
+ * Coordinates: u = arg(psi_u) / 2 pi, v = arg(psi_v) / 2 pi, one tile per unit
+ * square. Per face, the corners are put on one branch by adding to the reference
+ * corner's value the phase difference closest to omega along each edge; a face
+ * where these do not close up (the phase winds) is singular. Vertices also get a
+ * lifted value (unwrapped along continuous edges) so that a vertex has the same
+ * coordinates in all its faces wherever no cut or winding intervenes.
+ *
+ * The linear solves go through rap::LinearSolver (Options::Solver).
+ */
+#ifndef rapStripeParameterization_h
+#define rapStripeParameterization_h
+
+#include "rapLinearSolver.h"
+#include "rapSurfaceMesh.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+
+#include <array>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace rap
+{
+
+class VTKRAPFILTERS_EXPORT StripeParameterization
+{
+public:
+  struct Options
+  {
+    /** Object-space length of one period (one tile). */
+    double Spacing = 1.0;
+    /** Inverse iterations (each followed by pointwise normalisation but the last). */
+    int Iterations = 8;
+    /** The linear solver; empty means NewDirectSolver(). */
+    LinearSolverFactory Solver;
+  };
+
+  /**
+   * directions: one unit tangent vector per vertex. quarterTurns: one per half-edge
+   * (3 f + k), 0 to 3. skipFaces: per face, non-zero to leave its cotangent
+   * weights out (branch faces of the field), or empty.
+   */
+  bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
+    const std::vector<int>& quarterTurns, const std::vector<char>& skipFaces,
+    const Options& options, std::string& error);
+
+  /** Stripe phase of vertex v along its direction turned by q quarter turns. */
+  std::complex<double> Phase(int v, int q) const;
+
+  /**
+   * Per-corner (u, v) of face f, in tile units, on one branch, for the motion
+   * direction of corner `reference` turned by q quarter turns (u along it, v
+   * across it). Returns false where the phase winds around the face (singular).
+   */
+  bool FaceCoordinates(
+    const SurfaceMesh& mesh, int f, int reference, int q, std::array<Eigen::Vector2d, 3>& uv) const;
+
+  /** Number of eigen-problems solved (connected sets of sheets). */
+  int NumberOfProblems() const { return this->Problems; }
+
+private:
+  double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
+  int Turn(const SurfaceMesh& mesh, int f, int from, int to) const;
+  void Lift(const SurfaceMesh& mesh);
+
+  double Frequency = 1.0;
+  int Problems = 0;
+  std::vector<Vec3> X;
+  std::vector<Vec3> Y;
+  std::vector<int> Turns;
+  std::vector<std::complex<double>> Psi; // 2 per vertex: u sheet, v sheet
+  std::vector<double> Lifted;            // 2 per vertex, NaN where not lifted
+};
+
+} // namespace rap
+
+#endif
