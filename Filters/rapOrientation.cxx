@@ -55,13 +55,15 @@ int CornerOf(const SurfaceMesh& mesh, int f, int v)
 }
 }
 
-double Orientation::OrientedAngle(int v) const
+Vec3 Orientation::Direction(const SurfaceMesh& mesh, int v, int b) const
 {
-  return this->Angles[v] + this->VertexBranches[v] * kTwoPi / this->N;
+  const Vec3& d = this->Directions[v];
+  const double a = b * kTwoPi / this->N;
+  return std::cos(a) * d + std::sin(a) * mesh.VertexNormal(v).cross(d);
 }
 
 
-bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<double>& angles,
+bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
   const std::vector<char>& curveEdges, const Options& options, std::string& error)
 {
   const int nv = mesh.NumberOfVertices();
@@ -72,9 +74,9 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<double>& an
     error = "symmetry must be 1, 2 or 4, not " + std::to_string(options.Symmetry);
     return false;
   }
-  if (static_cast<int>(angles.size()) != nv)
+  if (static_cast<int>(directions.size()) != nv)
   {
-    error = "one angle per vertex is needed (" + std::to_string(angles.size()) + " for " +
+    error = "one direction per vertex is needed (" + std::to_string(directions.size()) + " for " +
       std::to_string(nv) + " vertices)";
     return false;
   }
@@ -85,18 +87,38 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<double>& an
   }
   this->N = options.Symmetry;
   const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
-  this->Angles = angles;
+  this->Directions = directions;
 
-  // Matchings of the canonical half-edges.
+  // Matchings of the canonical half-edges: the branch at j whose 3D direction
+  // is closest to branch 0 at i. Comparing tangent vectors directly (rather
+  // than through the frames' transport) keeps a constant field on a plane
+  // matched exactly, also at boundary corners where the frames are straightened.
+  std::vector<Vec3> branches(static_cast<size_t>(nv) * this->N, Vec3::Zero());
+  for (int v = 0; v < nv; ++v)
+  {
+    for (int b = 0; b < this->N && mesh.IsUsedVertex(v); ++b)
+    {
+      branches[v * this->N + b] = this->Direction(mesh, v, b);
+    }
+  }
   this->EdgeMatchings.assign(ne, 0);
   this->HalfEdgeMatchings.assign(3 * nf, 0);
   for (int e = 0; e < ne; ++e)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
-    const double x =
-      (angles[mesh.From(h)] + mesh.TransportAngle(h) - angles[mesh.To(h)]) * this->N / kTwoPi;
-    // The twin gets the exact negative, so the pair is antisymmetric even at ties.
-    const int m = Mod(static_cast<int>(std::lround(x)), this->N);
+    const Vec3& di = branches[mesh.From(h) * this->N];
+    int m = 0;
+    double best = -HUGE_VAL;
+    for (int b = 0; b < this->N; ++b)
+    {
+      const double d = di.dot(branches[mesh.To(h) * this->N + b]);
+      if (d > best)
+      {
+        best = d;
+        m = b;
+      }
+    }
+    // The twin gets the exact negative, so the pair is antisymmetric.
     this->EdgeMatchings[e] = m;
     this->HalfEdgeMatchings[h] = m;
     if (mesh.Twin(h) >= 0)
@@ -608,7 +630,13 @@ void Orientation::FindCuts(const SurfaceMesh& mesh, const std::vector<char>& cur
     {
       this->Cuts.push_back(e);
       this->CutJumps.push_back(jump);
-      this->CutTotal += (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm();
+      // The cut runs through the two faces: measure it between their centres.
+      const Triangle& a = mesh.Face(f);
+      const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
+      this->CutTotal += ((mesh.Point(a[0]) + mesh.Point(a[1]) + mesh.Point(a[2])) -
+                          (mesh.Point(b[0]) + mesh.Point(b[1]) + mesh.Point(b[2])))
+                          .norm() /
+        3.0;
     }
   }
 }

@@ -3,13 +3,15 @@
  * @brief   VTK-free sign choice: one direction out of a line or cross field,
  *          consistent inside regions, turned by a constant across salient curves.
  *
- * Input: a rap::SurfaceMesh, per vertex the frame angle a_v of one
- * representative of an N-direction field (N = 1 vector, 2 line, 4 cross; the
- * N directions are a_v + b 2 pi / N, b the "branch"), and optionally the mesh
- * edges that lie on salient curves.
+ * Input: a rap::SurfaceMesh, per vertex one representative d_v (a unit
+ * tangent vector) of an N-direction field (N = 1 vector, 2 line, 4 cross; the N
+ * directions are d_v turned about the vertex normal by b 2 pi / N, b the
+ * "branch"), and optionally the mesh edges that lie on salient curves. Plain 3D
+ * tangent vectors rather than frame angles: the frames' boundary straightening
+ * cannot hold every direction at a convex boundary corner.
  *
  * - Matching: across half-edge h = (i, j), branch b at i continues as branch
- *   b + m_h at j, m_h the rounded (a_i + rho_h - a_j) N / 2 pi. A face whose
+ *   b + m_h at j, the branch whose 3D tangent direction is closest. A face whose
  *   matchings do not add up to 0 mod N is a branch face (fractional index, e.g.
  *   a +-1/2 singularity of a line field): no orientation is consistent around it.
  * - Regions: connected components of faces not separated by curve edges.
@@ -54,22 +56,27 @@ public:
   };
 
   /**
-   * angles: one frame angle per mesh vertex. curveEdges: one flag per mesh edge
+   * directions: one unit tangent vector per mesh vertex. curveEdges: one flag per mesh edge
    * (non-zero on a salient curve), or empty. Returns false with an error on bad
    * input (wrong sizes, symmetry not 1, 2 or 4).
    */
-  bool Compute(const SurfaceMesh& mesh, const std::vector<double>& angles,
+  bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
     const std::vector<char>& curveEdges, const Options& options, std::string& error);
 
   int Symmetry() const { return this->N; }
   int NumberOfRegions() const { return this->RegionCount; }
   int FaceRegion(int f) const { return this->Regions[f]; }
-  /** Branch of corner k of face f: the oriented direction there is a + b 2 pi / N. */
+  /** Branch of corner k of face f: the oriented direction there is Direction(v, b). */
   int CornerBranch(int f, int k) const { return this->Corners[3 * f + k]; }
   /** Branch of vertex v for per-point output: that of its first fan face's region. */
   int VertexBranch(int v) const { return this->VertexBranches[v]; }
-  /** Oriented frame angle of vertex v (a_v + VertexBranch(v) 2 pi / N). */
-  double OrientedAngle(int v) const;
+  /** The representative of vertex v turned by branch b (unit, tangent). */
+  Vec3 Direction(const SurfaceMesh& mesh, int v, int b) const;
+  /** Oriented direction of vertex v: Direction(v, VertexBranch(v)). */
+  Vec3 OrientedDirection(const SurfaceMesh& mesh, int v) const
+  {
+    return this->Direction(mesh, v, this->VertexBranches[v]);
+  }
   /** Matching m_h of half-edge h between the representatives (see the class comment). */
   int Matching(int h) const { return this->HalfEdgeMatchings[h]; }
   /**
@@ -84,7 +91,8 @@ public:
   ///@{
   /**
    * Cuts: interior edges of a region across which the oriented direction jumps,
-   * with the jump in units of 2 pi / N, and their total length.
+   * with the jump in units of 2 pi / N, and the length of the cut curve (through
+   * the faces: the distance between the centres of each cut edge's two faces).
    */
   const std::vector<int>& CutEdges() const { return this->Cuts; }
   const std::vector<int>& CutTurns() const { return this->CutJumps; }
@@ -109,7 +117,7 @@ private:
   int BranchFaceCount = 0;
   double CutTotal = 0.0;
   double Agreement = 1.0;
-  std::vector<double> Angles;
+  std::vector<Vec3> Directions;
   std::vector<int> EdgeMatchings;
   std::vector<int> HalfEdgeMatchings;
   std::vector<int> OrientedMatchings;

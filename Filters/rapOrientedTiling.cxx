@@ -16,28 +16,36 @@ double Since(std::chrono::steady_clock::time_point start)
 }
 }
 
-bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<double>& angles,
+bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
   const std::vector<char>& curveEdges, const Options& options, std::string& error)
 {
   auto start = std::chrono::steady_clock::now();
-  if (!this->Orient.Compute(mesh, angles, curveEdges, options.Orient, error))
+  if (!this->Orient.Compute(mesh, directions, curveEdges, options.Orient, error))
   {
     return false;
   }
   const int n = this->Orient.Symmetry();
   const int nf = mesh.NumberOfFaces();
   const int nv = mesh.NumberOfVertices();
-  std::vector<std::complex<double>> z(nv);
-  for (int v = 0; v < nv; ++v)
-  {
-    z[v] = std::polar(1.0, n * angles[v]);
-  }
+  const std::vector<Vec3>& representative = directions;
   this->Indices.resize(nf);
   this->References.resize(nf);
   this->Singular.assign(nf, 0);
   for (int f = 0; f < nf; ++f)
   {
-    this->Indices[f] = mesh.FaceIndex(f, z, n);
+    // Index around the face, with the directions compared in its own plane
+    // (free of the vertex frames' boundary straightening).
+    const Triangle& t = mesh.Face(f);
+    const Vec3 e1 = (mesh.Point(t[1]) - mesh.Point(t[0])).normalized();
+    const Vec3 e2 = mesh.FaceNormal(f).cross(e1);
+    double turn = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3& a = representative[t[k]];
+      const Vec3& b = representative[t[(k + 1) % 3]];
+      turn += WrapAngle(n * (std::atan2(b.dot(e2), b.dot(e1)) - std::atan2(a.dot(e2), a.dot(e1))));
+    }
+    this->Indices[f] = static_cast<int>(std::lround(turn / kTwoPi));
     this->Singular[f] = this->Indices[f] != 0 || this->Orient.IsBranchFace(f);
     // The corner that agrees with most others across the face's edges.
     int best = 0, bestCount = -1;
@@ -69,10 +77,10 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<double>&
   }
 
   start = std::chrono::steady_clock::now();
-  std::vector<Vec3> directions(nv);
+  std::vector<Vec3> oriented(nv);
   for (int v = 0; v < nv; ++v)
   {
-    directions[v] = mesh.DirectionVector(v, this->Orient.OrientedAngle(v));
+    oriented[v] = this->Orient.OrientedDirection(mesh, v);
   }
   std::vector<int> turns(3 * nf);
   for (int h = 0; h < 3 * nf; ++h)
@@ -84,7 +92,7 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<double>&
   {
     skip[f] = this->Orient.IsBranchFace(f);
   }
-  if (!this->Stripes.Compute(mesh, directions, turns, skip, options.Stripes, error))
+  if (!this->Stripes.Compute(mesh, oriented, turns, skip, options.Stripes, error))
   {
     return false;
   }
@@ -111,10 +119,7 @@ Vec3 OrientedTiling::FaceDirection(const SurfaceMesh& mesh, int f) const
 {
   const int r = this->References[f];
   const int v = mesh.Face(f)[r];
-  const int n = this->Orient.Symmetry();
-  const double angle = this->Orient.OrientedAngle(v) +
-    (this->Orient.CornerBranch(f, r) - this->Orient.VertexBranch(v)) * kTwoPi / n;
-  return mesh.DirectionVector(v, angle);
+  return this->Orient.Direction(mesh, v, this->Orient.CornerBranch(f, r));
 }
 
 int OrientedTiling::NumberOfSingularFaces() const

@@ -36,14 +36,14 @@ public:
     StripeParameterization::Options Stripes;
   };
 
-  /** angles: a representative frame angle per vertex; curveEdges: see rap::Orientation. */
-  bool Compute(const SurfaceMesh& mesh, const std::vector<double>& angles,
+  /** directions: a representative per vertex; curveEdges: see rap::Orientation. */
+  bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
     const std::vector<char>& curveEdges, const Options& options, std::string& error);
 
   const Orientation& GetOrientation() const { return this->Orient; }
   const StripeParameterization& GetStripes() const { return this->Stripes; }
 
-  /** Index of the field around face f (units of 1/N, SurfaceMesh::FaceIndex). */
+  /** Index of the field around face f (units of 1/N), measured in the face's plane. */
   int FaceIndex(int f) const { return this->Indices[f]; }
   /** Corner whose direction face f follows. */
   int ReferenceCorner(int f) const { return this->References[f]; }

@@ -12,6 +12,7 @@ add_library(rapTestSupport STATIC
   Support/rapTestMeshes.cxx
   Support/rapTestImages.cxx
   Support/rapRenderFixture.cxx
+  Support/rapTestPolyData.cxx
   Support/rapTilingChecks.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
@@ -32,6 +33,7 @@ endfunction ()
 rap_add_test(TestSurfaceMesh)
 rap_add_test(TestPatterns)
 rap_add_test(TestOrientation)
+rap_add_test(TestRAPOrient LIBRARIES VTK::FiltersCore)
 rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
 rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)

@@ -20,12 +20,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 using Field = std::function<Vec3(const Vec3&)>;
 
-// Representative frame angles of a field given as 3D vectors; with flip, a
+// Unit tangent representatives of a field given as 3D vectors; with flip, a
 // random half of them point the other way (a line field's arbitrary signs).
-std::vector<double> FieldAngles(const SurfaceMesh& mesh, const Field& field, bool flip)
+std::vector<Vec3> FieldDirections(const SurfaceMesh& mesh, const Field& field, bool flip)
 {
   std::mt19937 random(7);
-  std::vector<double> angles(mesh.NumberOfVertices(), 0.0);
+  std::vector<Vec3> directions(mesh.NumberOfVertices());
   for (int v = 0; v < mesh.NumberOfVertices(); ++v)
   {
     Vec3 d = field(mesh.Point(v));
@@ -33,17 +33,16 @@ std::vector<double> FieldAngles(const SurfaceMesh& mesh, const Field& field, boo
     {
       d = -d;
     }
-    double a = 0.0;
-    if (mesh.DirectionAngle(v, d, a))
-    {
-      angles[v] = a;
-    }
+    const Vec3& n = mesh.VertexNormal(v);
+    directions[v] = (d - d.dot(n) * n).normalized();
   }
-  return angles;
+  return directions;
 }
 
-const Field kLatitudes = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
-const Field kMeridians = [](const Vec3& p) { return Vec3(Vec3::UnitZ() - p.z() * p.normalized()); };
+// Circles around an axis slightly off Z, so that no vertex sits on a zero.
+const Vec3 kAxis = Vec3(0.05, 0.03, 1.0).normalized();
+const Field kLatitudes = [](const Vec3& p) { return kAxis.cross(p); };
+const Field kMeridians = [](const Vec3& p) { return Vec3(kAxis - kAxis.dot(p) * p.normalized()); };
 
 struct TilingRun
 {
@@ -61,44 +60,165 @@ void Tile(TilingRun& run, const MeshData& data, const Field& field, int symmetry
   options.Orient.Symmetry = symmetry;
   options.Stripes.Spacing = spacing;
   std::string error;
-  ASSERT_TRUE(run.Tiling.Compute(run.Mesh, FieldAngles(run.Mesh, field, symmetry > 1), curves,
+  ASSERT_TRUE(run.Tiling.Compute(run.Mesh, FieldDirections(run.Mesh, field, symmetry > 1), curves,
     options, error))
     << error;
 }
 
-void Report(const char* what, const TilingQuality& q)
+// The bar for field-aligned tiles, and continuity across every edge
+// between two non-singular faces that follow the same direction.
+void ExpectGoodTiling(const TilingRun& run, int maxSingularPercent = 2)
 {
-  std::printf("%s: angle median %.2f p95 %.2f; size median %.3f p05 %.3f p95 %.3f; singular %d; "
-              "edges %d discontinuous %d\n",
-    what, Quantile(q.AngleErrors, 0.5), Quantile(q.AngleErrors, 0.95), Quantile(q.SizeRatios, 0.5),
-    Quantile(q.SizeRatios, 0.05), Quantile(q.SizeRatios, 0.95), q.SingularFaces, q.CheckedEdges,
-    q.DiscontinuousEdges);
-}
-}
-
-TEST(StripeTiling, SphereLatitudes)
-{
-  TilingRun run;
-  Tile(run, Icosphere(5), kLatitudes, 2, 3.464 / 40);
   const TilingQuality q = MeasureTiling(run.Mesh, run.Tiling, run.Spacing);
-  Report("sphere latitudes", q);
+  EXPECT_LE(Quantile(q.AngleErrors, 0.5), 5.0);
+  EXPECT_LE(Quantile(q.AngleErrors, 0.95), 15.0);
+  EXPECT_NEAR(Quantile(q.SizeRatios, 0.5), 1.0, 0.15);
+  EXPECT_GT(q.CheckedEdges, run.Mesh.NumberOfEdges() * 9 / 10);
+  EXPECT_EQ(q.DiscontinuousEdges, 0);
+  EXPECT_LE(100 * q.SingularFaces, maxSingularPercent * run.Mesh.NumberOfFaces());
+}
 }
 
-TEST(StripeTiling, SphereMeridians)
+TEST(StripeTiling, SphereLatitudesAndMeridians)
 {
-  TilingRun run;
-  Tile(run, Icosphere(5), kMeridians, 2, 3.464 / 40);
-  Report("sphere meridians", MeasureTiling(run.Mesh, run.Tiling, run.Spacing));
+  for (const Field& field : { kLatitudes, kMeridians })
+  {
+    TilingRun run;
+    Tile(run, Icosphere(5), field, 2, 2.0 * std::sqrt(3.0) / 40.0);
+    ExpectGoodTiling(run);
+  }
 }
 
-TEST(StripeTiling, TorusTube)
+TEST(StripeTiling, TorusBothWays)
 {
-  TilingRun run;
   const Field tube = [](const Vec3& p) {
-    const Vec3 c = Vec3(p.x(), p.y(), 0.0).normalized();
-    const Vec3 r = p - c;
-    return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(r));
+    const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
+    return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
   };
-  Tile(run, Torus(160, 64), tube, 2, 0.05);
-  Report("torus tube", MeasureTiling(run.Mesh, run.Tiling, run.Spacing));
+  const Field around = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
+  for (const Field& field : { tube, around })
+  {
+    TilingRun run;
+    Tile(run, Torus(160, 64), field, 2, 0.05);
+    ExpectGoodTiling(run);
+    EXPECT_TRUE(run.Tiling.GetOrientation().CutEdges().empty());
+  }
+}
+
+TEST(StripeTiling, UniformFieldOnAPlaneIsExact)
+{
+  // u = x / h + const exactly for a constant field along x; v = y / h.
+  TilingRun run;
+  Tile(run, PlaneGrid(30), [](const Vec3&) { return Vec3(1.0, 0.0, 0.0); }, 1, 0.1);
+  const TilingQuality q = MeasureTiling(run.Mesh, run.Tiling, run.Spacing);
+  EXPECT_EQ(q.SingularFaces, 0);
+  EXPECT_LT(Quantile(q.AngleErrors, 1.0), 1e-3);
+  EXPECT_NEAR(Quantile(q.SizeRatios, 0.0), 1.0, 1e-3);
+  EXPECT_NEAR(Quantile(q.SizeRatios, 1.0), 1.0, 1e-3);
+}
+
+TEST(Orientation, LineFieldSignsBecomeConsistent)
+{
+  // Random representative signs on a torus (no singularities): after
+  // orientation every edge matches, so there are no cuts and one region.
+  const SurfaceMesh mesh = Torus(48, 24).Build();
+  const Field around = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
+  Orientation orient;
+  std::string error;
+  ASSERT_TRUE(orient.Compute(mesh, FieldDirections(mesh, around, true), {}, {}, error)) << error;
+  EXPECT_EQ(orient.NumberOfRegions(), 1);
+  EXPECT_EQ(orient.NumberOfBranchFaces(), 0);
+  EXPECT_TRUE(orient.CutEdges().empty());
+  for (int h = 0; h < 3 * mesh.NumberOfFaces(); ++h)
+  {
+    ASSERT_EQ(orient.OrientedMatching(h), 0) << h;
+    ASSERT_GT(orient.OrientedDirection(mesh, mesh.From(h)).dot(orient.OrientedDirection(mesh, mesh.To(h))), 0.5);
+  }
+}
+
+TEST(Orientation, CutsPairHalfIndexSingularities)
+{
+  // Major lines of diag(3, 1, -2) projected on the sphere: four +1/2 faces.
+  const SurfaceMesh mesh = Icosphere(4).Build();
+  std::vector<Vec3> directions(mesh.NumberOfVertices());
+  const Eigen::Matrix3d s = Eigen::Vector3d(3.0, 1.0, -2.0).asDiagonal();
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    Vec3 b1, b2;
+    mesh.TangentBasis(v, b1, b2);
+    const double t = 0.5 * std::atan2(2.0 * b1.dot(s * b2), b1.dot(s * b1) - b2.dot(s * b2));
+    directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
+  }
+  Orientation orient;
+  std::string error;
+  ASSERT_TRUE(orient.Compute(mesh, directions, {}, {}, error)) << error;
+  ASSERT_EQ(orient.NumberOfBranchFaces(), 4);
+  // The jumps form a T-join of the branch faces: every branch face has an odd
+  // number of cut edges, every other face an even number.
+  std::vector<int> cutCount(mesh.NumberOfFaces(), 0);
+  for (int e : orient.CutEdges())
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    ++cutCount[SurfaceMesh::FaceOf(h)];
+    ++cutCount[SurfaceMesh::FaceOf(mesh.Twin(h))];
+  }
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    EXPECT_EQ(cutCount[f] % 2, orient.IsBranchFace(f) ? 1 : 0) << f;
+  }
+  // Everywhere but the cuts, the oriented field is continuous.
+  std::vector<char> cut(mesh.NumberOfEdges(), 0);
+  for (int e : orient.CutEdges())
+  {
+    cut[e] = 1;
+  }
+  for (int h = 0; h < 3 * mesh.NumberOfFaces(); ++h)
+  {
+    if (!cut[mesh.EdgeOf(h)])
+    {
+      ASSERT_EQ(orient.OrientedMatching(h), 0) << h;
+    }
+  }
+}
+
+TEST(Orientation, RegionsTurnOppositeWhereTheyCan)
+{
+  // Three sectors of a sphere between three meridian curves: pairwise
+  // opposite is impossible for three mutually adjacent regions, the best
+  // choice satisfies two boundaries of three.
+  const SurfaceMesh mesh = Icosphere(4).Build();
+  std::vector<char> curves(mesh.NumberOfEdges(), 0);
+  auto sector = [](const Vec3& p) {
+    const double a = std::atan2(p.y(), p.x()) + kPi;
+    return static_cast<int>(a / (2.0 * kPi / 3.0)) % 3;
+  };
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
+    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
+    const Vec3 ca = mesh.Point(a[0]) + mesh.Point(a[1]) + mesh.Point(a[2]);
+    const Vec3 cb = mesh.Point(b[0]) + mesh.Point(b[1]) + mesh.Point(b[2]);
+    curves[e] = sector(ca) != sector(cb);
+  }
+  Orientation orient;
+  std::string error;
+  ASSERT_TRUE(orient.Compute(mesh, FieldDirections(mesh, kLatitudes, true), curves, {}, error))
+    << error;
+  EXPECT_EQ(orient.NumberOfRegions(), 3);
+  EXPECT_GT(orient.BoundaryAgreement(), 0.55);
+  EXPECT_LT(orient.BoundaryAgreement(), 0.8);
+}
+
+TEST(Orientation, BadInput)
+{
+  const SurfaceMesh mesh = Icosphere(1).Build();
+  Orientation orient;
+  std::string error;
+  Orientation::Options options;
+  options.Symmetry = 3;
+  EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(mesh.NumberOfVertices()), {}, options, error));
+  EXPECT_NE(error.find("symmetry must be 1, 2 or 4"), std::string::npos) << error;
+  EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(3), {}, {}, error));
+  EXPECT_NE(error.find("one direction per vertex"), std::string::npos) << error;
 }

@@ -1,0 +1,768 @@
+#include "vtkRAPOrient.h"
+
+#include "rapOrientedTiling.h"
+#include "rapPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSignedCharArray.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+
+vtkStandardNewMacro(vtkRAPOrient);
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+
+// Representative unit tangent directions of the field; false with an error on
+// bad values. Points where the field vanishes (or is normal to the surface, or
+// an isotropic tensor) take the mean direction of their neighbours (power form
+// in their tangent plane), layer by layer.
+bool ReadField(const rap::SurfaceMesh& mesh, vtkDataArray* array, int symmetry,
+  std::vector<rap::Vec3>& directions, vtkIdType& filled, std::string& error)
+{
+  const int nv = mesh.NumberOfVertices();
+  const std::string name = array->GetName() ? array->GetName() : "(unnamed)";
+  std::vector<double> magnitude(nv, 0.0);
+  directions.assign(nv, rap::Vec3::Zero());
+  const int comps = array->GetNumberOfComponents();
+  if (comps == 3)
+  {
+    std::vector<rap::Vec3> vectors;
+    if (!rap::ReadVectors(array, vectors, error))
+    {
+      return false;
+    }
+    for (int v = 0; v < nv; ++v)
+    {
+      const rap::Vec3& n = mesh.VertexNormal(v);
+      const rap::Vec3 tangent = vectors[v] - vectors[v].dot(n) * n;
+      if (mesh.IsUsedVertex(v) && tangent.norm() > 1e-12 * vectors[v].norm())
+      {
+        magnitude[v] = tangent.norm();
+        directions[v] = tangent / magnitude[v];
+      }
+    }
+  }
+  else if (comps == 6 || comps == 9)
+  {
+    if (symmetry == 1)
+    {
+      error = "point array '" + name +
+        "' holds tensors, whose lines have no sign: use symmetry 2 (lines) or 4 (crosses)";
+      return false;
+    }
+    std::vector<Eigen::Matrix3d> tensors;
+    if (!rap::ReadSymmetricTensors(array, tensors, error))
+    {
+      return false;
+    }
+    for (int v = 0; v < nv; ++v)
+    {
+      if (!mesh.IsUsedVertex(v))
+      {
+        continue;
+      }
+      rap::Vec3 b1, b2;
+      mesh.TangentBasis(v, b1, b2);
+      // The tangent-projected tensor in (b1, b2): its major direction.
+      const double t11 = b1.dot(tensors[v] * b1), t22 = b2.dot(tensors[v] * b2);
+      const double t12 = b1.dot(tensors[v] * b2);
+      // The representative: the eigenvector at angle (-90, 90] from b1.
+      const double t = 0.5 * std::atan2(2.0 * t12, t11 - t22);
+      directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
+      magnitude[v] = std::hypot(0.5 * (t11 - t22), t12);
+    }
+  }
+  else
+  {
+    error = "point array '" + name + "' has " + std::to_string(comps) +
+      " components; the field needs 3 (vectors), 6 or 9 (symmetric tensors)";
+    return false;
+  }
+
+  const double largest = *std::max_element(magnitude.begin(), magnitude.end());
+  if (!(largest > 0.0))
+  {
+    error = "the field '" + name +
+      "' is zero (or normal to the surface, or isotropic) at every point";
+    return false;
+  }
+  std::vector<char> known(nv, 0);
+  std::queue<int> queue;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (magnitude[v] > 1e-9 * largest)
+    {
+      known[v] = 1;
+      queue.push(v);
+    }
+  }
+  filled = 0;
+  while (!queue.empty())
+  {
+    const int i = queue.front();
+    queue.pop();
+    for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
+    {
+      const int j = mesh.Spoke(i, k);
+      if (known[j])
+      {
+        continue;
+      }
+      // Average the directions of j's known neighbours in j's tangent plane.
+      rap::Vec3 b1, b2;
+      mesh.TangentBasis(j, b1, b2);
+      std::complex<double> sum(0.0, 0.0);
+      for (int m = 0; m < mesh.NumberOfSpokes(j); ++m)
+      {
+        const int w = mesh.Spoke(j, m);
+        if (known[w])
+        {
+          const rap::Vec3& d = directions[w];
+          sum += std::polar(1.0, symmetry * std::atan2(d.dot(b2), d.dot(b1)));
+        }
+      }
+      const double t = std::abs(sum) > 0.0 ? std::arg(sum) / symmetry : 0.0;
+      directions[j] = std::cos(t) * b1 + std::sin(t) * b2;
+      known[j] = 1;
+      ++filled;
+      queue.push(j);
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (mesh.IsUsedVertex(v) && !known[v])
+    {
+      error = "the field '" + name +
+        "' is zero at every point of a connected part of the surface (point " +
+        std::to_string(v) + ")";
+      return false;
+    }
+  }
+  return true;
+}
+
+// Mesh edges along the curves: each curve point snapped to the nearest vertex
+// of the nearest surface cell, long segments sampled at half an edge length,
+// consecutive vertices joined by the shortest path along cell edges (never a
+// diagonal inside a quad).
+bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
+  double tolerance, std::vector<char>& curveEdges, std::string& error)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  curveEdges.assign(mesh.NumberOfEdges(), 0);
+  if (!curves || !curves->GetLines() || curves->GetLines()->GetNumberOfCells() == 0)
+  {
+    return true;
+  }
+  std::vector<char> inside(mesh.NumberOfEdges(), 0);
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    inside[e] = mesh.Twin(h) >= 0 &&
+      pmesh.FaceCell[rap::SurfaceMesh::FaceOf(h)] ==
+        pmesh.FaceCell[rap::SurfaceMesh::FaceOf(mesh.Twin(h))];
+  }
+  vtkNew<vtkPolyData> polys;
+  polys->SetPoints(surface->GetPoints());
+  polys->SetPolys(surface->GetPolys());
+  polys->SetStrips(surface->GetStrips());
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(polys);
+  locator->BuildLocator();
+  vtkNew<vtkIdList> cellPoints;
+
+  auto snap = [&](const rap::Vec3& x, int& vertex) -> bool {
+    double closest[3], dist2 = 0.0;
+    vtkIdType cell = -1;
+    int sub = 0;
+    locator->FindClosestPoint(x.data(), closest, cell, sub, dist2);
+    if (cell < 0 || std::sqrt(dist2) > tolerance)
+    {
+      error = "a salient-curve point (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
+        ", " + std::to_string(x.z()) + ") is " +
+        (cell < 0 ? std::string("not near") : std::to_string(std::sqrt(dist2)) + " from") +
+        " the surface; the curve tolerance is " + std::to_string(tolerance);
+      return false;
+    }
+    polys->GetCellPoints(cell, cellPoints);
+    double best = HUGE_VAL;
+    for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
+    {
+      const int v = static_cast<int>(cellPoints->GetId(k));
+      const double d = (mesh.Point(v) - x).squaredNorm();
+      if (d < best && mesh.IsUsedVertex(v))
+      {
+        best = d;
+        vertex = v;
+      }
+    }
+    return best < HUGE_VAL;
+  };
+  auto join = [&](int a, int b) -> bool {
+    // Dijkstra from a until b, within a few times their distance.
+    const double limit = 4.0 * (mesh.Point(a) - mesh.Point(b)).norm() + 4.0 * mesh.MeanEdgeLength();
+    std::unordered_map<int, double> dist{ { a, 0.0 } };
+    std::unordered_map<int, int> via;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    heap.emplace(0.0, a);
+    while (!heap.empty())
+    {
+      const Item top = heap.top();
+      heap.pop();
+      if (top.second == b)
+      {
+        break;
+      }
+      if (top.first > dist[top.second] || top.first > limit)
+      {
+        continue;
+      }
+      const int i = top.second;
+      for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
+      {
+        const int j = mesh.Spoke(i, k);
+        int h = mesh.FindHalfEdge(i, j);
+        h = h >= 0 ? h : mesh.FindHalfEdge(j, i);
+        if (h < 0 || inside[mesh.EdgeOf(h)])
+        {
+          continue;
+        }
+        const double d = top.first + (mesh.Point(j) - mesh.Point(i)).norm();
+        auto it = dist.find(j);
+        if (it == dist.end() || d < it->second)
+        {
+          dist[j] = d;
+          via[j] = mesh.EdgeOf(h);
+          heap.emplace(d, j);
+        }
+      }
+    }
+    if (!via.count(b))
+    {
+      error = "a salient curve could not be followed along the mesh edges between points " +
+        std::to_string(a) + " and " + std::to_string(b);
+      return false;
+    }
+    for (int v = b; v != a;)
+    {
+      const int e = via[v];
+      curveEdges[e] = 1;
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      v = mesh.From(h) == v ? mesh.To(h) : mesh.From(h);
+    }
+    return true;
+  };
+
+  const double step = 0.5 * mesh.MeanEdgeLength();
+  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    int previous = -1;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      rap::Vec3 p;
+      curves->GetPoint(ids[k], p.data());
+      rap::Vec3 from = p;
+      if (k > 0)
+      {
+        curves->GetPoint(ids[k - 1], from.data());
+      }
+      const int samples =
+        k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((p - from).norm() / step)));
+      for (int s = 1; s <= samples; ++s)
+      {
+        const rap::Vec3 x = k == 0 ? p : rap::Vec3(from + (p - from) * (double(s) / samples));
+        int v = -1;
+        if (!snap(x, v))
+        {
+          return false;
+        }
+        if (previous >= 0 && v != previous && !join(previous, v))
+        {
+          return false;
+        }
+        previous = v;
+      }
+    }
+  }
+  return true;
+}
+
+// Slice (0..slices-1) of world direction w in a cell whose corners p have RAP
+// coordinates q, fitted as vtkRAPMapper does; -1 if it is undefined.
+int SliceOf(const std::vector<rap::Vec3>& p, const std::vector<Eigen::Vector2d>& q,
+  const rap::Vec3& w, int slices)
+{
+  rap::Vec3 pc = rap::Vec3::Zero();
+  Eigen::Vector2d qc = Eigen::Vector2d::Zero();
+  for (size_t k = 0; k < p.size(); ++k)
+  {
+    pc += p[k];
+    qc += q[k];
+  }
+  pc /= static_cast<double>(p.size());
+  qc /= static_cast<double>(p.size());
+  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+  Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+  for (size_t k = 0; k < p.size(); ++k)
+  {
+    a += (q[k] - qc) * (q[k] - qc).transpose();
+    b += (p[k] - pc) * (q[k] - qc).transpose();
+  }
+  const Eigen::Matrix<double, 3, 2> jac = b * a.inverse();
+  const Eigen::Vector2d dq = (jac.transpose() * jac).ldlt().solve(jac.transpose() * w);
+  if (!dq.allFinite() || dq.norm() == 0.0)
+  {
+    return -1;
+  }
+  const double angle = std::atan2(dq.y(), dq.x());
+  return static_cast<int>(std::fmod(std::round(angle / kTwoPi * slices) + slices, slices));
+}
+}
+
+vtkRAPOrient::vtkRAPOrient()
+  : Symmetry(2)
+  , BoundaryTurn(180.0)
+  , TilingMode(AUTOMATIC)
+  , RAPSize(0.0)
+  , UsedRAPSize(0.0)
+  , CurveTolerance(0.0)
+  , NumberOfDirections(36)
+  , StripeIterations(8)
+  , DirectionArrayName(nullptr)
+  , SignArrayName(nullptr)
+  , RegionArrayName(nullptr)
+  , CornerCoordinatesArrayName(nullptr)
+  , SliceArrayName(nullptr)
+  , SingularArrayName(nullptr)
+  , NumberOfRegions(0)
+  , NumberOfCutEdges(0)
+  , CutLength(0.0)
+  , NumberOfBranchFaces(0)
+  , NumberOfSingularCells(0)
+  , NumberOfFilledPoints(0)
+  , BoundaryAgreement(1.0)
+  , UsedQuadCells(false)
+  , Tiling(new rap::OrientedTiling)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "FieldTensor");
+  this->SetDirectionArrayName("RAPDirection");
+  this->SetSignArrayName("RAPSign");
+  this->SetRegionArrayName("RegionId");
+  this->SetCornerCoordinatesArrayName("RAPCornerCoordinates");
+  this->SetSliceArrayName("RAPSlice");
+  this->SetSingularArrayName("RAPSingular");
+}
+
+vtkRAPOrient::~vtkRAPOrient()
+{
+  this->SetDirectionArrayName(nullptr);
+  this->SetSignArrayName(nullptr);
+  this->SetRegionArrayName(nullptr);
+  this->SetCornerCoordinatesArrayName(nullptr);
+  this->SetSliceArrayName(nullptr);
+  this->SetSingularArrayName(nullptr);
+}
+
+int vtkRAPOrient::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkRAPOrient::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* cutOutput = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  cutOutput->Initialize();
+  this->NumberOfRegions = this->NumberOfCutEdges = this->NumberOfBranchFaces = 0;
+  this->NumberOfSingularCells = this->NumberOfFilledPoints = 0;
+  this->CutLength = 0.0;
+  this->BoundaryAgreement = 1.0;
+  this->UsedRAPSize = 0.0;
+  this->UsedQuadCells = false;
+
+  const int n = this->Symmetry;
+  if (n != 1 && n != 2 && n != 4)
+  {
+    vtkErrorMacro("vtkRAPOrient: symmetry must be 1, 2 or 4, not " << n);
+    return 0;
+  }
+  // A vector field has no sign to choose: the turn only matters for lines and crosses.
+  const double turnUnits = n == 1 ? 0.0 : this->BoundaryTurn * n / 360.0;
+  if (!(std::abs(turnUnits - std::round(turnUnits)) < 1e-6))
+  {
+    vtkErrorMacro("vtkRAPOrient: the boundary turn " << this->BoundaryTurn
+                                                     << " degrees is not a multiple of "
+                                                     << 360.0 / n << " (symmetry " << n << ")");
+    return 0;
+  }
+
+  this->SetProgressText("mesh");
+  this->UpdateProgress(0.0);
+  rap::PolyDataMesh pmesh;
+  std::string error;
+  if (!input || !pmesh.Build(input, error))
+  {
+    vtkErrorMacro("vtkRAPOrient: " << (input ? error : std::string("no input")));
+    return 0;
+  }
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+
+  // The field.
+  vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
+  vtkInformation* fieldInfo = this->GetInputArrayInformation(0);
+  const char* fieldName = fieldInfo && fieldInfo->Has(vtkDataObject::FIELD_NAME())
+    ? fieldInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!field && fieldName && std::string(fieldName) == "FieldTensor")
+  {
+    field = input->GetPointData()->GetArray("FieldDirection");
+  }
+  if (!field || input->GetPointData()->GetArray(field->GetName()) != field)
+  {
+    std::string available;
+    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    {
+      const char* name = input->GetPointData()->GetArrayName(i);
+      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+    }
+    vtkErrorMacro("vtkRAPOrient: the surface has no point field array '"
+      << (fieldName ? fieldName : "(none)")
+      << (fieldName && std::string(fieldName) == "FieldTensor" ? "' (nor 'FieldDirection')" : "'")
+      << "; point arrays: " << (available.empty() ? "none" : available));
+    return 0;
+  }
+  std::vector<rap::Vec3> representatives;
+  if (!ReadField(mesh, field, n, representatives, this->NumberOfFilledPoints, error))
+  {
+    vtkErrorMacro("vtkRAPOrient: " << error);
+    return 0;
+  }
+
+  // The curves.
+  this->SetProgressText("curves");
+  this->UpdateProgress(0.1);
+  std::vector<char> curveEdges;
+  const double tolerance =
+    this->CurveTolerance > 0.0 ? this->CurveTolerance : mesh.MeanEdgeLength();
+  if (!SnapCurves(input, pmesh, curves, tolerance, curveEdges, error))
+  {
+    vtkErrorMacro("vtkRAPOrient: " << error);
+    return 0;
+  }
+
+  // Quads or field-aligned.
+  const vtkIdType numCells = input->GetNumberOfCells();
+  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  std::vector<std::vector<int>> cellFaces(static_cast<size_t>(numCells));
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    cellFaces[pmesh.FaceCell[f]].push_back(f);
+  }
+  auto cellSize = [input](vtkIdType c) {
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    input->GetCellPoints(c, npts, pts);
+    return npts;
+  };
+  vtkIdType quads = 0, polygons = 0;
+  for (vtkIdType c = polyOffset; c < numCells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    polygons += 1;
+    quads += cellSize(c) == 4 && type != VTK_TRIANGLE_STRIP ? 1 : 0;
+  }
+  bool quadCells = this->TilingMode == QUAD_CELLS ||
+    (this->TilingMode == AUTOMATIC && quads == polygons && quads > 0);
+  if (quadCells && quads == 0)
+  {
+    vtkErrorMacro("vtkRAPOrient: quad-cell tiling was asked for, but the surface has no quads");
+    return 0;
+  }
+  this->UsedQuadCells = quadCells;
+  this->UsedRAPSize = this->RAPSize > 0.0 ? this->RAPSize : mesh.BoundsDiagonal() / 40.0;
+
+  this->SetProgressText("orient");
+  this->UpdateProgress(0.2);
+  rap::OrientedTiling::Options options;
+  options.Orient.Symmetry = n;
+  options.Orient.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
+  options.FieldAligned = !quadCells;
+  options.Stripes.Spacing = this->UsedRAPSize;
+  options.Stripes.Iterations = this->StripeIterations;
+  rap::OrientedTiling& tiling = *this->Tiling;
+  if (!tiling.Compute(mesh, representatives, curveEdges, options, error))
+  {
+    vtkErrorMacro("vtkRAPOrient: " << error);
+    return 0;
+  }
+  this->SetProgressText("arrays");
+  this->UpdateProgress(0.9);
+  const rap::Orientation& orient = tiling.GetOrientation();
+
+  // Point arrays.
+  output->ShallowCopy(input);
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> direction;
+  direction->SetName(this->DirectionArrayName);
+  direction->SetNumberOfComponents(3);
+  direction->SetNumberOfTuples(np);
+  vtkNew<vtkSignedCharArray> sign;
+  sign->SetName(this->SignArrayName);
+  sign->SetNumberOfTuples(np);
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    const int v = static_cast<int>(p);
+    rap::Vec3 d = rap::Vec3::Zero();
+    int s = 1;
+    if (mesh.IsUsedVertex(v))
+    {
+      d = orient.OrientedDirection(mesh, v);
+      s = (orient.VertexBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
+    }
+    direction->SetTuple(p, d.data());
+    sign->SetValue(p, static_cast<signed char>(s));
+  }
+
+  // Cell arrays.
+  int maxCorners = 3;
+  for (vtkIdType c = polyOffset; c < numCells; ++c)
+  {
+    maxCorners = std::max(maxCorners, static_cast<int>(cellSize(c)));
+  }
+  vtkNew<vtkIntArray> region;
+  region->SetName(this->RegionArrayName);
+  region->SetNumberOfTuples(numCells);
+  vtkNew<vtkFloatArray> corners;
+  corners->SetName(this->CornerCoordinatesArrayName);
+  corners->SetNumberOfComponents(2 * maxCorners);
+  corners->SetNumberOfTuples(numCells);
+  corners->Fill(0.0);
+  vtkNew<vtkIntArray> slice;
+  slice->SetName(this->SliceArrayName);
+  slice->SetNumberOfTuples(numCells);
+  vtkNew<vtkUnsignedCharArray> singular;
+  singular->SetName(this->SingularArrayName);
+  singular->SetNumberOfTuples(numCells);
+
+  const int slices = this->NumberOfDirections;
+  vtkNew<vtkIdList> ids;
+  std::vector<rap::Vec3> p;
+  std::vector<Eigen::Vector2d> q;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    const std::vector<int>& faces = cellFaces[c];
+    region->SetValue(c, faces.empty() ? -1 : orient.FaceRegion(faces[0]));
+    slice->SetValue(c, -1);
+    singular->SetValue(c, 1);
+    if (faces.empty())
+    {
+      continue;
+    }
+    input->GetCellPoints(c, ids);
+    const vtkIdType npts = ids->GetNumberOfIds();
+    p.resize(npts);
+    q.assign(npts, Eigen::Vector2d::Zero());
+    int signSum = 0;
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      p[k] = mesh.Point(static_cast<int>(ids->GetId(k)));
+      signSum += sign->GetValue(ids->GetId(k));
+    }
+    const int flip = signSum < 0 ? slices / 2 : 0;
+    bool bad = false;
+    for (int f : faces)
+    {
+      bad = bad || tiling.IsSingular(f) || (quadCells && tiling.FaceIndex(f) != 0);
+    }
+    if (quadCells)
+    {
+      if (npts != 4 || input->GetCellType(c) == VTK_TRIANGLE_STRIP)
+      {
+        continue;
+      }
+      q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
+      // The cell's direction: the mean of its corners' oriented directions
+      // (each corner in the cell's region, from a fan triangle that holds it).
+      rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        const int v = static_cast<int>(ids->GetId(k));
+        for (int f : faces)
+        {
+          const rap::Triangle& t = mesh.Face(f);
+          const int j = t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
+          if (j >= 0)
+          {
+            const rap::Vec3 d = orient.Direction(mesh, v, orient.CornerBranch(f, j));
+            w += d;
+            first = k == 0 ? d : first;
+            break;
+          }
+        }
+      }
+      if (w.norm() < 0.5)
+      {
+        w = first;
+      }
+      const int s = SliceOf(p, q, w, slices);
+      bad = bad || s < 0;
+      slice->SetValue(c, bad ? -1 : (s + flip) % slices);
+    }
+    else
+    {
+      // Field-aligned: chain the fan triangles onto the first one's branch.
+      bool have = false;
+      std::vector<char> set(npts, 0);
+      for (int f : faces)
+      {
+        const auto& uv = tiling.FaceCoordinates(f);
+        Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+        bool shifted = false;
+        for (int j = 0; j < 3 && have; ++j)
+        {
+          for (vtkIdType k = 0; k < npts; ++k)
+          {
+            if (ids->GetId(k) == mesh.Face(f)[j] && set[k] && !shifted)
+            {
+              shift = (q[k] - uv[j]).array().round().matrix();
+              shifted = true;
+            }
+          }
+        }
+        for (int j = 0; j < 3; ++j)
+        {
+          for (vtkIdType k = 0; k < npts; ++k)
+          {
+            if (ids->GetId(k) != mesh.Face(f)[j])
+            {
+              continue;
+            }
+            const Eigen::Vector2d value = uv[j] + shift;
+            if (set[k] && (value - q[k]).norm() > 1e-6)
+            {
+              bad = true;
+            }
+            q[k] = value;
+            set[k] = 1;
+          }
+        }
+        have = true;
+      }
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        bad = bad || !set[k];
+      }
+      slice->SetValue(c, bad ? -1 : flip);
+    }
+    singular->SetValue(c, bad ? 1 : 0);
+    for (vtkIdType k = 0; k < npts && 2 * k + 1 < 2 * maxCorners; ++k)
+    {
+      corners->SetComponent(c, 2 * k, q[k].x());
+      corners->SetComponent(c, 2 * k + 1, q[k].y());
+    }
+    this->NumberOfSingularCells += bad ? 1 : 0;
+  }
+  output->GetPointData()->AddArray(direction);
+  output->GetPointData()->AddArray(sign);
+  output->GetCellData()->AddArray(region);
+  output->GetCellData()->AddArray(corners);
+  output->GetCellData()->AddArray(slice);
+  output->GetCellData()->AddArray(singular);
+
+  // The cuts.
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkFloatArray> turns;
+  turns->SetName("CutTurn");
+  for (size_t k = 0; k < orient.CutEdges().size(); ++k)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(orient.CutEdges()[k]);
+    const vtkIdType line[2] = { mesh.From(h), mesh.To(h) };
+    lines->InsertNextCell(2, line);
+    turns->InsertNextValue(static_cast<float>(orient.CutTurns()[k] * 360.0 / n));
+  }
+  cutOutput->SetPoints(input->GetPoints());
+  cutOutput->SetLines(lines);
+  cutOutput->GetCellData()->AddArray(turns);
+
+  this->NumberOfRegions = orient.NumberOfRegions();
+  this->NumberOfCutEdges = static_cast<int>(orient.CutEdges().size());
+  this->CutLength = orient.CutLength();
+  this->NumberOfBranchFaces = orient.NumberOfBranchFaces();
+  this->BoundaryAgreement = orient.BoundaryAgreement();
+  const std::string warnings = pmesh.Warnings();
+  if (!warnings.empty())
+  {
+    vtkWarningMacro("vtkRAPOrient: " << warnings);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto name = [](const char* s) { return s ? s : "(none)"; };
+  static const char* const modes[] = { "AUTOMATIC", "QUAD_CELLS", "FIELD_ALIGNED" };
+  os << indent << "Symmetry: " << this->Symmetry << "\n";
+  os << indent << "BoundaryTurn: " << this->BoundaryTurn << " degrees\n";
+  os << indent << "TilingMode: " << modes[this->TilingMode] << "\n";
+  os << indent << "RAPSize: " << this->RAPSize << " (used " << this->UsedRAPSize << ")\n";
+  os << indent << "CurveTolerance: " << this->CurveTolerance << "\n";
+  os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
+  os << indent << "StripeIterations: " << this->StripeIterations << "\n";
+  os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
+  os << indent << "SignArrayName: " << name(this->SignArrayName) << "\n";
+  os << indent << "RegionArrayName: " << name(this->RegionArrayName) << "\n";
+  os << indent << "CornerCoordinatesArrayName: " << name(this->CornerCoordinatesArrayName) << "\n";
+  os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
+  os << indent << "SingularArrayName: " << name(this->SingularArrayName) << "\n";
+  os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
+  os << indent << "NumberOfCutEdges: " << this->NumberOfCutEdges << "\n";
+  os << indent << "CutLength: " << this->CutLength << "\n";
+  os << indent << "NumberOfBranchFaces: " << this->NumberOfBranchFaces << "\n";
+  os << indent << "NumberOfSingularCells: " << this->NumberOfSingularCells << "\n";
+  os << indent << "NumberOfFilledPoints: " << this->NumberOfFilledPoints << "\n";
+  os << indent << "BoundaryAgreement: " << this->BoundaryAgreement << "\n";
+  os << indent << "UsedQuadCells: " << this->UsedQuadCells << "\n";
+}

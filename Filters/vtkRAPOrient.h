@@ -1,0 +1,222 @@
+/**
+ * @class   vtkRAPOrient
+ * @brief   From a vector, line or cross field to oriented RAP tiles:
+ *          one direction per region, and per-cell RAP coordinates for
+ *          vtkRAPMapper, on quad meshes and on any triangle mesh.
+ *
+ * Input port 0: a surface (vtkPolyData polygons) with a point field chosen by
+ * SetInputArrayToProcess(0, ...): 3-vectors (used as they are for Symmetry 1,
+ * as lines or crosses for 2 and 4) or symmetric tensors of 6 (XX YY ZZ XY YZ
+ * XZ) or 9 components, whose tangent-projected major eigenvector gives the
+ * lines (vtkTensorFieldPropagate's output). Default array: "FieldTensor", or
+ * "FieldDirection" when the input has no "FieldTensor". Points where the field
+ * vanishes take the direction of their neighbours.
+ *
+ * Input port 1 (optional): salient curves, polylines (vtkCrestLines output or
+ * the user's own) on or near the surface. Each curve is snapped to the nearest
+ * mesh vertices (an error if a curve point is farther from the surface than
+ * CurveTolerance) and followed along mesh edges; the curves cut the surface into
+ * regions (connected faces not separated by a curve).
+ *
+ * Sign choice (rap::Orientation): one direction out of the Symmetry directions,
+ * consistent inside each region and turned by BoundaryTurn across the curves
+ * (180 degrees: opposite). Where a region's field cannot be oriented (around
+ * +-1/2 or +-1/4 singularities) the direction jumps along short cuts between
+ * the singularities, reported on output port 1.
+ *
+ * Tiling (TilingMode): QUAD_CELLS, the paper's one RAP per quad: per-quad
+ * direction slice in the quad's own (s, t) frame, corners (0,0) (1,0) (1,1)
+ * (0,1) in cell order; FIELD_ALIGNED: a field-aligned periodic
+ * parameterisation of any mesh (stripe patterns, rap::StripeParameterization):
+ * per-corner (u, v) with u along the oriented field and v across it, one unit
+ * per RAPSize in object space, so each unit cell of (u, v) is one RAP tile;
+ * AUTOMATIC (default): QUAD_CELLS when every polygon is a quad, else
+ * FIELD_ALIGNED. The three corners of a cell use one branch of the periodic
+ * coordinates (they may jump by whole periods between cells, never inside one).
+ *
+ * Output port 0: the input with its arrays, plus (names settable):
+ * - point "RAPDirection": oriented unit direction (at a curve vertex, that of
+ *   the region of its first face);
+ * - point "RAPSign": +1 where RAPDirection is the input's representative (the
+ *   3-vector itself, or the major eigenvector at an angle in (-90, 90] degrees
+ *   from the point's first tangent basis vector, rap::SurfaceMesh::TangentBasis),
+ *   -1 where it is turned by more than a quarter turn;
+ * - cell "RegionId";
+ * - cell "RAPCornerCoordinates": 2 x corners values (6 for triangles, 8 when
+ *   quads are present), (s, t) or (u, v) per corner in tile units;
+ * - cell "RAPSlice": the direction slice (0 to NumberOfDirections - 1) that,
+ *   turned by half a turn where the cell's RAPSign is negative (sum over its
+ *   points, as vtkRAPMapper does), gives the oriented motion; for field-aligned
+ *   cells the motion is along +u, so 0 or NumberOfDirections / 2; -1 for cells
+ *   without a pattern;
+ * - cell "RAPSingular": 1 where a singularity of the field or of the stripes
+ *   leaves no pattern (vtkRAPMapper fills it with its neutral colour).
+ *
+ * Output port 1: the cuts, lines along the mesh edges where the oriented
+ * direction jumps inside a region, with cell array "CutTurn" (degrees).
+ *
+ * Errors (vtkErrorMacro, empty output): no or an unknown field array, wrong
+ * number of components, NaN values, a field that is zero everywhere (or on a
+ * whole connected part), non-manifold or non-orientable surfaces, curves too far
+ * from the surface, symmetry not 1, 2 or 4, a tensor field with symmetry 1, a
+ * boundary turn that is not a multiple of 360 / Symmetry.
+ *
+ * @sa vtkRAPMapper vtkTensorFieldPropagate vtkCrestLines rap::OrientedTiling
+ */
+#ifndef vtkRAPOrient_h
+#define vtkRAPOrient_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+namespace rap
+{
+class OrientedTiling;
+}
+
+class VTKRAPFILTERS_EXPORT vtkRAPOrient : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRAPOrient* New();
+  vtkTypeMacro(vtkRAPOrient, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Salient curves (input port 1, optional). */
+  void SetCurvesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetCurvesData(vtkDataObject* curves) { this->SetInputData(1, curves); }
+
+  ///@{
+  /** Symmetry of the field: 1 vector, 2 line (default), 4 cross. */
+  vtkSetMacro(Symmetry, int);
+  vtkGetMacro(Symmetry, int);
+  ///@}
+
+  ///@{
+  /**
+   * Turn of the direction across salient curves, degrees, counter-clockwise from
+   * the lower to the higher region id (default 180: opposite). A multiple of
+   * 360 / Symmetry: 0 or 180 for lines, 0, 90, 180 or 270 for crosses.
+   */
+  vtkSetMacro(BoundaryTurn, double);
+  vtkGetMacro(BoundaryTurn, double);
+  ///@}
+
+  enum TilingModes
+  {
+    AUTOMATIC = 0,
+    QUAD_CELLS = 1,
+    FIELD_ALIGNED = 2
+  };
+
+  ///@{
+  /** How cells get RAP coordinates (default AUTOMATIC, see the class description). */
+  vtkSetClampMacro(TilingMode, int, AUTOMATIC, FIELD_ALIGNED);
+  vtkGetMacro(TilingMode, int);
+  void SetTilingModeToAutomatic() { this->SetTilingMode(AUTOMATIC); }
+  void SetTilingModeToQuadCells() { this->SetTilingMode(QUAD_CELLS); }
+  void SetTilingModeToFieldAligned() { this->SetTilingMode(FIELD_ALIGNED); }
+  ///@}
+
+  ///@{
+  /**
+   * Object-space length of one RAP tile for field-aligned tiling (default 0:
+   * 1/40 of the bounding-box diagonal). GetUsedRAPSize() tells the value used.
+   */
+  vtkSetMacro(RAPSize, double);
+  vtkGetMacro(RAPSize, double);
+  vtkGetMacro(UsedRAPSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest distance of a curve point from the surface (default 0: one mean edge
+   * length of the surface).
+   */
+  vtkSetMacro(CurveTolerance, double);
+  vtkGetMacro(CurveTolerance, double);
+  ///@}
+
+  ///@{
+  /** Number of direction slices of the pattern set, for RAPSlice (default 36). */
+  vtkSetClampMacro(NumberOfDirections, int, 1, 360);
+  vtkGetMacro(NumberOfDirections, int);
+  ///@}
+
+  ///@{
+  /** Inverse iterations of the stripe eigen-solve (default 8). */
+  vtkSetClampMacro(StripeIterations, int, 1, 100);
+  vtkGetMacro(StripeIterations, int);
+  ///@}
+
+  ///@{
+  /** Output array names (defaults in the class description). */
+  vtkSetStringMacro(DirectionArrayName);
+  vtkGetStringMacro(DirectionArrayName);
+  vtkSetStringMacro(SignArrayName);
+  vtkGetStringMacro(SignArrayName);
+  vtkSetStringMacro(RegionArrayName);
+  vtkGetStringMacro(RegionArrayName);
+  vtkSetStringMacro(CornerCoordinatesArrayName);
+  vtkGetStringMacro(CornerCoordinatesArrayName);
+  vtkSetStringMacro(SliceArrayName);
+  vtkGetStringMacro(SliceArrayName);
+  vtkSetStringMacro(SingularArrayName);
+  vtkGetStringMacro(SingularArrayName);
+  ///@}
+
+  ///@{
+  /** What the last update found. */
+  vtkGetMacro(NumberOfRegions, int);
+  vtkGetMacro(NumberOfCutEdges, int);
+  vtkGetMacro(CutLength, double);
+  /** Faces around which the field has a fractional index (half or quarter). */
+  vtkGetMacro(NumberOfBranchFaces, int);
+  vtkGetMacro(NumberOfSingularCells, vtkIdType);
+  /** Points whose zero field was filled in from their neighbours. */
+  vtkGetMacro(NumberOfFilledPoints, vtkIdType);
+  /** Fraction of curve points where the wanted turn across the curve holds. */
+  vtkGetMacro(BoundaryAgreement, double);
+  /** True when the last update tiled one RAP per quad. */
+  vtkGetMacro(UsedQuadCells, bool);
+  ///@}
+
+  vtkRAPOrient(const vtkRAPOrient&) = delete;
+  void operator=(const vtkRAPOrient&) = delete;
+
+protected:
+  vtkRAPOrient();
+  ~vtkRAPOrient() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Symmetry;
+  double BoundaryTurn;
+  int TilingMode;
+  double RAPSize;
+  double UsedRAPSize;
+  double CurveTolerance;
+  int NumberOfDirections;
+  int StripeIterations;
+  char* DirectionArrayName;
+  char* SignArrayName;
+  char* RegionArrayName;
+  char* CornerCoordinatesArrayName;
+  char* SliceArrayName;
+  char* SingularArrayName;
+
+  int NumberOfRegions;
+  int NumberOfCutEdges;
+  double CutLength;
+  int NumberOfBranchFaces;
+  vtkIdType NumberOfSingularCells;
+  vtkIdType NumberOfFilledPoints;
+  double BoundaryAgreement;
+  bool UsedQuadCells;
+
+  std::unique_ptr<rap::OrientedTiling> Tiling;
+};
+
+#endif

@@ -1,0 +1,675 @@
+// vtkRAPOrient as a VTK filter: field-aligned tiles on a sphere and a torus,
+// opposite directions across a salient curve, one RAP per quad, cuts,
+// float and double input, and every kind of bad input.
+#include "rapTestPolyData.h"
+#include "rapTilingChecks.h"
+#include "vtkRAPFlowerSource.h"
+#include "vtkRAPOrient.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace rap;
+using namespace rap::test;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+using Field = std::function<Vec3(const Vec3&)>;
+
+// Circles around an axis slightly off Z, so that no vertex sits on a zero.
+const Field kLatitudes = [](const Vec3& p) { return Vec3(0.05, 0.03, 1.0).normalized().cross(p); };
+const Field kTube = [](const Vec3& p) {
+  const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
+  return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
+};
+
+// Error messages of a VTK object, collected.
+struct Errors
+{
+  std::vector<std::string> Messages;
+  vtkNew<vtkCallbackCommand> Command;
+  explicit Errors(vtkObject* object)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
+      static_cast<Errors*>(self)->Messages.emplace_back(text ? static_cast<char*>(text) : "");
+    });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  bool Has(const std::string& part) const
+  {
+    for (const std::string& m : this->Messages)
+    {
+      if (m.find(part) != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+Vec3 PointOf(vtkPolyData* poly, vtkIdType id)
+{
+  Vec3 p;
+  poly->GetPoint(id, p.data());
+  return p;
+}
+
+// Per non-singular triangle: angle (degrees) between grad u and the cell's
+// oriented direction, and the periods of u and v over the RAP size.
+struct Measured
+{
+  std::vector<double> Angles, Sizes;
+  int WrongSlices = 0;
+  int Singular = 0;
+};
+Measured Measure(vtkPolyData* out, double rapSize)
+{
+  Measured m;
+  vtkDataArray* corners = out->GetCellData()->GetArray("RAPCornerCoordinates");
+  vtkDataArray* slice = out->GetCellData()->GetArray("RAPSlice");
+  vtkDataArray* singular = out->GetCellData()->GetArray("RAPSingular");
+  vtkDataArray* direction = out->GetPointData()->GetArray("RAPDirection");
+  vtkDataArray* sign = out->GetPointData()->GetArray("RAPSign");
+  EXPECT_TRUE(corners && slice && singular && direction && sign);
+  if (!(corners && slice && singular && direction && sign))
+  {
+    return m;
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (singular->GetComponent(c, 0) != 0.0)
+    {
+      ++m.Singular;
+      continue;
+    }
+    out->GetCellPoints(c, ids);
+    Eigen::Matrix<double, 3, 2> g;
+    Vec3 p0 = PointOf(out, ids->GetId(0));
+    g.col(0) = PointOf(out, ids->GetId(1)) - p0;
+    g.col(1) = PointOf(out, ids->GetId(2)) - p0;
+    const Eigen::Matrix2d gram = g.transpose() * g;
+    auto gradient = [&](int comp) {
+      const double a = corners->GetComponent(c, comp);
+      const Eigen::Vector2d d(
+        corners->GetComponent(c, 2 + comp) - a, corners->GetComponent(c, 4 + comp) - a);
+      return Vec3(g * gram.ldlt().solve(d));
+    };
+    const Vec3 gu = gradient(0), gv = gradient(1);
+    Vec3 d = Vec3::Zero();
+    double signSum = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      Vec3 dk;
+      direction->GetTuple(ids->GetId(k), dk.data());
+      d += dk;
+      signSum += sign->GetComponent(ids->GetId(k), 0);
+    }
+    m.Angles.push_back(std::atan2(gu.cross(d).norm(), gu.dot(d)) * 180.0 / kPi);
+    m.Sizes.push_back(1.0 / (gu.norm() * rapSize));
+    m.Sizes.push_back(1.0 / (gv.norm() * rapSize));
+    // The motion the mapper draws: the slice, turned by half where the sign is negative.
+    const int drawn = (static_cast<int>(slice->GetComponent(c, 0)) + (signSum < 0 ? 18 : 0)) % 36;
+    m.WrongSlices += drawn != 0;
+  }
+  return m;
+}
+
+vtkSmartPointer<vtkPolyData> RunOrient(vtkRAPOrient* orient, vtkPolyData* input)
+{
+  orient->SetInputData(input);
+  orient->Update();
+  return orient->GetOutput();
+}
+}
+
+TEST(RAPOrient, SphereLatitudesFromDirectionFallback)
+{
+  auto sphere = ToPolyData(Icosphere(5));
+  // A line field with arbitrary signs, under the fallback name FieldDirection.
+  std::mt19937 random(3);
+  AddPointField(sphere, "FieldDirection", [&](const Vec3& p) {
+    return Vec3((random() & 1 ? 1.0 : -1.0) * kLatitudes(p));
+  });
+  vtkNew<vtkRAPOrient> orient;
+  auto out = RunOrient(orient, sphere);
+  ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+  EXPECT_NEAR(orient->GetUsedRAPSize(), 2.0 * std::sqrt(3.0) / 40.0, 0.01);
+  EXPECT_EQ(orient->GetNumberOfRegions(), 1);
+  EXPECT_FALSE(orient->GetUsedQuadCells());
+  // The two +1 singularities (the poles of the circles) each fall on two
+  // +1/2 faces joined by a cut a few edges long; no cut anywhere else.
+  vtkPolyData* cuts = orient->GetOutput(1);
+  EXPECT_LE(orient->GetNumberOfBranchFaces(), 8); // a few +-1/2 faces at each pole
+  for (vtkIdType c = 0; c < cuts->GetNumberOfCells(); ++c)
+  {
+    vtkNew<vtkIdList> ends;
+    cuts->GetCellPoints(c, ends);
+    const Vec3 x = PointOf(cuts, ends->GetId(0));
+    EXPECT_GT(std::abs(x.dot(Vec3(0.05, 0.03, 1.0).normalized())), 0.98) << "cut away from a pole";
+  }
+  const Measured m = Measure(out, orient->GetUsedRAPSize());
+  EXPECT_LE(Quantile(m.Angles, 0.5), 5.0);
+  EXPECT_LE(Quantile(m.Angles, 0.95), 15.0);
+  EXPECT_NEAR(Quantile(m.Sizes, 0.5), 1.0, 0.15);
+  EXPECT_EQ(m.WrongSlices, 0);
+  EXPECT_LT(m.Singular, out->GetNumberOfCells() / 50);
+  // RAPSign says whether RAPDirection is the input vector or its opposite.
+  vtkDataArray* in = out->GetPointData()->GetArray("FieldDirection");
+  vtkDataArray* dir = out->GetPointData()->GetArray("RAPDirection");
+  vtkDataArray* sign = out->GetPointData()->GetArray("RAPSign");
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    Vec3 a, b;
+    in->GetTuple(p, a.data());
+    dir->GetTuple(p, b.data());
+    ASSERT_GT(sign->GetComponent(p, 0) * a.dot(b), 0.99 * a.norm()) << p;
+  }
+  // Arrays pass through.
+  EXPECT_NE(out->GetPointData()->GetArray("FieldDirection"), nullptr);
+}
+
+TEST(RAPOrient, TorusTubeFromTensors)
+{
+  auto torus = ToPolyData(Torus(160, 64));
+  AddPointField(torus, "FieldTensor", kTube, 9);
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetRAPSize(0.05);
+  auto out = RunOrient(orient, torus);
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_EQ(orient->GetNumberOfCutEdges(), 0);
+  const Measured m = Measure(out, 0.05);
+  EXPECT_LE(Quantile(m.Angles, 0.5), 5.0);
+  EXPECT_LE(Quantile(m.Angles, 0.95), 15.0);
+  EXPECT_NEAR(Quantile(m.Sizes, 0.5), 1.0, 0.15);
+  EXPECT_EQ(m.WrongSlices, 0);
+}
+
+TEST(RAPOrient, OppositeDirectionsAcrossASalientCurve)
+{
+  auto sphere = ToPolyData(Icosphere(5));
+  AddPointField(sphere, "FieldDirection", kLatitudes);
+  // The equator as a user polyline (not on the mesh edges: it gets snapped).
+  vtkNew<vtkPolyData> curve;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> line;
+  const int n = 300;
+  line->InsertNextCell(n + 1);
+  for (int i = 0; i <= n; ++i)
+  {
+    const double a = 2.0 * kPi * i / n;
+    points->InsertNextPoint(std::cos(a), std::sin(a), 0.0);
+    line->InsertCellPoint(i % n);
+  }
+  curve->SetPoints(points);
+  curve->SetLines(line);
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetCurvesData(curve);
+  auto out = RunOrient(orient, sphere);
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_EQ(orient->GetNumberOfRegions(), 2);
+  EXPECT_DOUBLE_EQ(orient->GetBoundaryAgreement(), 1.0);
+
+  // Pairs of points facing each other across a curve edge (neither on the curve).
+  vtkDataArray* region = out->GetCellData()->GetArray("RegionId");
+  vtkDataArray* dir = out->GetPointData()->GetArray("RAPDirection");
+  out->BuildLinks();
+  std::vector<char> onCurve(out->GetNumberOfPoints(), 0);
+  vtkNew<vtkIdList> cells, pts;
+  std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    out->GetCellPoints(c, pts);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = pts->GetId(k), b = pts->GetId((k + 1) % 3);
+      out->GetCellEdgeNeighbors(c, a, b, cells);
+      if (cells->GetNumberOfIds() == 1 &&
+        region->GetComponent(cells->GetId(0), 0) != region->GetComponent(c, 0))
+      {
+        onCurve[a] = onCurve[b] = 1;
+        vtkNew<vtkIdList> other;
+        out->GetCellPoints(cells->GetId(0), other);
+        vtkIdType d = -1;
+        for (int j = 0; j < 3; ++j)
+        {
+          d = other->GetId(j) != a && other->GetId(j) != b ? other->GetId(j) : d;
+        }
+        pairs.emplace_back(pts->GetId((k + 2) % 3), d);
+      }
+    }
+  }
+  int checked = 0, opposite = 0;
+  for (const auto& pr : pairs)
+  {
+    if (onCurve[pr.first] || onCurve[pr.second])
+    {
+      continue;
+    }
+    Vec3 a, b;
+    dir->GetTuple(pr.first, a.data());
+    dir->GetTuple(pr.second, b.data());
+    ++checked;
+    opposite += a.dot(b) < -0.9 ? 1 : 0;
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_GE(opposite, 0.95 * checked) << opposite << " of " << checked;
+  // Inside each region the direction is consistent: neighbours agree except
+  // across the reported cuts (short ones at the circles' poles).
+  std::set<std::pair<vtkIdType, vtkIdType>> cutEdges;
+  vtkPolyData* cuts = orient->GetOutput(1);
+  for (vtkIdType c = 0; c < cuts->GetNumberOfCells(); ++c)
+  {
+    cuts->GetCellPoints(c, pts);
+    cutEdges.insert(std::minmax(pts->GetId(0), pts->GetId(1)));
+  }
+  EXPECT_LT(orient->GetCutLength(), 0.2);
+  int agree = 0, total = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    out->GetCellPoints(c, pts);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = pts->GetId(k), b = pts->GetId((k + 1) % 3);
+      if (onCurve[a] || onCurve[b] || cutEdges.count(std::minmax(a, b)))
+      {
+        continue;
+      }
+      Vec3 da, db;
+      dir->GetTuple(a, da.data());
+      dir->GetTuple(b, db.data());
+      ++total;
+      agree += da.dot(db) > 0.0 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(agree, total);
+}
+
+TEST(RAPOrient, QuadGridSliceFollowsTheField)
+{
+  // 12 x 12 unit quads, a uniform line field at 47 degrees with random signs.
+  vtkNew<vtkPolyData> grid;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  const int n = 12;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      points->InsertNextPoint(i, j, 0.0);
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType q[4] = { j * (n + 1) + i, j * (n + 1) + i + 1, (j + 1) * (n + 1) + i + 1,
+        (j + 1) * (n + 1) + i };
+      quads->InsertNextCell(4, q);
+    }
+  }
+  grid->SetPoints(points);
+  grid->SetPolys(quads);
+  for (double degrees : { 47.0, 100.0 })
+  {
+    const double a = degrees * kPi / 180.0;
+    std::mt19937 random(5);
+    grid->GetPointData()->RemoveArray("FieldDirection");
+    AddPointField(grid, "FieldDirection", [&](const Vec3&) {
+      return Vec3((random() & 1 ? 1.0 : -1.0) * Vec3(std::cos(a), std::sin(a), 0.0));
+    });
+    vtkNew<vtkRAPOrient> orient;
+    auto out = RunOrient(orient, grid);
+    ASSERT_TRUE(orient->GetUsedQuadCells());
+    vtkDataArray* corners = out->GetCellData()->GetArray("RAPCornerCoordinates");
+    vtkDataArray* slice = out->GetCellData()->GetArray("RAPSlice");
+    vtkDataArray* sign = out->GetPointData()->GetArray("RAPSign");
+    ASSERT_EQ(corners->GetNumberOfComponents(), 8);
+    vtkNew<vtkIdList> ids;
+    int first = -1;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      EXPECT_EQ(corners->GetComponent(c, 4), 1.0);
+      EXPECT_EQ(corners->GetComponent(c, 5), 1.0);
+      out->GetCellPoints(c, ids);
+      double s = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        s += sign->GetComponent(ids->GetId(k), 0);
+      }
+      const int drawn = (static_cast<int>(slice->GetComponent(c, 0)) + (s < 0 ? 18 : 0)) % 36;
+      // The quad's (s, t) frame is the grid's (x, y): the drawn slice angle is
+      // the field's, up to the line field's sign, and the same in every quad.
+      const double error = std::fmod(std::abs(drawn * 10.0 - degrees), 180.0);
+      EXPECT_LE(std::min(error, 180.0 - error), 5.0) << "cell " << c;
+      first = first < 0 ? drawn : first;
+      EXPECT_EQ(drawn, first);
+    }
+  }
+}
+
+TEST(RAPOrient, CrossFieldTurnsAQuarterAcrossTheCurve)
+{
+  auto plane = ToPolyData(PlaneGrid(40, 1.0));
+  AddPointField(plane, "FieldDirection", [](const Vec3&) { return Vec3(1.0, 0.2, 0.0); });
+  vtkNew<vtkPolyData> curve;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0.5, -0.01, 0.0);
+  points->InsertNextPoint(0.5, 1.01, 0.0);
+  vtkNew<vtkCellArray> line;
+  const vtkIdType ids[2] = { 0, 1 };
+  line->InsertNextCell(2, ids);
+  curve->SetPoints(points);
+  curve->SetLines(line);
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetSymmetry(4);
+  orient->SetBoundaryTurn(90.0);
+  orient->SetCurvesData(curve);
+  orient->SetCurveTolerance(0.05);
+  auto out = RunOrient(orient, plane);
+  ASSERT_EQ(orient->GetNumberOfRegions(), 2);
+  EXPECT_DOUBLE_EQ(orient->GetBoundaryAgreement(), 1.0);
+  // Left and right of x = 0.5: the higher region's direction is the lower's turned by +90.
+  vtkDataArray* dir = out->GetPointData()->GetArray("RAPDirection");
+  vtkDataArray* region = out->GetCellData()->GetArray("RegionId");
+  Vec3 side[2];
+  int regionOf[2];
+  const double xs[2] = { 0.25, 0.75 };
+  for (int s = 0; s < 2; ++s)
+  {
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      const Vec3 x = PointOf(out, p);
+      if (std::abs(x.x() - xs[s]) < 1e-9 && std::abs(x.y() - 0.5) < 1e-9)
+      {
+        dir->GetTuple(p, side[s].data());
+      }
+    }
+    vtkNew<vtkIdList> cells;
+    out->BuildLinks();
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      vtkNew<vtkIdList> pts;
+      out->GetCellPoints(c, pts);
+      const Vec3 x = PointOf(out, pts->GetId(0));
+      if (std::abs(x.x() - xs[s]) < 0.03 && std::abs(x.y() - 0.5) < 0.03)
+      {
+        regionOf[s] = static_cast<int>(region->GetComponent(c, 0));
+      }
+    }
+  }
+  ASSERT_NE(regionOf[0], regionOf[1]);
+  const Vec3 low = regionOf[0] < regionOf[1] ? side[0] : side[1];
+  const Vec3 high = regionOf[0] < regionOf[1] ? side[1] : side[0];
+  EXPECT_NEAR(Vec3::UnitZ().cross(low).dot(high), 1.0, 1e-6);
+}
+
+TEST(RAPOrient, HalfIndexSingularitiesGetShortCuts)
+{
+  // Lines of the tangent-projected tensor diag(3, 1, -2): four +1/2
+  // singularities where the projection is isotropic.
+  auto sphere = ToPolyData(Icosphere(4));
+  vtkNew<vtkDoubleArray> tensor;
+  tensor->SetName("FieldTensor");
+  tensor->SetNumberOfComponents(6);
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    tensor->InsertNextTuple6(3.0, 1.0, -2.0, 0.0, 0.0, 0.0);
+  }
+  sphere->GetPointData()->AddArray(tensor);
+  vtkNew<vtkRAPOrient> orient;
+  auto out = RunOrient(orient, sphere);
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_EQ(orient->GetNumberOfBranchFaces(), 4);
+  EXPECT_GT(orient->GetNumberOfCutEdges(), 0);
+  // The singularities are at (+-sqrt(2/5), 0, +-sqrt(3/5)) (where the
+  // tangent plane's two eigenvalues meet): the best pairing joins the two of
+  // equal z, acos(1/5) apart each.
+  const double best = 2.0 * std::acos(0.2);
+  // Dual paths on the mesh are not geodesics; 1.35 x best measured.
+  EXPECT_LT(orient->GetCutLength(), 1.5 * best) << orient->GetCutLength();
+  vtkPolyData* cuts = orient->GetOutput(1);
+  EXPECT_EQ(cuts->GetNumberOfLines(), orient->GetNumberOfCutEdges());
+  EXPECT_EQ(cuts->GetCellData()->GetArray("CutTurn")->GetComponent(0, 0), 180.0);
+}
+
+TEST(RAPOrient, FloatAndDoubleInputGiveTheSameResult)
+{
+  const Field field = [](const Vec3& p) { return Vec3(kTube(p) + Vec3(0.1 * p.z(), 0.05, 0.0)); };
+  auto run = [](vtkPolyData* torus) {
+    vtkNew<vtkRAPOrient> orient;
+    orient->SetRAPSize(0.1);
+    orient->SetInputData(torus);
+    orient->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->DeepCopy(orient->GetOutput());
+    return out;
+  };
+  auto floats = ToPolyData(Torus(80, 32));
+  vtkDataArray* floatField = AddPointField(floats, "FieldDirection", field, 3, true);
+  // The same float values held as doubles: exactly the same result.
+  auto exact = ToPolyData(Torus(80, 32));
+  vtkNew<vtkDoubleArray> exactField;
+  exactField->DeepCopy(floatField);
+  exact->GetPointData()->AddArray(exactField);
+  auto doubles = ToPolyData(Torus(80, 32));
+  AddPointField(doubles, "FieldDirection", field, 3, false);
+  auto f = run(floats), dExact = run(exact), d = run(doubles);
+  ASSERT_GT(f->GetNumberOfCells(), 0);
+  for (const char* name : { "RAPCornerCoordinates", "RAPSlice", "RAPSingular", "RegionId" })
+  {
+    vtkDataArray* a = f->GetCellData()->GetArray(name);
+    vtkDataArray* b = dExact->GetCellData()->GetArray(name);
+    for (vtkIdType c = 0; c < a->GetNumberOfTuples(); ++c)
+    {
+      for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+      {
+        ASSERT_EQ(a->GetComponent(c, k), b->GetComponent(c, k)) << name << " " << c;
+      }
+    }
+  }
+  // Double values that float cannot hold: the same tiles up to rounding.
+  vtkDataArray* a = f->GetCellData()->GetArray("RAPCornerCoordinates");
+  vtkDataArray* b = d->GetCellData()->GetArray("RAPCornerCoordinates");
+  vtkDataArray* sa = f->GetPointData()->GetArray("RAPSign");
+  vtkDataArray* sb = d->GetPointData()->GetArray("RAPSign");
+  int close = 0;
+  for (vtkIdType c = 0; c < a->GetNumberOfTuples(); ++c)
+  {
+    double diff = 0.0;
+    for (int k = 0; k < 6; ++k)
+    {
+      diff = std::max(diff, std::abs(a->GetComponent(c, k) - b->GetComponent(c, k)));
+    }
+    close += diff < 1e-3 ? 1 : 0;
+  }
+  EXPECT_GE(close, 0.99 * a->GetNumberOfTuples());
+  for (vtkIdType p = 0; p < sa->GetNumberOfTuples(); ++p)
+  {
+    ASSERT_EQ(sa->GetComponent(p, 0), sb->GetComponent(p, 0));
+  }
+}
+
+TEST(RAPOrient, FlowerPetalDirection)
+{
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->OutputTrianglesOn();
+  flower->Update();
+  auto input = vtkSmartPointer<vtkPolyData>::New();
+  input->ShallowCopy(flower->GetOutput());
+  input->GetCellData()->RemoveArray("RAPCornerCoordinates");
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "PetalDirection");
+  auto out = RunOrient(orient, input);
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  const Measured m = Measure(out, orient->GetUsedRAPSize());
+  EXPECT_LE(Quantile(m.Angles, 0.5), 5.0);
+  EXPECT_NEAR(Quantile(m.Sizes, 0.5), 1.0, 0.15);
+  EXPECT_EQ(m.WrongSlices, 0);
+}
+
+// Bad input: one clear error each, an empty output, no crash.
+class RAPOrientBadInput : public ::testing::Test
+{
+protected:
+  void Expect(vtkPolyData* input, const std::string& message,
+    const std::function<void(vtkRAPOrient*)>& setup = nullptr)
+  {
+    vtkNew<vtkRAPOrient> orient;
+    Errors errors(orient);
+    if (setup)
+    {
+      setup(orient);
+    }
+    orient->SetInputData(input);
+    orient->Update();
+    EXPECT_TRUE(errors.Has(message)) << "wanted '" << message << "', got "
+                                     << (errors.Messages.empty() ? "none" : errors.Messages[0]);
+    EXPECT_EQ(orient->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  vtkSmartPointer<vtkPolyData> Sphere()
+  {
+    auto s = ToPolyData(Icosphere(2));
+    AddPointField(s, "FieldDirection", kLatitudes);
+    return s;
+  }
+};
+
+TEST_F(RAPOrientBadInput, MissingArray)
+{
+  auto s = ToPolyData(Icosphere(2));
+  Expect(s, "no point field array 'FieldTensor' (nor 'FieldDirection')");
+  auto named = Sphere();
+  Expect(named, "no point field array 'Velocity'", [](vtkRAPOrient* o) {
+    o->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  });
+}
+
+TEST_F(RAPOrientBadInput, WrongComponents)
+{
+  auto s = ToPolyData(Icosphere(2));
+  vtkNew<vtkDoubleArray> two;
+  two->SetName("FieldDirection");
+  two->SetNumberOfComponents(2);
+  two->SetNumberOfTuples(s->GetNumberOfPoints());
+  two->Fill(1.0);
+  s->GetPointData()->AddArray(two);
+  Expect(s, "has 2 components; the field needs 3 (vectors), 6 or 9");
+}
+
+TEST_F(RAPOrientBadInput, NaNField)
+{
+  auto s = Sphere();
+  s->GetPointData()->GetArray("FieldDirection")->SetComponent(5, 1, NAN);
+  Expect(s, "NaN or infinite value at tuple 5");
+}
+
+TEST_F(RAPOrientBadInput, ZeroField)
+{
+  auto s = ToPolyData(Icosphere(2));
+  AddPointField(s, "FieldDirection", [](const Vec3&) { return Vec3::Zero(); });
+  Expect(s, "is zero (or normal to the surface, or isotropic) at every point");
+  // Zero on one of two separate spheres: that part has no direction at all.
+  MeshData two = Icosphere(2);
+  const MeshData other = Icosphere(2);
+  const int offset = static_cast<int>(two.Points.size());
+  for (const Vec3& p : other.Points)
+  {
+    two.Points.push_back(p + Vec3(3.0, 0.0, 0.0));
+  }
+  for (const Triangle& t : other.Triangles)
+  {
+    two.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+  auto pair = ToPolyData(two);
+  AddPointField(pair, "FieldDirection",
+    [](const Vec3& p) { return p.x() > 1.5 ? Vec3(Vec3::Zero()) : kLatitudes(p); });
+  Expect(pair, "is zero at every point of a connected part of the surface");
+}
+
+TEST(RAPOrient, ZeroFieldPointsTakeTheirNeighboursDirection)
+{
+  auto s = ToPolyData(Icosphere(3));
+  vtkDataArray* field = AddPointField(s, "FieldDirection", kLatitudes);
+  for (vtkIdType p : { 10, 20, 30 })
+  {
+    field->SetTuple3(p, 0.0, 0.0, 0.0);
+  }
+  vtkNew<vtkRAPOrient> orient;
+  auto out = RunOrient(orient, s);
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_EQ(orient->GetNumberOfFilledPoints(), 3);
+  vtkDataArray* dir = out->GetPointData()->GetArray("RAPDirection");
+  for (vtkIdType p : { 10, 20, 30 })
+  {
+    Vec3 d;
+    dir->GetTuple(p, d.data());
+    const Vec3 want = kLatitudes(PointOf(out, p)).normalized();
+    EXPECT_GT(std::abs(d.dot(want)), 0.95) << p;
+  }
+}
+
+TEST_F(RAPOrientBadInput, NonManifoldEdge)
+{
+  auto s = ToPolyData(PlaneGrid(2));
+  vtkPoints* points = s->GetPoints();
+  const vtkIdType extra = points->InsertNextPoint(0.5, 0.5, 1.0);
+  const vtkIdType fin[3] = { 1, 4, extra }; // a third triangle on interior edge (1, 4)
+  s->GetPolys()->InsertNextCell(3, fin);
+  AddPointField(s, "FieldDirection", [](const Vec3&) { return Vec3(1, 0, 0); });
+  Expect(s, "non-manifold edge between points 1 and 4");
+}
+
+TEST_F(RAPOrientBadInput, BadParameters)
+{
+  Expect(Sphere(), "symmetry must be 1, 2 or 4, not 3", [](vtkRAPOrient* o) { o->SetSymmetry(3); });
+  Expect(Sphere(), "boundary turn 90 degrees is not a multiple of 180",
+    [](vtkRAPOrient* o) { o->SetBoundaryTurn(90.0); });
+  auto tensors = ToPolyData(Icosphere(2));
+  AddPointField(tensors, "FieldTensor", kLatitudes, 9);
+  Expect(tensors, "holds tensors, whose lines have no sign", [](vtkRAPOrient* o) { o->SetSymmetry(1); });
+  Expect(Sphere(), "quad-cell tiling was asked for, but the surface has no quads",
+    [](vtkRAPOrient* o) { o->SetTilingModeToQuadCells(); });
+}
+
+TEST_F(RAPOrientBadInput, CurveFarFromTheSurface)
+{
+  vtkNew<vtkPolyData> curve;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0.0, 0.0, 1.0);
+  points->InsertNextPoint(0.0, 0.0, 3.0);
+  vtkNew<vtkCellArray> line;
+  const vtkIdType ids[2] = { 0, 1 };
+  line->InsertNextCell(2, ids);
+  curve->SetPoints(points);
+  curve->SetLines(line);
+  Expect(Sphere(), "from the surface; the curve tolerance is",
+    [&](vtkRAPOrient* o) { o->SetCurvesData(curve); });
+}
+
+TEST_F(RAPOrientBadInput, EmptyMesh)
+{
+  vtkNew<vtkPolyData> empty;
+  Expect(empty, "the mesh is empty");
+}

@@ -1,0 +1,70 @@
+#include "rapTestPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+namespace rap
+{
+namespace test
+{
+
+vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const Vec3& p : mesh.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> cells;
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    cells->InsertNextCell(3, ids);
+  }
+  poly->SetPoints(points);
+  poly->SetPolys(cells);
+  return poly;
+}
+
+vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,
+  const std::function<Vec3(const Vec3&)>& field, int components, bool useFloat)
+{
+  vtkSmartPointer<vtkDataArray> array;
+  if (useFloat)
+  {
+    array = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  else
+  {
+    array = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(poly->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+  {
+    Vec3 p;
+    poly->GetPoint(i, p.data());
+    const Vec3 d = field(p);
+    if (components == 3)
+    {
+      array->SetTuple(i, d.data());
+    }
+    else
+    {
+      const Eigen::Matrix3d t = d * d.transpose();
+      array->SetTuple(i, t.data());
+    }
+  }
+  poly->GetPointData()->AddArray(array);
+  return array;
+}
+
+} // namespace test
+} // namespace rap
