@@ -43,6 +43,10 @@ target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
 
+# Benchmarks: built with the tests, run by hand (never by CTest).
+add_executable(bench-orient Benchmarks/BenchOrient.cxx)
+target_link_libraries(bench-orient PRIVATE rapTestSupport)
+
 if (RAP_WRAP_PYTHON)
   add_test(NAME TestPythonPackage
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_vtkrap.py")
