@@ -74,9 +74,8 @@ double StripeParameterization::Increment(const SurfaceMesh& mesh, int i, int qi,
     std::arg(std::polar(1.0, omega) * this->Phase(i, qi) * std::conj(this->Phase(j, qj)));
 }
 
-int StripeParameterization::Turn(const SurfaceMesh& mesh, int f, int from, int to) const
+int StripeParameterization::Turn(int f, int from, int to) const
 {
-  (void)mesh;
   return to == (from + 1) % 3 ? this->Turns[3 * f + from] : (4 - this->Turns[3 * f + to]) & 3;
 }
 
@@ -343,7 +342,7 @@ void StripeParameterization::Lift(const SurfaceMesh& mesh)
         for (int b : { (a + 1) % 3, (a + 2) % 3 })
         {
           const int j = t[b];
-          if (done[j] || this->Turn(mesh, f, a, b) != 0)
+          if (done[j] || this->Turn(f, a, b) != 0)
           {
             continue;
           }
@@ -365,8 +364,8 @@ bool StripeParameterization::FaceCoordinates(
   const int r1 = (r + 1) % 3, r2 = (r + 2) % 3;
   int qc[3];
   qc[r] = q & 3;
-  qc[r1] = (q + this->Turn(mesh, f, r, r1)) & 3;
-  qc[r2] = (q + this->Turn(mesh, f, r, r2)) & 3;
+  qc[r1] = (q + this->Turn(f, r, r1)) & 3;
+  qc[r2] = (q + this->Turn(f, r, r2)) & 3;
   bool winds = false;
   double alpha[2][3];
   for (int sheet = 0; sheet < 2; ++sheet)

@@ -86,7 +86,8 @@ public:
 
 private:
   double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
-  int Turn(const SurfaceMesh& mesh, int f, int from, int to) const;
+  /** Quarter turns from corner `from` to corner `to` of face f. */
+  int Turn(int f, int from, int to) const;
   void Lift(const SurfaceMesh& mesh);
 
   double Frequency = 1.0;
