@@ -11,7 +11,9 @@ find_package(GTest REQUIRED)
 add_library(rapTestSupport STATIC
   Support/rapTestMeshes.cxx
   Support/rapTestImages.cxx
-  Support/rapRenderFixture.cxx)
+  Support/rapRenderFixture.cxx
+  Support/rapTestPolyData.cxx
+  Support/rapTilingChecks.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
   RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore)
@@ -30,12 +32,20 @@ endfunction ()
 
 rap_add_test(TestSurfaceMesh)
 rap_add_test(TestPatterns)
+rap_add_test(TestOrientation)
+rap_add_test(TestRAPOrient LIBRARIES VTK::FiltersCore)
 rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
 rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
+rap_add_test(TestOrientRendering RENDERING)
+target_compile_definitions(TestOrientRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
+
+# Benchmarks: built with the tests, run by hand (never by CTest).
+add_executable(bench-orient Benchmarks/BenchOrient.cxx)
+target_link_libraries(bench-orient PRIVATE rapTestSupport)
 
 if (RAP_WRAP_PYTHON)
   add_test(NAME TestPythonPackage
