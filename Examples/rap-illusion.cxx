@@ -64,7 +64,8 @@ Field and patterns:
                             curves:FILE    your own polylines (.vtp/.vtk)
                           default: vectors:PetalDirection for the built-in
                           model, crest for a mesh file
-  --symmetry 1|2|4        vector, line (default) or cross field
+  --symmetry 1|2|4        vector, line or cross field (default: 1 for
+                          vectors:NAME, which keeps the vectors' sign; 2 else)
   --pattern NAME          circle, quad (default), nested or diamond
   --rap-size PX           RAP length on screen in pixels (default 48)
 
@@ -307,7 +308,7 @@ struct Options
   int Size[2] = { 1920, 1080 };
   double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
   std::string Field;
-  int Symmetry = 2;
+  int Symmetry = 0; // 0: chosen by the field source
   std::string Pattern = "quad";
   double RAPSize = 48.0;
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, Quiet = false;
@@ -563,6 +564,10 @@ int main(int argc, char* argv[])
   else
   {
     illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
+  }
+  if (options.Symmetry == 0)
+  {
+    options.Symmetry = field.rfind("vectors:", 0) == 0 ? 1 : 2;
   }
   illusion->SetSymmetry(options.Symmetry);
   vtkNew<vtkRAPPatternSource> patternNames;

@@ -1,9 +1,12 @@
 #include "vtkRAPIllusion.h"
 
 #include "vtkRAPMapper.h"
+#include "vtkRAPOrient.h"
 #include "vtkRAPPatternSource.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -20,6 +23,7 @@
 
 #include "rapOffscreenWindow.h"
 
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkRAPIllusion);
@@ -70,9 +74,6 @@ std::string vtkRAPIllusion::GetUnavailableStages() const
   };
   switch (this->FieldSource)
   {
-    case FIELD_TENSORS:
-      add("the tensor field source needs vtkTensorFieldPropagate, which vtkRAP does not have yet");
-      break;
     case FIELD_CREST:
       add("the crest field source needs vtkCrestLines, which vtkRAP does not have yet");
       break;
@@ -170,10 +171,37 @@ int vtkRAPIllusion::RequestData(
     return 0;
   }
 
-  // Stage 1: the field.
+  // The scene first: the RAP size in pixels fixes the tiles' size on the
+  // surface through the camera.
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.5, 0.5, 0.5);
+  std::string windowError;
+  vtkSmartPointer<vtkRenderWindow> window = rap::NewOffscreenRenderWindow(windowError);
+  if (!window)
+  {
+    this->Fail("cannot render: " + windowError);
+    return 0;
+  }
+  window->SetMultiSamples(8);
+  window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 1.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  double bounds[6];
+  input->GetBounds(bounds);
+  renderer->ResetCamera(bounds);
+  camera->Azimuth(this->Azimuth);
+  camera->Elevation(this->Elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(this->Zoom);
+  const double pixelsPerUnit = this->ImageSize[1] /
+    (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
+
+  // Stage 1: the field, oriented and tiled.
   this->SetProgressText("field");
   this->UpdateProgress(0.0);
-  this->ProcessedMesh->ShallowCopy(input);
   const char* fieldName = this->FieldArrayName;
   vtkDataArray* field = fieldName ? input->GetPointData()->GetArray(fieldName) : nullptr;
   if (!field)
@@ -188,52 +216,49 @@ int vtkRAPIllusion::RequestData(
       "' (point arrays: " + (available.empty() ? "none" : available) + ")");
     return 0;
   }
-  if (field->GetNumberOfComponents() != 3)
+  const int components = field->GetNumberOfComponents();
+  if (this->FieldSource == FIELD_VECTORS && components != 3)
   {
-    this->Fail(std::string("point array '") + fieldName + "' has " +
-      std::to_string(field->GetNumberOfComponents()) + " components; vectors need 3");
+    this->Fail(std::string("point array '") + fieldName + "' has " + std::to_string(components) +
+      " components; vectors need 3");
     return 0;
   }
-  this->UpdateProgress(0.3);
+  if (this->FieldSource == FIELD_TENSORS && components != 6 && components != 9)
+  {
+    this->Fail(std::string("point array '") + fieldName + "' has " + std::to_string(components) +
+      " components; symmetric tensors need 6 or 9");
+    return 0;
+  }
+
+  this->SetProgressText("orient");
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetInputData(input);
+  orient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName);
+  orient->SetSymmetry(this->Symmetry);
+  orient->SetRAPSize(this->RAPSize / pixelsPerUnit);
+  const std::string orientError = this->RunStage(orient, 0.05, 0.8);
+  if (!orientError.empty())
+  {
+    this->Fail("orienting the field failed: " + orientError);
+    return 0;
+  }
+  this->ProcessedMesh->ShallowCopy(orient->GetOutput());
 
   // Stage 2: RAP placement and rendering.
   this->SetProgressText("render");
+  this->UpdateProgress(0.8);
   vtkNew<vtkRAPMapper> mapper;
   mapper->SetInputData(this->ProcessedMesh);
-  mapper->SetDirectionArrayName(fieldName);
   mapper->GetDefaultPatternSource()->SetPatternType(this->PatternType);
   mapper->SetShadingMode(this->ShadingMode);
   mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
-
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetSpecular(0.0);
-  vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
-  renderer->SetBackground(0.5, 0.5, 0.5);
-  std::string windowError;
-  vtkSmartPointer<vtkRenderWindow> window = rap::NewOffscreenRenderWindow(windowError);
-  if (!window)
-  {
-    this->Fail("cannot render: " + windowError);
-    return 0;
-  }
-  window->SetMultiSamples(8);
-  window->SetSize(this->ImageSize[0], this->ImageSize[1]);
-  window->AddRenderer(renderer);
-
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 0.0, 1.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  renderer->ResetCamera();
-  camera->Azimuth(this->Azimuth);
-  camera->Elevation(this->Elevation);
-  camera->OrthogonalizeViewUp();
-  camera->Zoom(this->Zoom);
   renderer->ResetCameraClippingRange();
   window->Render();
-  this->UpdateProgress(0.9);
+  this->UpdateProgress(0.95);
 
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
@@ -244,6 +269,48 @@ int vtkRAPIllusion::RequestData(
   output->GetPointData()->GetScalars()->SetName("Illusion");
   this->UpdateProgress(1.0);
   return 1;
+}
+
+std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to)
+{
+  struct Watch
+  {
+    vtkRAPIllusion* Self;
+    double From, To;
+    std::string Error;
+  } watch{ this, from, to, {} };
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&watch);
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto* w = static_cast<Watch*>(client);
+    const double p = static_cast<vtkAlgorithm*>(caller)->GetProgress();
+    w->Self->UpdateProgress(w->From + p * (w->To - w->From));
+  });
+  vtkNew<vtkCallbackCommand> error;
+  error->SetClientData(&watch);
+  error->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* w = static_cast<Watch*>(client);
+    if (w->Error.empty() && call)
+    {
+      // VTK's text is "ERROR: In file, line N\nclass (ptr): message\n\n".
+      std::string text = static_cast<const char*>(call);
+      const size_t colon = text.find("): ");
+      text = colon == std::string::npos ? text : text.substr(colon + 3);
+      w->Error = text.substr(0, text.find('\n'));
+    }
+  });
+  const unsigned long p = stage->AddObserver(vtkCommand::ProgressEvent, progress);
+  const unsigned long e = stage->AddObserver(vtkCommand::ErrorEvent, error);
+  stage->Update();
+  stage->RemoveObserver(p);
+  stage->RemoveObserver(e);
+  if (watch.Error.empty() && stage->GetOutputDataObject(0) &&
+    vtkPolyData::SafeDownCast(stage->GetOutputDataObject(0)) &&
+    vtkPolyData::SafeDownCast(stage->GetOutputDataObject(0))->GetNumberOfPoints() == 0)
+  {
+    watch.Error = "the stage produced an empty output";
+  }
+  return watch.Error;
 }
 
 void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)

@@ -8,11 +8,13 @@
  * offscreen. GetProcessedMesh() returns the surface with every array the chain
  * computed (for export).
  *
- * Stages, in order: the field (FieldSource: a point vector array of the input,
- * or one of the later sources), RAP placement (vtkRAPMapper, pattern from
- * PatternType), rendering with the camera looking along -Z with +Y up at the
- * reset camera, then moved by Azimuth, Elevation and Zoom; mid-grey
- * background, on which the illusion is strongest.
+ * Stages, in order: the field (FieldSource: a point vector or tensor array of
+ * the input, or one of the later sources), orientation and tiling
+ * (vtkRAPOrient: one direction per region, field-aligned RAP tiles whose
+ * on-screen length is RAPSize pixels at the focal point), RAP placement
+ * (vtkRAPMapper, pattern from PatternType), rendering with the camera looking
+ * along -Z with +Y up at the reset camera, then moved by Azimuth, Elevation and
+ * Zoom; mid-grey background, on which the illusion is strongest.
  *
  * Stages that vtkRAP does not have yet are reported with a clear error when
  * they are asked for (GetUnavailableStages(); RequestData then fails); those
@@ -138,6 +140,11 @@ protected:
 
   /** Record a one-line error and raise it with vtkErrorMacro. */
   void Fail(const std::string& message);
+  /**
+   * Update one inner filter, forwarding its progress into [from, to] of ours;
+   * returns its first error as one line ("" on success).
+   */
+  std::string RunStage(vtkAlgorithm* stage, double from, double to);
 
   int FieldSource;
   char* FieldArrayName;
