@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace rap
 {
@@ -206,6 +208,115 @@ MeshData Ellipsoid(int level, double a, double b, double c)
     p = Vec3(a * p.x(), b * p.y(), c * p.z());
   }
   return m;
+}
+
+MeshData EllipticCylinder(int nu, int nv, double a, double b, double h)
+{
+  MeshData m = Cylinder(nu, nv, 1.0, h);
+  for (Vec3& p : m.Points)
+  {
+    p = Vec3(a * p.x(), b * p.y(), p.z());
+  }
+  return m;
+}
+
+MeshData Cube(int n)
+{
+  MeshData m;
+  // Lattice points (i, j, k) in [0, n]^3 on the surface, shared between faces.
+  std::map<std::array<int, 3>, int> ids;
+  auto id = [&](std::array<int, 3> ijk) {
+    auto it = ids.find(ijk);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    m.Points.emplace_back(2.0 * ijk[0] / n - 1.0, 2.0 * ijk[1] / n - 1.0, 2.0 * ijk[2] / n - 1.0);
+    const int newId = static_cast<int>(m.Points.size()) - 1;
+    ids[ijk] = newId;
+    return newId;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    // (b, c) follow axis cyclically, so b x c = +axis: counter-clockwise in
+    // (b, c) faces outwards on the + side and is reversed on the - side.
+    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+    for (int side : { 0, n })
+    {
+      auto at = [&](int i, int j) {
+        std::array<int, 3> ijk;
+        ijk[axis] = side;
+        ijk[b] = i;
+        ijk[c] = j;
+        return id(ijk);
+      };
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          const int q[4] = { at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) };
+          Triangle t1, t2;
+          if ((i + j) % 2 == 0)
+          {
+            t1 = { q[0], q[1], q[2] };
+            t2 = { q[0], q[2], q[3] };
+          }
+          else
+          {
+            t1 = { q[0], q[1], q[3] };
+            t2 = { q[1], q[2], q[3] };
+          }
+          if (side == 0)
+          {
+            std::swap(t1[1], t1[2]);
+            std::swap(t2[1], t2[2]);
+          }
+          m.Triangles.push_back(t1);
+          m.Triangles.push_back(t2);
+        }
+      }
+    }
+  }
+  return m;
+}
+
+MeshData RoundedBox(int n, double exponent)
+{
+  MeshData m = Cube(n);
+  for (Vec3& p : m.Points)
+  {
+    // Scale (x, y) radially so that the square of max-norm r lands on the
+    // superellipse of "radius" r: the sides map onto the rounded wall, the
+    // caps onto flat superelliptic disks.
+    const double inf = std::max(std::abs(p.x()), std::abs(p.y()));
+    if (inf > 0.0)
+    {
+      const double pn =
+        std::pow(std::pow(std::abs(p.x()), exponent) + std::pow(std::abs(p.y()), exponent),
+          1.0 / exponent);
+      p.x() *= inf / pn;
+      p.y() *= inf / pn;
+    }
+  }
+  return m;
+}
+
+void AddNoise(MeshData& mesh, double sigma, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, sigma);
+  for (Vec3& p : mesh.Points)
+  {
+    p += Vec3(gauss(rng), gauss(rng), gauss(rng));
+  }
+}
+
+void FlipOrientation(MeshData& mesh)
+{
+  for (Triangle& t : mesh.Triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
 }
 
 void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation)

@@ -34,8 +34,24 @@ MeshData Cylinder(int nu, int nv, double R = 1.0, double h = 2.0);
 /** Ellipsoid with semi-axes a, b, c (a deformed icosphere). */
 MeshData Ellipsoid(int level, double a, double b, double c);
 
+/** Elliptic cylinder x = a cos u, y = b sin u along Z (open), nu around x nv along. */
+MeshData EllipticCylinder(int nu, int nv, double a, double b, double h = 2.0);
+/** Surface of the cube [-1, 1]^3 with n x n squares per face, each split in two: sharp edges. */
+MeshData Cube(int n);
+/**
+ * Cube(n) with its four edges parallel to Z rounded: every horizontal section
+ * is the superellipse |x|^p + |y|^p = 1 (p = exponent > 2), so the rounded
+ * edges have their largest curvature on the diagonal planes |x| = |y|; the
+ * eight edges around the flat caps z = +-1 stay sharp (90 degrees).
+ */
+MeshData RoundedBox(int n, double exponent = 6.0);
+
 /** Rotate-then-translate all points (for invariance tests). */
 void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation);
+/** Move every point by Gaussian noise of standard deviation sigma per coordinate. */
+void AddNoise(MeshData& mesh, double sigma, unsigned seed = 1);
+/** Reverse every triangle (outward normals become inward). */
+void FlipOrientation(MeshData& mesh);
 
 } // namespace test
 } // namespace rap
