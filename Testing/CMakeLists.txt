@@ -36,6 +36,7 @@ rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
+rap_add_test(TestPrincipalCurvatures)
 
 if (RAP_WRAP_PYTHON)
   add_test(NAME TestPythonPackage
@@ -60,3 +61,4 @@ add_test(NAME TestInstalledPackage
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Consumer"
     "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
+

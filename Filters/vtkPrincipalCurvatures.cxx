@@ -1,0 +1,154 @@
+#include "vtkPrincipalCurvatures.h"
+
+#include "rapPolyData.h"
+#include "rapPrincipalCurvatures.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+vtkStandardNewMacro(vtkPrincipalCurvatures);
+
+namespace
+{
+void SMPFor(int count, const std::function<void(int, int)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+    [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
+}
+
+vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+}
+
+vtkPrincipalCurvatures::vtkPrincipalCurvatures()
+  : SmoothingIterations(0)
+  , ComputeDerivatives(true)
+  , MaxCurvatureArrayName(nullptr)
+  , MinCurvatureArrayName(nullptr)
+  , MaxDirectionArrayName(nullptr)
+  , MinDirectionArrayName(nullptr)
+  , TensorArrayName(nullptr)
+  , MaxDerivativeArrayName(nullptr)
+  , MinDerivativeArrayName(nullptr)
+  , Curvatures(new rap::PrincipalCurvatures)
+{
+  this->SetMaxCurvatureArrayName("MaxCurvature");
+  this->SetMinCurvatureArrayName("MinCurvature");
+  this->SetMaxDirectionArrayName("MaxCurvatureDirection");
+  this->SetMinDirectionArrayName("MinCurvatureDirection");
+  this->SetTensorArrayName("CurvatureTensor");
+  this->SetMaxDerivativeArrayName("MaxCurvatureDerivative");
+  this->SetMinDerivativeArrayName("MinCurvatureDerivative");
+}
+
+vtkPrincipalCurvatures::~vtkPrincipalCurvatures()
+{
+  this->SetMaxCurvatureArrayName(nullptr);
+  this->SetMinCurvatureArrayName(nullptr);
+  this->SetMaxDirectionArrayName(nullptr);
+  this->SetMinDirectionArrayName(nullptr);
+  this->SetTensorArrayName(nullptr);
+  this->SetMaxDerivativeArrayName(nullptr);
+  this->SetMinDerivativeArrayName(nullptr);
+}
+
+int vtkPrincipalCurvatures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1; // nothing in, nothing out
+  }
+  const char* names[] = { this->MaxCurvatureArrayName, this->MinCurvatureArrayName,
+    this->MaxDirectionArrayName, this->MinDirectionArrayName, this->TensorArrayName,
+    this->MaxDerivativeArrayName, this->MinDerivativeArrayName };
+  for (const char* name : names)
+  {
+    if (!name || !*name)
+    {
+      vtkErrorMacro("every output array needs a name");
+      return 0;
+    }
+  }
+
+  rap::PolyDataMesh converted;
+  std::string error;
+  if (!converted.Build(input, error))
+  {
+    vtkErrorMacro("cannot compute curvatures: " << error);
+    return 0;
+  }
+  if (!converted.Warnings().empty())
+  {
+    vtkWarningMacro(<< converted.Warnings());
+  }
+  this->UpdateProgress(0.3);
+
+  rap::PrincipalCurvatures& core = *this->Curvatures;
+  core.SetSmoothingIterations(this->SmoothingIterations);
+  core.SetComputeDerivatives(this->ComputeDerivatives);
+  core.Compute(converted.Mesh, SMPFor, [this](double f) { this->UpdateProgress(0.3 + 0.6 * f); });
+
+  const rap::CurvatureField& field = core.Field();
+  const vtkIdType n = input->GetNumberOfPoints();
+  auto kmax = NewArray(this->MaxCurvatureArrayName, 1, n);
+  auto kmin = NewArray(this->MinCurvatureArrayName, 1, n);
+  auto tmax = NewArray(this->MaxDirectionArrayName, 3, n);
+  auto tmin = NewArray(this->MinDirectionArrayName, 3, n);
+  auto tensor = NewArray(this->TensorArrayName, 9, n);
+  auto emax = NewArray(this->MaxDerivativeArrayName, 1, n);
+  auto emin = NewArray(this->MinDerivativeArrayName, 1, n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      const int v = static_cast<int>(p);
+      kmax->SetValue(p, field.MaxCurvature[v]);
+      kmin->SetValue(p, field.MinCurvature[v]);
+      tmax->SetTypedTuple(p, field.MaxDirection[v].data());
+      tmin->SetTypedTuple(p, field.MinDirection[v].data());
+      // Symmetric, so Eigen's column-major storage is also row-major.
+      const Eigen::Matrix3d t = core.Tensor(v);
+      tensor->SetTypedTuple(p, t.data());
+      emax->SetValue(p, field.MaxDerivative[v]);
+      emin->SetValue(p, field.MinDerivative[v]);
+    }
+  });
+
+  output->ShallowCopy(input);
+  vtkPointData* pd = output->GetPointData();
+  for (vtkDoubleArray* array : { kmax.Get(), kmin.Get(), tmax.Get(), tmin.Get(), tensor.Get(),
+         emax.Get(), emin.Get() })
+  {
+    pd->AddArray(array);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPrincipalCurvatures::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto name = [](const char* s) { return s ? s : "(none)"; };
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "ComputeDerivatives: " << (this->ComputeDerivatives ? "On" : "Off") << "\n";
+  os << indent << "MaxCurvatureArrayName: " << name(this->MaxCurvatureArrayName) << "\n";
+  os << indent << "MinCurvatureArrayName: " << name(this->MinCurvatureArrayName) << "\n";
+  os << indent << "MaxDirectionArrayName: " << name(this->MaxDirectionArrayName) << "\n";
+  os << indent << "MinDirectionArrayName: " << name(this->MinDirectionArrayName) << "\n";
+  os << indent << "TensorArrayName: " << name(this->TensorArrayName) << "\n";
+  os << indent << "MaxDerivativeArrayName: " << name(this->MaxDerivativeArrayName) << "\n";
+  os << indent << "MinDerivativeArrayName: " << name(this->MinDerivativeArrayName) << "\n";
+}
