@@ -37,6 +37,7 @@ target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
 rap_add_test(TestPrincipalCurvatures)
+rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
 if (RAP_WRAP_PYTHON)
   add_test(NAME TestPythonPackage

@@ -1,0 +1,281 @@
+#include "vtkCrestLines.h"
+
+#include "rapCrestLines.h"
+#include "rapPolyData.h"
+#include "rapPrincipalCurvatures.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkCrestLines);
+
+namespace
+{
+void SMPFor(int count, const std::function<void(int, int)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+    [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
+}
+
+// Reads one input curvature array; false when it is missing or has the wrong shape.
+bool ReadArray(vtkDataArray* array, vtkIdType tuples, int components, double* out, int stride)
+{
+  if (!array || array->GetNumberOfTuples() != tuples ||
+    array->GetNumberOfComponents() != components)
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < tuples; ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      out[i * stride + c] = array->GetComponent(i, c);
+    }
+  }
+  return true;
+}
+}
+
+vtkCrestLines::vtkCrestLines()
+  : ExtractRidges(true)
+  , ExtractValleys(true)
+  , ExtractFeatureEdges(false)
+  , FeatureAngle(30.0)
+  , MinimumStrength(1.0)
+  , MinimumLength(0.0)
+  , SmoothingIterations(2)
+  , TypeArrayName(nullptr)
+  , StrengthArrayName(nullptr)
+  , LengthArrayName(nullptr)
+  , CurveIdArrayName(nullptr)
+  , TangentArrayName(nullptr)
+  , SurfaceEdgeArrayName(nullptr)
+  , SurfaceEdgeWeightArrayName(nullptr)
+  , ComputedCurvatures(false)
+  , Curvatures(new rap::PrincipalCurvatures)
+  , Crests(new rap::CrestLines)
+{
+  this->SetTypeArrayName("CrestType");
+  this->SetStrengthArrayName("CrestStrength");
+  this->SetLengthArrayName("CrestLength");
+  this->SetCurveIdArrayName("CurveId");
+  this->SetTangentArrayName("CrestTangent");
+  this->SetSurfaceEdgeArrayName("SurfaceEdge");
+  this->SetSurfaceEdgeWeightArrayName("SurfaceEdgeWeight");
+  const char* inputs[] = { "MaxCurvature", "MinCurvature", "MaxCurvatureDirection",
+    "MinCurvatureDirection", "MaxCurvatureDerivative", "MinCurvatureDerivative" };
+  for (int i = 0; i < 6; ++i)
+  {
+    this->SetInputArrayToProcess(i, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, inputs[i]);
+  }
+}
+
+vtkCrestLines::~vtkCrestLines()
+{
+  this->SetTypeArrayName(nullptr);
+  this->SetStrengthArrayName(nullptr);
+  this->SetLengthArrayName(nullptr);
+  this->SetCurveIdArrayName(nullptr);
+  this->SetTangentArrayName(nullptr);
+  this->SetSurfaceEdgeArrayName(nullptr);
+  this->SetSurfaceEdgeWeightArrayName(nullptr);
+}
+
+void vtkCrestLines::SetModeToFeatureEdges()
+{
+  this->SetExtractRidges(false);
+  this->SetExtractValleys(false);
+  this->SetExtractFeatureEdges(true);
+}
+
+int vtkCrestLines::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->ComputedCurvatures = false;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1; // nothing in, nothing out
+  }
+  const char* names[] = { this->TypeArrayName, this->StrengthArrayName, this->LengthArrayName,
+    this->CurveIdArrayName, this->TangentArrayName, this->SurfaceEdgeArrayName,
+    this->SurfaceEdgeWeightArrayName };
+  for (const char* name : names)
+  {
+    if (!name || !*name)
+    {
+      vtkErrorMacro("every output array needs a name");
+      return 0;
+    }
+  }
+
+  rap::PolyDataMesh converted;
+  std::string error;
+  if (!converted.Build(input, error))
+  {
+    vtkErrorMacro("cannot extract crest lines: " << error);
+    return 0;
+  }
+  if (!converted.Warnings().empty())
+  {
+    vtkWarningMacro(<< converted.Warnings());
+  }
+  this->UpdateProgress(0.2);
+
+  // Curvatures: the input's arrays when all six are there, else our own.
+  const bool crests = this->ExtractRidges || this->ExtractValleys;
+  const rap::CurvatureField* field = nullptr;
+  rap::CurvatureField given;
+  if (crests)
+  {
+    const vtkIdType n = input->GetNumberOfPoints();
+    given.Resize(static_cast<int>(n));
+    bool present = ReadArray(this->GetInputArrayToProcess(0, inputVector), n, 1,
+                     given.MaxCurvature.data(), 1) &&
+      ReadArray(this->GetInputArrayToProcess(1, inputVector), n, 1, given.MinCurvature.data(), 1) &&
+      ReadArray(
+        this->GetInputArrayToProcess(2, inputVector), n, 3, given.MaxDirection[0].data(), 3) &&
+      ReadArray(
+        this->GetInputArrayToProcess(3, inputVector), n, 3, given.MinDirection[0].data(), 3) &&
+      ReadArray(
+        this->GetInputArrayToProcess(4, inputVector), n, 1, given.MaxDerivative.data(), 1) &&
+      ReadArray(this->GetInputArrayToProcess(5, inputVector), n, 1, given.MinDerivative.data(), 1);
+    if (present)
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (!std::isfinite(given.MaxCurvature[i]) || !std::isfinite(given.MinCurvature[i]) ||
+          !given.MaxDirection[i].allFinite() || !given.MinDirection[i].allFinite() ||
+          !std::isfinite(given.MaxDerivative[i]) || !std::isfinite(given.MinDerivative[i]))
+        {
+          vtkErrorMacro("the input curvature arrays have a NaN or infinite value at point " << i);
+          return 0;
+        }
+      }
+      field = &given;
+    }
+    else
+    {
+      this->Curvatures->SetSmoothingIterations(this->SmoothingIterations);
+      this->Curvatures->SetComputeDerivatives(true);
+      this->Curvatures->Compute(
+        converted.Mesh, SMPFor, [this](double f) { this->UpdateProgress(0.2 + 0.6 * f); });
+      field = &this->Curvatures->Field();
+      this->ComputedCurvatures = true;
+    }
+  }
+  this->UpdateProgress(0.8);
+
+  rap::CrestLines::Options options;
+  options.Ridges = this->ExtractRidges;
+  options.Valleys = this->ExtractValleys;
+  options.FeatureEdges = this->ExtractFeatureEdges;
+  options.FeatureAngle = this->FeatureAngle;
+  options.MinimumStrength = this->MinimumStrength;
+  options.MinimumLength = this->MinimumLength;
+  rap::CrestLines& core = *this->Crests;
+  core.Extract(converted.Mesh, field, options);
+
+  const vtkIdType np = static_cast<vtkIdType>(core.Points().size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  vtkNew<vtkDoubleArray> tangents;
+  tangents->SetName(this->TangentArrayName);
+  tangents->SetNumberOfComponents(3);
+  tangents->SetNumberOfTuples(np);
+  vtkNew<vtkIdTypeArray> edges;
+  edges->SetName(this->SurfaceEdgeArrayName);
+  edges->SetNumberOfComponents(2);
+  edges->SetNumberOfTuples(np);
+  vtkNew<vtkDoubleArray> weights;
+  weights->SetName(this->SurfaceEdgeWeightArrayName);
+  weights->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    points->SetPoint(i, core.Points()[i].data());
+    tangents->SetTypedTuple(i, core.Tangents()[i].data());
+    const rap::CrestLines::Location& where = core.Locations()[i];
+    const vtkIdType ids[2] = { where.A, where.B };
+    edges->SetTypedTuple(i, ids);
+    weights->SetValue(i, where.Weight);
+  }
+
+  const vtkIdType nl = static_cast<vtkIdType>(core.Lines().size());
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> types;
+  types->SetName(this->TypeArrayName);
+  types->SetNumberOfTuples(nl);
+  vtkNew<vtkDoubleArray> strengths;
+  strengths->SetName(this->StrengthArrayName);
+  strengths->SetNumberOfTuples(nl);
+  vtkNew<vtkDoubleArray> lengths;
+  lengths->SetName(this->LengthArrayName);
+  lengths->SetNumberOfTuples(nl);
+  vtkNew<vtkIntArray> curveIds;
+  curveIds->SetName(this->CurveIdArrayName);
+  curveIds->SetNumberOfTuples(nl);
+  for (vtkIdType l = 0; l < nl; ++l)
+  {
+    const rap::CrestLines::Line& line = core.Lines()[l];
+    lines->InsertNextCell(static_cast<vtkIdType>(line.PointIds.size()));
+    for (int id : line.PointIds)
+    {
+      lines->InsertCellPoint(id);
+    }
+    types->SetValue(l, static_cast<int>(line.Type));
+    strengths->SetValue(l, line.Strength);
+    lengths->SetValue(l, line.Length);
+    curveIds->SetValue(l, static_cast<int>(l));
+  }
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(tangents);
+  output->GetPointData()->AddArray(edges);
+  output->GetPointData()->AddArray(weights);
+  output->GetCellData()->AddArray(types);
+  output->GetCellData()->AddArray(strengths);
+  output->GetCellData()->AddArray(lengths);
+  output->GetCellData()->AddArray(curveIds);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkCrestLines::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto onOff = [](bool b) { return b ? "On" : "Off"; };
+  auto name = [](const char* s) { return s ? s : "(none)"; };
+  os << indent << "ExtractRidges: " << onOff(this->ExtractRidges) << "\n";
+  os << indent << "ExtractValleys: " << onOff(this->ExtractValleys) << "\n";
+  os << indent << "ExtractFeatureEdges: " << onOff(this->ExtractFeatureEdges) << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
+  os << indent << "MinimumLength: " << this->MinimumLength << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "TypeArrayName: " << name(this->TypeArrayName) << "\n";
+  os << indent << "StrengthArrayName: " << name(this->StrengthArrayName) << "\n";
+  os << indent << "LengthArrayName: " << name(this->LengthArrayName) << "\n";
+  os << indent << "CurveIdArrayName: " << name(this->CurveIdArrayName) << "\n";
+  os << indent << "TangentArrayName: " << name(this->TangentArrayName) << "\n";
+  os << indent << "SurfaceEdgeArrayName: " << name(this->SurfaceEdgeArrayName) << "\n";
+  os << indent << "SurfaceEdgeWeightArrayName: " << name(this->SurfaceEdgeWeightArrayName)
+     << "\n";
+  os << indent << "ComputedCurvatures: " << onOff(this->ComputedCurvatures) << "\n";
+}

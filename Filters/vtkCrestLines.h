@@ -1,0 +1,175 @@
+/**
+ * @class   vtkCrestLines
+ * @brief   Ridge and valley lines (and sharp feature edges) of a surface, as
+ *          polylines lying on it: the salient curves of the illusion pipeline.
+ *
+ * vtkCrestLines finds crest lines the way Ohtake et al. (2004) and Yoshizawa
+ * et al. (2005) do: where the derivative of the dominant principal curvature
+ * along its own direction crosses zero (rap::CrestLines has the rules). Ridges
+ * are maxima of k_max where k_max > |k_min| (convex crests, seen from the
+ * outward normal); valleys are minima of k_min where k_min < -|k_max|
+ * (concave ones). Reversing the surface's orientation swaps the two.
+ *
+ * Curvatures: when the input has the point arrays of vtkPrincipalCurvatures
+ * (input arrays 0 to 5, by default "MaxCurvature", "MinCurvature",
+ * "MaxCurvatureDirection", "MinCurvatureDirection", "MaxCurvatureDerivative",
+ * "MinCurvatureDerivative"; change them with SetInputArrayToProcess) they are
+ * used; otherwise they are computed with the same core, using
+ * SmoothingIterations.
+ *
+ * Feature-edge mode, for CAD-like meshes with sharp edges: ExtractFeatureEdges
+ * adds the chains of edges whose dihedral angle exceeds FeatureAngle; with
+ * ExtractRidges and ExtractValleys off it is the only mode.
+ *
+ * Output: vtkPolyData polylines (closed ones repeat their first point) whose
+ * points lie on edges or vertices of the input surface, sorted by decreasing
+ * strength. Cell arrays (names settable):
+ *  - "CrestType" (int): 1 ridge, 2 valley, 3 feature edge (0 is left free for
+ *    curves that users add);
+ *  - "CrestStrength" (double): the integral of |k| along the line (k_max for
+ *    ridges, k_min for valleys), dimensionless; for feature edges the
+ *    integral of the dihedral angle over the mean edge length;
+ *  - "CrestLength" (double): the line's length;
+ *  - "CurveId" (int): 0, 1, ... in output order (0 is the strongest).
+ * Point arrays: "CrestTangent" (unit tangent of the line), "SurfaceEdge"
+ * (2 ids: the input points of the edge the point lies on, twice the same id
+ * for a point on a vertex) and "SurfaceEdgeWeight" (w: the point is
+ * (1 - w) p0 + w p1).
+ *
+ * The output feeds vtkTensorFieldPropagate's constraint port as it is. To
+ * edit it, use ordinary filters: vtkThreshold on CurveId, CrestType or
+ * CrestStrength (then vtkGeometryFilter) removes curves, vtkAppendPolyData
+ * adds the user's own polylines.
+ *
+ * A surface with no crest (a plane, flat regions) gives an empty output, not
+ * an error. Bad input (NaN coordinates, non-manifold meshes, no polygons) is
+ * an error with an empty output.
+ *
+ * @sa vtkPrincipalCurvatures vtkFeatureEdges vtkThreshold vtkAppendPolyData
+ */
+#ifndef vtkCrestLines_h
+#define vtkCrestLines_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+namespace rap
+{
+class CrestLines;
+class PrincipalCurvatures;
+}
+
+class VTKRAPFILTERS_EXPORT vtkCrestLines : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCrestLines* New();
+  vtkTypeMacro(vtkCrestLines, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum CrestTypes
+  {
+    USER_CURVE = 0,
+    RIDGE = 1,
+    VALLEY = 2,
+    FEATURE_EDGE = 3
+  };
+
+  ///@{
+  /** Which lines to extract: ridges (default on), valleys (on), feature edges (off). */
+  vtkSetMacro(ExtractRidges, bool);
+  vtkGetMacro(ExtractRidges, bool);
+  vtkBooleanMacro(ExtractRidges, bool);
+  vtkSetMacro(ExtractValleys, bool);
+  vtkGetMacro(ExtractValleys, bool);
+  vtkBooleanMacro(ExtractValleys, bool);
+  vtkSetMacro(ExtractFeatureEdges, bool);
+  vtkGetMacro(ExtractFeatureEdges, bool);
+  vtkBooleanMacro(ExtractFeatureEdges, bool);
+  ///@}
+
+  /** Feature edges only: ridges and valleys off, feature edges on. */
+  void SetModeToFeatureEdges();
+
+  ///@{
+  /** Dihedral angle in degrees above which an edge is a feature edge (default 30). */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /** Lines weaker than this CrestStrength are dropped (default 1). */
+  vtkSetClampMacro(MinimumStrength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumStrength, double);
+  ///@}
+
+  ///@{
+  /** Lines shorter than this, in world units, are dropped (default 0). */
+  vtkSetClampMacro(MinimumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Tensor smoothing passes when the curvatures are computed here (default 2;
+   * see vtkPrincipalCurvatures): crests follow third derivatives, which
+   * discretisation noise disturbs. Noisy meshes want more (5 to 20); creases
+   * fade with many. Ignored when the input brings its own curvature arrays.
+   */
+  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /** Output array names (defaults in the class description). */
+  vtkSetStringMacro(TypeArrayName);
+  vtkGetStringMacro(TypeArrayName);
+  vtkSetStringMacro(StrengthArrayName);
+  vtkGetStringMacro(StrengthArrayName);
+  vtkSetStringMacro(LengthArrayName);
+  vtkGetStringMacro(LengthArrayName);
+  vtkSetStringMacro(CurveIdArrayName);
+  vtkGetStringMacro(CurveIdArrayName);
+  vtkSetStringMacro(TangentArrayName);
+  vtkGetStringMacro(TangentArrayName);
+  vtkSetStringMacro(SurfaceEdgeArrayName);
+  vtkGetStringMacro(SurfaceEdgeArrayName);
+  vtkSetStringMacro(SurfaceEdgeWeightArrayName);
+  vtkGetStringMacro(SurfaceEdgeWeightArrayName);
+  ///@}
+
+  /** Whether the last update computed the curvatures itself (false: it used input arrays). */
+  vtkGetMacro(ComputedCurvatures, bool);
+
+  vtkCrestLines(const vtkCrestLines&) = delete;
+  void operator=(const vtkCrestLines&) = delete;
+
+protected:
+  vtkCrestLines();
+  ~vtkCrestLines() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool ExtractRidges;
+  bool ExtractValleys;
+  bool ExtractFeatureEdges;
+  double FeatureAngle;
+  double MinimumStrength;
+  double MinimumLength;
+  int SmoothingIterations;
+  char* TypeArrayName;
+  char* StrengthArrayName;
+  char* LengthArrayName;
+  char* CurveIdArrayName;
+  char* TangentArrayName;
+  char* SurfaceEdgeArrayName;
+  char* SurfaceEdgeWeightArrayName;
+  bool ComputedCurvatures;
+
+private:
+  std::unique_ptr<rap::PrincipalCurvatures> Curvatures;
+  std::unique_ptr<rap::CrestLines> Crests;
+};
+
+#endif
