@@ -45,6 +45,13 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(TestPythonPackage PROPERTIES
     LABELS "rendering;python"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # The crest-line editing example runs (and checks itself) so it cannot rot.
+  add_test(NAME ExampleEditCrestLines
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/edit_crest_lines.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/edited_crest_lines.vtp")
+  set_tests_properties(ExampleEditCrestLines PROPERTIES
+    LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
 endif ()
 
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
