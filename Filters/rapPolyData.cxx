@@ -7,6 +7,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rap
@@ -31,6 +32,18 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
 
   std::vector<Triangle> triangles;
   std::vector<vtkIdType> triangleCell;
+  // n - 2 triangles per polygon or strip of n points: reserve them all at
+  // once rather than regrow (big meshes pay for every page they touch).
+  vtkIdType expected = 0;
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    if (cells)
+    {
+      expected += cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells();
+    }
+  }
+  triangles.reserve(static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
+  triangleCell.reserve(triangles.capacity());
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
   vtkCellArray* polys = input->GetPolys();
   if (polys && polys->GetNumberOfCells() > 0)

@@ -61,6 +61,8 @@ bool SurfaceMesh::Build(
     }
     diag2 = (hi - lo).squaredNorm();
   }
+  this->Triangles.reserve(triangles.size());
+  this->FaceOrigin.reserve(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     const Triangle& tri = triangles[t];
@@ -110,40 +112,62 @@ bool SurfaceMesh::Build(
 bool SurfaceMesh::BuildConnectivity(std::string& error)
 {
   const int nh = 3 * this->NumberOfFaces();
-  // Sort half-edges by their undirected edge to pair them without a hash map.
-  std::vector<std::pair<long long, int>> keys(nh);
-  const long long nv = static_cast<long long>(this->Points.size());
+  const int nv = static_cast<int>(this->Points.size());
+  // Pair half-edges by their undirected edge without a hash map: bucket them
+  // by their smaller vertex (a counting sort keeps h ascending), then order
+  // each (small) bucket by the larger vertex. Edges are numbered in
+  // (smaller, larger, h) order. Two int arrays instead of sorting
+  // (key, h) pairs: a quarter of the memory, which big meshes feel.
+  auto smaller = [this](int h) { return std::min(this->From(h), this->To(h)); };
+  auto larger = [this](int h) { return std::max(this->From(h), this->To(h)); };
+  std::vector<int> start(nv + 1, 0);
   for (int h = 0; h < nh; ++h)
   {
-    const long long a = this->From(h), b = this->To(h);
-    keys[h] = { std::min(a, b) * nv + std::max(a, b), h };
+    ++start[smaller(h) + 1];
   }
-  std::sort(keys.begin(), keys.end());
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> order(nh);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int h = 0; h < nh; ++h)
+    {
+      order[fill[smaller(h)]++] = h;
+    }
+  }
+  for (int a = 0; a < nv; ++a)
+  {
+    std::sort(order.begin() + start[a], order.begin() + start[a + 1], [&](int x, int y) {
+      const int lx = larger(x), ly = larger(y);
+      return lx != ly ? lx < ly : x < y;
+    });
+  }
+  auto sameEdge = [&](int x, int y) { return smaller(x) == smaller(y) && larger(x) == larger(y); };
   this->HalfEdgeTwin.assign(nh, -1);
   this->HalfEdgeEdge.assign(nh, -1);
   this->EdgeHalfEdge.clear();
+  this->EdgeHalfEdge.reserve(nh);
   for (int i = 0; i < nh;)
   {
     int j = i;
-    while (j < nh && keys[j].first == keys[i].first)
+    while (j < nh && sameEdge(order[j], order[i]))
     {
       ++j;
     }
     if (j - i > 2)
     {
-      const int h = keys[i].second;
+      const int h = order[i];
       error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
         std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
       return false;
     }
     const int e = static_cast<int>(this->EdgeHalfEdge.size());
-    this->EdgeHalfEdge.push_back(keys[i].second);
-    this->HalfEdgeEdge[keys[i].second] = e;
+    this->EdgeHalfEdge.push_back(order[i]);
+    this->HalfEdgeEdge[order[i]] = e;
     if (j - i == 2)
     {
-      this->HalfEdgeTwin[keys[i].second] = keys[i + 1].second;
-      this->HalfEdgeTwin[keys[i + 1].second] = keys[i].second;
-      this->HalfEdgeEdge[keys[i + 1].second] = e;
+      this->HalfEdgeTwin[order[i]] = order[i + 1];
+      this->HalfEdgeTwin[order[i + 1]] = order[i];
+      this->HalfEdgeEdge[order[i + 1]] = e;
     }
     i = j;
   }
@@ -241,6 +265,9 @@ bool SurfaceMesh::BuildFans(std::string& error)
   this->SpokeStart.assign(nv + 1, 0);
   this->SpokeVertex.clear();
   this->SpokeFaceIds.clear();
+  // At most one spoke per half-edge plus one per boundary vertex.
+  this->SpokeVertex.reserve(nh + nv);
+  this->SpokeFaceIds.reserve(nh + nv);
   std::vector<int> fan;
   for (int v = 0; v < nv; ++v)
   {
@@ -310,7 +337,7 @@ void SurfaceMesh::BuildGeometry()
   this->FaceNormals.resize(nf);
   this->FaceAreas.resize(nf);
   this->CornerAngles.resize(3 * nf);
-  std::vector<double> cotOpposite(3 * nf);
+  this->EdgeCotanWeights.assign(this->EdgeHalfEdge.size(), 0.0);
   double edgeSum = 0.0;
   for (int f = 0; f < nf; ++f)
   {
@@ -326,17 +353,12 @@ void SurfaceMesh::BuildGeometry()
       const Vec3 b = this->Points[t[(k + 2) % 3]] - p;
       this->CornerAngles[3 * f + k] = AngleBetween(a, b);
       // Corner k is opposite half-edge (k + 1) % 3.
-      cotOpposite[3 * f + (k + 1) % 3] = a.dot(b) / a.cross(b).norm();
+      this->EdgeCotanWeights[this->HalfEdgeEdge[3 * f + (k + 1) % 3]] +=
+        0.5 * (a.dot(b) / a.cross(b).norm());
       edgeSum += a.norm();
     }
   }
   this->MeanEdge = edgeSum / (3.0 * nf);
-
-  this->EdgeCotanWeights.assign(this->EdgeHalfEdge.size(), 0.0);
-  for (int h = 0; h < 3 * nf; ++h)
-  {
-    this->EdgeCotanWeights[this->HalfEdgeEdge[h]] += 0.5 * cotOpposite[h];
-  }
 
   this->VertexNormals.assign(nv, Vec3::Zero());
   this->VertexAreas.assign(nv, 0.0);
