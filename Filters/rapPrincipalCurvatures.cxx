@@ -142,15 +142,13 @@ void PrincipalCurvatures::Compute(const SurfaceMesh& mesh, const ParallelFor& pa
   {
     this->SmoothVertexTensors(mesh, parallelFor);
   }
+  this->Diagonalise(parallelFor);
   report(0.5);
-  this->VertexCubics.assign(mesh.NumberOfVertices(), Cubic2::Zero());
   if (this->ComputeDerivatives)
   {
     this->FitFaceDerivatives(mesh, parallelFor);
     this->GatherVertexDerivatives(mesh, parallelFor);
   }
-  report(0.85);
-  this->Diagonalise(parallelFor);
   report(1.0);
 }
 
@@ -164,7 +162,8 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
     for (int f = begin; f < end; ++f)
     {
       const Triangle& t = mesh.Face(f);
-      this->CornerAreas[f] = CornerAreasOf(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]));
+      this->CornerAreas[f] =
+        CornerAreasOf(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])).cast<float>();
     }
   });
   this->Normals.resize(nv);
@@ -208,7 +207,7 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
 void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nf = mesh.NumberOfFaces();
-  this->FaceTensors.resize(nf);
+  this->FaceFits.resize(nf);
   this->FaceValid.resize(nf);
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
@@ -240,7 +239,7 @@ void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const Parallel
       const Tensor2 k = llt.solve(rhs);
       const bool valid = llt.info() == Eigen::Success && k.allFinite();
       this->FaceValid[f] = valid ? 1 : 0;
-      this->FaceTensors[f] = valid ? k : Tensor2::Zero();
+      this->FaceFits[f] << (valid ? k : Tensor2::Zero()), 0.0;
     }
   });
 }
@@ -268,7 +267,7 @@ void PrincipalCurvatures::GatherVertexTensors(
         FaceFrame(mesh, f, t, b, m);
         const Vec2 p = RotatedCoordinates(u, n, t, b, m);
         const double w = this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
-        sum += w * ChangeBasis(this->FaceTensors[f], p, Vec2(-p[1], p[0]));
+        sum += w * ChangeBasis(Tensor2(this->FaceFits[f].head<3>()), p, Vec2(-p[1], p[0]));
         weight += w;
       }
       this->VertexTensors[v] = weight > 0.0 ? Tensor2(sum / weight) : Tensor2::Zero();
@@ -280,7 +279,8 @@ void PrincipalCurvatures::SmoothVertexTensors(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  std::vector<Tensor2> smoothed(nv);
+  std::vector<Tensor2>& smoothed = this->SmoothedTensors;
+  smoothed.resize(nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -308,13 +308,12 @@ void PrincipalCurvatures::FitFaceDerivatives(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nf = mesh.NumberOfFaces();
-  this->FaceCubics.resize(nf);
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
       if (!this->FaceValid[f])
       {
-        this->FaceCubics[f] = Cubic2::Zero();
+        this->FaceFits[f] = Cubic2::Zero();
         continue;
       }
       const Triangle& tri = mesh.Face(f);
@@ -353,7 +352,47 @@ void PrincipalCurvatures::FitFaceDerivatives(
       normal(3, 2) = normal(2, 3);
       const Eigen::LLT<Eigen::Matrix4d> llt(normal);
       const Cubic2 c = llt.solve(rhs);
-      this->FaceCubics[f] = llt.info() == Eigen::Success && c.allFinite() ? c : Cubic2::Zero();
+      this->FaceFits[f] = llt.info() == Eigen::Success && c.allFinite() ? c : Cubic2::Zero();
+    }
+  });
+}
+
+void PrincipalCurvatures::Diagonalise(const ParallelFor& parallelFor)
+{
+  const int nv = static_cast<int>(this->VertexTensors.size());
+  CurvatureField& r = this->Result;
+  // resize, not Resize: the loop below writes every entry, and the vectors
+  // of Vec3 are then first touched in parallel.
+  for (std::vector<double>* values :
+    { &r.MaxCurvature, &r.MinCurvature, &r.MaxDerivative, &r.MinDerivative })
+  {
+    values->resize(nv);
+  }
+  r.MaxDirection.resize(nv);
+  r.MinDirection.resize(nv);
+  parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v)
+    {
+      r.MaxDerivative[v] = 0.0;
+      r.MinDerivative[v] = 0.0;
+      if (!(this->PointAreas[v] > 0.0))
+      {
+        // Unused vertex: zeros.
+        r.MaxCurvature[v] = r.MinCurvature[v] = 0.0;
+        r.MaxDirection[v] = r.MinDirection[v] = Vec3::Zero();
+        continue;
+      }
+      const Tensor2& k = this->VertexTensors[v];
+      // The angle of the eigenvector of the larger eigenvalue.
+      const double theta = 0.5 * std::atan2(2.0 * k[1], k[0] - k[2]);
+      const Vec2 dmax(std::cos(theta), std::sin(theta));
+      const Vec2 dmin(-dmax[1], dmax[0]);
+      const Vec3& u = this->BasisU[v];
+      const Vec3 w = this->Normals[v].cross(u);
+      r.MaxCurvature[v] = Bilinear(k, dmax, dmax);
+      r.MinCurvature[v] = Bilinear(k, dmin, dmin);
+      r.MaxDirection[v] = dmax[0] * u + dmax[1] * w;
+      r.MinDirection[v] = dmin[0] * u + dmin[1] * w;
     }
   });
 }
@@ -362,6 +401,7 @@ void PrincipalCurvatures::GatherVertexDerivatives(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
+  CurvatureField& r = this->Result;
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -380,38 +420,18 @@ void PrincipalCurvatures::GatherVertexDerivatives(
         FaceFrame(mesh, f, t, b, m);
         const Vec2 p = RotatedCoordinates(u, n, t, b, m);
         const double w = this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
-        sum += w * ChangeBasis(this->FaceCubics[f], p, Vec2(-p[1], p[0]));
+        sum += w * ChangeBasis(Cubic2(this->FaceFits[f]), p, Vec2(-p[1], p[0]));
         weight += w;
       }
-      this->VertexCubics[v] = weight > 0.0 ? Cubic2(sum / weight) : Cubic2::Zero();
-    }
-  });
-}
-
-void PrincipalCurvatures::Diagonalise(const ParallelFor& parallelFor)
-{
-  const int nv = static_cast<int>(this->VertexTensors.size());
-  this->Result.Resize(nv);
-  parallelFor(nv, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v)
-    {
-      const Tensor2& k = this->VertexTensors[v];
-      if (!(this->PointAreas[v] > 0.0))
+      if (!(weight > 0.0))
       {
-        continue; // unused vertex: zeros
+        continue; // derivatives stay zero
       }
-      // The angle of the eigenvector of the larger eigenvalue.
-      const double theta = 0.5 * std::atan2(2.0 * k[1], k[0] - k[2]);
-      const Vec2 dmax(std::cos(theta), std::sin(theta));
+      // The cubic form along the principal directions, in the basis (U, n x U).
+      const Cubic2 c = sum / weight;
+      const Vec3 w = n.cross(u);
+      const Vec2 dmax(r.MaxDirection[v].dot(u), r.MaxDirection[v].dot(w));
       const Vec2 dmin(-dmax[1], dmax[0]);
-      const Vec3& u = this->BasisU[v];
-      const Vec3 w = this->Normals[v].cross(u);
-      CurvatureField& r = this->Result;
-      r.MaxCurvature[v] = Bilinear(k, dmax, dmax);
-      r.MinCurvature[v] = Bilinear(k, dmin, dmin);
-      r.MaxDirection[v] = dmax[0] * u + dmax[1] * w;
-      r.MinDirection[v] = dmin[0] * u + dmin[1] * w;
-      const Cubic2& c = this->VertexCubics[v];
       r.MaxDerivative[v] = Trilinear(c, dmax, dmax, dmax);
       r.MinDerivative[v] = Trilinear(c, dmin, dmin, dmin);
     }

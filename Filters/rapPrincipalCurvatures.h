@@ -93,25 +93,28 @@ private:
   void FitFaceTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void GatherVertexTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void SmoothVertexTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
+  void Diagonalise(const ParallelFor& parallelFor);
   void FitFaceDerivatives(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void GatherVertexDerivatives(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
-  void Diagonalise(const ParallelFor& parallelFor);
 
   int SmoothingIterations = 0;
   bool ComputeDerivatives = true;
 
-  // Per vertex: normal, tangent basis (U, n x U), area, tensor (e, f, g) and
-  // cubic form (a, b, c, d) in that basis.
+  // Per vertex: normal, tangent basis (U, n x U), area and tensor (e, f, g)
+  // in that basis. Kept as members so that a second run on a mesh of the
+  // same size reuses the memory (first-touch page faults are a large part of
+  // the cost on big meshes).
   std::vector<Vec3> Normals;
   std::vector<Vec3> BasisU;
   std::vector<double> PointAreas;
   std::vector<Eigen::Vector3d> VertexTensors;
-  std::vector<Eigen::Vector4d> VertexCubics;
-  // Per face: corner areas, and the fitted tensor or cubic form in the face
-  // frame (t = edge 0 direction, b = n x t); FaceValid false for slivers.
-  std::vector<Eigen::Vector3d> CornerAreas;
-  std::vector<Eigen::Vector3d> FaceTensors;
-  std::vector<Eigen::Vector4d> FaceCubics;
+  std::vector<Eigen::Vector3d> SmoothedTensors; // the other buffer of a smoothing pass
+  // Per face: corner areas (weights: float is plenty), and the fit in the
+  // face frame (t = edge 0 direction, b = n x t): II (e, f, g) in the first
+  // three entries, later replaced by the cubic form (a, b, c, d).
+  // FaceValid is false for slivers whose fit is singular.
+  std::vector<Eigen::Vector3f> CornerAreas;
+  std::vector<Eigen::Vector4d> FaceFits;
   std::vector<char> FaceValid;
   CurvatureField Result;
 };

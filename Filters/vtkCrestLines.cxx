@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -31,20 +32,24 @@ void SMPFor(int count, const std::function<void(int, int)>& body)
     [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
 }
 
-// Reads one input curvature array; false when it is missing or has the wrong shape.
-bool ReadArray(vtkDataArray* array, vtkIdType tuples, int components, double* out, int stride)
+// Reads one input curvature array into out (components values per tuple,
+// contiguous); false when it is missing or has the wrong shape.
+bool ReadArray(vtkDataArray* array, vtkIdType tuples, int components, double* out)
 {
   if (!array || array->GetNumberOfTuples() != tuples ||
     array->GetNumberOfComponents() != components)
   {
     return false;
   }
+  if (vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(array))
+  {
+    // vtkPrincipalCurvatures' own arrays: one copy.
+    std::copy(doubles->GetPointer(0), doubles->GetPointer(0) + tuples * components, out);
+    return true;
+  }
   for (vtkIdType i = 0; i < tuples; ++i)
   {
-    for (int c = 0; c < components; ++c)
-    {
-      out[i * stride + c] = array->GetComponent(i, c);
-    }
+    array->GetTuple(i, out + i * components);
   }
   return true;
 }
@@ -145,16 +150,17 @@ int vtkCrestLines::RequestData(
   {
     const vtkIdType n = input->GetNumberOfPoints();
     given.Resize(static_cast<int>(n));
-    bool present = ReadArray(this->GetInputArrayToProcess(0, inputVector), n, 1,
-                     given.MaxCurvature.data(), 1) &&
-      ReadArray(this->GetInputArrayToProcess(1, inputVector), n, 1, given.MinCurvature.data(), 1) &&
+    // std::vector<Vec3> is contiguous: three doubles per point.
+    static_assert(sizeof(rap::Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+    const bool present =
+      ReadArray(this->GetInputArrayToProcess(0, inputVector), n, 1, given.MaxCurvature.data()) &&
+      ReadArray(this->GetInputArrayToProcess(1, inputVector), n, 1, given.MinCurvature.data()) &&
       ReadArray(
-        this->GetInputArrayToProcess(2, inputVector), n, 3, given.MaxDirection[0].data(), 3) &&
+        this->GetInputArrayToProcess(2, inputVector), n, 3, given.MaxDirection.data()->data()) &&
       ReadArray(
-        this->GetInputArrayToProcess(3, inputVector), n, 3, given.MinDirection[0].data(), 3) &&
-      ReadArray(
-        this->GetInputArrayToProcess(4, inputVector), n, 1, given.MaxDerivative.data(), 1) &&
-      ReadArray(this->GetInputArrayToProcess(5, inputVector), n, 1, given.MinDerivative.data(), 1);
+        this->GetInputArrayToProcess(3, inputVector), n, 3, given.MinDirection.data()->data()) &&
+      ReadArray(this->GetInputArrayToProcess(4, inputVector), n, 1, given.MaxDerivative.data()) &&
+      ReadArray(this->GetInputArrayToProcess(5, inputVector), n, 1, given.MinDerivative.data());
     if (present)
     {
       for (vtkIdType i = 0; i < n; ++i)
