@@ -61,11 +61,14 @@ bool SurfaceMesh::Build(
     }
     diag2 = (hi - lo).squaredNorm();
   }
-  this->Triangles.reserve(triangles.size());
-  this->FaceOrigin.reserve(triangles.size());
-  for (size_t t = 0; t < triangles.size(); ++t)
+  // Compact the kept triangles in place (triangles is our own copy) rather
+  // than copy them: big meshes pay for every page they touch.
+  const size_t given = triangles.size();
+  this->FaceOrigin.reserve(given);
+  size_t kept = 0;
+  for (size_t t = 0; t < given; ++t)
   {
-    const Triangle& tri = triangles[t];
+    const Triangle tri = triangles[t];
     for (int k = 0; k < 3; ++k)
     {
       if (tri[k] < 0 || tri[k] >= nv)
@@ -91,13 +94,14 @@ bool SurfaceMesh::Build(
       ++this->NumberDropped;
       continue;
     }
-    this->Triangles.push_back(tri);
+    triangles[kept++] = tri;
     this->FaceOrigin.push_back(static_cast<int>(t));
   }
+  triangles.resize(kept);
+  this->Triangles = std::move(triangles);
   if (this->Triangles.empty())
   {
-    error = triangles.empty() ? "the mesh has no triangles"
-                              : "every triangle of the mesh has zero area";
+    error = given == 0 ? "the mesh has no triangles" : "every triangle of the mesh has zero area";
     return false;
   }
   if (!this->BuildConnectivity(error) || !this->OrientConsistently(error) ||
