@@ -70,3 +70,7 @@ add_test(NAME TestInstalledPackage
     "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
 
+# Benchmarks: not tests (never add_test'ed); they print ratios to a baseline
+# measured in the same run.
+add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
+target_link_libraries(bench-curvatures PRIVATE RAP::Filters VTK::FiltersGeneral)

@@ -1,0 +1,150 @@
+// bench-curvatures: vtkPrincipalCurvatures and vtkCrestLines against
+// vtkCurvatures (mean curvature) on the same meshes in the same run: the
+// built-in flower, triangulated, at about 100k and 1M points. Not a test: it
+// never fails on time.
+//
+// Every vtkRAP surface filter first builds the shared rap::PolyDataMesh
+// (half-edge mesh with intrinsic frames); its cost is shown on its own row.
+//
+// The machine is shared, so its load drifts during a run. Each repetition
+// therefore runs the baseline and every candidate back to back (fresh
+// filters, as a pipeline's first update would), and the report gives the
+// median time of each and the median of the per-repetition ratios to the
+// baseline.
+//
+//   bench-curvatures [repetitions (default 5)] [largest size (default 1000000)]
+#include "rapPolyData.h"
+#include "vtkCrestLines.h"
+#include "vtkPrincipalCurvatures.h"
+#include "vtkRAPFlowerSource.h"
+
+#include "vtkCurvatures.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Seconds(const std::function<void()>& run)
+{
+  const auto start = std::chrono::steady_clock::now();
+  run();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+vtkSmartPointer<vtkPolyData> Flower(long points)
+{
+  // (ThetaResolution - 1) * PhiResolution + 2 points, PhiResolution = 2 ThetaResolution.
+  const int theta = static_cast<int>(std::lround(std::sqrt(points / 2.0)));
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->SetThetaResolution(theta);
+  flower->SetPhiResolution(2 * theta);
+  flower->SetOutputTriangles(true);
+  flower->Update();
+  return flower->GetOutput();
+}
+
+struct Candidate
+{
+  std::string Name;
+  std::function<void()> Run;
+  std::vector<double> Times;
+  std::vector<double> Ratios;
+};
+}
+
+int main(int argc, char* argv[])
+{
+  const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const long largest = argc > 2 ? std::atol(argv[2]) : 1000000;
+  std::printf("vtkSMPTools backend %s, %d threads; medians of %d interleaved repetitions\n",
+    vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads(), repetitions);
+  for (long size : { 100000L, 1000000L })
+  {
+    if (size > largest)
+    {
+      break;
+    }
+    vtkSmartPointer<vtkPolyData> mesh = Flower(size);
+    vtkNew<vtkPrincipalCurvatures> upstream;
+    upstream->SetInputData(mesh);
+    upstream->SetSmoothingIterations(2); // what vtkCrestLines uses by default
+    upstream->Update();
+    vtkSmartPointer<vtkPolyData> withCurvatures = upstream->GetOutput();
+    long lines = 0;
+
+    auto baseline = [&] {
+      vtkNew<vtkCurvatures> filter;
+      filter->SetInputData(mesh);
+      filter->SetCurvatureTypeToMean();
+      filter->Update();
+    };
+    auto principal = [&](bool derivatives, int smoothing) {
+      vtkNew<vtkPrincipalCurvatures> filter;
+      filter->SetInputData(mesh);
+      filter->SetComputeDerivatives(derivatives);
+      filter->SetSmoothingIterations(smoothing);
+      filter->Update();
+    };
+    auto crests = [&](vtkPolyData* input) {
+      vtkNew<vtkCrestLines> filter;
+      filter->SetInputData(input);
+      filter->Update();
+      lines = filter->GetOutput()->GetNumberOfLines();
+    };
+    auto meshOnly = [&] {
+      rap::PolyDataMesh converted;
+      std::string error;
+      converted.Build(mesh, error);
+    };
+    std::vector<Candidate> candidates = {
+      { "rap::PolyDataMesh build alone (inside every row below)", meshOnly, {}, {} },
+      { "vtkPrincipalCurvatures, no derivatives", [&] { principal(false, 0); }, {}, {} },
+      { "vtkPrincipalCurvatures, with derivatives (default)", [&] { principal(true, 0); }, {},
+        {} },
+      { "vtkPrincipalCurvatures, derivatives, 2 smoothing passes", [&] { principal(true, 2); },
+        {}, {} },
+      { "vtkCrestLines on vtkPrincipalCurvatures' output (on top)",
+        [&] { crests(withCurvatures); }, {}, {} },
+      { "vtkCrestLines alone (computes curvatures)", [&] { crests(mesh); }, {}, {} },
+    };
+    std::vector<double> baseTimes;
+    for (int r = 0; r < repetitions; ++r)
+    {
+      const double base = Seconds(baseline);
+      baseTimes.push_back(base);
+      for (Candidate& c : candidates)
+      {
+        c.Times.push_back(Seconds(c.Run));
+        c.Ratios.push_back(c.Times.back() / base);
+      }
+    }
+
+    std::printf("\n%lld points, %lld triangles (%ld crest lines)\n",
+      static_cast<long long>(mesh->GetNumberOfPoints()),
+      static_cast<long long>(mesh->GetNumberOfPolys()), lines);
+    std::printf("  %-58s %8.3f s   baseline\n", "vtkCurvatures (mean curvature)", Median(baseTimes));
+    for (const Candidate& c : candidates)
+    {
+      std::printf("  %-58s %8.3f s   %5.2fx\n", c.Name.c_str(), Median(c.Times), Median(c.Ratios));
+    }
+  }
+  return 0;
+}
