@@ -323,6 +323,25 @@ TEST(CrestLines, RoundedBoxRidgesAndSharpFeatureEdges)
       EXPECT_NEAR(std::pow(std::abs(p.x()), 6.0) + std::pow(std::abs(p.y()), 6.0), 1.0, 1e-9);
     }
   }
+
+  // Both together: the creases are feature edges, and no crest crosses an
+  // edge that touches them (the cap-edge ridge loops are gone).
+  CrestLines both;
+  options.Ridges = true;
+  both.Extract(crests.Mesh, &crests.Curvatures.Field(), options);
+  EXPECT_EQ(TotalLength(both, CrestLines::FeatureEdge), TotalLength(features, CrestLines::FeatureEdge));
+  EXPECT_GT(TotalLength(both, CrestLines::Ridge), 4.0 * (2.0 - 4.0 * edge));
+  EXPECT_LT(TotalLength(both, CrestLines::Ridge), TotalLength(lines, CrestLines::Ridge) - 10.0);
+  for (const CrestLines::Line& line : both.Lines())
+  {
+    for (int id : line.PointIds)
+    {
+      if (line.Type == CrestLines::Ridge)
+      {
+        EXPECT_GT(1.0 - std::abs(both.Points()[id].z()), 0.5 * edge);
+      }
+    }
+  }
 }
 
 TEST(CrestLines, CubeFeatureEdgesAreItsTwelveEdges)
