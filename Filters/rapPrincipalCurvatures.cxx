@@ -41,8 +41,8 @@ Cubic2 ChangeBasis(const Cubic2& c, const Vec2& p, const Vec2& q)
 }
 
 // The smallest rotation taking unit normal `from` to unit normal `to`, applied
-// to x (Rodrigues with the unnormalised axis from x to). Opposite normals
-// (a fold) turn x around.
+// to x (Rodrigues with the unnormalised axis k = from x to, |k| = sin).
+// Opposite normals (a fold) turn x around.
 Vec3 RotateBetweenNormals(const Vec3& x, const Vec3& from, const Vec3& to)
 {
   const double c = from.dot(to);

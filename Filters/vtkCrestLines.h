@@ -15,7 +15,8 @@
  * "MaxCurvatureDirection", "MinCurvatureDirection", "MaxCurvatureDerivative",
  * "MinCurvatureDerivative"; change them with SetInputArrayToProcess) they are
  * used; otherwise they are computed with the same core, using
- * SmoothingIterations.
+ * SmoothingIterations (default 2; vtkPrincipalCurvatures' default is 0, so
+ * give it the same value upstream to get the same lines).
  *
  * Feature-edge mode, for CAD-like meshes with sharp edges: ExtractFeatureEdges
  * adds the chains of edges whose dihedral angle exceeds FeatureAngle; with
