@@ -43,7 +43,10 @@
  * adds the user's own polylines.
  *
  * A surface with no crest (a plane, flat regions) gives an empty output, not
- * an error. Bad input (NaN coordinates, non-manifold meshes, no polygons) is
+ * an error. Where the dominant curvature is constant along its own lines
+ * (spheres, cylinders) its derivative is zero and there is no crest; on a
+ * torus, whose tube curvature is constant too, the discretisation error of
+ * the estimate can still make lines, which MinimumStrength cannot tell apart. Bad input (NaN coordinates, non-manifold meshes, no polygons) is
  * an error with an empty output.
  *
  * @sa vtkPrincipalCurvatures vtkFeatureEdges vtkThreshold vtkAppendPolyData
