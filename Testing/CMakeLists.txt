@@ -42,10 +42,8 @@ rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
-
-# Benchmarks: built with the tests, run by hand (never by CTest).
-add_executable(bench-orient Benchmarks/BenchOrient.cxx)
-target_link_libraries(bench-orient PRIVATE rapTestSupport)
+rap_add_test(TestPrincipalCurvatures)
+rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
 if (RAP_WRAP_PYTHON)
   add_test(NAME TestPythonPackage
@@ -59,6 +57,13 @@ if (RAP_WRAP_PYTHON)
       "${CMAKE_CURRENT_BINARY_DIR}/flower_scene.png")
   set_tests_properties(ExampleFlowerScene PROPERTIES
     LABELS "rendering;python;example"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # The crest-line editing example runs (and checks itself) so it cannot rot.
+  add_test(NAME ExampleEditCrestLines
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/edit_crest_lines.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/edited_crest_lines.vtp")
+  set_tests_properties(ExampleEditCrestLines PROPERTIES
+    LABELS "python;example"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
 endif ()
 
@@ -83,3 +88,7 @@ add_test(NAME TestInstalledPackage
 add_executable(bench-mapper Benchmarks/BenchMapper.cxx)
 target_link_libraries(bench-mapper PRIVATE RAP::Rendering VTK::RenderingCore)
 vtk_module_autoinit(TARGETS bench-mapper MODULES RAP::Rendering VTK::RenderingOpenGL2)
+add_executable(bench-orient Benchmarks/BenchOrient.cxx)
+target_link_libraries(bench-orient PRIVATE rapTestSupport)
+add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
+target_link_libraries(bench-curvatures PRIVATE RAP::Filters VTK::FiltersGeneral)
