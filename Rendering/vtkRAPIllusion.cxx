@@ -1,6 +1,7 @@
 #include "vtkRAPIllusion.h"
 
 #include "vtkRAPMapper.h"
+#include "vtkPrincipalCurvatures.h"
 #include "vtkRAPOrient.h"
 #include "vtkRAPPatternSource.h"
 
@@ -76,10 +77,6 @@ std::string vtkRAPIllusion::GetUnavailableStages() const
   {
     case FIELD_CREST:
       add("the crest field source needs vtkCrestLines, which vtkRAP does not have yet");
-      break;
-    case FIELD_CURVATURE:
-      add("the curvature field source needs vtkPrincipalCurvatures, which vtkRAP does not have "
-          "yet");
       break;
     case FIELD_CURVES:
       add("the curves field source needs vtkTensorFieldPropagate, which vtkRAP does not have yet");
@@ -199,44 +196,66 @@ int vtkRAPIllusion::RequestData(
   const double pixelsPerUnit = this->ImageSize[1] /
     (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
 
-  // Stage 1: the field, oriented and tiled.
+  // Stage 1: the field, as a point array of fieldMesh.
   this->SetProgressText("field");
   this->UpdateProgress(0.0);
-  const char* fieldName = this->FieldArrayName;
-  vtkDataArray* field = fieldName ? input->GetPointData()->GetArray(fieldName) : nullptr;
-  if (!field)
+  vtkSmartPointer<vtkPolyData> fieldMesh = input;
+  std::string fieldName = this->FieldArrayName ? this->FieldArrayName : "";
+  if (this->FieldSource == FIELD_CURVATURE)
   {
-    std::string available;
-    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    this->SetProgressText("curvature");
+    vtkNew<vtkPrincipalCurvatures> curvatures;
+    curvatures->SetInputData(input);
+    // Raw per-face estimates are noisy near umbilics; two passes settle them.
+    curvatures->SetSmoothingIterations(2);
+    const std::string error = this->RunStage(curvatures, 0.0, 0.15);
+    if (!error.empty())
     {
-      const char* name = input->GetPointData()->GetArrayName(i);
-      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+      this->Fail("principal curvatures failed: " + error);
+      return 0;
     }
-    this->Fail(std::string("the mesh has no point array '") + (fieldName ? fieldName : "") +
-      "' (point arrays: " + (available.empty() ? "none" : available) + ")");
-    return 0;
+    fieldMesh = curvatures->GetOutput();
+    fieldName = curvatures->GetTensorArrayName();
   }
-  const int components = field->GetNumberOfComponents();
-  if (this->FieldSource == FIELD_VECTORS && components != 3)
+  else
   {
-    this->Fail(std::string("point array '") + fieldName + "' has " + std::to_string(components) +
-      " components; vectors need 3");
-    return 0;
-  }
-  if (this->FieldSource == FIELD_TENSORS && components != 6 && components != 9)
-  {
-    this->Fail(std::string("point array '") + fieldName + "' has " + std::to_string(components) +
-      " components; symmetric tensors need 6 or 9");
-    return 0;
+    vtkDataArray* field = input->GetPointData()->GetArray(fieldName.c_str());
+    if (!field)
+    {
+      std::string available;
+      for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
+      {
+        const char* name = input->GetPointData()->GetArrayName(i);
+        available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+      }
+      this->Fail("the mesh has no point array '" + fieldName +
+        "' (point arrays: " + (available.empty() ? "none" : available) + ")");
+      return 0;
+    }
+    const int components = field->GetNumberOfComponents();
+    if (this->FieldSource == FIELD_VECTORS && components != 3)
+    {
+      this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
+        " components; vectors need 3");
+      return 0;
+    }
+    if (this->FieldSource == FIELD_TENSORS && components != 6 && components != 9)
+    {
+      this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
+        " components; symmetric tensors need 6 or 9");
+      return 0;
+    }
   }
 
+  // Stage 2: one direction per region, field-aligned tiles.
   this->SetProgressText("orient");
   vtkNew<vtkRAPOrient> orient;
-  orient->SetInputData(input);
-  orient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName);
+  orient->SetInputData(fieldMesh);
+  orient->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
   orient->SetSymmetry(this->Symmetry);
   orient->SetRAPSize(this->RAPSize / pixelsPerUnit);
-  const std::string orientError = this->RunStage(orient, 0.05, 0.8);
+  const std::string orientError = this->RunStage(orient, 0.15, 0.8);
   if (!orientError.empty())
   {
     this->Fail("orienting the field failed: " + orientError);
@@ -244,7 +263,7 @@ int vtkRAPIllusion::RequestData(
   }
   this->ProcessedMesh->ShallowCopy(orient->GetOutput());
 
-  // Stage 2: RAP placement and rendering.
+  // Stage 3: RAP placement and rendering.
   this->SetProgressText("render");
   this->UpdateProgress(0.8);
   vtkNew<vtkRAPMapper> mapper;

@@ -134,6 +134,19 @@ TEST_F(RapIllusionProgram, OptionsShapeThePicture)
   }
 }
 
+TEST_F(RapIllusionProgram, CurvatureFieldRunsAcrossThePetals)
+{
+  const Result r = this->Run("-q --field curvature --size 640x360 -o out.png");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  const test::RGBImage image = test::ReadPNG(this->Dir + "/out.png");
+  // The right-hand petal lies along +x; its maximum curvature runs around it,
+  // so the decoded motion there is vertical (either way), not along the petal.
+  const test::Motion m =
+    test::DecodeMotion(image, 390, 165, 440, 195, PatternStyle().Colours);
+  EXPECT_GT(m.Pairs, 500);
+  EXPECT_LT(std::abs(std::abs(m.Angle) - 1.5708), 0.5) << m.Angle;
+}
+
 TEST_F(RapIllusionProgram, MissingFile)
 {
   this->ExpectCleanFailure("nothere.vtp", "cannot open 'nothere.vtp': no such file");

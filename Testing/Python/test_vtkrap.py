@@ -10,7 +10,8 @@ from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 class VtkrapPackage(unittest.TestCase):
     def test_exports_the_wrapped_classes(self):
         for name in ("vtkRAPFlowerSource", "vtkRAPPatternSource", "vtkRAPMapper",
-                     "vtkRAPIllusion"):
+                     "vtkRAPIllusion", "vtkRAPOrient", "vtkPrincipalCurvatures",
+                     "vtkCrestLines"):
             self.assertIn(name, vtkrap.__all__)
             self.assertTrue(hasattr(vtkrap, name))
 
