@@ -4,6 +4,9 @@ set(rap_filters_classes
   vtkRAPFlowerSource)
 # VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
 set(rap_filters_nowrap_classes
+  rapFieldConnection
+  rapFieldPropagation
+  rapMultilevelSolver
   rapPolyData
   rapSurfaceMesh)
 

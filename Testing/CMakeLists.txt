@@ -29,6 +29,7 @@ function (rap_add_test name)
 endfunction ()
 
 rap_add_test(TestSurfaceMesh)
+rap_add_test(TestFieldPropagation)
 rap_add_test(TestPatterns)
 rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
 rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)

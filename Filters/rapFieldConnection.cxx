@@ -1,0 +1,283 @@
+#include "rapFieldConnection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rap
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+// Largest fan a boundary frame keeps at its true size (see the header).
+constexpr double kMaxBoundaryFan = 1.5 * kPi;
+
+double PositiveAngle(double a)
+{
+  a = std::fmod(a, kTwoPi);
+  return a < 0.0 ? a + kTwoPi : a;
+}
+
+// Cotangent weight of the edge between v and its spoke k.
+double SpokeWeight(const SurfaceMesh& mesh, int v, int k)
+{
+  const int w = mesh.Spoke(v, k);
+  int f = mesh.SpokeFace(v, k);
+  if (f < 0)
+  {
+    f = mesh.SpokeFace(v, k - 1); // the last spoke of a boundary fan
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    const int h = 3 * f + c;
+    const int a = mesh.From(h), b = mesh.To(h);
+    if ((a == v && b == w) || (a == w && b == v))
+    {
+      return mesh.CotanWeight(mesh.EdgeOf(h));
+    }
+  }
+  return 0.0;
+}
+}
+
+FieldConnection::FieldConnection(const SurfaceMesh& mesh)
+  : Surface(&mesh)
+{
+  const int nv = mesh.NumberOfVertices();
+  this->Begin.assign(nv + 1, 0);
+  this->Scales.assign(nv, 1.0);
+  this->ScaleRatios.assign(nv, 1.0);
+  for (int v = 0; v < nv; ++v)
+  {
+    this->Begin[v + 1] = this->Begin[v] + mesh.NumberOfSpokes(v);
+    if (!mesh.IsUsedVertex(v))
+    {
+      continue;
+    }
+    if (mesh.IsBoundaryVertex(v))
+    {
+      const double theta = mesh.AngleSum(v);
+      this->Scales[v] = std::min(1.0, kMaxBoundaryFan / theta);
+      this->ScaleRatios[v] = this->Scales[v] / mesh.AngleScale(v);
+    }
+    else
+    {
+      this->Scales[v] = mesh.AngleScale(v);
+    }
+  }
+  const int spokes = this->Begin[nv];
+  this->Neighbours.resize(spokes);
+  this->Weights.resize(spokes);
+  this->Transports.resize(spokes);
+  for (int v = 0; v < nv; ++v)
+  {
+    for (int k = 0; k < mesh.NumberOfSpokes(v); ++k)
+    {
+      const int s = this->Begin[v] + k;
+      const int w = mesh.Spoke(v, k);
+      this->Neighbours[s] = w;
+      this->Weights[s] = SpokeWeight(mesh, v, k);
+      const double back = this->SpokeFrameAngle(w, mesh.SpokeIndex(w, v));
+      this->Transports[s] = back + kPi - this->SpokeFrameAngle(v, k);
+    }
+  }
+}
+
+double FieldConnection::SpokeFrameAngle(int v, int k) const
+{
+  return this->ScaleRatios[v] * this->Surface->SpokeAngle(v, k);
+}
+
+void FieldConnection::GetBoundaryFan(int v, BoundaryFan& fan) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const int n = mesh.NumberOfSpokes(v);
+  fan.Psi.resize(n);
+  fan.Theta.resize(n);
+  Vec3 b1, b2;
+  mesh.TangentBasis(v, b1, b2);
+  bool monotone = true;
+  for (int k = 0; k < n; ++k)
+  {
+    fan.Theta[k] = this->SpokeFrameAngle(v, k);
+    const Vec3 e = mesh.Point(mesh.Spoke(v, k)) - mesh.Point(v);
+    fan.Psi[k] = k == 0 ? 0.0 : PositiveAngle(std::atan2(e.dot(b2), e.dot(b1)));
+    monotone = monotone && (k == 0 || fan.Psi[k] > fan.Psi[k - 1]);
+  }
+  if (!monotone)
+  {
+    // A fan that folds over itself in projection: use the frame angles, which
+    // keeps both maps bijective (as SurfaceMesh does).
+    fan.Psi = fan.Theta;
+  }
+}
+
+bool FieldConnection::DirectionAngle(int v, const Vec3& direction, double& angle) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  if (!mesh.IsBoundaryVertex(v))
+  {
+    return mesh.DirectionAngle(v, direction, angle);
+  }
+  Vec3 b1, b2;
+  mesh.TangentBasis(v, b1, b2);
+  const double x = direction.dot(b1), y = direction.dot(b2);
+  if (!(std::hypot(x, y) > 1e-12 * direction.norm()))
+  {
+    return false;
+  }
+  const double psi = PositiveAngle(std::atan2(y, x));
+  BoundaryFan fan;
+  this->GetBoundaryFan(v, fan);
+  const int last = static_cast<int>(fan.Psi.size()) - 1;
+  for (int k = 0; k < last; ++k)
+  {
+    if (psi <= fan.Psi[k + 1])
+    {
+      const double t = (psi - fan.Psi[k]) / (fan.Psi[k + 1] - fan.Psi[k]);
+      angle = fan.Theta[k] + t * (fan.Theta[k + 1] - fan.Theta[k]);
+      return true;
+    }
+  }
+  // Outside the surface: the rest of the circle, linearly.
+  const double t = (psi - fan.Psi[last]) / (kTwoPi - fan.Psi[last]);
+  angle = fan.Theta[last] + t * (kTwoPi - fan.Theta[last]);
+  return true;
+}
+
+Vec3 FieldConnection::DirectionVector(int v, double angle) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  if (!mesh.IsBoundaryVertex(v))
+  {
+    return mesh.DirectionVector(v, angle);
+  }
+  const double a = PositiveAngle(angle);
+  BoundaryFan fan;
+  this->GetBoundaryFan(v, fan);
+  const int last = static_cast<int>(fan.Psi.size()) - 1;
+  double psi = 0.0;
+  int k = 0;
+  while (k < last && a > fan.Theta[k + 1])
+  {
+    ++k;
+  }
+  if (k < last)
+  {
+    const double t = (a - fan.Theta[k]) / (fan.Theta[k + 1] - fan.Theta[k]);
+    psi = fan.Psi[k] + t * (fan.Psi[k + 1] - fan.Psi[k]);
+  }
+  else
+  {
+    const double t = (a - fan.Theta[last]) / (kTwoPi - fan.Theta[last]);
+    psi = fan.Psi[last] + t * (kTwoPi - fan.Psi[last]);
+  }
+  Vec3 b1, b2;
+  mesh.TangentBasis(v, b1, b2);
+  return std::cos(psi) * b1 + std::sin(psi) * b2;
+}
+
+FieldConnection::Complex FieldConnection::PowerFromVector(
+  int v, const Vec3& vector, int symmetry) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  if (!mesh.IsUsedVertex(v))
+  {
+    return 0.0;
+  }
+  const Vec3& n = mesh.VertexNormal(v);
+  const Vec3 t = vector - vector.dot(n) * n;
+  const double r = t.norm();
+  if (!(r > 0.0))
+  {
+    return 0.0;
+  }
+  const Vec3 u = t / r;
+  const Vec3 e = n.cross(u);
+  Complex sum = 0.0;
+  for (int k = 0; k < symmetry; ++k)
+  {
+    const double a = kTwoPi * k / symmetry;
+    double phi = 0.0;
+    if (this->DirectionAngle(v, std::cos(a) * u + std::sin(a) * e, phi))
+    {
+      sum += std::polar(1.0, symmetry * phi);
+    }
+  }
+  const double length = std::abs(sum);
+  return length > 0.0 ? r * sum / length : Complex(0.0);
+}
+
+FieldConnection::Complex FieldConnection::PowerFromTensor(
+  int v, const Eigen::Matrix3d& tensor, int symmetry) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  if (!mesh.IsUsedVertex(v))
+  {
+    return 0.0;
+  }
+  Vec3 b1, b2;
+  mesh.TangentBasis(v, b1, b2);
+  // The tangential tensor P S P in the orthonormal basis (b1, b2); its
+  // traceless part as (T11 - T22) / 2 + i T12 (algorithms.md section 2).
+  const double t11 = b1.dot(tensor * b1);
+  const double t22 = b2.dot(tensor * b2);
+  const double t12 = b1.dot(tensor * b2);
+  const Complex c(0.5 * (t11 - t22), t12);
+  const double r = std::abs(c);
+  if (!(r > 0.0))
+  {
+    return 0.0;
+  }
+  const double major = 0.5 * std::arg(c);
+  return this->PowerFromVector(v, r * (std::cos(major) * b1 + std::sin(major) * b2), symmetry);
+}
+
+Vec3 FieldConnection::DirectionFromPower(int v, Complex z, int symmetry) const
+{
+  const double target = std::arg(z);
+  Vec3 d = this->DirectionVector(v, target / symmetry);
+  if (symmetry == 1 || !this->Surface->IsUsedVertex(v))
+  {
+    return d; // DirectionAngle and DirectionVector are exact inverses
+  }
+  // Invert the symmetric average: its argument grows with slope N (up to the
+  // frame map's small distortion), so Newton steps with slope N converge fast.
+  const Vec3& n = this->Surface->VertexNormal(v);
+  for (int iteration = 0; iteration < 20; ++iteration)
+  {
+    const Complex c = this->PowerFromVector(v, d, symmetry);
+    const double error = WrapAngle(std::arg(c) - target);
+    if (std::abs(error) < 1e-14)
+    {
+      break;
+    }
+    const double step = -error / symmetry;
+    d = (std::cos(step) * d + std::sin(step) * n.cross(d)).normalized();
+  }
+  return d;
+}
+
+int FieldConnection::FaceIndex(int f, const std::vector<Complex>& z, int symmetry) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const Triangle& t = mesh.Face(f);
+  double holonomy = -kPi;
+  double jumps = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int v = t[k];
+    const int j = t[(k + 1) % 3];
+    holonomy += this->Scales[v] * mesh.CornerAngle(f, k);
+    int s = this->Begin[v];
+    while (this->Neighbours[s] != j)
+    {
+      ++s;
+    }
+    jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * this->Transports[s]);
+  }
+  return static_cast<int>(std::lround((jumps + symmetry * holonomy) / kTwoPi));
+}
+
+} // namespace rap

@@ -1,0 +1,709 @@
+#include "rapFieldPropagation.h"
+
+#include "rapMultilevelSolver.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace rap
+{
+
+namespace
+{
+using Complex = std::complex<double>;
+using Matrix = MultilevelSolver::Matrix;
+using Vector = MultilevelSolver::Vector;
+constexpr double kPi = 3.14159265358979323846;
+
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/**
+ * The connection Laplacian on the unknowns (index[v] >= 0, numbered 0..n-1)
+ * plus extraDiagonal[v]. Row i, column j holds -w_ij exp(-i N rho_ij) (so
+ * that z^H A z is the energy); entries towards known vertices move to the
+ * right-hand side as -A_ij known[j] when rhs is given.
+ */
+Matrix Assemble(const FieldConnection& frames, int symmetry, const std::vector<int>& index,
+  int n, const std::vector<double>& extraDiagonal, const std::vector<Complex>& known,
+  Vector* rhs)
+{
+  const SurfaceMesh& mesh = frames.Mesh();
+  const int nv = mesh.NumberOfVertices();
+  std::vector<int> rowVertex(n);
+  long long upper = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (index[v] >= 0)
+    {
+      rowVertex[index[v]] = v;
+      upper += 1 + frames.SpokeBegin(v + 1) - frames.SpokeBegin(v);
+    }
+  }
+  Matrix a(n, n);
+  a.resizeNonZeros(static_cast<Eigen::Index>(upper));
+  int* outer = a.outerIndexPtr();
+  int* inner = a.innerIndexPtr();
+  Complex* value = a.valuePtr();
+  std::vector<std::pair<int, Complex>> row;
+  int fill = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    const int v = rowVertex[r];
+    outer[r] = fill;
+    row.clear();
+    double diagonal = extraDiagonal.empty() ? 0.0 : extraDiagonal[v];
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      const int u = frames.Neighbour(s);
+      const double w = frames.Weight(s);
+      diagonal += w;
+      const Complex entry = -w * std::polar(1.0, -symmetry * frames.Transport(s));
+      if (index[u] >= 0)
+      {
+        row.emplace_back(index[u], entry);
+      }
+      else if (rhs)
+      {
+        (*rhs)[r] -= entry * known[u];
+      }
+    }
+    row.emplace_back(r, Complex(diagonal));
+    std::sort(row.begin(), row.end(),
+      [](const std::pair<int, Complex>& x, const std::pair<int, Complex>& y) {
+        return x.first < y.first;
+      });
+    for (size_t k = 0; k < row.size(); ++k)
+    {
+      if (fill > outer[r] && inner[fill - 1] == row[k].first)
+      {
+        value[fill - 1] += row[k].second; // a neighbour met twice (tiny meshes)
+        continue;
+      }
+      inner[fill] = row[k].first;
+      value[fill] = row[k].second;
+      ++fill;
+    }
+  }
+  outer[n] = fill;
+  a.resizeNonZeros(fill);
+  return a;
+}
+
+// Direct or multilevel solution of one Hermitian positive definite system.
+class SystemSolver
+{
+public:
+  bool Setup(Matrix&& k, bool multilevel, const FieldPropagation::Options& options,
+    std::function<void(int, double)> monitor, std::string& error)
+  {
+    this->UseMultilevel = multilevel;
+    if (multilevel)
+    {
+      this->Iterative.GetOptions().Tolerance = options.Tolerance;
+      this->Iterative.GetOptions().MaximumIterations = options.MaximumIterations;
+      this->Iterative.Monitor = std::move(monitor);
+      return this->Iterative.Setup(std::move(k), error);
+    }
+    this->Direct.compute(Eigen::SparseMatrix<Complex>(k));
+    if (this->Direct.info() != Eigen::Success)
+    {
+      error = "the sparse factorisation failed (the system is not positive definite)";
+      return false;
+    }
+    return true;
+  }
+  bool Solve(const Vector& b, Vector& x, bool useGuess, std::string& error)
+  {
+    if (!this->UseMultilevel)
+    {
+      x = this->Direct.solve(b);
+      return true;
+    }
+    return this->Iterative.Solve(b, x,
+      useGuess ? MultilevelSolver::Start::Guess : MultilevelSolver::Start::Coarse, error);
+  }
+  bool UseMultilevel = false;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> Direct;
+  MultilevelSolver Iterative;
+};
+
+// Per-vertex normal-cycle curvature tensor (Cohen-Steiner & Morvan 2003):
+// sum over incident edges of (signed dihedral angle x half length) e e^T,
+// over the vertex area. Its major eigenvector is the minimum-curvature
+// direction; convex edges count positive with outward normals.
+std::vector<Eigen::Matrix3d> NormalCycleTensors(const SurfaceMesh& mesh)
+{
+  std::vector<Eigen::Matrix3d> t(mesh.NumberOfVertices(), Eigen::Matrix3d::Zero());
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int twin = mesh.Twin(h);
+    if (twin < 0)
+    {
+      continue;
+    }
+    const Vec3& n1 = mesh.FaceNormal(SurfaceMesh::FaceOf(h)); // the face with a -> b
+    const Vec3& n2 = mesh.FaceNormal(SurfaceMesh::FaceOf(twin));
+    const int a = mesh.From(h), b = mesh.To(h);
+    const Vec3 edge = mesh.Point(b) - mesh.Point(a);
+    const double length = edge.norm();
+    const Vec3 unit = edge / length;
+    const double beta = std::atan2(n1.cross(n2).dot(unit), n1.dot(n2));
+    const Eigen::Matrix3d c = (0.5 * beta * length) * unit * unit.transpose();
+    t[a] += c;
+    t[b] += c;
+  }
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (mesh.IsUsedVertex(v))
+    {
+      t[v] /= mesh.VertexArea(v);
+    }
+  }
+  return t;
+}
+}
+
+FieldPropagation::FieldPropagation(const SurfaceMesh& mesh)
+  : Mesh(mesh)
+  , Frames(mesh)
+{
+}
+
+void FieldPropagation::ClearInputs()
+{
+  this->CurveSamples.clear();
+  this->Explicit.clear();
+  this->DataVectors.clear();
+  this->DataTensors.clear();
+  this->DataMask.clear();
+}
+
+void FieldPropagation::AddCurveSample(int vertex, const Vec3& tangent)
+{
+  this->CurveSamples.emplace_back(vertex, tangent);
+}
+
+void FieldPropagation::SetConstraint(int vertex, Complex z)
+{
+  this->Explicit.emplace_back(vertex, z);
+}
+
+void FieldPropagation::SetDataVectors(std::vector<Vec3> vectors)
+{
+  this->DataVectors = std::move(vectors);
+  this->DataTensors.clear();
+}
+
+void FieldPropagation::SetDataTensors(std::vector<Eigen::Matrix3d> tensors)
+{
+  this->DataTensors = std::move(tensors);
+  this->DataVectors.clear();
+}
+
+void FieldPropagation::SetDataMask(std::vector<char> hard)
+{
+  this->DataMask = std::move(hard);
+}
+
+void FieldPropagation::Warn(const std::string& text)
+{
+  this->WarningText += (this->WarningText.empty() ? "" : "; ") + text;
+}
+
+void FieldPropagation::Report(double fraction) const
+{
+  if (this->Progress)
+  {
+    this->Progress(std::min(1.0, std::max(0.0, fraction)));
+  }
+}
+
+bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
+  std::vector<Complex>& guide, std::vector<double>& guideWeight, std::string& error)
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  const int n = this->Settings.Symmetry;
+  const bool vectors = !this->DataVectors.empty();
+  const bool tensors = !this->DataTensors.empty();
+  const size_t dataSize = vectors ? this->DataVectors.size() : this->DataTensors.size();
+  if ((vectors || tensors) && dataSize != static_cast<size_t>(nv))
+  {
+    error = "the data field has " + std::to_string(dataSize) + " values for " +
+      std::to_string(nv) + " points";
+    return false;
+  }
+  if (tensors && n % 2 != 0)
+  {
+    error = "a tensor has no sign, so it cannot define a field of symmetry order " +
+      std::to_string(n) + " (use 2 or 4, or give vectors)";
+    return false;
+  }
+  if (!this->DataMask.empty() && !(vectors || tensors))
+  {
+    error = "a constraint mask was given without a data field";
+    return false;
+  }
+  if (!this->DataMask.empty() && this->DataMask.size() != static_cast<size_t>(nv))
+  {
+    error = "the constraint mask has " + std::to_string(this->DataMask.size()) +
+      " values for " + std::to_string(nv) + " points";
+    return false;
+  }
+  for (const auto& c : this->Explicit)
+  {
+    if (c.first < 0 || c.first >= nv || !mesh.IsUsedVertex(c.first))
+    {
+      error = "a constraint refers to point " + std::to_string(c.first) +
+        ", which is not a vertex of the surface";
+      return false;
+    }
+    this->Hard[c.first] = 1;
+    hardValue[c.first] = c.second;
+  }
+
+  // Curve samples: the mean power form of the projected unit tangents.
+  std::vector<Complex> sum(nv, 0.0);
+  std::vector<int> count(nv, 0);
+  for (const auto& sample : this->CurveSamples)
+  {
+    const int v = sample.first;
+    if (v < 0 || v >= nv || !mesh.IsUsedVertex(v))
+    {
+      error = "a curve sample refers to point " + std::to_string(v) +
+        ", which is not a vertex of the surface";
+      return false;
+    }
+    const Complex z = this->Frames.PowerFromVector(v, sample.second, n);
+    if (std::abs(z) > 0.0 && this->Hard[v] == 0)
+    {
+      sum[v] += z / std::abs(z);
+      ++count[v];
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (count[v] > 0)
+    {
+      this->Hard[v] = 1;
+      hardValue[v] = sum[v] / static_cast<double>(count[v]);
+    }
+  }
+
+  if (vectors || tensors)
+  {
+    const double h = mesh.MeanEdgeLength();
+    const double weight = this->Settings.SmoothingWeight;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (!mesh.IsUsedVertex(v) || this->Hard[v])
+      {
+        continue;
+      }
+      const Complex q = vectors ? this->Frames.PowerFromVector(v, this->DataVectors[v], n)
+                                : this->Frames.PowerFromTensor(v, this->DataTensors[v], n);
+      const bool masked = !this->DataMask.empty() && this->DataMask[v];
+      if (masked || (this->Settings.SoftGuidance && !(weight > 0.0)))
+      {
+        this->Hard[v] = 1;
+        hardValue[v] = q;
+      }
+      else if (this->Settings.SoftGuidance)
+      {
+        guide[v] = q;
+        guideWeight[v] = mesh.VertexArea(v) / (weight * h * h);
+      }
+    }
+  }
+  return true;
+}
+
+bool FieldPropagation::CurvatureGuidance(const std::vector<int>& vertices,
+  std::vector<Complex>& guide, std::vector<double>& guideWeight, std::string& error)
+{
+  const int n = this->Settings.Symmetry;
+  if (n % 2 != 0)
+  {
+    error = "principal curvature directions have no sign, so they cannot guide a field of "
+            "symmetry order " +
+      std::to_string(n) + " (use the smoothest fallback, or N = 2 or 4)";
+    return false;
+  }
+  const std::vector<Eigen::Matrix3d> tensors = NormalCycleTensors(this->Mesh);
+  const double h = this->Mesh.MeanEdgeLength();
+  double largest = 0.0;
+  std::vector<Complex> q(vertices.size());
+  for (size_t k = 0; k < vertices.size(); ++k)
+  {
+    // Negated so that the major direction is the maximum-curvature one.
+    q[k] = this->Frames.PowerFromTensor(vertices[k], -tensors[vertices[k]], n);
+    largest = std::max(largest, std::abs(q[k]));
+  }
+  if (!(largest * h > 1e-8))
+  {
+    return false; // no anisotropy: the caller falls back to the smoothest field
+  }
+  const double weight = this->Settings.SmoothingWeight;
+  for (size_t k = 0; k < vertices.size(); ++k)
+  {
+    const int v = vertices[k];
+    if (weight > 0.0)
+    {
+      guide[v] = q[k];
+      guideWeight[v] = this->Mesh.VertexArea(v) / (weight * h * h);
+    }
+    else
+    {
+      this->Hard[v] = 1;
+      this->Z[v] = q[k];
+    }
+  }
+  return true;
+}
+
+bool FieldPropagation::Solve(std::string& error)
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  this->Stats = Statistics();
+  this->WarningText.clear();
+  this->Z.assign(nv, 0.0);
+  this->Hard.assign(nv, 0);
+  const int n = this->Settings.Symmetry;
+  if (n < 1)
+  {
+    error = "the symmetry order must be at least 1";
+    return false;
+  }
+  if (!(this->Settings.SmoothingWeight >= 0.0))
+  {
+    error = "the smoothing weight must be zero or positive";
+    return false;
+  }
+  std::vector<Complex> guide(nv, 0.0);
+  std::vector<double> guideWeight(nv, 0.0);
+  if (!this->CollectConstraints(this->Z, guide, guideWeight, error))
+  {
+    return false;
+  }
+  this->Report(0.05);
+
+  // Which components does some constraint or guidance determine?
+  std::vector<int> faceComponent;
+  const int components = mesh.FaceComponents(faceComponent);
+  std::vector<int> component(nv, -1);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    for (int v : mesh.Face(f))
+    {
+      component[v] = faceComponent[f];
+    }
+  }
+  std::vector<char> determined(components, 0);
+  std::vector<char> zeroConstraints(components, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (component[v] < 0)
+    {
+      continue;
+    }
+    if ((this->Hard[v] && std::abs(this->Z[v]) > 0.0) ||
+      (guideWeight[v] > 0.0 && std::abs(guide[v]) > 0.0))
+    {
+      determined[component[v]] = 1;
+    }
+    else if (this->Hard[v] || guideWeight[v] > 0.0)
+    {
+      zeroConstraints[component[v]] = 1;
+    }
+  }
+  std::vector<std::vector<int>> loose(components);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (component[v] >= 0 && !determined[component[v]])
+    {
+      loose[component[v]].push_back(v);
+      // Zero data says nothing about a direction: such a component counts as
+      // unconstrained rather than giving a silent zero field.
+      this->Hard[v] = 0;
+      guideWeight[v] = 0.0;
+    }
+  }
+  int undetermined = 0;
+  for (int c = 0; c < components; ++c)
+  {
+    undetermined += determined[c] ? 0 : 1;
+    if (!determined[c] && zeroConstraints[c])
+    {
+      this->Warn("a surface component has only zero-magnitude constraints and counts as "
+                 "unconstrained");
+    }
+  }
+  if (undetermined > 0 && this->Settings.Unconstrained == Fallback::None)
+  {
+    if (undetermined == components)
+    {
+      error = "there is nothing to propagate: no constraint curves, no data array and no "
+              "fallback (choose the smoothest field or principal curvature alignment)";
+    }
+    else
+    {
+      error = std::to_string(undetermined) + " of the surface's " + std::to_string(components) +
+        " connected components have no constraint and the fallback is None";
+    }
+    return false;
+  }
+
+  std::vector<std::vector<int>> smoothest;
+  for (int c = 0; c < components; ++c)
+  {
+    if (determined[c])
+    {
+      continue;
+    }
+    ++this->Stats.FallbackComponents;
+    if (this->Settings.Unconstrained == Fallback::Curvature)
+    {
+      if (!this->CurvatureGuidance(loose[c], guide, guideWeight, error))
+      {
+        if (!error.empty())
+        {
+          return false;
+        }
+        this->Warn("a surface component has no curvature anisotropy (it is flat or "
+                   "umbilic); it got the smoothest field instead");
+        smoothest.push_back(loose[c]);
+        continue;
+      }
+      determined[c] = 1;
+    }
+    else
+    {
+      smoothest.push_back(loose[c]);
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    this->Stats.ConstrainedVertices += this->Hard[v] ? 1 : 0;
+  }
+
+  std::vector<char> unknown(nv, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    unknown[v] = component[v] >= 0 && determined[component[v]] && !this->Hard[v];
+  }
+  if (!this->SolveLinear(unknown, guide, guideWeight, error))
+  {
+    return false;
+  }
+  for (const std::vector<int>& vertices : smoothest)
+  {
+    if (!this->SolveSmoothest(vertices, error))
+    {
+      return false;
+    }
+  }
+  this->Report(1.0);
+  return true;
+}
+
+bool FieldPropagation::SolveLinear(const std::vector<char>& unknown,
+  const std::vector<Complex>& guide, const std::vector<double>& guideWeight, std::string& error)
+{
+  const int nv = this->Mesh.NumberOfVertices();
+  std::vector<int> index(nv, -1);
+  int n = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (unknown[v])
+    {
+      index[v] = n++;
+    }
+  }
+  this->Stats.Unknowns += n;
+  if (n == 0)
+  {
+    return true;
+  }
+  auto start = std::chrono::steady_clock::now();
+  Vector b = Vector::Zero(n);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (index[v] >= 0)
+    {
+      b[index[v]] = guideWeight[v] * guide[v];
+    }
+  }
+  Matrix k = Assemble(this->Frames, this->Settings.Symmetry, index, n, guideWeight, this->Z, &b);
+  this->Stats.AssemblySeconds += Seconds(start);
+  this->Report(0.15);
+
+  const bool multilevel = this->Settings.Method == Solver::Multilevel ||
+    (this->Settings.Method == Solver::Automatic && n > this->Settings.DirectSolverMaximumSize);
+  start = std::chrono::steady_clock::now();
+  SystemSolver solver;
+  const double tolerance = this->Settings.Tolerance;
+  auto monitor = [this, tolerance](int, double residual) {
+    // Residuals fall roughly geometrically: report the fraction of the way
+    // (in log scale) to the tolerance.
+    this->Report(0.3 + 0.65 * std::log(residual) / std::log(tolerance));
+  };
+  if (!solver.Setup(std::move(k), multilevel, this->Settings, monitor, error))
+  {
+    return false;
+  }
+  this->Stats.SetupSeconds += Seconds(start);
+  this->Report(0.3);
+  start = std::chrono::steady_clock::now();
+  Vector x;
+  if (!solver.Solve(b, x, false, error))
+  {
+    return false;
+  }
+  this->Stats.SolveSeconds += Seconds(start);
+  this->Stats.UsedMultilevel = multilevel;
+  if (multilevel)
+  {
+    this->Stats.Levels = solver.Iterative.NumberOfLevels();
+    this->Stats.Iterations += solver.Iterative.Iterations();
+    this->Stats.RelativeResidual = solver.Iterative.RelativeResidual();
+    if (!solver.Iterative.Converged())
+    {
+      this->Warn("the iterative solver stopped after " +
+        std::to_string(solver.Iterative.Iterations()) + " iterations at relative residual " +
+        std::to_string(solver.Iterative.RelativeResidual()));
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (index[v] >= 0)
+    {
+      this->Z[v] = x[index[v]];
+    }
+  }
+  return true;
+}
+
+bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::string& error)
+{
+  // Smallest eigenvector of A z = mu M z by inverse iteration on A + eps M.
+  // eps, tiny next to the largest eigenvalues (about diag(A) / M), only makes
+  // the matrix definite where A has a kernel (a flat disk: uniform fields).
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  const int n = static_cast<int>(vertices.size());
+  std::vector<int> index(nv, -1);
+  Eigen::VectorXd mass(n);
+  for (int k = 0; k < n; ++k)
+  {
+    index[vertices[k]] = k;
+    mass[k] = mesh.VertexArea(vertices[k]);
+  }
+  auto start = std::chrono::steady_clock::now();
+  const Matrix a =
+    Assemble(this->Frames, this->Settings.Symmetry, index, n, {}, this->Z, nullptr);
+  double diagonal = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    diagonal += a.coeff(k, k).real();
+  }
+  const double eps = 1e-6 * diagonal / mass.sum();
+  Matrix shifted = a;
+  for (int k = 0; k < n; ++k)
+  {
+    shifted.coeffRef(k, k) += eps * mass[k];
+  }
+  this->Stats.AssemblySeconds += Seconds(start);
+  this->Stats.Unknowns += n;
+
+  start = std::chrono::steady_clock::now();
+  const bool multilevel = this->Settings.Method == Solver::Multilevel ||
+    (this->Settings.Method == Solver::Automatic && n > this->Settings.DirectSolverMaximumSize);
+  SystemSolver solver;
+  if (!solver.Setup(std::move(shifted), multilevel, this->Settings, nullptr, error))
+  {
+    return false;
+  }
+  this->Stats.SetupSeconds += Seconds(start);
+  this->Stats.UsedMultilevel = this->Stats.UsedMultilevel || multilevel;
+  start = std::chrono::steady_clock::now();
+
+  auto massNorm = [&](const Vector& x) {
+    return std::sqrt((mass.array() * x.array().abs2()).sum());
+  };
+  // A deterministic, intrinsic start (it depends on vertex ids only), so that
+  // moving the mesh moves the field with it.
+  Vector x(n);
+  for (int k = 0; k < n; ++k)
+  {
+    const double t = std::fmod(0.6180339887498949 * vertices[k], 1.0);
+    x[k] = std::polar(1.0, 2.0 * kPi * t);
+  }
+  x /= massNorm(x);
+  Vector y = x;
+  const int maximum = 200;
+  bool converged = false;
+  for (int it = 0; it < maximum && !converged; ++it)
+  {
+    const Vector rhs = mass.cast<Complex>().cwiseProduct(x);
+    if (!solver.Solve(rhs, y, it > 0, error))
+    {
+      return false;
+    }
+    this->Stats.Iterations += multilevel ? solver.Iterative.Iterations() : 0;
+    y /= massNorm(y);
+    // Residual of the eigen-equation in the M^-1 norm, against mu + eps.
+    const Vector ay = a * y;
+    const double mu = y.dot(ay).real();
+    const Vector residual = ay - mu * mass.cast<Complex>().cwiseProduct(y);
+    const double r = std::sqrt((residual.array().abs2() / mass.array()).sum());
+    converged = r <= 1e-6 * (mu + eps);
+    x = y;
+    this->Report(0.3 + 0.65 * (it + 1) / maximum);
+  }
+  if (!converged)
+  {
+    this->Warn("the smoothest field did not fully converge (nearly equal smallest eigenvalues)");
+  }
+  const double rms = std::sqrt(mass.sum());
+  for (int k = 0; k < n; ++k)
+  {
+    this->Z[vertices[k]] = rms * x[k];
+  }
+  this->Stats.SolveSeconds += Seconds(start);
+  return true;
+}
+
+Vec3 FieldPropagation::Direction(int v) const
+{
+  if (!this->Mesh.IsUsedVertex(v))
+  {
+    return Vec3::Zero();
+  }
+  return this->Frames.DirectionFromPower(v, this->Z[v], this->Settings.Symmetry);
+}
+
+Eigen::Matrix3d FieldPropagation::Tensor(int v) const
+{
+  if (!this->Mesh.IsUsedVertex(v))
+  {
+    return Eigen::Matrix3d::Zero();
+  }
+  const Vec3 u = this->Frames.DirectionFromPower(v, this->Z[v], 2);
+  const Vec3 w = this->Mesh.VertexNormal(v).cross(u);
+  return std::abs(this->Z[v]) * (u * u.transpose() - w * w.transpose());
+}
+
+int FieldPropagation::FaceIndex(int f) const
+{
+  return this->Frames.FaceIndex(f, this->Z, this->Settings.Symmetry);
+}
+
+} // namespace rap

@@ -1,0 +1,178 @@
+/**
+ * @class   rap::FieldPropagation
+ * @brief   Smooth N-direction fields (N = 1 vector, 2 line, 4 cross) on a
+ *          triangle mesh from salient curves, masked data and soft guidance:
+ *          the paper's Sect. 4.1, the core of vtkTensorFieldPropagate.
+ *
+ * The field is one complex z = r exp(i N phi) per vertex (the power form of
+ * shared/docs/algorithms.md section 2, in the frames of rap::FieldConnection).
+ * It minimises
+ *
+ *   E(z) = sum_edges w_ij |z_j - exp(i N rho_ij) z_i|^2
+ *        + sum_guided lambda_i |z_i - q_i|^2,   lambda_i = A_i / (SmoothingWeight h^2)
+ *
+ * (w_ij cotangent weights, rho_ij transport angles, A_i vertex areas, h the
+ * mean edge length) with z fixed at the hard constraints: the Dirichlet
+ * problem K_FF z_F = lambda_F q_F - K_FC z_C, Hermitian positive definite
+ * wherever every connected component has a constraint or guidance.
+ *
+ * Inputs (all optional, in any mix):
+ *  - curve samples (AddCurveSample): a vertex a curve passes and the curve's
+ *    tangent there; a vertex's constraint is the mean power form of its
+ *    samples' tangents projected to its tangent plane (|z| = 1 for a smooth
+ *    curve, less where curves cross or turn). For even N the sign of a
+ *    tangent does not matter; for N = 1 it gives the direction;
+ *  - explicit constraints in power form (SetConstraint), which win over curves;
+ *  - a data field (SetDataVectors: 3-vectors, or SetDataTensors: symmetric
+ *    3x3, projected to the tangent plane as P S P; tensors need even N). Where
+ *    SetDataMask marks a vertex, its datum is a hard constraint (curves win
+ *    there); elsewhere it is soft guidance when Options::SoftGuidance is on.
+ *    SmoothingWeight 0 reproduces the guidance exactly.
+ *
+ * Components with no constraint and no guidance (or only zero ones) use
+ * Options::Unconstrained: None is an error (never a silent zero field);
+ * Smoothest takes the smallest eigenvector of A z = mu M z (inverse
+ * iteration, M the vertex areas), scaled to area-weighted RMS magnitude 1;
+ * Curvature guides the field (as above, same SmoothingWeight) by the
+ * traceless normal-cycle curvature tensor (Cohen-Steiner & Morvan 2003:
+ * sum over edges of dihedral angle x length x e e^T per vertex area) with its
+ * eigenvalues swapped, so that the major direction is the maximum-curvature
+ * direction; N must be even, and a component without curvature anisotropy
+ * (a plane) falls back to Smoothest with a warning.
+ *
+ * Solvers: Direct (Eigen SimplicialLDLT), Multilevel (rap::MultilevelSolver,
+ * warm-started from its coarse solution) or Automatic (direct up to
+ * DirectSolverMaximumSize unknowns, where it is faster).
+ */
+#ifndef rapFieldPropagation_h
+#define rapFieldPropagation_h
+
+#include "rapFieldConnection.h"
+#include "rapSurfaceMesh.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+
+#include <complex>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rap
+{
+
+class VTKRAPFILTERS_EXPORT FieldPropagation
+{
+public:
+  using Complex = std::complex<double>;
+
+  enum class Fallback
+  {
+    None,
+    Smoothest,
+    Curvature
+  };
+  enum class Solver
+  {
+    Automatic,
+    Direct,
+    Multilevel
+  };
+
+  struct Options
+  {
+    int Symmetry = 2;
+    Fallback Unconstrained = Fallback::Smoothest;
+    /** Data at unmasked vertices guides the field softly. */
+    bool SoftGuidance = true;
+    /** Smoothness against guidance (see the energy); 0 reproduces the guidance. */
+    double SmoothingWeight = 1.0;
+    Solver Method = Solver::Automatic;
+    /** Automatic: direct solver up to this many unknowns. */
+    int DirectSolverMaximumSize = 20000;
+    /** Multilevel: relative residual at which CG stops, and its iteration limit. */
+    double Tolerance = 1e-5;
+    int MaximumIterations = 500;
+  };
+
+  struct Statistics
+  {
+    int Unknowns = 0;
+    int ConstrainedVertices = 0;
+    int FallbackComponents = 0;
+    bool UsedMultilevel = false;
+    int Levels = 0;
+    int Iterations = 0;
+    double RelativeResidual = 0.0;
+    double AssemblySeconds = 0.0; ///< system matrices and right-hand sides
+    double SetupSeconds = 0.0;    ///< factorisation or multigrid hierarchy
+    double SolveSeconds = 0.0;    ///< back-substitution or iterations
+  };
+
+  /** The mesh must outlive this object. */
+  explicit FieldPropagation(const SurfaceMesh& mesh);
+  FieldPropagation(SurfaceMesh&&) = delete;
+
+  Options& GetOptions() { return this->Settings; }
+  const FieldConnection& Connection() const { return this->Frames; }
+
+  ///@{
+  /** Inputs (see the class comment). Vertex ids are mesh vertex ids. */
+  void ClearInputs();
+  void AddCurveSample(int vertex, const Vec3& tangent);
+  void SetConstraint(int vertex, Complex z);
+  void SetDataVectors(std::vector<Vec3> vectors);
+  void SetDataTensors(std::vector<Eigen::Matrix3d> tensors);
+  void SetDataMask(std::vector<char> hard);
+  ///@}
+
+  /** Compute the field. Returns false with a one-line error. */
+  bool Solve(std::string& error);
+
+  /** Called with the fraction done (0 to 1) during Solve. */
+  std::function<void(double)> Progress;
+
+  ///@{
+  /** Results of the last successful Solve. */
+  const std::vector<Complex>& Field() const { return this->Z; }
+  bool IsConstrained(int v) const { return this->Hard[v] != 0; }
+  /** Unit tangent: one of the N directions (for N = 1 the vector's). */
+  Vec3 Direction(int v) const;
+  /** z read as a traceless tangential tensor |z| (u u^T - w w^T), u = DirectionFromPower(z, 2). */
+  Eigen::Matrix3d Tensor(int v) const;
+  double Magnitude(int v) const { return std::abs(this->Z[v]); }
+  /** Index of face f in units of 1/N. */
+  int FaceIndex(int f) const;
+  /** Things worth a warning (empty when none). */
+  const std::string& Warnings() const { return this->WarningText; }
+  const Statistics& GetStatistics() const { return this->Stats; }
+  ///@}
+
+private:
+  bool CollectConstraints(std::vector<Complex>& hardValue, std::vector<Complex>& guide,
+    std::vector<double>& guideWeight, std::string& error);
+  bool CurvatureGuidance(const std::vector<int>& vertices, std::vector<Complex>& guide,
+    std::vector<double>& guideWeight, std::string& error);
+  bool SolveLinear(const std::vector<char>& unknown, const std::vector<Complex>& guide,
+    const std::vector<double>& guideWeight, std::string& error);
+  bool SolveSmoothest(const std::vector<int>& vertices, std::string& error);
+  void Warn(const std::string& text);
+  void Report(double fraction) const;
+
+  const SurfaceMesh& Mesh;
+  FieldConnection Frames;
+  Options Settings;
+
+  std::vector<std::pair<int, Vec3>> CurveSamples;
+  std::vector<std::pair<int, Complex>> Explicit;
+  std::vector<Vec3> DataVectors;
+  std::vector<Eigen::Matrix3d> DataTensors;
+  std::vector<char> DataMask;
+
+  std::vector<Complex> Z;
+  std::vector<char> Hard;
+  std::string WarningText;
+  Statistics Stats;
+};
+
+} // namespace rap
+
+#endif

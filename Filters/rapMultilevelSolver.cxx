@@ -1,0 +1,545 @@
+#include "rapMultilevelSolver.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rap
+{
+
+struct MultilevelSolver::Level
+{
+  Matrix A;
+  Eigen::VectorXd InverseDiagonal;
+  Matrix P; // prolongation to this level from the next coarser one
+  Matrix R; // restriction P^H
+  // Scratch vectors of the V-cycle at this level.
+  Vector Residual, CoarseRhs, CoarseX;
+};
+
+namespace
+{
+using Complex = MultilevelSolver::Complex;
+using Matrix = MultilevelSolver::Matrix;
+using Vector = MultilevelSolver::Vector;
+
+Eigen::VectorXd DiagonalOf(const Matrix& a)
+{
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(a.rows());
+  for (int i = 0; i < a.rows(); ++i)
+  {
+    for (int p = a.outerIndexPtr()[i]; p < a.outerIndexPtr()[i + 1]; ++p)
+    {
+      if (a.innerIndexPtr()[p] == i)
+      {
+        d[i] = a.valuePtr()[p].real();
+      }
+    }
+  }
+  return d;
+}
+
+// Strong connections: entry p of row i (column j != i) with
+// |a_ij|^2 >= threshold^2 a_ii a_jj.
+std::vector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal, double threshold)
+{
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const Complex* value = a.valuePtr();
+  std::vector<char> strong(static_cast<size_t>(a.nonZeros()), 0);
+  const double t2 = threshold * threshold;
+  for (int i = 0; i < a.rows(); ++i)
+  {
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      const int j = inner[p];
+      strong[p] = j != i && std::norm(value[p]) >= t2 * diagonal[i] * diagonal[j];
+    }
+  }
+  return strong;
+}
+
+// Greedy aggregation with transport phases (see the header). Fills aggregate
+// and phase per row; returns the number of aggregates.
+int Aggregate(const Matrix& a, const std::vector<char>& strong, std::vector<int>& aggregate,
+  std::vector<Complex>& phase)
+{
+  const int n = static_cast<int>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const Complex* value = a.valuePtr();
+  // Transport from row i to its column j along entry p: z_j = this * z_i.
+  auto transport = [&](int p) { return -std::conj(value[p]) / std::abs(value[p]); };
+
+  aggregate.assign(n, -1);
+  phase.assign(n, Complex(1.0));
+  int count = 0;
+  // Pass 1: roots whose strong neighbourhood is still free.
+  for (int i = 0; i < n; ++i)
+  {
+    if (aggregate[i] >= 0)
+    {
+      continue;
+    }
+    bool free = true;
+    bool any = false;
+    for (int p = outer[i]; p < outer[i + 1] && free; ++p)
+    {
+      if (strong[p])
+      {
+        any = true;
+        free = aggregate[inner[p]] < 0;
+      }
+    }
+    if (!free || !any)
+    {
+      continue;
+    }
+    aggregate[i] = count;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (strong[p])
+      {
+        aggregate[inner[p]] = count;
+        phase[inner[p]] = transport(p);
+      }
+    }
+    ++count;
+  }
+  // Pass 2: join the strongest neighbour's aggregate (from pass 1 only, so
+  // aggregates do not grow into long chains).
+  const std::vector<int> first = aggregate;
+  for (int i = 0; i < n; ++i)
+  {
+    if (aggregate[i] >= 0)
+    {
+      continue;
+    }
+    int best = -1;
+    double bestStrength = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (strong[p] && first[inner[p]] >= 0 && std::norm(value[p]) > bestStrength)
+      {
+        best = p;
+        bestStrength = std::norm(value[p]);
+      }
+    }
+    if (best >= 0)
+    {
+      const int j = inner[best];
+      aggregate[i] = first[j];
+      // Row i, column j: z_i = (-a_ij / |a_ij|) z_j.
+      phase[i] = -value[best] / std::abs(value[best]) * phase[j];
+    }
+  }
+  // Pass 3: what is left forms aggregates of its own.
+  for (int i = 0; i < n; ++i)
+  {
+    if (aggregate[i] >= 0)
+    {
+      continue;
+    }
+    aggregate[i] = count;
+    phase[i] = 1.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (strong[p] && aggregate[inner[p]] < 0)
+      {
+        aggregate[inner[p]] = count;
+        phase[inner[p]] = transport(p);
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+// Sort the entries [begin, end) of a compressed row by column.
+void SortRow(int* inner, Complex* value, int begin, int end,
+  std::vector<std::pair<int, Complex>>& scratch)
+{
+  scratch.clear();
+  for (int p = begin; p < end; ++p)
+  {
+    scratch.emplace_back(inner[p], value[p]);
+  }
+  std::sort(scratch.begin(), scratch.end(),
+    [](const std::pair<int, Complex>& x, const std::pair<int, Complex>& y) {
+      return x.first < y.first;
+    });
+  for (int p = begin; p < end; ++p)
+  {
+    inner[p] = scratch[p - begin].first;
+    value[p] = scratch[p - begin].second;
+  }
+}
+
+/**
+ * P = (I - omega D_F^-1 A_F) P_tent with P_tent(i, aggregate[i]) = phase[i].
+ * A_F is A without its weak entries, lumped into the diagonal along the
+ * transport (a_ii - |a_ij|), as is usual for smoothed aggregation: it keeps
+ * P and the coarse matrices sparse where the problem is anisotropic.
+ */
+Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
+  const std::vector<int>& aggregate, const std::vector<Complex>& phase, int coarse)
+{
+  const int n = static_cast<int>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const Complex* value = a.valuePtr();
+  Eigen::VectorXd filtered(n);
+  double rho = 0.0; // Gershgorin bound of the spectral radius of D_F^-1 A_F
+  for (int i = 0; i < n; ++i)
+  {
+    double diagonal = 0.0, offDiagonal = 0.0, weak = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (inner[p] == i)
+      {
+        diagonal += value[p].real();
+      }
+      else if (strong[p])
+      {
+        offDiagonal += std::abs(value[p]);
+      }
+      else
+      {
+        weak += std::abs(value[p]);
+      }
+    }
+    // Lumping may not make the diagonal vanish (rows dominated by a data term
+    // keep theirs anyway).
+    filtered[i] = std::max(diagonal - weak, 0.5 * diagonal);
+    rho = std::max(rho, (filtered[i] + offDiagonal) / filtered[i]);
+  }
+  const double omega = 4.0 / (3.0 * rho);
+
+  Matrix result(n, coarse);
+  result.resizeNonZeros(static_cast<Eigen::Index>(a.nonZeros()) + n);
+  int* pOuter = result.outerIndexPtr();
+  int* pInner = result.innerIndexPtr();
+  Complex* pValue = result.valuePtr();
+  std::vector<int> position(coarse, -1);
+  std::vector<std::pair<int, Complex>> scratch;
+  int fill = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const int begin = fill;
+    pOuter[i] = begin;
+    auto add = [&](int column, Complex v) {
+      if (position[column] < begin)
+      {
+        position[column] = fill;
+        pInner[fill] = column;
+        pValue[fill++] = v;
+      }
+      else
+      {
+        pValue[position[column]] += v;
+      }
+    };
+    const double scale = omega / filtered[i];
+    double weak = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      const int j = inner[p];
+      if (j == i || strong[p])
+      {
+        add(aggregate[j], -scale * value[p] * phase[j]);
+      }
+      else
+      {
+        weak += std::abs(value[p]);
+      }
+    }
+    // The lumped weak entries act on z_i itself.
+    add(aggregate[i], (1.0 + scale * weak) * phase[i]);
+    SortRow(pInner, pValue, begin, fill, scratch);
+  }
+  pOuter[n] = fill;
+  result.resizeNonZeros(fill);
+  return result;
+}
+
+/** Galerkin product R A P (R = P^H), row by row with a sparse accumulator. */
+Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
+{
+  const int nc = static_cast<int>(r.rows());
+  const int *rOuter = r.outerIndexPtr(), *rInner = r.innerIndexPtr();
+  const int *aOuter = a.outerIndexPtr(), *aInner = a.innerIndexPtr();
+  const int *pOuter = p.outerIndexPtr(), *pInner = p.innerIndexPtr();
+  const Complex *rValue = r.valuePtr(), *aValue = a.valuePtr(), *pValue = p.valuePtr();
+  // Symbolic pass: the exact number of entries per coarse row.
+  std::vector<int> position(nc, -1);
+  std::vector<int> counts(nc + 1, 0);
+  for (int row = 0; row < nc; ++row)
+  {
+    int count = 0;
+    for (int x = rOuter[row]; x < rOuter[row + 1]; ++x)
+    {
+      const int i = rInner[x];
+      for (int y = aOuter[i]; y < aOuter[i + 1]; ++y)
+      {
+        const int j = aInner[y];
+        for (int z = pOuter[j]; z < pOuter[j + 1]; ++z)
+        {
+          if (position[pInner[z]] != row)
+          {
+            position[pInner[z]] = row;
+            ++count;
+          }
+        }
+      }
+    }
+    counts[row + 1] = counts[row] + count;
+  }
+  Matrix c(nc, nc);
+  c.resizeNonZeros(counts[nc]);
+  int* cOuter = c.outerIndexPtr();
+  int* cInner = c.innerIndexPtr();
+  Complex* cValue = c.valuePtr();
+  std::fill(position.begin(), position.end(), -1);
+  std::vector<std::pair<int, Complex>> scratch;
+  int fill = 0;
+  for (int row = 0; row < nc; ++row)
+  {
+    const int begin = fill;
+    cOuter[row] = begin;
+    for (int x = rOuter[row]; x < rOuter[row + 1]; ++x)
+    {
+      const int i = rInner[x];
+      for (int y = aOuter[i]; y < aOuter[i + 1]; ++y)
+      {
+        const Complex ra = rValue[x] * aValue[y];
+        const int j = aInner[y];
+        for (int z = pOuter[j]; z < pOuter[j + 1]; ++z)
+        {
+          const int column = pInner[z];
+          if (position[column] < begin)
+          {
+            position[column] = fill;
+            cInner[fill] = column;
+            cValue[fill++] = ra * pValue[z];
+          }
+          else
+          {
+            cValue[position[column]] += ra * pValue[z];
+          }
+        }
+      }
+    }
+    SortRow(cInner, cValue, begin, fill, scratch);
+  }
+  cOuter[nc] = fill;
+  return c;
+}
+
+// Gauss-Seidel sweep over the rows in increasing (forward) or decreasing order.
+void GaussSeidel(const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b,
+  Vector& x, bool forward)
+{
+  const int n = static_cast<int>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const Complex* value = a.valuePtr();
+  Complex* xs = x.data();
+  for (int k = 0; k < n; ++k)
+  {
+    const int i = forward ? k : n - 1 - k;
+    Complex s = b[i];
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      s -= value[p] * xs[inner[p]];
+    }
+    xs[i] += s * inverseDiagonal[i];
+  }
+}
+}
+
+MultilevelSolver::MultilevelSolver() = default;
+MultilevelSolver::~MultilevelSolver() = default;
+
+int MultilevelSolver::LevelSize(int l) const
+{
+  return static_cast<int>(this->Levels[l]->A.rows());
+}
+
+long long MultilevelSolver::LevelNonZeros(int l) const
+{
+  return this->Levels[l]->A.nonZeros();
+}
+
+bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
+{
+  this->Levels.clear();
+  if (a.rows() == 0 || a.rows() != a.cols())
+  {
+    error = "the system matrix is empty or not square";
+    return false;
+  }
+  a.makeCompressed();
+  auto level = std::make_unique<Level>();
+  level->A.swap(a); // Eigen 3.4 sparse matrices have no move assignment
+  double threshold = this->Settings.StrengthThreshold;
+  while (true)
+  {
+    const Eigen::VectorXd diagonal = DiagonalOf(level->A);
+    level->InverseDiagonal = diagonal.cwiseInverse();
+    if (!level->InverseDiagonal.allFinite() || (diagonal.array() <= 0.0).any())
+    {
+      error = "the system matrix has a zero or negative diagonal entry";
+      this->Levels.clear();
+      return false;
+    }
+    const int n = static_cast<int>(level->A.rows());
+    const bool last = n <= this->Settings.CoarsestSize ||
+      static_cast<int>(this->Levels.size()) + 1 >= this->Settings.MaximumLevels;
+    std::vector<char> strong;
+    std::vector<int> aggregate;
+    std::vector<Complex> phase;
+    if (!last)
+    {
+      strong = StrongEntries(level->A, diagonal, threshold);
+    }
+    const int coarse = last ? n : Aggregate(level->A, strong, aggregate, phase);
+    if (last || coarse > 0.8 * n)
+    {
+      // Coarsest level (or coarsening stalled): factorise.
+      this->Coarsest.compute(Eigen::SparseMatrix<Complex>(level->A));
+      this->Levels.push_back(std::move(level));
+      if (this->Coarsest.info() != Eigen::Success)
+      {
+        error = "the coarsest system could not be factorised (not positive definite)";
+        this->Levels.clear();
+        return false;
+      }
+      return true;
+    }
+    Matrix p = SmoothedProlongation(level->A, strong, aggregate, phase, coarse);
+    level->P.swap(p);
+    level->R = level->P.adjoint();
+    auto next = std::make_unique<Level>();
+    Matrix c = GalerkinProduct(level->R, level->A, level->P);
+    next->A.swap(c);
+    level->Residual.resize(n);
+    level->CoarseRhs.resize(coarse);
+    level->CoarseX.resize(coarse);
+    this->Levels.push_back(std::move(level));
+    level = std::move(next);
+    // Coarse Galerkin matrices gather many weak entries; relax the threshold
+    // as is usual for smoothed aggregation.
+    threshold *= 0.5;
+  }
+}
+
+void MultilevelSolver::VCycle(int l, const Vector& b, Vector& x)
+{
+  Level& level = *this->Levels[l];
+  if (l + 1 == this->NumberOfLevels())
+  {
+    x = this->Coarsest.solve(b);
+    return;
+  }
+  x.setZero();
+  GaussSeidel(level.A, level.InverseDiagonal, b, x, true);
+  level.Residual.noalias() = b - level.A * x;
+  level.CoarseRhs.noalias() = level.R * level.Residual;
+  this->VCycle(l + 1, level.CoarseRhs, level.CoarseX);
+  x.noalias() += level.P * level.CoarseX;
+  GaussSeidel(level.A, level.InverseDiagonal, b, x, false);
+}
+
+void MultilevelSolver::CoarseStart(const Vector& b, Vector& x)
+{
+  // Full multigrid: restrict b to every level, solve the coarsest, then
+  // prolong and correct with one V-cycle per level.
+  const int levels = this->NumberOfLevels();
+  std::vector<Vector> rhs(levels);
+  rhs[0] = b;
+  for (int l = 0; l + 1 < levels; ++l)
+  {
+    rhs[l + 1] = this->Levels[l]->R * rhs[l];
+  }
+  Vector current = this->Coarsest.solve(rhs[levels - 1]);
+  for (int l = levels - 2; l >= 0; --l)
+  {
+    Level& level = *this->Levels[l];
+    Vector fine = level.P * current;
+    Vector residual = rhs[l] - level.A * fine;
+    Vector correction(fine.size());
+    this->VCycle(l, residual, correction);
+    current = fine + correction;
+  }
+  x = std::move(current);
+}
+
+bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::string& error)
+{
+  this->LastIterations = 0;
+  this->LastResidual = 0.0;
+  this->LastConverged = false;
+  if (this->Levels.empty() || b.size() != this->Levels[0]->A.rows())
+  {
+    error = "the solver has no hierarchy for a system of this size";
+    return false;
+  }
+  const Matrix& a = this->Levels[0]->A;
+  const int n = static_cast<int>(b.size());
+  if (start == Start::Coarse)
+  {
+    this->CoarseStart(b, x);
+  }
+  else if (start == Start::Zero || x.size() != n)
+  {
+    x = Vector::Zero(n);
+  }
+  const double bNorm = b.norm();
+  if (bNorm == 0.0)
+  {
+    x.setZero();
+    this->LastConverged = true;
+    return true;
+  }
+  Vector r = b - a * x;
+  this->LastResidual = r.norm() / bNorm;
+  if (this->LastResidual <= this->Settings.Tolerance)
+  {
+    this->LastConverged = true;
+    return true;
+  }
+  Vector z(n), p(n), ap(n);
+  this->VCycle(0, r, z);
+  p = z;
+  double rz = r.dot(z).real();
+  for (int it = 1; it <= this->Settings.MaximumIterations; ++it)
+  {
+    ap.noalias() = a * p;
+    const double pap = p.dot(ap).real();
+    if (!(pap > 0.0) || !(rz > 0.0))
+    {
+      error = "conjugate gradients broke down: the system is not positive definite";
+      return false;
+    }
+    const double alpha = rz / pap;
+    x += alpha * p;
+    r -= alpha * ap;
+    this->LastIterations = it;
+    this->LastResidual = r.norm() / bNorm;
+    if (this->Monitor)
+    {
+      this->Monitor(it, this->LastResidual);
+    }
+    if (this->LastResidual <= this->Settings.Tolerance)
+    {
+      this->LastConverged = true;
+      return true;
+    }
+    this->VCycle(0, r, z);
+    const double rzNext = r.dot(z).real();
+    p = z + (rzNext / rz) * p;
+    rz = rzNext;
+  }
+  return true;
+}
+
+} // namespace rap

@@ -1,0 +1,668 @@
+// rap::FieldPropagation, rap::FieldConnection and rap::MultilevelSolver:
+// exact fields on flat domains, Poincare-Hopf, invariances, data fields,
+// fallbacks, and the multilevel solver against the direct one.
+#include "rapFieldConnection.h"
+#include "rapFieldPropagation.h"
+#include "rapMultilevelSolver.h"
+#include "rapTestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace rap;
+using namespace rap::test;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+using Complex = std::complex<double>;
+using Solver = FieldPropagation::Solver;
+
+int NearestVertex(const SurfaceMesh& mesh, const Vec3& p)
+{
+  int best = 0;
+  for (int v = 1; v < mesh.NumberOfVertices(); ++v)
+  {
+    if ((mesh.Point(v) - p).squaredNorm() < (mesh.Point(best) - p).squaredNorm())
+    {
+      best = v;
+    }
+  }
+  return best;
+}
+
+// Rasterise a parametric curve: samples every `step` in t, each at its
+// nearest vertex with the curve's tangent (what vtkTensorFieldPropagate does
+// with snapped polylines).
+template <typename Curve>
+void AddCurve(FieldPropagation& propagation, const SurfaceMesh& mesh, Curve curve, double t0,
+  double t1, int samples)
+{
+  for (int k = 0; k <= samples; ++k)
+  {
+    const double t = t0 + (t1 - t0) * k / samples;
+    const double dt = 1e-6 * (t1 - t0);
+    const Vec3 tangent = curve(t + dt) - curve(t - dt);
+    propagation.AddCurveSample(NearestVertex(mesh, curve(t)), tangent);
+  }
+}
+
+// Angle between two tangent directions as N-direction fields: modulo 2 pi / N.
+double FieldAngle(const Vec3& a, const Vec3& b, int symmetry)
+{
+  const double period = 2.0 * kPi / symmetry;
+  const double angle = std::fmod(std::atan2(a.cross(b).norm(), a.dot(b)), period);
+  return std::min(angle, period - angle);
+}
+
+int IndexSum(const FieldPropagation& propagation, const SurfaceMesh& mesh)
+{
+  int sum = 0;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    sum += propagation.FaceIndex(f);
+  }
+  return sum;
+}
+
+Eigen::Matrix3d RandomRotation(unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  return q.normalized().toRotationMatrix();
+}
+}
+
+TEST(FieldPropagation, StraightLineOnAPlaneGivesAUniformField)
+{
+  const SurfaceMesh mesh = PlaneGrid(20).Build();
+  const Vec3 d(std::cos(30 * kDegree), std::sin(30 * kDegree), 0.0);
+  for (Solver method : { Solver::Direct, Solver::Multilevel })
+  {
+    for (int n : { 1, 2, 4 })
+    {
+      FieldPropagation propagation(mesh);
+      propagation.GetOptions().Symmetry = n;
+      propagation.GetOptions().Method = method;
+      propagation.GetOptions().Tolerance = 1e-12;
+      AddCurve(propagation, mesh, [&](double t) { return Vec3(0.5, 0.5, 0.0) + t * d; }, -0.55,
+        0.55, 200);
+      std::string error;
+      ASSERT_TRUE(propagation.Solve(error)) << error;
+      EXPECT_GT(propagation.GetStatistics().ConstrainedVertices, 12);
+      double worst = 0.0;
+      for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+      {
+        worst = std::max(worst, FieldAngle(propagation.Direction(v), d, n));
+        EXPECT_NEAR(propagation.Magnitude(v), 1.0, 1e-9);
+      }
+      // Corners and edges included: the frames keep the true boundary angles.
+      EXPECT_LT(worst, 0.1 * kDegree) << "N = " << n;
+      EXPECT_EQ(IndexSum(propagation, mesh), 0);
+    }
+  }
+}
+
+TEST(FieldPropagation, SphereWithTheEquatorAsConstraint)
+{
+  const SurfaceMesh mesh = Icosphere(3).Build();
+  for (int n : { 1, 2, 4 })
+  {
+    FieldPropagation propagation(mesh);
+    propagation.GetOptions().Symmetry = n;
+    AddCurve(propagation, mesh,
+      [](double t) { return Vec3(std::cos(t), std::sin(t), 0.0); }, 0.0, 2.0 * kPi, 400);
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    double onCurve = 0.0, elsewhere = 0.0;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      const Vec3& p = mesh.Point(v);
+      const Vec3 parallel(-p.y(), p.x(), 0.0); // along the circles of latitude
+      const double angle = FieldAngle(propagation.Direction(v), parallel, n);
+      if (propagation.IsConstrained(v))
+      {
+        onCurve = std::max(onCurve, angle);
+      }
+      else if (std::abs(p.z()) < 0.8)
+      {
+        elsewhere = std::max(elsewhere, angle);
+      }
+    }
+    EXPECT_LT(onCurve, 1.0 * kDegree) << "N = " << n;
+    // Each hemisphere is a disk with a tangent boundary field: the solution
+    // follows the latitudes up to the poles' singularities.
+    EXPECT_LT(elsewhere, 5.0 * kDegree) << "N = " << n;
+    // Poincare-Hopf: indices (units of 1/N) sum to N times chi = 2.
+    EXPECT_EQ(IndexSum(propagation, mesh), 2 * n) << "N = " << n;
+  }
+}
+
+TEST(FieldPropagation, TorusWithAMeridianAsConstraint)
+{
+  const SurfaceMesh mesh = Torus(40, 20).Build();
+  for (int n : { 1, 2, 4 })
+  {
+    FieldPropagation propagation(mesh);
+    propagation.GetOptions().Symmetry = n;
+    for (int j = 0; j < 20; ++j) // vertices 0..19 are the meridian u = 0
+    {
+      const double v = 2.0 * kPi * j / 20;
+      propagation.AddCurveSample(j, Vec3(-std::sin(v), 0.0, std::cos(v)));
+    }
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    EXPECT_EQ(IndexSum(propagation, mesh), 0) << "N = " << n;
+    for (int j = 0; j < 20; ++j)
+    {
+      // Constrained: the meridian's tangent projected to the tangent plane.
+      const double v = 2.0 * kPi * j / 20;
+      const Vec3 t(-std::sin(v), 0.0, std::cos(v));
+      const Vec3& normal = mesh.VertexNormal(j);
+      EXPECT_LT(FieldAngle(propagation.Direction(j), t - t.dot(normal) * normal, n), 1e-9);
+    }
+  }
+}
+
+TEST(FieldPropagation, DiskWithItsBoundaryCircleAsConstraint)
+{
+  const SurfaceMesh mesh = Disk(10).Build();
+  for (int n : { 1, 2, 4 })
+  {
+    FieldPropagation propagation(mesh);
+    propagation.GetOptions().Symmetry = n;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      if (mesh.IsBoundaryVertex(v))
+      {
+        propagation.AddCurveSample(v, Vec3(-mesh.Point(v).y(), mesh.Point(v).x(), 0.0));
+      }
+    }
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    // Poincare-Hopf with a tangent boundary: the index sum is chi = 1.
+    EXPECT_EQ(IndexSum(propagation, mesh), n) << "N = " << n;
+    // The harmonic extension of exp(i N (theta + pi/2)) is i^N (x + i y)^N:
+    // circles everywhere.
+    double worst = 0.0;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      const Vec3& p = mesh.Point(v);
+      if (p.norm() > 0.3)
+      {
+        worst = std::max(worst, FieldAngle(propagation.Direction(v), Vec3(-p.y(), p.x(), 0), n));
+      }
+    }
+    EXPECT_LT(worst, 2.0 * kDegree) << "N = " << n;
+  }
+}
+
+TEST(FieldPropagation, ConstraintValuesAreReproduced)
+{
+  const SurfaceMesh mesh = Ellipsoid(3, 1.0, 0.7, 0.5).Build();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int n : { 1, 2, 4 })
+  {
+    FieldPropagation propagation(mesh);
+    propagation.GetOptions().Symmetry = n;
+    std::vector<std::pair<int, Vec3>> curve;
+    std::vector<std::pair<int, Complex>> explicitValues;
+    for (int v = 0; v < mesh.NumberOfVertices(); v += 7)
+    {
+      if (v % 2 == 0)
+      {
+        curve.emplace_back(v, Vec3(uni(rng), uni(rng), uni(rng)));
+        propagation.AddCurveSample(v, curve.back().second);
+      }
+      else
+      {
+        explicitValues.emplace_back(v, Complex(uni(rng), uni(rng)));
+        propagation.SetConstraint(v, explicitValues.back().second);
+      }
+    }
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    for (const auto& c : explicitValues)
+    {
+      EXPECT_EQ(propagation.Field()[c.first], c.second);
+    }
+    for (const auto& c : curve)
+    {
+      // The projected tangent, exactly (DirectionFromPower inverts the encoding).
+      const Vec3& normal = mesh.VertexNormal(c.first);
+      const Vec3 tangent = c.second - c.second.dot(normal) * normal;
+      EXPECT_LT(FieldAngle(propagation.Direction(c.first), tangent, n), 1e-9) << "N = " << n;
+      EXPECT_NEAR(propagation.Magnitude(c.first), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(FieldPropagation, RotatingAndTranslatingTheMeshRotatesTheField)
+{
+  const MeshData data = Ellipsoid(3, 1.0, 0.7, 0.5);
+  MeshData moved = data;
+  const Eigen::Matrix3d rotation = RandomRotation(11);
+  Transform(moved, rotation, Vec3(3.0, -2.0, 5.0));
+  const SurfaceMesh mesh = data.Build();
+  const SurfaceMesh movedMesh = moved.Build();
+  for (Solver method : { Solver::Direct, Solver::Multilevel })
+  {
+    for (int n : { 1, 2, 4 })
+    {
+      FieldPropagation a(mesh), b(movedMesh);
+      for (FieldPropagation* p : { &a, &b })
+      {
+        p->GetOptions().Symmetry = n;
+        p->GetOptions().Method = method;
+        p->GetOptions().Tolerance = 1e-12;
+      }
+      for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+      {
+        if (std::abs(data.Points[v].z()) < 0.05 || std::abs(data.Points[v].x() - 0.3) < 0.04)
+        {
+          const Vec3 tangent = Vec3(0, 0, 1).cross(data.Points[v]) + Vec3(0.2, 0.1, 0.3);
+          a.AddCurveSample(v, tangent);
+          b.AddCurveSample(v, rotation * tangent);
+        }
+      }
+      std::string error;
+      ASSERT_TRUE(a.Solve(error)) << error;
+      ASSERT_TRUE(b.Solve(error)) << error;
+      double direction = 0.0, tensor = 0.0;
+      for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+      {
+        direction = std::max(direction, (rotation * a.Direction(v) - b.Direction(v)).norm());
+        tensor = std::max(tensor,
+          (rotation * a.Tensor(v) * rotation.transpose() - b.Tensor(v)).cwiseAbs().maxCoeff());
+      }
+      EXPECT_LT(direction, 1e-6) << "N = " << n;
+      EXPECT_LT(tensor, 1e-6) << "N = " << n;
+    }
+  }
+}
+
+TEST(FieldPropagation, EvenSymmetryIgnoresTheSignAndQuarterTurnsOfConstraints)
+{
+  // On a curved mesh, where the frame map is not exactly rotation-equivariant.
+  const SurfaceMesh mesh = Ellipsoid(3, 1.0, 0.7, 0.5).Build();
+  for (int n : { 2, 4 })
+  {
+    FieldPropagation a(mesh), b(mesh);
+    a.GetOptions().Symmetry = b.GetOptions().Symmetry = n;
+    for (int v = 0; v < mesh.NumberOfVertices(); v += 5)
+    {
+      const Vec3& normal = mesh.VertexNormal(v);
+      const Vec3 tangent = normal.cross(Vec3(0.3, 1.0, 0.2)).normalized();
+      // A half turn for N = 2, a quarter turn for N = 4, about the normal.
+      const Vec3 turned = n == 2 ? Vec3(-tangent) : normal.cross(tangent);
+      a.AddCurveSample(v, tangent);
+      b.AddCurveSample(v, turned);
+    }
+    std::string error;
+    ASSERT_TRUE(a.Solve(error)) << error;
+    ASSERT_TRUE(b.Solve(error)) << error;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      EXPECT_LT(std::abs(a.Field()[v] - b.Field()[v]), 1e-12) << "N = " << n;
+    }
+  }
+}
+
+TEST(FieldPropagation, VectorFieldsKeepTheirSign)
+{
+  const SurfaceMesh mesh = Disk(8).Build();
+  std::vector<Vec3> vectors(mesh.NumberOfVertices()), reversed(mesh.NumberOfVertices());
+  std::vector<char> mask(mesh.NumberOfVertices(), 0);
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const Vec3& p = mesh.Point(v);
+    vectors[v] = Vec3(1.0 + p.y(), 0.5 * p.x(), 0.0);
+    reversed[v] = -vectors[v];
+    mask[v] = mesh.IsBoundaryVertex(v) || p.norm() < 0.15;
+  }
+  FieldPropagation a(mesh), b(mesh);
+  a.GetOptions().Symmetry = b.GetOptions().Symmetry = 1;
+  a.GetOptions().SoftGuidance = b.GetOptions().SoftGuidance = false;
+  a.SetDataVectors(vectors);
+  b.SetDataVectors(reversed);
+  a.SetDataMask(mask);
+  b.SetDataMask(mask);
+  std::string error;
+  ASSERT_TRUE(a.Solve(error)) << error;
+  ASSERT_TRUE(b.Solve(error)) << error;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (mask[v])
+    {
+      EXPECT_GT(a.Direction(v).dot(vectors[v].normalized()), 1.0 - 1e-12);
+      EXPECT_NEAR(a.Magnitude(v), vectors[v].norm(), 1e-12);
+    }
+    EXPECT_LT((a.Direction(v) + b.Direction(v)).norm(), 1e-9);
+  }
+}
+
+namespace
+{
+// A plate in the plane spanned by u and w (tilted in 3D), with a 3D stress
+// whose in-plane part has the harmonic power form
+// (s_uu - s_ww) / 2 + i s_uw = (0.3 + x) + i (0.2 - 0.5 y),
+// plus out-of-plane components that the projection P S P must remove.
+struct Plate
+{
+  Vec3 U = Vec3(1.0, 1.0, 0.0).normalized();
+  Vec3 W = Vec3(-1.0, 1.0, 1.5).normalized().cross(U).cross(U).normalized();
+  Vec3 N = U.cross(W);
+  MeshData Data;
+  std::vector<Eigen::Matrix3d> Stress;
+
+  Plate()
+  {
+    Data = PlaneGrid(16, 2.0);
+    for (Vec3& p : Data.Points)
+    {
+      const double x = p.x() - 1.0, y = p.y() - 1.0;
+      p = x * U + y * W + Vec3(0.5, 0.2, -0.1);
+      const double a = 0.3 + x, b = 0.2 - 0.5 * y, mean = 0.7 + 0.2 * x;
+      const Eigen::Matrix2d inPlane = (Eigen::Matrix2d() << mean + a, b, b, mean - a).finished();
+      Eigen::Matrix<double, 3, 2> basis;
+      basis << U, W;
+      Eigen::Matrix3d s = basis * inPlane * basis.transpose();
+      s += 5.0 * N * N.transpose() + 2.0 * (U * N.transpose() + N * U.transpose());
+      Stress.push_back(s);
+    }
+  }
+  // Analytic major principal direction of the in-plane stress at point p.
+  Vec3 Major(const Vec3& p) const
+  {
+    const Vec3 q = p - Vec3(0.5, 0.2, -0.1);
+    const double x = q.dot(U), y = q.dot(W);
+    const double angle = 0.5 * std::atan2(0.2 - 0.5 * y, 0.3 + x);
+    return std::cos(angle) * U + std::sin(angle) * W;
+  }
+};
+}
+
+TEST(FieldPropagation, StressTensorsGiveTheAnalyticPrincipalDirections)
+{
+  const Plate plate;
+  const SurfaceMesh mesh = plate.Data.Build();
+  std::vector<char> boundary(mesh.NumberOfVertices());
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    boundary[v] = mesh.IsBoundaryVertex(v);
+  }
+  // Hard on the boundary only: the propagated interior is the harmonic (here
+  // linear) field, which the cotangent Laplacian reproduces exactly.
+  FieldPropagation propagated(mesh);
+  propagated.GetOptions().SoftGuidance = false;
+  propagated.SetDataTensors(plate.Stress);
+  propagated.SetDataMask(boundary);
+  // Soft guidance with weight 0: the projected field itself.
+  FieldPropagation reproduced(mesh);
+  reproduced.GetOptions().SmoothingWeight = 0.0;
+  reproduced.SetDataTensors(plate.Stress);
+  std::string error;
+  ASSERT_TRUE(propagated.Solve(error)) << error;
+  ASSERT_TRUE(reproduced.Solve(error)) << error;
+  double worstPropagated = 0.0, worstReproduced = 0.0;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const Vec3 major = plate.Major(mesh.Point(v));
+    worstPropagated = std::max(worstPropagated, FieldAngle(propagated.Direction(v), major, 2));
+    worstReproduced = std::max(worstReproduced, FieldAngle(reproduced.Direction(v), major, 2));
+    // The magnitude of the tangential traceless part, (l1 - l2) / 2.
+    const Vec3 q = mesh.Point(v) - Vec3(0.5, 0.2, -0.1);
+    EXPECT_NEAR(reproduced.Magnitude(v), std::abs(Complex(0.3 + q.dot(plate.U), 0.2 - 0.5 * q.dot(plate.W))),
+      1e-9);
+    // FieldTensor lies in the tangent plane and is traceless.
+    EXPECT_NEAR(reproduced.Tensor(v).trace(), 0.0, 1e-12);
+    EXPECT_LT((reproduced.Tensor(v) * plate.N).norm(), 1e-9);
+  }
+  EXPECT_LT(worstPropagated, 1e-6 * kDegree);
+  EXPECT_LT(worstReproduced, 1e-9 * kDegree);
+}
+
+TEST(FieldPropagation, SoftGuidanceKeepsAParallelField)
+{
+  // A constant field is parallel on a flat domain: smoothing cannot change it.
+  const SurfaceMesh mesh = Disk(8).Build();
+  std::vector<Vec3> vectors(mesh.NumberOfVertices(), Vec3(0.6, 0.8, 0.0));
+  for (double weight : { 0.0, 1.0, 100.0 })
+  {
+    FieldPropagation propagation(mesh);
+    propagation.GetOptions().SmoothingWeight = weight;
+    propagation.SetDataVectors(vectors);
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      EXPECT_LT(FieldAngle(propagation.Direction(v), vectors[v], 2), 1e-9);
+      EXPECT_NEAR(propagation.Magnitude(v), 1.0, 1e-9);
+    }
+  }
+}
+
+TEST(FieldPropagation, SmoothestFieldWhereNothingConstrains)
+{
+  const SurfaceMesh sphere = Icosphere(3).Build();
+  for (int n : { 1, 2, 4 })
+  {
+    FieldPropagation propagation(sphere);
+    propagation.GetOptions().Symmetry = n;
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    EXPECT_EQ(propagation.GetStatistics().FallbackComponents, 1);
+    double area = 0.0, squares = 0.0;
+    for (int v = 0; v < sphere.NumberOfVertices(); ++v)
+    {
+      area += sphere.VertexArea(v);
+      squares += sphere.VertexArea(v) * std::norm(propagation.Field()[v]);
+    }
+    EXPECT_NEAR(squares / area, 1.0, 1e-9); // never a zero field
+    EXPECT_EQ(IndexSum(propagation, sphere), 2 * n);
+  }
+  // On a flat disk the smoothest fields are the uniform ones.
+  const SurfaceMesh disk = Disk(6).Build();
+  FieldPropagation flat(disk);
+  std::string error;
+  ASSERT_TRUE(flat.Solve(error)) << error;
+  for (int v = 1; v < disk.NumberOfVertices(); ++v)
+  {
+    EXPECT_LT(FieldAngle(flat.Direction(v), flat.Direction(0), 2), 1e-4);
+  }
+}
+
+TEST(FieldPropagation, CurvatureFallbackFollowsTheMaximumCurvature)
+{
+  // A cylinder bends around its axis and not along it.
+  const SurfaceMesh mesh = Cylinder(32, 12).Build();
+  for (int n : { 2, 4 })
+  {
+    FieldPropagation propagation(mesh);
+    propagation.GetOptions().Symmetry = n;
+    propagation.GetOptions().Unconstrained = FieldPropagation::Fallback::Curvature;
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    EXPECT_TRUE(propagation.Warnings().empty()) << propagation.Warnings();
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      const Vec3& p = mesh.Point(v);
+      EXPECT_LT(FieldAngle(propagation.Direction(v), Vec3(-p.y(), p.x(), 0.0), n), 0.5 * kDegree);
+    }
+  }
+  // A plane has no principal directions: the smoothest field, with a warning.
+  const SurfaceMesh plane = PlaneGrid(6).Build();
+  FieldPropagation planar(plane);
+  planar.GetOptions().Unconstrained = FieldPropagation::Fallback::Curvature;
+  std::string error;
+  ASSERT_TRUE(planar.Solve(error)) << error;
+  EXPECT_NE(planar.Warnings().find("no curvature anisotropy"), std::string::npos);
+  EXPECT_GT(planar.Magnitude(0), 0.5);
+}
+
+TEST(FieldPropagation, OnlyUnconstrainedComponentsFallBack)
+{
+  MeshData two = Icosphere(2);
+  const MeshData other = Icosphere(2);
+  const int offset = static_cast<int>(two.Points.size());
+  for (const Vec3& p : other.Points)
+  {
+    two.Points.push_back(p + Vec3(5.0, 0.0, 0.0));
+  }
+  for (const Triangle& t : other.Triangles)
+  {
+    two.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+  const SurfaceMesh mesh = two.Build();
+  FieldPropagation propagation(mesh);
+  propagation.AddCurveSample(0, Vec3(0.0, 0.0, 1.0).cross(mesh.Point(0)));
+  std::string error;
+  ASSERT_TRUE(propagation.Solve(error)) << error;
+  EXPECT_EQ(propagation.GetStatistics().FallbackComponents, 1);
+  EXPECT_GT(propagation.Magnitude(offset + 3), 0.1);
+
+  propagation.GetOptions().Unconstrained = FieldPropagation::Fallback::None;
+  EXPECT_FALSE(propagation.Solve(error));
+  EXPECT_NE(error.find("1 of the surface's 2 connected components"), std::string::npos) << error;
+}
+
+TEST(FieldPropagation, RejectsWhatItCannotDo)
+{
+  const SurfaceMesh mesh = Icosphere(1).Build();
+  const int nv = mesh.NumberOfVertices();
+  std::string error;
+  {
+    FieldPropagation p(mesh);
+    p.GetOptions().Unconstrained = FieldPropagation::Fallback::None;
+    EXPECT_FALSE(p.Solve(error));
+    EXPECT_NE(error.find("nothing to propagate"), std::string::npos) << error;
+  }
+  {
+    FieldPropagation p(mesh);
+    p.SetDataVectors(std::vector<Vec3>(nv - 1, Vec3::UnitX()));
+    EXPECT_FALSE(p.Solve(error));
+    EXPECT_NE(error.find("values for"), std::string::npos) << error;
+  }
+  {
+    FieldPropagation p(mesh);
+    p.GetOptions().Symmetry = 1;
+    p.SetDataTensors(std::vector<Eigen::Matrix3d>(nv, Eigen::Matrix3d::Identity()));
+    EXPECT_FALSE(p.Solve(error));
+    EXPECT_NE(error.find("no sign"), std::string::npos) << error;
+  }
+  {
+    FieldPropagation p(mesh);
+    p.GetOptions().Symmetry = 1;
+    p.GetOptions().Unconstrained = FieldPropagation::Fallback::Curvature;
+    EXPECT_FALSE(p.Solve(error));
+    EXPECT_NE(error.find("no sign"), std::string::npos) << error;
+  }
+  {
+    FieldPropagation p(mesh);
+    p.SetDataMask(std::vector<char>(nv, 1));
+    EXPECT_FALSE(p.Solve(error));
+    EXPECT_NE(error.find("without a data field"), std::string::npos) << error;
+  }
+  {
+    // All-zero data says nothing about directions: fallback, not a zero field.
+    FieldPropagation p(mesh);
+    p.SetDataVectors(std::vector<Vec3>(nv, Vec3::Zero()));
+    ASSERT_TRUE(p.Solve(error)) << error;
+    EXPECT_NE(p.Warnings().find("zero-magnitude"), std::string::npos) << p.Warnings();
+    EXPECT_GT(p.Magnitude(0), 0.1);
+  }
+}
+
+TEST(FieldConnection, AgreesWithTheMeshOnClosedSurfacesAndInvertsItsMaps)
+{
+  const SurfaceMesh sphere = Icosphere(2).Build();
+  const FieldConnection frames(sphere);
+  std::vector<Complex> z(sphere.NumberOfVertices());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (Complex& c : z)
+  {
+    c = Complex(uni(rng), uni(rng));
+  }
+  for (int f = 0; f < sphere.NumberOfFaces(); ++f)
+  {
+    for (int n : { 1, 2, 4 })
+    {
+      EXPECT_EQ(frames.FaceIndex(f, z, n), sphere.FaceIndex(f, z, n));
+    }
+  }
+  for (int h = 0; h < 3 * sphere.NumberOfFaces(); ++h)
+  {
+    const int v = sphere.From(h);
+    int s = frames.SpokeBegin(v);
+    while (frames.Neighbour(s) != sphere.To(h))
+    {
+      ++s;
+    }
+    EXPECT_NEAR(frames.Transport(s), sphere.TransportAngle(h), 1e-12);
+    EXPECT_EQ(frames.Weight(s), sphere.CotanWeight(sphere.EdgeOf(h)));
+  }
+  // Boundary vertices: the whole circle maps both ways, outside included.
+  const SurfaceMesh cylinder = Cylinder(12, 3).Build();
+  const FieldConnection open(cylinder);
+  for (int v = 0; v < cylinder.NumberOfVertices(); ++v)
+  {
+    for (double a = 0.05; a < 2.0 * kPi; a += 0.3)
+    {
+      const Vec3 d = open.DirectionVector(v, a);
+      double back = 0.0;
+      ASSERT_TRUE(open.DirectionAngle(v, d, back));
+      EXPECT_NEAR(back, a, 1e-9);
+      EXPECT_NEAR(d.dot(cylinder.VertexNormal(v)), 0.0, 1e-12);
+    }
+  }
+}
+
+TEST(MultilevelSolver, AgreesWithTheDirectSolverInFewIterations)
+{
+  const SurfaceMesh mesh = Torus(100, 50).Build();
+  const FieldConnection frames(mesh);
+  const int n = mesh.NumberOfVertices();
+  std::vector<Eigen::Triplet<Complex>> entries;
+  for (int v = 0; v < n; ++v)
+  {
+    double diagonal = 1e-3 * mesh.VertexArea(v); // a little guidance keeps it definite
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      diagonal += frames.Weight(s);
+      entries.emplace_back(
+        v, frames.Neighbour(s), -frames.Weight(s) * std::polar(1.0, -2.0 * frames.Transport(s)));
+    }
+    entries.emplace_back(v, v, diagonal);
+  }
+  MultilevelSolver::Matrix a(n, n);
+  a.setFromTriplets(entries.begin(), entries.end());
+  const MultilevelSolver::Vector b = MultilevelSolver::Vector::Random(n);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> direct(
+    (Eigen::SparseMatrix<Complex>(a)));
+  const MultilevelSolver::Vector reference = direct.solve(b);
+
+  MultilevelSolver solver;
+  solver.GetOptions().CoarsestSize = 100;
+  solver.GetOptions().Tolerance = 1e-10;
+  std::string error;
+  MultilevelSolver::Matrix copy = a;
+  ASSERT_TRUE(solver.Setup(std::move(copy), error)) << error;
+  EXPECT_GE(solver.NumberOfLevels(), 3);
+  for (auto start : { MultilevelSolver::Start::Zero, MultilevelSolver::Start::Coarse })
+  {
+    MultilevelSolver::Vector x;
+    ASSERT_TRUE(solver.Solve(b, x, start, error)) << error;
+    EXPECT_TRUE(solver.Converged());
+    EXPECT_LE(solver.Iterations(), 25);
+    EXPECT_LT((x - reference).norm(), 1e-8 * reference.norm());
+  }
+}
