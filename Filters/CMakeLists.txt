@@ -1,7 +1,8 @@
 # RAP::Filters. Module/RemoteModule.cmake includes this file with
 # rap_list_sources_only set, to reuse the lists in the one-module remote build.
 set(rap_filters_classes
-  vtkRAPFlowerSource)
+  vtkRAPFlowerSource
+  vtkTensorFieldPropagate)
 # VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
 set(rap_filters_nowrap_classes
   rapFieldConnection

@@ -1,0 +1,449 @@
+#include "vtkTensorFieldPropagate.h"
+
+#include "rapFieldPropagation.h"
+#include "rapPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+vtkStandardNewMacro(vtkTensorFieldPropagate);
+
+// What one execution holds: the mesh and the VTK-free propagation on it.
+struct vtkTensorFieldPropagate::Core
+{
+  rap::PolyDataMesh Surface;
+  std::unique_ptr<rap::FieldPropagation> Propagation;
+};
+
+vtkTensorFieldPropagate::vtkTensorFieldPropagate()
+  : SymmetryOrder(2)
+  , Fallback(FALLBACK_SMOOTHEST)
+  , SoftGuidance(true)
+  , SmoothingWeight(1.0)
+  , CurveTolerance(0.01)
+  , Solver(SOLVER_AUTOMATIC)
+  , DirectSolverMaximumSize(20000)
+  , SolverTolerance(1e-5)
+  , MaximumIterations(500)
+  , FieldTensorArrayName("FieldTensor")
+  , FieldDirectionArrayName("FieldDirection")
+  , FieldMagnitudeArrayName("FieldMagnitude")
+  , SingularityIndexArrayName("SingularityIndex")
+  , NumberOfConstrainedPoints(0)
+  , NumberOfIterations(0)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkTensorFieldPropagate::~vtkTensorFieldPropagate() = default;
+
+void vtkTensorFieldPropagate::SetConstraintCurvesConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkTensorFieldPropagate::SetConstraintCurvesData(vtkDataObject* curves)
+{
+  this->SetInputData(1, curves);
+}
+
+int vtkTensorFieldPropagate::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, std::string& error)
+{
+  vtkInformation* request = this->GetInputArrayInformation(0);
+  const bool requested =
+    request->Has(vtkDataObject::FIELD_NAME()) || request->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
+  const vtkIdType points = input->GetNumberOfPoints();
+  bool haveData = false;
+  if (requested)
+  {
+    int association = -1;
+    vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+    const std::string name =
+      request->Has(vtkDataObject::FIELD_NAME()) ? request->Get(vtkDataObject::FIELD_NAME()) : "";
+    if (!array)
+    {
+      error = "the input has no point array '" + name + "' to propagate";
+      return false;
+    }
+    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS || array->GetNumberOfTuples() != points)
+    {
+      error = "the array to propagate ('" + name + "') must be a point array";
+      return false;
+    }
+    const int components = array->GetNumberOfComponents();
+    if (components == 3)
+    {
+      std::vector<rap::Vec3> vectors;
+      if (!rap::ReadVectors(array, vectors, error))
+      {
+        return false;
+      }
+      core.Propagation->SetDataVectors(std::move(vectors));
+    }
+    else if (components == 6 || components == 9)
+    {
+      std::vector<Eigen::Matrix3d> tensors;
+      if (!rap::ReadSymmetricTensors(array, tensors, error))
+      {
+        return false;
+      }
+      core.Propagation->SetDataTensors(std::move(tensors));
+    }
+    else
+    {
+      error = "array '" + name + "' has " + std::to_string(components) +
+        " components; give 3 (vectors) or 6 or 9 (symmetric tensors)";
+      return false;
+    }
+    haveData = true;
+  }
+  if (!this->ConstraintMaskArrayName.empty())
+  {
+    vtkDataArray* mask = input->GetPointData()->GetArray(this->ConstraintMaskArrayName.c_str());
+    if (!mask || mask->GetNumberOfComponents() != 1)
+    {
+      error = "the constraint mask '" + this->ConstraintMaskArrayName +
+        "' is not a one-component point array of the input";
+      return false;
+    }
+    if (!haveData)
+    {
+      error = "a constraint mask ('" + this->ConstraintMaskArrayName +
+        "') needs an input array to propagate (SetInputArrayToProcess)";
+      return false;
+    }
+    std::vector<char> hard(static_cast<size_t>(points));
+    for (vtkIdType i = 0; i < points; ++i)
+    {
+      hard[i] = mask->GetComponent(i, 0) != 0.0;
+    }
+    core.Propagation->SetDataMask(std::move(hard));
+  }
+  return true;
+}
+
+bool vtkTensorFieldPropagate::SnapCurves(
+  vtkPolyData* input, vtkPolyData* curves, Core& core, std::string& error)
+{
+  const rap::SurfaceMesh& mesh = core.Surface.Mesh;
+  vtkCellArray* lines = curves->GetLines();
+  if (!lines || lines->GetNumberOfCells() == 0)
+  {
+    if (curves->GetNumberOfCells() > 0)
+    {
+      vtkWarningMacro("the constraint curves (port 1) have no lines; they are ignored");
+    }
+    return true;
+  }
+  // A locator over the mesh's own triangles (on the input's points): cell ids
+  // are mesh faces.
+  vtkNew<vtkCellArray> triangles;
+  triangles->AllocateExact(mesh.NumberOfFaces(), 3 * mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const vtkIdType ids[3] = { mesh.Face(f)[0], mesh.Face(f)[1], mesh.Face(f)[2] };
+    triangles->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  surface->SetPolys(triangles);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  vtkNew<vtkGenericCell> scratch;
+
+  const double tolerance = this->CurveTolerance * mesh.BoundsDiagonal();
+  const double step = 0.5 * mesh.MeanEdgeLength();
+  vtkNew<vtkIdList> near;
+  // The vertex a curve sample goes to: the corner nearest to it among the
+  // triangles nearest to it. Near-ties (a sample on a symmetry plane of the
+  // mesh) go to the smaller vertex id, so that rounding cannot change the
+  // choice, e.g. when the mesh and the curves are moved together.
+  auto rasterise = [&](const rap::Vec3& x, double& distance) {
+    double closest[3], distance2, pcoords[3], weights[3];
+    vtkIdType cell;
+    int sub;
+    locator->FindClosestPoint(x.data(), closest, scratch, cell, sub, distance2);
+    distance = std::sqrt(distance2);
+    const double slack = 1e-9 * (distance + step);
+    double bounds[6];
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = x[k] - distance - slack;
+      bounds[2 * k + 1] = x[k] + distance + slack;
+    }
+    locator->FindCellsWithinBounds(bounds, near);
+    int best = -1;
+    double bestDistance = 0.0;
+    for (vtkIdType c = 0; c < near->GetNumberOfIds(); ++c)
+    {
+      surface->GetCell(near->GetId(c), scratch);
+      scratch->EvaluatePosition(x.data(), closest, sub, pcoords, distance2, weights);
+      if (std::sqrt(distance2) > distance + slack)
+      {
+        continue;
+      }
+      for (int v : mesh.Face(static_cast<int>(near->GetId(c))))
+      {
+        const double d = (mesh.Point(v) - x).norm();
+        if (best < 0 || d < bestDistance - slack || (d <= bestDistance + slack && v < best))
+        {
+          best = v;
+          bestDistance = d;
+        }
+      }
+    }
+    if (best < 0) // the closest cell itself (cannot happen but for bad bounds)
+    {
+      best = mesh.Face(static_cast<int>(cell))[0];
+    }
+    return best;
+  };
+
+  auto it = vtk::TakeSmartPointer(lines->NewIterator());
+  vtkIdType line = 0;
+  std::vector<rap::Vec3> polyline;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++line)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    polyline.resize(static_cast<size_t>(n));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      curves->GetPoint(ids[k], polyline[k].data());
+      if (!polyline[k].allFinite())
+      {
+        error = "point " + std::to_string(ids[k]) + " of constraint curve " +
+          std::to_string(line) + " has a NaN or infinite coordinate";
+        return false;
+      }
+      double distance;
+      rasterise(polyline[k], distance);
+      if (distance > tolerance)
+      {
+        std::ostringstream text;
+        text << "point " << ids[k] << " of constraint curve " << line << " is " << distance
+             << " from the surface, farther than the tolerance " << tolerance << " (CurveTolerance "
+             << this->CurveTolerance << " of the bounding-box diagonal)";
+        error = text.str();
+        return false;
+      }
+    }
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+    {
+      const rap::Vec3 tangent = polyline[k + 1] - polyline[k];
+      const double length = tangent.norm();
+      if (!(length > 0.0))
+      {
+        continue;
+      }
+      const int samples = static_cast<int>(std::ceil(length / step));
+      for (int s = 0; s <= samples; ++s)
+      {
+        double distance;
+        const rap::Vec3 x = polyline[k] + (static_cast<double>(s) / samples) * tangent;
+        const int vertex = rasterise(x, distance);
+        if (distance > tolerance)
+        {
+          // A chord that cuts through the surface: where it snaps to is
+          // arbitrary, so say so rather than guess.
+          std::ostringstream text;
+          text << "the segment between points " << ids[k] << " and " << ids[k + 1]
+               << " of constraint curve " << line << " leaves the surface by " << distance
+               << ", farther than the tolerance " << tolerance
+               << "; give the curve more points along the surface";
+          error = text.str();
+          return false;
+        }
+        core.Propagation->AddCurveSample(vertex, tangent);
+      }
+    }
+  }
+  return true;
+}
+
+void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output)
+{
+  const rap::FieldPropagation& field = *core.Propagation;
+  const rap::SurfaceMesh& mesh = core.Surface.Mesh;
+  const vtkIdType points = input->GetNumberOfPoints();
+  output->ShallowCopy(input);
+
+  vtkNew<vtkDoubleArray> tensors;
+  tensors->SetName(this->FieldTensorArrayName.c_str());
+  tensors->SetNumberOfComponents(9);
+  tensors->SetNumberOfTuples(points);
+  vtkNew<vtkDoubleArray> directions;
+  directions->SetName(this->FieldDirectionArrayName.c_str());
+  directions->SetNumberOfComponents(3);
+  directions->SetNumberOfTuples(points);
+  vtkNew<vtkDoubleArray> magnitudes;
+  magnitudes->SetName(this->FieldMagnitudeArrayName.c_str());
+  magnitudes->SetNumberOfTuples(points);
+  vtkSMPTools::For(0, points, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const int v = static_cast<int>(i);
+      const rap::Vec3 d = field.Direction(v);
+      const Eigen::Matrix3d t = field.Tensor(v);
+      directions->SetTypedTuple(i, d.data());
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          tensors->SetTypedComponent(i, 3 * r + c, t(r, c));
+        }
+      }
+      magnitudes->SetValue(i, mesh.IsUsedVertex(v) ? field.Magnitude(v) : 0.0);
+    }
+  });
+  output->GetPointData()->AddArray(tensors);
+  output->GetPointData()->AddArray(directions);
+  output->GetPointData()->AddArray(magnitudes);
+
+  vtkNew<vtkIntArray> index;
+  index->SetName(this->SingularityIndexArrayName.c_str());
+  index->SetNumberOfTuples(input->GetNumberOfCells());
+  index->FillValue(0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const vtkIdType cell = core.Surface.FaceCell[f];
+    index->SetValue(cell, index->GetValue(cell) + field.FaceIndex(f));
+  }
+  output->GetCellData()->AddArray(index);
+}
+
+int vtkTensorFieldPropagate::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->NumberOfConstrainedPoints = 0;
+  this->NumberOfIterations = 0;
+  if (this->SymmetryOrder != 1 && this->SymmetryOrder != 2 && this->SymmetryOrder != 4)
+  {
+    vtkErrorMacro("SymmetryOrder must be 1 (vectors), 2 (lines) or 4 (crosses), not "
+      << this->SymmetryOrder);
+    return 0;
+  }
+  std::string error;
+  Core core;
+  this->SetProgressText("mesh");
+  if (!core.Surface.Build(input, error))
+  {
+    vtkErrorMacro("bad surface: " << error);
+    return 0;
+  }
+  const std::string warnings = core.Surface.Warnings();
+  if (!warnings.empty())
+  {
+    vtkWarningMacro(<< warnings);
+  }
+  this->UpdateProgress(0.1);
+
+  core.Propagation = std::make_unique<rap::FieldPropagation>(core.Surface.Mesh);
+  rap::FieldPropagation::Options& options = core.Propagation->GetOptions();
+  options.Symmetry = this->SymmetryOrder;
+  options.Unconstrained = this->Fallback == FALLBACK_NONE
+    ? rap::FieldPropagation::Fallback::None
+    : (this->Fallback == FALLBACK_PRINCIPAL_CURVATURE ? rap::FieldPropagation::Fallback::Curvature
+                                                      : rap::FieldPropagation::Fallback::Smoothest);
+  options.SoftGuidance = this->SoftGuidance;
+  options.SmoothingWeight = this->SmoothingWeight;
+  options.Method = this->Solver == SOLVER_DIRECT
+    ? rap::FieldPropagation::Solver::Direct
+    : (this->Solver == SOLVER_MULTILEVEL ? rap::FieldPropagation::Solver::Multilevel
+                                         : rap::FieldPropagation::Solver::Automatic);
+  options.DirectSolverMaximumSize = this->DirectSolverMaximumSize;
+  options.Tolerance = this->SolverTolerance;
+  options.MaximumIterations = this->MaximumIterations;
+
+  if (!this->ReadInputArrays(input, core, error))
+  {
+    vtkErrorMacro("bad input array: " << error);
+    return 0;
+  }
+  this->SetProgressText("curves");
+  if (curves && !this->SnapCurves(input, curves, core, error))
+  {
+    vtkErrorMacro("bad constraint curves: " << error);
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+
+  this->SetProgressText("solve");
+  core.Propagation->Progress = [this](double fraction) {
+    this->UpdateProgress(0.2 + 0.7 * fraction);
+  };
+  if (!core.Propagation->Solve(error))
+  {
+    vtkErrorMacro("cannot propagate: " << error);
+    return 0;
+  }
+  if (!core.Propagation->Warnings().empty())
+  {
+    vtkWarningMacro(<< core.Propagation->Warnings());
+  }
+  this->NumberOfConstrainedPoints = core.Propagation->GetStatistics().ConstrainedVertices;
+  this->NumberOfIterations = core.Propagation->GetStatistics().Iterations;
+
+  this->SetProgressText("output");
+  this->FillOutput(input, core, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* fallbacks[] = { "None", "Smoothest", "PrincipalCurvature" };
+  static const char* solvers[] = { "Automatic", "Direct", "Multilevel" };
+  os << indent << "SymmetryOrder: " << this->SymmetryOrder << "\n";
+  os << indent << "Fallback: " << fallbacks[this->Fallback] << "\n";
+  os << indent << "ConstraintMaskArrayName: "
+     << (this->ConstraintMaskArrayName.empty() ? "(none)" : this->ConstraintMaskArrayName) << "\n";
+  os << indent << "SoftGuidance: " << (this->SoftGuidance ? "On" : "Off") << "\n";
+  os << indent << "SmoothingWeight: " << this->SmoothingWeight << "\n";
+  os << indent << "CurveTolerance: " << this->CurveTolerance << "\n";
+  os << indent << "Solver: " << solvers[this->Solver] << "\n";
+  os << indent << "DirectSolverMaximumSize: " << this->DirectSolverMaximumSize << "\n";
+  os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "FieldTensorArrayName: " << this->FieldTensorArrayName << "\n";
+  os << indent << "FieldDirectionArrayName: " << this->FieldDirectionArrayName << "\n";
+  os << indent << "FieldMagnitudeArrayName: " << this->FieldMagnitudeArrayName << "\n";
+  os << indent << "SingularityIndexArrayName: " << this->SingularityIndexArrayName << "\n";
+  os << indent << "NumberOfConstrainedPoints: " << this->NumberOfConstrainedPoints << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+}

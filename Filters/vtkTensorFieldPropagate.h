@@ -1,0 +1,233 @@
+/**
+ * @class   vtkTensorFieldPropagate
+ * @brief   Smooth line, vector or cross field on a surface, propagated from
+ *          salient curves and/or a vector or tensor point array.
+ *
+ * vtkTensorFieldPropagate solves Laplace's equation for a tangential
+ * symmetric traceless tensor field with parallel transport between vertex
+ * tangent planes (the paper's Sect. 4.1; shared/docs/algorithms.md section
+ * 2), in the power form of an N-direction field: SymmetryOrder 1 (vector
+ * field), 2 (line field, the default) or 4 (cross field). The work is done by
+ * the VTK-free rap::FieldPropagation, which this class holds while it
+ * executes; this class validates, converts arrays, snaps the curves to the
+ * surface and fills the output.
+ *
+ * Input port 0: the surface (triangles; quads, polygons and strips are
+ * triangulated internally; verts and lines are ignored). Input port 1
+ * (optional, SetConstraintCurvesConnection): polylines on or near the surface,
+ * e.g. vtkCrestLines' output or curves a user drew. Each polyline point must
+ * lie within CurveTolerance (relative to the surface's bounding-box diagonal)
+ * of the surface; the polyline is sampled every half mean edge length, each
+ * sample snapped to the nearest surface point (vtkStaticCellLocator) and
+ * given to that triangle's nearest vertex with its segment's tangent. A
+ * vertex's constraint is the mean power form of its samples' tangents
+ * projected to its tangent plane; for N = 2 and 4 a tangent's sign is
+ * irrelevant, for N = 1 the polyline's point order gives the direction.
+ *
+ * Besides or instead of curves, a point array chosen with
+ * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+ * name): 3-vectors, or symmetric 3x3 tensors with 6 (XX YY ZZ XY YZ XZ) or 9
+ * components, e.g. a simulation's stress, projected to the tangent plane as
+ * P S P (tensors need N = 2 or 4). Where the point array named by
+ * ConstraintMaskArrayName is non-zero, its value is a hard constraint
+ * (curves win where both constrain a vertex). Elsewhere, with SoftGuidance
+ * on, it guides the field softly: SmoothingWeight 0 reproduces the projected
+ * field, larger weights smooth it over about sqrt(SmoothingWeight) edges.
+ * The array's magnitude is kept (FieldMagnitude is in its units).
+ *
+ * A connected component with no constraint and no guidance gets the
+ * Fallback: FALLBACK_SMOOTHEST (default: the smoothest field, RMS magnitude
+ * 1), FALLBACK_PRINCIPAL_CURVATURE (alignment with the maximum-curvature
+ * direction of a curvature tensor estimated inside, N = 2 or 4; to use
+ * another curvature estimate such as vtkPrincipalCurvatures' CurvatureTensor,
+ * give it as the input array instead), or FALLBACK_NONE, which makes such a
+ * component an error rather than a silent zero field.
+ *
+ * Output: the input surface (same points, cells and arrays) with
+ *  - point "FieldTensor" (9 components, world coordinates, row-major): for
+ *    N = 2 the line field's tangential traceless tensor |z| (d d^T - e e^T),
+ *    d the major direction, e = n x d. For N = 1 and N = 4 it is the power
+ *    form z read as such a tensor: its major direction u is at half (N = 1)
+ *    or twice (N = 4) the field's angle in the intrinsic vertex frame, so
+ *    the vector (N = 1) or any cross arm (N = 4) is at N / 2 times u's frame
+ *    angle. It is continuous, free of sign and arm choices, and determines z;
+ *    for the directions themselves use FieldDirection;
+ *  - point "FieldDirection" (unit tangent): one of the N directions; for
+ *    N = 1 the vector's own direction with its sign; the other directions of
+ *    a cross are quarter turns about the normal;
+ *  - point "FieldMagnitude": |z| (small near singularities);
+ *  - cell "SingularityIndex" (int, units of 1/N): the index of each input
+ *    polygon, the sum over its triangles, which for a quad is the index
+ *    around its four edges; 0 for verts and lines.
+ * Points used by no polygon get zeros. Each name is settable.
+ *
+ * Solvers: SOLVER_DIRECT (sparse Cholesky, Eigen SimplicialLDLT),
+ * SOLVER_MULTILEVEL (conjugate gradients preconditioned by smoothed
+ * aggregation multigrid, rap::MultilevelSolver, down to SolverTolerance), or
+ * SOLVER_AUTOMATIC (default): direct up to DirectSolverMaximumSize unknowns,
+ * where it is faster, multilevel above.
+ *
+ * Defaults: SymmetryOrder 2, FALLBACK_SMOOTHEST, no mask, SoftGuidance on,
+ * SmoothingWeight 1, CurveTolerance 0.01, SOLVER_AUTOMATIC,
+ * DirectSolverMaximumSize 20000, SolverTolerance 1e-5, MaximumIterations 500.
+ *
+ * @sa rap::FieldPropagation rap::FieldConnection rap::MultilevelSolver
+ * vtkRAPOrient vtkCrestLines vtkPrincipalCurvatures
+ */
+#ifndef vtkTensorFieldPropagate_h
+#define vtkTensorFieldPropagate_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+
+#include <string> // for the array names
+
+class VTKRAPFILTERS_EXPORT vtkTensorFieldPropagate : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTensorFieldPropagate* New();
+  vtkTypeMacro(vtkTensorFieldPropagate, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum FallbackModes
+  {
+    FALLBACK_NONE = 0,
+    FALLBACK_SMOOTHEST = 1,
+    FALLBACK_PRINCIPAL_CURVATURE = 2
+  };
+  enum SolverTypes
+  {
+    SOLVER_AUTOMATIC = 0,
+    SOLVER_DIRECT = 1,
+    SOLVER_MULTILEVEL = 2
+  };
+
+  ///@{
+  /** The constraint polylines (input port 1, optional). */
+  void SetConstraintCurvesConnection(vtkAlgorithmOutput* output);
+  void SetConstraintCurvesData(vtkDataObject* curves);
+  ///@}
+
+  ///@{
+  /** 1 (vector field), 2 (line field) or 4 (cross field); default 2. */
+  vtkSetMacro(SymmetryOrder, int);
+  vtkGetMacro(SymmetryOrder, int);
+  ///@}
+
+  ///@{
+  /** What unconstrained components get (default FALLBACK_SMOOTHEST). */
+  vtkSetClampMacro(Fallback, int, FALLBACK_NONE, FALLBACK_PRINCIPAL_CURVATURE);
+  vtkGetMacro(Fallback, int);
+  void SetFallbackToNone() { this->SetFallback(FALLBACK_NONE); }
+  void SetFallbackToSmoothest() { this->SetFallback(FALLBACK_SMOOTHEST); }
+  void SetFallbackToPrincipalCurvature() { this->SetFallback(FALLBACK_PRINCIPAL_CURVATURE); }
+  ///@}
+
+  ///@{
+  /**
+   * Point array whose non-zero values mark where the input array is a hard
+   * constraint (default none: empty).
+   */
+  vtkSetStdStringFromCharMacro(ConstraintMaskArrayName);
+  vtkGetCharFromStdStringMacro(ConstraintMaskArrayName);
+  ///@}
+
+  ///@{
+  /** Use the input array as soft guidance where it is not hard (default on). */
+  vtkSetMacro(SoftGuidance, bool);
+  vtkGetMacro(SoftGuidance, bool);
+  vtkBooleanMacro(SoftGuidance, bool);
+  ///@}
+
+  ///@{
+  /** Smoothness against soft guidance; 0 reproduces the guidance (default 1). */
+  vtkSetClampMacro(SmoothingWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SmoothingWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest distance of a curve point from the surface, as a fraction of the
+   * surface's bounding-box diagonal (default 0.01).
+   */
+  vtkSetClampMacro(CurveTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CurveTolerance, double);
+  ///@}
+
+  ///@{
+  /** Linear solver (default SOLVER_AUTOMATIC). */
+  vtkSetClampMacro(Solver, int, SOLVER_AUTOMATIC, SOLVER_MULTILEVEL);
+  vtkGetMacro(Solver, int);
+  void SetSolverToAutomatic() { this->SetSolver(SOLVER_AUTOMATIC); }
+  void SetSolverToDirect() { this->SetSolver(SOLVER_DIRECT); }
+  void SetSolverToMultilevel() { this->SetSolver(SOLVER_MULTILEVEL); }
+  ///@}
+
+  ///@{
+  /** SOLVER_AUTOMATIC solves directly up to this many unknowns (default 20000). */
+  vtkSetClampMacro(DirectSolverMaximumSize, int, 0, VTK_INT_MAX);
+  vtkGetMacro(DirectSolverMaximumSize, int);
+  ///@}
+
+  ///@{
+  /** Multilevel solver: relative residual to reach (default 1e-5) and iteration limit (500). */
+  vtkSetClampMacro(SolverTolerance, double, 1e-15, 1.0);
+  vtkGetMacro(SolverTolerance, double);
+  vtkSetClampMacro(MaximumIterations, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /** Output array names (defaults FieldTensor, FieldDirection, FieldMagnitude, SingularityIndex). */
+  vtkSetStdStringFromCharMacro(FieldTensorArrayName);
+  vtkGetCharFromStdStringMacro(FieldTensorArrayName);
+  vtkSetStdStringFromCharMacro(FieldDirectionArrayName);
+  vtkGetCharFromStdStringMacro(FieldDirectionArrayName);
+  vtkSetStdStringFromCharMacro(FieldMagnitudeArrayName);
+  vtkGetCharFromStdStringMacro(FieldMagnitudeArrayName);
+  vtkSetStdStringFromCharMacro(SingularityIndexArrayName);
+  vtkGetCharFromStdStringMacro(SingularityIndexArrayName);
+  ///@}
+
+  ///@{
+  /** About the last update: hard-constrained points, CG iterations (0 when direct). */
+  vtkGetMacro(NumberOfConstrainedPoints, vtkIdType);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+
+  vtkTensorFieldPropagate(const vtkTensorFieldPropagate&) = delete;
+  void operator=(const vtkTensorFieldPropagate&) = delete;
+
+protected:
+  vtkTensorFieldPropagate();
+  ~vtkTensorFieldPropagate() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SymmetryOrder;
+  int Fallback;
+  std::string ConstraintMaskArrayName;
+  bool SoftGuidance;
+  double SmoothingWeight;
+  double CurveTolerance;
+  int Solver;
+  int DirectSolverMaximumSize;
+  double SolverTolerance;
+  int MaximumIterations;
+  std::string FieldTensorArrayName;
+  std::string FieldDirectionArrayName;
+  std::string FieldMagnitudeArrayName;
+  std::string SingularityIndexArrayName;
+
+  vtkIdType NumberOfConstrainedPoints;
+  int NumberOfIterations;
+
+private:
+  struct Core;
+  bool ReadInputArrays(vtkPolyData* input, Core& core, std::string& error);
+  bool SnapCurves(vtkPolyData* input, vtkPolyData* curves, Core& core, std::string& error);
+  void FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output);
+};
+
+#endif
