@@ -45,6 +45,13 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(TestPythonPackage PROPERTIES
     LABELS "rendering;python"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
+  # (no display needed, so the example cannot rot unnoticed).
+  add_test(NAME TestPythonPropagate
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_propagate.py")
+  set_tests_properties(TestPythonPropagate PROPERTIES
+    LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
 endif ()
 
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
