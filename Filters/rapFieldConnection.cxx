@@ -242,21 +242,31 @@ Vec3 FieldConnection::DirectionFromPower(int v, Complex z, int symmetry) const
   {
     return d; // DirectionAngle and DirectionVector are exact inverses
   }
-  // Invert the symmetric average: its argument grows with slope N (up to the
-  // frame map's small distortion), so Newton steps with slope N converge fast.
-  const Vec3& n = this->Surface->VertexNormal(v);
-  for (int iteration = 0; iteration < 20; ++iteration)
+  // Invert the symmetric average along the tangent-plane angle psi: its
+  // argument grows with slope about N (up to the frame map's small
+  // distortion) and is piecewise smooth, so secant steps converge in a few.
+  Vec3 b1, b2;
+  this->Surface->TangentBasis(v, b1, b2);
+  auto error = [&](double psi) {
+    const Vec3 direction = std::cos(psi) * b1 + std::sin(psi) * b2;
+    return WrapAngle(std::arg(this->PowerFromVector(v, direction, symmetry)) - target);
+  };
+  double psi0 = std::atan2(d.dot(b2), d.dot(b1));
+  double e0 = error(psi0);
+  double psi1 = psi0 - e0 / symmetry;
+  for (int iteration = 0; iteration < 20 && std::abs(e0) > 1e-14; ++iteration)
   {
-    const Complex c = this->PowerFromVector(v, d, symmetry);
-    const double error = WrapAngle(std::arg(c) - target);
-    if (std::abs(error) < 1e-14)
+    const double e1 = error(psi1);
+    const double slope = (e1 - e0) / (psi1 - psi0);
+    psi0 = psi1;
+    e0 = e1;
+    if (std::abs(e1) <= 1e-14 || !(slope > 0.0))
     {
       break;
     }
-    const double step = -error / symmetry;
-    d = (std::cos(step) * d + std::sin(step) * n.cross(d)).normalized();
+    psi1 = psi1 - e1 / slope;
   }
-  return d;
+  return std::cos(psi0) * b1 + std::sin(psi0) * b2;
 }
 
 int FieldConnection::FaceIndex(int f, const std::vector<Complex>& z, int symmetry) const

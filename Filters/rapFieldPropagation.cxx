@@ -701,6 +701,18 @@ Eigen::Matrix3d FieldPropagation::Tensor(int v) const
   return std::abs(this->Z[v]) * (u * u.transpose() - w * w.transpose());
 }
 
+void FieldPropagation::Decode(int v, Vec3& direction, Eigen::Matrix3d& tensor) const
+{
+  direction = this->Direction(v);
+  if (this->Settings.Symmetry != 2 || !this->Mesh.IsUsedVertex(v))
+  {
+    tensor = this->Tensor(v);
+    return;
+  }
+  const Vec3 w = this->Mesh.VertexNormal(v).cross(direction);
+  tensor = std::abs(this->Z[v]) * (direction * direction.transpose() - w * w.transpose());
+}
+
 int FieldPropagation::FaceIndex(int f) const
 {
   return this->Frames.FaceIndex(f, this->Z, this->Settings.Symmetry);

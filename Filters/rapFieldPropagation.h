@@ -87,7 +87,7 @@ public:
     double SmoothingWeight = 1.0;
     Solver Method = Solver::Automatic;
     /** Automatic: direct solver up to this many unknowns. */
-    int DirectSolverMaximumSize = 20000;
+    int DirectSolverMaximumSize = 5000;
     /** Multilevel: relative residual at which CG stops, and its iteration limit. */
     double Tolerance = 1e-5;
     int MaximumIterations = 500;
@@ -138,6 +138,8 @@ public:
   Vec3 Direction(int v) const;
   /** z read as a traceless tangential tensor |z| (u u^T - w w^T), u = DirectionFromPower(z, 2). */
   Eigen::Matrix3d Tensor(int v) const;
+  /** Direction(v) and Tensor(v) together (one decoding for N = 2). */
+  void Decode(int v, Vec3& direction, Eigen::Matrix3d& tensor) const;
   double Magnitude(int v) const { return std::abs(this->Z[v]); }
   /** Index of face f in units of 1/N. */
   int FaceIndex(int f) const;

@@ -214,12 +214,34 @@ Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
   }
   const double omega = 4.0 / (3.0 * rho);
 
+  // Count first: allocating an upper bound would touch (zero) memory that
+  // is never used, which costs more than this pass.
+  std::vector<int> position(coarse, -1);
+  long long entries = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    auto count = [&](int column) {
+      if (position[column] != i)
+      {
+        position[column] = i;
+        ++entries;
+      }
+    };
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (inner[p] == i || strong[p])
+      {
+        count(aggregate[inner[p]]);
+      }
+    }
+    count(aggregate[i]);
+  }
   Matrix result(n, coarse);
-  result.resizeNonZeros(static_cast<Eigen::Index>(a.nonZeros()) + n);
+  result.resizeNonZeros(static_cast<Eigen::Index>(entries));
   int* pOuter = result.outerIndexPtr();
   int* pInner = result.innerIndexPtr();
   Complex* pValue = result.valuePtr();
-  std::vector<int> position(coarse, -1);
+  std::fill(position.begin(), position.end(), -1);
   std::vector<std::pair<int, Complex>> scratch;
   int fill = 0;
   for (int i = 0; i < n; ++i)
@@ -257,7 +279,6 @@ Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
     SortRow(pInner, pValue, begin, fill, scratch);
   }
   pOuter[n] = fill;
-  result.resizeNonZeros(fill);
   return result;
 }
 

@@ -41,7 +41,7 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , SmoothingWeight(1.0)
   , CurveTolerance(0.01)
   , Solver(SOLVER_AUTOMATIC)
-  , DirectSolverMaximumSize(20000)
+  , DirectSolverMaximumSize(5000)
   , SolverTolerance(1e-5)
   , MaximumIterations(500)
   , FieldTensorArrayName("FieldTensor")
@@ -314,8 +314,9 @@ void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, v
     for (vtkIdType i = begin; i < end; ++i)
     {
       const int v = static_cast<int>(i);
-      const rap::Vec3 d = field.Direction(v);
-      const Eigen::Matrix3d t = field.Tensor(v);
+      rap::Vec3 d;
+      Eigen::Matrix3d t;
+      field.Decode(v, d, t);
       directions->SetTypedTuple(i, d.data());
       for (int r = 0; r < 3; ++r)
       {

@@ -69,7 +69,7 @@
  *
  * Defaults: SymmetryOrder 2, FALLBACK_SMOOTHEST, no mask, SoftGuidance on,
  * SmoothingWeight 1, CurveTolerance 0.01, SOLVER_AUTOMATIC,
- * DirectSolverMaximumSize 20000, SolverTolerance 1e-5, MaximumIterations 500.
+ * DirectSolverMaximumSize 5000, SolverTolerance 1e-5, MaximumIterations 500.
  *
  * @sa rap::FieldPropagation rap::FieldConnection rap::MultilevelSolver
  * vtkRAPOrient vtkCrestLines vtkPrincipalCurvatures
@@ -164,7 +164,7 @@ public:
   ///@}
 
   ///@{
-  /** SOLVER_AUTOMATIC solves directly up to this many unknowns (default 20000). */
+  /** SOLVER_AUTOMATIC solves directly up to this many unknowns (default 5000). */
   vtkSetClampMacro(DirectSolverMaximumSize, int, 0, VTK_INT_MAX);
   vtkGetMacro(DirectSolverMaximumSize, int);
   ///@}

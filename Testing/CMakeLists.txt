@@ -35,6 +35,10 @@ rap_add_test(TestPatterns)
 rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
 rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
+
+# Benchmarks: built with the tests so that they compile, never run by CTest.
+add_executable(bench-propagation Benchmarks/BenchPropagation.cxx)
+target_link_libraries(bench-propagation PRIVATE rapTestSupport)
 target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
