@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace rap
 {
@@ -647,30 +648,40 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
     x[k] = std::polar(1.0, 2.0 * kPi * t);
   }
   x /= massNorm(x);
-  Vector y = x;
+  // Stop when the eigen-equation holds (residual in the M^-1 norm against
+  // mu + eps) or when the energy mu no longer falls: with nearly equal
+  // smallest eigenvalues the vector then mixes equally smooth fields, and
+  // with an iterative inner solver mu stalls at its accuracy.
+  Vector y;
+  double previous = std::numeric_limits<double>::infinity();
   const int maximum = 200;
   bool converged = false;
   for (int it = 0; it < maximum && !converged; ++it)
   {
     const Vector rhs = mass.cast<Complex>().cwiseProduct(x);
+    if (it > 0)
+    {
+      y = x / (previous + eps); // the next iterate, up to the eigenvalue gap
+    }
     if (!solver.Solve(rhs, y, it > 0, error))
     {
       return false;
     }
     this->Stats.Iterations += multilevel ? solver.Iterative.Iterations() : 0;
     y /= massNorm(y);
-    // Residual of the eigen-equation in the M^-1 norm, against mu + eps.
     const Vector ay = a * y;
     const double mu = y.dot(ay).real();
     const Vector residual = ay - mu * mass.cast<Complex>().cwiseProduct(y);
     const double r = std::sqrt((residual.array().abs2() / mass.array()).sum());
-    converged = r <= 1e-6 * (mu + eps);
+    converged = r <= 1e-6 * (mu + eps) || previous - mu <= 1e-9 * (mu + eps);
+    previous = mu;
     x = y;
     this->Report(0.3 + 0.65 * (it + 1) / maximum);
   }
   if (!converged)
   {
-    this->Warn("the smoothest field did not fully converge (nearly equal smallest eigenvalues)");
+    this->Warn("the smoothest field did not converge in " + std::to_string(maximum) +
+      " inverse iterations");
   }
   const double rms = std::sqrt(mass.sum());
   for (int k = 0; k < n; ++k)

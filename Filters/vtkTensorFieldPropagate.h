@@ -23,6 +23,10 @@
  * vertex's constraint is the mean power form of its samples' tangents
  * projected to its tangent plane; for N = 2 and 4 a tangent's sign is
  * irrelevant, for N = 1 the polyline's point order gives the direction.
+ * Every line cell is used (cell arrays such as vtkCrestLines' CrestType are
+ * not read: select lines upstream, e.g. with vtkThreshold). A polyline point,
+ * or a point of a segment between two, farther than the tolerance from the
+ * surface is an error: a chord through the surface would snap arbitrarily.
  *
  * Besides or instead of curves, a point array chosen with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,

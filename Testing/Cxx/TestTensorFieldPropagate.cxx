@@ -20,7 +20,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -466,6 +468,52 @@ TEST(TensorFieldPropagate, ArrayNamesAreSettable)
   EXPECT_NE(out->GetPointData()->GetArray("M"), nullptr);
   EXPECT_NE(out->GetCellData()->GetArray("I"), nullptr);
   EXPECT_EQ(out->GetPointData()->GetArray("FieldDirection"), nullptr);
+}
+
+TEST(TensorFieldPropagate, ReportsProgressAndPrintsItsSettings)
+{
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(ToPolyData(rap::test::PlaneGrid(8)));
+  propagate->SetConstraintCurvesData(LineAcrossThePlane());
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(&progress);
+  callback->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+    static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(data));
+  });
+  propagate->AddObserver(vtkCommand::ProgressEvent, callback);
+  propagate->Update();
+  ASSERT_GE(progress.size(), 4u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_EQ(progress.back(), 1.0);
+
+  std::ostringstream printed;
+  propagate->Print(printed);
+  for (const char* label : { "SymmetryOrder: 2", "Fallback: Smoothest",
+         "ConstraintMaskArrayName: (none)", "SoftGuidance: On", "SmoothingWeight: 1",
+         "CurveTolerance: 0.01", "Solver: Automatic", "DirectSolverMaximumSize: 5000",
+         "SolverTolerance: 1e-05", "MaximumIterations: 500", "FieldTensorArrayName: FieldTensor",
+         "FieldDirectionArrayName: FieldDirection", "FieldMagnitudeArrayName: FieldMagnitude",
+         "SingularityIndexArrayName: SingularityIndex", "NumberOfConstrainedPoints: " })
+  {
+    EXPECT_NE(printed.str().find(label), std::string::npos) << label;
+  }
+}
+
+TEST(TensorFieldPropagate, PointsOutsideThePolygonsGetZeros)
+{
+  rap::test::MeshData data = rap::test::PlaneGrid(6);
+  data.Points.emplace_back(3.0, 3.0, 3.0); // used by no triangle
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(ToPolyData(data));
+  propagate->SetConstraintCurvesData(LineAcrossThePlane());
+  propagate->Update();
+  vtkPolyData* out = propagate->GetOutput();
+  const vtkIdType lonely = out->GetNumberOfPoints() - 1;
+  ASSERT_EQ(lonely + 1, static_cast<vtkIdType>(data.Points.size()));
+  EXPECT_EQ(Tuple3(out->GetPointData()->GetArray("FieldDirection"), lonely).norm(), 0.0);
+  EXPECT_EQ(out->GetPointData()->GetArray("FieldMagnitude")->GetTuple1(lonely), 0.0);
+  EXPECT_LT(FieldAngle(Tuple3(out->GetPointData()->GetArray("FieldDirection"), 0), kLine, 2), 1e-9);
 }
 
 // ---- bad input: a clear error (or a warning where it can go on), an empty
