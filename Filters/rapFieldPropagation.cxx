@@ -30,9 +30,8 @@ double Seconds(std::chrono::steady_clock::time_point since)
  * that z^H A z is the energy); entries towards known vertices move to the
  * right-hand side as -A_ij known[j] when rhs is given.
  */
-Matrix Assemble(const FieldConnection& frames, int symmetry, const std::vector<int>& index,
-  int n, const std::vector<double>& extraDiagonal, const std::vector<Complex>& known,
-  Vector* rhs)
+Matrix Assemble(const FieldConnection& frames, int symmetry, const std::vector<int>& index, int n,
+  const std::vector<double>& extraDiagonal, const std::vector<Complex>& known, Vector* rhs)
 {
   const SurfaceMesh& mesh = frames.Mesh();
   const int nv = mesh.NumberOfVertices();
@@ -112,9 +111,12 @@ public:
       return this->Iterative.Setup(std::move(k), error);
     }
     this->Direct.compute(Eigen::SparseMatrix<Complex>(k));
-    if (this->Direct.info() != Eigen::Success)
+    // LDLT also factorises indefinite matrices; the iterative solver could
+    // not, so both refuse them alike.
+    if (this->Direct.info() != Eigen::Success || !(this->Direct.vectorD().real().minCoeff() > 0.0))
     {
-      error = "the sparse factorisation failed (the system is not positive definite)";
+      error = "the system is not positive definite (very obtuse triangles make cotangent "
+              "weights negative; remeshing helps)";
       return false;
     }
     return true;
@@ -126,8 +128,8 @@ public:
       x = this->Direct.solve(b);
       return true;
     }
-    return this->Iterative.Solve(b, x,
-      useGuess ? MultilevelSolver::Start::Guess : MultilevelSolver::Start::Coarse, error);
+    return this->Iterative.Solve(
+      b, x, useGuess ? MultilevelSolver::Start::Guess : MultilevelSolver::Start::Coarse, error);
   }
   bool UseMultilevel = false;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> Direct;
@@ -237,8 +239,8 @@ bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
   const size_t dataSize = vectors ? this->DataVectors.size() : this->DataTensors.size();
   if ((vectors || tensors) && dataSize != static_cast<size_t>(nv))
   {
-    error = "the data field has " + std::to_string(dataSize) + " values for " +
-      std::to_string(nv) + " points";
+    error = "the data field has " + std::to_string(dataSize) + " values for " + std::to_string(nv) +
+      " points";
     return false;
   }
   if (tensors && n % 2 != 0)
@@ -254,8 +256,8 @@ bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
   }
   if (!this->DataMask.empty() && this->DataMask.size() != static_cast<size_t>(nv))
   {
-    error = "the constraint mask has " + std::to_string(this->DataMask.size()) +
-      " values for " + std::to_string(nv) + " points";
+    error = "the constraint mask has " + std::to_string(this->DataMask.size()) + " values for " +
+      std::to_string(nv) + " points";
     return false;
   }
   for (const auto& c : this->Explicit)
@@ -327,29 +329,22 @@ bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
 }
 
 bool FieldPropagation::CurvatureGuidance(const std::vector<int>& vertices,
-  std::vector<Complex>& guide, std::vector<double>& guideWeight, std::string& error)
+  const std::vector<Eigen::Matrix3d>& curvature, std::vector<Complex>& guide,
+  std::vector<double>& guideWeight)
 {
   const int n = this->Settings.Symmetry;
-  if (n % 2 != 0)
-  {
-    error = "principal curvature directions have no sign, so they cannot guide a field of "
-            "symmetry order " +
-      std::to_string(n) + " (use the smoothest fallback, or N = 2 or 4)";
-    return false;
-  }
-  const std::vector<Eigen::Matrix3d> tensors = NormalCycleTensors(this->Mesh);
   const double h = this->Mesh.MeanEdgeLength();
   double largest = 0.0;
   std::vector<Complex> q(vertices.size());
   for (size_t k = 0; k < vertices.size(); ++k)
   {
     // Negated so that the major direction is the maximum-curvature one.
-    q[k] = this->Frames.PowerFromTensor(vertices[k], -tensors[vertices[k]], n);
+    q[k] = this->Frames.PowerFromTensor(vertices[k], -curvature[vertices[k]], n);
     largest = std::max(largest, std::abs(q[k]));
   }
   if (!(largest * h > 1e-8))
   {
-    return false; // no anisotropy: the caller falls back to the smoothest field
+    return false; // no anisotropy
   }
   const double weight = this->Settings.SmoothingWeight;
   for (size_t k = 0; k < vertices.size(); ++k)
@@ -367,6 +362,66 @@ bool FieldPropagation::CurvatureGuidance(const std::vector<int>& vertices,
     }
   }
   return true;
+}
+
+int FieldPropagation::ClassifyComponents(std::vector<Complex>& guide,
+  std::vector<double>& guideWeight, std::vector<int>& component, std::vector<char>& determined,
+  std::vector<std::vector<int>>& loose)
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  std::vector<int> faceComponent;
+  const int components = mesh.FaceComponents(faceComponent);
+  component.assign(nv, -1);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    for (int v : mesh.Face(f))
+    {
+      component[v] = faceComponent[f];
+    }
+  }
+  determined.assign(components, 0);
+  std::vector<char> zeroConstraints(components, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (component[v] < 0)
+    {
+      continue;
+    }
+    if ((this->Hard[v] && std::abs(this->Z[v]) > 0.0) ||
+      (guideWeight[v] > 0.0 && std::abs(guide[v]) > 0.0))
+    {
+      determined[component[v]] = 1;
+    }
+    else if (this->Hard[v] || guideWeight[v] > 0.0)
+    {
+      zeroConstraints[component[v]] = 1;
+    }
+  }
+  loose.assign(components, {});
+  for (int v = 0; v < nv; ++v)
+  {
+    if (component[v] >= 0 && !determined[component[v]])
+    {
+      // Zero data says nothing about a direction: such a component counts as
+      // unconstrained rather than giving a silent zero field.
+      loose[component[v]].push_back(v);
+      this->Hard[v] = 0;
+      guideWeight[v] = 0.0;
+      guide[v] = 0.0;
+    }
+  }
+  int undetermined = 0;
+  for (int c = 0; c < components; ++c)
+  {
+    undetermined += determined[c] ? 0 : 1;
+    if (!determined[c] && zeroConstraints[c])
+    {
+      this->Warn("a surface component has only zero-magnitude constraints and counts as "
+                 "unconstrained");
+    }
+  }
+  return undetermined;
 }
 
 bool FieldPropagation::Solve(std::string& error)
@@ -397,56 +452,12 @@ bool FieldPropagation::Solve(std::string& error)
   this->Report(0.05);
 
   // Which components does some constraint or guidance determine?
-  std::vector<int> faceComponent;
-  const int components = mesh.FaceComponents(faceComponent);
-  std::vector<int> component(nv, -1);
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    for (int v : mesh.Face(f))
-    {
-      component[v] = faceComponent[f];
-    }
-  }
-  std::vector<char> determined(components, 0);
-  std::vector<char> zeroConstraints(components, 0);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (component[v] < 0)
-    {
-      continue;
-    }
-    if ((this->Hard[v] && std::abs(this->Z[v]) > 0.0) ||
-      (guideWeight[v] > 0.0 && std::abs(guide[v]) > 0.0))
-    {
-      determined[component[v]] = 1;
-    }
-    else if (this->Hard[v] || guideWeight[v] > 0.0)
-    {
-      zeroConstraints[component[v]] = 1;
-    }
-  }
-  std::vector<std::vector<int>> loose(components);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (component[v] >= 0 && !determined[component[v]])
-    {
-      loose[component[v]].push_back(v);
-      // Zero data says nothing about a direction: such a component counts as
-      // unconstrained rather than giving a silent zero field.
-      this->Hard[v] = 0;
-      guideWeight[v] = 0.0;
-    }
-  }
-  int undetermined = 0;
-  for (int c = 0; c < components; ++c)
-  {
-    undetermined += determined[c] ? 0 : 1;
-    if (!determined[c] && zeroConstraints[c])
-    {
-      this->Warn("a surface component has only zero-magnitude constraints and counts as "
-                 "unconstrained");
-    }
-  }
+  std::vector<int> component;
+  std::vector<char> determined;
+  std::vector<std::vector<int>> loose;
+  const int undetermined =
+    this->ClassifyComponents(guide, guideWeight, component, determined, loose);
+  const int components = static_cast<int>(determined.size());
   if (undetermined > 0 && this->Settings.Unconstrained == Fallback::None)
   {
     if (undetermined == components)
@@ -461,7 +472,16 @@ bool FieldPropagation::Solve(std::string& error)
     }
     return false;
   }
-
+  const bool curvature = undetermined > 0 && this->Settings.Unconstrained == Fallback::Curvature;
+  if (curvature && n % 2 != 0)
+  {
+    error = "principal curvature directions have no sign, so they cannot guide a field of "
+            "symmetry order " +
+      std::to_string(n) + " (use the smoothest fallback, or N = 2 or 4)";
+    return false;
+  }
+  const std::vector<Eigen::Matrix3d> tensors =
+    curvature ? NormalCycleTensors(mesh) : std::vector<Eigen::Matrix3d>();
   std::vector<std::vector<int>> smoothest;
   for (int c = 0; c < components; ++c)
   {
@@ -470,25 +490,17 @@ bool FieldPropagation::Solve(std::string& error)
       continue;
     }
     ++this->Stats.FallbackComponents;
-    if (this->Settings.Unconstrained == Fallback::Curvature)
+    if (curvature && this->CurvatureGuidance(loose[c], tensors, guide, guideWeight))
     {
-      if (!this->CurvatureGuidance(loose[c], guide, guideWeight, error))
-      {
-        if (!error.empty())
-        {
-          return false;
-        }
-        this->Warn("a surface component has no curvature anisotropy (it is flat or "
-                   "umbilic); it got the smoothest field instead");
-        smoothest.push_back(loose[c]);
-        continue;
-      }
       determined[c] = 1;
+      continue;
     }
-    else
+    if (curvature)
     {
-      smoothest.push_back(loose[c]);
+      this->Warn("a surface component has no curvature anisotropy (it is flat or "
+                 "umbilic); it got the smoothest field instead");
     }
+    smoothest.push_back(loose[c]);
   }
   for (int v = 0; v < nv; ++v)
   {
@@ -608,8 +620,7 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
     mass[k] = mesh.VertexArea(vertices[k]);
   }
   auto start = std::chrono::steady_clock::now();
-  const Matrix a =
-    Assemble(this->Frames, this->Settings.Symmetry, index, n, {}, this->Z, nullptr);
+  const Matrix a = Assemble(this->Frames, this->Settings.Symmetry, index, n, {}, this->Z, nullptr);
   double diagonal = 0.0;
   for (int k = 0; k < n; ++k)
   {
@@ -636,9 +647,8 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
   this->Stats.UsedMultilevel = this->Stats.UsedMultilevel || multilevel;
   start = std::chrono::steady_clock::now();
 
-  auto massNorm = [&](const Vector& x) {
-    return std::sqrt((mass.array() * x.array().abs2()).sum());
-  };
+  auto massNorm = [&](
+                    const Vector& x) { return std::sqrt((mass.array() * x.array().abs2()).sum()); };
   // A deterministic, intrinsic start (it depends on vertex ids only), so that
   // moving the mesh moves the field with it.
   Vector x(n);
@@ -680,8 +690,8 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
   }
   if (!converged)
   {
-    this->Warn("the smoothest field did not converge in " + std::to_string(maximum) +
-      " inverse iterations");
+    this->Warn(
+      "the smoothest field did not converge in " + std::to_string(maximum) + " inverse iterations");
   }
   const double rms = std::sqrt(mass.sum());
   for (int k = 0; k < n; ++k)

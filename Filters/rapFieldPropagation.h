@@ -151,8 +151,14 @@ public:
 private:
   bool CollectConstraints(std::vector<Complex>& hardValue, std::vector<Complex>& guide,
     std::vector<double>& guideWeight, std::string& error);
-  bool CurvatureGuidance(const std::vector<int>& vertices, std::vector<Complex>& guide,
-    std::vector<double>& guideWeight, std::string& error);
+  /** Undetermined components (with their vertices in loose); returns their count. */
+  int ClassifyComponents(std::vector<Complex>& guide, std::vector<double>& guideWeight,
+    std::vector<int>& component, std::vector<char>& determined,
+    std::vector<std::vector<int>>& loose);
+  /** Curvature guidance for one component; false when it has no anisotropy. */
+  bool CurvatureGuidance(const std::vector<int>& vertices,
+    const std::vector<Eigen::Matrix3d>& curvature, std::vector<Complex>& guide,
+    std::vector<double>& guideWeight);
   bool SolveLinear(const std::vector<char>& unknown, const std::vector<Complex>& guide,
     const std::vector<double>& guideWeight, std::string& error);
   bool SolveSmoothest(const std::vector<int>& vertices, std::string& error);

@@ -155,8 +155,8 @@ int Aggregate(const Matrix& a, const std::vector<char>& strong, std::vector<int>
 }
 
 // Sort the entries [begin, end) of a compressed row by column.
-void SortRow(int* inner, Complex* value, int begin, int end,
-  std::vector<std::pair<int, Complex>>& scratch)
+void SortRow(
+  int* inner, Complex* value, int begin, int end, std::vector<std::pair<int, Complex>>& scratch)
 {
   scratch.clear();
   for (int p = begin; p < end; ++p)
@@ -356,8 +356,8 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
 }
 
 // Gauss-Seidel sweep over the rows in increasing (forward) or decreasing order.
-void GaussSeidel(const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b,
-  Vector& x, bool forward)
+void GaussSeidel(
+  const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b, Vector& x, bool forward)
 {
   const int n = static_cast<int>(a.rows());
   const int* outer = a.outerIndexPtr();
@@ -538,7 +538,8 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
     const double pap = p.dot(ap).real();
     if (!(pap > 0.0) || !(rz > 0.0))
     {
-      error = "conjugate gradients broke down: the system is not positive definite";
+      error = "conjugate gradients broke down: the system is not positive definite (very obtuse "
+              "triangles make cotangent weights negative; remeshing helps)";
       return false;
     }
     const double alpha = rz / pap;

@@ -79,8 +79,8 @@ int vtkTensorFieldPropagate::FillInputPortInformation(int port, vtkInformation* 
 bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, std::string& error)
 {
   vtkInformation* request = this->GetInputArrayInformation(0);
-  const bool requested =
-    request->Has(vtkDataObject::FIELD_NAME()) || request->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
+  const bool requested = request->Has(vtkDataObject::FIELD_NAME()) ||
+    request->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE());
   const vtkIdType points = input->GetNumberOfPoints();
   bool haveData = false;
   if (requested)
@@ -94,7 +94,8 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
       error = "the input has no point array '" + name + "' to propagate";
       return false;
     }
-    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS || array->GetNumberOfTuples() != points)
+    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+      array->GetNumberOfTuples() != points)
     {
       error = "the array to propagate ('" + name + "') must be a point array";
       return false;
@@ -243,8 +244,8 @@ bool vtkTensorFieldPropagate::SnapCurves(
       curves->GetPoint(ids[k], polyline[k].data());
       if (!polyline[k].allFinite())
       {
-        error = "point " + std::to_string(ids[k]) + " of constraint curve " +
-          std::to_string(line) + " has a NaN or infinite coordinate";
+        error = "point " + std::to_string(ids[k]) + " of constraint curve " + std::to_string(line) +
+          " has a NaN or infinite coordinate";
         return false;
       }
       double distance;
@@ -344,8 +345,8 @@ void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, v
   output->GetCellData()->AddArray(index);
 }
 
-int vtkTensorFieldPropagate::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkTensorFieldPropagate::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
@@ -354,8 +355,8 @@ int vtkTensorFieldPropagate::RequestData(vtkInformation*, vtkInformationVector**
   this->NumberOfIterations = 0;
   if (this->SymmetryOrder != 1 && this->SymmetryOrder != 2 && this->SymmetryOrder != 4)
   {
-    vtkErrorMacro("SymmetryOrder must be 1 (vectors), 2 (lines) or 4 (crosses), not "
-      << this->SymmetryOrder);
+    vtkErrorMacro(
+      "SymmetryOrder must be 1 (vectors), 2 (lines) or 4 (crosses), not " << this->SymmetryOrder);
     return 0;
   }
   std::string error;
@@ -404,9 +405,8 @@ int vtkTensorFieldPropagate::RequestData(vtkInformation*, vtkInformationVector**
   this->UpdateProgress(0.2);
 
   this->SetProgressText("solve");
-  core.Propagation->Progress = [this](double fraction) {
-    this->UpdateProgress(0.2 + 0.7 * fraction);
-  };
+  core.Propagation->Progress = [this](
+                                 double fraction) { this->UpdateProgress(0.2 + 0.7 * fraction); };
   if (!core.Propagation->Solve(error))
   {
     vtkErrorMacro("cannot propagate: " << error);

@@ -24,9 +24,10 @@
  * projected to its tangent plane; for N = 2 and 4 a tangent's sign is
  * irrelevant, for N = 1 the polyline's point order gives the direction.
  * Every line cell is used (cell arrays such as vtkCrestLines' CrestType are
- * not read: select lines upstream, e.g. with vtkThreshold). A polyline point,
- * or a point of a segment between two, farther than the tolerance from the
- * surface is an error: a chord through the surface would snap arbitrarily.
+ * not read: select lines upstream, e.g. with vtkThreshold and
+ * vtkGeometryFilter). A polyline point, or a point of a segment between two,
+ * farther than the tolerance from the surface is an error: a chord through
+ * the surface would snap arbitrarily.
  *
  * Besides or instead of curves, a point array chosen with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
@@ -182,7 +183,8 @@ public:
   ///@}
 
   ///@{
-  /** Output array names (defaults FieldTensor, FieldDirection, FieldMagnitude, SingularityIndex). */
+  /** Output array names (defaults FieldTensor, FieldDirection, FieldMagnitude, SingularityIndex).
+   */
   vtkSetStdStringFromCharMacro(FieldTensorArrayName);
   vtkGetCharFromStdStringMacro(FieldTensorArrayName);
   vtkSetStdStringFromCharMacro(FieldDirectionArrayName);

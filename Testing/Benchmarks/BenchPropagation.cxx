@@ -101,8 +101,8 @@ std::vector<Curve> TorusCurves(const rap::test::MeshData& torus, int nu)
 
 struct Run
 {
-  double Mesh = 0, Connection = 0, Constraints = 0, Assembly = 0, Setup = 0, Solve = 0,
-         Decode = 0, Total = 0;
+  double Mesh = 0, Connection = 0, Constraints = 0, Assembly = 0, Setup = 0, Solve = 0, Decode = 0,
+         Total = 0;
   int Iterations = 0, Levels = 0;
   std::vector<std::complex<double>> Field;
 };

@@ -92,8 +92,8 @@ TEST(FieldPropagation, StraightLineOnAPlaneGivesAUniformField)
       propagation.GetOptions().Symmetry = n;
       propagation.GetOptions().Method = method;
       propagation.GetOptions().Tolerance = 1e-12;
-      AddCurve(propagation, mesh, [&](double t) { return Vec3(0.5, 0.5, 0.0) + t * d; }, -0.55,
-        0.55, 200);
+      AddCurve(
+        propagation, mesh, [&](double t) { return Vec3(0.5, 0.5, 0.0) + t * d; }, -0.55, 0.55, 200);
       std::string error;
       ASSERT_TRUE(propagation.Solve(error)) << error;
       EXPECT_GT(propagation.GetStatistics().ConstrainedVertices, 12);
@@ -117,8 +117,9 @@ TEST(FieldPropagation, SphereWithTheEquatorAsConstraint)
   {
     FieldPropagation propagation(mesh);
     propagation.GetOptions().Symmetry = n;
-    AddCurve(propagation, mesh,
-      [](double t) { return Vec3(std::cos(t), std::sin(t), 0.0); }, 0.0, 2.0 * kPi, 400);
+    AddCurve(
+      propagation, mesh, [](double t) { return Vec3(std::cos(t), std::sin(t), 0.0); }, 0.0,
+      2.0 * kPi, 400);
     std::string error;
     ASSERT_TRUE(propagation.Solve(error)) << error;
     double onCurve = 0.0, elsewhere = 0.0;
@@ -420,8 +421,8 @@ TEST(FieldPropagation, StressTensorsGiveTheAnalyticPrincipalDirections)
     worstReproduced = std::max(worstReproduced, FieldAngle(reproduced.Direction(v), major, 2));
     // The magnitude of the tangential traceless part, (l1 - l2) / 2.
     const Vec3 q = mesh.Point(v) - Vec3(0.5, 0.2, -0.1);
-    EXPECT_NEAR(reproduced.Magnitude(v), std::abs(Complex(0.3 + q.dot(plate.U), 0.2 - 0.5 * q.dot(plate.W))),
-      1e-9);
+    EXPECT_NEAR(reproduced.Magnitude(v),
+      std::abs(Complex(0.3 + q.dot(plate.U), 0.2 - 0.5 * q.dot(plate.W))), 1e-9);
     // FieldTensor lies in the tangent plane and is traceless.
     EXPECT_NEAR(reproduced.Tensor(v).trace(), 0.0, 1e-12);
     EXPECT_LT((reproduced.Tensor(v) * plate.N).norm(), 1e-9);

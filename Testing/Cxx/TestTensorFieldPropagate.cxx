@@ -160,7 +160,8 @@ TEST(TensorFieldPropagate, CurvesOnPort1GiveAUniformFieldOnAPlane)
     const Eigen::Matrix3d expected = kLine * kLine.transpose() - e * e.transpose();
     double t[9];
     tensor->GetTuple(i, t);
-    EXPECT_LT((Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t) - expected).norm(), 1e-9);
+    EXPECT_LT(
+      (Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t) - expected).norm(), 1e-9);
     EXPECT_NEAR(magnitude->GetTuple1(i), 1.0, 1e-9);
   }
   EXPECT_EQ(IndexSum(out), 0);
@@ -607,7 +608,8 @@ TEST(TensorFieldPropagateBadInput, ZeroAreaTrianglesAreIgnoredWithAWarning)
   {
     EXPECT_LT(FieldAngle(Tuple3(direction, i), kLine, 2), 0.1 * kDegree);
   }
-  EXPECT_EQ(out->GetCellData()->GetArray("SingularityIndex")->GetTuple1(out->GetNumberOfCells() - 1), 0);
+  EXPECT_EQ(
+    out->GetCellData()->GetArray("SingularityIndex")->GetTuple1(out->GetNumberOfCells() - 1), 0);
 }
 
 TEST(TensorFieldPropagateBadInput, NonManifoldEdge)
