@@ -667,3 +667,39 @@ TEST(MultilevelSolver, AgreesWithTheDirectSolverInFewIterations)
     EXPECT_LT((x - reference).norm(), 1e-8 * reference.norm());
   }
 }
+
+TEST(FieldPropagation, MultilevelAndDirectSolversGiveTheSameField)
+{
+  // Large enough for a real hierarchy (levels stop at 2000 unknowns), with
+  // hard curve constraints and soft guidance of a projected constant vector.
+  const SurfaceMesh mesh = Torus(100, 50).Build();
+  std::vector<Vec3> guidance(mesh.NumberOfVertices(), Vec3(0.3, 1.0, 0.5));
+  FieldPropagation direct(mesh), multilevel(mesh);
+  direct.GetOptions().Method = Solver::Direct;
+  multilevel.GetOptions().Method = Solver::Multilevel;
+  for (FieldPropagation* p : { &direct, &multilevel })
+  {
+    p->GetOptions().SmoothingWeight = 50.0;
+    p->SetDataVectors(guidance);
+    for (int j = 0; j < 50; ++j) // the meridian u = 0
+    {
+      const double v = 2.0 * kPi * j / 50;
+      p->AddCurveSample(j, Vec3(-std::sin(v), 0.0, std::cos(v)));
+    }
+  }
+  std::string error;
+  ASSERT_TRUE(direct.Solve(error)) << error;
+  ASSERT_TRUE(multilevel.Solve(error)) << error;
+  EXPECT_TRUE(multilevel.GetStatistics().UsedMultilevel);
+  EXPECT_GE(multilevel.GetStatistics().Levels, 2);
+  EXPECT_LE(multilevel.GetStatistics().Iterations, 20);
+  std::vector<double> angles;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    angles.push_back(FieldAngle(direct.Direction(v), multilevel.Direction(v), 2));
+  }
+  std::sort(angles.begin(), angles.end());
+  // The default tolerance (relative residual 1e-5) is far inside 0.5 degrees.
+  EXPECT_LT(angles[angles.size() / 2], 0.01 * kDegree);
+  EXPECT_LT(angles[angles.size() * 99 / 100], 0.1 * kDegree);
+}
