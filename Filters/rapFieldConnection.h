@@ -26,7 +26,7 @@
  * the symmetric set {R_k d} (d rotated by 2 pi k / N about the vertex normal),
  * so the result does not depend on which of the N directions is given, also
  * where the frame map is not exactly rotation-equivariant (curved vertices).
- * DirectionFromPower inverts exactly that map (a few Newton steps), so a
+ * DirectionFromPower inverts exactly that map (a few secant steps), so a
  * direction goes through z and back unchanged.
  */
 #ifndef rapFieldConnection_h

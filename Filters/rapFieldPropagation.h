@@ -42,7 +42,7 @@
  *
  * Solvers: Direct (Eigen SimplicialLDLT), Multilevel (rap::MultilevelSolver,
  * warm-started from its coarse solution) or Automatic (direct up to
- * DirectSolverMaximumSize unknowns, where it is faster).
+ * DirectSolverMaximumSize unknowns, where it is as fast and exact).
  */
 #ifndef rapFieldPropagation_h
 #define rapFieldPropagation_h

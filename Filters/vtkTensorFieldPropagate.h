@@ -70,7 +70,7 @@
  * SOLVER_MULTILEVEL (conjugate gradients preconditioned by smoothed
  * aggregation multigrid, rap::MultilevelSolver, down to SolverTolerance), or
  * SOLVER_AUTOMATIC (default): direct up to DirectSolverMaximumSize unknowns,
- * where it is faster, multilevel above.
+ * where it is as fast and exact, multilevel above.
  *
  * Defaults: SymmetryOrder 2, FALLBACK_SMOOTHEST, no mask, SoftGuidance on,
  * SmoothingWeight 1, CurveTolerance 0.01, SOLVER_AUTOMATIC,
