@@ -140,7 +140,7 @@ TEST(FieldPropagation, SphereWithTheEquatorAsConstraint)
     EXPECT_LT(onCurve, 1.0 * kDegree) << "N = " << n;
     // Each hemisphere is a disk with a tangent boundary field: the solution
     // follows the latitudes up to the poles' singularities.
-    EXPECT_LT(elsewhere, 5.0 * kDegree) << "N = " << n;
+    EXPECT_LT(elsewhere, 3.0 * kDegree) << "N = " << n;
     // Poincare-Hopf: indices (units of 1/N) sum to N times chi = 2.
     EXPECT_EQ(IndexSum(propagation, mesh), 2 * n) << "N = " << n;
   }
@@ -201,7 +201,7 @@ TEST(FieldPropagation, DiskWithItsBoundaryCircleAsConstraint)
         worst = std::max(worst, FieldAngle(propagation.Direction(v), Vec3(-p.y(), p.x(), 0), n));
       }
     }
-    EXPECT_LT(worst, 2.0 * kDegree) << "N = " << n;
+    EXPECT_LT(worst, 1.0 * kDegree) << "N = " << n;
   }
 }
 
