@@ -4,11 +4,15 @@ set(rap_filters_classes
   vtkCrestLines
   vtkPrincipalCurvatures
   vtkRAPFlowerSource
-  vtkRAPOrient)
+  vtkRAPOrient
+  vtkTensorFieldPropagate)
 # VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
 set(rap_filters_nowrap_classes
   rapCrestLines
+  rapFieldConnection
+  rapFieldPropagation
   rapLinearSolver
+  rapMultilevelSolver
   rapOrientation
   rapOrientedTiling
   rapPolyData

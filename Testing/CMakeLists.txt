@@ -31,6 +31,8 @@ function (rap_add_test name)
 endfunction ()
 
 rap_add_test(TestSurfaceMesh)
+rap_add_test(TestFieldPropagation)
+rap_add_test(TestTensorFieldPropagate LIBRARIES VTK::FiltersGeneral VTK::CommonTransforms)
 rap_add_test(TestPatterns)
 rap_add_test(TestOrientation)
 rap_add_test(TestRAPOrient LIBRARIES VTK::FiltersCore)
@@ -65,6 +67,13 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(ExampleEditCrestLines PROPERTIES
     LABELS "python;example"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
+  # (no display needed, so the example cannot rot unnoticed).
+  add_test(NAME TestPythonPropagate
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_propagate.py")
+  set_tests_properties(TestPythonPropagate PROPERTIES
+    LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
 endif ()
 
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
@@ -90,5 +99,7 @@ target_link_libraries(bench-mapper PRIVATE RAP::Rendering VTK::RenderingCore)
 vtk_module_autoinit(TARGETS bench-mapper MODULES RAP::Rendering VTK::RenderingOpenGL2)
 add_executable(bench-orient Benchmarks/BenchOrient.cxx)
 target_link_libraries(bench-orient PRIVATE rapTestSupport)
+add_executable(bench-propagation Benchmarks/BenchPropagation.cxx)
+target_link_libraries(bench-propagation PRIVATE rapTestSupport)
 add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
 target_link_libraries(bench-curvatures PRIVATE RAP::Filters VTK::FiltersGeneral)
