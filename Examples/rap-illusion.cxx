@@ -62,8 +62,9 @@ Field and patterns:
                             crest          crest lines (ridges and valleys)
                             curvature      principal curvature directions
                             curves:FILE    your own polylines (.vtp/.vtk)
-                          default: vectors:PetalDirection for the built-in
-                          model, crest for a mesh file
+                          default: crest (the paper's chain: crest lines
+                          propagated over the surface, opposite flow
+                          across them)
   --symmetry 1|2|4        vector, line or cross field (default: 1 for
                           vectors:NAME, which keeps the vectors' sign; 2 else)
   --pattern NAME          circle, quad (default), nested or diamond
@@ -182,8 +183,8 @@ bool FileReadable(const std::string& path, std::string& why)
   return true;
 }
 
-// Reads a surface with VTK's readers; returns nullptr with a one-line reason.
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)
+// Reads polygonal data with VTK's readers; returns nullptr with a one-line reason.
+vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path, std::string& error)
 {
   std::string why;
   if (!FileReadable(path, why))
@@ -270,13 +271,33 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& erro
     error = "'" + path + "' holds an empty mesh (no points)";
     return nullptr;
   }
-  if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+  return mesh;
+}
+
+// A surface: polygonal data with polygons.
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)
+{
+  vtkSmartPointer<vtkPolyData> mesh = ReadPolyData(path, error);
+  if (mesh && mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
   {
     error = "'" + path + "' has no polygons (" + std::to_string(mesh->GetNumberOfCells()) +
       " cells, none of them triangles, quads or polygons)";
     return nullptr;
   }
   return mesh;
+}
+
+// Salient curves: polygonal data with lines.
+vtkSmartPointer<vtkPolyData> ReadCurves(const std::string& path, std::string& error)
+{
+  vtkSmartPointer<vtkPolyData> curves = ReadPolyData(path, error);
+  if (curves && curves->GetNumberOfLines() == 0)
+  {
+    error = "'" + path + "' has no polylines to use as curves (" +
+      std::to_string(curves->GetNumberOfCells()) + " cells, none of them lines)";
+    return nullptr;
+  }
+  return curves;
 }
 
 // Writes through a temporary file so that a failure never leaves half a file.
@@ -518,10 +539,6 @@ int main(int argc, char* argv[])
     vtkNew<vtkRAPFlowerSource> flower;
     flower->Update();
     mesh = flower->GetOutput();
-    if (options.Field.empty())
-    {
-      options.Field = "vectors:PetalDirection";
-    }
   }
   else
   {
@@ -534,10 +551,10 @@ int main(int argc, char* argv[])
     }
     progress("read " + std::to_string(mesh->GetNumberOfPoints()) + " points, " +
       std::to_string(mesh->GetNumberOfCells()) + " cells");
-    if (options.Field.empty())
-    {
-      options.Field = "crest";
-    }
+  }
+  if (options.Field.empty())
+  {
+    options.Field = "crest";
   }
 
   vtkNew<vtkRAPIllusion> illusion;
@@ -563,7 +580,16 @@ int main(int argc, char* argv[])
   }
   else
   {
+    const std::string file = field.substr(7);
+    progress("reading curves " + file);
+    std::string error;
+    vtkSmartPointer<vtkPolyData> curves = ReadCurves(file, error);
+    if (!curves)
+    {
+      return Fail(error);
+    }
     illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
+    illusion->SetCurvesData(curves);
   }
   if (options.Symmetry == 0)
   {

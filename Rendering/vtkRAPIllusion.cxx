@@ -1,7 +1,9 @@
 #include "vtkRAPIllusion.h"
 
 #include "vtkRAPMapper.h"
+#include "vtkCrestLines.h"
 #include "vtkPrincipalCurvatures.h"
+#include "vtkTensorFieldPropagate.h"
 #include "vtkRAPOrient.h"
 #include "vtkRAPPatternSource.h"
 
@@ -43,8 +45,9 @@ vtkRAPIllusion::vtkRAPIllusion()
   , BackgroundFlow(true)
   , UnsharpMask(false)
   , LIC(false)
+  , NumberOfCurves(0)
 {
-  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfInputPorts(2);
   this->ImageSize[0] = 1920;
   this->ImageSize[1] = 1080;
 }
@@ -54,10 +57,24 @@ vtkRAPIllusion::~vtkRAPIllusion()
   this->SetFieldArrayName(nullptr);
 }
 
-int vtkRAPIllusion::FillInputPortInformation(int, vtkInformation* info)
+int vtkRAPIllusion::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
+}
+
+void vtkRAPIllusion::SetCurvesConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkRAPIllusion::SetCurvesData(vtkPolyData* curves)
+{
+  this->SetInputData(1, curves);
 }
 
 vtkPolyData* vtkRAPIllusion::GetProcessedMesh()
@@ -75,12 +92,6 @@ std::string vtkRAPIllusion::GetUnavailableStages() const
   };
   switch (this->FieldSource)
   {
-    case FIELD_CREST:
-      add("the crest field source needs vtkCrestLines, which vtkRAP does not have yet");
-      break;
-    case FIELD_CURVES:
-      add("the curves field source needs vtkTensorFieldPropagate, which vtkRAP does not have yet");
-      break;
     default:
       break;
   }
@@ -138,6 +149,7 @@ int vtkRAPIllusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->LastErrorText.clear();
+  this->NumberOfCurves = 0;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   this->ProcessedMesh = vtkSmartPointer<vtkPolyData>::New();
@@ -196,10 +208,12 @@ int vtkRAPIllusion::RequestData(
   const double pixelsPerUnit = this->ImageSize[1] /
     (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
 
-  // Stage 1: the field, as a point array of fieldMesh.
+  // Stage 1: the field, as a point array of fieldMesh, and the salient curves
+  // that separate regions (crest lines or the user's curves), if any.
   this->SetProgressText("field");
   this->UpdateProgress(0.0);
   vtkSmartPointer<vtkPolyData> fieldMesh = input;
+  vtkSmartPointer<vtkPolyData> curves;
   std::string fieldName = this->FieldArrayName ? this->FieldArrayName : "";
   if (this->FieldSource == FIELD_CURVATURE)
   {
@@ -216,6 +230,54 @@ int vtkRAPIllusion::RequestData(
     }
     fieldMesh = curvatures->GetOutput();
     fieldName = curvatures->GetTensorArrayName();
+  }
+  else if (this->FieldSource == FIELD_CREST || this->FieldSource == FIELD_CURVES)
+  {
+    if (this->FieldSource == FIELD_CREST)
+    {
+      this->SetProgressText("crest lines");
+      vtkNew<vtkCrestLines> crest;
+      crest->SetInputData(input);
+      const std::string error = this->RunStage(crest, 0.0, 0.1);
+      if (!error.empty() && error != "the stage produced an empty output")
+      {
+        this->Fail("crest lines failed: " + error);
+        return 0;
+      }
+      curves = crest->GetOutput();
+    }
+    else
+    {
+      curves = vtkPolyData::GetData(inputVector[1]);
+      if (!curves || curves->GetNumberOfLines() == 0)
+      {
+        this->Fail("the curves field source needs polylines (input port 1), and none were given");
+        return 0;
+      }
+    }
+    this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
+    this->SetProgressText("propagate");
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    propagate->SetInputData(input);
+    propagate->SetSymmetryOrder(this->Symmetry);
+    if (this->NumberOfCurves > 0)
+    {
+      propagate->SetConstraintCurvesData(curves);
+    }
+    else
+    {
+      // A surface without crests (a sphere, a plane) still gets a field: the
+      // smoothest one.
+      curves = nullptr;
+    }
+    const std::string error = this->RunStage(propagate, 0.1, 0.3);
+    if (!error.empty())
+    {
+      this->Fail("propagating the field failed: " + error);
+      return 0;
+    }
+    fieldMesh = propagate->GetOutput();
+    fieldName = propagate->GetFieldTensorArrayName();
   }
   else
   {
@@ -255,7 +317,11 @@ int vtkRAPIllusion::RequestData(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
   orient->SetSymmetry(this->Symmetry);
   orient->SetRAPSize(this->RAPSize / pixelsPerUnit);
-  const std::string orientError = this->RunStage(orient, 0.15, 0.8);
+  if (curves)
+  {
+    orient->SetCurvesData(curves);
+  }
+  const std::string orientError = this->RunStage(orient, 0.3, 0.8);
   if (!orientError.empty())
   {
     this->Fail("orienting the field failed: " + orientError);

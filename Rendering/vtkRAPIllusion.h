@@ -9,7 +9,10 @@
  * computed (for export).
  *
  * Stages, in order: the field (FieldSource: a point vector or tensor array of
- * the input, or one of the later sources), orientation and tiling
+ * the input; principal curvature directions (vtkPrincipalCurvatures); or salient
+ * curves, crest lines (vtkCrestLines) or the user's polylines on input port 1,
+ * propagated over the surface (vtkTensorFieldPropagate; a surface without
+ * crests gets the smoothest field)), orientation and tiling
  * (vtkRAPOrient: one direction per region, field-aligned RAP tiles whose
  * on-screen length is RAPSize pixels at the focal point), RAP placement
  * (vtkRAPMapper, pattern from PatternType), rendering with the camera looking
@@ -53,7 +56,10 @@ public:
   };
 
   ///@{
-  /** Where the field comes from (default FIELD_VECTORS) and the array it reads. */
+  /**
+   * Where the field comes from (default FIELD_VECTORS) and the array it reads
+   * (FIELD_VECTORS and FIELD_TENSORS).
+   */
   vtkSetClampMacro(FieldSource, int, FIELD_VECTORS, FIELD_CURVES);
   vtkGetMacro(FieldSource, int);
   vtkSetStringMacro(FieldArrayName);
@@ -112,6 +118,18 @@ public:
   vtkGetMacro(LIC, bool);
   ///@}
 
+  ///@{
+  /**
+   * The user's salient curves (input port 1, optional): polylines on or near
+   * the surface for FIELD_CURVES.
+   */
+  void SetCurvesConnection(vtkAlgorithmOutput* output);
+  void SetCurvesData(vtkPolyData* curves);
+  ///@}
+
+  /** Salient curves the last update used (crest lines or the user's). */
+  vtkGetMacro(NumberOfCurves, vtkIdType);
+
   /** The surface with every array the chain computed (after Update). */
   vtkPolyData* GetProcessedMesh();
 
@@ -160,6 +178,7 @@ protected:
   bool BackgroundFlow;
   bool UnsharpMask;
   bool LIC;
+  vtkIdType NumberOfCurves;
 
   vtkSmartPointer<vtkPolyData> ProcessedMesh;
   std::string LastErrorText;

@@ -1,6 +1,7 @@
 // rap-illusion end to end: the default picture, and one clear line (no file,
 // no crash) for each kind of bad input.
 #include "rapTestImages.h"
+#include "vtkRAPFlowerSource.h"
 
 #include "vtkCellArray.h"
 #include "vtkNew.h"
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -106,11 +108,43 @@ TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
   const double covered = bands[0] + bands[1] + bands[2] + bands[3];
   EXPECT_GT(covered, 0.08);
   EXPECT_LT(covered, 0.9);
-  // And it moves: the decoded flow along the petals points outwards.
-  const test::Motion right = test::DecodeMotion(
-    image, 1160, 500, 1300, 580, PatternStyle().Colours);
-  EXPECT_GT(right.Pairs, 1000);
-  EXPECT_LT(std::abs(right.Angle), 0.6) << right.Angle;
+  // And it moves: on the right-hand petal (along +x) the flow runs along the
+  // petal, and the regions on either side of a crest line along it flow in
+  // opposite directions. Decode horizontal bands across the petal: the clear
+  // ones point along +x or -x, and each sign holds on one side of the curve.
+  std::vector<std::pair<int, double>> rows; // (band bottom row, cos of the motion angle)
+  for (int y = 440; y < 640; y += 16)
+  {
+    const test::Motion m = test::DecodeMotion(image, 1150, y, 1290, y + 16, PatternStyle().Colours);
+    if (m.Pairs > 1500 && m.Strength > 0.015)
+    {
+      rows.emplace_back(y, std::cos(m.Angle));
+    }
+  }
+  int forward = 0, backward = 0, alongPetal = 0;
+  int lastForward = -1, firstForward = 1 << 20, lastBackward = -1, firstBackward = 1 << 20;
+  for (const auto& b : rows)
+  {
+    alongPetal += std::abs(b.second) > 0.8 ? 1 : 0;
+    if (b.second > 0.8)
+    {
+      ++forward;
+      lastForward = std::max(lastForward, b.first);
+      firstForward = std::min(firstForward, b.first);
+    }
+    else if (b.second < -0.8)
+    {
+      ++backward;
+      lastBackward = std::max(lastBackward, b.first);
+      firstBackward = std::min(firstBackward, b.first);
+    }
+  }
+  EXPECT_GE(forward, 1);
+  EXPECT_GE(backward, 1);
+  EXPECT_GE(forward + backward, 4);
+  EXPECT_GE(alongPetal, static_cast<int>(rows.size()) - 2) << "rows: " << rows.size();
+  EXPECT_TRUE(lastForward < firstBackward || lastBackward < firstForward)
+    << "the two flows interleave instead of meeting at the ridge";
 }
 
 TEST_F(RapIllusionProgram, OptionsShapeThePicture)
@@ -145,6 +179,52 @@ TEST_F(RapIllusionProgram, CurvatureFieldRunsAcrossThePetals)
     test::DecodeMotion(image, 390, 165, 440, 195, PatternStyle().Colours);
   EXPECT_GT(m.Pairs, 500);
   EXPECT_LT(std::abs(std::abs(m.Angle) - 1.5708), 0.5) << m.Angle;
+}
+
+TEST_F(RapIllusionProgram, MeshFileWithCrestLinesOrTheUsersCurves)
+{
+  // A mesh file (the flower, triangulated and written as .vtp) through the
+  // default chain, then through the user's curves: a circle around the heart.
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->SetOutputTriangles(true);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputConnection(flower->GetOutputPort());
+  writer->SetFileName((this->Dir + "/flower.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  Result r = this->Run("-q flower.vtp --size 480x270 -o crest.png --export crest.vtp");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  EXPECT_TRUE(Exists(this->Dir + "/crest.png"));
+
+  vtkNew<vtkPolyData> circle;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> line;
+  flower->Update();
+  const int n = 64;
+  line->InsertNextCell(n + 1);
+  for (int i = 0; i <= n; ++i)
+  {
+    // On the surface: the ring of flower points nearest to theta = 0.6 rad.
+    const double phi = 2.0 * 3.14159265358979 * (i % n) / n;
+    const vtkIdType ring = 1 + static_cast<vtkIdType>(12 - 1) * flower->GetPhiResolution() +
+      static_cast<vtkIdType>(std::lround(phi / (2.0 * 3.14159265358979) * flower->GetPhiResolution())) %
+        flower->GetPhiResolution();
+    if (i < n)
+    {
+      points->InsertNextPoint(flower->GetOutput()->GetPoint(ring));
+    }
+    line->InsertCellPoint(i % n);
+  }
+  circle->SetPoints(points);
+  circle->SetLines(line);
+  writer->SetInputData(circle);
+  writer->SetFileName((this->Dir + "/circle.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  r = this->Run("-q flower.vtp --field curves:circle.vtp --size 480x270 -o curves.png");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  EXPECT_TRUE(Exists(this->Dir + "/curves.png"));
+
+  this->ExpectCleanFailure("flower.vtp --field curves:nothere.vtp", "cannot open 'nothere.vtp'");
+  this->ExpectCleanFailure("--field curves:flower.vtp", "has no polylines");
 }
 
 TEST_F(RapIllusionProgram, MissingFile)
