@@ -27,10 +27,13 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <string>
 #include <sys/stat.h>
@@ -183,6 +186,73 @@ bool FileReadable(const std::string& path, std::string& why)
   return true;
 }
 
+// VTK 9.1's vtkOBJReader writes out of bounds when a face refers to a texture
+// coordinate or normal the file does not have; check the references first.
+bool CheckOBJReferences(const std::string& path, std::string& error)
+{
+  std::ifstream in(path);
+  long long counts[3] = { 0, 0, 0 }; // v, vt, vn
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.rfind("v ", 0) == 0 || line.rfind("v\t", 0) == 0)
+    {
+      ++counts[0];
+    }
+    else if (line.rfind("vt", 0) == 0)
+    {
+      ++counts[1];
+    }
+    else if (line.rfind("vn", 0) == 0)
+    {
+      ++counts[2];
+    }
+  }
+  in.clear();
+  in.seekg(0);
+  long long number = 0;
+  static const char* const kinds[3] = { "vertex", "texture coordinate", "normal" };
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (line.size() < 2 || (line[0] != 'f' && line[0] != 'l' && line[0] != 'p') ||
+      !std::isspace(static_cast<unsigned char>(line[1])))
+    {
+      continue;
+    }
+    std::istringstream tokens(line.substr(1));
+    std::string token;
+    while (tokens >> token)
+    {
+      // a, a/b, a//c or a/b/c; negative indices count back from the end.
+      size_t start = 0;
+      for (int k = 0; k < 3 && start <= token.size(); ++k)
+      {
+        const size_t slash = token.find('/', start);
+        const std::string part = token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        if (!part.empty())
+        {
+          char* end = nullptr;
+          const long long index = std::strtoll(part.c_str(), &end, 10);
+          if (*end != '\0' || index == 0 || index > counts[k] || -index > counts[k])
+          {
+            error = "cannot read '" + path + "': line " + std::to_string(number) +
+              " refers to " + kinds[k] + " " + part + ", but the file has " +
+              std::to_string(counts[k]);
+            return false;
+          }
+        }
+        if (slash == std::string::npos)
+        {
+          break;
+        }
+        start = slash + 1;
+      }
+    }
+  }
+  return true;
+}
+
 // Reads polygonal data with VTK's readers; returns nullptr with a one-line reason.
 vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path, std::string& error)
 {
@@ -225,6 +295,10 @@ vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path, std::string& 
   }
   else if (EndsWith(path, ".obj"))
   {
+    if (!CheckOBJReferences(path, error))
+    {
+      return nullptr;
+    }
     vtkNew<vtkOBJReader> reader;
     catcher.Watch(reader);
     reader->SetFileName(path.c_str());

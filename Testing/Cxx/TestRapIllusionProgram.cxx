@@ -244,6 +244,11 @@ TEST_F(RapIllusionProgram, UnreadableFile)
   this->ExpectCleanFailure("garbage.vtp", "cannot read 'garbage.vtp'");
   std::ofstream(this->Dir + "/garbage.vtk") << "# not a vtk file\n";
   this->ExpectCleanFailure("garbage.vtk", "garbage.vtk");
+  // A face that refers to a texture coordinate the file lacks (VTK 9.1's
+  // reader would write out of bounds on it).
+  std::ofstream(this->Dir + "/bad.obj")
+    << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/3\n";
+  this->ExpectCleanFailure("bad.obj", "line 5 refers to texture coordinate 2, but the file has 1");
 }
 
 TEST_F(RapIllusionProgram, EmptyMesh)
