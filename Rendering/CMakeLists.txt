@@ -1,10 +1,12 @@
 # RAP::Rendering. Module/RemoteModule.cmake includes this file with
 # rap_list_sources_only set, to reuse the lists in the one-module remote build.
 set(rap_rendering_classes
+  vtkFlowAdjust
   vtkRAPIllusion
   vtkRAPMapper
   vtkRAPPatternSource)
 set(rap_rendering_nowrap_classes
+  rapFlowAdjust
   rapOffscreenWindow
   rapPatterns)
 

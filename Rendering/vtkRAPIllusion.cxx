@@ -2,6 +2,7 @@
 
 #include "vtkRAPMapper.h"
 #include "vtkCrestLines.h"
+#include "vtkFlowAdjust.h"
 #include "vtkPrincipalCurvatures.h"
 #include "vtkTensorFieldPropagate.h"
 #include "vtkRAPOrient.h"
@@ -116,17 +117,7 @@ std::string vtkRAPIllusion::GetUnavailableStages() const
 
 std::string vtkRAPIllusion::GetSkippedStages() const
 {
-  std::string skipped;
-  if (this->FlowAdjust)
-  {
-    skipped += "flow adjustment (vtkFlowAdjust is not available yet)";
-  }
-  if (this->BackgroundFlow)
-  {
-    skipped += std::string(skipped.empty() ? "" : "; ") +
-      "background flow (not available yet)";
-  }
-  return skipped;
+  return this->BackgroundFlow ? "background flow (not available yet)" : "";
 }
 
 void vtkRAPIllusion::Fail(const std::string& message)
@@ -329,7 +320,24 @@ int vtkRAPIllusion::RequestData(
   }
   this->ProcessedMesh->ShallowCopy(orient->GetOutput());
 
-  // Stage 3: RAP placement and rendering.
+  // Stage 3: reverse whole regions where opposing flows show best from here.
+  if (this->FlowAdjust && orient->GetNumberOfRegions() > 1)
+  {
+    this->SetProgressText("flow adjust");
+    vtkNew<vtkFlowAdjust> adjust;
+    adjust->SetInputData(this->ProcessedMesh);
+    adjust->SetCamera(camera);
+    adjust->SetAspectRatio(static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]);
+    const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
+    if (!adjustError.empty())
+    {
+      this->Fail("flow adjustment failed: " + adjustError);
+      return 0;
+    }
+    this->ProcessedMesh->ShallowCopy(adjust->GetOutput());
+  }
+
+  // Stage 4: RAP placement and rendering.
   this->SetProgressText("render");
   this->UpdateProgress(0.8);
   vtkNew<vtkRAPMapper> mapper;

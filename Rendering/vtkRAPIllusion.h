@@ -14,7 +14,8 @@
  * propagated over the surface (vtkTensorFieldPropagate; a surface without
  * crests gets the smoothest field)), orientation and tiling
  * (vtkRAPOrient: one direction per region, field-aligned RAP tiles whose
- * on-screen length is RAPSize pixels at the focal point), RAP placement
+ * on-screen length is RAPSize pixels at the focal point), view-dependent flow
+ * adjustment (vtkFlowAdjust, with FlowAdjust on), RAP placement
  * (vtkRAPMapper, pattern from PatternType), rendering with the camera looking
  * along -Z with +Y up at the reset camera, then moved by Azimuth, Elevation and
  * Zoom; mid-grey background, on which the illusion is strongest.

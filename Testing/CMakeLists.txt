@@ -44,6 +44,7 @@ rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
+rap_add_test(TestFlowAdjust)
 rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
