@@ -48,8 +48,6 @@ if (RAP_WRAP_PYTHON)
   list(APPEND rap_vtk_components Python WrappingPythonCore)
 endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${rap_vtk_components})
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 if (BUILD_TESTING)
   include(CTest)

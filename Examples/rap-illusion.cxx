@@ -686,15 +686,10 @@ int main(int argc, char* argv[])
   illusion->SetUnsharpMask(options.Unsharp);
   illusion->SetLIC(options.LIC);
 
-  const std::string unavailable = illusion->GetUnavailableStages();
-  if (!unavailable.empty())
+  const std::string settings = illusion->GetSettingsError();
+  if (!settings.empty())
   {
-    return Fail(unavailable);
-  }
-  const std::string skipped = illusion->GetSkippedStages();
-  if (!skipped.empty())
-  {
-    progress("skipping " + skipped);
+    return Fail(settings);
   }
 
   vtkNew<vtkCallbackCommand> onProgress;

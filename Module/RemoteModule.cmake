@@ -21,6 +21,10 @@ endforeach ()
 foreach (rap_class IN LISTS rap_rendering_nowrap_classes)
   list(APPEND rap_nowrap_classes "Rendering/${rap_class}")
 endforeach ()
+set(rap_private_classes)
+foreach (rap_class IN LISTS rap_rendering_private_classes)
+  list(APPEND rap_private_classes "Rendering/${rap_class}")
+endforeach ()
 
 # The sources include the standalone modules' export headers; map them to VTK::RAP's.
 set(rap_shim_dir "${CMAKE_CURRENT_BINARY_DIR}/rap-export-shims")
@@ -31,12 +35,14 @@ foreach (rap_part IN ITEMS Filters Rendering)
 endforeach ()
 
 vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
+vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc)
 vtk_module_add_module(VTK::RAP
   CLASSES ${rap_classes}
   NOWRAP_CLASSES ${rap_nowrap_classes}
+  PRIVATE_CLASSES ${rap_private_classes}
   HEADERS "${rap_shim_dir}/vtkRAPFiltersModule.h" "${rap_shim_dir}/vtkRAPRenderingModule.h")
 vtk_module_include(VTK::RAP PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Rendering>"
   "$<BUILD_INTERFACE:${rap_shim_dir}>")
-vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen)
+vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)

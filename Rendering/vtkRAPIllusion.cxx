@@ -13,6 +13,10 @@
 #include "vtkCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -25,12 +29,27 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkWindowToImageFilter.h"
 
+#include "rapImageEnhancements.h"
 #include "rapOffscreenWindow.h"
 
 #include <cmath>
-#include <sstream>
 
 vtkStandardNewMacro(vtkRAPIllusion);
+
+namespace
+{
+vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+}
 
 vtkRAPIllusion::vtkRAPIllusion()
   : FieldSource(FIELD_VECTORS)
@@ -83,41 +102,20 @@ vtkPolyData* vtkRAPIllusion::GetProcessedMesh()
   return this->ProcessedMesh;
 }
 
-std::string vtkRAPIllusion::GetUnavailableStages() const
+std::string vtkRAPIllusion::GetSettingsError() const
 {
-  std::ostringstream out;
-  const char* sep = "";
-  auto add = [&](const char* what) {
-    out << sep << what;
-    sep = "; ";
-  };
-  switch (this->FieldSource)
-  {
-    default:
-      break;
-  }
   if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {
-    add("symmetry must be 1, 2 or 4");
+    return "symmetry must be 1, 2 or 4, not " + std::to_string(this->Symmetry);
   }
-  if (this->UnsharpMask)
+  if (this->FieldSource == FIELD_VECTORS || this->FieldSource == FIELD_TENSORS)
   {
-    add("depth unsharp masking is not available yet");
+    if (!this->FieldArrayName || !*this->FieldArrayName)
+    {
+      return "the vector and tensor field sources need a point array name";
+    }
   }
-  if (this->LIC)
-  {
-    add("LIC is not available yet");
-  }
-  if (this->ShadingMode == vtkRAPMapper::GOOCH)
-  {
-    // Available: the mapper does CIELAB Gooch shading itself.
-  }
-  return out.str();
-}
-
-std::string vtkRAPIllusion::GetSkippedStages() const
-{
-  return this->BackgroundFlow ? "background flow (not available yet)" : "";
+  return "";
 }
 
 void vtkRAPIllusion::Fail(const std::string& message)
@@ -153,10 +151,10 @@ int vtkRAPIllusion::RequestData(
       std::to_string(this->ImageSize[1]) + " is outside 16x16 to 16384x16384");
     return 0;
   }
-  const std::string missing = this->GetUnavailableStages();
-  if (!missing.empty())
+  const std::string settings = this->GetSettingsError();
+  if (!settings.empty())
   {
-    this->Fail(missing);
+    this->Fail(settings);
     return 0;
   }
   if (!input || input->GetNumberOfPoints() == 0)
@@ -351,17 +349,122 @@ int vtkRAPIllusion::RequestData(
   renderer->AddActor(actor);
   renderer->ResetCameraClippingRange();
   window->Render();
-  this->UpdateProgress(0.95);
-
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  output->ShallowCopy(grab->GetOutput());
+  this->UpdateProgress(0.9);
+  output->ShallowCopy(GrabRGB(window));
+  if (this->BackgroundFlow || this->UnsharpMask || this->LIC)
+  {
+    this->SetProgressText("enhance");
+    this->Enhance(window, renderer, actor, output);
+  }
   output->GetPointData()->GetScalars()->SetName("Illusion");
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkRAPIllusion::Enhance(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor, vtkImageData* picture)
+{
+  const int w = this->ImageSize[0], h = this->ImageSize[1];
+  vtkNew<vtkFloatArray> zbuffer;
+  window->GetZbufferData(0, 0, w - 1, h - 1, zbuffer);
+
+  // A second pass renders each surface pixel's projected motion direction,
+  // encoded as a colour (x, y in red and green, blue marks the surface).
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* m =
+    camera->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
+  vtkPolyData* mesh = this->ProcessedMesh;
+  vtkDataArray* directions = mesh->GetPointData()->GetArray("RAPDirection");
+  vtkNew<vtkUnsignedCharArray> encoded;
+  encoded->SetNumberOfComponents(3);
+  encoded->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  const double eps = 1e-3 * mesh->GetLength();
+  auto toPixels = [&](const double p[3], double q[2]) {
+    double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
+    m->MultiplyPoint(in, out);
+    q[0] = 0.5 * w * out[0] / out[3];
+    q[1] = 0.5 * h * out[1] / out[3];
+  };
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3], d[3] = { 0, 0, 0 }, q0[2], q1[2];
+    mesh->GetPoint(i, p);
+    if (directions)
+    {
+      directions->GetTuple(i, d);
+    }
+    const double p1[3] = { p[0] + eps * d[0], p[1] + eps * d[1], p[2] + eps * d[2] };
+    toPixels(p, q0);
+    toPixels(p1, q1);
+    double dx = q1[0] - q0[0], dy = q1[1] - q0[1];
+    const double len = std::hypot(dx, dy);
+    dx = len > 0.0 ? dx / len : 0.0;
+    dy = len > 0.0 ? dy / len : 0.0;
+    encoded->SetTuple3(i, 127.5 + 127.5 * dx, 127.5 + 127.5 * dy, 255);
+  }
+  vtkNew<vtkPolyData> flow;
+  flow->ShallowCopy(mesh);
+  flow->GetPointData()->SetScalars(encoded);
+  vtkNew<vtkPolyDataMapper> flowMapper;
+  flowMapper->SetInputData(flow);
+  flowMapper->SetColorModeToDirectScalars();
+  flowMapper->ScalarVisibilityOn();
+  vtkMapper* rapMapper = actor->GetMapper();
+  actor->SetMapper(flowMapper);
+  actor->GetProperty()->LightingOff();
+  double background[3];
+  renderer->GetBackground(background);
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  window->Render();
+  vtkSmartPointer<vtkImageData> flowImage = GrabRGB(window);
+  actor->SetMapper(rapMapper);
+  actor->GetProperty()->LightingOn();
+  renderer->SetBackground(background);
+
+  cv::Mat rgb(h, w, CV_8UC3, picture->GetScalarPointer());
+  cv::Mat mask(h, w, CV_8U), direction(h, w, CV_32FC2), depth(h, w, CV_32F);
+  const unsigned char* f = static_cast<unsigned char*>(flowImage->GetScalarPointer());
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const unsigned char* px = f + (static_cast<size_t>(y) * w + x) * 3;
+      const bool surface = px[2] > 250;
+      mask.at<uchar>(y, x) = surface ? 255 : 0;
+      cv::Vec2f d(px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f);
+      const float len = std::sqrt(d.dot(d));
+      direction.at<cv::Vec2f>(y, x) = surface && len > 0.2f ? d / len : cv::Vec2f(0.0f, 0.0f);
+      depth.at<float>(y, x) = zbuffer->GetValue(static_cast<vtkIdType>(y) * w + x);
+    }
+  }
+  if (this->BackgroundFlow)
+  {
+    // The background is one more region, flowing against the surface across
+    // the silhouette, in complementary colours (brick red and cyan keep the
+    // dark and light bands' luminances).
+    vtkNew<vtkRAPPatternSource> patterns;
+    patterns->SetPatternType(this->PatternType);
+    patterns->SetDarkColor(210 / 255.0, 75 / 255.0, 60 / 255.0);
+    patterns->SetLightColor(110 / 255.0, 215 / 255.0, 215 / 255.0);
+    patterns->Update();
+    vtkImageData* volume = patterns->GetOutput();
+    int dims[3];
+    volume->GetDimensions(dims);
+    const auto* texels = static_cast<const std::uint8_t*>(volume->GetScalarPointer());
+    const std::vector<std::uint8_t> slices(texels, texels + static_cast<size_t>(dims[0]) * dims[1] * dims[2] * 4);
+    const cv::Mat field = rap::BackgroundField(direction, mask, 8);
+    rap::BrickTiles(rgb, mask, field, this->RAPSize, slices, dims[0], dims[2]);
+  }
+  if (this->UnsharpMask)
+  {
+    rap::DepthUnsharpMask(rgb, depth, mask, 0.012 * h, 1.0);
+  }
+  if (this->LIC)
+  {
+    const cv::Mat lic = rap::LineIntegralConvolution(
+      direction, mask, std::max(4, static_cast<int>(0.4 * this->RAPSize)), 1u);
+    rap::BlendLIC(rgb, lic, mask, 0.4);
+  }
 }
 
 std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to)

@@ -18,12 +18,14 @@
  * adjustment (vtkFlowAdjust, with FlowAdjust on), RAP placement
  * (vtkRAPMapper, pattern from PatternType), rendering with the camera looking
  * along -Z with +Y up at the reset camera, then moved by Azimuth, Elevation and
- * Zoom; mid-grey background, on which the illusion is strongest.
+ * Zoom, on a mid-grey background; then the image-space enhancements
+ * (rapImageEnhancements): BackgroundFlow (default on) tiles the background
+ * with brick-laid RAPs in complementary colours flowing against the surface
+ * across its silhouette, UnsharpMask darkens the far side of depth edges, LIC
+ * streaks the surface along the projected field.
  *
- * Stages that vtkRAP does not have yet are reported with a clear error when
- * they are asked for (GetUnavailableStages(); RequestData then fails); those
- * on by default (flow adjustment, background flow) are skipped with a note
- * (GetSkippedStages()) instead.
+ * Settings that cannot work are reported with a clear error
+ * (GetSettingsError(); RequestData then fails).
  *
  * Progress: UpdateProgress with ProgressText naming the running stage.
  *
@@ -38,7 +40,10 @@
 
 #include <string> // for std::string
 
+class vtkActor;
 class vtkPolyData;
+class vtkRenderWindow;
+class vtkRenderer;
 
 class VTKRAPRENDERING_EXPORT vtkRAPIllusion : public vtkImageAlgorithm
 {
@@ -138,13 +143,11 @@ public:
   const char* GetLastErrorText() const { return this->LastErrorText.c_str(); }
 
   /**
-   * Stages requested by the current settings that vtkRAP does not provide yet,
-   * as one line ("" when every requested stage exists).
+   * What in the current settings cannot work (a symmetry other than 1, 2 or
+   * 4, a vector or tensor source without an array name), as one line ("" when
+   * everything can run).
    */
-  std::string GetUnavailableStages() const;
-
-  /** Default-on stages that were skipped because vtkRAP lacks them, one line. */
-  std::string GetSkippedStages() const;
+  std::string GetSettingsError() const;
 
   vtkRAPIllusion(const vtkRAPIllusion&) = delete;
   void operator=(const vtkRAPIllusion&) = delete;
@@ -157,6 +160,12 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /**
+   * The image-space enhancements on the rendered picture: background flow,
+   * depth unsharp masking, LIC (rap::BackgroundField and friends).
+   */
+  void Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
+    vtkImageData* picture);
   /** Record a one-line error and raise it with vtkErrorMacro. */
   void Fail(const std::string& message);
   /**

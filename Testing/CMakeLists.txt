@@ -7,6 +7,8 @@ if (NOT TARGET RAP::Rendering)
   return ()
 endif ()
 find_package(GTest REQUIRED)
+# The image-enhancement cores are tested directly (they use OpenCV).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 
 add_library(rapTestSupport STATIC
   Support/rapTestMeshes.cxx
@@ -45,6 +47,7 @@ target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
 rap_add_test(TestFlowAdjust)
+rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
 rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 

@@ -296,10 +296,80 @@ TEST_F(RapIllusionProgram, MalformedOptions)
   this->ExpectCleanFailure("--rap-size", "--rap-size expects a number", 2);
 }
 
-TEST_F(RapIllusionProgram, StagesNotYetAvailableSaySo)
+TEST_F(RapIllusionProgram, EnhancementsChangeWhatTheyShould)
 {
-  this->ExpectCleanFailure("--lic", "LIC is not available yet");
-  this->ExpectCleanFailure("--unsharp", "unsharp");
+  const std::string common = "-q --size 480x270 ";
+  ASSERT_EQ(this->Run(common + "--no-background -o plain.png").Status, 0);
+  ASSERT_EQ(this->Run(common + "-o background.png").Status, 0);
+  ASSERT_EQ(this->Run(common + "--no-background --unsharp -o unsharp.png").Status, 0);
+  ASSERT_EQ(this->Run(common + "--no-background --lic -o lic.png").Status, 0);
+  const test::RGBImage plain = test::ReadPNG(this->Dir + "/plain.png");
+  const test::RGBImage background = test::ReadPNG(this->Dir + "/background.png");
+  const test::RGBImage unsharp = test::ReadPNG(this->Dir + "/unsharp.png");
+  const test::RGBImage lic = test::ReadPNG(this->Dir + "/lic.png");
+  auto grey = [](const std::uint8_t* p) {
+    return std::abs(p[0] - 128) <= 1 && std::abs(p[1] - 128) <= 1 && std::abs(p[2] - 128) <= 1;
+  };
+  // Without background flow the corners are the plain grey; with it they are
+  // RAP tiles (never the grey), in the complementary red and cyan.
+  int plainGrey = 0, backgroundGrey = 0, red = 0, cyan = 0, corner = 0;
+  for (int y = 0; y < 60; ++y)
+  {
+    for (int x = 0; x < 100; ++x)
+    {
+      ++corner;
+      plainGrey += grey(plain.At(x, y)) ? 1 : 0;
+      const std::uint8_t* p = background.At(x, y);
+      backgroundGrey += grey(p) ? 1 : 0;
+      red += (p[0] > 180 && p[1] < 110 && p[2] < 100) ? 1 : 0;
+      cyan += (p[0] < 140 && p[1] > 190 && p[2] > 190) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(plainGrey, corner);
+  EXPECT_EQ(backgroundGrey, 0);
+  EXPECT_GT(red, corner / 20);
+  EXPECT_GT(cyan, corner / 5);
+  // Unsharp masking darkens the background right next to the outline only.
+  int darker = 0, changedFar = 0;
+  for (int y = 0; y < plain.Height; ++y)
+  {
+    for (int x = 0; x < plain.Width; ++x)
+    {
+      const std::uint8_t* p = plain.At(x, y);
+      const std::uint8_t* u = unsharp.At(x, y);
+      if (grey(p))
+      {
+        const bool nearSurface = x > 0 && x + 1 < plain.Width && (!grey(plain.At(x - 1, y)) ||
+                                   !grey(plain.At(x + 1, y)));
+        darker += (nearSurface && u[0] + 10 < p[0]) ? 1 : 0;
+        changedFar += (x < 20 && u[0] != p[0]) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(darker, 100);
+  EXPECT_EQ(changedFar, 0);
+  // LIC streaks the surface and leaves the background alone.
+  double surfaceDifference = 0.0;
+  int surfacePixels = 0, backgroundChanged = 0;
+  for (int y = 0; y < plain.Height; ++y)
+  {
+    for (int x = 0; x < plain.Width; ++x)
+    {
+      const std::uint8_t* p = plain.At(x, y);
+      const std::uint8_t* l = lic.At(x, y);
+      if (grey(p))
+      {
+        backgroundChanged += (l[0] != p[0]) ? 1 : 0;
+        continue;
+      }
+      surfaceDifference += std::abs(static_cast<int>(l[1]) - p[1]);
+      ++surfacePixels;
+    }
+  }
+  // (Singular cells on the surface are filled with the same neutral grey; a
+  // few such pixels do change.)
+  EXPECT_LT(backgroundChanged, 30);
+  EXPECT_GT(surfaceDifference / surfacePixels, 8.0);
 }
 
 TEST_F(RapIllusionProgram, UnwritableOutputLeavesNoFile)

@@ -1,0 +1,198 @@
+// Image-space enhancements: depth unsharp masking, LIC, the background field
+// and its brick tiles, on synthetic images with known answers.
+#include "rapImageEnhancements.h"
+#include "rapPatterns.h"
+#include "rapTestImages.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rap;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// A disk of radius r in the middle of a w x h image: mask and a rotation field.
+void Disk(int w, int h, double r, cv::Mat& mask, cv::Mat& direction)
+{
+  mask = cv::Mat::zeros(h, w, CV_8U);
+  direction = cv::Mat(h, w, CV_32FC2, cv::Scalar(0.0f, 0.0f));
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const double dx = x + 0.5 - 0.5 * w, dy = y + 0.5 - 0.5 * h;
+      const double len = std::hypot(dx, dy);
+      if (len < r)
+      {
+        mask.at<uchar>(y, x) = 255;
+        direction.at<cv::Vec2f>(y, x) =
+          len > 0 ? cv::Vec2f(-dy / len, dx / len) : cv::Vec2f(1.0f, 0.0f);
+      }
+    }
+  }
+}
+
+double Correlation(const cv::Mat& a, int dx, int dy, const cv::Mat& mask)
+{
+  double sab = 0, saa = 0, sbb = 0, sa = 0, sb = 0;
+  int n = 0;
+  for (int y = 10; y + dy < a.rows - 10; ++y)
+  {
+    for (int x = 10; x + dx < a.cols - 10; ++x)
+    {
+      if (!mask.at<uchar>(y, x) || !mask.at<uchar>(y + dy, x + dx))
+      {
+        continue;
+      }
+      const double u = a.at<float>(y, x), v = a.at<float>(y + dy, x + dx);
+      sa += u;
+      sb += v;
+      sab += u * v;
+      saa += u * u;
+      sbb += v * v;
+      ++n;
+    }
+  }
+  const double cov = sab / n - (sa / n) * (sb / n);
+  return cov / std::sqrt((saa / n - (sa / n) * (sa / n)) * (sbb / n - (sb / n) * (sb / n)));
+}
+}
+
+TEST(ImageEnhancements, UnsharpMaskDarkensOnlyTheFarSideOfDepthEdges)
+{
+  const int w = 120, h = 100;
+  cv::Mat rgb(h, w, CV_8UC3, cv::Scalar(200, 200, 200));
+  cv::Mat depth(h, w, CV_32F, cv::Scalar(1.0f)), mask = cv::Mat::zeros(h, w, CV_8U);
+  const cv::Rect square(40, 30, 40, 40);
+  depth(square).setTo(0.5f);
+  mask(square).setTo(255);
+  DepthUnsharpMask(rgb, depth, mask, 4.0, 0.7);
+  // The surface (near side) is untouched; the background just outside it is
+  // darker; far from the edge nothing changes.
+  for (int y = 30; y < 70; ++y)
+  {
+    for (int x = 40; x < 80; ++x)
+    {
+      ASSERT_EQ(rgb.at<cv::Vec3b>(y, x)[0], 200);
+    }
+  }
+  EXPECT_LT(rgb.at<cv::Vec3b>(50, 38)[0], 170);
+  EXPECT_LT(rgb.at<cv::Vec3b>(28, 60)[1], 170);
+  EXPECT_EQ(rgb.at<cv::Vec3b>(50, 5)[2], 200);
+  EXPECT_EQ(rgb.at<cv::Vec3b>(95, 60)[0], 200);
+  // Darker closer to the edge.
+  EXPECT_LT(rgb.at<cv::Vec3b>(50, 38)[0], rgb.at<cv::Vec3b>(50, 30)[0]);
+}
+
+TEST(ImageEnhancements, LICStreaksFollowTheField)
+{
+  const int w = 160, h = 120;
+  cv::Mat mask(h, w, CV_8U, cv::Scalar(255));
+  for (double angle : { 0.0, 0.5 * kPi })
+  {
+    cv::Mat direction(h, w, CV_32FC2,
+      cv::Scalar(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))));
+    const cv::Mat lic = LineIntegralConvolution(direction, mask, 10, 7u);
+    const double along = angle == 0.0 ? Correlation(lic, 4, 0, mask) : Correlation(lic, 0, 4, mask);
+    const double across = angle == 0.0 ? Correlation(lic, 0, 4, mask) : Correlation(lic, 4, 0, mask);
+    EXPECT_GT(along, 0.6) << angle;
+    EXPECT_LT(std::abs(across), 0.15) << angle;
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(lic, mean, stddev, mask);
+    EXPECT_NEAR(mean[0], 0.5, 0.02);
+    EXPECT_NEAR(stddev[0], 0.18, 0.02);
+  }
+  // Off the surface the LIC image stays neutral.
+  cv::Mat direction(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f));
+  cv::Mat half = cv::Mat::zeros(h, w, CV_8U);
+  half(cv::Rect(0, 0, w / 2, h)).setTo(255);
+  const cv::Mat lic = LineIntegralConvolution(direction, half, 10, 7u);
+  EXPECT_EQ(lic.at<float>(60, 150), 0.5f);
+}
+
+TEST(ImageEnhancements, BackgroundFlowsAgainstTheSurfaceAtTheSilhouette)
+{
+  const int w = 200, h = 160;
+  cv::Mat mask, direction;
+  Disk(w, h, 40.0, mask, direction);
+  const cv::Mat field = BackgroundField(direction, mask, 4);
+  int checked = 0;
+  for (int k = 0; k < 64; ++k)
+  {
+    const double a = 2.0 * kPi * k / 64;
+    // Just outside the outline, and the surface just inside it.
+    const int xo = static_cast<int>(0.5 * w + 48.0 * std::cos(a));
+    const int yo = static_cast<int>(0.5 * h + 48.0 * std::sin(a));
+    const int xi = static_cast<int>(0.5 * w + 36.0 * std::cos(a));
+    const int yi = static_cast<int>(0.5 * h + 36.0 * std::sin(a));
+    const cv::Vec2f out = field.at<cv::Vec2f>(yo, xo);
+    const cv::Vec2f in = direction.at<cv::Vec2f>(yi, xi);
+    EXPECT_NEAR(std::sqrt(out.dot(out)), 1.0, 1e-4);
+    EXPECT_LT(out.dot(in), -0.9) << "angle " << a;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 64);
+  // The surface keeps its own directions; with no surface at all, +x.
+  EXPECT_EQ(field.at<cv::Vec2f>(80, 110), direction.at<cv::Vec2f>(80, 110));
+  const cv::Mat none =
+    BackgroundField(cv::Mat(h, w, CV_32FC2, cv::Scalar(0, 0)), cv::Mat::zeros(h, w, CV_8U), 4);
+  EXPECT_EQ(none.at<cv::Vec2f>(10, 10), cv::Vec2f(1.0f, 0.0f));
+}
+
+TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
+{
+  PatternStyle style;
+  style.Type = PatternType::Circle;
+  const int tile = 32, slices = 36;
+  std::vector<std::uint8_t> patterns;
+  for (int k = 0; k < slices; ++k)
+  {
+    std::vector<std::uint8_t> one;
+    RasterizePattern(style, 2.0 * kPi * k / slices, tile, one);
+    patterns.insert(patterns.end(), one.begin(), one.end());
+  }
+  const int w = 240, h = 192;
+  for (double degrees : { 0.0, 90.0, 200.0 })
+  {
+    const double a = degrees * kPi / 180.0;
+    cv::Mat rgb(h, w, CV_8UC3, cv::Scalar(128, 128, 128));
+    cv::Mat field(h, w, CV_32FC2,
+      cv::Scalar(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a))));
+    BrickTiles(rgb, cv::Mat::zeros(h, w, CV_8U), field, 24.0, patterns, tile, slices);
+    test::RGBImage image;
+    image.Width = w;
+    image.Height = h;
+    image.Data.assign(rgb.data, rgb.data + rgb.total() * 3);
+    const test::Motion m = test::DecodeMotion(image, 0, 0, w, h, style.Colours);
+    EXPECT_LT(test::AngleDifference(m.Angle, a), 5.0 * kPi / 180.0) << degrees;
+  }
+  // Bricks: odd rows are shifted by half a tile. With a field along +x the
+  // tiles' black crescents sit at the same x within a row, half a tile apart
+  // between rows.
+  cv::Mat rgb(h, w, CV_8UC3, cv::Scalar(128, 128, 128));
+  BrickTiles(rgb, cv::Mat::zeros(h, w, CV_8U),
+    cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices);
+  auto firstBlack = [&](int y) {
+    for (int x = 0; x < w; ++x)
+    {
+      const cv::Vec3b p = rgb.at<cv::Vec3b>(y, x);
+      if (p[0] < 20 && p[1] < 20 && p[2] < 20)
+      {
+        return x;
+      }
+    }
+    return -1;
+  };
+  const int even = firstBlack(12), odd = firstBlack(36);
+  ASSERT_GE(even, 0);
+  ASSERT_GE(odd, 0);
+  EXPECT_EQ(std::abs(even - odd) % 24, 12);
+  // Masked (surface) pixels are left alone.
+  cv::Mat keep(h, w, CV_8UC3, cv::Scalar(1, 2, 3));
+  BrickTiles(keep, cv::Mat(h, w, CV_8U, cv::Scalar(255)),
+    cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices);
+  EXPECT_EQ(keep.at<cv::Vec3b>(50, 50), cv::Vec3b(1, 2, 3));
+}
