@@ -52,7 +52,7 @@ vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window)
 }
 
 vtkRAPIllusion::vtkRAPIllusion()
-  : FieldSource(FIELD_VECTORS)
+  : FieldSource(FIELD_CREST)
   , FieldArrayName(nullptr)
   , Symmetry(2)
   , PatternType(vtkRAPPatternSource::QUAD)

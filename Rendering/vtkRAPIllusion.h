@@ -63,7 +63,7 @@ public:
 
   ///@{
   /**
-   * Where the field comes from (default FIELD_VECTORS) and the array it reads
+   * Where the field comes from (default FIELD_CREST) and the array it reads
    * (FIELD_VECTORS and FIELD_TENSORS).
    */
   vtkSetClampMacro(FieldSource, int, FIELD_VECTORS, FIELD_CURVES);

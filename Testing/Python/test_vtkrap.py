@@ -38,7 +38,7 @@ class VtkrapPackage(unittest.TestCase):
         flower = vtkrap.vtkRAPFlowerSource()
         illusion = vtkrap.vtkRAPIllusion()
         illusion.SetInputConnection(flower.GetOutputPort())
-        illusion.SetFieldArrayName("PetalDirection")
+        self.assertEqual(illusion.GetFieldSource(), vtkrap.vtkRAPIllusion.FIELD_CREST)
         illusion.SetImageSize(320, 200)
         stages = []
         illusion.AddObserver(vtkCommand.ProgressEvent,
@@ -46,13 +46,20 @@ class VtkrapPackage(unittest.TestCase):
         illusion.Update()
         self.assertEqual(illusion.GetLastErrorText(), "")
         self.assertEqual(illusion.GetOutput().GetDimensions(), (320, 200, 1))
-        self.assertIn("render", stages)
-        self.assertGreater(illusion.GetProcessedMesh().GetNumberOfPoints(), 0)
+        for stage in ("crest lines", "propagate", "orient", "render"):
+            self.assertIn(stage, stages)
+        self.assertGreater(illusion.GetNumberOfCurves(), 10)
+        mesh = illusion.GetProcessedMesh()
+        for name in ("FieldTensor", "RAPDirection", "RAPSign"):
+            self.assertIsNotNone(mesh.GetPointData().GetArray(name), name)
+        for name in ("RAPCornerCoordinates", "RAPSlice", "RegionId"):
+            self.assertIsNotNone(mesh.GetCellData().GetArray(name), name)
 
     def test_bad_array_name_is_an_error_not_a_crash(self):
         flower = vtkrap.vtkRAPFlowerSource()
         illusion = vtkrap.vtkRAPIllusion()
         illusion.SetInputConnection(flower.GetOutputPort())
+        illusion.SetFieldSource(vtkrap.vtkRAPIllusion.FIELD_VECTORS)
         illusion.SetFieldArrayName("Nope")
         illusion.SetImageSize(64, 64)
         illusion.GlobalWarningDisplayOff()
