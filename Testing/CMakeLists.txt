@@ -15,7 +15,8 @@ add_library(rapTestSupport STATIC
   Support/rapTestImages.cxx
   Support/rapRenderFixture.cxx
   Support/rapTestPolyData.cxx
-  Support/rapTilingChecks.cxx)
+  Support/rapTilingChecks.cxx
+  Support/rapTestMessages.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
   RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore)

@@ -6,6 +6,8 @@
 #include "rapPolyData.h"
 #include "rapPrincipalCurvatures.h"
 #include "rapTestMeshes.h"
+#include "rapTestMessages.h"
+#include "rapTestPolyData.h"
 #include "vtkCrestLines.h"
 #include "vtkPrincipalCurvatures.h"
 #include "vtkRAPFlowerSource.h"
@@ -94,39 +96,6 @@ std::set<int> Corners(const CrestLines::Location& where)
   return { where.A, where.B };
 }
 
-class MessageCatcher : public vtkCommand
-{
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
-      std::string(static_cast<const char*>(data)) + "\n";
-  }
-  std::string Errors;
-  std::string Warnings;
-};
-
-vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& data)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const Vec3& p : data.Points)
-  {
-    points->InsertNextPoint(p.data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const Triangle& t : data.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return mesh;
-}
-
 struct FilterRun
 {
   vtkSmartPointer<vtkPolyData> Output;
@@ -136,16 +105,14 @@ struct FilterRun
 FilterRun RunCrestLines(vtkPolyData* input, const std::function<void(vtkCrestLines*)>& setup = {})
 {
   vtkNew<vtkCrestLines> filter;
-  vtkNew<MessageCatcher> catcher;
-  filter->AddObserver(vtkCommand::ErrorEvent, catcher);
-  filter->AddObserver(vtkCommand::WarningEvent, catcher);
+  MessageLog log(filter);
   filter->SetInputData(input);
   if (setup)
   {
     setup(filter);
   }
   filter->Update();
-  return { filter->GetOutput(), catcher->Errors };
+  return { filter->GetOutput(), log.Errors };
 }
 
 vtkSmartPointer<vtkPolyData> Flower()

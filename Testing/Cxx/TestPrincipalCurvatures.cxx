@@ -3,6 +3,8 @@
 // motions, the tensor's eigen-structure, orientation), noise, and bad input.
 #include "rapPrincipalCurvatures.h"
 #include "rapTestMeshes.h"
+#include "rapTestMessages.h"
+#include "rapTestPolyData.h"
 #include "vtkPrincipalCurvatures.h"
 #include "vtkRAPFlowerSource.h"
 
@@ -54,40 +56,6 @@ double Median(std::vector<double> values)
   return values[values.size() / 2];
 }
 
-// Records VTK errors and warnings of one object instead of printing them.
-class MessageCatcher : public vtkCommand
-{
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
-      std::string(static_cast<const char*>(data)) + "\n";
-  }
-  std::string Errors;
-  std::string Warnings;
-};
-
-vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& data)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const Vec3& p : data.Points)
-  {
-    points->InsertNextPoint(p.data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const Triangle& t : data.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return mesh;
-}
-
 struct FilterRun
 {
   vtkSmartPointer<vtkPolyData> Output;
@@ -98,12 +66,10 @@ struct FilterRun
 FilterRun RunFilter(vtkPolyData* input)
 {
   vtkNew<vtkPrincipalCurvatures> filter;
-  vtkNew<MessageCatcher> catcher;
-  filter->AddObserver(vtkCommand::ErrorEvent, catcher);
-  filter->AddObserver(vtkCommand::WarningEvent, catcher);
+  MessageLog log(filter);
   filter->SetInputData(input);
   filter->Update();
-  return { filter->GetOutput(), catcher->Errors, catcher->Warnings };
+  return { filter->GetOutput(), log.Errors, log.Warnings };
 }
 }
 

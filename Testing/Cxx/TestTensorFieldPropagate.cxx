@@ -1,6 +1,8 @@
 // vtkTensorFieldPropagate: curves on port 1, vector and tensor arrays, output
 // arrays, invariances in a VTK pipeline, and every kind of bad input.
 #include "rapTestMeshes.h"
+#include "rapTestMessages.h"
+#include "rapTestPolyData.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkTensorFieldPropagate.h"
 
@@ -27,31 +29,12 @@
 #include <vector>
 
 using rap::Vec3;
+using rap::test::ToPolyData;
 
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
-
-vtkSmartPointer<vtkPolyData> ToPolyData(const rap::test::MeshData& mesh, bool floatPoints = false)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataType(floatPoints ? VTK_FLOAT : VTK_DOUBLE);
-  for (const Vec3& p : mesh.Points)
-  {
-    points->InsertNextPoint(p.data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const rap::Triangle& t : mesh.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  return data;
-}
 
 vtkSmartPointer<vtkPolyData> Polylines(const std::vector<std::vector<Vec3>>& lines)
 {
@@ -89,23 +72,6 @@ double FieldAngle(const Vec3& a, const Vec3& b, int symmetry)
   const double angle = std::fmod(std::atan2(a.cross(b).norm(), a.dot(b)), period);
   return std::min(angle, period - angle);
 }
-
-// Collects error and warning messages of one object.
-struct Messages
-{
-  std::string Errors, Warnings;
-  vtkNew<vtkCallbackCommand> Callback;
-  explicit Messages(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
-      auto* m = static_cast<Messages*>(self);
-      (event == vtkCommand::ErrorEvent ? m->Errors : m->Warnings) += static_cast<char*>(text);
-    });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-};
 
 int IndexSum(vtkPolyData* output)
 {
@@ -524,7 +490,7 @@ namespace
 struct FilterRun
 {
   vtkNew<vtkTensorFieldPropagate> Filter;
-  Messages Log{ Filter };
+  rap::test::MessageLog Log{ Filter };
   vtkPolyData* Update()
   {
     this->Filter->Update();

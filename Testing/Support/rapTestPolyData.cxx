@@ -12,11 +12,11 @@ namespace rap
 namespace test
 {
 
-vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh)
+vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh, bool floatPoints)
 {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
+  points->SetDataType(floatPoints ? VTK_FLOAT : VTK_DOUBLE);
   for (const Vec3& p : mesh.Points)
   {
     points->InsertNextPoint(p.data());

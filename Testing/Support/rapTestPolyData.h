@@ -16,8 +16,8 @@ namespace rap
 namespace test
 {
 
-/** Triangles of mesh as vtkPolyData (double points). */
-vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh);
+/** Triangles of mesh as vtkPolyData (double points, or float ones). */
+vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh, bool floatPoints = false);
 
 /**
  * Add a point array name of 3 (vectors) or 9 (tensors d d^T, major
