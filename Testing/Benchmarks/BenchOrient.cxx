@@ -1,22 +1,32 @@
-// bench-orient: time vtkRAPOrient's stages on tori of about 10k, 100k and 1M
-// vertices (or the vertex counts given as arguments), with a line field along
-// the tube and the default RAP size. Not a test: it prints, it never fails on time.
+// bench-orient: time vtkRAPOrient on tori of about 10k, 100k and 1M vertices
+// (or the vertex counts given as arguments), with a line field along the tube
+// as the point array "FieldDirection" and the default RAP size. Not a test: it
+// prints, it never fails on time.
 //
-// The measure is the ratio to vtkTensorFieldPropagate on the same
-// mesh in the same run: PropagateSeconds() below is the place for that
-// baseline; until the filter is in this branch it reports "n/a".
+//   bench-orient [--repeat 3] [vertex counts...]
+//
+// Per size and repetition it times rap::OrientedTiling's stages on the cores
+// (orient, stripes, coords), the whole vtkRAPOrient filter end to end and, as
+// the baseline, the whole vtkTensorFieldPropagate filter end to end on the same
+// vtkPolyData with the same array as its input (line field, N = 2, default
+// settings). It prints the medians over the repetitions; "ratio" is the
+// median orient filter time over the median propagate filter time (the
+// issue's measure: <= 2).
 #include "rapOrientedTiling.h"
 #include "rapPolyData.h"
 #include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
 #include "vtkRAPOrient.h"
+#include "vtkTensorFieldPropagate.h"
 
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 using namespace rap;
@@ -28,26 +38,65 @@ double Seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Baseline: vtkTensorFieldPropagate on the same input (add it here once the
-// filter is merged; return its wall-clock seconds). NaN means not measured.
-double PropagateSeconds(vtkPolyData*)
+double Median(std::vector<double> v)
 {
-  return NAN;
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[v.size() / 2];
+}
+
+// Baseline: vtkTensorFieldPropagate end to end on the same input, propagating
+// its "FieldDirection" point array as a line field. NaN if it failed.
+double PropagateSeconds(vtkPolyData* poly)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(poly);
+  propagate->SetSymmetryOrder(2);
+  propagate->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "FieldDirection");
+  propagate->Update();
+  const double seconds = Seconds(start);
+  return propagate->GetOutput()->GetNumberOfPoints() == poly->GetNumberOfPoints() ? seconds : NAN;
+}
+
+// vtkRAPOrient end to end (reading arrays, the cores, writing the output). NaN if it failed.
+double OrientSeconds(vtkPolyData* poly)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetInputData(poly);
+  orient->Update();
+  const double seconds = Seconds(start);
+  return orient->GetOutput()->GetNumberOfPoints() == poly->GetNumberOfPoints() ? seconds : NAN;
 }
 }
 
 int main(int argc, char* argv[])
 {
-  std::vector<long> sizes = { 10000, 100000, 1000000 };
-  if (argc > 1)
+  std::vector<long> sizes;
+  int repeat = 3;
+  for (int i = 1; i < argc; ++i)
   {
-    sizes.clear();
-    for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc)
+    {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (std::atol(argv[i]) > 0)
     {
       sizes.push_back(std::atol(argv[i]));
     }
+    else
+    {
+      std::fprintf(stderr, "usage: bench-orient [--repeat 3] [vertex counts...]\n");
+      return 2;
+    }
   }
-  std::printf("%9s %8s %8s %8s %8s %8s %9s %9s\n", "vertices", "mesh", "orient", "stripes",
+  if (sizes.empty())
+  {
+    sizes = { 10000, 100000, 1000000 };
+  }
+  std::printf("torus grids, line field along the tube; medians of %d runs, seconds\n", repeat);
+  std::printf("%9s %8s %8s %8s %8s %8s %9s %7s\n", "vertices", "mesh", "orient", "stripes",
     "coords", "filter", "propagate", "ratio");
   for (long target : sizes)
   {
@@ -61,45 +110,52 @@ int main(int argc, char* argv[])
       return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
     });
 
-    // The stages on the cores.
-    auto start = std::chrono::steady_clock::now();
-    SurfaceMesh mesh;
-    std::string error;
-    if (!mesh.Build(data.Points, data.Triangles, error))
+    std::vector<double> meshTimes, orientTimes, stripeTimes, coordTimes, filterTimes,
+      propagateTimes;
+    int vertices = 0;
+    for (int r = 0; r < repeat; ++r)
     {
-      std::fprintf(stderr, "bench-orient: %s\n", error.c_str());
-      return 1;
-    }
-    const double meshSeconds = Seconds(start);
-    std::vector<Vec3> directions(mesh.NumberOfVertices());
-    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-    {
-      const Vec3& p = mesh.Point(v);
-      const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
-      const Vec3 d = Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring);
-      const Vec3& n = mesh.VertexNormal(v);
-      directions[v] = (d - d.dot(n) * n).normalized();
-    }
-    OrientedTiling tiling;
-    OrientedTiling::Options options;
-    options.Stripes.Spacing = mesh.BoundsDiagonal() / 40.0;
-    if (!tiling.Compute(mesh, directions, {}, options, error))
-    {
-      std::fprintf(stderr, "bench-orient: %s\n", error.c_str());
-      return 1;
-    }
+      // The stages on the cores.
+      auto start = std::chrono::steady_clock::now();
+      SurfaceMesh mesh;
+      std::string error;
+      if (!mesh.Build(data.Points, data.Triangles, error))
+      {
+        std::fprintf(stderr, "bench-orient: %s\n", error.c_str());
+        return 1;
+      }
+      meshTimes.push_back(Seconds(start));
+      vertices = mesh.NumberOfVertices();
+      std::vector<Vec3> directions(mesh.NumberOfVertices());
+      for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+      {
+        const Vec3& p = mesh.Point(v);
+        const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
+        const Vec3 d = Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring);
+        const Vec3& n = mesh.VertexNormal(v);
+        directions[v] = (d - d.dot(n) * n).normalized();
+      }
+      OrientedTiling tiling;
+      OrientedTiling::Options options;
+      options.Stripes.Spacing = mesh.BoundsDiagonal() / 40.0;
+      if (!tiling.Compute(mesh, directions, {}, options, error))
+      {
+        std::fprintf(stderr, "bench-orient: %s\n", error.c_str());
+        return 1;
+      }
+      orientTimes.push_back(tiling.OrientSeconds);
+      stripeTimes.push_back(tiling.StripeSeconds);
+      coordTimes.push_back(tiling.CoordinateSeconds);
 
-    // The whole VTK filter (reading arrays, writing the output).
-    start = std::chrono::steady_clock::now();
-    vtkNew<vtkRAPOrient> orient;
-    orient->SetInputData(poly);
-    orient->Update();
-    const double filterSeconds = Seconds(start);
-    const double baseline = PropagateSeconds(poly);
-    std::printf("%9d %8.3f %8.3f %8.3f %8.3f %8.3f %9s %9s\n", mesh.NumberOfVertices(), meshSeconds,
-      tiling.OrientSeconds, tiling.StripeSeconds, tiling.CoordinateSeconds, filterSeconds,
-      std::isnan(baseline) ? "n/a" : std::to_string(baseline).c_str(),
-      std::isnan(baseline) ? "n/a" : std::to_string(filterSeconds / baseline).c_str());
+      // The two filters end to end on the same vtkPolyData.
+      filterTimes.push_back(OrientSeconds(poly));
+      propagateTimes.push_back(PropagateSeconds(poly));
+    }
+    const double filterSeconds = Median(filterTimes);
+    const double baseline = Median(propagateTimes);
+    std::printf("%9d %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %7.2f\n", vertices, Median(meshTimes),
+      Median(orientTimes), Median(stripeTimes), Median(coordTimes), filterSeconds, baseline,
+      filterSeconds / baseline);
     std::fflush(stdout);
   }
   return 0;
