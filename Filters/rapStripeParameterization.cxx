@@ -1,5 +1,7 @@
 #include "rapStripeParameterization.h"
 
+#include "rapMultilevelSolver.h"
+
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cstdint>
 #include <numeric>
 #include <queue>
+#include <thread>
 
 namespace rap
 {
@@ -43,15 +46,30 @@ struct UnionFind
   }
 };
 
+}
+
 // One coupling of the energy: node B's phase should be R(node A's phase), with
 // R = rotation by Omega, followed by conjugation if Conjugate.
-struct Link
+struct StripeParameterization::Link
 {
   int A, B;
   double Weight, Omega;
   bool Conjugate;
 };
-}
+
+// What the solve of one connected set of sheets reads.
+struct StripeParameterization::Problem
+{
+  const SurfaceMesh& Mesh;
+  const std::vector<Link>& Links;
+  const std::vector<int>& ProblemLinks; // link indices, problem by problem
+  const std::vector<int>& LinkStart;    // per problem, into ProblemLinks
+  const std::vector<std::vector<int>>& Nodes;
+  const std::vector<int>& Local;   // per node, its index in its problem
+  const std::vector<char>& Label;  // per node, conjugated unknown
+  const std::vector<Complex>& Start;
+  const Options& Settings;
+};
 
 std::complex<double> StripeParameterization::Phase(int v, int q) const
 {
@@ -85,6 +103,9 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
+  this->Problems = 0;
+  this->MultilevelProblems = 0;
+  this->SolverIterations = 0;
   if (static_cast<int>(directions.size()) != nv ||
     static_cast<int>(quarterTurns.size()) != 3 * nf ||
     (!skipFaces.empty() && static_cast<int>(skipFaces.size()) != nf))
@@ -142,173 +163,441 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   }
 
   // The couplings, sheet by sheet: node 2 v + s is the s sheet of vertex v.
-  auto forEachLink = [&](auto&& visit) {
-    for (int e = 0; e < ne; ++e)
+  const int nn = 2 * nv;
+  std::vector<Link> links;
+  links.reserve(2 * static_cast<size_t>(ne));
+  for (int e = 0; e < ne; ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int i = mesh.From(h), j = mesh.To(h);
+    const Vec3 e3 = mesh.Point(j) - mesh.Point(i);
+    for (int s = 0; s < 2; ++s)
     {
-      const int h = mesh.EdgeHalfEdgeOf(e);
-      const int i = mesh.From(h), j = mesh.To(h);
-      for (int s = 0; s < 2; ++s)
+      const int q = (s + this->Turns[h]) & 3;
+      const Vec3& di = s ? this->Y[i] : this->X[i];
+      const Vec3 dj = ((q & 1) ? this->Y[j] : this->X[j]) * (q >= 2 ? -1.0 : 1.0);
+      const double omega = 0.5 * this->Frequency * (di.dot(e3) + dj.dot(e3));
+      links.push_back(Link{ 2 * i + s, 2 * j + (q & 1), weight[e], omega, q >= 2 });
+    }
+  }
+  const int nl = static_cast<int>(links.size());
+  // Links at each node (compressed rows).
+  std::vector<int> linkStart(nn + 1, 0), nodeLinks(2 * static_cast<size_t>(nl));
+  for (const Link& l : links)
+  {
+    ++linkStart[l.A + 1];
+    ++linkStart[l.B + 1];
+  }
+  std::partial_sum(linkStart.begin(), linkStart.end(), linkStart.begin());
+  {
+    std::vector<int> fill(linkStart.begin(), linkStart.end() - 1);
+    for (int k = 0; k < nl; ++k)
+    {
+      nodeLinks[fill[links[k].A]++] = k;
+      nodeLinks[fill[links[k].B]++] = k;
+    }
+  }
+
+  // Breadth first over the links: the connected sets of sheets (problems),
+  // per node its conjugation label (the spanning tree's links become
+  // complex-linear) and the start of inverse iteration, the phase integrated
+  // along the tree (x_B = T(x_A), T rotation by omega then conjugation if
+  // the link conjugates).
+  std::vector<int> problem(nn, -1), local(nn, -1);
+  std::vector<char> label(nn, 0);
+  std::vector<Complex> start(nn, Complex(0.0, 0.0));
+  std::vector<std::vector<int>> nodes;
+  std::vector<char> doubled;
+  {
+    std::vector<int> queue;
+    queue.reserve(nn);
+    for (int seed = 0; seed < nn; ++seed)
+    {
+      if (problem[seed] >= 0 || !mesh.IsUsedVertex(seed / 2))
       {
-        const int q = (s + this->Turns[h]) & 3;
-        const Vec3 e3 = mesh.Point(j) - mesh.Point(i);
-        const Vec3 di = s ? this->Y[i] : this->X[i];
-        const Vec3 dj = ((q & 1) ? this->Y[j] : this->X[j]) * (q >= 2 ? -1.0 : 1.0);
-        const double omega = 0.5 * this->Frequency * (di.dot(e3) + dj.dot(e3));
-        visit(Link{ 2 * i + s, 2 * j + (q & 1), weight[e], omega, q >= 2 });
+        continue;
+      }
+      const int p = static_cast<int>(nodes.size());
+      nodes.emplace_back();
+      doubled.push_back(0);
+      std::vector<int>& members = nodes.back();
+      problem[seed] = p;
+      local[seed] = 0;
+      start[seed] = Complex(1.0, 0.0);
+      members.push_back(seed);
+      queue.clear();
+      queue.push_back(seed);
+      for (size_t head = 0; head < queue.size(); ++head)
+      {
+        const int a = queue[head];
+        for (int k = linkStart[a]; k < linkStart[a + 1]; ++k)
+        {
+          const Link& l = links[nodeLinks[k]];
+          const int b = l.A == a ? l.B : l.A;
+          if (problem[b] >= 0)
+          {
+            continue;
+          }
+          problem[b] = p;
+          local[b] = static_cast<int>(members.size());
+          members.push_back(b);
+          label[b] = label[a] ^ static_cast<char>(l.Conjugate);
+          if (l.A == a)
+          {
+            const Complex r = std::polar(1.0, l.Omega) * start[a];
+            start[b] = l.Conjugate ? std::conj(r) : r;
+          }
+          else
+          {
+            // x_A = exp(-i omega) C(x_B), C conjugation if the link conjugates.
+            start[b] = std::polar(1.0, -l.Omega) * (l.Conjugate ? std::conj(start[a]) : start[a]);
+          }
+          queue.push_back(b);
+        }
       }
     }
-  };
-  UnionFind sets(2 * nv);
-  std::vector<double> diagonal(2 * nv, 0.0);
-  forEachLink([&](const Link& l) {
-    sets.Join(l.A, l.B);
-    diagonal[l.A] += l.Weight;
-    diagonal[l.B] += l.Weight;
-  });
-  std::vector<int> problem(2 * nv, -1), local(2 * nv, -1), size;
-  std::vector<int> root(2 * nv, -1);
-  for (int node = 0; node < 2 * nv; ++node)
-  {
-    if (!mesh.IsUsedVertex(node / 2))
-    {
-      continue;
-    }
-    const int r = sets.Find(node);
-    if (root[r] < 0)
-    {
-      root[r] = static_cast<int>(size.size());
-      size.push_back(0);
-    }
-    problem[node] = root[r];
-    local[node] = size[root[r]]++;
   }
-  this->Problems = static_cast<int>(size.size());
+  const int np = static_cast<int>(nodes.size());
+  this->Problems = np;
+  // A problem whose labels leave an antilinear link (the flips are not a
+  // coboundary) needs the double cover.
+  for (const Link& l : links)
+  {
+    if (problem[l.A] >= 0 && (label[l.A] ^ label[l.B] ^ static_cast<char>(l.Conjugate)))
+    {
+      doubled[problem[l.A]] = 1;
+    }
+  }
+  // The links of each problem, contiguous.
+  std::vector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
+  for (const Link& l : links)
+  {
+    if (problem[l.A] >= 0)
+    {
+      ++problemLinkStart[problem[l.A] + 1];
+    }
+  }
+  std::partial_sum(problemLinkStart.begin(), problemLinkStart.end(), problemLinkStart.begin());
+  {
+    std::vector<int> fill(problemLinkStart.begin(), problemLinkStart.end() - 1);
+    for (int k = 0; k < nl; ++k)
+    {
+      if (problem[links[k].A] >= 0)
+      {
+        problemLinks[fill[problem[links[k].A]]++] = k;
+      }
+    }
+  }
 
-  // Lower triangles of the 2 x 2-block matrices K = A + sigma M.
-  std::vector<Eigen::VectorXi> perColumn(size.size());
-  for (size_t p = 0; p < size.size(); ++p)
+  // Solve each problem (on two threads where there are several; each
+  // problem's result depends on itself only, so the output is deterministic).
+  this->Psi.assign(nn, Complex(0.0, 0.0));
+  std::vector<std::string> errors(np);
+  std::vector<int> iterations(np, 0);
+  std::vector<char> multilevel(np, 0);
+  Problem context{ mesh, links, problemLinks, problemLinkStart, nodes, local, label, start,
+    options };
+  auto solve = [&](int p) {
+    const int unknowns = static_cast<int>(nodes[p].size()) * (doubled[p] ? 2 : 1);
+    multilevel[p] = options.Method == Options::Solver::Multilevel ||
+      (options.Method == Options::Solver::Automatic && unknowns > options.DirectMaximumSize);
+    return multilevel[p]
+      ? this->SolveMultilevel(context, p, doubled[p] != 0, iterations[p], errors[p])
+      : this->SolveDirect(context, p, errors[p]);
+  };
+  std::vector<int> order(np);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&nodes](int a, int b) { return nodes[a].size() > nodes[b].size(); });
+  // Largest first, each to the lighter of two queues.
+  std::vector<int> queues[2];
+  size_t load[2] = { 0, 0 };
+  for (int p : order)
   {
-    perColumn[p] = Eigen::VectorXi::Ones(2 * size[p]);
+    const int q = load[1] < load[0] ? 1 : 0;
+    queues[q].push_back(p);
+    load[q] += nodes[p].size();
   }
-  forEachLink([&](const Link& l) {
-    const int a = std::min(local[l.A], local[l.B]);
-    perColumn[problem[l.A]][2 * a] += 2;
-    perColumn[problem[l.A]][2 * a + 1] += 2;
-  });
-  std::vector<LinearSolver::Matrix> matrices(size.size());
-  std::vector<double> weightSum(size.size(), 0.0), areaSum(size.size(), 0.0);
-  for (int node = 0; node < 2 * nv; ++node)
-  {
-    if (problem[node] >= 0)
+  std::vector<char> ok(np, 1);
+  auto work = [&](int q) {
+    for (int p : queues[q])
     {
-      weightSum[problem[node]] += diagonal[node];
-      areaSum[problem[node]] += mesh.VertexArea(node / 2);
+      ok[p] = solve(p);
     }
-  }
-  for (size_t p = 0; p < size.size(); ++p)
+  };
+  if (options.Threads && !queues[1].empty() && load[1] > 2000)
   {
-    matrices[p].resize(2 * size[p], 2 * size[p]);
-    matrices[p].reserve(perColumn[p]);
+    std::thread helper(work, 1);
+    work(0);
+    helper.join();
   }
-  forEachLink([&](const Link& l) {
+  else
+  {
+    work(0);
+    work(1);
+  }
+  for (int p = 0; p < np; ++p)
+  {
+    if (!ok[p])
+    {
+      error = errors[p];
+      return false;
+    }
+    this->SolverIterations += iterations[p];
+    this->MultilevelProblems += multilevel[p];
+  }
+  this->Lift(mesh);
+  return true;
+}
+
+bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& error)
+{
+  // Real 2 x 2-block matrix K = A + sigma M (conjugation is real-linear only),
+  // lower triangle.
+  const std::vector<int>& members = c.Nodes[p];
+  const int m = static_cast<int>(members.size());
+  std::vector<double> diagonal(m, 0.0);
+  double weightSum = 0.0, areaSum = 0.0;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(4 * static_cast<size_t>(c.LinkStart[p + 1] - c.LinkStart[p]) + 2 * m);
+  for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
+  {
     // Energy w |x_B - R x_A|^2: off-diagonal blocks -w R (row B, column A) and
     // its transpose. R = [c -s; s c], then rows negated for conjugation.
-    LinearSolver::Matrix& m = matrices[problem[l.A]];
-    const double c = std::cos(l.Omega), s = std::sin(l.Omega);
-    double r[2][2] = { { c, -s }, { s, c } };
+    const Link& l = c.Links[c.ProblemLinks[k]];
+    const double co = std::cos(l.Omega), si = std::sin(l.Omega);
+    double r[2][2] = { { co, -si }, { si, co } };
     if (l.Conjugate)
     {
       r[1][0] = -r[1][0];
       r[1][1] = -r[1][1];
     }
-    const int a = local[l.A], b = local[l.B];
+    const int a = c.Local[l.A], b = c.Local[l.B];
+    diagonal[a] += l.Weight;
+    diagonal[b] += l.Weight;
+    weightSum += 2.0 * l.Weight;
     for (int row = 0; row < 2; ++row)
     {
       for (int col = 0; col < 2; ++col)
       {
         if (b > a)
         {
-          m.insert(2 * b + row, 2 * a + col) = -l.Weight * r[row][col];
+          entries.emplace_back(2 * b + row, 2 * a + col, -l.Weight * r[row][col]);
         }
         else
         {
-          m.insert(2 * a + col, 2 * b + row) = -l.Weight * r[row][col];
+          entries.emplace_back(2 * a + col, 2 * b + row, -l.Weight * r[row][col]);
         }
       }
     }
-  });
-  std::vector<double> sigma(size.size());
-  for (size_t p = 0; p < size.size(); ++p)
-  {
-    // A tiny shift makes K positive definite (A is only semi-definite).
-    sigma[p] = areaSum[p] > 0.0 ? 1e-6 * weightSum[p] / areaSum[p] : 1e-6;
   }
-  for (int node = 0; node < 2 * nv; ++node)
+  Eigen::VectorXd mass(2 * m);
+  for (int a = 0; a < m; ++a)
   {
-    if (problem[node] >= 0)
-    {
-      const int p = problem[node], a = local[node];
-      const double d = diagonal[node] + sigma[p] * mesh.VertexArea(node / 2);
-      matrices[p].insert(2 * a, 2 * a) = d;
-      matrices[p].insert(2 * a + 1, 2 * a + 1) = d;
-    }
+    mass[2 * a] = mass[2 * a + 1] = c.Mesh.VertexArea(members[a] / 2);
+    areaSum += mass[2 * a];
   }
-
-  // Inverse iteration per problem, from a fixed pseudo-random start.
-  this->Psi.assign(2 * nv, std::complex<double>(0.0, 0.0));
-  std::vector<std::vector<int>> nodes(size.size());
-  for (int node = 0; node < 2 * nv; ++node)
+  // A tiny shift makes K positive definite (A is only semi-definite).
+  const double sigma = areaSum > 0.0 ? 1e-6 * weightSum / areaSum : 1e-6;
+  for (int a = 0; a < m; ++a)
   {
-    if (problem[node] >= 0)
-    {
-      nodes[problem[node]].push_back(node);
-    }
+    const double d = diagonal[a] + sigma * mass[2 * a];
+    entries.emplace_back(2 * a, 2 * a, d);
+    entries.emplace_back(2 * a + 1, 2 * a + 1, d);
   }
-  for (size_t p = 0; p < size.size(); ++p)
+  LinearSolver::Matrix matrix(2 * m, 2 * m);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  std::unique_ptr<LinearSolver> solver =
+    c.Settings.DirectSolver ? c.Settings.DirectSolver() : NewDirectSolver();
+  if (!solver || !solver->Factorize(matrix))
   {
-    matrices[p].makeCompressed();
-    std::unique_ptr<LinearSolver> solver = options.Solver ? options.Solver() : NewDirectSolver();
-    if (!solver || !solver->Factorize(matrices[p]))
+    error = "stripe parameterisation: the linear solver could not factorise the energy matrix";
+    return false;
+  }
+  Eigen::VectorXd x(2 * m);
+  for (int a = 0; a < m; ++a)
+  {
+    x[2 * a] = c.Start[members[a]].real();
+    x[2 * a + 1] = c.Start[members[a]].imag();
+  }
+  const int iterations = std::max(c.Settings.Iterations, 1);
+  for (int it = 0; it < iterations; ++it)
+  {
+    x = solver->Solve(mass.cwiseProduct(x));
+    if (!x.allFinite())
     {
-      error = "stripe parameterisation: the linear solver could not factorise the energy matrix";
+      error = "stripe parameterisation: the linear solve produced NaN";
       return false;
     }
-    const int m = size[p];
-    Eigen::VectorXd mass(2 * m), x(2 * m);
-    std::uint64_t seed = 0x9E3779B97F4A7C15ull;
     for (int a = 0; a < m; ++a)
     {
-      mass[2 * a] = mass[2 * a + 1] = mesh.VertexArea(nodes[p][a] / 2);
-      seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-      const double angle = kTwoPi * static_cast<double>(seed >> 11) / 9007199254740992.0;
-      x[2 * a] = std::cos(angle);
-      x[2 * a + 1] = std::sin(angle);
-    }
-    const int iterations = std::max(options.Iterations, 1);
-    for (int it = 0; it < iterations; ++it)
-    {
-      x = solver->Solve(mass.cwiseProduct(x));
-      if (!x.allFinite())
+      const double r = std::hypot(x[2 * a], x[2 * a + 1]);
+      if (r > 0.0)
       {
-        error = "stripe parameterisation: the linear solve produced NaN";
-        return false;
+        x[2 * a] /= r;
+        x[2 * a + 1] /= r;
       }
-      for (int a = 0; a < m; ++a)
-      {
-        const double r = std::hypot(x[2 * a], x[2 * a + 1]);
-        if (it + 1 < iterations && r > 0.0)
-        {
-          x[2 * a] /= r;
-          x[2 * a + 1] /= r;
-        }
-      }
-    }
-    for (int a = 0; a < m; ++a)
-    {
-      this->Psi[nodes[p][a]] = { x[2 * a], x[2 * a + 1] };
     }
   }
-  this->Lift(mesh);
+  for (int a = 0; a < m; ++a)
+  {
+    this->Psi[members[a]] = { x[2 * a], x[2 * a + 1] };
+  }
+  return true;
+}
+
+bool StripeParameterization::SolveMultilevel(
+  const Problem& c, int p, bool doubled, int& iterations, std::string& error)
+{
+  // Complex unknowns y = C^label(x) (C conjugation), and with the double
+  // cover also y' = conj(y) as unknowns m..2m-1. A link A -> B asks
+  // y_B = exp(i w) y_A (copy s to copy s) when label_A ^ label_B equals its
+  // conjugation, else y_B = exp(-i w) y'_A (copy s to the other copy), with
+  // w = +-omega by label_A, and the mirror relation for the other copy.
+  const std::vector<int>& members = c.Nodes[p];
+  const int m = static_cast<int>(members.size());
+  const int copies = doubled ? 2 : 1;
+  const int n = copies * m;
+  struct Coupling
+  {
+    int A, B;
+    double Weight;
+    Complex Rotation; // y_B = Rotation y_A
+  };
+  std::vector<Coupling> couplings;
+  couplings.reserve(static_cast<size_t>(copies) * (c.LinkStart[p + 1] - c.LinkStart[p]));
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n), mass(n);
+  double weightSum = 0.0, areaSum = 0.0;
+  for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
+  {
+    const Link& l = c.Links[c.ProblemLinks[k]];
+    const bool anti = (c.Label[l.A] ^ c.Label[l.B] ^ static_cast<char>(l.Conjugate)) != 0;
+    const double omega = c.Label[l.A] ? -l.Omega : l.Omega;
+    const int a = c.Local[l.A], b = c.Local[l.B];
+    if (!anti)
+    {
+      couplings.push_back(Coupling{ a, b, l.Weight, std::polar(1.0, omega) });
+      if (doubled)
+      {
+        couplings.push_back(Coupling{ a + m, b + m, l.Weight, std::polar(1.0, -omega) });
+      }
+    }
+    else
+    {
+      couplings.push_back(Coupling{ a + m, b, l.Weight, std::polar(1.0, -omega) });
+      couplings.push_back(Coupling{ a, b + m, l.Weight, std::polar(1.0, omega) });
+    }
+    diagonal[a] += l.Weight;
+    diagonal[b] += l.Weight;
+    weightSum += 2.0 * l.Weight;
+  }
+  for (int a = 0; a < m; ++a)
+  {
+    mass[a] = c.Mesh.VertexArea(members[a] / 2);
+    areaSum += mass[a];
+  }
+  if (doubled)
+  {
+    diagonal.tail(m) = diagonal.head(m);
+    mass.tail(m) = mass.head(m);
+  }
+  // The same tiny shift as the direct path.
+  const double sigma = areaSum > 0.0 ? 1e-6 * weightSum / areaSum : 1e-6;
+  diagonal += sigma * mass;
+
+  // K = A + sigma M, Hermitian, both triangles, rows assembled directly.
+  MultilevelSolver::Matrix matrix(n, n);
+  {
+    std::vector<int> count(n, 1);
+    for (const Coupling& k : couplings)
+    {
+      ++count[k.A];
+      ++count[k.B];
+    }
+    matrix.reserve(count);
+    for (int i = 0; i < n; ++i)
+    {
+      matrix.insert(i, i) = diagonal[i];
+    }
+    for (const Coupling& k : couplings)
+    {
+      // Energy w |y_B - R y_A|^2: entry -w R at (B, A), -w conj(R) at (A, B).
+      matrix.insert(k.B, k.A) = -k.Weight * k.Rotation;
+      matrix.insert(k.A, k.B) = -k.Weight * std::conj(k.Rotation);
+    }
+    matrix.makeCompressed();
+  }
+  MultilevelSolver solver;
+  solver.GetOptions().Tolerance = c.Settings.Tolerance;
+  solver.GetOptions().MaximumIterations = 100;
+  if (!solver.Setup(std::move(matrix), error))
+  {
+    error = "stripe parameterisation: " + error;
+    return false;
+  }
+
+  // Unit-modulus start in the unknowns' frames.
+  MultilevelSolver::Vector y(n), b(n), x(n);
+  for (int a = 0; a < m; ++a)
+  {
+    const Complex s = c.Start[members[a]];
+    y[a] = c.Label[members[a]] ? std::conj(s) : s;
+    if (doubled)
+    {
+      y[a + m] = std::conj(y[a]);
+    }
+  }
+  // Energy y^H K y from the couplings (the matrix went to the solver).
+  auto energy = [&](const MultilevelSolver::Vector& v) {
+    double e = 0.0;
+    for (const Coupling& k : couplings)
+    {
+      e += k.Weight * std::norm(v[k.B] - k.Rotation * v[k.A]);
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      e += sigma * mass[i] * std::norm(v[i]);
+    }
+    return e;
+  };
+  const int steps = std::max(c.Settings.Iterations, 1);
+  iterations = 0;
+  for (int it = 0; it < steps; ++it)
+  {
+    b = mass.cwiseProduct(y);
+    // Warm start: were y an eigenvector of K relative to M with Rayleigh
+    // quotient lambda, the solution would be y / lambda.
+    const double lambda = energy(y) / y.dot(b).real();
+    x = y / lambda;
+    if (!solver.Solve(b, x, MultilevelSolver::Start::Guess, error))
+    {
+      error = "stripe parameterisation: " + error;
+      return false;
+    }
+    iterations += solver.Iterations();
+    if (!x.allFinite())
+    {
+      error = "stripe parameterisation: the linear solve produced NaN";
+      return false;
+    }
+    // Back to the conjugate-symmetric subspace (the double cover's solution
+    // keeps it up to rounding), then unit modulus.
+    for (int a = 0; a < m; ++a)
+    {
+      Complex v = doubled ? 0.5 * (x[a] + std::conj(x[a + m])) : x[a];
+      const double r = std::abs(v);
+      v = r > 0.0 ? v / r : v;
+      y[a] = v;
+      if (doubled)
+      {
+        y[a + m] = std::conj(v);
+      }
+    }
+  }
+  for (int a = 0; a < m; ++a)
+  {
+    this->Psi[members[a]] = c.Label[members[a]] ? std::conj(y[a]) : y[a];
+  }
   return true;
 }
 

@@ -51,14 +51,32 @@ namespace rap
 class VTKRAPFILTERS_EXPORT StripeParameterization
 {
 public:
+  using Complex = std::complex<double>;
+
   struct Options
   {
     /** Object-space length of one period (one tile). */
     double Spacing = 1.0;
-    /** Inverse iterations (each followed by pointwise normalisation but the last). */
+    /** Inverse iterations, each followed by pointwise normalisation. */
     int Iterations = 8;
-    /** The linear solver; empty means NewDirectSolver(). */
-    LinearSolverFactory Solver;
+    /**
+     * Automatic: the direct solver for problems of up to DirectMaximumSize
+     * complex unknowns, the multilevel one above.
+     */
+    enum class Solver
+    {
+      Automatic,
+      Direct,
+      Multilevel
+    };
+    Solver Method = Solver::Automatic;
+    int DirectMaximumSize = 5000;
+    /** Relative residual at which each multilevel solve stops. */
+    double Tolerance = 1e-3;
+    /** Solve independent problems (such as the u and v sheets) on two threads. */
+    bool Threads = true;
+    /** The direct solver; empty means NewDirectSolver(). */
+    LinearSolverFactory DirectSolver;
   };
 
   /**
@@ -83,8 +101,16 @@ public:
 
   /** Number of eigen-problems solved (connected sets of sheets). */
   int NumberOfProblems() const { return this->Problems; }
+  /** How many of them went to the multilevel solver. */
+  int NumberOfMultilevelProblems() const { return this->MultilevelProblems; }
+  /** Conjugate-gradient iterations of the last Compute, all problems together. */
+  int NumberOfSolverIterations() const { return this->SolverIterations; }
 
 private:
+  struct Link;
+  struct Problem;
+  bool SolveDirect(const Problem& c, int p, std::string& error);
+  bool SolveMultilevel(const Problem& c, int p, bool doubled, int& iterations, std::string& error);
   double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
   /** Quarter turns from corner `from` to corner `to` of face f. */
   int Turn(int f, int from, int to) const;
@@ -92,6 +118,8 @@ private:
 
   double Frequency = 1.0;
   int Problems = 0;
+  int MultilevelProblems = 0;
+  int SolverIterations = 0;
   std::vector<Vec3> X;
   std::vector<Vec3> Y;
   std::vector<int> Turns;

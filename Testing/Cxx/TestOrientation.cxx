@@ -222,3 +222,98 @@ TEST(Orientation, BadInput)
   EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(3), {}, {}, error));
   EXPECT_NE(error.find("one direction per vertex"), std::string::npos) << error;
 }
+
+namespace
+{
+// Per edge where the u sheet continues as itself, the phase advance
+// arg(psi_j conj(psi_i)) (free of the global phase the eigenvector leaves open).
+std::vector<double> PhaseAdvances(const SurfaceMesh& mesh, const OrientedTiling& tiling)
+{
+  std::vector<double> advances;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    if (tiling.GetOrientation().OrientedMatching(h) != 0)
+    {
+      continue;
+    }
+    const StripeParameterization& s = tiling.GetStripes();
+    for (int q : { 0, 1 })
+    {
+      advances.push_back(std::arg(s.Phase(mesh.To(h), q) * std::conj(s.Phase(mesh.From(h), q))));
+    }
+  }
+  return advances;
+}
+
+// The multilevel stripe solver (forced, the meshes being small enough for the
+// direct one by default) against the direct one: as good a tiling, and the
+// same phase advances along the edges up to the tolerance of the iterations.
+void ExpectMultilevelAgreesWithDirect(
+  const MeshData& data, const std::vector<Vec3>& directions, int symmetry, double spacing)
+{
+  using Solver = StripeParameterization::Options::Solver;
+  TilingRun runs[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    runs[k].Mesh = data.Build();
+    runs[k].Spacing = spacing;
+    OrientedTiling::Options options;
+    options.Orient.Symmetry = symmetry;
+    options.Stripes.Spacing = spacing;
+    options.Stripes.Method = k == 0 ? Solver::Direct : Solver::Multilevel;
+    std::string error;
+    ASSERT_TRUE(runs[k].Tiling.Compute(runs[k].Mesh, directions, {}, options, error)) << error;
+  }
+  EXPECT_EQ(runs[0].Tiling.GetStripes().NumberOfMultilevelProblems(), 0);
+  EXPECT_EQ(runs[1].Tiling.GetStripes().NumberOfMultilevelProblems(),
+    runs[1].Tiling.GetStripes().NumberOfProblems());
+  EXPECT_GT(runs[1].Tiling.GetStripes().NumberOfSolverIterations(), 0);
+  const std::vector<double> direct = PhaseAdvances(runs[0].Mesh, runs[0].Tiling);
+  const std::vector<double> multilevel = PhaseAdvances(runs[1].Mesh, runs[1].Tiling);
+  ASSERT_EQ(direct.size(), multilevel.size());
+  ASSERT_FALSE(direct.empty());
+  std::vector<double> differences;
+  for (size_t k = 0; k < direct.size(); ++k)
+  {
+    differences.push_back(
+      std::abs(std::remainder(multilevel[k] - direct[k], 2.0 * kPi)) * 180.0 / kPi);
+  }
+  EXPECT_LE(Quantile(differences, 0.5), 0.5);
+  EXPECT_LE(Quantile(differences, 0.95), 3.0);
+  const TilingQuality q[2] = { MeasureTiling(runs[0].Mesh, runs[0].Tiling, spacing),
+    MeasureTiling(runs[1].Mesh, runs[1].Tiling, spacing) };
+  EXPECT_LE(Quantile(q[1].AngleErrors, 0.5), Quantile(q[0].AngleErrors, 0.5) + 0.5);
+  EXPECT_LE(Quantile(q[1].AngleErrors, 0.95), Quantile(q[0].AngleErrors, 0.95) + 1.0);
+  EXPECT_NEAR(Quantile(q[1].SizeRatios, 0.5), Quantile(q[0].SizeRatios, 0.5), 0.02);
+  EXPECT_EQ(q[1].DiscontinuousEdges, 0);
+  EXPECT_LE(q[1].SingularFaces, q[0].SingularFaces + q[0].SingularFaces / 10 + 2);
+}
+}
+
+TEST(StripeTiling, MultilevelAgreesWithDirect)
+{
+  // Orientable: one complex Hermitian system per sheet.
+  {
+    const MeshData data = Icosphere(4);
+    const SurfaceMesh mesh = data.Build();
+    ExpectMultilevelAgreesWithDirect(
+      data, FieldDirections(mesh, kLatitudes, true), 2, 2.0 * std::sqrt(3.0) / 30.0);
+  }
+  // Four +1/2 singularities joined by cuts across which the field flips: the
+  // flips are no coboundary, the double cover is solved.
+  {
+    const MeshData data = Icosphere(4);
+    const SurfaceMesh mesh = data.Build();
+    std::vector<Vec3> directions(mesh.NumberOfVertices());
+    const Eigen::Matrix3d s = Eigen::Vector3d(3.0, 1.0, -2.0).asDiagonal();
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      Vec3 b1, b2;
+      mesh.TangentBasis(v, b1, b2);
+      const double t = 0.5 * std::atan2(2.0 * b1.dot(s * b2), b1.dot(s * b1) - b2.dot(s * b2));
+      directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
+    }
+    ExpectMultilevelAgreesWithDirect(data, directions, 2, 2.0 * std::sqrt(3.0) / 30.0);
+  }
+}
