@@ -508,28 +508,56 @@ bool StripeParameterization::SolveMultilevel(
   // K = A + sigma M, Hermitian, both triangles, rows assembled directly.
   MultilevelSolver::Matrix matrix(n, n);
   {
-    std::vector<int> count(n, 1);
+    std::vector<int> count(n + 1, 0);
     for (const Coupling& k : couplings)
     {
-      ++count[k.A];
-      ++count[k.B];
+      ++count[k.A + 1];
+      ++count[k.B + 1];
     }
-    matrix.reserve(count);
     for (int i = 0; i < n; ++i)
     {
-      matrix.insert(i, i) = diagonal[i];
+      count[i + 1] += count[i] + 1; // and the diagonal
+    }
+    matrix.resizeNonZeros(count[n]);
+    int* outer = matrix.outerIndexPtr();
+    int* inner = matrix.innerIndexPtr();
+    Complex* value = matrix.valuePtr();
+    std::copy(count.begin(), count.end(), outer);
+    std::vector<int> fill(count.begin(), count.end() - 1);
+    for (int i = 0; i < n; ++i)
+    {
+      inner[fill[i]] = i;
+      value[fill[i]++] = diagonal[i];
     }
     for (const Coupling& k : couplings)
     {
       // Energy w |y_B - R y_A|^2: entry -w R at (B, A), -w conj(R) at (A, B).
-      matrix.insert(k.B, k.A) = -k.Weight * k.Rotation;
-      matrix.insert(k.A, k.B) = -k.Weight * std::conj(k.Rotation);
+      inner[fill[k.B]] = k.A;
+      value[fill[k.B]++] = -k.Weight * k.Rotation;
+      inner[fill[k.A]] = k.B;
+      value[fill[k.A]++] = -k.Weight * std::conj(k.Rotation);
     }
-    matrix.makeCompressed();
+    // Columns in increasing order within each row (a handful of entries each).
+    for (int i = 0; i < n; ++i)
+    {
+      for (int p = outer[i] + 1; p < outer[i + 1]; ++p)
+      {
+        const int column = inner[p];
+        const Complex v = value[p];
+        int q = p;
+        for (; q > outer[i] && inner[q - 1] > column; --q)
+        {
+          inner[q] = inner[q - 1];
+          value[q] = value[q - 1];
+        }
+        inner[q] = column;
+        value[q] = v;
+      }
+    }
   }
   MultilevelSolver solver;
   solver.GetOptions().Tolerance = c.Settings.Tolerance;
-  solver.GetOptions().MaximumIterations = 100;
+  solver.GetOptions().MaximumIterations = std::max(c.Settings.SolverIterations, 1);
   if (!solver.Setup(std::move(matrix), error))
   {
     error = "stripe parameterisation: " + error;
@@ -547,29 +575,22 @@ bool StripeParameterization::SolveMultilevel(
       y[a + m] = std::conj(y[a]);
     }
   }
-  // Energy y^H K y from the couplings (the matrix went to the solver).
-  auto energy = [&](const MultilevelSolver::Vector& v) {
-    double e = 0.0;
-    for (const Coupling& k : couplings)
-    {
-      e += k.Weight * std::norm(v[k.B] - k.Rotation * v[k.A]);
-    }
-    for (int i = 0; i < n; ++i)
-    {
-      e += sigma * mass[i] * std::norm(v[i]);
-    }
-    return e;
-  };
   const int steps = std::max(c.Settings.Iterations, 1);
   iterations = 0;
+  double lambda = 0.0;
   for (int it = 0; it < steps; ++it)
   {
     b = mass.cwiseProduct(y);
-    // Warm start: were y an eigenvector of K relative to M with Rayleigh
-    // quotient lambda, the solution would be y / lambda.
-    const double lambda = energy(y) / y.dot(b).real();
-    x = y / lambda;
-    if (!solver.Solve(b, x, MultilevelSolver::Start::Guess, error))
+    // Warm start: were y an eigenvector of K relative to M with eigenvalue
+    // lambda, the solution would be y / lambda. lambda is estimated from the
+    // last solve (y_old^H M y_old / y_old^H M x); the first solve starts at 0.
+    if (lambda > 0.0)
+    {
+      x = y / lambda;
+    }
+    const MultilevelSolver::Start from =
+      lambda > 0.0 ? MultilevelSolver::Start::Guess : MultilevelSolver::Start::Zero;
+    if (!solver.Solve(b, x, from, error))
     {
       error = "stripe parameterisation: " + error;
       return false;
@@ -580,6 +601,9 @@ bool StripeParameterization::SolveMultilevel(
       error = "stripe parameterisation: the linear solve produced NaN";
       return false;
     }
+    const double yMy = y.dot(b).real();
+    const double yMx = std::abs(b.dot(x));
+    lambda = yMx > 0.0 ? yMy / yMx : 0.0;
     // Back to the conjugate-symmetric subspace (the double cover's solution
     // keeps it up to rounding), then unit modulus.
     for (int a = 0; a < m; ++a)

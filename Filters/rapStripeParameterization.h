@@ -15,14 +15,38 @@
  * turn the u sheet continues as the v sheet. The phases minimise
  * sum_ij w_ij |psi_j - exp(i omega_ij) psi_i|^2 (w the cotangent weights, clamped
  * to a small positive floor, without the faces listed as skipped) relative to the
- * lumped mass: the smallest eigenvector of a real symmetric 2 x 2-block matrix
- * (conjugation is real-linear only), found by inverse iteration with one
- * factorisation per connected set of sheets (u and v separately unless quarter
- * turns join them). The iterates are normalised pointwise (|psi| = 1 at every
- * vertex) between solves, the unit-modulus problem the eigenvector relaxes:
- * on an icosphere with latitude lines this keeps the spacing near the target
- * everywhere (5th percentile of period / target 0.89 against 0.70 for plain
- * inverse iteration), where the plain eigenvector fades away from the equator.
+ * lumped mass: the smallest eigenvector, found by inverse iteration per connected
+ * set of sheets (a "problem": u and v separately unless quarter turns join them).
+ * The iterates are normalised pointwise (|psi| = 1 at every vertex) after every
+ * solve, the unit-modulus problem the eigenvector relaxes: on an icosphere with
+ * latitude lines this keeps the spacing near the target everywhere, where the
+ * plain eigenvector fades away from the equator. Inverse iteration starts from
+ * the phase integrated along a breadth-first spanning tree of the couplings
+ * (x_B = R x_A along each tree link), so a few iterations (Options::Iterations,
+ * 4 by default) suffice.
+ *
+ * Solvers (Options::Method; Automatic picks by problem size):
+ *  - direct, for problems of up to DirectMaximumSize complex unknowns: the
+ *    energy as a real symmetric 2 x 2-block matrix (conjugation is only
+ *    real-linear), factorised once (rap::LinearSolver, SimplicialLDLT);
+ *  - multilevel, above: the same breadth-first tree labels every node
+ *    conjugated or not, so that the tree's couplings become complex-linear in
+ *    y = conj^label(psi). If then every coupling is (the flips are a
+ *    coboundary, as for sign flips along salient curves) the problem is a
+ *    complex Hermitian system on its nodes; otherwise (half-index
+ *    singularities, cuts) its double cover, y and conj(y) as separate
+ *    unknowns, is, and the conjugate-symmetric part of each solution is kept.
+ *    Either has the entries -w exp(i theta) of a connection Laplacian, which
+ *    rap::MultilevelSolver's transport-aware aggregation expects. Each solve
+ *    runs at most SolverIterations preconditioned CG iterations (or to
+ *    Tolerance), warm-started from the last iterate divided by the Rayleigh
+ *    estimate lambda from the previous solve: the phase matters, not the
+ *    residual. On the 10k-vertex icosphere and torus of TestOrientation, 4
+ *    iterations of at most 3 CG steps align within 1 degree (95th percentile)
+ *    of 8 iterations solved to 1e-3.
+ * Independent problems (the u and v sheets of a line or vector field) are
+ * solved on two threads (Options::Threads); each problem's result depends on it
+ * alone, so the output does not depend on the scheduling.
  *
  * Coordinates: u = arg(psi_u) / 2 pi, v = arg(psi_v) / 2 pi, one tile per unit
  * square. Per face, the corners are put on one branch by adding to the reference
@@ -30,8 +54,6 @@
  * where these do not close up (the phase winds) is singular. Vertices also get a
  * lifted value (unwrapped along continuous edges) so that a vertex has the same
  * coordinates in all its faces wherever no cut or winding intervenes.
- *
- * The linear solves go through rap::LinearSolver (Options::Solver).
  */
 #ifndef rapStripeParameterization_h
 #define rapStripeParameterization_h
@@ -58,7 +80,7 @@ public:
     /** Object-space length of one period (one tile). */
     double Spacing = 1.0;
     /** Inverse iterations, each followed by pointwise normalisation. */
-    int Iterations = 8;
+    int Iterations = 4;
     /**
      * Automatic: the direct solver for problems of up to DirectMaximumSize
      * complex unknowns, the multilevel one above.
@@ -71,8 +93,9 @@ public:
     };
     Solver Method = Solver::Automatic;
     int DirectMaximumSize = 5000;
-    /** Relative residual at which each multilevel solve stops. */
-    double Tolerance = 1e-3;
+    /** Multilevel solves stop at this relative residual or after SolverIterations. */
+    double Tolerance = 1e-2;
+    int SolverIterations = 3;
     /** Solve independent problems (such as the u and v sheets) on two threads. */
     bool Threads = true;
     /** The direct solver; empty means NewDirectSolver(). */

@@ -145,7 +145,7 @@ public:
   ///@}
 
   ///@{
-  /** Inverse iterations of the stripe eigen-solve (default 8). */
+  /** Inverse iterations of the stripe eigen-solve (default 4; see rap::StripeParameterization). */
   vtkSetClampMacro(StripeIterations, int, 1, 100);
   vtkGetMacro(StripeIterations, int);
   ///@}
