@@ -401,28 +401,34 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
     int From, To, Match;
     bool Blocked;
   };
-  std::vector<Arc> arcs;
+  // Grouped by From in the order they are met (a stable counting sort).
+  std::vector<int> start(vertices.size() + 1, 0);
   for (int f : faces)
   {
     for (int k = 0; k < 3; ++k)
     {
-      const int h = 3 * f + k;
-      const int e = mesh.EdgeOf(h);
-      const int i = local[mesh.From(h)], j = local[mesh.To(h)];
-      const int m = this->Matching(h);
-      const bool blocked = this->Blocked[e] != 0;
-      arcs.push_back({ i, j, m, blocked });
-      arcs.push_back({ j, i, Mod(-m, this->N), blocked });
+      ++start[local[mesh.From(3 * f + k)] + 1];
+      ++start[local[mesh.To(3 * f + k)] + 1];
     }
   }
-  std::stable_sort(
-    arcs.begin(), arcs.end(), [](const Arc& a, const Arc& b) { return a.From < b.From; });
-  std::vector<int> start(vertices.size() + 1, 0);
-  for (const Arc& a : arcs)
-  {
-    ++start[a.From + 1];
-  }
   std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Arc> arcs(static_cast<size_t>(start.back()));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f : faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int h = 3 * f + k;
+        const int e = mesh.EdgeOf(h);
+        const int i = local[mesh.From(h)], j = local[mesh.To(h)];
+        const int m = this->Matching(h);
+        const bool blocked = this->Blocked[e] != 0;
+        arcs[fill[i]++] = { i, j, m, blocked };
+        arcs[fill[j]++] = { j, i, Mod(-m, this->N), blocked };
+      }
+    }
+  }
 
   // Breadth first over unblocked arcs; blocked arcs wait until nothing else is left.
   std::vector<int> branch(vertices.size(), -1);

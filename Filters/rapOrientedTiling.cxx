@@ -38,12 +38,16 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
     const Triangle& t = mesh.Face(f);
     const Vec3 e1 = (mesh.Point(t[1]) - mesh.Point(t[0])).normalized();
     const Vec3 e2 = mesh.FaceNormal(f).cross(e1);
-    double turn = 0.0;
+    double angle[3];
     for (int k = 0; k < 3; ++k)
     {
       const Vec3& a = representative[t[k]];
-      const Vec3& b = representative[t[(k + 1) % 3]];
-      turn += WrapAngle(n * (std::atan2(b.dot(e2), b.dot(e1)) - std::atan2(a.dot(e2), a.dot(e1))));
+      angle[k] = std::atan2(a.dot(e2), a.dot(e1));
+    }
+    double turn = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      turn += WrapAngle(n * (angle[(k + 1) % 3] - angle[k]));
     }
     this->Indices[f] = static_cast<int>(std::lround(turn / kTwoPi));
     this->Singular[f] = this->Indices[f] != 0 || this->Orient.IsBranchFace(f);
