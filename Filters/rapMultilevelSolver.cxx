@@ -521,14 +521,23 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
     this->LastConverged = true;
     return true;
   }
-  Vector r = b - a * x;
+  // The work vectors persist between solves: repeated solves with one
+  // hierarchy (inverse iteration) then touch no fresh memory.
+  Vector& r = this->WorkResidual;
+  Vector& z = this->WorkPreconditioned;
+  Vector& p = this->WorkDirection;
+  Vector& ap = this->WorkProduct;
+  r.resize(n);
+  z.resize(n);
+  p.resize(n);
+  ap.resize(n);
+  r.noalias() = b - a * x;
   this->LastResidual = r.norm() / bNorm;
   if (this->LastResidual <= this->Settings.Tolerance)
   {
     this->LastConverged = true;
     return true;
   }
-  Vector z(n), p(n), ap(n);
   this->VCycle(0, r, z);
   p = z;
   double rz = r.dot(z).real();

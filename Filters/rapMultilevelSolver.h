@@ -108,6 +108,7 @@ private:
   Options Settings;
   std::vector<std::unique_ptr<Level>> Levels;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> Coarsest;
+  Vector WorkResidual, WorkPreconditioned, WorkDirection, WorkProduct; // CG, kept between solves
   int LastIterations = 0;
   double LastResidual = 0.0;
   bool LastConverged = false;

@@ -458,39 +458,45 @@ bool StripeParameterization::SolveMultilevel(
   const int m = static_cast<int>(members.size());
   const int copies = doubled ? 2 : 1;
   const int n = copies * m;
-  struct Coupling
-  {
-    int A, B;
-    double Weight;
-    Complex Rotation; // y_B = Rotation y_A
-  };
-  std::vector<Coupling> couplings;
-  couplings.reserve(static_cast<size_t>(copies) * (c.LinkStart[p + 1] - c.LinkStart[p]));
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n), mass(n);
-  double weightSum = 0.0, areaSum = 0.0;
-  for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
-  {
-    const Link& l = c.Links[c.ProblemLinks[k]];
-    const bool anti = (c.Label[l.A] ^ c.Label[l.B] ^ static_cast<char>(l.Conjugate)) != 0;
-    const double omega = c.Label[l.A] ? -l.Omega : l.Omega;
-    const int a = c.Local[l.A], b = c.Local[l.B];
-    if (!anti)
+  // The couplings y_B = exp(i w) y_A in the unknowns' numbering, visited as
+  // (A, B, weight, w) without being stored.
+  auto forEachCoupling = [&c, p, m, doubled](auto&& visit) {
+    for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
     {
-      couplings.push_back(Coupling{ a, b, l.Weight, std::polar(1.0, omega) });
-      if (doubled)
+      const Link& l = c.Links[c.ProblemLinks[k]];
+      const bool anti = (c.Label[l.A] ^ c.Label[l.B] ^ static_cast<char>(l.Conjugate)) != 0;
+      const double omega = c.Label[l.A] ? -l.Omega : l.Omega;
+      const int a = c.Local[l.A], b = c.Local[l.B];
+      if (!anti)
       {
-        couplings.push_back(Coupling{ a + m, b + m, l.Weight, std::polar(1.0, -omega) });
+        visit(a, b, l.Weight, omega);
+        if (doubled)
+        {
+          visit(a + m, b + m, l.Weight, -omega);
+        }
+      }
+      else
+      {
+        visit(a + m, b, l.Weight, -omega);
+        visit(a, b + m, l.Weight, omega);
       }
     }
-    else
-    {
-      couplings.push_back(Coupling{ a + m, b, l.Weight, std::polar(1.0, -omega) });
-      couplings.push_back(Coupling{ a, b + m, l.Weight, std::polar(1.0, omega) });
-    }
-    diagonal[a] += l.Weight;
-    diagonal[b] += l.Weight;
-    weightSum += 2.0 * l.Weight;
+  };
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n), mass(n);
+  std::vector<int> count(n + 1, 0);
+  double weightSum = 0.0, areaSum = 0.0;
+  forEachCoupling([&](int a, int b, double w, double) {
+    diagonal[a] += w;
+    diagonal[b] += w;
+    weightSum += w;
+    ++count[a + 1];
+    ++count[b + 1];
+  });
+  if (doubled)
+  {
+    weightSum /= 2.0; // both copies were counted
   }
+  weightSum *= 2.0; // the sum of the single copy's diagonal, as in the direct path
   for (int a = 0; a < m; ++a)
   {
     mass[a] = c.Mesh.VertexArea(members[a] / 2);
@@ -498,22 +504,15 @@ bool StripeParameterization::SolveMultilevel(
   }
   if (doubled)
   {
-    diagonal.tail(m) = diagonal.head(m);
     mass.tail(m) = mass.head(m);
   }
   // The same tiny shift as the direct path.
   const double sigma = areaSum > 0.0 ? 1e-6 * weightSum / areaSum : 1e-6;
   diagonal += sigma * mass;
 
-  // K = A + sigma M, Hermitian, both triangles, rows assembled directly.
+  // K = A + sigma M, Hermitian, both triangles, as compressed rows.
   MultilevelSolver::Matrix matrix(n, n);
   {
-    std::vector<int> count(n + 1, 0);
-    for (const Coupling& k : couplings)
-    {
-      ++count[k.A + 1];
-      ++count[k.B + 1];
-    }
     for (int i = 0; i < n; ++i)
     {
       count[i + 1] += count[i] + 1; // and the diagonal
@@ -523,35 +522,34 @@ bool StripeParameterization::SolveMultilevel(
     int* inner = matrix.innerIndexPtr();
     Complex* value = matrix.valuePtr();
     std::copy(count.begin(), count.end(), outer);
-    std::vector<int> fill(count.begin(), count.end() - 1);
     for (int i = 0; i < n; ++i)
     {
-      inner[fill[i]] = i;
-      value[fill[i]++] = diagonal[i];
+      inner[count[i]] = i;
+      value[count[i]++] = diagonal[i];
     }
-    for (const Coupling& k : couplings)
-    {
+    forEachCoupling([&](int a, int b, double w, double omega) {
       // Energy w |y_B - R y_A|^2: entry -w R at (B, A), -w conj(R) at (A, B).
-      inner[fill[k.B]] = k.A;
-      value[fill[k.B]++] = -k.Weight * k.Rotation;
-      inner[fill[k.A]] = k.B;
-      value[fill[k.A]++] = -k.Weight * std::conj(k.Rotation);
-    }
+      const Complex r = std::polar(w, omega);
+      inner[count[b]] = a;
+      value[count[b]++] = -r;
+      inner[count[a]] = b;
+      value[count[a]++] = -std::conj(r);
+    });
     // Columns in increasing order within each row (a handful of entries each).
     for (int i = 0; i < n; ++i)
     {
-      for (int p = outer[i] + 1; p < outer[i + 1]; ++p)
+      for (int q = outer[i] + 1; q < outer[i + 1]; ++q)
       {
-        const int column = inner[p];
-        const Complex v = value[p];
-        int q = p;
-        for (; q > outer[i] && inner[q - 1] > column; --q)
+        const int column = inner[q];
+        const Complex v = value[q];
+        int t = q;
+        for (; t > outer[i] && inner[t - 1] > column; --t)
         {
-          inner[q] = inner[q - 1];
-          value[q] = value[q - 1];
+          inner[t] = inner[t - 1];
+          value[t] = value[t - 1];
         }
-        inner[q] = column;
-        value[q] = v;
+        inner[t] = column;
+        value[t] = v;
       }
     }
   }
