@@ -11,11 +11,14 @@
 // vtkPolyData with the same array as its input (line field, N = 2, default
 // settings). It prints the medians over the repetitions; "ratio" is the
 // median orient filter time over the median propagate filter time (the
-// issue's measure: <= 2).
+// issue's measure: <= 2). After "|", the first repetition's tiling quality as
+// TestOrientation measures it: median and 95th percentile of the angle (degrees)
+// between grad u and the field, median period / RAP size, percent singular faces.
 #include "rapOrientedTiling.h"
 #include "rapPolyData.h"
 #include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
+#include "rapTilingChecks.h"
 #include "vtkRAPOrient.h"
 #include "vtkTensorFieldPropagate.h"
 
@@ -96,8 +99,9 @@ int main(int argc, char* argv[])
     sizes = { 10000, 100000, 1000000 };
   }
   std::printf("torus grids, line field along the tube; medians of %d runs, seconds\n", repeat);
-  std::printf("%9s %8s %8s %8s %8s %8s %9s %7s\n", "vertices", "mesh", "orient", "stripes",
-    "coords", "filter", "propagate", "ratio");
+  std::printf("%9s %8s %8s %8s %8s %8s %9s %7s | %7s %7s %6s %6s\n", "vertices", "mesh",
+    "orient", "stripes", "coords", "filter", "propagate", "ratio", "align50", "align95", "size",
+    "sing%");
   for (long target : sizes)
   {
     // A torus grid of nu x nv with nu = 2.5 nv.
@@ -113,6 +117,7 @@ int main(int argc, char* argv[])
     std::vector<double> meshTimes, orientTimes, stripeTimes, coordTimes, filterTimes,
       propagateTimes;
     int vertices = 0;
+    double align50 = NAN, align95 = NAN, size50 = NAN, singular = NAN;
     for (int r = 0; r < repeat; ++r)
     {
       // The stages on the cores.
@@ -143,6 +148,18 @@ int main(int argc, char* argv[])
         std::fprintf(stderr, "bench-orient: %s\n", error.c_str());
         return 1;
       }
+      if (r == 0)
+      {
+        // Quality of the tiling, as the tests measure it (grad u against the
+        // field, tile size against the target), so that speed is not bought
+        // with alignment.
+        const test::TilingQuality q =
+          test::MeasureTiling(mesh, tiling, options.Stripes.Spacing);
+        align50 = test::Quantile(q.AngleErrors, 0.5);
+        align95 = test::Quantile(q.AngleErrors, 0.95);
+        size50 = test::Quantile(q.SizeRatios, 0.5);
+        singular = 100.0 * q.SingularFaces / mesh.NumberOfFaces();
+      }
       orientTimes.push_back(tiling.OrientSeconds);
       stripeTimes.push_back(tiling.StripeSeconds);
       coordTimes.push_back(tiling.CoordinateSeconds);
@@ -153,9 +170,9 @@ int main(int argc, char* argv[])
     }
     const double filterSeconds = Median(filterTimes);
     const double baseline = Median(propagateTimes);
-    std::printf("%9d %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %7.2f\n", vertices, Median(meshTimes),
-      Median(orientTimes), Median(stripeTimes), Median(coordTimes), filterSeconds, baseline,
-      filterSeconds / baseline);
+    std::printf("%9d %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %7.2f | %7.2f %7.2f %6.3f %6.2f\n",
+      vertices, Median(meshTimes), Median(orientTimes), Median(stripeTimes), Median(coordTimes),
+      filterSeconds, baseline, filterSeconds / baseline, align50, align95, size50, singular);
     std::fflush(stdout);
   }
   return 0;
