@@ -61,7 +61,7 @@ struct StripeParameterization::Link
 struct StripeParameterization::Problem
 {
   const SurfaceMesh& Mesh;
-  const std::vector<Link>& Links;
+  const std::vector<double>& Weight; // per edge
   const std::vector<int>& ProblemLinks; // link indices, problem by problem
   const std::vector<int>& LinkStart;    // per problem, into ProblemLinks
   const std::vector<std::vector<int>>& Nodes;
@@ -95,6 +95,20 @@ double StripeParameterization::Increment(const SurfaceMesh& mesh, int i, int qi,
 int StripeParameterization::Turn(int f, int from, int to) const
 {
   return to == (from + 1) % 3 ? this->Turns[3 * f + from] : (4 - this->Turns[3 * f + to]) & 3;
+}
+
+StripeParameterization::Link StripeParameterization::MakeLink(
+  const SurfaceMesh& mesh, const std::vector<double>& weight, int k) const
+{
+  const int e = k / 2, s = k & 1;
+  const int h = mesh.EdgeHalfEdgeOf(e);
+  const int i = mesh.From(h), j = mesh.To(h);
+  const Vec3 e3 = mesh.Point(j) - mesh.Point(i);
+  const int q = (s + this->Turns[h]) & 3;
+  const Vec3& di = s ? this->Y[i] : this->X[i];
+  const Vec3 dj = ((q & 1) ? this->Y[j] : this->X[j]) * (q >= 2 ? -1.0 : 1.0);
+  const double omega = 0.5 * this->Frequency * (di.dot(e3) + dj.dot(e3));
+  return Link{ 2 * i + s, 2 * j + (q & 1), weight[e], omega, q >= 2 };
 }
 
 bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
@@ -162,39 +176,27 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
     w = std::max(w, 1e-2 * mean);
   }
 
-  // The couplings, sheet by sheet: node 2 v + s is the s sheet of vertex v.
+  // The couplings, sheet by sheet: node 2 v + s is the s sheet of vertex v,
+  // link 2 e + s couples the s sheet of edge e's first end to the other end
+  // (MakeLink: recomputed where needed rather than stored). The edges at each
+  // vertex give each node's links.
   const int nn = 2 * nv;
-  std::vector<Link> links;
-  links.reserve(2 * static_cast<size_t>(ne));
+  const int nl = 2 * ne;
+  std::vector<int> edgeStart(nv + 1, 0), vertexEdges(2 * static_cast<size_t>(ne));
   for (int e = 0; e < ne; ++e)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
-    const int i = mesh.From(h), j = mesh.To(h);
-    const Vec3 e3 = mesh.Point(j) - mesh.Point(i);
-    for (int s = 0; s < 2; ++s)
-    {
-      const int q = (s + this->Turns[h]) & 3;
-      const Vec3& di = s ? this->Y[i] : this->X[i];
-      const Vec3 dj = ((q & 1) ? this->Y[j] : this->X[j]) * (q >= 2 ? -1.0 : 1.0);
-      const double omega = 0.5 * this->Frequency * (di.dot(e3) + dj.dot(e3));
-      links.push_back(Link{ 2 * i + s, 2 * j + (q & 1), weight[e], omega, q >= 2 });
-    }
+    ++edgeStart[mesh.From(h) + 1];
+    ++edgeStart[mesh.To(h) + 1];
   }
-  const int nl = static_cast<int>(links.size());
-  // Links at each node (compressed rows).
-  std::vector<int> linkStart(nn + 1, 0), nodeLinks(2 * static_cast<size_t>(nl));
-  for (const Link& l : links)
+  std::partial_sum(edgeStart.begin(), edgeStart.end(), edgeStart.begin());
   {
-    ++linkStart[l.A + 1];
-    ++linkStart[l.B + 1];
-  }
-  std::partial_sum(linkStart.begin(), linkStart.end(), linkStart.begin());
-  {
-    std::vector<int> fill(linkStart.begin(), linkStart.end() - 1);
-    for (int k = 0; k < nl; ++k)
+    std::vector<int> fill(edgeStart.begin(), edgeStart.end() - 1);
+    for (int e = 0; e < ne; ++e)
     {
-      nodeLinks[fill[links[k].A]++] = k;
-      nodeLinks[fill[links[k].B]++] = k;
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      vertexEdges[fill[mesh.From(h)]++] = e;
+      vertexEdges[fill[mesh.To(h)]++] = e;
     }
   }
 
@@ -230,9 +232,15 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
       for (size_t head = 0; head < queue.size(); ++head)
       {
         const int a = queue[head];
-        for (int k = linkStart[a]; k < linkStart[a + 1]; ++k)
+        const int v = a / 2;
+        for (int k = edgeStart[v]; k < edgeStart[v + 1]; ++k)
         {
-          const Link& l = links[nodeLinks[k]];
+          // The link of edge e at node a: its s sheet if v is the edge's
+          // first end, else the sheet that continues as a's.
+          const int e = vertexEdges[k];
+          const int h = mesh.EdgeHalfEdgeOf(e);
+          const int sheet = mesh.From(h) == v ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
+          const Link l = this->MakeLink(mesh, weight, 2 * e + sheet);
           const int b = l.A == a ? l.B : l.A;
           if (problem[b] >= 0)
           {
@@ -261,20 +269,18 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   this->Problems = np;
   // A problem whose labels leave an antilinear link (the flips are not a
   // coboundary) needs the double cover.
-  for (const Link& l : links)
-  {
-    if (problem[l.A] >= 0 && (label[l.A] ^ label[l.B] ^ static_cast<char>(l.Conjugate)))
-    {
-      doubled[problem[l.A]] = 1;
-    }
-  }
   // The links of each problem, contiguous.
   std::vector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
-  for (const Link& l : links)
+  for (int k = 0; k < nl; ++k)
   {
+    const Link l = this->MakeLink(mesh, weight, k);
     if (problem[l.A] >= 0)
     {
       ++problemLinkStart[problem[l.A] + 1];
+      if (label[l.A] ^ label[l.B] ^ static_cast<char>(l.Conjugate))
+      {
+        doubled[problem[l.A]] = 1;
+      }
     }
   }
   std::partial_sum(problemLinkStart.begin(), problemLinkStart.end(), problemLinkStart.begin());
@@ -282,9 +288,10 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
     std::vector<int> fill(problemLinkStart.begin(), problemLinkStart.end() - 1);
     for (int k = 0; k < nl; ++k)
     {
-      if (problem[links[k].A] >= 0)
+      const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
+      if (problem[a] >= 0)
       {
-        problemLinks[fill[problem[links[k].A]]++] = k;
+        problemLinks[fill[problem[a]]++] = k;
       }
     }
   }
@@ -295,7 +302,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);
-  Problem context{ mesh, links, problemLinks, problemLinkStart, nodes, local, label, start,
+  Problem context{ mesh, weight, problemLinks, problemLinkStart, nodes, local, label, start,
     options };
   auto solve = [&](int p) {
     const int unknowns = static_cast<int>(nodes[p].size()) * (doubled[p] ? 2 : 1);
@@ -364,7 +371,7 @@ bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& e
   {
     // Energy w |x_B - R x_A|^2: off-diagonal blocks -w R (row B, column A) and
     // its transpose. R = [c -s; s c], then rows negated for conjugation.
-    const Link& l = c.Links[c.ProblemLinks[k]];
+    const Link l = this->MakeLink(c.Mesh, c.Weight, c.ProblemLinks[k]);
     const double co = std::cos(l.Omega), si = std::sin(l.Omega);
     double r[2][2] = { { co, -si }, { si, co } };
     if (l.Conjugate)
@@ -460,10 +467,10 @@ bool StripeParameterization::SolveMultilevel(
   const int n = copies * m;
   // The couplings y_B = exp(i w) y_A in the unknowns' numbering, visited as
   // (A, B, weight, w) without being stored.
-  auto forEachCoupling = [&c, p, m, doubled](auto&& visit) {
+  auto forEachCoupling = [this, &c, p, m, doubled](auto&& visit) {
     for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
     {
-      const Link& l = c.Links[c.ProblemLinks[k]];
+      const Link l = this->MakeLink(c.Mesh, c.Weight, c.ProblemLinks[k]);
       const bool anti = (c.Label[l.A] ^ c.Label[l.B] ^ static_cast<char>(l.Conjugate)) != 0;
       const double omega = c.Label[l.A] ? -l.Omega : l.Omega;
       const int a = c.Local[l.A], b = c.Local[l.B];

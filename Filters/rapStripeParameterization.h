@@ -132,6 +132,8 @@ public:
 private:
   struct Link;
   struct Problem;
+  /** Link k = 2 e + s: the s sheet of edge e's first end to the other end. */
+  Link MakeLink(const SurfaceMesh& mesh, const std::vector<double>& weight, int k) const;
   bool SolveDirect(const Problem& c, int p, std::string& error);
   bool SolveMultilevel(const Problem& c, int p, bool doubled, int& iterations, std::string& error);
   double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
