@@ -614,7 +614,7 @@ bool StripeParameterization::SolveMultilevel(
     for (int a = 0; a < m; ++a)
     {
       Complex v = doubled ? 0.5 * (x[a] + std::conj(x[a + m])) : x[a];
-      const double r = std::abs(v);
+      const double r = std::sqrt(std::norm(v)); // not std::abs (hypot): no overflow here
       v = r > 0.0 ? v / r : v;
       y[a] = v;
       if (doubled)

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <queue>
 #include <unordered_map>
 
@@ -316,6 +317,17 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
   return true;
 }
 
+// The triangles of one cell.
+struct FaceRange
+{
+  const int* First;
+  const int* Last;
+  const int* begin() const { return this->First; }
+  const int* end() const { return this->Last; }
+  bool empty() const { return this->First == this->Last; }
+  int operator[](size_t k) const { return this->First[k]; }
+};
+
 // Slice (0..slices-1) of world direction w in a cell whose corners p have RAP
 // coordinates q, fitted as vtkRAPMapper does; -1 if it is undefined.
 int SliceOf(const std::vector<rap::Vec3>& p, const std::vector<Eigen::Vector2d>& q,
@@ -494,10 +506,20 @@ int vtkRAPOrient::RequestData(
   // Quads or field-aligned.
   const vtkIdType numCells = input->GetNumberOfCells();
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  std::vector<std::vector<int>> cellFaces(static_cast<size_t>(numCells));
+  // The triangles of each cell, as compressed rows (one allocation, not one per cell).
+  std::vector<int> cellFaceStart(static_cast<size_t>(numCells) + 1, 0);
+  std::vector<int> cellFaceList(mesh.NumberOfFaces());
   for (int f = 0; f < mesh.NumberOfFaces(); ++f)
   {
-    cellFaces[pmesh.FaceCell[f]].push_back(f);
+    ++cellFaceStart[pmesh.FaceCell[f] + 1];
+  }
+  std::partial_sum(cellFaceStart.begin(), cellFaceStart.end(), cellFaceStart.begin());
+  {
+    std::vector<int> fill(cellFaceStart.begin(), cellFaceStart.end() - 1);
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      cellFaceList[fill[pmesh.FaceCell[f]]++] = f;
+    }
   }
   auto cellSize = [input](vtkIdType c) {
     vtkIdType npts = 0;
@@ -589,9 +611,11 @@ int vtkRAPOrient::RequestData(
   vtkNew<vtkIdList> ids;
   std::vector<rap::Vec3> p;
   std::vector<Eigen::Vector2d> q;
+  std::vector<char> set;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    const std::vector<int>& faces = cellFaces[c];
+    const FaceRange faces{ cellFaceList.data() + cellFaceStart[c],
+      cellFaceList.data() + cellFaceStart[c + 1] };
     region->SetValue(c, faces.empty() ? -1 : orient.FaceRegion(faces[0]));
     slice->SetValue(c, -1);
     singular->SetValue(c, 1);
@@ -653,7 +677,7 @@ int vtkRAPOrient::RequestData(
     {
       // Field-aligned: chain the fan triangles onto the first one's branch.
       bool have = false;
-      std::vector<char> set(npts, 0);
+      set.assign(npts, 0);
       for (int f : faces)
       {
         const auto& uv = tiling.FaceCoordinates(f);
