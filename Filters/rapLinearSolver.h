@@ -3,11 +3,14 @@
  * @brief   The one place where vtkRAP's eigen-solvers factorise and solve.
  *
  * rap::StripeParameterization finds smallest eigenvectors by inverse
- * iteration: one factorisation of a sparse symmetric positive definite
- * matrix, then many solves with it. That is all it asks of a linear solver,
+ * iteration. On its direct path (problems of up to
+ * StripeParameterization::Options::DirectMaximumSize unknowns, or when asked
+ * for) that is one factorisation of a sparse symmetric positive definite
+ * matrix, then a few solves with it. That is all it asks of a linear solver,
  * so the solver is this small interface: the default is Eigen's
- * SimplicialLDLT (AMD ordering); a multilevel solver can replace it through
- * a LinearSolverFactory without touching the algorithms.
+ * SimplicialLDLT (AMD ordering); another can replace it through a
+ * LinearSolverFactory (Options::DirectSolver). Larger problems are recast as
+ * complex Hermitian systems and go to rap::MultilevelSolver instead.
  */
 #ifndef rapLinearSolver_h
 #define rapLinearSolver_h

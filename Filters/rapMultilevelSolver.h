@@ -2,7 +2,8 @@
  * @class   rap::MultilevelSolver
  * @brief   Conjugate gradients preconditioned by smoothed-aggregation
  *          multigrid, for complex Hermitian positive definite sparse systems
- *          such as the connection Laplacian of field propagation.
+ *          such as the connection Laplacian of field propagation and the
+ *          stripe energy of rap::StripeParameterization.
  *
  * Why: a sparse Cholesky factorisation of a million-vertex connection
  * Laplacian takes minutes (its fill grows like n log n with a large constant
@@ -28,7 +29,9 @@
  * definite as CG requires. Warm start: the right-hand side is restricted to
  * the coarsest level, solved there, and prolonged back level by level with
  * one V-cycle correction each (full multigrid), so CG starts from a solution
- * that is already right at coarse scales.
+ * that is already right at coarse scales. The CG work vectors are kept from
+ * one Solve to the next, so repeated solves with one hierarchy (inverse
+ * iteration) reuse them instead of allocating four fine-level vectors each.
  */
 #ifndef rapMultilevelSolver_h
 #define rapMultilevelSolver_h
