@@ -119,6 +119,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   const int nf = mesh.NumberOfFaces();
   this->Problems = 0;
   this->MultilevelProblems = 0;
+  this->DoubledProblems = 0;
   this->SolverIterations = 0;
   if (static_cast<int>(directions.size()) != nv ||
     static_cast<int>(quarterTurns.size()) != 3 * nf ||
@@ -352,6 +353,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
     }
     this->SolverIterations += iterations[p];
     this->MultilevelProblems += multilevel[p];
+    this->DoubledProblems += multilevel[p] && doubled[p];
   }
   this->Lift(mesh);
   return true;

@@ -124,8 +124,9 @@ public:
 
   /** Number of eigen-problems solved (connected sets of sheets). */
   int NumberOfProblems() const { return this->Problems; }
-  /** How many of them went to the multilevel solver. */
+  /** How many of them went to the multilevel solver, and of those how many as the double cover. */
   int NumberOfMultilevelProblems() const { return this->MultilevelProblems; }
+  int NumberOfDoubledProblems() const { return this->DoubledProblems; }
   /** Conjugate-gradient iterations of the last Compute, all problems together. */
   int NumberOfSolverIterations() const { return this->SolverIterations; }
 
@@ -144,6 +145,7 @@ private:
   double Frequency = 1.0;
   int Problems = 0;
   int MultilevelProblems = 0;
+  int DoubledProblems = 0;
   int SolverIterations = 0;
   std::vector<Vec3> X;
   std::vector<Vec3> Y;

@@ -247,14 +247,16 @@ std::vector<double> PhaseAdvances(const SurfaceMesh& mesh, const OrientedTiling&
 }
 
 // The multilevel stripe solver (forced, the meshes being small enough for the
-// direct one by default) against the direct one: as good a tiling, and the
-// same phase advances along the edges up to the tolerance of the iterations.
-void ExpectMultilevelAgreesWithDirect(
-  const MeshData& data, const std::vector<Vec3>& directions, int symmetry, double spacing)
+// direct one by default) against the direct one. With its solves converged
+// it must compute the same iterates (the complex, or double-cover, system is
+// the real one rewritten): the same phase advances along the edges. With its
+// default loose solves the tiling must be as good.
+void ExpectMultilevelAgreesWithDirect(const MeshData& data, const std::vector<Vec3>& directions,
+  int symmetry, double spacing, bool doubled)
 {
   using Solver = StripeParameterization::Options::Solver;
-  TilingRun runs[2];
-  for (int k = 0; k < 2; ++k)
+  TilingRun runs[3]; // direct, multilevel converged, multilevel default
+  for (int k = 0; k < 3; ++k)
   {
     runs[k].Mesh = data.Build();
     runs[k].Spacing = spacing;
@@ -262,13 +264,22 @@ void ExpectMultilevelAgreesWithDirect(
     options.Orient.Symmetry = symmetry;
     options.Stripes.Spacing = spacing;
     options.Stripes.Method = k == 0 ? Solver::Direct : Solver::Multilevel;
+    if (k == 1)
+    {
+      options.Stripes.Tolerance = 1e-10;
+      options.Stripes.SolverIterations = 500;
+    }
     std::string error;
     ASSERT_TRUE(runs[k].Tiling.Compute(runs[k].Mesh, directions, {}, options, error)) << error;
   }
   EXPECT_EQ(runs[0].Tiling.GetStripes().NumberOfMultilevelProblems(), 0);
-  EXPECT_EQ(runs[1].Tiling.GetStripes().NumberOfMultilevelProblems(),
-    runs[1].Tiling.GetStripes().NumberOfProblems());
-  EXPECT_GT(runs[1].Tiling.GetStripes().NumberOfSolverIterations(), 0);
+  for (int k : { 1, 2 })
+  {
+    const StripeParameterization& stripes = runs[k].Tiling.GetStripes();
+    EXPECT_EQ(stripes.NumberOfMultilevelProblems(), stripes.NumberOfProblems());
+    EXPECT_GT(stripes.NumberOfSolverIterations(), 0);
+    EXPECT_EQ(stripes.NumberOfDoubledProblems() > 0, doubled);
+  }
   const std::vector<double> direct = PhaseAdvances(runs[0].Mesh, runs[0].Tiling);
   const std::vector<double> multilevel = PhaseAdvances(runs[1].Mesh, runs[1].Tiling);
   ASSERT_EQ(direct.size(), multilevel.size());
@@ -279,10 +290,10 @@ void ExpectMultilevelAgreesWithDirect(
     differences.push_back(
       std::abs(std::remainder(multilevel[k] - direct[k], 2.0 * kPi)) * 180.0 / kPi);
   }
-  EXPECT_LE(Quantile(differences, 0.5), 0.5);
-  EXPECT_LE(Quantile(differences, 0.95), 3.0);
+  EXPECT_LE(Quantile(differences, 0.5), 1e-3);
+  EXPECT_LE(Quantile(differences, 1.0), 0.1);
   const TilingQuality q[2] = { MeasureTiling(runs[0].Mesh, runs[0].Tiling, spacing),
-    MeasureTiling(runs[1].Mesh, runs[1].Tiling, spacing) };
+    MeasureTiling(runs[2].Mesh, runs[2].Tiling, spacing) };
   EXPECT_LE(Quantile(q[1].AngleErrors, 0.5), Quantile(q[0].AngleErrors, 0.5) + 0.5);
   EXPECT_LE(Quantile(q[1].AngleErrors, 0.95), Quantile(q[0].AngleErrors, 0.95) + 1.0);
   EXPECT_NEAR(Quantile(q[1].SizeRatios, 0.5), Quantile(q[0].SizeRatios, 0.5), 0.02);
@@ -293,12 +304,24 @@ void ExpectMultilevelAgreesWithDirect(
 
 TEST(StripeTiling, MultilevelAgreesWithDirect)
 {
-  // Orientable: one complex Hermitian system per sheet.
+  // Orientable without branch faces (a torus along the tube, random signs):
+  // one complex Hermitian system per sheet.
+  {
+    const Field tube = [](const Vec3& p) {
+      const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
+      return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
+    };
+    const MeshData data = Torus(100, 40);
+    const SurfaceMesh mesh = data.Build();
+    ExpectMultilevelAgreesWithDirect(data, FieldDirections(mesh, tube, true), 2, 0.08, false);
+  }
+  // Latitudes on a sphere: each pole's +1 splits into two +1/2 branch faces
+  // joined by a cut, so this one is doubled too.
   {
     const MeshData data = Icosphere(4);
     const SurfaceMesh mesh = data.Build();
     ExpectMultilevelAgreesWithDirect(
-      data, FieldDirections(mesh, kLatitudes, true), 2, 2.0 * std::sqrt(3.0) / 30.0);
+      data, FieldDirections(mesh, kLatitudes, true), 2, 2.0 * std::sqrt(3.0) / 30.0, true);
   }
   // Four +1/2 singularities joined by cuts across which the field flips: the
   // flips are no coboundary, the double cover is solved.
@@ -314,6 +337,6 @@ TEST(StripeTiling, MultilevelAgreesWithDirect)
       const double t = 0.5 * std::atan2(2.0 * b1.dot(s * b2), b1.dot(s * b1) - b2.dot(s * b2));
       directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
     }
-    ExpectMultilevelAgreesWithDirect(data, directions, 2, 2.0 * std::sqrt(3.0) / 30.0);
+    ExpectMultilevelAgreesWithDirect(data, directions, 2, 2.0 * std::sqrt(3.0) / 30.0, true);
   }
 }
