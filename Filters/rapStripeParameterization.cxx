@@ -268,9 +268,8 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   }
   const int np = static_cast<int>(nodes.size());
   this->Problems = np;
-  // A problem whose labels leave an antilinear link (the flips are not a
-  // coboundary) needs the double cover.
-  // The links of each problem, contiguous.
+  // The links of each problem, contiguous. A problem whose labels leave an
+  // antilinear link (the flips are not a coboundary) needs the double cover.
   std::vector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
   for (int k = 0; k < nl; ++k)
   {
