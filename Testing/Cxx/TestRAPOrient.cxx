@@ -1,12 +1,12 @@
 // vtkRAPOrient as a VTK filter: field-aligned tiles on a sphere and a torus,
 // opposite directions across a salient curve, one RAP per quad, cuts,
 // float and double input, and every kind of bad input.
+#include "rapTestMessages.h"
 #include "rapTestPolyData.h"
 #include "rapTilingChecks.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPOrient.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -39,33 +39,6 @@ const Field kLatitudes = [](const Vec3& p) { return Vec3(0.05, 0.03, 1.0).normal
 const Field kTube = [](const Vec3& p) {
   const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
   return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
-};
-
-// Error messages of a VTK object, collected.
-struct Errors
-{
-  std::vector<std::string> Messages;
-  vtkNew<vtkCallbackCommand> Command;
-  explicit Errors(vtkObject* object)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
-      static_cast<Errors*>(self)->Messages.emplace_back(text ? static_cast<char*>(text) : "");
-    });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  bool Has(const std::string& part) const
-  {
-    for (const std::string& m : this->Messages)
-    {
-      if (m.find(part) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
 };
 
 Vec3 PointOf(vtkPolyData* poly, vtkIdType id)
@@ -537,15 +510,15 @@ protected:
     const std::function<void(vtkRAPOrient*)>& setup = nullptr)
   {
     vtkNew<vtkRAPOrient> orient;
-    Errors errors(orient);
+    MessageLog log(orient);
     if (setup)
     {
       setup(orient);
     }
     orient->SetInputData(input);
     orient->Update();
-    EXPECT_TRUE(errors.Has(message)) << "wanted '" << message << "', got "
-                                     << (errors.Messages.empty() ? "none" : errors.Messages[0]);
+    EXPECT_TRUE(log.HasError(message)) << "wanted '" << message << "', got errors: '"
+                                       << log.Errors << "' warnings: '" << log.Warnings << "'";
     EXPECT_EQ(orient->GetOutput()->GetNumberOfPoints(), 0);
   }
   vtkSmartPointer<vtkPolyData> Sphere()
