@@ -3,6 +3,8 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -13,7 +15,7 @@
 namespace rap
 {
 
-bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
+bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::BuildLevel level)
 {
   this->FaceCell.clear();
   this->NumberOfPolygonCells = 0;
@@ -25,9 +27,22 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
   vtkPoints* vtkpts = input->GetPoints();
   const vtkIdType np = input->GetNumberOfPoints();
   std::vector<Vec3> points(static_cast<size_t>(np));
-  for (vtkIdType i = 0; i < np; ++i)
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+  vtkDataArray* coordinates = vtkpts->GetData();
+  if (vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(coordinates))
   {
-    vtkpts->GetPoint(i, points[i].data());
+    std::copy(doubles->GetPointer(0), doubles->GetPointer(0) + 3 * np, points.data()->data());
+  }
+  else if (vtkFloatArray* floats = vtkFloatArray::FastDownCast(coordinates))
+  {
+    std::copy(floats->GetPointer(0), floats->GetPointer(0) + 3 * np, points.data()->data());
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      vtkpts->GetPoint(i, points[i].data());
+    }
   }
 
   std::vector<Triangle> triangles;
@@ -43,8 +58,22 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
     }
   }
   triangles.reserve(static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
-  triangleCell.reserve(triangles.capacity());
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  // While every cell is a triangle (the common case), triangle t comes from
+  // cell polyOffset + t and triangleCell stays empty; it is filled from the
+  // first other cell on.
+  bool identity = true;
+  auto stopIdentity = [&]() {
+    if (identity)
+    {
+      identity = false;
+      triangleCell.reserve(triangles.capacity());
+      for (size_t t = 0; t < triangles.size(); ++t)
+      {
+        triangleCell.push_back(polyOffset + static_cast<vtkIdType>(t));
+      }
+    }
+  };
   vtkCellArray* polys = input->GetPolys();
   if (polys && polys->GetNumberOfCells() > 0)
   {
@@ -56,11 +85,18 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
       vtkIdType n;
       const vtkIdType* ids;
       it->GetCurrentCell(n, ids);
+      if (n != 3)
+      {
+        stopIdentity();
+      }
       for (vtkIdType k = 1; k + 1 < n; ++k)
       {
         triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
           static_cast<int>(ids[k + 1]) });
-        triangleCell.push_back(polyOffset + index);
+        if (!identity)
+        {
+          triangleCell.push_back(polyOffset + index);
+        }
       }
     }
   }
@@ -69,6 +105,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
   {
     const vtkIdType stripOffset = polyOffset + (polys ? polys->GetNumberOfCells() : 0);
     this->NumberOfPolygonCells += strips->GetNumberOfCells();
+    stopIdentity();
     auto it = vtk::TakeSmartPointer(strips->NewIterator());
     vtkIdType index = 0;
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
@@ -99,14 +136,15 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error)
       " cells, none of them triangles, quads or polygons)";
     return false;
   }
-  if (!this->Mesh.Build(std::move(points), std::move(triangles), error))
+  if (!this->Mesh.Build(std::move(points), std::move(triangles), error, level))
   {
     return false;
   }
   this->FaceCell.resize(this->Mesh.NumberOfFaces());
   for (int f = 0; f < this->Mesh.NumberOfFaces(); ++f)
   {
-    this->FaceCell[f] = triangleCell[this->Mesh.OriginalTriangle(f)];
+    const int t = this->Mesh.OriginalTriangle(f);
+    this->FaceCell[f] = identity ? polyOffset + t : triangleCell[t];
   }
   return true;
 }

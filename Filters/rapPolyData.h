@@ -34,8 +34,11 @@ struct VTKRAPFILTERS_EXPORT PolyDataMesh
   /**
    * Build from the input's points and polygon cells. Returns false with a
    * one-line error (empty input, no polygons, NaN points, non-manifold, ...).
+   * level is passed on to SurfaceMesh::Build (filters that need no vertex
+   * frames ask for the lighter Topology build).
    */
-  bool Build(vtkPolyData* input, std::string& error);
+  bool Build(vtkPolyData* input, std::string& error,
+    SurfaceMesh::BuildLevel level = SurfaceMesh::BuildLevel::Full);
 
   /** Warnings worth reporting after a successful Build (dropped / flipped triangles). */
   std::string Warnings() const;

@@ -68,6 +68,29 @@ int CornerOf(const Triangle& t, int v)
   return t[0] == v ? 0 : (t[1] == v ? 1 : 2);
 }
 
+// SurfaceMesh::VertexNormal, which a Topology build does not have: the
+// angle-weighted unit normal, +z for a vertex without faces.
+Vec3 AngleWeightedNormal(const SurfaceMesh& mesh, int v)
+{
+  if (mesh.GetBuildLevel() == SurfaceMesh::BuildLevel::Full)
+  {
+    return mesh.VertexNormal(v);
+  }
+  Vec3 n = Vec3::Zero();
+  for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
+  {
+    const int f = mesh.SpokeFace(v, k);
+    const Triangle& t = mesh.Face(f);
+    const int c = CornerOf(t, v);
+    const Vec3& p = mesh.Point(v);
+    const Vec3 a = mesh.Point(t[(c + 1) % 3]) - p;
+    const Vec3 b = mesh.Point(t[(c + 2) % 3]) - p;
+    n += std::atan2(a.cross(b).norm(), a.dot(b)) * mesh.FaceNormal(f);
+  }
+  const double norm = n.norm();
+  return norm > 0.0 ? Vec3(n / norm) : Vec3::UnitZ();
+}
+
 // Face frame: t along edge 0, m the face normal, b = m x t.
 void FaceFrame(const SurfaceMesh& mesh, int f, Vec3& t, Vec3& b, Vec3& m)
 {
@@ -128,6 +151,39 @@ void CurvatureField::Resize(int n)
 void PrincipalCurvatures::Compute(const SurfaceMesh& mesh, const ParallelFor& parallelFor,
   const std::function<void(double)>& progress)
 {
+  // resize, not Resize: Diagonalise writes every entry, and the vectors of
+  // Vec3 are then first touched in parallel.
+  const int nv = mesh.NumberOfVertices();
+  CurvatureField& r = this->Result;
+  for (std::vector<double>* values :
+    { &r.MaxCurvature, &r.MinCurvature, &r.MaxDerivative, &r.MinDerivative })
+  {
+    values->resize(nv);
+  }
+  r.MaxDirection.resize(nv);
+  r.MinDirection.resize(nv);
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+  this->Out.MaxCurvature = r.MaxCurvature.data();
+  this->Out.MinCurvature = r.MinCurvature.data();
+  this->Out.MaxDirection = r.MaxDirection.data()->data();
+  this->Out.MinDirection = r.MinDirection.data()->data();
+  this->Out.Tensor = nullptr;
+  this->Out.MaxDerivative = r.MaxDerivative.data();
+  this->Out.MinDerivative = r.MinDerivative.data();
+  this->Run(mesh, parallelFor, progress);
+}
+
+void PrincipalCurvatures::Compute(const SurfaceMesh& mesh, const CurvatureOutput& output,
+  const ParallelFor& parallelFor, const std::function<void(double)>& progress)
+{
+  this->Result = CurvatureField();
+  this->Out = output;
+  this->Run(mesh, parallelFor, progress);
+}
+
+void PrincipalCurvatures::Run(const SurfaceMesh& mesh, const ParallelFor& parallelFor,
+  const std::function<void(double)>& progress)
+{
   auto report = [&](double fraction) {
     if (progress)
     {
@@ -186,7 +242,7 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
         area += this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
       }
       const double length = n.norm();
-      n = length > 0.0 && std::isfinite(length) ? Vec3(n / length) : mesh.VertexNormal(v);
+      n = length > 0.0 && std::isfinite(length) ? Vec3(n / length) : AngleWeightedNormal(mesh, v);
       this->Normals[v] = n;
       this->PointAreas[v] = area;
       Vec3 u = Vec3::UnitX();
@@ -360,26 +416,24 @@ void PrincipalCurvatures::FitFaceDerivatives(
 void PrincipalCurvatures::Diagonalise(const ParallelFor& parallelFor)
 {
   const int nv = static_cast<int>(this->VertexTensors.size());
-  CurvatureField& r = this->Result;
-  // resize, not Resize: the loop below writes every entry, and the vectors
-  // of Vec3 are then first touched in parallel.
-  for (std::vector<double>* values :
-    { &r.MaxCurvature, &r.MinCurvature, &r.MaxDerivative, &r.MinDerivative })
-  {
-    values->resize(nv);
-  }
-  r.MaxDirection.resize(nv);
-  r.MinDirection.resize(nv);
+  const CurvatureOutput& out = this->Out;
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
-      r.MaxDerivative[v] = 0.0;
-      r.MinDerivative[v] = 0.0;
+      out.MaxDerivative[v] = 0.0;
+      out.MinDerivative[v] = 0.0;
+      Eigen::Map<Vec3> tmax(out.MaxDirection + 3 * v);
+      Eigen::Map<Vec3> tmin(out.MinDirection + 3 * v);
       if (!(this->PointAreas[v] > 0.0))
       {
         // Unused vertex: zeros.
-        r.MaxCurvature[v] = r.MinCurvature[v] = 0.0;
-        r.MaxDirection[v] = r.MinDirection[v] = Vec3::Zero();
+        out.MaxCurvature[v] = out.MinCurvature[v] = 0.0;
+        tmax.setZero();
+        tmin.setZero();
+        if (out.Tensor)
+        {
+          Eigen::Map<Eigen::Matrix3d>(out.Tensor + 9 * v).setZero();
+        }
         continue;
       }
       const Tensor2& k = this->VertexTensors[v];
@@ -389,10 +443,21 @@ void PrincipalCurvatures::Diagonalise(const ParallelFor& parallelFor)
       const Vec2 dmin(-dmax[1], dmax[0]);
       const Vec3& u = this->BasisU[v];
       const Vec3 w = this->Normals[v].cross(u);
-      r.MaxCurvature[v] = Bilinear(k, dmax, dmax);
-      r.MinCurvature[v] = Bilinear(k, dmin, dmin);
-      r.MaxDirection[v] = dmax[0] * u + dmax[1] * w;
-      r.MinDirection[v] = dmin[0] * u + dmin[1] * w;
+      const double kmax = Bilinear(k, dmax, dmax);
+      const double kmin = Bilinear(k, dmin, dmin);
+      const Vec3 maxDirection = dmax[0] * u + dmax[1] * w;
+      const Vec3 minDirection = dmin[0] * u + dmin[1] * w;
+      out.MaxCurvature[v] = kmax;
+      out.MinCurvature[v] = kmin;
+      tmax = maxDirection;
+      tmin = minDirection;
+      if (out.Tensor)
+      {
+        // Symmetric, so Eigen's column-major storage is also row-major.
+        Eigen::Map<Eigen::Matrix3d>(out.Tensor + 9 * v) =
+          kmax * maxDirection * maxDirection.transpose() +
+          kmin * minDirection * minDirection.transpose();
+      }
     }
   });
 }
@@ -401,7 +466,7 @@ void PrincipalCurvatures::GatherVertexDerivatives(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  CurvatureField& r = this->Result;
+  const CurvatureOutput& out = this->Out;
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -430,10 +495,11 @@ void PrincipalCurvatures::GatherVertexDerivatives(
       // The cubic form along the principal directions, in the basis (U, n x U).
       const Cubic2 c = sum / weight;
       const Vec3 w = n.cross(u);
-      const Vec2 dmax(r.MaxDirection[v].dot(u), r.MaxDirection[v].dot(w));
+      const Eigen::Map<const Vec3> tmax(out.MaxDirection + 3 * v);
+      const Vec2 dmax(tmax.dot(u), tmax.dot(w));
       const Vec2 dmin(-dmax[1], dmax[0]);
-      r.MaxDerivative[v] = Trilinear(c, dmax, dmax, dmax);
-      r.MinDerivative[v] = Trilinear(c, dmin, dmin, dmin);
+      out.MaxDerivative[v] = Trilinear(c, dmax, dmax, dmax);
+      out.MinDerivative[v] = Trilinear(c, dmin, dmin, dmin);
     }
   });
 }

@@ -59,6 +59,25 @@ struct VTKRAPFILTERS_EXPORT CurvatureField
   int Size() const { return static_cast<int>(this->MaxCurvature.size()); }
 };
 
+/**
+ * Caller-owned storage for the results of one Compute(), one tuple per mesh
+ * vertex, contiguous: one double per vertex for curvatures and derivatives,
+ * three for directions, nine (row-major, symmetric) for the tensor. The VTK
+ * filter passes its output arrays' memory, which saves a second copy of every
+ * result (big meshes pay for every fresh page). Tensor may be null; the
+ * others are required.
+ */
+struct VTKRAPFILTERS_EXPORT CurvatureOutput
+{
+  double* MaxCurvature = nullptr;
+  double* MinCurvature = nullptr;
+  double* MaxDirection = nullptr;
+  double* MinDirection = nullptr;
+  double* Tensor = nullptr;
+  double* MaxDerivative = nullptr;
+  double* MinDerivative = nullptr;
+};
+
 class VTKRAPFILTERS_EXPORT PrincipalCurvatures
 {
 public:
@@ -77,9 +96,17 @@ public:
   /**
    * Compute everything for mesh. progress(fraction) is called between stages
    * when given. Faces whose fit is singular (slivers) are left out of the
-   * averages; the result is always finite.
+   * averages; the result is always finite. The mesh may be a
+   * SurfaceMesh::BuildLevel::Topology build: nothing here needs vertex frames.
    */
   void Compute(const SurfaceMesh& mesh, const ParallelFor& parallelFor = SequentialFor,
+    const std::function<void(double)>& progress = nullptr);
+  /**
+   * The same, but the results go to output (same values) instead of Field(),
+   * which is then left empty, as is Tensor().
+   */
+  void Compute(const SurfaceMesh& mesh, const CurvatureOutput& output,
+    const ParallelFor& parallelFor = SequentialFor,
     const std::function<void(double)>& progress = nullptr);
 
   const CurvatureField& Field() const { return this->Result; }
@@ -93,6 +120,8 @@ private:
   void FitFaceTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void GatherVertexTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void SmoothVertexTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
+  void Run(const SurfaceMesh& mesh, const ParallelFor& parallelFor,
+    const std::function<void(double)>& progress);
   void Diagonalise(const ParallelFor& parallelFor);
   void FitFaceDerivatives(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void GatherVertexDerivatives(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
@@ -117,6 +146,8 @@ private:
   std::vector<Eigen::Vector4d> FaceFits;
   std::vector<char> FaceValid;
   CurvatureField Result;
+  // Where the running Compute() writes: Result's vectors or the caller's.
+  CurvatureOutput Out;
 };
 
 } // namespace rap

@@ -34,8 +34,8 @@ double WrapAngle(double a)
   return a;
 }
 
-bool SurfaceMesh::Build(
-  std::vector<Vec3> points, std::vector<Triangle> triangles, std::string& error)
+bool SurfaceMesh::Build(std::vector<Vec3> points, std::vector<Triangle> triangles,
+  std::string& error, BuildLevel level)
 {
   *this = SurfaceMesh();
   this->Points = std::move(points);
@@ -109,8 +109,22 @@ bool SurfaceMesh::Build(
   {
     return false;
   }
-  this->BuildGeometry();
+  this->BuildFaceGeometry();
+  this->Level = BuildLevel::Topology;
+  if (level == BuildLevel::Full)
+  {
+    this->CompleteGeometry();
+  }
   return true;
+}
+
+void SurfaceMesh::CompleteGeometry()
+{
+  if (this->Level != BuildLevel::Full)
+  {
+    this->BuildVertexGeometry();
+    this->Level = BuildLevel::Full;
+  }
 }
 
 bool SurfaceMesh::BuildConnectivity(std::string& error)
@@ -334,14 +348,11 @@ bool SurfaceMesh::BuildFans(std::string& error)
   return true;
 }
 
-void SurfaceMesh::BuildGeometry()
+void SurfaceMesh::BuildFaceGeometry()
 {
-  const int nv = this->NumberOfVertices();
   const int nf = this->NumberOfFaces();
   this->FaceNormals.resize(nf);
   this->FaceAreas.resize(nf);
-  this->CornerAngles.resize(3 * nf);
-  this->EdgeCotanWeights.assign(this->EdgeHalfEdge.size(), 0.0);
   double edgeSum = 0.0;
   for (int f = 0; f < nf; ++f)
   {
@@ -352,6 +363,23 @@ void SurfaceMesh::BuildGeometry()
     this->FaceNormals[f] = n.normalized();
     for (int k = 0; k < 3; ++k)
     {
+      edgeSum += (this->Points[t[(k + 1) % 3]] - this->Points[t[k]]).norm();
+    }
+  }
+  this->MeanEdge = edgeSum / (3.0 * nf);
+}
+
+void SurfaceMesh::BuildVertexGeometry()
+{
+  const int nv = this->NumberOfVertices();
+  const int nf = this->NumberOfFaces();
+  this->CornerAngles.resize(3 * nf);
+  this->EdgeCotanWeights.assign(this->EdgeHalfEdge.size(), 0.0);
+  for (int f = 0; f < nf; ++f)
+  {
+    const Triangle& t = this->Triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
       const Vec3& p = this->Points[t[k]];
       const Vec3 a = this->Points[t[(k + 1) % 3]] - p;
       const Vec3 b = this->Points[t[(k + 2) % 3]] - p;
@@ -359,10 +387,8 @@ void SurfaceMesh::BuildGeometry()
       // Corner k is opposite half-edge (k + 1) % 3.
       this->EdgeCotanWeights[this->HalfEdgeEdge[3 * f + (k + 1) % 3]] +=
         0.5 * (a.dot(b) / a.cross(b).norm());
-      edgeSum += a.norm();
     }
   }
-  this->MeanEdge = edgeSum / (3.0 * nf);
 
   this->VertexNormals.assign(nv, Vec3::Zero());
   this->VertexAreas.assign(nv, 0.0);

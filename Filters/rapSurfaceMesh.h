@@ -22,6 +22,15 @@
  * oriented inconsistently with a neighbour are flipped (reported in
  * FlippedTriangles()); zero-area triangles are dropped (reported in
  * DroppedTriangles()), because their cotangent weights do not exist.
+ *
+ * Build levels: BuildLevel::Full (the default) computes everything below.
+ * BuildLevel::Topology stops after the connectivity, the fans, the face
+ * normals and areas and the mean edge length, which is all that the
+ * curvature and crest line filters read; it skips the corner angles,
+ * cotangent weights, vertex normals, areas and angle sums and the intrinsic
+ * vertex frames (about half the time and memory of a build on big meshes).
+ * Validation, flips and drops are the same at both levels. CompleteGeometry()
+ * turns a Topology build into a Full one with identical results.
  */
 #ifndef rapSurfaceMesh_h
 #define rapSurfaceMesh_h
@@ -45,12 +54,25 @@ using Triangle = std::array<int, 3>;
 class VTKRAPFILTERS_EXPORT SurfaceMesh
 {
 public:
+  /** How much of the geometry Build() computes (see the class description). */
+  enum class BuildLevel
+  {
+    Topology,
+    Full
+  };
+
   /**
    * Build the mesh. Returns false and sets error (one line) on bad input.
    * Indices in triangles refer to points. After success, face f of this mesh
    * is input triangle OriginalTriangle(f).
    */
-  bool Build(std::vector<Vec3> points, std::vector<Triangle> triangles, std::string& error);
+  bool Build(std::vector<Vec3> points, std::vector<Triangle> triangles, std::string& error,
+    BuildLevel level = BuildLevel::Full);
+
+  /** The level of the last successful Build() (or CompleteGeometry()). */
+  BuildLevel GetBuildLevel() const { return this->Level; }
+  /** Compute what a Topology build left out; nothing to do after a Full one. */
+  void CompleteGeometry();
 
   int NumberOfVertices() const { return static_cast<int>(this->Points.size()); }
   int NumberOfFaces() const { return static_cast<int>(this->Triangles.size()); }
@@ -109,7 +131,11 @@ public:
   ///@}
 
   ///@{
-  /** Geometry, computed by Build(). */
+  /**
+   * Geometry, computed by Build(). FaceNormal, FaceArea, MeanEdgeLength and
+   * BoundsDiagonal exist at every build level; the others, and everything
+   * below that uses vertex frames, need a Full build.
+   */
   const Vec3& FaceNormal(int f) const { return this->FaceNormals[f]; }
   double FaceArea(int f) const { return this->FaceAreas[f]; }
   /** Angle-weighted unit vertex normal. */
@@ -162,7 +188,8 @@ private:
   bool BuildConnectivity(std::string& error);
   bool OrientConsistently(std::string& error);
   bool BuildFans(std::string& error);
-  void BuildGeometry();
+  void BuildFaceGeometry();
+  void BuildVertexGeometry();
 
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
@@ -187,6 +214,7 @@ private:
   std::vector<double> EdgeCotanWeights;
   std::vector<double> VertexAreas;
   double MeanEdge = 0.0;
+  BuildLevel Level = BuildLevel::Full;
   int NumberFlipped = 0;
   int NumberDropped = 0;
   int NumberIsolated = 0;

@@ -129,9 +129,10 @@ int vtkCrestLines::RequestData(
     }
   }
 
+  // Crest lines and curvatures need no vertex frames: the lighter Topology build.
   rap::PolyDataMesh converted;
   std::string error;
-  if (!converted.Build(input, error))
+  if (!converted.Build(input, error, rap::SurfaceMesh::BuildLevel::Topology))
   {
     vtkErrorMacro("cannot extract crest lines: " << error);
     return 0;

@@ -84,9 +84,10 @@ int vtkPrincipalCurvatures::RequestData(
     }
   }
 
+  // Curvatures need no vertex frames: the lighter Topology build.
   rap::PolyDataMesh converted;
   std::string error;
-  if (!converted.Build(input, error))
+  if (!converted.Build(input, error, rap::SurfaceMesh::BuildLevel::Topology))
   {
     vtkErrorMacro("cannot compute curvatures: " << error);
     return 0;
@@ -97,12 +98,7 @@ int vtkPrincipalCurvatures::RequestData(
   }
   this->UpdateProgress(0.3);
 
-  rap::PrincipalCurvatures& core = *this->Curvatures;
-  core.SetSmoothingIterations(this->SmoothingIterations);
-  core.SetComputeDerivatives(this->ComputeDerivatives);
-  core.Compute(converted.Mesh, SMPFor, [this](double f) { this->UpdateProgress(0.3 + 0.6 * f); });
-
-  const rap::CurvatureField& field = core.Field();
+  // The core writes straight into the output arrays' memory.
   const vtkIdType n = input->GetNumberOfPoints();
   auto kmax = NewArray(this->MaxCurvatureArrayName, 1, n);
   auto kmin = NewArray(this->MinCurvatureArrayName, 1, n);
@@ -111,21 +107,20 @@ int vtkPrincipalCurvatures::RequestData(
   auto tensor = NewArray(this->TensorArrayName, 9, n);
   auto emax = NewArray(this->MaxDerivativeArrayName, 1, n);
   auto emin = NewArray(this->MinDerivativeArrayName, 1, n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      const int v = static_cast<int>(p);
-      kmax->SetValue(p, field.MaxCurvature[v]);
-      kmin->SetValue(p, field.MinCurvature[v]);
-      tmax->SetTypedTuple(p, field.MaxDirection[v].data());
-      tmin->SetTypedTuple(p, field.MinDirection[v].data());
-      // Symmetric, so Eigen's column-major storage is also row-major.
-      const Eigen::Matrix3d t = core.Tensor(v);
-      tensor->SetTypedTuple(p, t.data());
-      emax->SetValue(p, field.MaxDerivative[v]);
-      emin->SetValue(p, field.MinDerivative[v]);
-    }
-  });
+  rap::CurvatureOutput out;
+  out.MaxCurvature = kmax->GetPointer(0);
+  out.MinCurvature = kmin->GetPointer(0);
+  out.MaxDirection = tmax->GetPointer(0);
+  out.MinDirection = tmin->GetPointer(0);
+  out.Tensor = tensor->GetPointer(0);
+  out.MaxDerivative = emax->GetPointer(0);
+  out.MinDerivative = emin->GetPointer(0);
+
+  rap::PrincipalCurvatures& core = *this->Curvatures;
+  core.SetSmoothingIterations(this->SmoothingIterations);
+  core.SetComputeDerivatives(this->ComputeDerivatives);
+  core.Compute(
+    converted.Mesh, out, SMPFor, [this](double f) { this->UpdateProgress(0.3 + 0.6 * f); });
 
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();

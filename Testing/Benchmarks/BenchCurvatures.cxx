@@ -3,8 +3,14 @@
 // built-in flower, triangulated, at about 100k and 1M points. Not a test: it
 // never fails on time.
 //
-// Every vtkRAP surface filter first builds the shared rap::PolyDataMesh
-// (half-edge mesh with intrinsic frames); its cost is shown on its own row.
+// Every vtkRAP surface filter first builds the shared rap::PolyDataMesh:
+// the curvature and crest line filters its Topology level (half-edges, fans,
+// face normals), the others the Full one (with intrinsic vertex frames). The
+// cost of both is shown on rows of their own.
+//
+// vtkCurvatures is single-threaded; the vtkRAP filters run their per-vertex
+// and per-face loops through vtkSMPTools (backend and threads on the first
+// line of the report).
 //
 // The machine is shared, so its load drifts during a run. Each repetition
 // therefore runs the baseline and every candidate back to back (fresh
@@ -109,13 +115,16 @@ int main(int argc, char* argv[])
       filter->Update();
       lines = filter->GetOutput()->GetNumberOfLines();
     };
-    auto meshOnly = [&] {
+    auto meshOnly = [&](rap::SurfaceMesh::BuildLevel level) {
       rap::PolyDataMesh converted;
       std::string error;
-      converted.Build(mesh, error);
+      converted.Build(mesh, error, level);
     };
     std::vector<Candidate> candidates = {
-      { "rap::PolyDataMesh build alone (inside every row below)", meshOnly, {}, {} },
+      { "rap::PolyDataMesh Topology build (inside every row below)",
+        [&] { meshOnly(rap::SurfaceMesh::BuildLevel::Topology); }, {}, {} },
+      { "rap::PolyDataMesh Full build (what orient/propagate use)",
+        [&] { meshOnly(rap::SurfaceMesh::BuildLevel::Full); }, {}, {} },
       { "vtkPrincipalCurvatures, no derivatives", [&] { principal(false, 0); }, {}, {} },
       { "vtkPrincipalCurvatures, with derivatives (default)", [&] { principal(true, 0); }, {},
         {} },

@@ -468,3 +468,53 @@ TEST(vtkPrincipalCurvatures, InputsWithoutSurfaces)
   EXPECT_NE(run.Errors.find("no polygons"), std::string::npos) << run.Errors;
   EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
 }
+
+TEST(PrincipalCurvatures, TopologyBuildAndOutputStorageGiveTheSameResults)
+{
+  // The filters run the core on a Topology build and write into their output
+  // arrays: exactly the values of a Full build and Field().
+  const MeshData data = Ellipsoid(3, 1.0, 0.7, 0.5);
+  SurfaceMesh full, light;
+  std::string error;
+  ASSERT_TRUE(full.Build(data.Points, data.Triangles, error)) << error;
+  ASSERT_TRUE(light.Build(data.Points, data.Triangles, error, SurfaceMesh::BuildLevel::Topology))
+    << error;
+  for (int smoothing : { 0, 2 })
+  {
+    PrincipalCurvatures reference, direct;
+    reference.SetSmoothingIterations(smoothing);
+    direct.SetSmoothingIterations(smoothing);
+    reference.Compute(full);
+    const int n = full.NumberOfVertices();
+    std::vector<double> kmax(n), kmin(n), tmax(3 * n), tmin(3 * n), tensor(9 * n), emax(n),
+      emin(n);
+    CurvatureOutput out;
+    out.MaxCurvature = kmax.data();
+    out.MinCurvature = kmin.data();
+    out.MaxDirection = tmax.data();
+    out.MinDirection = tmin.data();
+    out.Tensor = tensor.data();
+    out.MaxDerivative = emax.data();
+    out.MinDerivative = emin.data();
+    direct.Compute(light, out);
+    EXPECT_EQ(direct.Field().Size(), 0);
+    const CurvatureField& f = reference.Field();
+    for (int v = 0; v < n; ++v)
+    {
+      ASSERT_EQ(kmax[v], f.MaxCurvature[v]);
+      ASSERT_EQ(kmin[v], f.MinCurvature[v]);
+      ASSERT_EQ(emax[v], f.MaxDerivative[v]);
+      ASSERT_EQ(emin[v], f.MinDerivative[v]);
+      for (int c = 0; c < 3; ++c)
+      {
+        ASSERT_EQ(tmax[3 * v + c], f.MaxDirection[v][c]);
+        ASSERT_EQ(tmin[3 * v + c], f.MinDirection[v][c]);
+      }
+      const Eigen::Matrix3d t = reference.Tensor(v);
+      for (int c = 0; c < 9; ++c)
+      {
+        ASSERT_EQ(tensor[9 * v + c], t.data()[c]);
+      }
+    }
+  }
+}

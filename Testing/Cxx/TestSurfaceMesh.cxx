@@ -255,3 +255,58 @@ TEST(SurfaceMesh, RepairsWhatItCan)
   EXPECT_EQ(mesh.EulerCharacteristic(), 2);
   EXPECT_EQ(mesh.NumberOfBoundaryEdges(), 0);
 }
+
+TEST(SurfaceMesh, TopologyBuildIsAPrefixOfTheFullBuild)
+{
+  // A Topology build has the same connectivity and face geometry as a Full
+  // one, and CompleteGeometry() then gives exactly the Full build.
+  for (const MeshData& data : { Torus(24, 12), Disk(5), Ellipsoid(2, 1.0, 0.7, 0.5) })
+  {
+    SurfaceMesh full, light;
+    std::string error;
+    ASSERT_TRUE(full.Build(data.Points, data.Triangles, error)) << error;
+    ASSERT_TRUE(
+      light.Build(data.Points, data.Triangles, error, SurfaceMesh::BuildLevel::Topology))
+      << error;
+    EXPECT_EQ(full.GetBuildLevel(), SurfaceMesh::BuildLevel::Full);
+    EXPECT_EQ(light.GetBuildLevel(), SurfaceMesh::BuildLevel::Topology);
+    ASSERT_EQ(light.NumberOfEdges(), full.NumberOfEdges());
+    EXPECT_EQ(light.MeanEdgeLength(), full.MeanEdgeLength());
+    for (int h = 0; h < 3 * full.NumberOfFaces(); ++h)
+    {
+      ASSERT_EQ(light.Twin(h), full.Twin(h));
+      ASSERT_EQ(light.EdgeOf(h), full.EdgeOf(h));
+    }
+    for (int f = 0; f < full.NumberOfFaces(); ++f)
+    {
+      ASSERT_EQ(light.FaceNormal(f), full.FaceNormal(f));
+      ASSERT_EQ(light.FaceArea(f), full.FaceArea(f));
+    }
+    for (int v = 0; v < full.NumberOfVertices(); ++v)
+    {
+      ASSERT_EQ(light.NumberOfSpokes(v), full.NumberOfSpokes(v));
+      for (int k = 0; k < full.NumberOfSpokes(v); ++k)
+      {
+        ASSERT_EQ(light.Spoke(v, k), full.Spoke(v, k));
+        ASSERT_EQ(light.SpokeFace(v, k), full.SpokeFace(v, k));
+      }
+    }
+    light.CompleteGeometry();
+    EXPECT_EQ(light.GetBuildLevel(), SurfaceMesh::BuildLevel::Full);
+    for (int v = 0; v < full.NumberOfVertices(); ++v)
+    {
+      ASSERT_EQ(light.VertexNormal(v), full.VertexNormal(v));
+      ASSERT_EQ(light.VertexArea(v), full.VertexArea(v));
+      ASSERT_EQ(light.AngleSum(v), full.AngleSum(v));
+      for (int k = 0; k < full.NumberOfSpokes(v); ++k)
+      {
+        ASSERT_EQ(light.SpokeAngle(v, k), full.SpokeAngle(v, k));
+      }
+      ASSERT_EQ(light.DirectionVector(v, 1.0), full.DirectionVector(v, 1.0));
+    }
+    for (int e = 0; e < full.NumberOfEdges(); ++e)
+    {
+      ASSERT_EQ(light.CotanWeight(e), full.CotanWeight(e));
+    }
+  }
+}
