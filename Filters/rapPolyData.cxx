@@ -26,7 +26,8 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
   }
   vtkPoints* vtkpts = input->GetPoints();
   const vtkIdType np = input->GetNumberOfPoints();
-  std::vector<Vec3> points(static_cast<size_t>(np));
+  std::vector<Vec3> points;
+  ResizeFresh(points, static_cast<size_t>(np));
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   vtkDataArray* coordinates = vtkpts->GetData();
   if (vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(coordinates))
@@ -57,7 +58,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       expected += cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells();
     }
   }
-  triangles.reserve(static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
+  ReserveFresh(triangles, static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
   // While every cell is a triangle (the common case), triangle t comes from
   // cell polyOffset + t and triangleCell stays empty; it is filled from the
@@ -67,7 +68,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
     if (identity)
     {
       identity = false;
-      triangleCell.reserve(triangles.capacity());
+      ReserveFresh(triangleCell, triangles.capacity());
       for (size_t t = 0; t < triangles.size(); ++t)
       {
         triangleCell.push_back(polyOffset + static_cast<vtkIdType>(t));
@@ -140,7 +141,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
   {
     return false;
   }
-  this->FaceCell.resize(this->Mesh.NumberOfFaces());
+  ResizeFresh(this->FaceCell, static_cast<size_t>(this->Mesh.NumberOfFaces()));
   for (int f = 0; f < this->Mesh.NumberOfFaces(); ++f)
   {
     const int t = this->Mesh.OriginalTriangle(f);

@@ -158,10 +158,10 @@ void PrincipalCurvatures::Compute(const SurfaceMesh& mesh, const ParallelFor& pa
   for (std::vector<double>* values :
     { &r.MaxCurvature, &r.MinCurvature, &r.MaxDerivative, &r.MinDerivative })
   {
-    values->resize(nv);
+    ResizeFresh(*values, nv);
   }
-  r.MaxDirection.resize(nv);
-  r.MinDirection.resize(nv);
+  ResizeFresh(r.MaxDirection, nv);
+  ResizeFresh(r.MinDirection, nv);
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   this->Out.MaxCurvature = r.MaxCurvature.data();
   this->Out.MinCurvature = r.MinCurvature.data();
@@ -213,7 +213,7 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
-  this->CornerAreas.resize(nf);
+  ResizeFresh(this->CornerAreas, nf);
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
@@ -222,9 +222,9 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
         CornerAreasOf(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])).cast<float>();
     }
   });
-  this->Normals.resize(nv);
-  this->BasisU.resize(nv);
-  this->PointAreas.resize(nv);
+  ResizeFresh(this->Normals, nv);
+  ResizeFresh(this->BasisU, nv);
+  ResizeFresh(this->PointAreas, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -263,8 +263,8 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
 void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nf = mesh.NumberOfFaces();
-  this->FaceFits.resize(nf);
-  this->FaceValid.resize(nf);
+  ResizeFresh(this->FaceFits, nf);
+  ResizeFresh(this->FaceValid, nf);
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
@@ -304,7 +304,7 @@ void PrincipalCurvatures::GatherVertexTensors(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  this->VertexTensors.resize(nv);
+  ResizeFresh(this->VertexTensors, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -336,7 +336,7 @@ void PrincipalCurvatures::SmoothVertexTensors(
 {
   const int nv = mesh.NumberOfVertices();
   std::vector<Tensor2>& smoothed = this->SmoothedTensors;
-  smoothed.resize(nv);
+  ResizeFresh(smoothed, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {

@@ -4,7 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <utility>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace rap
 {
@@ -18,6 +24,27 @@ double AngleBetween(const Vec3& a, const Vec3& b)
 {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
+}
+
+void AdviseHugePages(void* data, size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t huge = uintptr_t(2) << 20;
+  if (!data || bytes < 2 * huge)
+  {
+    return;
+  }
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin)
+  {
+    // Advice only: on failure the memory simply gets ordinary pages.
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 double WrapAngle(double a)
@@ -64,7 +91,7 @@ bool SurfaceMesh::Build(std::vector<Vec3> points, std::vector<Triangle> triangle
   // Compact the kept triangles in place (triangles is our own copy) rather
   // than copy them: big meshes pay for every page they touch.
   const size_t given = triangles.size();
-  this->FaceOrigin.reserve(given);
+  ReserveFresh(this->FaceOrigin, given);
   size_t kept = 0;
   for (size_t t = 0; t < given; ++t)
   {
@@ -129,65 +156,96 @@ void SurfaceMesh::CompleteGeometry()
 
 bool SurfaceMesh::BuildConnectivity(std::string& error)
 {
-  const int nh = 3 * this->NumberOfFaces();
+  const int nf = this->NumberOfFaces();
+  const int nh = 3 * nf;
   const int nv = static_cast<int>(this->Points.size());
   // Pair half-edges by their undirected edge without a hash map: bucket them
   // by their smaller vertex (a counting sort keeps h ascending), then order
   // each (small) bucket by the larger vertex. Edges are numbered in
-  // (smaller, larger, h) order. Two int arrays instead of sorting
-  // (key, h) pairs: a quarter of the memory, which big meshes feel.
-  auto smaller = [this](int h) { return std::min(this->From(h), this->To(h)); };
-  auto larger = [this](int h) { return std::max(this->From(h), this->To(h)); };
-  std::vector<int> start(nv + 1, 0);
-  for (int h = 0; h < nh; ++h)
+  // (smaller, larger, h) order. One int array of half-edges instead of
+  // sorting (key, h) pairs: big meshes pay for every page they touch.
+  std::vector<int> start;
+  AssignFresh(start, nv + 1, 0);
+  for (const Triangle& t : this->Triangles)
   {
-    ++start[smaller(h) + 1];
+    for (int k = 0; k < 3; ++k)
+    {
+      ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
+    }
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int> order(nh);
+  std::vector<int> order;
+  ResizeFresh(order, nh);
   {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int h = 0; h < nh; ++h)
+    // start[a] is the fill position of bucket a; afterwards it is the end of
+    // bucket a, which is the start of bucket a + 1: shift back by one.
+    for (int f = 0; f < nf; ++f)
     {
-      order[fill[smaller(h)]++] = h;
+      const Triangle& t = this->Triangles[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        order[start[std::min(t[k], t[(k + 1) % 3])]++] = 3 * f + k;
+      }
     }
+    for (int a = nv; a > 0; --a)
+    {
+      start[a] = start[a - 1];
+    }
+    start[0] = 0;
   }
+  AssignFresh(this->HalfEdgeTwin, nh, -1);
+  ResizeFresh(this->HalfEdgeEdge, nh);
+  this->EdgeHalfEdge.clear();
+  ReserveFresh(this->EdgeHalfEdge, nh / 2 + nv);
+  // Each bucket is sorted on a local copy of (larger vertex, h) keys, so the
+  // comparisons read no triangles.
+  std::vector<std::pair<int, int>> bucket;
   for (int a = 0; a < nv; ++a)
   {
-    std::sort(order.begin() + start[a], order.begin() + start[a + 1], [&](int x, int y) {
-      const int lx = larger(x), ly = larger(y);
-      return lx != ly ? lx < ly : x < y;
-    });
-  }
-  auto sameEdge = [&](int x, int y) { return smaller(x) == smaller(y) && larger(x) == larger(y); };
-  this->HalfEdgeTwin.assign(nh, -1);
-  this->HalfEdgeEdge.assign(nh, -1);
-  this->EdgeHalfEdge.clear();
-  this->EdgeHalfEdge.reserve(nh);
-  for (int i = 0; i < nh;)
-  {
-    int j = i;
-    while (j < nh && sameEdge(order[j], order[i]))
-    {
-      ++j;
-    }
-    if (j - i > 2)
+    const int begin = start[a], end = start[a + 1];
+    bucket.clear();
+    for (int i = begin; i < end; ++i)
     {
       const int h = order[i];
-      error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
-        std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
-      return false;
+      bucket.emplace_back(std::max(this->From(h), this->To(h)), h);
     }
-    const int e = static_cast<int>(this->EdgeHalfEdge.size());
-    this->EdgeHalfEdge.push_back(order[i]);
-    this->HalfEdgeEdge[order[i]] = e;
-    if (j - i == 2)
+    // Insertion sort: buckets hold about six half-edges.
+    for (size_t i = 1; i < bucket.size(); ++i)
     {
-      this->HalfEdgeTwin[order[i]] = order[i + 1];
-      this->HalfEdgeTwin[order[i + 1]] = order[i];
-      this->HalfEdgeEdge[order[i + 1]] = e;
+      const std::pair<int, int> key = bucket[i];
+      size_t j = i;
+      for (; j > 0 && key < bucket[j - 1]; --j)
+      {
+        bucket[j] = bucket[j - 1];
+      }
+      bucket[j] = key;
     }
-    i = j;
+    for (size_t i = 0; i < bucket.size();)
+    {
+      size_t j = i + 1;
+      while (j < bucket.size() && bucket[j].first == bucket[i].first)
+      {
+        ++j;
+      }
+      const int h = bucket[i].second;
+      if (j - i > 2)
+      {
+        error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
+          std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
+        return false;
+      }
+      const int e = static_cast<int>(this->EdgeHalfEdge.size());
+      this->EdgeHalfEdge.push_back(h);
+      this->HalfEdgeEdge[h] = e;
+      if (j - i == 2)
+      {
+        const int g = bucket[i + 1].second;
+        this->HalfEdgeTwin[h] = g;
+        this->HalfEdgeTwin[g] = h;
+        this->HalfEdgeEdge[g] = e;
+      }
+      i = j;
+    }
   }
   return true;
 }
@@ -197,7 +255,8 @@ bool SurfaceMesh::OrientConsistently(std::string& error)
   const int nf = this->NumberOfFaces();
   // flip[f]: 0 keep, 1 flip, -1 not visited. Two faces are consistent when their
   // shared half-edges run in opposite directions.
-  std::vector<int> flip(nf, -1);
+  std::vector<int> flip;
+  AssignFresh(flip, nf, -1);
   std::vector<int> stack;
   std::vector<int> component;
   for (int seed = 0; seed < nf; ++seed)
@@ -264,60 +323,73 @@ bool SurfaceMesh::BuildFans(std::string& error)
 {
   const int nv = this->NumberOfVertices();
   const int nh = 3 * this->NumberOfFaces();
-  std::vector<int> outStart(nv + 1, 0);
+  // Per vertex: its outgoing half-edges (counted in SpokeStart), the first
+  // of them (the fan of an interior vertex starts there) and its outgoing
+  // boundary half-edges (where the fan of a boundary vertex starts; Boundary
+  // counts them, saturating). No table of outgoing half-edges is needed: the
+  // fan is walked through the twins.
+  AssignFresh(this->Boundary, nv, char(0));
+  AssignFresh(this->SpokeStart, nv + 1, 0);
+  std::vector<int> fanStart;
+  AssignFresh(fanStart, nv, -1);
   for (int h = 0; h < nh; ++h)
   {
-    ++outStart[this->From(h) + 1];
-  }
-  std::partial_sum(outStart.begin(), outStart.end(), outStart.begin());
-  std::vector<int> outgoing(nh);
-  {
-    std::vector<int> fill(outStart.begin(), outStart.end() - 1);
-    for (int h = 0; h < nh; ++h)
+    const int v = this->From(h);
+    ++this->SpokeStart[v + 1];
+    if (fanStart[v] < 0)
     {
-      outgoing[fill[this->From(h)]++] = h;
+      fanStart[v] = h;
     }
-  }
-
-  this->Boundary.assign(nv, 0);
-  this->SpokeStart.assign(nv + 1, 0);
-  this->SpokeVertex.clear();
-  this->SpokeFaceIds.clear();
-  // At most one spoke per half-edge plus one per boundary vertex.
-  this->SpokeVertex.reserve(nh + nv);
-  this->SpokeFaceIds.reserve(nh + nv);
-  std::vector<int> fan;
-  for (int v = 0; v < nv; ++v)
-  {
-    this->SpokeStart[v] = static_cast<int>(this->SpokeVertex.size());
-    const int count = outStart[v + 1] - outStart[v];
-    if (count == 0)
+    if (this->HalfEdgeTwin[h] < 0)
     {
-      ++this->NumberIsolated;
-      continue;
-    }
-    int start = outgoing[outStart[v]];
-    int boundaryStarts = 0;
-    for (int i = outStart[v]; i < outStart[v + 1]; ++i)
-    {
-      if (this->HalfEdgeTwin[outgoing[i]] < 0)
+      fanStart[v] = h;
+      if (this->Boundary[v] < 2)
       {
-        start = outgoing[i];
-        ++boundaryStarts;
+        ++this->Boundary[v];
       }
     }
-    if (boundaryStarts > 1)
+  }
+  // SpokeStart[v + 1] holds v's outgoing count: one spoke per outgoing
+  // half-edge, one more on the boundary.
+  for (int v = 0; v < nv; ++v)
+  {
+    const int count = this->SpokeStart[v + 1];
+    this->NumberIsolated += count == 0 ? 1 : 0;
+    this->SpokeStart[v + 1] = this->SpokeStart[v] + count + this->Boundary[v];
+  }
+  ResizeFresh(this->SpokeVertex, this->SpokeStart[nv]);
+  ResizeFresh(this->SpokeFaceIds, this->SpokeStart[nv]);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (this->Boundary[v] > 1)
     {
+      int boundaryStarts = 0;
+      for (int h = 0; h < nh; ++h)
+      {
+        boundaryStarts += this->From(h) == v && this->HalfEdgeTwin[h] < 0 ? 1 : 0;
+      }
       error = "non-manifold vertex " + std::to_string(v) + ": its triangles form " +
         std::to_string(boundaryStarts) + " separate fans";
       return false;
     }
-    fan.clear();
+    const int begin = this->SpokeStart[v];
+    const int count = this->SpokeStart[v + 1] - begin - this->Boundary[v];
+    if (count == 0)
+    {
+      continue;
+    }
+    const int start = fanStart[v];
     int h = start;
     int last = -1;
+    int size = 0;
     do
     {
-      fan.push_back(h);
+      if (size < count)
+      {
+        this->SpokeVertex[begin + size] = this->To(h);
+        this->SpokeFaceIds[begin + size] = FaceOf(h);
+      }
+      ++size;
       const int back = this->HalfEdgeTwin[Prev(h)];
       if (back < 0)
       {
@@ -325,34 +397,30 @@ bool SurfaceMesh::BuildFans(std::string& error)
         break;
       }
       h = back;
-    } while (h != start && static_cast<int>(fan.size()) <= count);
-    if (static_cast<int>(fan.size()) != count)
+    } while (h != start && size <= count);
+    // A boundary vertex's walk ends on its incoming boundary edge, an
+    // interior one's back at its start (see OrientConsistently: every
+    // interior edge has one half-edge each way).
+    if (size != count || (last >= 0) != (this->Boundary[v] != 0))
     {
       error = "non-manifold vertex " + std::to_string(v) +
         ": its triangles do not form one fan around it";
       return false;
     }
-    for (int hk : fan)
-    {
-      this->SpokeVertex.push_back(this->To(hk));
-      this->SpokeFaceIds.push_back(FaceOf(hk));
-    }
     if (last >= 0)
     {
-      this->Boundary[v] = 1;
-      this->SpokeVertex.push_back(this->From(last));
-      this->SpokeFaceIds.push_back(-1);
+      this->SpokeVertex[begin + count] = this->From(last);
+      this->SpokeFaceIds[begin + count] = -1;
     }
   }
-  this->SpokeStart[nv] = static_cast<int>(this->SpokeVertex.size());
   return true;
 }
 
 void SurfaceMesh::BuildFaceGeometry()
 {
   const int nf = this->NumberOfFaces();
-  this->FaceNormals.resize(nf);
-  this->FaceAreas.resize(nf);
+  ResizeFresh(this->FaceNormals, nf);
+  ResizeFresh(this->FaceAreas, nf);
   double edgeSum = 0.0;
   for (int f = 0; f < nf; ++f)
   {
@@ -373,8 +441,8 @@ void SurfaceMesh::BuildVertexGeometry()
 {
   const int nv = this->NumberOfVertices();
   const int nf = this->NumberOfFaces();
-  this->CornerAngles.resize(3 * nf);
-  this->EdgeCotanWeights.assign(this->EdgeHalfEdge.size(), 0.0);
+  ResizeFresh(this->CornerAngles, 3 * nf);
+  AssignFresh(this->EdgeCotanWeights, this->EdgeHalfEdge.size(), 0.0);
   for (int f = 0; f < nf; ++f)
   {
     const Triangle& t = this->Triangles[f];
@@ -390,9 +458,9 @@ void SurfaceMesh::BuildVertexGeometry()
     }
   }
 
-  this->VertexNormals.assign(nv, Vec3::Zero());
-  this->VertexAreas.assign(nv, 0.0);
-  this->AngleSums.assign(nv, 0.0);
+  AssignFresh(this->VertexNormals, nv, Vec3(Vec3::Zero()));
+  AssignFresh(this->VertexAreas, nv, 0.0);
+  AssignFresh(this->AngleSums, nv, 0.0);
   for (int f = 0; f < nf; ++f)
   {
     for (int k = 0; k < 3; ++k)
@@ -403,9 +471,9 @@ void SurfaceMesh::BuildVertexGeometry()
       this->AngleSums[v] += this->CornerAngles[3 * f + k];
     }
   }
-  this->AngleScales.assign(nv, 1.0);
-  this->SpokeTheta.assign(this->SpokeVertex.size(), 0.0);
-  this->SpokePsi.assign(this->SpokeVertex.size(), 0.0);
+  AssignFresh(this->AngleScales, nv, 1.0);
+  AssignFresh(this->SpokeTheta, this->SpokeVertex.size(), 0.0);
+  AssignFresh(this->SpokePsi, this->SpokeVertex.size(), 0.0);
   for (int v = 0; v < nv; ++v)
   {
     const double norm = this->VertexNormals[v].norm();

@@ -41,6 +41,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstddef>
 #include <complex>
 #include <string>
 #include <vector>
@@ -222,6 +223,60 @@ private:
 
 /** Wrap an angle to (-pi, pi]. */
 double WrapAngle(double a);
+
+/**
+ * Ask for transparent huge pages behind a big buffer that has not been
+ * touched yet (Linux madvise MADV_HUGEPAGE on the 2 MiB-aligned part of
+ * [data, data + bytes); nothing elsewhere or for buffers under 4 MiB). The
+ * first touch of fresh memory is the largest cost of the mesh and curvature
+ * code on big meshes (several seconds per GiB on virtual machines, in 4 KiB
+ * page faults); huge pages take a small fraction of that. Values are not
+ * affected.
+ */
+VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
+
+/**
+ * values.resize(n) (old values are not kept), with AdviseHugePages on fresh
+ * storage: when the vector has to grow, it gets new untouched memory first.
+ */
+template <class T>
+void ResizeFresh(std::vector<T>& values, size_t n)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T>().swap(values);
+    values.reserve(n);
+    AdviseHugePages(values.data(), n * sizeof(T));
+  }
+  values.resize(n);
+}
+
+/** values.assign(n, value), with the same fresh storage as ResizeFresh. */
+template <class T>
+void AssignFresh(std::vector<T>& values, size_t n, const T& value)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T>().swap(values);
+    values.reserve(n);
+    AdviseHugePages(values.data(), n * sizeof(T));
+  }
+  values.assign(n, value);
+}
+
+/** Reserve room for n values, with AdviseHugePages when that allocates. */
+template <class T>
+void ReserveFresh(std::vector<T>& values, size_t n)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T> fresh;
+    fresh.reserve(n);
+    AdviseHugePages(fresh.data(), n * sizeof(T));
+    fresh.insert(fresh.end(), values.begin(), values.end());
+    values.swap(fresh);
+  }
+}
 
 } // namespace rap
 

@@ -27,6 +27,8 @@ vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkId
   array->SetName(name);
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(tuples);
+  // Fresh, untouched memory: the core's writes are its first touch.
+  rap::AdviseHugePages(array->GetPointer(0), sizeof(double) * components * tuples);
   return array;
 }
 }
