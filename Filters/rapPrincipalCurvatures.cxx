@@ -265,12 +265,19 @@ void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const Parallel
   const int nf = mesh.NumberOfFaces();
   ResizeFresh(this->FaceFits, nf);
   ResizeFresh(this->FaceValid, nf);
+  ResizeFresh(this->CornerRotations, 3 * static_cast<size_t>(nf));
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
       const Triangle& tri = mesh.Face(f);
       Vec3 t, b, m;
       FaceFrame(mesh, f, t, b, m);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = tri[k];
+        this->CornerRotations[3 * f + k] =
+          RotatedCoordinates(this->BasisU[v], this->Normals[v], t, b, m);
+      }
       // Least squares for II (e, f, g) from dn = II dp along the three edges:
       // rows [u v 0] -> dn.t and [0 u v] -> dn.b.
       Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
@@ -310,8 +317,6 @@ void PrincipalCurvatures::GatherVertexTensors(
     {
       Tensor2 sum = Tensor2::Zero();
       double weight = 0.0;
-      const Vec3& u = this->BasisU[v];
-      const Vec3& n = this->Normals[v];
       for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
       {
         const int f = mesh.SpokeFace(v, k);
@@ -319,10 +324,9 @@ void PrincipalCurvatures::GatherVertexTensors(
         {
           continue;
         }
-        Vec3 t, b, m;
-        FaceFrame(mesh, f, t, b, m);
-        const Vec2 p = RotatedCoordinates(u, n, t, b, m);
-        const double w = this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
+        const int corner = CornerOf(mesh.Face(f), v);
+        const Vec2& p = this->CornerRotations[3 * f + corner];
+        const double w = this->CornerAreas[f][corner];
         sum += w * ChangeBasis(Tensor2(this->FaceFits[f].head<3>()), p, Vec2(-p[1], p[0]));
         weight += w;
       }
@@ -335,7 +339,7 @@ void PrincipalCurvatures::SmoothVertexTensors(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  std::vector<Tensor2>& smoothed = this->SmoothedTensors;
+  BigVector<Tensor2>& smoothed = this->SmoothedTensors;
   ResizeFresh(smoothed, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
@@ -380,9 +384,8 @@ void PrincipalCurvatures::FitFaceDerivatives(
       Tensor2 corner[3];
       for (int k = 0; k < 3; ++k)
       {
-        const int v = tri[k];
-        const Vec2 p = RotatedCoordinates(this->BasisU[v], this->Normals[v], t, b, m);
-        corner[k] = ChangeBasis(this->VertexTensors[v], Vec2(p[0], -p[1]), Vec2(p[1], p[0]));
+        const Vec2& p = this->CornerRotations[3 * f + k];
+        corner[k] = ChangeBasis(this->VertexTensors[tri[k]], Vec2(p[0], -p[1]), Vec2(p[1], p[0]));
       }
       // Least squares for C (a, b, c, d) from dII = C dp along the edges:
       // rows [u v 0 0] -> de, [0 u v 0] -> df, [0 0 u v] -> dg.
@@ -481,10 +484,9 @@ void PrincipalCurvatures::GatherVertexDerivatives(
         {
           continue;
         }
-        Vec3 t, b, m;
-        FaceFrame(mesh, f, t, b, m);
-        const Vec2 p = RotatedCoordinates(u, n, t, b, m);
-        const double w = this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
+        const int corner = CornerOf(mesh.Face(f), v);
+        const Vec2& p = this->CornerRotations[3 * f + corner];
+        const double w = this->CornerAreas[f][corner];
         sum += w * ChangeBasis(Cubic2(this->FaceFits[f]), p, Vec2(-p[1], p[0]));
         weight += w;
       }

@@ -133,18 +133,22 @@ private:
   // in that basis. Kept as members so that a second run on a mesh of the
   // same size reuses the memory (first-touch page faults are a large part of
   // the cost on big meshes).
-  std::vector<Vec3> Normals;
-  std::vector<Vec3> BasisU;
-  std::vector<double> PointAreas;
-  std::vector<Eigen::Vector3d> VertexTensors;
-  std::vector<Eigen::Vector3d> SmoothedTensors; // the other buffer of a smoothing pass
+  BigVector<Vec3> Normals;
+  BigVector<Vec3> BasisU;
+  BigVector<double> PointAreas;
+  BigVector<Eigen::Vector3d> VertexTensors;
+  BigVector<Eigen::Vector3d> SmoothedTensors; // the other buffer of a smoothing pass
   // Per face: corner areas (weights: float is plenty), and the fit in the
   // face frame (t = edge 0 direction, b = n x t): II (e, f, g) in the first
   // three entries, later replaced by the cubic form (a, b, c, d).
   // FaceValid is false for slivers whose fit is singular.
-  std::vector<Eigen::Vector3f> CornerAreas;
-  std::vector<Eigen::Vector4d> FaceFits;
-  std::vector<char> FaceValid;
+  BigVector<Eigen::Vector3f> CornerAreas;
+  BigVector<Eigen::Vector4d> FaceFits;
+  BigVector<char> FaceValid;
+  // Per corner 3 f + k: the coordinates (alpha, beta) of its vertex's basis
+  // vector U rotated into the face frame (see RotatedCoordinates in the
+  // .cxx), shared by the tensor gather, the derivative fit and its gather.
+  BigVector<Eigen::Vector2d> CornerRotations;
   CurvatureField Result;
   // Where the running Compute() writes: Result's vectors or the caller's.
   CurvatureOutput Out;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <numeric>
 #include <utility>
 
@@ -30,7 +32,7 @@ void AdviseHugePages(void* data, size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr uintptr_t huge = uintptr_t(2) << 20;
-  if (!data || bytes < 2 * huge)
+  if (!data || bytes < huge)
   {
     return;
   }
@@ -45,6 +47,32 @@ void AdviseHugePages(void* data, size_t bytes)
   (void)data;
   (void)bytes;
 #endif
+}
+
+void* AllocateHuge(size_t bytes)
+{
+  void* memory = nullptr;
+#if defined(__linux__)
+  constexpr size_t huge = size_t(2) << 20;
+  if (bytes >= (size_t(256) << 10))
+  {
+    const size_t rounded = (bytes + huge - 1) & ~(huge - 1);
+    if (posix_memalign(&memory, huge, rounded) != 0)
+    {
+      memory = nullptr;
+    }
+    AdviseHugePages(memory, rounded);
+  }
+  else
+#endif
+  {
+    memory = std::malloc(bytes > 0 ? bytes : 1);
+  }
+  if (!memory)
+  {
+    throw std::bad_alloc();
+  }
+  return memory;
 }
 
 double WrapAngle(double a)
@@ -164,7 +192,7 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
   // each (small) bucket by the larger vertex. Edges are numbered in
   // (smaller, larger, h) order. One int array of half-edges instead of
   // sorting (key, h) pairs: big meshes pay for every page they touch.
-  std::vector<int> start;
+  BigVector<int> start;
   AssignFresh(start, nv + 1, 0);
   for (const Triangle& t : this->Triangles)
   {
@@ -174,7 +202,7 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
     }
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int> order;
+  BigVector<int> order;
   ResizeFresh(order, nh);
   {
     // start[a] is the fill position of bucket a; afterwards it is the end of
@@ -255,7 +283,7 @@ bool SurfaceMesh::OrientConsistently(std::string& error)
   const int nf = this->NumberOfFaces();
   // flip[f]: 0 keep, 1 flip, -1 not visited. Two faces are consistent when their
   // shared half-edges run in opposite directions.
-  std::vector<int> flip;
+  BigVector<int> flip;
   AssignFresh(flip, nf, -1);
   std::vector<int> stack;
   std::vector<int> component;
@@ -330,7 +358,7 @@ bool SurfaceMesh::BuildFans(std::string& error)
   // fan is walked through the twins.
   AssignFresh(this->Boundary, nv, char(0));
   AssignFresh(this->SpokeStart, nv + 1, 0);
-  std::vector<int> fanStart;
+  BigVector<int> fanStart;
   AssignFresh(fanStart, nv, -1);
   for (int h = 0; h < nh; ++h)
   {

@@ -42,6 +42,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdlib>
 #include <complex>
 #include <string>
 #include <vector>
@@ -51,6 +52,99 @@ namespace rap
 
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
+
+/**
+ * Memory for big arrays, 2 MiB-aligned and rounded up to whole 2 MiB when it
+ * is 256 KiB or more, with AdviseHugePages on all of it; plain malloc below.
+ * Release it with free() (so that vtkDataArray::SetArray can own it with
+ * VTK_DATA_ARRAY_FREE). Throws std::bad_alloc when out of memory.
+ */
+VTKRAPFILTERS_EXPORT void* AllocateHuge(size_t bytes);
+
+/**
+ * std::allocator for AllocateHuge: the internal arrays of the mesh and the
+ * curvature code, whose first touch (page faults) is then cheap.
+ */
+template <class T>
+struct HugePageAllocator
+{
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(size_t n) { return static_cast<T*>(AllocateHuge(n * sizeof(T))); }
+  void deallocate(T* p, size_t) noexcept { std::free(p); }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+
+/** A std::vector in AllocateHuge memory. */
+template <class T>
+using BigVector = std::vector<T, HugePageAllocator<T>>;
+
+/**
+ * Ask for transparent huge pages behind a big buffer that has not been
+ * touched yet (Linux madvise MADV_HUGEPAGE on the 2 MiB-aligned part of
+ * [data, data + bytes); nothing elsewhere or when that part is empty). The
+ * first touch of fresh memory is the largest cost of the mesh and curvature
+ * code on big meshes (several seconds per GiB on virtual machines, in 4 KiB
+ * page faults); huge pages take a small fraction of that. Values are not
+ * affected.
+ */
+VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
+
+/**
+ * values.resize(n) (old values are not kept), with AdviseHugePages on fresh
+ * storage: when the vector has to grow, it gets new untouched memory first.
+ */
+template <class T, class A>
+void ResizeFresh(std::vector<T, A>& values, size_t n)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T, A>().swap(values);
+    values.reserve(n);
+    AdviseHugePages(values.data(), n * sizeof(T));
+  }
+  values.resize(n);
+}
+
+/** values.assign(n, value), with the same fresh storage as ResizeFresh. */
+template <class T, class A>
+void AssignFresh(std::vector<T, A>& values, size_t n, const T& value)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T, A>().swap(values);
+    values.reserve(n);
+    AdviseHugePages(values.data(), n * sizeof(T));
+  }
+  values.assign(n, value);
+}
+
+/** Reserve room for n values, with AdviseHugePages when that allocates. */
+template <class T, class A>
+void ReserveFresh(std::vector<T, A>& values, size_t n)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T, A> fresh;
+    fresh.reserve(n);
+    AdviseHugePages(fresh.data(), n * sizeof(T));
+    fresh.insert(fresh.end(), values.begin(), values.end());
+    values.swap(fresh);
+  }
+}
 
 class VTKRAPFILTERS_EXPORT SurfaceMesh
 {
@@ -194,26 +288,26 @@ private:
 
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
-  std::vector<int> FaceOrigin;
-  std::vector<int> HalfEdgeTwin;
-  std::vector<int> HalfEdgeEdge;
-  std::vector<int> EdgeHalfEdge;
+  BigVector<int> FaceOrigin;
+  BigVector<int> HalfEdgeTwin;
+  BigVector<int> HalfEdgeEdge;
+  BigVector<int> EdgeHalfEdge;
 
-  std::vector<int> SpokeStart;
-  std::vector<int> SpokeVertex;
-  std::vector<int> SpokeFaceIds;
-  std::vector<double> SpokeTheta;
-  std::vector<double> SpokePsi;
-  std::vector<char> Boundary;
+  BigVector<int> SpokeStart;
+  BigVector<int> SpokeVertex;
+  BigVector<int> SpokeFaceIds;
+  BigVector<double> SpokeTheta;
+  BigVector<double> SpokePsi;
+  BigVector<char> Boundary;
 
-  std::vector<Vec3> FaceNormals;
-  std::vector<double> FaceAreas;
-  std::vector<Vec3> VertexNormals;
-  std::vector<double> AngleSums;
-  std::vector<double> AngleScales;
-  std::vector<double> CornerAngles;
-  std::vector<double> EdgeCotanWeights;
-  std::vector<double> VertexAreas;
+  BigVector<Vec3> FaceNormals;
+  BigVector<double> FaceAreas;
+  BigVector<Vec3> VertexNormals;
+  BigVector<double> AngleSums;
+  BigVector<double> AngleScales;
+  BigVector<double> CornerAngles;
+  BigVector<double> EdgeCotanWeights;
+  BigVector<double> VertexAreas;
   double MeanEdge = 0.0;
   BuildLevel Level = BuildLevel::Full;
   int NumberFlipped = 0;
@@ -223,60 +317,6 @@ private:
 
 /** Wrap an angle to (-pi, pi]. */
 double WrapAngle(double a);
-
-/**
- * Ask for transparent huge pages behind a big buffer that has not been
- * touched yet (Linux madvise MADV_HUGEPAGE on the 2 MiB-aligned part of
- * [data, data + bytes); nothing elsewhere or for buffers under 4 MiB). The
- * first touch of fresh memory is the largest cost of the mesh and curvature
- * code on big meshes (several seconds per GiB on virtual machines, in 4 KiB
- * page faults); huge pages take a small fraction of that. Values are not
- * affected.
- */
-VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
-
-/**
- * values.resize(n) (old values are not kept), with AdviseHugePages on fresh
- * storage: when the vector has to grow, it gets new untouched memory first.
- */
-template <class T>
-void ResizeFresh(std::vector<T>& values, size_t n)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T>().swap(values);
-    values.reserve(n);
-    AdviseHugePages(values.data(), n * sizeof(T));
-  }
-  values.resize(n);
-}
-
-/** values.assign(n, value), with the same fresh storage as ResizeFresh. */
-template <class T>
-void AssignFresh(std::vector<T>& values, size_t n, const T& value)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T>().swap(values);
-    values.reserve(n);
-    AdviseHugePages(values.data(), n * sizeof(T));
-  }
-  values.assign(n, value);
-}
-
-/** Reserve room for n values, with AdviseHugePages when that allocates. */
-template <class T>
-void ReserveFresh(std::vector<T>& values, size_t n)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T> fresh;
-    fresh.reserve(n);
-    AdviseHugePages(fresh.data(), n * sizeof(T));
-    fresh.insert(fresh.end(), values.begin(), values.end());
-    values.swap(fresh);
-  }
-}
 
 } // namespace rap
 

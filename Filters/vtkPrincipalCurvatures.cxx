@@ -26,9 +26,11 @@ vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkId
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  // Fresh, untouched memory: the core's writes are its first touch.
-  rap::AdviseHugePages(array->GetPointer(0), sizeof(double) * components * tuples);
+  // Fresh memory in huge pages (the core's writes are its first touch),
+  // owned by the array from here on.
+  const vtkIdType values = components * tuples;
+  array->SetArray(static_cast<double*>(rap::AllocateHuge(sizeof(double) * values)), values, 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return array;
 }
 }
