@@ -82,6 +82,8 @@ int main(int argc, char* argv[])
   const long largest = argc > 2 ? std::atol(argv[2]) : 1000000;
   std::printf("vtkSMPTools backend %s, %d threads; medians of %d interleaved repetitions\n",
     vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads(), repetitions);
+  std::printf("(vtkCurvatures is single-threaded; the vtkRAP rows use vtkSMPTools. For a\n"
+              " one-thread comparison run with VTK_SMP_BACKEND_IN_USE=Sequential.)\n");
   for (long size : { 100000L, 1000000L })
   {
     if (size > largest)
