@@ -62,8 +62,9 @@ using Triangle = std::array<int, 3>;
 VTKRAPFILTERS_EXPORT void* AllocateHuge(size_t bytes);
 
 /**
- * std::allocator for AllocateHuge: the internal arrays of the mesh and the
- * curvature code, whose first touch (page faults) is then cheap.
+ * An allocator (the std::allocator interface) on AllocateHuge, for the
+ * internal arrays of the mesh and the curvature code, whose first touch
+ * (page faults) is then cheap. Blocks are released with free().
  */
 template <class T>
 struct HugePageAllocator
@@ -104,7 +105,9 @@ using BigVector = std::vector<T, HugePageAllocator<T>>;
 VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
 
 /**
- * values.resize(n) (old values are not kept), with AdviseHugePages on fresh
+ * For vectors with the ordinary allocator (the points and triangles handed to
+ * SurfaceMesh::Build, CurvatureField): values.resize(n) (old values are not
+ * kept), with AdviseHugePages on fresh
  * storage: when the vector has to grow, it gets new untouched memory first.
  */
 template <class T, class A>

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <random>
 
 using namespace rap;
@@ -309,4 +311,27 @@ TEST(SurfaceMesh, TopologyBuildIsAPrefixOfTheFullBuild)
       ASSERT_EQ(light.CotanWeight(e), full.CotanWeight(e));
     }
   }
+}
+
+TEST(SurfaceMesh, HugePageMemoryIsAlignedAndUsable)
+{
+  // Big blocks are 2 MiB-aligned (huge pages can back all of them), small
+  // ones come from malloc; both are released with free().
+  for (size_t bytes : { size_t(100), size_t(300) << 10, size_t(5) << 20 })
+  {
+    char* memory = static_cast<char*>(AllocateHuge(bytes));
+    ASSERT_NE(memory, nullptr);
+    if (bytes >= (size_t(256) << 10))
+    {
+      EXPECT_EQ(reinterpret_cast<uintptr_t>(memory) % (uintptr_t(2) << 20), 0u);
+    }
+    memory[0] = 1;
+    memory[bytes - 1] = 2;
+    EXPECT_EQ(memory[0] + memory[bytes - 1], 3);
+    std::free(memory);
+  }
+  BigVector<Vec3> points(200000, Vec3(1.0, 2.0, 3.0));
+  points.push_back(Vec3::Zero());
+  EXPECT_EQ(points.size(), 200001u);
+  EXPECT_EQ(points[123456], Vec3(1.0, 2.0, 3.0));
 }
