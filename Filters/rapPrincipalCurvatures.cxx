@@ -1,7 +1,5 @@
 #include "rapPrincipalCurvatures.h"
 
-#include <Eigen/Cholesky>
-
 #include <cmath>
 
 namespace rap
@@ -61,6 +59,43 @@ Vec2 RotatedCoordinates(const Vec3& u, const Vec3& n, const Vec3& t, const Vec3&
 {
   const Vec3 r = RotateBetweenNormals(u, n, m);
   return Vec2(r.dot(t), r.dot(b));
+}
+
+// x = A^-1 rhs for the symmetric tridiagonal A with diagonal d and
+// off-diagonal o (A(k, k + 1) = A(k + 1, k) = o[k]), by Cholesky: the normal
+// equations of both fits have this shape. These are the operations of
+// Eigen::LLT on the non-zero entries of A, in the same order, so the result is
+// Eigen's (up to the signs of zeros) at a fraction of its cost. Returns false
+// when A is not positive definite.
+template <int N>
+bool SolveTridiagonal(const double (&d)[N], const double (&o)[N - 1], const double (&rhs)[N],
+  double (&x)[N])
+{
+  double l[N];     // diagonal of L
+  double m[N - 1]; // sub-diagonal of L
+  for (int k = 0; k < N; ++k)
+  {
+    const double pivot = k > 0 ? d[k] - m[k - 1] * m[k - 1] : d[k];
+    if (!(pivot > 0.0))
+    {
+      return false;
+    }
+    l[k] = std::sqrt(pivot);
+    if (k + 1 < N)
+    {
+      m[k] = o[k] / l[k];
+    }
+  }
+  double y[N]; // L y = rhs
+  for (int k = 0; k < N; ++k)
+  {
+    y[k] = (k > 0 ? rhs[k] - y[k - 1] * m[k - 1] : rhs[k]) / l[k];
+  }
+  for (int k = N - 1; k >= 0; --k) // L^T x = y
+  {
+    x[k] = (k + 1 < N ? y[k] - m[k] * x[k + 1] : y[k]) / l[k];
+  }
+  return true;
 }
 
 int CornerOf(const Triangle& t, int v)
@@ -296,11 +331,13 @@ void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const Parallel
         normal(2, 2) += v * v;
         rhs += Eigen::Vector3d(u * dnu, v * dnu + u * dnv, v * dnv);
       }
-      normal(1, 0) = normal(0, 1);
-      normal(2, 1) = normal(1, 2);
-      const Eigen::LLT<Eigen::Matrix3d> llt(normal);
-      const Tensor2 k = llt.solve(rhs);
-      const bool valid = llt.info() == Eigen::Success && k.allFinite();
+      const double d[3] = { normal(0, 0), normal(1, 1), normal(2, 2) };
+      const double o[2] = { normal(0, 1), normal(1, 2) };
+      const double r[3] = { rhs[0], rhs[1], rhs[2] };
+      double x[3];
+      const bool solved = SolveTridiagonal(d, o, r, x);
+      const Tensor2 k(x[0], x[1], x[2]);
+      const bool valid = solved && k.allFinite();
       this->FaceValid[f] = valid ? 1 : 0;
       this->FaceFits[f] << (valid ? k : Tensor2::Zero()), 0.0;
     }
@@ -406,12 +443,13 @@ void PrincipalCurvatures::FitFaceDerivatives(
         normal(3, 3) += v * v;
         rhs += Eigen::Vector4d(u * dk[0], v * dk[0] + u * dk[1], v * dk[1] + u * dk[2], v * dk[2]);
       }
-      normal(1, 0) = normal(0, 1);
-      normal(2, 1) = normal(1, 2);
-      normal(3, 2) = normal(2, 3);
-      const Eigen::LLT<Eigen::Matrix4d> llt(normal);
-      const Cubic2 c = llt.solve(rhs);
-      this->FaceFits[f] = llt.info() == Eigen::Success && c.allFinite() ? c : Cubic2::Zero();
+      const double d[4] = { normal(0, 0), normal(1, 1), normal(2, 2), normal(3, 3) };
+      const double o[3] = { normal(0, 1), normal(1, 2), normal(2, 3) };
+      const double r[4] = { rhs[0], rhs[1], rhs[2], rhs[3] };
+      double x[4];
+      const bool solved = SolveTridiagonal(d, o, r, x);
+      const Cubic2 c(x[0], x[1], x[2], x[3]);
+      this->FaceFits[f] = solved && c.allFinite() ? c : Cubic2::Zero();
     }
   });
 }
