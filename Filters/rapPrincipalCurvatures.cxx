@@ -1,7 +1,5 @@
 #include "rapPrincipalCurvatures.h"
 
-#include <Eigen/Cholesky>
-
 #include <cmath>
 
 namespace rap
@@ -63,9 +61,69 @@ Vec2 RotatedCoordinates(const Vec3& u, const Vec3& n, const Vec3& t, const Vec3&
   return Vec2(r.dot(t), r.dot(b));
 }
 
+// x = A^-1 rhs for the symmetric tridiagonal A with diagonal d and
+// off-diagonal o (A(k, k + 1) = A(k + 1, k) = o[k]), by Cholesky: the normal
+// equations of both fits have this shape. These are the operations of
+// Eigen::LLT on the non-zero entries of A, in the same order, so the result is
+// Eigen's (up to the signs of zeros) at a fraction of its cost. Returns false
+// when A is not positive definite.
+template <int N>
+bool SolveTridiagonal(const double (&d)[N], const double (&o)[N - 1], const double (&rhs)[N],
+  double (&x)[N])
+{
+  double l[N];     // diagonal of L
+  double m[N - 1]; // sub-diagonal of L
+  for (int k = 0; k < N; ++k)
+  {
+    const double pivot = k > 0 ? d[k] - m[k - 1] * m[k - 1] : d[k];
+    if (!(pivot > 0.0))
+    {
+      return false;
+    }
+    l[k] = std::sqrt(pivot);
+    if (k + 1 < N)
+    {
+      m[k] = o[k] / l[k];
+    }
+  }
+  double y[N]; // L y = rhs
+  for (int k = 0; k < N; ++k)
+  {
+    y[k] = (k > 0 ? rhs[k] - y[k - 1] * m[k - 1] : rhs[k]) / l[k];
+  }
+  for (int k = N - 1; k >= 0; --k) // L^T x = y
+  {
+    x[k] = (k + 1 < N ? y[k] - m[k] * x[k + 1] : y[k]) / l[k];
+  }
+  return true;
+}
+
 int CornerOf(const Triangle& t, int v)
 {
   return t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+}
+
+// SurfaceMesh::VertexNormal, which a Topology build does not have: the
+// angle-weighted unit normal, +z for a vertex without faces.
+Vec3 AngleWeightedNormal(const SurfaceMesh& mesh, int v)
+{
+  if (mesh.GetBuildLevel() == SurfaceMesh::BuildLevel::Full)
+  {
+    return mesh.VertexNormal(v);
+  }
+  Vec3 n = Vec3::Zero();
+  for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
+  {
+    const int f = mesh.SpokeFace(v, k);
+    const Triangle& t = mesh.Face(f);
+    const int c = CornerOf(t, v);
+    const Vec3& p = mesh.Point(v);
+    const Vec3 a = mesh.Point(t[(c + 1) % 3]) - p;
+    const Vec3 b = mesh.Point(t[(c + 2) % 3]) - p;
+    n += std::atan2(a.cross(b).norm(), a.dot(b)) * mesh.FaceNormal(f);
+  }
+  const double norm = n.norm();
+  return norm > 0.0 ? Vec3(n / norm) : Vec3::UnitZ();
 }
 
 // Face frame: t along edge 0, m the face normal, b = m x t.
@@ -128,6 +186,39 @@ void CurvatureField::Resize(int n)
 void PrincipalCurvatures::Compute(const SurfaceMesh& mesh, const ParallelFor& parallelFor,
   const std::function<void(double)>& progress)
 {
+  // resize, not Resize: Diagonalise writes every entry, and the vectors of
+  // Vec3 are then first touched in parallel.
+  const int nv = mesh.NumberOfVertices();
+  CurvatureField& r = this->Result;
+  for (std::vector<double>* values :
+    { &r.MaxCurvature, &r.MinCurvature, &r.MaxDerivative, &r.MinDerivative })
+  {
+    ResizeFresh(*values, nv);
+  }
+  ResizeFresh(r.MaxDirection, nv);
+  ResizeFresh(r.MinDirection, nv);
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+  this->Out.MaxCurvature = r.MaxCurvature.data();
+  this->Out.MinCurvature = r.MinCurvature.data();
+  this->Out.MaxDirection = r.MaxDirection.data()->data();
+  this->Out.MinDirection = r.MinDirection.data()->data();
+  this->Out.Tensor = nullptr;
+  this->Out.MaxDerivative = r.MaxDerivative.data();
+  this->Out.MinDerivative = r.MinDerivative.data();
+  this->Run(mesh, parallelFor, progress);
+}
+
+void PrincipalCurvatures::Compute(const SurfaceMesh& mesh, const CurvatureOutput& output,
+  const ParallelFor& parallelFor, const std::function<void(double)>& progress)
+{
+  this->Result = CurvatureField();
+  this->Out = output;
+  this->Run(mesh, parallelFor, progress);
+}
+
+void PrincipalCurvatures::Run(const SurfaceMesh& mesh, const ParallelFor& parallelFor,
+  const std::function<void(double)>& progress)
+{
   auto report = [&](double fraction) {
     if (progress)
     {
@@ -157,7 +248,7 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
-  this->CornerAreas.resize(nf);
+  ResizeFresh(this->CornerAreas, nf);
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
@@ -166,9 +257,9 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
         CornerAreasOf(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])).cast<float>();
     }
   });
-  this->Normals.resize(nv);
-  this->BasisU.resize(nv);
-  this->PointAreas.resize(nv);
+  ResizeFresh(this->Normals, nv);
+  ResizeFresh(this->BasisU, nv);
+  ResizeFresh(this->PointAreas, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -186,7 +277,7 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
         area += this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
       }
       const double length = n.norm();
-      n = length > 0.0 && std::isfinite(length) ? Vec3(n / length) : mesh.VertexNormal(v);
+      n = length > 0.0 && std::isfinite(length) ? Vec3(n / length) : AngleWeightedNormal(mesh, v);
       this->Normals[v] = n;
       this->PointAreas[v] = area;
       Vec3 u = Vec3::UnitX();
@@ -207,14 +298,21 @@ void PrincipalCurvatures::ComputeNormalsAndAreas(
 void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nf = mesh.NumberOfFaces();
-  this->FaceFits.resize(nf);
-  this->FaceValid.resize(nf);
+  ResizeFresh(this->FaceFits, nf);
+  ResizeFresh(this->FaceValid, nf);
+  ResizeFresh(this->CornerRotations, 3 * static_cast<size_t>(nf));
   parallelFor(nf, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
       const Triangle& tri = mesh.Face(f);
       Vec3 t, b, m;
       FaceFrame(mesh, f, t, b, m);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = tri[k];
+        this->CornerRotations[3 * f + k] =
+          RotatedCoordinates(this->BasisU[v], this->Normals[v], t, b, m);
+      }
       // Least squares for II (e, f, g) from dn = II dp along the three edges:
       // rows [u v 0] -> dn.t and [0 u v] -> dn.b.
       Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
@@ -233,11 +331,13 @@ void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const Parallel
         normal(2, 2) += v * v;
         rhs += Eigen::Vector3d(u * dnu, v * dnu + u * dnv, v * dnv);
       }
-      normal(1, 0) = normal(0, 1);
-      normal(2, 1) = normal(1, 2);
-      const Eigen::LLT<Eigen::Matrix3d> llt(normal);
-      const Tensor2 k = llt.solve(rhs);
-      const bool valid = llt.info() == Eigen::Success && k.allFinite();
+      const double d[3] = { normal(0, 0), normal(1, 1), normal(2, 2) };
+      const double o[2] = { normal(0, 1), normal(1, 2) };
+      const double r[3] = { rhs[0], rhs[1], rhs[2] };
+      double x[3];
+      const bool solved = SolveTridiagonal(d, o, r, x);
+      const Tensor2 k(x[0], x[1], x[2]);
+      const bool valid = solved && k.allFinite();
       this->FaceValid[f] = valid ? 1 : 0;
       this->FaceFits[f] << (valid ? k : Tensor2::Zero()), 0.0;
     }
@@ -248,14 +348,12 @@ void PrincipalCurvatures::GatherVertexTensors(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  this->VertexTensors.resize(nv);
+  ResizeFresh(this->VertexTensors, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
       Tensor2 sum = Tensor2::Zero();
       double weight = 0.0;
-      const Vec3& u = this->BasisU[v];
-      const Vec3& n = this->Normals[v];
       for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
       {
         const int f = mesh.SpokeFace(v, k);
@@ -263,10 +361,9 @@ void PrincipalCurvatures::GatherVertexTensors(
         {
           continue;
         }
-        Vec3 t, b, m;
-        FaceFrame(mesh, f, t, b, m);
-        const Vec2 p = RotatedCoordinates(u, n, t, b, m);
-        const double w = this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
+        const int corner = CornerOf(mesh.Face(f), v);
+        const Vec2& p = this->CornerRotations[3 * f + corner];
+        const double w = this->CornerAreas[f][corner];
         sum += w * ChangeBasis(Tensor2(this->FaceFits[f].head<3>()), p, Vec2(-p[1], p[0]));
         weight += w;
       }
@@ -279,8 +376,8 @@ void PrincipalCurvatures::SmoothVertexTensors(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  std::vector<Tensor2>& smoothed = this->SmoothedTensors;
-  smoothed.resize(nv);
+  BigVector<Tensor2>& smoothed = this->SmoothedTensors;
+  ResizeFresh(smoothed, nv);
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -324,9 +421,8 @@ void PrincipalCurvatures::FitFaceDerivatives(
       Tensor2 corner[3];
       for (int k = 0; k < 3; ++k)
       {
-        const int v = tri[k];
-        const Vec2 p = RotatedCoordinates(this->BasisU[v], this->Normals[v], t, b, m);
-        corner[k] = ChangeBasis(this->VertexTensors[v], Vec2(p[0], -p[1]), Vec2(p[1], p[0]));
+        const Vec2& p = this->CornerRotations[3 * f + k];
+        corner[k] = ChangeBasis(this->VertexTensors[tri[k]], Vec2(p[0], -p[1]), Vec2(p[1], p[0]));
       }
       // Least squares for C (a, b, c, d) from dII = C dp along the edges:
       // rows [u v 0 0] -> de, [0 u v 0] -> df, [0 0 u v] -> dg.
@@ -347,12 +443,13 @@ void PrincipalCurvatures::FitFaceDerivatives(
         normal(3, 3) += v * v;
         rhs += Eigen::Vector4d(u * dk[0], v * dk[0] + u * dk[1], v * dk[1] + u * dk[2], v * dk[2]);
       }
-      normal(1, 0) = normal(0, 1);
-      normal(2, 1) = normal(1, 2);
-      normal(3, 2) = normal(2, 3);
-      const Eigen::LLT<Eigen::Matrix4d> llt(normal);
-      const Cubic2 c = llt.solve(rhs);
-      this->FaceFits[f] = llt.info() == Eigen::Success && c.allFinite() ? c : Cubic2::Zero();
+      const double d[4] = { normal(0, 0), normal(1, 1), normal(2, 2), normal(3, 3) };
+      const double o[3] = { normal(0, 1), normal(1, 2), normal(2, 3) };
+      const double r[4] = { rhs[0], rhs[1], rhs[2], rhs[3] };
+      double x[4];
+      const bool solved = SolveTridiagonal(d, o, r, x);
+      const Cubic2 c(x[0], x[1], x[2], x[3]);
+      this->FaceFits[f] = solved && c.allFinite() ? c : Cubic2::Zero();
     }
   });
 }
@@ -360,26 +457,24 @@ void PrincipalCurvatures::FitFaceDerivatives(
 void PrincipalCurvatures::Diagonalise(const ParallelFor& parallelFor)
 {
   const int nv = static_cast<int>(this->VertexTensors.size());
-  CurvatureField& r = this->Result;
-  // resize, not Resize: the loop below writes every entry, and the vectors
-  // of Vec3 are then first touched in parallel.
-  for (std::vector<double>* values :
-    { &r.MaxCurvature, &r.MinCurvature, &r.MaxDerivative, &r.MinDerivative })
-  {
-    values->resize(nv);
-  }
-  r.MaxDirection.resize(nv);
-  r.MinDirection.resize(nv);
+  const CurvatureOutput& out = this->Out;
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
-      r.MaxDerivative[v] = 0.0;
-      r.MinDerivative[v] = 0.0;
+      out.MaxDerivative[v] = 0.0;
+      out.MinDerivative[v] = 0.0;
+      Eigen::Map<Vec3> tmax(out.MaxDirection + 3 * v);
+      Eigen::Map<Vec3> tmin(out.MinDirection + 3 * v);
       if (!(this->PointAreas[v] > 0.0))
       {
         // Unused vertex: zeros.
-        r.MaxCurvature[v] = r.MinCurvature[v] = 0.0;
-        r.MaxDirection[v] = r.MinDirection[v] = Vec3::Zero();
+        out.MaxCurvature[v] = out.MinCurvature[v] = 0.0;
+        tmax.setZero();
+        tmin.setZero();
+        if (out.Tensor)
+        {
+          Eigen::Map<Eigen::Matrix3d>(out.Tensor + 9 * v).setZero();
+        }
         continue;
       }
       const Tensor2& k = this->VertexTensors[v];
@@ -389,10 +484,21 @@ void PrincipalCurvatures::Diagonalise(const ParallelFor& parallelFor)
       const Vec2 dmin(-dmax[1], dmax[0]);
       const Vec3& u = this->BasisU[v];
       const Vec3 w = this->Normals[v].cross(u);
-      r.MaxCurvature[v] = Bilinear(k, dmax, dmax);
-      r.MinCurvature[v] = Bilinear(k, dmin, dmin);
-      r.MaxDirection[v] = dmax[0] * u + dmax[1] * w;
-      r.MinDirection[v] = dmin[0] * u + dmin[1] * w;
+      const double kmax = Bilinear(k, dmax, dmax);
+      const double kmin = Bilinear(k, dmin, dmin);
+      const Vec3 maxDirection = dmax[0] * u + dmax[1] * w;
+      const Vec3 minDirection = dmin[0] * u + dmin[1] * w;
+      out.MaxCurvature[v] = kmax;
+      out.MinCurvature[v] = kmin;
+      tmax = maxDirection;
+      tmin = minDirection;
+      if (out.Tensor)
+      {
+        // Symmetric, so Eigen's column-major storage is also row-major.
+        Eigen::Map<Eigen::Matrix3d>(out.Tensor + 9 * v) =
+          kmax * maxDirection * maxDirection.transpose() +
+          kmin * minDirection * minDirection.transpose();
+      }
     }
   });
 }
@@ -401,7 +507,7 @@ void PrincipalCurvatures::GatherVertexDerivatives(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
-  CurvatureField& r = this->Result;
+  const CurvatureOutput& out = this->Out;
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
@@ -416,10 +522,9 @@ void PrincipalCurvatures::GatherVertexDerivatives(
         {
           continue;
         }
-        Vec3 t, b, m;
-        FaceFrame(mesh, f, t, b, m);
-        const Vec2 p = RotatedCoordinates(u, n, t, b, m);
-        const double w = this->CornerAreas[f][CornerOf(mesh.Face(f), v)];
+        const int corner = CornerOf(mesh.Face(f), v);
+        const Vec2& p = this->CornerRotations[3 * f + corner];
+        const double w = this->CornerAreas[f][corner];
         sum += w * ChangeBasis(Cubic2(this->FaceFits[f]), p, Vec2(-p[1], p[0]));
         weight += w;
       }
@@ -430,10 +535,11 @@ void PrincipalCurvatures::GatherVertexDerivatives(
       // The cubic form along the principal directions, in the basis (U, n x U).
       const Cubic2 c = sum / weight;
       const Vec3 w = n.cross(u);
-      const Vec2 dmax(r.MaxDirection[v].dot(u), r.MaxDirection[v].dot(w));
+      const Eigen::Map<const Vec3> tmax(out.MaxDirection + 3 * v);
+      const Vec2 dmax(tmax.dot(u), tmax.dot(w));
       const Vec2 dmin(-dmax[1], dmax[0]);
-      r.MaxDerivative[v] = Trilinear(c, dmax, dmax, dmax);
-      r.MinDerivative[v] = Trilinear(c, dmin, dmin, dmin);
+      out.MaxDerivative[v] = Trilinear(c, dmax, dmax, dmax);
+      out.MinDerivative[v] = Trilinear(c, dmin, dmin, dmin);
     }
   });
 }

@@ -22,6 +22,15 @@
  * oriented inconsistently with a neighbour are flipped (reported in
  * FlippedTriangles()); zero-area triangles are dropped (reported in
  * DroppedTriangles()), because their cotangent weights do not exist.
+ *
+ * Build levels: BuildLevel::Full (the default) computes everything below.
+ * BuildLevel::Topology stops after the connectivity, the fans, the face
+ * normals and areas and the mean edge length, which is all that the
+ * curvature and crest line filters read; it skips the corner angles,
+ * cotangent weights, vertex normals, areas and angle sums and the intrinsic
+ * vertex frames (about half the time and memory of a build on big meshes).
+ * Validation, flips and drops are the same at both levels. CompleteGeometry()
+ * turns a Topology build into a Full one with identical results.
  */
 #ifndef rapSurfaceMesh_h
 #define rapSurfaceMesh_h
@@ -32,6 +41,8 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstddef>
+#include <cstdlib>
 #include <complex>
 #include <string>
 #include <vector>
@@ -42,15 +53,124 @@ namespace rap
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
 
+/**
+ * Memory for big arrays, 2 MiB-aligned and rounded up to whole 2 MiB when it
+ * is 256 KiB or more, with AdviseHugePages on all of it; plain malloc below.
+ * Release it with free() (so that vtkDataArray::SetArray can own it with
+ * VTK_DATA_ARRAY_FREE). Throws std::bad_alloc when out of memory.
+ */
+VTKRAPFILTERS_EXPORT void* AllocateHuge(size_t bytes);
+
+/**
+ * An allocator (the std::allocator interface) on AllocateHuge, for the
+ * internal arrays of the mesh and the curvature code, whose first touch
+ * (page faults) is then cheap. Blocks are released with free().
+ */
+template <class T>
+struct HugePageAllocator
+{
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(size_t n) { return static_cast<T*>(AllocateHuge(n * sizeof(T))); }
+  void deallocate(T* p, size_t) noexcept { std::free(p); }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+
+/** A std::vector in AllocateHuge memory. */
+template <class T>
+using BigVector = std::vector<T, HugePageAllocator<T>>;
+
+/**
+ * Ask for transparent huge pages behind a big buffer that has not been
+ * touched yet (Linux madvise MADV_HUGEPAGE on the 2 MiB-aligned part of
+ * [data, data + bytes); nothing elsewhere or when that part is empty). The
+ * first touch of fresh memory is the largest cost of the mesh and curvature
+ * code on big meshes (several seconds per GiB on virtual machines, in 4 KiB
+ * page faults); huge pages take a small fraction of that. Values are not
+ * affected.
+ */
+VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
+
+/**
+ * For vectors with the ordinary allocator (the points and triangles handed to
+ * SurfaceMesh::Build, CurvatureField): values.resize(n) (old values are not
+ * kept), with AdviseHugePages on fresh
+ * storage: when the vector has to grow, it gets new untouched memory first.
+ */
+template <class T, class A>
+void ResizeFresh(std::vector<T, A>& values, size_t n)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T, A>().swap(values);
+    values.reserve(n);
+    AdviseHugePages(values.data(), n * sizeof(T));
+  }
+  values.resize(n);
+}
+
+/** values.assign(n, value), with the same fresh storage as ResizeFresh. */
+template <class T, class A>
+void AssignFresh(std::vector<T, A>& values, size_t n, const T& value)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T, A>().swap(values);
+    values.reserve(n);
+    AdviseHugePages(values.data(), n * sizeof(T));
+  }
+  values.assign(n, value);
+}
+
+/** Reserve room for n values, with AdviseHugePages when that allocates. */
+template <class T, class A>
+void ReserveFresh(std::vector<T, A>& values, size_t n)
+{
+  if (values.capacity() < n)
+  {
+    std::vector<T, A> fresh;
+    fresh.reserve(n);
+    AdviseHugePages(fresh.data(), n * sizeof(T));
+    fresh.insert(fresh.end(), values.begin(), values.end());
+    values.swap(fresh);
+  }
+}
+
 class VTKRAPFILTERS_EXPORT SurfaceMesh
 {
 public:
+  /** How much of the geometry Build() computes (see the class description). */
+  enum class BuildLevel
+  {
+    Topology,
+    Full
+  };
+
   /**
    * Build the mesh. Returns false and sets error (one line) on bad input.
    * Indices in triangles refer to points. After success, face f of this mesh
    * is input triangle OriginalTriangle(f).
    */
-  bool Build(std::vector<Vec3> points, std::vector<Triangle> triangles, std::string& error);
+  bool Build(std::vector<Vec3> points, std::vector<Triangle> triangles, std::string& error,
+    BuildLevel level = BuildLevel::Full);
+
+  /** The level of the last successful Build() (or CompleteGeometry()). */
+  BuildLevel GetBuildLevel() const { return this->Level; }
+  /** Compute what a Topology build left out; nothing to do after a Full one. */
+  void CompleteGeometry();
 
   int NumberOfVertices() const { return static_cast<int>(this->Points.size()); }
   int NumberOfFaces() const { return static_cast<int>(this->Triangles.size()); }
@@ -109,7 +229,11 @@ public:
   ///@}
 
   ///@{
-  /** Geometry, computed by Build(). */
+  /**
+   * Geometry, computed by Build(). FaceNormal, FaceArea, MeanEdgeLength and
+   * BoundsDiagonal exist at every build level; the others, and everything
+   * below that uses vertex frames, need a Full build.
+   */
   const Vec3& FaceNormal(int f) const { return this->FaceNormals[f]; }
   double FaceArea(int f) const { return this->FaceAreas[f]; }
   /** Angle-weighted unit vertex normal. */
@@ -162,31 +286,33 @@ private:
   bool BuildConnectivity(std::string& error);
   bool OrientConsistently(std::string& error);
   bool BuildFans(std::string& error);
-  void BuildGeometry();
+  void BuildFaceGeometry();
+  void BuildVertexGeometry();
 
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
-  std::vector<int> FaceOrigin;
-  std::vector<int> HalfEdgeTwin;
-  std::vector<int> HalfEdgeEdge;
-  std::vector<int> EdgeHalfEdge;
+  BigVector<int> FaceOrigin;
+  BigVector<int> HalfEdgeTwin;
+  BigVector<int> HalfEdgeEdge;
+  BigVector<int> EdgeHalfEdge;
 
-  std::vector<int> SpokeStart;
-  std::vector<int> SpokeVertex;
-  std::vector<int> SpokeFaceIds;
-  std::vector<double> SpokeTheta;
-  std::vector<double> SpokePsi;
-  std::vector<char> Boundary;
+  BigVector<int> SpokeStart;
+  BigVector<int> SpokeVertex;
+  BigVector<int> SpokeFaceIds;
+  BigVector<double> SpokeTheta;
+  BigVector<double> SpokePsi;
+  BigVector<char> Boundary;
 
-  std::vector<Vec3> FaceNormals;
-  std::vector<double> FaceAreas;
-  std::vector<Vec3> VertexNormals;
-  std::vector<double> AngleSums;
-  std::vector<double> AngleScales;
-  std::vector<double> CornerAngles;
-  std::vector<double> EdgeCotanWeights;
-  std::vector<double> VertexAreas;
+  BigVector<Vec3> FaceNormals;
+  BigVector<double> FaceAreas;
+  BigVector<Vec3> VertexNormals;
+  BigVector<double> AngleSums;
+  BigVector<double> AngleScales;
+  BigVector<double> CornerAngles;
+  BigVector<double> EdgeCotanWeights;
+  BigVector<double> VertexAreas;
   double MeanEdge = 0.0;
+  BuildLevel Level = BuildLevel::Full;
   int NumberFlipped = 0;
   int NumberDropped = 0;
   int NumberIsolated = 0;
