@@ -62,6 +62,8 @@ struct StripeParameterization::Problem
 {
   const SurfaceMesh& Mesh;
   const std::vector<double>& Weight; // per edge
+  const std::vector<int>& EdgeStart;   // per vertex, into VertexEdges
+  const std::vector<int>& VertexEdges; // the edges at each vertex
   const std::vector<int>& ProblemLinks; // link indices, problem by problem
   const std::vector<int>& LinkStart;    // per problem, into ProblemLinks
   const std::vector<std::vector<int>>& Nodes;
@@ -302,7 +304,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);
-  Problem context{ mesh, weight, problemLinks, problemLinkStart, nodes, local, label, start,
+  Problem context{ mesh, weight, edgeStart, vertexEdges, problemLinks, problemLinkStart, nodes, local, label, start,
     options };
   auto solve = [&](int p) {
     const int unknowns = static_cast<int>(nodes[p].size()) * (doubled[p] ? 2 : 1);
@@ -490,29 +492,32 @@ bool StripeParameterization::SolveMultilevel(
       }
     }
   };
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n), mass(n);
-  std::vector<int> count(n + 1, 0);
-  double weightSum = 0.0, areaSum = 0.0;
-  forEachCoupling([&](int a, int b, double w, double) {
-    diagonal[a] += w;
-    diagonal[b] += w;
-    weightSum += w;
-    ++count[a + 1];
-    ++count[b + 1];
-  });
-  if (doubled)
-  {
-    weightSum /= 2.0; // both copies were counted
-  }
-  weightSum *= 2.0; // the sum of the single copy's diagonal, as in the direct path
+  // Every edge at a node's vertex gives the node exactly one link of this
+  // problem (and each copy of it one coupling), so the rows' lengths and
+  // diagonals come from the edges at the vertex without visiting the links.
+  Eigen::VectorXd diagonal(n), mass(n);
+  std::vector<int> count(n + 1);
+  count[0] = 0;
+  double weightSum = 0.0, areaSum = 0.0; // weightSum: the single copy's diagonal, as in the direct path
   for (int a = 0; a < m; ++a)
   {
-    mass[a] = c.Mesh.VertexArea(members[a] / 2);
+    const int v = members[a] / 2;
+    double w = 0.0;
+    for (int k = c.EdgeStart[v]; k < c.EdgeStart[v + 1]; ++k)
+    {
+      w += c.Weight[c.VertexEdges[k]];
+    }
+    diagonal[a] = w;
+    weightSum += w;
+    count[a + 1] = c.EdgeStart[v + 1] - c.EdgeStart[v];
+    mass[a] = c.Mesh.VertexArea(v);
     areaSum += mass[a];
   }
   if (doubled)
   {
+    diagonal.tail(m) = diagonal.head(m);
     mass.tail(m) = mass.head(m);
+    std::copy(count.begin() + 1, count.begin() + 1 + m, count.begin() + 1 + m);
   }
   // The same tiny shift as the direct path.
   const double sigma = areaSum > 0.0 ? 1e-6 * weightSum / areaSum : 1e-6;
