@@ -242,13 +242,22 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
           // first end, else the sheet that continues as a's.
           const int e = vertexEdges[k];
           const int h = mesh.EdgeHalfEdgeOf(e);
-          const int sheet = mesh.From(h) == v ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
-          const Link l = this->MakeLink(mesh, weight, 2 * e + sheet);
-          const int b = l.A == a ? l.B : l.A;
+          const bool first = mesh.From(h) == v;
+          const int sheet = first ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
+          // The link's far end and whether it conjugates, without its omega
+          // (MakeLink's), which only the tree links need.
+          const int q = (sheet + this->Turns[h]) & 3;
+          const int b = first ? 2 * mesh.To(h) + (q & 1) : 2 * mesh.From(h) + sheet;
           if (problem[b] >= 0)
           {
+            // A link that the labels leave antilinear: the double cover.
+            if (label[a] ^ label[b] ^ static_cast<char>(q >= 2))
+            {
+              doubled[p] = 1;
+            }
             continue;
           }
+          const Link l = this->MakeLink(mesh, weight, 2 * e + sheet);
           problem[b] = p;
           local[b] = static_cast<int>(members.size());
           members.push_back(b);
@@ -270,19 +279,17 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   }
   const int np = static_cast<int>(nodes.size());
   this->Problems = np;
-  // The links of each problem, contiguous. A problem whose labels leave an
-  // antilinear link (the flips are not a coboundary) needs the double cover.
+  // The links of each problem, contiguous. (A problem whose labels leave an
+  // antilinear link, the flips not being a coboundary, needs the double cover:
+  // found above, as every link not in the tree is met from one of its ends after
+  // both are labelled.)
   std::vector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
   for (int k = 0; k < nl; ++k)
   {
-    const Link l = this->MakeLink(mesh, weight, k);
-    if (problem[l.A] >= 0)
+    const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
+    if (problem[a] >= 0)
     {
-      ++problemLinkStart[problem[l.A] + 1];
-      if (label[l.A] ^ label[l.B] ^ static_cast<char>(l.Conjugate))
-      {
-        doubled[problem[l.A]] = 1;
-      }
+      ++problemLinkStart[problem[a] + 1];
     }
   }
   std::partial_sum(problemLinkStart.begin(), problemLinkStart.end(), problemLinkStart.begin());
