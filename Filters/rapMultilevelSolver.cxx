@@ -355,9 +355,48 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
   return c;
 }
 
-// Gauss-Seidel sweep over the rows in increasing (forward) or decreasing order.
-void GaussSeidel(
-  const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b, Vector& x, bool forward)
+/**
+ * Forward Gauss-Seidel sweep from x = 0, and the residual r = b - A x after it
+ * in the same pass. After row i's update, b_i - sum_{j <= i} a_ij x_j = 0, so
+ * r_i = -sum_{j > i} a_ij x_j = -sum_{j > i} conj(a_ji) x_j (A Hermitian): row j
+ * adds its lower entries' share to r once x_j is known, and no second pass over
+ * A is needed.
+ */
+void ForwardSweepWithResidual(
+  const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b, Vector& x, Vector& r)
+{
+  const int n = static_cast<int>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const Complex* value = a.valuePtr();
+  Complex* xs = x.data();
+  Complex* rs = r.data();
+  for (int i = 0; i < n; ++i)
+  {
+    Complex s = b[i];
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (inner[p] < i)
+      {
+        s -= value[p] * xs[inner[p]];
+      }
+    }
+    const Complex xi = s * inverseDiagonal[i];
+    xs[i] = xi;
+    rs[i] = 0.0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (inner[p] < i)
+      {
+        rs[inner[p]] -= std::conj(value[p]) * xi;
+      }
+    }
+  }
+}
+
+// Backward Gauss-Seidel sweep (rows in decreasing order).
+void BackwardSweep(
+  const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b, Vector& x)
 {
   const int n = static_cast<int>(a.rows());
   const int* outer = a.outerIndexPtr();
@@ -366,7 +405,7 @@ void GaussSeidel(
   Complex* xs = x.data();
   for (int k = 0; k < n; ++k)
   {
-    const int i = forward ? k : n - 1 - k;
+    const int i = n - 1 - k;
     Complex s = b[i];
     for (int p = outer[i]; p < outer[i + 1]; ++p)
     {
@@ -461,13 +500,11 @@ void MultilevelSolver::VCycle(int l, const Vector& b, Vector& x)
     x = this->Coarsest.solve(b);
     return;
   }
-  x.setZero();
-  GaussSeidel(level.A, level.InverseDiagonal, b, x, true);
-  level.Residual.noalias() = b - level.A * x;
+  ForwardSweepWithResidual(level.A, level.InverseDiagonal, b, x, level.Residual);
   level.CoarseRhs.noalias() = level.R * level.Residual;
   this->VCycle(l + 1, level.CoarseRhs, level.CoarseX);
   x.noalias() += level.P * level.CoarseX;
-  GaussSeidel(level.A, level.InverseDiagonal, b, x, false);
+  BackwardSweep(level.A, level.InverseDiagonal, b, x);
 }
 
 void MultilevelSolver::CoarseStart(const Vector& b, Vector& x)
@@ -510,7 +547,8 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   {
     this->CoarseStart(b, x);
   }
-  else if (start == Start::Zero || x.size() != n)
+  const bool zero = start != Start::Coarse && (start == Start::Zero || x.size() != n);
+  if (zero)
   {
     x = Vector::Zero(n);
   }
@@ -531,7 +569,14 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   z.resize(n);
   p.resize(n);
   ap.resize(n);
-  r.noalias() = b - a * x;
+  if (zero)
+  {
+    r = b;
+  }
+  else
+  {
+    r.noalias() = b - a * x;
+  }
   this->LastResidual = r.norm() / bNorm;
   if (this->LastResidual <= this->Settings.Tolerance)
   {

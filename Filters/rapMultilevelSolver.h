@@ -22,11 +22,14 @@
  *    needs several times more iterations (35 instead of 5 on a 100k torus);
  *  - smoothed prolongation P = (I - omega D^-1 A) P_tent, omega = 4 / (3 rho)
  *    with rho the Gershgorin bound of D^-1 A; Galerkin coarse matrices
- *    P^H A P (Eigen sparse products), down to CoarsestSize unknowns, which are
- *    factorised (Eigen SimplicialLDLT).
+ *    P^H A P (row by row with a sparse accumulator, P^H stored as compressed
+ *    rows), down to CoarsestSize unknowns, which are factorised (Eigen
+ *    SimplicialLDLT).
  * The preconditioner is one V-cycle with a forward Gauss-Seidel sweep before
  * and a backward one after the coarse correction, so it is Hermitian positive
- * definite as CG requires. Warm start: the right-hand side is restricted to
+ * definite as CG requires. The forward sweep starts from zero, which lets it
+ * produce the residual in the same pass over the matrix (A is Hermitian: each
+ * row's lower entries carry the upper part's share of the earlier rows). Warm start: the right-hand side is restricted to
  * the coarsest level, solved there, and prolonged back level by level with
  * one V-cycle correction each (full multigrid), so CG starts from a solution
  * that is already right at coarse scales. The CG work vectors are kept from
