@@ -62,6 +62,8 @@ struct StripeParameterization::Problem
 {
   const SurfaceMesh& Mesh;
   const std::vector<double>& Weight; // per edge
+  const std::vector<int>& EdgeStart;   // per vertex, into VertexEdges
+  const std::vector<int>& VertexEdges; // the edges at each vertex
   const std::vector<int>& ProblemLinks; // link indices, problem by problem
   const std::vector<int>& LinkStart;    // per problem, into ProblemLinks
   const std::vector<std::vector<int>>& Nodes;
@@ -240,13 +242,22 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
           // first end, else the sheet that continues as a's.
           const int e = vertexEdges[k];
           const int h = mesh.EdgeHalfEdgeOf(e);
-          const int sheet = mesh.From(h) == v ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
-          const Link l = this->MakeLink(mesh, weight, 2 * e + sheet);
-          const int b = l.A == a ? l.B : l.A;
+          const bool first = mesh.From(h) == v;
+          const int sheet = first ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
+          // The link's far end and whether it conjugates, without its omega
+          // (MakeLink's), which only the tree links need.
+          const int q = (sheet + this->Turns[h]) & 3;
+          const int b = first ? 2 * mesh.To(h) + (q & 1) : 2 * mesh.From(h) + sheet;
           if (problem[b] >= 0)
           {
+            // A link that the labels leave antilinear: the double cover.
+            if (label[a] ^ label[b] ^ static_cast<char>(q >= 2))
+            {
+              doubled[p] = 1;
+            }
             continue;
           }
+          const Link l = this->MakeLink(mesh, weight, 2 * e + sheet);
           problem[b] = p;
           local[b] = static_cast<int>(members.size());
           members.push_back(b);
@@ -268,19 +279,17 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   }
   const int np = static_cast<int>(nodes.size());
   this->Problems = np;
-  // The links of each problem, contiguous. A problem whose labels leave an
-  // antilinear link (the flips are not a coboundary) needs the double cover.
+  // The links of each problem, contiguous. (A problem whose labels leave an
+  // antilinear link, the flips not being a coboundary, needs the double cover:
+  // found above, as every link not in the tree is met from one of its ends after
+  // both are labelled.)
   std::vector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
   for (int k = 0; k < nl; ++k)
   {
-    const Link l = this->MakeLink(mesh, weight, k);
-    if (problem[l.A] >= 0)
+    const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
+    if (problem[a] >= 0)
     {
-      ++problemLinkStart[problem[l.A] + 1];
-      if (label[l.A] ^ label[l.B] ^ static_cast<char>(l.Conjugate))
-      {
-        doubled[problem[l.A]] = 1;
-      }
+      ++problemLinkStart[problem[a] + 1];
     }
   }
   std::partial_sum(problemLinkStart.begin(), problemLinkStart.end(), problemLinkStart.begin());
@@ -302,7 +311,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);
-  Problem context{ mesh, weight, problemLinks, problemLinkStart, nodes, local, label, start,
+  Problem context{ mesh, weight, edgeStart, vertexEdges, problemLinks, problemLinkStart, nodes, local, label, start,
     options };
   auto solve = [&](int p) {
     const int unknowns = static_cast<int>(nodes[p].size()) * (doubled[p] ? 2 : 1);
@@ -490,29 +499,32 @@ bool StripeParameterization::SolveMultilevel(
       }
     }
   };
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n), mass(n);
-  std::vector<int> count(n + 1, 0);
-  double weightSum = 0.0, areaSum = 0.0;
-  forEachCoupling([&](int a, int b, double w, double) {
-    diagonal[a] += w;
-    diagonal[b] += w;
-    weightSum += w;
-    ++count[a + 1];
-    ++count[b + 1];
-  });
-  if (doubled)
-  {
-    weightSum /= 2.0; // both copies were counted
-  }
-  weightSum *= 2.0; // the sum of the single copy's diagonal, as in the direct path
+  // Every edge at a node's vertex gives the node exactly one link of this
+  // problem (and each copy of it one coupling), so the rows' lengths and
+  // diagonals come from the edges at the vertex without visiting the links.
+  Eigen::VectorXd diagonal(n), mass(n);
+  std::vector<int> count(n + 1);
+  count[0] = 0;
+  double weightSum = 0.0, areaSum = 0.0; // weightSum: the single copy's diagonal, as in the direct path
   for (int a = 0; a < m; ++a)
   {
-    mass[a] = c.Mesh.VertexArea(members[a] / 2);
+    const int v = members[a] / 2;
+    double w = 0.0;
+    for (int k = c.EdgeStart[v]; k < c.EdgeStart[v + 1]; ++k)
+    {
+      w += c.Weight[c.VertexEdges[k]];
+    }
+    diagonal[a] = w;
+    weightSum += w;
+    count[a + 1] = c.EdgeStart[v + 1] - c.EdgeStart[v];
+    mass[a] = c.Mesh.VertexArea(v);
     areaSum += mass[a];
   }
   if (doubled)
   {
+    diagonal.tail(m) = diagonal.head(m);
     mass.tail(m) = mass.head(m);
+    std::copy(count.begin() + 1, count.begin() + 1 + m, count.begin() + 1 + m);
   }
   // The same tiny shift as the direct path.
   const double sigma = areaSum > 0.0 ? 1e-6 * weightSum / areaSum : 1e-6;
