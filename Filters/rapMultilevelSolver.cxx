@@ -1,5 +1,7 @@
 #include "rapMultilevelSolver.h"
 
+#include "rapHugePages.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -238,6 +240,7 @@ Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
   }
   Matrix result(n, coarse);
   result.resizeNonZeros(static_cast<Eigen::Index>(entries));
+  AdviseHugePagesForEntries(result);
   int* pOuter = result.outerIndexPtr();
   int* pInner = result.innerIndexPtr();
   Complex* pValue = result.valuePtr();
@@ -316,6 +319,7 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
   }
   Matrix c(nc, nc);
   c.resizeNonZeros(counts[nc]);
+  AdviseHugePagesForEntries(c);
   int* cOuter = c.outerIndexPtr();
   int* cInner = c.innerIndexPtr();
   Complex* cValue = c.valuePtr();

@@ -1,5 +1,6 @@
 #include "rapStripeParameterization.h"
 
+#include "rapHugePages.h"
 #include "rapMultilevelSolver.h"
 
 #include <Eigen/SparseCore>
@@ -538,6 +539,7 @@ bool StripeParameterization::SolveMultilevel(
       count[i + 1] += count[i] + 1; // and the diagonal
     }
     matrix.resizeNonZeros(count[n]);
+    AdviseHugePagesForEntries(matrix);
     int* outer = matrix.outerIndexPtr();
     int* inner = matrix.innerIndexPtr();
     Complex* value = matrix.valuePtr();

@@ -35,6 +35,7 @@
 #ifndef rapSurfaceMesh_h
 #define rapSurfaceMesh_h
 
+#include "rapHugePages.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
 #include <Eigen/Core>
@@ -52,102 +53,6 @@ namespace rap
 
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
-
-/**
- * Memory for big arrays, 2 MiB-aligned and rounded up to whole 2 MiB when it
- * is 256 KiB or more, with AdviseHugePages on all of it; plain malloc below.
- * Release it with free() (so that vtkDataArray::SetArray can own it with
- * VTK_DATA_ARRAY_FREE). Throws std::bad_alloc when out of memory.
- */
-VTKRAPFILTERS_EXPORT void* AllocateHuge(size_t bytes);
-
-/**
- * An allocator (the std::allocator interface) on AllocateHuge, for the
- * internal arrays of the mesh and the curvature code, whose first touch
- * (page faults) is then cheap. Blocks are released with free().
- */
-template <class T>
-struct HugePageAllocator
-{
-  using value_type = T;
-  HugePageAllocator() = default;
-  template <class U>
-  HugePageAllocator(const HugePageAllocator<U>&) noexcept
-  {
-  }
-  T* allocate(size_t n) { return static_cast<T*>(AllocateHuge(n * sizeof(T))); }
-  void deallocate(T* p, size_t) noexcept { std::free(p); }
-  template <class U>
-  bool operator==(const HugePageAllocator<U>&) const noexcept
-  {
-    return true;
-  }
-  template <class U>
-  bool operator!=(const HugePageAllocator<U>&) const noexcept
-  {
-    return false;
-  }
-};
-
-/** A std::vector in AllocateHuge memory. */
-template <class T>
-using BigVector = std::vector<T, HugePageAllocator<T>>;
-
-/**
- * Ask for transparent huge pages behind a big buffer that has not been
- * touched yet (Linux madvise MADV_HUGEPAGE on the 2 MiB-aligned part of
- * [data, data + bytes); nothing elsewhere or when that part is empty). The
- * first touch of fresh memory is the largest cost of the mesh and curvature
- * code on big meshes (several seconds per GiB on virtual machines, in 4 KiB
- * page faults); huge pages take a small fraction of that. Values are not
- * affected.
- */
-VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
-
-/**
- * For vectors with the ordinary allocator (the points and triangles handed to
- * SurfaceMesh::Build, CurvatureField): values.resize(n) (old values are not
- * kept), with AdviseHugePages on fresh
- * storage: when the vector has to grow, it gets new untouched memory first.
- */
-template <class T, class A>
-void ResizeFresh(std::vector<T, A>& values, size_t n)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T, A>().swap(values);
-    values.reserve(n);
-    AdviseHugePages(values.data(), n * sizeof(T));
-  }
-  values.resize(n);
-}
-
-/** values.assign(n, value), with the same fresh storage as ResizeFresh. */
-template <class T, class A>
-void AssignFresh(std::vector<T, A>& values, size_t n, const T& value)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T, A>().swap(values);
-    values.reserve(n);
-    AdviseHugePages(values.data(), n * sizeof(T));
-  }
-  values.assign(n, value);
-}
-
-/** Reserve room for n values, with AdviseHugePages when that allocates. */
-template <class T, class A>
-void ReserveFresh(std::vector<T, A>& values, size_t n)
-{
-  if (values.capacity() < n)
-  {
-    std::vector<T, A> fresh;
-    fresh.reserve(n);
-    AdviseHugePages(fresh.data(), n * sizeof(T));
-    fresh.insert(fresh.end(), values.begin(), values.end());
-    values.swap(fresh);
-  }
-}
 
 class VTKRAPFILTERS_EXPORT SurfaceMesh
 {
