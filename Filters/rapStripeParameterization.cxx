@@ -19,34 +19,6 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
-
-struct UnionFind
-{
-  std::vector<int> Parent;
-  explicit UnionFind(int n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int a)
-  {
-    while (this->Parent[a] != a)
-    {
-      a = this->Parent[a] = this->Parent[this->Parent[a]];
-    }
-    return a;
-  }
-  void Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
-
 }
 
 // One coupling of the energy: node B's phase should be R(node A's phase), with
