@@ -29,12 +29,15 @@
  * and a backward one after the coarse correction, so it is Hermitian positive
  * definite as CG requires. The forward sweep starts from zero, which lets it
  * produce the residual in the same pass over the matrix (A is Hermitian: each
- * row's lower entries carry the upper part's share of the earlier rows). Warm start: the right-hand side is restricted to
- * the coarsest level, solved there, and prolonged back level by level with
+ * row's lower entries carry the upper part's share of the earlier rows).
+ * Warm start: the right-hand side is restricted to the coarsest level,
+ * solved there, and prolonged back level by level with
  * one V-cycle correction each (full multigrid), so CG starts from a solution
  * that is already right at coarse scales. The CG work vectors are kept from
  * one Solve to the next, so repeated solves with one hierarchy (inverse
- * iteration) reuse them instead of allocating four fine-level vectors each.
+ * iteration) reuse them instead of allocating four fine-level vectors each;
+ * the prolongations and coarse matrices, the largest fresh buffers of Setup,
+ * get huge-page advice (rapHugePages.h).
  */
 #ifndef rapMultilevelSolver_h
 #define rapMultilevelSolver_h
