@@ -39,6 +39,22 @@ std::vector<Vec3> FieldDirections(const SurfaceMesh& mesh, const Field& field, b
   return directions;
 }
 
+// Major lines of diag(3, 1, -2) projected on each tangent plane: on a sphere,
+// four +1/2 singularities whose flips are no coboundary.
+std::vector<Vec3> TensorMajorLines(const SurfaceMesh& mesh)
+{
+  std::vector<Vec3> directions(mesh.NumberOfVertices());
+  const Eigen::Matrix3d s = Eigen::Vector3d(3.0, 1.0, -2.0).asDiagonal();
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    Vec3 b1, b2;
+    mesh.TangentBasis(v, b1, b2);
+    const double t = 0.5 * std::atan2(2.0 * b1.dot(s * b2), b1.dot(s * b1) - b2.dot(s * b2));
+    directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
+  }
+  return directions;
+}
+
 // Circles around an axis slightly off Z, so that no vertex sits on a zero.
 const Vec3 kAxis = Vec3(0.05, 0.03, 1.0).normalized();
 const Field kLatitudes = [](const Vec3& p) { return kAxis.cross(p); };
@@ -140,15 +156,7 @@ TEST(Orientation, CutsPairHalfIndexSingularities)
 {
   // Major lines of diag(3, 1, -2) projected on the sphere: four +1/2 faces.
   const SurfaceMesh mesh = Icosphere(4).Build();
-  std::vector<Vec3> directions(mesh.NumberOfVertices());
-  const Eigen::Matrix3d s = Eigen::Vector3d(3.0, 1.0, -2.0).asDiagonal();
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    Vec3 b1, b2;
-    mesh.TangentBasis(v, b1, b2);
-    const double t = 0.5 * std::atan2(2.0 * b1.dot(s * b2), b1.dot(s * b1) - b2.dot(s * b2));
-    directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
-  }
+  const std::vector<Vec3> directions = TensorMajorLines(mesh);
   Orientation orient;
   std::string error;
   ASSERT_TRUE(orient.Compute(mesh, directions, {}, {}, error)) << error;
@@ -328,15 +336,7 @@ TEST(StripeTiling, MultilevelAgreesWithDirect)
   {
     const MeshData data = Icosphere(4);
     const SurfaceMesh mesh = data.Build();
-    std::vector<Vec3> directions(mesh.NumberOfVertices());
-    const Eigen::Matrix3d s = Eigen::Vector3d(3.0, 1.0, -2.0).asDiagonal();
-    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-    {
-      Vec3 b1, b2;
-      mesh.TangentBasis(v, b1, b2);
-      const double t = 0.5 * std::atan2(2.0 * b1.dot(s * b2), b1.dot(s * b1) - b2.dot(s * b2));
-      directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
-    }
-    ExpectMultilevelAgreesWithDirect(data, directions, 2, 2.0 * std::sqrt(3.0) / 30.0, true);
+    ExpectMultilevelAgreesWithDirect(
+      data, TensorMajorLines(mesh), 2, 2.0 * std::sqrt(3.0) / 30.0, true);
   }
 }
