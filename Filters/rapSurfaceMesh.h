@@ -42,8 +42,6 @@
 #include <Eigen/Geometry>
 
 #include <array>
-#include <cstddef>
-#include <cstdlib>
 #include <complex>
 #include <string>
 #include <vector>
