@@ -118,6 +118,22 @@ void ReserveFresh(std::vector<T, A>& values, size_t n)
 }
 
 /**
+ * For Eigen dense vectors (and anything with resize, size and data):
+ * v.resize(n), with AdviseHugePages on the storage when it is new (a size
+ * change; Eigen then allocates without initialising, and old values are not
+ * kept).
+ */
+template <class Dense, class Index>
+void ResizeFreshDense(Dense& v, Index n)
+{
+  if (static_cast<size_t>(v.size()) != static_cast<size_t>(n))
+  {
+    v.resize(n);
+    AdviseHugePages(v.data(), static_cast<size_t>(n) * sizeof(*v.data()));
+  }
+}
+
+/**
  * AdviseHugePages for the storage of an Eigen sparse matrix that was just
  * given room (resizeNonZeros) and not yet written: its values and indices.
  */

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace rap
 {
@@ -26,7 +27,9 @@ using Vector = MultilevelSolver::Vector;
 
 Eigen::VectorXd DiagonalOf(const Matrix& a)
 {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(a.rows());
+  Eigen::VectorXd d;
+  ResizeFreshDense(d, a.rows());
+  d.setZero();
   for (int i = 0; i < a.rows(); ++i)
   {
     for (int p = a.outerIndexPtr()[i]; p < a.outerIndexPtr()[i + 1]; ++p)
@@ -42,12 +45,12 @@ Eigen::VectorXd DiagonalOf(const Matrix& a)
 
 // Strong connections: entry p of row i (column j != i) with
 // |a_ij|^2 >= threshold^2 a_ii a_jj.
-std::vector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal, double threshold)
+BigVector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal, double threshold)
 {
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const Complex* value = a.valuePtr();
-  std::vector<char> strong(static_cast<size_t>(a.nonZeros()), 0);
+  BigVector<char> strong(static_cast<size_t>(a.nonZeros()), 0);
   const double t2 = threshold * threshold;
   for (int i = 0; i < a.rows(); ++i)
   {
@@ -62,8 +65,8 @@ std::vector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal
 
 // Greedy aggregation with transport phases (see the header). Fills aggregate
 // and phase per row; returns the number of aggregates.
-int Aggregate(const Matrix& a, const std::vector<char>& strong, std::vector<int>& aggregate,
-  std::vector<Complex>& phase)
+int Aggregate(const Matrix& a, const BigVector<char>& strong, BigVector<int>& aggregate,
+  BigVector<Complex>& phase)
 {
   const int n = static_cast<int>(a.rows());
   const int* outer = a.outerIndexPtr();
@@ -109,7 +112,7 @@ int Aggregate(const Matrix& a, const std::vector<char>& strong, std::vector<int>
   }
   // Pass 2: join the strongest neighbour's aggregate (from pass 1 only, so
   // aggregates do not grow into long chains).
-  const std::vector<int> first = aggregate;
+  const BigVector<int> first = aggregate;
   for (int i = 0; i < n; ++i)
   {
     if (aggregate[i] >= 0)
@@ -182,14 +185,15 @@ void SortRow(
  * transport (a_ii - |a_ij|), as is usual for smoothed aggregation: it keeps
  * P and the coarse matrices sparse where the problem is anisotropic.
  */
-Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
-  const std::vector<int>& aggregate, const std::vector<Complex>& phase, int coarse)
+Matrix SmoothedProlongation(const Matrix& a, const BigVector<char>& strong,
+  const BigVector<int>& aggregate, const BigVector<Complex>& phase, int coarse)
 {
   const int n = static_cast<int>(a.rows());
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const Complex* value = a.valuePtr();
-  Eigen::VectorXd filtered(n);
+  Eigen::VectorXd filtered;
+  ResizeFreshDense(filtered, n);
   double rho = 0.0; // Gershgorin bound of the spectral radius of D_F^-1 A_F
   for (int i = 0; i < n; ++i)
   {
@@ -218,7 +222,7 @@ Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
 
   // Count first: allocating an upper bound would touch (zero) memory that
   // is never used, which costs more than this pass.
-  std::vector<int> position(coarse, -1);
+  BigVector<int> position(coarse, -1);
   long long entries = 0;
   for (int i = 0; i < n; ++i)
   {
@@ -285,6 +289,43 @@ Matrix SmoothedProlongation(const Matrix& a, const std::vector<char>& strong,
   return result;
 }
 
+/**
+ * P^H as compressed rows, written straight into fresh (huge-page) storage:
+ * a count per column of P, then its rows in order, so that each row of the
+ * result comes out sorted.
+ */
+Matrix AdjointOf(const Matrix& p)
+{
+  const int n = static_cast<int>(p.rows());
+  const int nc = static_cast<int>(p.cols());
+  const int* pOuter = p.outerIndexPtr();
+  const int* pInner = p.innerIndexPtr();
+  const Complex* pValue = p.valuePtr();
+  Matrix r(nc, n);
+  r.resizeNonZeros(p.nonZeros());
+  AdviseHugePagesForEntries(r);
+  int* rOuter = r.outerIndexPtr();
+  int* rInner = r.innerIndexPtr();
+  Complex* rValue = r.valuePtr();
+  std::fill(rOuter, rOuter + nc + 1, 0);
+  for (int q = 0; q < pOuter[n]; ++q)
+  {
+    ++rOuter[pInner[q] + 1];
+  }
+  std::partial_sum(rOuter, rOuter + nc + 1, rOuter);
+  BigVector<int> fill(rOuter, rOuter + nc);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int q = pOuter[i]; q < pOuter[i + 1]; ++q)
+    {
+      const int k = fill[pInner[q]]++;
+      rInner[k] = i;
+      rValue[k] = std::conj(pValue[q]);
+    }
+  }
+  return r;
+}
+
 /** Galerkin product R A P (R = P^H), row by row with a sparse accumulator. */
 Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
 {
@@ -294,8 +335,8 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
   const int *pOuter = p.outerIndexPtr(), *pInner = p.innerIndexPtr();
   const Complex *rValue = r.valuePtr(), *aValue = a.valuePtr(), *pValue = p.valuePtr();
   // Symbolic pass: the exact number of entries per coarse row.
-  std::vector<int> position(nc, -1);
-  std::vector<int> counts(nc + 1, 0);
+  BigVector<int> position(nc, -1);
+  BigVector<int> counts(nc + 1, 0);
   for (int row = 0; row < nc; ++row)
   {
     int count = 0;
@@ -448,6 +489,7 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
   while (true)
   {
     const Eigen::VectorXd diagonal = DiagonalOf(level->A);
+    ResizeFreshDense(level->InverseDiagonal, diagonal.size());
     level->InverseDiagonal = diagonal.cwiseInverse();
     if (!level->InverseDiagonal.allFinite() || (diagonal.array() <= 0.0).any())
     {
@@ -458,9 +500,9 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
     const int n = static_cast<int>(level->A.rows());
     const bool last = n <= this->Settings.CoarsestSize ||
       static_cast<int>(this->Levels.size()) + 1 >= this->Settings.MaximumLevels;
-    std::vector<char> strong;
-    std::vector<int> aggregate;
-    std::vector<Complex> phase;
+    BigVector<char> strong;
+    BigVector<int> aggregate;
+    BigVector<Complex> phase;
     if (!last)
     {
       strong = StrongEntries(level->A, diagonal, threshold);
@@ -481,13 +523,14 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
     }
     Matrix p = SmoothedProlongation(level->A, strong, aggregate, phase, coarse);
     level->P.swap(p);
-    level->R = level->P.adjoint();
+    Matrix r = AdjointOf(level->P);
+    level->R.swap(r);
     auto next = std::make_unique<Level>();
     Matrix c = GalerkinProduct(level->R, level->A, level->P);
     next->A.swap(c);
-    level->Residual.resize(n);
-    level->CoarseRhs.resize(coarse);
-    level->CoarseX.resize(coarse);
+    ResizeFreshDense(level->Residual, n);
+    ResizeFreshDense(level->CoarseRhs, coarse);
+    ResizeFreshDense(level->CoarseX, coarse);
     this->Levels.push_back(std::move(level));
     level = std::move(next);
     // Coarse Galerkin matrices gather many weak entries; relax the threshold
@@ -554,7 +597,8 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   const bool zero = start != Start::Coarse && (start == Start::Zero || x.size() != n);
   if (zero)
   {
-    x = Vector::Zero(n);
+    ResizeFreshDense(x, n);
+    x.setZero();
   }
   const double bNorm = b.norm();
   if (bNorm == 0.0)
@@ -569,10 +613,10 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   Vector& z = this->WorkPreconditioned;
   Vector& p = this->WorkDirection;
   Vector& ap = this->WorkProduct;
-  r.resize(n);
-  z.resize(n);
-  p.resize(n);
-  ap.resize(n);
+  ResizeFreshDense(r, n);
+  ResizeFreshDense(z, n);
+  ResizeFreshDense(p, n);
+  ResizeFreshDense(ap, n);
   if (zero)
   {
     r = b;
@@ -613,6 +657,10 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
     {
       this->LastConverged = true;
       return true;
+    }
+    if (it == this->Settings.MaximumIterations)
+    {
+      break; // a last V-cycle would only serve a next direction
     }
     this->VCycle(0, r, z);
     const double rzNext = r.dot(z).real();

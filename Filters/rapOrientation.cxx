@@ -87,13 +87,13 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
   }
   this->N = options.Symmetry;
   const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
-  this->Directions = directions;
+  this->Directions.assign(directions.begin(), directions.end());
 
   // Matchings of the canonical half-edges: the branch at j whose 3D direction
   // is closest to branch 0 at i. Comparing tangent vectors directly (rather
   // than through the frames' transport) keeps a constant field on a plane
   // matched exactly, also at boundary corners where the frames are straightened.
-  std::vector<Vec3> branches(static_cast<size_t>(nv) * this->N, Vec3::Zero());
+  BigVector<Vec3> branches(static_cast<size_t>(nv) * this->N, Vec3::Zero());
   for (int v = 0; v < nv; ++v)
   {
     for (int b = 0; b < this->N && mesh.IsUsedVertex(v); ++b)
@@ -143,7 +143,18 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
   }
 
   this->FindRegions(mesh, curveEdges);
-  std::vector<std::vector<int>> regionFaces(this->RegionCount);
+  std::vector<BigVector<int>> regionFaces(this->RegionCount);
+  {
+    std::vector<int> sizes(this->RegionCount, 0);
+    for (int f = 0; f < nf; ++f)
+    {
+      ++sizes[this->Regions[f]];
+    }
+    for (int r = 0; r < this->RegionCount; ++r)
+    {
+      regionFaces[r].reserve(sizes[r]);
+    }
+  }
   for (int f = 0; f < nf; ++f)
   {
     regionFaces[this->Regions[f]].push_back(f);
@@ -226,7 +237,7 @@ void Orientation::FindRegions(const SurfaceMesh& mesh, const std::vector<char>& 
 }
 
 void Orientation::MarkSteinerCuts(
-  const SurfaceMesh& mesh, const std::vector<int>& faces, const std::vector<char>& curveEdges)
+  const SurfaceMesh& mesh, const BigVector<int>& faces, const std::vector<char>& curveEdges)
 {
   // Terminals: each branch face, and the region boundary as one terminal.
   // Multi-source Dijkstra on the dual graph gives every face its nearest
@@ -234,16 +245,16 @@ void Orientation::MarkSteinerCuts(
   // Kruskal order, join all terminals (Mehlhorn's 2-approximation of the
   // Steiner tree). The chosen edges and the shortest paths behind them are the
   // cut candidates.
-  std::vector<int>& local = this->FaceLocal;
+  BigVector<int>& local = this->FaceLocal;
   for (size_t a = 0; a < faces.size(); ++a)
   {
     local[faces[a]] = static_cast<int>(a);
   }
   const int n = static_cast<int>(faces.size());
-  std::vector<double> dist(n, HUGE_VAL);
-  std::vector<int> source(n, -1);
-  std::vector<int> parentEdge(n, -1);
-  std::vector<Vec3> centre(n);
+  BigVector<double> dist(n, HUGE_VAL);
+  BigVector<int> source(n, -1);
+  BigVector<int> parentEdge(n, -1);
+  BigVector<Vec3> centre(n);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   int terminals = 1; // terminal 0 is the boundary
@@ -358,7 +369,7 @@ void Orientation::MarkSteinerCuts(
   }
 }
 
-void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& faces,
+void Orientation::OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& faces,
   int region, const std::vector<char>& curveEdges)
 {
   bool anyBranch = false;
@@ -379,7 +390,8 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
   }
 
   // Arcs of the region's edges, from each vertex, as a compact adjacency.
-  std::vector<int> vertices;
+  BigVector<int> vertices;
+  vertices.reserve(std::min<size_t>(3 * faces.size(), this->Stamp.size()));
   for (int f : faces)
   {
     for (int v : mesh.Face(f))
@@ -391,7 +403,7 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
       }
     }
   }
-  std::vector<int>& local = this->VertexLocal;
+  BigVector<int>& local = this->VertexLocal;
   for (size_t a = 0; a < vertices.size(); ++a)
   {
     local[vertices[a]] = static_cast<int>(a);
@@ -402,7 +414,7 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
     bool Blocked;
   };
   // Grouped by From in the order they are met (a stable counting sort).
-  std::vector<int> start(vertices.size() + 1, 0);
+  BigVector<int> start(vertices.size() + 1, 0);
   for (int f : faces)
   {
     for (int k = 0; k < 3; ++k)
@@ -412,9 +424,9 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
     }
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Arc> arcs(static_cast<size_t>(start.back()));
+  BigVector<Arc> arcs(static_cast<size_t>(start.back()));
   {
-    std::vector<int> fill(start.begin(), start.end() - 1);
+    BigVector<int> fill(start.begin(), start.end() - 1);
     for (int f : faces)
     {
       for (int k = 0; k < 3; ++k)
@@ -431,18 +443,19 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
   }
 
   // Breadth first over unblocked arcs; blocked arcs wait until nothing else is left.
-  std::vector<int> branch(vertices.size(), -1);
-  std::queue<int> queue;
+  BigVector<int> branch(vertices.size(), -1);
+  // First in, first out between head and tail: each vertex enters once.
+  BigVector<int> queue(vertices.size());
+  size_t head = 0, tail = 0;
   std::vector<int> deferred;
   branch[0] = 0;
-  queue.push(0);
+  queue[tail++] = 0;
   size_t next = 0;
   while (true)
   {
-    while (!queue.empty())
+    while (head < tail)
     {
-      const int a = queue.front();
-      queue.pop();
+      const int a = queue[head++];
       for (int k = start[a]; k < start[a + 1]; ++k)
       {
         const Arc& arc = arcs[k];
@@ -456,7 +469,7 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
           continue;
         }
         branch[arc.To] = Mod(branch[a] + arc.Match, this->N);
-        queue.push(arc.To);
+        queue[tail++] = arc.To;
       }
     }
     while (next < deferred.size() && branch[arcs[deferred[next]].To] >= 0)
@@ -469,7 +482,7 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& 
     }
     const Arc& arc = arcs[deferred[next]];
     branch[arc.To] = Mod(branch[arc.From] + arc.Match, this->N);
-    queue.push(arc.To);
+    queue[tail++] = arc.To;
   }
   for (int f : faces)
   {

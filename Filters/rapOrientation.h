@@ -35,6 +35,7 @@
 #ifndef rapOrientation_h
 #define rapOrientation_h
 
+#include "rapHugePages.h" // for BigVector
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -104,10 +105,10 @@ public:
 
 private:
   void FindRegions(const SurfaceMesh& mesh, const std::vector<char>& curveEdges);
-  void OrientRegion(const SurfaceMesh& mesh, const std::vector<int>& faces, int region,
+  void OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& faces, int region,
     const std::vector<char>& curveEdges);
   void MarkSteinerCuts(
-    const SurfaceMesh& mesh, const std::vector<int>& faces, const std::vector<char>& curveEdges);
+    const SurfaceMesh& mesh, const BigVector<int>& faces, const std::vector<char>& curveEdges);
   void TurnRegions(const SurfaceMesh& mesh, int turn);
   void FindCuts(const SurfaceMesh& mesh, const std::vector<char>& curveEdges);
   bool IsRegionBoundary(const SurfaceMesh& mesh, int h, const std::vector<char>& curveEdges) const;
@@ -117,21 +118,22 @@ private:
   int BranchFaceCount = 0;
   double CutTotal = 0.0;
   double Agreement = 1.0;
-  std::vector<Vec3> Directions;
-  std::vector<int> EdgeMatchings;
-  std::vector<int> HalfEdgeMatchings;
-  std::vector<int> OrientedMatchings;
-  std::vector<char> BranchFaces;
-  std::vector<int> Regions;
-  std::vector<int> Corners;
-  std::vector<int> VertexBranches;
+  // Per vertex, edge or half-edge: huge-page memory, whose first touch is cheap.
+  BigVector<Vec3> Directions;
+  BigVector<int> EdgeMatchings;
+  BigVector<int> HalfEdgeMatchings;
+  BigVector<int> OrientedMatchings;
+  BigVector<char> BranchFaces;
+  BigVector<int> Regions;
+  BigVector<int> Corners;
+  BigVector<int> VertexBranches;
   std::vector<int> Cuts;
   std::vector<int> CutJumps;
   // Work arrays of the region propagation.
-  std::vector<char> Blocked;
-  std::vector<int> Stamp;
-  std::vector<int> FaceLocal;
-  std::vector<int> VertexLocal;
+  BigVector<char> Blocked;
+  BigVector<int> Stamp;
+  BigVector<int> FaceLocal;
+  BigVector<int> VertexLocal;
 };
 
 } // namespace rap

@@ -81,17 +81,21 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   }
 
   start = std::chrono::steady_clock::now();
-  std::vector<Vec3> oriented(nv);
+  // The stripes' inputs, in fresh huge-page memory (ResizeFresh).
+  std::vector<Vec3> oriented;
+  ResizeFresh(oriented, nv);
   for (int v = 0; v < nv; ++v)
   {
     oriented[v] = this->Orient.OrientedDirection(mesh, v);
   }
-  std::vector<int> turns(3 * nf);
+  std::vector<int> turns;
+  ResizeFresh(turns, 3 * static_cast<size_t>(nf));
   for (int h = 0; h < 3 * nf; ++h)
   {
     turns[h] = this->Orient.OrientedMatching(h) * (4 / n);
   }
-  std::vector<char> skip(nf);
+  std::vector<char> skip;
+  ResizeFresh(skip, nf);
   for (int f = 0; f < nf; ++f)
   {
     skip[f] = this->Orient.IsBranchFace(f);

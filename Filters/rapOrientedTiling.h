@@ -65,10 +65,11 @@ public:
 private:
   Orientation Orient;
   StripeParameterization Stripes;
-  std::vector<int> Indices;
-  std::vector<int> References;
-  std::vector<char> Singular;
-  std::vector<std::array<Eigen::Vector2d, 3>> UV;
+  // Per face: huge-page memory, whose first touch is cheap.
+  BigVector<int> Indices;
+  BigVector<int> References;
+  BigVector<char> Singular;
+  BigVector<std::array<Eigen::Vector2d, 3>> UV;
 };
 
 } // namespace rap

@@ -33,15 +33,15 @@ struct StripeParameterization::Link
 struct StripeParameterization::Problem
 {
   const SurfaceMesh& Mesh;
-  const std::vector<double>& Weight; // per edge
-  const std::vector<int>& EdgeStart;   // per vertex, into VertexEdges
-  const std::vector<int>& VertexEdges; // the edges at each vertex
-  const std::vector<int>& ProblemLinks; // link indices, problem by problem
-  const std::vector<int>& LinkStart;    // per problem, into ProblemLinks
-  const std::vector<std::vector<int>>& Nodes;
-  const std::vector<int>& Local;   // per node, its index in its problem
-  const std::vector<char>& Label;  // per node, conjugated unknown
-  const std::vector<Complex>& Start;
+  const BigVector<double>& Weight; // per edge
+  const BigVector<int>& EdgeStart;   // per vertex, into VertexEdges
+  const BigVector<int>& VertexEdges; // the edges at each vertex
+  const BigVector<int>& ProblemLinks; // link indices, problem by problem
+  const BigVector<int>& LinkStart;    // per problem, into ProblemLinks
+  const std::vector<BigVector<int>>& Nodes;
+  const BigVector<int>& Local;   // per node, its index in its problem
+  const BigVector<char>& Label;  // per node, conjugated unknown
+  const BigVector<Complex>& Start;
   const Options& Settings;
 };
 
@@ -72,7 +72,7 @@ int StripeParameterization::Turn(int f, int from, int to) const
 }
 
 StripeParameterization::Link StripeParameterization::MakeLink(
-  const SurfaceMesh& mesh, const std::vector<double>& weight, int k) const
+  const SurfaceMesh& mesh, const BigVector<double>& weight, int k) const
 {
   const int e = k / 2, s = k & 1;
   const int h = mesh.EdgeHalfEdgeOf(e);
@@ -108,8 +108,10 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
     return false;
   }
   this->Frequency = kTwoPi / options.Spacing;
-  this->X.resize(nv);
-  this->Y.resize(nv);
+  // Huge-page memory throughout (BigVector): on big meshes, 4 KiB page faults
+  // on fresh buffers would otherwise cost more than the arithmetic.
+  ResizeFresh(this->X, nv);
+  ResizeFresh(this->Y, nv);
   for (int v = 0; v < nv; ++v)
   {
     const Vec3& n = mesh.VertexNormal(v);
@@ -118,16 +120,16 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
     this->X[v] = x;
     this->Y[v] = n.cross(x);
   }
-  this->Turns = quarterTurns;
-  for (int& t : this->Turns)
+  ResizeFresh(this->Turns, quarterTurns.size());
+  for (size_t h = 0; h < quarterTurns.size(); ++h)
   {
-    t &= 3;
+    this->Turns[h] = quarterTurns[h] & 3;
   }
 
   // Cotangent weights without the skipped faces, floored at a small positive value
   // so that no vertex is left without neighbours.
   const int ne = mesh.NumberOfEdges();
-  std::vector<double> weight(ne, 0.0);
+  BigVector<double> weight(ne, 0.0);
   for (int f = 0; f < nf; ++f)
   {
     if (!skipFaces.empty() && skipFaces[f])
@@ -157,7 +159,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   // vertex give each node's links.
   const int nn = 2 * nv;
   const int nl = 2 * ne;
-  std::vector<int> edgeStart(nv + 1, 0), vertexEdges(2 * static_cast<size_t>(ne));
+  BigVector<int> edgeStart(nv + 1, 0), vertexEdges(2 * static_cast<size_t>(ne));
   for (int e = 0; e < ne; ++e)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
@@ -166,7 +168,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   }
   std::partial_sum(edgeStart.begin(), edgeStart.end(), edgeStart.begin());
   {
-    std::vector<int> fill(edgeStart.begin(), edgeStart.end() - 1);
+    BigVector<int> fill(edgeStart.begin(), edgeStart.end() - 1);
     for (int e = 0; e < ne; ++e)
     {
       const int h = mesh.EdgeHalfEdgeOf(e);
@@ -180,13 +182,13 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   // complex-linear) and the start of inverse iteration, the phase integrated
   // along the tree (x_B = T(x_A), T rotation by omega then conjugation if
   // the link conjugates).
-  std::vector<int> problem(nn, -1), local(nn, -1);
-  std::vector<char> label(nn, 0);
-  std::vector<Complex> start(nn, Complex(0.0, 0.0));
-  std::vector<std::vector<int>> nodes;
+  BigVector<int> problem(nn, -1), local(nn, -1);
+  BigVector<char> label(nn, 0);
+  BigVector<Complex> start(nn, Complex(0.0, 0.0));
+  std::vector<BigVector<int>> nodes;
   std::vector<char> doubled;
   {
-    std::vector<int> queue;
+    BigVector<int> queue;
     queue.reserve(nn);
     for (int seed = 0; seed < nn; ++seed)
     {
@@ -197,7 +199,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
       const int p = static_cast<int>(nodes.size());
       nodes.emplace_back();
       doubled.push_back(0);
-      std::vector<int>& members = nodes.back();
+      BigVector<int>& members = nodes.back();
       problem[seed] = p;
       local[seed] = 0;
       start[seed] = Complex(1.0, 0.0);
@@ -255,7 +257,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   // antilinear link, the flips not being a coboundary, needs the double cover:
   // found above, as every link not in the tree is met from one of its ends after
   // both are labelled.)
-  std::vector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
+  BigVector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
   for (int k = 0; k < nl; ++k)
   {
     const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
@@ -266,7 +268,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   }
   std::partial_sum(problemLinkStart.begin(), problemLinkStart.end(), problemLinkStart.begin());
   {
-    std::vector<int> fill(problemLinkStart.begin(), problemLinkStart.end() - 1);
+    BigVector<int> fill(problemLinkStart.begin(), problemLinkStart.end() - 1);
     for (int k = 0; k < nl; ++k)
     {
       const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
@@ -279,7 +281,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
 
   // Solve each problem (on two threads where there are several; each
   // problem's result depends on itself only, so the output is deterministic).
-  this->Psi.assign(nn, Complex(0.0, 0.0));
+  AssignFresh(this->Psi, nn, Complex(0.0, 0.0));
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);
@@ -343,7 +345,7 @@ bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& e
 {
   // Real 2 x 2-block matrix K = A + sigma M (conjugation is real-linear only),
   // lower triangle.
-  const std::vector<int>& members = c.Nodes[p];
+  const BigVector<int>& members = c.Nodes[p];
   const int m = static_cast<int>(members.size());
   std::vector<double> diagonal(m, 0.0);
   double weightSum = 0.0, areaSum = 0.0;
@@ -443,7 +445,7 @@ bool StripeParameterization::SolveMultilevel(
   // y_B = exp(i w) y_A (copy s to copy s) when label_A ^ label_B equals its
   // conjugation, else y_B = exp(-i w) y'_A (copy s to the other copy), with
   // w = +-omega by label_A, and the mirror relation for the other copy.
-  const std::vector<int>& members = c.Nodes[p];
+  const BigVector<int>& members = c.Nodes[p];
   const int m = static_cast<int>(members.size());
   const int copies = doubled ? 2 : 1;
   const int n = copies * m;
@@ -474,8 +476,10 @@ bool StripeParameterization::SolveMultilevel(
   // Every edge at a node's vertex gives the node exactly one link of this
   // problem (and each copy of it one coupling), so the rows' lengths and
   // diagonals come from the edges at the vertex without visiting the links.
-  Eigen::VectorXd diagonal(n), mass(n);
-  std::vector<int> count(n + 1);
+  Eigen::VectorXd diagonal, mass;
+  ResizeFreshDense(diagonal, n);
+  ResizeFreshDense(mass, n);
+  BigVector<int> count(n + 1);
   count[0] = 0;
   double weightSum = 0.0, areaSum = 0.0; // weightSum: the single copy's diagonal, as in the direct path
   for (int a = 0; a < m; ++a)
@@ -556,7 +560,10 @@ bool StripeParameterization::SolveMultilevel(
   }
 
   // Unit-modulus start in the unknowns' frames.
-  MultilevelSolver::Vector y(n), b(n), x(n);
+  MultilevelSolver::Vector y, b, x;
+  ResizeFreshDense(y, n);
+  ResizeFreshDense(b, n);
+  ResizeFreshDense(x, n);
   for (int a = 0; a < m; ++a)
   {
     const Complex s = c.Start[members[a]];
@@ -621,8 +628,8 @@ void StripeParameterization::Lift(const SurfaceMesh& mesh)
   // Unwrap each sheet along the edges where the direction is continuous
   // (breadth first), so that neighbouring faces can share corner values.
   const int nv = mesh.NumberOfVertices();
-  this->Lifted.assign(2 * nv, std::nan(""));
-  std::vector<char> done(nv, 0);
+  AssignFresh(this->Lifted, 2 * static_cast<size_t>(nv), std::nan(""));
+  BigVector<char> done(nv, 0);
   std::queue<int> queue;
   for (int seed = 0; seed < nv; ++seed)
   {

@@ -58,6 +58,7 @@
 #ifndef rapStripeParameterization_h
 #define rapStripeParameterization_h
 
+#include "rapHugePages.h" // for BigVector
 #include "rapLinearSolver.h"
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
@@ -134,7 +135,7 @@ private:
   struct Link;
   struct Problem;
   /** Link k = 2 e + s: the s sheet of edge e's first end to the other end. */
-  Link MakeLink(const SurfaceMesh& mesh, const std::vector<double>& weight, int k) const;
+  Link MakeLink(const SurfaceMesh& mesh, const BigVector<double>& weight, int k) const;
   bool SolveDirect(const Problem& c, int p, std::string& error);
   bool SolveMultilevel(const Problem& c, int p, bool doubled, int& iterations, std::string& error);
   double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
@@ -147,11 +148,12 @@ private:
   int MultilevelProblems = 0;
   int DoubledProblems = 0;
   int SolverIterations = 0;
-  std::vector<Vec3> X;
-  std::vector<Vec3> Y;
-  std::vector<int> Turns;
-  std::vector<std::complex<double>> Psi; // 2 per vertex: u sheet, v sheet
-  std::vector<double> Lifted;            // 2 per vertex, NaN where not lifted
+  // Per vertex or half-edge: huge-page memory, whose first touch is cheap.
+  BigVector<Vec3> X;
+  BigVector<Vec3> Y;
+  BigVector<int> Turns;
+  BigVector<std::complex<double>> Psi; // 2 per vertex: u sheet, v sheet
+  BigVector<double> Lifted;            // 2 per vertex, NaN where not lifted
 };
 
 } // namespace rap
