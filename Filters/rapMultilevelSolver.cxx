@@ -13,8 +13,7 @@ struct MultilevelSolver::Level
 {
   Matrix A;
   Eigen::VectorXd InverseDiagonal;
-  Matrix P; // prolongation to this level from the next coarser one
-  Matrix R; // restriction P^H
+  Matrix P; // prolongation to this level from the next coarser one (restriction: P^H)
   // Scratch vectors of the V-cycle at this level.
   Vector Residual, CoarseRhs, CoarseX;
 };
@@ -523,10 +522,10 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
     }
     Matrix p = SmoothedProlongation(level->A, strong, aggregate, phase, coarse);
     level->P.swap(p);
-    Matrix r = AdjointOf(level->P);
-    level->R.swap(r);
     auto next = std::make_unique<Level>();
-    Matrix c = GalerkinProduct(level->R, level->A, level->P);
+    // P^H as rows only for the Galerkin product: the V-cycle restricts with
+    // P's adjoint directly, so the copy is not kept (less memory at the peak).
+    Matrix c = GalerkinProduct(AdjointOf(level->P), level->A, level->P);
     next->A.swap(c);
     ResizeFreshDense(level->Residual, n);
     ResizeFreshDense(level->CoarseRhs, coarse);
@@ -548,7 +547,7 @@ void MultilevelSolver::VCycle(int l, const Vector& b, Vector& x)
     return;
   }
   ForwardSweepWithResidual(level.A, level.InverseDiagonal, b, x, level.Residual);
-  level.CoarseRhs.noalias() = level.R * level.Residual;
+  level.CoarseRhs.noalias() = level.P.adjoint() * level.Residual;
   this->VCycle(l + 1, level.CoarseRhs, level.CoarseX);
   x.noalias() += level.P * level.CoarseX;
   BackwardSweep(level.A, level.InverseDiagonal, b, x);
@@ -563,7 +562,7 @@ void MultilevelSolver::CoarseStart(const Vector& b, Vector& x)
   rhs[0] = b;
   for (int l = 0; l + 1 < levels; ++l)
   {
-    rhs[l + 1] = this->Levels[l]->R * rhs[l];
+    rhs[l + 1] = this->Levels[l]->P.adjoint() * rhs[l];
   }
   Vector current = this->Coarsest.solve(rhs[levels - 1]);
   for (int l = levels - 2; l >= 0; --l)

@@ -1,5 +1,7 @@
 #include "rapOrientedTiling.h"
 
+#include "vtkSMPTools.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -31,47 +33,52 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   this->Indices.resize(nf);
   this->References.resize(nf);
   this->Singular.assign(nf, 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    // Index around the face, with the directions compared in its own plane
-    // (free of the vertex frames' boundary straightening).
-    const Triangle& t = mesh.Face(f);
-    const Vec3 e1 = (mesh.Point(t[1]) - mesh.Point(t[0])).normalized();
-    const Vec3 e2 = mesh.FaceNormal(f).cross(e1);
-    double angle[3];
-    for (int k = 0; k < 3; ++k)
+  // Faces are independent here and below (each writes its own entries): on
+  // all of VTK's SMP threads, with the same result on any number of them.
+  vtkSMPTools::For(0, nf, [&](vtkIdType first, vtkIdType last) {
+    for (int f = static_cast<int>(first); f < static_cast<int>(last); ++f)
     {
-      const Vec3& a = representative[t[k]];
-      angle[k] = std::atan2(a.dot(e2), a.dot(e1));
-    }
-    double turn = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      turn += WrapAngle(n * (angle[(k + 1) % 3] - angle[k]));
-    }
-    this->Indices[f] = static_cast<int>(std::lround(turn / kTwoPi));
-    this->Singular[f] = this->Indices[f] != 0 || this->Orient.IsBranchFace(f);
-    // The corner that agrees with most others across the face's edges.
-    int best = 0, bestCount = -1;
-    for (int r = 0; r < 3; ++r)
-    {
-      int count = 0;
-      for (int d = 1; d < 3; ++d)
+      // Index around the face, with the directions compared in its own plane
+      // (free of the vertex frames' boundary straightening).
+      const Triangle& t = mesh.Face(f);
+      const Vec3 e1 = (mesh.Point(t[1]) - mesh.Point(t[0])).normalized();
+      const Vec3 e2 = mesh.FaceNormal(f).cross(e1);
+      double angle[3];
+      for (int k = 0; k < 3; ++k)
       {
-        const int c = (r + d) % 3;
-        // Branch at r continued along the face to c.
-        const int along = d == 1 ? this->Orient.Matching(3 * f + r)
-                                 : n - this->Orient.Matching(3 * f + c);
-        count += (this->Orient.CornerBranch(f, r) + along - this->Orient.CornerBranch(f, c)) % n == 0;
+        const Vec3& a = representative[t[k]];
+        angle[k] = std::atan2(a.dot(e2), a.dot(e1));
       }
-      if (count > bestCount)
+      double turn = 0.0;
+      for (int k = 0; k < 3; ++k)
       {
-        best = r;
-        bestCount = count;
+        turn += WrapAngle(n * (angle[(k + 1) % 3] - angle[k]));
       }
+      this->Indices[f] = static_cast<int>(std::lround(turn / kTwoPi));
+      this->Singular[f] = this->Indices[f] != 0 || this->Orient.IsBranchFace(f);
+      // The corner that agrees with most others across the face's edges.
+      int best = 0, bestCount = -1;
+      for (int r = 0; r < 3; ++r)
+      {
+        int count = 0;
+        for (int d = 1; d < 3; ++d)
+        {
+          const int c = (r + d) % 3;
+          // Branch at r continued along the face to c.
+          const int along = d == 1 ? this->Orient.Matching(3 * f + r)
+                                   : n - this->Orient.Matching(3 * f + c);
+          count +=
+            (this->Orient.CornerBranch(f, r) + along - this->Orient.CornerBranch(f, c)) % n == 0;
+        }
+        if (count > bestCount)
+        {
+          best = r;
+          bestCount = count;
+        }
+      }
+      this->References[f] = best;
     }
-    this->References[f] = best;
-  }
+  });
   this->OrientSeconds = Since(start);
   this->StripeSeconds = this->CoordinateSeconds = 0.0;
   this->UV.clear();
@@ -108,17 +115,19 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
 
   start = std::chrono::steady_clock::now();
   this->UV.resize(nf);
-  for (int f = 0; f < nf; ++f)
-  {
-    const int r = this->References[f];
-    const int v = mesh.Face(f)[r];
-    const int q = (((this->Orient.CornerBranch(f, r) - this->Orient.VertexBranch(v)) % n + n) % n) *
-      (4 / n);
-    if (!this->Stripes.FaceCoordinates(mesh, f, r, q, this->UV[f]))
+  vtkSMPTools::For(0, nf, [&](vtkIdType first, vtkIdType last) {
+    for (int f = static_cast<int>(first); f < static_cast<int>(last); ++f)
     {
-      this->Singular[f] = 1;
+      const int r = this->References[f];
+      const int v = mesh.Face(f)[r];
+      const int q =
+        (((this->Orient.CornerBranch(f, r) - this->Orient.VertexBranch(v)) % n + n) % n) * (4 / n);
+      if (!this->Stripes.FaceCoordinates(mesh, f, r, q, this->UV[f]))
+      {
+        this->Singular[f] = 1;
+      }
     }
-  }
+  });
   this->CoordinateSeconds = Since(start);
   return true;
 }

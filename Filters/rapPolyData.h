@@ -10,8 +10,11 @@
 #ifndef rapPolyData_h
 #define rapPolyData_h
 
+#include "rapHugePages.h"
 #include "rapSurfaceMesh.h"
+#include "vtkAbstractArray.h"    // for VTK_DATA_ARRAY_FREE
 #include "vtkRAPFiltersModule.h" // for export macro
+#include "vtkSmartPointer.h"     // for NewHugeArray
 #include "vtkType.h"             // for vtkIdType
 
 #include <string>
@@ -54,6 +57,25 @@ VTKRAPFILTERS_EXPORT bool ReadVectors(
   vtkDataArray* array, std::vector<Vec3>& values, std::string& error);
 VTKRAPFILTERS_EXPORT bool ReadSymmetricTensors(
   vtkDataArray* array, std::vector<Eigen::Matrix3d>& values, std::string& error);
+
+/**
+ * A new output array of tuples x components values in huge-page memory
+ * (AllocateHuge), owned by the array and not initialised: for outputs that a
+ * filter writes completely, whose first touch is then cheap on big meshes.
+ * ArrayType is a vtkAOSDataArrayTemplate such as vtkDoubleArray.
+ */
+template <class ArrayType>
+vtkSmartPointer<ArrayType> NewHugeArray(const char* name, int components, vtkIdType tuples)
+{
+  using Value = typename ArrayType::ValueType;
+  auto array = vtkSmartPointer<ArrayType>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  const vtkIdType values = components * tuples;
+  array->SetArray(static_cast<Value*>(AllocateHuge(sizeof(Value) * values)), values, 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return array;
+}
 
 } // namespace rap
 

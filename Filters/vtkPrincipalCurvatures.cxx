@@ -21,17 +21,10 @@ void SMPFor(int count, const std::function<void(int, int)>& body)
     [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
 }
 
+// Fresh memory in huge pages (the core's writes are its first touch).
 vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkIdType tuples)
 {
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  // Fresh memory in huge pages (the core's writes are its first touch),
-  // owned by the array from here on.
-  const vtkIdType values = components * tuples;
-  array->SetArray(static_cast<double*>(rap::AllocateHuge(sizeof(double) * values)), values, 0,
-    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
-  return array;
+  return rap::NewHugeArray<vtkDoubleArray>(name, components, tuples);
 }
 }
 

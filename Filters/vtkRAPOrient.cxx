@@ -16,6 +16,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkSMPTools.h"
 #include "vtkPolyData.h"
 #include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
@@ -25,6 +26,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -562,171 +564,175 @@ int vtkRAPOrient::RequestData(
   this->UpdateProgress(0.9);
   const rap::Orientation& orient = tiling.GetOrientation();
 
-  // Point arrays.
+  // Point arrays, written directly into huge-page memory, points in parallel.
   output->ShallowCopy(input);
   const vtkIdType np = input->GetNumberOfPoints();
-  vtkNew<vtkDoubleArray> direction;
-  direction->SetName(this->DirectionArrayName);
-  direction->SetNumberOfComponents(3);
-  direction->SetNumberOfTuples(np);
-  vtkNew<vtkSignedCharArray> sign;
-  sign->SetName(this->SignArrayName);
-  sign->SetNumberOfTuples(np);
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    const int v = static_cast<int>(p);
-    rap::Vec3 d = rap::Vec3::Zero();
-    int s = 1;
-    if (mesh.IsUsedVertex(v))
+  auto direction = rap::NewHugeArray<vtkDoubleArray>(this->DirectionArrayName, 3, np);
+  auto sign = rap::NewHugeArray<vtkSignedCharArray>(this->SignArrayName, 1, np);
+  double* directions = direction->GetPointer(0);
+  signed char* signs = sign->GetPointer(0);
+  vtkSMPTools::For(0, np, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType p = first; p < last; ++p)
     {
-      d = orient.OrientedDirection(mesh, v);
-      s = (orient.VertexBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
+      const int v = static_cast<int>(p);
+      rap::Vec3 d = rap::Vec3::Zero();
+      int s = 1;
+      if (mesh.IsUsedVertex(v))
+      {
+        d = orient.OrientedDirection(mesh, v);
+        s = (orient.VertexBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
+      }
+      std::copy(d.data(), d.data() + 3, directions + 3 * p);
+      signs[p] = static_cast<signed char>(s);
     }
-    direction->SetTuple(p, d.data());
-    sign->SetValue(p, static_cast<signed char>(s));
-  }
+  });
 
-  // Cell arrays.
+  // Cell arrays, the same way (cells are independent; the cell structure is
+  // built by the first GetCellPoints above, so reading it is thread safe).
   int maxCorners = 3;
   for (vtkIdType c = polyOffset; c < numCells; ++c)
   {
     maxCorners = std::max(maxCorners, static_cast<int>(cellSize(c)));
   }
-  vtkNew<vtkIntArray> region;
-  region->SetName(this->RegionArrayName);
-  region->SetNumberOfTuples(numCells);
-  vtkNew<vtkFloatArray> corners;
-  corners->SetName(this->CornerCoordinatesArrayName);
-  corners->SetNumberOfComponents(2 * maxCorners);
-  corners->SetNumberOfTuples(numCells);
-  corners->Fill(0.0);
-  vtkNew<vtkIntArray> slice;
-  slice->SetName(this->SliceArrayName);
-  slice->SetNumberOfTuples(numCells);
-  vtkNew<vtkUnsignedCharArray> singular;
-  singular->SetName(this->SingularArrayName);
-  singular->SetNumberOfTuples(numCells);
+  const int cornerValues = 2 * maxCorners;
+  auto region = rap::NewHugeArray<vtkIntArray>(this->RegionArrayName, 1, numCells);
+  auto corners =
+    rap::NewHugeArray<vtkFloatArray>(this->CornerCoordinatesArrayName, cornerValues, numCells);
+  auto slice = rap::NewHugeArray<vtkIntArray>(this->SliceArrayName, 1, numCells);
+  auto singular = rap::NewHugeArray<vtkUnsignedCharArray>(this->SingularArrayName, 1, numCells);
+  int* regions = region->GetPointer(0);
+  float* cornerCoordinates = corners->GetPointer(0);
+  int* slices = slice->GetPointer(0);
+  unsigned char* singulars = singular->GetPointer(0);
 
-  const int slices = this->NumberOfDirections;
-  vtkNew<vtkIdList> ids;
-  std::vector<rap::Vec3> p;
-  std::vector<Eigen::Vector2d> q;
-  std::vector<char> set;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    const FaceRange faces{ cellFaceList.data() + cellFaceStart[c],
-      cellFaceList.data() + cellFaceStart[c + 1] };
-    region->SetValue(c, faces.empty() ? -1 : orient.FaceRegion(faces[0]));
-    slice->SetValue(c, -1);
-    singular->SetValue(c, 1);
-    if (faces.empty())
+  const int directionCount = this->NumberOfDirections;
+  std::atomic<int> singularCells(0);
+  vtkSMPTools::For(0, numCells, [&](vtkIdType firstCell, vtkIdType lastCell) {
+    vtkNew<vtkIdList> ids;
+    std::vector<rap::Vec3> p;
+    std::vector<Eigen::Vector2d> q;
+    std::vector<char> set;
+    int badCells = 0;
+    for (vtkIdType c = firstCell; c < lastCell; ++c)
     {
-      continue;
-    }
-    input->GetCellPoints(c, ids);
-    const vtkIdType npts = ids->GetNumberOfIds();
-    p.resize(npts);
-    q.assign(npts, Eigen::Vector2d::Zero());
-    int signSum = 0;
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      p[k] = mesh.Point(static_cast<int>(ids->GetId(k)));
-      signSum += sign->GetValue(ids->GetId(k));
-    }
-    const int flip = signSum < 0 ? slices / 2 : 0;
-    bool bad = false;
-    for (int f : faces)
-    {
-      bad = bad || tiling.IsSingular(f) || (quadCells && tiling.FaceIndex(f) != 0);
-    }
-    if (quadCells)
-    {
-      if (npts != 4 || input->GetCellType(c) == VTK_TRIANGLE_STRIP)
+      float* cq = cornerCoordinates + c * cornerValues;
+      std::fill(cq, cq + cornerValues, 0.0f);
+      const FaceRange faces{ cellFaceList.data() + cellFaceStart[c],
+        cellFaceList.data() + cellFaceStart[c + 1] };
+      regions[c] = faces.empty() ? -1 : orient.FaceRegion(faces[0]);
+      slices[c] = -1;
+      singulars[c] = 1;
+      if (faces.empty())
       {
         continue;
       }
-      q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
-      // The cell's direction: the mean of its corners' oriented directions
-      // (each corner in the cell's region, from a fan triangle that holds it).
-      rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
+      input->GetCellPoints(c, ids);
+      const vtkIdType npts = ids->GetNumberOfIds();
+      p.resize(npts);
+      q.assign(npts, Eigen::Vector2d::Zero());
+      int signSum = 0;
       for (vtkIdType k = 0; k < npts; ++k)
       {
-        const int v = static_cast<int>(ids->GetId(k));
-        for (int f : faces)
-        {
-          const rap::Triangle& t = mesh.Face(f);
-          const int j = t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
-          if (j >= 0)
-          {
-            const rap::Vec3 d = orient.Direction(mesh, v, orient.CornerBranch(f, j));
-            w += d;
-            first = k == 0 ? d : first;
-            break;
-          }
-        }
+        p[k] = mesh.Point(static_cast<int>(ids->GetId(k)));
+        signSum += signs[ids->GetId(k)];
       }
-      if (w.norm() < 0.5)
-      {
-        w = first;
-      }
-      const int s = SliceOf(p, q, w, slices);
-      bad = bad || s < 0;
-      slice->SetValue(c, bad ? -1 : (s + flip) % slices);
-    }
-    else
-    {
-      // Field-aligned: chain the fan triangles onto the first one's branch.
-      bool have = false;
-      set.assign(npts, 0);
+      const int flip = signSum < 0 ? directionCount / 2 : 0;
+      bool bad = false;
       for (int f : faces)
       {
-        const auto& uv = tiling.FaceCoordinates(f);
-        Eigen::Vector2d shift = Eigen::Vector2d::Zero();
-        bool shifted = false;
-        for (int j = 0; j < 3 && have; ++j)
-        {
-          for (vtkIdType k = 0; k < npts; ++k)
-          {
-            if (ids->GetId(k) == mesh.Face(f)[j] && set[k] && !shifted)
-            {
-              shift = (q[k] - uv[j]).array().round().matrix();
-              shifted = true;
-            }
-          }
-        }
-        for (int j = 0; j < 3; ++j)
-        {
-          for (vtkIdType k = 0; k < npts; ++k)
-          {
-            if (ids->GetId(k) != mesh.Face(f)[j])
-            {
-              continue;
-            }
-            const Eigen::Vector2d value = uv[j] + shift;
-            if (set[k] && (value - q[k]).norm() > 1e-6)
-            {
-              bad = true;
-            }
-            q[k] = value;
-            set[k] = 1;
-          }
-        }
-        have = true;
+        bad = bad || tiling.IsSingular(f) || (quadCells && tiling.FaceIndex(f) != 0);
       }
-      for (vtkIdType k = 0; k < npts; ++k)
+      if (quadCells)
       {
-        bad = bad || !set[k];
+        if (npts != 4 || input->GetCellType(c) == VTK_TRIANGLE_STRIP)
+        {
+          continue;
+        }
+        q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
+        // The cell's direction: the mean of its corners' oriented directions
+        // (each corner in the cell's region, from a fan triangle that holds it).
+        rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          const int v = static_cast<int>(ids->GetId(k));
+          for (int f : faces)
+          {
+            const rap::Triangle& t = mesh.Face(f);
+            const int j = t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
+            if (j >= 0)
+            {
+              const rap::Vec3 d = orient.Direction(mesh, v, orient.CornerBranch(f, j));
+              w += d;
+              first = k == 0 ? d : first;
+              break;
+            }
+          }
+        }
+        if (w.norm() < 0.5)
+        {
+          w = first;
+        }
+        const int s = SliceOf(p, q, w, directionCount);
+        bad = bad || s < 0;
+        slices[c] = bad ? -1 : (s + flip) % directionCount;
       }
-      slice->SetValue(c, bad ? -1 : flip);
+      else
+      {
+        // Field-aligned: chain the fan triangles onto the first one's branch.
+        bool have = false;
+        set.assign(npts, 0);
+        for (int f : faces)
+        {
+          const auto& uv = tiling.FaceCoordinates(f);
+          Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+          bool shifted = false;
+          for (int j = 0; j < 3 && have; ++j)
+          {
+            for (vtkIdType k = 0; k < npts; ++k)
+            {
+              if (ids->GetId(k) == mesh.Face(f)[j] && set[k] && !shifted)
+              {
+                shift = (q[k] - uv[j]).array().round().matrix();
+                shifted = true;
+              }
+            }
+          }
+          for (int j = 0; j < 3; ++j)
+          {
+            for (vtkIdType k = 0; k < npts; ++k)
+            {
+              if (ids->GetId(k) != mesh.Face(f)[j])
+              {
+                continue;
+              }
+              const Eigen::Vector2d value = uv[j] + shift;
+              if (set[k] && (value - q[k]).norm() > 1e-6)
+              {
+                bad = true;
+              }
+              q[k] = value;
+              set[k] = 1;
+            }
+          }
+          have = true;
+        }
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          bad = bad || !set[k];
+        }
+        slices[c] = bad ? -1 : flip;
+      }
+      singulars[c] = bad ? 1 : 0;
+      for (vtkIdType k = 0; k < npts && 2 * k + 1 < cornerValues; ++k)
+      {
+        cq[2 * k] = static_cast<float>(q[k].x());
+        cq[2 * k + 1] = static_cast<float>(q[k].y());
+      }
+      badCells += bad ? 1 : 0;
     }
-    singular->SetValue(c, bad ? 1 : 0);
-    for (vtkIdType k = 0; k < npts && 2 * k + 1 < 2 * maxCorners; ++k)
-    {
-      corners->SetComponent(c, 2 * k, q[k].x());
-      corners->SetComponent(c, 2 * k + 1, q[k].y());
-    }
-    this->NumberOfSingularCells += bad ? 1 : 0;
-  }
+    singularCells += badCells;
+  });
+  this->NumberOfSingularCells = singularCells;
   output->GetPointData()->AddArray(direction);
   output->GetPointData()->AddArray(sign);
   output->GetCellData()->AddArray(region);

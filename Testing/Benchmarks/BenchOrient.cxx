@@ -3,7 +3,10 @@
 // as the point array "FieldDirection" and the default RAP size. Not a test: it
 // prints, it never fails on time.
 //
-//   bench-orient [--repeat 3] [vertex counts...]
+//   bench-orient [--repeat 3] [--only orient|propagate] [vertex counts...]
+//
+// --only runs just that filter, once per size, and prints its time and the
+// process's peak resident memory (for measuring one filter's memory).
 //
 // Per size and repetition it times rap::OrientedTiling's stages on the cores
 // (orient, stripes, coords), the whole vtkRAPOrient filter end to end and, as
@@ -24,12 +27,15 @@
 
 #include "vtkPolyData.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 using namespace rap;
@@ -78,11 +84,17 @@ int main(int argc, char* argv[])
 {
   std::vector<long> sizes;
   int repeat = 3;
+  std::string only;
   for (int i = 1; i < argc; ++i)
   {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc)
     {
       repeat = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc &&
+      (std::strcmp(argv[i + 1], "orient") == 0 || std::strcmp(argv[i + 1], "propagate") == 0))
+    {
+      only = argv[++i];
     }
     else if (std::atol(argv[i]) > 0)
     {
@@ -90,7 +102,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: bench-orient [--repeat 3] [vertex counts...]\n");
+      std::fprintf(
+        stderr, "usage: bench-orient [--repeat 3] [--only orient|propagate] [vertex counts...]\n");
       return 2;
     }
   }
@@ -113,6 +126,19 @@ int main(int argc, char* argv[])
       const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
       return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
     });
+    if (!only.empty())
+    {
+      rusage before;
+      getrusage(RUSAGE_SELF, &before);
+      const double seconds = only == "orient" ? OrientSeconds(poly) : PropagateSeconds(poly);
+      rusage after;
+      getrusage(RUSAGE_SELF, &after);
+      std::printf("%9lld %s filter %.3f s, peak memory %.0f MiB (%.0f MiB before it)\n",
+        static_cast<long long>(poly->GetNumberOfPoints()), only.c_str(), seconds,
+        after.ru_maxrss / 1024.0, before.ru_maxrss / 1024.0);
+      std::fflush(stdout);
+      continue;
+    }
 
     std::vector<double> meshTimes, orientTimes, stripeTimes, coordTimes, filterTimes,
       propagateTimes;
