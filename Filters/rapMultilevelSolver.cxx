@@ -178,6 +178,25 @@ void SortRow(
   }
 }
 
+/** P_tent(i, aggregate[i]) = phase[i]: one entry per row. */
+Matrix TentativeProlongation(
+  const BigVector<int>& aggregate, const BigVector<Complex>& phase, int coarse)
+{
+  const int n = static_cast<int>(aggregate.size());
+  Matrix result(n, coarse);
+  result.resizeNonZeros(n);
+  AdviseHugePagesForEntries(result);
+  int* outer = result.outerIndexPtr();
+  for (int i = 0; i < n; ++i)
+  {
+    outer[i] = i;
+    result.innerIndexPtr()[i] = aggregate[i];
+    result.valuePtr()[i] = phase[i];
+  }
+  outer[n] = n;
+  return result;
+}
+
 /**
  * P = (I - omega D_F^-1 A_F) P_tent with P_tent(i, aggregate[i]) = phase[i].
  * A_F is A without its weak entries, lumped into the diagonal along the
@@ -520,7 +539,9 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
       }
       return true;
     }
-    Matrix p = SmoothedProlongation(level->A, strong, aggregate, phase, coarse);
+    Matrix p = this->Settings.SmoothProlongation
+      ? SmoothedProlongation(level->A, strong, aggregate, phase, coarse)
+      : TentativeProlongation(aggregate, phase, coarse);
     level->P.swap(p);
     auto next = std::make_unique<Level>();
     // P^H as rows only for the Galerkin product: the V-cycle restricts with

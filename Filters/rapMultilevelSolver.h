@@ -69,6 +69,14 @@ public:
     int CoarsestSize = 2000;
     int MaximumLevels = 12;
     double StrengthThreshold = 0.08;
+    /**
+     * Smooth the tentative prolongation (smoothed aggregation). Off, P is the
+     * tentative one (one transported entry per row): a weaker V-cycle, but a
+     * much cheaper setup (Galerkin products of a quarter of the work) and
+     * cycle, for callers that need only a rough solve, such as the capped
+     * inner solves of the stripes' inverse iteration.
+     */
+    bool SmoothProlongation = true;
     /** Stop when ||b - A x|| <= Tolerance ||b||. */
     double Tolerance = 1e-6;
     int MaximumIterations = 300;

@@ -553,6 +553,7 @@ bool StripeParameterization::SolveMultilevel(
   MultilevelSolver solver;
   solver.GetOptions().Tolerance = c.Settings.Tolerance;
   solver.GetOptions().MaximumIterations = std::max(c.Settings.SolverIterations, 1);
+  solver.GetOptions().SmoothProlongation = c.Settings.SmoothProlongation;
   if (!solver.Setup(std::move(matrix), error))
   {
     error = "stripe parameterisation: " + error;

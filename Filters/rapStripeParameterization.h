@@ -38,12 +38,15 @@
  *    unknowns, is, and the conjugate-symmetric part of each solution is kept.
  *    Either has the entries -w exp(i theta) of a connection Laplacian, which
  *    rap::MultilevelSolver's transport-aware aggregation expects. Each solve
- *    runs at most SolverIterations preconditioned CG iterations (or to
+ *    runs at most SolverIterations (4) preconditioned CG iterations (or to
  *    Tolerance), warm-started from the last iterate divided by the Rayleigh
  *    estimate lambda from the previous solve: the phase matters, not the
- *    residual. On the 10k-vertex icosphere and torus of TestOrientation, 4
- *    iterations of at most 3 CG steps align within 1 degree (95th percentile)
- *    of 8 iterations solved to 1e-3.
+ *    residual. The hierarchy is plain (unsmoothed) aggregation
+ *    (Options::SmoothProlongation): a weaker preconditioner than smoothed
+ *    aggregation, but its setup and V-cycles cost a fraction as much, which
+ *    matters more for solves this loose. TestOrientation checks that the
+ *    loose solves tile as well as the direct solution on a torus and on two
+ *    icospheres (median alignment within 0.5 degree, 95th percentile within 1).
  * Independent problems (the u and v sheets of a line or vector field) are
  * solved on two threads (Options::Threads); each problem's result depends on it
  * alone, so the output does not depend on the scheduling.
@@ -96,7 +99,14 @@ public:
     int DirectMaximumSize = 5000;
     /** Multilevel solves stop at this relative residual or after SolverIterations. */
     double Tolerance = 1e-2;
-    int SolverIterations = 3;
+    int SolverIterations = 4;
+    /**
+     * The multilevel hierarchy's prolongation (MultilevelSolver::Options::
+     * SmoothProlongation). Off by default: these capped solves only steer
+     * inverse iteration, and plain aggregation makes setup and V-cycles much
+     * cheaper for the same tiling quality (see the class description).
+     */
+    bool SmoothProlongation = false;
     /** Solve independent problems (such as the u and v sheets) on two threads. */
     bool Threads = true;
     /** The direct solver; empty means NewDirectSolver(). */
