@@ -651,20 +651,34 @@ TEST(MultilevelSolver, AgreesWithTheDirectSolverInFewIterations)
     (Eigen::SparseMatrix<Complex>(a)));
   const MultilevelSolver::Vector reference = direct.solve(b);
 
-  MultilevelSolver solver;
-  solver.GetOptions().CoarsestSize = 100;
-  solver.GetOptions().Tolerance = 1e-10;
-  std::string error;
-  MultilevelSolver::Matrix copy = a;
-  ASSERT_TRUE(solver.Setup(std::move(copy), error)) << error;
-  EXPECT_GE(solver.NumberOfLevels(), 3);
-  for (auto start : { MultilevelSolver::Start::Zero, MultilevelSolver::Start::Coarse })
+  // Smoothed aggregation (propagation's) and plain aggregation (the stripes'
+  // rough solves): both converge to the direct solution, the plain hierarchy
+  // in more iterations; capped, a solve stops at the cap unconverged.
+  for (bool smooth : { true, false })
   {
+    SCOPED_TRACE(smooth ? "smoothed aggregation" : "plain aggregation");
+    MultilevelSolver solver;
+    solver.GetOptions().CoarsestSize = 100;
+    solver.GetOptions().Tolerance = 1e-10;
+    solver.GetOptions().SmoothProlongation = smooth;
+    std::string error;
+    MultilevelSolver::Matrix copy = a;
+    ASSERT_TRUE(solver.Setup(std::move(copy), error)) << error;
+    EXPECT_GE(solver.NumberOfLevels(), 3);
+    for (auto start : { MultilevelSolver::Start::Zero, MultilevelSolver::Start::Coarse })
+    {
+      MultilevelSolver::Vector x;
+      ASSERT_TRUE(solver.Solve(b, x, start, error)) << error;
+      EXPECT_TRUE(solver.Converged());
+      EXPECT_LE(solver.Iterations(), smooth ? 25 : 60); // 15 and 41 now
+      EXPECT_LT((x - reference).norm(), 1e-8 * reference.norm());
+    }
+    solver.GetOptions().MaximumIterations = 3;
     MultilevelSolver::Vector x;
-    ASSERT_TRUE(solver.Solve(b, x, start, error)) << error;
-    EXPECT_TRUE(solver.Converged());
-    EXPECT_LE(solver.Iterations(), 25);
-    EXPECT_LT((x - reference).norm(), 1e-8 * reference.norm());
+    ASSERT_TRUE(solver.Solve(b, x, MultilevelSolver::Start::Zero, error)) << error;
+    EXPECT_FALSE(solver.Converged());
+    EXPECT_EQ(solver.Iterations(), 3);
+    EXPECT_LT((x - reference).norm(), 0.5 * reference.norm());
   }
 }
 
