@@ -26,7 +26,9 @@ if (rap_list_sources_only)
 endif ()
 
 vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
+# std::thread (the stripes solve u and v at once): pthread on older glibc.
+vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(RAP::Filters
   CLASSES ${rap_filters_classes}
   NOWRAP_CLASSES ${rap_filters_nowrap_classes})
-vtk_module_link(RAP::Filters PUBLIC Eigen3::Eigen)
+vtk_module_link(RAP::Filters PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)

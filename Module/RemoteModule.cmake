@@ -36,6 +36,7 @@ endforeach ()
 
 vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
 vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc)
+vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(VTK::RAP
   CLASSES ${rap_classes}
   NOWRAP_CLASSES ${rap_nowrap_classes}
@@ -45,4 +46,4 @@ vtk_module_include(VTK::RAP PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Rendering>"
   "$<BUILD_INTERFACE:${rap_shim_dir}>")
-vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc)
+vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc Threads::Threads)
