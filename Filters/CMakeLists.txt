@@ -16,6 +16,7 @@ set(rap_filters_nowrap_classes
   rapMultilevelSolver
   rapOrientation
   rapOrientedTiling
+  rapParallelFor
   rapPolyData
   rapPrincipalCurvatures
   rapStripeParameterization

@@ -1,7 +1,5 @@
 #include "rapOrientedTiling.h"
 
-#include "vtkSMPTools.h"
-
 #include <chrono>
 #include <cmath>
 
@@ -19,7 +17,8 @@ double Since(std::chrono::steady_clock::time_point start)
 }
 
 bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-  const std::vector<char>& curveEdges, const Options& options, std::string& error)
+  const std::vector<char>& curveEdges, const Options& options, std::string& error,
+  const ParallelFor& parallelFor)
 {
   auto start = std::chrono::steady_clock::now();
   if (!this->Orient.Compute(mesh, directions, curveEdges, options.Orient, error))
@@ -33,10 +32,10 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   this->Indices.resize(nf);
   this->References.resize(nf);
   this->Singular.assign(nf, 0);
-  // Faces are independent here and below (each writes its own entries): on
-  // all of VTK's SMP threads, with the same result on any number of them.
-  vtkSMPTools::For(0, nf, [&](vtkIdType first, vtkIdType last) {
-    for (int f = static_cast<int>(first); f < static_cast<int>(last); ++f)
+  // Faces are independent here and below (each writes its own entries), so
+  // any split of the range by parallelFor gives the same result.
+  parallelFor(nf, [&](int first, int last) {
+    for (int f = first; f < last; ++f)
     {
       // Index around the face, with the directions compared in its own plane
       // (free of the vertex frames' boundary straightening).
@@ -115,8 +114,8 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
 
   start = std::chrono::steady_clock::now();
   this->UV.resize(nf);
-  vtkSMPTools::For(0, nf, [&](vtkIdType first, vtkIdType last) {
-    for (int f = static_cast<int>(first); f < static_cast<int>(last); ++f)
+  parallelFor(nf, [&](int first, int last) {
+    for (int f = first; f < last; ++f)
     {
       const int r = this->References[f];
       const int v = mesh.Face(f)[r];

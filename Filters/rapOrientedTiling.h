@@ -15,6 +15,7 @@
 #define rapOrientedTiling_h
 
 #include "rapOrientation.h"
+#include "rapParallelFor.h"
 #include "rapStripeParameterization.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -36,9 +37,14 @@ public:
     StripeParameterization::Options Stripes;
   };
 
-  /** directions: a representative per vertex; curveEdges: see rap::Orientation. */
+  /**
+   * directions: a representative per vertex; curveEdges: see rap::Orientation.
+   * The per-face loops run through parallelFor (each face independent, so the
+   * result does not depend on it; vtkRAPOrient passes rap::SMPFor).
+   */
   bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-    const std::vector<char>& curveEdges, const Options& options, std::string& error);
+    const std::vector<char>& curveEdges, const Options& options, std::string& error,
+    const ParallelFor& parallelFor = SequentialFor);
 
   const Orientation& GetOrientation() const { return this->Orient; }
   const StripeParameterization& GetStripes() const { return this->Stripes; }

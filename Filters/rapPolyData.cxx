@@ -7,6 +7,7 @@
 #include "vtkFloatArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -148,6 +149,12 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
     this->FaceCell[f] = identity ? polyOffset + t : triangleCell[t];
   }
   return true;
+}
+
+void SMPFor(int count, const std::function<void(int, int)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+    [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
 }
 
 std::string PolyDataMesh::Warnings() const

@@ -11,6 +11,7 @@
 #define rapPolyData_h
 
 #include "rapHugePages.h"
+#include "rapParallelFor.h"
 #include "rapSurfaceMesh.h"
 #include "vtkAbstractArray.h"    // for VTK_DATA_ARRAY_FREE
 #include "vtkRAPFiltersModule.h" // for export macro
@@ -57,6 +58,9 @@ VTKRAPFILTERS_EXPORT bool ReadVectors(
   vtkDataArray* array, std::vector<Vec3>& values, std::string& error);
 VTKRAPFILTERS_EXPORT bool ReadSymmetricTensors(
   vtkDataArray* array, std::vector<Eigen::Matrix3d>& values, std::string& error);
+
+/** A ParallelFor (rapParallelFor.h) on vtkSMPTools, for the VTK classes to hand their cores. */
+VTKRAPFILTERS_EXPORT void SMPFor(int count, const std::function<void(int, int)>& body);
 
 /**
  * A new output array of tuples x components values in huge-page memory

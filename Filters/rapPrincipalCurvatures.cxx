@@ -165,14 +165,6 @@ Eigen::Vector3d CornerAreasOf(const Vec3& p0, const Vec3& p1, const Vec3& p2)
 }
 }
 
-void SequentialFor(int count, const std::function<void(int, int)>& body)
-{
-  if (count > 0)
-  {
-    body(0, count);
-  }
-}
-
 void CurvatureField::Resize(int n)
 {
   this->MaxCurvature.assign(n, 0.0);

@@ -30,6 +30,7 @@
 #ifndef rapPrincipalCurvatures_h
 #define rapPrincipalCurvatures_h
 
+#include "rapParallelFor.h"
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -38,11 +39,6 @@
 
 namespace rap
 {
-
-/** Runs body(begin, end) over sub-ranges that together cover [0, count). */
-using ParallelFor = std::function<void(int count, const std::function<void(int, int)>& body)>;
-/** The sequential ParallelFor. */
-VTKRAPFILTERS_EXPORT void SequentialFor(int count, const std::function<void(int, int)>& body);
 
 /** Per-vertex principal curvatures, directions and derivatives (what crest lines need). */
 struct VTKRAPFILTERS_EXPORT CurvatureField

@@ -16,7 +16,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,12 +25,6 @@ vtkStandardNewMacro(vtkCrestLines);
 
 namespace
 {
-void SMPFor(int count, const std::function<void(int, int)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-    [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
-}
-
 // Reads one input curvature array into out (components values per tuple,
 // contiguous); false when it is missing or has the wrong shape.
 bool ReadArray(vtkDataArray* array, vtkIdType tuples, int components, double* out)
@@ -181,7 +174,7 @@ int vtkCrestLines::RequestData(
       this->Curvatures->SetSmoothingIterations(this->SmoothingIterations);
       this->Curvatures->SetComputeDerivatives(true);
       this->Curvatures->Compute(
-        converted.Mesh, SMPFor, [this](double f) { this->UpdateProgress(0.2 + 0.6 * f); });
+        converted.Mesh, rap::SMPFor, [this](double f) { this->UpdateProgress(0.2 + 0.6 * f); });
       field = &this->Curvatures->Field();
       this->ComputedCurvatures = true;
     }

@@ -9,18 +9,11 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 vtkStandardNewMacro(vtkPrincipalCurvatures);
 
 namespace
 {
-void SMPFor(int count, const std::function<void(int, int)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-    [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
-}
-
 // Fresh memory in huge pages (the core's writes are its first touch).
 vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkIdType tuples)
 {
@@ -117,7 +110,7 @@ int vtkPrincipalCurvatures::RequestData(
   core.SetSmoothingIterations(this->SmoothingIterations);
   core.SetComputeDerivatives(this->ComputeDerivatives);
   core.Compute(
-    converted.Mesh, out, SMPFor, [this](double f) { this->UpdateProgress(0.3 + 0.6 * f); });
+    converted.Mesh, out, rap::SMPFor, [this](double f) { this->UpdateProgress(0.3 + 0.6 * f); });
 
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();

@@ -555,7 +555,7 @@ int vtkRAPOrient::RequestData(
   options.Stripes.Spacing = this->UsedRAPSize;
   options.Stripes.Iterations = this->StripeIterations;
   rap::OrientedTiling& tiling = *this->Tiling;
-  if (!tiling.Compute(mesh, representatives, curveEdges, options, error))
+  if (!tiling.Compute(mesh, representatives, curveEdges, options, error, rap::SMPFor))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;

@@ -169,7 +169,7 @@ int main(int argc, char* argv[])
       OrientedTiling tiling;
       OrientedTiling::Options options;
       options.Stripes.Spacing = mesh.BoundsDiagonal() / 40.0;
-      if (!tiling.Compute(mesh, directions, {}, options, error))
+      if (!tiling.Compute(mesh, directions, {}, options, error, SMPFor)) // as vtkRAPOrient
       {
         std::fprintf(stderr, "bench-orient: %s\n", error.c_str());
         return 1;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -338,5 +339,42 @@ TEST(StripeTiling, MultilevelAgreesWithDirect)
     const SurfaceMesh mesh = data.Build();
     ExpectMultilevelAgreesWithDirect(
       data, TensorMajorLines(mesh), 2, 2.0 * std::sqrt(3.0) / 30.0, true);
+  }
+}
+
+TEST(StripeTiling, SameResultForAnySplitOfTheFaceLoops)
+{
+  // vtkRAPOrient runs the per-face loops on vtkSMPTools: any split of the
+  // range, in any order, must give what the sequential loop gives.
+  const MeshData data = Icosphere(3);
+  const ParallelFor reversedChunks = [](int count, const std::function<void(int, int)>& body) {
+    for (int end = count; end > 0; end -= 7)
+    {
+      body(std::max(0, end - 7), end);
+    }
+  };
+  TilingRun runs[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    runs[k].Mesh = data.Build();
+    OrientedTiling::Options options;
+    options.Orient.Symmetry = 2;
+    options.Stripes.Spacing = 0.2;
+    std::string error;
+    ASSERT_TRUE(runs[k].Tiling.Compute(runs[k].Mesh,
+      FieldDirections(runs[k].Mesh, kLatitudes, true), {}, options, error,
+      k == 0 ? ParallelFor(SequentialFor) : reversedChunks))
+      << error;
+  }
+  EXPECT_GT(runs[0].Tiling.NumberOfSingularFaces(), 0); // the poles
+  for (int f = 0; f < runs[0].Mesh.NumberOfFaces(); ++f)
+  {
+    EXPECT_EQ(runs[0].Tiling.ReferenceCorner(f), runs[1].Tiling.ReferenceCorner(f));
+    EXPECT_EQ(runs[0].Tiling.IsSingular(f), runs[1].Tiling.IsSingular(f));
+    EXPECT_EQ(runs[0].Tiling.FaceIndex(f), runs[1].Tiling.FaceIndex(f));
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(runs[0].Tiling.FaceCoordinates(f)[c], runs[1].Tiling.FaceCoordinates(f)[c]);
+    }
   }
 }
