@@ -720,6 +720,13 @@ int main(int argc, char* argv[])
   {
     return Fail("rendering produced no picture");
   }
+  if (illusion->GetVisibleCurveLength() > 0.0)
+  {
+    auto percent = [](double share) { return std::to_string(std::lround(100.0 * share)) + "%"; };
+    progress("opposite flow across " + percent(illusion->GetOppositeShare()) +
+      " of visible salient curves (the same way across " + percent(illusion->GetAlignedShare()) +
+      ")");
+  }
 
   std::string error;
   if (!options.Export.empty())

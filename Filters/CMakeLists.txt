@@ -11,6 +11,7 @@ set(rap_filters_nowrap_classes
   rapCrestLines
   rapFieldConnection
   rapFieldPropagation
+  rapFlowRegions
   rapHugePages
   rapLinearSolver
   rapMultilevelSolver

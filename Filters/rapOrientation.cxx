@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <queue>
 
@@ -64,7 +63,7 @@ Vec3 Orientation::Direction(const SurfaceMesh& mesh, int v, int b) const
 
 
 bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-  const std::vector<char>& curveEdges, const Options& options, std::string& error)
+  const Options& options, std::string& error)
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
@@ -80,13 +79,7 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
       std::to_string(nv) + " vertices)";
     return false;
   }
-  if (!curveEdges.empty() && static_cast<int>(curveEdges.size()) != ne)
-  {
-    error = "curve edge flags must be one per edge";
-    return false;
-  }
   this->N = options.Symmetry;
-  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
   this->Directions.assign(directions.begin(), directions.end());
 
   // Matchings of the canonical half-edges: the branch at j whose 3D direction
@@ -142,33 +135,32 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
     }
   }
 
-  this->FindRegions(mesh, curveEdges);
-  std::vector<BigVector<int>> regionFaces(this->RegionCount);
+  this->FindComponents(mesh);
+  std::vector<BigVector<int>> componentFaces(this->ComponentCount);
   {
-    std::vector<int> sizes(this->RegionCount, 0);
+    std::vector<int> sizes(this->ComponentCount, 0);
     for (int f = 0; f < nf; ++f)
     {
-      ++sizes[this->Regions[f]];
+      ++sizes[this->Components[f]];
     }
-    for (int r = 0; r < this->RegionCount; ++r)
+    for (int r = 0; r < this->ComponentCount; ++r)
     {
-      regionFaces[r].reserve(sizes[r]);
+      componentFaces[r].reserve(sizes[r]);
     }
   }
   for (int f = 0; f < nf; ++f)
   {
-    regionFaces[this->Regions[f]].push_back(f);
+    componentFaces[this->Components[f]].push_back(f);
   }
   this->Corners.assign(3 * nf, 0);
   this->Blocked.assign(ne, 0);
   this->Stamp.assign(nv, -1);
   this->FaceLocal.assign(nf, -1);
   this->VertexLocal.assign(nv, -1);
-  for (int r = 0; r < this->RegionCount; ++r)
+  for (int r = 0; r < this->ComponentCount; ++r)
   {
-    this->OrientRegion(mesh, regionFaces[r], r, curveEdges);
+    this->OrientComponent(mesh, componentFaces[r], r);
   }
-  this->TurnRegions(mesh, turn);
 
   this->VertexBranches.assign(nv, 0);
   for (int v = 0; v < nv; ++v)
@@ -185,7 +177,7 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
     this->OrientedMatchings[h] = Mod(this->VertexBranches[mesh.From(h)] +
         this->HalfEdgeMatchings[h] - this->VertexBranches[mesh.To(h)], this->N);
   }
-  this->FindCuts(mesh, curveEdges);
+  this->FindCuts(mesh);
   this->Blocked.clear();
   this->Stamp.clear();
   this->FaceLocal.clear();
@@ -193,53 +185,16 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
   return true;
 }
 
-bool Orientation::IsRegionBoundary(
-  const SurfaceMesh& mesh, int h, const std::vector<char>& curveEdges) const
+void Orientation::FindComponents(const SurfaceMesh& mesh)
 {
-  return mesh.Twin(h) < 0 || (!curveEdges.empty() && curveEdges[mesh.EdgeOf(h)]);
+  std::vector<int> components;
+  this->ComponentCount = mesh.FaceComponents(components);
+  this->Components.assign(components.begin(), components.end());
 }
 
-void Orientation::FindRegions(const SurfaceMesh& mesh, const std::vector<char>& curveEdges)
+void Orientation::MarkSteinerCuts(const SurfaceMesh& mesh, const BigVector<int>& faces)
 {
-  const int nf = mesh.NumberOfFaces();
-  this->Regions.assign(nf, -1);
-  this->RegionCount = 0;
-  std::vector<int> stack;
-  for (int seed = 0; seed < nf; ++seed)
-  {
-    if (this->Regions[seed] >= 0)
-    {
-      continue;
-    }
-    this->Regions[seed] = this->RegionCount;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        const int h = 3 * f + k;
-        if (this->IsRegionBoundary(mesh, h, curveEdges))
-        {
-          continue;
-        }
-        const int g = SurfaceMesh::FaceOf(mesh.Twin(h));
-        if (this->Regions[g] < 0)
-        {
-          this->Regions[g] = this->RegionCount;
-          stack.push_back(g);
-        }
-      }
-    }
-    ++this->RegionCount;
-  }
-}
-
-void Orientation::MarkSteinerCuts(
-  const SurfaceMesh& mesh, const BigVector<int>& faces, const std::vector<char>& curveEdges)
-{
-  // Terminals: each branch face, and the region boundary as one terminal.
+  // Terminals: each branch face, and the mesh boundary as one terminal.
   // Multi-source Dijkstra on the dual graph gives every face its nearest
   // terminal; the cheapest dual edges between the terminals' cells, taken in
   // Kruskal order, join all terminals (Mehlhorn's 2-approximation of the
@@ -267,7 +222,7 @@ void Orientation::MarkSteinerCuts(
     bool onBoundary = false;
     for (int k = 0; k < 3; ++k)
     {
-      onBoundary = onBoundary || this->IsRegionBoundary(mesh, 3 * f + k, curveEdges);
+      onBoundary = onBoundary || mesh.Twin(3 * f + k) < 0;
     }
     if (this->BranchFaces[f])
     {
@@ -299,7 +254,7 @@ void Orientation::MarkSteinerCuts(
     for (int k = 0; k < 3; ++k)
     {
       const int h = 3 * faces[a] + k;
-      if (this->IsRegionBoundary(mesh, h, curveEdges))
+      if (mesh.Twin(h) < 0)
       {
         continue;
       }
@@ -329,7 +284,7 @@ void Orientation::MarkSteinerCuts(
     for (int k = 0; k < 3; ++k)
     {
       const int h = 3 * faces[a] + k;
-      if (this->IsRegionBoundary(mesh, h, curveEdges) || mesh.EdgeHalfEdgeOf(mesh.EdgeOf(h)) != h)
+      if (mesh.Twin(h) < 0 || mesh.EdgeHalfEdgeOf(mesh.EdgeOf(h)) != h)
       {
         continue;
       }
@@ -369,8 +324,8 @@ void Orientation::MarkSteinerCuts(
   }
 }
 
-void Orientation::OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& faces,
-  int region, const std::vector<char>& curveEdges)
+void Orientation::OrientComponent(
+  const SurfaceMesh& mesh, const BigVector<int>& faces, int component)
 {
   bool anyBranch = false;
   for (int f : faces)
@@ -378,7 +333,7 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& fa
     anyBranch = anyBranch || this->BranchFaces[f];
     for (int k = 0; k < 3; ++k)
     {
-      if (this->IsRegionBoundary(mesh, 3 * f + k, curveEdges))
+      if (mesh.Twin(3 * f + k) < 0)
       {
         this->Blocked[mesh.EdgeOf(3 * f + k)] = 1;
       }
@@ -386,19 +341,19 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& fa
   }
   if (anyBranch)
   {
-    this->MarkSteinerCuts(mesh, faces, curveEdges);
+    this->MarkSteinerCuts(mesh, faces);
   }
 
-  // Arcs of the region's edges, from each vertex, as a compact adjacency.
+  // Arcs of the component's edges, from each vertex, as a compact adjacency.
   BigVector<int> vertices;
   vertices.reserve(std::min<size_t>(3 * faces.size(), this->Stamp.size()));
   for (int f : faces)
   {
     for (int v : mesh.Face(f))
     {
-      if (this->Stamp[v] != region)
+      if (this->Stamp[v] != component)
       {
-        this->Stamp[v] = region;
+        this->Stamp[v] = component;
         vertices.push_back(v);
       }
     }
@@ -493,143 +448,7 @@ void Orientation::OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& fa
   }
 }
 
-void Orientation::TurnRegions(const SurfaceMesh& mesh, int turn)
-{
-  // Votes: at every vertex shared by regions A < B, the turn g_B - g_A that
-  // would give B's branch = A's branch + turn there.
-  std::map<std::pair<int, int>, std::array<double, 4>> votes;
-  std::vector<std::pair<int, int>> seen;
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    seen.clear();
-    for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
-    {
-      const int f = mesh.SpokeFace(v, k);
-      const std::pair<int, int> rb(this->Regions[f], this->Corners[3 * f + CornerOf(mesh, f, v)]);
-      if (std::find(seen.begin(), seen.end(), rb) == seen.end())
-      {
-        seen.push_back(rb);
-      }
-    }
-    for (size_t a = 0; a < seen.size(); ++a)
-    {
-      for (size_t b = 0; b < seen.size(); ++b)
-      {
-        if (seen[a].first < seen[b].first)
-        {
-          auto& vote = votes[{ seen[a].first, seen[b].first }]; // zero-initialised
-          vote[Mod(turn - (seen[b].second - seen[a].second), this->N)] += 1.0;
-        }
-      }
-    }
-  }
-  std::vector<int> g(this->RegionCount, 0);
-  this->Agreement = 1.0;
-  if (votes.empty() || this->N == 1)
-  {
-    return;
-  }
-  // Connected components of the region graph, solved one by one.
-  UnionFind components(this->RegionCount);
-  for (const auto& kv : votes)
-  {
-    components.Join(kv.first.first, kv.first.second);
-  }
-  std::map<int, std::vector<int>> members;
-  for (int r = 0; r < this->RegionCount; ++r)
-  {
-    members[components.Find(r)].push_back(r);
-  }
-  auto score = [&](const std::vector<int>& turns) {
-    double s = 0.0;
-    for (const auto& kv : votes)
-    {
-      s += kv.second[Mod(turns[kv.first.second] - turns[kv.first.first], this->N)];
-    }
-    return s;
-  };
-  for (const auto& kv : members)
-  {
-    const std::vector<int>& rs = kv.second;
-    if (rs.size() < 2)
-    {
-      continue;
-    }
-    const double combinations = std::pow(static_cast<double>(this->N), rs.size() - 1.0);
-    if (combinations <= 65536.0)
-    {
-      // Exhaustive: the first region keeps turn 0.
-      std::vector<int> best = g;
-      double bestScore = -1.0;
-      const long long count = static_cast<long long>(combinations);
-      for (long long code = 0; code < count; ++code)
-      {
-        long long c = code;
-        for (size_t i = 1; i < rs.size(); ++i)
-        {
-          g[rs[i]] = static_cast<int>(c % this->N);
-          c /= this->N;
-        }
-        const double s = score(g);
-        if (s > bestScore)
-        {
-          bestScore = s;
-          best = g;
-        }
-      }
-      g = best;
-    }
-    else
-    {
-      // Local search from all-zero: change one region at a time while it helps.
-      double current = score(g);
-      bool improved = true;
-      for (int pass = 0; improved && pass < 100; ++pass)
-      {
-        improved = false;
-        for (int r : rs)
-        {
-          for (int t = 0; t < this->N; ++t)
-          {
-            const int keep = g[r];
-            if (t == keep)
-            {
-              continue;
-            }
-            g[r] = t;
-            const double s = score(g);
-            if (s > current + 1e-9)
-            {
-              current = s;
-              improved = true;
-            }
-            else
-            {
-              g[r] = keep;
-            }
-          }
-        }
-      }
-    }
-  }
-  double total = 0.0, satisfied = 0.0;
-  for (const auto& kv : votes)
-  {
-    total += kv.second[0] + kv.second[1] + kv.second[2] + kv.second[3];
-    satisfied += kv.second[Mod(g[kv.first.second] - g[kv.first.first], this->N)];
-  }
-  this->Agreement = total > 0.0 ? satisfied / total : 1.0;
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      int& b = this->Corners[3 * f + k];
-      b = Mod(b + g[this->Regions[f]], this->N);
-    }
-  }
-}
-
-void Orientation::FindCuts(const SurfaceMesh& mesh, const std::vector<char>& curveEdges)
+void Orientation::FindCuts(const SurfaceMesh& mesh)
 {
   this->Cuts.clear();
   this->CutJumps.clear();
@@ -637,7 +456,7 @@ void Orientation::FindCuts(const SurfaceMesh& mesh, const std::vector<char>& cur
   for (int e = 0; e < mesh.NumberOfEdges(); ++e)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
-    if (this->IsRegionBoundary(mesh, h, curveEdges))
+    if (mesh.Twin(h) < 0)
     {
       continue;
     }

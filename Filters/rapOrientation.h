@@ -1,36 +1,32 @@
 /**
  * @class   rap::Orientation
- * @brief   VTK-free sign choice: one direction out of a line or cross field,
- *          consistent inside regions, turned by a constant across salient curves.
+ * @brief   VTK-free sign choice for the tiles: one direction out of a line or
+ *          cross field, consistent except on short cuts between singularities.
  *
- * Input: a rap::SurfaceMesh, per vertex one representative d_v (a unit
+ * Input: a rap::SurfaceMesh and per vertex one representative d_v (a unit
  * tangent vector) of an N-direction field (N = 1 vector, 2 line, 4 cross; the N
  * directions are d_v turned about the vertex normal by b 2 pi / N, b the
- * "branch"), and optionally the mesh edges that lie on salient curves. Plain 3D
- * tangent vectors rather than frame angles: the frames' boundary straightening
- * cannot hold every direction at a convex boundary corner.
+ * "branch"). Plain 3D tangent vectors rather than frame angles: the frames'
+ * boundary straightening cannot hold every direction at a convex boundary
+ * corner.
  *
  * - Matching: across half-edge h = (i, j), branch b at i continues as branch
  *   b + m_h at j, the branch whose 3D tangent direction is closest. A face whose
  *   matchings do not add up to 0 mod N is a branch face (fractional index, e.g.
  *   a +-1/2 singularity of a line field): no orientation is consistent around it.
- * - Regions: connected components of faces not separated by curve edges.
- * - Inside a region, branches are propagated from one vertex along the edges
- *   (breadth first) without crossing the cut candidates: the region boundary and
- *   short dual paths that join the branch faces to each other or to the boundary
- *   (a Steiner tree of shortest paths, Mehlhorn's construction on the dual graph).
+ * - In each connected part of the mesh, branches are propagated from one vertex
+ *   along the edges (breadth first) without crossing the cut candidates: short
+ *   dual paths that join the branch faces to each other or to the boundary (a
+ *   Steiner tree of shortest paths, Mehlhorn's construction on the dual graph).
  *   Every cycle the propagation can close then has trivial holonomy, so the
- *   oriented field jumps only on those paths ("cuts", reported) and, on regions
+ *   oriented field jumps only on those paths ("cuts", reported) and, on parts
  *   with handles around which the field cannot be oriented, where the breadth
  *   first fronts meet.
- * - Across curves: every region gets a global turn g_R in Z_N chosen so that, at
- *   as many curve vertices as possible, the branch on the higher-numbered region
- *   side is the lower side's plus BoundaryTurn (N / 2 by default: opposite
- *   directions). Exact by enumeration for small region graphs, greedy with local
- *   search otherwise.
  *
- * Branches are kept per face corner, because a vertex on a curve belongs to two
- * regions and has one direction in each.
+ * This orients the field that the stripes (rap::StripeParameterization) tile.
+ * Which way the patterns then move, opposite across salient curves, is
+ * rap::FlowRegions' choice, made per face on top of it. Branches are kept per
+ * face corner (a corner's branch differs from its vertex's only next to cuts).
  */
 #ifndef rapOrientation_h
 #define rapOrientation_h
@@ -52,24 +48,22 @@ public:
   {
     /** 1, 2 or 4. */
     int Symmetry = 2;
-    /** Turn across salient curves in units of 2 pi / N; -1 means N / 2 (opposite). */
-    int BoundaryTurn = -1;
   };
 
   /**
-   * directions: one unit tangent vector per mesh vertex. curveEdges: one flag per mesh edge
-   * (non-zero on a salient curve), or empty. Returns false with an error on bad
-   * input (wrong sizes, symmetry not 1, 2 or 4).
+   * directions: one unit tangent vector per mesh vertex. Returns false with an
+   * error on bad input (wrong sizes, symmetry not 1, 2 or 4).
    */
   bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-    const std::vector<char>& curveEdges, const Options& options, std::string& error);
+    const Options& options, std::string& error);
 
   int Symmetry() const { return this->N; }
-  int NumberOfRegions() const { return this->RegionCount; }
-  int FaceRegion(int f) const { return this->Regions[f]; }
+  /** Connected parts of the mesh (faces joined across interior edges). */
+  int NumberOfComponents() const { return this->ComponentCount; }
+  int FaceComponent(int f) const { return this->Components[f]; }
   /** Branch of corner k of face f: the oriented direction there is Direction(v, b). */
   int CornerBranch(int f, int k) const { return this->Corners[3 * f + k]; }
-  /** Branch of vertex v for per-point output: that of its first fan face's region. */
+  /** Branch of vertex v: that of its corner in its first fan face. */
   int VertexBranch(int v) const { return this->VertexBranches[v]; }
   /** The representative of vertex v turned by branch b (unit, tangent). */
   Vec3 Direction(const SurfaceMesh& mesh, int v, int b) const;
@@ -91,45 +85,37 @@ public:
 
   ///@{
   /**
-   * Cuts: interior edges of a region across which the oriented direction jumps,
-   * with the jump in units of 2 pi / N, and the length of the cut curve (through
-   * the faces: the distance between the centres of each cut edge's two faces).
+   * Cuts: interior edges across which the oriented direction jumps, with the
+   * jump in units of 2 pi / N, and the length of the cut curve (through the
+   * faces: the distance between the centres of each cut edge's two faces).
    */
   const std::vector<int>& CutEdges() const { return this->Cuts; }
   const std::vector<int>& CutTurns() const { return this->CutJumps; }
   double CutLength() const { return this->CutTotal; }
   ///@}
 
-  /** Fraction of curve vertex votes that got the wanted turn (1 without curves). */
-  double BoundaryAgreement() const { return this->Agreement; }
-
 private:
-  void FindRegions(const SurfaceMesh& mesh, const std::vector<char>& curveEdges);
-  void OrientRegion(const SurfaceMesh& mesh, const BigVector<int>& faces, int region,
-    const std::vector<char>& curveEdges);
-  void MarkSteinerCuts(
-    const SurfaceMesh& mesh, const BigVector<int>& faces, const std::vector<char>& curveEdges);
-  void TurnRegions(const SurfaceMesh& mesh, int turn);
-  void FindCuts(const SurfaceMesh& mesh, const std::vector<char>& curveEdges);
-  bool IsRegionBoundary(const SurfaceMesh& mesh, int h, const std::vector<char>& curveEdges) const;
+  void FindComponents(const SurfaceMesh& mesh);
+  void OrientComponent(const SurfaceMesh& mesh, const BigVector<int>& faces, int component);
+  void MarkSteinerCuts(const SurfaceMesh& mesh, const BigVector<int>& faces);
+  void FindCuts(const SurfaceMesh& mesh);
 
   int N = 2;
-  int RegionCount = 0;
+  int ComponentCount = 0;
   int BranchFaceCount = 0;
   double CutTotal = 0.0;
-  double Agreement = 1.0;
   // Per vertex, edge or half-edge: huge-page memory, whose first touch is cheap.
   BigVector<Vec3> Directions;
   BigVector<int> EdgeMatchings;
   BigVector<int> HalfEdgeMatchings;
   BigVector<int> OrientedMatchings;
   BigVector<char> BranchFaces;
-  BigVector<int> Regions;
+  BigVector<int> Components;
   BigVector<int> Corners;
   BigVector<int> VertexBranches;
   std::vector<int> Cuts;
   std::vector<int> CutJumps;
-  // Work arrays of the region propagation.
+  // Work arrays of the propagation.
   BigVector<char> Blocked;
   BigVector<int> Stamp;
   BigVector<int> FaceLocal;

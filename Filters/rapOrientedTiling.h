@@ -3,17 +3,21 @@
  * @brief   VTK-free core of vtkRAPOrient: line or cross field in, oriented
  *          directions and per-face RAP tile coordinates out.
  *
- * Runs rap::Orientation (sign choice, regions, cuts) and, for field-aligned
+ * Runs rap::Orientation (the tiles' sign choice) and, for field-aligned
  * tiling, rap::StripeParameterization on the oriented field (the stripe
  * energy leaves out the branch faces, whose field has no direction). Each face
- * then takes the motion direction of the corner that agrees with most of the
- * others (so a cut runs between faces, not through them) and gets its corners'
- * (u, v) on one branch from the stripes. A face is singular where the field has
- * a non-zero index around it or the phase of u or v winds.
+ * takes the direction of the corner that agrees with most of the others (so
+ * a cut runs between faces, not through them). A face is singular where the
+ * field has a non-zero index around it or the phase of u or v winds. Then
+ * rap::FlowRegions turns each patterned face's motion (a multiple of 2 pi / N)
+ * so that it is continuous inside regions and turned across the salient
+ * curves, open ones included, and the face gets its corners' (u, v) on one
+ * branch from the stripes for that motion: u runs along the motion.
  */
 #ifndef rapOrientedTiling_h
 #define rapOrientedTiling_h
 
+#include "rapFlowRegions.h"
 #include "rapOrientation.h"
 #include "rapParallelFor.h"
 #include "rapStripeParameterization.h"
@@ -32,28 +36,37 @@ public:
   struct Options
   {
     Orientation::Options Orient;
+    /** The motion's choice (its Symmetry is Orient's). */
+    FlowRegions::Options Flow;
     /** Compute the stripe coordinates (off for one tile per quad). */
     bool FieldAligned = true;
     StripeParameterization::Options Stripes;
   };
 
   /**
-   * directions: a representative per vertex; curveEdges: see rap::Orientation.
-   * The per-face loops run through parallelFor (each face independent, so the
-   * result does not depend on it; vtkRAPOrient passes rap::SMPFor).
+   * directions: a representative per vertex; curveEdges: the salient curves,
+   * see rap::FlowRegions::Compute (or empty). The per-face loops run through
+   * parallelFor (each face independent, so the result does not depend on it;
+   * vtkRAPOrient passes rap::SMPFor).
    */
   bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-    const std::vector<char>& curveEdges, const Options& options, std::string& error,
+    const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
     const ParallelFor& parallelFor = SequentialFor);
 
   const Orientation& GetOrientation() const { return this->Orient; }
+  const FlowRegions& GetFlowRegions() const { return this->Flow; }
   const StripeParameterization& GetStripes() const { return this->Stripes; }
+
+  /** Branch of corner k of face f for its motion: the tile's branch plus the face's turn. */
+  int MotionBranch(int f, int k) const;
+  /** Motion branch of vertex v: its corner's in its first non-singular fan face. */
+  int VertexMotionBranch(int v) const { return this->VertexMotion[v]; }
 
   /** Index of the field around face f (units of 1/N), measured in the face's plane. */
   int FaceIndex(int f) const { return this->Indices[f]; }
   /** Corner whose direction face f follows. */
   int ReferenceCorner(int f) const { return this->References[f]; }
-  /** Oriented motion direction of face f at its reference corner (unit, 3D). */
+  /** Motion direction of face f at its reference corner (unit, 3D). */
   Vec3 FaceDirection(const SurfaceMesh& mesh, int f) const;
   /** Per-corner (u, v) of face f (field-aligned tiling only). */
   const std::array<Eigen::Vector2d, 3>& FaceCoordinates(int f) const { return this->UV[f]; }
@@ -65,12 +78,18 @@ public:
   /** Wall-clock seconds of the last Compute's stages. */
   double OrientSeconds = 0.0;
   double StripeSeconds = 0.0;
+  double FlowSeconds = 0.0;
   double CoordinateSeconds = 0.0;
   ///@}
 
 private:
+  bool ComputeStripes(const SurfaceMesh& mesh, const Options& options, std::string& error);
+  void ComputeCoordinates(const SurfaceMesh& mesh, const ParallelFor& parallelFor, bool motion);
+
   Orientation Orient;
+  FlowRegions Flow;
   StripeParameterization Stripes;
+  BigVector<int> VertexMotion;
   // Per face: huge-page memory, whose first touch is cheap.
   BigVector<int> Indices;
   BigVector<int> References;

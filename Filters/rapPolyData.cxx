@@ -151,6 +151,32 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
   return true;
 }
 
+bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents, vtkIdType tuples,
+  const char* kind, const char* name, std::string& error)
+{
+  const std::string label = std::string(kind) + " array '" + (name ? name : "") + "'";
+  if (!array)
+  {
+    error = "the surface has no " + label;
+    return false;
+  }
+  const int comps = array->GetNumberOfComponents();
+  if (comps < minComponents || comps > maxComponents)
+  {
+    error = label + " has " + std::to_string(comps) + " components; it needs " +
+      std::to_string(minComponents) +
+      (maxComponents > minComponents ? " to " + std::to_string(maxComponents) : std::string());
+    return false;
+  }
+  if (array->GetNumberOfTuples() < tuples)
+  {
+    error = label + " has " + std::to_string(array->GetNumberOfTuples()) + " tuples for " +
+      std::to_string(tuples) + " " + kind + "s";
+    return false;
+  }
+  return true;
+}
+
 void SMPFor(int count, const std::function<void(int, int)>& body)
 {
   vtkSMPTools::For(0, static_cast<vtkIdType>(count),

@@ -59,6 +59,14 @@ VTKRAPFILTERS_EXPORT bool ReadVectors(
 VTKRAPFILTERS_EXPORT bool ReadSymmetricTensors(
   vtkDataArray* array, std::vector<Eigen::Matrix3d>& values, std::string& error);
 
+/**
+ * Check an input array: present, minComponents to maxComponents components
+ * and at least `tuples` tuples (one per point or cell; `kind` says which, for
+ * the message). Returns false with a one-line error naming it otherwise.
+ */
+VTKRAPFILTERS_EXPORT bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents,
+  vtkIdType tuples, const char* kind, const char* name, std::string& error);
+
 /** A ParallelFor (rapParallelFor.h) on vtkSMPTools, for the VTK classes to hand their cores. */
 VTKRAPFILTERS_EXPORT void SMPFor(int count, const std::function<void(int, int)>& body);
 

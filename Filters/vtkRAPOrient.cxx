@@ -171,9 +171,10 @@ bool ReadField(const rap::SurfaceMesh& mesh, vtkDataArray* array, int symmetry,
 // Mesh edges along the curves: each curve point snapped to the nearest vertex
 // of the nearest surface cell, long segments sampled at half an edge length,
 // consecutive vertices joined by the shortest path along cell edges (never a
-// diagonal inside a quad).
+// diagonal inside a quad). curveEdges[e] is +1 where the curve runs along
+// edge e's half-edge mesh.EdgeHalfEdgeOf(e), -1 where it runs against it.
 bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
-  double tolerance, std::vector<char>& curveEdges, std::string& error)
+  double tolerance, std::vector<signed char>& curveEdges, std::string& error)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   curveEdges.assign(mesh.NumberOfEdges(), 0);
@@ -223,10 +224,29 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
         vertex = v;
       }
     }
+    // Down the mesh to the nearest vertex, ties to the lower index: a point on
+    // an edge has two closest cells, and the locator's (threaded) build may
+    // return either; this makes the snap the same whichever it returns.
+    for (bool moved = best < HUGE_VAL; moved;)
+    {
+      moved = false;
+      for (int k = 0; k < mesh.NumberOfSpokes(vertex); ++k)
+      {
+        const int w = mesh.Spoke(vertex, k);
+        const double d = (mesh.Point(w) - x).squaredNorm();
+        if (d < best || (d == best && w < vertex))
+        {
+          best = d;
+          vertex = w;
+          moved = true;
+        }
+      }
+    }
     return best < HUGE_VAL;
   };
-  auto join = [&](int a, int b) -> bool {
-    // Dijkstra from a until b, within a few times their distance.
+  // The shortest path from a to b along cell edges (a excluded, b last),
+  // within a few times their distance.
+  auto join = [&](int a, int b, std::vector<int>& walk) -> bool {
     const double limit = 4.0 * (mesh.Point(a) - mesh.Point(b)).norm() + 4.0 * mesh.MeanEdgeLength();
     std::unordered_map<int, double> dist{ { a, 0.0 } };
     std::unordered_map<int, int> via;
@@ -260,7 +280,7 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
         if (it == dist.end() || d < it->second)
         {
           dist[j] = d;
-          via[j] = mesh.EdgeOf(h);
+          via[j] = i;
           heap.emplace(d, j);
         }
       }
@@ -271,24 +291,46 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
         std::to_string(a) + " and " + std::to_string(b);
       return false;
     }
-    for (int v = b; v != a;)
+    const size_t first = walk.size();
+    for (int v = b; v != a; v = via[v])
     {
-      const int e = via[v];
-      curveEdges[e] = 1;
-      const int h = mesh.EdgeHalfEdgeOf(e);
-      v = mesh.From(h) == v ? mesh.To(h) : mesh.From(h);
+      walk.push_back(v);
     }
+    std::reverse(walk.begin() + static_cast<std::ptrdiff_t>(first), walk.end());
     return true;
   };
 
-  const double step = 0.5 * mesh.MeanEdgeLength();
+  // Each polyline becomes a walk along the edges through the vertices its
+  // samples snap to. Snapped samples of a curve that runs between two rows
+  // of vertices go back and forth; the walk drops such short loops (a -> b
+  // -> a, or round a few edges back to a vertex it just left), so that the
+  // curve is one simple path: spurs would be open ends, and small loops
+  // junctions, that the curve does not have.
+  const int shortLoop = 8;
+  std::vector<int> walk, position(mesh.NumberOfVertices(), -1);
+  auto step = [&](int v) {
+    const int at = position[v];
+    if (at >= 0 && static_cast<int>(walk.size()) - at <= shortLoop)
+    {
+      for (size_t k = at + 1; k < walk.size(); ++k)
+      {
+        position[walk[k]] = -1;
+      }
+      walk.resize(at + 1);
+      return;
+    }
+    position[v] = static_cast<int>(walk.size());
+    walk.push_back(v);
+  };
+  const double spacing = 0.5 * mesh.MeanEdgeLength();
   auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  std::vector<int> path;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     vtkIdType n;
     const vtkIdType* ids;
     it->GetCurrentCell(n, ids);
-    int previous = -1;
+    walk.clear();
     for (vtkIdType k = 0; k < n; ++k)
     {
       rap::Vec3 p;
@@ -299,7 +341,7 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
         curves->GetPoint(ids[k - 1], from.data());
       }
       const int samples =
-        k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((p - from).norm() / step)));
+        k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((p - from).norm() / spacing)));
       for (int s = 1; s <= samples; ++s)
       {
         const rap::Vec3 x = k == 0 ? p : rap::Vec3(from + (p - from) * (double(s) / samples));
@@ -308,12 +350,41 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
         {
           return false;
         }
-        if (previous >= 0 && v != previous && !join(previous, v))
+        if (walk.empty())
+        {
+          step(v);
+          continue;
+        }
+        path.clear();
+        if (v != walk.back() && !join(walk.back(), v, path))
         {
           return false;
         }
-        previous = v;
+        for (int w : path)
+        {
+          // A closed curve's walk may return to its first vertex.
+          if (w == walk.front() && walk.size() > static_cast<size_t>(shortLoop))
+          {
+            walk.push_back(w);
+            position[w] = -1;
+            continue;
+          }
+          step(w);
+        }
       }
+    }
+    for (size_t k = 0; k + 1 < walk.size(); ++k)
+    {
+      int h = mesh.FindHalfEdge(walk[k], walk[k + 1]);
+      const bool along = h >= 0;
+      h = along ? h : mesh.FindHalfEdge(walk[k + 1], walk[k]);
+      const int e = mesh.EdgeOf(h);
+      // +1 where the curve runs along the edge's own half-edge.
+      curveEdges[e] = static_cast<signed char>((mesh.EdgeHalfEdgeOf(e) == h) == along ? 1 : -1);
+    }
+    for (int v : walk)
+    {
+      position[v] = -1;
     }
   }
   return true;
@@ -371,15 +442,20 @@ vtkRAPOrient::vtkRAPOrient()
   , CurveTolerance(0.0)
   , NumberOfDirections(36)
   , StripeIterations(4)
+  , MinimumRegionArea(1.0)
+  , MinimumRegionWidth(0.5)
   , DirectionArrayName(nullptr)
   , SignArrayName(nullptr)
   , RegionArrayName(nullptr)
   , CornerCoordinatesArrayName(nullptr)
   , SliceArrayName(nullptr)
   , SingularArrayName(nullptr)
+  , MotionArrayName(nullptr)
   , NumberOfRegions(0)
   , NumberOfCutEdges(0)
   , CutLength(0.0)
+  , ContinuationLength(0.0)
+  , NumberOfMergedRegions(0)
   , NumberOfBranchFaces(0)
   , NumberOfSingularCells(0)
   , NumberOfFilledPoints(0)
@@ -388,7 +464,7 @@ vtkRAPOrient::vtkRAPOrient()
   , Tiling(new rap::OrientedTiling)
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "FieldTensor");
   this->SetDirectionArrayName("RAPDirection");
@@ -397,6 +473,7 @@ vtkRAPOrient::vtkRAPOrient()
   this->SetCornerCoordinatesArrayName("RAPCornerCoordinates");
   this->SetSliceArrayName("RAPSlice");
   this->SetSingularArrayName("RAPSingular");
+  this->SetMotionArrayName("RAPMotion");
 }
 
 vtkRAPOrient::~vtkRAPOrient()
@@ -407,6 +484,7 @@ vtkRAPOrient::~vtkRAPOrient()
   this->SetCornerCoordinatesArrayName(nullptr);
   this->SetSliceArrayName(nullptr);
   this->SetSingularArrayName(nullptr);
+  this->SetMotionArrayName(nullptr);
 }
 
 int vtkRAPOrient::FillInputPortInformation(int port, vtkInformation* info)
@@ -426,11 +504,14 @@ int vtkRAPOrient::RequestData(
   vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* cutOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* curveOutput = vtkPolyData::GetData(outputVector, 2);
   output->Initialize();
   cutOutput->Initialize();
+  curveOutput->Initialize();
   this->NumberOfRegions = this->NumberOfCutEdges = this->NumberOfBranchFaces = 0;
   this->NumberOfSingularCells = this->NumberOfFilledPoints = 0;
-  this->CutLength = 0.0;
+  this->CutLength = this->ContinuationLength = 0.0;
+  this->NumberOfMergedRegions = 0;
   this->BoundaryAgreement = 1.0;
   this->UsedRAPSize = 0.0;
   this->UsedQuadCells = false;
@@ -496,7 +577,7 @@ int vtkRAPOrient::RequestData(
   // The curves.
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
-  std::vector<char> curveEdges;
+  std::vector<signed char> curveEdges;
   const double tolerance =
     this->CurveTolerance > 0.0 ? this->CurveTolerance : mesh.MeanEdgeLength();
   if (!SnapCurves(input, pmesh, curves, tolerance, curveEdges, error))
@@ -550,7 +631,13 @@ int vtkRAPOrient::RequestData(
   this->UpdateProgress(0.2);
   rap::OrientedTiling::Options options;
   options.Orient.Symmetry = n;
-  options.Orient.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
+  options.Flow.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
+  // Regions and cuts at the scale of the tiles: no region smaller than a
+  // tile or narrower than half of one, cuts kept half a tile off the curves.
+  const double tile = quadCells ? 2.0 * mesh.MeanEdgeLength() : this->UsedRAPSize;
+  options.Flow.MinimumRegionArea = this->MinimumRegionArea * tile * tile;
+  options.Flow.MinimumRegionWidth = this->MinimumRegionWidth * tile;
+  options.Flow.CurveClearance = 0.5 * tile;
   options.FieldAligned = !quadCells;
   options.Stripes.Spacing = this->UsedRAPSize;
   options.Stripes.Iterations = this->StripeIterations;
@@ -563,6 +650,7 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("arrays");
   this->UpdateProgress(0.9);
   const rap::Orientation& orient = tiling.GetOrientation();
+  const rap::FlowRegions& flow = tiling.GetFlowRegions();
 
   // Point arrays, written directly into huge-page memory, points in parallel.
   output->ShallowCopy(input);
@@ -579,8 +667,8 @@ int vtkRAPOrient::RequestData(
       int s = 1;
       if (mesh.IsUsedVertex(v))
       {
-        d = orient.OrientedDirection(mesh, v);
-        s = (orient.VertexBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
+        d = orient.Direction(mesh, v, tiling.VertexMotionBranch(v));
+        s = (tiling.VertexMotionBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
       }
       std::copy(d.data(), d.data() + 3, directions + 3 * p);
       signs[p] = static_cast<signed char>(s);
@@ -600,7 +688,9 @@ int vtkRAPOrient::RequestData(
     rap::NewHugeArray<vtkFloatArray>(this->CornerCoordinatesArrayName, cornerValues, numCells);
   auto slice = rap::NewHugeArray<vtkIntArray>(this->SliceArrayName, 1, numCells);
   auto singular = rap::NewHugeArray<vtkUnsignedCharArray>(this->SingularArrayName, 1, numCells);
+  auto motion = rap::NewHugeArray<vtkFloatArray>(this->MotionArrayName, 3, numCells);
   int* regions = region->GetPointer(0);
+  float* motions = motion->GetPointer(0);
   float* cornerCoordinates = corners->GetPointer(0);
   int* slices = slice->GetPointer(0);
   unsigned char* singulars = singular->GetPointer(0);
@@ -619,13 +709,15 @@ int vtkRAPOrient::RequestData(
       std::fill(cq, cq + cornerValues, 0.0f);
       const FaceRange faces{ cellFaceList.data() + cellFaceStart[c],
         cellFaceList.data() + cellFaceStart[c + 1] };
-      regions[c] = faces.empty() ? -1 : orient.FaceRegion(faces[0]);
+      regions[c] = faces.empty() ? -1 : flow.FaceRegion(faces[0]);
       slices[c] = -1;
       singulars[c] = 1;
+      std::fill(motions + 3 * c, motions + 3 * c + 3, 0.0f);
       if (faces.empty())
       {
         continue;
       }
+      rap::Vec3 cellMotion = tiling.FaceDirection(mesh, faces[0]);
       input->GetCellPoints(c, ids);
       const vtkIdType npts = ids->GetNumberOfIds();
       p.resize(npts);
@@ -661,7 +753,7 @@ int vtkRAPOrient::RequestData(
             const int j = t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
             if (j >= 0)
             {
-              const rap::Vec3 d = orient.Direction(mesh, v, orient.CornerBranch(f, j));
+              const rap::Vec3 d = orient.Direction(mesh, v, tiling.MotionBranch(f, j));
               w += d;
               first = k == 0 ? d : first;
               break;
@@ -672,6 +764,7 @@ int vtkRAPOrient::RequestData(
         {
           w = first;
         }
+        cellMotion = w.normalized();
         const int s = SliceOf(p, q, w, directionCount);
         bad = bad || s < 0;
         slices[c] = bad ? -1 : (s + flip) % directionCount;
@@ -723,6 +816,10 @@ int vtkRAPOrient::RequestData(
         slices[c] = bad ? -1 : flip;
       }
       singulars[c] = bad ? 1 : 0;
+      for (int k = 0; k < 3 && cellMotion.allFinite(); ++k)
+      {
+        motions[3 * c + k] = static_cast<float>(cellMotion[k]);
+      }
       for (vtkIdType k = 0; k < npts && 2 * k + 1 < cornerValues; ++k)
       {
         cq[2 * k] = static_cast<float>(q[k].x());
@@ -739,27 +836,50 @@ int vtkRAPOrient::RequestData(
   output->GetCellData()->AddArray(corners);
   output->GetCellData()->AddArray(slice);
   output->GetCellData()->AddArray(singular);
+  output->GetCellData()->AddArray(motion);
 
-  // The cuts.
+  // The cuts: where the motion turns away from the curves.
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkFloatArray> turns;
   turns->SetName("CutTurn");
-  for (size_t k = 0; k < orient.CutEdges().size(); ++k)
+  vtkNew<vtkUnsignedCharArray> continues;
+  continues->SetName("ContinuesCurve");
+  for (size_t k = 0; k < flow.CutEdges().size(); ++k)
   {
-    const int h = mesh.EdgeHalfEdgeOf(orient.CutEdges()[k]);
+    const int h = mesh.EdgeHalfEdgeOf(flow.CutEdges()[k]);
     const vtkIdType line[2] = { mesh.From(h), mesh.To(h) };
     lines->InsertNextCell(2, line);
-    turns->InsertNextValue(static_cast<float>(orient.CutTurns()[k] * 360.0 / n));
+    turns->InsertNextValue(static_cast<float>(flow.CutTurns()[k] * 360.0 / n));
+    continues->InsertNextValue(flow.CutContinuesCurve()[k]);
+    this->ContinuationLength +=
+      flow.CutContinuesCurve()[k] ? (mesh.Point(line[1]) - mesh.Point(line[0])).norm() : 0.0;
   }
   cutOutput->SetPoints(input->GetPoints());
   cutOutput->SetLines(lines);
   cutOutput->GetCellData()->AddArray(turns);
+  cutOutput->GetCellData()->AddArray(continues);
 
-  this->NumberOfRegions = orient.NumberOfRegions();
-  this->NumberOfCutEdges = static_cast<int>(orient.CutEdges().size());
-  this->CutLength = orient.CutLength();
+  // The curves as the mesh edges they were snapped to, in their direction.
+  vtkNew<vtkCellArray> curveLines;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    if (curveEdges[e])
+    {
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      const vtkIdType line[2] = { curveEdges[e] > 0 ? mesh.From(h) : mesh.To(h),
+        curveEdges[e] > 0 ? mesh.To(h) : mesh.From(h) };
+      curveLines->InsertNextCell(2, line);
+    }
+  }
+  curveOutput->SetPoints(input->GetPoints());
+  curveOutput->SetLines(curveLines);
+
+  this->NumberOfRegions = flow.NumberOfRegions();
+  this->NumberOfCutEdges = static_cast<int>(flow.CutEdges().size());
+  this->CutLength = flow.CutLength();
   this->NumberOfBranchFaces = orient.NumberOfBranchFaces();
-  this->BoundaryAgreement = orient.BoundaryAgreement();
+  this->BoundaryAgreement = flow.CurveAgreement();
+  this->NumberOfMergedRegions = flow.NumberOfMergedRegions();
   const std::string warnings = pmesh.Warnings();
   if (!warnings.empty())
   {
@@ -781,15 +901,20 @@ void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurveTolerance: " << this->CurveTolerance << "\n";
   os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
   os << indent << "StripeIterations: " << this->StripeIterations << "\n";
+  os << indent << "MinimumRegionArea: " << this->MinimumRegionArea << " tiles\n";
+  os << indent << "MinimumRegionWidth: " << this->MinimumRegionWidth << " tiles\n";
   os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
   os << indent << "SignArrayName: " << name(this->SignArrayName) << "\n";
   os << indent << "RegionArrayName: " << name(this->RegionArrayName) << "\n";
   os << indent << "CornerCoordinatesArrayName: " << name(this->CornerCoordinatesArrayName) << "\n";
   os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
   os << indent << "SingularArrayName: " << name(this->SingularArrayName) << "\n";
+  os << indent << "MotionArrayName: " << name(this->MotionArrayName) << "\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "NumberOfCutEdges: " << this->NumberOfCutEdges << "\n";
   os << indent << "CutLength: " << this->CutLength << "\n";
+  os << indent << "ContinuationLength: " << this->ContinuationLength << "\n";
+  os << indent << "NumberOfMergedRegions: " << this->NumberOfMergedRegions << "\n";
   os << indent << "NumberOfBranchFaces: " << this->NumberOfBranchFaces << "\n";
   os << indent << "NumberOfSingularCells: " << this->NumberOfSingularCells << "\n";
   os << indent << "NumberOfFilledPoints: " << this->NumberOfFilledPoints << "\n";

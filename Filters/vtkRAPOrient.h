@@ -15,14 +15,18 @@
  * Input port 1 (optional): salient curves, polylines (vtkCrestLines output or
  * the user's own) on or near the surface. Each curve is snapped to the nearest
  * mesh vertices (an error if a curve point is farther from the surface than
- * CurveTolerance) and followed along mesh edges; the curves cut the surface into
- * regions (connected faces not separated by a curve).
+ * CurveTolerance) and followed along mesh edges.
  *
- * Sign choice (rap::Orientation): one direction out of the Symmetry directions,
- * consistent inside each region and turned by BoundaryTurn across the curves
- * (180 degrees: opposite). Where a region's field cannot be oriented (around
- * +-1/2 or +-1/4 singularities) the direction jumps along short cuts between
- * the singularities, reported on output port 1.
+ * Motion (rap::FlowRegions): one direction out of the Symmetry directions per
+ * cell, continuous inside regions and turned by BoundaryTurn across the curves
+ * (180 degrees: opposite) along their whole length, also where the curves are
+ * open. A line that reverses the motion cannot end at a regular point, so the
+ * motion also turns along short cuts that continue the curves' open ends
+ * along the field (a shear boundary: opposite flows side by side) until they
+ * meet another end, a +-1/2 or +-1/4 singularity (which needs a cut of its own
+ * too) or the boundary; the cuts are reported on output port 1. Regions (cells
+ * joined across edges where the motion is continuous) smaller than
+ * MinimumRegionArea or narrower than MinimumRegionWidth join a neighbour.
  *
  * Tiling (TilingMode): QUAD_CELLS, the paper's one RAP per quad: per-quad
  * direction slice in the quad's own (s, t) frame, corners (0,0) (1,0) (1,1)
@@ -35,8 +39,8 @@
  * coordinates (they may jump by whole periods between cells, never inside one).
  *
  * Output port 0: the input with its arrays, plus (names settable):
- * - point "RAPDirection": oriented unit direction (at a curve vertex, that of
- *   the region of its first face);
+ * - point "RAPDirection": the motion's unit direction (at a point on a curve
+ *   or a cut, that of its first cell);
  * - point "RAPSign": +1 where RAPDirection is the input's representative (the
  *   3-vector itself, or the major eigenvector at an angle in (-90, 90] degrees
  *   from the point's first tangent basis vector, rap::SurfaceMesh::TangentBasis),
@@ -50,10 +54,19 @@
  *   cells the motion is along +u, so 0 or NumberOfDirections / 2; -1 for cells
  *   without a pattern;
  * - cell "RAPSingular": 1 where a singularity of the field or of the stripes
- *   leaves no pattern (vtkRAPMapper fills it with its neutral colour).
+ *   leaves no pattern (vtkRAPMapper fills it with its neutral colour);
+ * - cell "RAPMotion": the cell's unit motion direction (the way its pattern
+ *   moves; zero for cells without faces).
  *
- * Output port 1: the cuts, lines along the mesh edges where the oriented
- * direction jumps inside a region, with cell array "CutTurn" (degrees).
+ * Output port 1: the cuts, lines along the mesh edges (not on a curve) where
+ * the motion turns, with cell arrays "CutTurn" (degrees, counter-clockwise
+ * from the face on the edge's left to the one on its right, the edge running
+ * from its first point to its second) and "ContinuesCurve" (1 on the
+ * continuations of open curves, 0 on cuts that join singularities only).
+ *
+ * Output port 2: the salient curves as the mesh edges they were snapped to
+ * (lines of two of the input's points each, running the curve's way), for
+ * vtkFlowAdjust's measure and for a look at where the curves went.
  *
  * Errors (vtkErrorMacro, empty output): no or an unknown field array, wrong
  * number of components, NaN values, a field that is zero everywhere (or on a
@@ -95,9 +108,11 @@ public:
 
   ///@{
   /**
-   * Turn of the direction across salient curves, degrees, counter-clockwise from
-   * the lower to the higher region id (default 180: opposite). A multiple of
-   * 360 / Symmetry: 0 or 180 for lines, 0, 90, 180 or 270 for crosses.
+   * Turn of the motion across salient curves, degrees, counter-clockwise (about
+   * the outward normal) from the curve's left side to its right side, the
+   * curve running in the order of its points (default 180: opposite). A
+   * multiple of 360 / Symmetry: 0 or 180 for lines, 0, 90, 180 or 270 for
+   * crosses.
    */
   vtkSetMacro(BoundaryTurn, double);
   vtkGetMacro(BoundaryTurn, double);
@@ -151,6 +166,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Regions smaller than this many tile areas (default 1), or narrower than
+   * this many tile lengths (default 0.5; width = 2 area / perimeter), join
+   * their neighbour with the longest shared boundary. The tile is RAPSize for
+   * field-aligned tiling, two mean edge lengths for one RAP per quad.
+   */
+  vtkSetClampMacro(MinimumRegionArea, double, 0.0, 1e6);
+  vtkGetMacro(MinimumRegionArea, double);
+  vtkSetClampMacro(MinimumRegionWidth, double, 0.0, 1e6);
+  vtkGetMacro(MinimumRegionWidth, double);
+  ///@}
+
+  ///@{
   /** Output array names (defaults in the class description). */
   vtkSetStringMacro(DirectionArrayName);
   vtkGetStringMacro(DirectionArrayName);
@@ -164,6 +192,8 @@ public:
   vtkGetStringMacro(SliceArrayName);
   vtkSetStringMacro(SingularArrayName);
   vtkGetStringMacro(SingularArrayName);
+  vtkSetStringMacro(MotionArrayName);
+  vtkGetStringMacro(MotionArrayName);
   ///@}
 
   ///@{
@@ -171,12 +201,16 @@ public:
   vtkGetMacro(NumberOfRegions, int);
   vtkGetMacro(NumberOfCutEdges, int);
   vtkGetMacro(CutLength, double);
+  /** Length of the cuts that continue open curves (a part of CutLength). */
+  vtkGetMacro(ContinuationLength, double);
+  /** Regions joined to a neighbour for being too small or narrow. */
+  vtkGetMacro(NumberOfMergedRegions, int);
   /** Faces around which the field has a fractional index (half or quarter). */
   vtkGetMacro(NumberOfBranchFaces, int);
   vtkGetMacro(NumberOfSingularCells, vtkIdType);
   /** Points whose zero field was filled in from their neighbours. */
   vtkGetMacro(NumberOfFilledPoints, vtkIdType);
-  /** Fraction of curve points where the wanted turn across the curve holds. */
+  /** Share of the curves' length where the motion turns by BoundaryTurn across them. */
   vtkGetMacro(BoundaryAgreement, double);
   /** True when the last update tiled one RAP per quad. */
   vtkGetMacro(UsedQuadCells, bool);
@@ -200,16 +234,21 @@ protected:
   double CurveTolerance;
   int NumberOfDirections;
   int StripeIterations;
+  double MinimumRegionArea;
+  double MinimumRegionWidth;
   char* DirectionArrayName;
   char* SignArrayName;
   char* RegionArrayName;
   char* CornerCoordinatesArrayName;
   char* SliceArrayName;
   char* SingularArrayName;
+  char* MotionArrayName;
 
   int NumberOfRegions;
   int NumberOfCutEdges;
   double CutLength;
+  double ContinuationLength;
+  int NumberOfMergedRegions;
   int NumberOfBranchFaces;
   vtkIdType NumberOfSingularCells;
   vtkIdType NumberOfFilledPoints;

@@ -7,7 +7,9 @@ set(rap_rendering_classes
   vtkRAPPatternSource)
 set(rap_rendering_nowrap_classes
   rapFlowAdjust
+  rapItemBuffer
   rapOffscreenWindow
+  rapOpposition
   rapPatterns)
 
 # Image-space cores use OpenCV; their header stays private (not installed), so

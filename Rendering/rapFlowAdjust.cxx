@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 namespace rap
@@ -9,21 +10,13 @@ namespace rap
 
 namespace
 {
-double Weight(const RegionGraph& g, const FlowAdjustOptions& o, const RegionGraph::Edge& e)
+double EdgeEnergy(const RegionGraph& g, const FlowAdjustOptions& o, const RegionGraph::Edge& e,
+  int ta, int tb)
 {
-  // Alpha l N with N the mean |d_a . d_b| along the boundary is Alpha times
-  // the integral of |d_a . d_b|.
-  return o.Alpha * e.Parallel + o.Beta * (g.Area[e.A] + g.Area[e.B]);
-}
-
-double Cosine(const RegionGraph& g, int a, int b)
-{
-  const double na = g.Direction[a].norm(), nb = g.Direction[b].norm();
-  if (!(na > 0.0) || !(nb > 0.0))
-  {
-    return 0.0;
-  }
-  return std::min(1.0, std::max(-1.0, g.Direction[a].dot(g.Direction[b]) / (na * nb)));
+  const int k = ta * g.Turns + tb;
+  const double w = o.Alpha * e.Parallel[k] + o.Beta * (g.Area[e.A] + g.Area[e.B]);
+  const double c = e.Length > 0.0 ? e.Cosine[k] / e.Length : 0.0;
+  return w * std::acos(std::min(1.0, std::max(-1.0, c)));
 }
 
 int Find(std::vector<int>& parent, int a)
@@ -36,210 +29,280 @@ int Find(std::vector<int>& parent, int a)
   return a;
 }
 
-// The Ising problem on groups: minimise sum J_ij g_i g_j.
-struct Ising
+// The groups' problem: per group a unary table, per pair of groups a table
+// of the energy for each pair of turns. Maximise the sum.
+struct Problem
 {
-  int N = 0;
-  std::vector<std::vector<std::pair<int, double>>> Neighbours;
-
-  double Field(int i, const std::vector<int>& g) const
+  int L = 2;
+  int G = 0;
+  std::vector<std::vector<double>> Unary;
+  struct Neighbour
   {
-    double f = 0.0;
-    for (const auto& nb : this->Neighbours[i])
+    int Other;
+    // Table indexed (own turn) * L + (other's turn).
+    std::vector<double> Table;
+  };
+  std::vector<std::vector<Neighbour>> Neighbours;
+
+  double Local(int g, int t, const std::vector<int>& turns) const
+  {
+    double e = this->Unary[g][t];
+    for (const Neighbour& nb : this->Neighbours[g])
     {
-      f += nb.second * g[nb.first];
+      e += nb.Table[t * this->L + turns[nb.Other]];
     }
-    return f;
+    return e;
   }
-  double Energy(const std::vector<int>& g) const
+  double Energy(const std::vector<int>& turns) const
   {
     double e = 0.0;
-    for (int i = 0; i < this->N; ++i)
+    for (int g = 0; g < this->G; ++g)
     {
-      e += g[i] * this->Field(i, g);
-    }
-    return 0.5 * e;
-  }
-  // Best single flips until none lowers the energy.
-  void LocalSearch(std::vector<int>& g) const
-  {
-    for (int sweep = 0; sweep < 100 * std::max(this->N, 1); ++sweep)
-    {
-      int best = -1;
-      double bestDelta = -1e-12;
-      for (int i = 0; i < this->N; ++i)
+      e += this->Unary[g][turns[g]];
+      for (const Neighbour& nb : this->Neighbours[g])
       {
-        const double delta = -2.0 * g[i] * this->Field(i, g);
-        if (delta < bestDelta)
-        {
-          bestDelta = delta;
-          best = i;
-        }
+        e += nb.Other > g ? nb.Table[turns[g] * this->L + turns[nb.Other]] : 0.0;
       }
-      if (best < 0)
+    }
+    return e;
+  }
+  void LocalSearch(std::vector<int>& turns) const
+  {
+    for (int sweep = 0; sweep < 100; ++sweep)
+    {
+      bool changed = false;
+      for (int g = 0; g < this->G; ++g)
+      {
+        int best = turns[g];
+        double bestEnergy = this->Local(g, best, turns);
+        for (int t = 0; t < this->L; ++t)
+        {
+          const double e = this->Local(g, t, turns);
+          if (e > bestEnergy + 1e-12)
+          {
+            best = t;
+            bestEnergy = e;
+          }
+        }
+        changed = changed || best != turns[g];
+        turns[g] = best;
+      }
+      if (!changed)
       {
         return;
       }
-      g[best] = -g[best];
     }
   }
-  // All 2^(N-1) assignments with g_0 = +1 (the energy is even), Gray order.
+  // Every assignment, depth first, adding each group's terms with the groups
+  // before it.
   std::vector<int> Exact() const
   {
-    std::vector<int> g(this->N, 1), best = g;
-    double energy = this->Energy(g), bestEnergy = energy;
-    const unsigned long long count = this->N > 1 ? (1ull << (this->N - 1)) : 1ull;
-    for (unsigned long long k = 1; k < count; ++k)
+    std::vector<int> turns(this->G, 0), best(this->G, 0);
+    double bestEnergy = -HUGE_VAL;
+    std::vector<double> partial(this->G + 1, 0.0);
+    int g = 0;
+    std::vector<int> next(this->G, 0);
+    while (g >= 0)
     {
-      // The bit that changes between Gray codes k-1 and k; variable 1 + bit.
-      int bit = 0;
-      while (!((k >> bit) & 1ull))
+      if (g == this->G)
       {
-        ++bit;
+        if (partial[g] > bestEnergy + 1e-12)
+        {
+          bestEnergy = partial[g];
+          best = turns;
+        }
+        --g;
+        continue;
       }
-      const int i = 1 + bit;
-      energy += -2.0 * g[i] * this->Field(i, g);
-      g[i] = -g[i];
-      if (energy < bestEnergy - 1e-12)
+      if (next[g] == this->L)
       {
-        bestEnergy = energy;
-        best = g;
+        next[g] = 0;
+        --g;
+        continue;
       }
+      const int t = next[g]++;
+      turns[g] = t;
+      double e = this->Unary[g][t];
+      for (const Neighbour& nb : this->Neighbours[g])
+      {
+        e += nb.Other < g ? nb.Table[t * this->L + turns[nb.Other]] : 0.0;
+      }
+      partial[g + 1] = partial[g] + e;
+      ++g;
     }
     return best;
   }
-};
-}
-
-double FlowEnergy(
-  const RegionGraph& graph, const FlowAdjustOptions& options, const std::vector<int>& signs)
-{
-  double e = 0.0;
-  for (const RegionGraph::Edge& edge : graph.Edges)
+  // Breadth first from group 0: each group takes the turn best with its
+  // neighbours assigned so far.
+  std::vector<int> Greedy() const
   {
-    const double c = signs[edge.A] * signs[edge.B] * Cosine(graph, edge.A, edge.B);
-    e += Weight(graph, options, edge) * std::acos(c);
+    std::vector<int> turns(this->G, 0);
+    std::vector<char> done(this->G, 0);
+    for (int seed = 0; seed < this->G; ++seed)
+    {
+      if (done[seed])
+      {
+        continue;
+      }
+      done[seed] = 1;
+      std::vector<int> queue = { seed };
+      for (size_t q = 0; q < queue.size(); ++q)
+      {
+        for (const Neighbour& nb : this->Neighbours[queue[q]])
+        {
+          if (done[nb.Other])
+          {
+            continue;
+          }
+          int best = 0;
+          double bestEnergy = -HUGE_VAL;
+          for (int t = 0; t < this->L; ++t)
+          {
+            double e = this->Unary[nb.Other][t];
+            for (const Neighbour& m : this->Neighbours[nb.Other])
+            {
+              e += done[m.Other] ? m.Table[t * this->L + turns[m.Other]] : 0.0;
+            }
+            if (e > bestEnergy)
+            {
+              best = t;
+              bestEnergy = e;
+            }
+          }
+          turns[nb.Other] = best;
+          done[nb.Other] = 1;
+          queue.push_back(nb.Other);
+        }
+      }
+    }
+    return turns;
   }
-  return e;
-}
+};
 
-FlowAdjustResult ChooseRegionSigns(const RegionGraph& graph, const FlowAdjustOptions& options)
+// Groups of regions joined by light edges.
+std::vector<int> Collapse(
+  const RegionGraph& graph, const FlowAdjustOptions& options, int& groupCount)
 {
   const int n = static_cast<int>(graph.Area.size());
-  FlowAdjustResult result;
-  result.Signs.assign(n, 1);
-  result.InitialEnergy = FlowEnergy(graph, options, result.Signs);
-  result.FinalEnergy = result.InitialEnergy;
-  if (n == 0)
-  {
-    return result;
-  }
-
-  // Collapse light edges: their regions keep their relative orientation.
+  auto weight = [&](const RegionGraph::Edge& e) {
+    return options.Alpha * e.Parallel[0] + options.Beta * (graph.Area[e.A] + graph.Area[e.B]);
+  };
   double heaviest = 0.0;
   for (const RegionGraph::Edge& e : graph.Edges)
   {
-    heaviest = std::max(heaviest, Weight(graph, options, e));
+    heaviest = std::max(heaviest, weight(e));
   }
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   for (const RegionGraph::Edge& e : graph.Edges)
   {
-    if (Weight(graph, options, e) < options.CollapseThreshold * heaviest)
+    if (weight(e) < options.CollapseThreshold * heaviest)
     {
       parent[Find(parent, e.A)] = Find(parent, e.B);
     }
   }
-  std::vector<int> group(n, -1);
-  std::vector<int> roots;
+  std::vector<int> group(n, -1), id(n, -1);
+  groupCount = 0;
   for (int a = 0; a < n; ++a)
   {
     const int r = Find(parent, a);
-    if (group[r] < 0)
-    {
-      group[r] = static_cast<int>(roots.size());
-      roots.push_back(r);
-    }
-    group[a] = group[r];
+    id[r] = id[r] < 0 ? groupCount++ : id[r];
+    group[a] = id[r];
   }
-  Ising ising;
-  ising.N = static_cast<int>(roots.size());
-  ising.Neighbours.resize(ising.N);
-  {
-    std::vector<std::pair<std::pair<int, int>, double>> couplings;
-    for (const RegionGraph::Edge& e : graph.Edges)
-    {
-      const int gi = group[e.A], gj = group[e.B];
-      if (gi == gj)
-      {
-        continue;
-      }
-      couplings.push_back({ { std::min(gi, gj), std::max(gi, gj) },
-        Weight(graph, options, e) * std::asin(Cosine(graph, e.A, e.B)) });
-    }
-    std::sort(couplings.begin(), couplings.end());
-    for (size_t k = 0; k < couplings.size();)
-    {
-      size_t m = k;
-      double j = 0.0;
-      while (m < couplings.size() && couplings[m].first == couplings[k].first)
-      {
-        j += couplings[m++].second;
-      }
-      const int a = couplings[k].first.first, b = couplings[k].first.second;
-      ising.Neighbours[a].push_back({ b, j });
-      ising.Neighbours[b].push_back({ a, j });
-      k = m;
-    }
-  }
-  result.Groups = ising.N;
+  return group;
+}
+}
 
-  std::vector<int> g;
-  if (ising.N <= options.ExactLimit)
+double FlowEnergy(
+  const RegionGraph& graph, const FlowAdjustOptions& options, const std::vector<int>& turns)
+{
+  double e = 0.0;
+  for (const RegionGraph::Edge& edge : graph.Edges)
   {
-    g = ising.Exact();
+    e += EdgeEnergy(graph, options, edge, turns[edge.A], turns[edge.B]);
+  }
+  return e;
+}
+
+FlowAdjustResult ChooseRegionTurns(const RegionGraph& graph, const FlowAdjustOptions& options)
+{
+  const int n = static_cast<int>(graph.Area.size());
+  const int L = std::max(1, graph.Turns);
+  FlowAdjustResult result;
+  result.Turns.assign(n, 0);
+  result.InitialEnergy = result.FinalEnergy = FlowEnergy(graph, options, result.Turns);
+  if (n == 0 || L == 1)
+  {
+    return result;
+  }
+  Problem problem;
+  problem.L = L;
+  const std::vector<int> group = Collapse(graph, options, problem.G);
+  result.Groups = problem.G;
+  problem.Unary.assign(problem.G, std::vector<double>(L, 0.0));
+  problem.Neighbours.resize(problem.G);
+  std::map<std::pair<int, int>, std::vector<double>> tables;
+  for (const RegionGraph::Edge& e : graph.Edges)
+  {
+    const int ga = group[e.A], gb = group[e.B];
+    if (ga == gb)
+    {
+      for (int t = 0; t < L; ++t)
+      {
+        problem.Unary[ga][t] += EdgeEnergy(graph, options, e, t, t);
+      }
+      continue;
+    }
+    // Stored once per pair, indexed by the lower group's turn first.
+    const bool swap = ga > gb;
+    std::vector<double>& table = tables[{ std::min(ga, gb), std::max(ga, gb) }];
+    table.resize(static_cast<size_t>(L) * L, 0.0);
+    for (int ta = 0; ta < L; ++ta)
+    {
+      for (int tb = 0; tb < L; ++tb)
+      {
+        table[swap ? tb * L + ta : ta * L + tb] += EdgeEnergy(graph, options, e, ta, tb);
+      }
+    }
+  }
+  for (const auto& kv : tables)
+  {
+    const int a = kv.first.first, b = kv.first.second;
+    std::vector<double> transposed(kv.second.size());
+    for (int ta = 0; ta < L; ++ta)
+    {
+      for (int tb = 0; tb < L; ++tb)
+      {
+        transposed[tb * L + ta] = kv.second[ta * L + tb];
+      }
+    }
+    problem.Neighbours[a].push_back({ b, kv.second });
+    problem.Neighbours[b].push_back({ a, transposed });
+  }
+
+  std::vector<int> turns;
+  if (std::pow(static_cast<double>(L), problem.G) <= options.ExactStates)
+  {
+    turns = problem.Exact();
     result.Exact = true;
   }
   else
   {
-    // From keeping every sign, and from alternating signs along a BFS, which
-    // is right wherever the flows are parallel.
-    std::vector<int> keep(ising.N, 1);
-    ising.LocalSearch(keep);
-    std::vector<int> alternate(ising.N, 0);
-    for (int seed = 0; seed < ising.N; ++seed)
-    {
-      if (alternate[seed] != 0)
-      {
-        continue;
-      }
-      alternate[seed] = 1;
-      std::vector<int> queue = { seed };
-      for (size_t q = 0; q < queue.size(); ++q)
-      {
-        for (const auto& nb : ising.Neighbours[queue[q]])
-        {
-          if (alternate[nb.first] == 0)
-          {
-            // Opposite where the coupling wants it (J > 0), same otherwise.
-            alternate[nb.first] = nb.second > 0.0 ? -alternate[queue[q]] : alternate[queue[q]];
-            queue.push_back(nb.first);
-          }
-        }
-      }
-    }
-    ising.LocalSearch(alternate);
-    g = ising.Energy(alternate) < ising.Energy(keep) ? alternate : keep;
+    std::vector<int> keep(problem.G, 0);
+    problem.LocalSearch(keep);
+    std::vector<int> greedy = problem.Greedy();
+    problem.LocalSearch(greedy);
+    turns = problem.Energy(greedy) > problem.Energy(keep) ? greedy : keep;
   }
   for (int a = 0; a < n; ++a)
   {
-    result.Signs[a] = g[group[a]];
+    result.Turns[a] = turns[group[a]];
   }
-  result.FinalEnergy = FlowEnergy(graph, options, result.Signs);
+  result.FinalEnergy = FlowEnergy(graph, options, result.Turns);
   if (result.FinalEnergy < result.InitialEnergy)
   {
-    // Cannot happen for the exact search; local search starts from keep.
-    result.Signs.assign(n, 1);
+    // Collapsed groups or local search can do worse than no turns at all.
+    result.Turns.assign(n, 0);
     result.FinalEnergy = result.InitialEnergy;
   }
   return result;

@@ -1,12 +1,17 @@
 #include "vtkFlowAdjust.h"
 
 #include "rapFlowAdjust.h"
+#include "rapItemBuffer.h"
+#include "rapOpposition.h"
+#include "rapPolyData.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix4x4.h"
@@ -19,33 +24,320 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
-#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkFlowAdjust);
 vtkCxxSetObjectMacro(vtkFlowAdjust, Camera, vtkCamera);
 
+namespace
+{
+constexpr double kTwoPi = 6.28318530717958647692;
+
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+
+// The surface's polygons and strips as triangles, each with its cell id;
+// false with an error when a cell points past the last point.
+bool Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
+  std::vector<vtkIdType>& triangleCell, std::string& error)
+{
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    const bool strips = cells == input->GetStrips();
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= np)
+        {
+          error = "cell " + std::to_string(cell) + " uses point " + std::to_string(ids[k]) +
+            ", but the surface has " + std::to_string(np) + " points";
+          return false;
+        }
+      }
+      for (vtkIdType k = 2; k < n; ++k)
+      {
+        const int a = static_cast<int>(strips ? ids[k - 2] : ids[0]);
+        const int b = static_cast<int>(ids[k - 1]), c = static_cast<int>(ids[k]);
+        triangles.push_back(strips && k % 2 ? std::array<int, 3>{ b, a, c }
+                                            : std::array<int, 3>{ a, b, c });
+        triangleCell.push_back(cell);
+      }
+    }
+  }
+  return true;
+}
+
+Eigen::Matrix4d CameraMatrix(vtkCamera* camera, double aspect)
+{
+  vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  Eigen::Matrix4d matrix;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      matrix(i, j) = m->GetElement(i, j);
+    }
+  }
+  return matrix;
+}
+
+// Per cell, its motion turned by each of the turns, as a unit vector on
+// screen (zero where the cell has no motion or it does not show).
+struct ScreenMotions
+{
+  int Turns = 2;
+  std::vector<Vec2> Values; // cell * Turns + turn
+
+  const Vec2& Of(vtkIdType cell, int turn) const { return this->Values[cell * this->Turns + turn]; }
+};
+
+ScreenMotions ProjectMotions(vtkPolyData* input, const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<vtkIdType>& triangleCell, vtkDataArray* motion, vtkDataArray* directions,
+  const Eigen::Matrix4d& matrix, const int size[2], int turns)
+{
+  ScreenMotions result;
+  result.Turns = turns;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  result.Values.assign(static_cast<size_t>(numCells) * turns, Vec2::Zero());
+  const double eps = 1e-3 * std::max(input->GetLength(), 1e-300);
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    const vtkIdType c = triangleCell[t];
+    if (t > 0 && triangleCell[t - 1] == c)
+    {
+      continue; // the cell's first triangle stands for it
+    }
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      input->GetPoint(triangles[t][k], p[k].data());
+    }
+    const Vec3 centre = (p[0] + p[1] + p[2]) / 3.0;
+    const Vec3 normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    Vec3 m = Vec3::Zero();
+    if (motion)
+    {
+      motion->GetTuple(c, m.data());
+    }
+    else
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        Vec3 d;
+        directions->GetTuple(triangles[t][k], d.data());
+        m += d;
+      }
+    }
+    if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite())
+    {
+      continue;
+    }
+    m.normalize();
+    const auto from = rap::ItemBuffer::ProjectPoint(centre, matrix, size[0], size[1]);
+    for (int k = 0; k < turns; ++k)
+    {
+      const double a = k * kTwoPi / turns;
+      const Vec3 turned = std::cos(a) * m + std::sin(a) * normal.cross(m);
+      const auto to = rap::ItemBuffer::ProjectPoint(centre + eps * turned, matrix, size[0], size[1]);
+      const Vec2 d = (to.Position - from.Position).head<2>();
+      if (from.Valid && to.Valid && d.squaredNorm() > 0.0 && d.allFinite())
+      {
+        result.Values[c * turns + k] = d.normalized();
+      }
+    }
+  }
+  return result;
+}
+
+// The region adjacency graph of what the picture shows: pixels next to each
+// other (right and up) in different regions make their boundary.
+rap::RegionGraph BuildGraph(const rap::ItemBuffer& buffer,
+  const std::vector<vtkIdType>& triangleCell, const std::vector<int>& cellRegion, int regions,
+  const ScreenMotions& motions)
+{
+  const int L = motions.Turns;
+  rap::RegionGraph graph;
+  graph.Turns = L;
+  graph.Area.assign(regions, 0.0);
+  std::map<std::pair<int, int>, int> index;
+  auto regionOf = [&](int x, int y, vtkIdType& cell) {
+    const int item = buffer.Item(x, y);
+    cell = item >= 0 ? triangleCell[item] : -1;
+    return cell >= 0 ? cellRegion[cell] : -1;
+  };
+  for (int y = 0; y < buffer.Height(); ++y)
+  {
+    for (int x = 0; x < buffer.Width(); ++x)
+    {
+      vtkIdType cp;
+      const int rp = regionOf(x, y, cp);
+      if (rp < 0)
+      {
+        continue;
+      }
+      graph.Area[rp] += 1.0;
+      for (int k = 0; k < 2; ++k)
+      {
+        const int qx = x + (k == 0), qy = y + (k == 1);
+        vtkIdType cq;
+        const int rq = qx < buffer.Width() && qy < buffer.Height() ? regionOf(qx, qy, cq) : -1;
+        if (rq < 0 || rq == rp)
+        {
+          continue;
+        }
+        const bool swap = rp > rq;
+        const std::pair<int, int> pair(std::min(rp, rq), std::max(rp, rq));
+        auto it = index.find(pair);
+        if (it == index.end())
+        {
+          it = index.emplace(pair, static_cast<int>(graph.Edges.size())).first;
+          rap::RegionGraph::Edge e;
+          e.A = pair.first;
+          e.B = pair.second;
+          e.Cosine.assign(static_cast<size_t>(L) * L, 0.0);
+          e.Parallel.assign(static_cast<size_t>(L) * L, 0.0);
+          graph.Edges.push_back(e);
+        }
+        rap::RegionGraph::Edge& e = graph.Edges[it->second];
+        e.Length += 1.0;
+        const vtkIdType ca = swap ? cq : cp, cb = swap ? cp : cq;
+        for (int ta = 0; ta < L; ++ta)
+        {
+          for (int tb = 0; tb < L; ++tb)
+          {
+            const double c = motions.Of(ca, ta).dot(motions.Of(cb, tb));
+            e.Cosine[ta * L + tb] += c;
+            e.Parallel[ta * L + tb] += std::abs(c);
+          }
+        }
+      }
+    }
+  }
+  return graph;
+}
+
+// The curve lines' segments that are edges of the surface (the lines share
+// the surface's points, as vtkRAPOrient's output port 2 does), each with the
+// cells on its two sides.
+std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface)
+{
+  std::vector<rap::CurveEdge> result;
+  if (!curves || !curves->GetLines() || curves->GetNumberOfLines() == 0)
+  {
+    return result;
+  }
+  const vtkIdType np = surface->GetNumberOfPoints();
+  std::map<std::pair<vtkIdType, vtkIdType>, std::pair<vtkIdType, vtkIdType>> sides;
+  vtkIdType cell = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+  auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const auto key = std::minmax(ids[k], ids[(k + 1) % n]);
+      auto found = sides.find(key);
+      if (found == sides.end())
+      {
+        sides.emplace(key, std::make_pair(cell, vtkIdType(-1)));
+      }
+      else
+      {
+        found->second.second = cell;
+      }
+    }
+  }
+  auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    lines->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= np || ids[k + 1] < 0 || ids[k + 1] >= np)
+      {
+        continue;
+      }
+      auto found = sides.find(std::minmax(ids[k], ids[k + 1]));
+      if (found != sides.end() && found->second.second >= 0)
+      {
+        result.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]),
+          static_cast<int>(found->second.first), static_cast<int>(found->second.second) });
+      }
+    }
+  }
+  return result;
+}
+
+// Per cell, its on-screen motion with its region turned by turns[region]
+// (zero without a pattern).
+std::vector<Vec2> CellMotions(const std::vector<int>& cellRegion, const ScreenMotions& motions,
+  const std::vector<int>& turns, vtkDataArray* slices)
+{
+  std::vector<Vec2> result(cellRegion.size(), Vec2::Zero());
+  for (size_t c = 0; c < cellRegion.size(); ++c)
+  {
+    const int r = cellRegion[c];
+    if (r >= 0 && !(slices && slices->GetComponent(static_cast<vtkIdType>(c), 0) < 0.0))
+    {
+      result[c] = motions.Of(static_cast<vtkIdType>(c), turns[r]);
+    }
+  }
+  return result;
+}
+
+// v turned by turn 2 pi / n about the unit normal.
+Vec3 Turned(const Vec3& v, const Vec3& normal, int turn, int n)
+{
+  const double a = turn * kTwoPi / n;
+  return std::cos(a) * v + std::sin(a) * normal.cross(v);
+}
+}
+
 vtkFlowAdjust::vtkFlowAdjust()
   : Camera(nullptr)
-  , AspectRatio(1.0)
+  , Symmetry(2)
+  , Adjust(true)
   , Alpha(1.0)
   , Beta(0.0)
   , CollapseThreshold(0.02)
   , NumberOfDirections(36)
+  , SideOffset(2.0)
   , RegionArrayName(nullptr)
   , DirectionArrayName(nullptr)
   , SliceArrayName(nullptr)
+  , MotionArrayName(nullptr)
   , ReversedArrayName(nullptr)
   , NumberOfRegions(0)
   , NumberOfReversedRegions(0)
   , InitialEnergy(0.0)
   , FinalEnergy(0.0)
+  , OppositeShare(0.0)
+  , AlignedShare(0.0)
+  , UnadjustedOppositeShare(0.0)
+  , VisibleCurveLength(0.0)
+  , NeutralShare(0.0)
 {
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+  this->ImageSize[0] = this->ImageSize[1] = 1000;
   this->SetRegionArrayName("RegionId");
   this->SetDirectionArrayName("RAPDirection");
   this->SetSliceArrayName("RAPSlice");
+  this->SetMotionArrayName("RAPMotion");
   this->SetReversedArrayName("FlowReversed");
 }
 
@@ -55,7 +347,18 @@ vtkFlowAdjust::~vtkFlowAdjust()
   this->SetRegionArrayName(nullptr);
   this->SetDirectionArrayName(nullptr);
   this->SetSliceArrayName(nullptr);
+  this->SetMotionArrayName(nullptr);
   this->SetReversedArrayName(nullptr);
+}
+
+int vtkFlowAdjust::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
 }
 
 vtkMTimeType vtkFlowAdjust::GetMTime()
@@ -72,283 +375,274 @@ int vtkFlowAdjust::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->NumberOfRegions = 0;
-  this->NumberOfReversedRegions = 0;
+  vtkPolyData::GetData(outputVector, 1)->Initialize();
+  this->NumberOfRegions = this->NumberOfReversedRegions = 0;
   this->InitialEnergy = this->FinalEnergy = 0.0;
+  this->OppositeShare = this->AlignedShare = this->UnadjustedOppositeShare = 0.0;
+  this->VisibleCurveLength = this->NeutralShare = 0.0;
   output->ShallowCopy(input);
   if (input->GetNumberOfPoints() == 0)
   {
     return 1;
   }
-
-  vtkDataArray* regions = this->RegionArrayName
-    ? input->GetCellData()->GetArray(this->RegionArrayName)
-    : nullptr;
-  vtkDataArray* directions = this->DirectionArrayName
-    ? input->GetPointData()->GetArray(this->DirectionArrayName)
-    : nullptr;
-  vtkDataArray* slices =
-    this->SliceArrayName ? input->GetCellData()->GetArray(this->SliceArrayName) : nullptr;
-  if (!regions || regions->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("vtkFlowAdjust needs a one-component cell array '"
-      << (this->RegionArrayName ? this->RegionArrayName : "") << "' (vtkRAPOrient's region ids)");
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro("vtkFlowAdjust: " << message);
     output->Initialize();
     return 0;
+  };
+  auto cellArray = [&](const char* name) {
+    return name ? input->GetCellData()->GetArray(name) : nullptr;
+  };
+  vtkDataArray* regions = cellArray(this->RegionArrayName);
+  vtkDataArray* slices = cellArray(this->SliceArrayName);
+  vtkDataArray* motion = cellArray(this->MotionArrayName);
+  vtkDataArray* directions =
+    this->DirectionArrayName ? input->GetPointData()->GetArray(this->DirectionArrayName) : nullptr;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  std::string error;
+  if (!rap::CheckArray(regions, 1, 1, numCells, "cell", this->RegionArrayName, error) ||
+    (motion && !rap::CheckArray(motion, 3, 3, numCells, "cell", this->MotionArrayName, error)) ||
+    (!motion &&
+      !rap::CheckArray(directions, 3, 3, numPoints, "point", this->DirectionArrayName, error)) ||
+    (directions &&
+      !rap::CheckArray(directions, 3, 3, numPoints, "point", this->DirectionArrayName, error)) ||
+    (slices && !rap::CheckArray(slices, 1, 1, numCells, "cell", this->SliceArrayName, error)))
+  {
+    return fail(error + " (vtkRAPOrient's output has them all)");
   }
-  if (!directions || directions->GetNumberOfComponents() != 3)
+  if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {
-    vtkErrorMacro("vtkFlowAdjust needs a 3-component point array '"
-      << (this->DirectionArrayName ? this->DirectionArrayName : "")
-      << "' (vtkRAPOrient's oriented directions)");
-    output->Initialize();
-    return 0;
+    return fail("symmetry must be 1, 2 or 4, not " + std::to_string(this->Symmetry));
   }
-  if (slices && slices->GetNumberOfComponents() != 1)
+  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1)
   {
-    vtkErrorMacro("vtkFlowAdjust: slice array '" << this->SliceArrayName << "' has "
-                                                 << slices->GetNumberOfComponents()
-                                                 << " components; it needs 1");
-    output->Initialize();
-    return 0;
+    return fail("the image size must be positive, not " + std::to_string(this->ImageSize[0]) +
+      " x " + std::to_string(this->ImageSize[1]));
   }
 
   // Compact region indices.
-  const vtkIdType numCells = input->GetNumberOfCells();
   std::map<long long, int> regionIndex;
   std::vector<int> cellRegion(numCells, -1);
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  vtkCellArray* polys = input->GetPolys();
-  for (vtkIdType c = polyOffset; c < polyOffset + polys->GetNumberOfCells(); ++c)
+  for (vtkIdType c = polyOffset; c < numCells; ++c)
   {
-    const long long r = static_cast<long long>(std::llround(regions->GetComponent(c, 0)));
-    auto it = regionIndex.emplace(r, static_cast<int>(regionIndex.size())).first;
-    cellRegion[c] = it->second;
+    const double r = regions->GetComponent(c, 0);
+    if (std::isfinite(r))
+    {
+      const long long key = std::llround(r);
+      cellRegion[c] = regionIndex.emplace(key, static_cast<int>(regionIndex.size())).first->second;
+    }
   }
   const int nr = static_cast<int>(regionIndex.size());
   this->NumberOfRegions = nr;
-
   vtkNew<vtkUnsignedCharArray> reversed;
   reversed->SetName(this->ReversedArrayName);
   reversed->SetNumberOfTuples(numCells);
   reversed->Fill(0);
   output->GetCellData()->AddArray(reversed);
-  if (!this->Camera || nr < 2)
+  if (!this->Camera || nr == 0)
   {
     return 1;
   }
 
-  // Project points to picture units: the picture is 1000 units high.
-  vtkMatrix4x4* m = this->Camera->GetCompositeProjectionTransformMatrix(this->AspectRatio, -1, 1);
-  Eigen::Matrix4d proj;
-  for (int i = 0; i < 4; ++i)
+  // What the picture shows, and which way each cell moves on screen.
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<vtkIdType> triangleCell;
+  if (!Triangulate(input, triangles, triangleCell, error))
   {
-    for (int j = 0; j < 4; ++j)
+    return fail(error);
+  }
+  const Eigen::Matrix4d matrix =
+    CameraMatrix(this->Camera, static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]);
+  std::vector<Vec3> points(numPoints);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    input->GetPoint(p, points[p].data());
+  }
+  rap::ItemBuffer buffer;
+  rap::ScreenScene scene;
+  scene.Buffer = &buffer;
+  scene.Points = rap::ItemBuffer::Project(points, matrix, this->ImageSize[0], this->ImageSize[1]);
+  buffer.Rasterize(this->ImageSize[0], this->ImageSize[1], scene.Points, triangles, rap::SMPFor);
+  scene.ItemCell.assign(triangleCell.begin(), triangleCell.end());
+  scene.CellRegion = cellRegion;
+  scene.CellCentre.resize(numCells);
+  {
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < numCells; ++c)
     {
-      proj(i, j) = m->GetElement(i, j);
+      input->GetCellPoints(c, ids);
+      Vec3 centre = Vec3::Zero();
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        centre += points[ids->GetId(k)] / static_cast<double>(ids->GetNumberOfIds());
+      }
+      scene.CellCentre[c] =
+        rap::ItemBuffer::ProjectPoint(centre, matrix, this->ImageSize[0], this->ImageSize[1]);
     }
   }
-  auto project = [&](const Eigen::Vector3d& p, bool& inFront) -> Eigen::Vector2d {
-    const Eigen::Vector4d h = proj * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
-    inFront = h.w() > 0.0;
-    return Eigen::Vector2d(500.0 * this->AspectRatio * h.x() / h.w(), 500.0 * h.y() / h.w());
-  };
-  double cameraPosition[3], projectionDirection[3];
-  this->Camera->GetPosition(cameraPosition);
-  this->Camera->GetDirectionOfProjection(projectionDirection);
-  const bool parallel = this->Camera->GetParallelProjection() != 0;
-  const Eigen::Vector3d eye(cameraPosition[0], cameraPosition[1], cameraPosition[2]);
-  const Eigen::Vector3d dop(projectionDirection[0], projectionDirection[1], projectionDirection[2]);
+  const ScreenMotions motions = ProjectMotions(input, triangles, triangleCell, motion, directions,
+    matrix, this->ImageSize, this->Symmetry);
 
-  // Per visible cell: its projected area and unit projected direction.
-  rap::RegionGraph graph;
-  graph.Area.assign(nr, 0.0);
-  graph.Direction.assign(nr, Eigen::Vector2d::Zero());
-  std::vector<Eigen::Vector2d> cellDirection(numCells, Eigen::Vector2d::Zero());
-  std::vector<char> visible(numCells, 0);
-  std::vector<int> pointOwner(input->GetNumberOfPoints(), -1);
-  const double scale = input->GetLength() > 0.0 ? 1e-3 * input->GetLength() : 1e-6;
+  std::vector<int> turns(nr, 0);
+  if (this->Adjust && this->Symmetry > 1 && nr > 1)
   {
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    vtkIdType c = polyOffset;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++c)
+    const rap::RegionGraph graph = BuildGraph(buffer, triangleCell, cellRegion, nr, motions);
+    rap::FlowAdjustOptions options;
+    options.Alpha = this->Alpha;
+    options.Beta = this->Beta;
+    options.CollapseThreshold = this->CollapseThreshold;
+    const rap::FlowAdjustResult result = rap::ChooseRegionTurns(graph, options);
+    this->InitialEnergy = result.InitialEnergy;
+    this->FinalEnergy = result.FinalEnergy;
+    turns = result.Turns;
+  }
+
+  // The measure, with and without the turns; keep the turns only if they do
+  // not lower it.
+  const std::vector<rap::CurveEdge> curveEdges = CurveEdges(curves, input);
+  rap::OppositionOptions measure;
+  measure.SideOffset = this->SideOffset;
+  const std::vector<int> none(nr, 0);
+  const rap::OppositionResult before = rap::MeasureOpposition(
+    scene, CellMotions(cellRegion, motions, none, slices), curveEdges, measure);
+  std::vector<Vec2> cellMotion = CellMotions(cellRegion, motions, turns, slices);
+  std::vector<double> angles;
+  rap::OppositionResult after =
+    rap::MeasureOpposition(scene, cellMotion, curveEdges, measure, &angles);
+  if (after.OppositeShare() < before.OppositeShare())
+  {
+    turns = none;
+    cellMotion = CellMotions(cellRegion, motions, turns, slices);
+    after = rap::MeasureOpposition(scene, cellMotion, curveEdges, measure, &angles);
+    this->FinalEnergy = this->InitialEnergy;
+  }
+  this->WriteMeasuredCurves(input, curveEdges, angles, vtkPolyData::GetData(outputVector, 1));
+  this->UnadjustedOppositeShare = before.OppositeShare();
+  this->OppositeShare = after.OppositeShare();
+  this->AlignedShare = after.AlignedShare();
+  this->VisibleCurveLength = after.VisibleLength;
+  this->NeutralShare = rap::NeutralShare(scene, cellMotion);
+  for (int t : turns)
+  {
+    this->NumberOfReversedRegions += t != 0 ? 1 : 0;
+  }
+  if (this->NumberOfReversedRegions > 0)
+  {
+    this->ApplyTurns(input, output, cellRegion, turns, reversed);
+  }
+  return 1;
+}
+
+void vtkFlowAdjust::WriteMeasuredCurves(vtkPolyData* input,
+  const std::vector<rap::CurveEdge>& edges, const std::vector<double>& angles, vtkPolyData* output)
+{
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkFloatArray> angle;
+  angle->SetName("OppositionAngle");
+  vtkNew<vtkUnsignedCharArray> kind;
+  kind->SetName("Opposition");
+  for (size_t k = 0; k < edges.size(); ++k)
+  {
+    const vtkIdType line[2] = { edges[k].A, edges[k].B };
+    lines->InsertNextCell(2, line);
+    angle->InsertNextValue(static_cast<float>(angles[k]));
+    kind->InsertNextValue(static_cast<unsigned char>(angles[k] == -1.0 ? 0
+        : angles[k] > 120.0                                           ? 1
+        : angles[k] >= 0.0 && angles[k] < 60.0                        ? 2
+                                                                      : 3));
+  }
+  output->SetPoints(input->GetPoints());
+  output->SetLines(lines);
+  output->GetCellData()->AddArray(angle);
+  output->GetCellData()->AddArray(kind);
+}
+
+void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
+  const std::vector<int>& cellRegion, const std::vector<int>& turns,
+  vtkUnsignedCharArray* reversed)
+{
+  // Slices turn by NumberOfDirections / Symmetry per turn; motions and
+  // directions turn about their cell's normal (a point: its first cell's).
+  const int n = this->Symmetry;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  std::vector<Vec3> normal(numCells, Vec3::Zero());
+  std::vector<int> pointTurn(input->GetNumberOfPoints(), -1);
+  std::vector<Vec3> pointNormal(input->GetNumberOfPoints(), Vec3::Zero());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    input->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() >= 3)
     {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        if (pointOwner[ids[k]] < 0)
-        {
-          pointOwner[ids[k]] = cellRegion[c];
-        }
-      }
-      if (n < 3)
-      {
-        continue;
-      }
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
-      Eigen::Vector3d dir = Eigen::Vector3d::Zero();
-      std::vector<Eigen::Vector3d> p(n);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        input->GetPoint(ids[k], p[k].data());
-        centre += p[k];
-        Eigen::Vector3d d;
-        directions->GetTuple(ids[k], d.data());
-        dir += d;
-      }
-      centre /= static_cast<double>(n);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        normal += (p[k] - centre).cross(p[(k + 1) % n] - centre);
-      }
-      const Eigen::Vector3d toEye = parallel ? Eigen::Vector3d(-dop) : Eigen::Vector3d(eye - centre);
-      if (!(normal.dot(toEye) > 0.0) || !(dir.norm() > 0.0) || !centre.allFinite())
-      {
-        continue;
-      }
-      bool front = true, allFront = true;
-      std::vector<Eigen::Vector2d> q(n);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        q[k] = project(p[k], front);
-        allFront = allFront && front;
-      }
-      double area = 0.0;
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        const Eigen::Vector2d& a = q[k];
-        const Eigen::Vector2d& b = q[(k + 1) % n];
-        area += a.x() * b.y() - a.y() * b.x();
-      }
-      area = 0.5 * std::abs(area);
-      bool f1 = true, f2 = true;
-      const Eigen::Vector2d d2 =
-        project(centre + scale * dir.normalized(), f1) - project(centre, f2);
-      if (!allFront || !f1 || !f2 || !(d2.norm() > 0.0) || !(area > 0.0))
-      {
-        continue;
-      }
-      visible[c] = 1;
-      cellDirection[c] = d2.normalized();
-      graph.Area[cellRegion[c]] += area;
-      graph.Direction[cellRegion[c]] += area * cellDirection[c];
-    }
-  }
-
-  // Boundaries between visible cells of different regions.
-  {
-    std::unordered_map<long long, vtkIdType> firstCell;
-    std::map<std::pair<int, int>, int> edgeIndex;
-    const long long np = input->GetNumberOfPoints();
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    vtkIdType c = polyOffset;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++c)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        const long long a = ids[k], b = ids[(k + 1) % n];
-        const long long key = std::min(a, b) * np + std::max(a, b);
-        auto found = firstCell.find(key);
-        if (found == firstCell.end())
-        {
-          firstCell.emplace(key, c);
-          continue;
-        }
-        const vtkIdType other = found->second;
-        const int ra = cellRegion[other], rb = cellRegion[c];
-        if (ra == rb || !visible[other] || !visible[c])
-        {
-          continue;
-        }
-        Eigen::Vector3d pa, pb;
-        input->GetPoint(a, pa.data());
-        input->GetPoint(b, pb.data());
-        bool f = true;
-        const double length = (project(pa, f) - project(pb, f)).norm();
-        const auto pair = std::make_pair(std::min(ra, rb), std::max(ra, rb));
-        auto e = edgeIndex.find(pair);
-        if (e == edgeIndex.end())
-        {
-          e = edgeIndex.emplace(pair, static_cast<int>(graph.Edges.size())).first;
-          rap::RegionGraph::Edge edge;
-          edge.A = pair.first;
-          edge.B = pair.second;
-          graph.Edges.push_back(edge);
-        }
-        graph.Edges[e->second].Length += length;
-        graph.Edges[e->second].Parallel +=
-          length * std::abs(cellDirection[other].dot(cellDirection[c]));
-      }
-    }
-  }
-
-  rap::FlowAdjustOptions options;
-  options.Alpha = this->Alpha;
-  options.Beta = this->Beta;
-  options.CollapseThreshold = this->CollapseThreshold;
-  const rap::FlowAdjustResult result = rap::ChooseRegionSigns(graph, options);
-  this->InitialEnergy = result.InitialEnergy;
-  this->FinalEnergy = result.FinalEnergy;
-  for (int s : result.Signs)
-  {
-    this->NumberOfReversedRegions += s < 0 ? 1 : 0;
-  }
-  if (this->NumberOfReversedRegions == 0)
-  {
-    return 1;
-  }
-
-  // Apply: turn the slices of reversed regions by half a turn, negate the
-  // directions their points carry.
-  vtkSmartPointer<vtkDataArray> newDirections =
-    vtkSmartPointer<vtkDataArray>::Take(directions->NewInstance());
-  newDirections->DeepCopy(directions);
-  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
-  {
-    if (pointOwner[p] >= 0 && result.Signs[pointOwner[p]] < 0)
-    {
+      Vec3 p[3];
       for (int k = 0; k < 3; ++k)
       {
-        newDirections->SetComponent(p, k, -directions->GetComponent(p, k));
+        input->GetPoint(ids->GetId(k), p[k].data());
+      }
+      normal[c] = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    }
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds() && cellRegion[c] >= 0; ++k)
+    {
+      if (pointTurn[ids->GetId(k)] < 0)
+      {
+        pointTurn[ids->GetId(k)] = turns[cellRegion[c]];
+        pointNormal[ids->GetId(k)] = normal[c];
       }
     }
   }
-  output->GetPointData()->AddArray(newDirections);
+  auto turned = [&](vtkDataArray* array, bool perCell) {
+    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(array->NewInstance());
+    copy->DeepCopy(array);
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      const int t = perCell ? (cellRegion[i] >= 0 ? turns[cellRegion[i]] : 0) : pointTurn[i];
+      if (t > 0)
+      {
+        Vec3 v;
+        array->GetTuple(i, v.data());
+        copy->SetTuple(i, Turned(v, perCell ? normal[i] : pointNormal[i], t, n).data());
+      }
+    }
+    return copy;
+  };
+  vtkDataArray* directions = this->DirectionArrayName
+    ? input->GetPointData()->GetArray(this->DirectionArrayName)
+    : nullptr;
+  if (directions)
+  {
+    output->GetPointData()->AddArray(turned(directions, false));
+  }
+  vtkDataArray* motion =
+    this->MotionArrayName ? input->GetCellData()->GetArray(this->MotionArrayName) : nullptr;
+  if (motion)
+  {
+    output->GetCellData()->AddArray(turned(motion, true));
+  }
+  vtkDataArray* slices =
+    this->SliceArrayName ? input->GetCellData()->GetArray(this->SliceArrayName) : nullptr;
   vtkSmartPointer<vtkDataArray> newSlices;
   if (slices)
   {
-    newSlices = vtkSmartPointer<vtkDataArray>::Take(slices->NewInstance());
+    newSlices = vtk::TakeSmartPointer(slices->NewInstance());
     newSlices->DeepCopy(slices);
-  }
-  const int half = this->NumberOfDirections / 2;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    if (cellRegion[c] < 0 || result.Signs[cellRegion[c]] > 0)
-    {
-      continue;
-    }
-    reversed->SetValue(c, 1);
-    if (newSlices)
-    {
-      const double s = slices->GetComponent(c, 0);
-      if (s >= 0.0)
-      {
-        newSlices->SetComponent(
-          c, 0, std::fmod(std::round(s) + half, static_cast<double>(this->NumberOfDirections)));
-      }
-    }
-  }
-  if (newSlices)
-  {
     output->GetCellData()->AddArray(newSlices);
   }
-  return 1;
+  const int step = this->NumberOfDirections / n;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    const int t = cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0;
+    reversed->SetValue(c, static_cast<unsigned char>(t));
+    if (t > 0 && newSlices && slices->GetComponent(c, 0) >= 0.0)
+    {
+      newSlices->SetComponent(c, 0,
+        std::fmod(std::round(slices->GetComponent(c, 0)) + t * step,
+          static_cast<double>(this->NumberOfDirections)));
+    }
+  }
 }
 
 void vtkFlowAdjust::PrintSelf(ostream& os, vtkIndent indent)
@@ -356,17 +650,26 @@ void vtkFlowAdjust::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   auto name = [](const char* s) { return s ? s : "(none)"; };
   os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "AspectRatio: " << this->AspectRatio << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "Symmetry: " << this->Symmetry << "\n";
+  os << indent << "Adjust: " << this->Adjust << "\n";
   os << indent << "Alpha: " << this->Alpha << "\n";
   os << indent << "Beta: " << this->Beta << "\n";
   os << indent << "CollapseThreshold: " << this->CollapseThreshold << "\n";
   os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
+  os << indent << "SideOffset: " << this->SideOffset << "\n";
   os << indent << "RegionArrayName: " << name(this->RegionArrayName) << "\n";
   os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
   os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
+  os << indent << "MotionArrayName: " << name(this->MotionArrayName) << "\n";
   os << indent << "ReversedArrayName: " << name(this->ReversedArrayName) << "\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "NumberOfReversedRegions: " << this->NumberOfReversedRegions << "\n";
   os << indent << "InitialEnergy: " << this->InitialEnergy << "\n";
   os << indent << "FinalEnergy: " << this->FinalEnergy << "\n";
+  os << indent << "OppositeShare: " << this->OppositeShare << "\n";
+  os << indent << "AlignedShare: " << this->AlignedShare << "\n";
+  os << indent << "UnadjustedOppositeShare: " << this->UnadjustedOppositeShare << "\n";
+  os << indent << "VisibleCurveLength: " << this->VisibleCurveLength << "\n";
+  os << indent << "NeutralShare: " << this->NeutralShare << "\n";
 }

@@ -1,33 +1,54 @@
 /**
  * @class   vtkFlowAdjust
- * @brief   View-dependent flow adjustment: reverses whole regions so that
- *          neighbouring regions flow in opposite directions on screen.
+ * @brief   View-dependent flow adjustment: turns whole regions so that
+ *          neighbouring regions flow opposite ways on screen, and measures
+ *          how much of the salient curves the picture shows with opposite
+ *          flows on their two sides.
  *
  * The paper's Sect. 4.2.3. A line field's RAPs must pick one of two motion
- * directions; vtkRAPOrient picks one per region, opposite across salient
- * curves where the region graph allows. Which boundaries matter most depends
- * on the view: long boundaries on screen between regions whose projected
- * flows are parallel there show opposing motion best. vtkFlowAdjust projects
- * the oriented field with Camera (and the image's AspectRatio), builds the
- * region adjacency graph of the visible (front-facing) cells with screen
- * boundary lengths, parallelism and areas, and chooses a sign per region with
- * rap::ChooseRegionSigns (the paper's Eqs. 2-3: weights
- * Alpha l N + Beta A, light edges collapsed, energy
- * sum w acos(s_a s_b D_a . D_b) maximised, exactly for small graphs).
+ * directions (a cross field's one of four); vtkRAPOrient picks one per region,
+ * turned across the salient curves. Which boundaries show best depends on the
+ * view. vtkFlowAdjust renders, in software, which cell each pixel of a
+ * picture of ImageSize pixels shows through Camera (rap::ItemBuffer: depth
+ * tested, so hidden boundaries do not count; front and back faces alike, as
+ * the mapper draws them), and builds the region adjacency graph from the
+ * pixels: per boundary its length on screen and, along it, the cosines
+ * between the two sides' on-screen motions for every pair of turns. It then
+ * chooses a turn per region (rap::ChooseRegionTurns: the paper's Eqs. 2-3,
+ * weights Alpha l N + Beta A, light edges collapsed, energy
+ * sum w acos(mean cosine) maximised, exactly for small graphs). With
+ * Symmetry 2 a turn reverses a region; with 4 it turns it by quarter turns; a
+ * vector field (Symmetry 1) keeps its signs.
+ *
+ * With salient curves on input port 1 (lines along the surface's edges that
+ * share its points, as vtkRAPOrient's output port 2 gives them) it measures
+ * the result (rap::MeasureOpposition): the share of the visible on-screen
+ * curve length across which the motions of the cells on the two sides
+ * differ by more than 120 degrees (GetOppositeShare) and by less than 60
+ * (GetAlignedShare). An edge counts where the picture shows both of its
+ * cells next to it (SideOffset pixels to each side). Output port 1 holds the
+ * measured curve edges with cell arrays "OppositionAngle" (degrees between
+ * the two sides' motions on screen; -1 not counted, -2 a side without a
+ * pattern) and "Opposition" (0 not counted, 1 opposite, 2 aligned, 3 other). The adjustment is kept only if it does not lower the
+ * opposite share (GetUnadjustedOppositeShare tells the share without it).
+ * With Adjust off it only measures.
  *
  * Input: vtkRAPOrient's output (or any surface with the same arrays): cell
- * "RegionId", point "RAPDirection" (oriented unit vectors) and cell
- * "RAPSlice" (names settable). Output: the input with, in reversed regions,
- * RAPSlice turned by half a turn (NumberOfDirections / 2, so vtkRAPMapper
- * draws the opposite motion) and RAPDirection negated at points whose first
- * cell lies in a reversed region; plus a cell array "FlowReversed" (0/1).
- * RAPSign is left alone: it still says how the tiles relate to the input
- * field before this adjustment.
+ * "RegionId", cell "RAPMotion" (unit motion per cell; without it the mean of
+ * the cell's point "RAPDirection"), point "RAPDirection" and cell "RAPSlice"
+ * (names settable). Output: the input with, in turned regions, RAPSlice
+ * turned by the same angle (NumberOfDirections / Symmetry slices per turn, so
+ * vtkRAPMapper draws the turned motion), RAPMotion turned, and RAPDirection
+ * turned at points whose first cell lies in a turned region; plus a cell
+ * array "FlowReversed" (the region's turn: 0 kept, 1 reversed for lines,
+ * 1-3 quarter turns for crosses). RAPSign is left alone: it still says how the
+ * tiles relate to the input field before this adjustment.
  *
- * Without a camera, or with one region, nothing changes. Defaults: Alpha 1,
- * Beta 0, CollapseThreshold 0.02, AspectRatio 1, NumberOfDirections 36.
+ * Without a camera nothing changes and nothing is measured. Defaults: Alpha
+ * 1, Beta 0, CollapseThreshold 0.02, ImageSize 1000 x 1000, Symmetry 2,
+ * NumberOfDirections 36, Adjust on.
  *
- * @sa vtkRAPOrient vtkRAPMapper rap::ChooseRegionSigns
+ * @sa vtkRAPOrient vtkRAPMapper rap::ChooseRegionTurns rap::MeasureOpposition
  */
 #ifndef vtkFlowAdjust_h
 #define vtkFlowAdjust_h
@@ -35,7 +56,14 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkRAPRenderingModule.h" // for export macro
 
+#include <vector> // for std::vector
+
 class vtkCamera;
+class vtkUnsignedCharArray;
+namespace rap
+{
+struct CurveEdge;
+}
 
 class VTKRAPRENDERING_EXPORT vtkFlowAdjust : public vtkPolyDataAlgorithm
 {
@@ -50,10 +78,27 @@ public:
   vtkGetObjectMacro(Camera, vtkCamera);
   ///@}
 
+  /** Salient curves along the surface's edges, to measure along (input port 1, optional). */
+  void SetCurvesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetCurvesData(vtkDataObject* curves) { this->SetInputData(1, curves); }
+
   ///@{
-  /** Width / height of the picture (default 1). */
-  vtkSetClampMacro(AspectRatio, double, 1e-3, 1e3);
-  vtkGetMacro(AspectRatio, double);
+  /** Size in pixels of the picture the camera takes (default 1000 x 1000). */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /** Symmetry of the field: 1 vector (no turns), 2 line (default), 4 cross. */
+  vtkSetClampMacro(Symmetry, int, 1, 4);
+  vtkGetMacro(Symmetry, int);
+  ///@}
+
+  ///@{
+  /** Turn regions (default on); off only measures. */
+  vtkSetMacro(Adjust, bool);
+  vtkGetMacro(Adjust, bool);
+  vtkBooleanMacro(Adjust, bool);
   ///@}
 
   ///@{
@@ -71,6 +116,12 @@ public:
   ///@}
 
   ///@{
+  /** How far from a curve edge its sides are looked for, pixels (default 2). */
+  vtkSetClampMacro(SideOffset, double, 0.5, 100.0);
+  vtkGetMacro(SideOffset, double);
+  ///@}
+
+  ///@{
   /** Direction slices of the pattern set (default 36). */
   vtkSetClampMacro(NumberOfDirections, int, 2, 360);
   vtkGetMacro(NumberOfDirections, int);
@@ -84,6 +135,8 @@ public:
   vtkGetStringMacro(DirectionArrayName);
   vtkSetStringMacro(SliceArrayName);
   vtkGetStringMacro(SliceArrayName);
+  vtkSetStringMacro(MotionArrayName);
+  vtkGetStringMacro(MotionArrayName);
   vtkSetStringMacro(ReversedArrayName);
   vtkGetStringMacro(ReversedArrayName);
   ///@}
@@ -94,6 +147,17 @@ public:
   vtkGetMacro(NumberOfReversedRegions, int);
   vtkGetMacro(InitialEnergy, double);
   vtkGetMacro(FinalEnergy, double);
+  /**
+   * The measure (with curves on port 1): share of the visible curve length
+   * with opposite flows (over 120 degrees apart) and with aligned ones (under
+   * 60), that share without the adjustment, the visible length in pixels
+   * (0: nothing to measure) and the share of surface pixels without a pattern.
+   */
+  vtkGetMacro(OppositeShare, double);
+  vtkGetMacro(AlignedShare, double);
+  vtkGetMacro(UnadjustedOppositeShare, double);
+  vtkGetMacro(VisibleCurveLength, double);
+  vtkGetMacro(NeutralShare, double);
   ///@}
 
   vtkMTimeType GetMTime() override;
@@ -105,22 +169,36 @@ protected:
   vtkFlowAdjust();
   ~vtkFlowAdjust() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ApplyTurns(vtkPolyData* input, vtkPolyData* output, const std::vector<int>& cellRegion,
+    const std::vector<int>& turns, vtkUnsignedCharArray* reversed);
+  void WriteMeasuredCurves(vtkPolyData* input, const std::vector<rap::CurveEdge>& edges,
+    const std::vector<double>& angles, vtkPolyData* output);
 
   vtkCamera* Camera;
-  double AspectRatio;
+  int ImageSize[2];
+  int Symmetry;
+  bool Adjust;
   double Alpha;
   double Beta;
   double CollapseThreshold;
   int NumberOfDirections;
+  double SideOffset;
   char* RegionArrayName;
   char* DirectionArrayName;
   char* SliceArrayName;
+  char* MotionArrayName;
   char* ReversedArrayName;
   int NumberOfRegions;
   int NumberOfReversedRegions;
   double InitialEnergy;
   double FinalEnergy;
+  double OppositeShare;
+  double AlignedShare;
+  double UnadjustedOppositeShare;
+  double VisibleCurveLength;
+  double NeutralShare;
 };
 
 #endif

@@ -27,6 +27,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTimerLog.h"
 #include "vtkWindowToImageFilter.h"
 
 #include "rapImageEnhancements.h"
@@ -66,6 +67,13 @@ vtkRAPIllusion::vtkRAPIllusion()
   , UnsharpMask(false)
   , LIC(false)
   , NumberOfCurves(0)
+  , OppositeShare(0.0)
+  , AlignedShare(0.0)
+  , UnadjustedOppositeShare(0.0)
+  , VisibleCurveLength(0.0)
+  , NeutralShare(0.0)
+  , NumberOfRegions(0)
+  , StageStart(0.0)
 {
   this->SetNumberOfInputPorts(2);
   this->ImageSize[0] = 1920;
@@ -118,6 +126,21 @@ std::string vtkRAPIllusion::GetSettingsError() const
   return "";
 }
 
+void vtkRAPIllusion::BeginStage(const char* name)
+{
+  const double now = vtkTimerLog::GetUniversalTime();
+  if (!this->StageTimes.empty() && this->StageTimes.back().second < 0.0)
+  {
+    this->StageTimes.back().second = now - this->StageStart;
+  }
+  if (name)
+  {
+    this->StageTimes.emplace_back(name, -1.0);
+    this->StageStart = now;
+    this->SetProgressText(name);
+  }
+}
+
 void vtkRAPIllusion::Fail(const std::string& message)
 {
   this->LastErrorText = message;
@@ -139,6 +162,10 @@ int vtkRAPIllusion::RequestData(
 {
   this->LastErrorText.clear();
   this->NumberOfCurves = 0;
+  this->OppositeShare = this->AlignedShare = this->UnadjustedOppositeShare = 0.0;
+  this->VisibleCurveLength = this->NeutralShare = 0.0;
+  this->NumberOfRegions = 0;
+  this->StageTimes.clear();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   this->ProcessedMesh = vtkSmartPointer<vtkPolyData>::New();
@@ -199,14 +226,14 @@ int vtkRAPIllusion::RequestData(
 
   // Stage 1: the field, as a point array of fieldMesh, and the salient curves
   // that separate regions (crest lines or the user's curves), if any.
-  this->SetProgressText("field");
+  this->BeginStage("field");
   this->UpdateProgress(0.0);
   vtkSmartPointer<vtkPolyData> fieldMesh = input;
   vtkSmartPointer<vtkPolyData> curves;
   std::string fieldName = this->FieldArrayName ? this->FieldArrayName : "";
   if (this->FieldSource == FIELD_CURVATURE)
   {
-    this->SetProgressText("curvature");
+    this->BeginStage("curvature");
     vtkNew<vtkPrincipalCurvatures> curvatures;
     curvatures->SetInputData(input);
     // Raw per-face estimates are noisy near umbilics; two passes settle them.
@@ -224,7 +251,7 @@ int vtkRAPIllusion::RequestData(
   {
     if (this->FieldSource == FIELD_CREST)
     {
-      this->SetProgressText("crest lines");
+      this->BeginStage("crest lines");
       vtkNew<vtkCrestLines> crest;
       crest->SetInputData(input);
       const std::string error = this->RunStage(crest, 0.0, 0.1);
@@ -245,7 +272,7 @@ int vtkRAPIllusion::RequestData(
       }
     }
     this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
-    this->SetProgressText("propagate");
+    this->BeginStage("propagate");
     vtkNew<vtkTensorFieldPropagate> propagate;
     propagate->SetInputData(input);
     propagate->SetSymmetryOrder(this->Symmetry);
@@ -299,7 +326,7 @@ int vtkRAPIllusion::RequestData(
   }
 
   // Stage 2: one direction per region, field-aligned tiles.
-  this->SetProgressText("orient");
+  this->BeginStage("orient");
   vtkNew<vtkRAPOrient> orient;
   orient->SetInputData(fieldMesh);
   orient->SetInputArrayToProcess(
@@ -318,25 +345,35 @@ int vtkRAPIllusion::RequestData(
   }
   this->ProcessedMesh->ShallowCopy(orient->GetOutput());
 
-  // Stage 3: reverse whole regions where opposing flows show best from here.
-  if (this->FlowAdjust && orient->GetNumberOfRegions() > 1)
+  // Stage 3: turn whole regions where opposing flows show best from here,
+  // and measure what the picture shows along the curves.
+  this->NumberOfRegions = orient->GetNumberOfRegions();
+  this->BeginStage("flow adjust");
+  vtkNew<vtkFlowAdjust> adjust;
+  adjust->SetInputData(this->ProcessedMesh);
+  vtkNew<vtkPolyData> meshCurves;
+  meshCurves->ShallowCopy(orient->GetOutput(2));
+  adjust->SetCurvesData(meshCurves);
+  adjust->SetSideOffset(std::max(2.0, 0.05 * this->RAPSize));
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(this->ImageSize);
+  adjust->SetSymmetry(this->Symmetry);
+  adjust->SetAdjust(this->FlowAdjust);
+  const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
+  if (!adjustError.empty())
   {
-    this->SetProgressText("flow adjust");
-    vtkNew<vtkFlowAdjust> adjust;
-    adjust->SetInputData(this->ProcessedMesh);
-    adjust->SetCamera(camera);
-    adjust->SetAspectRatio(static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]);
-    const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
-    if (!adjustError.empty())
-    {
-      this->Fail("flow adjustment failed: " + adjustError);
-      return 0;
-    }
-    this->ProcessedMesh->ShallowCopy(adjust->GetOutput());
+    this->Fail("flow adjustment failed: " + adjustError);
+    return 0;
   }
+  this->ProcessedMesh->ShallowCopy(adjust->GetOutput());
+  this->OppositeShare = adjust->GetOppositeShare();
+  this->AlignedShare = adjust->GetAlignedShare();
+  this->UnadjustedOppositeShare = adjust->GetUnadjustedOppositeShare();
+  this->VisibleCurveLength = adjust->GetVisibleCurveLength();
+  this->NeutralShare = adjust->GetNeutralShare();
 
   // Stage 4: RAP placement and rendering.
-  this->SetProgressText("render");
+  this->BeginStage("render");
   this->UpdateProgress(0.8);
   vtkNew<vtkRAPMapper> mapper;
   mapper->SetInputData(this->ProcessedMesh);
@@ -353,9 +390,10 @@ int vtkRAPIllusion::RequestData(
   output->ShallowCopy(GrabRGB(window));
   if (this->BackgroundFlow || this->UnsharpMask || this->LIC)
   {
-    this->SetProgressText("enhance");
+    this->BeginStage("enhance");
     this->Enhance(window, renderer, actor, output);
   }
+  this->BeginStage(nullptr);
   output->GetPointData()->GetScalars()->SetName("Illusion");
   this->UpdateProgress(1.0);
   return 1;

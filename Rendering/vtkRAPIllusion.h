@@ -38,7 +38,9 @@
 #include "vtkRAPRenderingModule.h" // for export macro
 #include "vtkSmartPointer.h"       // for vtkSmartPointer
 
-#include <string> // for std::string
+#include <string>  // for std::string
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
 
 class vtkActor;
 class vtkPolyData;
@@ -136,6 +138,31 @@ public:
   /** Salient curves the last update used (crest lines or the user's). */
   vtkGetMacro(NumberOfCurves, vtkIdType);
 
+  ///@{
+  /**
+   * What the last picture achieves (vtkFlowAdjust's measure, on the final
+   * mesh and view): the share of the visible salient-curve length with
+   * opposite flows on its two sides (over 120 degrees apart), with aligned
+   * ones (under 60), the opposite share the picture would have without the
+   * flow adjustment, the visible curve length in pixels (0: no curves to
+   * measure), the share of the surface's pixels without a pattern, and the
+   * number of regions vtkRAPOrient made.
+   */
+  vtkGetMacro(OppositeShare, double);
+  vtkGetMacro(AlignedShare, double);
+  vtkGetMacro(UnadjustedOppositeShare, double);
+  vtkGetMacro(VisibleCurveLength, double);
+  vtkGetMacro(NeutralShare, double);
+  vtkGetMacro(NumberOfRegions, int);
+  ///@}
+
+  ///@{
+  /** Wall-clock seconds of each stage of the last update, in order. */
+  int GetNumberOfStages() const { return static_cast<int>(this->StageTimes.size()); }
+  const char* GetStageName(int i) const { return this->StageTimes[i].first.c_str(); }
+  double GetStageSeconds(int i) const { return this->StageTimes[i].second; }
+  ///@}
+
   /** The surface with every array the chain computed (after Update). */
   vtkPolyData* GetProcessedMesh();
 
@@ -166,6 +193,8 @@ protected:
    */
   void Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
     vtkImageData* picture);
+  /** Start timing stage `name` (ending the previous one) and name it in ProgressText. */
+  void BeginStage(const char* name);
   /** Record a one-line error and raise it with vtkErrorMacro. */
   void Fail(const std::string& message);
   /**
@@ -189,6 +218,14 @@ protected:
   bool UnsharpMask;
   bool LIC;
   vtkIdType NumberOfCurves;
+  double OppositeShare;
+  double AlignedShare;
+  double UnadjustedOppositeShare;
+  double VisibleCurveLength;
+  double NeutralShare;
+  int NumberOfRegions;
+  std::vector<std::pair<std::string, double>> StageTimes;
+  double StageStart;
 
   vtkSmartPointer<vtkPolyData> ProcessedMesh;
   std::string LastErrorText;

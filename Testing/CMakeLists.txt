@@ -16,10 +16,12 @@ add_library(rapTestSupport STATIC
   Support/rapRenderFixture.cxx
   Support/rapTestPolyData.cxx
   Support/rapTilingChecks.cxx
-  Support/rapTestMessages.cxx)
+  Support/rapTestMessages.cxx
+  Support/rapTestShapes.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
-  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore)
+  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore
+  VTK::FiltersCore VTK::ImagingCore)
 
 # rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
 function (rap_add_test name)
@@ -106,5 +108,8 @@ add_executable(bench-orient Benchmarks/BenchOrient.cxx)
 target_link_libraries(bench-orient PRIVATE rapTestSupport)
 add_executable(bench-propagation Benchmarks/BenchPropagation.cxx)
 target_link_libraries(bench-propagation PRIVATE rapTestSupport)
+add_executable(bench-illusion Benchmarks/BenchIllusion.cxx)
+target_link_libraries(bench-illusion PRIVATE rapTestSupport VTK::IOXML)
+vtk_module_autoinit(TARGETS bench-illusion MODULES RAP::Rendering VTK::RenderingOpenGL2)
 add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
 target_link_libraries(bench-curvatures PRIVATE RAP::Filters VTK::FiltersGeneral)

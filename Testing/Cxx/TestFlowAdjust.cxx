@@ -1,6 +1,7 @@
-// Flow adjustment: the region-sign optimiser against brute force, and
-// vtkFlowAdjust on strips of a plane seen from above and from behind.
+// Flow adjustment: the region-turn optimiser against brute force, and
+// vtkFlowAdjust with its measure on strips of a plane seen from above.
 #include "rapFlowAdjust.h"
+#include "rapTestMessages.h"
 #include "vtkFlowAdjust.h"
 
 #include "vtkCamera.h"
@@ -16,50 +17,89 @@
 
 #include <gtest/gtest.h>
 
+#include "vtkIdList.h"
+
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 using namespace rap;
 
 namespace
 {
+constexpr double kPi = 3.14159265358979323846;
+
 double BruteForceBest(const RegionGraph& g, const FlowAdjustOptions& o)
 {
   const int n = static_cast<int>(g.Area.size());
   double best = -1.0;
-  for (unsigned mask = 0; mask < (1u << n); ++mask)
+  std::vector<int> t(n, 0);
+  const long long count = static_cast<long long>(std::pow(g.Turns, n));
+  for (long long code = 0; code < count; ++code)
   {
-    std::vector<int> s(n);
-    for (int i = 0; i < n; ++i)
+    long long c = code;
+    for (int i = 0; i < n; ++i, c /= g.Turns)
     {
-      s[i] = (mask >> i) & 1u ? -1 : 1;
+      t[i] = static_cast<int>(c % g.Turns);
     }
-    best = std::max(best, FlowEnergy(g, o, s));
+    best = std::max(best, FlowEnergy(g, o, t));
   }
   return best;
 }
 
-RegionGraph RandomGraph(int n, double edgeProbability, std::mt19937& rng)
+// An edge whose boundary has `samples` pixels with the given on-screen motion
+// angles on sides A and B; a turn turns a side's motion by 2 pi / turns (as
+// for a face parallel to the screen).
+RegionGraph::Edge EdgeOf(
+  int a, int b, int turns, const std::vector<std::pair<double, double>>& angles)
 {
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  RegionGraph::Edge e;
+  e.A = a;
+  e.B = b;
+  e.Length = static_cast<double>(angles.size());
+  e.Cosine.assign(turns * turns, 0.0);
+  e.Parallel.assign(turns * turns, 0.0);
+  for (const auto& ab : angles)
+  {
+    for (int ta = 0; ta < turns; ++ta)
+    {
+      for (int tb = 0; tb < turns; ++tb)
+      {
+        const double c = std::cos(ab.first + ta * 2.0 * kPi / turns - ab.second - tb * 2.0 * kPi / turns);
+        e.Cosine[ta * turns + tb] += c;
+        e.Parallel[ta * turns + tb] += std::abs(c);
+      }
+    }
+  }
+  return e;
+}
+
+RegionGraph RandomGraph(int n, int turns, double edgeProbability, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
   RegionGraph g;
+  g.Turns = turns;
+  std::vector<double> heading(n);
   for (int i = 0; i < n; ++i)
   {
-    g.Area.push_back(1.0 + uni(rng));
-    g.Direction.emplace_back(uni(rng), uni(rng));
+    g.Area.push_back(0.5 + uni(rng));
+    heading[i] = 2.0 * kPi * uni(rng);
   }
   for (int a = 0; a < n; ++a)
   {
     for (int b = a + 1; b < n; ++b)
     {
-      if (0.5 * (uni(rng) + 1.0) < edgeProbability)
+      if (uni(rng) < edgeProbability)
       {
-        RegionGraph::Edge e;
-        e.A = a;
-        e.B = b;
-        e.Length = 1.0 + 5.0 * (uni(rng) + 1.0);
-        e.Parallel = e.Length * 0.5 * (uni(rng) + 1.0);
-        g.Edges.push_back(e);
+        // Directions near each region's heading along the boundary.
+        std::vector<std::pair<double, double>> angles;
+        const int samples = 2 + static_cast<int>(10 * uni(rng));
+        for (int k = 0; k < samples; ++k)
+        {
+          angles.emplace_back(heading[a] + 0.5 * (uni(rng) - 0.5), heading[b] + 0.5 * (uni(rng) - 0.5));
+        }
+        g.Edges.push_back(EdgeOf(a, b, turns, angles));
       }
     }
   }
@@ -118,11 +158,12 @@ TEST(FlowAdjust, ExactSearchMatchesBruteForce)
   options.CollapseThreshold = 0.0;
   for (int trial = 0; trial < 40; ++trial)
   {
-    const RegionGraph g = RandomGraph(3 + trial % 8, 0.5, rng);
-    const FlowAdjustResult r = ChooseRegionSigns(g, options);
+    const int turns = trial % 2 ? 4 : 2;
+    const RegionGraph g = RandomGraph(turns == 4 ? 2 + trial % 5 : 3 + trial % 9, turns, 0.5, rng);
+    const FlowAdjustResult r = ChooseRegionTurns(g, options);
     EXPECT_TRUE(r.Exact);
     EXPECT_NEAR(r.FinalEnergy, BruteForceBest(g, options), 1e-9) << "trial " << trial;
-    EXPECT_NEAR(r.FinalEnergy, FlowEnergy(g, options, r.Signs), 1e-9);
+    EXPECT_NEAR(r.FinalEnergy, FlowEnergy(g, options, r.Turns), 1e-9);
     EXPECT_GE(r.FinalEnergy, r.InitialEnergy - 1e-12);
   }
 }
@@ -132,57 +173,68 @@ TEST(FlowAdjust, LocalSearchIsCloseToTheOptimumAndNeverWorse)
   std::mt19937 rng(5);
   FlowAdjustOptions exact, heuristic;
   exact.CollapseThreshold = heuristic.CollapseThreshold = 0.0;
-  heuristic.ExactLimit = 0;
-  double ratioSum = 0.0;
-  const int trials = 30;
-  for (int trial = 0; trial < trials; ++trial)
+  heuristic.ExactStates = 0.0;
+  for (int turns : { 2, 4 })
   {
-    const RegionGraph g = RandomGraph(12, 0.35, rng);
-    const FlowAdjustResult r = ChooseRegionSigns(g, heuristic);
-    EXPECT_FALSE(r.Exact);
-    EXPECT_GE(r.FinalEnergy, r.InitialEnergy - 1e-12);
-    const double best = ChooseRegionSigns(g, exact).FinalEnergy;
-    EXPECT_LE(r.FinalEnergy, best + 1e-9);
-    ratioSum += r.FinalEnergy / best;
+    double ratioSum = 0.0;
+    const int trials = 30;
+    for (int trial = 0; trial < trials; ++trial)
+    {
+      const RegionGraph g = RandomGraph(turns == 2 ? 14 : 7, turns, 0.35, rng);
+      const FlowAdjustResult r = ChooseRegionTurns(g, heuristic);
+      EXPECT_FALSE(r.Exact);
+      EXPECT_GE(r.FinalEnergy, r.InitialEnergy - 1e-12);
+      const double best = ChooseRegionTurns(g, exact).FinalEnergy;
+      EXPECT_LE(r.FinalEnergy, best + 1e-9);
+      ratioSum += r.FinalEnergy / best;
+    }
+    EXPECT_GT(ratioSum / trials, 0.97) << turns << " turns";
   }
-  EXPECT_GT(ratioSum / trials, 0.97);
 }
 
 TEST(FlowAdjust, ParallelNeighboursAlternateAlongAPath)
 {
-  // A path of five regions all flowing +x with long parallel boundaries: the
-  // best is alternating signs, every boundary opposed.
+  // A path of five regions all flowing +x along long boundaries: the best is
+  // alternating, every boundary opposed.
   RegionGraph g;
-  for (int i = 0; i < 5; ++i)
-  {
-    g.Area.push_back(1.0);
-    g.Direction.emplace_back(1.0, 0.0);
-  }
+  g.Area.assign(5, 1.0);
   for (int i = 0; i + 1 < 5; ++i)
   {
-    g.Edges.push_back({ i, i + 1, 10.0, 10.0 });
+    g.Edges.push_back(EdgeOf(i, i + 1, 2, std::vector<std::pair<double, double>>(10, { 0.0, 0.0 })));
   }
-  const FlowAdjustResult r = ChooseRegionSigns(g, FlowAdjustOptions());
+  const FlowAdjustResult r = ChooseRegionTurns(g, FlowAdjustOptions());
   for (int i = 0; i + 1 < 5; ++i)
   {
-    EXPECT_EQ(r.Signs[i], -r.Signs[i + 1]);
+    EXPECT_NE(r.Turns[i], r.Turns[i + 1]);
   }
-  EXPECT_NEAR(r.FinalEnergy, 4 * 10.0 * std::acos(-1.0), 1e-9);
+  EXPECT_NEAR(r.FinalEnergy, 4 * 10.0 * kPi, 1e-9);
   EXPECT_NEAR(r.InitialEnergy, 0.0, 1e-9);
+}
+
+TEST(FlowAdjust, CrossFieldRegionsTakeOppositeQuarterTurns)
+{
+  // Two cross-field regions whose boundary flows meet at 90 degrees: a
+  // quarter turn of one makes them opposite (180 degrees) along it.
+  RegionGraph g;
+  g.Turns = 4;
+  g.Area.assign(2, 1.0);
+  g.Edges.push_back(EdgeOf(0, 1, 4, std::vector<std::pair<double, double>>(8, { 0.0, 0.5 * kPi })));
+  const FlowAdjustResult r = ChooseRegionTurns(g, FlowAdjustOptions());
+  EXPECT_EQ(((r.Turns[1] - r.Turns[0]) % 4 + 4) % 4, 1);
+  EXPECT_NEAR(r.FinalEnergy, 8.0 * kPi, 1e-9);
 }
 
 TEST(FlowAdjust, LightEdgesKeepTheirRegionsTogether)
 {
-  // Regions 0 and 1 share only a tiny boundary: collapsed, same sign.
+  // Regions 0 and 1 share only a tiny boundary: collapsed, the same turn.
   RegionGraph g;
   g.Area = { 1.0, 1.0, 1.0 };
-  g.Direction = { Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0) };
-  g.Edges = { { 0, 1, 0.01, 0.01 }, { 1, 2, 10.0, 10.0 } };
-  FlowAdjustOptions options;
-  const FlowAdjustResult r = ChooseRegionSigns(g, options);
+  g.Edges = { EdgeOf(0, 1, 2, { { 0.0, 0.0 } }),
+    EdgeOf(1, 2, 2, std::vector<std::pair<double, double>>(100, { 0.0, 0.0 })) };
+  const FlowAdjustResult r = ChooseRegionTurns(g, FlowAdjustOptions());
   EXPECT_EQ(r.Groups, 2);
-  EXPECT_EQ(r.Signs[0], r.Signs[1]);
-  EXPECT_EQ(r.Signs[1], -r.Signs[2]);
+  EXPECT_EQ(r.Turns[0], r.Turns[1]);
+  EXPECT_NE(r.Turns[1], r.Turns[2]);
 }
 
 TEST(FlowAdjust, FilterAlternatesVisibleStrips)
@@ -220,7 +272,7 @@ TEST(FlowAdjust, FilterAlternatesVisibleStrips)
   EXPECT_LT(negated, out->GetNumberOfPoints());
 }
 
-TEST(FlowAdjust, BackFacingAndMissingCameraChangeNothing)
+TEST(FlowAdjust, MissingCameraOrNothingInViewChangesNothing)
 {
   vtkNew<vtkFlowAdjust> adjust;
   adjust->SetInputData(Strips(4, 2));
@@ -228,29 +280,229 @@ TEST(FlowAdjust, BackFacingAndMissingCameraChangeNothing)
   EXPECT_EQ(adjust->GetNumberOfReversedRegions(), 0);
   EXPECT_EQ(adjust->GetOutput()->GetNumberOfCells(), 16);
 
-  // Seen from below, every cell faces away: no visible boundary, no change.
+  // Looking away from the plane: no pixel shows it, nothing changes.
   vtkNew<vtkCamera> camera;
-  camera->SetPosition(2.0, 0.5, -5.0);
-  camera->SetFocalPoint(2.0, 0.5, 0.0);
+  camera->SetPosition(2.0, 0.5, 5.0);
+  camera->SetFocalPoint(2.0, 0.5, 10.0);
   adjust->SetCamera(camera);
   adjust->Update();
   EXPECT_EQ(adjust->GetNumberOfReversedRegions(), 0);
+  EXPECT_EQ(adjust->GetVisibleCurveLength(), 0.0);
 }
 
-TEST(FlowAdjust, MissingArraysAreErrors)
+namespace
 {
-  auto strips = Strips(3, 2);
-  strips->GetCellData()->RemoveArray("RegionId");
+// The surface's points on x = x0 (z = 0), in order of y, as one polyline on
+// its edges (sharing its points, as vtkRAPOrient's curve output does).
+vtkSmartPointer<vtkPolyData> Line(vtkPolyData* surface, double x0)
+{
+  std::vector<std::pair<double, vtkIdType>> on;
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    surface->GetPoint(p, x);
+    if (std::abs(x[0] - x0) < 1e-9 && x[2] == 0.0)
+    {
+      on.emplace_back(x[1], p);
+    }
+  }
+  std::sort(on.begin(), on.end());
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<int>(on.size()));
+  for (const auto& yp : on)
+  {
+    lines->InsertCellPoint(yp.second);
+  }
+  poly->SetPoints(surface->GetPoints());
+  poly->SetLines(lines);
+  return poly;
+}
+
+// Per-cell motions +y or -y by the cell centre's x.
+void SetMotions(vtkPolyData* poly, const std::function<double(double)>& sign)
+{
+  vtkNew<vtkDoubleArray> motion;
+  motion->SetName("RAPMotion");
+  motion->SetNumberOfComponents(3);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+  {
+    poly->GetCellPoints(c, ids);
+    double x = 0.0;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      x += poly->GetPoint(ids->GetId(k))[0] / ids->GetNumberOfIds();
+    }
+    motion->InsertNextTuple3(0.0, sign(x), 0.0);
+  }
+  poly->GetCellData()->AddArray(motion);
+}
+
+vtkNew<vtkCamera> TopView(double x)
+{
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(x, 0.5, 5.0);
+  camera->SetFocalPoint(x, 0.5, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  return camera;
+}
+}
+
+TEST(FlowAdjust, JudgesTheBoundaryNotRegionAverages)
+{
+  // Two strips. Strip 0 moves -y on most of its area but +y along the shared
+  // boundary, strip 1 moves +y: by their averages they are opposite already,
+  // along the boundary they are the same way, and reversing one fixes that.
+  auto strips = Strips(2, 10);
+  SetMotions(strips, [](double x) { return x < 0.8 ? -1.0 : 1.0; });
   vtkNew<vtkFlowAdjust> adjust;
   adjust->SetInputData(strips);
-  adjust->GlobalWarningDisplayOff();
+  adjust->SetCurvesData(Line(strips, 1.0));
+  auto camera = TopView(1.0);
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(400, 200);
   adjust->Update();
-  EXPECT_EQ(adjust->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(adjust->GetNumberOfReversedRegions(), 1);
+  EXPECT_GT(adjust->GetVisibleCurveLength(), 50.0);
+  EXPECT_LT(adjust->GetUnadjustedOppositeShare(), 0.05);
+  EXPECT_GT(adjust->GetOppositeShare(), 0.95);
+  EXPECT_LT(adjust->GetAlignedShare(), 0.05);
+  // The output's motions say so: across x = 1 they are opposite now.
+  vtkDataArray* motion = adjust->GetOutput()->GetCellData()->GetArray("RAPMotion");
+  EXPECT_LT(motion->GetComponent(9, 1) * motion->GetComponent(10, 1), 0.0);
 
+  // Measuring only leaves the signs and reports the unadjusted share.
+  adjust->AdjustOff();
+  adjust->Update();
+  EXPECT_EQ(adjust->GetNumberOfReversedRegions(), 0);
+  EXPECT_LT(adjust->GetOppositeShare(), 0.05);
+  EXPECT_GT(adjust->GetAlignedShare(), 0.95);
+}
+
+TEST(FlowAdjust, NeverLowersTheMeasure)
+{
+  // Region A = x < 1 moves +y; B = x > 1, y > 0.7 and C = x > 1, y < 0.7 move
+  // -y. The curve is the short boundary A | B. By the energy, reversing B is
+  // best (it opposes the long B | C boundary and keeps A | C), but it makes the
+  // curve's two sides move the same way: the adjustment must be refused.
+  auto grid = Strips(2, 10);
+  vtkDataArray* region = grid->GetCellData()->GetArray("RegionId");
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    double x = 0.0, y = 0.0;
+    for (vtkIdType k = 0; k < 4; ++k)
+    {
+      x += grid->GetPoint(ids->GetId(k))[0] / 4.0;
+      y += grid->GetPoint(ids->GetId(k))[1] / 4.0;
+    }
+    region->SetComponent(c, 0, x < 1.0 ? 0 : (y > 0.7 ? 1 : 2));
+  }
+  SetMotions(grid, [](double x) { return x < 1.0 ? 1.0 : -1.0; });
+  auto curve = Line(grid, 1.0);
+  vtkNew<vtkCellArray> upper; // the points of x = 1 with y >= 0.7
+  vtkIdType n;
+  const vtkIdType* line;
+  curve->GetLines()->GetCellAtId(0, n, line);
+  upper->InsertNextCell(4, line + 7);
+  curve->SetLines(upper);
+  vtkNew<vtkFlowAdjust> adjust;
+  adjust->SetInputData(grid);
+  adjust->SetCurvesData(curve);
+  auto camera = TopView(1.0);
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(400, 200);
+  adjust->Update();
+  EXPECT_GT(adjust->GetVisibleCurveLength(), 20.0);
+  EXPECT_GT(adjust->GetUnadjustedOppositeShare(), 0.95);
+  EXPECT_GE(adjust->GetOppositeShare(), adjust->GetUnadjustedOppositeShare());
+  EXPECT_EQ(adjust->GetNumberOfReversedRegions(), 0);
+  // Without the curve to judge by, the energy alone reverses B.
+  adjust->SetCurvesData(nullptr);
+  adjust->Update();
+  EXPECT_EQ(adjust->GetNumberOfReversedRegions(), 1);
+  vtkDataArray* reversed = adjust->GetOutput()->GetCellData()->GetArray("FlowReversed");
+  EXPECT_EQ(reversed->GetComponent(199, 0), 1.0); // top right: B
+  EXPECT_EQ(reversed->GetComponent(19, 0), 0.0);  // bottom right: C
+  EXPECT_EQ(reversed->GetComponent(0, 0), 0.0);
+}
+
+TEST(FlowAdjust, HiddenCurvesAreNotMeasured)
+{
+  // The curve x = 1 on strips seen from above, half of it under a second,
+  // nearer sheet: only the uncovered half counts.
+  auto strips = Strips(2, 10);
+  SetMotions(strips, [](double x) { return x < 1.0 ? -1.0 : 1.0; });
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(strips->GetPoints());
+  const vtkIdType base = points->GetNumberOfPoints();
+  for (double y : { -0.1, 0.5 })
+  {
+    points->InsertNextPoint(0.0, y, 0.5);
+    points->InsertNextPoint(2.0, y, 0.5);
+  }
+  strips->SetPoints(points);
+  const vtkIdType cover[4] = { base, base + 1, base + 3, base + 2 };
+  strips->GetPolys()->InsertNextCell(4, cover);
+  strips->GetCellData()->GetArray("RegionId")->InsertNextTuple1(99);
+  strips->GetCellData()->GetArray("RAPSlice")->InsertNextTuple1(9);
+  strips->GetCellData()->GetArray("RAPMotion")->InsertNextTuple3(1.0, 0.0, 0.0);
+  vtkDataArray* dir = strips->GetPointData()->GetArray("RAPDirection");
+  for (int k = 0; k < 4; ++k)
+  {
+    dir->InsertNextTuple3(0.0, 1.0, 0.0);
+  }
+  vtkNew<vtkFlowAdjust> adjust;
+  adjust->SetInputData(strips);
+  adjust->SetCurvesData(Line(strips, 1.0));
+  auto camera = TopView(1.0);
+  camera->SetParallelProjection(1);
+  camera->SetParallelScale(0.6);
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(240, 240);
+  adjust->AdjustOff();
+  adjust->Update();
+  // 200 pixels of curve on screen, about 0.4 of them uncovered (y in 0.5..1,
+  // less the side samples' margin at the cover's edge).
+  EXPECT_GT(adjust->GetVisibleCurveLength(), 80.0);
+  EXPECT_LT(adjust->GetVisibleCurveLength(), 105.0);
+  EXPECT_GT(adjust->GetOppositeShare(), 0.95);
+}
+
+TEST(FlowAdjust, BadArraysAreErrors)
+{
+  auto expect = [](vtkPolyData* input, const std::string& message) {
+    vtkNew<vtkFlowAdjust> adjust;
+    rap::test::MessageLog log(adjust);
+    adjust->SetInputData(input);
+    auto camera = TopView(1.5);
+    adjust->SetCamera(camera);
+    adjust->Update();
+    EXPECT_TRUE(log.HasError(message)) << "wanted '" << message << "', got '" << log.Errors << "'";
+    EXPECT_EQ(adjust->GetOutput()->GetNumberOfPoints(), 0);
+  };
+  auto noRegion = Strips(3, 2);
+  noRegion->GetCellData()->RemoveArray("RegionId");
+  expect(noRegion, "no cell array 'RegionId'");
   auto noDirection = Strips(3, 2);
   noDirection->GetPointData()->RemoveArray("RAPDirection");
-  adjust->SetInputData(noDirection);
-  adjust->Update();
-  EXPECT_EQ(adjust->GetOutput()->GetNumberOfPoints(), 0);
-  adjust->GlobalWarningDisplayOn();
+  expect(noDirection, "no point array 'RAPDirection'");
+  auto shortDirection = Strips(3, 2);
+  shortDirection->GetPointData()->GetArray("RAPDirection")->SetNumberOfTuples(5);
+  expect(shortDirection, "point array 'RAPDirection' has 5 tuples for");
+  auto shortSlices = Strips(3, 2);
+  shortSlices->GetCellData()->GetArray("RAPSlice")->SetNumberOfTuples(2);
+  expect(shortSlices, "cell array 'RAPSlice' has 2 tuples for");
+  auto shortMotion = Strips(3, 2);
+  SetMotions(shortMotion, [](double) { return 1.0; });
+  shortMotion->GetCellData()->GetArray("RAPMotion")->SetNumberOfTuples(3);
+  expect(shortMotion, "cell array 'RAPMotion' has 3 tuples for");
+  auto pastTheEnd = Strips(3, 2);
+  const vtkIdType bad[3] = { 0, 1, 999 };
+  pastTheEnd->GetPolys()->InsertNextCell(3, bad);
+  pastTheEnd->GetCellData()->GetArray("RegionId")->InsertNextTuple1(10);
+  pastTheEnd->GetCellData()->GetArray("RAPSlice")->InsertNextTuple1(9);
+  expect(pastTheEnd, "uses point 999");
 }

@@ -1,6 +1,6 @@
-// The VTK-free cores of vtkRAPOrient: rap::Orientation (sign choice, regions,
-// cuts), rap::StripeParameterization and rap::OrientedTiling (field-aligned
-// tile coordinates), on meshes with known fields.
+// The VTK-free cores of vtkRAPOrient: rap::Orientation (the tiles' sign
+// choice, cuts), rap::StripeParameterization and rap::OrientedTiling
+// (field-aligned tile coordinates), on meshes with known fields.
 #include "rapOrientedTiling.h"
 #include "rapTestMeshes.h"
 #include "rapTilingChecks.h"
@@ -69,7 +69,7 @@ struct TilingRun
 };
 
 void Tile(TilingRun& run, const MeshData& data, const Field& field, int symmetry, double spacing,
-  const std::vector<char>& curves = {})
+  const std::vector<signed char>& curves = {})
 {
   run.Mesh = data.Build();
   run.Spacing = spacing;
@@ -137,13 +137,13 @@ TEST(StripeTiling, UniformFieldOnAPlaneIsExact)
 TEST(Orientation, LineFieldSignsBecomeConsistent)
 {
   // Random representative signs on a torus (no singularities): after
-  // orientation every edge matches, so there are no cuts and one region.
+  // orientation every edge matches, so there are no cuts.
   const SurfaceMesh mesh = Torus(48, 24).Build();
   const Field around = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
   Orientation orient;
   std::string error;
-  ASSERT_TRUE(orient.Compute(mesh, FieldDirections(mesh, around, true), {}, {}, error)) << error;
-  EXPECT_EQ(orient.NumberOfRegions(), 1);
+  ASSERT_TRUE(orient.Compute(mesh, FieldDirections(mesh, around, true), {}, error)) << error;
+  EXPECT_EQ(orient.NumberOfComponents(), 1);
   EXPECT_EQ(orient.NumberOfBranchFaces(), 0);
   EXPECT_TRUE(orient.CutEdges().empty());
   for (int h = 0; h < 3 * mesh.NumberOfFaces(); ++h)
@@ -160,7 +160,7 @@ TEST(Orientation, CutsPairHalfIndexSingularities)
   const std::vector<Vec3> directions = TensorMajorLines(mesh);
   Orientation orient;
   std::string error;
-  ASSERT_TRUE(orient.Compute(mesh, directions, {}, {}, error)) << error;
+  ASSERT_TRUE(orient.Compute(mesh, directions, {}, error)) << error;
   ASSERT_EQ(orient.NumberOfBranchFaces(), 4);
   // The jumps form a T-join of the branch faces: every branch face has an odd
   // number of cut edges, every other face an even number.
@@ -190,35 +190,6 @@ TEST(Orientation, CutsPairHalfIndexSingularities)
   }
 }
 
-TEST(Orientation, RegionsTurnOppositeWhereTheyCan)
-{
-  // Three sectors of a sphere between three meridian curves: pairwise
-  // opposite is impossible for three mutually adjacent regions, the best
-  // choice satisfies two boundaries of three.
-  const SurfaceMesh mesh = Icosphere(4).Build();
-  std::vector<char> curves(mesh.NumberOfEdges(), 0);
-  auto sector = [](const Vec3& p) {
-    const double a = std::atan2(p.y(), p.x()) + kPi;
-    return static_cast<int>(a / (2.0 * kPi / 3.0)) % 3;
-  };
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    const int h = mesh.EdgeHalfEdgeOf(e);
-    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
-    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
-    const Vec3 ca = mesh.Point(a[0]) + mesh.Point(a[1]) + mesh.Point(a[2]);
-    const Vec3 cb = mesh.Point(b[0]) + mesh.Point(b[1]) + mesh.Point(b[2]);
-    curves[e] = sector(ca) != sector(cb);
-  }
-  Orientation orient;
-  std::string error;
-  ASSERT_TRUE(orient.Compute(mesh, FieldDirections(mesh, kLatitudes, true), curves, {}, error))
-    << error;
-  EXPECT_EQ(orient.NumberOfRegions(), 3);
-  EXPECT_GT(orient.BoundaryAgreement(), 0.55);
-  EXPECT_LT(orient.BoundaryAgreement(), 0.8);
-}
-
 TEST(Orientation, BadInput)
 {
   const SurfaceMesh mesh = Icosphere(1).Build();
@@ -226,9 +197,9 @@ TEST(Orientation, BadInput)
   std::string error;
   Orientation::Options options;
   options.Symmetry = 3;
-  EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(mesh.NumberOfVertices()), {}, options, error));
+  EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(mesh.NumberOfVertices()), options, error));
   EXPECT_NE(error.find("symmetry must be 1, 2 or 4"), std::string::npos) << error;
-  EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(3), {}, {}, error));
+  EXPECT_FALSE(orient.Compute(mesh, std::vector<Vec3>(3), {}, error));
   EXPECT_NE(error.find("one direction per vertex"), std::string::npos) << error;
 }
 

@@ -258,7 +258,23 @@ TEST(RAPOrient, OppositeDirectionsAcrossASalientCurve)
     cutEdges.insert(std::minmax(pts->GetId(0), pts->GetId(1)));
   }
   EXPECT_LT(orient->GetCutLength(), 0.2);
-  int agree = 0, total = 0;
+  // Inside each region the motion is continuous: the cells on both sides of
+  // every edge off the curve and the cuts move the same way, and so do the
+  // points at its ends where every cell around them has a pattern (singular
+  // cells at the circles' poles have none).
+  vtkDataArray* motion = out->GetCellData()->GetArray("RAPMotion");
+  vtkDataArray* singular = out->GetCellData()->GetArray("RAPSingular");
+  ASSERT_TRUE(motion && singular);
+  std::vector<char> patterned(out->GetNumberOfPoints(), 1);
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    out->GetCellPoints(c, pts);
+    for (int k = 0; k < 3 && singular->GetComponent(c, 0) != 0.0; ++k)
+    {
+      patterned[pts->GetId(k)] = 0;
+    }
+  }
+  int agree = 0, total = 0, cellsAgree = 0, cellPairs = 0;
   for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
   {
     out->GetCellPoints(c, pts);
@@ -269,6 +285,21 @@ TEST(RAPOrient, OppositeDirectionsAcrossASalientCurve)
       {
         continue;
       }
+      out->GetCellEdgeNeighbors(c, a, b, cells);
+      const vtkIdType other = cells->GetNumberOfIds() == 1 ? cells->GetId(0) : -1;
+      if (other >= 0 && singular->GetComponent(c, 0) == 0.0 &&
+        singular->GetComponent(other, 0) == 0.0)
+      {
+        Vec3 mc, mo;
+        motion->GetTuple(c, mc.data());
+        motion->GetTuple(other, mo.data());
+        ++cellPairs;
+        cellsAgree += mc.dot(mo) > 0.0 ? 1 : 0;
+      }
+      if (!patterned[a] || !patterned[b])
+      {
+        continue;
+      }
       Vec3 da, db;
       dir->GetTuple(a, da.data());
       dir->GetTuple(b, db.data());
@@ -276,6 +307,9 @@ TEST(RAPOrient, OppositeDirectionsAcrossASalientCurve)
       agree += da.dot(db) > 0.0 ? 1 : 0;
     }
   }
+  EXPECT_GT(cellPairs, 50000);
+  EXPECT_EQ(cellsAgree, cellPairs);
+  EXPECT_GT(total, 50000);
   EXPECT_EQ(agree, total);
 }
 

@@ -109,42 +109,36 @@ TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
   EXPECT_GT(covered, 0.08);
   EXPECT_LT(covered, 0.9);
   // And it moves: on the right-hand petal (along +x) the flow runs along the
-  // petal, and the regions on either side of a crest line along it flow in
-  // opposite directions. Decode horizontal bands across the petal: the clear
-  // ones point along +x or -x, and each sign holds on one side of the curve.
-  std::vector<std::pair<int, double>> rows; // (band bottom row, cos of the motion angle)
+  // petal, and it reverses across the crest lines along it (the petal's
+  // ridge, seen as two lines a few tiles apart here). Decode horizontal bands
+  // across the petal: the clear ones point along +x or -x, both ways appear,
+  // in at most three runs (one per side of the two lines), not interleaved.
+  std::vector<double> rows; // cos of the motion angle, bottom to top
   for (int y = 440; y < 640; y += 16)
   {
     const test::Motion m = test::DecodeMotion(image, 1150, y, 1290, y + 16, PatternStyle().Colours);
     if (m.Pairs > 1500 && m.Strength > 0.015)
     {
-      rows.emplace_back(y, std::cos(m.Angle));
+      rows.push_back(std::cos(m.Angle));
     }
   }
-  int forward = 0, backward = 0, alongPetal = 0;
-  int lastForward = -1, firstForward = 1 << 20, lastBackward = -1, firstBackward = 1 << 20;
-  for (const auto& b : rows)
+  int forward = 0, backward = 0, alongPetal = 0, switches = 0;
+  for (size_t k = 0; k < rows.size(); ++k)
   {
-    alongPetal += std::abs(b.second) > 0.8 ? 1 : 0;
-    if (b.second > 0.8)
-    {
-      ++forward;
-      lastForward = std::max(lastForward, b.first);
-      firstForward = std::min(firstForward, b.first);
-    }
-    else if (b.second < -0.8)
-    {
-      ++backward;
-      lastBackward = std::max(lastBackward, b.first);
-      firstBackward = std::min(firstBackward, b.first);
-    }
+    alongPetal += std::abs(rows[k]) > 0.8 ? 1 : 0;
+    forward += rows[k] > 0.8 ? 1 : 0;
+    backward += rows[k] < -0.8 ? 1 : 0;
+    switches += k > 0 && rows[k] * rows[k - 1] < 0.0 ? 1 : 0;
   }
   EXPECT_GE(forward, 1);
   EXPECT_GE(backward, 1);
   EXPECT_GE(forward + backward, 4);
   EXPECT_GE(alongPetal, static_cast<int>(rows.size()) - 2) << "rows: " << rows.size();
-  EXPECT_TRUE(lastForward < firstBackward || lastBackward < firstForward)
-    << "the two flows interleave instead of meeting at the ridge";
+  EXPECT_LE(switches, 2) << "the two flows interleave instead of meeting at the ridge";
+  // The program says what the picture achieves, and it is the shape cue.
+  const size_t at = r.Err.find("opposite flow across ");
+  ASSERT_NE(at, std::string::npos) << r.Err;
+  EXPECT_GE(std::atoi(r.Err.c_str() + at + 21), 80) << r.Err.substr(at, 80);
 }
 
 TEST_F(RapIllusionProgram, OptionsShapeThePicture)

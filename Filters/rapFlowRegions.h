@@ -1,0 +1,169 @@
+/**
+ * @class   rap::FlowRegions
+ * @brief   VTK-free choice of the motion direction of every face: continuous
+ *          inside regions, turned (opposite, by default) across every salient
+ *          curve along its whole length, also where the curves are open.
+ *
+ * Input: per face the direction its pattern moves along when it keeps its
+ * tile (a unit tangent vector a_f, e.g. rap::OrientedTiling's tile direction;
+ * the N motions a face can show are a_f turned by t 2 pi / N about its normal,
+ * t = 0..N-1), per face a "hole" flag (no pattern there: singular faces), the
+ * line field per vertex (for the cost of cuts), and the mesh edges on salient
+ * curves.
+ *
+ * The wanted relation across every interior edge between two patterned faces
+ * f, g (a "link"): the same motion (transported across the edge), or across a
+ * curve edge the motion turned by BoundaryTurn. This asks for the impossible
+ * around some vertices: at the open end of a curve (a line that flips the
+ * motion cannot stop at a regular point), at junctions of an odd number of
+ * curve edges, and around holes whose field turns by a fraction of a turn
+ * (+-1/2 singularities of a line field). These "terminals" (a vertex, or the
+ * vertices of a connected set of holes taken together; the mesh boundary is
+ * one free terminal) have a holonomy in Z_N, and some links must give up
+ * their wanted relation: a set of cuts joining the terminals so that each
+ * joined set's holonomies add up to zero, or reach the boundary. That is a
+ * minimum T-join (Steiner forest for N = 4) problem; it is solved with
+ * Mehlhorn's construction: multi-source Dijkstra from all terminals on the
+ * mesh edges, then the cheapest bridges between their Voronoi cells in
+ * Kruskal order, merging while a component's holonomy is not zero.
+ *
+ * Edge costs make the cuts what a viewer can read: an edge along the field
+ * costs AlignedCost per unit length, one across it 1 (sin^2 of the angle in
+ * between, for lines; of twice it, for crosses), so a cut from an open curve's
+ * end follows the field like a streamline continuing the curve, until it meets
+ * another end, a singularity or the boundary; across such a cut the flows run
+ * opposite side by side (a shear boundary, not a collision). Leaving a curve
+ * edge without its turn costs CurveWeight per unit length, so curves keep
+ * their turn wherever a cut can go around. Within CurveClearance of a curve a
+ * cut costs up to 1 + NearCurveCost times more, so that continuations do not
+ * hug a neighbouring curve and leave a sliver between them.
+ *
+ * The turns then come from one breadth-first search over the faces that
+ * crosses the chosen cuts last. Regions are the sets of faces joined by links
+ * across which the motion is continuous. A region smaller than
+ * MinimumRegionArea, or narrower than MinimumRegionWidth (2 area / perimeter),
+ * is turned to continue its neighbour with the longest shared boundary (the
+ * paper's edge collapse: no region of a handful of faces).
+ */
+#ifndef rapFlowRegions_h
+#define rapFlowRegions_h
+
+#include "rapHugePages.h" // for BigVector
+#include "rapSurfaceMesh.h"
+#include "vtkRAPFiltersModule.h" // for export macro
+
+#include <string>
+#include <vector>
+
+namespace rap
+{
+
+class VTKRAPFILTERS_EXPORT FlowRegions
+{
+public:
+  struct Options
+  {
+    /** 1, 2 or 4 (1: vectors, nothing to choose; every turn is 0). */
+    int Symmetry = 2;
+    /** Turn across curves in units of 2 pi / N (-1: N / 2, opposite). See Compute. */
+    int BoundaryTurn = -1;
+    /** Cost per unit length of a cut along the field (1 across it). */
+    double AlignedCost = 0.05;
+    /** Cost per unit length of a curve edge without its turn. */
+    double CurveWeight = 10.0;
+    /** Distance from curves within which cuts cost more (0: no such cost). */
+    double CurveClearance = 0.0;
+    /** Extra cost factor of a cut on a curve's vertices (falls to 0 at CurveClearance). */
+    double NearCurveCost = 2.0;
+    /** Regions smaller than this area join a neighbour (0: none). */
+    double MinimumRegionArea = 0.0;
+    /** Regions narrower than this (2 area / perimeter) join a neighbour (0: none). */
+    double MinimumRegionWidth = 0.0;
+  };
+
+  /**
+   * faceDirections: per face a unit tangent vector (ignored on holes); holes:
+   * per face non-zero where there is no pattern (or empty: none); field: per
+   * vertex a unit tangent representative of the line field (for the cut
+   * costs; or empty: every cut costs 1 per unit length); curveEdges: per edge
+   * 0 off the curves, +1 where a curve runs along the edge's half-edge
+   * mesh.EdgeHalfEdgeOf(e), -1 where it runs against it (or empty: no curves).
+   * Across a curve the motion turns by BoundaryTurn counter-clockwise (about
+   * the outward normal) from the curve's left side to its right side.
+   * Returns false with an error on bad input (sizes, symmetry).
+   */
+  bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
+    const std::vector<char>& holes, const std::vector<Vec3>& field,
+    const std::vector<signed char>& curveEdges, const Options& options, std::string& error);
+
+  int Symmetry() const { return this->N; }
+  /** Turn of face f's motion, in units of 2 pi / N, relative to its direction a_f. */
+  int FaceTurn(int f) const { return this->Turns[f]; }
+  /** a_f turned by FaceTurn(f) (unit, tangent to f). */
+  Vec3 Motion(const SurfaceMesh& mesh, int f) const;
+  int NumberOfRegions() const { return this->RegionCount; }
+  int FaceRegion(int f) const { return this->Regions[f]; }
+
+  ///@{
+  /**
+   * Cuts: interior edges between patterned faces, not on a curve, across which
+   * the motion turns; the turn in units of 2 pi / N (from FaceOf(h) to its
+   * twin's face, h = mesh.EdgeHalfEdgeOf(e)); whether the cut continues a curve
+   * (its Steiner component holds the end of a curve) or joins singularities
+   * only; and the total length.
+   */
+  const std::vector<int>& CutEdges() const { return this->Cuts; }
+  const std::vector<int>& CutTurns() const { return this->CutTurnValues; }
+  const std::vector<char>& CutContinuesCurve() const { return this->CutKinds; }
+  double CutLength() const { return this->CutTotal; }
+  ///@}
+
+  /** Share of the curves' length (between patterned faces) that has the wanted turn (1 without). */
+  double CurveAgreement() const { return this->Agreement; }
+  /** Terminals found (open curve ends, odd junctions, fractional singularities). */
+  int NumberOfTerminals() const { return this->TerminalCount; }
+  /** Regions that were joined to a neighbour for being too small or narrow. */
+  int NumberOfMergedRegions() const { return this->MergedCount; }
+
+private:
+  void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
+  void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+    const std::vector<signed char>& curveEdges, const Options& options);
+  void Propagate(const SurfaceMesh& mesh);
+  void FindRegions(const SurfaceMesh& mesh);
+  bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);
+  void Summarise(const SurfaceMesh& mesh);
+  /** Turn of the motion across link h beyond what it wants (0: as wanted). */
+  int Jump(const SurfaceMesh& mesh, int h) const;
+  /** Turn of the motion itself across link h (0: continuous). */
+  int MotionTurn(const SurfaceMesh& mesh, int h) const;
+
+  int N = 2;
+  int RegionCount = 0;
+  int TerminalCount = 0;
+  int MergedCount = 0;
+  double CutTotal = 0.0;
+  double Agreement = 1.0;
+  BigVector<Vec3> Directions;
+  BigVector<char> Holes;
+  // Per half-edge h (a link): the wanted turn index from FaceOf(h) to its
+  // twin's face, in the faces' own directions (-1 where h is no link).
+  BigVector<signed char> Wanted;
+  // Per half-edge: the turn across h that curves want (0 off curves); per edge:
+  // on a curve.
+  BigVector<signed char> CurveTurn;
+  BigVector<char> OnCurve;
+  // Per edge: crossed last by the propagation (a chosen cut), and the Steiner
+  // component's kind (1: holds a curve end).
+  BigVector<char> Deferred;
+  BigVector<char> Continues;
+  BigVector<int> Turns;
+  BigVector<int> Regions;
+  std::vector<int> Cuts;
+  std::vector<int> CutTurnValues;
+  std::vector<char> CutKinds;
+};
+
+} // namespace rap
+
+#endif

@@ -1,0 +1,155 @@
+#include "rapOpposition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rap
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+bool Inside(const ItemBuffer& buffer, const Eigen::Vector2d& p, int& x, int& y)
+{
+  x = static_cast<int>(std::floor(p.x()));
+  y = static_cast<int>(std::floor(p.y()));
+  return x >= 0 && y >= 0 && x < buffer.Width() && y < buffer.Height();
+}
+
+// Nearest surface depth in the 3 x 3 pixels around (x, y).
+float NearestAround(const ItemBuffer& buffer, int x, int y)
+{
+  float nearest = std::numeric_limits<float>::infinity();
+  for (int j = std::max(0, y - 1); j <= std::min(buffer.Height() - 1, y + 1); ++j)
+  {
+    for (int i = std::max(0, x - 1); i <= std::min(buffer.Width() - 1, x + 1); ++i)
+    {
+      nearest = std::min(nearest, buffer.Depth(i, j));
+    }
+  }
+  return nearest;
+}
+
+// Does the picture show cell c's region next to the edge point m (screen
+// position and depth), offset pixels towards c's centre?
+bool ShowsSide(const ScreenScene& scene, const Eigen::Vector3d& m, int c, double offset,
+  double tolerance)
+{
+  const ItemBuffer::ScreenPoint& centre = scene.CellCentre[c];
+  if (!centre.Valid)
+  {
+    return false;
+  }
+  const Eigen::Vector2d towards = centre.Position.head<2>() - m.head<2>();
+  const double length = towards.norm();
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  const Eigen::Vector2d q = m.head<2>() + std::min(offset, length) * towards / length;
+  int x, y;
+  if (!Inside(*scene.Buffer, q, x, y))
+  {
+    return false;
+  }
+  const int item = scene.Buffer->Item(x, y);
+  return item >= 0 && scene.CellRegion[scene.ItemCell[item]] == scene.CellRegion[c] &&
+    std::abs(scene.Buffer->Depth(x, y) - m.z()) < tolerance;
+}
+}
+
+double OppositionResult::OppositeShare() const
+{
+  return this->VisibleLength > 0.0 ? this->OppositeLength / this->VisibleLength : 0.0;
+}
+
+double OppositionResult::AlignedShare() const
+{
+  return this->VisibleLength > 0.0 ? this->AlignedLength / this->VisibleLength : 0.0;
+}
+
+double DepthRange(const ItemBuffer& buffer)
+{
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (int y = 0; y < buffer.Height(); ++y)
+  {
+    for (int x = 0; x < buffer.Width(); ++x)
+    {
+      if (buffer.Item(x, y) >= 0)
+      {
+        lo = std::min(lo, buffer.Depth(x, y));
+        hi = std::max(hi, buffer.Depth(x, y));
+      }
+    }
+  }
+  return hi >= lo ? static_cast<double>(hi - lo) : 0.0;
+}
+
+double NeutralShare(const ScreenScene& scene, const std::vector<Eigen::Vector2d>& cellMotion)
+{
+  size_t covered = 0, neutral = 0;
+  for (int item : scene.Buffer->Items())
+  {
+    if (item >= 0)
+    {
+      ++covered;
+      neutral += cellMotion[scene.ItemCell[item]].squaredNorm() == 0.0 ? 1 : 0;
+    }
+  }
+  return covered > 0 ? static_cast<double>(neutral) / covered : 0.0;
+}
+
+OppositionResult MeasureOpposition(const ScreenScene& scene,
+  const std::vector<Eigen::Vector2d>& cellMotion, const std::vector<CurveEdge>& curves,
+  const OppositionOptions& options, std::vector<double>* angles)
+{
+  OppositionResult result;
+  if (angles)
+  {
+    angles->assign(curves.size(), -1.0);
+  }
+  const ItemBuffer& buffer = *scene.Buffer;
+  const double tolerance = options.DepthTolerance * std::max(DepthRange(buffer), 1e-6);
+  const double opposite = std::cos(options.OppositeAngle * kPi / 180.0);
+  const double aligned = std::cos(options.AlignedAngle * kPi / 180.0);
+  for (size_t k = 0; k < curves.size(); ++k)
+  {
+    const CurveEdge& edge = curves[k];
+    const ItemBuffer::ScreenPoint& a = scene.Points[edge.A];
+    const ItemBuffer::ScreenPoint& b = scene.Points[edge.B];
+    if (!a.Valid || !b.Valid || edge.Left < 0 || edge.Right < 0)
+    {
+      continue;
+    }
+    const Eigen::Vector3d m = 0.5 * (a.Position + b.Position);
+    const double length = (b.Position - a.Position).head<2>().norm();
+    int x, y;
+    if (!(length > 0.0) || !Inside(buffer, m.head<2>(), x, y) ||
+      m.z() > NearestAround(buffer, x, y) + tolerance ||
+      !ShowsSide(scene, m, edge.Left, options.SideOffset, 4.0 * tolerance) ||
+      !ShowsSide(scene, m, edge.Right, options.SideOffset, 4.0 * tolerance))
+    {
+      continue;
+    }
+    result.VisibleLength += length;
+    const Eigen::Vector2d& l = cellMotion[edge.Left];
+    const Eigen::Vector2d& r = cellMotion[edge.Right];
+    double angle = -2.0;
+    if (l.squaredNorm() > 0.0 && r.squaredNorm() > 0.0)
+    {
+      const double c = std::min(1.0, std::max(-1.0, l.normalized().dot(r.normalized())));
+      result.OppositeLength += c < opposite ? length : 0.0;
+      result.AlignedLength += c > aligned ? length : 0.0;
+      angle = std::acos(c) * 180.0 / kPi;
+    }
+    if (angles)
+    {
+      (*angles)[k] = angle;
+    }
+  }
+  return result;
+}
+
+} // namespace rap

@@ -1,0 +1,89 @@
+/**
+ * @file    rapOpposition.h
+ * @brief   VTK-free measure of the shape cue a picture gives: along how much
+ *          of the visible salient curves the two sides move opposite ways.
+ *
+ * The paper's shape cue (after Chi et al.) is illusory motion in opposite
+ * directions on the two sides of a salient curve. The curves are given as
+ * mesh edges with the cell on each side; what the picture shows as a
+ * rap::ItemBuffer whose items are triangles of those cells (itemCell), and
+ * every cell's on-screen motion (a unit 2D vector, zero where it has no
+ * pattern). An edge counts, with its length on screen, where the picture
+ * shows both of its sides next to it: the pixel SideOffset pixels from the
+ * edge's middle towards each side cell's centre shows that cell's region at
+ * about the edge's depth (within DepthTolerance of the picture's depth
+ * range; hidden edges and edges on a silhouette do not count). Of the
+ * counted length, the result tells the parts whose two sides' motions differ
+ * by more than OppositeAngle (120 degrees: opposite) and by less than
+ * AlignedAngle (60: the same way); a side without a pattern is neither.
+ */
+#ifndef rapOpposition_h
+#define rapOpposition_h
+
+#include "rapItemBuffer.h"
+#include "vtkRAPRenderingModule.h" // for export macro
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace rap
+{
+
+struct VTKRAPRENDERING_EXPORT OppositionOptions
+{
+  double SideOffset = 2.0;
+  double OppositeAngle = 120.0;
+  double AlignedAngle = 60.0;
+  double DepthTolerance = 0.02;
+};
+
+struct VTKRAPRENDERING_EXPORT OppositionResult
+{
+  /** Pixels of curve length whose two sides both show. */
+  double VisibleLength = 0.0;
+  double OppositeLength = 0.0;
+  double AlignedLength = 0.0;
+  /** OppositeLength / VisibleLength (0 with nothing visible). */
+  double OppositeShare() const;
+  double AlignedShare() const;
+};
+
+/** A curve edge: its two points (indices into the screen points) and the cells on its sides. */
+struct VTKRAPRENDERING_EXPORT CurveEdge
+{
+  int A = 0;
+  int B = 0;
+  int Left = -1;
+  int Right = -1;
+};
+
+/** Where the picture is: its items and, per cell, region, centre on screen and motion. */
+struct VTKRAPRENDERING_EXPORT ScreenScene
+{
+  const ItemBuffer* Buffer = nullptr;
+  std::vector<int> ItemCell;
+  std::vector<int> CellRegion;
+  std::vector<ItemBuffer::ScreenPoint> CellCentre;
+  std::vector<ItemBuffer::ScreenPoint> Points;
+};
+
+/**
+ * The measure. With angles, also per curve edge the angle in degrees between
+ * its two sides' motions on screen: -1 where it does not count (hidden), -2
+ * where a side has no pattern.
+ */
+VTKRAPRENDERING_EXPORT OppositionResult MeasureOpposition(const ScreenScene& scene,
+  const std::vector<Eigen::Vector2d>& cellMotion, const std::vector<CurveEdge>& curves,
+  const OppositionOptions& options = OppositionOptions(), std::vector<double>* angles = nullptr);
+
+/** Share of the covered pixels whose cell has no motion (no pattern). */
+VTKRAPRENDERING_EXPORT double NeutralShare(
+  const ScreenScene& scene, const std::vector<Eigen::Vector2d>& cellMotion);
+
+/** Range of the NDC depths of the covered pixels (0 when none). */
+VTKRAPRENDERING_EXPORT double DepthRange(const ItemBuffer& buffer);
+
+} // namespace rap
+
+#endif

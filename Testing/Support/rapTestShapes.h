@@ -1,0 +1,38 @@
+// Generated shapes that look like users' meshes (not analytic test
+// surfaces): the set that bench-illusion renders and the opposition tests
+// use. Each can be made at any size, about `vertices` vertices.
+#ifndef rapTestShapes_h
+#define rapTestShapes_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace rap
+{
+namespace test
+{
+
+enum class Shape
+{
+  Flower,       ///< vtkRAPFlowerSource, quads (the program's default model)
+  RoundedBox,   ///< a box with rounded vertical edges and sharp caps
+  BevelledPart, ///< a CAD-like block with chamfers, a hole and a groove (marching cubes)
+  TorusKnot,    ///< a tube around a (2, 3) torus knot
+  Superquadric, ///< a boxy superellipsoid
+  NoisyBlob,    ///< a bumpy sphere with scanner-like noise
+  Organic       ///< five merged blobs with necks and saddles (marching cubes)
+};
+
+const std::vector<Shape>& AllShapes();
+const char* ShapeName(Shape shape);
+/** The shape with about this many vertices (the flower keeps its default below 20000). */
+vtkSmartPointer<vtkPolyData> MakeShape(Shape shape, int vertices);
+
+} // namespace test
+} // namespace rap
+
+#endif
