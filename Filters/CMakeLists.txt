@@ -20,6 +20,7 @@ set(rap_filters_nowrap_classes
   rapParallelFor
   rapPolyData
   rapPrincipalCurvatures
+  rapStreamline
   rapStripeParameterization
   rapSurfaceMesh)
 

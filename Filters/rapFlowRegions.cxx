@@ -1,6 +1,9 @@
 #include "rapFlowRegions.h"
 
+#include "rapStreamline.h"
+
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -170,12 +173,115 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
   this->Propagate(mesh);
   this->FindRegions(mesh);
   this->MergedCount = 0;
+  // Parts: the regions before any join, then joined as the small ones join.
+  this->Parts.assign(this->Regions.begin(), this->Regions.end());
+  this->PartSets = std::vector<int>(this->RegionCount);
+  std::iota(this->PartSets.begin(), this->PartSets.end(), 0);
   for (int pass = 0; pass < 20 && this->MergeSmallRegions(mesh, options); ++pass)
   {
     this->FindRegions(mesh);
   }
+  if (this->MergedCount > 0 && this->TurnRegions(mesh))
+  {
+    this->FindRegions(mesh);
+  }
+  this->Parts.clear();
+  this->PartSets.clear();
   this->Summarise(mesh);
   return true;
+}
+
+int FlowRegions::PartOf(int f)
+{
+  int a = this->Parts[f];
+  while (this->PartSets[a] != a)
+  {
+    a = this->PartSets[a] = this->PartSets[this->PartSets[a]];
+  }
+  return a;
+}
+
+bool FlowRegions::TurnRegions(const SurfaceMesh& mesh)
+{
+  // Joining a sliver between two curves makes the curves lose their turn on
+  // both sides of the sliver; turning whole parts (the regions before the
+  // joins, each joined one with its neighbour) gives it back where the part
+  // graph allows. Per pair of parts (a < b) the curve length kept for each
+  // turn of b relative to a; maximised by local search from no turns (each
+  // part's best turn given its neighbours'), never worse.
+  const int n = this->N;
+  std::map<std::pair<int, int>, std::vector<double>> kept;
+  for (int h = 0; h < 3 * mesh.NumberOfFaces(); ++h)
+  {
+    const int t = mesh.Twin(h);
+    if (t < h || this->Wanted[h] < 0 || !this->OnCurve[mesh.EdgeOf(h)])
+    {
+      continue;
+    }
+    int a = this->PartOf(SurfaceMesh::FaceOf(h)), b = this->PartOf(SurfaceMesh::FaceOf(t));
+    if (a == b)
+    {
+      continue;
+    }
+    // Turning b by k relative to a keeps the link if its jump becomes 0.
+    int k = Mod(-this->Jump(mesh, h), n);
+    if (a > b)
+    {
+      std::swap(a, b);
+      k = Mod(-k, n);
+    }
+    std::vector<double>& w = kept[{ a, b }];
+    w.resize(n, 0.0);
+    w[k] += EdgeLength(mesh, h);
+  }
+  const int parts = static_cast<int>(this->PartSets.size());
+  std::vector<std::vector<std::pair<int, const std::vector<double>*>>> neighbours(parts);
+  for (const auto& kv : kept)
+  {
+    neighbours[kv.first.first].push_back({ kv.first.second, &kv.second });
+    neighbours[kv.first.second].push_back({ -1 - kv.first.first, &kv.second });
+  }
+  std::vector<int> turn(parts, 0);
+  auto local = [&](int r, int t) {
+    double sum = 0.0;
+    for (const auto& nb : neighbours[r])
+    {
+      // nb.first >= 0: r is the lower region; else r is the higher one.
+      sum += nb.first >= 0 ? (*nb.second)[Mod(turn[nb.first] - t, n)]
+                           : (*nb.second)[Mod(t - turn[-1 - nb.first], n)];
+    }
+    return sum;
+  };
+  bool changed = false;
+  for (int sweep = 0; sweep < 50; ++sweep)
+  {
+    bool improved = false;
+    for (int r = 0; r < parts; ++r)
+    {
+      const double now = local(r, turn[r]);
+      for (int t = 0; t < n; ++t)
+      {
+        if (t != turn[r] && local(r, t) > now + 1e-12)
+        {
+          turn[r] = t;
+          improved = changed = true;
+          break;
+        }
+      }
+    }
+    if (!improved)
+    {
+      break;
+    }
+  }
+  if (changed)
+  {
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      this->Turns[f] = Mod(this->Turns[f] + turn[this->PartOf(f)], n);
+    }
+  }
+  return changed;
 }
 
 void FlowRegions::MakeLinks(
@@ -224,6 +330,348 @@ void FlowRegions::MakeLinks(
   }
 }
 
+// The terminals' graph: per vertex its super-node (the vertices of a set of
+// holes together; every boundary vertex in the sink), per super-node its
+// holonomy and whether it holds an odd curve vertex (an open end).
+struct FlowTerminals
+{
+  int Sink = -1;
+  std::vector<int> Of;
+  std::vector<int> Holonomy;
+  std::vector<char> CurveEnd;
+  std::vector<char> Terminal;
+  std::vector<int> CurveDegree;
+  int TerminalCount = 0;
+};
+
+namespace
+{
+
+
+// What a cut costs along each edge (see the class description).
+struct CutCost
+{
+  const SurfaceMesh* Mesh = nullptr;
+  const std::vector<Vec3>* Field = nullptr;
+  const std::vector<signed char>* Curves = nullptr;
+  const std::vector<int>* Of = nullptr;
+  std::vector<double> Clearance;
+  std::vector<double> EndDistance;
+  double AlignedCost = 0.05, CurveWeight = 10.0, NearCurveCost = 0.0, CurveClearance = 0.0;
+  int N = 2;
+
+  // |sin| of the angle of direction t to the field's line at v (of twice it,
+  // to a cross's arms): linear near the field, so that a cut does not trade
+  // a shallow drift off the field line for a shorter path.
+  double Misalignment(int v, const Vec3& t) const
+  {
+    const Vec3& n = this->Mesh->VertexNormal(v);
+    const Vec3 tangent = t - t.dot(n) * n;
+    const double len = tangent.norm();
+    const double c = len > 0.0 ? tangent.dot((*this->Field)[v]) / len : 0.0;
+    const double s2 = std::max(0.0, 1.0 - c * c);
+    return std::sqrt(this->N == 4 ? 4.0 * s2 * (1.0 - s2) : s2);
+  }
+  // Cost of edge e crossed along unit direction dir (the mean of the edge's
+  // and, for the routed paths, the previous edge's direction). A path of
+  // single edges can only follow the field to within the angle between the
+  // mesh's edges (about 30 degrees): the paths that join the terminals are
+  // chosen with the misalignment squared (forgiving near the field), then
+  // routed again with it as it is, each edge taken with the previous one.
+  double operator()(int e, const Vec3& dir, bool squared = false) const
+  {
+    const SurfaceMesh& mesh = *this->Mesh;
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int i = mesh.From(h), j = mesh.To(h);
+    if ((*this->Of)[i] == (*this->Of)[j])
+    {
+      return 0.0;
+    }
+    const double length = EdgeLength(mesh, h);
+    if (!this->Curves->empty() && (*this->Curves)[e])
+    {
+      return length * this->CurveWeight;
+    }
+    double mis =
+      this->Field->empty() ? 1.0 : 0.5 * (this->Misalignment(i, dir) + this->Misalignment(j, dir));
+    mis = squared ? mis * mis : mis;
+    double factor = this->AlignedCost + (1.0 - this->AlignedCost) * mis;
+    if (!this->Clearance.empty())
+    {
+      // Near a curve, but not near the curve ends that cuts start from.
+      const double d = std::min(this->Clearance[i], this->Clearance[j]);
+      const double end = std::min(this->EndDistance[i], this->EndDistance[j]);
+      factor *= 1.0 +
+        this->NearCurveCost * std::max(0.0, 1.0 - d / this->CurveClearance) *
+          std::min(1.0, end / this->CurveClearance);
+    }
+    return length * factor;
+  }
+  double operator()(int e) const
+  {
+    const int h = this->Mesh->EdgeHalfEdgeOf(e);
+    const Vec3 d = this->Mesh->Point(this->Mesh->To(h)) - this->Mesh->Point(this->Mesh->From(h));
+    return (*this)(e, d.normalized(), true);
+  }
+};
+
+FlowTerminals FindFlowTerminals(const SurfaceMesh& mesh, const BigVector<char>& holes,
+  const BigVector<signed char>& wanted, const std::vector<signed char>& curveEdges, int n)
+{
+  const int nv = mesh.NumberOfVertices();
+  FlowTerminals nodes;
+  UnionFind sets(nv + 1);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    if (holes[f])
+    {
+      const Triangle& t = mesh.Face(f);
+      sets.Join(t[0], t[1]);
+      sets.Join(t[0], t[2]);
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (mesh.IsUsedVertex(v) && mesh.IsBoundaryVertex(v))
+    {
+      sets.Join(v, nv);
+    }
+  }
+  nodes.Of.resize(nv + 1);
+  for (int v = 0; v <= nv; ++v)
+  {
+    nodes.Of[v] = sets.Find(v);
+  }
+  nodes.Sink = nodes.Of[nv];
+  // Holonomy: the wanted turns summed counter-clockwise around each vertex
+  // (links inside a super-node cancel). Going round From(h) counter-clockwise
+  // crosses h from its twin's face to its own.
+  nodes.Holonomy.assign(nv + 1, 0);
+  nodes.CurveEnd.assign(nv + 1, 0);
+  nodes.Terminal.assign(nv + 1, 0);
+  nodes.CurveDegree.assign(nv, 0);
+  for (int h = 0; h < 3 * mesh.NumberOfFaces(); ++h)
+  {
+    const int t = mesh.Twin(h);
+    if (t >= 0 && wanted[t] >= 0)
+    {
+      nodes.Holonomy[nodes.Of[mesh.From(h)]] += wanted[t];
+    }
+  }
+  for (int e = 0; e < mesh.NumberOfEdges() && !curveEdges.empty(); ++e)
+  {
+    if (curveEdges[e])
+    {
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      ++nodes.CurveDegree[mesh.From(h)];
+      ++nodes.CurveDegree[mesh.To(h)];
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    const int r = nodes.Of[v];
+    nodes.CurveEnd[r] = nodes.CurveEnd[r] || nodes.CurveDegree[v] % 2 == 1;
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (mesh.IsUsedVertex(v) && nodes.Of[v] == v && v != nodes.Sink &&
+      Mod(nodes.Holonomy[v], n) != 0)
+    {
+      nodes.Terminal[v] = 1;
+      ++nodes.TerminalCount;
+    }
+  }
+  return nodes;
+}
+
+// The cheapest path from super-node a to super-node b with the cost of each
+// edge taken along the mean of its direction and the previous edge's, so
+// that a path along the field alternates its mesh edges finely rather than
+// running a long way on one and then on the other (a staircase). Searched
+// within a few edge rings of the given path; returns the vertices in order,
+// or the given path if nothing better is found.
+std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
+  const std::vector<int>& path, int a, int b)
+{
+  const std::vector<int>& of = *cost.Of;
+  std::unordered_map<int, int> local;
+  std::vector<int> vertices;
+  for (int v : path)
+  {
+    if (local.emplace(v, static_cast<int>(vertices.size())).second)
+    {
+      vertices.push_back(v);
+    }
+  }
+  const int rings = 8;
+  for (int r = 0, begin = 0; r < rings; ++r)
+  {
+    const int end = static_cast<int>(vertices.size());
+    for (int k = begin; k < end; ++k)
+    {
+      for (int s = 0; s < mesh.NumberOfSpokes(vertices[k]); ++s)
+      {
+        const int w = mesh.Spoke(vertices[k], s);
+        if (local.emplace(w, static_cast<int>(vertices.size())).second)
+        {
+          vertices.push_back(w);
+        }
+      }
+    }
+    begin = end;
+  }
+  // States: (vertex, the edge it was reached by); the cost of an edge depends
+  // on the previous one.
+  struct State
+  {
+    double Cost;
+    int Vertex, Edge, Previous;
+  };
+  std::vector<State> states;
+  std::unordered_map<long long, int> best; // (vertex, edge) -> state
+  auto key = [](int v, int e) { return (static_cast<long long>(v) << 32) | static_cast<unsigned>(e); };
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  auto push = [&](int v, int e, int previous, double c) {
+    auto it = best.find(key(v, e));
+    if (it != best.end() && states[it->second].Cost <= c)
+    {
+      return;
+    }
+    states.push_back({ c, v, e, previous });
+    best[key(v, e)] = static_cast<int>(states.size()) - 1;
+    heap.emplace(c, static_cast<int>(states.size()) - 1);
+  };
+  for (int v : vertices)
+  {
+    if (of[v] == a)
+    {
+      push(v, -1, -1, 0.0);
+    }
+  }
+  int found = -1;
+  while (!heap.empty())
+  {
+    const Item top = heap.top();
+    heap.pop();
+    const State s = states[top.second];
+    if (best[key(s.Vertex, s.Edge)] != top.second)
+    {
+      continue;
+    }
+    if (of[s.Vertex] == b)
+    {
+      found = top.second;
+      break;
+    }
+    Vec3 previousDirection = Vec3::Zero();
+    if (s.Edge >= 0)
+    {
+      const int h = mesh.EdgeHalfEdgeOf(s.Edge);
+      const int from = mesh.From(h) == s.Vertex ? mesh.To(h) : mesh.From(h);
+      previousDirection = (mesh.Point(s.Vertex) - mesh.Point(from)).normalized();
+    }
+    for (int k = 0; k < mesh.NumberOfSpokes(s.Vertex); ++k)
+    {
+      const int w = mesh.Spoke(s.Vertex, k);
+      if (!local.count(w))
+      {
+        continue;
+      }
+      int h = mesh.FindHalfEdge(s.Vertex, w);
+      h = h >= 0 ? h : mesh.FindHalfEdge(w, s.Vertex);
+      const int e = mesh.EdgeOf(h);
+      const Vec3 d = (mesh.Point(w) - mesh.Point(s.Vertex)).normalized();
+      const Vec3 mean = (previousDirection + d).normalized();
+      push(w, e, top.second, s.Cost + cost(e, mean.allFinite() ? mean : d));
+    }
+  }
+  if (found < 0)
+  {
+    return path;
+  }
+  std::vector<int> routed;
+  for (int s = found; s >= 0; s = states[s].Previous)
+  {
+    routed.push_back(states[s].Vertex);
+  }
+  std::reverse(routed.begin(), routed.end());
+  return routed;
+}
+}
+
+void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes)
+{
+  // Each open end of a curve continues along the field, the streamline that
+  // goes on from the curve's last edge, until it reaches the boundary, a
+  // singularity (a hole), a curve or an earlier continuation, or
+  // ContinuationLength. Its end takes over the curve end's holonomy: done at
+  // the boundary, cancelled by a +-1/2 singularity or another end, left for
+  // the Steiner forest elsewhere.
+  const int nv = mesh.NumberOfVertices();
+  if (field.empty())
+  {
+    return;
+  }
+  std::vector<char> traced(mesh.NumberOfFaces(), 0);
+  StreamlineOptions trace;
+  trace.Symmetry = this->N;
+  trace.MaximumLength = options.ContinuationLength;
+  for (int v = 0; v < nv; ++v)
+  {
+    const int r = nodes.Of[v];
+    if (nodes.CurveDegree[v] != 1 || r != v || !nodes.Terminal[r])
+    {
+      continue;
+    }
+    int w = -1;
+    for (int k = 0; k < mesh.NumberOfSpokes(v) && w < 0; ++k)
+    {
+      const int u = mesh.Spoke(v, k);
+      int h = mesh.FindHalfEdge(v, u);
+      h = h >= 0 ? h : mesh.FindHalfEdge(u, v);
+      w = curveEdges[mesh.EdgeOf(h)] ? u : -1;
+    }
+    if (w < 0)
+    {
+      continue;
+    }
+    auto stop = [&](int h) {
+      const int g = SurfaceMesh::FaceOf(mesh.Twin(h));
+      return this->Holes[g] || traced[g] || curveEdges[mesh.EdgeOf(h)] != 0;
+    };
+    const Streamline line =
+      TraceStreamline(mesh, field, v, mesh.Point(v) - mesh.Point(w), stop, trace);
+    if (line.Vertices.size() < 2)
+    {
+      continue;
+    }
+    for (int f : line.Faces)
+    {
+      traced[f] = 1;
+    }
+    for (size_t k = 0; k + 1 < line.Vertices.size(); ++k)
+    {
+      int h = mesh.FindHalfEdge(line.Vertices[k], line.Vertices[k + 1]);
+      h = h >= 0 ? h : mesh.FindHalfEdge(line.Vertices[k + 1], line.Vertices[k]);
+      this->Deferred[mesh.EdgeOf(h)] = 1;
+      this->Continues[mesh.EdgeOf(h)] = 1;
+    }
+    const int end = nodes.Of[line.Vertices.back()];
+    nodes.Holonomy[end] += nodes.Holonomy[r];
+    nodes.Holonomy[r] = 0;
+    nodes.CurveEnd[end] = 1;
+  }
+  nodes.TerminalCount = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    nodes.Terminal[v] = mesh.IsUsedVertex(v) && nodes.Of[v] == v && v != nodes.Sink &&
+      Mod(nodes.Holonomy[v], this->N) != 0;
+    nodes.TerminalCount += nodes.Terminal[v];
+  }
+}
+
 void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
   const std::vector<signed char>& curveEdges, const Options& options)
 {
@@ -236,152 +684,63 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   {
     return;
   }
-  // Super-nodes: the vertices of each connected set of holes together, and
-  // the boundary (node nv, the free terminal).
-  UnionFind nodes(nv + 1);
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    if (this->Holes[f])
-    {
-      const Triangle& t = mesh.Face(f);
-      nodes.Join(t[0], t[1]);
-      nodes.Join(t[0], t[2]);
-    }
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    if (mesh.IsUsedVertex(v) && mesh.IsBoundaryVertex(v))
-    {
-      nodes.Join(v, nv);
-    }
-  }
-  // Holonomy of each super-node: the wanted turns summed counter-clockwise
-  // around its vertices (links inside a super-node cancel). Going round
-  // From(h) counter-clockwise crosses h from its twin's face to its own.
-  std::vector<int> holonomy(nv + 1, 0);
-  std::vector<int> curveDegree(nv, 0);
-  for (int h = 0; h < 3 * mesh.NumberOfFaces(); ++h)
-  {
-    const int t = mesh.Twin(h);
-    if (t >= 0 && this->Wanted[t] >= 0)
-    {
-      holonomy[mesh.From(h)] += this->Wanted[t];
-    }
-  }
-  for (int e = 0; e < ne && !curveEdges.empty(); ++e)
-  {
-    if (curveEdges[e])
-    {
-      const int h = mesh.EdgeHalfEdgeOf(e);
-      ++curveDegree[mesh.From(h)];
-      ++curveDegree[mesh.To(h)];
-    }
-  }
-  std::vector<int> nodeHolonomy(nv + 1, 0);
-  std::vector<char> curveEnd(nv + 1, 0);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (mesh.IsUsedVertex(v))
-    {
-      const int r = nodes.Find(v);
-      nodeHolonomy[r] += holonomy[v];
-      curveEnd[r] = curveEnd[r] || (curveDegree[v] % 2 == 1);
-    }
-  }
-  const int sink = nodes.Find(nv);
-  std::vector<int> super(nv + 1);
-  for (int v = 0; v <= nv; ++v)
-  {
-    super[v] = nodes.Find(v);
-  }
-  std::vector<int> sources, sourceIds;
-  std::vector<char> terminal(nv + 1, 0);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (!mesh.IsUsedVertex(v))
-    {
-      continue;
-    }
-    const int r = nodes.Find(v);
-    if (r == v && r != sink && Mod(nodeHolonomy[r], this->N) != 0)
-    {
-      terminal[r] = 1;
-      ++this->TerminalCount;
-    }
-  }
-  if (this->TerminalCount == 0)
+  FlowTerminals nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
+  this->TerminalCount = nodes.TerminalCount;
+  if (nodes.TerminalCount == 0)
   {
     return;
   }
+  CutCost cost;
+  cost.Mesh = &mesh;
+  cost.Field = &field;
+  cost.Curves = &curveEdges;
+  cost.Of = &nodes.Of;
+  cost.AlignedCost = options.AlignedCost;
+  cost.CurveWeight = options.CurveWeight;
+  cost.N = this->N;
+  if (options.CurveClearance > 0.0 && options.NearCurveCost > 0.0 && !curveEdges.empty())
+  {
+    std::vector<int> onCurve, ends;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (nodes.CurveDegree[v] > 0)
+      {
+        onCurve.push_back(v);
+      }
+      if (nodes.CurveDegree[v] % 2 == 1)
+      {
+        ends.push_back(v);
+      }
+    }
+    auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
+    EdgeDijkstra near;
+    near.Run(mesh, onCurve, {}, length, options.CurveClearance);
+    cost.Clearance = std::move(near.Distance);
+    near.Run(mesh, ends, {}, length, options.CurveClearance);
+    cost.EndDistance = std::move(near.Distance);
+    cost.NearCurveCost = options.NearCurveCost;
+    cost.CurveClearance = options.CurveClearance;
+  }
+  if (options.ContinuationLength > 0.0)
+  {
+    this->TraceContinuations(mesh, field, curveEdges, options, nodes);
+    if (nodes.TerminalCount == 0)
+    {
+      return;
+    }
+  }
+  std::vector<int> sources, sourceIds;
   for (int v = 0; v < nv; ++v)
   {
-    const int r = mesh.IsUsedVertex(v) ? nodes.Find(v) : -1;
-    if (r >= 0 && (terminal[r] || r == sink))
+    const int r = nodes.Of[v];
+    if (mesh.IsUsedVertex(v) && (nodes.Terminal[r] || r == nodes.Sink))
     {
       sources.push_back(v);
       sourceIds.push_back(r);
     }
   }
-
-  // Distance to the curves, for the clearance cost.
-  std::vector<double> clearance;
-  if (options.CurveClearance > 0.0 && options.NearCurveCost > 0.0 && !curveEdges.empty())
-  {
-    std::vector<int> onCurve;
-    for (int v = 0; v < nv; ++v)
-    {
-      if (curveDegree[v] > 0)
-      {
-        onCurve.push_back(v);
-      }
-    }
-    EdgeDijkstra near;
-    near.Run(
-      mesh, onCurve, {},
-      [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); }, options.CurveClearance);
-    clearance = std::move(near.Distance);
-  }
-  auto misalignment = [&](int h) {
-    if (field.empty())
-    {
-      return 1.0;
-    }
-    const Vec3 t = mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h));
-    double sum = 0.0;
-    for (int v : { mesh.From(h), mesh.To(h) })
-    {
-      const Vec3& n = mesh.VertexNormal(v);
-      const Vec3 tangent = t - t.dot(n) * n;
-      const double len = tangent.norm();
-      const double c = len > 0.0 ? tangent.dot(field[v]) / len : 0.0;
-      const double s2 = std::max(0.0, 1.0 - c * c);
-      // sin^2 of the angle to a line, of twice the angle to a cross's arms.
-      sum += this->N == 4 ? 4.0 * s2 * (1.0 - s2) : s2;
-    }
-    return 0.5 * sum;
-  };
-  auto cost = [&](int e) {
-    const int h = mesh.EdgeHalfEdgeOf(e);
-    const int i = mesh.From(h), j = mesh.To(h);
-    if (super[i] == super[j])
-    {
-      return 0.0;
-    }
-    const double length = EdgeLength(mesh, h);
-    if (!curveEdges.empty() && curveEdges[e])
-    {
-      return length * options.CurveWeight;
-    }
-    double factor = options.AlignedCost + (1.0 - options.AlignedCost) * misalignment(h);
-    if (!clearance.empty())
-    {
-      const double d = std::min(clearance[i], clearance[j]);
-      factor *= 1.0 + options.NearCurveCost * std::max(0.0, 1.0 - d / options.CurveClearance);
-    }
-    return length * factor;
-  };
   EdgeDijkstra cells;
-  cells.Run(mesh, sources, sourceIds, cost);
+  cells.Run(mesh, sources, sourceIds, [&](int e) { return cost(e); });
 
   // Mehlhorn: bridges between the terminals' cells, cheapest first, merging
   // while either side's holonomy is not yet zero (and it has no boundary).
@@ -407,9 +766,9 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   }
   std::sort(bridges.begin(), bridges.end());
   UnionFind components(nv + 1);
-  std::vector<int> sum(nodeHolonomy);
-  std::vector<char> free(nv + 1, 0), holdsEnd(curveEnd);
-  free[sink] = 1;
+  std::vector<int> sum(nodes.Holonomy);
+  std::vector<char> free(nv + 1, 0), holdsEnd(nodes.CurveEnd);
+  free[nodes.Sink] = 1;
   auto active = [&](int r) { return !free[r] && Mod(sum[r], this->N) != 0; };
   std::vector<int> chosen;
   for (const Bridge& bridge : bridges)
@@ -427,26 +786,54 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     holdsEnd[r] = holdsEnd[a] || holdsEnd[b];
     chosen.push_back(bridge.Edge);
   }
-  // The chosen bridges and the shortest paths behind them are crossed last.
+  // Each chosen bridge with the shortest paths behind it joins two
+  // terminals (or one and the boundary): routed again with the turn-aware
+  // cost, that path is crossed last by the propagation.
   for (int e : chosen)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
-    const char kind = holdsEnd[components.Find(cells.Source[mesh.From(h)])];
-    std::vector<int> path = { e };
-    for (int v : { mesh.From(h), mesh.To(h) })
+    std::vector<int> path;
+    for (int v = mesh.From(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
     {
-      for (int p = cells.ParentEdge[v]; p >= 0;)
+      path.push_back(v);
+      if (p < 0)
       {
-        path.push_back(p);
-        const int ph = mesh.EdgeHalfEdgeOf(p);
-        v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
-        p = cells.ParentEdge[v];
+        break;
       }
+      const int ph = mesh.EdgeHalfEdgeOf(p);
+      v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
     }
-    for (int p : path)
+    std::reverse(path.begin(), path.end());
+    for (int v = mesh.To(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
     {
-      this->Deferred[p] = 1;
-      this->Continues[p] = static_cast<char>(this->Continues[p] || kind);
+      path.push_back(v);
+      if (p < 0)
+      {
+        break;
+      }
+      const int ph = mesh.EdgeHalfEdgeOf(p);
+      v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
+    }
+    const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
+    // Routed again around its last route until it settles (the first route
+    // may lie further off than one corridor).
+    std::vector<int> routed = RoutePath(mesh, cost, path, a, b);
+    for (int pass = 0; pass < 3; ++pass)
+    {
+      std::vector<int> again = RoutePath(mesh, cost, routed, a, b);
+      if (again == routed)
+      {
+        break;
+      }
+      routed.swap(again);
+    }
+    const char kind = holdsEnd[components.Find(a)];
+    for (size_t k = 0; k + 1 < routed.size(); ++k)
+    {
+      int g = mesh.FindHalfEdge(routed[k], routed[k + 1]);
+      g = g >= 0 ? g : mesh.FindHalfEdge(routed[k + 1], routed[k]);
+      this->Deferred[mesh.EdgeOf(g)] = 1;
+      this->Continues[mesh.EdgeOf(g)] = static_cast<char>(this->Continues[mesh.EdgeOf(g)] || kind);
     }
   }
 }
@@ -680,6 +1067,17 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     for (int f : faces[s])
     {
       this->Turns[f] = Mod(this->Turns[f] - delta, this->N);
+    }
+    // The joined region's part goes with its neighbour's from now on.
+    const int into = static_cast<int>(best / this->N);
+    for (int f = 0; f < nf; ++f)
+    {
+      if (this->Regions[f] == into)
+      {
+        const int a = this->PartOf(faces[s][0]), b = this->PartOf(f);
+        this->PartSets[std::max(a, b)] = std::min(a, b);
+        break;
+      }
     }
     touched[s] = touched[best / this->N] = 1;
     ++this->MergedCount;

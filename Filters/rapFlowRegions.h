@@ -28,22 +28,30 @@
  * Kruskal order, merging while a component's holonomy is not zero.
  *
  * Edge costs make the cuts what a viewer can read: an edge along the field
- * costs AlignedCost per unit length, one across it 1 (sin^2 of the angle in
+ * costs AlignedCost per unit length, one across it 1 (|sin| of the angle in
  * between, for lines; of twice it, for crosses), so a cut from an open curve's
  * end follows the field like a streamline continuing the curve, until it meets
  * another end, a singularity or the boundary; across such a cut the flows run
  * opposite side by side (a shear boundary, not a collision). Leaving a curve
  * edge without its turn costs CurveWeight per unit length, so curves keep
- * their turn wherever a cut can go around. Within CurveClearance of a curve a
- * cut costs up to 1 + NearCurveCost times more, so that continuations do not
- * hug a neighbouring curve and leave a sliver between them.
+ * their turn wherever a cut can go around. Within CurveClearance of a curve
+ * (but not of the curve ends that cuts leave from) a cut costs up to
+ * 1 + NearCurveCost times more, so that continuations do not hug a
+ * neighbouring curve and leave a sliver between them. The chosen paths
+ * are then routed again near where they run with each edge's cost taken
+ * along the mean of its and the previous edge's direction: a cut along the
+ * field at an angle to the mesh edges alternates them finely instead of
+ * making a staircase of long runs.
  *
  * The turns then come from one breadth-first search over the faces that
  * crosses the chosen cuts last. Regions are the sets of faces joined by links
  * across which the motion is continuous. A region smaller than
  * MinimumRegionArea, or narrower than MinimumRegionWidth (2 area / perimeter),
  * is turned to continue its neighbour with the longest shared boundary (the
- * paper's edge collapse: no region of a handful of faces).
+ * paper's edge collapse: no region of a handful of faces); then whole
+ * regions turn where that gives curves back their turn (a sliver between two
+ * curves joined to one side leaves both without; turning the other side
+ * restores one).
  */
 #ifndef rapFlowRegions_h
 #define rapFlowRegions_h
@@ -57,6 +65,8 @@
 
 namespace rap
 {
+
+struct FlowTerminals;
 
 class VTKRAPFILTERS_EXPORT FlowRegions
 {
@@ -75,6 +85,11 @@ public:
     double CurveClearance = 0.0;
     /** Extra cost factor of a cut on a curve's vertices (falls to 0 at CurveClearance). */
     double NearCurveCost = 2.0;
+    /**
+     * Longest streamline continuation of an open curve end (0: none; the
+     * ends are then joined by the Steiner forest alone).
+     */
+    double ContinuationLength = 0.0;
     /** Regions smaller than this area join a neighbour (0: none). */
     double MinimumRegionArea = 0.0;
     /** Regions narrower than this (2 area / perimeter) join a neighbour (0: none). */
@@ -129,9 +144,13 @@ private:
   void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
   void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options);
+  void TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+    const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes);
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
   bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);
+  bool TurnRegions(const SurfaceMesh& mesh);
+  int PartOf(int f);
   void Summarise(const SurfaceMesh& mesh);
   /** Turn of the motion across link h beyond what it wants (0: as wanted). */
   int Jump(const SurfaceMesh& mesh, int h) const;
@@ -159,6 +178,10 @@ private:
   BigVector<char> Continues;
   BigVector<int> Turns;
   BigVector<int> Regions;
+  // While small regions join: each face's region before the joins, and the
+  // sets of those that joined (union-find parents).
+  std::vector<int> Parts;
+  std::vector<int> PartSets;
   std::vector<int> Cuts;
   std::vector<int> CutTurnValues;
   std::vector<char> CutKinds;

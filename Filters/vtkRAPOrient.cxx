@@ -637,7 +637,9 @@ int vtkRAPOrient::RequestData(
   const double tile = quadCells ? 2.0 * mesh.MeanEdgeLength() : this->UsedRAPSize;
   options.Flow.MinimumRegionArea = this->MinimumRegionArea * tile * tile;
   options.Flow.MinimumRegionWidth = this->MinimumRegionWidth * tile;
-  options.Flow.CurveClearance = 0.5 * tile;
+  options.Flow.CurveClearance = 1.5 * tile;
+  options.Flow.NearCurveCost = 8.0;
+  options.Flow.ContinuationLength = 60.0 * tile;
   options.FieldAligned = !quadCells;
   options.Stripes.Spacing = this->UsedRAPSize;
   options.Stripes.Iterations = this->StripeIterations;

@@ -1,0 +1,227 @@
+#include "rapStreamline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace rap
+{
+
+namespace
+{
+constexpr double kTwoPi = 6.28318530717958647692;
+
+// d turned about n to the branch (of n) nearest to heading.
+Vec3 NearestBranch(const Vec3& d, const Vec3& n, const Vec3& heading, int symmetry)
+{
+  Vec3 best = d;
+  double bestDot = -HUGE_VAL;
+  for (int k = 0; k < symmetry; ++k)
+  {
+    const double a = k * kTwoPi / symmetry;
+    const Vec3 b = std::cos(a) * d + std::sin(a) * n.cross(d);
+    if (b.dot(heading) > bestDot)
+    {
+      bestDot = b.dot(heading);
+      best = b;
+    }
+  }
+  return best;
+}
+
+// The field's direction at point p of face f, on the branch nearest heading,
+// in f's plane; zero where the corners disagree too much to say.
+Vec3 FieldAt(const SurfaceMesh& mesh, const std::vector<Vec3>& field, int f, const Vec3& p,
+  const Vec3& heading, int symmetry)
+{
+  const Triangle& t = mesh.Face(f);
+  const Vec3& n = mesh.FaceNormal(f);
+  const Vec3 a = mesh.Point(t[0]), b = mesh.Point(t[1]), c = mesh.Point(t[2]);
+  const double area = (b - a).cross(c - a).dot(n);
+  if (!(std::abs(area) > 0.0))
+  {
+    return Vec3::Zero();
+  }
+  const double wa = (b - p).cross(c - p).dot(n) / area;
+  const double wb = (c - p).cross(a - p).dot(n) / area;
+  const double w[3] = { wa, wb, 1.0 - wa - wb };
+  Vec3 sum = Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    sum += std::max(0.0, w[k]) *
+      NearestBranch(field[t[k]], mesh.VertexNormal(t[k]), heading, symmetry);
+  }
+  sum -= sum.dot(n) * n;
+  return sum.norm() > 0.3 ? Vec3(sum.normalized()) : Vec3::Zero();
+}
+
+// Where the ray p + s dir leaves face f: the half-edge and the parameter
+// along it; -1 if it does not (a degenerate face or direction).
+int Exit(const SurfaceMesh& mesh, int f, const Vec3& p, const Vec3& dir, int entry, double& s,
+  Vec3& q)
+{
+  const Vec3& n = mesh.FaceNormal(f);
+  int best = -1;
+  double bestS = HUGE_VAL;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int h = 3 * f + k;
+    if (h == entry)
+    {
+      continue;
+    }
+    const Vec3 a = mesh.Point(mesh.From(h)), b = mesh.Point(mesh.To(h));
+    // Solve p + s dir = a + u (b - a) in the plane: cross both sides with n.
+    const Vec3 e = b - a;
+    const double denominator = dir.cross(e).dot(n);
+    if (std::abs(denominator) < 1e-300)
+    {
+      continue;
+    }
+    const double si = (a - p).cross(e).dot(n) / denominator;
+    const double u = (a - p).cross(dir).dot(n) / denominator;
+    if (si > 1e-12 && u >= -1e-9 && u <= 1.0 + 1e-9 && si < bestS)
+    {
+      bestS = si;
+      best = h;
+    }
+  }
+  if (best >= 0)
+  {
+    s = bestS;
+    q = p + bestS * dir;
+  }
+  return best;
+}
+
+// The nearer end of half-edge h to point q.
+int NearerEnd(const SurfaceMesh& mesh, int h, const Vec3& q)
+{
+  const int a = mesh.From(h), b = mesh.To(h);
+  return (mesh.Point(a) - q).squaredNorm() <= (mesh.Point(b) - q).squaredNorm() ? a : b;
+}
+
+// The fan face of v whose corner holds direction d (or the nearest one).
+int StartFace(const SurfaceMesh& mesh, int v, const Vec3& d)
+{
+  int best = -1;
+  double bestScore = -HUGE_VAL;
+  for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
+  {
+    const int f = mesh.SpokeFace(v, k);
+    const Triangle& t = mesh.Face(f);
+    const int c = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const Vec3 e1 = (mesh.Point(t[(c + 1) % 3]) - mesh.Point(v)).normalized();
+    const Vec3 e2 = (mesh.Point(t[(c + 2) % 3]) - mesh.Point(v)).normalized();
+    const Vec3& n = mesh.FaceNormal(f);
+    const Vec3 dp = (d - d.dot(n) * n).normalized();
+    // Inside the corner: on the inner side of both edges.
+    const bool inside = e1.cross(dp).dot(n) >= 0.0 && dp.cross(e2).dot(n) >= 0.0;
+    const double score = (inside ? 2.0 : 0.0) + dp.dot((e1 + e2).normalized());
+    if (score > bestScore)
+    {
+      bestScore = score;
+      best = f;
+    }
+  }
+  return best;
+}
+
+// Drops loops of at most `loop` steps from a vertex path (a -> b -> a, or
+// round a few edges back to a vertex it just left).
+void EraseShortLoops(std::vector<int>& path, int loop)
+{
+  std::vector<int> kept;
+  std::unordered_map<int, size_t> at;
+  for (int v : path)
+  {
+    auto it = at.find(v);
+    if (it != at.end() && kept.size() - it->second <= static_cast<size_t>(loop))
+    {
+      for (size_t k = it->second + 1; k < kept.size(); ++k)
+      {
+        at.erase(kept[k]);
+      }
+      kept.resize(it->second + 1);
+      continue;
+    }
+    at[v] = kept.size();
+    kept.push_back(v);
+  }
+  path.swap(kept);
+}
+}
+
+Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& field, int start,
+  const Vec3& heading, const std::function<bool(int)>& stop, const StreamlineOptions& options)
+{
+  Streamline line;
+  line.Points.push_back(mesh.Point(start));
+  line.Vertices.push_back(start);
+  int f = mesh.IsUsedVertex(start) ? StartFace(mesh, start, heading) : -1;
+  if (f < 0)
+  {
+    line.Reason = Streamline::End::Singular;
+    return line;
+  }
+  // Just inside the start face, so that the first exit is not the corner itself.
+  const Triangle& t0 = mesh.Face(f);
+  Vec3 p = 0.999999 * mesh.Point(start) +
+    0.000001 * (mesh.Point(t0[0]) + mesh.Point(t0[1]) + mesh.Point(t0[2])) / 3.0;
+  Vec3 dir = heading - heading.dot(mesh.FaceNormal(f)) * mesh.FaceNormal(f);
+  dir = dir.norm() > 0.0 ? Vec3(dir.normalized()) : dir;
+  int entry = -1;
+  for (int faces = 0; faces < options.MaximumFaces; ++faces)
+  {
+    line.Faces.push_back(f);
+    // Midpoint rule: the heading at the start of the step, then at its middle.
+    Vec3 w = FieldAt(mesh, field, f, p, dir, options.Symmetry);
+    double s = 0.0;
+    Vec3 q;
+    int h = w.squaredNorm() > 0.0 ? Exit(mesh, f, p, w, entry, s, q) : -1;
+    if (h >= 0)
+    {
+      const Vec3 wm = FieldAt(mesh, field, f, p + 0.5 * s * w, w, options.Symmetry);
+      const int hm = wm.squaredNorm() > 0.0 ? Exit(mesh, f, p, wm, entry, s, q) : -1;
+      if (hm >= 0 && wm.dot(dir) > -0.5)
+      {
+        h = hm;
+        w = wm;
+      }
+    }
+    if (h < 0 || w.dot(dir) < -0.5)
+    {
+      line.Reason = Streamline::End::Singular;
+      return line;
+    }
+    line.Length += s;
+    line.Points.push_back(q);
+    const int v = NearerEnd(mesh, h, q);
+    if (v != line.Vertices.back())
+    {
+      line.Vertices.push_back(v);
+    }
+    const int twin = mesh.Twin(h);
+    if (twin < 0 || stop(h) || line.Length > options.MaximumLength)
+    {
+      line.Reason = twin < 0 ? Streamline::End::Boundary
+        : line.Length > options.MaximumLength ? Streamline::End::Length
+                                              : Streamline::End::Stopped;
+      EraseShortLoops(line.Vertices, 8);
+      return line;
+    }
+    // Over the hinge into the next face.
+    const int g = SurfaceMesh::FaceOf(twin);
+    const Vec3 e = (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).normalized();
+    dir = w.dot(e) * e + w.dot(mesh.FaceNormal(f).cross(e)) * mesh.FaceNormal(g).cross(e);
+    dir.normalize();
+    p = q;
+    f = g;
+    entry = twin;
+  }
+  line.Reason = Streamline::End::Length;
+  EraseShortLoops(line.Vertices, 8);
+  return line;
+}
+
+} // namespace rap

@@ -1,0 +1,546 @@
+// rap::FlowRegions, the motion's choice: opposite flows across salient
+// curves along their whole length, closed or open, crossing or ending at the
+// boundary, for line and cross fields; the cuts that continue open curves
+// follow the field.
+#include "rapFlowRegions.h"
+#include "rapOrientedTiling.h"
+#include "rapTestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+using namespace rap;
+using namespace rap::test;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+using Field = std::function<Vec3(const Vec3&)>;
+
+std::vector<Vec3> VertexField(const SurfaceMesh& mesh, const Field& field)
+{
+  std::vector<Vec3> d(mesh.NumberOfVertices());
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const Vec3 f = field(mesh.Point(v));
+    const Vec3& n = mesh.VertexNormal(v);
+    d[v] = (f - f.dot(n) * n).normalized();
+  }
+  return d;
+}
+
+// Per face the field at its centre, in its plane: the tiles' direction.
+std::vector<Vec3> FaceField(const SurfaceMesh& mesh, const Field& field)
+{
+  std::vector<Vec3> d(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const Triangle& t = mesh.Face(f);
+    const Vec3 c = (mesh.Point(t[0]) + mesh.Point(t[1]) + mesh.Point(t[2])) / 3.0;
+    const Vec3 v = field(c);
+    const Vec3& n = mesh.FaceNormal(f);
+    d[f] = (v - v.dot(n) * n).normalized();
+  }
+  return d;
+}
+
+// Curve edges along a path of vertices, each marked with the way it runs.
+void AddCurve(const SurfaceMesh& mesh, const std::vector<int>& path, std::vector<signed char>& curves)
+{
+  curves.resize(mesh.NumberOfEdges(), 0);
+  for (size_t k = 0; k + 1 < path.size(); ++k)
+  {
+    int h = mesh.FindHalfEdge(path[k], path[k + 1]);
+    const bool along = h >= 0;
+    h = along ? h : mesh.FindHalfEdge(path[k + 1], path[k]);
+    ASSERT_GE(h, 0) << path[k] << " " << path[k + 1];
+    const int e = mesh.EdgeOf(h);
+    curves[e] = static_cast<signed char>((mesh.EdgeHalfEdgeOf(e) == h) == along ? 1 : -1);
+  }
+}
+
+// Share of the curves' length whose two faces move opposite ways (more than
+// 120 degrees apart, the faces' motions compared in 3D).
+double OppositeShare(const SurfaceMesh& mesh, const FlowRegions& flow, const std::vector<signed char>& curves)
+{
+  double total = 0.0, opposite = 0.0;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    if (!curves[e] || mesh.Twin(h) < 0)
+    {
+      continue;
+    }
+    const double length = (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm();
+    const Vec3 a = flow.Motion(mesh, SurfaceMesh::FaceOf(h));
+    const Vec3 b = flow.Motion(mesh, SurfaceMesh::FaceOf(mesh.Twin(h)));
+    total += length;
+    opposite += a.dot(b) < -0.5 ? length : 0.0;
+  }
+  return total > 0.0 ? opposite / total : 0.0;
+}
+
+// The vertices on the continuation cuts.
+std::vector<Vec3> ContinuationPoints(const SurfaceMesh& mesh, const FlowRegions& flow)
+{
+  std::vector<Vec3> points;
+  for (size_t k = 0; k < flow.CutEdges().size(); ++k)
+  {
+    if (flow.CutContinuesCurve()[k])
+    {
+      const int h = mesh.EdgeHalfEdgeOf(flow.CutEdges()[k]);
+      points.push_back(mesh.Point(mesh.From(h)));
+      points.push_back(mesh.Point(mesh.To(h)));
+    }
+  }
+  return points;
+}
+
+// Inside each region the motion is continuous: every link between two
+// patterned faces of one region keeps its wanted relation (faces moving the
+// same way, up to the field's own turning).
+void ExpectContinuousRegions(const SurfaceMesh& mesh, const FlowRegions& flow,
+  const std::vector<signed char>& curves, const std::vector<char>& holes = {})
+{
+  int links = 0, broken = 0;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    if (mesh.Twin(h) < 0 || curves[e])
+    {
+      continue;
+    }
+    const int f = SurfaceMesh::FaceOf(h), g = SurfaceMesh::FaceOf(mesh.Twin(h));
+    if (!holes.empty() && (holes[f] || holes[g]))
+    {
+      continue;
+    }
+    const Vec3 a = flow.Motion(mesh, f), b = flow.Motion(mesh, g);
+    // Where the field itself turns by less than 45 degrees between the faces.
+    if (flow.FaceRegion(f) == flow.FaceRegion(g) && std::abs(a.dot(b)) > 0.7)
+    {
+      ++links;
+      broken += a.dot(b) < 0.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(links, 0);
+  EXPECT_EQ(broken, 0);
+}
+
+int GridId(int n, int i, int j)
+{
+  return j * (n + 1) + i;
+}
+
+FlowRegions::Options Tiles(double tile)
+{
+  FlowRegions::Options o;
+  o.MinimumRegionArea = tile * tile;
+  o.MinimumRegionWidth = 0.5 * tile;
+  o.CurveClearance = 1.5 * tile;
+  o.NearCurveCost = 8.0;
+  o.ContinuationLength = 60.0 * tile;
+  return o;
+}
+
+const Field kAlongX = [](const Vec3&) { return Vec3(1.0, 0.0, 0.0); };
+}
+
+TEST(FlowRegions, ClosedCurveOnASphere)
+{
+  // The equator of a sphere with a latitude field: two regions, opposite
+  // along the whole curve, no cut (the poles' +1 singularities need none).
+  const SurfaceMesh mesh = Icosphere(4).Build();
+  const Vec3 axis = Vec3(0.03, 0.02, 1.0).normalized();
+  const Field latitudes = [axis](const Vec3& p) { return Vec3(axis.cross(p)); };
+  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+  std::vector<char> holes(mesh.NumberOfFaces(), 0);
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
+    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
+    const double za = mesh.Point(a[0]).z() + mesh.Point(a[1]).z() + mesh.Point(a[2]).z();
+    const double zb = mesh.Point(b[0]).z() + mesh.Point(b[1]).z() + mesh.Point(b[2]).z();
+    curves[e] = (za > 0.0) != (zb > 0.0) ? 1 : 0;
+  }
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    // The poles, where the field turns too fast to tile.
+    for (int v : mesh.Face(f))
+    {
+      holes[f] = holes[f] || std::abs(mesh.Point(v).dot(axis)) > 0.98;
+    }
+  }
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(mesh, FaceField(mesh, latitudes), holes, VertexField(mesh, latitudes),
+    curves, Tiles(0.1), error))
+    << error;
+  EXPECT_EQ(flow.NumberOfTerminals(), 0);
+  EXPECT_TRUE(flow.CutEdges().empty());
+  EXPECT_EQ(flow.NumberOfRegions(), 2);
+  EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
+  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  ExpectContinuousRegions(mesh, flow, curves, holes);
+}
+
+TEST(FlowRegions, OpenCurveOnAPlaneContinuesAlongTheField)
+{
+  // A segment along x in the middle of a plane, the field along x: the
+  // motion must turn across the whole segment, so the turn continues from its
+  // ends along the field (here: straight on, to the boundary).
+  const int n = 40;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  std::vector<int> path;
+  for (int i = 12; i <= 28; ++i)
+  {
+    path.push_back(GridId(n, i, 20));
+  }
+  std::vector<signed char> curves;
+  AddCurve(mesh, path, curves);
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(
+    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, Tiles(0.1), error))
+    << error;
+  EXPECT_EQ(flow.NumberOfTerminals(), 2);
+  EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
+  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_EQ(flow.NumberOfRegions(), 2);
+  // The continuations run on along y = 0.5 to the two sides of the plane.
+  const std::vector<Vec3> points = ContinuationPoints(mesh, flow);
+  ASSERT_FALSE(points.empty());
+  double xmin = 1.0, xmax = 0.0;
+  for (const Vec3& p : points)
+  {
+    EXPECT_NEAR(p.y(), 0.5, 1e-9);
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+  }
+  EXPECT_NEAR(xmin, 0.0, 1e-9);
+  EXPECT_NEAR(xmax, 1.0, 1e-9);
+  EXPECT_NEAR(flow.CutLength(), 0.6, 1e-9);
+  ExpectContinuousRegions(mesh, flow, curves);
+}
+
+TEST(FlowRegions, ContinuationsFollowAFieldAcrossTheMeshEdges)
+{
+  // The field at 30 degrees to the grid's edges; the curve follows it (as
+  // salient curves do, the field being made from them) from (0.3, 0.3) for a
+  // length of 0.35. The continuations follow the field's line through it
+  // within two edge lengths, although no mesh edge runs that way.
+  const int n = 60;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  const double a = 30.0 * kPi / 180.0;
+  const Vec3 d(std::cos(a), std::sin(a), 0.0);
+  const Field field = [d](const Vec3&) { return d; };
+  // The curve: vertices nearest to the line, joined by grid steps.
+  std::vector<int> path;
+  const Vec3 start(0.3, 0.3, 0.0);
+  int i = 18, j = 18;
+  path.push_back(GridId(n, i, j));
+  while ((Vec3(i, j, 0.0) / n - start).norm() < 0.35)
+  {
+    // The step (right, up or diagonal) that stays nearest to the line.
+    const Vec3 steps[3] = { Vec3(i + 1, j, 0), Vec3(i, j + 1, 0), Vec3(i + 1, j + 1, 0) };
+    int best = 0;
+    double nearest = HUGE_VAL;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int si = static_cast<int>(steps[k].x()), sj = static_cast<int>(steps[k].y());
+      const bool edge = mesh.FindHalfEdge(GridId(n, i, j), GridId(n, si, sj)) >= 0 ||
+        mesh.FindHalfEdge(GridId(n, si, sj), GridId(n, i, j)) >= 0;
+      const Vec3 r = steps[k] / n - start;
+      const double off = (r - r.dot(d) * d).norm();
+      if (edge && off < nearest)
+      {
+        nearest = off;
+        best = k;
+      }
+    }
+    i = static_cast<int>(steps[best].x());
+    j = static_cast<int>(steps[best].y());
+    path.push_back(GridId(n, i, j));
+  }
+  std::vector<signed char> curves;
+  AddCurve(mesh, path, curves);
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(
+    mesh, FaceField(mesh, field), {}, VertexField(mesh, field), curves, Tiles(0.1), error))
+    << error;
+  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  const std::vector<Vec3> points = ContinuationPoints(mesh, flow);
+  ASSERT_GT(points.size(), 20u);
+  double worst = 0.0;
+  for (const Vec3& p : points)
+  {
+    const Vec3 r = p - start;
+    worst = std::max(worst, (r - r.dot(d) * d).norm());
+  }
+  EXPECT_LT(worst, 2.0 / n) << "a continuation strays " << worst * n << " edges off the field line";
+  ExpectContinuousRegions(mesh, flow, curves);
+}
+
+TEST(FlowRegions, OpenCurveOnASphereClosesAlongItsLatitude)
+{
+  // An arc of 120 degrees of the latitude z = 0.3 on a sphere whose field
+  // runs along the latitudes: the continuation closes the circle along the
+  // same latitude (the field line through the arc).
+  const SurfaceMesh mesh = Icosphere(5).Build();
+  const Vec3 axis = Vec3::UnitZ();
+  const Field latitudes = [axis](const Vec3& p) { return Vec3(axis.cross(p)); };
+  // The arc: nearest vertices to points of the latitude, joined along edges.
+  const double z = 0.3, r = std::sqrt(1.0 - z * z);
+  std::vector<int> path;
+  for (int k = 0; k <= 400; ++k)
+  {
+    const double phi = (2.0 * kPi / 3.0) * k / 400.0;
+    const Vec3 x(r * std::cos(phi), r * std::sin(phi), z);
+    int best = 0;
+    for (int v = 1; v < mesh.NumberOfVertices(); ++v)
+    {
+      best = (mesh.Point(v) - x).squaredNorm() < (mesh.Point(best) - x).squaredNorm() ? v : best;
+    }
+    if (path.empty() || path.back() != best)
+    {
+      // Grid neighbours along the latitude are mesh neighbours on this mesh.
+      if (!path.empty() && mesh.SpokeIndex(path.back(), best) < 0)
+      {
+        // Two steps through the common neighbour nearest to the latitude.
+        int via = -1;
+        double off = HUGE_VAL;
+        for (int s = 0; s < mesh.NumberOfSpokes(best); ++s)
+        {
+          const int w = mesh.Spoke(best, s);
+          const double o = std::abs(mesh.Point(w).z() - z);
+          if (mesh.SpokeIndex(path.back(), w) >= 0 && o < off)
+          {
+            via = w;
+            off = o;
+          }
+        }
+        ASSERT_GE(via, 0);
+        path.push_back(via);
+      }
+      path.push_back(best);
+    }
+  }
+  std::vector<signed char> curves;
+  AddCurve(mesh, path, curves);
+  std::vector<char> holes(mesh.NumberOfFaces(), 0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    holes[f] = std::abs(mesh.Point(mesh.Face(f)[0]).z()) > 0.99;
+  }
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(mesh, FaceField(mesh, latitudes), holes, VertexField(mesh, latitudes),
+    curves, Tiles(0.1), error))
+    << error;
+  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_EQ(flow.NumberOfRegions(), 2);
+  const std::vector<Vec3> points = ContinuationPoints(mesh, flow);
+  ASSERT_FALSE(points.empty());
+  const double edge = mesh.MeanEdgeLength();
+  for (const Vec3& p : points)
+  {
+    EXPECT_NEAR(p.z(), z, 2.0 * edge) << p.transpose();
+  }
+  // Closing the circle: the continuation is about the rest of the latitude.
+  EXPECT_NEAR(flow.CutLength(), (4.0 * kPi / 3.0) * r, 0.25 * (4.0 * kPi / 3.0) * r);
+  ExpectContinuousRegions(mesh, flow, curves, holes);
+}
+
+TEST(FlowRegions, CurveEndingAtTheBoundary)
+{
+  // A segment from the boundary x = 0 to the middle: only its inner end
+  // needs a continuation, which runs on along the field to x = 1.
+  const int n = 40;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  std::vector<int> path;
+  for (int i = 0; i <= 20; ++i)
+  {
+    path.push_back(GridId(n, i, 13));
+  }
+  std::vector<signed char> curves;
+  AddCurve(mesh, path, curves);
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(
+    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, Tiles(0.1), error))
+    << error;
+  EXPECT_EQ(flow.NumberOfTerminals(), 1);
+  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_EQ(flow.NumberOfRegions(), 2);
+  for (const Vec3& p : ContinuationPoints(mesh, flow))
+  {
+    EXPECT_NEAR(p.y(), 13.0 / n, 1e-9);
+    EXPECT_GE(p.x(), 0.5 - 1e-9);
+  }
+  EXPECT_NEAR(flow.CutLength(), 0.5, 1e-9);
+}
+
+TEST(FlowRegions, TwoCrossingOpenCurves)
+{
+  // Two segments crossing in a "+" on a plane, with a cross field along the
+  // grid (each segment along an arm): a half turn across both, everywhere.
+  // The four ends pair up, each continuing along its own arm to the boundary.
+  const int n = 40;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  std::vector<signed char> curves;
+  std::vector<int> horizontal, vertical;
+  for (int k = 10; k <= 30; ++k)
+  {
+    horizontal.push_back(GridId(n, k, 20));
+    vertical.push_back(GridId(n, 20, k));
+  }
+  AddCurve(mesh, horizontal, curves);
+  AddCurve(mesh, vertical, curves);
+  FlowRegions::Options options = Tiles(0.1);
+  options.Symmetry = 4;
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(
+    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, options, error))
+    << error;
+  EXPECT_EQ(flow.NumberOfTerminals(), 4); // the crossing has four curve edges: even
+  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_EQ(flow.NumberOfRegions(), 4);
+  for (const Vec3& p : ContinuationPoints(mesh, flow))
+  {
+    // On the lines x = 0.5 or y = 0.5, beyond the segments.
+    const bool onX = std::abs(p.y() - 0.5) < 1e-9 && std::abs(p.x() - 0.5) >= 0.25 - 1e-9;
+    const bool onY = std::abs(p.x() - 0.5) < 1e-9 && std::abs(p.y() - 0.5) >= 0.25 - 1e-9;
+    EXPECT_TRUE(onX || onY) << p.transpose();
+  }
+  EXPECT_NEAR(flow.CutLength(), 4 * 0.25, 1e-9);
+}
+
+TEST(FlowRegions, CrossFieldQuarterTurnAcrossACurve)
+{
+  // A cross field along the grid and a segment along x, with a quarter turn
+  // wanted across it (counter-clockwise from its left to its right side).
+  const int n = 40;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  std::vector<int> path;
+  for (int i = 0; i <= 40; ++i)
+  {
+    path.push_back(GridId(n, i, 20)); // running +x: its left side is y > 0.5
+  }
+  std::vector<signed char> curves;
+  AddCurve(mesh, path, curves);
+  FlowRegions::Options options = Tiles(0.1);
+  options.Symmetry = 4;
+  options.BoundaryTurn = 1;
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(
+    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, options, error))
+    << error;
+  EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
+  EXPECT_EQ(flow.NumberOfRegions(), 2);
+  EXPECT_TRUE(flow.CutEdges().empty());
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    if (!curves[e])
+    {
+      continue;
+    }
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int f = SurfaceMesh::FaceOf(h), g = SurfaceMesh::FaceOf(mesh.Twin(h));
+    const Triangle& t = mesh.Face(f);
+    const bool fLeft = mesh.Point(t[0]).y() + mesh.Point(t[1]).y() + mesh.Point(t[2]).y() > 1.5;
+    const Vec3 left = flow.Motion(mesh, fLeft ? f : g), right = flow.Motion(mesh, fLeft ? g : f);
+    ASSERT_NEAR(Vec3::UnitZ().cross(left).dot(right), 1.0, 1e-9) << e;
+  }
+}
+
+TEST(FlowRegions, SectorsOfASphereWithAFieldAcrossTheirMeet)
+{
+  // Three meridian curves from pole to pole (the old test of region turns:
+  // three mutually adjacent regions cannot be pairwise opposite). Their ends
+  // at the poles are odd junctions; the cut that pairs them must cross the
+  // latitude field, and does, so that every curve keeps its half turn.
+  const SurfaceMesh mesh = Icosphere(4).Build();
+  const Field latitudes = [](const Vec3& p) { return Vec3(Vec3(0.05, 0.03, 1.0).normalized().cross(p)); };
+  auto sector = [](const Vec3& p) {
+    return static_cast<int>((std::atan2(p.y(), p.x()) + kPi) / (2.0 * kPi / 3.0)) % 3;
+  };
+  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
+    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
+    curves[e] = sector(mesh.Point(a[0]) + mesh.Point(a[1]) + mesh.Point(a[2])) !=
+        sector(mesh.Point(b[0]) + mesh.Point(b[1]) + mesh.Point(b[2]))
+      ? 1
+      : 0;
+  }
+  FlowRegions flow;
+  std::string error;
+  ASSERT_TRUE(flow.Compute(mesh, FaceField(mesh, latitudes), {}, VertexField(mesh, latitudes),
+    curves, FlowRegions::Options(), error))
+    << error;
+  EXPECT_EQ(flow.NumberOfTerminals(), 2);
+  EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
+  // The three sectors and a fourth where the cut splits one (a fifth if it
+  // passes from one sector into the next across a curve).
+  EXPECT_GE(flow.NumberOfRegions(), 4);
+  EXPECT_LE(flow.NumberOfRegions(), 5);
+  // One cut from pole to pole (half a great circle, along mesh edges).
+  EXPECT_GT(flow.CutLength(), kPi);
+  EXPECT_LT(flow.CutLength(), 1.3 * kPi);
+}
+
+TEST(FlowRegions, SmallRegionsJoinTheirNeighbour)
+{
+  // Two parallel segments two edges apart on a plane along the field: the
+  // strip between them is narrower than the minimum width and joins one side
+  // (the paper's edge collapse); with no minimum it stays a region of its own.
+  const int n = 40;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  std::vector<signed char> curves;
+  std::vector<int> a, b;
+  for (int i = 0; i <= 40; ++i)
+  {
+    a.push_back(GridId(n, i, 20));
+    b.push_back(GridId(n, i, 22));
+  }
+  AddCurve(mesh, a, curves);
+  AddCurve(mesh, b, curves);
+  std::string error;
+  FlowRegions keep, join;
+  FlowRegions::Options none;
+  ASSERT_TRUE(keep.Compute(
+    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, none, error));
+  EXPECT_EQ(keep.NumberOfRegions(), 3);
+  EXPECT_EQ(keep.NumberOfMergedRegions(), 0);
+  ASSERT_TRUE(join.Compute(
+    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, Tiles(0.2), error));
+  EXPECT_EQ(join.NumberOfRegions(), 2);
+  EXPECT_EQ(join.NumberOfMergedRegions(), 1);
+  // One of the two curves still turns the motion; the other, two edges off,
+  // runs inside a region.
+  EXPECT_NEAR(join.CurveAgreement(), 0.5, 1e-9);
+}
+
+TEST(FlowRegions, BadInput)
+{
+  const SurfaceMesh mesh = Icosphere(1).Build();
+  FlowRegions flow;
+  std::string error;
+  FlowRegions::Options options;
+  options.Symmetry = 3;
+  EXPECT_FALSE(flow.Compute(mesh, FaceField(mesh, kAlongX), {}, {}, {}, options, error));
+  EXPECT_NE(error.find("symmetry must be 1, 2 or 4"), std::string::npos) << error;
+  EXPECT_FALSE(flow.Compute(mesh, std::vector<Vec3>(3), {}, {}, {}, {}, error));
+  EXPECT_NE(error.find("one per face"), std::string::npos) << error;
+  EXPECT_FALSE(flow.Compute(mesh, FaceField(mesh, kAlongX), {}, {}, std::vector<signed char>(2), {}, error));
+  EXPECT_NE(error.find("one per edge"), std::string::npos) << error;
+}
