@@ -637,9 +637,17 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
     {
       continue;
     }
+    // Stop on reaching a curve: crossing one of its edges, or an edge with an
+    // end on it (a continuation must not run along a curve: its cut would
+    // take the curve's turn away), once clear of the curve's own end.
+    const Vec3 from = mesh.Point(v);
+    const double clear = 1.5 * mesh.MeanEdgeLength();
     auto stop = [&](int h) {
       const int g = SurfaceMesh::FaceOf(mesh.Twin(h));
-      return this->Holes[g] || traced[g] || curveEdges[mesh.EdgeOf(h)] != 0;
+      const bool touches = nodes.CurveDegree[mesh.From(h)] > 0 || nodes.CurveDegree[mesh.To(h)] > 0;
+      const bool away = (mesh.Point(mesh.From(h)) - from).norm() > clear &&
+        (mesh.Point(mesh.To(h)) - from).norm() > clear;
+      return this->Holes[g] || traced[g] || curveEdges[mesh.EdgeOf(h)] != 0 || (touches && away);
     };
     const Streamline line =
       TraceStreamline(mesh, field, v, mesh.Point(v) - mesh.Point(w), stop, trace);

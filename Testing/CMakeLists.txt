@@ -46,6 +46,8 @@ rap_add_test(TestFlowerSource LIBRARIES VTK::FiltersCore)
 rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestOrientRendering RENDERING)
 target_compile_definitions(TestOrientRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
+rap_add_test(TestOppositionRendering RENDERING)
+target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")

@@ -13,7 +13,8 @@
 // Not a test: nothing fails on a number.
 //
 // Usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]
-//   --write DIR also writes DIR/NAME.png (the picture) and DIR/NAME.vtp.
+//   --write DIR also writes DIR/NAME.png (the picture), DIR/NAME.vtp (the
+//   processed mesh) and DIR/NAME-input.vtp (the shape as generated).
 #include "rapTestShapes.h"
 #include "vtkRAPIllusion.h"
 
@@ -116,6 +117,9 @@ int main(int argc, char* argv[])
       vtkNew<vtkXMLPolyDataWriter> vtp;
       vtp->SetFileName((write + "/" + name + ".vtp").c_str());
       vtp->SetInputData(illusion->GetProcessedMesh());
+      vtp->Write();
+      vtp->SetFileName((write + "/" + name + "-input.vtp").c_str());
+      vtp->SetInputData(mesh);
       vtp->Write();
     }
   }

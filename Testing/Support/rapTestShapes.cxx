@@ -10,6 +10,7 @@
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkPoints.h"
 #include "vtkPolyDataNormals.h"
 
 #include <cmath>
@@ -24,6 +25,15 @@ namespace test
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
+
+// Boxy parts posed as a file might hold them: turned 35 degrees about x and
+// -30 about y, so that a view along -z sees three faces, not one.
+Eigen::Matrix3d Tilted()
+{
+  return (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
+    Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
+    .toRotationMatrix();
+}
 
 // A unit sphere with about `vertices` vertices: a cube's six grids projected.
 MeshData Sphere(int vertices)
@@ -50,8 +60,8 @@ vtkSmartPointer<vtkPolyData> Radial(int vertices, const std::function<Vec3(const
 
 // The zero set of f on a grid of about `vertices` surface vertices over the
 // box [lo, hi]: marching cubes, as a scanned or CAD-exported mesh would come.
-vtkSmartPointer<vtkPolyData> Implicit(
-  int vertices, const Vec3& lo, const Vec3& hi, double area, const std::function<double(const Vec3&)>& f)
+vtkSmartPointer<vtkPolyData> Implicit(int vertices, const Vec3& lo, const Vec3& hi, double area,
+  const std::function<double(const Vec3&)>& f, bool tilt = false)
 {
   // About one vertex per h^2 / 1.8 of area for marching-cubes output.
   const double h = std::sqrt(1.8 * area / std::max(vertices, 100));
@@ -100,6 +110,13 @@ vtkSmartPointer<vtkPolyData> Implicit(
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->SetPoints(orient->GetOutput()->GetPoints());
   out->SetPolys(orient->GetOutput()->GetPolys());
+  for (vtkIdType p = 0; tilt && p < out->GetNumberOfPoints(); ++p)
+  {
+    Vec3 x;
+    out->GetPoint(p, x.data());
+    x = Tilted() * x;
+    out->GetPoints()->SetPoint(p, x.data());
+  }
   return out;
 }
 
@@ -221,7 +238,7 @@ vtkSmartPointer<vtkPolyData> MakeShape(Shape shape, int vertices)
       MeshData m = RoundedBox(std::max(4, static_cast<int>(std::sqrt(vertices / 6.0))), 6.0);
       for (Vec3& p : m.Points)
       {
-        p = Vec3(1.3 * p.x(), 0.9 * p.y(), 0.6 * p.z());
+        p = Tilted() * Vec3(1.3 * p.x(), 0.9 * p.y(), 0.6 * p.z());
       }
       return ToPolyData(m);
     }
@@ -236,7 +253,7 @@ vtkSmartPointer<vtkPolyData> MakeShape(Shape shape, int vertices)
         f = std::max(f, 0.32 - std::hypot(x.x() - 0.45, x.y()));
         f = std::max(f, 0.14 - std::hypot(x.x() + 0.55, x.z() - 0.42));
         return f;
-      });
+      }, true);
     case Shape::TorusKnot:
       return TorusKnotTube(vertices);
     case Shape::Superquadric:

@@ -19,8 +19,8 @@ namespace test
 enum class Shape
 {
   Flower,       ///< vtkRAPFlowerSource, quads (the program's default model)
-  RoundedBox,   ///< a box with rounded vertical edges and sharp caps
-  BevelledPart, ///< a CAD-like block with chamfers, a hole and a groove (marching cubes)
+  RoundedBox,   ///< a box with rounded vertical edges and sharp caps, tilted
+  BevelledPart, ///< a CAD-like block with chamfers, a hole and a groove (marching cubes), tilted
   TorusKnot,    ///< a tube around a (2, 3) torus knot
   Superquadric, ///< a boxy superellipsoid
   NoisyBlob,    ///< a bumpy sphere with scanner-like noise

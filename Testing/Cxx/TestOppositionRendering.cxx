@@ -1,0 +1,178 @@
+// The shape cue in rendered pictures: crest-like curves on a plane, their
+// field from vtkTensorFieldPropagate, vtkRAPOrient and vtkRAPMapper, seen from
+// above. Decoded from the picture, the motion on the two sides of every curve
+// runs opposite ways along it, also beyond an open curve's ends (along the
+// continuations, which follow the field), and vtkFlowAdjust's measure says the
+// same. The pictures are written to the build folder to be looked at.
+#include "rapPatterns.h"
+#include "rapRenderFixture.h"
+#include "rapTestMeshes.h"
+#include "rapTestPolyData.h"
+#include "vtkFlowAdjust.h"
+#include "vtkRAPMapper.h"
+#include "vtkRAPOrient.h"
+#include "vtkTensorFieldPropagate.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <vector>
+
+using namespace rap;
+using namespace rap::test;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+vtkSmartPointer<vtkPolyData> Polylines(const std::vector<std::vector<Vec3>>& lines)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  for (const auto& line : lines)
+  {
+    cells->InsertNextCell(static_cast<int>(line.size()));
+    for (const Vec3& p : line)
+    {
+      cells->InsertCellPoint(points->InsertNextPoint(p.data()));
+    }
+  }
+  poly->SetPoints(points);
+  poly->SetLines(cells);
+  return poly;
+}
+
+std::vector<Vec3> Segment(const Vec3& a, const Vec3& b, int n)
+{
+  std::vector<Vec3> line;
+  for (int k = 0; k <= n; ++k)
+  {
+    line.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  return line;
+}
+}
+
+class OppositionRenderingTest : public OffscreenRenderTest
+{
+protected:
+  // Plane [0, 2] x [0, 1], the curves propagated into a line field, oriented,
+  // drawn from above in a 1000 x 500 picture (500 pixels per unit).
+  RGBImage Draw(vtkPolyData* curves, const char* file, vtkFlowAdjust* measure)
+  {
+    MeshData grid = PlaneGrid(160, 2.0);
+    for (Vec3& p : grid.Points)
+    {
+      p.y() *= 0.5;
+    }
+    auto plane = ToPolyData(grid);
+    this->Propagate->SetInputData(plane);
+    this->Propagate->SetConstraintCurvesData(curves);
+    this->Orient->SetInputConnection(this->Propagate->GetOutputPort());
+    this->Orient->SetCurvesData(curves);
+    this->Orient->SetRAPSize(0.06);
+    this->Orient->SetCurveTolerance(0.02);
+    vtkNew<vtkRAPMapper> mapper;
+    mapper->SetInputConnection(this->Orient->GetOutputPort());
+    mapper->SetShadingModeToNone();
+    this->CatchErrors(mapper);
+    this->CatchErrors(this->Orient);
+    this->CatchErrors(this->Propagate);
+    this->SetSize(1000, 500);
+    this->AddActor(mapper);
+    this->LookDown(1.0, 0.5, 0.5);
+    const RGBImage image = this->Render();
+    WritePNG(image, std::string(RAP_TEST_OUTPUT_DIR) + "/" + file);
+    measure->SetInputConnection(this->Orient->GetOutputPort());
+    measure->SetCurvesConnection(this->Orient->GetOutputPort(2));
+    measure->SetCamera(this->Renderer->GetActiveCamera());
+    measure->SetImageSize(1000, 500);
+    measure->AdjustOff();
+    measure->Update();
+    return image;
+  }
+
+  // Decoded motion angle in the 40 x 40 pixel window centred at world (x, y).
+  Motion At(const RGBImage& image, double x, double y)
+  {
+    const int px = static_cast<int>(std::lround(x * 500.0)), py = static_cast<int>(std::lround(y * 500.0));
+    return DecodeMotion(image, px - 20, py - 20, px + 20, py + 20, PatternStyle().Colours);
+  }
+
+  // Along the line y = y0 for x in the given ranges, windows 0.06 above and
+  // below: the share of clear pairs whose motions run opposite ways along x.
+  double OppositeAcross(const RGBImage& image, double y0, const std::vector<std::pair<double, double>>& xs,
+    int& pairs)
+  {
+    int opposite = 0;
+    pairs = 0;
+    for (const auto& range : xs)
+    {
+      for (double x = range.first; x <= range.second + 1e-9; x += 0.04)
+      {
+        const Motion above = At(image, x, y0 + 0.06), below = At(image, x, y0 - 0.06);
+        if (above.Pairs < 400 || below.Pairs < 400 || above.Strength <= 0.0 || below.Strength <= 0.0)
+        {
+          continue;
+        }
+        ++pairs;
+        // Both along the field (x), and opposite.
+        const bool along = std::abs(std::cos(above.Angle)) > 0.8 && std::abs(std::cos(below.Angle)) > 0.8;
+        opposite += along && AngleDifference(above.Angle, below.Angle) > 2.0 * kPi / 3.0 ? 1 : 0;
+      }
+    }
+    return pairs > 0 ? static_cast<double>(opposite) / pairs : 0.0;
+  }
+
+  vtkNew<vtkTensorFieldPropagate> Propagate;
+  vtkNew<vtkRAPOrient> Orient;
+};
+
+TEST_F(OppositionRenderingTest, OpenCurveOppositeAlongItAndBeyondItsEnds)
+{
+  // One open curve along y = 0.5 from x = 0.6 to 1.4: the field runs along
+  // it, the flows on its two sides run opposite ways along its whole length,
+  // and on along the continuations to both sides of the plane.
+  auto curves = Polylines({ Segment(Vec3(0.6, 0.5, 0.0), Vec3(1.4, 0.5, 0.0), 40) });
+  vtkNew<vtkFlowAdjust> measure;
+  const RGBImage image = this->Draw(curves, "TestOppositionOpenCurve.png", measure);
+  ASSERT_TRUE(this->Errors.empty()) << this->Errors[0];
+  int pairs = 0;
+  EXPECT_GE(this->OppositeAcross(image, 0.5, { { 0.7, 1.3 } }, pairs), 0.9);
+  EXPECT_GE(pairs, 12);
+  EXPECT_GE(this->OppositeAcross(image, 0.5, { { 0.15, 0.45 }, { 1.55, 1.85 } }, pairs), 0.9)
+    << "the continuations beyond the ends";
+  EXPECT_GE(pairs, 12);
+  EXPECT_GT(this->Orient->GetContinuationLength(), 1.0);
+  EXPECT_GT(measure->GetVisibleCurveLength(), 350.0);
+  EXPECT_GE(measure->GetOppositeShare(), 0.95);
+  EXPECT_LE(measure->GetAlignedShare(), 0.02);
+  // Away from the line, windows move along x too (the field is the curve's).
+  const Motion far = this->At(image, 1.0, 0.2);
+  EXPECT_GT(std::abs(std::cos(far.Angle)), 0.9);
+}
+
+TEST_F(OppositionRenderingTest, TwoCrossingOpenCurves)
+{
+  // A horizontal and a slanted open curve crossing at (1, 0.5): the line
+  // field bends between them, and the flows are opposite across both.
+  const Vec3 c(1.0, 0.5, 0.0);
+  const Vec3 d(std::cos(kPi / 3.0), std::sin(kPi / 3.0), 0.0);
+  auto curves = Polylines({ Segment(Vec3(0.45, 0.5, 0.0), Vec3(1.55, 0.5, 0.0), 55),
+    Segment(c - 0.36 * d, c + 0.36 * d, 36) });
+  vtkNew<vtkFlowAdjust> measure;
+  const RGBImage image = this->Draw(curves, "TestOppositionCrossingCurves.png", measure);
+  ASSERT_TRUE(this->Errors.empty()) << this->Errors[0];
+  int pairs = 0;
+  // Along the horizontal curve, away from the crossing where the field turns.
+  EXPECT_GE(this->OppositeAcross(image, 0.5, { { 0.5, 0.8 }, { 1.2, 1.5 } }, pairs), 0.85);
+  EXPECT_GE(pairs, 10);
+  EXPECT_GT(measure->GetVisibleCurveLength(), 600.0);
+  EXPECT_GE(measure->GetOppositeShare(), 0.85);
+  EXPECT_GE(this->Orient->GetBoundaryAgreement(), 0.95);
+}
