@@ -50,11 +50,21 @@ struct UnionFind
   }
 };
 
-// v turned by k 2 pi / n about the unit normal.
+// v turned by k 2 pi / n (n = 1, 2 or 4) about the unit normal: exact, and
+// without a sine for every edge.
 Vec3 Turned(const Vec3& v, const Vec3& normal, int k, int n)
 {
-  const double a = k * kTwoPi / n;
-  return std::cos(a) * v + std::sin(a) * normal.cross(v);
+  switch ((k * (4 / n)) & 3)
+  {
+    case 0:
+      return v;
+    case 1:
+      return normal.cross(v);
+    case 2:
+      return -v;
+    default:
+      return -normal.cross(v);
+  }
 }
 
 double EdgeLength(const SurfaceMesh& mesh, int h)

@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkFlowAdjust);
@@ -236,8 +237,28 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
   {
     return result;
   }
+  // The curves' segments first (few), then one pass over the polygons' edges
+  // to find the two cells of each.
   const vtkIdType np = surface->GetNumberOfPoints();
-  std::map<std::pair<vtkIdType, vtkIdType>, std::pair<vtkIdType, vtkIdType>> sides;
+  std::unordered_map<long long, size_t> index;
+  auto key = [np](vtkIdType a, vtkIdType b) {
+    return static_cast<long long>(std::min(a, b)) * np + std::max(a, b);
+  };
+  auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    lines->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+    {
+      if (ids[k] >= 0 && ids[k] < np && ids[k + 1] >= 0 && ids[k + 1] < np &&
+        index.emplace(key(ids[k], ids[k + 1]), result.size()).second)
+      {
+        result.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]), -1, -1 });
+      }
+    }
+  }
   vtkIdType cell = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
   auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
@@ -247,35 +268,11 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
     it->GetCurrentCell(n, ids);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      const auto key = std::minmax(ids[k], ids[(k + 1) % n]);
-      auto found = sides.find(key);
-      if (found == sides.end())
+      auto found = index.find(key(ids[k], ids[(k + 1) % n]));
+      if (found != index.end())
       {
-        sides.emplace(key, std::make_pair(cell, vtkIdType(-1)));
-      }
-      else
-      {
-        found->second.second = cell;
-      }
-    }
-  }
-  auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
-  for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    lines->GetCurrentCell(n, ids);
-    for (vtkIdType k = 0; k + 1 < n; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= np || ids[k + 1] < 0 || ids[k + 1] >= np)
-      {
-        continue;
-      }
-      auto found = sides.find(std::minmax(ids[k], ids[k + 1]));
-      if (found != sides.end() && found->second.second >= 0)
-      {
-        result.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]),
-          static_cast<int>(found->second.first), static_cast<int>(found->second.second) });
+        rap::CurveEdge& e = result[found->second];
+        (e.Left < 0 ? e.Left : e.Right) = static_cast<int>(cell);
       }
     }
   }
@@ -469,18 +466,15 @@ int vtkFlowAdjust::RequestData(
   buffer.Rasterize(this->ImageSize[0], this->ImageSize[1], scene.Points, triangles, rap::SMPFor);
   scene.ItemCell.assign(triangleCell.begin(), triangleCell.end());
   scene.CellRegion = cellRegion;
+  // A cell's centre on screen: its first triangle's (inside the cell).
   scene.CellCentre.resize(numCells);
+  for (size_t t = 0; t < triangles.size(); ++t)
   {
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < numCells; ++c)
+    if (t == 0 || triangleCell[t] != triangleCell[t - 1])
     {
-      input->GetCellPoints(c, ids);
-      Vec3 centre = Vec3::Zero();
-      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-      {
-        centre += points[ids->GetId(k)] / static_cast<double>(ids->GetNumberOfIds());
-      }
-      scene.CellCentre[c] =
+      const Vec3 centre =
+        (points[triangles[t][0]] + points[triangles[t][1]] + points[triangles[t][2]]) / 3.0;
+      scene.CellCentre[triangleCell[t]] =
         rap::ItemBuffer::ProjectPoint(centre, matrix, this->ImageSize[0], this->ImageSize[1]);
     }
   }

@@ -77,6 +77,15 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(ExampleEditCrestLines PROPERTIES
     LABELS "python;example"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # The motion map example runs the chain filter by filter on the built-in
+  # flower and says what the picture achieves: the test wants the shape cue.
+  add_test(NAME ExampleMotionMap
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/motion_map.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/motion_map.png")
+  set_tests_properties(ExampleMotionMap PROPERTIES
+    LABELS "rendering;python;example"
+    PASS_REGULAR_EXPRESSION "opposite flow across (8[0-9]|9[0-9]|100)% of visible salient curves"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
   # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
   # (no display needed, so the example cannot rot unnoticed).
   add_test(NAME TestPythonPropagate
@@ -108,7 +117,7 @@ add_executable(bench-mapper Benchmarks/BenchMapper.cxx)
 target_link_libraries(bench-mapper PRIVATE RAP::Rendering VTK::RenderingCore)
 vtk_module_autoinit(TARGETS bench-mapper MODULES RAP::Rendering VTK::RenderingOpenGL2)
 add_executable(bench-orient Benchmarks/BenchOrient.cxx)
-target_link_libraries(bench-orient PRIVATE rapTestSupport)
+target_link_libraries(bench-orient PRIVATE rapTestSupport opencv_core opencv_imgproc)
 add_executable(bench-propagation Benchmarks/BenchPropagation.cxx)
 target_link_libraries(bench-propagation PRIVATE rapTestSupport)
 add_executable(bench-illusion Benchmarks/BenchIllusion.cxx)

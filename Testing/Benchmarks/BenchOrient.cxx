@@ -1,23 +1,30 @@
 // bench-orient: time vtkRAPOrient on tori of about 10k, 100k and 1M vertices
 // (or the vertex counts given as arguments), with a line field along the tube
-// as the point array "FieldDirection" and the default RAP size. Not a test: it
-// prints, it never fails on time.
+// as the point array "FieldDirection", the default RAP size and 8 open
+// salient curves (half circles round the tube, along the field: each needs
+// its continuation; --curves K for another number). Not a test: it prints,
+// it never fails on time.
 //
-//   bench-orient [--repeat 3] [--only orient|propagate] [vertex counts...]
+//   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex counts...]
 //
 // --only runs just that filter, once per size, and prints its time and the
 // process's peak resident memory (for measuring one filter's memory).
 //
 // Per size and repetition it times rap::OrientedTiling's stages on the cores
-// (orient, stripes, coords), the whole vtkRAPOrient filter end to end and, as
-// the baseline, the whole vtkTensorFieldPropagate filter end to end on the same
-// vtkPolyData with the same array as its input (line field, N = 2, default
-// settings). It prints the medians over the repetitions; "ratio" is the
-// median orient filter time over the median propagate filter time (the
-// issue's measure: <= 2). After "|", the first repetition's tiling quality as
-// TestOrientation measures it: median and 95th percentile of the angle (degrees)
-// between grad u and the field, median period / RAP size, percent singular faces.
+// (orient, stripes, coords, motion: rap::FlowRegions), the whole vtkRAPOrient
+// filter end to end with the curves, vtkFlowAdjust on its output for a
+// 1920 x 1080 view of the torus ("flow") and, as the baseline, the whole
+// vtkTensorFieldPropagate filter end to end on the same vtkPolyData with the
+// same array as its input (line field, N = 2, default settings). It prints
+// the medians over the repetitions; "ratio" is the median of orient + flow
+// over the median propagate filter time (the measure: <= 2), and
+// "flow/cc" the flow adjustment over one cv::connectedComponents pass over a
+// 1920 x 1080 picture (<= 10). After "|", the first repetition's tiling
+// quality as TestOrientation measures it: median and 95th percentile of the
+// angle (degrees) between grad u and the field, median period / RAP size,
+// percent singular faces.
 #include "rapOrientedTiling.h"
+#include "vtkFlowAdjust.h"
 #include "rapPolyData.h"
 #include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
@@ -25,7 +32,12 @@
 #include "vtkRAPOrient.h"
 #include "vtkTensorFieldPropagate.h"
 
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+
+#include <opencv2/imgproc.hpp>
 
 #include <sys/resource.h>
 
@@ -68,15 +80,77 @@ double PropagateSeconds(vtkPolyData* poly)
   return propagate->GetOutput()->GetNumberOfPoints() == poly->GetNumberOfPoints() ? seconds : NAN;
 }
 
-// vtkRAPOrient end to end (reading arrays, the cores, writing the output). NaN if it failed.
-double OrientSeconds(vtkPolyData* poly)
+// K open half circles round the tube of the torus (R = 1, r = 0.35), at
+// evenly spaced angles round the axis: along the tube field, open.
+vtkSmartPointer<vtkPolyData> TubeArcs(int k)
 {
-  const auto start = std::chrono::steady_clock::now();
+  auto arcs = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  for (int a = 0; a < k; ++a)
+  {
+    const double u = 2.0 * 3.14159265358979 * (a + 0.25) / k;
+    lines->InsertNextCell(41);
+    for (int i = 0; i <= 40; ++i)
+    {
+      const double v = 3.14159265358979 * i / 40.0;
+      const double w = 1.0 + 0.35 * std::cos(v);
+      lines->InsertCellPoint(points->InsertNextPoint(w * std::cos(u), w * std::sin(u), 0.35 * std::sin(v)));
+    }
+  }
+  arcs->SetPoints(points);
+  arcs->SetLines(lines);
+  return arcs;
+}
+
+// vtkRAPOrient end to end (reading arrays, snapping the curves, the cores,
+// writing the output), and vtkFlowAdjust on its output for a 1920 x 1080 view
+// from above: seconds of each (NaN if it failed).
+std::pair<double, double> OrientSeconds(vtkPolyData* poly, vtkPolyData* curves)
+{
+  auto start = std::chrono::steady_clock::now();
   vtkNew<vtkRAPOrient> orient;
   orient->SetInputData(poly);
+  if (curves)
+  {
+    orient->SetCurvesData(curves);
+  }
   orient->Update();
   const double seconds = Seconds(start);
-  return orient->GetOutput()->GetNumberOfPoints() == poly->GetNumberOfPoints() ? seconds : NAN;
+  if (orient->GetOutput()->GetNumberOfPoints() != poly->GetNumberOfPoints())
+  {
+    return { NAN, NAN };
+  }
+  start = std::chrono::steady_clock::now();
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0.0, -2.5, 4.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  vtkNew<vtkFlowAdjust> adjust;
+  adjust->SetInputConnection(orient->GetOutputPort());
+  adjust->SetCurvesConnection(orient->GetOutputPort(2));
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(1920, 1080);
+  adjust->Update();
+  return { seconds, Seconds(start) };
+}
+
+// One cv::connectedComponents pass over a 1920 x 1080 picture of RAP-sized
+// squares (the baseline of the flow adjustment's cost).
+double ConnectedComponentsSeconds()
+{
+  cv::Mat mask(1080, 1920, CV_8U);
+  for (int y = 0; y < mask.rows; ++y)
+  {
+    for (int x = 0; x < mask.cols; ++x)
+    {
+      const double r = std::hypot(x - 960.0, y - 540.0);
+      mask.at<uchar>(y, x) = r < 500.0 && ((x / 48 + y / 48) % 2 == 0) ? 255 : 0;
+    }
+  }
+  cv::Mat labels;
+  const auto start = std::chrono::steady_clock::now();
+  cv::connectedComponents(mask, labels, 8, CV_32S);
+  return Seconds(start);
 }
 }
 
@@ -84,6 +158,7 @@ int main(int argc, char* argv[])
 {
   std::vector<long> sizes;
   int repeat = 3;
+  int curveCount = 8;
   std::string only;
   for (int i = 1; i < argc; ++i)
   {
@@ -96,6 +171,10 @@ int main(int argc, char* argv[])
     {
       only = argv[++i];
     }
+    else if (std::strcmp(argv[i], "--curves") == 0 && i + 1 < argc)
+    {
+      curveCount = std::max(0, std::atoi(argv[++i]));
+    }
     else if (std::atol(argv[i]) > 0)
     {
       sizes.push_back(std::atol(argv[i]));
@@ -103,7 +182,7 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(
-        stderr, "usage: bench-orient [--repeat 3] [--only orient|propagate] [vertex counts...]\n");
+        stderr, "usage: bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex counts...]\n");
       return 2;
     }
   }
@@ -111,10 +190,13 @@ int main(int argc, char* argv[])
   {
     sizes = { 10000, 100000, 1000000 };
   }
-  std::printf("torus grids, line field along the tube; medians of %d runs, seconds\n", repeat);
-  std::printf("%9s %8s %8s %8s %8s %8s %9s %7s | %7s %7s %6s %6s\n", "vertices", "mesh",
-    "orient", "stripes", "coords", "filter", "propagate", "ratio", "align50", "align95", "size",
-    "sing%");
+  std::printf(
+    "torus grids, line field along the tube, %d open curves; medians of %d runs, seconds\n",
+    curveCount, repeat);
+  std::printf("%9s %7s %7s %7s %7s %7s %7s %7s %9s %6s %7s | %7s %7s %6s %6s\n", "vertices",
+    "mesh", "orient", "stripes", "coords", "motion", "filter", "flow", "propagate", "ratio",
+    "flow/cc", "align50", "align95", "size", "sing%");
+  vtkSmartPointer<vtkPolyData> curves = curveCount > 0 ? TubeArcs(curveCount) : nullptr;
   for (long target : sizes)
   {
     // A torus grid of nu x nv with nu = 2.5 nv.
@@ -130,7 +212,8 @@ int main(int argc, char* argv[])
     {
       rusage before;
       getrusage(RUSAGE_SELF, &before);
-      const double seconds = only == "orient" ? OrientSeconds(poly) : PropagateSeconds(poly);
+      const double seconds =
+        only == "orient" ? OrientSeconds(poly, curves).first : PropagateSeconds(poly);
       rusage after;
       getrusage(RUSAGE_SELF, &after);
       std::printf("%9lld %s filter %.3f s, peak memory %.0f MiB (%.0f MiB before it)\n",
@@ -140,8 +223,8 @@ int main(int argc, char* argv[])
       continue;
     }
 
-    std::vector<double> meshTimes, orientTimes, stripeTimes, coordTimes, filterTimes,
-      propagateTimes;
+    std::vector<double> meshTimes, orientTimes, stripeTimes, coordTimes, motionTimes, filterTimes,
+      flowTimes, propagateTimes, ccTimes;
     int vertices = 0;
     double align50 = NAN, align95 = NAN, size50 = NAN, singular = NAN;
     for (int r = 0; r < repeat; ++r)
@@ -189,16 +272,23 @@ int main(int argc, char* argv[])
       orientTimes.push_back(tiling.OrientSeconds);
       stripeTimes.push_back(tiling.StripeSeconds);
       coordTimes.push_back(tiling.CoordinateSeconds);
+      motionTimes.push_back(tiling.FlowSeconds);
 
-      // The two filters end to end on the same vtkPolyData.
-      filterTimes.push_back(OrientSeconds(poly));
+      // The filters end to end on the same vtkPolyData.
+      const std::pair<double, double> orient = OrientSeconds(poly, curves);
+      filterTimes.push_back(orient.first);
+      flowTimes.push_back(orient.second);
       propagateTimes.push_back(PropagateSeconds(poly));
+      ccTimes.push_back(ConnectedComponentsSeconds());
     }
-    const double filterSeconds = Median(filterTimes);
+    const double filterSeconds = Median(filterTimes), flowSeconds = Median(flowTimes);
     const double baseline = Median(propagateTimes);
-    std::printf("%9d %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %7.2f | %7.2f %7.2f %6.3f %6.2f\n",
+    std::printf(
+      "%9d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %9.3f %6.2f %7.1f | %7.2f %7.2f %6.3f %6.2f\n",
       vertices, Median(meshTimes), Median(orientTimes), Median(stripeTimes), Median(coordTimes),
-      filterSeconds, baseline, filterSeconds / baseline, align50, align95, size50, singular);
+      Median(motionTimes), filterSeconds, flowSeconds, baseline,
+      (filterSeconds + flowSeconds) / baseline, flowSeconds / Median(ccTimes), align50, align95,
+      size50, singular);
     std::fflush(stdout);
   }
   return 0;
