@@ -23,6 +23,9 @@ set(rap_filters_nowrap_classes
   rapStreamline
   rapStripeParameterization
   rapSurfaceMesh)
+# Header-only helpers of the cores (not installed).
+set(rap_filters_private_headers
+  rapUnionFind.h)
 
 if (rap_list_sources_only)
   return ()
@@ -33,5 +36,6 @@ vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
 vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(RAP::Filters
   CLASSES ${rap_filters_classes}
-  NOWRAP_CLASSES ${rap_filters_nowrap_classes})
+  NOWRAP_CLASSES ${rap_filters_nowrap_classes}
+  PRIVATE_HEADERS ${rap_filters_private_headers})
 vtk_module_link(RAP::Filters PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)

@@ -1,10 +1,11 @@
 #include "rapFlowRegions.h"
 
 #include "rapStreamline.h"
+#include "rapUnionFind.h"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -14,41 +15,6 @@ namespace rap
 
 namespace
 {
-constexpr double kTwoPi = 6.28318530717958647692;
-
-int Mod(int a, int n)
-{
-  return ((a % n) + n) % n;
-}
-
-struct UnionFind
-{
-  std::vector<int> Parent;
-  explicit UnionFind(int n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int a)
-  {
-    while (this->Parent[a] != a)
-    {
-      a = this->Parent[a] = this->Parent[this->Parent[a]];
-    }
-    return a;
-  }
-  // Joins the sets of a and b; the smaller root stays the root.
-  int Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-    return std::min(a, b);
-  }
-};
 
 // v turned by k 2 pi / n (n = 1, 2 or 4) about the unit normal: exact, and
 // without a sine for every edge.

@@ -1,5 +1,7 @@
 #include "rapOrientation.h"
 
+#include "rapUnionFind.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,39 +15,6 @@ namespace
 {
 constexpr double kTwoPi = 6.28318530717958647692;
 
-int Mod(int a, int n)
-{
-  return ((a % n) + n) % n;
-}
-
-struct UnionFind
-{
-  std::vector<int> Parent;
-  explicit UnionFind(int n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int a)
-  {
-    while (this->Parent[a] != a)
-    {
-      a = this->Parent[a] = this->Parent[this->Parent[a]];
-    }
-    return a;
-  }
-  bool Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    this->Parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-};
 
 int CornerOf(const SurfaceMesh& mesh, int f, int v)
 {
@@ -304,10 +273,11 @@ void Orientation::MarkSteinerCuts(const SurfaceMesh& mesh, const BigVector<int>&
   }
   for (const Bridge& b : bridges)
   {
-    if (!joined.Join(source[b.A], source[b.B]))
+    if (joined.Find(source[b.A]) == joined.Find(source[b.B]))
     {
       continue;
     }
+    joined.Join(source[b.A], source[b.B]);
     this->Blocked[b.Edge] = 1;
     for (int a : { b.A, b.B })
     {

@@ -25,6 +25,10 @@ set(rap_private_classes)
 foreach (rap_class IN LISTS rap_rendering_private_classes)
   list(APPEND rap_private_classes "Rendering/${rap_class}")
 endforeach ()
+set(rap_private_headers)
+foreach (rap_header IN LISTS rap_filters_private_headers)
+  list(APPEND rap_private_headers "Filters/${rap_header}")
+endforeach ()
 
 # The sources include the standalone modules' export headers; map them to VTK::RAP's.
 set(rap_shim_dir "${CMAKE_CURRENT_BINARY_DIR}/rap-export-shims")
@@ -41,6 +45,7 @@ vtk_module_add_module(VTK::RAP
   CLASSES ${rap_classes}
   NOWRAP_CLASSES ${rap_nowrap_classes}
   PRIVATE_CLASSES ${rap_private_classes}
+  PRIVATE_HEADERS ${rap_private_headers}
   HEADERS "${rap_shim_dir}/vtkRAPFiltersModule.h" "${rap_shim_dir}/vtkRAPRenderingModule.h")
 vtk_module_include(VTK::RAP PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters>"

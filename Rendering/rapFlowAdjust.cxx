@@ -1,5 +1,7 @@
 #include "rapFlowAdjust.h"
 
+#include "rapUnionFind.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -19,15 +21,6 @@ double EdgeEnergy(const RegionGraph& g, const FlowAdjustOptions& o, const Region
   return w * std::acos(std::min(1.0, std::max(-1.0, c)));
 }
 
-int Find(std::vector<int>& parent, int a)
-{
-  while (parent[a] != a)
-  {
-    parent[a] = parent[parent[a]];
-    a = parent[a];
-  }
-  return a;
-}
 
 // The groups' problem: per group a unary table, per pair of groups a table
 // of the energy for each pair of turns. Maximise the sum.
@@ -192,20 +185,19 @@ std::vector<int> Collapse(
   {
     heaviest = std::max(heaviest, weight(e));
   }
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  UnionFind sets(n);
   for (const RegionGraph::Edge& e : graph.Edges)
   {
     if (weight(e) < options.CollapseThreshold * heaviest)
     {
-      parent[Find(parent, e.A)] = Find(parent, e.B);
+      sets.Join(e.A, e.B);
     }
   }
   std::vector<int> group(n, -1), id(n, -1);
   groupCount = 0;
   for (int a = 0; a < n; ++a)
   {
-    const int r = Find(parent, a);
+    const int r = sets.Find(a);
     id[r] = id[r] < 0 ? groupCount++ : id[r];
     group[a] = id[r];
   }

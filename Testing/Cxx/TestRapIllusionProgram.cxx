@@ -1,12 +1,21 @@
 // rap-illusion end to end: the default picture, and one clear line (no file,
 // no crash) for each kind of bad input.
 #include "rapTestImages.h"
+#include "vtkCrestLines.h"
+#include "vtkFlowAdjust.h"
 #include "vtkRAPFlowerSource.h"
+#include "vtkRAPOrient.h"
 
+#include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
@@ -219,6 +228,55 @@ TEST_F(RapIllusionProgram, MeshFileWithCrestLinesOrTheUsersCurves)
 
   this->ExpectCleanFailure("flower.vtp --field curves:nothere.vtp", "cannot open 'nothere.vtp'");
   this->ExpectCleanFailure("--field curves:flower.vtp", "has no polylines");
+}
+
+TEST_F(RapIllusionProgram, ExportCarriesTheFinalMotionAndTheMeasure)
+{
+  // The program prints what the picture achieves, and the exported mesh holds
+  // the final motion of every cell, after flow adjustment: vtkFlowAdjust's
+  // measure on the export, from the program's view, gives the printed share.
+  const Result r = this->Run("--size 640x360 -o m.png --export m.vtp");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  const size_t at = r.Err.find("opposite flow across ");
+  ASSERT_NE(at, std::string::npos) << r.Err;
+  const int printed = std::atoi(r.Err.c_str() + at + 21);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((this->Dir + "/m.vtp").c_str());
+  reader->Update();
+  vtkPolyData* exported = reader->GetOutput();
+  vtkDataArray* motion = exported->GetCellData()->GetArray("RAPMotion");
+  ASSERT_NE(motion, nullptr);
+  EXPECT_EQ(motion->GetNumberOfComponents(), 3);
+  EXPECT_EQ(motion->GetNumberOfTuples(), exported->GetNumberOfCells());
+  ASSERT_NE(exported->GetPointData()->GetArray("RAPDirection"), nullptr);
+
+  // The curves on the mesh (as vtkRAPOrient snaps the crest lines) and the
+  // program's camera: looking along -Z at the reset camera.
+  vtkNew<vtkCrestLines> crest;
+  crest->SetInputData(exported);
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetInputData(exported);
+  orient->SetCurvesConnection(crest->GetOutputPort());
+  orient->Update();
+  vtkNew<vtkRenderer> renderer;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 1.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  double bounds[6];
+  exported->GetBounds(bounds);
+  renderer->ResetCamera(bounds);
+  vtkNew<vtkFlowAdjust> measure;
+  measure->SetInputData(exported);
+  measure->SetCurvesConnection(orient->GetOutputPort(2));
+  measure->SetCamera(camera);
+  measure->SetImageSize(640, 360);
+  measure->SetSideOffset(2.4);
+  measure->AdjustOff();
+  measure->Update();
+  EXPECT_GT(measure->GetVisibleCurveLength(), 100.0);
+  EXPECT_NEAR(100.0 * measure->GetOppositeShare(), printed, 2.0);
+  EXPECT_GE(printed, 80);
 }
 
 TEST_F(RapIllusionProgram, MissingFile)

@@ -52,8 +52,19 @@ class VtkrapPackage(unittest.TestCase):
         mesh = illusion.GetProcessedMesh()
         for name in ("FieldTensor", "RAPDirection", "RAPSign"):
             self.assertIsNotNone(mesh.GetPointData().GetArray(name), name)
-        for name in ("RAPCornerCoordinates", "RAPSlice", "RegionId"):
+        for name in ("RAPCornerCoordinates", "RAPSlice", "RegionId", "RAPMotion", "FlowReversed"):
             self.assertIsNotNone(mesh.GetCellData().GetArray(name), name)
+        # What the picture achieves, after Update: the shape cue along the crests.
+        self.assertGreater(illusion.GetVisibleCurveLength(), 100.0)
+        self.assertGreaterEqual(illusion.GetOppositeShare(), 0.8)
+        self.assertGreaterEqual(illusion.GetOppositeShare(), illusion.GetUnadjustedOppositeShare())
+        self.assertLessEqual(illusion.GetOppositeShare() + illusion.GetAlignedShare(), 1.0)
+        self.assertGreater(illusion.GetNumberOfRegions(), 1)
+        names = [illusion.GetStageName(i) for i in range(illusion.GetNumberOfStages())]
+        self.assertEqual(names[-2:], ["render", "enhance"])
+        self.assertIn("flow adjust", names)
+        self.assertTrue(all(illusion.GetStageSeconds(i) >= 0.0
+                            for i in range(illusion.GetNumberOfStages())))
 
     def test_bad_array_name_is_an_error_not_a_crash(self):
         flower = vtkrap.vtkRAPFlowerSource()
