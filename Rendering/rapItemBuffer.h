@@ -17,6 +17,7 @@
 #ifndef rapItemBuffer_h
 #define rapItemBuffer_h
 
+#include "rapHugePages.h" // for BigVector
 #include "rapParallelFor.h"
 #include "vtkRAPRenderingModule.h" // for export macro
 
@@ -57,15 +58,17 @@ public:
   int Item(int x, int y) const { return this->ItemIds[static_cast<size_t>(y) * this->W + x]; }
   /** Its NDC depth (+infinity for the background). */
   float Depth(int x, int y) const { return this->Depths[static_cast<size_t>(y) * this->W + x]; }
-  const std::vector<int>& Items() const { return this->ItemIds; }
+  const BigVector<int>& Items() const { return this->ItemIds; }
   /** Number of pixels that show a triangle. */
   size_t CoveredPixels() const;
 
 private:
   int W = 0;
   int H = 0;
-  std::vector<int> ItemIds;
-  std::vector<float> Depths;
+  // Huge-page memory: a full-HD buffer is 16 MB, whose first touch costs
+  // more in 4 KiB pages than the rasterising.
+  BigVector<int> ItemIds;
+  BigVector<float> Depths;
 };
 
 } // namespace rap

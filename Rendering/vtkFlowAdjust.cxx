@@ -102,15 +102,14 @@ struct ScreenMotions
   const Vec2& Of(vtkIdType cell, int turn) const { return this->Values[cell * this->Turns + turn]; }
 };
 
-ScreenMotions ProjectMotions(vtkPolyData* input, const std::vector<std::array<int, 3>>& triangles,
-  const std::vector<vtkIdType>& triangleCell, vtkDataArray* motion, vtkDataArray* directions,
-  const Eigen::Matrix4d& matrix, const int size[2], int turns)
+ScreenMotions ProjectMotions(const std::vector<Vec3>& points, vtkIdType numCells,
+  const std::vector<std::array<int, 3>>& triangles, const std::vector<vtkIdType>& triangleCell,
+  vtkDataArray* motion, vtkDataArray* directions, const Eigen::Matrix4d& matrix, const int size[2],
+  int turns)
 {
   ScreenMotions result;
   result.Turns = turns;
-  const vtkIdType numCells = input->GetNumberOfCells();
   result.Values.assign(static_cast<size_t>(numCells) * turns, Vec2::Zero());
-  const double eps = 1e-3 * std::max(input->GetLength(), 1e-300);
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     const vtkIdType c = triangleCell[t];
@@ -118,13 +117,11 @@ ScreenMotions ProjectMotions(vtkPolyData* input, const std::vector<std::array<in
     {
       continue; // the cell's first triangle stands for it
     }
-    Vec3 p[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      input->GetPoint(triangles[t][k], p[k].data());
-    }
-    const Vec3 centre = (p[0] + p[1] + p[2]) / 3.0;
-    const Vec3 normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    const Vec3& a = points[triangles[t][0]];
+    const Vec3& b = points[triangles[t][1]];
+    const Vec3& d = points[triangles[t][2]];
+    const Vec3 centre = (a + b + d) / 3.0;
+    const Vec3 normal = (b - a).cross(d - a).normalized();
     Vec3 m = Vec3::Zero();
     if (motion)
     {
@@ -134,26 +131,32 @@ ScreenMotions ProjectMotions(vtkPolyData* input, const std::vector<std::array<in
     {
       for (int k = 0; k < 3; ++k)
       {
-        Vec3 d;
-        directions->GetTuple(triangles[t][k], d.data());
-        m += d;
+        Vec3 p;
+        directions->GetTuple(triangles[t][k], p.data());
+        m += p;
       }
     }
-    if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite())
+    const Eigen::Vector4d h = matrix * Eigen::Vector4d(centre.x(), centre.y(), centre.z(), 1.0);
+    if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite() || !(h.w() > 0.0))
     {
       continue;
     }
+    // The projection's derivative at the centre, in pixels per unit: the
+    // on-screen direction of every turn of the motion at one matrix product.
+    Eigen::Matrix<double, 2, 3> jacobian;
+    for (int r = 0; r < 2; ++r)
+    {
+      const double x = h[r] / h.w();
+      jacobian.row(r) = 0.5 * size[r] * (matrix.block<1, 3>(r, 0) - x * matrix.block<1, 3>(3, 0)) / h.w();
+    }
     m.normalize();
-    const auto from = rap::ItemBuffer::ProjectPoint(centre, matrix, size[0], size[1]);
     for (int k = 0; k < turns; ++k)
     {
-      const double a = k * kTwoPi / turns;
-      const Vec3 turned = std::cos(a) * m + std::sin(a) * normal.cross(m);
-      const auto to = rap::ItemBuffer::ProjectPoint(centre + eps * turned, matrix, size[0], size[1]);
-      const Vec2 d = (to.Position - from.Position).head<2>();
-      if (from.Valid && to.Valid && d.squaredNorm() > 0.0 && d.allFinite())
+      const double angle = k * kTwoPi / turns;
+      const Vec2 s = jacobian * (std::cos(angle) * m + std::sin(angle) * normal.cross(m));
+      if (s.squaredNorm() > 0.0 && s.allFinite())
       {
-        result.Values[c * turns + k] = d.normalized();
+        result.Values[c * turns + k] = s.normalized();
       }
     }
   }
@@ -478,8 +481,8 @@ int vtkFlowAdjust::RequestData(
         rap::ItemBuffer::ProjectPoint(centre, matrix, this->ImageSize[0], this->ImageSize[1]);
     }
   }
-  const ScreenMotions motions = ProjectMotions(input, triangles, triangleCell, motion, directions,
-    matrix, this->ImageSize, this->Symmetry);
+  const ScreenMotions motions = ProjectMotions(points, numCells, triangles, triangleCell, motion,
+    directions, matrix, this->ImageSize, this->Symmetry);
 
   std::vector<int> turns(nr, 0);
   if (this->Adjust && this->Symmetry > 1 && nr > 1)
