@@ -12,6 +12,7 @@ set(rap_filters_nowrap_classes
   rapFieldConnection
   rapFieldPropagation
   rapHugePages
+  rapIntrinsicTriangulation
   rapLinearSolver
   rapMultilevelSolver
   rapOrientation

@@ -43,14 +43,13 @@ double SpokeWeight(const SurfaceMesh& mesh, int v, int k)
 
 FieldConnection::FieldConnection(const SurfaceMesh& mesh)
   : Surface(&mesh)
+  , Intrinsic(mesh)
 {
   const int nv = mesh.NumberOfVertices();
-  this->Begin.assign(nv + 1, 0);
   this->Scales.assign(nv, 1.0);
   this->ScaleRatios.assign(nv, 1.0);
   for (int v = 0; v < nv; ++v)
   {
-    this->Begin[v + 1] = this->Begin[v] + mesh.NumberOfSpokes(v);
     if (!mesh.IsUsedVertex(v))
     {
       continue;
@@ -66,6 +65,25 @@ FieldConnection::FieldConnection(const SurfaceMesh& mesh)
       this->Scales[v] = mesh.AngleScale(v);
     }
   }
+  if (this->Intrinsic.NumberOfFlips() == 0)
+  {
+    this->SpokesFromMesh();
+  }
+  else
+  {
+    this->SpokesFromIntrinsicEdges();
+  }
+}
+
+void FieldConnection::SpokesFromMesh()
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const int nv = mesh.NumberOfVertices();
+  this->Begin.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    this->Begin[v + 1] = this->Begin[v] + mesh.NumberOfSpokes(v);
+  }
   const int spokes = this->Begin[nv];
   this->Neighbours.resize(spokes);
   this->Weights.resize(spokes);
@@ -77,10 +95,50 @@ FieldConnection::FieldConnection(const SurfaceMesh& mesh)
       const int s = this->Begin[v] + k;
       const int w = mesh.Spoke(v, k);
       this->Neighbours[s] = w;
-      this->Weights[s] = SpokeWeight(mesh, v, k);
+      // Only a boundary edge opposite an obtuse angle can be negative here.
+      this->Weights[s] = std::max(0.0, SpokeWeight(mesh, v, k));
       const double back = this->SpokeFrameAngle(w, mesh.SpokeIndex(w, v));
       this->Transports[s] = back + kPi - this->SpokeFrameAngle(v, k);
     }
+  }
+}
+
+void FieldConnection::SpokesFromIntrinsicEdges()
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const IntrinsicTriangulation& idt = this->Intrinsic;
+  const int nv = mesh.NumberOfVertices();
+  const int ne = mesh.NumberOfEdges();
+  this->Begin.assign(nv + 1, 0);
+  for (int e = 0; e < ne; ++e)
+  {
+    const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
+    ++this->Begin[edge.A + 1];
+    ++this->Begin[edge.B + 1];
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    this->Begin[v + 1] += this->Begin[v];
+  }
+  this->Neighbours.resize(2 * ne);
+  this->Weights.resize(2 * ne);
+  this->Transports.resize(2 * ne);
+  std::vector<int> fill(this->Begin.begin(), this->Begin.end() - 1);
+  for (int e = 0; e < ne; ++e)
+  {
+    const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
+    // Frame angles of the edge's directions at both ends (see
+    // rapIntrinsicTriangulation.h for why this is the transport).
+    const double thetaA = this->Scales[edge.A] * edge.AngleA;
+    const double thetaB = this->Scales[edge.B] * edge.AngleB;
+    const double weight = std::max(0.0, edge.Weight);
+    const int sa = fill[edge.A]++, sb = fill[edge.B]++;
+    this->Neighbours[sa] = edge.B;
+    this->Weights[sa] = weight;
+    this->Transports[sa] = thetaB + kPi - thetaA;
+    this->Neighbours[sb] = edge.A;
+    this->Weights[sb] = weight;
+    this->Transports[sb] = thetaA + kPi - thetaB;
   }
 }
 
@@ -280,12 +338,11 @@ int FieldConnection::FaceIndex(int f, const std::vector<Complex>& z, int symmetr
     const int v = t[k];
     const int j = t[(k + 1) % 3];
     holonomy += this->Scales[v] * mesh.CornerAngle(f, k);
-    int s = this->Begin[v];
-    while (this->Neighbours[s] != j)
-    {
-      ++s;
-    }
-    jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * this->Transports[s]);
+    // The transport across the mesh's own edge (the operator's edge may have
+    // been flipped): the same frames, so the same formula.
+    const double transport = this->SpokeFrameAngle(j, mesh.SpokeIndex(j, v)) + kPi -
+      this->SpokeFrameAngle(v, mesh.SpokeIndex(v, j));
+    jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * transport);
   }
   return static_cast<int>(std::lround((jumps + symmetry * holonomy) / kTwoPi));
 }

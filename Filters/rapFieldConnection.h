@@ -18,9 +18,17 @@
  * at least a quarter turn. Interior vertices use the mesh's frames unchanged:
  * on a closed surface every quantity here equals rap::SurfaceMesh's.
  *
- * Per spoke k of vertex v (neighbour w = Spoke(v, k)): the cotangent weight of
- * edge vw and the transport angle rho_vw = theta_w(wv) + pi - theta_v(vw), so
- * that a frame angle phi at v corresponds to phi + rho_vw at w.
+ * The operator's edges are those of the intrinsic Delaunay triangulation of
+ * the mesh (rap::IntrinsicTriangulation): the mesh's own edges where it is
+ * Delaunay already (then every spoke is the mesh's, in its order), flipped
+ * edges elsewhere, so that the cotangent weights are non-negative and the
+ * connection Laplacian is positive semi-definite on any triangulation (a
+ * 179-degree sliver included). Weights still negative after the flips (only
+ * on boundary edges opposite an obtuse angle, which are never flipped) are
+ * clamped at zero. Per spoke of vertex v (an edge vw): its weight and the
+ * transport angle rho_vw = theta_w(wv) + pi - theta_v(vw), theta the edge's
+ * direction in the frames below, so that a frame angle phi at v corresponds
+ * to phi + rho_vw at w.
  *
  * Power form. PowerFromVector averages exp(i N phi) over the N directions of
  * the symmetric set {R_k d} (d rotated by 2 pi k / N about the vertex normal),
@@ -32,6 +40,7 @@
 #ifndef rapFieldConnection_h
 #define rapFieldConnection_h
 
+#include "rapIntrinsicTriangulation.h"
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -54,14 +63,18 @@ public:
 
   ///@{
   /**
-   * Spokes of v as in SurfaceMesh (counter-clockwise), with the connection's
-   * data. Spoke ids run from SpokeBegin(v) to SpokeBegin(v + 1).
+   * The operator's edges at v (see the class comment), each with its other
+   * end, weight and transport. Spoke ids run from SpokeBegin(v) to
+   * SpokeBegin(v + 1); a neighbour can appear twice (two intrinsic edges).
    */
   int SpokeBegin(int v) const { return this->Begin[v]; }
   int Neighbour(int spoke) const { return this->Neighbours[spoke]; }
   double Weight(int spoke) const { return this->Weights[spoke]; }
   double Transport(int spoke) const { return this->Transports[spoke]; }
   ///@}
+
+  /** Edge flips that made the operator's triangulation Delaunay (0: the mesh's own). */
+  int NumberOfIntrinsicFlips() const { return this->Intrinsic.NumberOfFlips(); }
 
   /** Frame scale: 2 pi / Theta inside, 1 (at most 3 pi / (2 Theta)) on the boundary. */
   double AngleScale(int v) const { return this->Scales[v]; }
@@ -106,8 +119,11 @@ private:
   };
   void GetBoundaryFan(int v, BoundaryFan& fan) const;
   double SpokeFrameAngle(int v, int k) const;
+  void SpokesFromMesh();
+  void SpokesFromIntrinsicEdges();
 
   const SurfaceMesh* Surface;
+  IntrinsicTriangulation Intrinsic;
   std::vector<int> Begin;
   std::vector<int> Neighbours;
   std::vector<double> Weights;

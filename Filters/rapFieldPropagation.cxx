@@ -115,8 +115,8 @@ public:
     // not, so both refuse them alike.
     if (this->Direct.info() != Eigen::Success || !(this->Direct.vectorD().real().minCoeff() > 0.0))
     {
-      error = "the system is not positive definite (very obtuse triangles make cotangent "
-              "weights negative; remeshing helps)";
+      error = "the system is not positive definite (a part of the surface whose edges all "
+              "have zero weight?)";
       return false;
     }
     return true;
@@ -429,6 +429,7 @@ bool FieldPropagation::Solve(std::string& error)
   const SurfaceMesh& mesh = this->Mesh;
   const int nv = mesh.NumberOfVertices();
   this->Stats = Statistics();
+  this->Stats.IntrinsicFlips = this->Frames.NumberOfIntrinsicFlips();
   this->WarningText.clear();
   this->Z.assign(nv, 0.0);
   this->Hard.assign(nv, 0);

@@ -14,7 +14,10 @@
  * (w_ij cotangent weights, rho_ij transport angles, A_i vertex areas, h the
  * mean edge length) with z fixed at the hard constraints: the Dirichlet
  * problem K_FF z_F = lambda_F q_F - K_FC z_C, Hermitian positive definite
- * wherever every connected component has a constraint or guidance.
+ * wherever every connected component has a constraint or guidance. The edges
+ * are those of the intrinsic Delaunay triangulation of the mesh (see
+ * rap::FieldConnection), whose weights are non-negative on any
+ * triangulation, so that this holds on sliver-ridden meshes too.
  *
  * Inputs (all optional, in any mix):
  *  - curve samples (AddCurveSample): a vertex a curve passes and the curve's
@@ -97,6 +100,8 @@ public:
   {
     int Unknowns = 0;
     int ConstrainedVertices = 0;
+    /** Edges flipped to make the operator's triangulation intrinsic Delaunay. */
+    int IntrinsicFlips = 0;
     int FallbackComponents = 0;
     bool UsedMultilevel = false;
     int Levels = 0;

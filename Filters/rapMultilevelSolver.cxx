@@ -660,8 +660,7 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
     const double pap = p.dot(ap).real();
     if (!(pap > 0.0) || !(rz > 0.0))
     {
-      error = "conjugate gradients broke down: the system is not positive definite (very obtuse "
-              "triangles make cotangent weights negative; remeshing helps)";
+      error = "conjugate gradients broke down: the system is not positive definite";
       return false;
     }
     const double alpha = rz / pap;

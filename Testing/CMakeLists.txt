@@ -35,6 +35,7 @@ endfunction ()
 
 rap_add_test(TestSurfaceMesh)
 rap_add_test(TestFieldPropagation)
+rap_add_test(TestIntrinsicTriangulation)
 rap_add_test(TestTensorFieldPropagate LIBRARIES VTK::FiltersGeneral VTK::CommonTransforms)
 rap_add_test(TestPatterns)
 rap_add_test(TestOrientation)

@@ -301,6 +301,51 @@ MeshData RoundedBox(int n, double exponent)
   return m;
 }
 
+MeshData BumpyGrid(int n, double amplitude)
+{
+  MeshData m = PlaneGrid(n, 1.0);
+  for (Vec3& p : m.Points)
+  {
+    p.z() = amplitude * std::sin(2.0 * kPi * p.x()) * std::sin(2.0 * kPi * p.y());
+  }
+  return m;
+}
+
+MeshData Slivers(const MeshData& mesh, double offset, int every, double lift)
+{
+  MeshData m;
+  m.Points = mesh.Points;
+  for (size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const Triangle& f = mesh.Triangles[t];
+    if (t % every != 0)
+    {
+      m.Triangles.push_back(f);
+      continue;
+    }
+    const Vec3& a = mesh.Points[f[0]];
+    const Vec3& b = mesh.Points[f[1]];
+    const Vec3& c = mesh.Points[f[2]];
+    const Vec3 middle = 0.5 * (a + b);
+    m.Points.push_back(middle + offset * (c - middle));
+    const int p = static_cast<int>(m.Points.size()) - 1;
+    m.Triangles.push_back({ f[0], f[1], p });
+    m.Triangles.push_back({ f[2], f[0], p });
+    if (!(lift > 0.0))
+    {
+      m.Triangles.push_back({ f[1], f[2], p });
+      continue;
+    }
+    const Vec3 normal = (b - a).cross(c - a).normalized();
+    m.Points.push_back((m.Points[p] + b + c) / 3.0 + lift * (b - a).norm() * normal);
+    const int q = p + 1;
+    m.Triangles.push_back({ p, f[1], q });
+    m.Triangles.push_back({ f[1], f[2], q });
+    m.Triangles.push_back({ f[2], p, q });
+  }
+  return m;
+}
+
 void AddNoise(MeshData& mesh, double sigma, unsigned seed)
 {
   std::mt19937 rng(seed);

@@ -46,6 +46,23 @@ MeshData Cube(int n);
  */
 MeshData RoundedBox(int n, double exponent = 6.0);
 
+/** n x n grid on [0, 1]^2 lifted to the bumps z = amplitude sin(2 pi x) sin(2 pi y). */
+MeshData BumpyGrid(int n, double amplitude = 0.1);
+/**
+ * The same piecewise-flat surface re-triangulated with needles, like a
+ * scanned mesh: every `every`-th triangle (a, b, c) becomes (a, b, p),
+ * (b, c, p), (c, a, p), with p in its plane, moved from the midpoint of ab
+ * towards c by `offset` times the way, so that (a, b, p) has an angle of
+ * nearly 180 degrees at p (179.6 degrees for offset 0.002 on an equilateral
+ * triangle). With lift > 0 the part (p, b, c) is split once more at its
+ * centroid q, raised by lift times |ab| along the face normal: a spike that
+ * makes p's fan wavy (angle sum above 2 pi), as noise does in scans; the
+ * needle's large negative weight then meets a large holonomy and the mesh's
+ * own connection Laplacian becomes indefinite. Points keep their ids; the
+ * new ones follow.
+ */
+MeshData Slivers(const MeshData& mesh, double offset = 0.002, int every = 1, double lift = 0.0);
+
 /** Rotate-then-translate all points (for invariance tests). */
 void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation);
 /** Move every point by Gaussian noise of standard deviation sigma per coordinate. */
