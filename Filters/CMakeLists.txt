@@ -14,6 +14,7 @@ set(rap_filters_nowrap_classes
   rapHugePages
   rapIntrinsicTriangulation
   rapLinearSolver
+  rapMeshRepair
   rapMultilevelSolver
   rapOrientation
   rapOrientedTiling

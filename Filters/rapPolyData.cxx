@@ -5,6 +5,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -16,18 +17,28 @@
 namespace rap
 {
 
-bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::BuildLevel level)
+// The triangles of the input's polygons and strips, with where each came from.
+struct PolyDataMesh::Soup
 {
-  this->FaceCell.clear();
-  this->NumberOfPolygonCells = 0;
-  if (!input || input->GetNumberOfPoints() == 0)
+  std::vector<Vec3> Points;
+  std::vector<Triangle> Triangles;
+  /** Input cell of each triangle; empty while every cell is a triangle. */
+  std::vector<vtkIdType> TriangleCell;
+  /** Per triangle: from a four-point polygon (empty when there is none). */
+  std::vector<char> TriangleInQuad;
+  vtkIdType PolyOffset = 0;
+  vtkIdType CellOf(int t) const
   {
-    error = "the mesh is empty (no points)";
-    return false;
+    return this->TriangleCell.empty() ? this->PolyOffset + t : this->TriangleCell[t];
   }
+};
+
+namespace
+{
+void ReadPoints(vtkPolyData* input, std::vector<Vec3>& points)
+{
   vtkPoints* vtkpts = input->GetPoints();
   const vtkIdType np = input->GetNumberOfPoints();
-  std::vector<Vec3> points;
   ResizeFresh(points, static_cast<size_t>(np));
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   vtkDataArray* coordinates = vtkpts->GetData();
@@ -46,9 +57,14 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       vtkpts->GetPoint(i, points[i].data());
     }
   }
+}
+}
 
-  std::vector<Triangle> triangles;
-  std::vector<vtkIdType> triangleCell;
+bool PolyDataMesh::ReadSoup(vtkPolyData* input, Soup& soup, std::string& error)
+{
+  ReadPoints(input, soup.Points);
+  std::vector<Triangle>& triangles = soup.Triangles;
+  std::vector<vtkIdType>& triangleCell = soup.TriangleCell;
   // n - 2 triangles per polygon or strip of n points: reserve them all at
   // once rather than regrow (big meshes pay for every page they touch).
   vtkIdType expected = 0;
@@ -60,10 +76,12 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
     }
   }
   ReserveFresh(triangles, static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
-  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  soup.PolyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType polyOffset = soup.PolyOffset;
+  this->NumberOfPolygonCells = 0;
   // While every cell is a triangle (the common case), triangle t comes from
   // cell polyOffset + t and triangleCell stays empty; it is filled from the
-  // first other cell on.
+  // first other cell on, and so is the quad flag.
   bool identity = true;
   auto stopIdentity = [&]() {
     if (identity)
@@ -74,6 +92,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       {
         triangleCell.push_back(polyOffset + static_cast<vtkIdType>(t));
       }
+      soup.TriangleInQuad.assign(triangles.size(), 0);
     }
   };
   vtkCellArray* polys = input->GetPolys();
@@ -98,6 +117,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
         if (!identity)
         {
           triangleCell.push_back(polyOffset + index);
+          soup.TriangleInQuad.push_back(n == 4 ? 1 : 0);
         }
       }
     }
@@ -118,17 +138,11 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       for (vtkIdType k = 0; k + 2 < n; ++k)
       {
         // Strips alternate orientation.
-        if (k % 2 == 0)
-        {
-          triangles.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]),
-            static_cast<int>(ids[k + 2]) });
-        }
-        else
-        {
-          triangles.push_back({ static_cast<int>(ids[k + 1]), static_cast<int>(ids[k]),
-            static_cast<int>(ids[k + 2]) });
-        }
+        const int a = static_cast<int>(ids[k]), b = static_cast<int>(ids[k + 1]);
+        const int c = static_cast<int>(ids[k + 2]);
+        triangles.push_back(k % 2 == 0 ? Triangle{ a, b, c } : Triangle{ b, a, c });
         triangleCell.push_back(stripOffset + index);
+        soup.TriangleInQuad.push_back(0);
       }
     }
   }
@@ -138,17 +152,162 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       " cells, none of them triangles, quads or polygons)";
     return false;
   }
-  if (!this->Mesh.Build(std::move(points), std::move(triangles), error, level))
+  return true;
+}
+
+bool PolyDataMesh::Build(
+  vtkPolyData* input, std::string& error, SurfaceMesh::BuildLevel level, Repair repair)
+{
+  this->FaceCell.clear();
+  this->NumberOfPolygonCells = 0;
+  this->Repairs = RepairReport();
+  this->PointVertex.clear();
+  this->VertexPoint.clear();
+  this->QuadFace.clear();
+  this->InputPoints = input ? input->GetNumberOfPoints() : 0;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    error = "the mesh is empty (no points)";
+    return false;
+  }
+  Soup soup;
+  if (!this->ReadSoup(input, soup, error))
   {
     return false;
   }
-  ResizeFresh(this->FaceCell, static_cast<size_t>(this->Mesh.NumberOfFaces()));
+  // The mesh as it is first (the common case, at no extra cost); the
+  // Topology build is enough to tell whether it needs a repair.
+  const bool built = this->Mesh.Build(std::move(soup.Points), std::move(soup.Triangles), error,
+    repair == Repair::None ? level : SurfaceMesh::BuildLevel::Topology);
+  if (repair == Repair::None || (built && !this->NeedsRepair()))
+  {
+    if (!built)
+    {
+      return false;
+    }
+    if (level == SurfaceMesh::BuildLevel::Full)
+    {
+      this->Mesh.CompleteGeometry();
+    }
+    this->SetFaceCells(soup, nullptr);
+    return true;
+  }
+  return this->BuildRepaired(input, level, error);
+}
+
+bool PolyDataMesh::NeedsRepair() const
+{
+  // A clean build can still hide seams (coincident boundary points, which
+  // only welding joins) and duplicated lone triangles (a flat pillow).
+  if (HasPillowFaces(this->Mesh))
+  {
+    return true;
+  }
+  if (this->Mesh.NumberOfBoundaryEdges() == 0)
+  {
+    return false;
+  }
+  std::vector<int> boundary;
+  for (int v = 0; v < this->Mesh.NumberOfVertices(); ++v)
+  {
+    if (this->Mesh.IsUsedVertex(v) && this->Mesh.IsBoundaryVertex(v))
+    {
+      boundary.push_back(v);
+    }
+  }
+  return HasCoincidentPoints(
+    this->Mesh.GetPoints(), boundary, DefaultWeldTolerance * this->Mesh.BoundsDiagonal());
+}
+
+bool PolyDataMesh::BuildRepaired(
+  vtkPolyData* input, SurfaceMesh::BuildLevel level, std::string& error)
+{
+  Soup soup; // read again: the first build took the arrays
+  if (!this->ReadSoup(input, soup, error))
+  {
+    return false;
+  }
+  RepairedTriangles repaired;
+  if (!RepairTriangles(soup.Points, soup.Triangles, repaired, error, DefaultWeldTolerance))
+  {
+    return false;
+  }
+  if (!this->Mesh.Build(std::move(repaired.Points), std::move(repaired.Triangles), error, level))
+  {
+    error = "the mesh could not be repaired: " + error;
+    return false;
+  }
+  this->Repairs = repaired.Report;
+  if (repaired.Report.WeldedPoints > 0 || repaired.Report.SplitPoints > 0)
+  {
+    this->PointVertex = std::move(repaired.VertexOfPoint);
+    this->VertexPoint.assign(repaired.PointOfVertex.begin(), repaired.PointOfVertex.end());
+  }
+  this->SetFaceCells(soup, &repaired.Origin);
+  return true;
+}
+
+void PolyDataMesh::SetFaceCells(const Soup& soup, const std::vector<int>* origin)
+{
+  const int nf = this->Mesh.NumberOfFaces();
+  ResizeFresh(this->FaceCell, static_cast<size_t>(nf));
+  if (!soup.TriangleInQuad.empty())
+  {
+    this->QuadFace.resize(nf);
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    int t = this->Mesh.OriginalTriangle(f);
+    t = origin ? (*origin)[t] : t;
+    this->FaceCell[f] = soup.CellOf(t);
+    if (!this->QuadFace.empty())
+    {
+      this->QuadFace[f] = soup.TriangleInQuad[t];
+    }
+  }
+}
+
+std::vector<char> PolyDataMesh::QuadDiagonals() const
+{
+  std::vector<char> diagonal(this->Mesh.NumberOfEdges(), 0);
+  if (this->QuadFace.empty())
+  {
+    return diagonal;
+  }
+  for (int e = 0; e < this->Mesh.NumberOfEdges(); ++e)
+  {
+    const int h = this->Mesh.EdgeHalfEdgeOf(e);
+    const int t = this->Mesh.Twin(h);
+    if (t >= 0)
+    {
+      const int f = SurfaceMesh::FaceOf(h), g = SurfaceMesh::FaceOf(t);
+      diagonal[e] = this->QuadFace[f] && this->FaceCell[f] == this->FaceCell[g] ? 1 : 0;
+    }
+  }
+  return diagonal;
+}
+
+vtkSmartPointer<vtkPolyData> PolyDataMesh::NewTrianglePolyData() const
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(this->Mesh.NumberOfVertices());
+  for (int v = 0; v < this->Mesh.NumberOfVertices(); ++v)
+  {
+    points->SetPoint(v, this->Mesh.Point(v).data());
+  }
+  vtkNew<vtkCellArray> triangles;
+  triangles->AllocateExact(this->Mesh.NumberOfFaces(), 3 * this->Mesh.NumberOfFaces());
   for (int f = 0; f < this->Mesh.NumberOfFaces(); ++f)
   {
-    const int t = this->Mesh.OriginalTriangle(f);
-    this->FaceCell[f] = identity ? polyOffset + t : triangleCell[t];
+    const vtkIdType ids[3] = { this->Mesh.Face(f)[0], this->Mesh.Face(f)[1],
+      this->Mesh.Face(f)[2] };
+    triangles->InsertNextCell(3, ids);
   }
-  return true;
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(triangles);
+  return surface;
 }
 
 void SMPFor(int count, const std::function<void(int, int)>& body)
@@ -159,17 +318,11 @@ void SMPFor(int count, const std::function<void(int, int)>& body)
 
 std::string PolyDataMesh::Warnings() const
 {
-  std::string w;
-  if (this->Mesh.DroppedTriangles() > 0)
-  {
-    w += std::to_string(this->Mesh.DroppedTriangles()) + " zero-area triangles were ignored";
-  }
-  if (this->Mesh.FlippedTriangles() > 0)
-  {
-    w += (w.empty() ? "" : "; ") + std::to_string(this->Mesh.FlippedTriangles()) +
-      " triangles were reoriented to match their neighbours";
-  }
-  return w;
+  // One line for everything: the repair's changes and SurfaceMesh's own drops and flips.
+  RepairReport report = this->Repairs;
+  report.ZeroAreaFaces += this->Mesh.DroppedTriangles();
+  report.ReorientedFaces += this->Mesh.FlippedTriangles();
+  return report.Describe();
 }
 
 bool ReadVectors(vtkDataArray* array, std::vector<Vec3>& values, std::string& error)

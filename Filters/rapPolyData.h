@@ -6,11 +6,22 @@
  * (triangles, quads, larger polygons) are fan-triangulated, triangle strips
  * are split, vertices and lines are ignored. Each mesh face remembers the
  * input cell it came from so that cell arrays can be mapped back.
+ *
+ * With Repair::Full the soup is also repaired (rap::RepairTriangles: seams
+ * welded, duplicate faces dropped, non-manifold edges and points split into
+ * sheets, orientation made consistent) whenever it needs it: a mesh that
+ * builds cleanly and has no coincident boundary points is used as it is, at
+ * no extra cost. Mesh vertices are then no longer input points one for one:
+ * VertexOfPoint and PointOfVertex map between them (welded points share a
+ * vertex; a point split into sheets maps to its first sheet, and each extra
+ * sheet's vertex back to it), so that point outputs keep one tuple per input
+ * point and cell outputs one per input cell.
  */
 #ifndef rapPolyData_h
 #define rapPolyData_h
 
 #include "rapHugePages.h"
+#include "rapMeshRepair.h"
 #include "rapParallelFor.h"
 #include "rapSurfaceMesh.h"
 #include "vtkAbstractArray.h"    // for VTK_DATA_ARRAY_FREE
@@ -29,23 +40,94 @@ namespace rap
 
 struct VTKRAPFILTERS_EXPORT PolyDataMesh
 {
+  /**
+   * Repair::Full repairs the mesh when it needs it (see the file comment);
+   * what every stage uses. Repair::None builds the triangles as they are
+   * (non-manifold input is an error) and keeps mesh vertex v = input point v:
+   * only for callers that still index point arrays by mesh vertex.
+   */
+  enum class Repair
+  {
+    None,
+    Full
+  };
+
   SurfaceMesh Mesh;
   /** Input cell id of each mesh face. */
   std::vector<vtkIdType> FaceCell;
   /** Number of polygon cells (not lines or vertices) in the input. */
   vtkIdType NumberOfPolygonCells = 0;
+  /** What the repair changed (empty when the mesh needed none). */
+  RepairReport Repairs;
 
   /**
    * Build from the input's points and polygon cells. Returns false with a
-   * one-line error (empty input, no polygons, NaN points, non-manifold, ...).
-   * level is passed on to SurfaceMesh::Build (filters that need no vertex
-   * frames ask for the lighter Topology build).
+   * one-line error (empty input, no polygons, NaN points, non-manifold
+   * without repair, ...). level is passed on to SurfaceMesh::Build (filters
+   * that need no vertex frames ask for the lighter Topology build).
    */
   bool Build(vtkPolyData* input, std::string& error,
-    SurfaceMesh::BuildLevel level = SurfaceMesh::BuildLevel::Full);
+    SurfaceMesh::BuildLevel level = SurfaceMesh::BuildLevel::Full, Repair repair = Repair::None);
 
-  /** Warnings worth reporting after a successful Build (dropped / flipped triangles). */
+  /** One line for a warning: what was repaired, dropped or reoriented ("" if nothing). */
   std::string Warnings() const;
+
+  ///@{
+  /**
+   * Input points <-> mesh vertices. VertexOfPoint is -1 for a point that no
+   * kept face uses; PointOfVertex is defined for every vertex.
+   * KeepsPointIds() is true when both are the identity (no weld or split).
+   */
+  vtkIdType NumberOfInputPoints() const { return this->InputPoints; }
+  int VertexOfPoint(vtkIdType point) const
+  {
+    const int v = this->PointVertex.empty() ? static_cast<int>(point) : this->PointVertex[point];
+    return this->Mesh.IsUsedVertex(v) ? v : -1;
+  }
+  vtkIdType PointOfVertex(int vertex) const
+  {
+    return this->VertexPoint.empty() ? vertex : this->VertexPoint[vertex];
+  }
+  bool KeepsPointIds() const { return this->VertexPoint.empty(); }
+  /** Per-point values (one per input point) as per-vertex ones. */
+  template <class T>
+  std::vector<T> ToVertices(std::vector<T> perPoint) const
+  {
+    if (this->KeepsPointIds())
+    {
+      perPoint.resize(this->Mesh.NumberOfVertices());
+      return perPoint;
+    }
+    std::vector<T> perVertex(this->Mesh.NumberOfVertices());
+    for (int v = 0; v < this->Mesh.NumberOfVertices(); ++v)
+    {
+      perVertex[v] = perPoint[this->PointOfVertex(v)];
+    }
+    return perVertex;
+  }
+  ///@}
+
+  /**
+   * Per mesh edge: 1 where both of its faces come from one quad cell (the
+   * diagonal that triangulating the quad made), else 0. Edges between two
+   * triangles of one strip or polygon fan are real edges of the surface.
+   */
+  std::vector<char> QuadDiagonals() const;
+
+  /** The mesh's triangles on the mesh's points (cell id = face id), e.g. for a locator. */
+  vtkSmartPointer<vtkPolyData> NewTrianglePolyData() const;
+
+private:
+  struct Soup;
+  bool ReadSoup(vtkPolyData* input, Soup& soup, std::string& error);
+  bool NeedsRepair() const;
+  bool BuildRepaired(vtkPolyData* input, SurfaceMesh::BuildLevel level, std::string& error);
+  void SetFaceCells(const Soup& soup, const std::vector<int>* origin);
+
+  vtkIdType InputPoints = 0;
+  std::vector<int> PointVertex;       // per input point; empty: the identity
+  std::vector<vtkIdType> VertexPoint; // per mesh vertex; empty: the identity
+  std::vector<char> QuadFace;         // per mesh face: from a four-point polygon
 };
 
 /**

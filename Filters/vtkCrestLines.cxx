@@ -46,6 +46,20 @@ bool ReadArray(vtkDataArray* array, vtkIdType tuples, int components, double* ou
   }
   return true;
 }
+
+// Per-point curvatures as per-vertex ones on a repaired mesh (the same
+// values at welded points and at every sheet of a split one).
+rap::CurvatureField OnVertices(const rap::PolyDataMesh& mesh, const rap::CurvatureField& points)
+{
+  rap::CurvatureField vertices;
+  vertices.MaxCurvature = mesh.ToVertices(points.MaxCurvature);
+  vertices.MinCurvature = mesh.ToVertices(points.MinCurvature);
+  vertices.MaxDirection = mesh.ToVertices(points.MaxDirection);
+  vertices.MinDirection = mesh.ToVertices(points.MinDirection);
+  vertices.MaxDerivative = mesh.ToVertices(points.MaxDerivative);
+  vertices.MinDerivative = mesh.ToVertices(points.MinDerivative);
+  return vertices;
+}
 }
 
 vtkCrestLines::vtkCrestLines()
@@ -125,7 +139,8 @@ int vtkCrestLines::RequestData(
   // Crest lines and curvatures need no vertex frames: the lighter Topology build.
   rap::PolyDataMesh converted;
   std::string error;
-  if (!converted.Build(input, error, rap::SurfaceMesh::BuildLevel::Topology))
+  if (!converted.Build(
+        input, error, rap::SurfaceMesh::BuildLevel::Topology, rap::PolyDataMesh::Repair::Full))
   {
     vtkErrorMacro("cannot extract crest lines: " << error);
     return 0;
@@ -166,6 +181,10 @@ int vtkCrestLines::RequestData(
           vtkErrorMacro("the input curvature arrays have a NaN or infinite value at point " << i);
           return 0;
         }
+      }
+      if (!converted.KeepsPointIds())
+      {
+        given = OnVertices(converted, given); // a repaired mesh: values per vertex
       }
       field = &given;
     }
@@ -210,8 +229,9 @@ int vtkCrestLines::RequestData(
   {
     points->SetPoint(i, core.Points()[i].data());
     tangents->SetTypedTuple(i, core.Tangents()[i].data());
+    // The edge's ends as input point ids (a repaired mesh numbers its own vertices).
     const rap::CrestLines::Location& where = core.Locations()[i];
-    const vtkIdType ids[2] = { where.A, where.B };
+    const vtkIdType ids[2] = { converted.PointOfVertex(where.A), converted.PointOfVertex(where.B) };
     edges->SetTypedTuple(i, ids);
     weights->SetValue(i, where.Weight);
   }

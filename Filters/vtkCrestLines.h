@@ -46,8 +46,15 @@
  * an error. Where the dominant curvature is constant along its own lines
  * (spheres, cylinders) its derivative is zero and there is no crest; on a
  * torus, whose tube curvature is constant too, the discretisation error of
- * the estimate can still make lines, which MinimumStrength cannot tell apart. Bad input (NaN coordinates, non-manifold meshes, no polygons) is
- * an error with an empty output.
+ * the estimate can still make lines, which MinimumStrength cannot tell
+ * apart.
+ *
+ * The mesh is repaired first where it needs it (rap::PolyDataMesh with
+ * Repair::Full: seams welded, so that crests run across them; duplicate
+ * faces dropped; non-manifold edges and points split into sheets), with one
+ * warning line saying what changed; given curvature arrays are read per input
+ * point, and SurfaceEdge names input points. Bad input (NaN coordinates, no
+ * polygons) is an error with an empty output.
  *
  * @sa vtkPrincipalCurvatures vtkFeatureEdges vtkThreshold vtkAppendPolyData
  */

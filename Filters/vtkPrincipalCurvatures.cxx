@@ -9,6 +9,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <vector>
 
 vtkStandardNewMacro(vtkPrincipalCurvatures);
 
@@ -18,6 +21,30 @@ namespace
 vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkIdType tuples)
 {
   return rap::NewHugeArray<vtkDoubleArray>(name, components, tuples);
+}
+
+// One tuple per input point from one per mesh vertex: welded points share
+// their vertex's value, a split point takes its first sheet's, unused points
+// zeros (as the core gives vertices no face uses).
+vtkSmartPointer<vtkDoubleArray> PerPoint(
+  const rap::PolyDataMesh& mesh, vtkDoubleArray* perVertex)
+{
+  const int components = perVertex->GetNumberOfComponents();
+  const vtkIdType n = mesh.NumberOfInputPoints();
+  auto perPoint = NewArray(perVertex->GetName(), components, n);
+  const double* from = perVertex->GetPointer(0);
+  double* to = perPoint->GetPointer(0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      const int v = mesh.VertexOfPoint(p);
+      for (int c = 0; c < components; ++c)
+      {
+        to[components * p + c] = v >= 0 ? from[components * v + c] : 0.0;
+      }
+    }
+  });
+  return perPoint;
 }
 }
 
@@ -77,7 +104,8 @@ int vtkPrincipalCurvatures::RequestData(
   // Curvatures need no vertex frames: the lighter Topology build.
   rap::PolyDataMesh converted;
   std::string error;
-  if (!converted.Build(input, error, rap::SurfaceMesh::BuildLevel::Topology))
+  if (!converted.Build(
+        input, error, rap::SurfaceMesh::BuildLevel::Topology, rap::PolyDataMesh::Repair::Full))
   {
     vtkErrorMacro("cannot compute curvatures: " << error);
     return 0;
@@ -88,15 +116,19 @@ int vtkPrincipalCurvatures::RequestData(
   }
   this->UpdateProgress(0.3);
 
-  // The core writes straight into the output arrays' memory.
+  // The core writes straight into the output arrays' memory when mesh
+  // vertices are the input points; a repaired mesh's vertices go to buffers
+  // first, then to one tuple per input point.
   const vtkIdType n = input->GetNumberOfPoints();
-  auto kmax = NewArray(this->MaxCurvatureArrayName, 1, n);
-  auto kmin = NewArray(this->MinCurvatureArrayName, 1, n);
-  auto tmax = NewArray(this->MaxDirectionArrayName, 3, n);
-  auto tmin = NewArray(this->MinDirectionArrayName, 3, n);
-  auto tensor = NewArray(this->TensorArrayName, 9, n);
-  auto emax = NewArray(this->MaxDerivativeArrayName, 1, n);
-  auto emin = NewArray(this->MinDerivativeArrayName, 1, n);
+  const bool direct = converted.KeepsPointIds();
+  const vtkIdType tuples = direct ? n : converted.Mesh.NumberOfVertices();
+  auto kmax = NewArray(this->MaxCurvatureArrayName, 1, tuples);
+  auto kmin = NewArray(this->MinCurvatureArrayName, 1, tuples);
+  auto tmax = NewArray(this->MaxDirectionArrayName, 3, tuples);
+  auto tmin = NewArray(this->MinDirectionArrayName, 3, tuples);
+  auto tensor = NewArray(this->TensorArrayName, 9, tuples);
+  auto emax = NewArray(this->MaxDerivativeArrayName, 1, tuples);
+  auto emin = NewArray(this->MinDerivativeArrayName, 1, tuples);
   rap::CurvatureOutput out;
   out.MaxCurvature = kmax->GetPointer(0);
   out.MinCurvature = kmin->GetPointer(0);
@@ -111,11 +143,19 @@ int vtkPrincipalCurvatures::RequestData(
   core.SetComputeDerivatives(this->ComputeDerivatives);
   core.Compute(
     converted.Mesh, out, rap::SMPFor, [this](double f) { this->UpdateProgress(0.3 + 0.6 * f); });
+  std::vector<vtkSmartPointer<vtkDoubleArray>> arrays = { kmax, kmin, tmax, tmin, tensor, emax,
+    emin };
+  if (!direct)
+  {
+    for (auto& array : arrays)
+    {
+      array = PerPoint(converted, array);
+    }
+  }
 
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
-  for (vtkDoubleArray* array : { kmax.Get(), kmin.Get(), tmax.Get(), tmin.Get(), tensor.Get(),
-         emax.Get(), emin.Get() })
+  for (const auto& array : arrays)
   {
     pd->AddArray(array);
   }

@@ -29,9 +29,14 @@
  * k_max = 1/R around it and k_min = 0 along it). Inconsistently oriented
  * polygons are reoriented to match their neighbours first.
  *
- * Points used by no polygon get zeros. Bad input (NaN coordinates,
- * non-manifold edges or points, no polygons) is an error: empty output.
- * An input without points gives an empty output without error.
+ * The mesh is repaired first where it needs it (rap::PolyDataMesh with
+ * Repair::Full: seams welded, so that a parametric surface's seam does not
+ * look like a boundary; duplicate faces dropped; non-manifold edges and
+ * points split into sheets), with one warning line saying what changed; the
+ * output keeps one tuple per input point (welded points share their value, a
+ * split point has its first sheet's). Points used by no polygon get zeros.
+ * Bad input (NaN coordinates, no polygons) is an error: empty output. An
+ * input without points gives an empty output without error.
  *
  * Threading: vtkSMPTools over faces and points.
  *

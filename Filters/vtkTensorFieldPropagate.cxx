@@ -50,6 +50,7 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , SingularityIndexArrayName("SingularityIndex")
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
+  , NumberOfIntrinsicFlips(0)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -108,7 +109,7 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
       {
         return false;
       }
-      core.Propagation->SetDataVectors(std::move(vectors));
+      core.Propagation->SetDataVectors(core.Surface.ToVertices(std::move(vectors)));
     }
     else if (components == 6 || components == 9)
     {
@@ -117,7 +118,7 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
       {
         return false;
       }
-      core.Propagation->SetDataTensors(std::move(tensors));
+      core.Propagation->SetDataTensors(core.Surface.ToVertices(std::move(tensors)));
     }
     else
     {
@@ -147,13 +148,12 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
     {
       hard[i] = mask->GetComponent(i, 0) != 0.0;
     }
-    core.Propagation->SetDataMask(std::move(hard));
+    core.Propagation->SetDataMask(core.Surface.ToVertices(std::move(hard)));
   }
   return true;
 }
 
-bool vtkTensorFieldPropagate::SnapCurves(
-  vtkPolyData* input, vtkPolyData* curves, Core& core, std::string& error)
+bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::string& error)
 {
   const rap::SurfaceMesh& mesh = core.Surface.Mesh;
   vtkCellArray* lines = curves->GetLines();
@@ -165,18 +165,11 @@ bool vtkTensorFieldPropagate::SnapCurves(
     }
     return true;
   }
-  // A locator over the mesh's own triangles (on the input's points): cell ids
-  // are mesh faces.
-  vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(mesh.NumberOfFaces(), 3 * mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    const vtkIdType ids[3] = { mesh.Face(f)[0], mesh.Face(f)[1], mesh.Face(f)[2] };
-    triangles->InsertNextCell(3, ids);
-  }
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(input->GetPoints());
-  surface->SetPolys(triangles);
+  // A locator over the mesh's own triangles on its own points: cell ids are
+  // mesh faces, point ids mesh vertices (a repaired mesh has more vertices
+  // than the input has points). Every mesh edge may carry a curve; the curves
+  // snap to vertices, not edges, so no edge of a strip or fan is avoided.
+  vtkSmartPointer<vtkPolyData> surface = core.Surface.NewTrianglePolyData();
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(surface);
   locator->BuildLocator();
@@ -296,7 +289,7 @@ bool vtkTensorFieldPropagate::SnapCurves(
 void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output)
 {
   const rap::FieldPropagation& field = *core.Propagation;
-  const rap::SurfaceMesh& mesh = core.Surface.Mesh;
+  const rap::PolyDataMesh& surface = core.Surface;
   const vtkIdType points = input->GetNumberOfPoints();
   output->ShallowCopy(input);
 
@@ -314,10 +307,15 @@ void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, v
   vtkSMPTools::For(0, points, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const int v = static_cast<int>(i);
-      rap::Vec3 d;
-      Eigen::Matrix3d t;
-      field.Decode(v, d, t);
+      // One tuple per input point: welded points share a vertex, a split
+      // point takes its first sheet's value, unused points get zeros.
+      const int v = surface.VertexOfPoint(i);
+      rap::Vec3 d = rap::Vec3::Zero();
+      Eigen::Matrix3d t = Eigen::Matrix3d::Zero();
+      if (v >= 0)
+      {
+        field.Decode(v, d, t);
+      }
       directions->SetTypedTuple(i, d.data());
       for (int r = 0; r < 3; ++r)
       {
@@ -326,7 +324,7 @@ void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, v
           tensors->SetTypedComponent(i, 3 * r + c, t(r, c));
         }
       }
-      magnitudes->SetValue(i, mesh.IsUsedVertex(v) ? field.Magnitude(v) : 0.0);
+      magnitudes->SetValue(i, v >= 0 ? field.Magnitude(v) : 0.0);
     }
   });
   output->GetPointData()->AddArray(tensors);
@@ -337,9 +335,9 @@ void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, v
   index->SetName(this->SingularityIndexArrayName.c_str());
   index->SetNumberOfTuples(input->GetNumberOfCells());
   index->FillValue(0);
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  for (int f = 0; f < surface.Mesh.NumberOfFaces(); ++f)
   {
-    const vtkIdType cell = core.Surface.FaceCell[f];
+    const vtkIdType cell = surface.FaceCell[f];
     index->SetValue(cell, index->GetValue(cell) + field.FaceIndex(f));
   }
   output->GetCellData()->AddArray(index);
@@ -353,6 +351,7 @@ int vtkTensorFieldPropagate::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfConstrainedPoints = 0;
   this->NumberOfIterations = 0;
+  this->NumberOfIntrinsicFlips = 0;
   if (this->SymmetryOrder != 1 && this->SymmetryOrder != 2 && this->SymmetryOrder != 4)
   {
     vtkErrorMacro(
@@ -362,7 +361,8 @@ int vtkTensorFieldPropagate::RequestData(
   std::string error;
   Core core;
   this->SetProgressText("mesh");
-  if (!core.Surface.Build(input, error))
+  if (!core.Surface.Build(
+        input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
   {
     vtkErrorMacro("bad surface: " << error);
     return 0;
@@ -397,7 +397,7 @@ int vtkTensorFieldPropagate::RequestData(
     return 0;
   }
   this->SetProgressText("curves");
-  if (curves && !this->SnapCurves(input, curves, core, error))
+  if (curves && !this->SnapCurves(curves, core, error))
   {
     vtkErrorMacro("bad constraint curves: " << error);
     return 0;
@@ -418,6 +418,7 @@ int vtkTensorFieldPropagate::RequestData(
   }
   this->NumberOfConstrainedPoints = core.Propagation->GetStatistics().ConstrainedVertices;
   this->NumberOfIterations = core.Propagation->GetStatistics().Iterations;
+  this->NumberOfIntrinsicFlips = core.Propagation->GetStatistics().IntrinsicFlips;
 
   this->SetProgressText("output");
   this->FillOutput(input, core, output);
@@ -447,4 +448,5 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SingularityIndexArrayName: " << this->SingularityIndexArrayName << "\n";
   os << indent << "NumberOfConstrainedPoints: " << this->NumberOfConstrainedPoints << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "NumberOfIntrinsicFlips: " << this->NumberOfIntrinsicFlips << "\n";
 }

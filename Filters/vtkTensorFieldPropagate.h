@@ -13,7 +13,15 @@
  * surface and fills the output.
  *
  * Input port 0: the surface (triangles; quads, polygons and strips are
- * triangulated internally; verts and lines are ignored). Input port 1
+ * triangulated internally; verts and lines are ignored). Meshes that any
+ * viewer shows are repaired first (rap::PolyDataMesh with Repair::Full: seams
+ * welded, duplicate faces dropped, non-manifold edges and points split into
+ * sheets, orientation made consistent; one warning line says what was
+ * repaired); the output still has the input's points and cells, welded
+ * points getting the same values and a split point its first sheet's. The
+ * operator is built on the intrinsic Delaunay triangulation of the surface
+ * (rap::IntrinsicTriangulation), so that needle-like triangles up to 180
+ * degrees keep the system positive definite. Input port 1
  * (optional, SetConstraintCurvesConnection): polylines on or near the surface,
  * e.g. vtkCrestLines' output or curves a user drew. Each polyline point must
  * lie within CurveTolerance (relative to the surface's bounding-box diagonal)
@@ -196,9 +204,14 @@ public:
   ///@}
 
   ///@{
-  /** About the last update: hard-constrained points, CG iterations (0 when direct). */
+  /**
+   * About the last update: hard-constrained points, CG iterations (0 when
+   * direct), and edges flipped to make the operator's triangulation intrinsic
+   * Delaunay (0 when the mesh is Delaunay already).
+   */
   vtkGetMacro(NumberOfConstrainedPoints, vtkIdType);
   vtkGetMacro(NumberOfIterations, int);
+  vtkGetMacro(NumberOfIntrinsicFlips, int);
   ///@}
 
   vtkTensorFieldPropagate(const vtkTensorFieldPropagate&) = delete;
@@ -228,11 +241,12 @@ protected:
 
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;
+  int NumberOfIntrinsicFlips;
 
 private:
   struct Core;
   bool ReadInputArrays(vtkPolyData* input, Core& core, std::string& error);
-  bool SnapCurves(vtkPolyData* input, vtkPolyData* curves, Core& core, std::string& error);
+  bool SnapCurves(vtkPolyData* curves, Core& core, std::string& error);
   void FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output);
 };
 

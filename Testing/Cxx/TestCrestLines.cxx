@@ -100,6 +100,7 @@ struct FilterRun
 {
   vtkSmartPointer<vtkPolyData> Output;
   std::string Errors;
+  std::string Warnings;
 };
 
 FilterRun RunCrestLines(vtkPolyData* input, const std::function<void(vtkCrestLines*)>& setup = {})
@@ -112,7 +113,7 @@ FilterRun RunCrestLines(vtkPolyData* input, const std::function<void(vtkCrestLin
     setup(filter);
   }
   filter->Update();
-  return { filter->GetOutput(), log.Errors };
+  return { filter->GetOutput(), log.Errors, log.Warnings };
 }
 
 vtkSmartPointer<vtkPolyData> Flower()
@@ -710,14 +711,16 @@ TEST(vtkCrestLines, OpenMeshesWork)
 
 TEST(vtkCrestLines, BadInputIsAnErrorWithEmptyOutput)
 {
-  // Non-manifold: a fin on an edge of a curved surface.
-  MeshData fin = EllipticCylinder(24, 4, 1.5, 0.75, 2.0);
+  // Non-manifold: a fin on an edge of a curved surface is split off (a
+  // sheet of its own) with a warning, and the cylinder keeps its two ridges.
+  MeshData fin = EllipticCylinder(48, 8, 1.5, 0.75, 2.0);
   fin.Points.emplace_back(3.0, 0.0, 0.0);
   fin.Triangles.push_back({ fin.Triangles[0][0], fin.Triangles[0][2],
     static_cast<int>(fin.Points.size()) - 1 });
   FilterRun run = RunCrestLines(ToPolyData(fin));
-  EXPECT_NE(run.Errors.find("non-manifold"), std::string::npos) << run.Errors;
-  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(run.Errors.empty()) << run.Errors;
+  EXPECT_NE(run.Warnings.find("split 1 non-manifold edge"), std::string::npos) << run.Warnings;
+  EXPECT_EQ(run.Output->GetNumberOfLines(), 2);
 
   // NaN coordinates.
   MeshData nan = Ellipsoid(2, 1.6, 1.2, 0.8);

@@ -370,16 +370,24 @@ TEST(vtkPrincipalCurvatures, OpenMeshesWork)
   }
 }
 
-TEST(vtkPrincipalCurvatures, NonManifoldMeshIsAnError)
+TEST(vtkPrincipalCurvatures, NonManifoldMeshIsSplitIntoSheets)
 {
-  // Three triangles on one edge.
+  // Three triangles on one edge: the plane keeps its two, the fin becomes a
+  // sheet of its own; the plane stays flat and every point has its tuple.
   MeshData data = PlaneGrid(2);
   data.Points.emplace_back(0.5, 0.5, 1.0);
   const Triangle& first = data.Triangles[0];
   data.Triangles.push_back({ first[0], first[2], static_cast<int>(data.Points.size()) - 1 });
   const FilterRun run = RunFilter(ToPolyData(data));
-  EXPECT_NE(run.Errors.find("non-manifold"), std::string::npos) << run.Errors;
-  EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(run.Errors.empty()) << run.Errors;
+  EXPECT_NE(run.Warnings.find("split 1 non-manifold edge"), std::string::npos) << run.Warnings;
+  ASSERT_EQ(run.Output->GetNumberOfPoints(), static_cast<vtkIdType>(data.Points.size()));
+  vtkDataArray* kmax = run.Output->GetPointData()->GetArray("MaxCurvature");
+  ASSERT_EQ(kmax->GetNumberOfTuples(), run.Output->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < 9; ++p) // the plane's points
+  {
+    EXPECT_NEAR(kmax->GetTuple1(p), 0.0, 1e-9) << p;
+  }
 }
 
 TEST(vtkPrincipalCurvatures, NaNCoordinatesAreAnError)

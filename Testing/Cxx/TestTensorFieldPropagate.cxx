@@ -578,17 +578,29 @@ TEST(TensorFieldPropagateBadInput, ZeroAreaTrianglesAreIgnoredWithAWarning)
     out->GetCellData()->GetArray("SingularityIndex")->GetTuple1(out->GetNumberOfCells() - 1), 0);
 }
 
-TEST(TensorFieldPropagateBadInput, NonManifoldEdge)
+TEST(TensorFieldPropagateBadInput, NonManifoldEdgeIsSplitOff)
 {
-  // A third triangle on the interior edge between points 5 and 6.
+  // A third triangle on the interior edge between points 5 and 6: it becomes
+  // a sheet of its own (the plane's field does not see it).
   rap::test::MeshData data = rap::test::PlaneGrid(3);
   data.Points.emplace_back(0.5, 0.3, 1.0);
   data.Triangles.push_back({ 5, 6, static_cast<int>(data.Points.size()) - 1 });
   FilterRun run;
   run.Filter->SetInputData(ToPolyData(data));
   run.Filter->SetConstraintCurvesData(LineAcrossThePlane());
-  EXPECT_EQ(run.Update()->GetNumberOfPoints(), 0);
-  EXPECT_NE(run.Log.Errors.find("non-manifold edge"), std::string::npos) << run.Log.Errors;
+  vtkPolyData* out = run.Update();
+  EXPECT_TRUE(run.Log.Errors.empty()) << run.Log.Errors;
+  EXPECT_NE(run.Log.Warnings.find("split 1 non-manifold edge"), std::string::npos)
+    << run.Log.Warnings;
+  ASSERT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(data.Points.size()));
+  vtkDataArray* direction = out->GetPointData()->GetArray("FieldDirection");
+  ASSERT_EQ(direction->GetNumberOfTuples(), out->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < 16; ++i) // the plane's points
+  {
+    EXPECT_LT(FieldAngle(Tuple3(direction, i), kLine, 2), 0.1 * kDegree) << i;
+  }
+  EXPECT_EQ(out->GetCellData()->GetArray("SingularityIndex")->GetNumberOfTuples(),
+    static_cast<vtkIdType>(data.Triangles.size()));
 }
 
 TEST(TensorFieldPropagateBadInput, EmptyMesh)

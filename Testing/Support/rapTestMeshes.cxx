@@ -346,6 +346,72 @@ MeshData Slivers(const MeshData& mesh, double offset, int every, double lift)
   return m;
 }
 
+MeshData SphereWithFin(int level)
+{
+  MeshData m = Icosphere(level);
+  const Triangle f = m.Triangles[0];
+  const Vec3 a = m.Points[f[0]], b = m.Points[f[1]];
+  const double side = (b - a).norm();
+  const Vec3 up = (0.5 * (a + b)).normalized();
+  const int c = static_cast<int>(m.Points.size());
+  m.Points.push_back(a + side * up);
+  m.Points.push_back(b + side * up);
+  m.Triangles.push_back({ f[0], f[1], c + 1 });
+  m.Triangles.push_back({ f[0], c + 1, c });
+  return m;
+}
+
+MeshData ConesTouchingAtTheTip(int sides)
+{
+  MeshData m;
+  m.Points.emplace_back(0.0, 0.0, 0.0);
+  for (double z : { 1.0, -1.0 })
+  {
+    const int ring = static_cast<int>(m.Points.size());
+    for (int i = 0; i < sides; ++i)
+    {
+      const double u = 2.0 * kPi * i / sides;
+      m.Points.emplace_back(0.5 * std::cos(u), 0.5 * std::sin(u), z);
+    }
+    const int centre = static_cast<int>(m.Points.size());
+    m.Points.emplace_back(0.0, 0.0, z);
+    for (int i = 0; i < sides; ++i)
+    {
+      const int p = ring + i, q = ring + (i + 1) % sides;
+      // Outward normals on both cones: the upper one is counter-clockwise
+      // seen from outside with (tip, q, p), the lower one mirrored.
+      m.Triangles.push_back(z > 0 ? Triangle{ 0, q, p } : Triangle{ 0, p, q });
+      m.Triangles.push_back(z > 0 ? Triangle{ centre, p, q } : Triangle{ centre, q, p });
+    }
+  }
+  return m;
+}
+
+MeshData MoebiusBand(int nu)
+{
+  MeshData m;
+  for (int i = 0; i < nu; ++i)
+  {
+    const double u = 2.0 * kPi * i / nu;
+    for (double w : { -0.2, 0.2 })
+    {
+      // The width direction turns half a turn on the way round.
+      const Vec3 radial(std::cos(u), std::sin(u), 0.0);
+      const Vec3 across = std::cos(0.5 * u) * radial + std::sin(0.5 * u) * Vec3::UnitZ();
+      m.Points.push_back(radial + w * across);
+    }
+  }
+  for (int i = 0; i < nu; ++i)
+  {
+    const int a = 2 * i, b = 2 * i + 1;
+    // The last square joins the first with its sides swapped.
+    const int c = i + 1 < nu ? 2 * (i + 1) : 1, d = i + 1 < nu ? 2 * (i + 1) + 1 : 0;
+    m.Triangles.push_back({ a, c, d });
+    m.Triangles.push_back({ a, d, b });
+  }
+  return m;
+}
+
 void AddNoise(MeshData& mesh, double sigma, unsigned seed)
 {
   std::mt19937 rng(seed);

@@ -63,6 +63,20 @@ MeshData BumpyGrid(int n, double amplitude = 0.1);
  */
 MeshData Slivers(const MeshData& mesh, double offset = 0.002, int every = 1, double lift = 0.0);
 
+/**
+ * Icosphere(level) with a fin: a flat square standing on one of its edges,
+ * along the normal (three faces on that edge: a non-manifold edge). The fin's
+ * two new points and two triangles come last.
+ */
+MeshData SphereWithFin(int level = 2);
+/**
+ * Two closed cones (height 1, base radius 0.5, `sides` sides, capped by a
+ * fan) along +z and -z that share their tip, point 0: a non-manifold point.
+ */
+MeshData ConesTouchingAtTheTip(int sides = 24);
+/** A Moebius band of nu x 1 squares (non-orientable), radius 1, width 0.4. */
+MeshData MoebiusBand(int nu = 24);
+
 /** Rotate-then-translate all points (for invariance tests). */
 void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation);
 /** Move every point by Gaussian noise of standard deviation sigma per coordinate. */
