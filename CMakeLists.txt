@@ -47,6 +47,10 @@ set(rap_vtk_components
 if (RAP_WRAP_PYTHON)
   list(APPEND rap_vtk_components Python WrappingPythonCore)
 endif ()
+if (BUILD_TESTING)
+  # The tests' meshes like users' data come from VTK's parametric sources.
+  list(APPEND rap_vtk_components CommonComputationalGeometry)
+endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${rap_vtk_components})
 
 if (BUILD_TESTING)

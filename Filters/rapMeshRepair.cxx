@@ -272,6 +272,7 @@ private:
   std::vector<Triangle> Faces;
   std::vector<int> Origin;
   std::vector<int> Representative;
+  std::vector<int> Dropped; // the corners of the faces dropped for no area
   std::vector<Join> Joins;
   std::vector<int> JoinOfSide; // per side 3 f + k: its join, or -1
   std::vector<char> Flipped;
@@ -294,6 +295,7 @@ void Repairer::DropDegenerate(const std::vector<Triangle>& triangles)
     else
     {
       ++this->Report.ZeroAreaFaces;
+      this->Dropped.insert(this->Dropped.end(), triangles[t].begin(), triangles[t].end());
     }
   }
 }
@@ -315,7 +317,9 @@ void Repairer::Compact(const std::vector<char>& keep)
 
 void Repairer::Weld(double tolerance)
 {
-  // Candidates: the points on edges that do not have exactly two faces.
+  // Candidates: the points on edges that do not have exactly two faces, and
+  // those that only dropped faces used (the collapsed copies of a pole),
+  // which welding gives the value of the point they coincide with.
   const std::vector<EdgeUse> uses = SortedEdgeUses(
     this->NumberOfFaces(), [this](int f, int k) { return this->Faces[f][k]; });
   std::vector<char> candidate(this->Points.size(), 0);
@@ -325,6 +329,15 @@ void Repairer::Weld(double tolerance)
       candidate[uses[begin].Lo] = candidate[uses[begin].Hi] = 1;
     }
   });
+  std::vector<char> used(this->Points.size(), 0);
+  for (const Triangle& t : this->Faces)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  for (int p : this->Dropped)
+  {
+    candidate[p] = candidate[p] || !used[p];
+  }
   std::vector<int> candidates;
   for (size_t p = 0; p < candidate.size(); ++p)
   {

@@ -9,11 +9,13 @@
  *  1. drops faces with repeated corners or no area (SurfaceMesh's test);
  *  2. welds points that lie within WeldTolerance (relative to the bounding-box
  *     diagonal, default 1e-9) of each other, among the points on edges that
- *     do not have exactly two faces: seams of parametric surfaces, poles,
- *     caps stored with their own points. Welding only such points finds every
- *     seam and leaves the (far more numerous) interior points alone. A
- *     welded point maps to the smallest id of its cluster; faces that welding
- *     collapses are dropped with the zero-area ones;
+ *     do not have exactly two faces (seams of parametric surfaces, poles,
+ *     caps stored with their own points) and among the points that only
+ *     dropped faces use (a pole's collapsed copies, which thus get the pole's
+ *     value). Welding only such points finds every seam and leaves the (far
+ *     more numerous) interior points alone. A welded point maps to the
+ *     smallest id of its cluster; faces that welding collapses are dropped
+ *     with the zero-area ones;
  *  3. drops faces with the same three points as an earlier face (either
  *     orientation);
  *  4. glues the two faces of every edge that has two; an edge with three or

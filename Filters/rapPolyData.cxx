@@ -198,8 +198,10 @@ bool PolyDataMesh::Build(
 bool PolyDataMesh::NeedsRepair() const
 {
   // A clean build can still hide seams (coincident boundary points, which
-  // only welding joins) and duplicated lone triangles (a flat pillow).
-  if (HasPillowFaces(this->Mesh))
+  // only welding joins), duplicated lone triangles (a flat pillow) and
+  // points that only zero-area faces use (perhaps copies of a used one).
+  if (HasPillowFaces(this->Mesh) ||
+    (this->Mesh.DroppedTriangles() > 0 && this->Mesh.IsolatedVertices() > 0))
   {
     return true;
   }

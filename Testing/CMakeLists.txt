@@ -19,7 +19,8 @@ add_library(rapTestSupport STATIC
   Support/rapTestMessages.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
-  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore)
+  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore
+  PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
 # rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
 function (rap_add_test name)
@@ -37,6 +38,7 @@ rap_add_test(TestSurfaceMesh)
 rap_add_test(TestFieldPropagation)
 rap_add_test(TestIntrinsicTriangulation)
 rap_add_test(TestMeshRepair)
+rap_add_test(TestUserMeshes)
 rap_add_test(TestTensorFieldPropagate LIBRARIES VTK::FiltersGeneral VTK::CommonTransforms)
 rap_add_test(TestPatterns)
 rap_add_test(TestOrientation)

@@ -1,11 +1,20 @@
 #include "rapTestPolyData.h"
 
+#include "vtkArrowSource.h"
 #include "vtkCellArray.h"
+#include "vtkCylinderSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkParametricBoy.h"
+#include "vtkParametricEllipsoid.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricSuperEllipsoid.h"
+#include "vtkParametricTorus.h"
 #include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkStripper.h"
 
 namespace rap
 {
@@ -64,6 +73,58 @@ vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,
   }
   poly->GetPointData()->AddArray(array);
   return array;
+}
+
+vtkSmartPointer<vtkPolyData> ParametricSurface(const std::string& name)
+{
+  vtkSmartPointer<vtkParametricFunction> function;
+  if (name == "Ellipsoid")
+  {
+    function = vtkSmartPointer<vtkParametricEllipsoid>::New();
+  }
+  else if (name == "Torus")
+  {
+    function = vtkSmartPointer<vtkParametricTorus>::New();
+  }
+  else if (name == "Boy")
+  {
+    function = vtkSmartPointer<vtkParametricBoy>::New();
+  }
+  else
+  {
+    function = vtkSmartPointer<vtkParametricSuperEllipsoid>::New();
+  }
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(function);
+  source->Update();
+  return source->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> ArrowSurface()
+{
+  vtkNew<vtkArrowSource> source;
+  source->Update();
+  return source->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution)
+{
+  vtkNew<vtkCylinderSource> source;
+  source->SetResolution(resolution);
+  source->SetCapping(true);
+  source->Update();
+  return source->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> StrippedSphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(16);
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputConnection(sphere->GetOutputPort());
+  stripper->Update();
+  return stripper->GetOutput();
 }
 
 } // namespace test

@@ -7,6 +7,7 @@
 #include "vtkSmartPointer.h"
 
 #include <functional>
+#include <string>
 
 class vtkDataArray;
 class vtkPolyData;
@@ -25,6 +26,23 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh, bool floatPoints =
  */
 vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,
   const std::function<Vec3(const Vec3&)>& field, int components = 3, bool useFloat = false);
+
+/**
+ * Meshes like users' data, made by VTK's own sources (any VTK viewer shows
+ * them; before the repair the vtkRAP filters refused them):
+ *  - ParametricSurface("Ellipsoid" | "Torus" | "Boy" | "SuperEllipsoid"):
+ *    vtkParametricFunctionSource with its defaults: seams stored twice, pole
+ *    rows collapsed into zero-area triangles, Boy's surface non-orientable;
+ *  - ArrowSurface(): vtkArrowSource (quads, triangles and hexagons, seams);
+ *  - CappedCylinder(resolution): vtkCylinderSource with capping: quads around
+ *    and two resolution-gon caps on points of their own (fanned into
+ *    needles);
+ *  - StrippedSphere(): vtkSphereSource through vtkStripper (triangle strips).
+ */
+vtkSmartPointer<vtkPolyData> ParametricSurface(const std::string& name);
+vtkSmartPointer<vtkPolyData> ArrowSurface();
+vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution = 40);
+vtkSmartPointer<vtkPolyData> StrippedSphere();
 
 } // namespace test
 } // namespace rap
