@@ -65,7 +65,7 @@ FieldConnection::FieldConnection(const SurfaceMesh& mesh)
       this->Scales[v] = mesh.AngleScale(v);
     }
   }
-  if (this->Intrinsic.NumberOfFlips() == 0)
+  if (this->Intrinsic.IsMesh())
   {
     this->SpokesFromMesh();
   }
@@ -105,40 +105,97 @@ void FieldConnection::SpokesFromMesh()
 
 void FieldConnection::SpokesFromIntrinsicEdges()
 {
-  const SurfaceMesh& mesh = *this->Surface;
+  // The intrinsic edges between mesh vertices, then each inserted boundary
+  // vertex eliminated exactly (the star-mesh transform, see the header):
+  // its neighbours i, j get an edge of weight w_i w_j / sum w and transport
+  // rho_iF + rho_Fj. Weights stay non-negative, so the operator stays
+  // positive semi-definite. An inserted vertex's frame has scale 1 (a
+  // straight boundary point, as rap::FieldConnection's boundary frames).
   const IntrinsicTriangulation& idt = this->Intrinsic;
-  const int nv = mesh.NumberOfVertices();
-  const int ne = mesh.NumberOfEdges();
-  this->Begin.assign(nv + 1, 0);
-  for (int e = 0; e < ne; ++e)
+  const int nv = this->Surface->NumberOfVertices();
+  struct Spoke
+  {
+    int To;
+    double Weight, Transport;
+  };
+  std::vector<std::vector<Spoke>> inserted(idt.NumberOfInsertedVertices());
+  std::vector<Spoke> edges; // (a, b) as Spoke{ b, w, rho } in from[]
+  std::vector<int> from;
+  auto add = [&](int a, int b, double w, double rho) {
+    if (a < nv && b < nv)
+    {
+      from.push_back(a);
+      edges.push_back({ b, w, rho });
+      return;
+    }
+    if (a >= nv && (a != b))
+    {
+      inserted[a - nv].push_back({ b, w, rho });
+    }
+    if (b >= nv && (a != b))
+    {
+      inserted[b - nv].push_back({ a, w, -rho });
+    }
+  };
+  auto scale = [&](int v) { return v < nv ? this->Scales[v] : 1.0; };
+  for (int e = 0; e < idt.NumberOfEdges(); ++e)
   {
     const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
-    ++this->Begin[edge.A + 1];
-    ++this->Begin[edge.B + 1];
+    const double thetaA = scale(edge.A) * edge.AngleA;
+    const double thetaB = scale(edge.B) * edge.AngleB;
+    add(edge.A, edge.B, std::max(0.0, edge.Weight), thetaB + kPi - thetaA);
+  }
+  for (int k = 0; k < static_cast<int>(inserted.size()); ++k)
+  {
+    const std::vector<Spoke> star = std::move(inserted[k]);
+    double total = 0.0;
+    for (const Spoke& s : star)
+    {
+      total += s.Weight;
+      if (s.To >= nv) // forget the way back to the vertex being eliminated
+      {
+        auto& back = inserted[s.To - nv];
+        back.erase(std::remove_if(back.begin(), back.end(),
+                     [&](const Spoke& t) { return t.To == nv + k; }),
+          back.end());
+      }
+    }
+    for (size_t i = 0; total > 0.0 && i < star.size(); ++i)
+    {
+      for (size_t j = i + 1; j < star.size(); ++j)
+      {
+        // A loop at an inserted vertex (two edges to one vertex) has no
+        // symmetry-free weight; it is dropped (it needs a multi-edge there).
+        add(star[i].To, star[j].To, star[i].Weight * star[j].Weight / total,
+          star[j].Transport - star[i].Transport);
+      }
+    }
+  }
+  this->Begin.assign(nv + 1, 0);
+  for (size_t k = 0; k < edges.size(); ++k)
+  {
+    ++this->Begin[from[k] + 1];
+    ++this->Begin[edges[k].To + 1];
   }
   for (int v = 0; v < nv; ++v)
   {
     this->Begin[v + 1] += this->Begin[v];
   }
-  this->Neighbours.resize(2 * ne);
-  this->Weights.resize(2 * ne);
-  this->Transports.resize(2 * ne);
+  const size_t spokes = 2 * edges.size();
+  this->Neighbours.resize(spokes);
+  this->Weights.resize(spokes);
+  this->Transports.resize(spokes);
   std::vector<int> fill(this->Begin.begin(), this->Begin.end() - 1);
-  for (int e = 0; e < ne; ++e)
+  for (size_t k = 0; k < edges.size(); ++k)
   {
-    const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
-    // Frame angles of the edge's directions at both ends (see
-    // rapIntrinsicTriangulation.h for why this is the transport).
-    const double thetaA = this->Scales[edge.A] * edge.AngleA;
-    const double thetaB = this->Scales[edge.B] * edge.AngleB;
-    const double weight = std::max(0.0, edge.Weight);
-    const int sa = fill[edge.A]++, sb = fill[edge.B]++;
-    this->Neighbours[sa] = edge.B;
-    this->Weights[sa] = weight;
-    this->Transports[sa] = thetaB + kPi - thetaA;
-    this->Neighbours[sb] = edge.A;
-    this->Weights[sb] = weight;
-    this->Transports[sb] = thetaA + kPi - thetaB;
+    const int a = from[k], b = edges[k].To;
+    const int sa = fill[a]++, sb = fill[b]++;
+    this->Neighbours[sa] = b;
+    this->Weights[sa] = edges[k].Weight;
+    this->Transports[sa] = edges[k].Transport;
+    this->Neighbours[sb] = a;
+    this->Weights[sb] = edges[k].Weight;
+    this->Transports[sb] = -edges[k].Transport;
   }
 }
 

@@ -23,9 +23,14 @@
  * Delaunay already (then every spoke is the mesh's, in its order), flipped
  * edges elsewhere, so that the cotangent weights are non-negative and the
  * connection Laplacian is positive semi-definite on any triangulation (a
- * 179-degree sliver included). Weights still negative after the flips (only
- * on boundary edges opposite an obtuse angle, which are never flipped) are
- * clamped at zero. Per spoke of vertex v (an edge vw): its weight and the
+ * 179-degree sliver included). Where the triangulation split a boundary edge
+ * (a needle along the boundary), the inserted vertex F is eliminated exactly
+ * (derived: the Schur complement of its row, the star-mesh transform): every
+ * two of its neighbours i, j get an edge of weight w_iF w_jF / sum_k w_kF
+ * and transport rho_iF + rho_Fj, which is the energy minimised over z_F,
+ * so the operator stays a connection Laplacian on the mesh's vertices with
+ * non-negative weights, for any symmetry N. Weights the refinement's cap
+ * leaves negative are clamped at zero. Per spoke of vertex v (an edge vw): its weight and the
  * transport angle rho_vw = theta_w(wv) + pi - theta_v(vw), theta the edge's
  * direction in the frames below, so that a frame angle phi at v corresponds
  * to phi + rho_vw at w.
@@ -75,6 +80,8 @@ public:
 
   /** Edge flips that made the operator's triangulation Delaunay (0: the mesh's own). */
   int NumberOfIntrinsicFlips() const { return this->Intrinsic.NumberOfFlips(); }
+  /** The operator's triangulation (IsMesh(): the mesh's own). */
+  const IntrinsicTriangulation& Triangulation() const { return this->Intrinsic; }
 
   /** Frame scale: 2 pi / Theta inside, 1 (at most 3 pi / (2 Theta)) on the boundary. */
   double AngleScale(int v) const { return this->Scales[v]; }

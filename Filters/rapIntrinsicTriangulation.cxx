@@ -8,6 +8,8 @@ namespace rap
 
 namespace
 {
+constexpr double kPi = 3.14159265358979323846;
+
 // Four times the area of a triangle with side lengths x, y, z: Kahan's
 // rearrangement of Heron's formula, accurate for needle-like triangles.
 double FourTimesArea(double x, double y, double z)
@@ -35,47 +37,84 @@ double OppositeAngle(double a, double b, double c)
   return std::atan2(FourTimesArea(a, b, c), b * b + c * c - a * a);
 }
 
-// A direction angle at v: modulo the angle sum inside; a boundary fan never
-// wraps (the angle stays in [0, Theta] up to round-off, which must not wrap).
-double WrapAt(const SurfaceMesh& mesh, int v, double angle)
+}
+
+double IntrinsicTriangulation::AngleSum(int v) const
 {
-  if (mesh.IsBoundaryVertex(v))
+  return v < this->Mesh.NumberOfVertices() ? this->Mesh.AngleSum(v) : kPi;
+}
+
+bool IntrinsicTriangulation::IsBoundaryVertex(int v) const
+{
+  return v >= this->Mesh.NumberOfVertices() || this->Mesh.IsBoundaryVertex(v);
+}
+
+double IntrinsicTriangulation::WrapAt(int v, double angle) const
+{
+  // Modulo the angle sum inside; a boundary fan never wraps (its angles stay
+  // in [0, Theta] up to round-off, which must not wrap to 0).
+  if (this->IsBoundaryVertex(v))
   {
     return angle;
   }
-  const double period = mesh.AngleSum(v);
+  const double period = this->AngleSum(v);
   angle = std::fmod(angle, period);
   return angle < 0.0 ? angle + period : angle;
-}
 }
 
 IntrinsicTriangulation::IntrinsicTriangulation(const SurfaceMesh& mesh)
   : Mesh(mesh)
 {
-  // Most meshes are Delaunay already: test the mesh's own weights first and
-  // store nothing when no edge needs a flip.
+  // Most meshes are Delaunay already, boundary included: test the mesh's own
+  // weights first and store nothing when no edge needs a flip or a split.
   std::vector<int> pending;
+  int boundary = 0;
+  bool encroached = false;
   for (int e = 0; e < mesh.NumberOfEdges(); ++e)
   {
-    if (mesh.Twin(mesh.EdgeHalfEdgeOf(e)) >= 0 && mesh.CotanWeight(e) < -0.5 * Tolerance)
+    const bool interior = mesh.Twin(mesh.EdgeHalfEdgeOf(e)) >= 0;
+    boundary += interior ? 0 : 1;
+    if (mesh.CotanWeight(e) < -0.5 * Tolerance)
     {
-      pending.push_back(e);
+      encroached = encroached || !interior;
+      if (interior)
+      {
+        pending.push_back(e);
+      }
     }
   }
-  if (pending.empty())
+  if (pending.empty() && !encroached)
   {
     return;
   }
   this->Initialise();
-  const int ne = mesh.NumberOfEdges();
-  std::vector<char> queued(ne, 0);
+  std::vector<char> queued(mesh.NumberOfEdges(), 0);
   for (int e : pending)
   {
     queued[e] = 1;
   }
+  this->FlipAll(pending, queued);
+  this->RefineBoundary(4 * boundary + 64, pending, queued);
+}
+
+void IntrinsicTriangulation::Enqueue(int e, std::vector<int>& pending, std::vector<char>& queued)
+{
+  if (e >= static_cast<int>(queued.size()))
+  {
+    queued.resize(e + 1, 0);
+  }
+  if (this->Twins[this->EdgeHalfEdges[e]] >= 0 && !queued[e])
+  {
+    queued[e] = 1;
+    pending.push_back(e);
+  }
+}
+
+void IntrinsicTriangulation::FlipAll(std::vector<int>& pending, std::vector<char>& queued)
+{
   // Flipping terminates in exact arithmetic; the cap only guards against
   // round-off cycling between two nearly cocircular configurations.
-  const long long cap = 100LL * ne + 1000;
+  const long long cap = 100LL * this->NumberOfEdges() + 1000 + this->Flips;
   while (!pending.empty() && this->Flips < cap)
   {
     const int e = pending.back();
@@ -92,15 +131,43 @@ IntrinsicTriangulation::IntrinsicTriangulation(const SurfaceMesh& mesh)
     {
       for (int k = 1; k < 3; ++k)
       {
-        const int q = 3 * (g / 3) + (g % 3 + k) % 3;
-        const int edge = this->Edges[q];
-        if (this->Twins[q] >= 0 && !queued[edge])
-        {
-          queued[edge] = 1;
-          pending.push_back(edge);
-        }
+        this->Enqueue(this->Edges[3 * (g / 3) + (g % 3 + k) % 3], pending, queued);
       }
     }
+  }
+}
+
+void IntrinsicTriangulation::RefineBoundary(
+  int cap, std::vector<int>& pending, std::vector<char>& queued)
+{
+  // A boundary edge opposite an obtuse angle (its diametral circle holds the
+  // opposite vertex) is split at the foot of the altitude, which leaves two
+  // right angles there; flips then restore Delaunay inside. The cap stops
+  // cascades near sharp boundary corners (what is left gets clamped).
+  while (this->Inserted < cap)
+  {
+    std::vector<int> encroached;
+    for (int e = 0; e < this->NumberOfEdges(); ++e)
+    {
+      const int h = this->EdgeHalfEdges[e];
+      if (this->Twins[h] < 0 && this->OppositeCotan(h) < -Tolerance)
+      {
+        encroached.push_back(e);
+      }
+    }
+    if (encroached.empty())
+    {
+      return;
+    }
+    for (int e : encroached)
+    {
+      const int h = this->EdgeHalfEdges[e];
+      if (this->Inserted < cap && this->OppositeCotan(h) < -Tolerance)
+      {
+        this->Split(h, pending, queued);
+      }
+    }
+    this->FlipAll(pending, queued);
   }
 }
 
@@ -159,23 +226,41 @@ bool IntrinsicTriangulation::IsDelaunay(int e) const
   return t < 0 || this->OppositeCotan(h) + this->OppositeCotan(t) >= -Tolerance;
 }
 
+int IntrinsicTriangulation::NumberOfEdges() const
+{
+  return this->IsMesh() ? this->Mesh.NumberOfEdges()
+                        : static_cast<int>(this->EdgeHalfEdges.size());
+}
+
 int IntrinsicTriangulation::NumberOfNonDelaunayEdges() const
 {
   int count = 0;
-  if (this->Flips == 0)
+  for (int e = 0; e < this->NumberOfEdges(); ++e)
   {
-    for (int e = 0; e < this->Mesh.NumberOfEdges(); ++e)
+    if (this->IsMesh())
     {
-      const bool interior = this->Mesh.Twin(this->Mesh.EdgeHalfEdgeOf(e)) >= 0;
-      count += interior && this->Mesh.CotanWeight(e) < -0.5 * Tolerance ? 1 : 0;
+      count += this->Mesh.CotanWeight(e) < -0.5 * Tolerance ? 1 : 0;
     }
-    return count;
-  }
-  for (int e = 0; e < static_cast<int>(this->EdgeHalfEdges.size()); ++e)
-  {
-    count += this->IsDelaunay(e) ? 0 : 1;
+    else
+    {
+      const int h = this->EdgeHalfEdges[e];
+      const bool boundary = this->Twins[h] < 0;
+      count += (boundary ? this->OppositeCotan(h) < -Tolerance : !this->IsDelaunay(e)) ? 1 : 0;
+    }
   }
   return count;
+}
+
+Vec3 IntrinsicTriangulation::InsertedPoint(int v) const
+{
+  // On the mesh's boundary, which is straight between the original vertices.
+  const int nv = this->Mesh.NumberOfVertices();
+  if (v < nv)
+  {
+    return this->Mesh.Point(v);
+  }
+  const Insertion& at = this->Insertions[v - nv];
+  return (1.0 - at.T) * this->InsertedPoint(at.A) + at.T * this->InsertedPoint(at.B);
 }
 
 void IntrinsicTriangulation::SetCornerAngles(int f)
@@ -254,10 +339,72 @@ bool IntrinsicTriangulation::Flip(int e)
   // d->c follows d->b by the angle at d in (c, d, b); c->d follows c->a by
   // the angle at c in (d, c, a).
   this->Signposts[3 * f1] =
-    WrapAt(this->Mesh, d, this->Signposts[3 * f2 + 1] + this->Angles[3 * f2 + 1]);
+    this->WrapAt(d, this->Signposts[3 * f2 + 1] + this->Angles[3 * f2 + 1]);
   this->Signposts[3 * f2] =
-    WrapAt(this->Mesh, c, this->Signposts[3 * f1 + 1] + this->Angles[3 * f1 + 1]);
+    this->WrapAt(c, this->Signposts[3 * f1 + 1] + this->Angles[3 * f1 + 1]);
   return true;
+}
+
+void IntrinsicTriangulation::Split(int h, std::vector<int>& pending, std::vector<char>& queued)
+{
+  // Boundary half-edge a->b of f = (a, b, p) at the foot F of the altitude
+  // from p: f becomes (a, F, p) and a new face (F, b, p) follows; a->F keeps
+  // the edge id, F-p and F->b are new edges.
+  const int f = h / 3;
+  const int nh = 3 * f + (h % 3 + 1) % 3, ph = 3 * f + (h % 3 + 2) % 3; // b->p, p->a
+  const int a = this->From(h), b = this->To(h), p = this->From(ph);
+  const int eab = this->Edges[h], ebp = this->Edges[nh], epa = this->Edges[ph];
+  const double l = this->Lengths[eab], lap = this->Lengths[epa], lbp = this->Lengths[ebp];
+  const double foot = (l * l + lap * lap - lbp * lbp) / (2.0 * l);
+  const double x = std::min(std::max(foot, 1e-6 * l), (1.0 - 1e-6) * l);
+  const double height = 0.5 * FourTimesArea(l, lap, lbp) / l;
+  const int v = this->NumberOfVertices();
+  this->Insertions.push_back({ a, b, x / l });
+  ++this->Inserted;
+  const int eFp = static_cast<int>(this->Lengths.size()), eFb = eFp + 1;
+  this->Lengths[eab] = x;
+  this->Lengths.push_back(std::hypot(foot - x, height));
+  this->Lengths.push_back(l - x);
+
+  const int g = static_cast<int>(this->Faces.size());
+  const int twinBP = this->Twins[nh], twinPA = this->Twins[ph];
+  const double signAB = this->Signposts[h], signBP = this->Signposts[nh];
+  const double signPA = this->Signposts[ph];
+  this->Faces[f] = { a, v, p };
+  this->Faces.push_back({ v, b, p });
+  this->Twins.resize(3 * (g + 1));
+  this->Edges.resize(3 * (g + 1));
+  this->Angles.resize(3 * (g + 1));
+  this->Signposts.resize(3 * (g + 1));
+  this->Changed.push_back(1);
+  auto set = [this](int half, int twin, int edge, double signpost) {
+    this->Twins[half] = twin;
+    if (twin >= 0)
+    {
+      this->Twins[twin] = half;
+    }
+    this->Edges[half] = edge;
+    this->EdgeHalfEdges[edge] = half;
+    this->Signposts[half] = signpost;
+  };
+  this->EdgeHalfEdges.resize(eFb + 1);
+  set(3 * f, -1, eab, signAB);                 // a->F: the direction of a->b
+  set(3 * f + 1, 3 * g + 2, eFp, 0.0);         // F->p: below
+  set(3 * f + 2, twinPA, epa, signPA);         // p->a
+  set(3 * g, -1, eFb, 0.0);                    // F->b: F's first spoke
+  set(3 * g + 1, twinBP, ebp, signBP);         // b->p
+  set(3 * g + 2, 3 * f + 1, eFp, 0.0);         // p->F: below
+  this->EdgeHalfEdges[eFp] = 3 * f + 1;
+  this->SetCornerAngles(f);
+  this->SetCornerAngles(g);
+  // F->p follows F->b by the angle at F in (F, b, p); p->F follows p->a by
+  // the angle at p in (a, F, p), whose corner 2 is p.
+  this->Signposts[3 * f + 1] = this->Angles[3 * g];
+  this->Signposts[3 * g + 2] = this->WrapAt(p, signPA + this->Angles[3 * f + 2]);
+  for (int e : { ebp, epa, eFp })
+  {
+    this->Enqueue(e, pending, queued);
+  }
 }
 
 IntrinsicTriangulation::Edge IntrinsicTriangulation::GetEdge(int e) const
@@ -270,7 +417,7 @@ IntrinsicTriangulation::Edge IntrinsicTriangulation::GetEdge(int e) const
   edge.AngleA = this->Signposts[h];
   // A boundary half-edge leaves A as its first spoke and reaches B as B's
   // last one, at B's whole angle sum.
-  edge.AngleB = t >= 0 ? this->Signposts[t] : this->Mesh.AngleSum(edge.B);
+  edge.AngleB = t >= 0 ? this->Signposts[t] : this->AngleSum(edge.B);
   if (!this->Changed[h / 3] && (t < 0 || !this->Changed[t / 3]))
   {
     edge.Weight = this->Mesh.CotanWeight(e); // untouched: exactly the mesh's

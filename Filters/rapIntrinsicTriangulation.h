@@ -17,20 +17,28 @@
  * section 8). Such an edge's quad is always convex at a and b (their angles
  * sum to less than pi), so every non-Delaunay edge can be flipped; the one
  * exception kept is a flip that would join a vertex to itself (c == d).
- * Boundary edges are never flipped: their single cotangent is negative only
- * opposite an obtuse angle (rap::FieldConnection clamps that at zero).
+ * Boundary edges cannot be flipped, and the single cotangent of one opposite
+ * an obtuse angle (a needle lying along the boundary) is negative: such an
+ * edge is split at the foot of the altitude from the opposite vertex, which
+ * leaves two right angles there (intrinsic Delaunay refinement, as in Sharp
+ * and Crane's work, restricted to the boundary), and flips follow. The
+ * inserted vertices lie on the straight boundary edges (angle sum pi); the
+ * connection eliminates them exactly (rap::FieldConnection). Splits are
+ * capped at four per boundary edge (sharp boundary corners can cascade); what
+ * the cap leaves is clamped at zero weight.
  *
  * An edge counts as non-Delaunay when cot a + cot b < -Tolerance (1e-9):
  * the rectangles of a grid split along a diagonal have cot a + cot b = 0 up
  * to round-off, and flipping those would change nothing but the run time.
- * When no edge needs a flip, nothing is stored: NumberOfFlips() is 0 and the
- * mesh's own edges, weights and spoke angles are the answer.
+ * When no edge needs a flip or a split, nothing is stored: IsMesh() is true
+ * and the mesh's own edges, weights and spoke angles are the answer.
  *
  * Storage mirrors rap::SurfaceMesh: half-edge h = 3 f + k runs from corner k
- * of triangle f to corner k + 1; edge ids are the mesh's (a flip replaces
- * edge e by a new edge with the same id). Per edge its length; per half-edge
- * its twin, the corner angle at its tail (the corner it leaves) and its
- * direction at its tail.
+ * of triangle f to corner k + 1; edge ids start with the mesh's (a flip
+ * replaces edge e by a new edge with the same id, a split adds two edges and
+ * a face), vertex ids with the mesh's (inserted ones follow). Per edge its
+ * length; per half-edge its twin, the corner angle at its tail (the corner it
+ * leaves) and its direction at its tail.
  *
  * Directions along edges ("signposts", Sharp et al.). Half-edge h stores the
  * angle of its direction at v = From(h), counter-clockwise from v's first
@@ -81,10 +89,24 @@ public:
   explicit IntrinsicTriangulation(const SurfaceMesh& mesh);
   IntrinsicTriangulation(SurfaceMesh&&) = delete;
 
-  /** Flips made; 0 means the mesh itself is Delaunay and nothing is stored. */
+  /** Nothing needed a flip or a split: the mesh is its own triangulation, nothing is stored. */
+  bool IsMesh() const { return this->Faces.empty(); }
+  /** Flips made. */
   int NumberOfFlips() const { return this->Flips; }
-  /** Interior edges still not Delaunay (only where a flip would make a loop). */
+  /** Vertices inserted on boundary edges (ids from the mesh's vertex count on). */
+  int NumberOfInsertedVertices() const { return this->Inserted; }
+  int NumberOfVertices() const { return this->Mesh.NumberOfVertices() + this->Inserted; }
+  int NumberOfEdges() const;
+  /**
+   * Edges still not Delaunay: interior ones only where a flip would make a
+   * loop, boundary ones opposite an obtuse angle only where the cap stopped.
+   */
   int NumberOfNonDelaunayEdges() const;
+  /** Angle sum (raw radians) and boundary flag of any vertex, inserted ones included. */
+  double AngleSum(int v) const;
+  bool IsBoundaryVertex(int v) const;
+  /** Where vertex v is in space (inserted ones lie on the mesh's boundary edges). */
+  Vec3 InsertedPoint(int v) const;
 
   /** One intrinsic edge, as the connection Laplacian reads it. */
   struct Edge
@@ -95,11 +117,11 @@ public:
     /** (cot a + cot b) / 2, one term on the boundary; the mesh's own on untouched edges. */
     double Weight;
   };
-  /** Edge e (0 <= e < mesh.NumberOfEdges()); needs NumberOfFlips() > 0. */
+  /** Edge e (0 <= e < NumberOfEdges()); needs !IsMesh(). */
   Edge GetEdge(int e) const;
 
   ///@{
-  /** The triangulation itself (needs NumberOfFlips() > 0). */
+  /** The triangulation itself (needs !IsMesh()). */
   int NumberOfFaces() const { return static_cast<int>(this->Faces.size()); }
   const Triangle& Face(int f) const { return this->Faces[f]; }
   int From(int h) const { return this->Faces[h / 3][h % 3]; }
@@ -115,13 +137,26 @@ public:
   ///@}
 
 private:
+  /** Where an inserted vertex is: at fraction T from vertex A to vertex B. */
+  struct Insertion
+  {
+    int A, B;
+    double T;
+  };
   bool IsDelaunay(int e) const;
   bool Flip(int e);
+  void Split(int h, std::vector<int>& pending, std::vector<char>& queued);
+  void Enqueue(int e, std::vector<int>& pending, std::vector<char>& queued);
+  void FlipAll(std::vector<int>& pending, std::vector<char>& queued);
+  void RefineBoundary(int cap, std::vector<int>& pending, std::vector<char>& queued);
+  double WrapAt(int v, double angle) const;
   void SetCornerAngles(int f);
   void Initialise();
 
   const SurfaceMesh& Mesh;
   int Flips = 0;
+  int Inserted = 0;
+  std::vector<Insertion> Insertions;
   std::vector<Triangle> Faces;
   std::vector<int> Twins;
   std::vector<int> Edges;

@@ -192,29 +192,50 @@ TEST(IntrinsicTriangulation, SliversBecomeDelaunayOnTheSameSurface)
 TEST(IntrinsicTriangulation, FlatSliversFlipToStraightSegments)
 {
   // On a plane an intrinsic edge is the straight segment between its ends:
-  // its length and its direction at each end are those of the plane.
+  // its length and its direction at each end are those of the plane. Needles
+  // along the boundary get a vertex at the foot of their altitude, on the
+  // boundary.
   const SurfaceMesh mesh = Slivers(PlaneGrid(8), 0.002).Build();
   const IntrinsicTriangulation idt(mesh);
   ASSERT_GT(idt.NumberOfFlips(), 20);
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  ASSERT_GT(idt.NumberOfInsertedVertices(), 10);
+  EXPECT_EQ(idt.NumberOfNonDelaunayEdges(), 0);
+  const int nv = mesh.NumberOfVertices();
+  for (int v = nv; v < idt.NumberOfVertices(); ++v)
+  {
+    const Vec3 p = idt.InsertedPoint(v);
+    EXPECT_NEAR(p.z(), 0.0, 1e-15);
+    const double border = std::min({ p.x(), p.y(), 1.0 - p.x(), 1.0 - p.y() });
+    EXPECT_NEAR(border, 0.0, 1e-12) << v;
+    EXPECT_TRUE(idt.IsBoundaryVertex(v));
+    EXPECT_NEAR(idt.AngleSum(v), kPi, 1e-15);
+  }
+  // The first spoke's direction at each vertex (angle 0 of its signposts).
+  std::vector<Vec3> reference(idt.NumberOfVertices());
+  for (int v = 0; v < nv; ++v)
+  {
+    reference[v] = mesh.Point(mesh.Spoke(v, 0)) - mesh.Point(v);
+  }
+  for (int h = 0; h < 3 * idt.NumberOfFaces(); ++h)
+  {
+    if (idt.From(h) >= nv && idt.Twin(h) < 0) // an inserted vertex's outgoing boundary edge
+    {
+      reference[idt.From(h)] = idt.InsertedPoint(idt.To(h)) - idt.InsertedPoint(idt.From(h));
+    }
+  }
+  for (int e = 0; e < idt.NumberOfEdges(); ++e)
   {
     const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
-    const Vec3 d = mesh.Point(edge.B) - mesh.Point(edge.A);
-    // Interior edges are Delaunay; boundary edges are never flipped (a
-    // needle on the boundary keeps its negative weight, clamped downstream).
-    if (mesh.Twin(mesh.EdgeHalfEdgeOf(e)) >= 0)
-    {
-      EXPECT_GE(edge.Weight, -1e-9) << e;
-    }
+    const Vec3 d = idt.InsertedPoint(edge.B) - idt.InsertedPoint(edge.A);
+    EXPECT_GE(edge.Weight, -1e-9) << e; // boundary edges included, after the splits
     for (int end = 0; end < 2; ++end)
     {
       const int v = end == 0 ? edge.A : edge.B;
       const Vec3 towards = end == 0 ? d : Vec3(-d);
-      const Vec3 reference = mesh.Point(mesh.Spoke(v, 0)) - mesh.Point(v);
-      const double planar = PositiveAngle(
-        std::atan2(reference.x() * towards.y() - reference.y() * towards.x(),
-          reference.dot(towards)),
-        2.0 * kPi);
+      const Vec3& r = reference[v];
+      const double planar =
+        PositiveAngle(std::atan2(r.x() * towards.y() - r.y() * towards.x(), r.dot(towards)),
+          2.0 * kPi);
       const double angle = end == 0 ? edge.AngleA : edge.AngleB;
       const double gap = std::abs(PositiveAngle(angle - planar + kPi, 2.0 * kPi) - kPi);
       EXPECT_LT(gap, 1e-9) << e << " " << end;
@@ -225,7 +246,8 @@ TEST(IntrinsicTriangulation, FlatSliversFlipToStraightSegments)
     for (int k = 0; k < 3; ++k)
     {
       const int h = 3 * f + k;
-      EXPECT_NEAR(idt.Length(h), (mesh.Point(idt.To(h)) - mesh.Point(idt.From(h))).norm(), 1e-12);
+      const Vec3 d = idt.InsertedPoint(idt.To(h)) - idt.InsertedPoint(idt.From(h));
+      EXPECT_NEAR(idt.Length(h), d.norm(), 1e-12);
     }
   }
 }
