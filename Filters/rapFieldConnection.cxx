@@ -103,99 +103,125 @@ void FieldConnection::SpokesFromMesh()
   }
 }
 
+namespace
+{
+// An edge of the operator seen from one end: the other end, weight, transport.
+struct Spoke
+{
+  int To;
+  double Weight, Transport;
+};
+
+// The operator's edges on the mesh's vertices (From[k] to Edges[k].To) and
+// the stars of the inserted vertices, which EliminateInserted folds in.
+struct OperatorEdges
+{
+  int Vertices; // the mesh's; inserted ones are numbered from here on
+  std::vector<int> From;
+  std::vector<Spoke> Edges;
+  std::vector<std::vector<Spoke>> Inserted;
+
+  void Add(int a, int b, double w, double rho)
+  {
+    if (a < this->Vertices && b < this->Vertices)
+    {
+      this->From.push_back(a);
+      this->Edges.push_back({ b, w, rho });
+      return;
+    }
+    // A loop at an inserted vertex (two edges to one vertex) has no weight
+    // that is the same for every symmetry order; it is dropped.
+    if (a >= this->Vertices && a != b)
+    {
+      this->Inserted[a - this->Vertices].push_back({ b, w, rho });
+    }
+    if (b >= this->Vertices && a != b)
+    {
+      this->Inserted[b - this->Vertices].push_back({ a, w, -rho });
+    }
+  }
+
+  // The star-mesh transform of each inserted vertex F in turn: its
+  // neighbours i, j get an edge of weight w_i w_j / sum w, transport
+  // rho_iF + rho_Fj (the Schur complement of F's row).
+  void EliminateInserted()
+  {
+    for (int k = 0; k < static_cast<int>(this->Inserted.size()); ++k)
+    {
+      const std::vector<Spoke> star = std::move(this->Inserted[k]);
+      double total = 0.0;
+      for (const Spoke& s : star)
+      {
+        total += s.Weight;
+        if (s.To >= this->Vertices) // forget the way back to F
+        {
+          auto& back = this->Inserted[s.To - this->Vertices];
+          const int self = this->Vertices + k;
+          back.erase(std::remove_if(back.begin(), back.end(),
+                       [self](const Spoke& t) { return t.To == self; }),
+            back.end());
+        }
+      }
+      for (size_t i = 0; total > 0.0 && i < star.size(); ++i)
+      {
+        for (size_t j = i + 1; j < star.size(); ++j)
+        {
+          this->Add(star[i].To, star[j].To, star[i].Weight * star[j].Weight / total,
+            star[j].Transport - star[i].Transport);
+        }
+      }
+    }
+  }
+};
+}
+
 void FieldConnection::SpokesFromIntrinsicEdges()
 {
   // The intrinsic edges between mesh vertices, then each inserted boundary
-  // vertex eliminated exactly (the star-mesh transform, see the header):
-  // its neighbours i, j get an edge of weight w_i w_j / sum w and transport
-  // rho_iF + rho_Fj. Weights stay non-negative, so the operator stays
-  // positive semi-definite. An inserted vertex's frame has scale 1 (a
-  // straight boundary point, as rap::FieldConnection's boundary frames).
+  // vertex eliminated exactly (see the header). Weights stay non-negative,
+  // so the operator stays positive semi-definite. An inserted vertex's frame
+  // has scale 1 (a straight boundary point, as the boundary frames here).
   const IntrinsicTriangulation& idt = this->Intrinsic;
   const int nv = this->Surface->NumberOfVertices();
-  struct Spoke
-  {
-    int To;
-    double Weight, Transport;
-  };
-  std::vector<std::vector<Spoke>> inserted(idt.NumberOfInsertedVertices());
-  std::vector<Spoke> edges; // (a, b) as Spoke{ b, w, rho } in from[]
-  std::vector<int> from;
-  auto add = [&](int a, int b, double w, double rho) {
-    if (a < nv && b < nv)
-    {
-      from.push_back(a);
-      edges.push_back({ b, w, rho });
-      return;
-    }
-    if (a >= nv && (a != b))
-    {
-      inserted[a - nv].push_back({ b, w, rho });
-    }
-    if (b >= nv && (a != b))
-    {
-      inserted[b - nv].push_back({ a, w, -rho });
-    }
-  };
+  OperatorEdges edges;
+  edges.Vertices = nv;
+  edges.Inserted.resize(idt.NumberOfInsertedVertices());
   auto scale = [&](int v) { return v < nv ? this->Scales[v] : 1.0; };
   for (int e = 0; e < idt.NumberOfEdges(); ++e)
   {
     const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
     const double thetaA = scale(edge.A) * edge.AngleA;
     const double thetaB = scale(edge.B) * edge.AngleB;
-    add(edge.A, edge.B, std::max(0.0, edge.Weight), thetaB + kPi - thetaA);
+    edges.Add(edge.A, edge.B, std::max(0.0, edge.Weight), thetaB + kPi - thetaA);
   }
-  for (int k = 0; k < static_cast<int>(inserted.size()); ++k)
-  {
-    const std::vector<Spoke> star = std::move(inserted[k]);
-    double total = 0.0;
-    for (const Spoke& s : star)
-    {
-      total += s.Weight;
-      if (s.To >= nv) // forget the way back to the vertex being eliminated
-      {
-        auto& back = inserted[s.To - nv];
-        back.erase(std::remove_if(back.begin(), back.end(),
-                     [&](const Spoke& t) { return t.To == nv + k; }),
-          back.end());
-      }
-    }
-    for (size_t i = 0; total > 0.0 && i < star.size(); ++i)
-    {
-      for (size_t j = i + 1; j < star.size(); ++j)
-      {
-        // A loop at an inserted vertex (two edges to one vertex) has no
-        // symmetry-free weight; it is dropped (it needs a multi-edge there).
-        add(star[i].To, star[j].To, star[i].Weight * star[j].Weight / total,
-          star[j].Transport - star[i].Transport);
-      }
-    }
-  }
+  edges.EliminateInserted();
+
   this->Begin.assign(nv + 1, 0);
-  for (size_t k = 0; k < edges.size(); ++k)
+  for (size_t k = 0; k < edges.Edges.size(); ++k)
   {
-    ++this->Begin[from[k] + 1];
-    ++this->Begin[edges[k].To + 1];
+    ++this->Begin[edges.From[k] + 1];
+    ++this->Begin[edges.Edges[k].To + 1];
   }
   for (int v = 0; v < nv; ++v)
   {
     this->Begin[v + 1] += this->Begin[v];
   }
-  const size_t spokes = 2 * edges.size();
+  const size_t spokes = 2 * edges.Edges.size();
   this->Neighbours.resize(spokes);
   this->Weights.resize(spokes);
   this->Transports.resize(spokes);
   std::vector<int> fill(this->Begin.begin(), this->Begin.end() - 1);
-  for (size_t k = 0; k < edges.size(); ++k)
+  for (size_t k = 0; k < edges.Edges.size(); ++k)
   {
-    const int a = from[k], b = edges[k].To;
-    const int sa = fill[a]++, sb = fill[b]++;
-    this->Neighbours[sa] = b;
-    this->Weights[sa] = edges[k].Weight;
-    this->Transports[sa] = edges[k].Transport;
+    const int a = edges.From[k];
+    const Spoke& s = edges.Edges[k];
+    const int sa = fill[a]++, sb = fill[s.To]++;
+    this->Neighbours[sa] = s.To;
+    this->Weights[sa] = s.Weight;
+    this->Transports[sa] = s.Transport;
     this->Neighbours[sb] = a;
-    this->Weights[sb] = edges[k].Weight;
-    this->Transports[sb] = -edges[k].Transport;
+    this->Weights[sb] = s.Weight;
+    this->Transports[sb] = -s.Transport;
   }
 }
 

@@ -22,14 +22,41 @@ struct PolyDataMesh::Soup
 {
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
-  /** Input cell of each triangle; empty while every cell is a triangle. */
+  /** Input cell of each triangle; empty while Identity (every cell so far a triangle). */
   std::vector<vtkIdType> TriangleCell;
-  /** Per triangle: from a four-point polygon (empty when there is none). */
+  /** Per triangle: from a four-point polygon (empty while Identity). */
   std::vector<char> TriangleInQuad;
   vtkIdType PolyOffset = 0;
+  bool Identity = true;
+
   vtkIdType CellOf(int t) const
   {
-    return this->TriangleCell.empty() ? this->PolyOffset + t : this->TriangleCell[t];
+    return this->Identity ? this->PolyOffset + t : this->TriangleCell[t];
+  }
+  // While every cell is a triangle (the common case), triangle t comes from
+  // cell PolyOffset + t and TriangleCell stays empty; it is filled from the
+  // first other cell on, and so is the quad flag.
+  void StopIdentity()
+  {
+    if (this->Identity)
+    {
+      this->Identity = false;
+      ReserveFresh(this->TriangleCell, this->Triangles.capacity());
+      for (size_t t = 0; t < this->Triangles.size(); ++t)
+      {
+        this->TriangleCell.push_back(this->PolyOffset + static_cast<vtkIdType>(t));
+      }
+      this->TriangleInQuad.assign(this->Triangles.size(), 0);
+    }
+  }
+  void Add(const Triangle& t, vtkIdType cell, bool quad)
+  {
+    this->Triangles.push_back(t);
+    if (!this->Identity)
+    {
+      this->TriangleCell.push_back(cell);
+      this->TriangleInQuad.push_back(quad ? 1 : 0);
+    }
   }
 };
 
@@ -58,13 +85,53 @@ void ReadPoints(vtkPolyData* input, std::vector<Vec3>& points)
     }
   }
 }
+
+// Polygons as fans from their first point.
+void ReadPolygons(vtkCellArray* polys, PolyDataMesh::Soup& soup)
+{
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType index = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n != 3)
+    {
+      soup.StopIdentity();
+    }
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      soup.Add({ static_cast<int>(ids[0]), static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]) },
+        soup.PolyOffset + index, n == 4);
+    }
+  }
+}
+
+// Strips, whose triangles alternate orientation.
+void ReadStrips(vtkCellArray* strips, vtkIdType firstCell, PolyDataMesh::Soup& soup)
+{
+  soup.StopIdentity();
+  auto it = vtk::TakeSmartPointer(strips->NewIterator());
+  vtkIdType index = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+    {
+      const int a = static_cast<int>(ids[k]), b = static_cast<int>(ids[k + 1]);
+      const int c = static_cast<int>(ids[k + 2]);
+      soup.Add(k % 2 == 0 ? Triangle{ a, b, c } : Triangle{ b, a, c }, firstCell + index, false);
+    }
+  }
+}
 }
 
 bool PolyDataMesh::ReadSoup(vtkPolyData* input, Soup& soup, std::string& error)
 {
   ReadPoints(input, soup.Points);
-  std::vector<Triangle>& triangles = soup.Triangles;
-  std::vector<vtkIdType>& triangleCell = soup.TriangleCell;
   // n - 2 triangles per polygon or strip of n points: reserve them all at
   // once rather than regrow (big meshes pay for every page they touch).
   vtkIdType expected = 0;
@@ -75,78 +142,22 @@ bool PolyDataMesh::ReadSoup(vtkPolyData* input, Soup& soup, std::string& error)
       expected += cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells();
     }
   }
-  ReserveFresh(triangles, static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
+  ReserveFresh(soup.Triangles, static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
   soup.PolyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  const vtkIdType polyOffset = soup.PolyOffset;
   this->NumberOfPolygonCells = 0;
-  // While every cell is a triangle (the common case), triangle t comes from
-  // cell polyOffset + t and triangleCell stays empty; it is filled from the
-  // first other cell on, and so is the quad flag.
-  bool identity = true;
-  auto stopIdentity = [&]() {
-    if (identity)
-    {
-      identity = false;
-      ReserveFresh(triangleCell, triangles.capacity());
-      for (size_t t = 0; t < triangles.size(); ++t)
-      {
-        triangleCell.push_back(polyOffset + static_cast<vtkIdType>(t));
-      }
-      soup.TriangleInQuad.assign(triangles.size(), 0);
-    }
-  };
   vtkCellArray* polys = input->GetPolys();
   if (polys && polys->GetNumberOfCells() > 0)
   {
     this->NumberOfPolygonCells += polys->GetNumberOfCells();
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    vtkIdType index = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      if (n != 3)
-      {
-        stopIdentity();
-      }
-      for (vtkIdType k = 1; k + 1 < n; ++k)
-      {
-        triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
-          static_cast<int>(ids[k + 1]) });
-        if (!identity)
-        {
-          triangleCell.push_back(polyOffset + index);
-          soup.TriangleInQuad.push_back(n == 4 ? 1 : 0);
-        }
-      }
-    }
+    ReadPolygons(polys, soup);
   }
   vtkCellArray* strips = input->GetStrips();
   if (strips && strips->GetNumberOfCells() > 0)
   {
-    const vtkIdType stripOffset = polyOffset + (polys ? polys->GetNumberOfCells() : 0);
     this->NumberOfPolygonCells += strips->GetNumberOfCells();
-    stopIdentity();
-    auto it = vtk::TakeSmartPointer(strips->NewIterator());
-    vtkIdType index = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k + 2 < n; ++k)
-      {
-        // Strips alternate orientation.
-        const int a = static_cast<int>(ids[k]), b = static_cast<int>(ids[k + 1]);
-        const int c = static_cast<int>(ids[k + 2]);
-        triangles.push_back(k % 2 == 0 ? Triangle{ a, b, c } : Triangle{ b, a, c });
-        triangleCell.push_back(stripOffset + index);
-        soup.TriangleInQuad.push_back(0);
-      }
-    }
+    ReadStrips(strips, soup.PolyOffset + (polys ? polys->GetNumberOfCells() : 0), soup);
   }
-  if (triangles.empty())
+  if (soup.Triangles.empty())
   {
     error = "the mesh has no polygons (" + std::to_string(input->GetNumberOfCells()) +
       " cells, none of them triangles, quads or polygons)";

@@ -117,8 +117,9 @@ struct VTKRAPFILTERS_EXPORT PolyDataMesh
   /** The mesh's triangles on the mesh's points (cell id = face id), e.g. for a locator. */
   vtkSmartPointer<vtkPolyData> NewTrianglePolyData() const;
 
+  struct Soup; // the triangles as read, before any repair (rapPolyData.cxx)
+
 private:
-  struct Soup;
   bool ReadSoup(vtkPolyData* input, Soup& soup, std::string& error);
   bool NeedsRepair() const;
   bool BuildRepaired(vtkPolyData* input, SurfaceMesh::BuildLevel level, std::string& error);

@@ -18,7 +18,9 @@
  *
  * Build() validates: NaN or infinite coordinates, out-of-range indices,
  * repeated corners, non-manifold edges (three or more triangles) and
- * non-manifold vertices (more than one fan) are errors. Triangles that are
+ * non-manifold vertices (more than one fan) are errors (rap::RepairTriangles,
+ * which rap::PolyDataMesh runs for the VTK filters, makes users' meshes
+ * acceptable first). Triangles that are
  * oriented inconsistently with a neighbour are flipped (reported in
  * FlippedTriangles()); zero-area triangles are dropped (reported in
  * DroppedTriangles()), because their cotangent weights do not exist.
