@@ -140,6 +140,21 @@ void ExpectSound(const StageRun& run, vtkPolyData* input, const std::vector<std:
   }
   EXPECT_EQ(run.Field->GetCellData()->GetArray("SingularityIndex")->GetNumberOfTuples(),
     input->GetNumberOfCells());
+  // Crest points name the input points of their edge: p = (1 - w) a + w b.
+  vtkDataArray* edge = run.Crests->GetPointData()->GetArray("SurfaceEdge");
+  vtkDataArray* weight = run.Crests->GetPointData()->GetArray("SurfaceEdgeWeight");
+  for (vtkIdType i = 0; i < run.Crests->GetNumberOfPoints(); ++i)
+  {
+    const vtkIdType a = static_cast<vtkIdType>(edge->GetComponent(i, 0));
+    const vtkIdType b = static_cast<vtkIdType>(edge->GetComponent(i, 1));
+    ASSERT_TRUE(a >= 0 && a < np && b >= 0 && b < np) << i;
+    Vec3 pa, pb, x;
+    input->GetPoint(a, pa.data());
+    input->GetPoint(b, pb.data());
+    run.Crests->GetPoint(i, x.data());
+    const double w = weight->GetTuple1(i);
+    EXPECT_LT((x - ((1.0 - w) * pa + w * pb)).norm(), 1e-6) << i;
+  }
   const rap::PolyDataMesh mesh = Repaired(input);
   vtkDataArray* direction = run.Field->GetPointData()->GetArray("FieldDirection");
   for (vtkIdType p = 0; p < np; ++p)
