@@ -95,8 +95,9 @@ void FieldConnection::SpokesFromMesh()
       const int s = this->Begin[v] + k;
       const int w = mesh.Spoke(v, k);
       this->Neighbours[s] = w;
-      // Only a boundary edge opposite an obtuse angle can be negative here.
-      this->Weights[s] = std::max(0.0, SpokeWeight(mesh, v, k));
+      // The mesh is Delaunay (IntrinsicTriangulation::Tolerance): its own
+      // weights, exactly, however close to zero.
+      this->Weights[s] = SpokeWeight(mesh, v, k);
       const double back = this->SpokeFrameAngle(w, mesh.SpokeIndex(w, v));
       this->Transports[s] = back + kPi - this->SpokeFrameAngle(v, k);
     }

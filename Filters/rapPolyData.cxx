@@ -5,6 +5,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -176,6 +177,7 @@ bool PolyDataMesh::Build(
   this->VertexPoint.clear();
   this->QuadFace.clear();
   this->InputPoints = input ? input->GetNumberOfPoints() : 0;
+  this->InputPointData = input ? input->GetPoints() : nullptr;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     error = "the mesh is empty (no points)";
@@ -302,21 +304,34 @@ std::vector<char> PolyDataMesh::QuadDiagonals() const
 
 vtkSmartPointer<vtkPolyData> PolyDataMesh::NewTrianglePolyData() const
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(this->Mesh.NumberOfVertices());
-  for (int v = 0; v < this->Mesh.NumberOfVertices(); ++v)
+  // Raw arrays in huge-page memory (fresh pages are what big meshes pay
+  // for), and the input's own points when the vertices are those points.
+  const int nv = this->Mesh.NumberOfVertices();
+  const vtkIdType nf = this->Mesh.NumberOfFaces();
+  vtkSmartPointer<vtkPoints> points = this->KeepsPointIds() ? this->InputPointData : nullptr;
+  if (!points)
   {
-    points->SetPoint(v, this->Mesh.Point(v).data());
+    auto coordinates = NewHugeArray<vtkDoubleArray>("Points", 3, nv);
+    const double* from = this->Mesh.GetPoints().data()->data();
+    std::copy(from, from + 3 * static_cast<size_t>(nv), coordinates->GetPointer(0));
+    points = vtkSmartPointer<vtkPoints>::New();
+    points->SetData(coordinates);
+  }
+  auto offsets = NewHugeArray<vtkIdTypeArray>("Offsets", 1, nf + 1);
+  auto connectivity = NewHugeArray<vtkIdTypeArray>("Connectivity", 1, 3 * nf);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* corner = connectivity->GetPointer(0);
+  for (vtkIdType f = 0; f <= nf; ++f)
+  {
+    offset[f] = 3 * f;
+  }
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    const Triangle& t = this->Mesh.Face(static_cast<int>(f));
+    std::copy(t.begin(), t.end(), corner + 3 * f);
   }
   vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(this->Mesh.NumberOfFaces(), 3 * this->Mesh.NumberOfFaces());
-  for (int f = 0; f < this->Mesh.NumberOfFaces(); ++f)
-  {
-    const vtkIdType ids[3] = { this->Mesh.Face(f)[0], this->Mesh.Face(f)[1],
-      this->Mesh.Face(f)[2] };
-    triangles->InsertNextCell(3, ids);
-  }
+  triangles->SetData(offsets, connectivity);
   auto surface = vtkSmartPointer<vtkPolyData>::New();
   surface->SetPoints(points);
   surface->SetPolys(triangles);

@@ -26,6 +26,7 @@
 #include "rapSurfaceMesh.h"
 #include "vtkAbstractArray.h"    // for VTK_DATA_ARRAY_FREE
 #include "vtkRAPFiltersModule.h" // for export macro
+#include "vtkPoints.h"          // for InputPointData
 #include "vtkSmartPointer.h"     // for NewHugeArray
 #include "vtkType.h"             // for vtkIdType
 
@@ -33,6 +34,7 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkPoints;
 class vtkPolyData;
 
 namespace rap
@@ -126,6 +128,7 @@ private:
   void SetFaceCells(const Soup& soup, const std::vector<int>* origin);
 
   vtkIdType InputPoints = 0;
+  vtkSmartPointer<vtkPoints> InputPointData; // reused when vertices are the points
   std::vector<int> PointVertex;       // per input point; empty: the identity
   std::vector<vtkIdType> VertexPoint; // per mesh vertex; empty: the identity
   std::vector<char> QuadFace;         // per mesh face: from a four-point polygon
