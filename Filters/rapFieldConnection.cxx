@@ -158,8 +158,8 @@ struct OperatorEdges
         {
           auto& back = this->Inserted[s.To - this->Vertices];
           const int self = this->Vertices + k;
-          back.erase(std::remove_if(back.begin(), back.end(),
-                       [self](const Spoke& t) { return t.To == self; }),
+          back.erase(std::remove_if(
+                       back.begin(), back.end(), [self](const Spoke& t) { return t.To == self; }),
             back.end());
         }
       }

@@ -228,8 +228,7 @@ bool IntrinsicTriangulation::IsDelaunay(int e) const
 
 int IntrinsicTriangulation::NumberOfEdges() const
 {
-  return this->IsMesh() ? this->Mesh.NumberOfEdges()
-                        : static_cast<int>(this->EdgeHalfEdges.size());
+  return this->IsMesh() ? this->Mesh.NumberOfEdges() : static_cast<int>(this->EdgeHalfEdges.size());
 }
 
 int IntrinsicTriangulation::NumberOfNonDelaunayEdges() const
@@ -338,10 +337,8 @@ bool IntrinsicTriangulation::Flip(int e)
   this->SetCornerAngles(f2);
   // d->c follows d->b by the angle at d in (c, d, b); c->d follows c->a by
   // the angle at c in (d, c, a).
-  this->Signposts[3 * f1] =
-    this->WrapAt(d, this->Signposts[3 * f2 + 1] + this->Angles[3 * f2 + 1]);
-  this->Signposts[3 * f2] =
-    this->WrapAt(c, this->Signposts[3 * f1 + 1] + this->Angles[3 * f1 + 1]);
+  this->Signposts[3 * f1] = this->WrapAt(d, this->Signposts[3 * f2 + 1] + this->Angles[3 * f2 + 1]);
+  this->Signposts[3 * f2] = this->WrapAt(c, this->Signposts[3 * f1 + 1] + this->Angles[3 * f1 + 1]);
   return true;
 }
 
@@ -388,12 +385,12 @@ void IntrinsicTriangulation::Split(int h, std::vector<int>& pending, std::vector
     this->Signposts[half] = signpost;
   };
   this->EdgeHalfEdges.resize(eFb + 1);
-  set(3 * f, -1, eab, signAB);                 // a->F: the direction of a->b
-  set(3 * f + 1, 3 * g + 2, eFp, 0.0);         // F->p: below
-  set(3 * f + 2, twinPA, epa, signPA);         // p->a
-  set(3 * g, -1, eFb, 0.0);                    // F->b: F's first spoke
-  set(3 * g + 1, twinBP, ebp, signBP);         // b->p
-  set(3 * g + 2, 3 * f + 1, eFp, 0.0);         // p->F: below
+  set(3 * f, -1, eab, signAB);         // a->F: the direction of a->b
+  set(3 * f + 1, 3 * g + 2, eFp, 0.0); // F->p: below
+  set(3 * f + 2, twinPA, epa, signPA); // p->a
+  set(3 * g, -1, eFb, 0.0);            // F->b: F's first spoke
+  set(3 * g + 1, twinBP, ebp, signBP); // b->p
+  set(3 * g + 2, 3 * f + 1, eFp, 0.0); // p->F: below
   this->EdgeHalfEdges[eFp] = 3 * f + 1;
   this->SetCornerAngles(f);
   this->SetCornerAngles(g);

@@ -320,8 +320,8 @@ void Repairer::Weld(double tolerance)
   // Candidates: the points on edges that do not have exactly two faces, and
   // those that only dropped faces used (the collapsed copies of a pole),
   // which welding gives the value of the point they coincide with.
-  const std::vector<EdgeUse> uses = SortedEdgeUses(
-    this->NumberOfFaces(), [this](int f, int k) { return this->Faces[f][k]; });
+  const std::vector<EdgeUse> uses =
+    SortedEdgeUses(this->NumberOfFaces(), [this](int f, int k) { return this->Faces[f][k]; });
   std::vector<char> candidate(this->Points.size(), 0);
   ForEachEdge(uses, [&](size_t begin, size_t end) {
     if (end - begin != 2)
@@ -346,8 +346,7 @@ void Repairer::Weld(double tolerance)
       candidates.push_back(static_cast<int>(p));
     }
   }
-  this->Representative =
-    WeldMap(this->Points, candidates, tolerance * std::sqrt(this->Diagonal2));
+  this->Representative = WeldMap(this->Points, candidates, tolerance * std::sqrt(this->Diagonal2));
   for (size_t p = 0; p < this->Points.size(); ++p)
   {
     this->Report.WeldedPoints += this->Representative[p] != static_cast<int>(p) ? 1 : 0;
@@ -405,8 +404,8 @@ void Repairer::AddJoin(const EdgeUse& a, const EdgeUse& b)
 void Repairer::Glue()
 {
   this->JoinOfSide.assign(3 * this->Faces.size(), -1);
-  const std::vector<EdgeUse> uses = SortedEdgeUses(
-    this->NumberOfFaces(), [this](int f, int k) { return this->Faces[f][k]; });
+  const std::vector<EdgeUse> uses =
+    SortedEdgeUses(this->NumberOfFaces(), [this](int f, int k) { return this->Faces[f][k]; });
   ForEachEdge(uses, [&](size_t begin, size_t end) {
     if (end - begin == 2)
     {
@@ -439,8 +438,8 @@ void Repairer::PairFlattest(const std::vector<EdgeUse>& uses, size_t begin, size
   {
     for (size_t j = i + 1; j < end; ++j)
     {
-      const bool opposite = this->Faces[uses[i].Face][uses[i].Slot] !=
-        this->Faces[uses[j].Face][uses[j].Slot];
+      const bool opposite =
+        this->Faces[uses[i].Face][uses[i].Slot] != this->Faces[uses[j].Face][uses[j].Slot];
       const double score = -wing[i - begin].dot(wing[j - begin]) + (opposite ? 0.1 : 0.0);
       pairs.emplace_back(-score, i, j);
     }
@@ -501,7 +500,8 @@ void Repairer::Orient()
       }
     }
     // Keep the orientation most of the component's faces already have.
-    const size_t flipped = std::count_if(queue.begin(), queue.end(), [&](int f) { return flip[f]; });
+    const size_t flipped =
+      std::count_if(queue.begin(), queue.end(), [&](int f) { return flip[f]; });
     if (2 * flipped > queue.size())
     {
       for (int f : queue)
@@ -596,8 +596,9 @@ bool Repairer::Separate(std::string& error)
         for (size_t m = begin; j >= 0 && !this->Joins[j].Cut && m < end; ++m)
         {
           const Join& join = this->Joins[j];
-          if (m != i && ((join.F == uses[m].Face && join.KF == uses[m].Slot) ||
-                          (join.G == uses[m].Face && join.KG == uses[m].Slot)))
+          if (m != i &&
+            ((join.F == uses[m].Face && join.KF == uses[m].Slot) ||
+              (join.G == uses[m].Face && join.KG == uses[m].Slot)))
           {
             keepA = i;
             keepB = m;
@@ -664,7 +665,8 @@ bool RepairTriangles(const std::vector<Vec3>& points, const std::vector<Triangle
   repair.DropDuplicates();
   if (repair.NumberOfFaces() == 0)
   {
-    error = triangles.empty() ? "the mesh has no triangles" : "every triangle of the mesh has zero area";
+    error =
+      triangles.empty() ? "the mesh has no triangles" : "every triangle of the mesh has zero area";
     return false;
   }
   repair.Glue();

@@ -10,8 +10,8 @@
  * With Repair::Full the soup is also repaired (rap::RepairTriangles: seams
  * welded, duplicate faces dropped, non-manifold edges and points split into
  * sheets, orientation made consistent) whenever it needs it: a mesh that
- * builds cleanly and has no coincident boundary points is used as it is, at
- * no extra cost. Mesh vertices are then no longer input points one for one:
+ * builds cleanly and has no coincident boundary points is used as it is (the
+ * checks cost about 4 ms per million vertices). Mesh vertices are then no longer input points one for one:
  * VertexOfPoint and PointOfVertex map between them (welded points share a
  * vertex; a point split into sheets maps to its first sheet, and each extra
  * sheet's vertex back to it), so that point outputs keep one tuple per input
@@ -25,8 +25,8 @@
 #include "rapParallelFor.h"
 #include "rapSurfaceMesh.h"
 #include "vtkAbstractArray.h"    // for VTK_DATA_ARRAY_FREE
+#include "vtkPoints.h"           // for InputPointData
 #include "vtkRAPFiltersModule.h" // for export macro
-#include "vtkPoints.h"          // for InputPointData
 #include "vtkSmartPointer.h"     // for NewHugeArray
 #include "vtkType.h"             // for vtkIdType
 
@@ -34,7 +34,6 @@
 #include <vector>
 
 class vtkDataArray;
-class vtkPoints;
 class vtkPolyData;
 
 namespace rap
@@ -129,9 +128,9 @@ private:
 
   vtkIdType InputPoints = 0;
   vtkSmartPointer<vtkPoints> InputPointData; // reused when vertices are the points
-  std::vector<int> PointVertex;       // per input point; empty: the identity
-  std::vector<vtkIdType> VertexPoint; // per mesh vertex; empty: the identity
-  std::vector<char> QuadFace;         // per mesh face: from a four-point polygon
+  std::vector<int> PointVertex;              // per input point; empty: the identity
+  std::vector<vtkIdType> VertexPoint;        // per mesh vertex; empty: the identity
+  std::vector<char> QuadFace;                // per mesh face: from a four-point polygon
 };
 
 /**

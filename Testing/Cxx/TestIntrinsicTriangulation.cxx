@@ -173,8 +173,8 @@ TEST(IntrinsicTriangulation, SliversBecomeDelaunayOnTheSameSurface)
       // (reversed) follows this one by the corner angle.
       const int v = t[k];
       const int back = idt.Twin(3 * f + (k + 2) % 3);
-      const double step = PositiveAngle(
-        idt.Signpost(back) - idt.Signpost(h) - idt.CornerAngle(h), mesh.AngleSum(v));
+      const double step =
+        PositiveAngle(idt.Signpost(back) - idt.Signpost(h) - idt.CornerAngle(h), mesh.AngleSum(v));
       EXPECT_LT(std::min(step, mesh.AngleSum(v) - step), 1e-9) << f << " " << k;
     }
     EXPECT_NEAR(sum, kPi, 1e-9) << f;
@@ -233,9 +233,8 @@ TEST(IntrinsicTriangulation, FlatSliversFlipToStraightSegments)
       const int v = end == 0 ? edge.A : edge.B;
       const Vec3 towards = end == 0 ? d : Vec3(-d);
       const Vec3& r = reference[v];
-      const double planar =
-        PositiveAngle(std::atan2(r.x() * towards.y() - r.y() * towards.x(), r.dot(towards)),
-          2.0 * kPi);
+      const double planar = PositiveAngle(
+        std::atan2(r.x() * towards.y() - r.y() * towards.x(), r.dot(towards)), 2.0 * kPi);
       const double angle = end == 0 ? edge.AngleA : edge.AngleB;
       const double gap = std::abs(PositiveAngle(angle - planar + kPi, 2.0 * kPi) - kPi);
       EXPECT_LT(gap, 1e-9) << e << " " << end;
@@ -344,8 +343,8 @@ TEST(IntrinsicTriangulation, SliverFieldMatchesTheWellShapedOneOnBumps)
     const Vec3& p = smooth.Point(v);
     if (std::abs(p.x() - 0.5) < 1e-9)
     {
-      const double dzdy = 0.15 * 2.0 * kPi * std::sin(2.0 * kPi * p.x()) *
-        std::cos(2.0 * kPi * p.y());
+      const double dzdy =
+        0.15 * 2.0 * kPi * std::sin(2.0 * kPi * p.x()) * std::cos(2.0 * kPi * p.y());
       samples.emplace_back(v, Vec3(0.0, 1.0, dzdy));
     }
   }

@@ -153,8 +153,7 @@ TEST(MeshRepair, ConesTouchingAtTheTipGetOneTipEach)
   EXPECT_EQ(mesh.FaceComponents(component), 2);
   EXPECT_EQ(mesh.NumberOfBoundaryEdges(), 0);
   EXPECT_EQ(mesh.EulerCharacteristic(), 4); // two spheres
-  EXPECT_NE(r.Report.Describe().find("split 1 point into one vertex per sheet"),
-    std::string::npos)
+  EXPECT_NE(r.Report.Describe().find("split 1 point into one vertex per sheet"), std::string::npos)
     << r.Report.Describe();
 }
 
