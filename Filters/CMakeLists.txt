@@ -13,7 +13,9 @@ set(rap_filters_nowrap_classes
   rapFieldPropagation
   rapFlowRegions
   rapHugePages
+  rapIntrinsicTriangulation
   rapLinearSolver
+  rapMeshRepair
   rapMultilevelSolver
   rapOrientation
   rapOrientedTiling

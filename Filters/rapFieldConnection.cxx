@@ -43,14 +43,13 @@ double SpokeWeight(const SurfaceMesh& mesh, int v, int k)
 
 FieldConnection::FieldConnection(const SurfaceMesh& mesh)
   : Surface(&mesh)
+  , Intrinsic(mesh)
 {
   const int nv = mesh.NumberOfVertices();
-  this->Begin.assign(nv + 1, 0);
   this->Scales.assign(nv, 1.0);
   this->ScaleRatios.assign(nv, 1.0);
   for (int v = 0; v < nv; ++v)
   {
-    this->Begin[v + 1] = this->Begin[v] + mesh.NumberOfSpokes(v);
     if (!mesh.IsUsedVertex(v))
     {
       continue;
@@ -66,6 +65,25 @@ FieldConnection::FieldConnection(const SurfaceMesh& mesh)
       this->Scales[v] = mesh.AngleScale(v);
     }
   }
+  if (this->Intrinsic.IsMesh())
+  {
+    this->SpokesFromMesh();
+  }
+  else
+  {
+    this->SpokesFromIntrinsicEdges();
+  }
+}
+
+void FieldConnection::SpokesFromMesh()
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const int nv = mesh.NumberOfVertices();
+  this->Begin.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    this->Begin[v + 1] = this->Begin[v] + mesh.NumberOfSpokes(v);
+  }
   const int spokes = this->Begin[nv];
   this->Neighbours.resize(spokes);
   this->Weights.resize(spokes);
@@ -77,10 +95,134 @@ FieldConnection::FieldConnection(const SurfaceMesh& mesh)
       const int s = this->Begin[v] + k;
       const int w = mesh.Spoke(v, k);
       this->Neighbours[s] = w;
+      // The mesh is Delaunay (IntrinsicTriangulation::Tolerance): its own
+      // weights, exactly, however close to zero.
       this->Weights[s] = SpokeWeight(mesh, v, k);
       const double back = this->SpokeFrameAngle(w, mesh.SpokeIndex(w, v));
       this->Transports[s] = back + kPi - this->SpokeFrameAngle(v, k);
     }
+  }
+}
+
+namespace
+{
+// An edge of the operator seen from one end: the other end, weight, transport.
+struct Spoke
+{
+  int To;
+  double Weight, Transport;
+};
+
+// The operator's edges on the mesh's vertices (From[k] to Edges[k].To) and
+// the stars of the inserted vertices, which EliminateInserted folds in.
+struct OperatorEdges
+{
+  int Vertices; // the mesh's; inserted ones are numbered from here on
+  std::vector<int> From;
+  std::vector<Spoke> Edges;
+  std::vector<std::vector<Spoke>> Inserted;
+
+  void Add(int a, int b, double w, double rho)
+  {
+    if (a < this->Vertices && b < this->Vertices)
+    {
+      this->From.push_back(a);
+      this->Edges.push_back({ b, w, rho });
+      return;
+    }
+    // A loop at an inserted vertex (two edges to one vertex) has no weight
+    // that is the same for every symmetry order; it is dropped.
+    if (a >= this->Vertices && a != b)
+    {
+      this->Inserted[a - this->Vertices].push_back({ b, w, rho });
+    }
+    if (b >= this->Vertices && a != b)
+    {
+      this->Inserted[b - this->Vertices].push_back({ a, w, -rho });
+    }
+  }
+
+  // The star-mesh transform of each inserted vertex F in turn: its
+  // neighbours i, j get an edge of weight w_i w_j / sum w, transport
+  // rho_iF + rho_Fj (the Schur complement of F's row).
+  void EliminateInserted()
+  {
+    for (int k = 0; k < static_cast<int>(this->Inserted.size()); ++k)
+    {
+      const std::vector<Spoke> star = std::move(this->Inserted[k]);
+      double total = 0.0;
+      for (const Spoke& s : star)
+      {
+        total += s.Weight;
+        if (s.To >= this->Vertices) // forget the way back to F
+        {
+          auto& back = this->Inserted[s.To - this->Vertices];
+          const int self = this->Vertices + k;
+          back.erase(std::remove_if(
+                       back.begin(), back.end(), [self](const Spoke& t) { return t.To == self; }),
+            back.end());
+        }
+      }
+      for (size_t i = 0; total > 0.0 && i < star.size(); ++i)
+      {
+        for (size_t j = i + 1; j < star.size(); ++j)
+        {
+          this->Add(star[i].To, star[j].To, star[i].Weight * star[j].Weight / total,
+            star[j].Transport - star[i].Transport);
+        }
+      }
+    }
+  }
+};
+}
+
+void FieldConnection::SpokesFromIntrinsicEdges()
+{
+  // The intrinsic edges between mesh vertices, then each inserted boundary
+  // vertex eliminated exactly (see the header). Weights stay non-negative,
+  // so the operator stays positive semi-definite. An inserted vertex's frame
+  // has scale 1 (a straight boundary point, as the boundary frames here).
+  const IntrinsicTriangulation& idt = this->Intrinsic;
+  const int nv = this->Surface->NumberOfVertices();
+  OperatorEdges edges;
+  edges.Vertices = nv;
+  edges.Inserted.resize(idt.NumberOfInsertedVertices());
+  auto scale = [&](int v) { return v < nv ? this->Scales[v] : 1.0; };
+  for (int e = 0; e < idt.NumberOfEdges(); ++e)
+  {
+    const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
+    const double thetaA = scale(edge.A) * edge.AngleA;
+    const double thetaB = scale(edge.B) * edge.AngleB;
+    edges.Add(edge.A, edge.B, std::max(0.0, edge.Weight), thetaB + kPi - thetaA);
+  }
+  edges.EliminateInserted();
+
+  this->Begin.assign(nv + 1, 0);
+  for (size_t k = 0; k < edges.Edges.size(); ++k)
+  {
+    ++this->Begin[edges.From[k] + 1];
+    ++this->Begin[edges.Edges[k].To + 1];
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    this->Begin[v + 1] += this->Begin[v];
+  }
+  const size_t spokes = 2 * edges.Edges.size();
+  this->Neighbours.resize(spokes);
+  this->Weights.resize(spokes);
+  this->Transports.resize(spokes);
+  std::vector<int> fill(this->Begin.begin(), this->Begin.end() - 1);
+  for (size_t k = 0; k < edges.Edges.size(); ++k)
+  {
+    const int a = edges.From[k];
+    const Spoke& s = edges.Edges[k];
+    const int sa = fill[a]++, sb = fill[s.To]++;
+    this->Neighbours[sa] = s.To;
+    this->Weights[sa] = s.Weight;
+    this->Transports[sa] = s.Transport;
+    this->Neighbours[sb] = a;
+    this->Weights[sb] = s.Weight;
+    this->Transports[sb] = -s.Transport;
   }
 }
 
@@ -280,12 +422,11 @@ int FieldConnection::FaceIndex(int f, const std::vector<Complex>& z, int symmetr
     const int v = t[k];
     const int j = t[(k + 1) % 3];
     holonomy += this->Scales[v] * mesh.CornerAngle(f, k);
-    int s = this->Begin[v];
-    while (this->Neighbours[s] != j)
-    {
-      ++s;
-    }
-    jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * this->Transports[s]);
+    // The transport across the mesh's own edge (the operator's edge may have
+    // been flipped): the same frames, so the same formula.
+    const double transport = this->SpokeFrameAngle(j, mesh.SpokeIndex(j, v)) + kPi -
+      this->SpokeFrameAngle(v, mesh.SpokeIndex(v, j));
+    jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * transport);
   }
   return static_cast<int>(std::lround((jumps + symmetry * holonomy) / kTwoPi));
 }

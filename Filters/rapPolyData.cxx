@@ -5,6 +5,8 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -16,18 +18,55 @@
 namespace rap
 {
 
-bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::BuildLevel level)
+// The triangles of the input's polygons and strips, with where each came from.
+struct PolyDataMesh::Soup
 {
-  this->FaceCell.clear();
-  this->NumberOfPolygonCells = 0;
-  if (!input || input->GetNumberOfPoints() == 0)
+  std::vector<Vec3> Points;
+  std::vector<Triangle> Triangles;
+  /** Input cell of each triangle; empty while Identity (every cell so far a triangle). */
+  std::vector<vtkIdType> TriangleCell;
+  /** Per triangle: from a four-point polygon (empty while Identity). */
+  std::vector<char> TriangleInQuad;
+  vtkIdType PolyOffset = 0;
+  bool Identity = true;
+
+  vtkIdType CellOf(int t) const
   {
-    error = "the mesh is empty (no points)";
-    return false;
+    return this->Identity ? this->PolyOffset + t : this->TriangleCell[t];
   }
+  // While every cell is a triangle (the common case), triangle t comes from
+  // cell PolyOffset + t and TriangleCell stays empty; it is filled from the
+  // first other cell on, and so is the quad flag.
+  void StopIdentity()
+  {
+    if (this->Identity)
+    {
+      this->Identity = false;
+      ReserveFresh(this->TriangleCell, this->Triangles.capacity());
+      for (size_t t = 0; t < this->Triangles.size(); ++t)
+      {
+        this->TriangleCell.push_back(this->PolyOffset + static_cast<vtkIdType>(t));
+      }
+      this->TriangleInQuad.assign(this->Triangles.size(), 0);
+    }
+  }
+  void Add(const Triangle& t, vtkIdType cell, bool quad)
+  {
+    this->Triangles.push_back(t);
+    if (!this->Identity)
+    {
+      this->TriangleCell.push_back(cell);
+      this->TriangleInQuad.push_back(quad ? 1 : 0);
+    }
+  }
+};
+
+namespace
+{
+void ReadPoints(vtkPolyData* input, std::vector<Vec3>& points)
+{
   vtkPoints* vtkpts = input->GetPoints();
   const vtkIdType np = input->GetNumberOfPoints();
-  std::vector<Vec3> points;
   ResizeFresh(points, static_cast<size_t>(np));
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   vtkDataArray* coordinates = vtkpts->GetData();
@@ -46,9 +85,54 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       vtkpts->GetPoint(i, points[i].data());
     }
   }
+}
 
-  std::vector<Triangle> triangles;
-  std::vector<vtkIdType> triangleCell;
+// Polygons as fans from their first point.
+void ReadPolygons(vtkCellArray* polys, PolyDataMesh::Soup& soup)
+{
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType index = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n != 3)
+    {
+      soup.StopIdentity();
+    }
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      soup.Add({ static_cast<int>(ids[0]), static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]) },
+        soup.PolyOffset + index, n == 4);
+    }
+  }
+}
+
+// Strips, whose triangles alternate orientation.
+void ReadStrips(vtkCellArray* strips, vtkIdType firstCell, PolyDataMesh::Soup& soup)
+{
+  soup.StopIdentity();
+  auto it = vtk::TakeSmartPointer(strips->NewIterator());
+  vtkIdType index = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+    {
+      const int a = static_cast<int>(ids[k]), b = static_cast<int>(ids[k + 1]);
+      const int c = static_cast<int>(ids[k + 2]);
+      soup.Add(k % 2 == 0 ? Triangle{ a, b, c } : Triangle{ b, a, c }, firstCell + index, false);
+    }
+  }
+}
+}
+
+bool PolyDataMesh::ReadSoup(vtkPolyData* input, Soup& soup, std::string& error)
+{
+  ReadPoints(input, soup.Points);
   // n - 2 triangles per polygon or strip of n points: reserve them all at
   // once rather than regrow (big meshes pay for every page they touch).
   vtkIdType expected = 0;
@@ -59,96 +143,199 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       expected += cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells();
     }
   }
-  ReserveFresh(triangles, static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
-  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  // While every cell is a triangle (the common case), triangle t comes from
-  // cell polyOffset + t and triangleCell stays empty; it is filled from the
-  // first other cell on.
-  bool identity = true;
-  auto stopIdentity = [&]() {
-    if (identity)
-    {
-      identity = false;
-      ReserveFresh(triangleCell, triangles.capacity());
-      for (size_t t = 0; t < triangles.size(); ++t)
-      {
-        triangleCell.push_back(polyOffset + static_cast<vtkIdType>(t));
-      }
-    }
-  };
+  ReserveFresh(soup.Triangles, static_cast<size_t>(std::max<vtkIdType>(expected, 0)));
+  soup.PolyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  this->NumberOfPolygonCells = 0;
   vtkCellArray* polys = input->GetPolys();
   if (polys && polys->GetNumberOfCells() > 0)
   {
     this->NumberOfPolygonCells += polys->GetNumberOfCells();
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    vtkIdType index = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      if (n != 3)
-      {
-        stopIdentity();
-      }
-      for (vtkIdType k = 1; k + 1 < n; ++k)
-      {
-        triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
-          static_cast<int>(ids[k + 1]) });
-        if (!identity)
-        {
-          triangleCell.push_back(polyOffset + index);
-        }
-      }
-    }
+    ReadPolygons(polys, soup);
   }
   vtkCellArray* strips = input->GetStrips();
   if (strips && strips->GetNumberOfCells() > 0)
   {
-    const vtkIdType stripOffset = polyOffset + (polys ? polys->GetNumberOfCells() : 0);
     this->NumberOfPolygonCells += strips->GetNumberOfCells();
-    stopIdentity();
-    auto it = vtk::TakeSmartPointer(strips->NewIterator());
-    vtkIdType index = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k + 2 < n; ++k)
-      {
-        // Strips alternate orientation.
-        if (k % 2 == 0)
-        {
-          triangles.push_back({ static_cast<int>(ids[k]), static_cast<int>(ids[k + 1]),
-            static_cast<int>(ids[k + 2]) });
-        }
-        else
-        {
-          triangles.push_back({ static_cast<int>(ids[k + 1]), static_cast<int>(ids[k]),
-            static_cast<int>(ids[k + 2]) });
-        }
-        triangleCell.push_back(stripOffset + index);
-      }
-    }
+    ReadStrips(strips, soup.PolyOffset + (polys ? polys->GetNumberOfCells() : 0), soup);
   }
-  if (triangles.empty())
+  if (soup.Triangles.empty())
   {
     error = "the mesh has no polygons (" + std::to_string(input->GetNumberOfCells()) +
       " cells, none of them triangles, quads or polygons)";
     return false;
   }
-  if (!this->Mesh.Build(std::move(points), std::move(triangles), error, level))
+  return true;
+}
+
+bool PolyDataMesh::Build(
+  vtkPolyData* input, std::string& error, SurfaceMesh::BuildLevel level, Repair repair)
+{
+  this->FaceCell.clear();
+  this->NumberOfPolygonCells = 0;
+  this->Repairs = RepairReport();
+  this->PointVertex.clear();
+  this->VertexPoint.clear();
+  this->QuadFace.clear();
+  this->InputPoints = input ? input->GetNumberOfPoints() : 0;
+  this->InputPointData = input ? input->GetPoints() : nullptr;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    error = "the mesh is empty (no points)";
+    return false;
+  }
+  Soup soup;
+  if (!this->ReadSoup(input, soup, error))
   {
     return false;
   }
-  ResizeFresh(this->FaceCell, static_cast<size_t>(this->Mesh.NumberOfFaces()));
-  for (int f = 0; f < this->Mesh.NumberOfFaces(); ++f)
+  // The mesh as it is first (the common case, at no extra cost); the
+  // Topology build is enough to tell whether it needs a repair.
+  const bool built = this->Mesh.Build(std::move(soup.Points), std::move(soup.Triangles), error,
+    repair == Repair::None ? level : SurfaceMesh::BuildLevel::Topology);
+  if (repair == Repair::None || (built && !this->NeedsRepair()))
   {
-    const int t = this->Mesh.OriginalTriangle(f);
-    this->FaceCell[f] = identity ? polyOffset + t : triangleCell[t];
+    if (!built)
+    {
+      return false;
+    }
+    if (level == SurfaceMesh::BuildLevel::Full)
+    {
+      this->Mesh.CompleteGeometry();
+    }
+    this->SetFaceCells(soup, nullptr);
+    return true;
   }
+  return this->BuildRepaired(input, level, error);
+}
+
+bool PolyDataMesh::NeedsRepair() const
+{
+  // A clean build can still hide seams (coincident boundary points, which
+  // only welding joins), duplicated lone triangles (a flat pillow) and
+  // points that only zero-area faces use (perhaps copies of a used one).
+  if (HasPillowFaces(this->Mesh) ||
+    (this->Mesh.DroppedTriangles() > 0 && this->Mesh.IsolatedVertices() > 0))
+  {
+    return true;
+  }
+  if (this->Mesh.NumberOfBoundaryEdges() == 0)
+  {
+    return false;
+  }
+  std::vector<int> boundary;
+  for (int v = 0; v < this->Mesh.NumberOfVertices(); ++v)
+  {
+    if (this->Mesh.IsUsedVertex(v) && this->Mesh.IsBoundaryVertex(v))
+    {
+      boundary.push_back(v);
+    }
+  }
+  return HasCoincidentPoints(
+    this->Mesh.GetPoints(), boundary, DefaultWeldTolerance * this->Mesh.BoundsDiagonal());
+}
+
+bool PolyDataMesh::BuildRepaired(
+  vtkPolyData* input, SurfaceMesh::BuildLevel level, std::string& error)
+{
+  Soup soup; // read again: the first build took the arrays
+  if (!this->ReadSoup(input, soup, error))
+  {
+    return false;
+  }
+  RepairedTriangles repaired;
+  if (!RepairTriangles(soup.Points, soup.Triangles, repaired, error, DefaultWeldTolerance))
+  {
+    return false;
+  }
+  if (!this->Mesh.Build(std::move(repaired.Points), std::move(repaired.Triangles), error, level))
+  {
+    error = "the mesh could not be repaired: " + error;
+    return false;
+  }
+  this->Repairs = repaired.Report;
+  if (repaired.Report.WeldedPoints > 0 || repaired.Report.SplitPoints > 0)
+  {
+    this->PointVertex = std::move(repaired.VertexOfPoint);
+    this->VertexPoint.assign(repaired.PointOfVertex.begin(), repaired.PointOfVertex.end());
+  }
+  this->SetFaceCells(soup, &repaired.Origin);
   return true;
+}
+
+void PolyDataMesh::SetFaceCells(const Soup& soup, const std::vector<int>* origin)
+{
+  const int nf = this->Mesh.NumberOfFaces();
+  ResizeFresh(this->FaceCell, static_cast<size_t>(nf));
+  if (!soup.TriangleInQuad.empty())
+  {
+    this->QuadFace.resize(nf);
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    int t = this->Mesh.OriginalTriangle(f);
+    t = origin ? (*origin)[t] : t;
+    this->FaceCell[f] = soup.CellOf(t);
+    if (!this->QuadFace.empty())
+    {
+      this->QuadFace[f] = soup.TriangleInQuad[t];
+    }
+  }
+}
+
+std::vector<char> PolyDataMesh::QuadDiagonals() const
+{
+  std::vector<char> diagonal(this->Mesh.NumberOfEdges(), 0);
+  if (this->QuadFace.empty())
+  {
+    return diagonal;
+  }
+  for (int e = 0; e < this->Mesh.NumberOfEdges(); ++e)
+  {
+    const int h = this->Mesh.EdgeHalfEdgeOf(e);
+    const int t = this->Mesh.Twin(h);
+    if (t >= 0)
+    {
+      const int f = SurfaceMesh::FaceOf(h), g = SurfaceMesh::FaceOf(t);
+      diagonal[e] = this->QuadFace[f] && this->FaceCell[f] == this->FaceCell[g] ? 1 : 0;
+    }
+  }
+  return diagonal;
+}
+
+vtkSmartPointer<vtkPolyData> PolyDataMesh::NewTrianglePolyData() const
+{
+  // Raw arrays in huge-page memory (fresh pages are what big meshes pay
+  // for), and the input's own points when the vertices are those points.
+  const int nv = this->Mesh.NumberOfVertices();
+  const vtkIdType nf = this->Mesh.NumberOfFaces();
+  vtkSmartPointer<vtkPoints> points = this->KeepsPointIds() ? this->InputPointData : nullptr;
+  if (!points)
+  {
+    auto coordinates = NewHugeArray<vtkDoubleArray>("Points", 3, nv);
+    const double* from = this->Mesh.GetPoints().data()->data();
+    std::copy(from, from + 3 * static_cast<size_t>(nv), coordinates->GetPointer(0));
+    points = vtkSmartPointer<vtkPoints>::New();
+    points->SetData(coordinates);
+  }
+  auto offsets = NewHugeArray<vtkIdTypeArray>("Offsets", 1, nf + 1);
+  auto connectivity = NewHugeArray<vtkIdTypeArray>("Connectivity", 1, 3 * nf);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* corner = connectivity->GetPointer(0);
+  for (vtkIdType f = 0; f <= nf; ++f)
+  {
+    offset[f] = 3 * f;
+  }
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    const Triangle& t = this->Mesh.Face(static_cast<int>(f));
+    std::copy(t.begin(), t.end(), corner + 3 * f);
+  }
+  vtkNew<vtkCellArray> triangles;
+  triangles->SetData(offsets, connectivity);
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(triangles);
+  return surface;
 }
 
 bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents, vtkIdType tuples,
@@ -185,17 +372,11 @@ void SMPFor(int count, const std::function<void(int, int)>& body)
 
 std::string PolyDataMesh::Warnings() const
 {
-  std::string w;
-  if (this->Mesh.DroppedTriangles() > 0)
-  {
-    w += std::to_string(this->Mesh.DroppedTriangles()) + " zero-area triangles were ignored";
-  }
-  if (this->Mesh.FlippedTriangles() > 0)
-  {
-    w += (w.empty() ? "" : "; ") + std::to_string(this->Mesh.FlippedTriangles()) +
-      " triangles were reoriented to match their neighbours";
-  }
-  return w;
+  // One line for everything: the repair's changes and SurfaceMesh's own drops and flips.
+  RepairReport report = this->Repairs;
+  report.ZeroAreaFaces += this->Mesh.DroppedTriangles();
+  report.ReorientedFaces += this->Mesh.FlippedTriangles();
+  return report.Describe();
 }
 
 bool ReadVectors(vtkDataArray* array, std::vector<Vec3>& values, std::string& error)

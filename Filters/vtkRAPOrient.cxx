@@ -43,9 +43,10 @@ constexpr double kTwoPi = 2.0 * kPi;
 // bad values. Points where the field vanishes (or is normal to the surface, or
 // an isotropic tensor) take the mean direction of their neighbours (power form
 // in their tangent plane), layer by layer.
-bool ReadField(const rap::SurfaceMesh& mesh, vtkDataArray* array, int symmetry,
+bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry,
   std::vector<rap::Vec3>& directions, vtkIdType& filled, std::string& error)
 {
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
   const int nv = mesh.NumberOfVertices();
   const std::string name = array->GetName() ? array->GetName() : "(unnamed)";
   std::vector<double> magnitude(nv, 0.0);
@@ -58,6 +59,7 @@ bool ReadField(const rap::SurfaceMesh& mesh, vtkDataArray* array, int symmetry,
     {
       return false;
     }
+    vectors = pmesh.ToVertices(std::move(vectors));
     for (int v = 0; v < nv; ++v)
     {
       const rap::Vec3& n = mesh.VertexNormal(v);
@@ -82,6 +84,7 @@ bool ReadField(const rap::SurfaceMesh& mesh, vtkDataArray* array, int symmetry,
     {
       return false;
     }
+    tensors = pmesh.ToVertices(std::move(tensors));
     for (int v = 0; v < nv; ++v)
     {
       if (!mesh.IsUsedVertex(v))
@@ -173,7 +176,7 @@ bool ReadField(const rap::SurfaceMesh& mesh, vtkDataArray* array, int symmetry,
 // consecutive vertices joined by the shortest path along cell edges (never a
 // diagonal inside a quad). curveEdges[e] is +1 where the curve runs along
 // edge e's half-edge mesh.EdgeHalfEdgeOf(e), -1 where it runs against it.
-bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
+bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
   double tolerance, std::vector<signed char>& curveEdges, std::string& error)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
@@ -182,22 +185,12 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
   {
     return true;
   }
-  std::vector<char> inside(mesh.NumberOfEdges(), 0);
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    const int h = mesh.EdgeHalfEdgeOf(e);
-    inside[e] = mesh.Twin(h) >= 0 &&
-      pmesh.FaceCell[rap::SurfaceMesh::FaceOf(h)] ==
-        pmesh.FaceCell[rap::SurfaceMesh::FaceOf(mesh.Twin(h))];
-  }
-  vtkNew<vtkPolyData> polys;
-  polys->SetPoints(surface->GetPoints());
-  polys->SetPolys(surface->GetPolys());
-  polys->SetStrips(surface->GetStrips());
+  // Diagonals inside quad cells are no edges of the surface.
+  const std::vector<char> inside = pmesh.QuadDiagonals();
+  vtkSmartPointer<vtkPolyData> triangles = pmesh.NewTrianglePolyData();
   vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(polys);
+  locator->SetDataSet(triangles);
   locator->BuildLocator();
-  vtkNew<vtkIdList> cellPoints;
 
   auto snap = [&](const rap::Vec3& x, int& vertex) -> bool {
     double closest[3], dist2 = 0.0;
@@ -212,13 +205,12 @@ bool SnapCurves(vtkPolyData* surface, const rap::PolyDataMesh& pmesh, vtkPolyDat
         " the surface; the curve tolerance is " + std::to_string(tolerance);
       return false;
     }
-    polys->GetCellPoints(cell, cellPoints);
+    // The locator's cells are the mesh's faces.
     double best = HUGE_VAL;
-    for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
+    for (int v : mesh.Face(static_cast<int>(cell)))
     {
-      const int v = static_cast<int>(cellPoints->GetId(k));
       const double d = (mesh.Point(v) - x).squaredNorm();
-      if (d < best && mesh.IsUsedVertex(v))
+      if (d < best)
       {
         best = d;
         vertex = v;
@@ -536,7 +528,8 @@ int vtkRAPOrient::RequestData(
   this->UpdateProgress(0.0);
   rap::PolyDataMesh pmesh;
   std::string error;
-  if (!input || !pmesh.Build(input, error))
+  if (!input ||
+    !pmesh.Build(input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
   {
     vtkErrorMacro("vtkRAPOrient: " << (input ? error : std::string("no input")));
     return 0;
@@ -568,7 +561,8 @@ int vtkRAPOrient::RequestData(
     return 0;
   }
   std::vector<rap::Vec3> representatives;
-  if (!ReadField(mesh, field, n, representatives, this->NumberOfFilledPoints, error))
+  if (!rap::CheckArray(field, 1, 9, input->GetNumberOfPoints(), "point", field->GetName(), error) ||
+    !ReadField(pmesh, field, n, representatives, this->NumberOfFilledPoints, error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
@@ -580,7 +574,7 @@ int vtkRAPOrient::RequestData(
   std::vector<signed char> curveEdges;
   const double tolerance =
     this->CurveTolerance > 0.0 ? this->CurveTolerance : mesh.MeanEdgeLength();
-  if (!SnapCurves(input, pmesh, curves, tolerance, curveEdges, error))
+  if (!SnapCurves(pmesh, curves, tolerance, curveEdges, error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
@@ -664,10 +658,10 @@ int vtkRAPOrient::RequestData(
   vtkSMPTools::For(0, np, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType p = first; p < last; ++p)
     {
-      const int v = static_cast<int>(p);
+      const int v = pmesh.VertexOfPoint(p);
       rap::Vec3 d = rap::Vec3::Zero();
       int s = 1;
-      if (mesh.IsUsedVertex(v))
+      if (v >= 0)
       {
         d = orient.Direction(mesh, v, tiling.VertexMotionBranch(v));
         s = (tiling.VertexMotionBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
@@ -727,7 +721,7 @@ int vtkRAPOrient::RequestData(
       int signSum = 0;
       for (vtkIdType k = 0; k < npts; ++k)
       {
-        p[k] = mesh.Point(static_cast<int>(ids->GetId(k)));
+        input->GetPoint(ids->GetId(k), p[k].data());
         signSum += signs[ids->GetId(k)];
       }
       const int flip = signSum < 0 ? directionCount / 2 : 0;
@@ -748,14 +742,18 @@ int vtkRAPOrient::RequestData(
         rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
         for (vtkIdType k = 0; k < npts; ++k)
         {
-          const int v = static_cast<int>(ids->GetId(k));
+          const vtkIdType point = ids->GetId(k);
           for (int f : faces)
           {
             const rap::Triangle& t = mesh.Face(f);
-            const int j = t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
+            int j = -1;
+            for (int c = 0; c < 3; ++c)
+            {
+              j = pmesh.PointOfVertex(t[c]) == point ? c : j;
+            }
             if (j >= 0)
             {
-              const rap::Vec3 d = orient.Direction(mesh, v, tiling.MotionBranch(f, j));
+              const rap::Vec3 d = orient.Direction(mesh, t[j], tiling.MotionBranch(f, j));
               w += d;
               first = k == 0 ? d : first;
               break;
@@ -785,7 +783,7 @@ int vtkRAPOrient::RequestData(
           {
             for (vtkIdType k = 0; k < npts; ++k)
             {
-              if (ids->GetId(k) == mesh.Face(f)[j] && set[k] && !shifted)
+              if (ids->GetId(k) == pmesh.PointOfVertex(mesh.Face(f)[j]) && set[k] && !shifted)
               {
                 shift = (q[k] - uv[j]).array().round().matrix();
                 shifted = true;
@@ -796,7 +794,7 @@ int vtkRAPOrient::RequestData(
           {
             for (vtkIdType k = 0; k < npts; ++k)
             {
-              if (ids->GetId(k) != mesh.Face(f)[j])
+              if (ids->GetId(k) != pmesh.PointOfVertex(mesh.Face(f)[j]))
               {
                 continue;
               }
@@ -849,12 +847,12 @@ int vtkRAPOrient::RequestData(
   for (size_t k = 0; k < flow.CutEdges().size(); ++k)
   {
     const int h = mesh.EdgeHalfEdgeOf(flow.CutEdges()[k]);
-    const vtkIdType line[2] = { mesh.From(h), mesh.To(h) };
+    const vtkIdType line[2] = { pmesh.PointOfVertex(mesh.From(h)), pmesh.PointOfVertex(mesh.To(h)) };
     lines->InsertNextCell(2, line);
     turns->InsertNextValue(static_cast<float>(flow.CutTurns()[k] * 360.0 / n));
     continues->InsertNextValue(flow.CutContinuesCurve()[k]);
     this->ContinuationLength +=
-      flow.CutContinuesCurve()[k] ? (mesh.Point(line[1]) - mesh.Point(line[0])).norm() : 0.0;
+      flow.CutContinuesCurve()[k] ? (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm() : 0.0;
   }
   cutOutput->SetPoints(input->GetPoints());
   cutOutput->SetLines(lines);
@@ -868,8 +866,9 @@ int vtkRAPOrient::RequestData(
     if (curveEdges[e])
     {
       const int h = mesh.EdgeHalfEdgeOf(e);
-      const vtkIdType line[2] = { curveEdges[e] > 0 ? mesh.From(h) : mesh.To(h),
-        curveEdges[e] > 0 ? mesh.To(h) : mesh.From(h) };
+      const int a = curveEdges[e] > 0 ? mesh.From(h) : mesh.To(h);
+      const int b = curveEdges[e] > 0 ? mesh.To(h) : mesh.From(h);
+      const vtkIdType line[2] = { pmesh.PointOfVertex(a), pmesh.PointOfVertex(b) };
       curveLines->InsertNextCell(2, line);
     }
   }

@@ -21,7 +21,7 @@ add_library(rapTestSupport STATIC
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_link_libraries(rapTestSupport PUBLIC
   RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore
-  VTK::FiltersCore VTK::ImagingCore)
+  PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
 # rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
 function (rap_add_test name)
@@ -37,6 +37,9 @@ endfunction ()
 
 rap_add_test(TestSurfaceMesh)
 rap_add_test(TestFieldPropagation)
+rap_add_test(TestIntrinsicTriangulation)
+rap_add_test(TestMeshRepair)
+rap_add_test(TestUserMeshes)
 rap_add_test(TestTensorFieldPropagate LIBRARIES VTK::FiltersGeneral VTK::CommonTransforms)
 rap_add_test(TestPatterns)
 rap_add_test(TestOrientation)

@@ -637,15 +637,33 @@ TEST(RAPOrient, ZeroFieldPointsTakeTheirNeighboursDirection)
   }
 }
 
-TEST_F(RAPOrientBadInput, NonManifoldEdge)
+TEST(RAPOrient, NonManifoldEdgeIsSplitAndTiled)
 {
+  // A fin: a third triangle on the interior edge (1, 4) of a plane. Any
+  // viewer shows it; the orientation splits the edge into two sheets, says
+  // so, and tiles both, with one output tuple per input point and cell.
   auto s = ToPolyData(PlaneGrid(2));
   vtkPoints* points = s->GetPoints();
   const vtkIdType extra = points->InsertNextPoint(0.5, 0.5, 1.0);
-  const vtkIdType fin[3] = { 1, 4, extra }; // a third triangle on interior edge (1, 4)
+  const vtkIdType fin[3] = { 1, 4, extra };
   s->GetPolys()->InsertNextCell(3, fin);
-  AddPointField(s, "FieldDirection", [](const Vec3&) { return Vec3(1, 0, 0); });
-  Expect(s, "non-manifold edge between points 1 and 4");
+  // Along y: tangent to the plane and to the fin (in x = 0.5).
+  AddPointField(s, "FieldDirection", [](const Vec3&) { return Vec3(0, 1, 0); });
+  vtkNew<vtkRAPOrient> orient;
+  MessageLog log(orient);
+  orient->SetRAPSize(0.25);
+  auto out = RunOrient(orient, s);
+  EXPECT_TRUE(log.Errors.empty()) << log.Errors;
+  EXPECT_TRUE(log.HasWarning("non-manifold edge")) << log.Warnings;
+  ASSERT_EQ(out->GetNumberOfPoints(), s->GetNumberOfPoints());
+  ASSERT_EQ(out->GetNumberOfCells(), s->GetNumberOfCells());
+  vtkDataArray* motion = out->GetCellData()->GetArray("RAPMotion");
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    Vec3 m;
+    motion->GetTuple(c, m.data());
+    EXPECT_NEAR(std::abs(m.y()), 1.0, 1e-6) << c; // every cell, the fin too, moves along y
+  }
 }
 
 TEST_F(RAPOrientBadInput, BadParameters)

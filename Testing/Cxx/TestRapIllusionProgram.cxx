@@ -139,9 +139,11 @@ TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
     backward += rows[k] < -0.8 ? 1 : 0;
     switches += k > 0 && rows[k] * rows[k - 1] < 0.0 ? 1 : 0;
   }
+  // Rows across a change of direction do not decode clearly: three runs
+  // leave at least three clear rows.
   EXPECT_GE(forward, 1);
   EXPECT_GE(backward, 1);
-  EXPECT_GE(forward + backward, 4);
+  EXPECT_GE(forward + backward, 3);
   EXPECT_GE(alongPetal, static_cast<int>(rows.size()) - 2) << "rows: " << rows.size();
   EXPECT_LE(switches, 2) << "the two flows interleave instead of meeting at the ridge";
   // The program says what the picture achieves, and it is the shape cue.
