@@ -577,7 +577,8 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
 }
 
 void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes)
+  const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
+  const std::vector<double>& clearance)
 {
   // Each open end of a curve continues along the field, the streamline that
   // goes on from the curve's last edge, until it reaches the boundary, a
@@ -613,16 +614,20 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
     {
       continue;
     }
-    // Stop on reaching a curve: crossing one of its edges, or an edge with an
-    // end on it (a continuation must not run along a curve: its cut would
-    // take the curve's turn away), once clear of the curve's own end.
+    // Stop on reaching a curve: crossing one of its edges, or coming within
+    // a third of CurveClearance of one (a continuation must not run along a
+    // curve: its cut would take the curve's turn away, or leave a sliver
+    // between them), once clear of the curve's own end.
     const Vec3 from = mesh.Point(v);
-    const double clear = 1.5 * mesh.MeanEdgeLength();
+    const double near = clearance.empty() ? 0.0 : options.CurveClearance / 3.0;
+    const double clear = std::max(1.5 * mesh.MeanEdgeLength(), 2.0 * near);
     auto stop = [&](int h) {
       const int g = SurfaceMesh::FaceOf(mesh.Twin(h));
-      const bool touches = nodes.CurveDegree[mesh.From(h)] > 0 || nodes.CurveDegree[mesh.To(h)] > 0;
-      const bool away = (mesh.Point(mesh.From(h)) - from).norm() > clear &&
-        (mesh.Point(mesh.To(h)) - from).norm() > clear;
+      const int a = mesh.From(h), b = mesh.To(h);
+      const bool touches = nodes.CurveDegree[a] > 0 || nodes.CurveDegree[b] > 0 ||
+        (near > 0.0 && std::min(clearance[a], clearance[b]) < near);
+      const bool away =
+        (mesh.Point(a) - from).norm() > clear && (mesh.Point(b) - from).norm() > clear;
       return this->Holes[g] || traced[g] || curveEdges[mesh.EdgeOf(h)] != 0 || (touches && away);
     };
     const Streamline line =
@@ -707,7 +712,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   }
   if (options.ContinuationLength > 0.0)
   {
-    this->TraceContinuations(mesh, field, curveEdges, options, nodes);
+    this->TraceContinuations(mesh, field, curveEdges, options, nodes, cost.Clearance);
     if (nodes.TerminalCount == 0)
     {
       return;
@@ -1004,8 +1009,16 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
       faces[this->Regions[f]].push_back(f);
     }
   }
-  // Each pass joins a small region to its neighbour with the longest shared
-  // boundary, by the turn that makes the motion continuous across most of it.
+  // Each pass joins a small region to a neighbour by turning it so that the
+  // motion continues across their boundary: of the turns that do that for
+  // some neighbour, the one that keeps the most curve length on the region's
+  // boundary (a turn, not the neighbour, decides that), then the neighbour
+  // with the longest shared boundary.
+  std::vector<int> first(this->RegionCount, -1);
+  for (int f = nf - 1; f >= 0; --f)
+  {
+    first[this->Regions[f]] = f;
+  }
   std::vector<char> touched(this->RegionCount, 0);
   bool merged = false;
   for (int s : order)
@@ -1015,6 +1028,7 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
       continue;
     }
     std::unordered_map<long long, double> shared; // (neighbour, turn) -> length
+    std::vector<double> kept(this->N, 0.0);       // turn -> curve length kept
     for (int f : faces[s])
     {
       for (int k = 0; k < 3; ++k)
@@ -1026,20 +1040,28 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
           continue;
         }
         const int n = this->Regions[SurfaceMesh::FaceOf(t)];
-        if (n != s)
+        if (n == s)
         {
-          shared[static_cast<long long>(n) * this->N + this->MotionTurn(mesh, t)] +=
-            EdgeLength(mesh, h);
+          continue;
+        }
+        const double length = EdgeLength(mesh, h);
+        shared[static_cast<long long>(n) * this->N + this->MotionTurn(mesh, t)] += length;
+        if (this->OnCurve[mesh.EdgeOf(h)])
+        {
+          kept[this->Jump(mesh, t)] += length;
         }
       }
     }
     long long best = -1;
-    double bestLength = 0.0;
+    double bestKept = -1.0, bestLength = 0.0;
     for (const auto& kv : shared)
     {
-      if (kv.second > bestLength || (kv.second == bestLength && kv.first < best))
+      const double k = kept[kv.first % this->N];
+      if (k > bestKept || (k == bestKept && (kv.second > bestLength ||
+                                              (kv.second == bestLength && kv.first < best))))
       {
         best = kv.first;
+        bestKept = k;
         bestLength = kv.second;
       }
     }
@@ -1053,16 +1075,8 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
       this->Turns[f] = Mod(this->Turns[f] - delta, this->N);
     }
     // The joined region's part goes with its neighbour's from now on.
-    const int into = static_cast<int>(best / this->N);
-    for (int f = 0; f < nf; ++f)
-    {
-      if (this->Regions[f] == into)
-      {
-        const int a = this->PartOf(faces[s][0]), b = this->PartOf(f);
-        this->PartSets[std::max(a, b)] = std::min(a, b);
-        break;
-      }
-    }
+    const int a = this->PartOf(faces[s][0]), b = this->PartOf(first[best / this->N]);
+    this->PartSets[std::max(a, b)] = std::min(a, b);
     touched[s] = touched[best / this->N] = 1;
     ++this->MergedCount;
     merged = true;

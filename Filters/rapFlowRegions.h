@@ -145,7 +145,8 @@ private:
   void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options);
   void TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-    const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes);
+    const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
+    const std::vector<double>& clearance);
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
   bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);

@@ -435,7 +435,7 @@ vtkRAPOrient::vtkRAPOrient()
   , NumberOfDirections(36)
   , StripeIterations(4)
   , MinimumRegionArea(1.0)
-  , MinimumRegionWidth(0.5)
+  , MinimumRegionWidth(0.3)
   , DirectionArrayName(nullptr)
   , SignArrayName(nullptr)
   , RegionArrayName(nullptr)
@@ -626,8 +626,9 @@ int vtkRAPOrient::RequestData(
   rap::OrientedTiling::Options options;
   options.Orient.Symmetry = n;
   options.Flow.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
-  // Regions and cuts at the scale of the tiles: no region smaller than a
-  // tile or narrower than half of one, cuts kept half a tile off the curves.
+  // Regions and cuts at the scale of the tiles (defaults: no region smaller
+  // than a tile or narrower than a third of one); cuts kept 1.5 tiles off the
+  // curves, continuations traced for up to 60 tiles.
   const double tile = quadCells ? 2.0 * mesh.MeanEdgeLength() : this->UsedRAPSize;
   options.Flow.MinimumRegionArea = this->MinimumRegionArea * tile * tile;
   options.Flow.MinimumRegionWidth = this->MinimumRegionWidth * tile;

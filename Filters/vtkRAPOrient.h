@@ -168,7 +168,7 @@ public:
   ///@{
   /**
    * Regions smaller than this many tile areas (default 1), or narrower than
-   * this many tile lengths (default 0.5; width = 2 area / perimeter), join
+   * this many tile lengths (default 0.3; width = 2 area / perimeter), join
    * their neighbour with the longest shared boundary. The tile is RAPSize for
    * field-aligned tiling, two mean edge lengths for one RAP per quad.
    */

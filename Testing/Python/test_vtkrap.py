@@ -39,13 +39,14 @@ class VtkrapPackage(unittest.TestCase):
         illusion = vtkrap.vtkRAPIllusion()
         illusion.SetInputConnection(flower.GetOutputPort())
         self.assertEqual(illusion.GetFieldSource(), vtkrap.vtkRAPIllusion.FIELD_CREST)
-        illusion.SetImageSize(320, 200)
+        # Big enough for a few RAPs (48 pixels) across each petal.
+        illusion.SetImageSize(640, 360)
         stages = []
         illusion.AddObserver(vtkCommand.ProgressEvent,
                              lambda obj, event: stages.append(obj.GetProgressText()))
         illusion.Update()
         self.assertEqual(illusion.GetLastErrorText(), "")
-        self.assertEqual(illusion.GetOutput().GetDimensions(), (320, 200, 1))
+        self.assertEqual(illusion.GetOutput().GetDimensions(), (640, 360, 1))
         for stage in ("crest lines", "propagate", "orient", "render"):
             self.assertIn(stage, stages)
         self.assertGreater(illusion.GetNumberOfCurves(), 10)
