@@ -38,6 +38,8 @@ double EdgeLength(const SurfaceMesh& mesh, int h)
   return (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm();
 }
 
+}
+
 // Multi-source Dijkstra on the mesh edges. cost(e) >= 0; sources start at 0.
 struct EdgeDijkstra
 {
@@ -88,7 +90,6 @@ struct EdgeDijkstra
     }
   }
 };
-}
 
 Vec3 FlowRegions::Motion(const SurfaceMesh& mesh, int f) const
 {
@@ -578,8 +579,9 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
 
 void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
   const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
-  const std::vector<double>& clearance)
+  const EdgeDijkstra& nearest)
 {
+  const std::vector<double>& clearance = nearest.Distance;
   // Each open end of a curve continues along the field, the streamline that
   // goes on from the curve's last edge, until it reaches the boundary, a
   // singularity (a hole), a curve or an earlier continuation, or
@@ -597,8 +599,10 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
   trace.MaximumLength = options.ContinuationLength;
   for (int v = 0; v < nv; ++v)
   {
+    // An open end not yet resolved (an earlier continuation may have ended here).
     const int r = nodes.Of[v];
-    if (nodes.CurveDegree[v] != 1 || r != v || !nodes.Terminal[r])
+    if (nodes.CurveDegree[v] != 1 || r != v || !nodes.Terminal[r] ||
+      Mod(nodes.Holonomy[r], this->N) == 0)
     {
       continue;
     }
@@ -640,14 +644,27 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
     {
       traced[f] = 1;
     }
-    for (size_t k = 0; k + 1 < line.Vertices.size(); ++k)
+    // Stopped short of a curve: on along the shortest path to it, so that
+    // the continuation ends on the curve (where another end may cancel it).
+    std::vector<int> path = line.Vertices;
+    if (line.Reason == Streamline::End::Stopped && !clearance.empty() &&
+      nodes.CurveDegree[path.back()] == 0 && clearance[path.back()] < options.CurveClearance)
     {
-      int h = mesh.FindHalfEdge(line.Vertices[k], line.Vertices[k + 1]);
-      h = h >= 0 ? h : mesh.FindHalfEdge(line.Vertices[k + 1], line.Vertices[k]);
+      for (int u = path.back(), e = nearest.ParentEdge[u]; e >= 0; e = nearest.ParentEdge[u])
+      {
+        const int h = mesh.EdgeHalfEdgeOf(e);
+        u = mesh.From(h) == u ? mesh.To(h) : mesh.From(h);
+        path.push_back(u);
+      }
+    }
+    for (size_t k = 0; k + 1 < path.size(); ++k)
+    {
+      int h = mesh.FindHalfEdge(path[k], path[k + 1]);
+      h = h >= 0 ? h : mesh.FindHalfEdge(path[k + 1], path[k]);
       this->Deferred[mesh.EdgeOf(h)] = 1;
       this->Continues[mesh.EdgeOf(h)] = 1;
     }
-    const int end = nodes.Of[line.Vertices.back()];
+    const int end = nodes.Of[path.back()];
     nodes.Holonomy[end] += nodes.Holonomy[r];
     nodes.Holonomy[r] = 0;
     nodes.CurveEnd[end] = 1;
@@ -687,6 +704,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   cost.AlignedCost = options.AlignedCost;
   cost.CurveWeight = options.CurveWeight;
   cost.N = this->N;
+  EdgeDijkstra nearest; // from the curves, within CurveClearance
   if (options.CurveClearance > 0.0 && options.NearCurveCost > 0.0 && !curveEdges.empty())
   {
     std::vector<int> onCurve, ends;
@@ -702,17 +720,17 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
       }
     }
     auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
-    EdgeDijkstra near;
-    near.Run(mesh, onCurve, {}, length, options.CurveClearance);
-    cost.Clearance = std::move(near.Distance);
-    near.Run(mesh, ends, {}, length, options.CurveClearance);
-    cost.EndDistance = std::move(near.Distance);
+    nearest.Run(mesh, onCurve, {}, length, options.CurveClearance);
+    cost.Clearance = nearest.Distance;
+    EdgeDijkstra fromEnds;
+    fromEnds.Run(mesh, ends, {}, length, options.CurveClearance);
+    cost.EndDistance = std::move(fromEnds.Distance);
     cost.NearCurveCost = options.NearCurveCost;
     cost.CurveClearance = options.CurveClearance;
   }
   if (options.ContinuationLength > 0.0)
   {
-    this->TraceContinuations(mesh, field, curveEdges, options, nodes, cost.Clearance);
+    this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);
     if (nodes.TerminalCount == 0)
     {
       return;

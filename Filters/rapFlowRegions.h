@@ -67,6 +67,7 @@ namespace rap
 {
 
 struct FlowTerminals;
+struct EdgeDijkstra;
 
 class VTKRAPFILTERS_EXPORT FlowRegions
 {
@@ -146,7 +147,7 @@ private:
     const std::vector<signed char>& curveEdges, const Options& options);
   void TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
-    const std::vector<double>& clearance);
+    const EdgeDijkstra& nearest);
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
   bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);

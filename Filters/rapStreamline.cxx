@@ -58,7 +58,7 @@ Vec3 FieldAt(const SurfaceMesh& mesh, const std::vector<Vec3>& field, int f, con
 // Where the ray p + s dir leaves face f: the half-edge and the parameter
 // along it; -1 if it does not (a degenerate face or direction).
 int Exit(const SurfaceMesh& mesh, int f, const Vec3& p, const Vec3& dir, int entry, double& s,
-  Vec3& q)
+  Vec3& q, double& along)
 {
   const Vec3& n = mesh.FaceNormal(f);
   int best = -1;
@@ -84,6 +84,7 @@ int Exit(const SurfaceMesh& mesh, int f, const Vec3& p, const Vec3& dir, int ent
     {
       bestS = si;
       best = h;
+      along = u;
     }
   }
   if (best >= 0)
@@ -158,41 +159,52 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
   Streamline line;
   line.Points.push_back(mesh.Point(start));
   line.Vertices.push_back(start);
-  int f = mesh.IsUsedVertex(start) ? StartFace(mesh, start, heading) : -1;
-  if (f < 0)
+  int f = -1, entry = -1;
+  Vec3 p, dir = heading;
+  // Into the fan face of vertex v that holds direction d, just inside it (a
+  // line through a vertex, as one along the mesh's edges is, goes on there).
+  auto enter = [&](int v, const Vec3& d) {
+    f = mesh.IsUsedVertex(v) ? StartFace(mesh, v, d) : -1;
+    if (f < 0)
+    {
+      return false;
+    }
+    const Triangle& t = mesh.Face(f);
+    p = 0.999 * mesh.Point(v) + 0.001 * (mesh.Point(t[0]) + mesh.Point(t[1]) + mesh.Point(t[2])) / 3.0;
+    dir = d - d.dot(mesh.FaceNormal(f)) * mesh.FaceNormal(f);
+    dir = dir.norm() > 0.0 ? Vec3(dir.normalized()) : dir;
+    entry = -1;
+    return true;
+  };
+  if (!enter(start, heading))
   {
     line.Reason = Streamline::End::Singular;
     return line;
   }
-  // Just inside the start face, so that the first exit is not the corner itself.
-  const Triangle& t0 = mesh.Face(f);
-  Vec3 p = 0.999999 * mesh.Point(start) +
-    0.000001 * (mesh.Point(t0[0]) + mesh.Point(t0[1]) + mesh.Point(t0[2])) / 3.0;
-  Vec3 dir = heading - heading.dot(mesh.FaceNormal(f)) * mesh.FaceNormal(f);
-  dir = dir.norm() > 0.0 ? Vec3(dir.normalized()) : dir;
-  int entry = -1;
   for (int faces = 0; faces < options.MaximumFaces; ++faces)
   {
     line.Faces.push_back(f);
     // Midpoint rule: the heading at the start of the step, then at its middle.
     Vec3 w = FieldAt(mesh, field, f, p, dir, options.Symmetry);
-    double s = 0.0;
+    double s = 0.0, u = 0.5;
     Vec3 q;
-    int h = w.squaredNorm() > 0.0 ? Exit(mesh, f, p, w, entry, s, q) : -1;
+    int h = w.squaredNorm() > 0.0 ? Exit(mesh, f, p, w, entry, s, q, u) : -1;
     if (h >= 0)
     {
       const Vec3 wm = FieldAt(mesh, field, f, p + 0.5 * s * w, w, options.Symmetry);
-      const int hm = wm.squaredNorm() > 0.0 ? Exit(mesh, f, p, wm, entry, s, q) : -1;
+      double um = 0.5;
+      const int hm = wm.squaredNorm() > 0.0 ? Exit(mesh, f, p, wm, entry, s, q, um) : -1;
       if (hm >= 0 && wm.dot(dir) > -0.5)
       {
         h = hm;
         w = wm;
+        u = um;
       }
     }
     if (h < 0 || w.dot(dir) < -0.5)
     {
       line.Reason = Streamline::End::Singular;
-      return line;
+      break;
     }
     line.Length += s;
     line.Points.push_back(q);
@@ -207,8 +219,17 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
       line.Reason = twin < 0 ? Streamline::End::Boundary
         : line.Length > options.MaximumLength ? Streamline::End::Length
                                               : Streamline::End::Stopped;
-      EraseShortLoops(line.Vertices, 8);
-      return line;
+      break;
+    }
+    if (u < 1e-3 || u > 1.0 - 1e-3)
+    {
+      // Through a vertex: on from there, into the face that holds the heading.
+      if (!enter(v, w))
+      {
+        line.Reason = Streamline::End::Singular;
+        break;
+      }
+      continue;
     }
     // Over the hinge into the next face.
     const int g = SurfaceMesh::FaceOf(twin);
@@ -219,7 +240,6 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
     f = g;
     entry = twin;
   }
-  line.Reason = Streamline::End::Length;
   EraseShortLoops(line.Vertices, 8);
   return line;
 }

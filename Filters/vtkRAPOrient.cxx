@@ -20,7 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticCellLocator.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <Eigen/Dense>
@@ -171,8 +171,49 @@ bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry
   return true;
 }
 
-// Mesh edges along the curves: each curve point snapped to the nearest vertex
-// of the nearest surface cell, long segments sampled at half an edge length,
+// The point of triangle abc nearest to p (Ericson, Real-Time Collision
+// Detection, 5.1.5: by the Voronoi regions of the corners and edges).
+rap::Vec3 ClosestOnTriangle(const rap::Vec3& p, const rap::Vec3& a, const rap::Vec3& b, const rap::Vec3& c)
+{
+  const rap::Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return a;
+  }
+  const rap::Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const rap::Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denominator = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+// Mesh edges along the curves: each curve point snapped to the nearest mesh
+// vertex, long segments sampled at half an edge length,
 // consecutive vertices joined by the shortest path along cell edges (never a
 // diagonal inside a quad). curveEdges[e] is +1 where the curve runs along
 // edge e's half-edge mesh.EdgeHalfEdgeOf(e), -1 where it runs against it.
@@ -187,39 +228,48 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
   }
   // Diagonals inside quad cells are no edges of the surface.
   const std::vector<char> inside = pmesh.QuadDiagonals();
-  vtkSmartPointer<vtkPolyData> triangles = pmesh.NewTrianglePolyData();
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(triangles);
+  // The curve points snap to mesh vertices: a point locator on the used
+  // vertices (much cheaper to build than a cell locator), the distance to the
+  // surface then measured on the faces around the nearest one.
+  vtkNew<vtkPoints> vertices;
+  vertices->SetDataTypeToDouble();
+  std::vector<int> vertexOf;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (mesh.IsUsedVertex(v))
+    {
+      vertices->InsertNextPoint(mesh.Point(v).data());
+      vertexOf.push_back(v);
+    }
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(vertices);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
   locator->BuildLocator();
 
   auto snap = [&](const rap::Vec3& x, int& vertex) -> bool {
-    double closest[3], dist2 = 0.0;
-    vtkIdType cell = -1;
-    int sub = 0;
-    locator->FindClosestPoint(x.data(), closest, cell, sub, dist2);
-    if (cell < 0 || std::sqrt(dist2) > tolerance)
+    const vtkIdType found = locator->FindClosestPoint(x.data());
+    vertex = found >= 0 ? vertexOf[found] : -1;
+    double distance = HUGE_VAL;
+    for (int k = 0; vertex >= 0 && k < mesh.NumberOfFanFaces(vertex); ++k)
+    {
+      const rap::Triangle& t = mesh.Face(mesh.SpokeFace(vertex, k));
+      distance = std::min(distance,
+        (ClosestOnTriangle(x, mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])) - x).norm());
+    }
+    if (vertex < 0 || distance > tolerance)
     {
       error = "a salient-curve point (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
         ", " + std::to_string(x.z()) + ") is " +
-        (cell < 0 ? std::string("not near") : std::to_string(std::sqrt(dist2)) + " from") +
+        (vertex < 0 ? std::string("not near") : std::to_string(distance) + " from") +
         " the surface; the curve tolerance is " + std::to_string(tolerance);
       return false;
     }
-    // The locator's cells are the mesh's faces.
-    double best = HUGE_VAL;
-    for (int v : mesh.Face(static_cast<int>(cell)))
-    {
-      const double d = (mesh.Point(v) - x).squaredNorm();
-      if (d < best)
-      {
-        best = d;
-        vertex = v;
-      }
-    }
-    // Down the mesh to the nearest vertex, ties to the lower index: a point on
-    // an edge has two closest cells, and the locator's (threaded) build may
-    // return either; this makes the snap the same whichever it returns.
-    for (bool moved = best < HUGE_VAL; moved;)
+    // Down the mesh to the nearest vertex, ties to the lower index, so that
+    // the snap does not depend on how the locator breaks ties.
+    double best = (mesh.Point(vertex) - x).squaredNorm();
+    for (bool moved = true; moved;)
     {
       moved = false;
       for (int k = 0; k < mesh.NumberOfSpokes(vertex); ++k)

@@ -80,50 +80,80 @@ void ItemBuffer::Rasterize(int width, int height, const std::vector<ScreenPoint>
       const int rowEnd = std::min(this->H, rowBegin + bandRows);
       for (int t : inBand[band])
       {
-        const Eigen::Vector3d& a = points[triangles[t][0]].Position;
-        const Eigen::Vector3d& b = points[triangles[t][1]].Position;
-        const Eigen::Vector3d& c = points[triangles[t][2]].Position;
-        // Twice the signed area; either winding is drawn.
-        const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-        if (!(std::abs(area) > 0.0))
-        {
-          continue;
-        }
-        const double xmin = std::min({ a.x(), b.x(), c.x() });
-        const double xmax = std::max({ a.x(), b.x(), c.x() });
-        const double ymin = std::min({ a.y(), b.y(), c.y() });
-        const double ymax = std::max({ a.y(), b.y(), c.y() });
-        const int x0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
-        const int x1 = std::min(this->W - 1, static_cast<int>(std::floor(xmax - 0.5)));
-        const int y0 = std::max(rowBegin, static_cast<int>(std::ceil(ymin - 0.5)));
-        const int y1 = std::min(rowEnd - 1, static_cast<int>(std::floor(ymax - 0.5)));
-        const double inv = 1.0 / area;
-        for (int y = y0; y <= y1; ++y)
-        {
-          const double py = y + 0.5;
-          for (int x = x0; x <= x1; ++x)
-          {
-            const double px = x + 0.5;
-            // Barycentric weights of the pixel centre.
-            const double wa = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv;
-            const double wb = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv;
-            const double wc = 1.0 - wa - wb;
-            if (wa < 0.0 || wb < 0.0 || wc < 0.0)
-            {
-              continue;
-            }
-            const float z = static_cast<float>(wa * a.z() + wb * b.z() + wc * c.z());
-            const size_t p = static_cast<size_t>(y) * this->W + x;
-            if (z < this->Depths[p])
-            {
-              this->Depths[p] = z;
-              this->ItemIds[p] = t;
-            }
-          }
-        }
+        this->Fill(points[triangles[t][0]].Position, points[triangles[t][1]].Position,
+          points[triangles[t][2]].Position, t, rowBegin, rowEnd);
       }
     }
   });
+}
+
+void ItemBuffer::Fill(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+  int id, int rowBegin, int rowEnd)
+{
+  // Twice the signed area; either winding is drawn.
+  const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  if (!(std::abs(area) > 0.0))
+  {
+    return;
+  }
+  const double inv = 1.0 / area;
+  // Barycentric weight of each corner as a linear function of the pixel
+  // centre: w = gx x + gy y + g0 (the third is 1 - the other two).
+  const Eigen::Vector3d* corner[3] = { &a, &b, &c };
+  double gx[3], gy[3], g0[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d& p = *corner[(k + 1) % 3];
+    const Eigen::Vector3d& q = *corner[(k + 2) % 3];
+    gx[k] = (p.y() - q.y()) * inv;
+    gy[k] = (q.x() - p.x()) * inv;
+    g0[k] = (p.x() * q.y() - q.x() * p.y()) * inv;
+  }
+  const double zx = gx[0] * a.z() + gx[1] * b.z() + gx[2] * c.z();
+  const double zy = gy[0] * a.z() + gy[1] * b.z() + gy[2] * c.z();
+  const double z0 = g0[0] * a.z() + g0[1] * b.z() + g0[2] * c.z();
+  const double ymin = std::min({ a.y(), b.y(), c.y() });
+  const double ymax = std::max({ a.y(), b.y(), c.y() });
+  const double xmin = std::min({ a.x(), b.x(), c.x() });
+  const double xmax = std::max({ a.x(), b.x(), c.x() });
+  const int y0 = std::max(rowBegin, static_cast<int>(std::ceil(ymin - 0.5)));
+  const int y1 = std::min(rowEnd - 1, static_cast<int>(std::floor(ymax - 0.5)));
+  for (int y = y0; y <= y1; ++y)
+  {
+    // The row's pixels where all three weights are non-negative: each weight
+    // bounds x from one side.
+    const double py = y + 0.5;
+    double lo = xmin - 0.5, hi = xmax - 0.5;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double w0 = gy[k] * py + g0[k]; // weight at x = 0
+      if (gx[k] > 0.0)
+      {
+        lo = std::max(lo, -w0 / gx[k] - 0.5);
+      }
+      else if (gx[k] < 0.0)
+      {
+        hi = std::min(hi, -w0 / gx[k] - 0.5);
+      }
+      else if (w0 < 0.0)
+      {
+        hi = lo - 1.0;
+      }
+    }
+    const int x0 = std::max(0, static_cast<int>(std::ceil(lo)));
+    const int x1 = std::min(this->W - 1, static_cast<int>(std::floor(hi)));
+    const size_t row = static_cast<size_t>(y) * this->W;
+    for (int x = x0; x <= x1; ++x)
+    {
+      const float z = static_cast<float>(zx * (x + 0.5) + zy * py + z0);
+      const size_t p = row + x;
+      if (z < this->Depths[p])
+      {
+        this->Depths[p] = z;
+        this->ItemIds[p] = id;
+      }
+    }
+  }
 }
 
 } // namespace rap

@@ -63,6 +63,10 @@ public:
   size_t CoveredPixels() const;
 
 private:
+  /** Rasterise one triangle (pixel x, y, NDC z corners) into rows [rowBegin, rowEnd). */
+  void Fill(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, int id,
+    int rowBegin, int rowEnd);
+
   int W = 0;
   int H = 0;
   // Huge-page memory: a full-HD buffer is 16 MB, whose first touch costs

@@ -111,7 +111,8 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
     angles->assign(curves.size(), -1.0);
   }
   const ItemBuffer& buffer = *scene.Buffer;
-  const double tolerance = options.DepthTolerance * std::max(DepthRange(buffer), 1e-6);
+  const double range = scene.Depths >= 0.0 ? scene.Depths : DepthRange(buffer);
+  const double tolerance = options.DepthTolerance * std::max(range, 1e-6);
   const double opposite = std::cos(options.OppositeAngle * kPi / 180.0);
   const double aligned = std::cos(options.AlignedAngle * kPi / 180.0);
   for (size_t k = 0; k < curves.size(); ++k)

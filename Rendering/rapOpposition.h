@@ -66,6 +66,8 @@ struct VTKRAPRENDERING_EXPORT ScreenScene
   std::vector<int> CellRegion;
   std::vector<ItemBuffer::ScreenPoint> CellCentre;
   std::vector<ItemBuffer::ScreenPoint> Points;
+  /** DepthRange(*Buffer), or negative: computed when needed. */
+  double Depths = -1.0;
 };
 
 /**

@@ -35,8 +35,6 @@ vtkCxxSetObjectMacro(vtkFlowAdjust, Camera, vtkCamera);
 
 namespace
 {
-constexpr double kTwoPi = 6.28318530717958647692;
-
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
 
@@ -92,6 +90,22 @@ Eigen::Matrix4d CameraMatrix(vtkCamera* camera, double aspect)
   return matrix;
 }
 
+// v turned by turn 2 pi / n (n = 1, 2 or 4) about the unit normal: exact.
+Vec3 Turned(const Vec3& v, const Vec3& normal, int turn, int n)
+{
+  switch ((turn * (4 / n)) & 3)
+  {
+    case 0:
+      return v;
+    case 1:
+      return normal.cross(v);
+    case 2:
+      return -v;
+    default:
+      return -normal.cross(v);
+  }
+}
+
 // Per cell, its motion turned by each of the turns, as a unit vector on
 // screen (zero where the cell has no motion or it does not show).
 struct ScreenMotions
@@ -102,20 +116,21 @@ struct ScreenMotions
   const Vec2& Of(vtkIdType cell, int turn) const { return this->Values[cell * this->Turns + turn]; }
 };
 
-ScreenMotions ProjectMotions(const std::vector<Vec3>& points, vtkIdType numCells,
+ScreenMotions ProjectMotions(const std::vector<Vec3>& points, const std::vector<char>& visible,
   const std::vector<std::array<int, 3>>& triangles, const std::vector<vtkIdType>& triangleCell,
   vtkDataArray* motion, vtkDataArray* directions, const Eigen::Matrix4d& matrix, const int size[2],
   int turns)
 {
+  const vtkIdType numCells = static_cast<vtkIdType>(visible.size());
   ScreenMotions result;
   result.Turns = turns;
   result.Values.assign(static_cast<size_t>(numCells) * turns, Vec2::Zero());
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     const vtkIdType c = triangleCell[t];
-    if (t > 0 && triangleCell[t - 1] == c)
+    if ((t > 0 && triangleCell[t - 1] == c) || !visible[c])
     {
-      continue; // the cell's first triangle stands for it
+      continue; // the cell's first triangle stands for it; unseen cells need none
     }
     const Vec3& a = points[triangles[t][0]];
     const Vec3& b = points[triangles[t][1]];
@@ -152,8 +167,7 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points, vtkIdType numCells
     m.normalize();
     for (int k = 0; k < turns; ++k)
     {
-      const double angle = k * kTwoPi / turns;
-      const Vec2 s = jacobian * (std::cos(angle) * m + std::sin(angle) * normal.cross(m));
+      const Vec2 s = jacobian * Turned(m, normal, k, turns);
       if (s.squaredNorm() > 0.0 && s.allFinite())
       {
         result.Values[c * turns + k] = s.normalized();
@@ -262,6 +276,11 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
       }
     }
   }
+  std::vector<char> onCurve(np, 0);
+  for (const rap::CurveEdge& e : result)
+  {
+    onCurve[e.A] = onCurve[e.B] = 1;
+  }
   vtkIdType cell = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
   auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
@@ -271,6 +290,10 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
     it->GetCurrentCell(n, ids);
     for (vtkIdType k = 0; k < n; ++k)
     {
+      if (!onCurve[ids[k]] || !onCurve[ids[(k + 1) % n]])
+      {
+        continue;
+      }
       auto found = index.find(key(ids[k], ids[(k + 1) % n]));
       if (found != index.end())
       {
@@ -299,12 +322,6 @@ std::vector<Vec2> CellMotions(const std::vector<int>& cellRegion, const ScreenMo
   return result;
 }
 
-// v turned by turn 2 pi / n about the unit normal.
-Vec3 Turned(const Vec3& v, const Vec3& normal, int turn, int n)
-{
-  const double a = turn * kTwoPi / n;
-  return std::cos(a) * v + std::sin(a) * normal.cross(v);
-}
 }
 
 vtkFlowAdjust::vtkFlowAdjust()
@@ -316,6 +333,7 @@ vtkFlowAdjust::vtkFlowAdjust()
   , CollapseThreshold(0.02)
   , NumberOfDirections(36)
   , SideOffset(2.0)
+  , MaximumBufferSize(1024)
   , RegionArrayName(nullptr)
   , DirectionArrayName(nullptr)
   , SliceArrayName(nullptr)
@@ -424,7 +442,7 @@ int vtkFlowAdjust::RequestData(
   }
 
   // Compact region indices.
-  std::map<long long, int> regionIndex;
+  std::unordered_map<long long, int> regionIndex;
   std::vector<int> cellRegion(numCells, -1);
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
   for (vtkIdType c = polyOffset; c < numCells; ++c)
@@ -455,6 +473,12 @@ int vtkFlowAdjust::RequestData(
   {
     return fail(error);
   }
+  // What the picture shows, in a buffer of at most MaximumBufferSize pixels
+  // on its long side (lengths below are given in the picture's pixels).
+  const double scale = std::min(1.0,
+    static_cast<double>(this->MaximumBufferSize) / std::max(this->ImageSize[0], this->ImageSize[1]));
+  const int size[2] = { std::max(1, static_cast<int>(std::lround(scale * this->ImageSize[0]))),
+    std::max(1, static_cast<int>(std::lround(scale * this->ImageSize[1]))) };
   const Eigen::Matrix4d matrix =
     CameraMatrix(this->Camera, static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]);
   std::vector<Vec3> points(numPoints);
@@ -465,24 +489,33 @@ int vtkFlowAdjust::RequestData(
   rap::ItemBuffer buffer;
   rap::ScreenScene scene;
   scene.Buffer = &buffer;
-  scene.Points = rap::ItemBuffer::Project(points, matrix, this->ImageSize[0], this->ImageSize[1]);
-  buffer.Rasterize(this->ImageSize[0], this->ImageSize[1], scene.Points, triangles, rap::SMPFor);
+  scene.Points = rap::ItemBuffer::Project(points, matrix, size[0], size[1]);
+  buffer.Rasterize(size[0], size[1], scene.Points, triangles, rap::SMPFor);
+  scene.Depths = rap::DepthRange(buffer);
   scene.ItemCell.assign(triangleCell.begin(), triangleCell.end());
   scene.CellRegion = cellRegion;
+  std::vector<char> visible(numCells, 0);
+  for (int item : buffer.Items())
+  {
+    if (item >= 0)
+    {
+      visible[triangleCell[item]] = 1;
+    }
+  }
   // A cell's centre on screen: its first triangle's (inside the cell).
   scene.CellCentre.resize(numCells);
   for (size_t t = 0; t < triangles.size(); ++t)
   {
-    if (t == 0 || triangleCell[t] != triangleCell[t - 1])
+    if ((t == 0 || triangleCell[t] != triangleCell[t - 1]) && visible[triangleCell[t]])
     {
       const Vec3 centre =
         (points[triangles[t][0]] + points[triangles[t][1]] + points[triangles[t][2]]) / 3.0;
       scene.CellCentre[triangleCell[t]] =
-        rap::ItemBuffer::ProjectPoint(centre, matrix, this->ImageSize[0], this->ImageSize[1]);
+        rap::ItemBuffer::ProjectPoint(centre, matrix, size[0], size[1]);
     }
   }
-  const ScreenMotions motions = ProjectMotions(points, numCells, triangles, triangleCell, motion,
-    directions, matrix, this->ImageSize, this->Symmetry);
+  const ScreenMotions motions = ProjectMotions(
+    points, visible, triangles, triangleCell, motion, directions, matrix, size, this->Symmetry);
 
   std::vector<int> turns(nr, 0);
   if (this->Adjust && this->Symmetry > 1 && nr > 1)
@@ -502,7 +535,7 @@ int vtkFlowAdjust::RequestData(
   // not lower it.
   const std::vector<rap::CurveEdge> curveEdges = CurveEdges(curves, input);
   rap::OppositionOptions measure;
-  measure.SideOffset = this->SideOffset;
+  measure.SideOffset = std::max(1.0, scale * this->SideOffset);
   const std::vector<int> none(nr, 0);
   const rap::OppositionResult before = rap::MeasureOpposition(
     scene, CellMotions(cellRegion, motions, none, slices), curveEdges, measure);
@@ -521,7 +554,7 @@ int vtkFlowAdjust::RequestData(
   this->UnadjustedOppositeShare = before.OppositeShare();
   this->OppositeShare = after.OppositeShare();
   this->AlignedShare = after.AlignedShare();
-  this->VisibleCurveLength = after.VisibleLength;
+  this->VisibleCurveLength = after.VisibleLength / scale;
   this->NeutralShare = rap::NeutralShare(scene, cellMotion);
   for (int t : turns)
   {
@@ -655,6 +688,7 @@ void vtkFlowAdjust::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CollapseThreshold: " << this->CollapseThreshold << "\n";
   os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
   os << indent << "SideOffset: " << this->SideOffset << "\n";
+  os << indent << "MaximumBufferSize: " << this->MaximumBufferSize << "\n";
   os << indent << "RegionArrayName: " << name(this->RegionArrayName) << "\n";
   os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
   os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";

@@ -46,7 +46,7 @@
  *
  * Without a camera nothing changes and nothing is measured. Defaults: Alpha
  * 1, Beta 0, CollapseThreshold 0.02, ImageSize 1000 x 1000, Symmetry 2,
- * NumberOfDirections 36, Adjust on.
+ * NumberOfDirections 36, SideOffset 2, MaximumBufferSize 1024, Adjust on.
  *
  * @sa vtkRAPOrient vtkRAPMapper rap::ChooseRegionTurns rap::MeasureOpposition
  */
@@ -122,6 +122,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Largest side in pixels of the buffer the picture is rasterised into
+   * (default 1024): a bigger picture is judged at this resolution (its
+   * boundaries and curves are many pixels long either way), which keeps the
+   * cost near that of an image pass. Lengths are still reported in the
+   * picture's pixels.
+   */
+  vtkSetClampMacro(MaximumBufferSize, int, 16, 16384);
+  vtkGetMacro(MaximumBufferSize, int);
+  ///@}
+
+  ///@{
   /** Direction slices of the pattern set (default 36). */
   vtkSetClampMacro(NumberOfDirections, int, 2, 360);
   vtkGetMacro(NumberOfDirections, int);
@@ -185,6 +197,7 @@ protected:
   double CollapseThreshold;
   int NumberOfDirections;
   double SideOffset;
+  int MaximumBufferSize;
   char* RegionArrayName;
   char* DirectionArrayName;
   char* SliceArrayName;

@@ -56,6 +56,7 @@ target_compile_definitions(TestRapIllusionProgram PRIVATE
   RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
 add_dependencies(TestRapIllusionProgram rap-illusion)
 rap_add_test(TestFlowAdjust)
+rap_add_test(TestItemBuffer)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
 rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)

@@ -8,7 +8,9 @@
 //   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex counts...]
 //
 // --only runs just that filter, once per size, and prints its time and the
-// process's peak resident memory (for measuring one filter's memory).
+// process's peak resident memory (for measuring one filter's memory); --only
+// flow runs orient once and the flow adjustment repeat times, and prints the
+// flow adjustment's median.
 //
 // Per size and repetition it times rap::OrientedTiling's stages on the cores
 // (orient, stripes, coords, motion: rap::FlowRegions), the whole vtkRAPOrient
@@ -103,12 +105,28 @@ vtkSmartPointer<vtkPolyData> TubeArcs(int k)
   return arcs;
 }
 
-// vtkRAPOrient end to end (reading arrays, snapping the curves, the cores,
-// writing the output), and vtkFlowAdjust on its output for a 1920 x 1080 view
-// from above: seconds of each (NaN if it failed).
-std::pair<double, double> OrientSeconds(vtkPolyData* poly, vtkPolyData* curves)
+// vtkFlowAdjust on an orient output for a 1920 x 1080 view from above: seconds.
+double FlowSeconds(vtkRAPOrient* orient)
 {
-  auto start = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0.0, -2.5, 4.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  vtkNew<vtkFlowAdjust> adjust;
+  adjust->SetInputConnection(orient->GetOutputPort());
+  adjust->SetCurvesConnection(orient->GetOutputPort(2));
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(1920, 1080);
+  adjust->Update();
+  return Seconds(start);
+}
+
+// vtkRAPOrient end to end (reading arrays, snapping the curves, the cores,
+// writing the output), and the flow adjustment on its output: seconds of each
+// (NaN if it failed); flows > 1 repeats the flow adjustment and gives its median.
+std::pair<double, double> OrientSeconds(vtkPolyData* poly, vtkPolyData* curves, int flows = 1)
+{
+  const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkRAPOrient> orient;
   orient->SetInputData(poly);
   if (curves)
@@ -121,17 +139,12 @@ std::pair<double, double> OrientSeconds(vtkPolyData* poly, vtkPolyData* curves)
   {
     return { NAN, NAN };
   }
-  start = std::chrono::steady_clock::now();
-  vtkNew<vtkCamera> camera;
-  camera->SetPosition(0.0, -2.5, 4.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  vtkNew<vtkFlowAdjust> adjust;
-  adjust->SetInputConnection(orient->GetOutputPort());
-  adjust->SetCurvesConnection(orient->GetOutputPort(2));
-  adjust->SetCamera(camera);
-  adjust->SetImageSize(1920, 1080);
-  adjust->Update();
-  return { seconds, Seconds(start) };
+  std::vector<double> flow;
+  for (int k = 0; k < flows; ++k)
+  {
+    flow.push_back(FlowSeconds(orient));
+  }
+  return { seconds, Median(flow) };
 }
 
 // One cv::connectedComponents pass over a 1920 x 1080 picture of RAP-sized
@@ -167,7 +180,8 @@ int main(int argc, char* argv[])
       repeat = std::max(1, std::atoi(argv[++i]));
     }
     else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc &&
-      (std::strcmp(argv[i + 1], "orient") == 0 || std::strcmp(argv[i + 1], "propagate") == 0))
+      (std::strcmp(argv[i + 1], "orient") == 0 || std::strcmp(argv[i + 1], "propagate") == 0 ||
+        std::strcmp(argv[i + 1], "flow") == 0))
     {
       only = argv[++i];
     }
@@ -182,7 +196,7 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(
-        stderr, "usage: bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex counts...]\n");
+        stderr, "usage: bench-orient [--repeat 3] [--curves 8] [--only orient|propagate|flow] [vertex counts...]\n");
       return 2;
     }
   }
@@ -212,8 +226,16 @@ int main(int argc, char* argv[])
     {
       rusage before;
       getrusage(RUSAGE_SELF, &before);
-      const double seconds =
-        only == "orient" ? OrientSeconds(poly, curves).first : PropagateSeconds(poly);
+      double seconds = 0.0;
+      if (only == "flow")
+      {
+        // The flow adjustment alone, repeat times on one orient output (for profiles).
+        seconds = OrientSeconds(poly, curves, repeat).second;
+      }
+      else
+      {
+        seconds = only == "orient" ? OrientSeconds(poly, curves).first : PropagateSeconds(poly);
+      }
       rusage after;
       getrusage(RUSAGE_SELF, &after);
       std::printf("%9lld %s filter %.3f s, peak memory %.0f MiB (%.0f MiB before it)\n",
