@@ -251,12 +251,24 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
   auto snap = [&](const rap::Vec3& x, int& vertex) -> bool {
     const vtkIdType found = locator->FindClosestPoint(x.data());
     vertex = found >= 0 ? vertexOf[found] : -1;
+    // The nearest surface point lies on a face around the nearest vertex or,
+    // on coarse or sharp meshes, around one of its neighbours.
     double distance = HUGE_VAL;
-    for (int k = 0; vertex >= 0 && k < mesh.NumberOfFanFaces(vertex); ++k)
+    auto fanDistance = [&](int v) {
+      for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
+      {
+        const rap::Triangle& t = mesh.Face(mesh.SpokeFace(v, k));
+        distance = std::min(distance,
+          (ClosestOnTriangle(x, mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])) - x).norm());
+      }
+    };
+    if (vertex >= 0)
     {
-      const rap::Triangle& t = mesh.Face(mesh.SpokeFace(vertex, k));
-      distance = std::min(distance,
-        (ClosestOnTriangle(x, mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])) - x).norm());
+      fanDistance(vertex);
+      for (int k = 0; k < mesh.NumberOfSpokes(vertex) && distance > tolerance; ++k)
+      {
+        fanDistance(mesh.Spoke(vertex, k));
+      }
     }
     if (vertex < 0 || distance > tolerance)
     {
