@@ -12,9 +12,10 @@ set(rap_rendering_nowrap_classes
   rapOpposition
   rapPatterns)
 
-# Image-space cores use OpenCV; their header stays private (not installed), so
-# the package's users need no OpenCV.
+# Image-space cores use OpenCV; their headers stay private (not installed), so
+# the package's users need no OpenCV: the enhancements and the brick tiling.
 set(rap_rendering_private_classes
+  rapBrickTexture
   rapImageEnhancements)
 
 if (rap_list_sources_only)

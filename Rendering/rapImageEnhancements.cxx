@@ -1,5 +1,7 @@
 #include "rapImageEnhancements.h"
 
+#include "rapBrickTexture.h"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <opencv2/imgproc.hpp>
@@ -13,7 +15,8 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+// D65 reference white (CIE XYZ, Y = 1).
+constexpr double kWhite[3] = { 0.95047, 1.0, 1.08883 };
 }
 
 void DepthUnsharpMask(
@@ -52,99 +55,190 @@ void DepthUnsharpMask(
   });
 }
 
-cv::Mat LineIntegralConvolution(
-  const cv::Mat& direction, const cv::Mat& mask, int halfLength, std::uint32_t seed)
+namespace
 {
-  CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U);
-  const int w = direction.cols, h = direction.rows;
-  cv::Mat noise(h, w, CV_32F);
+// cv::parallel_for_ as a ParallelFor, for the functions that kept OpenCV's
+// threading (vtkRAPIllusion's calls).
+void OpenCVFor(int count, const std::function<void(int, int)>& body)
+{
+  cv::parallel_for_(cv::Range(0, count), [&](const cv::Range& r) { body(r.start, r.end); });
+}
+}
+
+cv::Mat WhiteNoise(int width, int height, std::uint32_t seed)
+{
+  cv::Mat noise(height, width, CV_32F);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-  for (int y = 0; y < h; ++y)
+  for (int y = 0; y < height; ++y)
   {
     float* n = noise.ptr<float>(y);
-    for (int x = 0; x < w; ++x)
+    for (int x = 0; x < width; ++x)
     {
       n[x] = uni(rng);
     }
   }
+  return noise;
+}
+
+namespace
+{
+/**
+ * One LIC pixel: the mean of the noise along the streamline through (x, y),
+ * steps unit steps each way (midpoint rule, nearest noise sample).
+ */
+float ConvolvePixel(
+  const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise, int x, int y, int steps)
+{
+  const int w = direction.cols, h = direction.rows;
+  double sum = noise.at<float>(y, x);
+  int count = 1;
+  for (int sign : { 1, -1 })
+  {
+    double px = x + 0.5, py = y + 0.5;
+    cv::Vec2f previous = sign * direction.at<cv::Vec2f>(y, x);
+    for (int s = 0; s < steps; ++s)
+    {
+      const int ix = static_cast<int>(px), iy = static_cast<int>(py);
+      if (ix < 0 || iy < 0 || ix >= w || iy >= h || !mask.at<uchar>(iy, ix))
+      {
+        break;
+      }
+      // Midpoint rule; a line field may flip sign between pixels, so keep
+      // going the way we came.
+      cv::Vec2f d = direction.at<cv::Vec2f>(iy, ix);
+      if (d.dot(previous) < 0.0f)
+      {
+        d = -d;
+      }
+      if (d.dot(d) < 1e-6f)
+      {
+        break;
+      }
+      const int mx = static_cast<int>(px + 0.5 * d[0]), my = static_cast<int>(py + 0.5 * d[1]);
+      cv::Vec2f dm = (mx >= 0 && my >= 0 && mx < w && my < h) ? direction.at<cv::Vec2f>(my, mx) : d;
+      if (dm.dot(d) < 0.0f)
+      {
+        dm = -dm;
+      }
+      if (dm.dot(dm) < 1e-6f)
+      {
+        dm = d;
+      }
+      px += dm[0];
+      py += dm[1];
+      previous = dm;
+      const int nx = static_cast<int>(px), ny = static_cast<int>(py);
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h || !mask.at<uchar>(ny, nx))
+      {
+        break;
+      }
+      sum += noise.at<float>(ny, nx);
+      ++count;
+    }
+  }
+  return static_cast<float>(sum / count);
+}
+}
+
+cv::Mat ConvolveAlongField(const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise,
+  int halfLength, const ParallelFor& parallelFor)
+{
+  CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U && noise.type() == CV_32F);
+  CV_Assert(mask.size() == direction.size() && noise.size() == direction.size());
+  const int w = direction.cols, h = direction.rows;
   cv::Mat lic(h, w, CV_32F, cv::Scalar(0.5f));
   const int steps = std::max(halfLength, 1);
-  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y)
+  parallelFor(h, [&](int begin, int end) {
+    for (int y = begin; y < end; ++y)
     {
+      const uchar* m = mask.ptr<uchar>(y);
+      float* l = lic.ptr<float>(y);
       for (int x = 0; x < w; ++x)
       {
-        if (!mask.at<uchar>(y, x))
+        if (m[x])
         {
-          continue;
+          l[x] = ConvolvePixel(direction, mask, noise, x, y, steps);
         }
-        double sum = noise.at<float>(y, x);
-        int count = 1;
-        for (int sign : { 1, -1 })
-        {
-          double px = x + 0.5, py = y + 0.5;
-          cv::Vec2f previous = sign * direction.at<cv::Vec2f>(y, x);
-          for (int s = 0; s < steps; ++s)
-          {
-            const int ix = static_cast<int>(px), iy = static_cast<int>(py);
-            if (ix < 0 || iy < 0 || ix >= w || iy >= h || !mask.at<uchar>(iy, ix))
-            {
-              break;
-            }
-            // Midpoint rule; a line field may flip sign between pixels, so
-            // keep going the way we came.
-            cv::Vec2f d = direction.at<cv::Vec2f>(iy, ix);
-            if (d.dot(previous) < 0.0f)
-            {
-              d = -d;
-            }
-            if (d.dot(d) < 1e-6f)
-            {
-              break;
-            }
-            const int mx = static_cast<int>(px + 0.5 * d[0]), my = static_cast<int>(py + 0.5 * d[1]);
-            cv::Vec2f dm = (mx >= 0 && my >= 0 && mx < w && my < h) ? direction.at<cv::Vec2f>(my, mx) : d;
-            if (dm.dot(d) < 0.0f)
-            {
-              dm = -dm;
-            }
-            if (dm.dot(dm) < 1e-6f)
-            {
-              dm = d;
-            }
-            px += dm[0];
-            py += dm[1];
-            previous = dm;
-            const int nx = static_cast<int>(px), ny = static_cast<int>(py);
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h || !mask.at<uchar>(ny, nx))
-            {
-              break;
-            }
-            sum += noise.at<float>(ny, nx);
-            ++count;
-          }
-        }
-        lic.at<float>(y, x) = static_cast<float>(sum / count);
       }
     }
   });
-  // Averaging shrinks the noise's contrast; stretch the surface's values to a
+  return lic;
+}
+
+void StretchContrast(cv::Mat& lic, const cv::Mat& mask)
+{
+  // Averaging shrinks the noise's contrast; stretch the masked values to a
   // mean of 0.5 and a standard deviation of 0.18.
   cv::Scalar mean, stddev;
   cv::meanStdDev(lic, mean, stddev, mask);
   const double scale = stddev[0] > 1e-9 ? 0.18 / stddev[0] : 1.0;
-  for (int y = 0; y < h; ++y)
+  for (int y = 0; y < lic.rows; ++y)
   {
     float* l = lic.ptr<float>(y);
-    for (int x = 0; x < w; ++x)
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < lic.cols; ++x)
     {
-      if (mask.at<uchar>(y, x))
+      if (m[x])
       {
         l[x] = static_cast<float>(std::min(1.0, std::max(0.0, 0.5 + (l[x] - mean[0]) * scale)));
       }
     }
   }
+}
+
+void EqualizeContrast(cv::Mat& lic, const cv::Mat& mask)
+{
+  // A fine histogram of the masked values, then each value becomes its
+  // cumulative share (the mid-point of its bin), so the output is uniform.
+  constexpr int kBins = 4096;
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(lic, &lo, &hi, nullptr, nullptr, mask);
+  if (!(hi > lo))
+  {
+    return;
+  }
+  const double scale = (kBins - 1) / (hi - lo);
+  std::vector<double> cdf(kBins + 1, 0.0);
+  for (int y = 0; y < lic.rows; ++y)
+  {
+    const float* l = lic.ptr<float>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < lic.cols; ++x)
+    {
+      if (m[x])
+      {
+        cdf[1 + static_cast<int>((l[x] - lo) * scale)] += 1.0;
+      }
+    }
+  }
+  for (int b = 1; b <= kBins; ++b)
+  {
+    cdf[b] += cdf[b - 1];
+  }
+  const double total = cdf[kBins];
+  for (int y = 0; y < lic.rows; ++y)
+  {
+    float* l = lic.ptr<float>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < lic.cols; ++x)
+    {
+      if (m[x])
+      {
+        const int b = static_cast<int>((l[x] - lo) * scale);
+        l[x] = static_cast<float>(0.5 * (cdf[b] + cdf[b + 1]) / total);
+      }
+    }
+  }
+}
+
+cv::Mat LineIntegralConvolution(
+  const cv::Mat& direction, const cv::Mat& mask, int halfLength, std::uint32_t seed)
+{
+  CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U);
+  const cv::Mat noise = WhiteNoise(direction.cols, direction.rows, seed);
+  cv::Mat lic = ConvolveAlongField(direction, mask, noise, halfLength, OpenCVFor);
+  StretchContrast(lic, mask);
   return lic;
 }
 
@@ -168,96 +262,220 @@ void BlendLIC(cv::Mat& rgb, const cv::Mat& lic, const cv::Mat& mask, double blen
   }
 }
 
-cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening)
+namespace
 {
-  CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U);
-  const int c = std::max(coarsening, 1);
-  const int w = direction.cols, h = direction.rows;
-  const int cw = (w + c - 1) / c, ch = (h + c - 1) / c;
-  // Coarse cells: the summed surface direction of the surface pixels in each.
-  std::vector<Eigen::Vector2d> surface(static_cast<size_t>(cw) * ch, Eigen::Vector2d::Zero());
-  std::vector<char> isSurface(static_cast<size_t>(cw) * ch, 0);
-  for (int y = 0; y < h; ++y)
+/** The background problem on a grid of Cell x Cell pixel cells. */
+struct CoarseGrid
+{
+  int Cell = 1, Width = 0, Height = 0;
+  /** Summed surface direction of the surface pixels in each cell. */
+  std::vector<Eigen::Vector2d> Surface;
+  std::vector<char> IsSurface;
+  /** Summed tangent of the curves through each background cell. */
+  std::vector<Eigen::Vector2d> Curve;
+  std::vector<char> IsCurve;
+};
+
+CoarseGrid CoarsenSurface(const cv::Mat& direction, const cv::Mat& mask, int coarsening)
+{
+  CoarseGrid g;
+  g.Cell = std::max(coarsening, 1);
+  g.Width = (direction.cols + g.Cell - 1) / g.Cell;
+  g.Height = (direction.rows + g.Cell - 1) / g.Cell;
+  const size_t cells = static_cast<size_t>(g.Width) * g.Height;
+  g.Surface.assign(cells, Eigen::Vector2d::Zero());
+  g.IsSurface.assign(cells, 0);
+  g.Curve.assign(cells, Eigen::Vector2d::Zero());
+  g.IsCurve.assign(cells, 0);
+  for (int y = 0; y < direction.rows; ++y)
   {
-    for (int x = 0; x < w; ++x)
+    for (int x = 0; x < direction.cols; ++x)
     {
       if (mask.at<uchar>(y, x))
       {
-        const size_t k = static_cast<size_t>(y / c) * cw + x / c;
+        const size_t k = static_cast<size_t>(y / g.Cell) * g.Width + x / g.Cell;
         const cv::Vec2f d = direction.at<cv::Vec2f>(y, x);
-        surface[k] += Eigen::Vector2d(d[0], d[1]);
-        isSurface[k] = 1;
+        g.Surface[k] += Eigen::Vector2d(d[0], d[1]);
+        g.IsSurface[k] = 1;
       }
     }
   }
-  // Unknowns: the background cells; Dirichlet values: minus the surface's
-  // direction in the neighbouring surface cells; Neumann at the image border.
-  std::vector<int> index(surface.size(), -1);
-  int n = 0;
-  for (size_t k = 0; k < surface.size(); ++k)
+  return g;
+}
+
+/** The cell holding pixel-coordinate point p, or -1 outside the grid. */
+long CellOf(const CoarseGrid& g, double x, double y)
+{
+  const int cx = static_cast<int>(std::floor(x / g.Cell));
+  const int cy = static_cast<int>(std::floor(y / g.Cell));
+  if (cx < 0 || cy < 0 || cx >= g.Width || cy >= g.Height)
   {
-    if (!isSurface[k])
+    return -1;
+  }
+  return static_cast<long>(cy) * g.Width + cx;
+}
+
+/**
+ * Solve Laplace's equation for the background cells: Dirichlet values minus
+ * the surface's direction in neighbouring surface cells and the curves'
+ * tangents in curve cells; Neumann at the image border. Returns the coarse
+ * field (surface cells hold minus their summed direction), or an empty
+ * matrix when no cell is free.
+ */
+cv::Mat SolveCoarse(const CoarseGrid& g)
+{
+  const size_t cells = g.Surface.size();
+  std::vector<int> index(cells, -1);
+  int n = 0;
+  for (size_t k = 0; k < cells; ++k)
+  {
+    if (!g.IsSurface[k] && !g.IsCurve[k])
     {
       index[k] = n++;
     }
   }
-  cv::Mat field(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f));
-  if (n > 0)
+  if (n == 0)
   {
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-    const int dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
-    // A tiny pull towards +x keeps components that touch no surface solvable.
-    const double pull = 1e-6;
-    for (int y = 0; y < ch; ++y)
+    return cv::Mat();
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  const int dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
+  // A tiny pull towards +x keeps components that touch no surface solvable.
+  const double pull = 1e-6;
+  for (int y = 0; y < g.Height; ++y)
+  {
+    for (int x = 0; x < g.Width; ++x)
     {
-      for (int x = 0; x < cw; ++x)
+      const int i = index[static_cast<size_t>(y) * g.Width + x];
+      if (i < 0)
       {
-        const int i = index[static_cast<size_t>(y) * cw + x];
-        if (i < 0)
+        continue;
+      }
+      double diagonal = pull;
+      rhs(i, 0) += pull;
+      for (int k = 0; k < 4; ++k)
+      {
+        const int nx = x + dx[k], ny = y + dy[k];
+        if (nx < 0 || ny < 0 || nx >= g.Width || ny >= g.Height)
         {
           continue;
         }
-        double diagonal = pull;
-        rhs(i, 0) += pull;
-        for (int k = 0; k < 4; ++k)
+        const size_t nk = static_cast<size_t>(ny) * g.Width + nx;
+        if (index[nk] >= 0)
         {
-          const int nx = x + dx[k], ny = y + dy[k];
-          if (nx < 0 || ny < 0 || nx >= cw || ny >= ch)
-          {
-            continue;
-          }
-          const size_t nk = static_cast<size_t>(ny) * cw + nx;
-          if (index[nk] >= 0)
-          {
-            diagonal += 1.0;
-            entries.emplace_back(i, index[nk], -1.0);
-          }
-          else if (surface[nk].norm() > 1e-9)
-          {
-            diagonal += 1.0;
-            rhs.row(i) -= surface[nk].normalized().transpose();
-          }
+          diagonal += 1.0;
+          entries.emplace_back(i, index[nk], -1.0);
         }
-        entries.emplace_back(i, i, diagonal);
+        else if (g.IsSurface[nk] && g.Surface[nk].norm() > 1e-9)
+        {
+          diagonal += 1.0;
+          rhs.row(i) -= g.Surface[nk].normalized().transpose();
+        }
+        else if (g.IsCurve[nk])
+        {
+          diagonal += 1.0;
+          rhs.row(i) += g.Curve[nk].normalized().transpose();
+        }
       }
+      entries.emplace_back(i, i, diagonal);
     }
-    Eigen::SparseMatrix<double> a(n, n);
-    a.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-    const Eigen::MatrixX2d u = solver.solve(rhs);
-    cv::Mat coarse(ch, cw, CV_32FC2, cv::Scalar(1.0f, 0.0f));
-    for (int y = 0; y < ch; ++y)
+  }
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+  const Eigen::MatrixX2d u = solver.solve(rhs);
+  cv::Mat coarse(g.Height, g.Width, CV_32FC2, cv::Scalar(1.0f, 0.0f));
+  for (int y = 0; y < g.Height; ++y)
+  {
+    for (int x = 0; x < g.Width; ++x)
     {
-      for (int x = 0; x < cw; ++x)
+      const size_t k = static_cast<size_t>(y) * g.Width + x;
+      const Eigen::Vector2d v = index[k] >= 0 ? Eigen::Vector2d(u.row(index[k]).transpose())
+        : g.IsSurface[k]                      ? Eigen::Vector2d(-g.Surface[k])
+                                              : Eigen::Vector2d(g.Curve[k].normalized());
+      coarse.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(v.x()), static_cast<float>(v.y()));
+    }
+  }
+  return coarse;
+}
+
+/**
+ * Mark the background cells the curves run through, with their tangents.
+ * With a reference field (coarse, as SolveCoarse returns) each curve's sense
+ * is chosen to run with it (the sum of tangent . field along the curve is
+ * not negative); without one, the sense of the point order.
+ */
+void AddCurves(CoarseGrid& g, const std::vector<Polyline2f>& curves, const cv::Mat& reference)
+{
+  for (const Polyline2f& curve : curves)
+  {
+    double agreement = 0.0;
+    std::vector<std::pair<long, Eigen::Vector2d>> samples;
+    for (size_t i = 0; i + 1 < curve.size(); ++i)
+    {
+      const Eigen::Vector2d p(curve[i].x, curve[i].y), q(curve[i + 1].x, curve[i + 1].y);
+      const double length = (q - p).norm();
+      if (!(length > 1e-9))
       {
-        const size_t k = static_cast<size_t>(y) * cw + x;
-        const Eigen::Vector2d v =
-          index[k] >= 0 ? Eigen::Vector2d(u.row(index[k]).transpose()) : Eigen::Vector2d(-surface[k]);
-        coarse.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(v.x()), static_cast<float>(v.y()));
+        continue;
+      }
+      const Eigen::Vector2d t = (q - p) / length;
+      // Four samples per cell so that no cell the segment crosses is missed.
+      const int count = 1 + static_cast<int>(std::ceil(4.0 * length / g.Cell));
+      for (int s = 0; s <= count; ++s)
+      {
+        const Eigen::Vector2d x = p + (q - p) * (static_cast<double>(s) / count);
+        const long k = CellOf(g, x.x(), x.y());
+        if (k < 0 || g.IsSurface[k])
+        {
+          continue;
+        }
+        samples.emplace_back(k, t);
+        if (!reference.empty())
+        {
+          const cv::Vec2f r =
+            reference.at<cv::Vec2f>(static_cast<int>(k / g.Width), static_cast<int>(k % g.Width));
+          agreement += t.x() * r[0] + t.y() * r[1];
+        }
       }
     }
-    cv::resize(coarse, field, cv::Size(cw * c, ch * c), 0, 0, cv::INTER_LINEAR);
+    const double sense = agreement < 0.0 ? -1.0 : 1.0;
+    for (const auto& sample : samples)
+    {
+      g.Curve[sample.first] += sense * sample.second;
+    }
+  }
+  for (size_t k = 0; k < g.Curve.size(); ++k)
+  {
+    // Curves that cross in one cell may cancel: no constraint there.
+    g.IsCurve[k] = !g.IsSurface[k] && g.Curve[k].norm() > 1e-6;
+  }
+}
+}
+
+cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening)
+{
+  return BackgroundField(direction, mask, coarsening, {}, CurveSense::Aligned);
+}
+
+cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening,
+  const std::vector<Polyline2f>& curves, CurveSense sense)
+{
+  CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U);
+  const int w = direction.cols, h = direction.rows;
+  CoarseGrid grid = CoarsenSurface(direction, mask, coarsening);
+  cv::Mat coarse = SolveCoarse(grid);
+  if (!curves.empty() && !coarse.empty())
+  {
+    AddCurves(grid, curves, sense == CurveSense::Aligned ? coarse : cv::Mat());
+    coarse = SolveCoarse(grid);
+  }
+  cv::Mat field(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f));
+  if (!coarse.empty())
+  {
+    const int c = grid.Cell;
+    cv::resize(coarse, field, cv::Size(grid.Width * c, grid.Height * c), 0, 0, cv::INTER_LINEAR);
     field = field(cv::Rect(0, 0, w, h)).clone();
   }
   for (int y = 0; y < h; ++y)
@@ -280,44 +498,126 @@ cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coars
 void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
   const std::vector<std::uint8_t>& patterns, int tile, int slices)
 {
-  const double t = std::max(tileSize, 2.0);
-  const int rows = static_cast<int>(std::ceil(rgb.rows / t)) + 1;
-  for (int r = 0; r < rows; ++r)
+  const BrickLayout layout(rgb.cols, rgb.rows, tileSize);
+  std::vector<cv::Vec2f> directions(layout.GetNumberOfBricks());
+  for (int b = 0; b < layout.GetNumberOfBricks(); ++b)
   {
-    // Every other row shifted by half a tile: bricks.
-    const double shift = (r % 2) ? 0.5 * t : 0.0;
-    const int columns = static_cast<int>(std::ceil((rgb.cols + shift) / t)) + 1;
-    for (int col = 0; col < columns; ++col)
+    const cv::Point p = layout.SamplePixel(b);
+    directions[b] = field.at<cv::Vec2f>(p.y, p.x);
+  }
+  PaintBricks(rgb, mask, layout, directions, patterns, tile, slices, nullptr, OpenCVFor);
+}
+
+cv::Vec3d SRGBToLab(const cv::Vec3d& srgb)
+{
+  double linear[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double c = srgb[i];
+    linear[i] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  }
+  const double x = 0.4124564 * linear[0] + 0.3575761 * linear[1] + 0.1804375 * linear[2];
+  const double y = 0.2126729 * linear[0] + 0.7151522 * linear[1] + 0.0721750 * linear[2];
+  const double z = 0.0193339 * linear[0] + 0.1191920 * linear[1] + 0.9503041 * linear[2];
+  auto f = [](double t) {
+    return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0;
+  };
+  const double fx = f(x / kWhite[0]), fy = f(y / kWhite[1]), fz = f(z / kWhite[2]);
+  return cv::Vec3d(116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz));
+}
+
+namespace
+{
+/** Linear sRGB of a CIELAB colour (may leave [0, 1]: out of gamut). */
+cv::Vec3d LabToLinear(const cv::Vec3d& lab)
+{
+  auto inverse = [](double f) {
+    const double f3 = f * f * f;
+    return f3 > 216.0 / 24389.0 ? f3 : (116.0 * f - 16.0) * 27.0 / 24389.0;
+  };
+  const double fy = (lab[0] + 16.0) / 116.0;
+  const double x = kWhite[0] * inverse(fy + lab[1] / 500.0);
+  const double y = kWhite[1] * inverse(fy);
+  const double z = kWhite[2] * inverse(fy - lab[2] / 200.0);
+  return cv::Vec3d(3.2404542 * x - 1.5371385 * y - 0.4985314 * z,
+    -0.9692660 * x + 1.8760108 * y + 0.0415560 * z, 0.0556434 * x - 0.2040259 * y + 1.0572252 * z);
+}
+
+bool InGamut(const cv::Vec3d& linear)
+{
+  constexpr double eps = 1e-9;
+  return linear[0] >= -eps && linear[1] >= -eps && linear[2] >= -eps && linear[0] <= 1.0 + eps &&
+    linear[1] <= 1.0 + eps && linear[2] <= 1.0 + eps;
+}
+
+cv::Vec3d LinearToSRGB(const cv::Vec3d& linear)
+{
+  cv::Vec3d out;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double c = std::min(std::max(linear[i], 0.0), 1.0);
+    out[i] = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  }
+  return out;
+}
+}
+
+cv::Vec3d LabToSRGB(const cv::Vec3d& lab)
+{
+  return LinearToSRGB(LabToLinear(lab));
+}
+
+cv::Vec3d TurnChroma(const cv::Vec3d& srgb, double turn)
+{
+  const cv::Vec3d lab = SRGBToLab(srgb);
+  const double c = std::cos(turn), s = std::sin(turn);
+  const double a = c * lab[1] - s * lab[2], b = s * lab[1] + c * lab[2];
+  cv::Vec3d linear = LabToLinear(cv::Vec3d(lab[0], a, b));
+  if (!InGamut(linear))
+  {
+    // Keep L* and the new hue; shrink the chroma until the colour fits.
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 16; ++i)
     {
-      const double x0 = col * t - shift, y0 = r * t;
-      const int cx = std::min(std::max(static_cast<int>(x0 + 0.5 * t), 0), rgb.cols - 1);
-      const int cy = std::min(std::max(static_cast<int>(y0 + 0.5 * t), 0), rgb.rows - 1);
-      const cv::Vec2f d = field.at<cv::Vec2f>(cy, cx);
-      const double angle = std::atan2(d[1], d[0]);
-      const int slice =
-        ((static_cast<int>(std::lround(angle / (2.0 * kPi) * slices)) % slices) + slices) % slices;
-      const std::uint8_t* base = &patterns[static_cast<size_t>(slice) * tile * tile * 4];
-      const int xa = std::max(static_cast<int>(std::ceil(x0)), 0);
-      const int xb = std::min(static_cast<int>(std::ceil(x0 + t)), rgb.cols);
-      const int ya = std::max(static_cast<int>(std::ceil(y0)), 0);
-      const int yb = std::min(static_cast<int>(std::ceil(y0 + t)), rgb.rows);
-      for (int y = ya; y < yb; ++y)
+      const double mid = 0.5 * (lo + hi);
+      (InGamut(LabToLinear(cv::Vec3d(lab[0], mid * a, mid * b))) ? lo : hi) = mid;
+    }
+    linear = LabToLinear(cv::Vec3d(lab[0], lo * a, lo * b));
+  }
+  return LinearToSRGB(linear);
+}
+
+void GoochTone(cv::Mat& rgb, const cv::Mat& intensity, const cv::Mat& lightBand, double maxTurn,
+  const ParallelFor& parallelFor)
+{
+  CV_Assert(rgb.type() == CV_8UC3 || rgb.type() == CV_8UC4);
+  CV_Assert(intensity.type() == CV_32F && intensity.size() == rgb.size());
+  CV_Assert(lightBand.type() == CV_8U && lightBand.size() == rgb.size());
+  const int channels = rgb.channels();
+  parallelFor(rgb.rows, [&](int begin, int end) {
+    for (int y = begin; y < end; ++y)
+    {
+      std::uint8_t* px = rgb.ptr<std::uint8_t>(y);
+      const float* l = intensity.ptr<float>(y);
+      const std::uint8_t* m = lightBand.ptr<std::uint8_t>(y);
+      for (int x = 0; x < rgb.cols; ++x)
       {
-        const int ty = std::min(static_cast<int>((y + 0.5 - y0) / t * tile), tile - 1);
-        cv::Vec3b* px = rgb.ptr<cv::Vec3b>(y);
-        for (int x = xa; x < xb; ++x)
+        if (!m[x])
         {
-          if (mask.at<uchar>(y, x))
-          {
-            continue;
-          }
-          const int tx = std::min(static_cast<int>((x + 0.5 - x0) / t * tile), tile - 1);
-          const std::uint8_t* texel = base + (static_cast<size_t>(ty) * tile + tx) * 4;
-          px[x] = cv::Vec3b(texel[0], texel[1], texel[2]);
+          continue;
+        }
+        std::uint8_t* p = px + static_cast<size_t>(x) * channels;
+        const double light = std::min(std::max(static_cast<double>(l[x]), 0.0), 1.0);
+        // Lit pixels turn one way (towards warm), shadowed ones the other.
+        const cv::Vec3d out =
+          TurnChroma(cv::Vec3d(p[0], p[1], p[2]) / 255.0, maxTurn * (1.0 - 2.0 * light));
+        for (int c = 0; c < 3; ++c)
+        {
+          p[c] = cv::saturate_cast<std::uint8_t>(std::lround(out[c] * 255.0));
         }
       }
     }
-  }
+  });
 }
 
 } // namespace rap

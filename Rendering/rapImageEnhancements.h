@@ -22,12 +22,25 @@
  *   boundary values at the silhouette are the surface's directions reversed,
  *   so the background flows against the surface across its outline (the
  *   paper's Sect. 4.3.1); unit length, +x where nothing constrains it.
+ *   Optional curves (polylines in pixel coordinates: x from 0 at the left
+ *   edge to width at the right) that cross the background are boundary
+ *   values too: the background cells they cross take their tangent.
  * - BrickTiles: RAP tiles on the background laid out in a brick pattern
  *   (every other row shifted by half a tile), each tile's slice chosen from
- *   the background field at its centre.
+ *   the background field at its centre (rapBrickTexture.h does the work).
+ * - GoochTone: the modified Gooch shading in CIELAB (algorithms.md section
+ *   6): a light-band pixel keeps its L* and its (a*, b*) chroma turns about
+ *   the L axis by an angle set by the shading intensity.
+ *
+ * The loops of LineIntegralConvolution, DepthUnsharpMask and BrickTiles run
+ * on cv::parallel_for_ (vtkRAPIllusion's calls); the functions that take a
+ * ParallelFor run on the one they are given (the vtkImage* filters pass
+ * vtkSMPTools).
  */
 #ifndef rapImageEnhancements_h
 #define rapImageEnhancements_h
+
+#include "rapBrickTexture.h" // for Polyline2f, ParallelFor
 
 #include <opencv2/core.hpp>
 
@@ -40,15 +53,52 @@ namespace rap
 void DepthUnsharpMask(
   cv::Mat& rgb, const cv::Mat& depth, const cv::Mat& mask, double sigma, double strength);
 
-/** Returns CV_32F intensities in [0, 1] (0.5 off the surface). */
+/**
+ * Returns CV_32F intensities in [0, 1] (0.5 off the surface): WhiteNoise(seed),
+ * ConvolveAlongField, then StretchContrast over the mask.
+ */
 cv::Mat LineIntegralConvolution(
   const cv::Mat& direction, const cv::Mat& mask, int halfLength, std::uint32_t seed);
+
+/** CV_32F uniform noise in [0, 1), drawn row by row from std::mt19937(seed). */
+cv::Mat WhiteNoise(int width, int height, std::uint32_t seed);
+
+/**
+ * The box-kernel LIC of noise (CV_32F, the size of direction): each pixel of
+ * the mask is the mean of the noise at the pixels on its streamline,
+ * halfLength unit steps each way (midpoint rule; line fields are followed the
+ * way the step came). A streamline stops at the mask's edge, the image's edge
+ * or a zero direction. Off the mask: 0.5. Rows run on parallelFor.
+ */
+cv::Mat ConvolveAlongField(const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise,
+  int halfLength, const ParallelFor& parallelFor);
+
+/** Linear stretch of the masked values to mean 0.5, standard deviation 0.18, clamped to [0, 1]. */
+void StretchContrast(cv::Mat& lic, const cv::Mat& mask);
+
+/** Histogram equalisation of the masked values (4096 bins) to a uniform spread over [0, 1]. */
+void EqualizeContrast(cv::Mat& lic, const cv::Mat& mask);
 
 /** Multiply the surface pixels by (1 - blend) + blend * 2 * lic, clamped. */
 void BlendLIC(cv::Mat& rgb, const cv::Mat& lic, const cv::Mat& mask, double blend);
 
 /** CV_32FC2 unit directions for every pixel (the surface keeps its own). */
 cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening);
+
+/** Which way a curve's tangent runs as a boundary value. */
+enum class CurveSense
+{
+  Aligned, ///< the way the background without curves runs along the curve (summed)
+  AsGiven  ///< from each polyline's first point towards its last
+};
+
+/**
+ * BackgroundField with curves as further boundary values: the background
+ * cells that a curve crosses take its tangent (cells where crossing curves
+ * cancel take nothing). With no curves the same as the function above.
+ */
+cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening,
+  const std::vector<Polyline2f>& curves, CurveSense sense);
 
 /**
  * Paint the background pixels (mask zero) with brick-laid RAP tiles of
@@ -57,6 +107,29 @@ cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coars
  */
 void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
   const std::vector<std::uint8_t>& patterns, int tile, int slices);
+
+/** CIELAB (D65) of an sRGB colour (components in [0, 1]). */
+cv::Vec3d SRGBToLab(const cv::Vec3d& srgb);
+
+/** sRGB (components in [0, 1], clipped) of a CIELAB colour. */
+cv::Vec3d LabToSRGB(const cv::Vec3d& lab);
+
+/**
+ * The sRGB colour with srgb's L* and its (a*, b*) turned by turn radians
+ * (a' = a cos p - b sin p, b' = a sin p + b cos p); where that leaves the
+ * gamut the chroma shrinks (bisection) until it fits, so L* and hue stay.
+ */
+cv::Vec3d TurnChroma(const cv::Vec3d& srgb, double turn);
+
+/**
+ * Gooch tone in CIELAB: each pixel of rgb (CV_8UC3 or CV_8UC4; alpha kept)
+ * where lightBand (CV_8U) is non-zero becomes TurnChroma(colour,
+ * maxTurn * (1 - 2 intensity)), intensity (CV_32F) clamped to [0, 1]: lit
+ * pixels turn by -maxTurn (yellow towards orange, warm), unlit ones by
+ * +maxTurn (towards green, cool), as vtkRAPMapper's GOOCH shading does.
+ */
+void GoochTone(cv::Mat& rgb, const cv::Mat& intensity, const cv::Mat& lightBand, double maxTurn,
+  const ParallelFor& parallelFor);
 
 } // namespace rap
 

@@ -1,5 +1,6 @@
 // Image-space enhancements: depth unsharp masking, LIC, the background field
-// and its brick tiles, on synthetic images with known answers.
+// and its brick tiles, the CIELAB colour turn, on synthetic images with known
+// answers.
 #include "rapImageEnhancements.h"
 #include "rapPatterns.h"
 #include "rapTestImages.h"
@@ -7,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <set>
 
 using namespace rap;
 
@@ -195,4 +198,79 @@ TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
   BrickTiles(keep, cv::Mat(h, w, CV_8U, cv::Scalar(255)),
     cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices);
   EXPECT_EQ(keep.at<cv::Vec3b>(50, 50), cv::Vec3b(1, 2, 3));
+}
+
+TEST(ImageEnhancements, LabRoundTripsAndChromaTurnsKeepLStarAndTurnTheHue)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int i = 0; i < 200; ++i)
+  {
+    const cv::Vec3d c(uni(rng), uni(rng), uni(rng));
+    // The standard's 7-digit matrices invert each other to about 1e-6.
+    EXPECT_LT(cv::norm(LabToSRGB(SRGBToLab(c)) - c), 1e-5);
+    EXPECT_LT(cv::norm(TurnChroma(c, 0.0) - c), 1e-5);
+    const double turn = (uni(rng) - 0.5) * kPi;
+    const cv::Vec3d before = SRGBToLab(c), after = SRGBToLab(TurnChroma(c, turn));
+    EXPECT_NEAR(before[0], after[0], 1e-4);
+    const double chroma = std::hypot(before[1], before[2]);
+    EXPECT_LE(std::hypot(after[1], after[2]), chroma + 1e-4);
+    if (std::hypot(after[1], after[2]) > 2.0)
+    {
+      const double hue = std::atan2(after[2], after[1]) - std::atan2(before[2], before[1]);
+      EXPECT_NEAR(std::remainder(hue - turn, 2.0 * kPi), 0.0, 1e-3) << i;
+    }
+  }
+  // The RAP colours' L* (what the illusion needs) in CIELAB: black 0, white 100.
+  EXPECT_NEAR(SRGBToLab(cv::Vec3d(0, 0, 0))[0], 0.0, 1e-9);
+  EXPECT_NEAR(SRGBToLab(cv::Vec3d(1, 1, 1))[0], 100.0, 1e-3);
+}
+
+TEST(ImageEnhancements, BricksHaveSixNeighboursAndTakeConsistentSigns)
+{
+  const BrickLayout layout(200, 150, 20.0);
+  std::vector<int> count(layout.GetNumberOfBricks(), 0);
+  std::set<std::pair<int, int>> seen;
+  for (const auto& pair : layout.Neighbours())
+  {
+    ASSERT_LT(pair.first, pair.second);
+    EXPECT_TRUE(seen.insert(pair).second);
+    const double d = cv::norm(layout.Centre(pair.first) - layout.Centre(pair.second));
+    EXPECT_NEAR(d, pair.first + 1 == pair.second ? 20.0 : std::hypot(10.0, 20.0), 1e-9);
+    ++count[pair.first];
+    ++count[pair.second];
+  }
+  // Bricks away from the layout's edge: two in their row, two above, two below.
+  for (int b = 0; b < layout.GetNumberOfBricks(); ++b)
+  {
+    const int r = layout.RowOf(b);
+    if (r > 0 && r + 1 < layout.GetNumberOfRows() && b > layout.RowBegin(r) + 1 &&
+      b + 2 < layout.RowBegin(r + 1))
+    {
+      EXPECT_EQ(count[b], 6) << b;
+    }
+  }
+  // A line field along x with random signs: one sign everywhere after
+  // OrientBricks, and opposite signs inside a closed curve.
+  std::mt19937 rng(2);
+  std::vector<cv::Vec2f> axes(layout.GetNumberOfBricks());
+  for (cv::Vec2f& a : axes)
+  {
+    a = cv::Vec2f(rng() % 2 ? 1.0f : -1.0f, 0.0f);
+  }
+  std::vector<cv::Vec2f> free = axes;
+  OrientBricks(layout, free, {});
+  for (const cv::Vec2f& a : free)
+  {
+    EXPECT_EQ(a[0], free[0][0]);
+  }
+  // (No brick centre lies on the box: they sit at multiples of 10.)
+  const Polyline2f box = { { 65, 45 }, { 145, 45 }, { 145, 115 }, { 65, 115 }, { 65, 45 } };
+  OrientBricks(layout, axes, { box });
+  for (int b = 0; b < layout.GetNumberOfBricks(); ++b)
+  {
+    const cv::Point2d c = layout.Centre(b);
+    const bool inside = c.x > 65 && c.x < 145 && c.y > 45 && c.y < 115;
+    EXPECT_EQ(axes[b][0], inside ? -axes[0][0] : axes[0][0]) << b;
+  }
 }
