@@ -2,6 +2,8 @@
 # rap_list_sources_only set, to reuse the lists in the one-module remote build.
 set(rap_rendering_classes
   vtkFlowAdjust
+  vtkImageFieldAlgorithm
+  vtkImageRAPTexture
   vtkRAPIllusion
   vtkRAPMapper
   vtkRAPPatternSource)
@@ -13,10 +15,14 @@ set(rap_rendering_nowrap_classes
   rapPatterns)
 
 # Image-space cores use OpenCV; their headers stay private (not installed), so
-# the package's users need no OpenCV: the enhancements and the brick tiling.
+# the package's users need no OpenCV: the enhancements, the brick tiling, the
+# planar-field sampling, and the vtkImageData <-> cv::Mat conversions of the
+# vtkImage* filters.
 set(rap_rendering_private_classes
   rapBrickTexture
-  rapImageEnhancements)
+  rapImageData
+  rapImageEnhancements
+  rapPlanarField)
 
 if (rap_list_sources_only)
   return ()

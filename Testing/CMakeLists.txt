@@ -17,10 +17,12 @@ add_library(rapTestSupport STATIC
   Support/rapTestPolyData.cxx
   Support/rapTilingChecks.cxx
   Support/rapTestMessages.cxx
-  Support/rapTestShapes.cxx)
+  Support/rapTestShapes.cxx
+  Support/rapTestFields.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
+# rapTestFields decodes bricks with rapBrickTexture (OpenCV types).
 target_link_libraries(rapTestSupport PUBLIC
-  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore
+  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore opencv_core
   PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
 # rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
@@ -57,6 +59,8 @@ target_compile_definitions(TestRapIllusionProgram PRIVATE
 add_dependencies(TestRapIllusionProgram rap-illusion)
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
+# The public image filters (vtkImage*): planar-field textures.
+rap_add_test(TestImageRAPTexture)
 rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
