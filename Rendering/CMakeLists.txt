@@ -2,7 +2,10 @@
 # rap_list_sources_only set, to reuse the lists in the one-module remote build.
 set(rap_rendering_classes
   vtkFlowAdjust
+  vtkImageEnhancementAlgorithm
   vtkImageFieldAlgorithm
+  vtkImageLIC
+  vtkImageRAPLICBlend
   vtkImageRAPTexture
   vtkRAPIllusion
   vtkRAPMapper
