@@ -2,8 +2,11 @@
 # rap_list_sources_only set, to reuse the lists in the one-module remote build.
 set(rap_rendering_classes
   vtkFlowAdjust
+  vtkImageBackgroundFlow
+  vtkImageDepthUnsharpMask
   vtkImageEnhancementAlgorithm
   vtkImageFieldAlgorithm
+  vtkImageGoochTone
   vtkImageLIC
   vtkImageRAPLICBlend
   vtkImageRAPTexture

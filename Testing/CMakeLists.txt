@@ -59,9 +59,10 @@ target_compile_definitions(TestRapIllusionProgram PRIVATE
 add_dependencies(TestRapIllusionProgram rap-illusion)
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
-# The public image filters (vtkImage*): planar-field textures and their blend.
+# The public image filters (vtkImage*): planar-field textures and enhancements.
 rap_add_test(TestImageRAPTexture)
 rap_add_test(TestImageLIC LIBRARIES opencv_core)
+rap_add_test(TestImageEnhancementFilters LIBRARIES opencv_core opencv_imgproc)
 rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
