@@ -90,7 +90,7 @@ struct ReadFieldWorker
     std::atomic<vtkIdType>& firstBad) const
   {
     const auto tuples = vtk::DataArrayTupleRange(array);
-    const int width = values.cols;
+    cv::Vec2f* out = values.ptr<cv::Vec2f>(0); // continuous: point i is element i
     const int n = reader.Components;
     SMPFor(static_cast<int>(tuples.size()), [&](int begin, int end) {
       double c[9];
@@ -111,7 +111,7 @@ struct ReadFieldWorker
           }
           continue;
         }
-        values.at<cv::Vec2f>(i / width, i % width) = reader(c);
+        out[i] = reader(c);
       }
     });
   }

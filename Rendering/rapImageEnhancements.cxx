@@ -83,61 +83,165 @@ cv::Mat WhiteNoise(int width, int height, std::uint32_t seed)
 
 namespace
 {
+/** What a LIC step reads of a pixel, in one place (one cache line, not three). */
+struct LICCell
+{
+  cv::Vec2f Direction; ///< at most unit length
+  float Noise;
+  std::int32_t Inside; ///< non-zero on the mask
+};
+
 /**
- * One LIC pixel: the mean of the noise along the streamline through (x, y),
- * steps unit steps each way (midpoint rule, nearest noise sample).
+ * The pixels as cells with a border of kLICPad cells outside the mask all
+ * round, so that a walk (unit steps at most) never needs a bounds check.
  */
-float ConvolvePixel(
-  const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise, int x, int y, int steps)
+constexpr int kLICPad = 2;
+struct LICGrid
+{
+  std::vector<LICCell> Cells;
+  int Stride = 0;
+  const LICCell* Row(int y) const
+  {
+    return &this->Cells[static_cast<size_t>(y + kLICPad) * this->Stride + kLICPad];
+  }
+};
+
+LICGrid PackCells(const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise,
+  const ParallelFor& parallelFor)
 {
   const int w = direction.cols, h = direction.rows;
-  double sum = noise.at<float>(y, x);
-  int count = 1;
-  for (int sign : { 1, -1 })
-  {
-    double px = x + 0.5, py = y + 0.5;
-    cv::Vec2f previous = sign * direction.at<cv::Vec2f>(y, x);
-    for (int s = 0; s < steps; ++s)
+  LICGrid grid;
+  grid.Stride = w + 2 * kLICPad;
+  grid.Cells.assign(static_cast<size_t>(grid.Stride) * (h + 2 * kLICPad),
+    LICCell{ cv::Vec2f(0.0f, 0.0f), 0.0f, 0 });
+  parallelFor(h, [&](int begin, int end) {
+    for (int y = begin; y < end; ++y)
     {
-      const int ix = static_cast<int>(px), iy = static_cast<int>(py);
-      if (ix < 0 || iy < 0 || ix >= w || iy >= h || !mask.at<uchar>(iy, ix))
+      const cv::Vec2f* d = direction.ptr<cv::Vec2f>(y);
+      const float* n = noise.ptr<float>(y);
+      const uchar* m = mask.ptr<uchar>(y);
+      LICCell* c = const_cast<LICCell*>(grid.Row(y));
+      for (int x = 0; x < w; ++x)
       {
-        break;
+        const float length = std::sqrt(d[x].dot(d[x]));
+        c[x] = { length > 1.0f ? d[x] / length : d[x], n[x], m[x] != 0 };
       }
-      // Midpoint rule; a line field may flip sign between pixels, so keep
-      // going the way we came.
-      cv::Vec2f d = direction.at<cv::Vec2f>(iy, ix);
-      if (d.dot(previous) < 0.0f)
+    }
+  });
+  return grid;
+}
+
+/**
+ * One streamline walk of the LIC: where it is (padded pixel coordinates, so
+ * truncation is the floor), the way it goes, what it has summed.
+ */
+struct Walk
+{
+  float X, Y;
+  cv::Vec2f Previous;
+  cv::Vec2f Here; ///< the direction of the walk's own cell
+  float Sum;
+  int Count;
+  bool Alive;
+};
+
+/**
+ * One unit step of a walk (midpoint rule, nearest noise sample); false where
+ * the walk stops (the mask's or the image's edge, a zero direction). The
+ * walk's own cell is inside the mask: the step before checked it and kept
+ * its direction.
+ */
+inline bool Step(const LICCell* cells, int stride, Walk& k)
+{
+  // A line field may flip sign between pixels, so keep going the way we came.
+  cv::Vec2f d = k.Here;
+  if (d.dot(k.Previous) < 0.0f)
+  {
+    d = -d;
+  }
+  if (d.dot(d) < 1e-6f)
+  {
+    return false;
+  }
+  const int mx = static_cast<int>(k.X + 0.5f * d[0]), my = static_cast<int>(k.Y + 0.5f * d[1]);
+  // Off the image the border's zero direction falls back to d.
+  cv::Vec2f dm = cells[my * stride + mx].Direction;
+  if (dm.dot(d) < 0.0f)
+  {
+    dm = -dm;
+  }
+  if (dm.dot(dm) < 1e-6f)
+  {
+    dm = d;
+  }
+  k.X += dm[0];
+  k.Y += dm[1];
+  k.Previous = dm;
+  const LICCell& next = cells[static_cast<int>(k.Y) * stride + static_cast<int>(k.X)];
+  if (!next.Inside)
+  {
+    return false;
+  }
+  k.Sum += next.Noise;
+  ++k.Count;
+  k.Here = next.Direction;
+  return true;
+}
+
+/**
+ * The LIC of pixels x0 .. x0 + lanes - 1 of row y. Their walks advance in
+ * lockstep: each step waits on two dependent loads, and independent walks
+ * side by side let the processor overlap those waits (twice as fast as one
+ * walk at a time here). Each pixel's arithmetic is what a walk of its own
+ * would do: the walk carries the pixel's running sum.
+ */
+template <int Lanes>
+void ConvolveRun(const LICGrid& grid, int x0, int lanes, int y, int steps, float* out)
+{
+  Walk walks[Lanes];
+  float sum[Lanes];
+  int count[Lanes];
+  const LICCell* row = grid.Row(y);
+  for (int i = 0; i < lanes; ++i)
+  {
+    sum[i] = row[x0 + i].Noise;
+    count[i] = 1;
+  }
+  for (float sign : { 1.0f, -1.0f })
+  {
+    bool any = false;
+    for (int i = 0; i < lanes; ++i)
+    {
+      const LICCell& c = row[x0 + i];
+      walks[i] = { x0 + i + kLICPad + 0.5f, y + kLICPad + 0.5f, sign * c.Direction, c.Direction,
+        sum[i], count[i], c.Inside != 0 };
+      any = any || walks[i].Alive;
+    }
+    for (int s = 0; s < steps && any; ++s)
+    {
+      any = false;
+      for (int i = 0; i < lanes; ++i)
       {
-        d = -d;
+        if (walks[i].Alive)
+        {
+          walks[i].Alive = Step(grid.Cells.data(), grid.Stride, walks[i]);
+          any = any || walks[i].Alive;
+        }
       }
-      if (d.dot(d) < 1e-6f)
-      {
-        break;
-      }
-      const int mx = static_cast<int>(px + 0.5 * d[0]), my = static_cast<int>(py + 0.5 * d[1]);
-      cv::Vec2f dm = (mx >= 0 && my >= 0 && mx < w && my < h) ? direction.at<cv::Vec2f>(my, mx) : d;
-      if (dm.dot(d) < 0.0f)
-      {
-        dm = -dm;
-      }
-      if (dm.dot(dm) < 1e-6f)
-      {
-        dm = d;
-      }
-      px += dm[0];
-      py += dm[1];
-      previous = dm;
-      const int nx = static_cast<int>(px), ny = static_cast<int>(py);
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h || !mask.at<uchar>(ny, nx))
-      {
-        break;
-      }
-      sum += noise.at<float>(ny, nx);
-      ++count;
+    }
+    for (int i = 0; i < lanes; ++i)
+    {
+      sum[i] = walks[i].Sum;
+      count[i] = walks[i].Count;
     }
   }
-  return static_cast<float>(sum / count);
+  for (int i = 0; i < lanes; ++i)
+  {
+    if (row[x0 + i].Inside)
+    {
+      out[x0 + i] = sum[i] / count[i];
+    }
+  }
 }
 }
 
@@ -149,17 +253,15 @@ cv::Mat ConvolveAlongField(const cv::Mat& direction, const cv::Mat& mask, const 
   const int w = direction.cols, h = direction.rows;
   cv::Mat lic(h, w, CV_32F, cv::Scalar(0.5f));
   const int steps = std::max(halfLength, 1);
+  const LICGrid grid = PackCells(direction, mask, noise, parallelFor);
   parallelFor(h, [&](int begin, int end) {
+    constexpr int kLanes = 8;
     for (int y = begin; y < end; ++y)
     {
-      const uchar* m = mask.ptr<uchar>(y);
       float* l = lic.ptr<float>(y);
-      for (int x = 0; x < w; ++x)
+      for (int x = 0; x < w; x += kLanes)
       {
-        if (m[x])
-        {
-          l[x] = ConvolvePixel(direction, mask, noise, x, y, steps);
-        }
+        ConvolveRun<kLanes>(grid, x, std::min(kLanes, w - x), y, steps, l);
       }
     }
   });

@@ -66,9 +66,10 @@ cv::Mat WhiteNoise(int width, int height, std::uint32_t seed);
 /**
  * The box-kernel LIC of noise (CV_32F, the size of direction): each pixel of
  * the mask is the mean of the noise at the pixels on its streamline,
- * halfLength unit steps each way (midpoint rule; line fields are followed the
- * way the step came). A streamline stops at the mask's edge, the image's edge
- * or a zero direction. Off the mask: 0.5. Rows run on parallelFor.
+ * halfLength steps each way (midpoint rule in float; directions longer than
+ * unit are normalised; line fields are followed the way the step came). A
+ * streamline stops at the mask's edge, the image's edge or a zero direction.
+ * Off the mask: 0.5. Rows run on parallelFor.
  */
 cv::Mat ConvolveAlongField(const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise,
   int halfLength, const ParallelFor& parallelFor);

@@ -55,6 +55,22 @@ cv::Mat SampleDirections(
   const PlanarField& field, int width, int height, const ParallelFor& parallelFor)
 {
   cv::Mat directions(height, width, CV_32FC2);
+  if (field.Scale[0] == 1.0 && field.Scale[1] == 1.0 && field.Values.size() == directions.size())
+  {
+    // The output's pixels are the input's points: no interpolation.
+    parallelFor(height, [&](int begin, int end) {
+      for (int y = begin; y < end; ++y)
+      {
+        const cv::Vec2f* in = field.Values.ptr<cv::Vec2f>(y);
+        cv::Vec2f* row = directions.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < width; ++x)
+        {
+          row[x] = ToPixelDirection(field, in[x]);
+        }
+      }
+    });
+    return directions;
+  }
   parallelFor(height, [&](int begin, int end) {
     for (int y = begin; y < end; ++y)
     {
