@@ -41,6 +41,7 @@
 #include "vtkImageFieldAlgorithm.h"
 #include "vtkNew.h"                // for vtkNew
 #include "vtkRAPRenderingModule.h" // for export macro
+#include "vtkWrappingHints.h"       // for VTK_SIZEHINT
 
 class vtkRAPPatternSource;
 
@@ -85,10 +86,10 @@ public:
   void SetDarkColor(double r, double g, double b);
   void SetWhiteColor(double r, double g, double b);
   void SetLightColor(double r, double g, double b);
-  double* GetBlackColor();
-  double* GetDarkColor();
-  double* GetWhiteColor();
-  double* GetLightColor();
+  double* GetBlackColor() VTK_SIZEHINT(3);
+  double* GetDarkColor() VTK_SIZEHINT(3);
+  double* GetWhiteColor() VTK_SIZEHINT(3);
+  double* GetLightColor() VTK_SIZEHINT(3);
   ///@}
 
   /**

@@ -95,6 +95,20 @@ if (RAP_WRAP_PYTHON)
     LABELS "rendering;python;example"
     PASS_REGULAR_EXPRESSION "opposite flow across (8[0-9]|9[0-9]|100)% of visible salient curves"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # The planar-field example (RAP, LIC and blend of a vortex street) checks
+  # its own picture; the image filters' Python test checks defaults, geometry
+  # and errors. Neither needs a display or numpy.
+  add_test(NAME ExamplePlanarFlow
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/planar_flow.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/planar_flow.png")
+  set_tests_properties(ExamplePlanarFlow PROPERTIES
+    LABELS "python;example"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  add_test(NAME TestPythonImageFilters
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_filters.py")
+  set_tests_properties(TestPythonImageFilters PROPERTIES
+    LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
   # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
   # (no display needed, so the example cannot rot unnoticed).
   add_test(NAME TestPythonPropagate
