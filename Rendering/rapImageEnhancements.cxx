@@ -55,14 +55,9 @@ void DepthUnsharpMask(
   });
 }
 
-namespace
-{
-// cv::parallel_for_ as a ParallelFor, for the functions that kept OpenCV's
-// threading (vtkRAPIllusion's calls).
 void OpenCVFor(int count, const std::function<void(int, int)>& body)
 {
   cv::parallel_for_(cv::Range(0, count), [&](const cv::Range& r) { body(r.start, r.end); });
-}
 }
 
 cv::Mat WhiteNoise(int width, int height, std::uint32_t seed)
@@ -598,7 +593,7 @@ cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coars
 }
 
 void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
-  const std::vector<std::uint8_t>& patterns, int tile, int slices)
+  const std::vector<std::uint8_t>& patterns, int tile, int slices, const ParallelFor& parallelFor)
 {
   const BrickLayout layout(rgb.cols, rgb.rows, tileSize);
   std::vector<cv::Vec2f> directions(layout.GetNumberOfBricks());
@@ -607,7 +602,7 @@ void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double 
     const cv::Point p = layout.SamplePixel(b);
     directions[b] = field.at<cv::Vec2f>(p.y, p.x);
   }
-  PaintBricks(rgb, mask, layout, directions, patterns, tile, slices, nullptr, OpenCVFor);
+  PaintBricks(rgb, mask, layout, directions, patterns, tile, slices, nullptr, parallelFor);
 }
 
 cv::Vec3d SRGBToLab(const cv::Vec3d& srgb)

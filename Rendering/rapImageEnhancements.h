@@ -32,10 +32,10 @@
  *   6): a light-band pixel keeps its L* and its (a*, b*) chroma turns about
  *   the L axis by an angle set by the shading intensity.
  *
- * The loops of LineIntegralConvolution, DepthUnsharpMask and BrickTiles run
- * on cv::parallel_for_ (vtkRAPIllusion's calls); the functions that take a
- * ParallelFor run on the one they are given (the vtkImage* filters pass
- * vtkSMPTools).
+ * The loops of LineIntegralConvolution and DepthUnsharpMask run on
+ * cv::parallel_for_ (vtkRAPIllusion's calls), as BrickTiles does by default;
+ * the functions that take a ParallelFor run on the one they are given (the
+ * vtkImage* filters pass vtkSMPTools).
  */
 #ifndef rapImageEnhancements_h
 #define rapImageEnhancements_h
@@ -101,13 +101,18 @@ enum class CurveSense
 cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening,
   const std::vector<Polyline2f>& curves, CurveSense sense);
 
+/** cv::parallel_for_ as a ParallelFor: the threads of the functions above. */
+void OpenCVFor(int count, const std::function<void(int, int)>& body);
+
 /**
  * Paint the background pixels (mask zero) with brick-laid RAP tiles of
  * tileSize pixels: patterns is the volume of slices (tile x tile x slices RGBA,
- * row-major, slice k at angle 2 pi k / slices), slices its depth.
+ * row-major, slice k at angle 2 pi k / slices), slices its depth. Brick rows
+ * run on parallelFor (by default OpenCV's threads).
  */
 void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
-  const std::vector<std::uint8_t>& patterns, int tile, int slices);
+  const std::vector<std::uint8_t>& patterns, int tile, int slices,
+  const ParallelFor& parallelFor = OpenCVFor);
 
 /** CIELAB (D65) of an sRGB colour (components in [0, 1]). */
 cv::Vec3d SRGBToLab(const cv::Vec3d& srgb);

@@ -2,6 +2,7 @@
 
 #include "rapImageData.h"
 #include "rapImageEnhancements.h"
+#include "rapPolyData.h" // for SMPFor
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkDataArray.h"
@@ -157,7 +158,7 @@ std::string vtkImageBackgroundFlow::Enhance(
   const std::vector<std::uint8_t> slices = Slices(this->Patterns);
   rap::OnRGB(picture.Colours, [&](cv::Mat& rgb) {
     rap::BrickTiles(rgb, mask, field, this->RAPSize, slices, this->Patterns->GetResolution(),
-      this->Patterns->GetNumberOfDirections());
+      this->Patterns->GetNumberOfDirections(), rap::SMPFor);
   });
   if (this->OutputField)
   {

@@ -13,6 +13,7 @@
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -325,6 +326,32 @@ TEST(ImageRAPTexture, AnXZSliceTexturesInItsOwnPlane)
   }
   ASSERT_GT(angles.size(), 3u);
   EXPECT_LT(Median(angles), 5.0 * kDegree);
+}
+
+TEST(ImageRAPTexture, WorldVectorsGoThroughTheDirectionMatrix)
+{
+  // Index axes turned by 90 degrees (i runs along world y, j along -x): a
+  // world vector along +y runs along the index x axis, so the picture (in
+  // index space) moves along its x axis, and the output keeps the matrix.
+  const auto field = FieldImage(128, 128, 1.0, 1.0, 3, [](double, double, double* t) {
+    t[0] = 0.0;
+    t[1] = 1.0;
+    t[2] = 0.0;
+  });
+  field->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  const auto texture = Texture(field);
+  std::vector<double> angles;
+  for (const BrickMotion& b : DecodeBricks(FromImageData(texture), 32.0, kColours))
+  {
+    angles.push_back(AngleDifference(b.Decoded.Angle, 0.0));
+  }
+  ASSERT_GT(angles.size(), 5u);
+  EXPECT_LT(Median(angles), 5.0 * kDegree);
+  for (int k = 0; k < 9; ++k)
+  {
+    EXPECT_EQ(
+      texture->GetDirectionMatrix()->GetData()[k], field->GetDirectionMatrix()->GetData()[k]);
+  }
 }
 
 TEST(ImageRAPTexture, SettingsReachThePicture)
