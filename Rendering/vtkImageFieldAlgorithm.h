@@ -7,7 +7,8 @@
  * than one point, XY, XZ or YZ) with a point array chosen with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
  * name); by default the active vectors, or the active tensors when there are
- * no vectors. The array gives:
+ * no vectors (VTK keeps 2- and 4-component arrays from being active vectors or
+ * tensors: choose those by name). The array gives:
  * - a vector field: 2 components (along the plane's two axes) or 3 (world
  *   x, y, z; the part in the plane is used). The sign matters.
  * - a line field: a tensor of 4 (2x2 along the plane's axes, row-major),

@@ -110,19 +110,19 @@ struct Candidate
   std::vector<double> Times;
   std::vector<double> Ratios;
 };
-}
 
-int main(int argc, char* argv[])
+/** The images the filters read: the field as vectors and as tensors, noise, a picture of a disk. */
+struct Inputs
 {
-  const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-  const int half = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
-  std::printf(
-    "vtkSMPTools backend %s, %d threads; %d x %d; medians of %d interleaved repetitions\n",
-    vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads(), kWidth, kHeight,
-    repetitions);
+  vtkSmartPointer<vtkImageData> Vectors, Tensors, Noise, Picture, Mask, Depth, Direction;
+  vtkSmartPointer<vtkImageData> Texture, LIC; ///< the blend's and the tone step's inputs
+};
 
-  const auto vectors = Image(3, VTK_FLOAT, Vortices);
-  const auto tensors = Image(9, VTK_FLOAT, [](int x, int y, double* t) {
+Inputs MakeInputs()
+{
+  Inputs in;
+  in.Vectors = Image(3, VTK_FLOAT, Vortices);
+  in.Tensors = Image(9, VTK_FLOAT, [](int x, int y, double* t) {
     double v[3];
     Vortices(x, y, v);
     for (int i = 0; i < 3; ++i)
@@ -135,92 +135,110 @@ int main(int argc, char* argv[])
   });
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const auto noise = Image(1, VTK_FLOAT, [&](int, int, double* n) { n[0] = uni(rng); });
-  // A picture with a disk of surface for the picture filters.
+  in.Noise = Image(1, VTK_FLOAT, [&](int, int, double* n) { n[0] = uni(rng); });
   auto inDisk = [](int x, int y) { return std::hypot(x - 960.0, y - 540.0) < 400.0; };
-  const auto picture = Image(3, VTK_UNSIGNED_CHAR,
+  in.Picture = Image(3, VTK_UNSIGNED_CHAR,
     [&](int x, int y, double* c) { c[0] = c[1] = c[2] = inDisk(x, y) ? 200.0 : 128.0; });
-  const auto mask = Image(
+  in.Mask = Image(
     1, VTK_UNSIGNED_CHAR, [&](int x, int y, double* m) { m[0] = inDisk(x, y) ? 255.0 : 0.0; });
-  const auto depth =
-    Image(1, VTK_FLOAT, [&](int x, int y, double* d) { d[0] = inDisk(x, y) ? 0.5 : 1.0; });
-  const auto direction = Image(2, VTK_FLOAT, [&](int x, int y, double* d) {
+  in.Depth = Image(1, VTK_FLOAT, [&](int x, int y, double* d) { d[0] = inDisk(x, y) ? 0.5 : 1.0; });
+  in.Direction = Image(2, VTK_FLOAT, [&](int x, int y, double* d) {
     const double dx = x - 960.0, dy = y - 540.0, r = std::hypot(dx, dy);
     d[0] = inDisk(x, y) && r > 0 ? -dy / r : 0.0;
     d[1] = inDisk(x, y) && r > 0 ? dx / r : 0.0;
   });
+  vtkNew<vtkImageRAPTexture> texture;
+  texture->SetInputData(in.Vectors);
+  UseValues(texture);
+  texture->Update();
+  in.Texture = texture->GetOutput();
+  vtkNew<vtkImageLIC> lic;
+  lic->SetInputData(in.Vectors);
+  UseValues(lic);
+  lic->Update();
+  in.LIC = lic->GetOutput();
+  return in;
+}
 
-  vtkNew<vtkImageLIC> licForBlend;
-  licForBlend->SetInputData(vectors);
-  UseValues(licForBlend);
-  licForBlend->Update();
-  vtkNew<vtkImageRAPTexture> textureForBlend;
-  textureForBlend->SetInputData(vectors);
-  UseValues(textureForBlend);
-  textureForBlend->Update();
+/** The timed filters, fresh each run (as a pipeline's first update would be). */
+std::vector<Candidate> Candidates(const Inputs& in, int half)
+{
+  auto texture = [](vtkImageData* field) {
+    vtkNew<vtkImageRAPTexture> filter;
+    filter->SetInputData(field);
+    UseValues(filter);
+    filter->Update();
+  };
+  return {
+    { "vtkImageLIC (the same noise on port 1)",
+      [&in, half] {
+        vtkNew<vtkImageLIC> lic;
+        lic->SetInputData(in.Vectors);
+        UseValues(lic);
+        lic->SetNoiseData(in.Noise);
+        lic->SetHalfLength(half);
+        lic->Update();
+      },
+      {}, {} },
+    { "vtkImageRAPTexture, vectors", [&in, texture] { texture(in.Vectors); }, {}, {} },
+    { "vtkImageRAPTexture, line field (9-component tensors)",
+      [&in, texture] { texture(in.Tensors); }, {}, {} },
+    { "vtkImageRAPLICBlend",
+      [&in] {
+        vtkNew<vtkImageRAPLICBlend> blend;
+        blend->SetInputData(0, in.Texture);
+        blend->SetInputData(1, in.LIC);
+        blend->Update();
+      },
+      {}, {} },
+    { "vtkImageBackgroundFlow (disk, Coarsening 8)",
+      [&in] {
+        vtkNew<vtkImageBackgroundFlow> flow;
+        flow->SetInputData(0, in.Picture);
+        flow->SetInputData(1, in.Mask);
+        flow->SetInputData(2, in.Direction);
+        flow->Update();
+      },
+      {}, {} },
+    { "vtkImageGoochTone (RGB, colour classification)",
+      [&in] {
+        vtkNew<vtkImageGoochTone> gooch;
+        gooch->SetInputData(0, in.Texture);
+        gooch->SetInputData(1, in.LIC);
+        gooch->Update();
+      },
+      {}, {} },
+    { "vtkImageDepthUnsharpMask (sigma 12)",
+      [&in] {
+        vtkNew<vtkImageDepthUnsharpMask> unsharp;
+        unsharp->SetInputData(0, in.Picture);
+        unsharp->SetInputData(1, in.Depth);
+        unsharp->Update();
+      },
+      {}, {} },
+  };
+}
+}
 
+int main(int argc, char* argv[])
+{
+  const int repetitions = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const int half = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
+  std::printf(
+    "vtkSMPTools backend %s, %d threads; %d x %d; medians of %d interleaved repetitions\n",
+    vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads(), kWidth, kHeight,
+    repetitions);
+  const Inputs in = MakeInputs();
   auto baseline = [&] {
     vtkNew<vtkImageGaussianSmooth> smooth;
-    smooth->SetInputData(noise);
+    smooth->SetInputData(in.Noise);
     smooth->SetDimensionality(2);
     // Kernel radius floor(sigma * factor) = L: 2 L + 1 samples along each axis.
     smooth->SetStandardDeviations(half / 3.0, half / 3.0);
     smooth->SetRadiusFactors(3.0 + 1e-6, 3.0 + 1e-6);
     smooth->Update();
   };
-  auto texture = [&](vtkImageData* field) {
-    vtkNew<vtkImageRAPTexture> filter;
-    filter->SetInputData(field);
-    UseValues(filter);
-    filter->Update();
-  };
-  std::vector<Candidate> candidates = {
-    { "vtkImageLIC (the same noise on port 1)",
-      [&] {
-        vtkNew<vtkImageLIC> lic;
-        lic->SetInputData(vectors);
-        UseValues(lic);
-        lic->SetNoiseData(noise);
-        lic->SetHalfLength(half);
-        lic->Update();
-      },
-      {}, {} },
-    { "vtkImageRAPTexture, vectors", [&] { texture(vectors); }, {}, {} },
-    { "vtkImageRAPTexture, line field (9-component tensors)", [&] { texture(tensors); }, {}, {} },
-    { "vtkImageRAPLICBlend",
-      [&] {
-        vtkNew<vtkImageRAPLICBlend> blend;
-        blend->SetInputData(0, textureForBlend->GetOutput());
-        blend->SetInputData(1, licForBlend->GetOutput());
-        blend->Update();
-      },
-      {}, {} },
-    { "vtkImageBackgroundFlow (disk, Coarsening 8)",
-      [&] {
-        vtkNew<vtkImageBackgroundFlow> flow;
-        flow->SetInputData(0, picture);
-        flow->SetInputData(1, mask);
-        flow->SetInputData(2, direction);
-        flow->Update();
-      },
-      {}, {} },
-    { "vtkImageGoochTone (RGB, colour classification)",
-      [&] {
-        vtkNew<vtkImageGoochTone> gooch;
-        gooch->SetInputData(0, textureForBlend->GetOutput());
-        gooch->SetInputData(1, licForBlend->GetOutput());
-        gooch->Update();
-      },
-      {}, {} },
-    { "vtkImageDepthUnsharpMask (sigma 12)",
-      [&] {
-        vtkNew<vtkImageDepthUnsharpMask> unsharp;
-        unsharp->SetInputData(0, picture);
-        unsharp->SetInputData(1, depth);
-        unsharp->Update();
-      },
-      {}, {} },
-  };
+  std::vector<Candidate> candidates = Candidates(in, half);
   std::vector<double> baseTimes;
   for (int r = 0; r < repetitions; ++r)
   {
