@@ -2,6 +2,14 @@
 # rap_list_sources_only set, to reuse the lists in the one-module remote build.
 set(rap_rendering_classes
   vtkFlowAdjust
+  vtkImageBackgroundFlow
+  vtkImageDepthUnsharpMask
+  vtkImageEnhancementAlgorithm
+  vtkImageFieldAlgorithm
+  vtkImageGoochTone
+  vtkImageLIC
+  vtkImageRAPLICBlend
+  vtkImageRAPTexture
   vtkRAPIllusion
   vtkRAPMapper
   vtkRAPPatternSource)
@@ -12,10 +20,15 @@ set(rap_rendering_nowrap_classes
   rapOpposition
   rapPatterns)
 
-# Image-space cores use OpenCV; their header stays private (not installed), so
-# the package's users need no OpenCV.
+# Image-space cores use OpenCV; their headers stay private (not installed), so
+# the package's users need no OpenCV: the enhancements, the brick tiling, the
+# planar-field sampling, and the vtkImageData <-> cv::Mat conversions of the
+# vtkImage* filters.
 set(rap_rendering_private_classes
-  rapImageEnhancements)
+  rapBrickTexture
+  rapImageData
+  rapImageEnhancements
+  rapPlanarField)
 
 if (rap_list_sources_only)
   return ()

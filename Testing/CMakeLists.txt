@@ -17,10 +17,12 @@ add_library(rapTestSupport STATIC
   Support/rapTestPolyData.cxx
   Support/rapTilingChecks.cxx
   Support/rapTestMessages.cxx
-  Support/rapTestShapes.cxx)
+  Support/rapTestShapes.cxx
+  Support/rapTestFields.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
+# rapTestFields decodes bricks with rapBrickTexture (OpenCV types).
 target_link_libraries(rapTestSupport PUBLIC
-  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore
+  RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore opencv_core
   PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
 
 # rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
@@ -58,6 +60,10 @@ add_dependencies(TestRapIllusionProgram rap-illusion)
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestItemBuffer)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
+# The public image filters (vtkImage*): planar-field textures and enhancements.
+rap_add_test(TestImageRAPTexture)
+rap_add_test(TestImageLIC LIBRARIES opencv_core)
+rap_add_test(TestImageEnhancementFilters LIBRARIES opencv_core opencv_imgproc)
 rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
@@ -89,6 +95,20 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(ExampleMotionMap PROPERTIES
     LABELS "rendering;python;example"
     PASS_REGULAR_EXPRESSION "opposite flow across (8[0-9]|9[0-9]|100)% of visible salient curves"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # The planar-field example (RAP, LIC and blend of a vortex street) checks
+  # its own picture; the image filters' Python test checks defaults, geometry
+  # and errors. Neither needs a display or numpy.
+  add_test(NAME ExamplePlanarFlow
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/planar_flow.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/planar_flow.png")
+  set_tests_properties(ExamplePlanarFlow PROPERTIES
+    LABELS "python;example"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  add_test(NAME TestPythonImageFilters
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_filters.py")
+  set_tests_properties(TestPythonImageFilters PROPERTIES
+    LABELS "python"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
   # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
   # (no display needed, so the example cannot rot unnoticed).
@@ -127,5 +147,7 @@ target_link_libraries(bench-propagation PRIVATE rapTestSupport)
 add_executable(bench-illusion Benchmarks/BenchIllusion.cxx)
 target_link_libraries(bench-illusion PRIVATE rapTestSupport VTK::IOXML)
 vtk_module_autoinit(TARGETS bench-illusion MODULES RAP::Rendering VTK::RenderingOpenGL2)
+add_executable(bench-image Benchmarks/BenchImage.cxx)
+target_link_libraries(bench-image PRIVATE RAP::Rendering VTK::ImagingGeneral)
 add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
 target_link_libraries(bench-curvatures PRIVATE RAP::Filters VTK::FiltersGeneral)
