@@ -755,12 +755,21 @@ int vtkRAPOrient::RequestData(
   unsigned char* singulars = singular->GetPointer(0);
 
   const int directionCount = this->NumberOfDirections;
+  // A cell's corners are input points, a face's corners mesh vertices: they
+  // match by the vertex's input point. A welded seam point counts as its
+  // vertex's point (welded copies are other point ids of the same vertex), a
+  // split vertex's copy as the point it was split from.
+  auto KeyOf = [&pmesh](vtkIdType point) {
+    const int v = pmesh.VertexOfPoint(point);
+    return v >= 0 ? pmesh.PointOfVertex(v) : point;
+  };
   std::atomic<int> singularCells(0);
   vtkSMPTools::For(0, numCells, [&](vtkIdType firstCell, vtkIdType lastCell) {
     vtkNew<vtkIdList> ids;
     std::vector<rap::Vec3> p;
     std::vector<Eigen::Vector2d> q;
     std::vector<char> set;
+    std::vector<vtkIdType> pointKey;
     int badCells = 0;
     for (vtkIdType c = firstCell; c < lastCell; ++c)
     {
@@ -805,14 +814,14 @@ int vtkRAPOrient::RequestData(
         rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
         for (vtkIdType k = 0; k < npts; ++k)
         {
-          const vtkIdType point = ids->GetId(k);
+          const vtkIdType pointKey = KeyOf(ids->GetId(k));
           for (int f : faces)
           {
             const rap::Triangle& t = mesh.Face(f);
             int j = -1;
             for (int c = 0; c < 3; ++c)
             {
-              j = pmesh.PointOfVertex(t[c]) == point ? c : j;
+              j = pointKey == pmesh.PointOfVertex(t[c]) ? c : j;
             }
             if (j >= 0)
             {
@@ -837,6 +846,11 @@ int vtkRAPOrient::RequestData(
         // Field-aligned: chain the fan triangles onto the first one's branch.
         bool have = false;
         set.assign(npts, 0);
+        pointKey.resize(npts);
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          pointKey[k] = KeyOf(ids->GetId(k));
+        }
         for (int f : faces)
         {
           const auto& uv = tiling.FaceCoordinates(f);
@@ -846,7 +860,7 @@ int vtkRAPOrient::RequestData(
           {
             for (vtkIdType k = 0; k < npts; ++k)
             {
-              if (ids->GetId(k) == pmesh.PointOfVertex(mesh.Face(f)[j]) && set[k] && !shifted)
+              if (pointKey[k] == pmesh.PointOfVertex(mesh.Face(f)[j]) && set[k] && !shifted)
               {
                 shift = (q[k] - uv[j]).array().round().matrix();
                 shifted = true;
@@ -857,7 +871,7 @@ int vtkRAPOrient::RequestData(
           {
             for (vtkIdType k = 0; k < npts; ++k)
             {
-              if (ids->GetId(k) != pmesh.PointOfVertex(mesh.Face(f)[j]))
+              if (pointKey[k] != pmesh.PointOfVertex(mesh.Face(f)[j]))
               {
                 continue;
               }

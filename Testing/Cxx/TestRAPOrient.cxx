@@ -518,6 +518,162 @@ TEST(RAPOrient, FloatAndDoubleInputGiveTheSameResult)
   }
 }
 
+// A mesh saved with per-corner normals or texture coordinates (OBJ, many
+// exporters) has its own points for each face: the filter welds them into
+// one surface, and every output array must be the welded mesh's, point by
+// point and cell by cell (a cell's corners are other point ids of the same
+// vertices), with and without a salient curve.
+TEST(RAPOrient, PointsOfEachFaceGiveTheTilesOfTheWeldedMesh)
+{
+  auto welded = ToPolyData(Torus(80, 32));
+  AddPointField(welded, "FieldDirection", kTube);
+  // The soup: three fresh points per triangle, in reverse order so that no
+  // point id of the soup is its welded vertex's id; the field copied along.
+  auto soup = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("FieldDirection");
+  field->SetNumberOfComponents(3);
+  std::vector<vtkIdType> weldedPoint;
+  vtkDataArray* weldedField = welded->GetPointData()->GetArray("FieldDirection");
+  const vtkIdType nc = welded->GetNumberOfCells();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    welded->GetCellPoints(c, ids);
+    vtkIdType corners[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      corners[k] = 3 * (nc - 1 - c) + k;
+    }
+    cells->InsertNextCell(3, corners);
+  }
+  points->SetNumberOfPoints(3 * nc);
+  field->SetNumberOfTuples(3 * nc);
+  weldedPoint.resize(3 * nc);
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    welded->GetCellPoints(c, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType q = 3 * (nc - 1 - c) + k;
+      weldedPoint[q] = ids->GetId(k);
+      points->SetPoint(q, welded->GetPoint(ids->GetId(k)));
+      field->SetTuple(q, weldedField->GetTuple(ids->GetId(k)));
+    }
+  }
+  soup->SetPoints(points);
+  soup->SetPolys(cells);
+  soup->GetPointData()->AddArray(field);
+  // A salient curve round the outer equator, as points between vertices.
+  vtkNew<vtkPolyData> curve;
+  {
+    vtkNew<vtkPoints> p;
+    vtkNew<vtkCellArray> line;
+    const int n = 200;
+    line->InsertNextCell(n + 1);
+    for (int k = 0; k <= n; ++k)
+    {
+      const double a = 2.0 * kPi * (k % n) / n;
+      line->InsertCellPoint(k % n);
+      if (k < n)
+      {
+        p->InsertNextPoint(1.35 * std::cos(a), 1.35 * std::sin(a), 0.0);
+      }
+    }
+    curve->SetPoints(p);
+    curve->SetLines(line);
+  }
+  for (bool withCurve : { false, true })
+  {
+    SCOPED_TRACE(withCurve ? "with a curve" : "no curve");
+    auto run = [&](vtkPolyData* input) {
+      vtkNew<vtkRAPOrient> orient;
+      orient->SetRAPSize(0.1);
+      if (withCurve)
+      {
+        orient->SetCurvesData(curve);
+      }
+      orient->SetInputData(input);
+      orient->Update();
+      auto out = vtkSmartPointer<vtkPolyData>::New();
+      out->DeepCopy(orient->GetOutput());
+      return out;
+    };
+    auto a = run(welded), b = run(soup);
+    ASSERT_EQ(b->GetNumberOfCells(), nc);
+    ASSERT_GT(a->GetNumberOfCells(), 0);
+    // Welding numbers the vertices its own way, so the stripes' phases may
+    // differ; the tiles' quality may not: as good as the welded mesh's.
+    const Measured ma = Measure(a, 0.1), mb = Measure(b, 0.1);
+    EXPECT_LT(mb.Singular, nc / 50);
+    EXPECT_LE(std::abs(mb.Singular - ma.Singular), 2 + ma.Singular / 10);
+    EXPECT_EQ(mb.WrongSlices, 0);
+    EXPECT_LE(Quantile(mb.Angles, 0.5), 5.0);
+    EXPECT_NEAR(Quantile(mb.Sizes, 0.5), 1.0, 0.15);
+    // The copies of one vertex carry one direction and one sign.
+    std::vector<vtkIdType> first(welded->GetNumberOfPoints(), -1);
+    for (const char* name : { "RAPDirection", "RAPSign" })
+    {
+      vtkDataArray* y = b->GetPointData()->GetArray(name);
+      ASSERT_NE(y, nullptr) << name;
+      for (vtkIdType q = 0; q < 3 * nc; ++q)
+      {
+        vtkIdType& f = first[weldedPoint[q]];
+        f = f < 0 ? q : f;
+        for (int k = 0; k < y->GetNumberOfComponents(); ++k)
+        {
+          ASSERT_EQ(y->GetComponent(f, k), y->GetComponent(q, k)) << name << " " << q;
+        }
+      }
+    }
+    // Opposite motion across the curve, as on the welded mesh: the share of
+    // cells just above the equator whose mirror cell below moves against them.
+    auto oppositeShare = [](vtkPolyData* out) {
+      vtkDataArray* motion = out->GetCellData()->GetArray("RAPMotion");
+      const vtkIdType cells = out->GetNumberOfCells();
+      std::vector<Vec3> centres(cells, Vec3::Zero());
+      vtkNew<vtkIdList> corners;
+      for (vtkIdType c = 0; c < cells; ++c)
+      {
+        out->GetCellPoints(c, corners);
+        for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
+        {
+          centres[c] += PointOf(out, corners->GetId(k)) / 3.0;
+        }
+      }
+      int opposite = 0, pairs = 0;
+      for (vtkIdType c = 0; c < cells; ++c)
+      {
+        const Vec3& x = centres[c];
+        if (x.z() <= 0.0 || x.z() >= 0.05 || Vec3(x.x(), x.y(), 0).norm() < 1.2)
+        {
+          continue;
+        }
+        vtkIdType mirror = 0;
+        for (vtkIdType d = 0; d < cells; ++d)
+        {
+          const Vec3 target(x.x(), x.y(), -x.z());
+          mirror = (centres[d] - target).norm() < (centres[mirror] - target).norm() ? d : mirror;
+        }
+        Vec3 a, b;
+        motion->GetTuple(c, a.data());
+        motion->GetTuple(mirror, b.data());
+        ++pairs;
+        opposite += a.dot(b) < -0.5;
+      }
+      return pairs > 20 ? double(opposite) / pairs : -1.0;
+    };
+    if (withCurve)
+    {
+      const double share = oppositeShare(a);
+      EXPECT_GE(share, 0.8);
+      EXPECT_GE(oppositeShare(b), share - 0.05);
+    }
+  }
+}
+
 TEST(RAPOrient, FlowerPetalDirection)
 {
   vtkNew<vtkRAPFlowerSource> flower;
