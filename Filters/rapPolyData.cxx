@@ -3,6 +3,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkPoints.h"
@@ -16,6 +17,142 @@
 namespace rap
 {
 
+namespace
+{
+// A point that no triangle uses may hold NaN (files carry such points); the
+// mesh refuses NaN anywhere, so give it a used point's coordinates, which
+// changes neither the bounds nor any triangle.
+void IgnoreUnusedNonFinitePoints(std::vector<Vec3>& points, const std::vector<Triangle>& triangles)
+{
+  std::vector<char> used;
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    if (points[v].allFinite())
+    {
+      continue;
+    }
+    if (used.empty())
+    {
+      used.assign(points.size(), 0);
+      for (const Triangle& t : triangles)
+      {
+        used[t[0]] = used[t[1]] = used[t[2]] = 1;
+      }
+    }
+    if (!used[v] && !triangles.empty())
+    {
+      points[v] = points[triangles[0][0]];
+    }
+  }
+}
+
+std::string ArrayLabel(vtkDataArray* array, const char* association)
+{
+  return std::string(association) + " array '" +
+    (array->GetName() ? array->GetName() : "(unnamed)") + "'";
+}
+}
+
+bool CheckPointIds(vtkPolyData* mesh, std::string& error)
+{
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  vtkIdType cellId = 0;
+  const char* const kinds[4] = { "vertex", "line", "polygon", "strip" };
+  vtkCellArray* const arrays[4] = { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(),
+    mesh->GetStrips() };
+  for (int kind = 0; kind < 4; ++kind)
+  {
+    if (!arrays[kind])
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(arrays[kind]->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellId)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= np)
+        {
+          error = std::string("cell ") + std::to_string(cellId) + " (a " + kinds[kind] +
+            ") refers to point " + std::to_string(ids[k]) + ", but the mesh has " +
+            std::to_string(np) + " points";
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+bool CheckArrayLength(vtkDataArray* array, vtkPolyData* mesh, int association, std::string& error)
+{
+  const bool points = association == vtkDataObject::POINT;
+  const vtkIdType expected = points ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
+  if (array->GetNumberOfTuples() == expected)
+  {
+    return true;
+  }
+  error = ArrayLabel(array, points ? "point" : "cell") + " has " +
+    std::to_string(array->GetNumberOfTuples()) + " tuples for " + std::to_string(expected) +
+    (points ? " points" : " cells") + "; it needs one per " + (points ? "point" : "cell");
+  return false;
+}
+
+std::vector<char> SurfacePoints(vtkPolyData* mesh)
+{
+  std::vector<char> used(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        used[ids[k]] = 1;
+      }
+    }
+  }
+  return used;
+}
+
+vtkIdType FirstNonFiniteSurfacePoint(vtkPolyData* mesh)
+{
+  vtkPoints* points = mesh->GetPoints();
+  if (!points)
+  {
+    return -1;
+  }
+  std::vector<char> used;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      continue;
+    }
+    if (used.empty())
+    {
+      used = SurfacePoints(mesh);
+    }
+    if (used[i])
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
 bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::BuildLevel level)
 {
   this->FaceCell.clear();
@@ -23,6 +160,10 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
   if (!input || input->GetNumberOfPoints() == 0)
   {
     error = "the mesh is empty (no points)";
+    return false;
+  }
+  if (!CheckPointIds(input, error))
+  {
     return false;
   }
   vtkPoints* vtkpts = input->GetPoints();
@@ -138,6 +279,7 @@ bool PolyDataMesh::Build(vtkPolyData* input, std::string& error, SurfaceMesh::Bu
       " cells, none of them triangles, quads or polygons)";
     return false;
   }
+  IgnoreUnusedNonFinitePoints(points, triangles);
   if (!this->Mesh.Build(std::move(points), std::move(triangles), error, level))
   {
     return false;

@@ -37,7 +37,9 @@ struct VTKRAPFILTERS_EXPORT PolyDataMesh
 
   /**
    * Build from the input's points and polygon cells. Returns false with a
-   * one-line error (empty input, no polygons, NaN points, non-manifold, ...).
+   * one-line error (empty input, no polygons, a cell that refers to a point
+   * that does not exist, NaN points, non-manifold, ...). Points no polygon
+   * uses may hold anything (NaN included): they are ignored.
    * level is passed on to SurfaceMesh::Build (filters that need no vertex
    * frames ask for the lighter Topology build).
    */
@@ -47,6 +49,33 @@ struct VTKRAPFILTERS_EXPORT PolyDataMesh
   /** Warnings worth reporting after a successful Build (dropped / flipped triangles). */
   std::string Warnings() const;
 };
+
+/**
+ * Input checks shared by the filters and the program, so that a damaged
+ * vtkPolyData gets one clear line instead of a read out of bounds.
+ *
+ * CheckPointIds: every cell (vertices, lines, polygons, strips) refers only
+ * to points that exist. CheckArrayLength: array has exactly one tuple per
+ * point (association vtkDataObject::POINT) or per cell (vtkDataObject::CELL)
+ * of mesh. Both return false with a one-line error naming the first fault.
+ */
+VTKRAPFILTERS_EXPORT bool CheckPointIds(vtkPolyData* mesh, std::string& error);
+VTKRAPFILTERS_EXPORT bool CheckArrayLength(
+  vtkDataArray* array, vtkPolyData* mesh, int association, std::string& error);
+
+/**
+ * Which points the surface cells (polygons and strips) use: 1 per used point.
+ * The point ids must be valid (CheckPointIds).
+ */
+VTKRAPFILTERS_EXPORT std::vector<char> SurfacePoints(vtkPolyData* mesh);
+
+/**
+ * The first point that a surface cell uses and whose coordinates are NaN or
+ * infinite, or -1 when there is none. Points no cell uses do not matter: a
+ * file may carry them, and every filter ignores them. The point ids must be
+ * valid (CheckPointIds).
+ */
+VTKRAPFILTERS_EXPORT vtkIdType FirstNonFiniteSurfacePoint(vtkPolyData* mesh);
 
 /**
  * Read a point array as 3-vectors (3 components) or symmetric 3x3 tensors

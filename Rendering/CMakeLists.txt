@@ -7,6 +7,7 @@ set(rap_rendering_classes
   vtkRAPPatternSource)
 set(rap_rendering_nowrap_classes
   rapFlowAdjust
+  rapMessageObserver
   rapOffscreenWindow
   rapPatterns)
 

@@ -34,6 +34,7 @@ function (rap_add_test name)
 endfunction ()
 
 rap_add_test(TestSurfaceMesh)
+rap_add_test(TestInputChecks)
 rap_add_test(TestFieldPropagation)
 rap_add_test(TestTensorFieldPropagate LIBRARIES VTK::FiltersGeneral VTK::CommonTransforms)
 rap_add_test(TestPatterns)
