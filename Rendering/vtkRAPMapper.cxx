@@ -2,6 +2,8 @@
 
 #include "vtkRAPPatternSource.h"
 
+#include "rapPolyData.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -361,26 +363,268 @@ vtkIdType vtkRAPMapper::GetNumberOfRenderedTriangles()
   return this->RenderData->GetNumberOfPolys();
 }
 
-void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
+namespace
 {
-  this->RenderData->Initialize();
-  this->RenderDataTime.Modified();
-  this->TileObjectSize = 0.0;
+// The input arrays the render data comes from (see the class description).
+struct RenderArrays
+{
+  vtkDataArray* Corners = nullptr;
+  vtkDataArray* TCoords = nullptr;
+  vtkDataArray* Slice = nullptr;
+  vtkDataArray* Direction = nullptr;
+  bool DirectionOnPoints = false;
+  vtkDataArray* Sign = nullptr;
+  bool SignOnPoints = false;
+  vtkDataArray* Singular = nullptr;
+  vtkDataArray* Normals = nullptr;
+  vtkSmartPointer<vtkPolyData> ComputedNormals; // owns Normals when they are computed
+};
 
-  vtkPoints* inPoints = input->GetPoints();
-  vtkCellArray* polys = input->GetPolys();
-  if (!inPoints || input->GetNumberOfPoints() == 0 || !polys || polys->GetNumberOfCells() == 0)
+// Builds the render data one polygon (or strip triangle) at a time: corners
+// whose point, coordinates and slice agree share one vertex.
+class RenderBuilder
+{
+public:
+  RenderBuilder(vtkPolyData* input, const RenderArrays& arrays, int slices, vtkIdType corners)
+    : Input(input)
+    , Arrays(arrays)
+    , Slices(slices)
   {
-    vtkErrorMacro("vtkRAPMapper: the input has no polygons to texture ("
-      << input->GetNumberOfPoints() << " points, " << input->GetNumberOfCells()
-      << " cells, none of them polygons)");
-    return;
+    this->Points->SetDataTypeToDouble();
+    this->Normals->SetName("Normals");
+    this->Normals->SetNumberOfComponents(3);
+    this->Coords->SetName("RAPCoordinate");
+    this->Coords->SetNumberOfComponents(3);
+    this->Points->Allocate(corners);
+    this->Normals->Allocate(3 * corners);
+    this->Coords->Allocate(3 * corners);
+    this->Triangles->AllocateEstimate(corners / 3 + 1, 3);
+    this->Shared.reserve(static_cast<size_t>(corners));
   }
-  const int slices = std::max(this->PatternSlices, 1);
+
+  /**
+   * One polygon of cell cellId: n points pts, whose per-corner coordinates
+   * are corner[k] of the cell's cellSize corners; quad: a polygon cell of 4
+   * points (the quad's own corners are its fallback coordinates).
+   */
+  void Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
+    vtkIdType cellSize, bool quad);
+
+  void Finish(vtkPolyData* output)
+  {
+    output->SetPoints(this->Points);
+    output->SetPolys(this->Triangles);
+    output->GetPointData()->SetNormals(this->Normals);
+    output->GetPointData()->AddArray(this->Coords);
+  }
+
+  vtkIdType WithoutCoordinates = 0;
+  double SizeSum = 0.0, SizeWeight = 0.0;
+
+private:
+  bool Coordinates(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
+    vtkIdType cellSize, bool quad);
+  bool SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
+    const Eigen::Matrix<double, 3, 2>& jac, double& slice) const;
+
+  vtkPolyData* Input;
+  const RenderArrays& Arrays;
+  const int Slices;
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkFloatArray> Normals;
+  vtkNew<vtkFloatArray> Coords;
+  vtkNew<vtkCellArray> Triangles;
+  std::unordered_map<CornerKey, vtkIdType, CornerKeyHash> Shared;
+  std::vector<Eigen::Vector2d> Q;
+  std::vector<Eigen::Vector3d> P;
+  std::vector<vtkIdType> Ids;
+};
+
+// The corners' RAP coordinates into Q: per-corner array, texture
+// coordinates, or the quad's own corners; false when there are none.
+bool RenderBuilder::Coordinates(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
+  const int* corner, vtkIdType cellSize, bool quad)
+{
+  vtkDataArray* corners = this->Arrays.Corners;
+  this->Q.assign(n, Eigen::Vector2d::Zero());
+  if (corners && corners->GetNumberOfComponents() >= 2 * cellSize)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      this->Q[k] = { corners->GetComponent(cellId, 2 * corner[k]),
+        corners->GetComponent(cellId, 2 * corner[k] + 1) };
+    }
+  }
+  else if (this->Arrays.TCoords)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      this->Q[k] = { this->Arrays.TCoords->GetComponent(pts[k], 0),
+        this->Arrays.TCoords->GetComponent(pts[k], 1) };
+    }
+  }
+  else if (quad)
+  {
+    this->Q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
+  }
+  else
+  {
+    ++this->WithoutCoordinates;
+    return false;
+  }
+  bool finite = true;
+  for (const Eigen::Vector2d& c : this->Q)
+  {
+    finite = finite && c.allFinite();
+  }
+  return finite;
+}
+
+// The direction slice: the slice array, or the direction's angle in the
+// cell's (s, t) frame (jac maps coordinate directions to space), then the sign.
+bool RenderBuilder::SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
+  const Eigen::Matrix<double, 3, 2>& jac, double& slice) const
+{
+  const RenderArrays& a = this->Arrays;
+  slice = 0.0;
+  if (a.Slice)
+  {
+    slice = std::round(a.Slice->GetComponent(cellId, 0));
+    if (!(slice >= 0.0))
+    {
+      return false;
+    }
+    slice = std::fmod(slice, static_cast<double>(this->Slices));
+  }
+  else if (a.Direction)
+  {
+    Eigen::Vector3d w = Eigen::Vector3d::Zero(), first = Eigen::Vector3d::Zero();
+    for (vtkIdType k = 0; k < (a.DirectionOnPoints ? n : 1); ++k)
+    {
+      Eigen::Vector3d d;
+      a.Direction->GetTuple(a.DirectionOnPoints ? pts[k] : cellId, d.data());
+      w += d;
+      first = k == 0 ? d : first;
+    }
+    if (a.DirectionOnPoints && w.norm() < 1e-6 * first.norm())
+    {
+      w = first;
+    }
+    const Eigen::Matrix2d g = jac.transpose() * jac;
+    const Eigen::Vector2d dq = g.ldlt().solve(jac.transpose() * w);
+    if (!w.allFinite() || !dq.allFinite() || !(dq.norm() > 0.0))
+    {
+      return false;
+    }
+    const double angle = std::atan2(dq.y(), dq.x());
+    slice = std::fmod(std::round(angle / (2.0 * kPi) * this->Slices) + this->Slices, this->Slices);
+  }
+  if (a.Sign)
+  {
+    double s = 0.0;
+    for (vtkIdType k = 0; k < (a.SignOnPoints ? n : 1); ++k)
+    {
+      s += a.Sign->GetComponent(a.SignOnPoints ? pts[k] : cellId, 0);
+    }
+    if (s < 0.0)
+    {
+      slice = std::fmod(slice + this->Slices / 2, static_cast<double>(this->Slices));
+    }
+  }
+  return true;
+}
+
+void RenderBuilder::Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
+  vtkIdType cellSize, bool quad)
+{
+  this->P.resize(n);
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    this->Input->GetPoint(pts[k], this->P[k].data());
+  }
+  bool pattern = this->Coordinates(cellId, n, pts, corner, cellSize, quad);
+  if (pattern && this->Arrays.Singular && this->Arrays.Singular->GetComponent(cellId, 0) != 0.0)
+  {
+    pattern = false;
+  }
+  // Affine fit P ~ Pc + J (Q - Qc): J maps coordinate directions to space.
+  Eigen::Vector3d pc = Eigen::Vector3d::Zero();
+  Eigen::Vector2d qc = Eigen::Vector2d::Zero();
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    pc += this->P[k];
+    qc += this->Q[k];
+  }
+  pc /= static_cast<double>(n);
+  qc /= static_cast<double>(n);
+  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
+  Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    a += (this->Q[k] - qc) * (this->Q[k] - qc).transpose();
+    b += (this->P[k] - pc) * (this->Q[k] - qc).transpose();
+  }
+  Eigen::Matrix<double, 3, 2> jac = Eigen::Matrix<double, 3, 2>::Zero();
+  pattern = pattern && std::abs(a.determinant()) > 1e-20 * (a.squaredNorm() + 1e-300);
+  if (pattern)
+  {
+    jac = b * a.inverse();
+  }
+  double slice = 0.0;
+  pattern = pattern && this->SliceOf(cellId, n, pts, jac, slice);
+  if (pattern)
+  {
+    // World area of one unit of coordinate area: a tile's area.
+    const double tileArea = jac.col(0).cross(jac.col(1)).norm();
+    double worldArea = 0.0;
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      worldArea += 0.5 * (this->P[k] - this->P[0]).cross(this->P[k + 1] - this->P[0]).norm();
+    }
+    if (tileArea > 0.0)
+    {
+      this->SizeSum += worldArea * std::sqrt(tileArea);
+      this->SizeWeight += worldArea;
+    }
+  }
+  const float sliceValue = pattern ? static_cast<float>(slice) : -1.0f;
+  this->Ids.resize(n);
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const CornerKey key{ pts[k], static_cast<float>(pattern ? this->Q[k].x() : 0.0),
+      static_cast<float>(pattern ? this->Q[k].y() : 0.0), sliceValue };
+    auto it = this->Shared.find(key);
+    if (it == this->Shared.end())
+    {
+      const vtkIdType id = this->Points->InsertNextPoint(this->P[k].data());
+      double normal[3];
+      this->Arrays.Normals->GetTuple(pts[k], normal);
+      this->Normals->InsertNextTuple(normal);
+      const float c[3] = { key.S, key.T, sliceValue };
+      this->Coords->InsertNextTypedTuple(c);
+      it = this->Shared.emplace(key, id).first;
+    }
+    this->Ids[k] = it->second;
+  }
+  for (vtkIdType k = 1; k + 1 < n; ++k)
+  {
+    const vtkIdType tri[3] = { this->Ids[0], this->Ids[k], this->Ids[k + 1] };
+    this->Triangles->InsertNextCell(3, tri);
+  }
+}
+}
+
+namespace
+{
+// The arrays BuildRenderData uses; wrong shapes or lengths are reported (on
+// self) and left out.
+RenderArrays FindRenderArrays(vtkRAPMapper* self, vtkPolyData* input)
+{
+  RenderArrays arrays;
   vtkPointData* pd = input->GetPointData();
   vtkCellData* cd = input->GetCellData();
-  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-
+  // An array of the wrong shape is reported and ignored: the render goes on
+  // without it.
   auto findArray = [&](const char* name, bool pointsAllowed, bool cellsAllowed, int minComps,
                      int maxComps, const char* what, bool& onPoints) -> vtkDataArray* {
     onPoints = false;
@@ -394,10 +638,11 @@ void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
       a = pd->GetArray(name);
       onPoints = a != nullptr;
     }
+    std::string error;
     if (a &&
       (a->GetNumberOfComponents() < minComps || a->GetNumberOfComponents() > maxComps))
     {
-      vtkErrorMacro("vtkRAPMapper: " << what << " array '" << name << "' has "
+      vtkErrorWithObjectMacro(self, "vtkRAPMapper: " << what << " array '" << name << "' has "
                                      << a->GetNumberOfComponents() << " components; expected "
                                      << (minComps == maxComps ? std::to_string(minComps)
                                                               : std::to_string(minComps) + " to " +
@@ -405,277 +650,147 @@ void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
                                      << ". Ignoring it.");
       return nullptr;
     }
+    if (a && !rap::CheckArrayLength(a, input, onPoints ? vtkDataObject::POINT : vtkDataObject::CELL, error))
+    {
+      vtkErrorWithObjectMacro(self, "vtkRAPMapper: " << what << " " << error << ". Ignoring it.");
+      return nullptr;
+    }
     return a;
   };
 
   bool onPoints = false;
-  vtkDataArray* corners = findArray(this->CornerCoordinatesArrayName, false, true, 6,
-    VTK_INT_MAX, "corner coordinate", onPoints);
-  if (corners && corners->GetNumberOfComponents() % 2 != 0)
+  arrays.Corners = findArray(self->GetCornerCoordinatesArrayName(), false, true, 6, VTK_INT_MAX,
+    "corner coordinate", onPoints);
+  if (arrays.Corners && arrays.Corners->GetNumberOfComponents() % 2 != 0)
   {
-    vtkErrorMacro("vtkRAPMapper: corner coordinate array '"
-      << this->CornerCoordinatesArrayName << "' has " << corners->GetNumberOfComponents()
+    vtkErrorWithObjectMacro(self, "vtkRAPMapper: corner coordinate array '"
+      << self->GetCornerCoordinatesArrayName() << "' has " << arrays.Corners->GetNumberOfComponents()
       << " components; it needs (s, t) pairs. Ignoring it.");
-    corners = nullptr;
+    arrays.Corners = nullptr;
   }
-  vtkDataArray* tcoords = pd->GetTCoords();
-  if (tcoords && tcoords->GetNumberOfComponents() < 2)
+  std::string error;
+  arrays.TCoords = pd->GetTCoords();
+  if (arrays.TCoords && arrays.TCoords->GetNumberOfComponents() < 2)
   {
-    vtkErrorMacro("vtkRAPMapper: the texture coordinates have "
-      << tcoords->GetNumberOfComponents() << " component; RAP coordinates need 2. Ignoring them.");
-    tcoords = nullptr;
+    vtkErrorWithObjectMacro(self, "vtkRAPMapper: the texture coordinates have "
+      << arrays.TCoords->GetNumberOfComponents()
+      << " component; RAP coordinates need 2. Ignoring them.");
+    arrays.TCoords = nullptr;
   }
-  vtkDataArray* sliceArray = findArray(this->SliceArrayName, false, true, 1, 1, "slice", onPoints);
-  bool directionOnPoints = false;
-  vtkDataArray* direction =
-    findArray(this->DirectionArrayName, true, true, 3, 3, "direction", directionOnPoints);
-  bool signOnPoints = false;
-  vtkDataArray* sign = findArray(this->SignArrayName, true, true, 1, 1, "sign", signOnPoints);
-  vtkDataArray* singular =
-    findArray(this->SingularArrayName, false, true, 1, 1, "singular flag", onPoints);
+  if (arrays.TCoords && !rap::CheckArrayLength(arrays.TCoords, input, vtkDataObject::POINT, error))
+  {
+    vtkErrorWithObjectMacro(self, "vtkRAPMapper: texture coordinates: " << error << ". Ignoring them.");
+    arrays.TCoords = nullptr;
+  }
+  arrays.Slice = findArray(self->GetSliceArrayName(), false, true, 1, 1, "slice", onPoints);
+  arrays.Direction = findArray(
+    self->GetDirectionArrayName(), true, true, 3, 3, "direction", arrays.DirectionOnPoints);
+  arrays.Sign = findArray(self->GetSignArrayName(), true, true, 1, 1, "sign", arrays.SignOnPoints);
+  arrays.Singular =
+    findArray(self->GetSingularArrayName(), false, true, 1, 1, "singular flag", onPoints);
 
-  vtkDataArray* normals = pd->GetNormals();
-  vtkSmartPointer<vtkPolyData> withNormals;
-  if (!normals || normals->GetNumberOfComponents() != 3)
+  arrays.Normals = pd->GetNormals();
+  if (!arrays.Normals || arrays.Normals->GetNumberOfComponents() != 3 ||
+    arrays.Normals->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
     // Smooth normals on the input topology: no splitting, no reordering, so
     // that cell corners keep their order.
     vtkNew<vtkPolyData> copy;
-    copy->SetPoints(inPoints);
-    copy->SetPolys(polys);
+    copy->SetPoints(input->GetPoints());
+    copy->SetPolys(input->GetPolys());
+    copy->SetStrips(input->GetStrips());
     vtkNew<vtkPolyDataNormals> normalFilter;
     normalFilter->SetInputData(copy);
     normalFilter->SplittingOff();
     normalFilter->ConsistencyOff();
     normalFilter->ComputeCellNormalsOff();
     normalFilter->Update();
-    withNormals = normalFilter->GetOutput();
-    normals = withNormals->GetPointData()->GetNormals();
+    arrays.ComputedNormals = normalFilter->GetOutput();
+    arrays.Normals = arrays.ComputedNormals->GetPointData()->GetNormals();
   }
+  return arrays;
+}
+}
 
-  const vtkIdType numPolys = polys->GetNumberOfCells();
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> outNormals;
-  outNormals->SetName("Normals");
-  outNormals->SetNumberOfComponents(3);
-  vtkNew<vtkFloatArray> outCoords;
-  outCoords->SetName("RAPCoordinate");
-  outCoords->SetNumberOfComponents(3);
-  vtkNew<vtkCellArray> outTris;
-  outPoints->Allocate(polys->GetNumberOfConnectivityIds());
-  outNormals->Allocate(3 * polys->GetNumberOfConnectivityIds());
-  outCoords->Allocate(3 * polys->GetNumberOfConnectivityIds());
-  outTris->AllocateEstimate(numPolys * 2, 3);
+void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
+{
+  this->RenderData->Initialize();
+  this->RenderDataTime.Modified();
+  this->TileObjectSize = 0.0;
 
-  std::unordered_map<CornerKey, vtkIdType, CornerKeyHash> shared;
-  shared.reserve(static_cast<size_t>(polys->GetNumberOfConnectivityIds()));
-
-  vtkIdType withoutCoordinates = 0;
-  double sizeWeight = 0.0;
-  double sizeSum = 0.0;
-  std::vector<Eigen::Vector2d> q;
-  std::vector<Eigen::Vector3d> p;
-  std::vector<vtkIdType> ids;
+  vtkCellArray* polys = input->GetPolys();
+  vtkCellArray* strips = input->GetStrips();
+  const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
+  const vtkIdType numStrips = strips ? strips->GetNumberOfCells() : 0;
+  if (!input->GetPoints() || input->GetNumberOfPoints() == 0 || numPolys + numStrips == 0)
+  {
+    vtkErrorMacro("vtkRAPMapper: the input has no polygons to texture ("
+      << input->GetNumberOfPoints() << " points, " << input->GetNumberOfCells()
+      << " cells, none of them polygons or triangle strips)");
+    return;
+  }
+  std::string error;
+  if (!rap::CheckPointIds(input, error))
+  {
+    vtkErrorMacro("vtkRAPMapper: " << error << "; nothing is drawn");
+    return;
+  }
+  const RenderArrays arrays = FindRenderArrays(this, input);
+  if (!arrays.Normals)
+  {
+    vtkErrorMacro("vtkRAPMapper: no normals could be computed; nothing is drawn");
+    return;
+  }
+  const vtkIdType corners = (numPolys ? polys->GetNumberOfConnectivityIds() : 0) +
+    (numStrips ? 3 * strips->GetNumberOfConnectivityIds() : 0);
+  RenderBuilder builder(input, arrays, std::max(this->PatternSlices, 1), corners);
+  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  std::vector<int> identity;
+  vtkIdType index = 0;
   auto iter = vtk::TakeSmartPointer(polys->NewIterator());
-  vtkIdType polyIndex = 0;
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++polyIndex)
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++index)
   {
     vtkIdType npts;
     const vtkIdType* pts;
     iter->GetCurrentCell(npts, pts);
-    if (npts < 3)
+    for (vtkIdType k = static_cast<vtkIdType>(identity.size()); k < npts; ++k)
     {
-      continue;
+      identity.push_back(static_cast<int>(k));
     }
-    const vtkIdType cellId = polyOffset + polyIndex;
-    q.assign(npts, Eigen::Vector2d::Zero());
-    p.resize(npts);
-    for (vtkIdType k = 0; k < npts; ++k)
+    if (npts >= 3)
     {
-      inPoints->GetPoint(pts[k], p[k].data());
-    }
-    bool pattern = true;
-    if (corners && corners->GetNumberOfComponents() >= 2 * npts)
-    {
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        q[k] = { corners->GetComponent(cellId, 2 * k), corners->GetComponent(cellId, 2 * k + 1) };
-      }
-    }
-    else if (tcoords)
-    {
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        q[k] = { tcoords->GetComponent(pts[k], 0), tcoords->GetComponent(pts[k], 1) };
-      }
-    }
-    else if (npts == 4)
-    {
-      q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
-    }
-    else
-    {
-      pattern = false;
-      ++withoutCoordinates;
-    }
-    for (const Eigen::Vector2d& c : q)
-    {
-      pattern = pattern && c.allFinite();
-    }
-    if (pattern && singular && singular->GetComponent(cellId, 0) != 0.0)
-    {
-      pattern = false;
-    }
-
-    // Affine fit P ~ Pc + J (Q - Qc): J maps coordinate directions to space.
-    Eigen::Vector3d pc = Eigen::Vector3d::Zero();
-    Eigen::Vector2d qc = Eigen::Vector2d::Zero();
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      pc += p[k];
-      qc += q[k];
-    }
-    pc /= static_cast<double>(npts);
-    qc /= static_cast<double>(npts);
-    Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-    Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      a += (q[k] - qc) * (q[k] - qc).transpose();
-      b += (p[k] - pc) * (q[k] - qc).transpose();
-    }
-    Eigen::Matrix<double, 3, 2> jac = Eigen::Matrix<double, 3, 2>::Zero();
-    if (pattern && std::abs(a.determinant()) > 1e-20 * (a.squaredNorm() + 1e-300))
-    {
-      jac = b * a.inverse();
-    }
-    else
-    {
-      pattern = false;
-    }
-
-    double slice = 0.0;
-    if (pattern && sliceArray)
-    {
-      slice = std::round(sliceArray->GetComponent(cellId, 0));
-      if (!(slice >= 0.0))
-      {
-        pattern = false;
-      }
-      slice = std::fmod(slice, static_cast<double>(slices));
-    }
-    else if (pattern && direction)
-    {
-      Eigen::Vector3d w = Eigen::Vector3d::Zero();
-      if (directionOnPoints)
-      {
-        Eigen::Vector3d first = Eigen::Vector3d::Zero();
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          Eigen::Vector3d d;
-          direction->GetTuple(pts[k], d.data());
-          w += d;
-          if (k == 0)
-          {
-            first = d;
-          }
-        }
-        if (w.norm() < 1e-6 * first.norm())
-        {
-          w = first;
-        }
-      }
-      else
-      {
-        direction->GetTuple(cellId, w.data());
-      }
-      const Eigen::Matrix2d g = jac.transpose() * jac;
-      const Eigen::Vector2d dq = g.ldlt().solve(jac.transpose() * w);
-      if (w.allFinite() && dq.allFinite() && dq.norm() > 0.0)
-      {
-        const double angle = std::atan2(dq.y(), dq.x());
-        slice = std::fmod(std::round(angle / (2.0 * kPi) * slices) + slices, slices);
-      }
-      else
-      {
-        pattern = false;
-      }
-    }
-    if (pattern && sign)
-    {
-      double s = 0.0;
-      if (signOnPoints)
-      {
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          s += sign->GetComponent(pts[k], 0);
-        }
-      }
-      else
-      {
-        s = sign->GetComponent(cellId, 0);
-      }
-      if (s < 0.0)
-      {
-        slice = std::fmod(slice + slices / 2, static_cast<double>(slices));
-      }
-    }
-    if (pattern)
-    {
-      // World area of one unit of coordinate area: a tile's area.
-      const double tileArea = jac.col(0).cross(jac.col(1)).norm();
-      double worldArea = 0.0;
-      for (vtkIdType k = 1; k + 1 < npts; ++k)
-      {
-        worldArea += 0.5 * (p[k] - p[0]).cross(p[k + 1] - p[0]).norm();
-      }
-      if (tileArea > 0.0)
-      {
-        sizeSum += worldArea * std::sqrt(tileArea);
-        sizeWeight += worldArea;
-      }
-    }
-    const float sliceValue = pattern ? static_cast<float>(slice) : -1.0f;
-
-    ids.resize(npts);
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      const CornerKey key{ pts[k], static_cast<float>(pattern ? q[k].x() : 0.0),
-        static_cast<float>(pattern ? q[k].y() : 0.0), sliceValue };
-      auto it = shared.find(key);
-      if (it == shared.end())
-      {
-        const vtkIdType id = outPoints->InsertNextPoint(p[k].data());
-        double n[3];
-        normals->GetTuple(pts[k], n);
-        outNormals->InsertNextTuple(n);
-        const float c[3] = { key.S, key.T, sliceValue };
-        outCoords->InsertNextTypedTuple(c);
-        it = shared.emplace(key, id).first;
-      }
-      ids[k] = it->second;
-    }
-    for (vtkIdType k = 1; k + 1 < npts; ++k)
-    {
-      const vtkIdType tri[3] = { ids[0], ids[k], ids[k + 1] };
-      outTris->InsertNextCell(3, tri);
+      builder.Add(polyOffset + index, npts, pts, identity.data(), npts, npts == 4);
     }
   }
-  if (withoutCoordinates > 0)
+  // Strips: each triangle on its own, every other one turned to keep the
+  // strip's orientation; its corners index the strip's corner list.
+  iter = vtk::TakeSmartPointer(strips->NewIterator());
+  index = 0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++index)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    iter->GetCurrentCell(npts, pts);
+    for (vtkIdType k = 0; k + 2 < npts; ++k)
+    {
+      const bool odd = k % 2 != 0;
+      const int corner[3] = { static_cast<int>(odd ? k + 1 : k), static_cast<int>(odd ? k : k + 1),
+        static_cast<int>(k + 2) };
+      const vtkIdType tri[3] = { pts[corner[0]], pts[corner[1]], pts[corner[2]] };
+      builder.Add(polyOffset + numPolys + index, 3, tri, corner, npts, false);
+    }
+  }
+  if (builder.WithoutCoordinates > 0)
   {
     vtkErrorMacro("vtkRAPMapper: "
-      << withoutCoordinates << " of " << numPolys
+      << builder.WithoutCoordinates << " of " << numPolys + numStrips
       << " polygons have no RAP coordinates (no cell array '"
       << (this->CornerCoordinatesArrayName ? this->CornerCoordinatesArrayName : "")
       << "', no texture coordinates, and they are not quads); they get the neutral colour. "
          "vtkRAPOrient computes coordinates for triangle meshes.");
   }
-  this->TileObjectSize = sizeWeight > 0.0 ? sizeSum / sizeWeight : 0.0;
-  this->RenderData->SetPoints(outPoints);
-  this->RenderData->SetPolys(outTris);
-  this->RenderData->GetPointData()->SetNormals(outNormals);
-  this->RenderData->GetPointData()->AddArray(outCoords);
+  this->TileObjectSize = builder.SizeWeight > 0.0 ? builder.SizeSum / builder.SizeWeight : 0.0;
+  builder.Finish(this->RenderData);
 }
 
 vtkImageData* vtkRAPMapper::UpdatePatterns()

@@ -39,9 +39,14 @@
  * coordinates by 2^level so that a tile stays inside the range as the camera
  * zooms (max is raised to 2 min if it is smaller, so a level always fits).
  *
- * Bad input (no polygons, arrays with the wrong number of components) raises
- * a vtkErrorMacro and renders the plain surface in the neutral colour or
- * nothing; it never crashes.
+ * Cells: polygons (fan-triangulated) and triangle strips (each strip
+ * triangle with the strip's cell arrays and the corner coordinates of its
+ * three points); vertices and lines are not drawn.
+ *
+ * Bad input (no polygons or strips, a cell that refers to a point past the
+ * last one, arrays with the wrong number of components or not one tuple per
+ * point or cell) raises a vtkErrorMacro and renders the plain surface in the
+ * neutral colour, without the bad array, or nothing; it never crashes.
  *
  * @sa vtkRAPPatternSource vtkRAPOrient
  */
@@ -172,7 +177,11 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
-  /** Rebuild the per-corner render data from the input. */
+  /**
+   * Rebuild the per-corner render data from the input's polygons and
+   * triangle strips (after checking that every cell refers to existing
+   * points; nothing is drawn otherwise).
+   */
   void BuildRenderData(vtkPolyData* input);
   /** The pattern volume to use, or nullptr (with an error) if it is unusable. */
   vtkImageData* UpdatePatterns();

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace rap;
 using namespace rap::test;
@@ -93,6 +94,25 @@ vtkSmartPointer<vtkPolyData> TriangleGrid(int n, double angle)
   return poly;
 }
 
+// The same square as one triangle strip per row of quads (bottom and top
+// points alternating), with texture coordinates = (x, y).
+vtkSmartPointer<vtkPolyData> StripGrid(int n, double angle)
+{
+  auto poly = TriangleGrid(n, angle);
+  vtkNew<vtkCellArray> strips;
+  for (int j = 0; j < n; ++j)
+  {
+    strips->InsertNextCell(2 * (n + 1));
+    for (int i = 0; i <= n; ++i)
+    {
+      strips->InsertCellPoint(j * (n + 1) + i);
+      strips->InsertCellPoint((j + 1) * (n + 1) + i);
+    }
+  }
+  poly->SetPolys(nullptr);
+  poly->SetStrips(strips);
+  return poly;
+}
 
 // CIELAB (D65) of an sRGB pixel, for the Gooch test.
 std::array<double, 3> Lab(const std::uint8_t* rgb)
@@ -294,6 +314,57 @@ TEST_F(RAPMapperTest, TrianglesWithTextureOrCornerCoordinatesRenderTheSame)
   withCorners->GetCellData()->AddArray(corners);
   withCorners->GetPointData()->RemoveArray("RAPDirection");
   tris->SetInputData(withCorners);
+  EXPECT_LE(this->MedianError(this->Render(), 90.0 * kDegree), 5.0);
+}
+
+TEST_F(RAPMapperTest, TriangleStripsRenderLikeTheirTriangles)
+{
+  vtkNew<vtkRAPMapper> tris;
+  tris->SetInputData(TriangleGrid(6, 60.0 * kDegree));
+  tris->SetShadingModeToNone();
+  vtkActor* actor = this->AddActor(tris);
+  this->LookDown(3.0, 3.0, 3.0);
+  const std::array<double, 5> triBands = BandFractions(this->Render(), DefaultColours());
+
+  vtkNew<vtkRAPMapper> strips;
+  auto grid = StripGrid(6, 60.0 * kDegree);
+  strips->SetInputData(grid);
+  strips->SetShadingModeToNone();
+  this->CatchErrors(strips);
+  actor->SetMapper(strips);
+  const RGBImage image = this->Render();
+  EXPECT_TRUE(this->Errors.empty()) << this->Errors.front();
+  EXPECT_EQ(strips->GetNumberOfRenderedTriangles(), 72);
+  EXPECT_LE(this->MedianError(image, 60.0 * kDegree), 5.0);
+  const std::array<double, 5> stripBands = BandFractions(image, DefaultColours());
+  for (int b = 0; b < 4; ++b)
+  {
+    EXPECT_NEAR(stripBands[b], triBands[b], 0.01) << "band " << b;
+  }
+
+  // Per-corner coordinates of a strip: one (s, t) pair per strip point, here
+  // turned a quarter: motion along +s runs along +y.
+  vtkNew<vtkFloatArray> corners;
+  corners->SetName("RAPCornerCoordinates");
+  corners->SetNumberOfComponents(2 * 14);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  grid->GetStrips()->InitTraversal();
+  while (grid->GetStrips()->GetNextCell(npts, pts))
+  {
+    std::vector<float> c(2 * npts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      double x[3];
+      grid->GetPoint(pts[k], x);
+      c[2 * k] = static_cast<float>(x[1]);
+      c[2 * k + 1] = static_cast<float>(-x[0]);
+    }
+    corners->InsertNextTypedTuple(c.data());
+  }
+  grid->GetCellData()->AddArray(corners);
+  grid->GetPointData()->RemoveArray("RAPDirection");
+  strips->SetInputData(grid);
   EXPECT_LE(this->MedianError(this->Render(), 90.0 * kDegree), 5.0);
 }
 
@@ -518,6 +589,40 @@ TEST_F(RAPMapperTest, BadInputGivesErrorsAndAPlainRender)
     std::string::npos)
     << this->Errors[0];
   EXPECT_LE(this->MedianError(image, 0.0), 5.0);
+
+  // A cell that refers to a point past the last one: an error, nothing drawn.
+  this->Errors.clear();
+  auto past = QuadGrid(6, 0.0);
+  const vtkIdType beyond[4] = { 0, 1, 8, past->GetNumberOfPoints() };
+  past->GetPolys()->InsertNextCell(4, beyond);
+  mapper->SetInputData(past);
+  image = this->Render();
+  ASSERT_EQ(this->Errors.size(), 1u);
+  EXPECT_NE(this->Errors[0].find("refers to point 49, but the mesh has 49 points"),
+    std::string::npos)
+    << this->Errors[0];
+  EXPECT_NEAR(image.At(256, 256)[0], 127.5, 1.0);
+  EXPECT_EQ(mapper->GetNumberOfRenderedTriangles(), 0);
+
+  // Arrays shorter than the points or cells: an error each, and left out.
+  this->Errors.clear();
+  auto shortArrays = QuadGrid(6, 90.0 * kDegree);
+  shortArrays->GetPointData()->GetArray("RAPDirection")->SetNumberOfTuples(10);
+  vtkNew<vtkFloatArray> slices;
+  slices->SetName("RAPSlice");
+  slices->SetNumberOfTuples(5);
+  slices->Fill(3.0);
+  shortArrays->GetCellData()->AddArray(slices);
+  mapper->SetInputData(shortArrays);
+  image = this->Render();
+  ASSERT_EQ(this->Errors.size(), 2u);
+  EXPECT_NE(this->Errors[0].find("cell array 'RAPSlice' has 5 tuples for 36 cells"),
+    std::string::npos)
+    << this->Errors[0];
+  EXPECT_NE(this->Errors[1].find("point array 'RAPDirection' has 10 tuples for 49 points"),
+    std::string::npos)
+    << this->Errors[1];
+  EXPECT_LE(this->MedianError(image, 0.0), 5.0); // slice 0 for want of both
 
   // A pattern input that is not unsigned char: an error, the neutral colour.
   this->Errors.clear();
