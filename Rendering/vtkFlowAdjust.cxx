@@ -1,6 +1,7 @@
 #include "vtkFlowAdjust.h"
 
 #include "rapFlowAdjust.h"
+#include "rapPolyData.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -110,6 +112,17 @@ int vtkFlowAdjust::RequestData(
     vtkErrorMacro("vtkFlowAdjust: slice array '" << this->SliceArrayName << "' has "
                                                  << slices->GetNumberOfComponents()
                                                  << " components; it needs 1");
+    output->Initialize();
+    return 0;
+  }
+  // What the loops below index by point and cell id must exist.
+  std::string error;
+  if (!rap::CheckPointIds(input, error) ||
+    !rap::CheckArrayLength(regions, input, vtkDataObject::CELL, error) ||
+    !rap::CheckArrayLength(directions, input, vtkDataObject::POINT, error) ||
+    (slices && !rap::CheckArrayLength(slices, input, vtkDataObject::CELL, error)))
+  {
+    vtkErrorMacro("vtkFlowAdjust: " << error);
     output->Initialize();
     return 0;
   }
