@@ -13,6 +13,7 @@
 #include "vtkCommand.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPolyDataMapper.h"
@@ -29,10 +30,25 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkWindowToImageFilter.h"
 
-#include "rapImageEnhancements.h"
-#include "rapOffscreenWindow.h"
+#include "vtkExecutive.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkTriangleFilter.h"
+#include "vtkPoints.h"
 
+#include "rapImageEnhancements.h"
+#include "rapMessageObserver.h"
+#include "rapOffscreenWindow.h"
+#include "rapPolyData.h"
+
+#include <vtksys/SystemInformation.hxx>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkRAPIllusion);
 
@@ -48,6 +64,119 @@ vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window)
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
   return image;
+}
+
+// Where the chain runs (see the class description): the user's coordinates,
+// or, for a surface too small, too large or too far from the origin for float
+// rendering and the cores' tolerances, a unit box around the origin.
+struct ChainFrame
+{
+  double Centre[3] = { 0.0, 0.0, 0.0 };
+  double Scale = 1.0;             // chain = (user - Centre) / Scale
+  double SurfaceCentre[3] = { 0.0, 0.0, 0.0 }; // in chain coordinates
+  std::vector<char> Used;         // the input's points that a polygon uses
+
+  bool Fit(vtkPolyData* input, std::string& error)
+  {
+    this->Used = rap::SurfacePoints(input);
+    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+    double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      input->GetPoint(i, p);
+      for (int k = 0; k < 3 && this->Used[i]; ++k)
+      {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+    }
+    double extent = 0.0, offset = 0.0, centre[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] = 0.5 * lo[k] + 0.5 * hi[k]; // no overflow near VTK_DOUBLE_MAX
+      extent = std::max(extent, 0.5 * hi[k] - 0.5 * lo[k]);
+      offset = std::max(offset, std::abs(centre[k]));
+    }
+    extent *= 2.0;
+    if (!(extent > 0.0) || !std::isfinite(extent))
+    {
+      error = extent > 0.0
+        ? "the surface is too large: its bounding box overflows double precision"
+        : "the surface has no extent: all its points coincide";
+      return false;
+    }
+    if (extent < 1e-4 || extent > 1e4 || offset > 1e4 * extent)
+    {
+      std::copy(centre, centre + 3, this->Centre);
+      this->Scale = extent;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      this->SurfaceCentre[k] = (centre[k] - this->Centre[k]) / this->Scale;
+    }
+    return true;
+  }
+
+  // A shallow copy of data in chain coordinates; for the surface, points no
+  // polygon uses go to its centre, and strips become triangles.
+  vtkSmartPointer<vtkPolyData> Apply(vtkPolyData* data, bool surface) const
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(data);
+    if (surface && data->GetNumberOfStrips() > 0)
+    {
+      // vtkRAPOrient gives each cell one tile direction: a strip's many
+      // triangles need their own.
+      vtkNew<vtkTriangleFilter> triangles;
+      triangles->SetInputData(data);
+      triangles->Update();
+      copy->ShallowCopy(triangles->GetOutput());
+    }
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(data->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      data->GetPoint(i, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = surface && !this->Used[i] ? this->SurfaceCentre[k]
+                                         : (p[k] - this->Centre[k]) / this->Scale;
+      }
+      points->SetPoint(i, p);
+    }
+    copy->SetPoints(points);
+    return copy;
+  }
+};
+
+// Replace mesh's array name by a copy scaled by factor (curvatures back to
+// the user's units).
+void ScaleArray(vtkPolyData* mesh, const char* name, double factor)
+{
+  vtkDataArray* array = name ? mesh->GetPointData()->GetArray(name) : nullptr;
+  if (!array || factor == 1.0)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> scaled = vtkSmartPointer<vtkDataArray>::Take(array->NewInstance());
+  scaled->DeepCopy(array);
+  for (vtkIdType i = 0; i < scaled->GetNumberOfValues(); ++i)
+  {
+    const vtkIdType t = i / scaled->GetNumberOfComponents();
+    const int c = static_cast<int>(i % scaled->GetNumberOfComponents());
+    scaled->SetComponent(t, c, scaled->GetComponent(t, c) * factor);
+  }
+  mesh->GetPointData()->AddArray(scaled);
+}
+
+std::string Gigabytes(double bytes)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+  return text;
 }
 }
 
@@ -66,6 +195,7 @@ vtkRAPIllusion::vtkRAPIllusion()
   , UnsharpMask(false)
   , LIC(false)
   , NumberOfCurves(0)
+  , MemoryLimit(0.0)
 {
   this->SetNumberOfInputPorts(2);
   this->ImageSize[0] = 1920;
@@ -115,13 +245,189 @@ std::string vtkRAPIllusion::GetSettingsError() const
       return "the vector and tensor field sources need a point array name";
     }
   }
+  // NaN passes the clamping setters and would give a picture of nothing.
+  const std::pair<const char*, double> numbers[4] = { { "azimuth", this->Azimuth },
+    { "elevation", this->Elevation }, { "zoom", this->Zoom }, { "RAP size", this->RAPSize } };
+  for (const auto& number : numbers)
+  {
+    if (!std::isfinite(number.second))
+    {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", number.second);
+      return std::string("the ") + number.first + " is " + value + "; it must be a finite number";
+    }
+  }
   return "";
 }
 
 void vtkRAPIllusion::Fail(const std::string& message)
 {
+  const char* stage = this->GetProgressText();
+  this->FailedStage = stage && *stage ? stage : "illusion";
   this->LastErrorText = message;
-  vtkErrorMacro(<< message);
+  vtkErrorMacro(<< this->FailedStage << ": " << message);
+}
+
+double vtkRAPIllusion::EstimatePictureBytes() const
+{
+  // Bytes per pixel: the slope of rap-illusion's peak resident memory
+  // between 1024x1024 and 3072x3072 pictures (Mesa llvmpipe, Debian 12):
+  // 62 for the window's multisampled buffers and the read-back pictures, 40
+  // more for the enhancements' depth and flow read-backs and their images;
+  // rounded up.
+  const double render = 64.0;
+  const double enhance = (this->BackgroundFlow || this->UnsharpMask || this->LIC) ? 40.0 : 0.0;
+  const double pixels = static_cast<double>(this->ImageSize[0]) * this->ImageSize[1];
+  return pixels * (render + enhance);
+}
+
+bool vtkRAPIllusion::CheckPictureMemory()
+{
+  vtksys::SystemInformation system;
+  // KiB: the host's free memory, and what this process's limits leave.
+  const double host = static_cast<double>(system.GetHostMemoryAvailable()) -
+    static_cast<double>(system.GetHostMemoryUsed());
+  const double process = static_cast<double>(system.GetProcMemoryAvailable()) -
+    static_cast<double>(system.GetProcMemoryUsed());
+  double limit = 1024.0 * std::min(host, process);
+  if (this->MemoryLimit > 0.0)
+  {
+    limit = this->MemoryLimit * 1024.0 * 1024.0;
+  }
+  const double needed = this->EstimatePictureBytes();
+  if (needed <= limit)
+  {
+    return true;
+  }
+  const double pixels = static_cast<double>(this->ImageSize[0]) * this->ImageSize[1];
+  char perPixel[32];
+  std::snprintf(perPixel, sizeof perPixel, "%.0f", needed / pixels);
+  this->Fail("a " + std::to_string(this->ImageSize[0]) + "x" + std::to_string(this->ImageSize[1]) +
+    " picture needs about " + Gigabytes(needed) + " of memory (" + perPixel +
+    " bytes per pixel), but " + Gigabytes(std::max(limit, 0.0)) +
+    (this->MemoryLimit > 0.0 ? " are allowed (MemoryLimit)" : " are free") +
+    "; ask for a smaller picture");
+  return false;
+}
+
+bool vtkRAPIllusion::CheckInput(vtkPolyData* input)
+{
+  this->SetProgressText("input");
+  std::string error;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    this->Fail("the mesh is empty (no points)");
+    return false;
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    this->Fail("the mesh has no polygons (" + std::to_string(input->GetNumberOfCells()) +
+      " cells, none of them triangles, quads or polygons)");
+    return false;
+  }
+  if (!rap::CheckPointIds(input, error))
+  {
+    this->Fail(error);
+    return false;
+  }
+  const vtkIdType bad = rap::FirstNonFiniteSurfacePoint(input);
+  if (bad >= 0)
+  {
+    this->Fail("point " + std::to_string(bad) +
+      ", which a polygon uses, has a NaN or infinite coordinate");
+    return false;
+  }
+  return true;
+}
+
+void vtkRAPIllusion::CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field)
+{
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(mesh);
+  normals->SplittingOff();
+  normals->ConsistencyOff(); // the sign of the normal does not matter here
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  vtkDataArray* n = normals->GetOutput()->GetPointData()->GetNormals();
+  if (!n || n->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+  {
+    return;
+  }
+  const std::vector<char> used = rap::SurfacePoints(mesh);
+  const bool vectors = field->GetNumberOfComponents() == 3;
+  // The part of the field that gives directions: the tangential vector, or
+  // the tangent-plane tensor's anisotropy. Below 3 degrees (5 %) everywhere,
+  // it is round-off or the difference between two estimates of the normal.
+  const double threshold = 0.05;
+  bool nonZero = false;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double normal[3], t[9];
+    n->GetTuple(i, normal);
+    field->GetTuple(i, t);
+    const Eigen::Vector3d nv(normal[0], normal[1], normal[2]);
+    double part = 0.0, size = 0.0;
+    if (vectors)
+    {
+      const Eigen::Vector3d v(t[0], t[1], t[2]);
+      part = (v - v.dot(nv) * nv).norm();
+      size = v.norm();
+    }
+    else
+    {
+      Eigen::Matrix3d m;
+      if (field->GetNumberOfComponents() == 6)
+      {
+        m << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
+      }
+      else
+      {
+        m << t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8];
+      }
+      const Eigen::Vector3d b1 = nv.unitOrthogonal(), b2 = nv.cross(b1);
+      const double t11 = b1.dot(m * b1), t22 = b2.dot(m * b2), t12 = b1.dot(m * b2);
+      part = std::hypot(0.5 * (t11 - t22), t12);
+      size = m.norm();
+    }
+    if (used[i] && part > threshold * size)
+    {
+      return;
+    }
+    nonZero = nonZero || (used[i] && size > 0.0);
+  }
+  if (!nonZero)
+  {
+    return; // a zero field: vtkRAPOrient refuses it with its own reason
+  }
+  const std::string name = field->GetName() ? field->GetName() : "(unnamed)";
+  const std::string text = vectors
+    ? "the vectors '" + name + "' are normal to the surface (within 3 degrees) at every point"
+    : "the tensors '" + name + "' are isotropic in the tangent plane (within 5 %) at every point";
+  this->WarningText += this->GetProgressText() + std::string(": ") + text +
+    "; the directions on the surface are noise\n";
+  vtkWarningMacro(<< this->GetProgressText() << ": " << text
+                  << "; the directions on the surface are noise");
+}
+
+bool vtkRAPIllusion::CheckCoverage(vtkRenderWindow* window)
+{
+  const int w = this->ImageSize[0], h = this->ImageSize[1];
+  vtkNew<vtkFloatArray> depth;
+  window->GetZbufferData(0, 0, w - 1, h - 1, depth);
+  vtkIdType covered = 0;
+  for (vtkIdType i = 0; i < depth->GetNumberOfValues(); ++i)
+  {
+    covered += depth->GetValue(i) < 1.0f ? 1 : 0;
+  }
+  if (covered == 0)
+  {
+    char camera[96];
+    std::snprintf(camera, sizeof camera, "azimuth %g, elevation %g, zoom %g", this->Azimuth,
+      this->Elevation, this->Zoom);
+    this->Fail(std::string("the surface covers no pixel of the picture (") + camera + ")");
+    return false;
+  }
+  return true;
 }
 
 int vtkRAPIllusion::RequestInformation(
@@ -137,13 +443,16 @@ int vtkRAPIllusion::RequestInformation(
 int vtkRAPIllusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->FailedStage.clear();
   this->LastErrorText.clear();
+  this->WarningText.clear();
   this->NumberOfCurves = 0;
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* userInput = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   this->ProcessedMesh = vtkSmartPointer<vtkPolyData>::New();
   output->Initialize();
 
+  this->SetProgressText("settings");
   if (this->ImageSize[0] < 16 || this->ImageSize[1] < 16 || this->ImageSize[0] > 16384 ||
     this->ImageSize[1] > 16384)
   {
@@ -157,22 +466,27 @@ int vtkRAPIllusion::RequestData(
     this->Fail(settings);
     return 0;
   }
-  if (!input || input->GetNumberOfPoints() == 0)
+  if (!this->CheckPictureMemory() || !this->CheckInput(userInput))
   {
-    this->Fail("the mesh is empty (no points)");
     return 0;
   }
-  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  // The chain runs on a copy in its own frame (see the class description).
+  ChainFrame frame;
+  std::string frameError;
+  if (!frame.Fit(userInput, frameError))
   {
-    this->Fail("the mesh has no polygons (" + std::to_string(input->GetNumberOfCells()) +
-      " cells, none of them triangles, quads or polygons)");
+    this->Fail(frameError);
     return 0;
   }
+  vtkSmartPointer<vtkPolyData> chainInput = frame.Apply(userInput, true);
+  vtkPolyData* input = chainInput;
+  std::vector<std::pair<std::string, double>> lengthArrays; // name, power of the length
 
   // The scene first: the RAP size in pixels fixes the tiles' size on the
   // surface through the camera.
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.5, 0.5, 0.5);
+  this->SetProgressText("render");
   std::string windowError;
   vtkSmartPointer<vtkRenderWindow> window = rap::NewOffscreenRenderWindow(windowError);
   if (!window)
@@ -214,11 +528,21 @@ int vtkRAPIllusion::RequestData(
     const std::string error = this->RunStage(curvatures, 0.0, 0.15);
     if (!error.empty())
     {
-      this->Fail("principal curvatures failed: " + error);
+      this->Fail(error);
       return 0;
     }
     fieldMesh = curvatures->GetOutput();
     fieldName = curvatures->GetTensorArrayName();
+    for (const char* name : { curvatures->GetMaxCurvatureArrayName(),
+           curvatures->GetMinCurvatureArrayName(), curvatures->GetTensorArrayName() })
+    {
+      lengthArrays.emplace_back(name ? name : "", -1.0);
+    }
+    for (const char* name :
+      { curvatures->GetMaxDerivativeArrayName(), curvatures->GetMinDerivativeArrayName() })
+    {
+      lengthArrays.emplace_back(name ? name : "", -2.0);
+    }
   }
   else if (this->FieldSource == FIELD_CREST || this->FieldSource == FIELD_CURVES)
   {
@@ -227,10 +551,11 @@ int vtkRAPIllusion::RequestData(
       this->SetProgressText("crest lines");
       vtkNew<vtkCrestLines> crest;
       crest->SetInputData(input);
-      const std::string error = this->RunStage(crest, 0.0, 0.1);
-      if (!error.empty() && error != "the stage produced an empty output")
+      // A surface without crests (a sphere) gives no curves, and that is fine.
+      const std::string error = this->RunStage(crest, 0.0, 0.1, true);
+      if (!error.empty())
       {
-        this->Fail("crest lines failed: " + error);
+        this->Fail(error);
         return 0;
       }
       curves = crest->GetOutput();
@@ -243,6 +568,13 @@ int vtkRAPIllusion::RequestData(
         this->Fail("the curves field source needs polylines (input port 1), and none were given");
         return 0;
       }
+      std::string error;
+      if (!rap::CheckPointIds(curves, error))
+      {
+        this->Fail("the curves: " + error);
+        return 0;
+      }
+      curves = frame.Apply(curves, false);
     }
     this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
     this->SetProgressText("propagate");
@@ -262,7 +594,7 @@ int vtkRAPIllusion::RequestData(
     const std::string error = this->RunStage(propagate, 0.1, 0.3);
     if (!error.empty())
     {
-      this->Fail("propagating the field failed: " + error);
+      this->Fail(error);
       return 0;
     }
     fieldMesh = propagate->GetOutput();
@@ -296,6 +628,13 @@ int vtkRAPIllusion::RequestData(
         " components; symmetric tensors need 6 or 9");
       return 0;
     }
+    std::string error;
+    if (!rap::CheckArrayLength(field, input, vtkDataObject::POINT, error))
+    {
+      this->Fail(error);
+      return 0;
+    }
+    this->CheckFieldDirections(input, field);
   }
 
   // Stage 2: one direction per region, field-aligned tiles.
@@ -313,7 +652,7 @@ int vtkRAPIllusion::RequestData(
   const std::string orientError = this->RunStage(orient, 0.3, 0.8);
   if (!orientError.empty())
   {
-    this->Fail("orienting the field failed: " + orientError);
+    this->Fail(orientError);
     return 0;
   }
   this->ProcessedMesh->ShallowCopy(orient->GetOutput());
@@ -329,7 +668,7 @@ int vtkRAPIllusion::RequestData(
     const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
     if (!adjustError.empty())
     {
-      this->Fail("flow adjustment failed: " + adjustError);
+      this->Fail(adjustError);
       return 0;
     }
     this->ProcessedMesh->ShallowCopy(adjust->GetOutput());
@@ -348,7 +687,18 @@ int vtkRAPIllusion::RequestData(
   actor->GetProperty()->SetSpecular(0.0);
   renderer->AddActor(actor);
   renderer->ResetCameraClippingRange();
+  rap::MessageObserver mapperMessages;
+  mapperMessages.Watch(mapper);
   window->Render();
+  if (mapperMessages.HasError())
+  {
+    this->Fail(mapperMessages.GetFirstError());
+    return 0;
+  }
+  if (!this->CheckCoverage(window))
+  {
+    return 0;
+  }
   this->UpdateProgress(0.9);
   output->ShallowCopy(GrabRGB(window));
   if (this->BackgroundFlow || this->UnsharpMask || this->LIC)
@@ -357,6 +707,12 @@ int vtkRAPIllusion::RequestData(
     this->Enhance(window, renderer, actor, output);
   }
   output->GetPointData()->GetScalars()->SetName("Illusion");
+  // The exported mesh: the user's points, curvatures in the user's units.
+  this->ProcessedMesh->SetPoints(userInput->GetPoints());
+  for (const auto& array : lengthArrays)
+  {
+    ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(frame.Scale, array.second));
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -467,14 +823,13 @@ void vtkRAPIllusion::Enhance(
   }
 }
 
-std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to)
+std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to, bool mayBeEmpty)
 {
   struct Watch
   {
     vtkRAPIllusion* Self;
     double From, To;
-    std::string Error;
-  } watch{ this, from, to, {} };
+  } watch{ this, from, to };
   vtkNew<vtkCallbackCommand> progress;
   progress->SetClientData(&watch);
   progress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
@@ -482,31 +837,35 @@ std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to
     const double p = static_cast<vtkAlgorithm*>(caller)->GetProgress();
     w->Self->UpdateProgress(w->From + p * (w->To - w->From));
   });
-  vtkNew<vtkCallbackCommand> error;
-  error->SetClientData(&watch);
-  error->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* w = static_cast<Watch*>(client);
-    if (w->Error.empty() && call)
+  const std::string name = this->GetProgressText() ? this->GetProgressText() : "";
+  rap::MessageObserver messages;
+  messages.SetCallback([this, &name](const rap::Message& m) {
+    if (!m.IsError)
     {
-      // VTK's text is "ERROR: In file, line N\nclass (ptr): message\n\n".
-      std::string text = static_cast<const char*>(call);
-      const size_t colon = text.find("): ");
-      text = colon == std::string::npos ? text : text.substr(colon + 3);
-      w->Error = text.substr(0, text.find('\n'));
+      this->WarningText += name + ": " + m.Text + "\n";
+      vtkWarningMacro(<< name << ": " << m.Text);
     }
   });
+  messages.Watch(stage);
   const unsigned long p = stage->AddObserver(vtkCommand::ProgressEvent, progress);
-  const unsigned long e = stage->AddObserver(vtkCommand::ErrorEvent, error);
-  stage->Update();
+  const bool updated = stage->GetExecutive()->Update() != 0;
   stage->RemoveObserver(p);
-  stage->RemoveObserver(e);
-  if (watch.Error.empty() && stage->GetOutputDataObject(0) &&
-    vtkPolyData::SafeDownCast(stage->GetOutputDataObject(0)) &&
-    vtkPolyData::SafeDownCast(stage->GetOutputDataObject(0))->GetNumberOfPoints() == 0)
+  if (messages.HasError())
   {
-    watch.Error = "the stage produced an empty output";
+    return messages.GetFirstError();
   }
-  return watch.Error;
+  if (!updated)
+  {
+    // VTK builds no message while vtkObject::GlobalWarningDisplay is off.
+    return std::string(stage->GetClassName()) + " failed without a message" +
+      (vtkObject::GetGlobalWarningDisplay() ? "" : " (VTK's warning display is off)");
+  }
+  vtkDataSet* output = vtkDataSet::SafeDownCast(stage->GetOutputDataObject(0));
+  if (!mayBeEmpty && (!output || output->GetNumberOfPoints() == 0))
+  {
+    return std::string(stage->GetClassName()) + " gave an empty output without a message";
+  }
+  return std::string();
 }
 
 void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
@@ -528,4 +887,6 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BackgroundFlow: " << this->BackgroundFlow << "\n";
   os << indent << "UnsharpMask: " << this->UnsharpMask << "\n";
   os << indent << "LIC: " << this->LIC << "\n";
+  os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
+  os << indent << "FailedStage: " << this->FailedStage << "\n";
 }

@@ -27,6 +27,30 @@
  * Settings that cannot work are reported with a clear error
  * (GetSettingsError(); RequestData then fails).
  *
+ * Failures and warnings: a failing update raises one vtkErrorMacro,
+ * "<stage>: <reason>", where the stage is the one ProgressText named
+ * (settings, input, curvature, crest lines, propagate, orient, flow adjust,
+ * render, ...) and the reason is the failing filter's own message;
+ * GetFailedStage() and GetLastErrorText() give the two parts. A stage's
+ * warnings are raised again on this object as vtkWarningMacro
+ * "<stage>: <text>" and kept in GetWarningText(). Bad input (a cell that
+ * refers to a missing point, NaN coordinates on the surface), a picture that
+ * needs more memory than the machine has (MemoryLimit), and a render in which
+ * the surface covers no pixel fail this way; a vector or tensor field that
+ * is normal to the surface or isotropic everywhere (so its directions would
+ * be round-off) gets a warning.
+ *
+ * Scale: a surface whose bounding box is smaller than 1e-4 or larger than
+ * 1e4, or lies farther than 1e4 box sizes from the origin, runs through the
+ * chain and the render translated and scaled into a unit box (the picture is
+ * the same as for the same surface at unit scale; distances in stage
+ * messages are then in those units). Points that no polygon uses are moved
+ * onto the surface's centre for the chain, so they cannot stretch the
+ * bounds. Triangle strips are split into triangles for the chain
+ * (vtkRAPOrient gives each cell one tile direction), so the processed mesh
+ * has those triangles. GetProcessedMesh() always has the input's own points,
+ * and its curvature arrays are in the input's units.
+ *
  * Progress: UpdateProgress with ProgressText naming the running stage.
  *
  * @sa vtkRAPMapper vtkRAPPatternSource
@@ -41,6 +65,7 @@
 #include <string> // for std::string
 
 class vtkActor;
+class vtkDataArray;
 class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -139,13 +164,38 @@ public:
   /** The surface with every array the chain computed (after Update). */
   vtkPolyData* GetProcessedMesh();
 
-  /** The last error, one line (empty after a successful update). */
+  /**
+   * The last update's error: the stage that failed ("" after a successful
+   * update) and the reason, one line without the stage.
+   */
+  const char* GetFailedStage() const { return this->FailedStage.c_str(); }
   const char* GetLastErrorText() const { return this->LastErrorText.c_str(); }
+
+  /** The last update's warnings, "<stage>: <text>", one per line ("" when none). */
+  const char* GetWarningText() const { return this->WarningText.c_str(); }
+
+  ///@{
+  /**
+   * Memory the picture may take, in MiB (default 0: what the machine has
+   * free, and what this process's resource limits allow). An ImageSize whose
+   * estimated peak (EstimatePictureBytes) exceeds it is refused.
+   */
+  vtkSetClampMacro(MemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+  /**
+   * Estimated peak memory in bytes that rendering and enhancing an ImageSize
+   * picture takes with the current settings (the offscreen window with its
+   * multisampled buffers, the read-back pictures and the enhancements'
+   * images), not counting the mesh.
+   */
+  double EstimatePictureBytes() const;
 
   /**
    * What in the current settings cannot work (a symmetry other than 1, 2 or
-   * 4, a vector or tensor source without an array name), as one line ("" when
-   * everything can run).
+   * 4, a vector or tensor source without an array name, a NaN or infinite
+   * camera setting or RAP size), as one line ("" when everything can run).
    */
   std::string GetSettingsError() const;
 
@@ -166,13 +216,26 @@ protected:
    */
   void Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
     vtkImageData* picture);
-  /** Record a one-line error and raise it with vtkErrorMacro. */
+  /**
+   * Record a one-line error of the running stage (ProgressText) and raise it
+   * with vtkErrorMacro as "<stage>: <message>".
+   */
   void Fail(const std::string& message);
   /**
-   * Update one inner filter, forwarding its progress into [from, to] of ours;
-   * returns its first error as one line ("" on success).
+   * Update one inner filter, forwarding its progress into [from, to] of ours
+   * and its warnings (see the class description); returns its first error as
+   * one line, or why it failed without one ("" on success). An empty output
+   * is a failure unless mayBeEmpty.
    */
-  std::string RunStage(vtkAlgorithm* stage, double from, double to);
+  std::string RunStage(vtkAlgorithm* stage, double from, double to, bool mayBeEmpty = false);
+  /** The input checks of RequestData; false after Fail. */
+  bool CheckInput(vtkPolyData* input);
+  /** The memory check of RequestData; false after Fail. */
+  bool CheckPictureMemory();
+  /** Warn when a vector or tensor field's directions would be round-off. */
+  void CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field);
+  /** Fail when the rendered surface covers no pixel; warn when it covers few. */
+  bool CheckCoverage(vtkRenderWindow* window);
 
   int FieldSource;
   char* FieldArrayName;
@@ -189,9 +252,12 @@ protected:
   bool UnsharpMask;
   bool LIC;
   vtkIdType NumberOfCurves;
+  double MemoryLimit;
 
   vtkSmartPointer<vtkPolyData> ProcessedMesh;
+  std::string FailedStage;
   std::string LastErrorText;
+  std::string WarningText;
 };
 
 #endif

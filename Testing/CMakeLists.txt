@@ -59,6 +59,12 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(TestPythonPackage PROPERTIES
     LABELS "rendering;python"
     ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  # Bad input from Python: errors with the real reason, no crash.
+  add_test(NAME TestPythonRobustness
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_robustness.py")
+  set_tests_properties(TestPythonRobustness PROPERTIES
+    LABELS "rendering;python"
+    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
   # The example scripts run as tests so that they cannot rot.
   add_test(NAME ExampleFlowerScene
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flower_scene.py"
