@@ -3,41 +3,42 @@
 //
 // Without a mesh argument it renders vtkRAP's built-in flower to
 // illusion.png. Every option is in --help. Bad input exits non-zero with one
-// line on stderr and writes no file.
+// line on stderr, "rap-illusion: <stage>: <reason>", and writes no file;
+// warnings are one line each, "rap-illusion: warning: <stage>: <text>".
 
+#include "rapMeshFile.h"
+#include "rapMessageObserver.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPMapper.h"
 #include "vtkRAPPatternSource.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkDataSet.h"
-#include "vtkDataSetSurfaceFilter.h"
-#include "vtkGenericDataObjectReader.h"
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkPNGWriter.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLPolyDataReader.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkXMLPolyDataWriter.h"
+
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
-#include <sstream>
+#include <functional>
 #include <iostream>
 #include <string>
-#include <sys/stat.h>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace
@@ -80,16 +81,28 @@ Enhancements:
   --unsharp               darken depth edges (unsharp-masked depth)
   --lic                   blend a line integral convolution of the field
 
-  -q, --quiet             no progress on stderr
+  -q, --quiet             no progress or warnings on stderr
   -h, --help              this text
+
+Errors are one line on stderr, "rap-illusion: STAGE: REASON" (STAGE: options,
+read, settings, input, field, crest lines, curvature, propagate, orient, flow
+adjust, render or write); warnings one line each, "rap-illusion: warning:
+STAGE: TEXT". A failed run writes no file: the picture and the export appear
+together or not at all.
 
 Exit status: 0 on success, 1 when the input or a stage fails, 2 for bad options.
 )";
 
-int Fail(const std::string& message, int status = 1)
+// One line on stderr, "rap-illusion: <stage>: <reason>"; returns the exit status.
+int Fail(const std::string& stage, const std::string& reason, int status = 1)
 {
-  std::cerr << "rap-illusion: error: " << message << std::endl;
+  std::cerr << "rap-illusion: " << stage << ": " << reason << std::endl;
   return status;
+}
+
+int BadOption(const std::string& reason)
+{
+  return Fail("options", reason, 2);
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -133,267 +146,101 @@ bool ParseSize(const std::string& text, int size[2])
   return sw >= 16 && sh >= 16 && sw <= 16384 && sh <= 16384;
 }
 
-// Collects the first VTK error message of the objects it observes, as one line.
-struct ErrorCatcher
+// The files a run writes, all or nothing: each writer writes a temporary
+// beside its target, and Commit() renames them onto the targets only when
+// every writer succeeded. Temporaries left over are removed on destruction.
+class OutputFiles
 {
-  std::string First;
-  vtkNew<vtkCallbackCommand> Command;
-  ErrorCatcher()
+public:
+  ~OutputFiles()
   {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-      auto* self = static_cast<ErrorCatcher*>(client);
-      if (!self->First.empty() || !call)
-      {
-        return;
-      }
-      std::string text = static_cast<const char*>(call);
-      // VTK's text is "ERROR: In file, line N\nclass (ptr): message\n\n".
-      const size_t colon = text.find("): ");
-      if (colon != std::string::npos)
-      {
-        text = text.substr(colon + 3);
-      }
-      text = text.substr(0, text.find('\n'));
-      self->First = text;
-    });
+    for (const auto& file : this->Files)
+    {
+      vtksys::SystemTools::RemoveFile(file.first);
+    }
   }
-  void Watch(vtkObject* object)
+
+  // Writes through writer (a vtkXMLWriter or vtkImageWriter) to a temporary.
+  template <typename Writer>
+  bool Write(Writer* writer, const std::string& path, std::string& error)
   {
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+    const std::string temp = this->Temporary(path);
+    rap::MessageObserver messages;
+    messages.Watch(writer);
+    writer->SetFileName(temp.c_str());
+    writer->Write();
+    const unsigned long code = writer->GetErrorCode();
+    std::string why = messages.GetFirstError();
+    if (why.empty() && code != vtkErrorCode::NoError)
+    {
+      // Below FirstVTKErrorCode, VTK's writers pass errno on.
+      why = code == vtkErrorCode::OutOfDiskSpaceError ? std::string("the disk is full")
+        : code < vtkErrorCode::FirstVTKErrorCode
+        ? std::string(std::strerror(static_cast<int>(code)))
+        : std::string(vtkErrorCode::GetStringFromErrorCode(code));
+    }
+    if (why.empty() && vtksys::SystemTools::FileLength(temp) == 0)
+    {
+      why = "nothing was written";
+    }
+    if (!why.empty())
+    {
+      error = "cannot write '" + path + "': " + why;
+      return false;
+    }
+    return true;
   }
+
+  // Writes bytes to a temporary (for writers that write to memory).
+  bool WriteBytes(const void* bytes, size_t size, const std::string& path, std::string& error)
+  {
+    const std::string temp = this->Temporary(path);
+    std::ofstream out(temp, std::ios::binary);
+    out.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+    out.close();
+    if (!out)
+    {
+      error = "cannot write '" + path + "': " + std::strerror(errno);
+      return false;
+    }
+    return true;
+  }
+
+  // Renames every temporary onto its target; on a failure, the targets
+  // already renamed are removed again.
+  bool Commit(std::string& error)
+  {
+    for (size_t i = 0; i < this->Files.size(); ++i)
+    {
+      if (std::rename(this->Files[i].first.c_str(), this->Files[i].second.c_str()) != 0)
+      {
+        error = "cannot write '" + this->Files[i].second + "': " + std::strerror(errno);
+        for (size_t j = 0; j < i; ++j)
+        {
+          vtksys::SystemTools::RemoveFile(this->Files[j].second);
+        }
+        return false;
+      }
+    }
+    this->Files.clear();
+    return true;
+  }
+
+private:
+  // A hidden temporary in the target's folder (so that the rename cannot
+  // cross file systems), remembered for Commit() and the clean-up.
+  std::string Temporary(const std::string& path)
+  {
+    std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+    dir = dir.empty() ? "." : dir;
+    const std::string temp = dir + "/." + vtksys::SystemTools::GetFilenameName(path) +
+      ".partial-" + std::to_string(getpid());
+    this->Files.emplace_back(temp, path);
+    return temp;
+  }
+
+  std::vector<std::pair<std::string, std::string>> Files; // temporary, target
 };
-
-bool FileReadable(const std::string& path, std::string& why)
-{
-  struct stat info;
-  if (stat(path.c_str(), &info) != 0)
-  {
-    why = "no such file";
-    return false;
-  }
-  if (S_ISDIR(info.st_mode))
-  {
-    why = "it is a directory";
-    return false;
-  }
-  if (access(path.c_str(), R_OK) != 0)
-  {
-    why = "permission denied";
-    return false;
-  }
-  return true;
-}
-
-// VTK 9.1's vtkOBJReader writes out of bounds when a face refers to a texture
-// coordinate or normal the file does not have; check the references first.
-bool CheckOBJReferences(const std::string& path, std::string& error)
-{
-  std::ifstream in(path);
-  long long counts[3] = { 0, 0, 0 }; // v, vt, vn
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.rfind("v ", 0) == 0 || line.rfind("v\t", 0) == 0)
-    {
-      ++counts[0];
-    }
-    else if (line.rfind("vt", 0) == 0)
-    {
-      ++counts[1];
-    }
-    else if (line.rfind("vn", 0) == 0)
-    {
-      ++counts[2];
-    }
-  }
-  in.clear();
-  in.seekg(0);
-  long long number = 0;
-  static const char* const kinds[3] = { "vertex", "texture coordinate", "normal" };
-  while (std::getline(in, line))
-  {
-    ++number;
-    if (line.size() < 2 || (line[0] != 'f' && line[0] != 'l' && line[0] != 'p') ||
-      !std::isspace(static_cast<unsigned char>(line[1])))
-    {
-      continue;
-    }
-    std::istringstream tokens(line.substr(1));
-    std::string token;
-    while (tokens >> token)
-    {
-      // a, a/b, a//c or a/b/c; negative indices count back from the end.
-      size_t start = 0;
-      for (int k = 0; k < 3 && start <= token.size(); ++k)
-      {
-        const size_t slash = token.find('/', start);
-        const std::string part = token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
-        if (!part.empty())
-        {
-          char* end = nullptr;
-          const long long index = std::strtoll(part.c_str(), &end, 10);
-          if (*end != '\0' || index == 0 || index > counts[k] || -index > counts[k])
-          {
-            error = "cannot read '" + path + "': line " + std::to_string(number) +
-              " refers to " + kinds[k] + " " + part + ", but the file has " +
-              std::to_string(counts[k]);
-            return false;
-          }
-        }
-        if (slash == std::string::npos)
-        {
-          break;
-        }
-        start = slash + 1;
-      }
-    }
-  }
-  return true;
-}
-
-// Reads polygonal data with VTK's readers; returns nullptr with a one-line reason.
-vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path, std::string& error)
-{
-  std::string why;
-  if (!FileReadable(path, why))
-  {
-    error = "cannot open '" + path + "': " + why;
-    return nullptr;
-  }
-  ErrorCatcher catcher;
-  vtkSmartPointer<vtkDataObject> data;
-  if (EndsWith(path, ".vtp"))
-  {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    catcher.Watch(reader);
-    if (!reader->CanReadFile(path.c_str()))
-    {
-      error = "cannot read '" + path + "': it is not a VTK XML PolyData file";
-      return nullptr;
-    }
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutputDataObject(0);
-  }
-  else if (EndsWith(path, ".vtk"))
-  {
-    vtkNew<vtkGenericDataObjectReader> reader;
-    catcher.Watch(reader);
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutputDataObject(0);
-  }
-  else if (EndsWith(path, ".ply"))
-  {
-    vtkNew<vtkPLYReader> reader;
-    catcher.Watch(reader);
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutputDataObject(0);
-  }
-  else if (EndsWith(path, ".obj"))
-  {
-    if (!CheckOBJReferences(path, error))
-    {
-      return nullptr;
-    }
-    vtkNew<vtkOBJReader> reader;
-    catcher.Watch(reader);
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutputDataObject(0);
-  }
-  else if (EndsWith(path, ".stl"))
-  {
-    vtkNew<vtkSTLReader> reader;
-    catcher.Watch(reader);
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    data = reader->GetOutputDataObject(0);
-  }
-  else
-  {
-    const size_t dot = path.find_last_of('.');
-    error = "unknown mesh file type '" +
-      (dot == std::string::npos ? std::string("(none)") : path.substr(dot)) + "' of '" + path +
-      "' (use .vtp, .vtk, .ply, .obj or .stl)";
-    return nullptr;
-  }
-  if (!catcher.First.empty())
-  {
-    error = "cannot read '" + path + "': " + catcher.First;
-    return nullptr;
-  }
-  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
-  if (!mesh)
-  {
-    vtkDataSet* dataset = vtkDataSet::SafeDownCast(data);
-    if (!dataset)
-    {
-      error = "cannot read '" + path + "': it holds no data set";
-      return nullptr;
-    }
-    vtkNew<vtkDataSetSurfaceFilter> surface;
-    surface->SetInputData(dataset);
-    surface->Update();
-    mesh = surface->GetOutput();
-  }
-  if (!mesh || mesh->GetNumberOfPoints() == 0)
-  {
-    error = "'" + path + "' holds an empty mesh (no points)";
-    return nullptr;
-  }
-  return mesh;
-}
-
-// A surface: polygonal data with polygons.
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)
-{
-  vtkSmartPointer<vtkPolyData> mesh = ReadPolyData(path, error);
-  if (mesh && mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
-  {
-    error = "'" + path + "' has no polygons (" + std::to_string(mesh->GetNumberOfCells()) +
-      " cells, none of them triangles, quads or polygons)";
-    return nullptr;
-  }
-  return mesh;
-}
-
-// Salient curves: polygonal data with lines.
-vtkSmartPointer<vtkPolyData> ReadCurves(const std::string& path, std::string& error)
-{
-  vtkSmartPointer<vtkPolyData> curves = ReadPolyData(path, error);
-  if (curves && curves->GetNumberOfLines() == 0)
-  {
-    error = "'" + path + "' has no polylines to use as curves (" +
-      std::to_string(curves->GetNumberOfCells()) + " cells, none of them lines)";
-    return nullptr;
-  }
-  return curves;
-}
-
-// Writes through a temporary file so that a failure never leaves half a file.
-template <typename Writer>
-bool WriteAtomically(Writer* writer, const std::string& path, std::string& error)
-{
-  const std::string temp = path + ".partial-" + std::to_string(getpid());
-  ErrorCatcher catcher;
-  catcher.Watch(writer);
-  writer->SetFileName(temp.c_str());
-  writer->Write();
-  struct stat info;
-  const bool written = stat(temp.c_str(), &info) == 0 && info.st_size > 0;
-  if (!written || !catcher.First.empty() || std::rename(temp.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temp.c_str());
-    error = "cannot write '" + path + "'" +
-      (catcher.First.empty() ? std::string() : ": " + catcher.First);
-    return false;
-  }
-  return true;
-}
 
 struct Options
 {
@@ -439,7 +286,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       return true;
     };
     auto needs = [&](const std::string& what) {
-      return Fail("option " + arg + " needs " + what + " (see --help)", 2);
+      return BadOption("option " + arg + " needs " + what + " (see --help)");
     };
     if (arg == "-h" || arg == "--help")
     {
@@ -458,7 +305,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       }
       if (!EndsWith(o.Output, ".png"))
       {
-        return Fail("the output '" + o.Output + "' must be a .png file", 2);
+        return BadOption("the output '" + o.Output + "' must be a .png file");
       }
     }
     else if (arg == "--export")
@@ -469,14 +316,14 @@ int ParseOptions(int argc, char* argv[], Options& o)
       }
       if (!EndsWith(o.Export, ".vtp"))
       {
-        return Fail("the export file '" + o.Export + "' must be a .vtp file", 2);
+        return BadOption("the export file '" + o.Export + "' must be a .vtp file");
       }
     }
     else if (arg == "--size")
     {
       if (!next(value) || !ParseSize(value, o.Size))
       {
-        return Fail("--size expects WxH with both between 16 and 16384, got '" + value + "'", 2);
+        return BadOption("--size expects WxH with both between 16 and 16384, got '" + value + "'");
       }
     }
     else if (arg == "--azimuth" || arg == "--elevation" || arg == "--zoom" ||
@@ -485,7 +332,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       double v;
       if (!next(value) || !ParseDouble(value, v))
       {
-        return Fail(arg + " expects a number, got '" + value + "'", 2);
+        return BadOption(arg + " expects a number, got '" + value + "'");
       }
       if (arg == "--azimuth")
       {
@@ -499,7 +346,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       {
         if (!(v > 0.0))
         {
-          return Fail("--zoom expects a positive factor, got '" + value + "'", 2);
+          return BadOption("--zoom expects a positive factor, got '" + value + "'");
         }
         o.Zoom = v;
       }
@@ -507,7 +354,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
       {
         if (!(v >= 4.0 && v <= 4096.0))
         {
-          return Fail("--rap-size expects pixels between 4 and 4096, got '" + value + "'", 2);
+          return BadOption("--rap-size expects pixels between 4 and 4096, got '" + value + "'");
         }
         o.RAPSize = v;
       }
@@ -523,17 +370,16 @@ int ParseOptions(int argc, char* argv[], Options& o)
         (o.Field.rfind("curves:", 0) == 0 && o.Field.size() > 7);
       if (!named && o.Field != "crest" && o.Field != "curvature")
       {
-        return Fail("--field expects vectors:NAME, tensors:NAME, crest, curvature or "
-                    "curves:FILE, got '" +
-            o.Field + "'",
-          2);
+        return BadOption("--field expects vectors:NAME, tensors:NAME, crest, curvature or "
+                         "curves:FILE, got '" +
+          o.Field + "'");
       }
     }
     else if (arg == "--symmetry")
     {
       if (!next(value) || (value != "1" && value != "2" && value != "4"))
       {
-        return Fail("--symmetry expects 1, 2 or 4, got '" + value + "'", 2);
+        return BadOption("--symmetry expects 1, 2 or 4, got '" + value + "'");
       }
       o.Symmetry = std::stoi(value);
     }
@@ -542,15 +388,15 @@ int ParseOptions(int argc, char* argv[], Options& o)
       vtkNew<vtkRAPPatternSource> probe;
       if (!next(o.Pattern) || !probe->SetPatternTypeByName(o.Pattern.c_str()))
       {
-        return Fail(
-          "--pattern expects circle, quad, nested or diamond, got '" + o.Pattern + "'", 2);
+        return BadOption(
+          "--pattern expects circle, quad, nested or diamond, got '" + o.Pattern + "'");
       }
     }
     else if (arg == "--shading")
     {
       if (!next(o.Shading) || (o.Shading != "none" && o.Shading != "phong" && o.Shading != "gooch"))
       {
-        return Fail("--shading expects none, phong or gooch, got '" + o.Shading + "'", 2);
+        return BadOption("--shading expects none, phong or gooch, got '" + o.Shading + "'");
       }
     }
     else if (arg == "--no-flow-adjust")
@@ -571,7 +417,7 @@ int ParseOptions(int argc, char* argv[], Options& o)
     }
     else if (!arg.empty() && arg[0] == '-' && arg != "-")
     {
-      return Fail("unknown option '" + arg + "' (see --help)", 2);
+      return BadOption("unknown option '" + arg + "' (see --help)");
     }
     else if (o.Mesh.empty())
     {
@@ -579,10 +425,217 @@ int ParseOptions(int argc, char* argv[], Options& o)
     }
     else
     {
-      return Fail("more than one mesh given ('" + o.Mesh + "' and '" + arg + "')", 2);
+      return BadOption("more than one mesh given ('" + o.Mesh + "' and '" + arg + "')");
     }
   }
   return -1;
+}
+
+// Progress and warnings on stderr, one line each (none with -q).
+struct Reporter
+{
+  bool Quiet = false;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+
+  void Progress(const std::string& text) const
+  {
+    if (!this->Quiet)
+    {
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+      std::fprintf(stderr, "rap-illusion: [%6.2f s] %s\n", seconds, text.c_str());
+    }
+  }
+  void Warning(const std::string& text) const
+  {
+    if (!this->Quiet)
+    {
+      std::fprintf(stderr, "rap-illusion: warning: %s\n", text.c_str());
+    }
+  }
+};
+
+// A mesh file through rap::ReadMeshFile; nullptr after printing why.
+vtkSmartPointer<vtkPolyData> Read(
+  const std::string& path, rap::MeshContent content, const Reporter& report)
+{
+  const rap::MeshFile file = rap::ReadMeshFile(path, content);
+  for (const std::string& warning : file.Warnings)
+  {
+    report.Warning("read: " + warning);
+  }
+  if (!file.Mesh)
+  {
+    Fail("read", file.Error);
+  }
+  return file.Mesh;
+}
+
+// The surface: the built-in flower, or the mesh file (nullptr after printing why).
+vtkSmartPointer<vtkPolyData> LoadSurface(const Options& o, const Reporter& report)
+{
+  if (o.Mesh.empty())
+  {
+    report.Progress("building the built-in flower model");
+    vtkNew<vtkRAPFlowerSource> flower;
+    flower->Update();
+    return flower->GetOutput();
+  }
+  report.Progress("reading " + o.Mesh);
+  vtkSmartPointer<vtkPolyData> mesh = Read(o.Mesh, rap::MeshContent::Surface, report);
+  if (mesh)
+  {
+    report.Progress("read " + std::to_string(mesh->GetNumberOfPoints()) + " points, " +
+      std::to_string(mesh->GetNumberOfCells()) + " cells");
+  }
+  return mesh;
+}
+
+// The field source and every other option on the illusion; false after
+// printing why.
+bool Configure(vtkRAPIllusion* illusion, Options& o, const Reporter& report)
+{
+  const std::string& field = o.Field;
+  if (field.rfind("vectors:", 0) == 0 || field.rfind("tensors:", 0) == 0)
+  {
+    illusion->SetFieldSource(
+      field[0] == 'v' ? vtkRAPIllusion::FIELD_VECTORS : vtkRAPIllusion::FIELD_TENSORS);
+    illusion->SetFieldArrayName(field.substr(8).c_str());
+  }
+  else if (field == "crest" || field == "curvature")
+  {
+    illusion->SetFieldSource(
+      field == "crest" ? vtkRAPIllusion::FIELD_CREST : vtkRAPIllusion::FIELD_CURVATURE);
+  }
+  else
+  {
+    const std::string file = field.substr(7);
+    report.Progress("reading curves " + file);
+    vtkSmartPointer<vtkPolyData> curves = Read(file, rap::MeshContent::Curves, report);
+    if (!curves)
+    {
+      return false;
+    }
+    illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
+    illusion->SetCurvesData(curves);
+  }
+  if (o.Symmetry == 0)
+  {
+    o.Symmetry = field.rfind("vectors:", 0) == 0 ? 1 : 2;
+  }
+  illusion->SetSymmetry(o.Symmetry);
+  vtkNew<vtkRAPPatternSource> patternNames;
+  patternNames->SetPatternTypeByName(o.Pattern.c_str());
+  illusion->SetPatternType(patternNames->GetPatternType());
+  illusion->SetRAPSize(o.RAPSize);
+  illusion->SetImageSize(o.Size);
+  illusion->SetAzimuth(o.Azimuth);
+  illusion->SetElevation(o.Elevation);
+  illusion->SetZoom(o.Zoom);
+  illusion->SetShadingMode(o.Shading == "none"
+      ? vtkRAPMapper::NONE
+      : (o.Shading == "gooch" ? vtkRAPMapper::GOOCH : vtkRAPMapper::PHONG));
+  illusion->SetFlowAdjust(o.FlowAdjust);
+  illusion->SetBackgroundFlow(o.Background);
+  illusion->SetUnsharpMask(o.Unsharp);
+  illusion->SetLIC(o.LIC);
+  const std::string settings = illusion->GetSettingsError();
+  if (!settings.empty())
+  {
+    Fail("settings", settings);
+    return false;
+  }
+  return true;
+}
+
+// Runs the chain with progress and warnings on stderr; false after printing
+// the failing stage and its reason.
+bool RunIllusion(vtkRAPIllusion* illusion, const Reporter& report)
+{
+  struct ProgressState
+  {
+    std::string Stage;
+    const Reporter* Report;
+  } state{ "", &report };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&state);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto* s = static_cast<ProgressState*>(client);
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    if (text && s->Stage != text)
+    {
+      s->Stage = text;
+      s->Report->Progress("stage: " + s->Stage);
+    }
+  });
+  illusion->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  // vtkRAPIllusion raises each stage's warning again as "<stage>: <text>".
+  rap::MessageObserver messages;
+  messages.SetCallback([&report](const rap::Message& m) {
+    if (!m.IsError)
+    {
+      report.Warning(m.Text);
+    }
+  });
+  messages.Watch(illusion);
+  illusion->Update();
+  if (illusion->GetFailedStage()[0] != '\0')
+  {
+    Fail(illusion->GetFailedStage(), illusion->GetLastErrorText());
+    return false;
+  }
+  vtkImageData* picture = illusion->GetOutput();
+  if (!picture || picture->GetNumberOfPoints() == 0)
+  {
+    Fail("render", messages.HasError() ? messages.GetFirstError() : "no picture came out");
+    return false;
+  }
+  return true;
+}
+
+// The export and the picture, all or nothing; the exit status.
+int WriteFiles(vtkRAPIllusion* illusion, const Options& o, const Reporter& report)
+{
+  OutputFiles files;
+  std::string error;
+  if (!o.Export.empty())
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(illusion->GetProcessedMesh());
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    if (!files.Write(writer.Get(), o.Export, error))
+    {
+      return Fail("write", error);
+    }
+  }
+  // The PNG is encoded in memory: libpng prints its own lines on a failed
+  // file write, and the program reports the failure itself.
+  vtkImageData* picture = illusion->GetOutput();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputData(picture);
+  png->WriteToMemoryOn();
+  png->Write();
+  vtkUnsignedCharArray* bytes = png->GetResult();
+  if (!bytes || png->GetErrorCode() != vtkErrorCode::NoError || bytes->GetNumberOfValues() == 0)
+  {
+    return Fail("write", "cannot encode the picture as PNG");
+  }
+  if (!files.WriteBytes(bytes->GetVoidPointer(0), static_cast<size_t>(bytes->GetNumberOfValues()),
+        o.Output, error) ||
+    !files.Commit(error))
+  {
+    return Fail("write", error);
+  }
+  if (!o.Export.empty())
+  {
+    report.Progress("wrote " + o.Export);
+  }
+  int dims[3];
+  picture->GetDimensions(dims);
+  report.Progress("wrote " + o.Output + " (" + std::to_string(dims[0]) + "x" +
+    std::to_string(dims[1]) + ")");
+  return 0;
 }
 }
 
@@ -594,155 +647,26 @@ int main(int argc, char* argv[])
   {
     return parsed;
   }
-  // Errors reach the user as one line from this program, not as VTK's dumps.
-  vtkObject::GlobalWarningDisplayOff();
-  const auto start = std::chrono::steady_clock::now();
-  auto progress = [&](const std::string& text) {
-    if (!options.Quiet)
-    {
-      const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "rap-illusion: [%6.2f s] %s\n", seconds, text.c_str());
-    }
-  };
-
-  vtkSmartPointer<vtkPolyData> mesh;
-  if (options.Mesh.empty())
+  // Every message reaches the user as one line from this program: VTK's own
+  // output stays silent, and warnings stay on (VTK builds no message, not
+  // even for observers, while they are off).
+  rap::SilenceVTKOutput();
+  Reporter report;
+  report.Quiet = options.Quiet;
+  vtkSmartPointer<vtkPolyData> mesh = LoadSurface(options, report);
+  if (!mesh)
   {
-    progress("building the built-in flower model");
-    vtkNew<vtkRAPFlowerSource> flower;
-    flower->Update();
-    mesh = flower->GetOutput();
-  }
-  else
-  {
-    progress("reading " + options.Mesh);
-    std::string error;
-    mesh = ReadMesh(options.Mesh, error);
-    if (!mesh)
-    {
-      return Fail(error);
-    }
-    progress("read " + std::to_string(mesh->GetNumberOfPoints()) + " points, " +
-      std::to_string(mesh->GetNumberOfCells()) + " cells");
+    return 1;
   }
   if (options.Field.empty())
   {
     options.Field = "crest";
   }
-
   vtkNew<vtkRAPIllusion> illusion;
   illusion->SetInputData(mesh);
-  const std::string& field = options.Field;
-  if (field.rfind("vectors:", 0) == 0)
+  if (!Configure(illusion, options, report) || !RunIllusion(illusion, report))
   {
-    illusion->SetFieldSource(vtkRAPIllusion::FIELD_VECTORS);
-    illusion->SetFieldArrayName(field.substr(8).c_str());
+    return 1;
   }
-  else if (field.rfind("tensors:", 0) == 0)
-  {
-    illusion->SetFieldSource(vtkRAPIllusion::FIELD_TENSORS);
-    illusion->SetFieldArrayName(field.substr(8).c_str());
-  }
-  else if (field == "crest")
-  {
-    illusion->SetFieldSource(vtkRAPIllusion::FIELD_CREST);
-  }
-  else if (field == "curvature")
-  {
-    illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVATURE);
-  }
-  else
-  {
-    const std::string file = field.substr(7);
-    progress("reading curves " + file);
-    std::string error;
-    vtkSmartPointer<vtkPolyData> curves = ReadCurves(file, error);
-    if (!curves)
-    {
-      return Fail(error);
-    }
-    illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
-    illusion->SetCurvesData(curves);
-  }
-  if (options.Symmetry == 0)
-  {
-    options.Symmetry = field.rfind("vectors:", 0) == 0 ? 1 : 2;
-  }
-  illusion->SetSymmetry(options.Symmetry);
-  vtkNew<vtkRAPPatternSource> patternNames;
-  patternNames->SetPatternTypeByName(options.Pattern.c_str());
-  illusion->SetPatternType(patternNames->GetPatternType());
-  illusion->SetRAPSize(options.RAPSize);
-  illusion->SetImageSize(options.Size);
-  illusion->SetAzimuth(options.Azimuth);
-  illusion->SetElevation(options.Elevation);
-  illusion->SetZoom(options.Zoom);
-  illusion->SetShadingMode(options.Shading == "none"
-      ? vtkRAPMapper::NONE
-      : (options.Shading == "gooch" ? vtkRAPMapper::GOOCH : vtkRAPMapper::PHONG));
-  illusion->SetFlowAdjust(options.FlowAdjust);
-  illusion->SetBackgroundFlow(options.Background);
-  illusion->SetUnsharpMask(options.Unsharp);
-  illusion->SetLIC(options.LIC);
-
-  const std::string settings = illusion->GetSettingsError();
-  if (!settings.empty())
-  {
-    return Fail(settings);
-  }
-
-  vtkNew<vtkCallbackCommand> onProgress;
-  struct ProgressState
-  {
-    std::string Stage;
-    decltype(progress)* Print;
-  } state{ "", &progress };
-  onProgress->SetClientData(&state);
-  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
-    auto* s = static_cast<ProgressState*>(client);
-    auto* algorithm = static_cast<vtkAlgorithm*>(caller);
-    const char* text = algorithm->GetProgressText();
-    if (text && s->Stage != text)
-    {
-      s->Stage = text;
-      (*s->Print)("stage: " + s->Stage);
-    }
-  });
-  illusion->AddObserver(vtkCommand::ProgressEvent, onProgress);
-  illusion->Update();
-  if (illusion->GetLastErrorText()[0] != '\0')
-  {
-    return Fail(illusion->GetLastErrorText());
-  }
-  vtkImageData* picture = illusion->GetOutput();
-  if (!picture || picture->GetNumberOfPoints() == 0)
-  {
-    return Fail("rendering produced no picture");
-  }
-
-  std::string error;
-  if (!options.Export.empty())
-  {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetInputData(illusion->GetProcessedMesh());
-    writer->SetDataModeToAppended();
-    writer->SetCompressorTypeToZLib();
-    if (!WriteAtomically(writer.Get(), options.Export, error))
-    {
-      return Fail(error);
-    }
-    progress("wrote " + options.Export);
-  }
-  vtkNew<vtkPNGWriter> png;
-  png->SetInputData(picture);
-  if (!WriteAtomically(png.Get(), options.Output, error))
-  {
-    return Fail(error);
-  }
-  int dims[3];
-  picture->GetDimensions(dims);
-  progress("wrote " + options.Output + " (" + std::to_string(dims[0]) + "x" +
-    std::to_string(dims[1]) + ")");
-  return 0;
+  return WriteFiles(illusion, options, report);
 }

@@ -45,9 +45,13 @@ rap_add_test(TestRAPMapper RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestOrientRendering RENDERING)
 target_compile_definitions(TestOrientRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
-target_compile_definitions(TestRapIllusionProgram PRIVATE
-  RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
-add_dependencies(TestRapIllusionProgram rap-illusion)
+rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
+  VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
+foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput)
+  target_compile_definitions(${program_test} PRIVATE
+    RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
+  add_dependencies(${program_test} rap-illusion)
+endforeach ()
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
 rap_add_test(TestPrincipalCurvatures)

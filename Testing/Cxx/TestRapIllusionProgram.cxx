@@ -1,5 +1,6 @@
 // rap-illusion end to end: the default picture, and one clear line (no file,
 // no crash) for each kind of bad input.
+#include "rapProgramFixture.h"
 #include "rapTestImages.h"
 #include "vtkRAPFlowerSource.h"
 
@@ -11,88 +12,22 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 using namespace rap;
 
 namespace
 {
-struct Result
+class RapIllusionProgram : public test::ProgramTest
 {
-  int Status = -1;
-  std::string Out;
-  std::string Err;
-};
-
-std::string ReadFile(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool Exists(const std::string& path)
-{
-  struct stat info;
-  return stat(path.c_str(), &info) == 0;
-}
-
-class RapIllusionProgram : public ::testing::Test
-{
-protected:
-  void SetUp() override
-  {
-    char pattern[] = "/tmp/rap-illusion-test-XXXXXX";
-    ASSERT_NE(mkdtemp(pattern), nullptr);
-    this->Dir = pattern;
-  }
-  void TearDown() override
-  {
-    const std::string command = "rm -rf '" + this->Dir + "'";
-    EXPECT_EQ(std::system(command.c_str()), 0);
-  }
-
-  Result Run(const std::string& args)
-  {
-    const std::string out = this->Dir + "/stdout.txt", err = this->Dir + "/stderr.txt";
-    const std::string command = "cd '" + this->Dir + "' && '" RAP_ILLUSION_EXE "' " + args +
-      " > '" + out + "' 2> '" + err + "'";
-    const int raw = std::system(command.c_str());
-    Result r;
-    r.Status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-    r.Out = ReadFile(out);
-    r.Err = ReadFile(err);
-    return r;
-  }
-
-  // Bad input: non-zero status (not a crash), exactly one line on stderr that
-  // names the problem, and no picture written.
-  void ExpectCleanFailure(const std::string& args, const std::string& phrase, int status = 1)
-  {
-    const Result r = this->Run("-q " + args);
-    EXPECT_EQ(r.Status, status) << args << "\n" << r.Err;
-    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << args << "\n" << r.Err;
-    EXPECT_EQ(r.Err.rfind("rap-illusion: error: ", 0), 0u) << r.Err;
-    EXPECT_NE(r.Err.find(phrase), std::string::npos) << args << "\n" << r.Err;
-    EXPECT_FALSE(Exists(this->Dir + "/illusion.png")) << args;
-    EXPECT_FALSE(Exists(this->Dir + "/out.png")) << args;
-  }
-
-  std::string Dir;
 };
 }
 
 TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
 {
-  const Result r = this->Run("");
+  const test::ProgramResult r = this->Run("");
   ASSERT_EQ(r.Status, 0) << r.Err;
   EXPECT_NE(r.Err.find("wrote illusion.png (1920x1080)"), std::string::npos) << r.Err;
   const test::RGBImage image = test::ReadPNG(this->Dir + "/illusion.png");
@@ -149,7 +84,7 @@ TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
 
 TEST_F(RapIllusionProgram, OptionsShapeThePicture)
 {
-  const Result r =
+  const test::ProgramResult r =
     this->Run("-q -o out.png --size 320x240 --pattern circle --shading gooch --zoom 1.5 "
               "--elevation 20 --export mesh.vtp");
   ASSERT_EQ(r.Status, 0) << r.Err;
@@ -157,8 +92,8 @@ TEST_F(RapIllusionProgram, OptionsShapeThePicture)
   const test::RGBImage image = test::ReadPNG(this->Dir + "/out.png");
   EXPECT_EQ(image.Width, 320);
   EXPECT_EQ(image.Height, 240);
-  EXPECT_TRUE(Exists(this->Dir + "/mesh.vtp"));
-  const Result help = this->Run("--help");
+  EXPECT_TRUE(this->Exists("mesh.vtp"));
+  const test::ProgramResult help = this->Run("--help");
   EXPECT_EQ(help.Status, 0);
   for (const char* option : { "--output", "--size", "--azimuth", "--elevation", "--zoom",
          "--field", "--symmetry", "--pattern", "--rap-size", "--no-flow-adjust",
@@ -170,7 +105,7 @@ TEST_F(RapIllusionProgram, OptionsShapeThePicture)
 
 TEST_F(RapIllusionProgram, CurvatureFieldRunsAcrossThePetals)
 {
-  const Result r = this->Run("-q --field curvature --size 640x360 -o out.png");
+  const test::ProgramResult r = this->Run("-q --field curvature --size 640x360 -o out.png");
   ASSERT_EQ(r.Status, 0) << r.Err;
   const test::RGBImage image = test::ReadPNG(this->Dir + "/out.png");
   // The right-hand petal lies along +x; its maximum curvature runs around it,
@@ -191,9 +126,9 @@ TEST_F(RapIllusionProgram, MeshFileWithCrestLinesOrTheUsersCurves)
   writer->SetInputConnection(flower->GetOutputPort());
   writer->SetFileName((this->Dir + "/flower.vtp").c_str());
   ASSERT_EQ(writer->Write(), 1);
-  Result r = this->Run("-q flower.vtp --size 480x270 -o crest.png --export crest.vtp");
+  test::ProgramResult r = this->Run("-q flower.vtp --size 480x270 -o crest.png --export crest.vtp");
   ASSERT_EQ(r.Status, 0) << r.Err;
-  EXPECT_TRUE(Exists(this->Dir + "/crest.png"));
+  EXPECT_TRUE(this->Exists("crest.png"));
 
   vtkNew<vtkPolyData> circle;
   vtkNew<vtkPoints> points;
@@ -221,34 +156,36 @@ TEST_F(RapIllusionProgram, MeshFileWithCrestLinesOrTheUsersCurves)
   ASSERT_EQ(writer->Write(), 1);
   r = this->Run("-q flower.vtp --field curves:circle.vtp --size 480x270 -o curves.png");
   ASSERT_EQ(r.Status, 0) << r.Err;
-  EXPECT_TRUE(Exists(this->Dir + "/curves.png"));
+  EXPECT_TRUE(this->Exists("curves.png"));
 
-  this->ExpectCleanFailure("flower.vtp --field curves:nothere.vtp", "cannot open 'nothere.vtp'");
-  this->ExpectCleanFailure("--field curves:flower.vtp", "has no polylines");
+  this->ExpectCleanFailure(
+    "flower.vtp --field curves:nothere.vtp", "read", "cannot open 'nothere.vtp'");
+  this->ExpectCleanFailure("--field curves:flower.vtp", "read", "has no polylines");
 }
 
 TEST_F(RapIllusionProgram, MissingFile)
 {
-  this->ExpectCleanFailure("nothere.vtp", "cannot open 'nothere.vtp': no such file");
+  this->ExpectCleanFailure("nothere.vtp", "read", "cannot open 'nothere.vtp': no such file");
 }
 
 TEST_F(RapIllusionProgram, UnknownExtension)
 {
   std::ofstream(this->Dir + "/mesh.xyz") << "1 2 3\n";
-  this->ExpectCleanFailure("mesh.xyz", "unknown mesh file type '.xyz'");
+  this->ExpectCleanFailure("mesh.xyz", "read", "unknown mesh file type '.xyz'");
 }
 
 TEST_F(RapIllusionProgram, UnreadableFile)
 {
   std::ofstream(this->Dir + "/garbage.vtp") << "this is not XML at all\n";
-  this->ExpectCleanFailure("garbage.vtp", "cannot read 'garbage.vtp'");
+  this->ExpectCleanFailure("garbage.vtp", "read", "cannot read 'garbage.vtp'");
   std::ofstream(this->Dir + "/garbage.vtk") << "# not a vtk file\n";
-  this->ExpectCleanFailure("garbage.vtk", "garbage.vtk");
+  this->ExpectCleanFailure("garbage.vtk", "read", "garbage.vtk");
   // A face that refers to a texture coordinate the file lacks (VTK 9.1's
   // reader would write out of bounds on it).
   std::ofstream(this->Dir + "/bad.obj")
     << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/3\n";
-  this->ExpectCleanFailure("bad.obj", "line 5 refers to texture coordinate 2, but the file has 1");
+  this->ExpectCleanFailure(
+    "bad.obj", "read", "line 5 refers to texture coordinate 2, but the file has 1");
 }
 
 TEST_F(RapIllusionProgram, EmptyMesh)
@@ -258,7 +195,8 @@ TEST_F(RapIllusionProgram, EmptyMesh)
   writer->SetInputData(empty);
   writer->SetFileName((this->Dir + "/empty.vtp").c_str());
   ASSERT_EQ(writer->Write(), 1);
-  this->ExpectCleanFailure("empty.vtp", "empty mesh");
+  // VTK's reader says why itself.
+  this->ExpectCleanFailure("empty.vtp", "read", "cannot read 'empty.vtp': No Points element");
 }
 
 TEST_F(RapIllusionProgram, MeshWithoutPolygons)
@@ -276,24 +214,24 @@ TEST_F(RapIllusionProgram, MeshWithoutPolygons)
   writer->SetInputData(lines);
   writer->SetFileName((this->Dir + "/lines.vtp").c_str());
   ASSERT_EQ(writer->Write(), 1);
-  this->ExpectCleanFailure("lines.vtp", "has no polygons");
+  this->ExpectCleanFailure("lines.vtp", "read", "has no polygons");
 }
 
 TEST_F(RapIllusionProgram, MissingArray)
 {
-  this->ExpectCleanFailure("--field vectors:Nope", "no point array 'Nope'");
+  this->ExpectCleanFailure("--field vectors:Nope", "field", "no point array 'Nope'");
 }
 
 TEST_F(RapIllusionProgram, MalformedOptions)
 {
-  this->ExpectCleanFailure("--size 12by4", "--size expects WxH", 2);
-  this->ExpectCleanFailure("--zoom fast", "--zoom expects a number", 2);
-  this->ExpectCleanFailure("--symmetry 3", "--symmetry expects 1, 2 or 4", 2);
-  this->ExpectCleanFailure("--pattern hexagon", "--pattern expects", 2);
-  this->ExpectCleanFailure("--field vectors:", "--field expects", 2);
-  this->ExpectCleanFailure("--bogus", "unknown option '--bogus'", 2);
-  this->ExpectCleanFailure("-o out.jpg", "must be a .png file", 2);
-  this->ExpectCleanFailure("--rap-size", "--rap-size expects a number", 2);
+  this->ExpectCleanFailure("--size 12by4", "options", "--size expects WxH", 2);
+  this->ExpectCleanFailure("--zoom fast", "options", "--zoom expects a number", 2);
+  this->ExpectCleanFailure("--symmetry 3", "options", "--symmetry expects 1, 2 or 4", 2);
+  this->ExpectCleanFailure("--pattern hexagon", "options", "--pattern expects", 2);
+  this->ExpectCleanFailure("--field vectors:", "options", "--field expects", 2);
+  this->ExpectCleanFailure("--bogus", "options", "unknown option '--bogus'", 2);
+  this->ExpectCleanFailure("-o out.jpg", "options", "must be a .png file", 2);
+  this->ExpectCleanFailure("--rap-size", "options", "--rap-size expects a number", 2);
 }
 
 TEST_F(RapIllusionProgram, EnhancementsChangeWhatTheyShould)
@@ -374,5 +312,6 @@ TEST_F(RapIllusionProgram, EnhancementsChangeWhatTheyShould)
 
 TEST_F(RapIllusionProgram, UnwritableOutputLeavesNoFile)
 {
-  this->ExpectCleanFailure("-o missing-dir/out.png", "cannot write 'missing-dir/out.png'");
+  this->ExpectCleanFailure(
+    "-o missing-dir/out.png", "write", "cannot write 'missing-dir/out.png'");
 }

@@ -1,0 +1,564 @@
+#include "rapMeshFile.h"
+
+#include "rapMessageObserver.h"
+#include "rapPLYFile.h"
+#include "rapPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkExecutive.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkRectilinearGridReader.h"
+#include "vtkSTLReader.h"
+#include "vtkStructuredGrid.h"
+#include "vtkStructuredGridReader.h"
+#include "vtkStructuredPointsReader.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridReader.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace
+{
+bool FileReadable(const std::string& path, std::string& why)
+{
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    why = "no such file";
+    return false;
+  }
+  if (vtksys::SystemTools::FileIsDirectory(path))
+  {
+    why = "it is a directory";
+    return false;
+  }
+  if (!vtksys::SystemTools::TestFileAccess(path, vtksys::TEST_FILE_READ))
+  {
+    why = "permission denied";
+    return false;
+  }
+  return true;
+}
+
+bool ParseNumber(const std::string& word, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(word.c_str(), &end);
+  return !word.empty() && *end == '\0';
+}
+
+// One logical OBJ line: backslash-newline continues it, as vtkOBJReader reads.
+bool NextOBJLine(std::istream& in, std::string& line, long long& number)
+{
+  line.clear();
+  std::string part;
+  while (std::getline(in, part))
+  {
+    ++number;
+    const bool more = !part.empty() && part.back() == '\\';
+    line += more ? part.substr(0, part.size() - 1) + " " : part;
+    if (!more)
+    {
+      return true;
+    }
+  }
+  return !line.empty();
+}
+
+// The OBJ reference checks: what each line defines or refers to.
+struct OBJState
+{
+  long long Total[3] = { 0, 0, 0 };   // v, vt, vn in the whole file
+  long long SoFar[3] = { 0, 0, 0 };   // before the current line
+  std::map<long long, long long> Bad; // vertex (1-based) -> line, NaN or infinite
+};
+
+const char* const kOBJKinds[3] = { "vertex", "texture coordinate", "normal" };
+
+bool CheckOBJReference(const std::string& part, int kind, long long number,
+  const OBJState& state, std::string& error)
+{
+  char* end = nullptr;
+  const long long index = std::strtoll(part.c_str(), &end, 10);
+  // vtkOBJReader counts a negative index back from what the file defined so far.
+  const long long resolved = index < 0 ? state.SoFar[kind] + index + 1 : index;
+  const long long limit = index < 0 ? state.SoFar[kind] : state.Total[kind];
+  if (*end != '\0' || index == 0 || resolved < 1 || resolved > limit)
+  {
+    error = "line " + std::to_string(number) + " refers to " + kOBJKinds[kind] + " " + part +
+      ", but the file has " + std::to_string(limit) + (index < 0 ? " before that line" : "");
+    return false;
+  }
+  const auto bad = kind == 0 ? state.Bad.find(resolved) : state.Bad.end();
+  if (bad != state.Bad.end())
+  {
+    error = "line " + std::to_string(number) + " uses vertex " + std::to_string(resolved) +
+      ", whose coordinates (line " + std::to_string(bad->second) + ") are not finite numbers";
+    return false;
+  }
+  return true;
+}
+
+// f, l and p lines: a, a/b, a//c or a/b/c per corner.
+bool CheckOBJElement(std::istringstream& tokens, long long number, const OBJState& state,
+  std::string& error)
+{
+  std::string token;
+  while (tokens >> token)
+  {
+    size_t start = 0;
+    for (int kind = 0; kind < 3 && start <= token.size(); ++kind)
+    {
+      const size_t slash = token.find('/', start);
+      const std::string part =
+        token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+      if (!part.empty() && !CheckOBJReference(part, kind, number, state, error))
+      {
+        return false;
+      }
+      if (slash == std::string::npos)
+      {
+        break;
+      }
+      start = slash + 1;
+    }
+  }
+  return true;
+}
+
+// One OBJ line; second is false on the counting pass.
+bool CheckOBJLine(const std::string& line, long long number, bool second, OBJState& state,
+  std::string& error)
+{
+  std::istringstream tokens(line);
+  std::string command;
+  tokens >> command;
+  const int kind = command == "v" ? 0 : (command == "vt" ? 1 : (command == "vn" ? 2 : -1));
+  if (kind >= 0)
+  {
+    ++(second ? state.SoFar : state.Total)[kind];
+  }
+  if (!second && kind == 0)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      std::string word;
+      double value = 0.0;
+      if (!(tokens >> word) || !ParseNumber(word, value))
+      {
+        error = "line " + std::to_string(number) + " defines a vertex without three numbers";
+        return false;
+      }
+      if (!std::isfinite(value))
+      {
+        state.Bad.emplace(state.Total[0], number);
+      }
+    }
+  }
+  if (!second && command == "usemtl")
+  {
+    std::string name;
+    tokens >> name;
+    if (name.size() >= 100)
+    {
+      error = "line " + std::to_string(number) + " names a material of " +
+        std::to_string(name.size()) + " characters; vtkOBJReader takes at most 99";
+      return false;
+    }
+  }
+  if (second && (command == "f" || command == "l" || command == "p"))
+  {
+    return CheckOBJElement(tokens, number, state, error);
+  }
+  return true;
+}
+
+bool CheckOBJFile(const std::string& path, std::string& error)
+{
+  std::ifstream in(path);
+  OBJState state;
+  std::string line, why;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    in.clear();
+    in.seekg(0);
+    long long number = 0;
+    while (NextOBJLine(in, line, number))
+    {
+      if (!CheckOBJLine(line, number, pass == 1, state, why))
+      {
+        error = "cannot read '" + path + "': " + why;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// vtkSTLReader reads a truncated binary file without a word, and its point
+// merging cannot place NaN points.
+bool CheckSTLFile(const std::string& path, std::string& error)
+{
+  const double size = static_cast<double>(vtksys::SystemTools::FileLength(path));
+  std::ifstream in(path, std::ios::binary);
+  std::string why;
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) != vtksys::SystemTools::FileTypeText)
+  {
+    char header[84] = {};
+    in.read(header, 84);
+    std::uint32_t count = 0;
+    std::memcpy(&count, header + 80, 4); // little-endian, as the format says
+    if (size < 84.0 || 84.0 + 50.0 * count > size)
+    {
+      why = size < 84.0 ? "it is shorter than a binary STL header (84 bytes)"
+                        : "its header declares " + std::to_string(count) + " triangles (" +
+          std::to_string(static_cast<long long>(84.0 + 50.0 * count)) + " bytes), but it has " +
+          std::to_string(static_cast<long long>(size)) + " bytes";
+    }
+    for (std::uint32_t t = 0; why.empty() && t < count; ++t)
+    {
+      float values[12];
+      char record[50];
+      in.read(record, 50);
+      std::memcpy(values, record, sizeof values);
+      for (int k = 3; k < 12 && why.empty(); ++k)
+      {
+        why = std::isfinite(values[k]) ? "" : "triangle " + std::to_string(t) +
+            " has a NaN or infinite coordinate";
+      }
+    }
+  }
+  else
+  {
+    std::string line;
+    for (long long number = 1; why.empty() && std::getline(in, line); ++number)
+    {
+      std::istringstream tokens(line);
+      std::string word;
+      double value = 0.0;
+      tokens >> word;
+      for (int k = 0; word == "vertex" && k < 3 && why.empty(); ++k)
+      {
+        const bool read = static_cast<bool>(tokens >> word) && ParseNumber(word, value);
+        why = read && std::isfinite(value) ? "" : "line " + std::to_string(number) +
+            " has a vertex without three finite numbers";
+      }
+    }
+  }
+  if (!why.empty())
+  {
+    error = "cannot read '" + path + "': " + why;
+  }
+  return why.empty();
+}
+}
+
+namespace
+{
+// The legacy reader of the data set type the file declares (rather than
+// vtkGenericDataObjectReader, whose inner reader nobody could observe).
+vtkSmartPointer<vtkAlgorithm> NewLegacyReader(const std::string& path, std::string& error)
+{
+  vtkNew<vtkGenericDataObjectReader> probe;
+  probe->SetFileName(path.c_str());
+  vtkSmartPointer<vtkDataReader> reader;
+  switch (probe->ReadOutputType())
+  {
+    case VTK_POLY_DATA:
+      reader = vtkSmartPointer<vtkPolyDataReader>::New();
+      break;
+    case VTK_UNSTRUCTURED_GRID:
+      reader = vtkSmartPointer<vtkUnstructuredGridReader>::New();
+      break;
+    case VTK_STRUCTURED_GRID:
+      reader = vtkSmartPointer<vtkStructuredGridReader>::New();
+      break;
+    case VTK_RECTILINEAR_GRID:
+      reader = vtkSmartPointer<vtkRectilinearGridReader>::New();
+      break;
+    case VTK_STRUCTURED_POINTS:
+    case VTK_IMAGE_DATA:
+      reader = vtkSmartPointer<vtkStructuredPointsReader>::New();
+      break;
+    default:
+      error = "cannot read '" + path + "': it is not a legacy VTK file of a data set";
+      return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
+// The reader for path's extension, after the checks its format needs.
+vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& error)
+{
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
+  if (ext == ".vtp")
+  {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    if (!reader->CanReadFile(path.c_str()))
+    {
+      error = "cannot read '" + path + "': it is not a VTK XML PolyData file";
+      return nullptr;
+    }
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (ext == ".vtk")
+  {
+    return NewLegacyReader(path, error);
+  }
+  if (ext == ".ply" || ext == ".obj" || ext == ".stl")
+  {
+    const bool ok = ext == ".ply" ? rap::CheckPLYFile(path, error)
+                                  : (ext == ".obj" ? CheckOBJFile(path, error)
+                                                   : CheckSTLFile(path, error));
+    if (!ok)
+    {
+      return nullptr;
+    }
+    vtkSmartPointer<vtkAbstractPolyDataReader> reader;
+    if (ext == ".ply")
+    {
+      reader = vtkSmartPointer<vtkPLYReader>::New();
+    }
+    else if (ext == ".obj")
+    {
+      reader = vtkSmartPointer<vtkOBJReader>::New();
+    }
+    else
+    {
+      reader = vtkSmartPointer<vtkSTLReader>::New();
+    }
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  error = "unknown mesh file type '" + (ext.empty() ? std::string("(none)") : ext) + "' of '" +
+    path + "' (use .vtp, .vtk, .ply, .obj or .stl)";
+  return nullptr;
+}
+
+bool CheckArrays(vtkDataSet* data, std::string& error)
+{
+  for (vtkDataSetAttributes* arrays :
+    { static_cast<vtkDataSetAttributes*>(data->GetPointData()),
+      static_cast<vtkDataSetAttributes*>(data->GetCellData()) })
+  {
+    const bool points = arrays == data->GetPointData();
+    const vtkIdType expected = points ? data->GetNumberOfPoints() : data->GetNumberOfCells();
+    for (int i = 0; i < arrays->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* a = arrays->GetAbstractArray(i);
+      if (a && a->GetNumberOfTuples() != expected)
+      {
+        error = std::string(points ? "point" : "cell") + " array '" +
+          (a->GetName() ? a->GetName() : "(unnamed)") + "' has " +
+          std::to_string(a->GetNumberOfTuples()) + " tuples for " + std::to_string(expected) +
+          (points ? " points" : " cells");
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// What vtkDataSetSurfaceFilter would otherwise read out of bounds.
+bool CheckGrid(vtkDataSet* data, std::string& error)
+{
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    vtkCellArray* cells = grid->GetCells();
+    const vtkIdType np = grid->GetNumberOfPoints();
+    vtkIdType cell = 0;
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= np)
+        {
+          error = "cell " + std::to_string(cell) + " refers to point " + std::to_string(ids[k]) +
+            ", but the grid has " + std::to_string(np) + " points";
+          return false;
+        }
+      }
+    }
+    const vtkIdType types = grid->GetCellTypesArray() ? grid->GetCellTypesArray()->GetNumberOfTuples() : 0;
+    if (types != cell)
+    {
+      error = "the grid has " + std::to_string(cell) + " cells but " + std::to_string(types) +
+        " cell types";
+      return false;
+    }
+  }
+  int dims[3] = { 0, 0, 0 };
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(data))
+  {
+    grid->GetDimensions(dims);
+    if (static_cast<double>(dims[0]) * dims[1] * dims[2] != grid->GetNumberOfPoints())
+    {
+      error = "the structured grid's dimensions do not match its number of points";
+      return false;
+    }
+  }
+  if (auto* grid = vtkRectilinearGrid::SafeDownCast(data))
+  {
+    grid->GetDimensions(dims);
+    vtkDataArray* axes[3] = { grid->GetXCoordinates(), grid->GetYCoordinates(),
+      grid->GetZCoordinates() };
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!axes[k] || axes[k]->GetNumberOfTuples() != dims[k])
+      {
+        error = "the rectilinear grid's coordinates do not match its dimensions";
+        return false;
+      }
+    }
+  }
+  return CheckArrays(data, error);
+}
+
+// The checks of what was read (see the file description); why, or "".
+std::string CheckRead(vtkPolyData* mesh, rap::MeshContent content)
+{
+  std::string error;
+  if (!rap::CheckPointIds(mesh, error) || !CheckArrays(mesh, error))
+  {
+    return error;
+  }
+  if (content == rap::MeshContent::Surface)
+  {
+    const vtkIdType bad = rap::FirstNonFiniteSurfacePoint(mesh);
+    return bad < 0 ? std::string()
+                   : "point " + std::to_string(bad) +
+        ", which a polygon uses, has a NaN or infinite coordinate";
+  }
+  vtkCellArray* lines = mesh->GetLines();
+  auto it = vtk::TakeSmartPointer(lines->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double p[3];
+      mesh->GetPoint(ids[k], p);
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      {
+        return "point " + std::to_string(ids[k]) +
+          ", which a line uses, has a NaN or infinite coordinate";
+      }
+    }
+  }
+  return std::string();
+}
+
+// Runs reader; the reason it failed, or "" (its warnings go to file).
+std::string RunReader(vtkAlgorithm* reader, rap::MeshFile& file)
+{
+  rap::MessageObserver messages;
+  messages.Watch(reader);
+  // The legacy and PLY readers report short or damaged data only as
+  // object-less warnings.
+  messages.WatchUnownedMessages();
+  const bool updated = reader->GetExecutive()->Update() != 0;
+  for (const rap::Message& m : messages.GetMessages())
+  {
+    if (m.IsError && m.Owned)
+    {
+      return m.Text;
+    }
+  }
+  for (const rap::Message& m : messages.GetMessages())
+  {
+    if (!m.Owned)
+    {
+      return "VTK's reader found damaged data: " + m.Text;
+    }
+    file.Warnings.push_back(m.Text);
+  }
+  return updated ? std::string() : std::string("the reader failed without a message");
+}
+}
+
+namespace rap
+{
+MeshFile ReadMeshFile(const std::string& path, MeshContent content)
+{
+  MeshFile file;
+  std::string why;
+  if (!FileReadable(path, why))
+  {
+    file.Error = "cannot open '" + path + "': " + why;
+    return file;
+  }
+  vtkSmartPointer<vtkAlgorithm> reader = NewReader(path, file.Error);
+  if (!reader)
+  {
+    return file;
+  }
+  why = RunReader(reader, file);
+  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (why.empty() && !data)
+  {
+    why = "it holds no data set";
+  }
+  if (why.empty() && !vtkPolyData::SafeDownCast(data) && CheckGrid(data, why))
+  {
+    vtkNew<vtkDataSetSurfaceFilter> surface;
+    surface->SetInputData(data);
+    surface->Update();
+    data = surface->GetOutput();
+  }
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
+  if (!why.empty())
+  {
+    file.Error = "cannot read '" + path + "': " + why;
+    return file;
+  }
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    file.Error = "'" + path + "' holds an empty mesh (no points)";
+    return file;
+  }
+  const bool surface = content == MeshContent::Surface;
+  if (surface ? mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0
+              : mesh->GetNumberOfLines() == 0)
+  {
+    file.Error = "'" + path + (surface ? "' has no polygons (" : "' has no polylines to use as curves (") +
+      std::to_string(mesh->GetNumberOfCells()) +
+      (surface ? " cells, none of them triangles, quads or polygons)" : " cells, none of them lines)");
+    return file;
+  }
+  why = CheckRead(mesh, content);
+  if (!why.empty())
+  {
+    file.Error = "cannot use '" + path + "': " + why;
+    return file;
+  }
+  file.Mesh = mesh;
+  return file;
+}
+}
