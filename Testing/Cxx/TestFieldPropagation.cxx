@@ -92,8 +92,11 @@ TEST(FieldPropagation, StraightLineOnAPlaneGivesAUniformField)
       propagation.GetOptions().Symmetry = n;
       propagation.GetOptions().Method = method;
       propagation.GetOptions().Tolerance = 1e-12;
+      // "-> Vec3": without it the lambda returns an Eigen expression that
+      // refers to the temporary Vec3 after the return (stack-use-after-scope).
       AddCurve(
-        propagation, mesh, [&](double t) { return Vec3(0.5, 0.5, 0.0) + t * d; }, -0.55, 0.55, 200);
+        propagation, mesh, [&](double t) -> Vec3 { return Vec3(0.5, 0.5, 0.0) + t * d; }, -0.55,
+        0.55, 200);
       std::string error;
       ASSERT_TRUE(propagation.Solve(error)) << error;
       EXPECT_GT(propagation.GetStatistics().ConstrainedVertices, 12);
