@@ -30,11 +30,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -58,11 +60,13 @@ bool FileReadable(const std::string& path, std::string& why)
   return true;
 }
 
+// The whole word is a number (a NUL byte inside it is not: the readers
+// parse C strings).
 bool ParseNumber(const std::string& word, double& value)
 {
   char* end = nullptr;
   value = std::strtod(word.c_str(), &end);
-  return !word.empty() && *end == '\0';
+  return !word.empty() && end == word.c_str() + word.size();
 }
 
 // One logical OBJ line: backslash-newline continues it, as vtkOBJReader reads.
@@ -101,7 +105,7 @@ bool CheckOBJReference(const std::string& part, int kind, long long number,
   // vtkOBJReader counts a negative index back from what the file defined so far.
   const long long resolved = index < 0 ? state.SoFar[kind] + index + 1 : index;
   const long long limit = index < 0 ? state.SoFar[kind] : state.Total[kind];
-  if (*end != '\0' || index == 0 || resolved < 1 || resolved > limit)
+  if (end != part.c_str() + part.size() || index == 0 || resolved < 1 || resolved > limit)
   {
     error = "line " + std::to_string(number) + " refers to " + kOBJKinds[kind] + " " + part +
       ", but the file has " + std::to_string(limit) + (index < 0 ? " before that line" : "");
@@ -208,6 +212,133 @@ bool CheckOBJFile(const std::string& path, std::string& error)
         error = "cannot read '" + path + "': " + why;
         return false;
       }
+    }
+  }
+  return true;
+}
+
+// The number of values a legacy header line declares (0 for other lines):
+// vtkDataReader allocates them all before it reads any.
+double LegacyValues(const std::vector<std::string>& w)
+{
+  static const char* const kTypes[] = { "bit", "unsigned_char", "char", "short",
+    "unsigned_short", "int", "unsigned_int", "long", "unsigned_long", "float", "double",
+    "vtkIdType", "vtktypeint64", "vtktypeuint64", "string", "utf8_string", "variant" };
+  auto number = [&w](size_t i) {
+    double v = 0.0;
+    return i < w.size() && ParseNumber(w[i], v) && v > 0.0 ? v : 0.0;
+  };
+  const std::string& key = w[0];
+  if (key == "POINTS")
+  {
+    return 3.0 * number(1);
+  }
+  if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" || key == "TRIANGLE_STRIPS" ||
+    key == "CELLS")
+  {
+    return number(1) + number(2);
+  }
+  if (key == "CELL_TYPES" || key == "POINT_DATA" || key == "CELL_DATA" ||
+    key == "X_COORDINATES" || key == "Y_COORDINATES" || key == "Z_COORDINATES")
+  {
+    return number(1);
+  }
+  if (key == "DIMENSIONS")
+  {
+    return number(1) * number(2) * number(3);
+  }
+  if (key == "LOOKUP_TABLE" || key == "TEXTURE_COORDINATES" || key == "SCALARS")
+  {
+    return 4.0 * number(2) + number(3); // table size; components
+  }
+  // A field array: NAME COMPONENTS TUPLES TYPE.
+  for (const char* type : kTypes)
+  {
+    if (w.size() == 4 && w[3] == type)
+    {
+      return number(1) * number(2);
+    }
+  }
+  return 0.0;
+}
+
+// An "INFORMATION n" block of a legacy file's METADATA: vtkDataReader reads
+// n keys, NAME and DATA lines, and loops forever at the end of a file that
+// has fewer. Reads up to the blank line that ends the block.
+bool CheckLegacyInformation(
+  std::istream& in, const std::vector<std::string>& w, long long& number, std::string& error)
+{
+  double keys = 0.0;
+  if (w.size() < 2 || !ParseNumber(w[1], keys) || keys < 0.0 || keys != std::floor(keys))
+  {
+    error = "line " + std::to_string(number) + " is not 'INFORMATION count'";
+    return false;
+  }
+  const long long first = number;
+  long long names = 0, data = 0;
+  std::string line;
+  while (std::getline(in, line) && !line.empty())
+  {
+    ++number;
+    names += line.rfind("NAME ", 0) == 0 ? 1 : 0;
+    data += line.rfind("DATA ", 0) == 0 ? 1 : 0;
+  }
+  ++number;
+  if (names != static_cast<long long>(keys) || data != names)
+  {
+    error = "the metadata at line " + std::to_string(first) + " declares " + w[1] +
+      " keys, but has " + std::to_string(names) + " NAME and " + std::to_string(data) +
+      " DATA lines";
+    return false;
+  }
+  return true;
+}
+
+// vtkDataReader allocates what the header declares before reading it: a few
+// bytes that declare 10^9 points would take gigabytes. Every value takes at
+// least one byte of the file.
+bool CheckLegacyFile(const std::string& path, std::string& error)
+{
+  const double size = static_cast<double>(vtksys::SystemTools::FileLength(path));
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  // The version decides how vtkDataReader reads cells: before 5.0 as counts
+  // and lists, from 5.0 as OFFSETS and CONNECTIVITY arrays; it crashes on a
+  // file whose version says one and whose cells are the other.
+  std::getline(in, line);
+  int major = -1, minor = -1;
+  if (std::sscanf(line.c_str(), "# vtk DataFile Version %d.%d", &major, &minor) != 2 ||
+    major < 1 || minor < 0)
+  {
+    error = "cannot read '" + path + "': its first line is not '# vtk DataFile Version M.m'";
+    return false;
+  }
+  for (long long number = 2; std::getline(in, line); ++number)
+  {
+    if (major < 5 && (line.rfind("OFFSETS", 0) == 0 || line.rfind("CONNECTIVITY", 0) == 0))
+    {
+      error = "cannot read '" + path + "': line " + std::to_string(number) + " has " +
+        line.substr(0, line.find(' ')) + ", which version " + std::to_string(major) + "." +
+        std::to_string(minor) + " files do not have";
+      return false;
+    }
+    std::istringstream tokens(line);
+    std::vector<std::string> w;
+    for (std::string word; w.size() < 5 && tokens >> word;)
+    {
+      w.push_back(word);
+    }
+    if (!w.empty() && w[0] == "INFORMATION" && !CheckLegacyInformation(in, w, number, error))
+    {
+      error = "cannot read '" + path + "': " + error;
+      return false;
+    }
+    if (!w.empty() && LegacyValues(w) > size)
+    {
+      error = "cannot read '" + path + "': line " + std::to_string(number) + " ('" + w[0] +
+        " ...') declares more values than the file's " +
+        std::to_string(static_cast<long long>(size)) + " bytes can hold";
+      return false;
     }
   }
   return true;
@@ -324,7 +455,7 @@ vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& er
   }
   if (ext == ".vtk")
   {
-    return NewLegacyReader(path, error);
+    return CheckLegacyFile(path, error) ? NewLegacyReader(path, error) : nullptr;
   }
   if (ext == ".ply" || ext == ".obj" || ext == ".stl")
   {
@@ -525,14 +656,14 @@ MeshFile ReadMeshFile(const std::string& path, MeshContent content)
   {
     why = "it holds no data set";
   }
-  if (why.empty() && !vtkPolyData::SafeDownCast(data) && CheckGrid(data, why))
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
+  if (why.empty() && !mesh && CheckGrid(data, why))
   {
     vtkNew<vtkDataSetSurfaceFilter> surface;
     surface->SetInputData(data);
     surface->Update();
-    data = surface->GetOutput();
+    mesh = surface->GetOutput(); // held here: the filter goes at the end of the block
   }
-  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
   if (!why.empty())
   {
     file.Error = "cannot read '" + path + "': " + why;

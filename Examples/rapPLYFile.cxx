@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -104,7 +105,8 @@ bool ParseCount(const std::string& word, long long& count)
 {
   char* end = nullptr;
   count = std::strtoll(word.c_str(), &end, 10);
-  return !word.empty() && *end == '\0' && count >= 0 && count <= 2147483647LL;
+  return !word.empty() && end == word.c_str() + word.size() && count >= 0 &&
+    count <= 2147483647LL;
 }
 
 // One header line (after "ply" and the format line).
@@ -177,9 +179,10 @@ bool ReadHeader(const std::string& data, Header& header, std::string& error)
     const std::string line = data.substr(at, end - at);
     at = end + 1;
     const std::vector<std::string> w = Words(line);
-    if (line.size() > kLongestLine)
+    if (line.size() > kLongestLine || line.find('\0') != std::string::npos)
     {
-      error = "header line " + std::to_string(number) + " is too long";
+      error = "header line " + std::to_string(number) +
+        (line.size() > kLongestLine ? " is too long" : " holds a NUL byte");
       return false;
     }
     if (number == 1 && (w.size() != 1 || w[0] != "ply"))
@@ -322,7 +325,8 @@ private:
     char* end = nullptr;
     value = type.Integer ? static_cast<double>(std::strtoll(word.c_str(), &end, 10))
                          : std::strtod(word.c_str(), &end);
-    if (*end != '\0')
+    // The whole word: vtkPLY reads C strings, which a NUL byte would cut.
+    if (end != word.c_str() + word.size())
     {
       error = "line " + std::to_string(this->Line) + " has '" + word +
         "' where a" + (type.Integer ? "n integer" : " number") + " belongs";
@@ -405,10 +409,12 @@ bool CheckSizes(const Header& header, double bodySize, std::string& error)
     if (needed > bodySize)
     {
       const std::string unit = header.Ascii ? " characters" : " bytes";
+      char numbers[128];
+      std::snprintf(numbers, sizeof numbers, "%.0f%s of data, and %.0f", needed, unit.c_str(),
+        bodySize);
       error = "the file is too short for its header: the elements up to its " +
-        std::to_string(e.Count) + " '" + e.Name + "' elements need at least " +
-        std::to_string(static_cast<long long>(needed)) + unit + " of data, and " +
-        std::to_string(static_cast<long long>(bodySize)) + " follow the header";
+        std::to_string(e.Count) + " '" + e.Name + "' elements need at least " + numbers +
+        " follow the header";
       return false;
     }
   }
