@@ -616,98 +616,107 @@ void RenderBuilder::Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, con
 
 namespace
 {
-// The arrays BuildRenderData uses; wrong shapes or lengths are reported (on
-// self) and left out.
+// The cell (or point) array name of the right shape, else nullptr: an
+// array of the wrong shape is reported on self and left out, and the render
+// goes on without it.
+vtkDataArray* FindArray(vtkRAPMapper* self, vtkPolyData* input, const char* name,
+  bool pointsAllowed, bool cellsAllowed, int minComps, int maxComps, const char* what,
+  bool& onPoints)
+{
+  onPoints = false;
+  if (!name || !*name)
+  {
+    return nullptr;
+  }
+  vtkDataArray* a = cellsAllowed ? input->GetCellData()->GetArray(name) : nullptr;
+  if (!a && pointsAllowed)
+  {
+    a = input->GetPointData()->GetArray(name);
+    onPoints = a != nullptr;
+  }
+  std::string error;
+  if (a && (a->GetNumberOfComponents() < minComps || a->GetNumberOfComponents() > maxComps))
+  {
+    vtkErrorWithObjectMacro(self, "vtkRAPMapper: "
+        << what << " array '" << name << "' has " << a->GetNumberOfComponents()
+        << " components; expected "
+        << (minComps == maxComps ? std::to_string(minComps)
+                                 : std::to_string(minComps) + " to " + std::to_string(maxComps))
+        << ". Ignoring it.");
+    return nullptr;
+  }
+  const int association = onPoints ? vtkDataObject::POINT : vtkDataObject::CELL;
+  if (a && !rap::CheckArrayLength(a, input, association, error))
+  {
+    vtkErrorWithObjectMacro(self, "vtkRAPMapper: " << what << " " << error << ". Ignoring it.");
+    return nullptr;
+  }
+  return a;
+}
+
+// The input's point normals, or smooth ones computed on the input topology
+// (no splitting, no reordering, so that cell corners keep their order).
+void FindNormals(vtkPolyData* input, RenderArrays& arrays)
+{
+  arrays.Normals = input->GetPointData()->GetNormals();
+  if (arrays.Normals && arrays.Normals->GetNumberOfComponents() == 3 &&
+    arrays.Normals->GetNumberOfTuples() == input->GetNumberOfPoints())
+  {
+    return;
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->SetPoints(input->GetPoints());
+  copy->SetPolys(input->GetPolys());
+  copy->SetStrips(input->GetStrips());
+  vtkNew<vtkPolyDataNormals> normalFilter;
+  normalFilter->SetInputData(copy);
+  normalFilter->SplittingOff();
+  normalFilter->ConsistencyOff();
+  normalFilter->ComputeCellNormalsOff();
+  normalFilter->Update();
+  arrays.ComputedNormals = normalFilter->GetOutput();
+  arrays.Normals = arrays.ComputedNormals->GetPointData()->GetNormals();
+}
+
+// The arrays BuildRenderData uses (see FindArray).
 RenderArrays FindRenderArrays(vtkRAPMapper* self, vtkPolyData* input)
 {
   RenderArrays arrays;
-  vtkPointData* pd = input->GetPointData();
-  vtkCellData* cd = input->GetCellData();
-  // An array of the wrong shape is reported and ignored: the render goes on
-  // without it.
-  auto findArray = [&](const char* name, bool pointsAllowed, bool cellsAllowed, int minComps,
-                     int maxComps, const char* what, bool& onPoints) -> vtkDataArray* {
-    onPoints = false;
-    if (!name || !*name)
-    {
-      return nullptr;
-    }
-    vtkDataArray* a = cellsAllowed ? cd->GetArray(name) : nullptr;
-    if (!a && pointsAllowed)
-    {
-      a = pd->GetArray(name);
-      onPoints = a != nullptr;
-    }
-    std::string error;
-    if (a &&
-      (a->GetNumberOfComponents() < minComps || a->GetNumberOfComponents() > maxComps))
-    {
-      vtkErrorWithObjectMacro(self, "vtkRAPMapper: " << what << " array '" << name << "' has "
-                                     << a->GetNumberOfComponents() << " components; expected "
-                                     << (minComps == maxComps ? std::to_string(minComps)
-                                                              : std::to_string(minComps) + " to " +
-                                             std::to_string(maxComps))
-                                     << ". Ignoring it.");
-      return nullptr;
-    }
-    if (a && !rap::CheckArrayLength(a, input, onPoints ? vtkDataObject::POINT : vtkDataObject::CELL, error))
-    {
-      vtkErrorWithObjectMacro(self, "vtkRAPMapper: " << what << " " << error << ". Ignoring it.");
-      return nullptr;
-    }
-    return a;
-  };
-
   bool onPoints = false;
-  arrays.Corners = findArray(self->GetCornerCoordinatesArrayName(), false, true, 6, VTK_INT_MAX,
-    "corner coordinate", onPoints);
+  arrays.Corners = FindArray(self, input, self->GetCornerCoordinatesArrayName(), false, true, 6,
+    VTK_INT_MAX, "corner coordinate", onPoints);
   if (arrays.Corners && arrays.Corners->GetNumberOfComponents() % 2 != 0)
   {
     vtkErrorWithObjectMacro(self, "vtkRAPMapper: corner coordinate array '"
-      << self->GetCornerCoordinatesArrayName() << "' has " << arrays.Corners->GetNumberOfComponents()
-      << " components; it needs (s, t) pairs. Ignoring it.");
+        << self->GetCornerCoordinatesArrayName() << "' has "
+        << arrays.Corners->GetNumberOfComponents()
+        << " components; it needs (s, t) pairs. Ignoring it.");
     arrays.Corners = nullptr;
   }
   std::string error;
-  arrays.TCoords = pd->GetTCoords();
+  arrays.TCoords = input->GetPointData()->GetTCoords();
   if (arrays.TCoords && arrays.TCoords->GetNumberOfComponents() < 2)
   {
     vtkErrorWithObjectMacro(self, "vtkRAPMapper: the texture coordinates have "
-      << arrays.TCoords->GetNumberOfComponents()
-      << " component; RAP coordinates need 2. Ignoring them.");
+        << arrays.TCoords->GetNumberOfComponents()
+        << " component; RAP coordinates need 2. Ignoring them.");
     arrays.TCoords = nullptr;
   }
   if (arrays.TCoords && !rap::CheckArrayLength(arrays.TCoords, input, vtkDataObject::POINT, error))
   {
-    vtkErrorWithObjectMacro(self, "vtkRAPMapper: texture coordinates: " << error << ". Ignoring them.");
+    vtkErrorWithObjectMacro(
+      self, "vtkRAPMapper: texture coordinates: " << error << ". Ignoring them.");
     arrays.TCoords = nullptr;
   }
-  arrays.Slice = findArray(self->GetSliceArrayName(), false, true, 1, 1, "slice", onPoints);
-  arrays.Direction = findArray(
-    self->GetDirectionArrayName(), true, true, 3, 3, "direction", arrays.DirectionOnPoints);
-  arrays.Sign = findArray(self->GetSignArrayName(), true, true, 1, 1, "sign", arrays.SignOnPoints);
-  arrays.Singular =
-    findArray(self->GetSingularArrayName(), false, true, 1, 1, "singular flag", onPoints);
-
-  arrays.Normals = pd->GetNormals();
-  if (!arrays.Normals || arrays.Normals->GetNumberOfComponents() != 3 ||
-    arrays.Normals->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    // Smooth normals on the input topology: no splitting, no reordering, so
-    // that cell corners keep their order.
-    vtkNew<vtkPolyData> copy;
-    copy->SetPoints(input->GetPoints());
-    copy->SetPolys(input->GetPolys());
-    copy->SetStrips(input->GetStrips());
-    vtkNew<vtkPolyDataNormals> normalFilter;
-    normalFilter->SetInputData(copy);
-    normalFilter->SplittingOff();
-    normalFilter->ConsistencyOff();
-    normalFilter->ComputeCellNormalsOff();
-    normalFilter->Update();
-    arrays.ComputedNormals = normalFilter->GetOutput();
-    arrays.Normals = arrays.ComputedNormals->GetPointData()->GetNormals();
-  }
+  arrays.Slice =
+    FindArray(self, input, self->GetSliceArrayName(), false, true, 1, 1, "slice", onPoints);
+  arrays.Direction = FindArray(self, input, self->GetDirectionArrayName(), true, true, 3, 3,
+    "direction", arrays.DirectionOnPoints);
+  arrays.Sign = FindArray(
+    self, input, self->GetSignArrayName(), true, true, 1, 1, "sign", arrays.SignOnPoints);
+  arrays.Singular = FindArray(
+    self, input, self->GetSingularArrayName(), false, true, 1, 1, "singular flag", onPoints);
+  FindNormals(input, arrays);
   return arrays;
 }
 }
