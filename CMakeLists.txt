@@ -38,6 +38,14 @@ endif ()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(RAP_WRAP_PYTHON "Build the vtkrap Python package" ON)
 option(BUILD_TESTING "Build the tests" ON)
+# Testing/sanitize.sh: every target (libraries, program, tests) with
+# AddressSanitizer and UndefinedBehaviorSanitizer; a UB report fails.
+option(RAP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if (RAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 set(rap_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms

@@ -58,38 +58,55 @@ rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
 if (RAP_WRAP_PYTHON)
+  # Under RAP_SANITIZE, Debian's python3 is not instrumented: the sanitizer
+  # runtimes must be loaded first for our extension modules to load. Mesa's
+  # software driver is loaded with them so that it stays mapped at exit,
+  # where LeakSanitizer looks at what it still holds.
+  set(rap_python_env "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  if (RAP_SANITIZE)
+    foreach (runtime IN ITEMS asan ubsan)
+      execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=lib${runtime}.so
+        OUTPUT_VARIABLE rap_${runtime} OUTPUT_STRIP_TRAILING_WHITESPACE)
+    endforeach ()
+    set(rap_preload "${rap_asan}:${rap_ubsan}")
+    find_file(RAP_MESA_DRIVER swrast_dri.so PATHS /usr/lib/x86_64-linux-gnu/dri NO_DEFAULT_PATH)
+    if (RAP_MESA_DRIVER)
+      string(APPEND rap_preload ":${RAP_MESA_DRIVER}")
+    endif ()
+    list(APPEND rap_python_env "LD_PRELOAD=${rap_preload}")
+  endif ()
   add_test(NAME TestPythonPackage
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_vtkrap.py")
   set_tests_properties(TestPythonPackage PROPERTIES
     LABELS "rendering;python"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # Bad input from Python: errors with the real reason, no crash.
   add_test(NAME TestPythonRobustness
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_robustness.py")
   set_tests_properties(TestPythonRobustness PROPERTIES
     LABELS "rendering;python"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # The example scripts run as tests so that they cannot rot.
   add_test(NAME ExampleFlowerScene
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flower_scene.py"
       "${CMAKE_CURRENT_BINARY_DIR}/flower_scene.png")
   set_tests_properties(ExampleFlowerScene PROPERTIES
     LABELS "rendering;python;example"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # The crest-line editing example runs (and checks itself) so it cannot rot.
   add_test(NAME ExampleEditCrestLines
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/edit_crest_lines.py"
       "${CMAKE_CURRENT_BINARY_DIR}/edited_crest_lines.vtp")
   set_tests_properties(ExampleEditCrestLines PROPERTIES
     LABELS "python;example"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
   # (no display needed, so the example cannot rot unnoticed).
   add_test(NAME TestPythonPropagate
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_propagate.py")
   set_tests_properties(TestPythonPropagate PROPERTIES
     LABELS "python"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
+    ENVIRONMENT "${rap_python_env};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
 endif ()
 
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
@@ -106,6 +123,7 @@ add_test(NAME TestInstalledPackage
     "-DRAP_BUILD_DIR=${PROJECT_BINARY_DIR}"
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Consumer"
     "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+    "-DRAP_SANITIZE=${RAP_SANITIZE}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
 
 # Benchmarks (not tests): programs that print timings as ratios against a

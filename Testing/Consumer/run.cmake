@@ -7,9 +7,15 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --install "${RAP_BUILD_DIR}" --prefix
 if (NOT result EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif ()
+# A sanitized vtkRAP needs a sanitized consumer (the runtime must come first).
+set(flags "")
+if (RAP_SANITIZE)
+  set(flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif ()
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}" -B "${WORK_DIR}/build"
     "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" -DCMAKE_BUILD_TYPE=Release
-    "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+    "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}" ${flags}
   RESULT_VARIABLE result)
 if (NOT result EQUAL 0)
   message(FATAL_ERROR "find_package(vtkRAP) from the installed prefix failed")
