@@ -126,6 +126,25 @@ add_test(NAME TestInstalledPackage
     "-DRAP_SANITIZE=${RAP_SANITIZE}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
 
+# rap-illusion's input path under libFuzzer (Testing/Fuzz): clang builds the
+# fuzz target against the installed package and runs it for RAP_FUZZ_SECONDS.
+# Not in sanitizer builds: libFuzzer brings clang's own sanitizers.
+find_program(RAP_CLANGXX NAMES clang++-14 clang++)
+set(RAP_FUZZ_SECONDS 60 CACHE STRING "Seconds TestFuzzMeshFile fuzzes for")
+if (RAP_CLANGXX AND RAP_WRAP_PYTHON AND NOT RAP_SANITIZE)
+  add_test(NAME TestFuzzMeshFile
+    COMMAND "${CMAKE_COMMAND}"
+      "-DRAP_BUILD_DIR=${PROJECT_BINARY_DIR}"
+      "-DRAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Fuzz"
+      "-DCLANGXX=${RAP_CLANGXX}"
+      "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+      "-DSECONDS=${RAP_FUZZ_SECONDS}"
+      "-DSUPPRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/run.cmake")
+  set_tests_properties(TestFuzzMeshFile PROPERTIES LABELS "fuzz" TIMEOUT 900)
+endif ()
+
 # Benchmarks (not tests): programs that print timings as ratios against a
 # baseline measured in the same run. See each file's header for its usage.
 add_executable(bench-mapper Benchmarks/BenchMapper.cxx)
