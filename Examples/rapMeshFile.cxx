@@ -5,11 +5,13 @@
 #include "rapPolyData.h"
 
 #include "vtkCellArray.h"
+#include "vtkCell.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkExecutive.h"
+#include "vtkGenericCell.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -22,6 +24,7 @@
 #include "vtkStructuredGrid.h"
 #include "vtkStructuredGridReader.h"
 #include "vtkStructuredPointsReader.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
 #include "vtkXMLPolyDataReader.h"
@@ -107,7 +110,8 @@ bool CheckOBJReference(const std::string& part, int kind, long long number,
   const long long limit = index < 0 ? state.SoFar[kind] : state.Total[kind];
   if (end != part.c_str() + part.size() || index == 0 || resolved < 1 || resolved > limit)
   {
-    error = "line " + std::to_string(number) + " refers to " + kOBJKinds[kind] + " " + part +
+    error = "line " + std::to_string(number) + " refers to " + kOBJKinds[kind] + " " +
+      rap::PrintableWord(part) +
       ", but the file has " + std::to_string(limit) + (index < 0 ? " before that line" : "");
     return false;
   }
@@ -284,9 +288,10 @@ bool CheckLegacyInformation(
     data += line.rfind("DATA ", 0) == 0 ? 1 : 0;
   }
   ++number;
-  if (names != static_cast<long long>(keys) || data != names)
+  if (static_cast<double>(names) != keys || data != names)
   {
-    error = "the metadata at line " + std::to_string(first) + " declares " + w[1] +
+    error = "the metadata at line " + std::to_string(first) + " declares " +
+      rap::PrintableWord(w[1]) +
       " keys, but has " + std::to_string(names) + " NAME and " + std::to_string(data) +
       " DATA lines";
     return false;
@@ -318,7 +323,8 @@ bool CheckLegacyFile(const std::string& path, std::string& error)
     if (major < 5 && (line.rfind("OFFSETS", 0) == 0 || line.rfind("CONNECTIVITY", 0) == 0))
     {
       error = "cannot read '" + path + "': line " + std::to_string(number) + " has " +
-        line.substr(0, line.find(' ')) + ", which version " + std::to_string(major) + "." +
+        rap::PrintableWord(line.substr(0, line.find(' '))) + ", which version " +
+        std::to_string(major) + "." +
         std::to_string(minor) + " files do not have";
       return false;
     }
@@ -335,8 +341,8 @@ bool CheckLegacyFile(const std::string& path, std::string& error)
     }
     if (!w.empty() && LegacyValues(w) > size)
     {
-      error = "cannot read '" + path + "': line " + std::to_string(number) + " ('" + w[0] +
-        " ...') declares more values than the file's " +
+      error = "cannot read '" + path + "': line " + std::to_string(number) + " ('" +
+        rap::PrintableWord(w[0]) + " ...') declares more values than the file's " +
         std::to_string(static_cast<long long>(size)) + " bytes can hold";
       return false;
     }
@@ -511,37 +517,82 @@ bool CheckArrays(vtkDataSet* data, std::string& error)
   return true;
 }
 
+// How many points a cell of type has: its fixed number, 0 for the types of
+// any size that the surface filter takes (poly-vertex, poly-line, strip,
+// polygon), -1 for the others (polyhedra, higher order, unknown types).
+int PointsOfType(int type)
+{
+  static std::map<int, int> known;
+  auto found = known.find(type);
+  if (found != known.end())
+  {
+    return found->second;
+  }
+  int points = -1;
+  if (type == VTK_POLY_VERTEX || type == VTK_POLY_LINE || type == VTK_TRIANGLE_STRIP ||
+    type == VTK_POLYGON)
+  {
+    points = 0;
+  }
+  else if (type > VTK_EMPTY_CELL && type < VTK_POLYHEDRON)
+  {
+    vtkSmartPointer<vtkCell> cell = vtk::TakeSmartPointer(vtkGenericCell::InstantiateCell(type));
+    points = cell && cell->GetNumberOfPoints() > 0 ? static_cast<int>(cell->GetNumberOfPoints()) : -1;
+  }
+  known.emplace(type, points);
+  return points;
+}
+
+// A grid's cells: one type each, as many points as the type has, points
+// that exist (vtkDataSetSurfaceFilter reads them without looking).
+bool CheckUnstructuredGrid(vtkUnstructuredGrid* grid, std::string& error)
+{
+  vtkCellArray* cells = grid->GetCells();
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  const vtkIdType np = grid->GetNumberOfPoints();
+  const vtkIdType count = cells ? cells->GetNumberOfCells() : 0;
+  if (!types || types->GetNumberOfTuples() != count)
+  {
+    error = "the grid has " + std::to_string(count) + " cells but " +
+      std::to_string(types ? types->GetNumberOfTuples() : 0) + " cell types";
+    return false;
+  }
+  vtkIdType cell = 0;
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    const int type = types->GetValue(cell), wanted = PointsOfType(type);
+    if (wanted < 0 || (wanted > 0 && n != wanted) || n < 1)
+    {
+      error = "cell " + std::to_string(cell) + " has type " + std::to_string(type) + " and " +
+        std::to_string(n) + " points" +
+        (wanted > 0 ? "; that type has " + std::to_string(wanted)
+                    : (wanted < 0 ? ", a type this program does not read" : ""));
+      return false;
+    }
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= np)
+      {
+        error = "cell " + std::to_string(cell) + " refers to point " + std::to_string(ids[k]) +
+          ", but the grid has " + std::to_string(np) + " points";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 // What vtkDataSetSurfaceFilter would otherwise read out of bounds.
 bool CheckGrid(vtkDataSet* data, std::string& error)
 {
-  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  auto* unstructured = vtkUnstructuredGrid::SafeDownCast(data);
+  if (unstructured && !CheckUnstructuredGrid(unstructured, error))
   {
-    vtkCellArray* cells = grid->GetCells();
-    const vtkIdType np = grid->GetNumberOfPoints();
-    vtkIdType cell = 0;
-    auto it = vtk::TakeSmartPointer(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= np)
-        {
-          error = "cell " + std::to_string(cell) + " refers to point " + std::to_string(ids[k]) +
-            ", but the grid has " + std::to_string(np) + " points";
-          return false;
-        }
-      }
-    }
-    const vtkIdType types = grid->GetCellTypesArray() ? grid->GetCellTypesArray()->GetNumberOfTuples() : 0;
-    if (types != cell)
-    {
-      error = "the grid has " + std::to_string(cell) + " cells but " + std::to_string(types) +
-        " cell types";
-      return false;
-    }
+    return false;
   }
   int dims[3] = { 0, 0, 0 };
   if (auto* grid = vtkStructuredGrid::SafeDownCast(data))

@@ -78,18 +78,25 @@ struct Header
   long long Lines = 0; // header lines, for the data's line numbers
 };
 
+// Space, tab and carriage return separate words; a NUL byte does not (it
+// stays in its word, which then is no number: vtkPLY's C strings end there).
+bool Separates(char c)
+{
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
 std::vector<std::string> Words(const std::string& line)
 {
   std::vector<std::string> words;
   size_t i = 0;
   while (i < line.size())
   {
-    while (i < line.size() && std::strchr(" \t\r", line[i]))
+    while (i < line.size() && Separates(line[i]))
     {
       ++i;
     }
     const size_t start = i;
-    while (i < line.size() && !std::strchr(" \t\r", line[i]))
+    while (i < line.size() && !Separates(line[i]))
     {
       ++i;
     }
@@ -130,7 +137,7 @@ bool HeaderLine(const std::vector<std::string>& w, Header& header, std::string& 
   }
   if (w[0] != "property")
   {
-    error = "the header has an unknown line '" + w[0] + " ...'";
+    error = "the header has an unknown line '" + rap::PrintableWord(w[0]) + " ...'";
     return false;
   }
   if (header.Elements.empty())
@@ -156,7 +163,7 @@ bool HeaderLine(const std::vector<std::string>& w, Header& header, std::string& 
     error = "the header has a property line it cannot use: '";
     for (const std::string& word : w)
     {
-      error += (&word == &w[0] ? "" : " ") + word;
+      error += (&word == &w[0] ? "" : " ") + rap::PrintableWord(word);
     }
     error += "'";
     return false;
@@ -328,7 +335,7 @@ private:
     // The whole word: vtkPLY reads C strings, which a NUL byte would cut.
     if (end != word.c_str() + word.size())
     {
-      error = "line " + std::to_string(this->Line) + " has '" + word +
+      error = "line " + std::to_string(this->Line) + " has '" + rap::PrintableWord(word) +
         "' where a" + (type.Integer ? "n integer" : " number") + " belongs";
       return false;
     }
@@ -421,6 +428,14 @@ bool CheckSizes(const Header& header, double bodySize, std::string& error)
   return true;
 }
 
+// A value read from the file, for a message (it may not fit an integer type).
+std::string Whole(double value)
+{
+  char text[48];
+  std::snprintf(text, sizeof text, "%.0f", value);
+  return text;
+}
+
 // What the body says about vertices: which have NaN coordinates, which
 // faces use.
 struct VertexUse
@@ -442,14 +457,18 @@ bool ReadList(Body& body, const Element& e, const Property& p, long long instanc
   if (n < 0.0 || (corners && n > kMostCorners))
   {
     error = e.Name + " " + std::to_string(instance) + body.Where() + " has a list of " +
-      std::to_string(static_cast<long long>(n)) + " values in '" + p.Name + "'" +
+      Whole(n) + " values in '" + p.Name + "'" +
       (n < 0.0 ? "" : "; VTK's PLY reader keeps at most 255 corners");
     return false;
   }
-  if (!body.IsAscii() && n * p.Value->Size > body.Left())
+  // An ASCII line holds at most kLongestLine values, a binary body its bytes.
+  if (body.IsAscii() ? n > static_cast<double>(kLongestLine) : n * p.Value->Size > body.Left())
   {
-    error = "the file ends after " + std::to_string(body.Size()) + " bytes, inside " + e.Name +
-      " " + std::to_string(instance) + " of " + std::to_string(e.Count);
+    error = body.IsAscii() ? e.Name + " " + std::to_string(instance) + body.Where() +
+        " has a list of " + Whole(n) + " values in '" + p.Name + "', more than a line holds"
+                           : "the file ends after " + std::to_string(body.Size()) +
+        " bytes, inside " + e.Name + " " + std::to_string(instance) + " of " +
+        std::to_string(e.Count);
     return false;
   }
   for (long long k = 0; k < static_cast<long long>(n); ++k)
@@ -463,7 +482,7 @@ bool ReadList(Body& body, const Element& e, const Property& p, long long instanc
     if (corners && !(value >= 0.0 && value < static_cast<double>(vertices.Count)))
     {
       error = "face " + std::to_string(instance) + body.Where() + " refers to vertex " +
-        std::to_string(static_cast<long long>(value)) + ", but the file has " +
+        Whole(value) + ", but the file has " +
         std::to_string(vertices.Count) + " vertices";
       return false;
     }
@@ -513,6 +532,24 @@ bool ReadElement(Body& body, const Element& e, VertexUse& vertices, std::string&
 
 namespace rap
 {
+std::string PrintableWord(const std::string& word)
+{
+  std::string shown;
+  for (const char c : word.substr(0, 40))
+  {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f)
+    {
+      shown += c;
+      continue;
+    }
+    char escaped[8];
+    std::snprintf(escaped, sizeof escaped, "\\x%02x", u);
+    shown += escaped;
+  }
+  return word.size() > 40 ? shown + "..." : shown;
+}
+
 bool CheckPLYFile(const std::string& path, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);

@@ -21,6 +21,12 @@ namespace rap
 {
 /** true when vtkPLYReader can read the file at path safely; else false and why. */
 bool CheckPLYFile(const std::string& path, std::string& error);
+
+/**
+ * A word of a damaged file as a message can show it: bytes outside printable
+ * ASCII as \xNN, at most 40 characters (then "...").
+ */
+std::string PrintableWord(const std::string& word);
 }
 
 #endif

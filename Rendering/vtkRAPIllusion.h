@@ -234,7 +234,7 @@ protected:
   bool CheckPictureMemory();
   /** Warn when a vector or tensor field's directions would be round-off. */
   void CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field);
-  /** Fail when the rendered surface covers no pixel; warn when it covers few. */
+  /** Fail when the rendered surface covers no pixel of the picture (z-buffer). */
   bool CheckCoverage(vtkRenderWindow* window);
 
   int FieldSource;
