@@ -28,10 +28,13 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <vtksys/SystemTools.hxx>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +42,9 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace
@@ -685,6 +691,172 @@ std::string RunReader(vtkAlgorithm* reader, rap::MeshFile& file)
 }
 }
 
+namespace
+{
+// Runs reader and turns a grid into its surface; the polygonal data, or
+// why not ("" and a mesh on success).
+std::string ReadData(vtkAlgorithm* reader, rap::MeshFile& file)
+{
+  std::string why = RunReader(reader, file);
+  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (why.empty() && !data)
+  {
+    why = "it holds no data set";
+  }
+  file.Mesh = vtkPolyData::SafeDownCast(data);
+  if (why.empty() && !file.Mesh && CheckGrid(data, why))
+  {
+    vtkNew<vtkDataSetSurfaceFilter> surface;
+    surface->SetInputData(data);
+    surface->Update();
+    file.Mesh = surface->GetOutput(); // held: the filter goes at the end of the block
+  }
+  return why;
+}
+
+// The child's side of ReadIsolated: reads, then writes its messages and
+// the mesh (VTK XML, raw) to fd, and ends without running exit handlers.
+[[noreturn]] void ReadInChild(vtkAlgorithm* reader, int fd)
+{
+  // A crash is the answer here, not a report: default handlers end the child.
+  for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+  {
+    std::signal(signal, SIG_DFL);
+  }
+  rap::MeshFile file;
+  const std::string why = ReadData(reader, file);
+  std::string out = why.empty() ? std::string() : "E" + why + "\n";
+  for (const std::string& warning : file.Warnings)
+  {
+    out += "W" + warning + "\n";
+  }
+  out += "D\n";
+  if (why.empty() && file.Mesh)
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(file.Mesh);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToNone();
+    writer->WriteToOutputStringOn();
+    writer->Write();
+    out += writer->GetOutputString();
+  }
+  for (size_t done = 0; done < out.size();)
+  {
+    const ssize_t n = write(fd, out.data() + done, out.size() - done);
+    if (n <= 0)
+    {
+      _exit(1);
+    }
+    done += static_cast<size_t>(n);
+  }
+  _exit(0);
+}
+
+// All the child writes, until it closes the pipe or the time is up.
+bool ReadPipe(int fd, double seconds, std::string& bytes)
+{
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  char buffer[65536];
+  while (true)
+  {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      end - std::chrono::steady_clock::now());
+    pollfd wait = { fd, POLLIN, 0 };
+    if (left.count() <= 0 || poll(&wait, 1, static_cast<int>(left.count())) <= 0)
+    {
+      return false;
+    }
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n <= 0)
+    {
+      return n == 0;
+    }
+    bytes.append(buffer, static_cast<size_t>(n));
+  }
+}
+
+// Takes the child's answer apart: messages, then the mesh.
+std::string Decode(const std::string& bytes, rap::MeshFile& file)
+{
+  std::string why;
+  size_t at = 0;
+  while (at < bytes.size() && bytes[at] != 'D')
+  {
+    const size_t end = bytes.find('\n', at);
+    const std::string text = bytes.substr(at + 1, end - at - 1);
+    if (bytes[at] == 'E')
+    {
+      why = text;
+    }
+    else
+    {
+      file.Warnings.push_back(text);
+    }
+    at = end == std::string::npos ? bytes.size() : end + 1;
+  }
+  if (!why.empty() || at + 2 >= bytes.size())
+  {
+    return why.empty() ? std::string("it holds no data set") : why;
+  }
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(bytes.substr(at + 2));
+  rap::MessageObserver messages;
+  messages.Watch(reader);
+  reader->Update();
+  file.Mesh = reader->GetOutput();
+  return messages.HasError() ? "its data could not be taken back: " + messages.GetFirstError()
+                             : std::string();
+}
+
+// ReadData in a child process. VTK 9.1's legacy reader dereferences null
+// pointers or hangs on damaged files that no check here foresees (found by
+// fuzzing); then only the child goes, and the reason says so.
+std::string ReadIsolated(vtkAlgorithm* reader, double seconds, rap::MeshFile& file)
+{
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    return ReadData(reader, file);
+  }
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    close(fds[0]);
+    close(fds[1]);
+    return ReadData(reader, file);
+  }
+  if (child == 0)
+  {
+    close(fds[0]);
+    ReadInChild(reader, fds[1]);
+  }
+  close(fds[1]);
+  std::string bytes;
+  const bool finished = ReadPipe(fds[0], seconds, bytes);
+  close(fds[0]);
+  if (!finished)
+  {
+    kill(child, SIGKILL);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (!finished)
+  {
+    return "VTK's reader did not finish within " + std::to_string(static_cast<int>(seconds)) +
+      " seconds; the file is damaged";
+  }
+  if (WIFSIGNALED(status) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    return std::string("VTK's reader crashed on it (") +
+      (WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "it failed") + "); the file is damaged";
+  }
+  return Decode(bytes, file);
+}
+}
+
 namespace rap
 {
 MeshFile ReadMeshFile(const std::string& path, MeshContent content)
@@ -701,20 +873,12 @@ MeshFile ReadMeshFile(const std::string& path, MeshContent content)
   {
     return file;
   }
-  why = RunReader(reader, file);
-  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
-  if (why.empty() && !data)
-  {
-    why = "it holds no data set";
-  }
-  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(data);
-  if (why.empty() && !mesh && CheckGrid(data, why))
-  {
-    vtkNew<vtkDataSetSurfaceFilter> surface;
-    surface->SetInputData(data);
-    surface->Update();
-    mesh = surface->GetOutput(); // held here: the filter goes at the end of the block
-  }
+  // The legacy reader runs apart (ReadIsolated), with 10 s and 1 s per MB.
+  const bool legacy = vtkDataReader::SafeDownCast(reader) != nullptr;
+  const double seconds = 10.0 + static_cast<double>(vtksys::SystemTools::FileLength(path)) / 1e6;
+  why = legacy ? ReadIsolated(reader, seconds, file) : ReadData(reader, file);
+  vtkSmartPointer<vtkPolyData> mesh = file.Mesh;
+  file.Mesh = nullptr;
   if (!why.empty())
   {
     file.Error = "cannot read '" + path + "': " + why;

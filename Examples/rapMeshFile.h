@@ -13,10 +13,14 @@
  *    numbers, usemtl names fit vtkOBJReader's 100-character buffer;
  *  - .stl: a binary file is as long as its triangle count says; no NaN or
  *    infinite coordinate (vtkSTLReader's point merging cannot take them);
- *  - .vtk: no header line declares more values than the file has bytes
- *    (vtkDataReader allocates them first); the legacy reader reports short
- *    or damaged data only through VTK's object-less warnings, which are
- *    collected and refused.
+ *  - .vtk: the version matches the cell layout, METADATA blocks have the
+ *    keys they declare, and no header line declares more values than the
+ *    file has bytes (vtkDataReader allocates them first); the legacy reader
+ *    reports short or damaged data only through VTK's object-less warnings,
+ *    which are collected and refused. And as it still crashes or hangs on
+ *    damage nothing here foresees, it runs in a child process that sends the
+ *    data back as VTK XML: a crash or a hang (past 10 s + 1 s per MB) is
+ *    then a refusal that says so.
  * Then what was read is checked: every cell refers to existing points, every
  * point and cell array has one tuple per point (cell), and no point that a
  * polygon (for curves: a line) uses has a NaN or infinite coordinate; points
