@@ -16,6 +16,7 @@ set(rap_rendering_classes
 set(rap_rendering_nowrap_classes
   rapFlowAdjust
   rapItemBuffer
+  rapMessageObserver
   rapOffscreenWindow
   rapOpposition
   rapPatterns)

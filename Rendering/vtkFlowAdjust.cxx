@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -38,12 +39,11 @@ namespace
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
 
-// The surface's polygons and strips as triangles, each with its cell id;
-// false with an error when a cell points past the last point.
-bool Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
-  std::vector<vtkIdType>& triangleCell, std::string& error)
+// The surface's polygons and strips as triangles, each with its cell id (the
+// point ids were checked by CheckPointIds).
+void Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
+  std::vector<vtkIdType>& triangleCell)
 {
-  const vtkIdType np = input->GetNumberOfPoints();
   vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
   for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
   {
@@ -54,15 +54,6 @@ bool Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
       vtkIdType n;
       const vtkIdType* ids;
       it->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= np)
-        {
-          error = "cell " + std::to_string(cell) + " uses point " + std::to_string(ids[k]) +
-            ", but the surface has " + std::to_string(np) + " points";
-          return false;
-        }
-      }
       for (vtkIdType k = 2; k < n; ++k)
       {
         const int a = static_cast<int>(strips ? ids[k - 2] : ids[0]);
@@ -73,7 +64,6 @@ bool Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
       }
     }
   }
-  return true;
 }
 
 Eigen::Matrix4d CameraMatrix(vtkCamera* camera, double aspect)
@@ -431,6 +421,11 @@ int vtkFlowAdjust::RequestData(
   {
     return fail(error + " (vtkRAPOrient's output has them all)");
   }
+  // The loops below index points by the cells' point ids.
+  if (!rap::CheckPointIds(input, error))
+  {
+    return fail(error);
+  }
   if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {
     return fail("symmetry must be 1, 2 or 4, not " + std::to_string(this->Symmetry));
@@ -469,10 +464,7 @@ int vtkFlowAdjust::RequestData(
   // What the picture shows, and which way each cell moves on screen.
   std::vector<std::array<int, 3>> triangles;
   std::vector<vtkIdType> triangleCell;
-  if (!Triangulate(input, triangles, triangleCell, error))
-  {
-    return fail(error);
-  }
+  Triangulate(input, triangles, triangleCell);
   // What the picture shows, in a buffer of at most MaximumBufferSize pixels
   // on its long side (lengths below are given in the picture's pixels).
   const double scale = std::min(1.0,
