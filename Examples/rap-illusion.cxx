@@ -15,7 +15,12 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkErrorCode.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkImageLIC.h"
+#include "vtkImageRAPLICBlend.h"
+#include "vtkImageRAPTexture.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
@@ -47,7 +52,11 @@ const char* const kUsage = R"(Usage: rap-illusion [options] [MESH]
 
 Renders a surface with repeated asymmetric patterns (RAPs) laid along a field
 so that the static picture seems to move. Without MESH it renders the built-in
-flower model. MESH may be .vtp, .vtk (legacy), .ply, .obj or .stl.
+flower model. MESH may be .vtp, .vtk (legacy), .ply, .obj or .stl; or a
+planar field, an image with one slice (.vti, or an image .vtk) and a point
+vector (2 or 3 components) or tensor (4, 6 or 9) array, whose RAP texture
+(vtkImageRAPTexture) is drawn at the data's own aspect ratio, fitted into
+--size, with --field, --symmetry, --pattern, --rap-size, --lic, --lic-only.
 
 Output:
   -o, --output FILE.png   picture to write (default illusion.png)
@@ -80,6 +89,7 @@ Enhancements:
   --shading MODE          none, phong (default) or gooch
   --unsharp               darken depth edges (unsharp-masked depth)
   --lic                   blend a line integral convolution of the field
+  --lic-only              planar fields: write the LIC alone (grey)
 
   -q, --quiet             no progress or warnings on stderr
   -h, --help              this text
@@ -206,6 +216,25 @@ public:
     return true;
   }
 
+  // Encodes picture as PNG in memory (libpng prints its own lines on a
+  // failed file write; the program reports the failure itself) and writes it
+  // to a temporary.
+  bool WritePNG(vtkImageData* picture, const std::string& path, std::string& error)
+  {
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputData(picture);
+    png->WriteToMemoryOn();
+    png->Write();
+    vtkUnsignedCharArray* bytes = png->GetResult();
+    if (!bytes || png->GetErrorCode() != vtkErrorCode::NoError || bytes->GetNumberOfValues() == 0)
+    {
+      error = "cannot encode the picture as PNG";
+      return false;
+    }
+    return this->WriteBytes(
+      bytes->GetVoidPointer(0), static_cast<size_t>(bytes->GetNumberOfValues()), path, error);
+  }
+
   // Renames every temporary onto its target; on a failure, the targets
   // already renamed are removed again.
   bool Commit(std::string& error)
@@ -254,6 +283,7 @@ struct Options
   std::string Pattern = "quad";
   double RAPSize = 48.0;
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, Quiet = false;
+  bool LICOnly = false;
   std::string Shading = "phong";
 };
 
@@ -415,6 +445,10 @@ int ParseOptions(int argc, char* argv[], Options& o)
     {
       o.LIC = true;
     }
+    else if (arg == "--lic-only")
+    {
+      o.LICOnly = true;
+    }
     else if (!arg.empty() && arg[0] == '-' && arg != "-")
     {
       return BadOption("unknown option '" + arg + "' (see --help)");
@@ -455,24 +489,35 @@ struct Reporter
   }
 };
 
-// A mesh file through rap::ReadMeshFile; nullptr after printing why.
-vtkSmartPointer<vtkPolyData> Read(
-  const std::string& path, rap::MeshContent content, const Reporter& report)
+// A mesh file through rap::ReadMeshFile; nullptr after printing why. A
+// planar image goes to image (nullptr returned) where the caller takes one.
+vtkSmartPointer<vtkPolyData> Read(const std::string& path, rap::MeshContent content,
+  const Reporter& report, vtkSmartPointer<vtkImageData>* image = nullptr)
 {
   const rap::MeshFile file = rap::ReadMeshFile(path, content);
   for (const std::string& warning : file.Warnings)
   {
     report.Warning("read: " + warning);
   }
-  if (!file.Mesh)
+  if (file.Image && image)
+  {
+    *image = file.Image;
+  }
+  else if (file.Image)
+  {
+    Fail("read", "'" + path + "' holds a planar image, not a mesh");
+  }
+  else if (!file.Mesh)
   {
     Fail("read", file.Error);
   }
   return file.Mesh;
 }
 
-// The surface: the built-in flower, or the mesh file (nullptr after printing why).
-vtkSmartPointer<vtkPolyData> LoadSurface(const Options& o, const Reporter& report)
+// The surface: the built-in flower, or the mesh file (nullptr after printing
+// why, or when the file is a planar image, which goes to image).
+vtkSmartPointer<vtkPolyData> LoadSurface(
+  const Options& o, const Reporter& report, vtkSmartPointer<vtkImageData>& image)
 {
   if (o.Mesh.empty())
   {
@@ -482,7 +527,14 @@ vtkSmartPointer<vtkPolyData> LoadSurface(const Options& o, const Reporter& repor
     return flower->GetOutput();
   }
   report.Progress("reading " + o.Mesh);
-  vtkSmartPointer<vtkPolyData> mesh = Read(o.Mesh, rap::MeshContent::Surface, report);
+  vtkSmartPointer<vtkPolyData> mesh = Read(o.Mesh, rap::MeshContent::Surface, report, &image);
+  if (image)
+  {
+    int dims[3];
+    image->GetDimensions(dims);
+    report.Progress("read a planar image of " + std::to_string(dims[0]) + "x" +
+      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " points");
+  }
   if (mesh)
   {
     report.Progress("read " + std::to_string(mesh->GetNumberOfPoints()) + " points, " +
@@ -617,21 +669,8 @@ int WriteFiles(vtkRAPIllusion* illusion, const Options& o, const Reporter& repor
       return Fail("write", error);
     }
   }
-  // The PNG is encoded in memory: libpng prints its own lines on a failed
-  // file write, and the program reports the failure itself.
   vtkImageData* picture = illusion->GetOutput();
-  vtkNew<vtkPNGWriter> png;
-  png->SetInputData(picture);
-  png->WriteToMemoryOn();
-  png->Write();
-  vtkUnsignedCharArray* bytes = png->GetResult();
-  if (!bytes || png->GetErrorCode() != vtkErrorCode::NoError || bytes->GetNumberOfValues() == 0)
-  {
-    return Fail("write", "cannot encode the picture as PNG");
-  }
-  if (!files.WriteBytes(bytes->GetVoidPointer(0), static_cast<size_t>(bytes->GetNumberOfValues()),
-        o.Output, error) ||
-    !files.Commit(error))
+  if (!files.WritePNG(picture, o.Output, error) || !files.Commit(error))
   {
     return Fail("write", error);
   }
@@ -643,6 +682,253 @@ int WriteFiles(vtkRAPIllusion* illusion, const Options& o, const Reporter& repor
   picture->GetDimensions(dims);
   report.Progress("wrote " + o.Output + " (" + std::to_string(dims[0]) + "x" +
     std::to_string(dims[1]) + ")");
+  return 0;
+}
+
+// The planar field's array and its kind: vectors (2 or 3 components) or
+// tensors (4, 6 or 9); nullptr after printing why.
+vtkDataArray* PlanarField(vtkImageData* image, const Options& o, bool& tensors)
+{
+  vtkPointData* arrays = image->GetPointData();
+  const std::string& field = o.Field;
+  std::string names;
+  for (int i = 0; i < arrays->GetNumberOfArrays(); ++i)
+  {
+    const char* name = arrays->GetArrayName(i);
+    names += std::string(names.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+  }
+  names = names.empty() ? "none" : names;
+  vtkDataArray* array = nullptr;
+  if (field.empty())
+  {
+    array = arrays->GetVectors() ? arrays->GetVectors() : arrays->GetTensors();
+    if (!array)
+    {
+      Fail("field", "the planar image has no active vectors or tensors: choose its field with "
+                    "--field vectors:NAME or tensors:NAME (point arrays: " + names + ")");
+      return nullptr;
+    }
+    tensors = array == arrays->GetTensors();
+  }
+  else if (field.rfind("vectors:", 0) == 0 || field.rfind("tensors:", 0) == 0)
+  {
+    tensors = field[0] == 't';
+    array = arrays->GetArray(field.substr(8).c_str());
+    if (!array)
+    {
+      Fail("field", "the planar image has no point array '" + field.substr(8) +
+          "' (point arrays: " + names + ")");
+      return nullptr;
+    }
+  }
+  else
+  {
+    Fail("field", "--field " + field +
+        " needs a surface; a planar field takes vectors:NAME or tensors:NAME");
+    return nullptr;
+  }
+  const int n = array->GetNumberOfComponents();
+  if (tensors ? n != 4 && n != 6 && n != 9 : n != 2 && n != 3)
+  {
+    Fail("field", std::string("point array '") + (array->GetName() ? array->GetName() : "") +
+        "' has " + std::to_string(n) + " components; " +
+        (tensors ? "tensors need 4 (2x2), 6 (symmetric) or 9 (3x3)"
+                 : "vectors need 2 (in the plane) or 3 (x, y, z)"));
+    return nullptr;
+  }
+  return array;
+}
+
+// A vector array's line field, v v^T (4 components for 2, 9 for 3), for a
+// sign-free picture of vectors (--symmetry 2).
+vtkSmartPointer<vtkDataArray> LinesOfVectors(vtkDataArray* vectors)
+{
+  const int n = vectors->GetNumberOfComponents();
+  auto lines = vtkSmartPointer<vtkDoubleArray>::New();
+  lines->SetName("RAPFieldLines");
+  lines->SetNumberOfComponents(n * n);
+  lines->SetNumberOfTuples(vectors->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < vectors->GetNumberOfTuples(); ++i)
+  {
+    for (int r = 0; r < n; ++r)
+    {
+      for (int c = 0; c < n; ++c)
+      {
+        lines->SetComponent(i, r * n + c, vectors->GetComponent(i, r) * vectors->GetComponent(i, c));
+      }
+    }
+  }
+  return lines;
+}
+
+// Runs one image filter with the program's messages; false after printing why.
+bool RunImageStage(vtkAlgorithm* filter, const std::string& stage, const Reporter& report)
+{
+  report.Progress("stage: " + stage);
+  rap::MessageObserver messages;
+  messages.SetCallback([&report, &stage](const rap::Message& m) {
+    if (!m.IsError)
+    {
+      report.Warning(stage + ": " + m.Text);
+    }
+  });
+  messages.Watch(filter);
+  filter->Update();
+  auto* output = vtkImageData::SafeDownCast(filter->GetOutputDataObject(0));
+  if (messages.HasError() || !output || output->GetNumberOfPoints() == 0)
+  {
+    Fail(stage, messages.HasError() ? messages.GetFirstError() : "no picture came out");
+    return false;
+  }
+  return true;
+}
+
+// The picture of a planar field (a .vti or an image .vtk): its RAP texture,
+// blended with its LIC (--lic), or the LIC alone (--lic-only), at the data's
+// aspect ratio fitted into --size; the exit status.
+int RunPlanar(vtkImageData* image, Options& o, const Reporter& report)
+{
+  if (!o.Export.empty())
+  {
+    return BadOption("--export writes the processed surface; a planar field has none");
+  }
+  const std::pair<bool, const char*> ignored[] = { { o.Azimuth != 0.0, "--azimuth" },
+    { o.Elevation != 0.0, "--elevation" }, { o.Zoom != 1.0, "--zoom" },
+    { o.Shading != "phong", "--shading" }, { o.Unsharp, "--unsharp" },
+    { !o.Background, "--no-background" }, { !o.FlowAdjust, "--no-flow-adjust" } };
+  for (const auto& option : ignored)
+  {
+    if (option.first)
+    {
+      report.Warning(std::string("options: ") + option.second +
+        " does not apply to a planar field; ignored");
+    }
+  }
+  bool tensors = false;
+  vtkDataArray* field = PlanarField(image, o, tensors);
+  if (!field)
+  {
+    return 1;
+  }
+  if (o.Symmetry == 0)
+  {
+    o.Symmetry = tensors ? 2 : 1;
+  }
+  if (o.Symmetry == 4)
+  {
+    return Fail("settings", "a planar field is drawn as a vector (--symmetry 1) or line field "
+                            "(--symmetry 2); cross fields are for surfaces");
+  }
+  if (o.Symmetry == 1 && tensors)
+  {
+    return Fail("settings", "tensors' lines have no sign: use --symmetry 2 with tensors:NAME");
+  }
+  vtkNew<vtkImageData> input;
+  input->ShallowCopy(image);
+  if (o.Symmetry == 2 && !tensors)
+  {
+    vtkSmartPointer<vtkDataArray> lines = LinesOfVectors(field);
+    input->GetPointData()->AddArray(lines);
+    field = lines;
+  }
+  // The output's pixels are min(spacing) / OutputScale (vtkImageFieldAlgorithm):
+  // the scale that fits the plane's two axes into --size.
+  int dims[3];
+  double spacing[3];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  std::vector<int> axes;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (dims[k] > 1)
+    {
+      axes.push_back(k);
+    }
+  }
+  const double pixel = std::min(std::abs(spacing[axes[0]]), std::abs(spacing[axes[1]]));
+  double scale = HUGE_VAL;
+  for (int k = 0; k < 2; ++k)
+  {
+    const double extent = (dims[axes[k]] - 1) * std::abs(spacing[axes[k]]);
+    scale = std::min(scale, extent > 0.0 ? (o.Size[k] - 1) / (extent / pixel) : HUGE_VAL);
+  }
+  if (!(pixel > 0.0) || !std::isfinite(scale))
+  {
+    return Fail("input", "the planar image's spacing must be positive along its two axes");
+  }
+  if (scale > 16.0 || scale < 0.05)
+  {
+    scale = std::max(0.05, std::min(16.0, scale));
+    report.Warning("options: the field's " + std::to_string(dims[axes[0]]) + "x" +
+      std::to_string(dims[axes[1]]) + " points take " + std::to_string(scale).substr(0, 5) +
+      " pixels per point at most; the picture is smaller than --size");
+  }
+  auto choose = [&](vtkAlgorithm* filter) {
+    filter->SetInputDataObject(0, input);
+    filter->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, field->GetName());
+  };
+  vtkNew<vtkImageLIC> lic;
+  choose(lic);
+  lic->SetOutputScale(scale);
+  lic->SetHalfLength(std::max(4, static_cast<int>(0.4 * o.RAPSize)));
+  vtkSmartPointer<vtkImageAlgorithm> last;
+  if (o.LICOnly)
+  {
+    lic->SetOutputScalarTypeToUnsignedChar();
+    if (!RunImageStage(lic, "lic", report))
+    {
+      return 1;
+    }
+    last = lic;
+  }
+  else
+  {
+    vtkNew<vtkImageRAPTexture> texture;
+    choose(texture);
+    texture->SetOutputScale(scale);
+    texture->SetRAPSize(o.RAPSize);
+    vtkNew<vtkRAPPatternSource> patternNames;
+    patternNames->SetPatternTypeByName(o.Pattern.c_str());
+    texture->SetPatternType(patternNames->GetPatternType());
+    if (!RunImageStage(texture, "rap texture", report))
+    {
+      return 1;
+    }
+    last = texture;
+    if (o.LIC)
+    {
+      if (!RunImageStage(lic, "lic", report))
+      {
+        return 1;
+      }
+      vtkNew<vtkImageRAPLICBlend> blend;
+      blend->SetInputConnection(texture->GetOutputPort());
+      blend->SetLICConnection(lic->GetOutputPort());
+      blend->SetBlend(0.4);
+      if (!RunImageStage(blend, "lic blend", report))
+      {
+        return 1;
+      }
+      last = blend;
+    }
+  }
+  // The picture as the PNG writer takes it: the plane's first axis across,
+  // its second up (an XZ or YZ slice has the same memory order).
+  vtkImageData* result = last->GetOutput();
+  int out[3];
+  result->GetDimensions(out);
+  vtkNew<vtkImageData> picture;
+  picture->SetDimensions(out[axes[0]], out[axes[1]], 1);
+  picture->GetPointData()->SetScalars(result->GetPointData()->GetScalars());
+  OutputFiles files;
+  std::string error;
+  if (!files.WritePNG(picture, o.Output, error) || !files.Commit(error))
+  {
+    return Fail("write", error);
+  }
+  report.Progress("wrote " + o.Output + " (" + std::to_string(out[axes[0]]) + "x" +
+    std::to_string(out[axes[1]]) + ")");
   return 0;
 }
 }
@@ -661,10 +947,23 @@ int main(int argc, char* argv[])
   rap::SilenceVTKOutput();
   Reporter report;
   report.Quiet = options.Quiet;
-  vtkSmartPointer<vtkPolyData> mesh = LoadSurface(options, report);
+  if (options.LICOnly && options.Mesh.empty())
+  {
+    return BadOption("--lic-only needs a planar field (.vti or an image .vtk), not a surface");
+  }
+  vtkSmartPointer<vtkImageData> image;
+  vtkSmartPointer<vtkPolyData> mesh = LoadSurface(options, report, image);
+  if (image)
+  {
+    return RunPlanar(image, options, report);
+  }
   if (!mesh)
   {
     return 1;
+  }
+  if (options.LICOnly)
+  {
+    return BadOption("--lic-only needs a planar field (.vti or an image .vtk), not a surface");
   }
   if (options.Field.empty())
   {

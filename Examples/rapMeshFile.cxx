@@ -13,6 +13,7 @@
 #include "vtkExecutive.h"
 #include "vtkGenericCell.h"
 #include "vtkGenericDataObjectReader.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
@@ -27,6 +28,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -465,6 +468,17 @@ vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& er
     reader->SetFileName(path.c_str());
     return reader;
   }
+  if (ext == ".vti")
+  {
+    auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    if (!reader->CanReadFile(path.c_str()))
+    {
+      error = "cannot read '" + path + "': it is not a VTK XML ImageData file";
+      return nullptr;
+    }
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
   if (ext == ".vtk")
   {
     return CheckLegacyFile(path, error) ? NewLegacyReader(path, error) : nullptr;
@@ -495,7 +509,7 @@ vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& er
     return reader;
   }
   error = "unknown mesh file type '" + (ext.empty() ? std::string("(none)") : ext) + "' of '" +
-    path + "' (use .vtp, .vtk, .ply, .obj or .stl)";
+    path + "' (use .vtp, .vtk, .ply, .obj, .stl, or .vti for a planar field)";
   return nullptr;
 }
 
@@ -704,6 +718,34 @@ std::string ReadData(vtkAlgorithm* reader, rap::MeshFile& file)
     why = "it holds no data set";
   }
   file.Mesh = vtkPolyData::SafeDownCast(data);
+  if (why.empty() && file.Mesh)
+  {
+    // Damaged offsets (not from 0 up to the connectivity's size) would make
+    // every later reader of the cells, the isolated read's XML hand-over
+    // first, run past the arrays or allocate without bound.
+    for (vtkCellArray* cells : { file.Mesh->GetVerts(), file.Mesh->GetLines(),
+           file.Mesh->GetPolys(), file.Mesh->GetStrips() })
+    {
+      if (cells && !cells->IsValid())
+      {
+        why = "its cells are damaged (a cell array's offsets do not fit its connectivity)";
+        break;
+      }
+    }
+  }
+  auto* image = vtkImageData::SafeDownCast(data);
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (why.empty() && image && (dims[0] == 1) + (dims[1] == 1) + (dims[2] == 1) == 1 &&
+    CheckArrays(image, why))
+  {
+    // A planar image is a field for the image filters, not a surface.
+    file.Image = image;
+    return why;
+  }
   if (why.empty() && !file.Mesh && CheckGrid(data, why))
   {
     vtkNew<vtkDataSetSurfaceFilter> surface;
@@ -730,8 +772,19 @@ std::string ReadData(vtkAlgorithm* reader, rap::MeshFile& file)
   {
     out += "W" + warning + "\n";
   }
-  out += "D\n";
-  if (why.empty() && file.Mesh)
+  out += file.Image ? "I\n" : "D\n";
+  if (why.empty() && file.Image)
+  {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(file.Image);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToNone();
+    writer->WriteToOutputStringOn();
+    writer->Write();
+    out += writer->GetOutputString();
+  }
+  else if (why.empty() && file.Mesh)
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(file.Mesh);
@@ -777,12 +830,13 @@ bool ReadPipe(int fd, double seconds, std::string& bytes)
   }
 }
 
-// Takes the child's answer apart: messages, then the mesh.
+// Takes the child's answer apart: messages, then the mesh (after "D") or
+// the planar image (after "I").
 std::string Decode(const std::string& bytes, rap::MeshFile& file)
 {
   std::string why;
   size_t at = 0;
-  while (at < bytes.size() && bytes[at] != 'D')
+  while (at < bytes.size() && bytes[at] != 'D' && bytes[at] != 'I')
   {
     const size_t end = bytes.find('\n', at);
     const std::string text = bytes.substr(at + 1, end - at - 1);
@@ -800,13 +854,25 @@ std::string Decode(const std::string& bytes, rap::MeshFile& file)
   {
     return why.empty() ? std::string("it holds no data set") : why;
   }
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->ReadFromInputStringOn();
-  reader->SetInputString(bytes.substr(at + 2));
   rap::MessageObserver messages;
-  messages.Watch(reader);
-  reader->Update();
-  file.Mesh = reader->GetOutput();
+  if (bytes[at] == 'I')
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->ReadFromInputStringOn();
+    reader->SetInputString(bytes.substr(at + 2));
+    messages.Watch(reader);
+    reader->Update();
+    file.Image = reader->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->ReadFromInputStringOn();
+    reader->SetInputString(bytes.substr(at + 2));
+    messages.Watch(reader);
+    reader->Update();
+    file.Mesh = reader->GetOutput();
+  }
   return messages.HasError() ? "its data could not be taken back: " + messages.GetFirstError()
                              : std::string();
 }
@@ -881,7 +947,17 @@ MeshFile ReadMeshFile(const std::string& path, MeshContent content)
   file.Mesh = nullptr;
   if (!why.empty())
   {
+    file.Image = nullptr;
     file.Error = "cannot read '" + path + "': " + why;
+    return file;
+  }
+  if (file.Image)
+  {
+    if (content != MeshContent::Surface)
+    {
+      file.Image = nullptr;
+      file.Error = "'" + path + "' holds a planar image, not polylines to use as curves";
+    }
     return file;
   }
   if (!mesh || mesh->GetNumberOfPoints() == 0)

@@ -3,9 +3,9 @@
  * @brief   Reads a surface or curves file for rap-illusion: the data, or one
  *          line that says why not; never a crash.
  *
- * ReadMeshFile() reads .vtp (vtkXMLPolyDataReader), .vtk (the legacy reader
- * of the data set type the file declares), .ply, .obj and .stl with VTK's
- * readers, after the checks that VTK 9.1's readers need so that they neither
+ * ReadMeshFile() reads .vtp (vtkXMLPolyDataReader), .vti
+ * (vtkXMLImageDataReader), .vtk (the legacy reader of the data set type the
+ * file declares), .ply, .obj and .stl with VTK's readers, after the checks that VTK 9.1's readers need so that they neither
  * crash nor silently read garbage:
  *  - .ply: the whole file against its header (rapPLYFile.h);
  *  - .obj: every texture coordinate, normal and vertex reference exists
@@ -24,8 +24,10 @@
  * Then what was read is checked: every cell refers to existing points, every
  * point and cell array has one tuple per point (cell), and no point that a
  * polygon (for curves: a line) uses has a NaN or infinite coordinate; points
- * no cell uses may hold anything. Data sets other than polygonal data are
- * turned into their surface (vtkDataSetSurfaceFilter) after the same checks.
+ * no cell uses may hold anything. A planar image (image data with exactly
+ * one axis of one point, a slice of a field) is returned as it is, in Image,
+ * for the image filters. Other data sets (3D images included) are turned
+ * into their surface (vtkDataSetSurfaceFilter) after the same checks.
  * A surface needs polygons or strips, curves need polylines.
  *
  * The readers' warnings are returned, one line each. rap-illusion and its
@@ -34,6 +36,7 @@
 #ifndef rapMeshFile_h
 #define rapMeshFile_h
 
+#include "vtkImageData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -52,6 +55,9 @@ enum class MeshContent
 struct MeshFile
 {
   vtkSmartPointer<vtkPolyData> Mesh; ///< nullptr when the file cannot be used
+  /// A planar image (one axis of one point: a slice of a field) from .vti or
+  /// a legacy image .vtk, for MeshContent::Surface; Mesh is then nullptr.
+  vtkSmartPointer<vtkImageData> Image;
   std::string Error;                 ///< why, one line
   std::vector<std::string> Warnings; ///< what the readers warned about
 };

@@ -33,9 +33,9 @@
  *   the L axis by an angle set by the shading intensity.
  *
  * The loops of LineIntegralConvolution and DepthUnsharpMask run on
- * cv::parallel_for_ (vtkRAPIllusion's calls), as BrickTiles does by default;
- * the functions that take a ParallelFor run on the one they are given (the
- * vtkImage* filters pass vtkSMPTools).
+ * cv::parallel_for_, as BrickTiles does by default; the functions that take a
+ * ParallelFor run on the one they are given (the vtkImage* filters, which
+ * vtkRAPIllusion uses, pass vtkSMPTools).
  */
 #ifndef rapImageEnhancements_h
 #define rapImageEnhancements_h

@@ -6,6 +6,10 @@
 #include "vtkPrincipalCurvatures.h"
 #include "vtkTensorFieldPropagate.h"
 #include "vtkRAPOrient.h"
+#include "vtkImageBackgroundFlow.h"
+#include "vtkImageDepthUnsharpMask.h"
+#include "vtkImageLIC.h"
+#include "vtkImageRAPLICBlend.h"
 #include "vtkRAPPatternSource.h"
 
 #include "vtkActor.h"
@@ -36,7 +40,6 @@
 #include "vtkTriangleFilter.h"
 #include "vtkPoints.h"
 
-#include "rapImageEnhancements.h"
 #include "rapMessageObserver.h"
 #include "rapOffscreenWindow.h"
 #include "rapPolyData.h"
@@ -815,50 +818,83 @@ void vtkRAPIllusion::Enhance(
   actor->GetProperty()->LightingOn();
   renderer->SetBackground(background);
 
-  cv::Mat rgb(h, w, CV_8UC3, picture->GetScalarPointer());
-  cv::Mat mask(h, w, CV_8U), direction(h, w, CV_32FC2), depth(h, w, CV_32F);
+  // The surface's motion direction and mask, and the depth, as images of the
+  // picture's size, for the public enhancement filters.
+  auto newImage = [w, h]() {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(w, h, 1);
+    return vtkSmartPointer<vtkImageData>(image);
+  };
+  const vtkIdType pixels = static_cast<vtkIdType>(w) * h;
+  vtkNew<vtkFloatArray> direction;
+  direction->SetName("Direction");
+  direction->SetNumberOfComponents(2);
+  direction->SetNumberOfTuples(pixels);
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("Mask");
+  mask->SetNumberOfTuples(pixels);
   const unsigned char* f = static_cast<unsigned char*>(flowImage->GetScalarPointer());
-  for (int y = 0; y < h; ++y)
+  for (vtkIdType i = 0; i < pixels; ++i)
   {
-    for (int x = 0; x < w; ++x)
-    {
-      const unsigned char* px = f + (static_cast<size_t>(y) * w + x) * 3;
-      const bool surface = px[2] > 250;
-      mask.at<uchar>(y, x) = surface ? 255 : 0;
-      cv::Vec2f d(px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f);
-      const float len = std::sqrt(d.dot(d));
-      direction.at<cv::Vec2f>(y, x) = surface && len > 0.2f ? d / len : cv::Vec2f(0.0f, 0.0f);
-      depth.at<float>(y, x) = zbuffer->GetValue(static_cast<vtkIdType>(y) * w + x);
-    }
+    const unsigned char* px = f + 3 * i;
+    const bool surface = px[2] > 250;
+    mask->SetValue(i, surface ? 255 : 0);
+    float d[2] = { px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f };
+    const float len = std::hypot(d[0], d[1]);
+    const float unit = surface && len > 0.2f ? 1.0f / len : 0.0f;
+    d[0] *= unit;
+    d[1] *= unit;
+    direction->SetTypedTuple(i, d);
   }
+  auto motion = newImage();
+  motion->GetPointData()->AddArray(direction);
+  motion->GetPointData()->SetScalars(mask);
+  auto depth = newImage();
+  zbuffer->SetName("Depth");
+  depth->GetPointData()->SetScalars(zbuffer);
+
+  vtkSmartPointer<vtkImageData> current = picture;
+  auto apply = [&current](vtkImageAlgorithm* filter) {
+    filter->SetInputData(0, current);
+    filter->Update();
+    current = filter->GetOutput();
+  };
   if (this->BackgroundFlow)
   {
     // The background is one more region, flowing against the surface across
-    // the silhouette, in complementary colours (brick red and cyan keep the
-    // dark and light bands' luminances).
-    vtkNew<vtkRAPPatternSource> patterns;
-    patterns->SetPatternType(this->PatternType);
-    patterns->SetDarkColor(210 / 255.0, 75 / 255.0, 60 / 255.0);
-    patterns->SetLightColor(110 / 255.0, 215 / 255.0, 215 / 255.0);
-    patterns->Update();
-    vtkImageData* volume = patterns->GetOutput();
-    int dims[3];
-    volume->GetDimensions(dims);
-    const auto* texels = static_cast<const std::uint8_t*>(volume->GetScalarPointer());
-    const std::vector<std::uint8_t> slices(texels, texels + static_cast<size_t>(dims[0]) * dims[1] * dims[2] * 4);
-    const cv::Mat field = rap::BackgroundField(direction, mask, 8);
-    rap::BrickTiles(rgb, mask, field, this->RAPSize, slices, dims[0], dims[2]);
+    // the silhouette, in complementary colours (the filter's defaults).
+    vtkNew<vtkImageBackgroundFlow> background;
+    background->SetInputDataObject(1, motion);
+    background->SetInputDataObject(2, motion);
+    background->SetInputArrayToProcess(
+      0, 2, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Direction");
+    background->SetRAPSize(this->RAPSize);
+    background->SetCoarsening(8);
+    background->GetPatternSource()->SetPatternType(this->PatternType);
+    apply(background);
   }
   if (this->UnsharpMask)
   {
-    rap::DepthUnsharpMask(rgb, depth, mask, 0.012 * h, 1.0);
+    vtkNew<vtkImageDepthUnsharpMask> unsharp;
+    unsharp->SetInputDataObject(1, depth);
+    unsharp->SetStandardDeviation(0.012 * h);
+    unsharp->SetStrength(1.0);
+    apply(unsharp);
   }
   if (this->LIC)
   {
-    const cv::Mat lic = rap::LineIntegralConvolution(
-      direction, mask, std::max(4, static_cast<int>(0.4 * this->RAPSize)), 1u);
-    rap::BlendLIC(rgb, lic, mask, 0.4);
+    vtkNew<vtkImageLIC> lic;
+    lic->SetInputData(motion);
+    lic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Direction");
+    lic->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Mask");
+    lic->SetHalfLength(std::max(4, static_cast<int>(0.4 * this->RAPSize)));
+    lic->SetSeed(1u);
+    vtkNew<vtkImageRAPLICBlend> blend;
+    blend->SetLICConnection(lic->GetOutputPort());
+    blend->SetBlend(0.4);
+    apply(blend);
   }
+  picture->GetPointData()->GetScalars()->DeepCopy(current->GetPointData()->GetScalars());
 }
 
 std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to, bool mayBeEmpty)

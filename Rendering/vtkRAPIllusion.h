@@ -18,11 +18,14 @@
  * adjustment (vtkFlowAdjust, with FlowAdjust on), RAP placement
  * (vtkRAPMapper, pattern from PatternType), rendering with the camera looking
  * along -Z with +Y up at the reset camera, then moved by Azimuth, Elevation and
- * Zoom, on a mid-grey background; then the image-space enhancements
- * (rapImageEnhancements): BackgroundFlow (default on) tiles the background
- * with brick-laid RAPs in complementary colours flowing against the surface
- * across its silhouette, UnsharpMask darkens the far side of depth edges, LIC
- * streaks the surface along the projected field.
+ * Zoom, on a mid-grey background; then the image-space enhancements, the
+ * public image filters run on the picture with the surface's mask, projected
+ * motion directions and depth as images (vtkImageBackgroundFlow,
+ * vtkImageDepthUnsharpMask, vtkImageLIC with vtkImageRAPLICBlend):
+ * BackgroundFlow (default on) tiles the background with brick-laid RAPs in
+ * complementary colours flowing against the surface across its silhouette,
+ * UnsharpMask darkens the far side of depth edges, LIC streaks the surface
+ * along the projected field.
  *
  * Settings that cannot work are reported with a clear error
  * (GetSettingsError(); RequestData then fails).

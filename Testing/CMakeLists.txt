@@ -57,7 +57,9 @@ target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
-foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput)
+# Planar fields (.vti, image .vtk) through the program's image filters.
+rap_add_test(TestRapIllusionPlanar LIBRARIES VTK::IOXML VTK::IOLegacy VTK::IOImage)
+foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput TestRapIllusionPlanar)
   target_compile_definitions(${program_test} PRIVATE
     RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
   add_dependencies(${program_test} rap-illusion)

@@ -255,6 +255,30 @@ TEST_F(RapIllusionBadInput, TruncatedLegacyVTKSTLAndXMLFiles)
   }
 }
 
+TEST_F(RapIllusionBadInput, DamagedCellOffsetsAreRefused)
+{
+  // Found by fuzzing: a binary legacy polyline whose OFFSETS are text and a
+  // count where the numbers should be. VTK's reader takes it; the offsets
+  // then run from 0x007674... : the hand-over from the isolated read (VTK
+  // XML) asked for exabytes.
+  const std::string offsets("\x00vtkPoints\x00\x00\x00\x00\x00\x04", 16);
+  const std::string connectivity(
+    "\x00\x00\x00\x00\x00\x10\x00\x00\x00\x00\x00\x00\x00\x00\x00\x01"
+    "\x00\x00\x00\x00\x00\x00\x00\x02\x00\x00\x00\x00\x00\x00\x00\x03",
+    32);
+  const std::string point0(12, '\0'), one("\x3f\x80\x00\x00", 4), zero(4, '\0');
+  this->Save("lines.vtk",
+    "# vtk DataFile Version 5.1\nvtk output\nBINARY\nDATASET POLYDATA\nPOINTS 4 float\n" +
+      point0 + one + zero + zero + one + one + zero + one + one + zero + "\n" +
+      "LINES 2 4\nOFFSETS vtktypeint64\n" + offsets + "\nCONNECTIVITY vtktypeint64\n" +
+      connectivity + "\n");
+  for (const char* use : { "lines.vtk", "--field curves:lines.vtk" })
+  {
+    this->ExpectCleanFailure(use, "read",
+      "its cells are damaged (a cell array's offsets do not fit its connectivity)");
+  }
+}
+
 TEST_F(RapIllusionBadInput, CellsPastTheLastPoint)
 {
   auto bad = vtkSmartPointer<vtkPolyData>::New();

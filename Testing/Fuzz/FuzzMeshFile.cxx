@@ -34,8 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   {
     return 0;
   }
-  static const char* const kExtensions[5] = { ".vtp", ".vtk", ".ply", ".obj", ".stl" };
-  const std::string path = Scratch(kExtensions[data[0] % 5]);
+  static const char* const kExtensions[6] = { ".vtp", ".vtk", ".ply", ".obj", ".stl", ".vti" };
+  const std::string path = Scratch(kExtensions[data[0] % 6]);
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (!file)
   {
@@ -44,10 +44,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
   std::fwrite(data + 1, 1, size - 1, file);
   std::fclose(file);
   const rap::MeshContent content =
-    (data[0] / 5) % 2 == 0 ? rap::MeshContent::Surface : rap::MeshContent::Curves;
+    (data[0] / 6) % 2 == 0 ? rap::MeshContent::Surface : rap::MeshContent::Curves;
   const rap::MeshFile mesh = rap::ReadMeshFile(path, content);
   // Whatever comes back is usable or says why not: never both, never neither.
-  if (!mesh.Mesh == mesh.Error.empty())
+  if (!mesh.Mesh && !mesh.Image == mesh.Error.empty())
   {
     std::abort();
   }

@@ -6,7 +6,9 @@
 # WORK_DIR as crash-*, leak-*, timeout-* or oom-* for replay:
 #   WORK_DIR/build/fuzz-mesh-file WORK_DIR/crash-...
 # Leak stacks go through VTK's libraries, which have no frame pointers, hence
-# the slow unwinder: the suppressions name VTK's own functions.
+# the slow unwinder: the suppressions name VTK's own functions. A request for
+# an impossible amount of memory returns null, as malloc does for the program
+# (VTK's arrays then fail with an error), instead of ending the run.
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${RAP_BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
   OUTPUT_QUIET RESULT_VARIABLE result)
@@ -34,7 +36,7 @@ endif ()
 file(MAKE_DIRECTORY "${WORK_DIR}/corpus" "${WORK_DIR}/tmp")
 execute_process(
   COMMAND "${CMAKE_COMMAND}" -E env "TMPDIR=${WORK_DIR}/tmp"
-    "ASAN_OPTIONS=fast_unwind_on_malloc=0"
+    "ASAN_OPTIONS=fast_unwind_on_malloc=0:allocator_may_return_null=1"
     "LSAN_OPTIONS=suppressions=${SUPPRESSIONS}:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
     "${WORK_DIR}/build/fuzz-mesh-file" -max_total_time=${SECONDS} -timeout=30

@@ -3,7 +3,8 @@
 Usage: python3 seeds.py DIR. Each seed is one byte that picks the file type
 and content (as FuzzMeshFile.cxx reads it) followed by a file that VTK's
 writers made: a triangulated cube and a polyline in every format and flavour
-(ASCII, binary), and legacy unstructured-grid and image files.
+(ASCII, binary), legacy unstructured-grid and image files, and planar
+images (legacy and XML) with a vector field.
 """
 import os
 import sys
@@ -16,9 +17,10 @@ from vtkmodules.vtkFiltersSources import vtkCubeSource
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOLegacy import vtkDataSetWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkCommonCore import vtkFloatArray
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
 
-EXTENSIONS = [".vtp", ".vtk", ".ply", ".obj", ".stl"]
+EXTENSIONS = [".vtp", ".vtk", ".ply", ".obj", ".stl", ".vti"]
 
 
 def cube():
@@ -53,7 +55,21 @@ def others():
     grid.InsertNextCell(tetra.GetCellType(), tetra.GetPointIds())
     image = vtkImageData()
     image.SetDimensions(3, 3, 3)
-    return [grid, image]
+    return [grid, image, planar()]
+
+
+def planar():
+    """A planar image with a vector field, as the program renders it."""
+    image = vtkImageData()
+    image.SetDimensions(4, 3, 1)
+    image.SetSpacing(0.5, 0.5, 1.0)
+    vectors = vtkFloatArray()
+    vectors.SetName("v")
+    vectors.SetNumberOfComponents(3)
+    for i in range(12):
+        vectors.InsertNextTuple3(1.0, 0.1 * i, 0.0)
+    image.GetPointData().SetVectors(vectors)
+    return image
 
 
 def write(writer, data, path, binary=None):
@@ -82,11 +98,17 @@ def seeds(directory):
                 continue  # these formats hold no lines
             scratch = os.path.join(directory, "scratch" + extension)
             write(writer, data, scratch, binary)
-            count += save(directory, scratch, EXTENSIONS.index(extension) + 5 * content, count)
+            count += save(directory, scratch, EXTENSIONS.index(extension) + len(EXTENSIONS) * content, count)
     for data in others():
         scratch = os.path.join(directory, "scratch.vtk")
         write(vtkDataSetWriter(), data, scratch, False)
         count += save(directory, scratch, EXTENSIONS.index(".vtk"), count)
+    for binary in (False, True):
+        xml = vtkXMLImageDataWriter()
+        xml.SetDataMode(xml.Appended if binary else xml.Ascii)
+        scratch = os.path.join(directory, "scratch.vti")
+        write(xml, planar(), scratch)
+        count += save(directory, scratch, EXTENSIONS.index(".vti"), count)
     return count
 
 
