@@ -914,7 +914,9 @@ std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to
   const std::string name = this->GetProgressText() ? this->GetProgressText() : "";
   rap::MessageObserver messages;
   messages.SetCallback([this, &name](const rap::Message& m) {
-    if (!m.IsError)
+    // A warning an earlier stage gave already (each stage repairs the same
+    // mesh the same way) is said once, after the first stage that gave it.
+    if (!m.IsError && this->WarningText.find(": " + m.Text + "\n") == std::string::npos)
     {
       this->WarningText += name + ": " + m.Text + "\n";
       vtkWarningMacro(<< name << ": " << m.Text);

@@ -36,7 +36,8 @@
  * render, ...) and the reason is the failing filter's own message;
  * GetFailedStage() and GetLastErrorText() give the two parts. A stage's
  * warnings are raised again on this object as vtkWarningMacro
- * "<stage>: <text>" and kept in GetWarningText(). Bad input (a cell that
+ * "<stage>: <text>" and kept in GetWarningText(), each text once (after the
+ * first stage that gave it: every stage repairs the same mesh). Bad input (a cell that
  * refers to a missing point, NaN coordinates on the surface), a picture that
  * needs more memory than the machine has (MemoryLimit), and a render in which
  * the surface covers no pixel fail this way; a vector or tensor field that

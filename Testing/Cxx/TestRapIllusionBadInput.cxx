@@ -323,6 +323,8 @@ TEST_F(RapIllusionBadInput, WarningsReachStderrAndQuietSilencesThem)
   EXPECT_NE(loud.Err.find("rap-illusion: warning: crest lines: repaired the mesh: dropped 1 zero-area face"),
     std::string::npos)
     << loud.Err;
+  // Once, though propagation and orientation repair the mesh the same way.
+  EXPECT_EQ(loud.Err.find("repaired the mesh"), loud.Err.rfind("repaired the mesh")) << loud.Err;
   const test::ProgramResult quiet = this->Run("-q flat.vtp --size 160x120 -o quiet.png");
   EXPECT_EQ(quiet.Status, 0) << quiet.Err;
   EXPECT_TRUE(quiet.Err.empty()) << quiet.Err;
