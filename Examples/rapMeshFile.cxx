@@ -3,6 +3,7 @@
 #include "rapMessageObserver.h"
 #include "rapPLYFile.h"
 #include "rapPolyData.h"
+#include "rapXMLFile.h"
 
 #include "vtkCellArray.h"
 #include "vtkCell.h"
@@ -44,6 +45,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <new>
 #include <sstream>
 #include <poll.h>
 #include <sys/wait.h>
@@ -465,6 +467,10 @@ vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& er
       error = "cannot read '" + path + "': it is not a VTK XML PolyData file";
       return nullptr;
     }
+    if (!rap::CheckXMLFile(path, error))
+    {
+      return nullptr;
+    }
     reader->SetFileName(path.c_str());
     return reader;
   }
@@ -474,6 +480,10 @@ vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& er
     if (!reader->CanReadFile(path.c_str()))
     {
       error = "cannot read '" + path + "': it is not a VTK XML ImageData file";
+      return nullptr;
+    }
+    if (!rap::CheckXMLFile(path, error))
+    {
       return nullptr;
     }
     reader->SetFileName(path.c_str());
@@ -685,7 +695,18 @@ std::string RunReader(vtkAlgorithm* reader, rap::MeshFile& file)
   // The legacy and PLY readers report short or damaged data only as
   // object-less warnings.
   messages.WatchUnownedMessages();
-  const bool updated = reader->GetExecutive()->Update() != 0;
+  bool updated = false;
+  try
+  {
+    updated = reader->GetExecutive()->Update() != 0;
+  }
+  catch (const std::bad_alloc&)
+  {
+    // VTK's XML parser allocates each compressed block as its header says
+    // before it reads it: a damaged 64-bit header asks for terabytes.
+    return "VTK's reader ran out of memory: the file declares more data than it holds, or "
+           "more than this machine has";
+  }
   for (const rap::Message& m : messages.GetMessages())
   {
     if (m.IsError && m.Owned)

@@ -8,6 +8,8 @@
  * file declares), .ply, .obj and .stl with VTK's readers, after the checks that VTK 9.1's readers need so that they neither
  * crash nor silently read garbage:
  *  - .ply: the whole file against its header (rapPLYFile.h);
+ *  - .vtp, .vti: compressed data arrays' block headers against the file
+ *    (rapXMLFile.h);
  *  - .obj: every texture coordinate, normal and vertex reference exists
  *    (negative ones counting back from the line), vertex coordinates are
  *    numbers, usemtl names fit vtkOBJReader's 100-character buffer;

@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -276,6 +277,48 @@ TEST_F(RapIllusionBadInput, DamagedCellOffsetsAreRefused)
   {
     this->ExpectCleanFailure(use, "read",
       "its cells are damaged (a cell array's offsets do not fit its connectivity)");
+  }
+}
+
+TEST_F(RapIllusionBadInput, CompressedBlocksLargerThanTheFileAreRefused)
+{
+  // VTK's XML parser allocates each compressed block as the array's header
+  // says: one damaged word of a 64-bit header asked for a terabyte
+  // (std::bad_alloc, the program aborted), of a 32-bit one for gigabytes.
+  struct Damage
+  {
+    const char* Header;
+    int Word;       // which header word: 0 blocks, 1 block size, 3 first compressed size
+    std::uint64_t Value;
+    const char* Reason;
+  };
+  const Damage cases[] = {
+    { "UInt64", 3, std::uint64_t(1) << 40, "compressed bytes, but the file holds" },
+    { "UInt32", 3, 2431454014u, "compressed bytes, but the file holds" },
+    { "UInt64", 1, std::uint64_t(1) << 33, "(more than 1 GiB)" },
+    { "UInt32", 0, 4000000000u, "compressed blocks, more than the" },
+  };
+  for (const Damage& d : cases)
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(Flower());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    std::string(d.Header) == "UInt64" ? writer->SetHeaderTypeToUInt64()
+                                      : writer->SetHeaderTypeToUInt32();
+    writer->WriteToOutputStringOn();
+    ASSERT_EQ(writer->Write(), 1);
+    std::string bytes = writer->GetOutputString();
+    // The first array's header starts right after the appended data's '_'.
+    const size_t at = bytes.find('_', bytes.find("<AppendedData encoding=\"raw\">")) + 1;
+    const int size = std::string(d.Header) == "UInt64" ? 8 : 4;
+    for (int b = 0; b < size; ++b)
+    {
+      bytes[at + d.Word * size + b] = static_cast<char>((d.Value >> (8 * b)) & 0xff);
+    }
+    this->Save("damaged.vtp", bytes);
+    this->ExpectCleanFailure("damaged.vtp", "read", d.Reason);
   }
 }
 

@@ -1,6 +1,6 @@
 # The fuzz target of rap-illusion's input path (FuzzMeshFile.cxx), a project
 # of its own because libFuzzer needs clang while vtkRAP builds with g++: it
-# compiles the program's rapMeshFile and rapPLYFile with clang
+# compiles the program's rapMeshFile, rapPLYFile and rapXMLFile with clang
 # (-fsanitize=fuzzer,address,undefined) against an installed vtkRAP.
 # Testing/Fuzz/run.cmake configures, builds and runs it (TestFuzzMeshFile).
 cmake_minimum_required(VERSION 3.16)
@@ -11,7 +11,8 @@ find_package(vtkRAP REQUIRED)
 find_package(VTK REQUIRED COMPONENTS IOGeometry IOLegacy IOPLY IOXML FiltersGeometry)
 set(examples "${RAP_SOURCE_DIR}/Examples")
 add_executable(fuzz-mesh-file FuzzMeshFile.cxx "${examples}/rapMeshFile.cxx"
-  "${examples}/rapPLYFile.cxx")
+  "${examples}/rapPLYFile.cxx"
+  "${examples}/rapXMLFile.cxx")
 target_include_directories(fuzz-mesh-file PRIVATE "${examples}")
 set(sanitizers -fsanitize=fuzzer,address,undefined)
 # -fno-sanitize=vptr: the VTK objects come from libraries g++ built, whose
