@@ -21,6 +21,7 @@
 #include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -51,6 +52,8 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
   , NumberOfIntrinsicFlips(0)
+  , CurveSeconds(0.0)
+  , SolveSeconds(0.0)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -352,6 +355,7 @@ int vtkTensorFieldPropagate::RequestData(
   this->NumberOfConstrainedPoints = 0;
   this->NumberOfIterations = 0;
   this->NumberOfIntrinsicFlips = 0;
+  this->CurveSeconds = this->SolveSeconds = 0.0;
   if (this->SymmetryOrder != 1 && this->SymmetryOrder != 2 && this->SymmetryOrder != 4)
   {
     vtkErrorMacro(
@@ -397,11 +401,14 @@ int vtkTensorFieldPropagate::RequestData(
     return 0;
   }
   this->SetProgressText("curves");
+  const auto curveStart = std::chrono::steady_clock::now();
   if (curves && !this->SnapCurves(curves, core, error))
   {
     vtkErrorMacro("bad constraint curves: " << error);
     return 0;
   }
+  this->CurveSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - curveStart).count();
   this->UpdateProgress(0.2);
 
   this->SetProgressText("solve");
@@ -419,6 +426,9 @@ int vtkTensorFieldPropagate::RequestData(
   this->NumberOfConstrainedPoints = core.Propagation->GetStatistics().ConstrainedVertices;
   this->NumberOfIterations = core.Propagation->GetStatistics().Iterations;
   this->NumberOfIntrinsicFlips = core.Propagation->GetStatistics().IntrinsicFlips;
+  const rap::FieldPropagation::Statistics& statistics = core.Propagation->GetStatistics();
+  this->SolveSeconds =
+    statistics.AssemblySeconds + statistics.SetupSeconds + statistics.SolveSeconds;
 
   this->SetProgressText("output");
   this->FillOutput(input, core, output);
@@ -449,4 +459,6 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfConstrainedPoints: " << this->NumberOfConstrainedPoints << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "NumberOfIntrinsicFlips: " << this->NumberOfIntrinsicFlips << "\n";
+  os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
+  os << indent << "SolveSeconds: " << this->SolveSeconds << "\n";
 }

@@ -214,6 +214,17 @@ public:
   vtkGetMacro(NumberOfIntrinsicFlips, int);
   ///@}
 
+  ///@{
+  /**
+   * Where the last update's time went, in seconds: putting the curves on the
+   * mesh (CurveSeconds), and the linear algebra of the propagation
+   * (SolveSeconds: assembly, factorisation or multigrid setup, and the
+   * solve or iterations).
+   */
+  vtkGetMacro(CurveSeconds, double);
+  vtkGetMacro(SolveSeconds, double);
+  ///@}
+
   vtkTensorFieldPropagate(const vtkTensorFieldPropagate&) = delete;
   void operator=(const vtkTensorFieldPropagate&) = delete;
 
@@ -242,6 +253,8 @@ protected:
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;
   int NumberOfIntrinsicFlips;
+  double CurveSeconds;
+  double SolveSeconds;
 
 private:
   struct Core;

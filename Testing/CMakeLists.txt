@@ -23,7 +23,8 @@ target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Su
 # rapTestFields decodes bricks with rapBrickTexture (OpenCV types).
 target_link_libraries(rapTestSupport PUBLIC
   RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore opencv_core
-  PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::CommonComputationalGeometry)
+  PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling
+  VTK::CommonComputationalGeometry)
 
 # rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
 function (rap_add_test name)
@@ -145,7 +146,7 @@ target_link_libraries(bench-orient PRIVATE rapTestSupport opencv_core opencv_img
 add_executable(bench-propagation Benchmarks/BenchPropagation.cxx)
 target_link_libraries(bench-propagation PRIVATE rapTestSupport)
 add_executable(bench-illusion Benchmarks/BenchIllusion.cxx)
-target_link_libraries(bench-illusion PRIVATE rapTestSupport VTK::IOXML)
+target_link_libraries(bench-illusion PRIVATE rapTestSupport VTK::IOXML VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS bench-illusion MODULES RAP::Rendering VTK::RenderingOpenGL2)
 add_executable(bench-image Benchmarks/BenchImage.cxx)
 target_link_libraries(bench-image PRIVATE RAP::Rendering VTK::ImagingGeneral)

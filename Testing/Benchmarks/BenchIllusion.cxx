@@ -9,31 +9,209 @@
 //  - regions (vtkRAPOrient's), grey: share of the visible surface's pixels
 //    without a pattern;
 //  - each stage's wall time and its ratio to the propagate stage of the same
-//    run (the baseline).
+//    run, and the total.
+// With --baselines it then measures, in the same process and on the same
+// mesh, what the stages should be compared with:
+//  - vtkTensorFieldPropagate alone with the mesh's crest lines: its time, the
+//    share spent putting the curves on the mesh, its solve (assembly, setup,
+//    iterations) and CG iterations; the same without curves (the smoothest
+//    field); and the filter on a torus of the same size with two curves (the
+//    analytic case that bench-propagation times);
+//  - one frame of a plain vtkOpenGLPolyDataMapper (vtkPolyDataMapper) of the
+//    processed mesh in an offscreen window like the chain's (same size, 8
+//    samples): the first frame (upload included) and a second one;
+//  - peak memory (getrusage ru_maxrss): after the mesh is made or read, after
+//    the chain, and at the end. Peaks only grow: run one shape per process
+//    (Testing/Benchmarks/bench_illusion_sizes.py does) and give the shape as
+//    a cache file (--cache), so that making it does not count.
+// Every shape's results also go to one machine-readable line starting
+// "result" (key=value pairs) for the driver script.
 // Not a test: nothing fails on a number.
 //
 // Usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]
+//                       [--cache DIR [--generate]] [--baselines]
 //   --write DIR also writes DIR/NAME.png (the picture), DIR/NAME.vtp (the
 //   processed mesh) and DIR/NAME-input.vtp (the shape as generated).
+//   --cache DIR reads the shape from DIR/NAME-N.vtp, making and writing it
+//   there first if it is missing; with --generate it only does that.
+#include "rapOffscreenWindow.h"
+#include "rapTestMeshes.h"
+#include "rapTestPolyData.h"
 #include "rapTestShapes.h"
+#include "vtkCrestLines.h"
 #include "vtkRAPIllusion.h"
+#include "vtkTensorFieldPropagate.h"
 
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPNGWriter.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Peak resident memory of this process so far, MiB.
+double PeakMiB()
+{
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0; // KiB on Linux
+}
+
+struct PropagateRun
+{
+  double Seconds = 0.0, CurveSeconds = 0.0, SolveSeconds = 0.0;
+  int Iterations = 0;
+  bool Failed = false;
+};
+
+PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
+{
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(mesh);
+  if (curves && curves->GetNumberOfLines() > 0)
+  {
+    propagate->SetConstraintCurvesData(curves);
+  }
+  const auto start = Clock::now();
+  propagate->Update();
+  PropagateRun run;
+  run.Seconds = Since(start);
+  run.CurveSeconds = propagate->GetCurveSeconds();
+  run.SolveSeconds = propagate->GetSolveSeconds();
+  run.Iterations = propagate->GetNumberOfIterations();
+  run.Failed = propagate->GetOutput()->GetNumberOfPoints() == 0;
+  return run;
+}
+
+// The analytic case of the same size: a torus grid (R = 1, r = 0.35) with a
+// meridian and a parallel as polylines through its vertices.
+PropagateRun TorusPropagate(vtkIdType vertices)
+{
+  const int nu = std::max(8, static_cast<int>(std::lround(std::sqrt(double(vertices)))));
+  vtkSmartPointer<vtkPolyData> torus = rap::test::ToPolyData(rap::test::Torus(nu, nu));
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  for (int curve = 0; curve < 2; ++curve)
+  {
+    lines->InsertNextCell(nu + 1);
+    for (int k = 0; k <= nu; ++k)
+    {
+      const vtkIdType v = curve == 0 ? k % nu : (k % nu) * nu + nu / 4;
+      lines->InsertCellPoint(points->InsertNextPoint(torus->GetPoint(v)));
+    }
+  }
+  vtkNew<vtkPolyData> curves;
+  curves->SetPoints(points);
+  curves->SetLines(lines);
+  return Propagate(torus, curves);
+}
+
+struct FrameTimes
+{
+  double First = 0.0, Second = 0.0;
+};
+
+// A plain vtkPolyDataMapper frame of the mesh, framed as the chain frames it.
+FrameTimes PlainFrames(vtkPolyData* mesh, int width, int height)
+{
+  FrameTimes times;
+  std::string error;
+  vtkSmartPointer<vtkRenderWindow> window = rap::NewOffscreenRenderWindow(error);
+  if (!window)
+  {
+    std::fprintf(stderr, "bench-illusion: %s\n", error.c_str());
+    return times;
+  }
+  window->SetMultiSamples(8);
+  window->SetSize(width, height);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.5, 0.5, 0.5);
+  window->AddRenderer(renderer);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(0.0);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
+  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
+  for (double* t : { &times.First, &times.Second })
+  {
+    const auto start = Clock::now();
+    window->Render();
+    if (gl)
+    {
+      gl->WaitForCompletion();
+    }
+    *t = Since(start);
+    renderer->GetActiveCamera()->Azimuth(10.0);
+  }
+  actor->SetMapper(nullptr);
+  mapper->ReleaseGraphicsResources(window);
+  return times;
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& file)
+{
+  if (!std::ifstream(file).good())
+  {
+    return nullptr;
+  }
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(reader->GetOutput());
+  return mesh->GetNumberOfPoints() > 0 ? mesh : nullptr;
+}
+
+void WriteMesh(vtkPolyData* mesh, const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputData(mesh);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->Write();
+}
+}
 
 int main(int argc, char* argv[])
 {
   int width = 1920, height = 1080, vertices = 20000;
-  std::string only, write;
+  std::string only, write, cache;
+  bool generate = false, baselines = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -54,16 +232,36 @@ int main(int argc, char* argv[])
     {
       write = argv[++i];
     }
+    else if (arg == "--cache" && more)
+    {
+      cache = argv[++i];
+    }
+    else if (arg == "--generate")
+    {
+      generate = true;
+    }
+    else if (arg == "--baselines")
+    {
+      baselines = true;
+    }
     else
     {
       std::fprintf(stderr,
-        "usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]\n");
+        "usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]\n"
+        "                      [--cache DIR [--generate]] [--baselines]\n");
       return 2;
     }
   }
-  std::printf("%-14s %8s %6s %7s %9s %9s %8s %6s | %s\n", "shape", "vertices", "curves",
-    "regions", "opposite", "unadjust", "aligned", "grey",
-    "stage seconds (ratio to propagate)");
+  if (generate && cache.empty())
+  {
+    std::fprintf(stderr, "bench-illusion: --generate needs --cache DIR\n");
+    return 2;
+  }
+  if (!generate)
+  {
+    std::printf("%-15s %8s %6s %7s %9s %9s %8s %6s | %s\n", "shape", "vertices", "curves",
+      "regions", "opposite", "unadjust", "aligned", "grey", "stage seconds (ratio to propagate)");
+  }
   for (rap::test::Shape shape : rap::test::AllShapes())
   {
     const char* name = rap::test::ShapeName(shape);
@@ -71,17 +269,33 @@ int main(int argc, char* argv[])
     {
       continue;
     }
-    vtkSmartPointer<vtkPolyData> mesh = rap::test::MakeShape(shape, vertices);
+    const std::string cached = cache + "/" + name + "-" + std::to_string(vertices) + ".vtp";
+    vtkSmartPointer<vtkPolyData> mesh = cache.empty() ? nullptr : ReadMesh(cached);
+    if (!mesh)
+    {
+      mesh = rap::test::MakeShape(shape, vertices);
+      if (!cache.empty())
+      {
+        WriteMesh(mesh, cached);
+      }
+    }
+    if (generate)
+    {
+      std::printf(
+        "%s: %lld vertices\n", cached.c_str(), static_cast<long long>(mesh->GetNumberOfPoints()));
+      continue;
+    }
+    const double inputPeak = PeakMiB();
     vtkNew<vtkRAPIllusion> illusion;
     illusion->SetInputData(mesh);
     illusion->SetImageSize(width, height);
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     illusion->Update();
-    const double total =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double total = Since(start);
+    const double chainPeak = PeakMiB();
     if (illusion->GetLastErrorText()[0] != '\0')
     {
-      std::printf("%-14s failed: %s\n", name, illusion->GetLastErrorText());
+      std::printf("%-15s failed: %s\n", name, illusion->GetLastErrorText());
       continue;
     }
     std::map<std::string, double> seconds;
@@ -90,13 +304,14 @@ int main(int argc, char* argv[])
       seconds[illusion->GetStageName(s)] += illusion->GetStageSeconds(s);
     }
     const double propagate = seconds["propagate"];
-    std::printf("%-14s %8lld %6lld %7d %9.3f %9.3f %8.3f %6.3f |", name,
+    std::printf("%-15s %8lld %6lld %7d %9.3f %9.3f %8.3f %6.3f |", name,
       static_cast<long long>(mesh->GetNumberOfPoints()),
       static_cast<long long>(illusion->GetNumberOfCurves()), illusion->GetNumberOfRegions(),
       illusion->GetOppositeShare(), illusion->GetUnadjustedOppositeShare(),
       illusion->GetAlignedShare(), illusion->GetNeutralShare());
-    for (const char* stage : { "crest lines", "propagate", "orient", "flow adjust", "render",
-           "enhance" })
+    static const char* const stages[] = { "crest lines", "propagate", "orient", "flow adjust",
+      "render", "enhance" };
+    for (const char* stage : stages)
     {
       const double t = seconds[stage];
       std::printf(" %s %.3f", stage, t);
@@ -107,6 +322,70 @@ int main(int argc, char* argv[])
       std::printf(";");
     }
     std::printf(" total %.3f\n", total);
+
+    std::string result = std::string("result shape=") + name +
+      " vertices=" + std::to_string(mesh->GetNumberOfPoints()) +
+      " curves=" + std::to_string(illusion->GetNumberOfCurves()) +
+      " regions=" + std::to_string(illusion->GetNumberOfRegions());
+    auto add = [&result](const std::string& key, double value) {
+      char text[64];
+      std::snprintf(text, sizeof(text), " %s=%.4g", key.c_str(), value);
+      result += text;
+    };
+    add("opposite", illusion->GetOppositeShare());
+    for (const char* stage : stages)
+    {
+      std::string key = stage;
+      std::replace(key.begin(), key.end(), ' ', '-');
+      add(key, seconds[stage]);
+    }
+    add("total", total);
+    add("peak-input-MiB", inputPeak);
+    add("peak-chain-MiB", chainPeak);
+
+    if (baselines)
+    {
+      vtkNew<vtkCrestLines> crest;
+      crest->SetInputData(mesh);
+      crest->Update();
+      vtkPolyData* curves = crest->GetOutput();
+      const PropagateRun withCurves = Propagate(mesh, curves);
+      const PropagateRun smoothest = Propagate(mesh, nullptr);
+      const PropagateRun torus = TorusPropagate(mesh->GetNumberOfPoints());
+      const FrameTimes plain = PlainFrames(illusion->GetProcessedMesh(), width, height);
+      const double endPeak = PeakMiB();
+      std::printf("  vtkTensorFieldPropagate alone: %.3f s with %lld curves (curves %.3f s = "
+                  "%.1f%%, solve %.3f s, %d iterations)%s; without curves (smoothest) %.3f s "
+                  "(solve %.3f s, %d iterations)%s\n",
+        withCurves.Seconds, static_cast<long long>(curves->GetNumberOfLines()),
+        withCurves.CurveSeconds, 100.0 * withCurves.CurveSeconds / withCurves.Seconds,
+        withCurves.SolveSeconds, withCurves.Iterations, withCurves.Failed ? " FAILED" : "",
+        smoothest.Seconds, smoothest.SolveSeconds, smoothest.Iterations,
+        smoothest.Failed ? " FAILED" : "");
+      std::printf("  torus of the same size, two curves: %.3f s (solve %.3f s, %d iterations); "
+                  "this shape / torus %.2f\n",
+        torus.Seconds, torus.SolveSeconds, torus.Iterations, withCurves.Seconds / torus.Seconds);
+      std::printf("  plain vtkPolyDataMapper %dx%d, 8 samples: first frame %.3f s, second %.3f "
+                  "s; render stage / first plain frame %.1f\n",
+        width, height, plain.First, plain.Second,
+        plain.First > 0.0 ? seconds["render"] / plain.First : 0.0);
+      std::printf("  peak memory: %.0f MiB with the mesh, %.0f MiB after the chain, %.0f MiB "
+                  "after the baselines\n",
+        inputPeak, chainPeak, endPeak);
+      add("propagate-alone", withCurves.Seconds);
+      add("propagate-curves", withCurves.CurveSeconds);
+      add("propagate-solve", withCurves.SolveSeconds);
+      add("propagate-iterations", withCurves.Iterations);
+      add("smoothest", smoothest.Seconds);
+      add("smoothest-solve", smoothest.SolveSeconds);
+      add("smoothest-iterations", smoothest.Iterations);
+      add("torus", torus.Seconds);
+      add("torus-solve", torus.SolveSeconds);
+      add("plain-first-frame", plain.First);
+      add("plain-second-frame", plain.Second);
+      add("peak-end-MiB", endPeak);
+    }
+    std::printf("%s\n", result.c_str());
     std::fflush(stdout);
     if (!write.empty())
     {

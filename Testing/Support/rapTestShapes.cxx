@@ -5,12 +5,13 @@
 #include "vtkRAPFlowerSource.h"
 
 #include "vtkCleanPolyData.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
+#include "vtkLoopSubdivisionFilter.h"
 #include "vtkPointData.h"
-#include "vtkPolyData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 
 #include <cmath>
@@ -120,6 +121,77 @@ vtkSmartPointer<vtkPolyData> Implicit(int vertices, const Vec3& lo, const Vec3& 
   return out;
 }
 
+// Five blobs of different sizes, merged smoothly (metaballs); < 0 inside.
+double Metaballs(const Vec3& x)
+{
+  static const double balls[5][4] = { { 0.0, 0.0, 0.0, 0.75 }, { 0.95, 0.25, 0.1, 0.5 },
+    { -0.85, 0.35, -0.1, 0.55 }, { 0.2, -0.75, 0.25, 0.45 }, { -0.3, 0.1, 0.7, 0.4 } };
+  double sum = 0.0;
+  for (const auto& b : balls)
+  {
+    const double d2 = (x - Vec3(b[0], b[1], b[2])).squaredNorm();
+    sum += std::exp(-d2 / (b[3] * b[3]));
+  }
+  return 0.5 - sum;
+}
+
+// The metaballs as a scanner and its software leave them: marching cubes at
+// a quarter of the vertices, moved along the normal by bumps at several
+// scales (random plane waves, wavelengths 0.25 to 0.8, amplitude falling
+// with the wavenumber) and by measurement noise of a tenth of an edge, then
+// one Loop subdivision, as in issue 14's statue (4x the vertices).
+vtkSmartPointer<vtkPolyData> ScannedOrganic(int vertices)
+{
+  vtkSmartPointer<vtkPolyData> coarse = Implicit(
+    std::max(vertices / 4, 100), Vec3(-1.7, -1.3, -1.1), Vec3(1.7, 1.3, 1.1), 11.0, Metaballs);
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  struct Wave
+  {
+    Vec3 K;
+    double Phase, Amplitude;
+  };
+  std::vector<Wave> waves;
+  for (int k = 0; k < 40; ++k)
+  {
+    Vec3 direction(gauss(rng), gauss(rng), gauss(rng));
+    const double wavenumber = 2.0 * kPi / (0.25 + 0.55 * uniform(rng));
+    waves.push_back({ wavenumber * direction.normalized(), 2.0 * kPi * uniform(rng),
+      0.5 / (wavenumber * wavenumber) });
+  }
+  const vtkIdType np = coarse->GetNumberOfPoints();
+  const double edge = std::sqrt(11.0 / std::max(np, vtkIdType(1)) * 1.8);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    Vec3 x;
+    coarse->GetPoint(i, x.data());
+    const double h = 1e-4;
+    Vec3 gradient;
+    for (int c = 0; c < 3; ++c)
+    {
+      Vec3 d = Vec3::Zero();
+      d[c] = h;
+      gradient[c] = (Metaballs(x + d) - Metaballs(x - d)) / (2.0 * h);
+    }
+    double bump = 0.1 * edge * gauss(rng);
+    for (const Wave& w : waves)
+    {
+      bump += w.Amplitude * std::sin(w.K.dot(x) + w.Phase);
+    }
+    x += bump * gradient.normalized();
+    coarse->GetPoints()->SetPoint(i, x.data());
+  }
+  vtkNew<vtkLoopSubdivisionFilter> subdivide;
+  subdivide->SetInputData(coarse);
+  subdivide->SetNumberOfSubdivisions(1);
+  subdivide->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(subdivide->GetOutput()->GetPoints());
+  out->SetPolys(subdivide->GetOutput()->GetPolys());
+  return out;
+}
+
 vtkSmartPointer<vtkPolyData> TorusKnotTube(int vertices)
 {
   // Centre line of the (2, 3) torus knot; a tube of radius 0.28 with a
@@ -187,9 +259,9 @@ vtkSmartPointer<vtkPolyData> TorusKnotTube(int vertices)
 
 const std::vector<Shape>& AllShapes()
 {
-  static const std::vector<Shape> shapes = { Shape::Flower, Shape::RoundedBox,
-    Shape::BevelledPart, Shape::TorusKnot, Shape::Superquadric, Shape::NoisyBlob,
-    Shape::Organic };
+  static const std::vector<Shape> shapes = { Shape::Flower, Shape::RoundedBox, Shape::BevelledPart,
+    Shape::TorusKnot, Shape::Superquadric, Shape::NoisyBlob, Shape::Organic,
+    Shape::ScannedOrganic };
   return shapes;
 }
 
@@ -211,6 +283,8 @@ const char* ShapeName(Shape shape)
       return "noisy-blob";
     case Shape::Organic:
       return "organic";
+    case Shape::ScannedOrganic:
+      return "scanned-organic";
   }
   return "?";
 }
@@ -276,18 +350,9 @@ vtkSmartPointer<vtkPolyData> MakeShape(Shape shape, int vertices)
       });
     }
     case Shape::Organic:
-      return Implicit(vertices, Vec3(-1.6, -1.2, -1.0), Vec3(1.6, 1.2, 1.0), 11.0, [](const Vec3& x) {
-        // Five blobs of different sizes, merged smoothly (metaballs).
-        static const double balls[5][4] = { { 0.0, 0.0, 0.0, 0.75 }, { 0.95, 0.25, 0.1, 0.5 },
-          { -0.85, 0.35, -0.1, 0.55 }, { 0.2, -0.75, 0.25, 0.45 }, { -0.3, 0.1, 0.7, 0.4 } };
-        double sum = 0.0;
-        for (const auto& b : balls)
-        {
-          const double d2 = (x - Vec3(b[0], b[1], b[2])).squaredNorm();
-          sum += std::exp(-d2 / (b[3] * b[3]));
-        }
-        return 0.5 - sum;
-      });
+      return Implicit(vertices, Vec3(-1.6, -1.2, -1.0), Vec3(1.6, 1.2, 1.0), 11.0, Metaballs);
+    case Shape::ScannedOrganic:
+      return ScannedOrganic(vertices);
   }
   return nullptr;
 }

@@ -24,7 +24,13 @@ enum class Shape
   TorusKnot,    ///< a tube around a (2, 3) torus knot
   Superquadric, ///< a boxy superellipsoid
   NoisyBlob,    ///< a bumpy sphere with scanner-like noise
-  Organic       ///< five merged blobs with necks and saddles (marching cubes)
+  Organic,      ///< five merged blobs with necks and saddles (marching cubes)
+  /**
+   * The organic shape as a scan comes: built at a quarter of the vertices,
+   * bumpy at several scales and noisy, then Loop-subdivided once (hundreds
+   * of crest lines at every size)
+   */
+  ScannedOrganic
 };
 
 const std::vector<Shape>& AllShapes();
