@@ -9,6 +9,7 @@ set(rap_filters_classes
 # VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
 set(rap_filters_nowrap_classes
   rapCrestLines
+  rapCurveSnap
   rapFieldConnection
   rapFieldPropagation
   rapFlowRegions

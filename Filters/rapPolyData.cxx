@@ -7,6 +7,7 @@
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -362,6 +363,57 @@ bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents, vtkId
     return false;
   }
   return true;
+}
+
+std::vector<MeshLocation> ReadCurveLocations(vtkPolyData* curves, const PolyDataMesh& mesh,
+  const char* edgeArray, const char* weightArray)
+{
+  std::vector<MeshLocation> locations;
+  if (!curves || !edgeArray || !weightArray)
+  {
+    return locations;
+  }
+  vtkDataArray* edges = curves->GetPointData()->GetArray(edgeArray);
+  vtkDataArray* weights = curves->GetPointData()->GetArray(weightArray);
+  const vtkIdType n = curves->GetNumberOfPoints();
+  if (!edges || !weights || edges->GetNumberOfComponents() != 2 ||
+    weights->GetNumberOfComponents() != 1 || edges->GetNumberOfTuples() != n ||
+    weights->GetNumberOfTuples() != n)
+  {
+    return locations;
+  }
+  locations.resize(static_cast<size_t>(n));
+  const double tolerance = 1e-4 * mesh.Mesh.MeanEdgeLength();
+  const vtkIdType inputPoints = mesh.NumberOfInputPoints();
+  vtkSMPTools::For(0, n, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const double p0 = edges->GetComponent(i, 0), p1 = edges->GetComponent(i, 1);
+      const double w = weights->GetComponent(i, 0);
+      if (!(p0 >= 0.0 && p0 < inputPoints && p1 >= 0.0 && p1 < inputPoints && w >= 0.0 &&
+            w <= 1.0))
+      {
+        continue;
+      }
+      MeshLocation l;
+      l.A = mesh.VertexOfPoint(static_cast<vtkIdType>(p0));
+      l.B = mesh.VertexOfPoint(static_cast<vtkIdType>(p1));
+      l.Weight = l.A == l.B ? 0.0 : w;
+      if (l.A < 0 || l.B < 0)
+      {
+        continue;
+      }
+      Vec3 x;
+      curves->GetPoint(i, x.data());
+      const Vec3 located =
+        (1.0 - l.Weight) * mesh.Mesh.Point(l.A) + l.Weight * mesh.Mesh.Point(l.B);
+      if ((located - x).norm() <= tolerance)
+      {
+        locations[i] = l;
+      }
+    }
+  });
+  return locations;
 }
 
 void SMPFor(int count, const std::function<void(int, int)>& body)

@@ -20,6 +20,7 @@
 #ifndef rapPolyData_h
 #define rapPolyData_h
 
+#include "rapCurveSnap.h"
 #include "rapHugePages.h"
 #include "rapMeshRepair.h"
 #include "rapParallelFor.h"
@@ -151,6 +152,21 @@ VTKRAPFILTERS_EXPORT bool ReadSymmetricTensors(
  */
 VTKRAPFILTERS_EXPORT bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents,
   vtkIdType tuples, const char* kind, const char* name, std::string& error);
+
+/**
+ * The mesh locations that curve points carry, as vtkCrestLines writes them:
+ * point array edgeArray (2 components: the input points of the edge a curve
+ * point lies on, the same id twice for a point on a vertex) and weightArray
+ * (1 component, w: the point is (1 - w) p0 + w p1), as locations on mesh's
+ * vertices. Empty when the curves lack either array or it has another shape.
+ * Per curve point, the location is unknown (A = -1) where it does not hold
+ * on this mesh: an id that is no used input point, or a located point more
+ * than 1e-4 mean edge lengths from the curve point (curves made on another
+ * mesh, or moved); whether two locations share a face the caller asks
+ * CurveSnap::SegmentFace.
+ */
+VTKRAPFILTERS_EXPORT std::vector<MeshLocation> ReadCurveLocations(vtkPolyData* curves,
+  const PolyDataMesh& mesh, const char* edgeArray, const char* weightArray);
 
 /** A ParallelFor (rapParallelFor.h) on vtkSMPTools, for the VTK classes to hand their cores. */
 VTKRAPFILTERS_EXPORT void SMPFor(int count, const std::function<void(int, int)>& body);

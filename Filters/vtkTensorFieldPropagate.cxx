@@ -1,5 +1,6 @@
 #include "vtkTensorFieldPropagate.h"
 
+#include "rapCurveSnap.h"
 #include "rapFieldPropagation.h"
 #include "rapPolyData.h"
 
@@ -8,8 +9,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -19,7 +18,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
-#include "vtkStaticCellLocator.h"
 
 #include <chrono>
 #include <cmath>
@@ -49,6 +47,8 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , FieldDirectionArrayName("FieldDirection")
   , FieldMagnitudeArrayName("FieldMagnitude")
   , SingularityIndexArrayName("SingularityIndex")
+  , SurfaceEdgeArrayName("SurfaceEdge")
+  , SurfaceEdgeWeightArrayName("SurfaceEdgeWeight")
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
   , NumberOfIntrinsicFlips(0)
@@ -168,64 +168,22 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
     }
     return true;
   }
-  // A locator over the mesh's own triangles on its own points: cell ids are
-  // mesh faces, point ids mesh vertices (a repaired mesh has more vertices
-  // than the input has points). Every mesh edge may carry a curve; the curves
-  // snap to vertices, not edges, so no edge of a strip or fan is avoided.
-  vtkSmartPointer<vtkPolyData> surface = core.Surface.NewTrianglePolyData();
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(surface);
-  locator->BuildLocator();
-  vtkNew<vtkGenericCell> scratch;
-
-  const double tolerance = this->CurveTolerance * mesh.BoundsDiagonal();
-  const double step = 0.5 * mesh.MeanEdgeLength();
-  vtkNew<vtkIdList> near;
-  // The vertex a curve sample goes to: the corner nearest to it among the
-  // triangles nearest to it. Near-ties (a sample on a symmetry plane of the
-  // mesh) go to the smaller vertex id, so that rounding cannot change the
-  // choice, e.g. when the mesh and the curves are moved together.
-  auto rasterise = [&](const rap::Vec3& x, double& distance) {
-    double closest[3], distance2, pcoords[3], weights[3];
-    vtkIdType cell;
-    int sub;
-    locator->FindClosestPoint(x.data(), closest, scratch, cell, sub, distance2);
-    distance = std::sqrt(distance2);
-    const double slack = 1e-9 * (distance + step);
-    double bounds[6];
-    for (int k = 0; k < 3; ++k)
-    {
-      bounds[2 * k] = x[k] - distance - slack;
-      bounds[2 * k + 1] = x[k] + distance + slack;
-    }
-    locator->FindCellsWithinBounds(bounds, near);
-    int best = -1;
-    double bestDistance = 0.0;
-    for (vtkIdType c = 0; c < near->GetNumberOfIds(); ++c)
-    {
-      surface->GetCell(near->GetId(c), scratch);
-      scratch->EvaluatePosition(x.data(), closest, sub, pcoords, distance2, weights);
-      if (std::sqrt(distance2) > distance + slack)
-      {
-        continue;
-      }
-      for (int v : mesh.Face(static_cast<int>(near->GetId(c))))
-      {
-        const double d = (mesh.Point(v) - x).norm();
-        if (best < 0 || d < bestDistance - slack || (d <= bestDistance + slack && v < best))
-        {
-          best = v;
-          bestDistance = d;
-        }
-      }
-    }
-    if (best < 0) // the closest cell itself (cannot happen but for bad bounds)
-    {
-      best = mesh.Face(static_cast<int>(cell))[0];
-    }
-    return best;
+  // Each sample goes to the corner nearest to it among the mesh faces
+  // nearest to it (rap::CurveSnap's NearestCorner). Every mesh edge may carry
+  // a curve; the curves snap to vertices, not edges, so no edge of a strip or
+  // fan is avoided. Curves made on this mesh (vtkCrestLines) say which face
+  // each segment lies in: no search then.
+  rap::CurveSnap snap(mesh);
+  const std::vector<rap::MeshLocation> locations = rap::ReadCurveLocations(curves, core.Surface,
+    this->SurfaceEdgeArrayName.c_str(), this->SurfaceEdgeWeightArrayName.c_str());
+  auto location = [&locations](vtkIdType id) {
+    return locations.empty() ? rap::MeshLocation() : locations[id];
   };
 
+  const double tolerance = this->CurveTolerance * mesh.BoundsDiagonal();
+  // A point farther than this is an error anyway: the search stops there.
+  const double reach = 2.0 * tolerance + mesh.BoundsDiagonal();
+  const double step = 0.5 * mesh.MeanEdgeLength();
   auto it = vtk::TakeSmartPointer(lines->NewIterator());
   vtkIdType line = 0;
   std::vector<rap::Vec3> polyline;
@@ -244,8 +202,9 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
           " has a NaN or infinite coordinate";
         return false;
       }
-      double distance;
-      rasterise(polyline[k], distance);
+      const int face = snap.LocationFace(location(ids[k]));
+      const double distance = face >= 0 ? snap.DistanceAroundFace(polyline[k], face)
+                                        : snap.Nearest(polyline[k], reach).Distance;
       if (distance > tolerance)
       {
         std::ostringstream text;
@@ -264,12 +223,14 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
       {
         continue;
       }
+      const int face = snap.SegmentFace(location(ids[k]), location(ids[k + 1]));
       const int samples = static_cast<int>(std::ceil(length / step));
       for (int s = 0; s <= samples; ++s)
       {
         double distance;
         const rap::Vec3 x = polyline[k] + (static_cast<double>(s) / samples) * tangent;
-        const int vertex = rasterise(x, distance);
+        const int vertex = face >= 0 ? snap.NearestCornerOnFace(x, face, distance)
+                                     : snap.NearestCorner(x, distance, reach);
         if (distance > tolerance)
         {
           // A chord that cuts through the surface: where it snaps to is
@@ -456,6 +417,8 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FieldDirectionArrayName: " << this->FieldDirectionArrayName << "\n";
   os << indent << "FieldMagnitudeArrayName: " << this->FieldMagnitudeArrayName << "\n";
   os << indent << "SingularityIndexArrayName: " << this->SingularityIndexArrayName << "\n";
+  os << indent << "SurfaceEdgeArrayName: " << this->SurfaceEdgeArrayName << "\n";
+  os << indent << "SurfaceEdgeWeightArrayName: " << this->SurfaceEdgeWeightArrayName << "\n";
   os << indent << "NumberOfConstrainedPoints: " << this->NumberOfConstrainedPoints << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "NumberOfIntrinsicFlips: " << this->NumberOfIntrinsicFlips << "\n";

@@ -205,6 +205,19 @@ public:
 
   ///@{
   /**
+   * Point arrays of the curves that say where on the mesh each curve point
+   * lies, as vtkCrestLines writes them (defaults SurfaceEdge, SurfaceEdgeWeight):
+   * curves that carry them are put on the mesh without a search. Curves
+   * without them, or whose locations do not fit this mesh, are searched for.
+   */
+  vtkSetStdStringFromCharMacro(SurfaceEdgeArrayName);
+  vtkGetCharFromStdStringMacro(SurfaceEdgeArrayName);
+  vtkSetStdStringFromCharMacro(SurfaceEdgeWeightArrayName);
+  vtkGetCharFromStdStringMacro(SurfaceEdgeWeightArrayName);
+  ///@}
+
+  ///@{
+  /**
    * About the last update: hard-constrained points, CG iterations (0 when
    * direct), and edges flipped to make the operator's triangulation intrinsic
    * Delaunay (0 when the mesh is Delaunay already).
@@ -249,6 +262,8 @@ protected:
   std::string FieldDirectionArrayName;
   std::string FieldMagnitudeArrayName;
   std::string SingularityIndexArrayName;
+  std::string SurfaceEdgeArrayName;
+  std::string SurfaceEdgeWeightArrayName;
 
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;
