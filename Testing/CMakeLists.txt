@@ -39,6 +39,7 @@ function (rap_add_test name)
 endfunction ()
 
 rap_add_test(TestSurfaceMesh)
+rap_add_test(TestInputChecks)
 rap_add_test(TestFieldPropagation)
 rap_add_test(TestIntrinsicTriangulation)
 rap_add_test(TestMeshRepair)
@@ -55,9 +56,13 @@ target_compile_definitions(TestOrientRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PR
 rap_add_test(TestOppositionRendering RENDERING)
 target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
-target_compile_definitions(TestRapIllusionProgram PRIVATE
-  RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
-add_dependencies(TestRapIllusionProgram rap-illusion)
+rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
+  VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
+foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput)
+  target_compile_definitions(${program_test} PRIVATE
+    RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
+  add_dependencies(${program_test} rap-illusion)
+endforeach ()
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestItemBuffer)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
@@ -69,25 +74,48 @@ rap_add_test(TestPrincipalCurvatures)
 rap_add_test(TestCrestLines LIBRARIES VTK::FiltersCore VTK::FiltersGeometry)
 
 if (RAP_WRAP_PYTHON)
+  # Under RAP_SANITIZE, Debian's python3 is not instrumented: the sanitizer
+  # runtimes must be loaded first for our extension modules to load. Mesa's
+  # software driver is loaded with them so that it stays mapped at exit,
+  # where LeakSanitizer looks at what it still holds.
+  set(rap_python_env "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+  if (RAP_SANITIZE)
+    foreach (runtime IN ITEMS asan ubsan)
+      execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=lib${runtime}.so
+        OUTPUT_VARIABLE rap_${runtime} OUTPUT_STRIP_TRAILING_WHITESPACE)
+    endforeach ()
+    set(rap_preload "${rap_asan}:${rap_ubsan}")
+    find_file(RAP_MESA_DRIVER swrast_dri.so PATHS /usr/lib/x86_64-linux-gnu/dri NO_DEFAULT_PATH)
+    if (RAP_MESA_DRIVER)
+      string(APPEND rap_preload ":${RAP_MESA_DRIVER}")
+    endif ()
+    list(APPEND rap_python_env "LD_PRELOAD=${rap_preload}")
+  endif ()
   add_test(NAME TestPythonPackage
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_vtkrap.py")
   set_tests_properties(TestPythonPackage PROPERTIES
     LABELS "rendering;python"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
+  # Bad input from Python: errors with the real reason, no crash.
+  add_test(NAME TestPythonRobustness
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_robustness.py")
+  set_tests_properties(TestPythonRobustness PROPERTIES
+    LABELS "rendering;python"
+    ENVIRONMENT "${rap_python_env}")
   # The example scripts run as tests so that they cannot rot.
   add_test(NAME ExampleFlowerScene
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flower_scene.py"
       "${CMAKE_CURRENT_BINARY_DIR}/flower_scene.png")
   set_tests_properties(ExampleFlowerScene PROPERTIES
     LABELS "rendering;python;example"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # The crest-line editing example runs (and checks itself) so it cannot rot.
   add_test(NAME ExampleEditCrestLines
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/edit_crest_lines.py"
       "${CMAKE_CURRENT_BINARY_DIR}/edited_crest_lines.vtp")
   set_tests_properties(ExampleEditCrestLines PROPERTIES
     LABELS "python;example"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # The motion map example runs the chain filter by filter on the built-in
   # flower and says what the picture achieves: the test wants the shape cue.
   add_test(NAME ExampleMotionMap
@@ -96,7 +124,7 @@ if (RAP_WRAP_PYTHON)
   set_tests_properties(ExampleMotionMap PROPERTIES
     LABELS "rendering;python;example"
     PASS_REGULAR_EXPRESSION "opposite flow across (8[0-9]|9[0-9]|100)% of visible salient curves"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # The planar-field example (RAP, LIC and blend of a vortex street) checks
   # its own picture; the image filters' Python test checks defaults, geometry
   # and errors. Neither needs a display or numpy.
@@ -105,19 +133,19 @@ if (RAP_WRAP_PYTHON)
       "${CMAKE_CURRENT_BINARY_DIR}/planar_flow.png")
   set_tests_properties(ExamplePlanarFlow PROPERTIES
     LABELS "python;example"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   add_test(NAME TestPythonImageFilters
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_filters.py")
   set_tests_properties(TestPythonImageFilters PROPERTIES
     LABELS "python"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR}")
+    ENVIRONMENT "${rap_python_env}")
   # vtkTensorFieldPropagate from Python and Examples/Python/propagate_curves.py
   # (no display needed, so the example cannot rot unnoticed).
   add_test(NAME TestPythonPropagate
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_propagate.py")
   set_tests_properties(TestPythonPropagate PROPERTIES
     LABELS "python"
-    ENVIRONMENT "PYTHONPATH=${RAP_PYTHON_BUILD_DIR};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
+    ENVIRONMENT "${rap_python_env};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
 endif ()
 
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
@@ -134,7 +162,27 @@ add_test(NAME TestInstalledPackage
     "-DRAP_BUILD_DIR=${PROJECT_BINARY_DIR}"
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Consumer"
     "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+    "-DRAP_SANITIZE=${RAP_SANITIZE}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
+
+# rap-illusion's input path under libFuzzer (Testing/Fuzz): clang builds the
+# fuzz target against the installed package and runs it for RAP_FUZZ_SECONDS.
+# Not in sanitizer builds: libFuzzer brings clang's own sanitizers.
+find_program(RAP_CLANGXX NAMES clang++-14 clang++)
+set(RAP_FUZZ_SECONDS 60 CACHE STRING "Seconds TestFuzzMeshFile fuzzes for")
+if (RAP_CLANGXX AND RAP_WRAP_PYTHON AND NOT RAP_SANITIZE)
+  add_test(NAME TestFuzzMeshFile
+    COMMAND "${CMAKE_COMMAND}"
+      "-DRAP_BUILD_DIR=${PROJECT_BINARY_DIR}"
+      "-DRAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/Fuzz"
+      "-DCLANGXX=${RAP_CLANGXX}"
+      "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
+      "-DSECONDS=${RAP_FUZZ_SECONDS}"
+      "-DSUPPRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/run.cmake")
+  set_tests_properties(TestFuzzMeshFile PROPERTIES LABELS "fuzz" TIMEOUT 900)
+endif ()
 
 # Benchmarks (not tests): programs that print timings as ratios against a
 # baseline measured in the same run. See each file's header for its usage.

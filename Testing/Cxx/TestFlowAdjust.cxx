@@ -504,5 +504,5 @@ TEST(FlowAdjust, BadArraysAreErrors)
   pastTheEnd->GetPolys()->InsertNextCell(3, bad);
   pastTheEnd->GetCellData()->GetArray("RegionId")->InsertNextTuple1(10);
   pastTheEnd->GetCellData()->GetArray("RAPSlice")->InsertNextTuple1(9);
-  expect(pastTheEnd, "uses point 999");
+  expect(pastTheEnd, "refers to point 999, but the mesh has 21 points");
 }
