@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <numeric>
+#include <queue>
+#include <unordered_map>
 
 namespace rap
 {
@@ -358,7 +360,7 @@ double CurveSnap::DistanceAroundFace(const Vec3& x, int face) const
   return distance;
 }
 
-int CurveSnap::NearestVertex(const Vec3& x, int face) const
+int CurveSnap::NearestVertex(const Vec3& x) const
 {
   int best = -1;
   double best2 = HUGE_VAL;
@@ -370,13 +372,6 @@ int CurveSnap::NearestVertex(const Vec3& x, int face) const
       best2 = d2;
     }
   };
-  if (face >= 0)
-  {
-    for (int v : this->Mesh.Face(face))
-    {
-      consider(v);
-    }
-  }
   this->BuildVertexIndex();
   double radius2 = best2;
   this->Vertices->Search(x, radius2, [&](int v) {
@@ -444,6 +439,237 @@ Vec3 CurveSnap::LocationPoint(const MeshLocation& location) const
 {
   return (1.0 - location.Weight) * this->Mesh.Point(location.A) +
     location.Weight * this->Mesh.Point(location.B);
+}
+
+int CurveSnap::NearestVertexAroundFace(const Vec3& x, int face) const
+{
+  std::vector<int> around;
+  FacesAround(this->Mesh, face, around);
+  int best = -1;
+  double best2 = HUGE_VAL;
+  for (int f : around)
+  {
+    for (int v : this->Mesh.Face(f))
+    {
+      const double d2 = (this->Mesh.Point(v) - x).squaredNorm();
+      if (d2 < best2 || (d2 == best2 && v < best))
+      {
+        best = v;
+        best2 = d2;
+      }
+    }
+  }
+  return best;
+}
+
+namespace
+{
+// Short loops a walk drops (see CurveEdges).
+constexpr int kShortLoop = 8;
+}
+
+CurveEdges::CurveEdges(const CurveSnap& snap, std::vector<char> blocked, double tolerance)
+  : Snapper(snap)
+  , Mesh(snap.GetMesh())
+  , Blocked(std::move(blocked))
+  , Tolerance(tolerance)
+  , Edges(snap.GetMesh().NumberOfEdges(), 0)
+  , Position(snap.GetMesh().NumberOfVertices(), -1)
+{
+  this->Blocked.resize(this->Mesh.NumberOfEdges(), 0);
+}
+
+int CurveEdges::Snap(const Vec3& x, int face, std::string& error) const
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const int vertex = face >= 0 ? this->Snapper.NearestVertexAroundFace(x, face)
+                               : this->Snapper.NearestVertex(x);
+  double distance = HUGE_VAL;
+  if (face >= 0)
+  {
+    distance = this->Snapper.DistanceAroundFace(x, face);
+  }
+  else if (vertex >= 0)
+  {
+    // The nearest surface point lies on a face around the nearest vertex or,
+    // on coarse or sharp meshes, around one of its neighbours.
+    auto fanDistance = [&](int v) {
+      for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
+      {
+        const Triangle& t = mesh.Face(mesh.SpokeFace(v, k));
+        distance = std::min(distance,
+          (ClosestOnTriangle(x, mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])) - x).norm());
+      }
+    };
+    fanDistance(vertex);
+    for (int k = 0; k < mesh.NumberOfSpokes(vertex) && distance > this->Tolerance; ++k)
+    {
+      fanDistance(mesh.Spoke(vertex, k));
+    }
+  }
+  if (vertex < 0 || distance > this->Tolerance)
+  {
+    error = "a salient-curve point (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
+      ", " + std::to_string(x.z()) + ") is " +
+      (vertex < 0 ? std::string("not near") : std::to_string(distance) + " from") +
+      " the surface; the curve tolerance is " + std::to_string(this->Tolerance);
+    return -1;
+  }
+  return vertex;
+}
+
+bool CurveEdges::Join(int a, int b, std::vector<int>& path) const
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const double limit = 4.0 * (mesh.Point(a) - mesh.Point(b)).norm() + 4.0 * mesh.MeanEdgeLength();
+  std::unordered_map<int, double> dist{ { a, 0.0 } };
+  std::unordered_map<int, int> via;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  heap.emplace(0.0, a);
+  while (!heap.empty())
+  {
+    const Item top = heap.top();
+    heap.pop();
+    if (top.second == b)
+    {
+      break;
+    }
+    if (top.first > dist[top.second] || top.first > limit)
+    {
+      continue;
+    }
+    const int i = top.second;
+    for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
+    {
+      const int j = mesh.Spoke(i, k);
+      int h = mesh.FindHalfEdge(i, j);
+      h = h >= 0 ? h : mesh.FindHalfEdge(j, i);
+      if (h < 0 || this->Blocked[mesh.EdgeOf(h)])
+      {
+        continue;
+      }
+      const double d = top.first + (mesh.Point(j) - mesh.Point(i)).norm();
+      auto it = dist.find(j);
+      if (it == dist.end() || d < it->second)
+      {
+        dist[j] = d;
+        via[j] = i;
+        heap.emplace(d, j);
+      }
+    }
+  }
+  if (!via.count(b))
+  {
+    return false;
+  }
+  path.clear();
+  for (int v = b; v != a; v = via[v])
+  {
+    path.push_back(v);
+  }
+  std::reverse(path.begin(), path.end());
+  return true;
+}
+
+void CurveEdges::Step(int v)
+{
+  const int at = this->Position[v];
+  if (at >= 0 && static_cast<int>(this->Walk.size()) - at <= kShortLoop)
+  {
+    for (size_t k = at + 1; k < this->Walk.size(); ++k)
+    {
+      this->Position[this->Walk[k]] = -1;
+    }
+    this->Walk.resize(at + 1);
+    return;
+  }
+  this->Position[v] = static_cast<int>(this->Walk.size());
+  this->Walk.push_back(v);
+}
+
+void CurveEdges::Finish()
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  for (size_t k = 0; k + 1 < this->Walk.size(); ++k)
+  {
+    int h = mesh.FindHalfEdge(this->Walk[k], this->Walk[k + 1]);
+    const bool along = h >= 0;
+    h = along ? h : mesh.FindHalfEdge(this->Walk[k + 1], this->Walk[k]);
+    const int e = mesh.EdgeOf(h);
+    // +1 where the curve runs along the edge's own half-edge.
+    this->Edges[e] = static_cast<signed char>((mesh.EdgeHalfEdgeOf(e) == h) == along ? 1 : -1);
+  }
+  for (int v : this->Walk)
+  {
+    this->Position[v] = -1;
+  }
+  this->Walk.clear();
+}
+
+bool CurveEdges::AddPolyline(
+  const std::vector<Vec3>& points, const std::vector<MeshLocation>& locations, std::string& error)
+{
+  auto location = [&locations](size_t k) {
+    return k < locations.size() ? locations[k] : MeshLocation();
+  };
+  const double spacing = 0.5 * this->Mesh.MeanEdgeLength();
+  std::vector<int> path;
+  this->Walk.clear();
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    const Vec3& p = points[k];
+    const Vec3& from = k > 0 ? points[k - 1] : p;
+    const int samples =
+      k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((p - from).norm() / spacing)));
+    // The face that holds the samples, where the curve says.
+    const int segment = k == 0 ? -1 : this->Snapper.SegmentFace(location(k - 1), location(k));
+    const int end = segment >= 0 ? segment : this->Snapper.LocationFace(location(k));
+    for (int s = 1; s <= samples; ++s)
+    {
+      const Vec3 x = k == 0 ? p : Vec3(from + (p - from) * (double(s) / samples));
+      const int v = this->Snap(x, s == samples ? end : segment, error);
+      if (v < 0)
+      {
+        for (int w : this->Walk)
+        {
+          this->Position[w] = -1;
+        }
+        this->Walk.clear();
+        return false;
+      }
+      if (this->Walk.empty())
+      {
+        this->Step(v);
+        continue;
+      }
+      if (v == this->Walk.back())
+      {
+        continue;
+      }
+      if (!this->Join(this->Walk.back(), v, path))
+      {
+        // Split the curve here and go on from v.
+        this->Finish();
+        ++this->Gaps;
+        this->Step(v);
+        continue;
+      }
+      for (int w : path)
+      {
+        // A closed curve's walk may return to its first vertex.
+        if (w == this->Walk.front() && this->Walk.size() > static_cast<size_t>(kShortLoop))
+        {
+          this->Walk.push_back(w);
+          this->Position[w] = -1;
+          continue;
+        }
+        this->Step(w);
+      }
+    }
+  }
+  this->Finish();
+  return true;
 }
 
 } // namespace rap

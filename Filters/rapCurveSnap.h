@@ -12,8 +12,8 @@
  *    corner nearest to the sample; near-ties (within the slack) go to the
  *    smaller vertex id, so that rounding cannot change the choice;
  *  - NearestVertex (vtkRAPOrient, which follows the curves along edges
- *    through the vertices its samples snap to): the vertex nearest to the
- *    sample, exact ties to the smaller id.
+ *    through the vertices its samples snap to, see rap::CurveEdges): the
+ *    vertex nearest to the sample, exact ties to the smaller id.
  * Nearest gives the distance of a point from the surface, for the filters'
  * tolerance checks.
  *
@@ -21,10 +21,10 @@
  * vertex, every segment inside one triangle) need no search: a
  * MeshLocation per curve point gives SegmentFace, the face that holds a
  * segment, and the rules are then evaluated on that face and the faces
- * around it (NearestCornerOnFace), or, for NearestVertex, with the search
- * bounded by the face's nearest corner. The results are those of the
- * searches unless the surface passes within the slack of the sample
- * elsewhere (it touches itself there).
+ * around it (NearestCornerOnFace, NearestVertexAroundFace). The results are
+ * those of the searches unless another part of the surface passes nearer to
+ * the sample (two sheets that nearly touch): the sample then stays on the
+ * sheet its curve was made on, where a search would jump to the other.
  *
  * Other curves (a user's polylines, or curve points whose location does not
  * fit this mesh) are searched for in bounding-volume hierarchies (median
@@ -42,6 +42,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace rap
@@ -99,10 +100,14 @@ public:
 
   /**
    * vtkRAPOrient's rule: the vertex nearest to x, exact ties to the smaller
-   * id (-1 for a mesh without used vertices). When x is known to lie on face
-   * `face`, its nearest corner bounds the search.
+   * id (-1 for a mesh without used vertices).
    */
-  int NearestVertex(const Vec3& x, int face = -1) const;
+  int NearestVertex(const Vec3& x) const;
+  /**
+   * The same for a point that lies on face `face` or next to it: the nearest
+   * corner of that face and the faces that share a corner with it.
+   */
+  int NearestVertexAroundFace(const Vec3& x, int face) const;
 
   ///@{
   /**
@@ -123,6 +128,9 @@ public:
   void BuildVertexIndex() const;
   ///@}
 
+  /** The mesh the curves are put on. */
+  const SurfaceMesh& GetMesh() const { return this->Mesh; }
+
   /** The slack of NearestCorner for a point at this distance from the surface. */
   double Slack(double distance) const { return 1e-9 * (distance + this->HalfEdge); }
 
@@ -137,6 +145,75 @@ private:
   double HalfEdge;
   mutable std::unique_ptr<Hierarchy> Faces;
   mutable std::unique_ptr<Hierarchy> Vertices;
+};
+
+/**
+ * @class   rap::CurveEdges
+ * @brief   Salient curves as walks along mesh edges: vtkRAPOrient's curves.
+ *
+ * Each polyline is sampled at its points and every half mean edge length
+ * between them, and each sample goes to a vertex: a sample whose curve
+ * carries its mesh location (MeshLocation, as vtkCrestLines' curves do) to
+ * the nearest corner of the faces around the face that holds it
+ * (CurveSnap::NearestVertexAroundFace), which keeps it on its own sheet
+ * where two sheets of the surface nearly touch; any other sample to the
+ * nearest vertex (CurveSnap::NearestVertex). Consecutive vertices are joined
+ * by the shortest path along edges that are not blocked (the diagonals of
+ * quad cells), within 4 times their distance plus 4 mean edge lengths.
+ *
+ * Where no such path exists (a curve that jumps between sheets or
+ * components) the curve is split: the walk so far is kept and a new one
+ * starts at the next vertex; NumberOfGaps counts these splits. Snapped
+ * samples of a curve that runs between two rows of vertices go back and
+ * forth; a walk drops such short loops (a -> b -> a, or round a few edges
+ * back to a vertex it just left), so that each walk is one simple path:
+ * spurs would be open ends, and small loops junctions, that the curve does
+ * not have. A closed curve's walk may return to its first vertex.
+ *
+ * A sample farther than the tolerance from the surface is an error (its
+ * distance is measured on the faces around its vertex and, where that is
+ * not near enough, around the vertex's neighbours).
+ */
+class VTKRAPFILTERS_EXPORT CurveEdges
+{
+public:
+  /**
+   * blocked: per mesh edge, non-zero where no curve may run (empty: none).
+   * The snapper (and its mesh) must outlive this object.
+   */
+  CurveEdges(const CurveSnap& snap, std::vector<char> blocked, double tolerance);
+
+  /**
+   * Adds one polyline; locations is empty or holds one per point (unknown
+   * ones allowed). False with a one-line error when a sample is farther than
+   * the tolerance from the surface.
+   */
+  bool AddPolyline(const std::vector<Vec3>& points, const std::vector<MeshLocation>& locations,
+    std::string& error);
+
+  /**
+   * Per mesh edge: +1 where a curve runs along the edge's half-edge
+   * SurfaceMesh::EdgeHalfEdgeOf(e), -1 where it runs against it, 0 off the
+   * curves.
+   */
+  const std::vector<signed char>& GetEdges() const { return this->Edges; }
+  /** Places where a curve could not be followed along the edges and was split. */
+  int NumberOfGaps() const { return this->Gaps; }
+
+private:
+  int Snap(const Vec3& x, int face, std::string& error) const;
+  bool Join(int a, int b, std::vector<int>& path) const;
+  void Step(int v);
+  void Finish();
+
+  const CurveSnap& Snapper;
+  const SurfaceMesh& Mesh;
+  std::vector<char> Blocked;
+  double Tolerance;
+  std::vector<signed char> Edges;
+  int Gaps = 0;
+  std::vector<int> Walk;
+  std::vector<int> Position; // per vertex: its place in Walk, or -1
 };
 
 /**

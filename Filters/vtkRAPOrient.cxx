@@ -1,5 +1,6 @@
 #include "vtkRAPOrient.h"
 
+#include "rapCurveSnap.h"
 #include "rapOrientedTiling.h"
 #include "rapPolyData.h"
 
@@ -20,7 +21,6 @@
 #include "vtkPolyData.h"
 #include "vtkSignedCharArray.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <Eigen/Dense>
@@ -30,7 +30,6 @@
 #include <cmath>
 #include <numeric>
 #include <queue>
-#include <unordered_map>
 
 vtkStandardNewMacro(vtkRAPOrient);
 
@@ -171,276 +170,56 @@ bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry
   return true;
 }
 
-// The point of triangle abc nearest to p (Ericson, Real-Time Collision
-// Detection, 5.1.5: by the Voronoi regions of the corners and edges).
-rap::Vec3 ClosestOnTriangle(const rap::Vec3& p, const rap::Vec3& a, const rap::Vec3& b, const rap::Vec3& c)
-{
-  const rap::Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    return a;
-  }
-  const rap::Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return b;
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    return a + (d1 / (d1 - d3)) * ab;
-  }
-  const rap::Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return c;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    return a + (d2 / (d2 - d6)) * ac;
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const double denominator = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denominator) + ac * (vc * denominator);
-}
-
-// Mesh edges along the curves: each curve point snapped to the nearest mesh
-// vertex, long segments sampled at half an edge length,
-// consecutive vertices joined by the shortest path along cell edges (never a
-// diagonal inside a quad). curveEdges[e] is +1 where the curve runs along
-// edge e's half-edge mesh.EdgeHalfEdgeOf(e), -1 where it runs against it.
-bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
-  double tolerance, std::vector<signed char>& curveEdges, std::string& error)
+// The curves as the mesh edges they run along (rap::CurveEdges):
+// curveEdges[e] is +1 where a curve runs along edge e's half-edge
+// mesh.EdgeHalfEdgeOf(e), -1 where it runs against it; gaps counts where a
+// curve was split. False with an error for curves too far from the surface.
+bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tolerance,
+  const char* edgeArray, const char* weightArray, std::vector<signed char>& curveEdges, int& gaps,
+  std::string& error)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   curveEdges.assign(mesh.NumberOfEdges(), 0);
+  gaps = 0;
   if (!curves || !curves->GetLines() || curves->GetLines()->GetNumberOfCells() == 0)
   {
     return true;
   }
-  // Diagonals inside quad cells are no edges of the surface.
-  const std::vector<char> inside = pmesh.QuadDiagonals();
-  // The curve points snap to mesh vertices: a point locator on the used
-  // vertices (much cheaper to build than a cell locator), the distance to the
-  // surface then measured on the faces around the nearest one.
-  vtkNew<vtkPoints> vertices;
-  vertices->SetDataTypeToDouble();
-  std::vector<int> vertexOf;
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  if (!rap::CheckPointIds(curves, error))
   {
-    if (mesh.IsUsedVertex(v))
-    {
-      vertices->InsertNextPoint(mesh.Point(v).data());
-      vertexOf.push_back(v);
-    }
+    error = "the salient curves: " + error;
+    return false;
   }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(vertices);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(cloud);
-  locator->BuildLocator();
-
-  auto snap = [&](const rap::Vec3& x, int& vertex) -> bool {
-    const vtkIdType found = locator->FindClosestPoint(x.data());
-    vertex = found >= 0 ? vertexOf[found] : -1;
-    // The nearest surface point lies on a face around the nearest vertex or,
-    // on coarse or sharp meshes, around one of its neighbours.
-    double distance = HUGE_VAL;
-    auto fanDistance = [&](int v) {
-      for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
-      {
-        const rap::Triangle& t = mesh.Face(mesh.SpokeFace(v, k));
-        distance = std::min(distance,
-          (ClosestOnTriangle(x, mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2])) - x).norm());
-      }
-    };
-    if (vertex >= 0)
-    {
-      fanDistance(vertex);
-      for (int k = 0; k < mesh.NumberOfSpokes(vertex) && distance > tolerance; ++k)
-      {
-        fanDistance(mesh.Spoke(vertex, k));
-      }
-    }
-    if (vertex < 0 || distance > tolerance)
-    {
-      error = "a salient-curve point (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
-        ", " + std::to_string(x.z()) + ") is " +
-        (vertex < 0 ? std::string("not near") : std::to_string(distance) + " from") +
-        " the surface; the curve tolerance is " + std::to_string(tolerance);
-      return false;
-    }
-    // Down the mesh to the nearest vertex, ties to the lower index, so that
-    // the snap does not depend on how the locator breaks ties.
-    double best = (mesh.Point(vertex) - x).squaredNorm();
-    for (bool moved = true; moved;)
-    {
-      moved = false;
-      for (int k = 0; k < mesh.NumberOfSpokes(vertex); ++k)
-      {
-        const int w = mesh.Spoke(vertex, k);
-        const double d = (mesh.Point(w) - x).squaredNorm();
-        if (d < best || (d == best && w < vertex))
-        {
-          best = d;
-          vertex = w;
-          moved = true;
-        }
-      }
-    }
-    return best < HUGE_VAL;
-  };
-  // The shortest path from a to b along cell edges (a excluded, b last),
-  // within a few times their distance.
-  auto join = [&](int a, int b, std::vector<int>& walk) -> bool {
-    const double limit = 4.0 * (mesh.Point(a) - mesh.Point(b)).norm() + 4.0 * mesh.MeanEdgeLength();
-    std::unordered_map<int, double> dist{ { a, 0.0 } };
-    std::unordered_map<int, int> via;
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    heap.emplace(0.0, a);
-    while (!heap.empty())
-    {
-      const Item top = heap.top();
-      heap.pop();
-      if (top.second == b)
-      {
-        break;
-      }
-      if (top.first > dist[top.second] || top.first > limit)
-      {
-        continue;
-      }
-      const int i = top.second;
-      for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
-      {
-        const int j = mesh.Spoke(i, k);
-        int h = mesh.FindHalfEdge(i, j);
-        h = h >= 0 ? h : mesh.FindHalfEdge(j, i);
-        if (h < 0 || inside[mesh.EdgeOf(h)])
-        {
-          continue;
-        }
-        const double d = top.first + (mesh.Point(j) - mesh.Point(i)).norm();
-        auto it = dist.find(j);
-        if (it == dist.end() || d < it->second)
-        {
-          dist[j] = d;
-          via[j] = i;
-          heap.emplace(d, j);
-        }
-      }
-    }
-    if (!via.count(b))
-    {
-      error = "a salient curve could not be followed along the mesh edges between points " +
-        std::to_string(a) + " and " + std::to_string(b);
-      return false;
-    }
-    const size_t first = walk.size();
-    for (int v = b; v != a; v = via[v])
-    {
-      walk.push_back(v);
-    }
-    std::reverse(walk.begin() + static_cast<std::ptrdiff_t>(first), walk.end());
-    return true;
-  };
-
-  // Each polyline becomes a walk along the edges through the vertices its
-  // samples snap to. Snapped samples of a curve that runs between two rows
-  // of vertices go back and forth; the walk drops such short loops (a -> b
-  // -> a, or round a few edges back to a vertex it just left), so that the
-  // curve is one simple path: spurs would be open ends, and small loops
-  // junctions, that the curve does not have.
-  const int shortLoop = 8;
-  std::vector<int> walk, position(mesh.NumberOfVertices(), -1);
-  auto step = [&](int v) {
-    const int at = position[v];
-    if (at >= 0 && static_cast<int>(walk.size()) - at <= shortLoop)
-    {
-      for (size_t k = at + 1; k < walk.size(); ++k)
-      {
-        position[walk[k]] = -1;
-      }
-      walk.resize(at + 1);
-      return;
-    }
-    position[v] = static_cast<int>(walk.size());
-    walk.push_back(v);
-  };
-  const double spacing = 0.5 * mesh.MeanEdgeLength();
+  const rap::CurveSnap snap(mesh);
+  // Diagonals inside quad cells are no edges of the surface.
+  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), tolerance);
+  const std::vector<rap::MeshLocation> locations =
+    rap::ReadCurveLocations(curves, pmesh, edgeArray, weightArray);
   auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
-  std::vector<int> path;
+  std::vector<rap::Vec3> points;
+  std::vector<rap::MeshLocation> where;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     vtkIdType n;
     const vtkIdType* ids;
     it->GetCurrentCell(n, ids);
-    walk.clear();
+    points.resize(static_cast<size_t>(n));
+    where.clear();
     for (vtkIdType k = 0; k < n; ++k)
     {
-      rap::Vec3 p;
-      curves->GetPoint(ids[k], p.data());
-      rap::Vec3 from = p;
-      if (k > 0)
+      curves->GetPoint(ids[k], points[k].data());
+      if (!locations.empty())
       {
-        curves->GetPoint(ids[k - 1], from.data());
-      }
-      const int samples =
-        k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((p - from).norm() / spacing)));
-      for (int s = 1; s <= samples; ++s)
-      {
-        const rap::Vec3 x = k == 0 ? p : rap::Vec3(from + (p - from) * (double(s) / samples));
-        int v = -1;
-        if (!snap(x, v))
-        {
-          return false;
-        }
-        if (walk.empty())
-        {
-          step(v);
-          continue;
-        }
-        path.clear();
-        if (v != walk.back() && !join(walk.back(), v, path))
-        {
-          return false;
-        }
-        for (int w : path)
-        {
-          // A closed curve's walk may return to its first vertex.
-          if (w == walk.front() && walk.size() > static_cast<size_t>(shortLoop))
-          {
-            walk.push_back(w);
-            position[w] = -1;
-            continue;
-          }
-          step(w);
-        }
+        where.push_back(locations[ids[k]]);
       }
     }
-    for (size_t k = 0; k + 1 < walk.size(); ++k)
+    if (!follow.AddPolyline(points, where, error))
     {
-      int h = mesh.FindHalfEdge(walk[k], walk[k + 1]);
-      const bool along = h >= 0;
-      h = along ? h : mesh.FindHalfEdge(walk[k + 1], walk[k]);
-      const int e = mesh.EdgeOf(h);
-      // +1 where the curve runs along the edge's own half-edge.
-      curveEdges[e] = static_cast<signed char>((mesh.EdgeHalfEdgeOf(e) == h) == along ? 1 : -1);
-    }
-    for (int v : walk)
-    {
-      position[v] = -1;
+      return false;
     }
   }
+  curveEdges = follow.GetEdges();
+  gaps = follow.NumberOfGaps();
   return true;
 }
 
@@ -505,6 +284,8 @@ vtkRAPOrient::vtkRAPOrient()
   , SliceArrayName(nullptr)
   , SingularArrayName(nullptr)
   , MotionArrayName(nullptr)
+  , SurfaceEdgeArrayName(nullptr)
+  , SurfaceEdgeWeightArrayName(nullptr)
   , NumberOfRegions(0)
   , NumberOfCutEdges(0)
   , CutLength(0.0)
@@ -515,6 +296,7 @@ vtkRAPOrient::vtkRAPOrient()
   , NumberOfFilledPoints(0)
   , BoundaryAgreement(1.0)
   , UsedQuadCells(false)
+  , NumberOfCurveGaps(0)
   , Tiling(new rap::OrientedTiling)
 {
   this->SetNumberOfInputPorts(2);
@@ -528,6 +310,8 @@ vtkRAPOrient::vtkRAPOrient()
   this->SetSliceArrayName("RAPSlice");
   this->SetSingularArrayName("RAPSingular");
   this->SetMotionArrayName("RAPMotion");
+  this->SetSurfaceEdgeArrayName("SurfaceEdge");
+  this->SetSurfaceEdgeWeightArrayName("SurfaceEdgeWeight");
 }
 
 vtkRAPOrient::~vtkRAPOrient()
@@ -539,6 +323,8 @@ vtkRAPOrient::~vtkRAPOrient()
   this->SetSliceArrayName(nullptr);
   this->SetSingularArrayName(nullptr);
   this->SetMotionArrayName(nullptr);
+  this->SetSurfaceEdgeArrayName(nullptr);
+  this->SetSurfaceEdgeWeightArrayName(nullptr);
 }
 
 int vtkRAPOrient::FillInputPortInformation(int port, vtkInformation* info)
@@ -569,6 +355,7 @@ int vtkRAPOrient::RequestData(
   this->BoundaryAgreement = 1.0;
   this->UsedRAPSize = 0.0;
   this->UsedQuadCells = false;
+  this->NumberOfCurveGaps = 0;
 
   const int n = this->Symmetry;
   if (n != 1 && n != 2 && n != 4)
@@ -636,10 +423,18 @@ int vtkRAPOrient::RequestData(
   std::vector<signed char> curveEdges;
   const double tolerance =
     this->CurveTolerance > 0.0 ? this->CurveTolerance : mesh.MeanEdgeLength();
-  if (!SnapCurves(pmesh, curves, tolerance, curveEdges, error))
+  if (!SnapCurves(pmesh, curves, tolerance, this->SurfaceEdgeArrayName,
+        this->SurfaceEdgeWeightArrayName, curveEdges, this->NumberOfCurveGaps, error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
+  }
+  if (this->NumberOfCurveGaps > 0)
+  {
+    vtkWarningMacro("vtkRAPOrient: the salient curves could not be followed along the mesh "
+                    "edges at "
+      << this->NumberOfCurveGaps << (this->NumberOfCurveGaps == 1 ? " place" : " places")
+      << " (they jump between parts of the surface); they were split there");
   }
 
   // Quads or field-aligned.
@@ -988,6 +783,9 @@ void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
   os << indent << "SingularArrayName: " << name(this->SingularArrayName) << "\n";
   os << indent << "MotionArrayName: " << name(this->MotionArrayName) << "\n";
+  os << indent << "SurfaceEdgeArrayName: " << name(this->SurfaceEdgeArrayName) << "\n";
+  os << indent << "SurfaceEdgeWeightArrayName: " << name(this->SurfaceEdgeWeightArrayName)
+     << "\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "NumberOfCutEdges: " << this->NumberOfCutEdges << "\n";
   os << indent << "CutLength: " << this->CutLength << "\n";
@@ -998,4 +796,5 @@ void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfFilledPoints: " << this->NumberOfFilledPoints << "\n";
   os << indent << "BoundaryAgreement: " << this->BoundaryAgreement << "\n";
   os << indent << "UsedQuadCells: " << this->UsedQuadCells << "\n";
+  os << indent << "NumberOfCurveGaps: " << this->NumberOfCurveGaps << "\n";
 }

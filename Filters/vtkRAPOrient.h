@@ -13,9 +13,15 @@
  * vanishes take the direction of their neighbours.
  *
  * Input port 1 (optional): salient curves, polylines (vtkCrestLines output or
- * the user's own) on or near the surface. Each curve is snapped to the nearest
- * mesh vertices (an error if a curve point is farther from the surface than
- * CurveTolerance) and followed along mesh edges.
+ * the user's own) on or near the surface, followed along mesh edges through
+ * the vertices their samples snap to (rap::CurveEdges; an error if a curve
+ * point is farther from the surface than CurveTolerance). Curves that carry
+ * their mesh location (point arrays SurfaceEdgeArrayName and
+ * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) stay on the
+ * sheet of the surface they were made on; others snap to the nearest
+ * vertex. Where a curve cannot be followed along the edges (it jumps between
+ * two sheets that nearly touch, or between parts of the surface) it is split
+ * there, with one warning giving the number of gaps (NumberOfCurveGaps).
  *
  * Motion (rap::FlowRegions): one direction out of the Symmetry directions per
  * cell, continuous inside regions and turned by BoundaryTurn across the curves
@@ -154,6 +160,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The curves' point arrays that say where on the surface each curve point
+   * lies, as vtkCrestLines writes them (defaults "SurfaceEdge",
+   * "SurfaceEdgeWeight"). Curves without them, or whose locations do not fit
+   * this surface, are snapped by distance alone.
+   */
+  vtkSetStringMacro(SurfaceEdgeArrayName);
+  vtkGetStringMacro(SurfaceEdgeArrayName);
+  vtkSetStringMacro(SurfaceEdgeWeightArrayName);
+  vtkGetStringMacro(SurfaceEdgeWeightArrayName);
+  ///@}
+
+  ///@{
   /** Number of direction slices of the pattern set, for RAPSlice (default 36). */
   vtkSetClampMacro(NumberOfDirections, int, 1, 360);
   vtkGetMacro(NumberOfDirections, int);
@@ -214,6 +233,8 @@ public:
   vtkGetMacro(BoundaryAgreement, double);
   /** True when the last update tiled one RAP per quad. */
   vtkGetMacro(UsedQuadCells, bool);
+  /** Places where a curve could not be followed along the mesh edges and was split. */
+  vtkGetMacro(NumberOfCurveGaps, int);
   ///@}
 
   vtkRAPOrient(const vtkRAPOrient&) = delete;
@@ -243,6 +264,8 @@ protected:
   char* SliceArrayName;
   char* SingularArrayName;
   char* MotionArrayName;
+  char* SurfaceEdgeArrayName;
+  char* SurfaceEdgeWeightArrayName;
 
   int NumberOfRegions;
   int NumberOfCutEdges;
@@ -254,6 +277,7 @@ protected:
   vtkIdType NumberOfFilledPoints;
   double BoundaryAgreement;
   bool UsedQuadCells;
+  int NumberOfCurveGaps;
 
   std::unique_ptr<rap::OrientedTiling> Tiling;
 };

@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIdList.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -20,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -791,6 +793,154 @@ TEST(RAPOrient, ZeroFieldPointsTakeTheirNeighboursDirection)
     const Vec3 want = kLatitudes(PointOf(out, p)).normalized();
     EXPECT_GT(std::abs(d.dot(want)), 0.95) << p;
   }
+}
+
+// Two square sheets a fiftieth of an edge apart, the lower one shifted by
+// half an edge along x, so that the vertex nearest to the middle of an upper
+// edge along x lies on the lower sheet (as where a mesh's lips or eyelids
+// nearly touch). A curve along the upper sheet's row y = 0.5, with or
+// without the mesh location of its points (as vtkCrestLines writes them).
+struct TwoSheets
+{
+  static constexpr int N = 10;
+  vtkSmartPointer<vtkPolyData> Surface;
+  vtkSmartPointer<vtkPolyData> Curve;
+
+  static int Upper(int i, int j) { return j * (N + 1) + i; }
+
+  explicit TwoSheets(bool located)
+  {
+    MeshData m;
+    const double h = 1.0 / N;
+    for (int sheet = 0; sheet < 2; ++sheet)
+    {
+      const int first = static_cast<int>(m.Points.size());
+      for (int j = 0; j <= N; ++j)
+      {
+        for (int i = 0; i <= N; ++i)
+        {
+          m.Points.emplace_back(h * (i + 0.5 * sheet), h * j, -0.02 * h * sheet);
+        }
+      }
+      auto id = [first](int i, int j) { return first + j * (N + 1) + i; };
+      for (int j = 0; j < N; ++j)
+      {
+        for (int i = 0; i < N; ++i)
+        {
+          m.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+          m.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+        }
+      }
+    }
+    this->Surface = ToPolyData(m);
+    AddPointField(this->Surface, "FieldDirection", [](const Vec3&) { return Vec3(0, 1, 0); });
+
+    // Points on the upper sheet's vertices (1, 5) ... (9, 5) and halfway
+    // between them.
+    this->Curve = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkIdTypeArray> edge;
+    edge->SetName("SurfaceEdge");
+    edge->SetNumberOfComponents(2);
+    vtkNew<vtkDoubleArray> weight;
+    weight->SetName("SurfaceEdgeWeight");
+    vtkNew<vtkCellArray> line;
+    line->InsertNextCell(2 * (N - 2) + 1);
+    for (int k = 0; k <= 2 * (N - 2); ++k)
+    {
+      const int i = 1 + k / 2;
+      const bool middle = k % 2 == 1;
+      points->InsertNextPoint(h * (i + (middle ? 0.5 : 0.0)), 0.5, 0.0);
+      const vtkIdType ends[2] = { Upper(i, N / 2), Upper(middle ? i + 1 : i, N / 2) };
+      edge->InsertNextTypedTuple(ends);
+      weight->InsertNextValue(middle ? 0.5 : 0.0);
+      line->InsertCellPoint(k);
+    }
+    this->Curve->SetPoints(points);
+    this->Curve->SetLines(line);
+    if (located)
+    {
+      this->Curve->GetPointData()->AddArray(edge);
+      this->Curve->GetPointData()->AddArray(weight);
+    }
+  }
+};
+
+TEST(RAPOrient, CurvesThatCarryTheirMeshLocationStayOnTheirSheet)
+{
+  TwoSheets sheets(true);
+  vtkNew<vtkRAPOrient> orient;
+  MessageLog log(orient);
+  orient->SetCurvesData(sheets.Curve);
+  orient->SetRAPSize(0.1);
+  auto out = RunOrient(orient, sheets.Surface);
+  ASSERT_TRUE(log.Errors.empty()) << log.Errors;
+  EXPECT_EQ(log.Warnings, "");
+  EXPECT_EQ(orient->GetNumberOfCurveGaps(), 0);
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  // The curve as the upper sheet's edges from (1, 5) to (9, 5), each once.
+  vtkPolyData* edges = orient->GetOutput(2);
+  std::set<std::pair<vtkIdType, vtkIdType>> want, got;
+  for (int i = 1; i < TwoSheets::N - 1; ++i)
+  {
+    want.emplace(TwoSheets::Upper(i, TwoSheets::N / 2), TwoSheets::Upper(i + 1, TwoSheets::N / 2));
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
+  {
+    edges->GetCellPoints(c, ids);
+    ASSERT_EQ(ids->GetNumberOfIds(), 2);
+    got.emplace(std::min(ids->GetId(0), ids->GetId(1)), std::max(ids->GetId(0), ids->GetId(1)));
+  }
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(edges->GetNumberOfCells(), static_cast<vtkIdType>(want.size()));
+}
+
+TEST(RAPOrient, ACurveThatJumpsBetweenSheetsIsSplitWithOneWarning)
+{
+  // Without its locations every second sample of the curve snaps to the
+  // lower sheet, which no edge joins to the upper one: the curve is split at
+  // each jump, and the filter says how often instead of failing.
+  TwoSheets sheets(false);
+  vtkNew<vtkRAPOrient> orient;
+  MessageLog log(orient);
+  orient->SetCurvesData(sheets.Curve);
+  orient->SetRAPSize(0.1);
+  auto out = RunOrient(orient, sheets.Surface);
+  ASSERT_TRUE(log.Errors.empty()) << log.Errors;
+  ASSERT_EQ(out->GetNumberOfPoints(), sheets.Surface->GetNumberOfPoints());
+  const int gaps = orient->GetNumberOfCurveGaps();
+  EXPECT_GE(gaps, TwoSheets::N - 2);
+  EXPECT_TRUE(log.HasWarning("at " + std::to_string(gaps) + " places")) << log.Warnings;
+  const std::string said = "could not be followed";
+  const size_t first = log.Warnings.find(said);
+  EXPECT_EQ(log.Warnings.find(said, first + 1), std::string::npos) << "one warning: " << log.Warnings;
+  // Whatever stays of the curve runs along mesh edges of one sheet at a time.
+  vtkPolyData* edges = orient->GetOutput(2);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
+  {
+    edges->GetCellPoints(c, ids);
+    EXPECT_EQ(ids->GetId(0) <= TwoSheets::Upper(TwoSheets::N, TwoSheets::N),
+      ids->GetId(1) <= TwoSheets::Upper(TwoSheets::N, TwoSheets::N));
+  }
+
+  // Locations that do not fit the surface (a curve moved off it) are
+  // ignored: the same result as without them.
+  TwoSheets moved(true);
+  vtkDataArray* edge = moved.Curve->GetPointData()->GetArray("SurfaceEdge");
+  for (vtkIdType p = 0; p < edge->GetNumberOfTuples(); ++p)
+  {
+    edge->SetComponent(p, 0, edge->GetComponent(p, 0) + 1);
+    edge->SetComponent(p, 1, edge->GetComponent(p, 1) + 1);
+  }
+  vtkNew<vtkRAPOrient> again;
+  MessageLog log2(again);
+  again->SetCurvesData(moved.Curve);
+  again->SetRAPSize(0.1);
+  RunOrient(again, sheets.Surface);
+  EXPECT_TRUE(log2.Errors.empty()) << log2.Errors;
+  EXPECT_EQ(again->GetNumberOfCurveGaps(), gaps);
 }
 
 TEST(RAPOrient, NonManifoldEdgeIsSplitAndTiled)
