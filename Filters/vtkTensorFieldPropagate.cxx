@@ -173,6 +173,10 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
   // a curve; the curves snap to vertices, not edges, so no edge of a strip or
   // fan is avoided. Curves made on this mesh (vtkCrestLines) say which face
   // each segment lies in: no search then.
+  if (!rap::CheckPointIds(curves, error))
+  {
+    return false;
+  }
   rap::CurveSnap snap(mesh);
   const std::vector<rap::MeshLocation> locations = rap::ReadCurveLocations(curves, core.Surface,
     this->SurfaceEdgeArrayName.c_str(), this->SurfaceEdgeWeightArrayName.c_str());

@@ -26,8 +26,11 @@
  * e.g. vtkCrestLines' output or curves a user drew. Each polyline point must
  * lie within CurveTolerance (relative to the surface's bounding-box diagonal)
  * of the surface; the polyline is sampled every half mean edge length, each
- * sample snapped to the nearest surface point (vtkStaticCellLocator) and
- * given to that triangle's nearest vertex with its segment's tangent. A
+ * sample snapped to the nearest surface point (rap::CurveSnap) and given to
+ * that triangle's nearest vertex with its segment's tangent. Curves that
+ * carry their mesh location (point arrays SurfaceEdgeArrayName and
+ * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) need no search:
+ * each segment is put on the face that holds it. A
  * vertex's constraint is the mean power form of its samples' tangents
  * projected to its tangent plane; for N = 2 and 4 a tangent's sign is
  * irrelevant, for N = 1 the polyline's point order gives the direction.

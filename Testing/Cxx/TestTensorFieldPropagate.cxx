@@ -3,6 +3,9 @@
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
+#include "rapCurveSnap.h"
+#include "rapPolyData.h"
+#include "vtkCrestLines.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkTensorFieldPropagate.h"
 
@@ -162,6 +165,85 @@ TEST(TensorFieldPropagate, SphereWithAnEquatorPolyline)
       }
     }
   }
+}
+
+TEST(TensorFieldPropagate, CrestLinesAreLocatedByTheirArraysAsASearchWouldPutThem)
+{
+  // vtkCrestLines' points say which mesh edge they lie on (SurfaceEdge,
+  // SurfaceEdgeWeight); propagate then puts each segment on the face that
+  // holds it without a search. The same curves without those arrays (a
+  // user's polylines) are searched for: on a surface that does not nearly
+  // touch itself, the constraints and the field are exactly the same.
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->SetThetaResolution(48);
+  flower->SetPhiResolution(96);
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputConnection(flower->GetOutputPort());
+  crests->Update();
+  vtkPolyData* located = crests->GetOutput();
+  ASSERT_GT(located->GetNumberOfLines(), 4);
+
+  rap::PolyDataMesh mesh;
+  std::string error;
+  ASSERT_TRUE(mesh.Build(flower->GetOutput(), error, rap::SurfaceMesh::BuildLevel::Full,
+    rap::PolyDataMesh::Repair::Full))
+    << error;
+  const std::vector<rap::MeshLocation> locations =
+    rap::ReadCurveLocations(located, mesh, "SurfaceEdge", "SurfaceEdgeWeight");
+  ASSERT_EQ(static_cast<vtkIdType>(locations.size()), located->GetNumberOfPoints());
+  const rap::CurveSnap snap(mesh.Mesh);
+  for (vtkIdType p = 0; p < located->GetNumberOfPoints(); ++p)
+  {
+    ASSERT_TRUE(locations[p].IsKnown()) << p;
+    Vec3 x;
+    located->GetPoint(p, x.data());
+    EXPECT_LT((snap.LocationPoint(locations[p]) - x).norm(), 1e-12) << p;
+  }
+  // Curves moved off the mesh, or named arrays that do not exist: no locations.
+  EXPECT_TRUE(rap::ReadCurveLocations(located, mesh, "NoSuchArray", "SurfaceEdgeWeight").empty());
+  vtkNew<vtkPolyData> moved;
+  moved->DeepCopy(located);
+  for (vtkIdType p = 0; p < moved->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    moved->GetPoint(p, x);
+    x[2] += 1e-3 * mesh.Mesh.MeanEdgeLength();
+    moved->GetPoints()->SetPoint(p, x);
+  }
+  for (const rap::MeshLocation& l :
+    rap::ReadCurveLocations(moved, mesh, "SurfaceEdge", "SurfaceEdgeWeight"))
+  {
+    EXPECT_FALSE(l.IsKnown());
+  }
+
+  vtkNew<vtkPolyData> plain;
+  plain->ShallowCopy(located);
+  plain->GetPointData()->Initialize();
+  vtkSmartPointer<vtkPolyData> fields[2];
+  vtkIdType constrained[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    propagate->SetInputConnection(flower->GetOutputPort());
+    propagate->SetConstraintCurvesData(k == 0 ? located : plain.Get());
+    propagate->Update();
+    fields[k] = propagate->GetOutput();
+    constrained[k] = propagate->GetNumberOfConstrainedPoints();
+  }
+  EXPECT_GT(constrained[0], 50);
+  EXPECT_EQ(constrained[0], constrained[1]);
+  vtkDataArray* a = fields[0]->GetPointData()->GetArray("FieldTensor");
+  vtkDataArray* b = fields[1]->GetPointData()->GetArray("FieldTensor");
+  ASSERT_TRUE(a && b);
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 9; ++c)
+    {
+      largest = std::max(largest, std::abs(a->GetComponent(i, c) - b->GetComponent(i, c)));
+    }
+  }
+  EXPECT_LT(largest, 1e-9);
 }
 
 TEST(TensorFieldPropagate, QuadIndicesAreTheSumsOfTheirTriangles)
