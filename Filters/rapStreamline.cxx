@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace rap
 {
@@ -181,8 +182,18 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
     line.Reason = Streamline::End::Singular;
     return line;
   }
+  // The faces run through so far: a line that comes back into one is stuck
+  // (it circles a vertex where the field turns back, taking steps ever
+  // shorter than an edge, or closes on itself) and ends there, rather than
+  // running on to MaximumFaces.
+  std::unordered_set<int> visited;
   for (int faces = 0; faces < options.MaximumFaces; ++faces)
   {
+    if (!visited.insert(f).second)
+    {
+      line.Reason = Streamline::End::Singular;
+      break;
+    }
     line.Faces.push_back(f);
     // Midpoint rule: the heading at the start of the step, then at its middle.
     Vec3 w = FieldAt(mesh, field, f, p, dir, options.Symmetry);

@@ -11,8 +11,9 @@
  * edge it leaves the face by, and carries its heading over the hinge into the
  * next face (as vtkStreamTracer's surface mode does). The trace stops where
  * Stop says so for the face it would enter (or the edge it crosses), at the
- * mesh boundary, where the field vanishes, after MaximumLength, or after
- * MaximumFaces faces.
+ * mesh boundary, where the field vanishes or turns back, where it comes back
+ * into a face it ran through (it circles a vertex or closes on itself; End
+ * Singular), after MaximumLength, or after MaximumFaces faces.
  *
  * Vertices: each crossing of an edge also snaps to the nearer of the edge's
  * two ends; two consecutive such vertices are corners of the face in between,
@@ -45,7 +46,7 @@ struct VTKRAPFILTERS_EXPORT Streamline
   {
     Stopped,  ///< Stop said so
     Boundary, ///< left the mesh
-    Singular, ///< the field vanished or turned back
+    Singular, ///< the field vanished or turned back, or the line came back into a face
     Length    ///< MaximumLength or MaximumFaces reached
   };
   /** The traced line: its start, then every edge crossing. */

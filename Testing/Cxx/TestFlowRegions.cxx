@@ -4,6 +4,7 @@
 // follow the field.
 #include "rapFlowRegions.h"
 #include "rapOrientedTiling.h"
+#include "rapStreamline.h"
 #include "rapTestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <set>
 
 using namespace rap;
 using namespace rap::test;
@@ -284,6 +286,40 @@ TEST(FlowRegions, ContinuationsFollowAFieldAcrossTheMeshEdges)
   }
   EXPECT_LT(worst, 2.0 / n) << "a continuation strays " << worst * n << " edges off the field line";
   ExpectContinuousRegions(mesh, flow, curves);
+}
+
+TEST(FlowRegions, AContinuationThatClosesOnItselfEndsWhereItCloses)
+{
+  // Circles around the grid's centre: the streamline from a vertex off the
+  // centre is a closed orbit. It ends where it comes back into a face it ran
+  // through (after about one turn, each face once), instead of running round
+  // until MaximumLength or MaximumFaces.
+  const int n = 30;
+  const SurfaceMesh mesh = PlaneGrid(n).Build();
+  const Vec3 centre(0.5, 0.5, 0.0);
+  std::vector<Vec3> field(mesh.NumberOfVertices());
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const Vec3 r = mesh.Point(v) - centre;
+    field[v] = r.norm() > 0.0 ? Vec3(Vec3::UnitZ().cross(r).normalized()) : Vec3::UnitX();
+  }
+  StreamlineOptions options;
+  options.Symmetry = 2;
+  options.MaximumLength = 1000.0;
+  const int start = GridId(n, 15, 8);
+  const Streamline line =
+    TraceStreamline(mesh, field, start, field[start], [](int) { return false; }, options);
+  const std::set<int> faces(line.Faces.begin(), line.Faces.end());
+  EXPECT_EQ(faces.size(), line.Faces.size());
+  EXPECT_EQ(line.Reason, Streamline::End::Singular);
+  // About one turn of radius 7 edges.
+  const double turn = 2.0 * kPi * 7.0 / n;
+  EXPECT_GT(line.Length, 0.8 * turn);
+  EXPECT_LT(line.Length, 1.2 * turn);
+  for (const Vec3& p : line.Points)
+  {
+    EXPECT_NEAR((p - centre).norm(), 7.0 / n, 1.0 / n);
+  }
 }
 
 TEST(FlowRegions, OpenCurveOnASphereClosesAlongItsLatitude)
