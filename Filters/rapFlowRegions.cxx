@@ -467,18 +467,38 @@ FlowTerminals FindFlowTerminals(const SurfaceMesh& mesh, const BigVector<char>& 
 // running a long way on one and then on the other (a staircase). Searched
 // within a few edge rings of the given path; returns the vertices in order,
 // or the given path if nothing better is found.
+// What RoutePath keeps between calls, so that a call costs its own
+// neighbourhood, not the mesh: per mesh vertex its index among the searched
+// vertices (-1 outside; reset after each call), and buffers.
+struct RouteScratch
+{
+  explicit RouteScratch(int vertices)
+    : Local(vertices, -1)
+  {
+  }
+  std::vector<int> Local;
+  std::vector<int> Vertices;
+  std::vector<int> SlotStart; // per searched vertex: its first state slot
+  std::vector<int> Best;      // per slot: the state, or -1
+};
+
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
-  const std::vector<int>& path, int a, int b)
+  const std::vector<int>& path, int a, int b, RouteScratch& scratch)
 {
   const std::vector<int>& of = *cost.Of;
-  std::unordered_map<int, int> local;
-  std::vector<int> vertices;
-  for (int v : path)
-  {
-    if (local.emplace(v, static_cast<int>(vertices.size())).second)
+  std::vector<int>& local = scratch.Local;
+  std::vector<int>& vertices = scratch.Vertices;
+  vertices.clear();
+  auto add = [&](int v) {
+    if (local[v] < 0)
     {
+      local[v] = static_cast<int>(vertices.size());
       vertices.push_back(v);
     }
+  };
+  for (int v : path)
+  {
+    add(v);
   }
   const int rings = 8;
   for (int r = 0, begin = 0; r < rings; ++r)
@@ -488,42 +508,48 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
     {
       for (int s = 0; s < mesh.NumberOfSpokes(vertices[k]); ++s)
       {
-        const int w = mesh.Spoke(vertices[k], s);
-        if (local.emplace(w, static_cast<int>(vertices.size())).second)
-        {
-          vertices.push_back(w);
-        }
+        add(mesh.Spoke(vertices[k], s));
       }
     }
     begin = end;
   }
   // States: (vertex, the edge it was reached by); the cost of an edge depends
-  // on the previous one.
+  // on the previous one. A vertex's slots: one for no edge (a start), then
+  // one per spoke, the edge to that neighbour.
+  scratch.SlotStart.resize(vertices.size() + 1);
+  scratch.SlotStart[0] = 0;
+  for (size_t k = 0; k < vertices.size(); ++k)
+  {
+    scratch.SlotStart[k + 1] = scratch.SlotStart[k] + 1 + mesh.NumberOfSpokes(vertices[k]);
+  }
+  scratch.Best.assign(scratch.SlotStart.back(), -1);
+  // The slot of (v, reached from u), u = -1 for a start.
+  auto slot = [&](int v, int u) {
+    return scratch.SlotStart[local[v]] + (u < 0 ? 0 : 1 + mesh.SpokeIndex(v, u));
+  };
   struct State
   {
     double Cost;
-    int Vertex, Edge, Previous;
+    int Vertex, Edge, Previous, Slot;
   };
   std::vector<State> states;
-  std::unordered_map<long long, int> best; // (vertex, edge) -> state
-  auto key = [](int v, int e) { return (static_cast<long long>(v) << 32) | static_cast<unsigned>(e); };
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  auto push = [&](int v, int e, int previous, double c) {
-    auto it = best.find(key(v, e));
-    if (it != best.end() && states[it->second].Cost <= c)
+  auto push = [&](int v, int from, int e, int previous, double c) {
+    const int at = slot(v, from);
+    if (scratch.Best[at] >= 0 && states[scratch.Best[at]].Cost <= c)
     {
       return;
     }
-    states.push_back({ c, v, e, previous });
-    best[key(v, e)] = static_cast<int>(states.size()) - 1;
+    states.push_back({ c, v, e, previous, at });
+    scratch.Best[at] = static_cast<int>(states.size()) - 1;
     heap.emplace(c, static_cast<int>(states.size()) - 1);
   };
   for (int v : vertices)
   {
     if (of[v] == a)
     {
-      push(v, -1, -1, 0.0);
+      push(v, -1, -1, -1, 0.0);
     }
   }
   int found = -1;
@@ -532,7 +558,7 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
     const Item top = heap.top();
     heap.pop();
     const State s = states[top.second];
-    if (best[key(s.Vertex, s.Edge)] != top.second)
+    if (scratch.Best[s.Slot] != top.second)
     {
       continue;
     }
@@ -551,7 +577,7 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
     for (int k = 0; k < mesh.NumberOfSpokes(s.Vertex); ++k)
     {
       const int w = mesh.Spoke(s.Vertex, k);
-      if (!local.count(w))
+      if (local[w] < 0)
       {
         continue;
       }
@@ -560,8 +586,12 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
       const int e = mesh.EdgeOf(h);
       const Vec3 d = (mesh.Point(w) - mesh.Point(s.Vertex)).normalized();
       const Vec3 mean = (previousDirection + d).normalized();
-      push(w, e, top.second, s.Cost + cost(e, mean.allFinite() ? mean : d));
+      push(w, s.Vertex, e, top.second, s.Cost + cost(e, mean.allFinite() ? mean : d));
     }
+  }
+  for (int v : vertices)
+  {
+    local[v] = -1;
   }
   if (found < 0)
   {
@@ -796,6 +826,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   // Each chosen bridge with the shortest paths behind it joins two
   // terminals (or one and the boundary): routed again with the turn-aware
   // cost, that path is crossed last by the propagation.
+  RouteScratch scratch(nv);
   for (int e : chosen)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
@@ -824,10 +855,10 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
     // Routed again around its last route until it settles (the first route
     // may lie further off than one corridor).
-    std::vector<int> routed = RoutePath(mesh, cost, path, a, b);
+    std::vector<int> routed = RoutePath(mesh, cost, path, a, b, scratch);
     for (int pass = 0; pass < 3; ++pass)
     {
-      std::vector<int> again = RoutePath(mesh, cost, routed, a, b);
+      std::vector<int> again = RoutePath(mesh, cost, routed, a, b, scratch);
       if (again == routed)
       {
         break;
