@@ -26,8 +26,11 @@
  * e.g. vtkCrestLines' output or curves a user drew. Each polyline point must
  * lie within CurveTolerance (relative to the surface's bounding-box diagonal)
  * of the surface; the polyline is sampled every half mean edge length, each
- * sample snapped to the nearest surface point (vtkStaticCellLocator) and
- * given to that triangle's nearest vertex with its segment's tangent. A
+ * sample snapped to the nearest surface point (rap::CurveSnap) and given to
+ * that triangle's nearest vertex with its segment's tangent. Curves that
+ * carry their mesh location (point arrays SurfaceEdgeArrayName and
+ * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) need no search:
+ * each segment is put on the face that holds it. A
  * vertex's constraint is the mean power form of its samples' tangents
  * projected to its tangent plane; for N = 2 and 4 a tangent's sign is
  * irrelevant, for N = 1 the polyline's point order gives the direction.
@@ -205,6 +208,19 @@ public:
 
   ///@{
   /**
+   * Point arrays of the curves that say where on the mesh each curve point
+   * lies, as vtkCrestLines writes them (defaults SurfaceEdge, SurfaceEdgeWeight):
+   * curves that carry them are put on the mesh without a search. Curves
+   * without them, or whose locations do not fit this mesh, are searched for.
+   */
+  vtkSetStdStringFromCharMacro(SurfaceEdgeArrayName);
+  vtkGetCharFromStdStringMacro(SurfaceEdgeArrayName);
+  vtkSetStdStringFromCharMacro(SurfaceEdgeWeightArrayName);
+  vtkGetCharFromStdStringMacro(SurfaceEdgeWeightArrayName);
+  ///@}
+
+  ///@{
+  /**
    * About the last update: hard-constrained points, CG iterations (0 when
    * direct), and edges flipped to make the operator's triangulation intrinsic
    * Delaunay (0 when the mesh is Delaunay already).
@@ -212,6 +228,17 @@ public:
   vtkGetMacro(NumberOfConstrainedPoints, vtkIdType);
   vtkGetMacro(NumberOfIterations, int);
   vtkGetMacro(NumberOfIntrinsicFlips, int);
+  ///@}
+
+  ///@{
+  /**
+   * Where the last update's time went, in seconds: putting the curves on the
+   * mesh (CurveSeconds), and the linear algebra of the propagation
+   * (SolveSeconds: assembly, factorisation or multigrid setup, and the
+   * solve or iterations).
+   */
+  vtkGetMacro(CurveSeconds, double);
+  vtkGetMacro(SolveSeconds, double);
   ///@}
 
   vtkTensorFieldPropagate(const vtkTensorFieldPropagate&) = delete;
@@ -238,10 +265,14 @@ protected:
   std::string FieldDirectionArrayName;
   std::string FieldMagnitudeArrayName;
   std::string SingularityIndexArrayName;
+  std::string SurfaceEdgeArrayName;
+  std::string SurfaceEdgeWeightArrayName;
 
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;
   int NumberOfIntrinsicFlips;
+  double CurveSeconds;
+  double SolveSeconds;
 
 private:
   struct Core;
