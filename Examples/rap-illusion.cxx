@@ -11,6 +11,7 @@
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPMapper.h"
+#include "vtkRAPOrient.h"
 #include "vtkRAPPatternSource.h"
 
 #include "vtkCallbackCommand.h"
@@ -54,10 +55,15 @@ Output:
   --size WxH              picture size in pixels (default 1920x1080)
   --export FILE.vtp       also write the processed mesh with every array
 
-Camera (default: looking along -Z with +Y up at the reset camera):
+Camera (the model's silhouette fills 85% of the picture's width or height):
+  --view DIR              auto (default): the direction that shows most of
+                          the surface and of its salient curves, keeping +Y
+                          up; or -z, +z, -x, +x (looking along that axis,
+                          +Y up), -y (+Z up), +y (-Z up)
   --azimuth DEG           turn the camera about the view-up axis
   --elevation DEG         turn the camera up or down
-  --zoom F                zoom factor, > 1 moves closer
+  --roll DEG              turn the camera about its view direction
+  --zoom F                zoom factor on top of the framing, > 1 moves closer
 
 Field and patterns:
   --field SOURCE          where the field comes from:
@@ -70,8 +76,12 @@ Field and patterns:
                           propagated over the surface, opposite flow
                           across them)
   --symmetry 1|2|4        vector, line or cross field (default: 1 for
-                          vectors:NAME, which keeps the vectors' sign; 2 else)
-  --pattern NAME          circle, quad (default), nested or diamond
+                          vectors:NAME, which keeps the vectors' sign; 2 else;
+                          tensors and curvature have no sign: 2 or 4)
+  --pattern NAME          circle, quad, nested or diamond (default: diamond
+                          for --symmetry 4, quad else)
+  --tiling MODE           auto (default: one RAP per quad on all-quad meshes,
+                          field-aligned tiles else), quads or field
   --rap-size PX           RAP length on screen in pixels (default 48)
 
 Enhancements:
@@ -85,8 +95,8 @@ Enhancements:
   -h, --help              this text
 
 Errors are one line on stderr, "rap-illusion: STAGE: REASON" (STAGE: options,
-read, settings, input, field, crest lines, curvature, propagate, orient, flow
-adjust, render or write); warnings one line each, "rap-illusion: warning:
+read, settings, input, field, crest lines, curvature, propagate, view, orient,
+flow adjust, render or write); warnings one line each, "rap-illusion: warning:
 STAGE: TEXT". A failed run writes no file: the picture and the export appear
 together or not at all.
 
@@ -248,10 +258,12 @@ struct Options
   std::string Output = "illusion.png";
   std::string Export;
   int Size[2] = { 1920, 1080 };
-  double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
+  std::string View = "auto";
+  double Azimuth = 0.0, Elevation = 0.0, Roll = 0.0, Zoom = 1.0;
   std::string Field;
-  int Symmetry = 0; // 0: chosen by the field source
-  std::string Pattern = "quad";
+  int Symmetry = 0;         // 0: the field source's own (vtkRAPIllusion)
+  std::string Pattern;      // empty: the symmetry's own (vtkRAPIllusion)
+  std::string Tiling = "auto";
   double RAPSize = 48.0;
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, Quiet = false;
   std::string Shading = "phong";
@@ -326,7 +338,22 @@ int ParseOptions(int argc, char* argv[], Options& o)
         return BadOption("--size expects WxH with both between 16 and 16384, got '" + value + "'");
       }
     }
-    else if (arg == "--azimuth" || arg == "--elevation" || arg == "--zoom" ||
+    else if (arg == "--view")
+    {
+      vtkNew<vtkRAPIllusion> probe;
+      if (!next(o.View) || !probe->SetViewByName(o.View.c_str()))
+      {
+        return BadOption("--view expects auto, -z, +z, -x, +x, -y or +y, got '" + o.View + "'");
+      }
+    }
+    else if (arg == "--tiling")
+    {
+      if (!next(o.Tiling) || (o.Tiling != "auto" && o.Tiling != "quads" && o.Tiling != "field"))
+      {
+        return BadOption("--tiling expects auto, quads or field, got '" + o.Tiling + "'");
+      }
+    }
+    else if (arg == "--azimuth" || arg == "--elevation" || arg == "--roll" || arg == "--zoom" ||
       arg == "--rap-size")
     {
       double v;
@@ -337,6 +364,10 @@ int ParseOptions(int argc, char* argv[], Options& o)
       if (arg == "--azimuth")
       {
         o.Azimuth = v;
+      }
+      else if (arg == "--roll")
+      {
+        o.Roll = v;
       }
       else if (arg == "--elevation")
       {
@@ -519,18 +550,22 @@ bool Configure(vtkRAPIllusion* illusion, Options& o, const Reporter& report)
     illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
     illusion->SetCurvesData(curves);
   }
-  if (o.Symmetry == 0)
-  {
-    o.Symmetry = field.rfind("vectors:", 0) == 0 ? 1 : 2;
-  }
   illusion->SetSymmetry(o.Symmetry);
-  vtkNew<vtkRAPPatternSource> patternNames;
-  patternNames->SetPatternTypeByName(o.Pattern.c_str());
-  illusion->SetPatternType(patternNames->GetPatternType());
+  if (!o.Pattern.empty())
+  {
+    vtkNew<vtkRAPPatternSource> patternNames;
+    patternNames->SetPatternTypeByName(o.Pattern.c_str());
+    illusion->SetPatternType(patternNames->GetPatternType());
+  }
+  illusion->SetTilingMode(o.Tiling == "quads"
+      ? vtkRAPOrient::QUAD_CELLS
+      : (o.Tiling == "field" ? vtkRAPOrient::FIELD_ALIGNED : vtkRAPOrient::AUTOMATIC));
   illusion->SetRAPSize(o.RAPSize);
   illusion->SetImageSize(o.Size);
+  illusion->SetViewByName(o.View.c_str());
   illusion->SetAzimuth(o.Azimuth);
   illusion->SetElevation(o.Elevation);
+  illusion->SetRoll(o.Roll);
   illusion->SetZoom(o.Zoom);
   illusion->SetShadingMode(o.Shading == "none"
       ? vtkRAPMapper::NONE
@@ -590,6 +625,10 @@ bool RunIllusion(vtkRAPIllusion* illusion, const Reporter& report)
     Fail("render", messages.HasError() ? messages.GetFirstError() : "no picture came out");
     return false;
   }
+  const double* d = illusion->GetViewDirection();
+  char view[96];
+  std::snprintf(view, sizeof view, "view: looking along (%.2f, %.2f, %.2f)", d[0], d[1], d[2]);
+  report.Progress(view);
   // What the picture achieves along the salient curves (vtkFlowAdjust's measure).
   if (illusion->GetVisibleCurveLength() > 0.0)
   {

@@ -19,7 +19,8 @@ set(rap_rendering_nowrap_classes
   rapMessageObserver
   rapOffscreenWindow
   rapOpposition
-  rapPatterns)
+  rapPatterns
+  rapViewSelection)
 
 # Image-space cores use OpenCV; their headers stay private (not installed), so
 # the package's users need no OpenCV: the enhancements, the brick tiling, the

@@ -14,6 +14,8 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPolyDataMapper.h"
@@ -35,17 +37,21 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkTriangleFilter.h"
 #include "vtkPoints.h"
+#include "vtkCellArray.h"
+#include "vtkIdList.h"
 
 #include "rapImageEnhancements.h"
 #include "rapMessageObserver.h"
 #include "rapOffscreenWindow.h"
 #include "rapPolyData.h"
+#include "rapViewSelection.h"
 
 #include <vtksys/SystemInformation.hxx>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -184,11 +190,15 @@ std::string Gigabytes(double bytes)
 vtkRAPIllusion::vtkRAPIllusion()
   : FieldSource(FIELD_CREST)
   , FieldArrayName(nullptr)
-  , Symmetry(2)
-  , PatternType(vtkRAPPatternSource::QUAD)
+  , Symmetry(0)
+  , PatternType(-1)
+  , TilingMode(vtkRAPOrient::AUTOMATIC)
   , RAPSize(48.0)
+  , View(VIEW_AUTO)
   , Azimuth(0.0)
   , Elevation(0.0)
+  , Roll(0.0)
+  , FrameFill(0.85)
   , Zoom(1.0)
   , ShadingMode(vtkRAPMapper::PHONG)
   , FlowAdjust(true)
@@ -206,8 +216,51 @@ vtkRAPIllusion::vtkRAPIllusion()
   , MemoryLimit(0.0)
 {
   this->SetNumberOfInputPorts(2);
+  this->Camera = vtkSmartPointer<vtkCamera>::New();
   this->ImageSize[0] = 1920;
   this->ImageSize[1] = 1080;
+  for (int k = 0; k < 3; ++k)
+  {
+    this->ViewDirection[k] = k == 2 ? -1.0 : 0.0;
+    this->ViewUp[k] = k == 1 ? 1.0 : 0.0;
+  }
+}
+
+int vtkRAPIllusion::GetUsedSymmetry() const
+{
+  if (this->Symmetry != 0)
+  {
+    return this->Symmetry;
+  }
+  // Vectors keep their sign; every other source is a line field.
+  return this->FieldSource == FIELD_VECTORS ? 1 : 2;
+}
+
+int vtkRAPIllusion::GetUsedPatternType() const
+{
+  if (this->PatternType >= 0)
+  {
+    return this->PatternType;
+  }
+  // The paper's cross fields use diamonds (its Fig. 9).
+  return this->GetUsedSymmetry() == 4 ? vtkRAPPatternSource::DIAMOND : vtkRAPPatternSource::QUAD;
+}
+
+bool vtkRAPIllusion::SetViewByName(const char* name)
+{
+  rap::ViewAxis axis;
+  if (!name || !rap::ParseViewAxis(name, axis))
+  {
+    return false;
+  }
+  this->SetView(static_cast<int>(axis));
+  return true;
+}
+
+const char* vtkRAPIllusion::GetViewName(int view)
+{
+  return rap::ViewAxisName(static_cast<rap::ViewAxis>(
+    std::min(std::max(view, static_cast<int>(VIEW_AUTO)), static_cast<int>(VIEW_PLUS_Y))));
 }
 
 vtkRAPIllusion::~vtkRAPIllusion()
@@ -240,11 +293,22 @@ vtkPolyData* vtkRAPIllusion::GetProcessedMesh()
   return this->ProcessedMesh;
 }
 
+vtkCamera* vtkRAPIllusion::GetCamera()
+{
+  return this->Camera;
+}
+
 std::string vtkRAPIllusion::GetSettingsError() const
 {
-  if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
+  if (this->Symmetry != 0 && this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {
-    return "symmetry must be 1, 2 or 4, not " + std::to_string(this->Symmetry);
+    return "symmetry must be 1, 2 or 4 (or 0: the field source's own), not " +
+      std::to_string(this->Symmetry);
+  }
+  if (this->PatternType < -1 || this->PatternType > vtkRAPPatternSource::DIAMOND)
+  {
+    return "pattern type " + std::to_string(this->PatternType) +
+      " does not exist (0 to 3, or -1 for the symmetry's own)";
   }
   if (this->FieldSource == FIELD_VECTORS || this->FieldSource == FIELD_TENSORS)
   {
@@ -254,8 +318,9 @@ std::string vtkRAPIllusion::GetSettingsError() const
     }
   }
   // NaN passes the clamping setters and would give a picture of nothing.
-  const std::pair<const char*, double> numbers[4] = { { "azimuth", this->Azimuth },
-    { "elevation", this->Elevation }, { "zoom", this->Zoom }, { "RAP size", this->RAPSize } };
+  const std::pair<const char*, double> numbers[6] = { { "azimuth", this->Azimuth },
+    { "elevation", this->Elevation }, { "roll", this->Roll }, { "frame fill", this->FrameFill },
+    { "zoom", this->Zoom }, { "RAP size", this->RAPSize } };
   for (const auto& number : numbers)
   {
     if (!std::isfinite(number.second))
@@ -444,13 +509,101 @@ bool vtkRAPIllusion::CheckCoverage(vtkRenderWindow* window)
   }
   if (covered == 0)
   {
-    char camera[96];
-    std::snprintf(camera, sizeof camera, "azimuth %g, elevation %g, zoom %g", this->Azimuth,
-      this->Elevation, this->Zoom);
+    char camera[160];
+    std::snprintf(camera, sizeof camera, "view %s, azimuth %g, elevation %g, roll %g, zoom %g",
+      GetViewName(this->View), this->Azimuth, this->Elevation, this->Roll, this->Zoom);
     this->Fail(std::string("the surface covers no pixel of the picture (") + camera + ")");
     return false;
   }
   return true;
+}
+
+void vtkRAPIllusion::PlaceCamera(vtkCamera* camera, vtkPolyData* surface, vtkPolyData* curves)
+{
+  // The surface as points and triangles (polygons fanned: the view choice
+  // only needs what covers pixels).
+  rap::ViewScene scene;
+  scene.Points.resize(surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    surface->GetPoint(i, scene.Points[i].data());
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  vtkNew<vtkIdList> cell;
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    for (vtkIdType k = 2; k < cell->GetNumberOfIds(); ++k)
+    {
+      scene.Triangles.push_back({ static_cast<int>(cell->GetId(0)),
+        static_cast<int>(cell->GetId(k - 1)), static_cast<int>(cell->GetId(k)) });
+    }
+  }
+  rap::ViewDirection view = rap::AxisView(static_cast<rap::ViewAxis>(this->View));
+  if (this->View == VIEW_AUTO)
+  {
+    vtkCellArray* lines = curves ? curves->GetLines() : nullptr;
+    for (lines ? lines->InitTraversal() : void(); lines && lines->GetNextCell(cell);)
+    {
+      for (vtkIdType k = 1; k < cell->GetNumberOfIds(); ++k)
+      {
+        std::array<Eigen::Vector3d, 2> segment;
+        curves->GetPoint(cell->GetId(k - 1), segment[0].data());
+        curves->GetPoint(cell->GetId(k), segment[1].data());
+        scene.Curves.push_back(segment);
+      }
+    }
+    view = rap::ChooseView(scene, rap::AutomaticViewCandidates(), rap::ViewOptions(), rap::SMPFor)
+             .View;
+  }
+  // The user's turns on top, as vtkCamera makes them.
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition((-view.Direction).eval().data());
+  camera->SetViewUp(view.Up.data());
+  camera->Azimuth(this->Azimuth);
+  camera->Elevation(this->Elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Roll(this->Roll);
+  camera->GetDirectionOfProjection(view.Direction.data());
+  camera->GetViewUp(view.Up.data());
+  const rap::ViewFrame frame = rap::FrameSilhouette(scene.Points, view, camera->GetViewAngle(),
+    static_cast<double>(this->ImageSize[0]) / this->ImageSize[1], this->FrameFill);
+  camera->SetFocalPoint(frame.FocalPoint.data());
+  camera->SetPosition(frame.Position.data());
+  camera->SetViewUp(view.Up.data());
+  camera->Zoom(this->Zoom);
+  std::copy(view.Direction.data(), view.Direction.data() + 3, this->ViewDirection);
+  std::copy(view.Up.data(), view.Up.data() + 3, this->ViewUp);
+}
+
+void vtkRAPIllusion::RecordCamera(vtkCamera* camera, const double centre[3], double scale)
+{
+  // In the user's coordinates: chain = (user - centre) / scale.
+  this->Camera->DeepCopy(camera);
+  double position[3], focal[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  for (int k = 0; k < 3; ++k)
+  {
+    position[k] = position[k] * scale + centre[k];
+    focal[k] = focal[k] * scale + centre[k];
+  }
+  this->Camera->SetPosition(position);
+  this->Camera->SetFocalPoint(focal);
+  double range[2];
+  camera->GetClippingRange(range);
+  this->Camera->SetClippingRange(range[0] * scale, range[1] * scale);
+  vtkNew<vtkDoubleArray> record;
+  record->SetName("RAPCamera");
+  record->SetNumberOfValues(10);
+  const double* up = this->Camera->GetViewUp();
+  for (int k = 0; k < 3; ++k)
+  {
+    record->SetValue(k, position[k]);
+    record->SetValue(3 + k, focal[k]);
+    record->SetValue(6 + k, up[k]);
+  }
+  record->SetValue(9, this->Camera->GetViewAngle());
+  this->ProcessedMesh->GetFieldData()->AddArray(record);
 }
 
 int vtkRAPIllusion::RequestInformation(
@@ -509,8 +662,8 @@ int vtkRAPIllusion::RequestData(
   vtkPolyData* input = chainInput;
   std::vector<std::pair<std::string, double>> lengthArrays; // name, power of the length
 
-  // The scene first: the RAP size in pixels fixes the tiles' size on the
-  // surface through the camera.
+  // The window first: a machine that cannot render fails before the stages.
+  const int symmetry = this->GetUsedSymmetry();
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.5, 0.5, 0.5);
   this->SetProgressText("render");
@@ -524,20 +677,6 @@ int vtkRAPIllusion::RequestData(
   window->SetMultiSamples(8);
   window->SetSize(this->ImageSize[0], this->ImageSize[1]);
   window->AddRenderer(renderer);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 0.0, 1.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  double bounds[6];
-  input->GetBounds(bounds);
-  renderer->ResetCamera(bounds);
-  camera->Azimuth(this->Azimuth);
-  camera->Elevation(this->Elevation);
-  camera->OrthogonalizeViewUp();
-  camera->Zoom(this->Zoom);
-  const double pixelsPerUnit = this->ImageSize[1] /
-    (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
-
   // Stage 1: the field, as a point array of fieldMesh, and the salient curves
   // that separate regions (crest lines or the user's curves), if any.
   this->BeginStage("field");
@@ -607,7 +746,7 @@ int vtkRAPIllusion::RequestData(
     this->BeginStage("propagate");
     vtkNew<vtkTensorFieldPropagate> propagate;
     propagate->SetInputData(input);
-    propagate->SetSymmetryOrder(this->Symmetry);
+    propagate->SetSymmetryOrder(symmetry);
     if (this->NumberOfCurves > 0)
     {
       propagate->SetConstraintCurvesData(curves);
@@ -625,7 +764,10 @@ int vtkRAPIllusion::RequestData(
       return 0;
     }
     fieldMesh = propagate->GetOutput();
-    fieldName = propagate->GetFieldTensorArrayName();
+    // FieldTensor is a line field's own tensor; for vectors and crosses it is
+    // the power form at another angle, so vtkRAPOrient reads the directions.
+    fieldName = symmetry == 2 ? propagate->GetFieldTensorArrayName()
+                              : propagate->GetFieldDirectionArrayName();
   }
   else
   {
@@ -664,13 +806,24 @@ int vtkRAPIllusion::RequestData(
     this->CheckFieldDirections(input, field);
   }
 
+  // The view, once the salient curves are known (they count in the
+  // automatic choice); the RAP size in pixels fixes the tiles' size on the
+  // surface through the camera.
+  this->BeginStage("view");
+  this->UpdateProgress(0.3);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  this->PlaceCamera(camera, input, curves);
+  const double pixelsPerUnit = this->ImageSize[1] /
+    (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
+
   // Stage 2: one direction per region, field-aligned tiles.
   this->BeginStage("orient");
   vtkNew<vtkRAPOrient> orient;
   orient->SetInputData(fieldMesh);
   orient->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
-  orient->SetSymmetry(this->Symmetry);
+  orient->SetSymmetry(symmetry);
+  orient->SetTilingMode(this->TilingMode);
   orient->SetRAPSize(this->RAPSize / pixelsPerUnit);
   if (curves)
   {
@@ -696,7 +849,7 @@ int vtkRAPIllusion::RequestData(
   adjust->SetSideOffset(std::max(2.0, 0.05 * this->RAPSize));
   adjust->SetCamera(camera);
   adjust->SetImageSize(this->ImageSize);
-  adjust->SetSymmetry(this->Symmetry);
+  adjust->SetSymmetry(symmetry);
   adjust->SetAdjust(this->FlowAdjust);
   const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
   if (!adjustError.empty())
@@ -716,7 +869,7 @@ int vtkRAPIllusion::RequestData(
   this->UpdateProgress(0.8);
   vtkNew<vtkRAPMapper> mapper;
   mapper->SetInputData(this->ProcessedMesh);
-  mapper->GetDefaultPatternSource()->SetPatternType(this->PatternType);
+  mapper->GetDefaultPatternSource()->SetPatternType(this->GetUsedPatternType());
   mapper->SetShadingMode(this->ShadingMode);
   mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
   vtkNew<vtkActor> actor;
@@ -745,8 +898,10 @@ int vtkRAPIllusion::RequestData(
   }
   this->BeginStage(nullptr);
   output->GetPointData()->GetScalars()->SetName("Illusion");
-  // The exported mesh: the user's points, curvatures in the user's units.
+  // The exported mesh: the user's points, curvatures in the user's units,
+  // and the camera its view-dependent flips were made for.
   this->ProcessedMesh->SetPoints(userInput->GetPoints());
+  this->RecordCamera(camera, frame.Centre, frame.Scale);
   for (const auto& array : lengthArrays)
   {
     ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(frame.Scale, array.second));
@@ -837,7 +992,7 @@ void vtkRAPIllusion::Enhance(
     // the silhouette, in complementary colours (brick red and cyan keep the
     // dark and light bands' luminances).
     vtkNew<vtkRAPPatternSource> patterns;
-    patterns->SetPatternType(this->PatternType);
+    patterns->SetPatternType(this->GetUsedPatternType());
     patterns->SetDarkColor(210 / 255.0, 75 / 255.0, 60 / 255.0);
     patterns->SetLightColor(110 / 255.0, 215 / 255.0, 215 / 255.0);
     patterns->Update();
@@ -912,9 +1067,18 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FieldSource: " << this->FieldSource << "\n";
   os << indent << "FieldArrayName: " << (this->FieldArrayName ? this->FieldArrayName : "(none)")
      << "\n";
-  os << indent << "Symmetry: " << this->Symmetry << "\n";
-  os << indent << "PatternType: " << vtkRAPPatternSource::GetPatternTypeName(this->PatternType)
-     << "\n";
+  os << indent << "Symmetry: " << this->Symmetry << " (used " << this->GetUsedSymmetry() << ")\n";
+  os << indent << "PatternType: "
+     << vtkRAPPatternSource::GetPatternTypeName(this->GetUsedPatternType())
+     << (this->PatternType < 0 ? " (the symmetry's own)" : "") << "\n";
+  os << indent << "TilingMode: " << this->TilingMode << "\n";
+  os << indent << "View: " << GetViewName(this->View) << "\n";
+  os << indent << "Roll: " << this->Roll << "\n";
+  os << indent << "FrameFill: " << this->FrameFill << "\n";
+  os << indent << "ViewDirection: " << this->ViewDirection[0] << " " << this->ViewDirection[1]
+     << " " << this->ViewDirection[2] << "\n";
+  os << indent << "ViewUp: " << this->ViewUp[0] << " " << this->ViewUp[1] << " "
+     << this->ViewUp[2] << "\n";
   os << indent << "RAPSize: " << this->RAPSize << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
   os << indent << "Azimuth: " << this->Azimuth << "\n";

@@ -16,13 +16,32 @@
  * (vtkRAPOrient: one direction per region, field-aligned RAP tiles whose
  * on-screen length is RAPSize pixels at the focal point), view-dependent flow
  * adjustment (vtkFlowAdjust, with FlowAdjust on), RAP placement
- * (vtkRAPMapper, pattern from PatternType), rendering with the camera looking
- * along -Z with +Y up at the reset camera, then moved by Azimuth, Elevation and
- * Zoom, on a mid-grey background; then the image-space enhancements
+ * (vtkRAPMapper, pattern from PatternType), rendering on a mid-grey
+ * background with the camera that View chooses (the automatic view by default,
+ * see below), turned by Azimuth, Elevation and Roll, framed so that the
+ * model's projected silhouette fills FrameFill of the picture's limiting
+ * dimension, then zoomed by Zoom; then the image-space enhancements
  * (rapImageEnhancements): BackgroundFlow (default on) tiles the background
  * with brick-laid RAPs in complementary colours flowing against the surface
  * across its silhouette, UnsharpMask darkens the far side of depth edges, LIC
  * streaks the surface along the projected field.
+ *
+ * The view (stage "view", after the field so that the salient curves count):
+ * VIEW_AUTO (default) chooses the direction by a measured criterion over 48
+ * candidates that keep the model's +Y axis up (projected area and the visible
+ * share of the salient curves' length, from low-resolution item buffers:
+ * rap::ChooseView, rapViewSelection.h); VIEW_MINUS_Z (looking along -Z with
+ * +Y up, the view before the automatic one existed), VIEW_PLUS_Z,
+ * VIEW_MINUS_X, VIEW_PLUS_X (+Y up), VIEW_MINUS_Y (+Z up) and VIEW_PLUS_Y (-Z
+ * up) look along that axis. GetViewDirection() and GetViewUp() tell the
+ * camera the last update used.
+ *
+ * Symmetry 0 (default) is the field source's own: 1 for vectors (they keep
+ * their sign), 2 for everything else; GetUsedSymmetry() tells. Tensor and
+ * curvature fields have no sign: with symmetry 1 the orient stage fails and
+ * says so.
+ * PatternType -1 (default) is DIAMOND for cross fields (symmetry 4, as in the
+ * paper) and QUAD else.
  *
  * Settings that cannot work are reported with a clear error
  * (GetSettingsError(); RequestData then fails).
@@ -67,6 +86,7 @@
 #include <vector>  // for std::vector
 
 class vtkActor;
+class vtkCamera;
 class vtkDataArray;
 class vtkPolyData;
 class vtkRenderWindow;
@@ -100,15 +120,30 @@ public:
   ///@}
 
   ///@{
-  /** Symmetry of the field: 1 vector, 2 line (default), 4 cross. */
+  /**
+   * Symmetry of the field: 1 vector, 2 line, 4 cross, or 0 (default): the
+   * field source's own (see the class description). GetUsedSymmetry() is the
+   * one the settings give.
+   */
   vtkSetMacro(Symmetry, int);
   vtkGetMacro(Symmetry, int);
+  int GetUsedSymmetry() const;
   ///@}
 
   ///@{
-  /** Pattern type, a vtkRAPPatternSource type (default QUAD). */
+  /**
+   * Pattern type, a vtkRAPPatternSource type, or -1 (default): DIAMOND for
+   * cross fields, QUAD else. GetUsedPatternType() is the one the settings give.
+   */
   vtkSetMacro(PatternType, int);
   vtkGetMacro(PatternType, int);
+  int GetUsedPatternType() const;
+  ///@}
+
+  ///@{
+  /** How vtkRAPOrient tiles the surface, a vtkRAPOrient::TilingModes value (default AUTOMATIC). */
+  vtkSetClampMacro(TilingMode, int, 0, 2);
+  vtkGetMacro(TilingMode, int);
   ///@}
 
   ///@{
@@ -123,14 +158,62 @@ public:
   vtkGetVector2Macro(ImageSize, int);
   ///@}
 
+  enum Views
+  {
+    VIEW_AUTO = 0,    ///< chosen by a measured criterion (see the class description)
+    VIEW_MINUS_Z = 1, ///< looking along -Z, +Y up
+    VIEW_PLUS_Z = 2,  ///< looking along +Z, +Y up
+    VIEW_MINUS_X = 3, ///< looking along -X, +Y up
+    VIEW_PLUS_X = 4,  ///< looking along +X, +Y up
+    VIEW_MINUS_Y = 5, ///< looking along -Y, +Z up
+    VIEW_PLUS_Y = 6   ///< looking along +Y, -Z up
+  };
+
   ///@{
-  /** Camera moves from the default view, degrees and factor (defaults 0, 0, 1). */
+  /**
+   * The camera's direction (default VIEW_AUTO); by name: "auto", "-z", "+z",
+   * "-x", "+x", "-y", "+y" (SetViewByName is false for any other name).
+   */
+  vtkSetClampMacro(View, int, VIEW_AUTO, VIEW_PLUS_Y);
+  vtkGetMacro(View, int);
+  bool SetViewByName(const char* name);
+  static const char* GetViewName(int view);
+  ///@}
+
+  ///@{
+  /**
+   * Camera moves on top of the view, degrees (defaults 0): Azimuth about the
+   * view-up axis, Elevation up or down, Roll about the view direction.
+   */
   vtkSetMacro(Azimuth, double);
   vtkGetMacro(Azimuth, double);
   vtkSetMacro(Elevation, double);
   vtkGetMacro(Elevation, double);
+  vtkSetMacro(Roll, double);
+  vtkGetMacro(Roll, double);
+  ///@}
+
+  ///@{
+  /**
+   * Share of the picture's limiting dimension (the larger of the width and
+   * height shares) that the model's projected silhouette fills (default
+   * 0.85), and a zoom factor on top of that framing (default 1, > 1 closer).
+   */
+  vtkSetClampMacro(FrameFill, double, 0.01, 1.0);
+  vtkGetMacro(FrameFill, double);
   vtkSetClampMacro(Zoom, double, 1e-3, 1e3);
   vtkGetMacro(Zoom, double);
+  ///@}
+
+  ///@{
+  /**
+   * The last update's camera (a copy; the processed mesh carries it too, as
+   * the field array "RAPCamera": position, focal point, view up and view
+   * angle, 10 values), the direction it looked along and its view-up vector.
+   */
+  vtkCamera* GetCamera();
+  vtkGetVector3Macro(ViewDirection, double);
+  vtkGetVector3Macro(ViewUp, double);
   ///@}
 
   ///@{
@@ -220,9 +303,10 @@ public:
   double EstimatePictureBytes() const;
 
   /**
-   * What in the current settings cannot work (a symmetry other than 1, 2 or
-   * 4, a vector or tensor source without an array name, a NaN or infinite
-   * camera setting or RAP size), as one line ("" when everything can run).
+   * What in the current settings cannot work (a symmetry other than 0, 1, 2
+   * or 4, a vector or tensor source without an array name, a pattern type that does
+   * not exist, a NaN or infinite camera setting or RAP size), as one line (""
+   * when everything can run).
    */
   std::string GetSettingsError() const;
 
@@ -265,16 +349,30 @@ protected:
   void CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field);
   /** Fail when the rendered surface covers no pixel of the picture (z-buffer). */
   bool CheckCoverage(vtkRenderWindow* window);
+  /**
+   * The camera for the picture: View (choosing among candidates with the
+   * salient curves, if any), Azimuth, Elevation and Roll, the silhouette
+   * framing and Zoom.
+   */
+  void PlaceCamera(vtkCamera* camera, vtkPolyData* surface, vtkPolyData* curves);
+  /** Keep the chain's camera in the user's coordinates (GetCamera, "RAPCamera"). */
+  void RecordCamera(vtkCamera* camera, const double centre[3], double scale);
 
   int FieldSource;
   char* FieldArrayName;
   int Symmetry;
   int PatternType;
+  int TilingMode;
   double RAPSize;
   int ImageSize[2];
+  int View;
   double Azimuth;
   double Elevation;
+  double Roll;
+  double FrameFill;
   double Zoom;
+  double ViewDirection[3];
+  double ViewUp[3];
   int ShadingMode;
   bool FlowAdjust;
   bool BackgroundFlow;
@@ -292,6 +390,7 @@ protected:
   double MemoryLimit;
 
   vtkSmartPointer<vtkPolyData> ProcessedMesh;
+  vtkSmartPointer<vtkCamera> Camera;
   std::string FailedStage;
   std::string LastErrorText;
   std::string WarningText;

@@ -76,7 +76,7 @@ def main(argv):
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
     window.AddRenderer(renderer)
-    camera = renderer.GetActiveCamera()  # the program's default view
+    camera = renderer.GetActiveCamera()  # looking along -Z (rap-illusion --view -z)
     camera.SetPosition(0, 0, 1)
     camera.SetFocalPoint(0, 0, 0)
     camera.SetViewUp(0, 1, 0)

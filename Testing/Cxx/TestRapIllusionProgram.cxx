@@ -8,6 +8,7 @@
 #include "vtkRAPOrient.h"
 
 #include "vtkCamera.h"
+#include "vtkFieldData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -57,10 +58,12 @@ TEST_F(RapIllusionProgram, DefaultRunRendersTheFlower)
   // ridge, seen as two lines a few tiles apart here). Decode horizontal bands
   // across the petal: the clear ones point along +x or -x, both ways appear,
   // in at most three runs (one per side of the two lines), not interleaved.
+  // The flower is framed to 85 % of the height: the petal spans x 960 to
+  // 1415 and y 440 to 630.
   std::vector<double> rows; // cos of the motion angle, bottom to top
-  for (int y = 440; y < 640; y += 16)
+  for (int y = 452; y + 16 <= 628; y += 16)
   {
-    const test::Motion m = test::DecodeMotion(image, 1150, y, 1290, y + 16, PatternStyle().Colours);
+    const test::Motion m = test::DecodeMotion(image, 1180, y, 1360, y + 16, PatternStyle().Colours);
     if (m.Pairs > 1500 && m.Strength > 0.015)
     {
       rows.push_back(std::cos(m.Angle));
@@ -100,7 +103,8 @@ TEST_F(RapIllusionProgram, OptionsShapeThePicture)
   EXPECT_TRUE(this->Exists("mesh.vtp"));
   const test::ProgramResult help = this->Run("--help");
   EXPECT_EQ(help.Status, 0);
-  for (const char* option : { "--output", "--size", "--azimuth", "--elevation", "--zoom",
+  for (const char* option : { "--output", "--size", "--view", "--azimuth", "--elevation", "--roll",
+         "--zoom", "--tiling",
          "--field", "--symmetry", "--pattern", "--rap-size", "--no-flow-adjust",
          "--no-background", "--shading", "--unsharp", "--lic", "--export" })
   {
@@ -189,7 +193,7 @@ TEST_F(RapIllusionProgram, ExportCarriesTheFinalMotionAndTheMeasure)
   ASSERT_NE(exported->GetPointData()->GetArray("RAPDirection"), nullptr);
 
   // The curves on the mesh (as vtkRAPOrient snaps the crest lines) and the
-  // program's camera: looking along -Z at the reset camera.
+  // program's camera, which the export carries.
   vtkNew<vtkCrestLines> crest;
   crest->SetInputData(exported);
   vtkNew<vtkRAPOrient> orient;
@@ -198,12 +202,13 @@ TEST_F(RapIllusionProgram, ExportCarriesTheFinalMotionAndTheMeasure)
   orient->Update();
   vtkNew<vtkRenderer> renderer;
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0.0, 0.0, 1.0);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  double bounds[6];
-  exported->GetBounds(bounds);
-  renderer->ResetCamera(bounds);
+  vtkDataArray* record = exported->GetFieldData()->GetArray("RAPCamera");
+  ASSERT_NE(record, nullptr);
+  ASSERT_EQ(record->GetNumberOfValues(), 10);
+  camera->SetPosition(record->GetComponent(0, 0), record->GetComponent(1, 0), record->GetComponent(2, 0));
+  camera->SetFocalPoint(record->GetComponent(3, 0), record->GetComponent(4, 0), record->GetComponent(5, 0));
+  camera->SetViewUp(record->GetComponent(6, 0), record->GetComponent(7, 0), record->GetComponent(8, 0));
+  camera->SetViewAngle(record->GetComponent(9, 0));
   vtkNew<vtkFlowAdjust> measure;
   measure->SetInputData(exported);
   measure->SetCurvesConnection(orient->GetOutputPort(2));

@@ -1,0 +1,615 @@
+// The default picture of a mesh: the camera (rap::ChooseView, the axis views,
+// the silhouette framing) and every field type through vtkRAPIllusion.
+// Shapes are generated: a flat blade, a plate lying flat, an elongated
+// animal-like body on legs, a statue-like figure with a clear up axis. The
+// pictures are decoded (band classes, motion direction), not only counted.
+#include "rapItemBuffer.h"
+#include "rapPatterns.h"
+#include "rapTestImages.h"
+#include "rapTestMeshes.h"
+#include "rapTestPolyData.h"
+#include "rapViewSelection.h"
+#include "vtkRAPIllusion.h"
+#include "vtkRAPMapper.h"
+#include "vtkRAPPatternSource.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace rap;
+using namespace rap::test;
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+struct Part
+{
+  Vec3 Centre;
+  Vec3 Axes;
+};
+
+// Ellipsoids, one component each (a body on legs is several), apart from
+// each other.
+MeshData Parts(const std::vector<Part>& parts, int level = 3)
+{
+  MeshData mesh;
+  for (const Part& part : parts)
+  {
+    MeshData e = Ellipsoid(level, part.Axes.x(), part.Axes.y(), part.Axes.z());
+    const int offset = static_cast<int>(mesh.Points.size());
+    for (const Vec3& p : e.Points)
+    {
+      mesh.Points.push_back(p + part.Centre);
+    }
+    for (Triangle t : e.Triangles)
+    {
+      for (int& v : t)
+      {
+        v += offset;
+      }
+      mesh.Triangles.push_back(t);
+    }
+  }
+  return mesh;
+}
+
+// A thin blade standing in the YZ plane: seen along -Z it is a strip.
+MeshData Blade()
+{
+  return Parts({ { Vec3(0, 0, 0), Vec3(0.04, 1.0, 0.35) } }, 4);
+}
+// A plate lying flat (thin along Y): only views from above show its face.
+MeshData LyingPlate()
+{
+  return Parts({ { Vec3(0, 0, 0), Vec3(1.0, 0.04, 0.7) } }, 4);
+}
+// A four-legged body along Z with a head: seen along -Z it is end-on.
+MeshData Animal()
+{
+  std::vector<Part> parts = { { Vec3(0, 0, 0), Vec3(0.4, 0.35, 1.2) },
+    { Vec3(0, 0.35, 1.55), Vec3(0.22, 0.22, 0.3) } };
+  for (double x : { -0.25, 0.25 })
+  {
+    for (double z : { -0.8, 0.8 })
+    {
+      parts.push_back({ Vec3(x, -0.8, z), Vec3(0.09, 0.4, 0.09) });
+    }
+  }
+  return Parts(parts);
+}
+// A standing figure: body, head, a plinth; +Y up, wider than deep.
+MeshData Statue()
+{
+  return Parts({ { Vec3(0, 0, 0), Vec3(0.45, 1.0, 0.25) }, { Vec3(0, 1.32, 0), Vec3(0.25, 0.28, 0.25) },
+    { Vec3(0, -1.2, 0), Vec3(0.6, 0.15, 0.4) } });
+}
+
+ViewScene SceneOf(const MeshData& mesh)
+{
+  ViewScene scene;
+  scene.Points.assign(mesh.Points.begin(), mesh.Points.end());
+  for (const Triangle& t : mesh.Triangles)
+  {
+    scene.Triangles.push_back({ t[0], t[1], t[2] });
+  }
+  return scene;
+}
+
+// Dense candidates for the brute force: every 10 degrees of azimuth and elevation.
+std::vector<ViewDirection> DenseCandidates()
+{
+  std::vector<ViewDirection> views;
+  for (int e = 0; e <= 60; e += 10)
+  {
+    for (int a = 0; a < 360; a += 10)
+    {
+      views.push_back(TurnedView(a, e));
+    }
+  }
+  return views;
+}
+
+// The illusion's picture settings for the decoding tests: no shading (band
+// colours are exact), a plain grey background.
+void PictureSettings(vtkRAPIllusion* illusion, int width, int height)
+{
+  illusion->SetImageSize(width, height);
+  illusion->SetRAPSize(12.0);
+  illusion->SetShadingMode(vtkRAPMapper::NONE);
+  illusion->SetBackgroundFlow(false);
+}
+
+// The box of the pixels that show RAP bands, as shares of the width and height.
+void BandBox(const RGBImage& image, double& width, double& height, double& covered)
+{
+  int x0 = image.Width, x1 = -1, y0 = image.Height, y1 = -1;
+  size_t count = 0;
+  const auto& colours = PatternStyle().Colours;
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      if (ClassifyBand(image.At(x, y), colours, 60.0) >= 0)
+      {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+        ++count;
+      }
+    }
+  }
+  width = x1 >= x0 ? (x1 - x0 + 1.0) / image.Width : 0.0;
+  height = y1 >= y0 ? (y1 - y0 + 1.0) / image.Height : 0.0;
+  covered = static_cast<double>(count) / (static_cast<double>(image.Width) * image.Height);
+}
+
+Eigen::Matrix4d CompositeMatrix(vtkCamera* camera, double aspect)
+{
+  vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  Eigen::Matrix4d matrix;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      matrix(i, j) = m->GetElement(i, j);
+    }
+  }
+  return matrix;
+}
+
+// What the picture shows, pixel by pixel: the processed mesh rasterised
+// with the illusion's camera.
+struct PictureItems
+{
+  Eigen::Matrix4d Matrix;
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<vtkIdType> CellOf;
+  ItemBuffer Buffer;
+};
+
+void RasterizeProcessedMesh(vtkRAPIllusion* illusion, int w, int h, PictureItems& items)
+{
+  vtkPolyData* mesh = illusion->GetProcessedMesh();
+  items.Matrix = CompositeMatrix(illusion->GetCamera(), static_cast<double>(w) / h);
+  items.Points.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, items.Points[i].data());
+  }
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, cell);
+    for (vtkIdType k = 2; k < cell->GetNumberOfIds(); ++k)
+    {
+      items.Triangles.push_back({ static_cast<int>(cell->GetId(0)),
+        static_cast<int>(cell->GetId(k - 1)), static_cast<int>(cell->GetId(k)) });
+      items.CellOf.push_back(c);
+    }
+  }
+  items.Buffer.Rasterize(w, h, ItemBuffer::Project(items.Points, items.Matrix, w, h), items.Triangles);
+}
+
+// Share of the surface's pixels (two pixels in from its silhouette) that show
+// the neutral grey of cells without a pattern (shading off: exact colours).
+double GreyShare(vtkRAPIllusion* illusion, const RGBImage& image)
+{
+  PictureItems items;
+  RasterizeProcessedMesh(illusion, image.Width, image.Height, items);
+  size_t surface = 0, grey = 0;
+  for (int y = 2; y + 2 < image.Height; ++y)
+  {
+    for (int x = 2; x + 2 < image.Width; ++x)
+    {
+      bool inside = true;
+      for (int d = -2; d <= 2 && inside; ++d)
+      {
+        inside = items.Buffer.Item(x + d, y) >= 0 && items.Buffer.Item(x, y + d) >= 0;
+      }
+      if (!inside)
+      {
+        continue;
+      }
+      const std::uint8_t* p = image.At(x, y);
+      ++surface;
+      grey += std::abs(p[0] - 128) <= 3 && std::abs(p[1] - 128) <= 3 && std::abs(p[2] - 128) <= 3;
+    }
+  }
+  return surface ? static_cast<double>(grey) / surface : 1.0;
+}
+
+// Decoded motion of the picture against the motion the processed mesh
+// claims (cell RAPMotion, projected with the illusion's camera): the angle
+// errors in degrees of every block that decodes clearly.
+std::vector<double> MotionErrors(vtkRAPIllusion* illusion, const RGBImage& image, int block)
+{
+  vtkPolyData* mesh = illusion->GetProcessedMesh();
+  vtkDataArray* motion = mesh->GetCellData()->GetArray("RAPMotion");
+  std::vector<double> errors;
+  if (!motion)
+  {
+    ADD_FAILURE() << "no RAPMotion";
+    return errors;
+  }
+  const int w = image.Width, h = image.Height;
+  PictureItems items;
+  RasterizeProcessedMesh(illusion, w, h, items);
+  const Eigen::Matrix4d& matrix = items.Matrix;
+  const std::vector<Eigen::Vector3d>& points = items.Points;
+  const std::vector<std::array<int, 3>>& triangles = items.Triangles;
+  const std::vector<vtkIdType>& cellOf = items.CellOf;
+  const ItemBuffer& buffer = items.Buffer;
+  const double eps = 1e-3 * mesh->GetLength();
+  for (int by = 0; by + block <= h; by += block)
+  {
+    for (int bx = 0; bx + block <= w; bx += block)
+    {
+      const Motion m = DecodeMotion(image, bx, by, bx + block, by + block, PatternStyle().Colours);
+      const int item = buffer.Item(bx + block / 2, by + block / 2);
+      if (m.Pairs < block * block / 2 || m.Strength < 0.02 || item < 0)
+      {
+        continue;
+      }
+      // The same cell all over the block's middle: no tile border, no curve.
+      const vtkIdType c = cellOf[item];
+      double d[3];
+      motion->GetTuple(c, d);
+      const Eigen::Vector3d p =
+        (points[triangles[item][0]] + points[triangles[item][1]] + points[triangles[item][2]]) / 3.0;
+      const auto a = ItemBuffer::ProjectPoint(p, matrix, w, h);
+      const auto b = ItemBuffer::ProjectPoint(p + eps * Eigen::Vector3d(d[0], d[1], d[2]), matrix, w, h);
+      const Eigen::Vector2d s = (b.Position - a.Position).head<2>();
+      if (s.norm() < 0.3 * eps * w / mesh->GetLength())
+      {
+        continue; // the motion points at the viewer: nothing to decode
+      }
+      errors.push_back(AngleDifference(m.Angle, std::atan2(s.y(), s.x())) * 180.0 / kPi);
+    }
+  }
+  return errors;
+}
+}
+
+TEST(ViewSelection, AxisViewsLookAlongTheirAxisWithTheirUp)
+{
+  struct Expected
+  {
+    const char* Name;
+    Eigen::Vector3d Direction, Up;
+  };
+  const Expected expected[] = { { "-z", { 0, 0, -1 }, { 0, 1, 0 } }, { "+z", { 0, 0, 1 }, { 0, 1, 0 } },
+    { "-x", { -1, 0, 0 }, { 0, 1, 0 } }, { "+x", { 1, 0, 0 }, { 0, 1, 0 } },
+    { "-y", { 0, -1, 0 }, { 0, 0, 1 } }, { "+y", { 0, 1, 0 }, { 0, 0, -1 } } };
+  for (const Expected& e : expected)
+  {
+    ViewAxis axis;
+    ASSERT_TRUE(ParseViewAxis(e.Name, axis)) << e.Name;
+    EXPECT_STREQ(ViewAxisName(axis), e.Name);
+    const ViewDirection view = AxisView(axis);
+    EXPECT_EQ(view.Direction, e.Direction) << e.Name;
+    EXPECT_EQ(view.Up, e.Up) << e.Name;
+  }
+  ViewAxis axis;
+  EXPECT_TRUE(ParseViewAxis("AUTO", axis));
+  EXPECT_EQ(axis, ViewAxis::Auto);
+  EXPECT_FALSE(ParseViewAxis("z", axis));
+  EXPECT_FALSE(ParseViewAxis("top", axis));
+}
+
+TEST(ViewSelection, TurnedViewsAreVTKsAzimuthAndElevation)
+{
+  for (double azimuth : { 0.0, 30.0, 135.0, -60.0 })
+  {
+    for (double elevation : { 0.0, 20.0, 60.0 })
+    {
+      vtkNew<vtkCamera> camera;
+      camera->SetPosition(0, 0, 1);
+      camera->SetFocalPoint(0, 0, 0);
+      camera->SetViewUp(0, 1, 0);
+      camera->Azimuth(azimuth);
+      camera->Elevation(elevation);
+      camera->OrthogonalizeViewUp();
+      const ViewDirection view = TurnedView(azimuth, elevation);
+      Eigen::Vector3d d, up;
+      camera->GetDirectionOfProjection(d.data());
+      camera->GetViewUp(up.data());
+      EXPECT_LT((view.Direction - d).norm(), 1e-9) << azimuth << " " << elevation;
+      EXPECT_LT((view.Up - up).norm(), 1e-9) << azimuth << " " << elevation;
+    }
+  }
+}
+
+TEST(ViewSelection, FramingFillsTheLimitingDimension)
+{
+  for (const MeshData& mesh : { Blade(), Animal(), Statue(), LyingPlate() })
+  {
+    const std::vector<Eigen::Vector3d> points(mesh.Points.begin(), mesh.Points.end());
+    for (const ViewDirection& view :
+      { AxisView(ViewAxis::MinusZ), AxisView(ViewAxis::PlusX), TurnedView(40, 20),
+        AxisView(ViewAxis::MinusY) })
+    {
+      for (double aspect : { 16.0 / 9.0, 1.0, 0.6 })
+      {
+        const ViewFrame frame = FrameSilhouette(points, view, 30.0, aspect, 0.85);
+        EXPECT_NEAR(frame.Fill, 0.85, 1e-4);
+        EXPECT_NEAR((frame.FocalPoint - frame.Position).norm(), frame.Distance, 1e-9);
+        // The projection, independently: centred, 85 % of the limiting side.
+        const Eigen::Matrix4d matrix =
+          ViewMatrix(frame.Position, view, 30.0, aspect, points.front(), 10.0);
+        double lo[2] = { 1e9, 1e9 }, hi[2] = { -1e9, -1e9 };
+        for (const Eigen::Vector3d& p : points)
+        {
+          const ItemBuffer::ScreenPoint s = ItemBuffer::ProjectPoint(p, matrix, 2, 2);
+          ASSERT_TRUE(s.Valid);
+          for (int k = 0; k < 2; ++k)
+          {
+            lo[k] = std::min(lo[k], s.Position[k] - 1.0);
+            hi[k] = std::max(hi[k], s.Position[k] - 1.0);
+          }
+        }
+        EXPECT_NEAR(lo[0] + hi[0], 0.0, 1e-3);
+        EXPECT_NEAR(lo[1] + hi[1], 0.0, 1e-3);
+        EXPECT_NEAR(std::max(hi[0] - lo[0], hi[1] - lo[1]) / 2.0, 0.85, 1e-3);
+      }
+    }
+  }
+}
+
+TEST(ViewSelection, AutomaticViewIsNearTheBruteForceBest)
+{
+  ViewOptions fine;
+  fine.Resolution = 320;
+  const struct
+  {
+    const char* Name;
+    MeshData Mesh;
+  } shapes[] = { { "blade", Blade() }, { "plate", LyingPlate() }, { "animal", Animal() },
+    { "statue", Statue() } };
+  for (const auto& shape : shapes)
+  {
+    const ViewScene scene = SceneOf(shape.Mesh);
+    const ViewScore chosen = ChooseView(scene, AutomaticViewCandidates());
+    std::vector<ViewScore> all;
+    ChooseView(scene, DenseCandidates(), fine, SequentialFor, &all);
+    double best = 0.0;
+    for (const ViewScore& s : all)
+    {
+      best = std::max(best, s.Score);
+    }
+    const double score = ScoreView(scene, chosen.View, fine).Score;
+    EXPECT_GE(score, 0.95 * best) << shape.Name;
+    const Eigen::Vector3d& d = chosen.View.Direction;
+    if (std::string(shape.Name) == "blade")
+    {
+      EXPECT_GT(std::abs(d.x()), 0.85) << "the blade's face, not its edge";
+    }
+    else if (std::string(shape.Name) == "plate")
+    {
+      EXPECT_EQ(chosen.View.Elevation, 60.0) << "from above, where the face shows";
+    }
+    else if (std::string(shape.Name) == "animal")
+    {
+      EXPECT_GT(std::abs(d.x()), 0.7) << "from the side, not end-on";
+    }
+    else
+    {
+      EXPECT_LE(chosen.View.Elevation, 20.0) << "a standing figure seen standing";
+      EXPECT_GT(std::abs(d.z()), 0.8) << "from the front or the back, not the side";
+    }
+    // The model's up axis stays up on screen.
+    EXPECT_GT(chosen.View.Up.y(), 0.49) << shape.Name;
+  }
+}
+
+TEST(ViewSelection, SalientCurvesDecideBetweenFrontAndBack)
+{
+  // A sphere: every direction shows the same area. A ring of curves on its
+  // +Z side makes the view from +Z (looking along -Z) the best; on its -Z
+  // side, the view from -Z.
+  for (double side : { 1.0, -1.0 })
+  {
+    ViewScene scene = SceneOf(Icosphere(3));
+    for (int k = 0; k < 32; ++k)
+    {
+      const double a = 2 * kPi * k / 32, b = 2 * kPi * (k + 1) / 32;
+      const double r = 0.6, z = side * std::sqrt(1 - r * r);
+      scene.Curves.push_back({ Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z),
+        Eigen::Vector3d(r * std::cos(b), r * std::sin(b), z) });
+    }
+    std::vector<ViewScore> all;
+    const ViewScore chosen = ChooseView(scene, AutomaticViewCandidates(), ViewOptions(), SequentialFor, &all);
+    EXPECT_LT(chosen.View.Direction.z() * side, -0.9) << side;
+    EXPECT_GT(chosen.Curves, 0.7);
+    // The opposite view sees none of the ring.
+    EXPECT_LT(ScoreView(scene, AxisView(side > 0 ? ViewAxis::PlusZ : ViewAxis::MinusZ)).Curves, 0.05);
+  }
+}
+
+TEST(IllusionView, DefaultPictureFramesEachShape)
+{
+  const struct
+  {
+    const char* Name;
+    MeshData Mesh;
+  } shapes[] = { { "blade", Blade() }, { "animal", Animal() }, { "statue", Statue() } };
+  for (const auto& shape : shapes)
+  {
+    vtkNew<vtkRAPIllusion> illusion;
+    illusion->SetInputData(ToPolyData(shape.Mesh));
+    PictureSettings(illusion, 320, 180);
+    illusion->Update();
+    ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+    const RGBImage image = FromImageData(illusion->GetOutput());
+    double width, height, covered;
+    BandBox(image, width, height, covered);
+    const double limiting = std::max(width, height);
+    EXPECT_GE(limiting, 0.80) << shape.Name;
+    EXPECT_LE(limiting, 0.90) << shape.Name;
+    // The bands are all there and the picture moves along the claimed motion.
+    const std::array<double, 5> bands = BandFractions(image, PatternStyle().Colours);
+    for (int b = 0; b < 4; ++b)
+    {
+      EXPECT_GT(bands[b], 0.005) << shape.Name << " band " << b;
+    }
+    const std::vector<double> errors = MotionErrors(illusion, image, 12);
+    EXPECT_GE(errors.size(), 10u) << shape.Name;
+    EXPECT_LT(Median(errors), 25.0) << shape.Name;
+
+    // Zoom stays a factor on top of the framing.
+    illusion->SetZoom(0.5);
+    illusion->Update();
+    double zoomedWidth, zoomedHeight;
+    BandBox(FromImageData(illusion->GetOutput()), zoomedWidth, zoomedHeight, covered);
+    EXPECT_NEAR(std::max(zoomedWidth, zoomedHeight), 0.5 * limiting, 0.05) << shape.Name;
+  }
+}
+
+TEST(IllusionView, TheBladeShowsItsFaceAndAxisViewsStay)
+{
+  vtkNew<vtkRAPIllusion> illusion;
+  illusion->SetInputData(ToPolyData(Blade()));
+  PictureSettings(illusion, 320, 180);
+  illusion->Update();
+  ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+  double w, h, faceCovered, edgeCovered;
+  BandBox(FromImageData(illusion->GetOutput()), w, h, faceCovered);
+  EXPECT_GT(std::abs(illusion->GetViewDirection()[0]), 0.85);
+  // The camera travels with the processed mesh.
+  vtkDataArray* record = illusion->GetProcessedMesh()->GetFieldData()->GetArray("RAPCamera");
+  ASSERT_NE(record, nullptr);
+  EXPECT_EQ(record->GetNumberOfValues(), 10);
+
+  ASSERT_TRUE(illusion->SetViewByName("-z"));
+  EXPECT_FALSE(illusion->SetViewByName("sideways"));
+  illusion->Update();
+  ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+  BandBox(FromImageData(illusion->GetOutput()), w, h, edgeCovered);
+  EXPECT_DOUBLE_EQ(illusion->GetViewDirection()[2], -1.0);
+  EXPECT_DOUBLE_EQ(illusion->GetViewUp()[1], 1.0);
+  EXPECT_GT(faceCovered, 4.0 * edgeCovered) << "the face, not the edge";
+  // Framed anyway: the strip spans 85 % of the height.
+  EXPECT_NEAR(h, 0.85, 0.05);
+
+  // Roll on top: a quarter turn lays the strip along the width.
+  illusion->SetRoll(90.0);
+  illusion->Update();
+  BandBox(FromImageData(illusion->GetOutput()), w, h, edgeCovered);
+  EXPECT_GT(w, 3.0 * h);
+}
+
+TEST(IllusionView, EveryFieldTypeRendersOrSaysWhyNot)
+{
+  // An ellipsoid with a vector field turning about Z and the same as
+  // tensors; crest lines, curvature and the user's curves (a loop around it).
+  vtkSmartPointer<vtkPolyData> mesh = ToPolyData(Ellipsoid(4, 1.0, 0.7, 0.5));
+  const auto turning = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
+  AddPointField(mesh, "v", turning, 3);
+  AddPointField(mesh, "t", turning, 9);
+  vtkNew<vtkPolyData> loop;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(65);
+  for (int k = 0; k <= 64; ++k)
+  {
+    const double a = 2 * kPi * (k % 64) / 64;
+    if (k < 64)
+    {
+      points->InsertNextPoint(1.0 * std::cos(a), 0.7 * std::sin(a), 0.0);
+    }
+    line->InsertCellPoint(k % 64);
+  }
+  loop->SetPoints(points);
+  loop->SetLines(line);
+
+  const int sources[] = { vtkRAPIllusion::FIELD_VECTORS, vtkRAPIllusion::FIELD_TENSORS,
+    vtkRAPIllusion::FIELD_CREST, vtkRAPIllusion::FIELD_CURVATURE, vtkRAPIllusion::FIELD_CURVES };
+  for (int source : sources)
+  {
+    for (int symmetry : { 0, 1, 2, 4 })
+    {
+      vtkNew<vtkRAPIllusion> illusion;
+      illusion->SetInputData(mesh);
+      illusion->SetFieldSource(source);
+      illusion->SetFieldArrayName(source == vtkRAPIllusion::FIELD_TENSORS ? "t" : "v");
+      illusion->SetCurvesData(loop);
+      illusion->SetSymmetry(symmetry);
+      PictureSettings(illusion, 240, 160);
+      illusion->SetView(vtkRAPIllusion::VIEW_MINUS_Z);
+      const std::string label = "source " + std::to_string(source) + " symmetry " +
+        std::to_string(symmetry);
+      const bool signless =
+        source == vtkRAPIllusion::FIELD_TENSORS || source == vtkRAPIllusion::FIELD_CURVATURE;
+      illusion->Update();
+      if (symmetry == 1 && signless)
+      {
+        // One clear reason, from the stage that knows it.
+        EXPECT_STREQ(illusion->GetFailedStage(), "orient") << label;
+        EXPECT_NE(std::string(illusion->GetLastErrorText()).find("no sign"), std::string::npos)
+          << label << ": " << illusion->GetLastErrorText();
+        continue;
+      }
+      ASSERT_STREQ(illusion->GetFailedStage(), "") << label << ": " << illusion->GetLastErrorText();
+      const int used = illusion->GetUsedSymmetry();
+      EXPECT_EQ(used, symmetry ? symmetry : (source == vtkRAPIllusion::FIELD_VECTORS ? 1 : 2));
+      EXPECT_EQ(illusion->GetUsedPatternType(),
+        used == 4 ? vtkRAPPatternSource::DIAMOND : vtkRAPPatternSource::QUAD);
+      const RGBImage image = FromImageData(illusion->GetOutput());
+      const std::vector<double> errors = MotionErrors(illusion, image, 12);
+      EXPECT_GE(errors.size(), 8u) << label;
+      EXPECT_LT(Median(errors), 30.0) << label;
+      const double grey = GreyShare(illusion, image);
+      // Measured 0.8 % (curvature) to 2.9 % (crosses from vectors).
+      EXPECT_LT(grey, 0.035) << label;
+
+      // The motion follows the field: one of its symmetry's directions.
+      vtkPolyData* out = illusion->GetProcessedMesh();
+      vtkDataArray* motion = out->GetCellData()->GetArray("RAPMotion");
+      ASSERT_NE(motion, nullptr);
+      if (source == vtkRAPIllusion::FIELD_VECTORS && used == 1)
+      {
+        int along = 0, counted = 0;
+        vtkNew<vtkIdList> cell;
+        for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+        {
+          double m[3], p[3], centre[3] = { 0, 0, 0 };
+          motion->GetTuple(c, m);
+          out->GetCellPoints(c, cell);
+          for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+          {
+            out->GetPoint(cell->GetId(k), p);
+            for (int i = 0; i < 3; ++i)
+            {
+              centre[i] += p[i] / cell->GetNumberOfIds();
+            }
+          }
+          const Vec3 f = turning(Vec3(centre[0], centre[1], centre[2]));
+          if (Vec3(m[0], m[1], m[2]).norm() > 0.5 && std::hypot(centre[0], centre[1]) > 0.3)
+          {
+            ++counted;
+            along += f.normalized().dot(Vec3(m[0], m[1], m[2])) > 0.7 ? 1 : 0;
+          }
+        }
+        EXPECT_GT(along, 0.95 * counted) << "vectors keep their sign";
+      }
+    }
+  }
+}
