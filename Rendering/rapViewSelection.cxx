@@ -225,24 +225,26 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
 ViewScore ChooseView(const ViewScene& scene, const std::vector<ViewDirection>& candidates,
   const ViewOptions& options, const ParallelFor& parallelFor, std::vector<ViewScore>* scores)
 {
+  // Candidates in parallel (each buffer is small: bands of rows would leave
+  // cores idle); the choice runs in order, so it does not depend on the split.
+  std::vector<ViewScore> all(candidates.size());
+  parallelFor(static_cast<int>(candidates.size()), [&](int begin, int end) {
+    for (int k = begin; k < end; ++k)
+    {
+      all[k] = ScoreView(scene, candidates[k], options, SequentialFor);
+    }
+  });
   ViewScore best;
-  bool first = true;
+  for (size_t k = 0; k < all.size(); ++k)
+  {
+    if (k == 0 || all[k].Score > best.Score + 1e-3)
+    {
+      best = all[k];
+    }
+  }
   if (scores)
   {
-    scores->clear();
-  }
-  for (const ViewDirection& view : candidates)
-  {
-    const ViewScore score = ScoreView(scene, view, options, parallelFor);
-    if (scores)
-    {
-      scores->push_back(score);
-    }
-    if (first || score.Score > best.Score + 1e-3)
-    {
-      best = score;
-      first = false;
-    }
+    *scores = all;
   }
   return best;
 }
