@@ -13,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -667,14 +668,34 @@ int vtkRAPOrient::RequestData(
     return npts;
   };
   vtkIdType quads = 0, polygons = 0;
+  double quadSides = 0.0; // sum of the quads' mean side lengths
   for (vtkIdType c = polyOffset; c < numCells; ++c)
   {
     const int type = input->GetCellType(c);
     polygons += 1;
-    quads += cellSize(c) == 4 && type != VTK_TRIANGLE_STRIP ? 1 : 0;
+    if (cellSize(c) == 4 && type != VTK_TRIANGLE_STRIP)
+    {
+      quads += 1;
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      input->GetCellPoints(c, npts, pts);
+      for (int k = 0; k < 4; ++k)
+      {
+        double a[3], b[3];
+        input->GetPoint(pts[k], a);
+        input->GetPoint(pts[(k + 1) % 4], b);
+        quadSides += 0.25 * std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      }
+    }
   }
+  // One RAP per quad only where a quad is about one RAP long (within a factor
+  // 1.6 of RAPSize, when set): a fine simulation grid would give RAPs of a
+  // few pixels, a coarse one huge RAPs.
+  const double quadSide = quads > 0 ? quadSides / static_cast<double>(quads) : 0.0;
+  const bool quadsAreRAPSized = this->RAPSize <= 0.0 ||
+    (quadSide > this->RAPSize / 1.6 && quadSide < this->RAPSize * 1.6);
   bool quadCells = this->TilingMode == QUAD_CELLS ||
-    (this->TilingMode == AUTOMATIC && quads == polygons && quads > 0);
+    (this->TilingMode == AUTOMATIC && quads == polygons && quads > 0 && quadsAreRAPSized);
   if (quadCells && quads == 0)
   {
     vtkErrorMacro("vtkRAPOrient: quad-cell tiling was asked for, but the surface has no quads");

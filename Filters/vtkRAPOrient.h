@@ -34,8 +34,9 @@
  * parameterisation of any mesh (stripe patterns, rap::StripeParameterization):
  * per-corner (u, v) with u along the oriented field and v across it, one unit
  * per RAPSize in object space, so each unit cell of (u, v) is one RAP tile;
- * AUTOMATIC (default): QUAD_CELLS when every polygon is a quad, else
- * FIELD_ALIGNED. The three corners of a cell use one branch of the periodic
+ * AUTOMATIC (default): QUAD_CELLS when every polygon is a quad and the quads'
+ * mean side is within a factor 1.6 of RAPSize (any size while RAPSize is 0),
+ * else FIELD_ALIGNED. The three corners of a cell use one branch of the periodic
  * coordinates (they may jump by whole periods between cells, never inside one).
  *
  * Output port 0: the input with its arrays, plus (names settable):

@@ -55,7 +55,7 @@ target_compile_definitions(TestOrientRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PR
 rap_add_test(TestOppositionRendering RENDERING)
 target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
-rap_add_test(TestRapIllusionView RENDERING)
+rap_add_test(TestRapIllusionView RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
 foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput)

@@ -23,12 +23,14 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPlaneSource.h"
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -611,5 +613,59 @@ TEST(IllusionView, EveryFieldTypeRendersOrSaysWhyNot)
         EXPECT_GT(along, 0.95 * counted) << "vectors keep their sign";
       }
     }
+  }
+}
+
+TEST(IllusionView, QuadsTileByTheirSizeAndPatternsKeepTheirSizeUnderZoom)
+{
+  // A plane of quads with a field along +x, seen face on (480 x 270, the
+  // plane 2 x 1 framed to 85 % of the width: 204 pixels per unit).
+  const auto plane = [](int nx, int ny) {
+    vtkNew<vtkPlaneSource> source;
+    source->SetOrigin(-1, -0.5, 0);
+    source->SetPoint1(1, -0.5, 0);
+    source->SetPoint2(-1, 0.5, 0);
+    source->SetResolution(nx, ny);
+    source->Update();
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->DeepCopy(source->GetOutput());
+    AddPointField(mesh, "v", [](const Vec3&) { return Vec3(1, 0, 0); }, 3);
+    return mesh;
+  };
+  const auto render = [](vtkPolyData* mesh, double zoom, int tiling, double& period) {
+    vtkNew<vtkRAPIllusion> illusion;
+    illusion->SetInputData(mesh);
+    illusion->SetFieldSource(vtkRAPIllusion::FIELD_VECTORS);
+    illusion->SetFieldArrayName("v");
+    illusion->SetView(vtkRAPIllusion::VIEW_MINUS_Z);
+    PictureSettings(illusion, 480, 270);
+    illusion->SetRAPSize(24.0);
+    illusion->SetZoom(zoom);
+    illusion->SetTilingMode(tiling);
+    illusion->Update();
+    EXPECT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+    const RGBImage image = FromImageData(illusion->GetOutput());
+    period = MeasurePeriod(image, 0.0, PatternStyle().Colours);
+    std::printf("quads %d, zoom %g, tiling %d: RAP period %.1f pixels\n",
+      static_cast<int>(mesh->GetNumberOfCells()), zoom, tiling, period);
+  };
+  double period = 0.0;
+  // A fine simulation grid (160 x 80 quads of 2.5 pixels): field-aligned
+  // tiles of the RAP size, not one RAP per quad.
+  vtkSmartPointer<vtkPolyData> fine = plane(160, 80);
+  render(fine, 1.0, 0, period);
+  EXPECT_NEAR(period, 24.0, 0.2 * 24.0) << "fine grid";
+  // Asked for, one RAP per quad is what it gives.
+  render(fine, 1.0, 1, period);
+  EXPECT_LT(period, 8.0) << "one RAP per quad";
+  // Quads of about the RAP size (20 pixels) keep one RAP per quad.
+  render(plane(20, 10), 1.0, 0, period);
+  EXPECT_NEAR(period, 20.4, 0.2 * 20.4) << "RAP-sized quads";
+  // Zooming keeps the patterns' size on screen (a factor 1.5 of the target).
+  for (double zoom : { 0.25, 4.0 })
+  {
+    render(fine, zoom, 0, period);
+    EXPECT_GT(period, 24.0 / 1.5) << "zoom " << zoom;
+    EXPECT_LT(period, 24.0 * 1.5) << "zoom " << zoom;
   }
 }
