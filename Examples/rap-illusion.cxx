@@ -80,7 +80,8 @@ Field and patterns:
                           tensors and curvature have no sign: 2 or 4)
   --pattern NAME          circle, quad, nested or diamond (default: diamond
                           for --symmetry 4, quad else)
-  --tiling MODE           auto (default: one RAP per quad on all-quad meshes,
+  --tiling MODE           auto (default: one RAP per quad on all-quad meshes
+                          whose quads are about --rap-size on screen,
                           field-aligned tiles else), quads or field
   --rap-size PX           RAP length on screen in pixels (default 48)
 

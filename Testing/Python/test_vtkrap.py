@@ -64,6 +64,17 @@ class VtkrapPackage(unittest.TestCase):
         names = [illusion.GetStageName(i) for i in range(illusion.GetNumberOfStages())]
         self.assertEqual(names[-2:], ["render", "enhance"])
         self.assertIn("flow adjust", names)
+        self.assertIn("view", names)
+        # The camera: chosen (the flower faces +Z, so it is seen along -Z),
+        # kept with the processed mesh, settable by name.
+        self.assertEqual(illusion.GetView(), vtkrap.vtkRAPIllusion.VIEW_AUTO)
+        self.assertAlmostEqual(illusion.GetViewDirection()[2], -1.0, places=6)
+        self.assertAlmostEqual(illusion.GetCamera().GetDirectionOfProjection()[2], -1.0, places=6)
+        self.assertEqual(mesh.GetFieldData().GetArray("RAPCamera").GetNumberOfValues(), 10)
+        self.assertTrue(illusion.SetViewByName("+x"))
+        self.assertEqual(vtkrap.vtkRAPIllusion.GetViewName(illusion.GetView()), "+x")
+        self.assertFalse(illusion.SetViewByName("top"))
+        self.assertEqual(illusion.GetUsedSymmetry(), 2)
         self.assertTrue(all(illusion.GetStageSeconds(i) >= 0.0
                             for i in range(illusion.GetNumberOfStages())))
 
