@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numeric>
 
 namespace rap
 {
@@ -146,7 +147,105 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
       }
     }
   }
+  this->Source.resize(nf);
+  std::iota(this->Source.begin(), this->Source.end(), 0);
+  if (options.FieldAligned)
+  {
+    this->FillStripeWindings(mesh);
+  }
   return true;
+}
+
+void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
+{
+  // A face where only the stripes wind (the field has a direction and index
+  // 0 there) continues the stripes of its patterned neighbour across their
+  // shared edge: the neighbour's affine (u, v) at the unfolded third corner.
+  // Neighbours are the faces patterned before each pass (the lowest index
+  // wins), so the result does not depend on the order; three passes reach
+  // over small clusters. The seam moves to the face's other two edges. A
+  // face between neighbours that move different ways (on a curve or a cut)
+  // stays without a pattern.
+  const int nf = mesh.NumberOfFaces();
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    std::vector<std::array<int, 3>> fills; // face, its edge, the neighbour
+    for (int f = 0; f < nf; ++f)
+    {
+      if (!this->Singular[f] || this->Indices[f] != 0 || this->Orient.IsBranchFace(f))
+      {
+        continue;
+      }
+      int best = -1, edge = -1;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int twin = mesh.Twin(3 * f + k);
+        const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
+        if (g >= 0 && !this->Singular[g] && (best < 0 || g < best))
+        {
+          best = g;
+          edge = k;
+        }
+      }
+      // Not across a turn of the motion (a curve or a cut next to the face):
+      // every patterned neighbour must move the neighbour's way.
+      bool agree = best >= 0;
+      for (int k = 0; k < 3 && agree; ++k)
+      {
+        const int twin = mesh.Twin(3 * f + k);
+        const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
+        agree = g < 0 || this->Singular[g] ||
+          this->FaceDirection(mesh, g).dot(this->FaceDirection(mesh, best)) > 0.0;
+      }
+      if (agree)
+      {
+        fills.push_back({ f, edge, best });
+      }
+    }
+    if (fills.empty())
+    {
+      break;
+    }
+    for (const auto& fill : fills)
+    {
+      const int f = fill[0], k = fill[1], g = fill[2];
+      const Triangle& t = mesh.Face(f);
+      const Triangle& s = mesh.Face(g);
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      int ja = -1, jb = -1, jd = -1;
+      for (int j = 0; j < 3; ++j)
+      {
+        ja = s[j] == a ? j : ja;
+        jb = s[j] == b ? j : jb;
+        jd = s[j] != a && s[j] != b ? j : jd;
+      }
+      if (ja < 0 || jb < 0 || jd < 0)
+      {
+        continue;
+      }
+      const Vec3 pa = mesh.Point(a);
+      const Vec3 ab = mesh.Point(b) - pa, ad = mesh.Point(s[jd]) - pa, ac = mesh.Point(c) - pa;
+      const Vec3 e1 = ab.normalized();
+      const Vec3 e2 = mesh.FaceNormal(g).cross(e1);
+      Eigen::Matrix2d corners; // the neighbour's edges a->b and a->d, in its plane
+      corners << ab.norm(), ad.dot(e1), 0.0, ad.dot(e2);
+      const double side = ad.dot(e2) >= 0.0 ? 1.0 : -1.0;
+      const Eigen::Vector2d unfolded(ac.dot(e1), -side * (ac - ac.dot(e1) * e1).norm());
+      if (!(std::abs(corners.determinant()) > 1e-12 * ab.squaredNorm()))
+      {
+        continue;
+      }
+      const std::array<Eigen::Vector2d, 3>& uv = this->UV[g];
+      Eigen::Matrix2d change;
+      change.col(0) = uv[jb] - uv[ja];
+      change.col(1) = uv[jd] - uv[ja];
+      this->UV[f][k] = uv[ja];
+      this->UV[f][(k + 1) % 3] = uv[jb];
+      this->UV[f][(k + 2) % 3] = uv[ja] + change * corners.inverse() * unfolded;
+      this->Singular[f] = 0;
+      this->Source[f] = this->Source[g];
+    }
+  }
 }
 
 bool OrientedTiling::ComputeStripes(
@@ -212,6 +311,7 @@ int OrientedTiling::MotionBranch(int f, int k) const
 
 Vec3 OrientedTiling::FaceDirection(const SurfaceMesh& mesh, int f) const
 {
+  f = this->PatternFace(f);
   const int r = this->References[f];
   const int v = mesh.Face(f)[r];
   return this->Orient.Direction(mesh, v, this->MotionBranch(f, r));

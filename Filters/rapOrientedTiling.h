@@ -12,7 +12,10 @@
  * rap::FlowRegions turns each patterned face's motion (a multiple of 2 pi / N)
  * so that it is continuous inside regions and turned across the salient
  * curves, open ones included, and the face gets its corners' (u, v) on one
- * branch from the stripes for that motion: u runs along the motion.
+ * branch from the stripes for that motion: u runs along the motion. A face
+ * where only the stripes wind continues a patterned neighbour's stripes and
+ * motion across their shared edge, so that only true singularities of the
+ * field stay without a pattern.
  */
 #ifndef rapOrientedTiling_h
 #define rapOrientedTiling_h
@@ -70,8 +73,14 @@ public:
   Vec3 FaceDirection(const SurfaceMesh& mesh, int f) const;
   /** Per-corner (u, v) of face f (field-aligned tiling only). */
   const std::array<Eigen::Vector2d, 3>& FaceCoordinates(int f) const { return this->UV[f]; }
-  /** No pattern on face f: a singularity of the field or of the stripes. */
+  /**
+   * No pattern on face f: a singularity of the field (or, for one tile per
+   * quad, of the stripes). Field-aligned faces where only the stripes wind
+   * continue a patterned neighbour's stripes instead (PatternFace).
+   */
   bool IsSingular(int f) const { return this->Singular[f] != 0; }
+  /** The face whose stripes and motion face f shows: f itself, or the neighbour it continues. */
+  int PatternFace(int f) const { return this->Source.empty() ? f : this->Source[f]; }
   int NumberOfSingularFaces() const;
 
   ///@{
@@ -85,6 +94,7 @@ public:
 private:
   bool ComputeStripes(const SurfaceMesh& mesh, const Options& options, std::string& error);
   void ComputeCoordinates(const SurfaceMesh& mesh, const ParallelFor& parallelFor, bool motion);
+  void FillStripeWindings(const SurfaceMesh& mesh);
 
   Orientation Orient;
   FlowRegions Flow;
@@ -95,6 +105,7 @@ private:
   BigVector<int> References;
   BigVector<char> Singular;
   BigVector<std::array<Eigen::Vector2d, 3>> UV;
+  std::vector<int> Source;
 };
 
 } // namespace rap

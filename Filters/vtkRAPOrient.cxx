@@ -798,7 +798,7 @@ int vtkRAPOrient::RequestData(
       std::fill(cq, cq + cornerValues, 0.0f);
       const FaceRange faces{ cellFaceList.data() + cellFaceStart[c],
         cellFaceList.data() + cellFaceStart[c + 1] };
-      regions[c] = faces.empty() ? -1 : flow.FaceRegion(faces[0]);
+      regions[c] = faces.empty() ? -1 : flow.FaceRegion(tiling.PatternFace(faces[0]));
       slices[c] = -1;
       singulars[c] = 1;
       std::fill(motions + 3 * c, motions + 3 * c + 3, 0.0f);

@@ -608,7 +608,10 @@ TEST(RAPOrient, PointsOfEachFaceGiveTheTilesOfTheWeldedMesh)
     // differ; the tiles' quality may not: as good as the welded mesh's.
     const Measured ma = Measure(a, 0.1), mb = Measure(b, 0.1);
     EXPECT_LT(mb.Singular, nc / 50);
-    EXPECT_LE(std::abs(mb.Singular - ma.Singular), 2 + ma.Singular / 10);
+    // Stripe windings continue a neighbour's tiles (rap::OrientedTiling), so
+    // only a few cells stay singular, and which depends on the numbering.
+    EXPECT_LE(std::abs(mb.Singular - ma.Singular), 4 + ma.Singular / 10)
+      << "welded " << ma.Singular << ", soup " << mb.Singular;
     EXPECT_EQ(mb.WrongSlices, 0);
     EXPECT_LE(Quantile(mb.Angles, 0.5), 5.0);
     EXPECT_NEAR(Quantile(mb.Sizes, 0.5), 1.0, 0.15);

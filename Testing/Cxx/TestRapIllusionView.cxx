@@ -579,8 +579,10 @@ TEST(IllusionView, EveryFieldTypeRendersOrSaysWhyNot)
       EXPECT_GE(errors.size(), 8u) << label;
       EXPECT_LT(Median(errors), 30.0) << label;
       const double grey = GreyShare(illusion, image);
-      // Measured 0.8 % (curvature) to 2.9 % (crosses from vectors).
-      EXPECT_LT(grey, 0.035) << label;
+      std::printf("%s: grey share %.4f\n", label.c_str(), grey);
+      // Under 1 % (measured 0.03 % to 0.7 %; 0.8 % to 2.9 % before stripe
+      // windings continued their neighbours' tiles).
+      EXPECT_LT(grey, 0.01) << label;
 
       // The motion follows the field: one of its symmetry's directions.
       vtkPolyData* out = illusion->GetProcessedMesh();

@@ -56,7 +56,14 @@ TilingQuality MeasureTiling(const SurfaceMesh& mesh, const OrientedTiling& tilin
     q.SizeRatios.push_back(1.0 / (gv.norm() * spacing));
   }
   // Continuity: an interior edge between two non-singular faces that follow
-  // the same direction at its ends must carry the same (u, v) modulo 1.
+  // the same direction at its ends must carry the same (u, v) modulo 1. A
+  // face that continues its neighbour's stripes over a winding of the
+  // stripes (rap::OrientedTiling::PatternFace) carries the seam that the
+  // winding needs on its other edges: those edges are not checked.
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    q.FilledFaces += tiling.PatternFace(f) != f ? 1 : 0;
+  }
   for (int e = 0; e < mesh.NumberOfEdges(); ++e)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
@@ -66,7 +73,8 @@ TilingQuality MeasureTiling(const SurfaceMesh& mesh, const OrientedTiling& tilin
       continue;
     }
     const int f = SurfaceMesh::FaceOf(h), g = SurfaceMesh::FaceOf(t);
-    if (tiling.IsSingular(f) || tiling.IsSingular(g) ||
+    if (tiling.IsSingular(f) || tiling.IsSingular(g) || tiling.PatternFace(f) != f ||
+      tiling.PatternFace(g) != g ||
       tiling.FaceDirection(mesh, f).dot(tiling.FaceDirection(mesh, g)) < 0.5)
     {
       continue;

@@ -21,6 +21,8 @@ struct TilingQuality
   int CheckedEdges = 0;            ///< interior edges between two non-singular faces, same frame
   int DiscontinuousEdges = 0;      ///< of those, where u or v differ by more than 1e-3 mod 1
   int SingularFaces = 0;
+  /** Faces that continue a neighbour's stripes over a winding (not singular). */
+  int FilledFaces = 0;
 };
 
 /** Gradient (in the face plane) of values given at the corners of face f. */
