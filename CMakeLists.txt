@@ -29,6 +29,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 # Installed programs and Python modules find our libraries without LD_LIBRARY_PATH.
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 
+# The ParaView plugin's own build (Plugin/SubBuild.cmake): the same sources
+# against ParaView's VTK, in build/paraview. The main build below starts it as
+# an external project, so the two VTKs never meet in one CMake project.
+if (RAP_PARAVIEW_SUBBUILD)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/Plugin/SubBuild.cmake")
+  return ()
+endif ()
+
 # VTK's Python bindings belong to the system interpreter (Debian's python3-vtk9);
 # another python3 first on PATH (pyenv, conda) would give modules it cannot load.
 if (NOT DEFINED Python3_EXECUTABLE AND EXISTS "/usr/bin/python3")
@@ -89,6 +97,9 @@ include(Module/Package.cmake)
 if (RAP_WRAP_PYTHON)
   include(Module/Python.cmake)
 endif ()
+
+# The ParaView plugin (Plugin/), ON when ParaView's development files are found.
+include(Plugin/ParaViewPlugin.cmake)
 
 add_subdirectory(Examples)
 if (BUILD_TESTING)
