@@ -147,6 +147,11 @@ if (RAP_WRAP_PYTHON)
     ENVIRONMENT "${rap_python_env};RAP_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples/Python")
 endif ()
 
+# The ParaView plugin (Plugin/): pvpython and pvbatch (MPI) tests.
+if (TARGET rap-paraview-plugin)
+  include(ParaView/Tests.cmake)
+endif ()
+
 # The root vtk.module as VTK's own build would use it (Remote/vtkRAP).
 add_test(NAME TestRemoteModuleConfigure
   COMMAND "${CMAKE_COMMAND}"
