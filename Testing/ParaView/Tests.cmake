@@ -16,15 +16,17 @@ if (NOT RAP_PVPYTHON OR NOT RAP_PVBATCH OR NOT RAP_MPIEXEC)
     "(${RAP_PVBATCH}) and mpiexec (${RAP_MPIEXEC}): run Module/deps.sh")
 endif ()
 
+# retry_x.sh: a start whose X connection fails is started again (see there).
+set(rap_retry sh "${rap_pv_dir}/retry_x.sh")
 add_test(NAME TestParaViewPython
-  COMMAND "${RAP_PVPYTHON}" "${rap_pv_dir}/test_pvpython.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}")
+  COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${rap_pv_dir}/test_pvpython.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}")
 add_test(NAME TestParaViewBatchSerial
-  COMMAND "${RAP_PVBATCH}" "${rap_pv_dir}/test_pvbatch.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" serial)
+  COMMAND ${rap_retry} "${RAP_PVBATCH}" "${rap_pv_dir}/test_pvbatch.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" serial)
 add_test(NAME TestParaViewBatchMPI
-  COMMAND "${RAP_MPIEXEC}" -n 2 "${RAP_PVBATCH}" "${rap_pv_dir}/test_pvbatch.py"
+  COMMAND ${rap_retry} "${RAP_MPIEXEC}" -n 2 "${RAP_PVBATCH}" "${rap_pv_dir}/test_pvbatch.py"
     "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" mpi)
 add_test(NAME TestParaViewBatchSameField
-  COMMAND "${RAP_PVPYTHON}" "${rap_pv_dir}/test_pvbatch.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" compare)
+  COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${rap_pv_dir}/test_pvbatch.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" compare)
 set_tests_properties(TestParaViewPython TestParaViewBatchSerial TestParaViewBatchMPI
   TestParaViewBatchSameField PROPERTIES
   LABELS "rendering;paraview"
@@ -41,7 +43,7 @@ set_tests_properties(TestParaViewBatchSameField PROPERTIES FIXTURES_REQUIRED "ra
 
 # The README's ParaView example runs so that it cannot rot.
 add_test(NAME ExampleParaViewFlower
-  COMMAND "${RAP_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/ParaView/flower.py"
+  COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/ParaView/flower.py"
     "${rap_pv_out}/flower_paraview.png")
 set_tests_properties(ExampleParaViewFlower PROPERTIES
   LABELS "rendering;paraview;example"
