@@ -56,13 +56,17 @@ ExternalProject_Add(rap-paraview-plugin
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
 
-# cmake --install of the main build installs the plugin as well (its folder
-# under lib/paraview-5.11/plugins, with the modules it carries).
-install(CODE "execute_process(COMMAND \"${CMAKE_COMMAND}\" --install \"${rap_paraview_binary_dir}\"
-  --prefix \"\${CMAKE_INSTALL_PREFIX}\" --component paraview_plugins RESULT_VARIABLE rap_rc)
-if (rap_rc)
-  message(FATAL_ERROR \"installing the ParaView plugin failed\")
-endif ()")
+# cmake --install of the main build installs the plugin as well: its folder
+# under lib/paraview-5.11/plugins (RAP.so and the module libraries it loads)
+# and rap.plugins.xml; not the sub-build's development files (static
+# client-server wrappers, CMake files).
+install(CODE "foreach (rap_component IN ITEMS runtime paraview_plugins plugin Unspecified)
+  execute_process(COMMAND \"${CMAKE_COMMAND}\" --install \"${rap_paraview_binary_dir}\"
+    --prefix \"\${CMAKE_INSTALL_PREFIX}\" --component \${rap_component} RESULT_VARIABLE rap_rc)
+  if (rap_rc)
+    message(FATAL_ERROR \"installing the ParaView plugin (\${rap_component}) failed\")
+  endif ()
+endforeach ()")
 
 set(RAP_PARAVIEW_PLUGIN_FILE
   "${rap_paraview_binary_dir}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/RAP/RAP.so")
