@@ -10,8 +10,9 @@ set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build="$here/build-asan"
 sh "$here/Module/deps.sh"
+# The ParaView plugin stays out: pvpython and pvbatch are not instrumented.
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON \
-  -DRAP_SANITIZE=ON
+  -DRAP_SANITIZE=ON -DRAP_PARAVIEW_PLUGIN=OFF
 cmake --build "$build" -j2
 # detect_leaks at exit; halt at the first report; the reports name the frames.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
