@@ -15,6 +15,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkUnsignedCharArray.h"
@@ -235,6 +236,45 @@ void vtkRAPIllusion::SetCurvesData(vtkPolyData* curves)
   this->SetInputData(1, curves);
 }
 
+void vtkRAPIllusion::SetCamera(vtkCamera* camera)
+{
+  if (this->Camera != camera)
+  {
+    this->Camera = camera;
+    this->Modified();
+  }
+}
+
+vtkCamera* vtkRAPIllusion::GetCamera() const
+{
+  return this->Camera;
+}
+
+vtkMTimeType vtkRAPIllusion::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  return this->Camera ? std::max(own, this->Camera->GetMTime()) : own;
+}
+
+void vtkRAPIllusion::ApplyCamera(vtkCamera* camera, const double centre[3], double scale) const
+{
+  double position[3], focal[3];
+  this->Camera->GetPosition(position);
+  this->Camera->GetFocalPoint(focal);
+  for (int k = 0; k < 3; ++k)
+  {
+    position[k] = (position[k] - centre[k]) / scale;
+    focal[k] = (focal[k] - centre[k]) / scale;
+  }
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focal);
+  camera->SetViewUp(this->Camera->GetViewUp());
+  camera->SetViewAngle(this->Camera->GetViewAngle());
+  camera->SetParallelProjection(this->Camera->GetParallelProjection());
+  camera->SetParallelScale(this->Camera->GetParallelScale() / scale);
+  camera->OrthogonalizeViewUp();
+}
+
 vtkPolyData* vtkRAPIllusion::GetProcessedMesh()
 {
   return this->ProcessedMesh;
@@ -251,6 +291,16 @@ std::string vtkRAPIllusion::GetSettingsError() const
     if (!this->FieldArrayName || !*this->FieldArrayName)
     {
       return "the vector and tensor field sources need a point array name";
+    }
+  }
+  if (this->Camera)
+  {
+    const double* p = this->Camera->GetPosition();
+    const double* f = this->Camera->GetFocalPoint();
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, f));
+    if (!std::isfinite(d + p[0] + p[1] + p[2] + f[0] + f[1] + f[2]) || !(d > 0.0))
+    {
+      return "the camera's position and focal point must be finite and apart";
     }
   }
   // NaN passes the clamping setters and would give a picture of nothing.
@@ -531,10 +581,17 @@ int vtkRAPIllusion::RequestData(
   double bounds[6];
   input->GetBounds(bounds);
   renderer->ResetCamera(bounds);
-  camera->Azimuth(this->Azimuth);
-  camera->Elevation(this->Elevation);
-  camera->OrthogonalizeViewUp();
-  camera->Zoom(this->Zoom);
+  if (this->Camera)
+  {
+    this->ApplyCamera(camera, frame.Centre, frame.Scale);
+  }
+  else
+  {
+    camera->Azimuth(this->Azimuth);
+    camera->Elevation(this->Elevation);
+    camera->OrthogonalizeViewUp();
+    camera->Zoom(this->Zoom);
+  }
   const double pixelsPerUnit = this->ImageSize[1] /
     (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
 
@@ -920,6 +977,7 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Azimuth: " << this->Azimuth << "\n";
   os << indent << "Elevation: " << this->Elevation << "\n";
   os << indent << "Zoom: " << this->Zoom << "\n";
+  os << indent << "Camera: " << (this->Camera ? "the caller's" : "(default framing)") << "\n";
   os << indent << "ShadingMode: " << this->ShadingMode << "\n";
   os << indent << "FlowAdjust: " << this->FlowAdjust << "\n";
   os << indent << "BackgroundFlow: " << this->BackgroundFlow << "\n";

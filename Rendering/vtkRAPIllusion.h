@@ -67,6 +67,7 @@
 #include <vector>  // for std::vector
 
 class vtkActor;
+class vtkCamera;
 class vtkDataArray;
 class vtkPolyData;
 class vtkRenderWindow;
@@ -132,6 +133,23 @@ public:
   vtkSetClampMacro(Zoom, double, 1e-3, 1e3);
   vtkGetMacro(Zoom, double);
   ///@}
+
+  ///@{
+  /**
+   * A camera of the caller's, in the input's coordinates (default none).
+   * When set, the picture is taken through a copy of it (position, focal
+   * point, view up, view angle; the clipping range is fitted to the
+   * surface) instead of the default framing, and Azimuth, Elevation and
+   * Zoom are ignored. The RAP size holds at its focal point, and the flow
+   * adjustment and the background flow are those of its view.
+   * vtkRAPStreetArt uses it for the eye of an anamorphic painting.
+   */
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera() const;
+  ///@}
+
+  /** Modified also when the Camera moves. */
+  vtkMTimeType GetMTime() override;
 
   ///@{
   /** Shading, a vtkRAPMapper mode (default PHONG). */
@@ -265,6 +283,11 @@ protected:
   void CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field);
   /** Fail when the rendered surface covers no pixel of the picture (z-buffer). */
   bool CheckCoverage(vtkRenderWindow* window);
+  /**
+   * Point camera as Camera (the caller's, user coordinates) is, in the chain's
+   * coordinates (chain = (user - centre) / scale).
+   */
+  void ApplyCamera(vtkCamera* camera, const double centre[3], double scale) const;
 
   int FieldSource;
   char* FieldArrayName;
@@ -291,6 +314,7 @@ protected:
   double StageStart;
   double MemoryLimit;
 
+  vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkPolyData> ProcessedMesh;
   std::string FailedStage;
   std::string LastErrorText;
