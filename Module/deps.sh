@@ -4,7 +4,7 @@
 set -eu
 # clang-14 and libclang-rt-14-dev: the suite's fuzz test (libFuzzer) of the
 # program's input path.
-packages="cmake make g++ libvtk9-dev python3-vtk9 libeigen3-dev libopencv-dev \
+packages="cmake make g++ libvtk9-dev python3-vtk9 libeigen3-dev libopencv-dev libpng-dev \
 libgtest-dev xvfb xauth clang-14 libclang-rt-14-dev"
 missing=""
 for p in $packages; do

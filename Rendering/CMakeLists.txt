@@ -19,7 +19,8 @@ set(rap_rendering_nowrap_classes
   rapMessageObserver
   rapOffscreenWindow
   rapOpposition
-  rapPatterns)
+  rapPatterns
+  rapScaledPNG)
 
 # Image-space cores use OpenCV; their headers stay private (not installed), so
 # the package's users need no OpenCV: the enhancements, the brick tiling, the
@@ -36,11 +37,13 @@ if (rap_list_sources_only)
 endif ()
 
 vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc)
+# rapScaledPNG writes the pHYs chunk (print scale), which vtkPNGWriter cannot.
+vtk_module_find_package(PRIVATE PACKAGE PNG)
 vtk_module_add_module(RAP::Rendering
   CLASSES ${rap_rendering_classes}
   NOWRAP_CLASSES ${rap_rendering_nowrap_classes}
   PRIVATE_CLASSES ${rap_rendering_private_classes})
-vtk_module_link(RAP::Rendering PRIVATE opencv_core opencv_imgproc)
+vtk_module_link(RAP::Rendering PRIVATE opencv_core opencv_imgproc PNG::PNG)
 # rapOffscreenWindow connects to the X display itself (see its header).
 find_package(X11)
 if (X11_FOUND)
