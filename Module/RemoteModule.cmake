@@ -39,7 +39,7 @@ foreach (rap_part IN ITEMS Filters Rendering)
 endforeach ()
 
 vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
-vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc)
+vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc calib3d)
 vtk_module_find_package(PRIVATE PACKAGE PNG)
 vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(VTK::RAP
@@ -52,5 +52,5 @@ vtk_module_include(VTK::RAP PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Rendering>"
   "$<BUILD_INTERFACE:${rap_shim_dir}>")
-vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc PNG::PNG
+vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG
   Threads::Threads)

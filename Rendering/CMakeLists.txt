@@ -12,7 +12,8 @@ set(rap_rendering_classes
   vtkImageRAPTexture
   vtkRAPIllusion
   vtkRAPMapper
-  vtkRAPPatternSource)
+  vtkRAPPatternSource
+  vtkRAPStreetArt)
 set(rap_rendering_nowrap_classes
   rapFlowAdjust
   rapItemBuffer
@@ -24,26 +25,27 @@ set(rap_rendering_nowrap_classes
 
 # Image-space cores use OpenCV; their headers stay private (not installed), so
 # the package's users need no OpenCV: the enhancements, the brick tiling, the
-# planar-field sampling, and the vtkImageData <-> cv::Mat conversions of the
-# vtkImage* filters.
+# planar-field sampling, the vtkImageData <-> cv::Mat conversions of the
+# vtkImage* filters, and the street-art geometry (homographies: calib3d).
 set(rap_rendering_private_classes
   rapBrickTexture
   rapImageData
   rapImageEnhancements
-  rapPlanarField)
+  rapPlanarField
+  rapStreetArt)
 
 if (rap_list_sources_only)
   return ()
 endif ()
 
-vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc)
+vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc calib3d)
 # rapScaledPNG writes the pHYs chunk (print scale), which vtkPNGWriter cannot.
 vtk_module_find_package(PRIVATE PACKAGE PNG)
 vtk_module_add_module(RAP::Rendering
   CLASSES ${rap_rendering_classes}
   NOWRAP_CLASSES ${rap_rendering_nowrap_classes}
   PRIVATE_CLASSES ${rap_rendering_private_classes})
-vtk_module_link(RAP::Rendering PRIVATE opencv_core opencv_imgproc PNG::PNG)
+vtk_module_link(RAP::Rendering PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
 # rapOffscreenWindow connects to the X display itself (see its header).
 find_package(X11)
 if (X11_FOUND)
