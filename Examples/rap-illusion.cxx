@@ -12,10 +12,15 @@
 #include "vtkRAPIllusion.h"
 #include "vtkRAPMapper.h"
 #include "vtkRAPPatternSource.h"
+#include "vtkRAPStreetArt.h"
+#include "rapScaledPNG.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
@@ -80,6 +85,32 @@ Enhancements:
   --shading MODE          none, phong (default) or gooch
   --unsharp               darken depth edges (unsharp-masked depth)
   --lic                   blend a line integral convolution of the field
+
+Street art (an anamorphic ground painting that looks 3D from one spot):
+  --street-art H,D        paint the model on the ground for an eye H metres
+                          high, D metres (horizontally) from the painting's
+                          centre; -o then writes the ground picture (top
+                          down, far edge at the top, its scale in the PNG's
+                          pHYs chunk) and --size is the eye's picture
+  --ground WxL            the painted rectangle in metres: across x L along
+                          the view (default 2x3)
+  --ppm N                 ground picture pixels per metre (default 200)
+  --eye-azimuth DEG       the eye's direction of view, turned from the
+                          rectangle's long axis towards its +x side (0)
+  --model-size M          the model's largest side in metres (default: the
+                          largest whose painting fits the rectangle)
+  --model-base M          height of the model's lowest point: 0 stands on
+                          the ground, > 0 floats, < 0 sinks in (default 0)
+  --model-tilt DEG        tilt the model back from standing (90: face up)
+  --preview FILE.png      the painting seen from the eye, on the pavement
+  --tiles PAPER           also write the ground picture on sheets of PAPER
+                          (a0 to a6, letter, legal or WxH millimetres):
+                          FILE_r1_c1.png ..., row 1 at the far edge
+  --photo FILE            a photo of the site (.png or .jpg) to lay it into
+  --photo-corners LIST    the painting's corners in the photo, 8 numbers
+                          x,y,... in pixels from its top-left corner:
+                          near-left, near-right, far-right, far-left
+  --composite FILE.png    the photo with the painting laid in
 
   -q, --quiet             no progress or warnings on stderr
   -h, --help              this text
@@ -242,6 +273,20 @@ private:
   std::vector<std::pair<std::string, std::string>> Files; // temporary, target
 };
 
+// --street-art and the options that shape the painting (see --help).
+struct StreetOptions
+{
+  bool Enabled = false;
+  double EyeHeight = 0.0, EyeDistance = 0.0, EyeAzimuth = 0.0;
+  double Ground[2] = { 2.0, 3.0 };
+  double PixelsPerMetre = 200.0;
+  double ModelSize = 0.0, ModelBase = 0.0, ModelTilt = 0.0;
+  std::string Preview, Photo, Composite, Tiles;
+  double Paper[2] = { 0.0, 0.0 }; // millimetres, 0: no tiles
+  std::vector<double> PhotoCorners;
+  std::vector<std::string> Given; // the street options given, for the checks
+};
+
 struct Options
 {
   std::string Mesh;
@@ -255,7 +300,148 @@ struct Options
   double RAPSize = 48.0;
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, Quiet = false;
   std::string Shading = "phong";
+  std::vector<std::string> CameraOptions; // given, for --street-art's check
+  StreetOptions Street;
 };
+
+bool IsStreetOption(const std::string& arg)
+{
+  static const char* const names[] = { "--street-art", "--ground", "--ppm", "--eye-azimuth",
+    "--model-size", "--model-base", "--model-tilt", "--preview", "--tiles", "--photo",
+    "--photo-corners", "--composite" };
+  return std::find(std::begin(names), std::end(names), arg) != std::end(names);
+}
+
+// Comma-separated finite numbers.
+bool ParseNumbers(const std::string& text, std::vector<double>& values)
+{
+  values.clear();
+  size_t from = 0;
+  while (from <= text.size())
+  {
+    const size_t comma = std::min(text.find(',', from), text.size());
+    double v;
+    if (!ParseDouble(text.substr(from, comma - from), v))
+    {
+      return false;
+    }
+    values.push_back(v);
+    from = comma + 1;
+  }
+  return true;
+}
+
+// One street-art option; the reason it is wrong ("" when it is fine).
+std::string ParseStreetOption(const std::string& arg, const std::string& value, StreetOptions& s)
+{
+  s.Given.push_back(arg);
+  std::vector<double> v;
+  double number = 0.0;
+  const bool isNumber = ParseDouble(value, number);
+  if (arg == "--street-art")
+  {
+    if (!ParseNumbers(value, v) || v.size() != 2 || !(v[0] > 0.0) || !(v[1] > 0.0))
+    {
+      return "--street-art expects EYE_HEIGHT,DISTANCE in metres, both positive, got '" + value +
+        "'";
+    }
+    s.Enabled = true;
+    s.EyeHeight = v[0];
+    s.EyeDistance = v[1];
+  }
+  else if (arg == "--ground")
+  {
+    const size_t x = value.find_first_of("xX");
+    double w = 0.0, l = 0.0;
+    if (x == std::string::npos || !ParseDouble(value.substr(0, x), w) ||
+      !ParseDouble(value.substr(x + 1), l) || !(w > 0.0) || !(l > 0.0))
+    {
+      return "--ground expects WxL in metres, both positive (e.g. 2x3), got '" + value + "'";
+    }
+    s.Ground[0] = w;
+    s.Ground[1] = l;
+  }
+  else if (arg == "--ppm")
+  {
+    if (!isNumber || !(number >= 1.0) || number > 100000.0)
+    {
+      return "--ppm expects pixels per metre between 1 and 100000, got '" + value + "'";
+    }
+    s.PixelsPerMetre = number;
+  }
+  else if (arg == "--eye-azimuth" || arg == "--model-base" || arg == "--model-tilt")
+  {
+    if (!isNumber)
+    {
+      return arg + " expects a number, got '" + value + "'";
+    }
+    (arg == "--eye-azimuth" ? s.EyeAzimuth : arg == "--model-base" ? s.ModelBase : s.ModelTilt) =
+      number;
+  }
+  else if (arg == "--model-size")
+  {
+    if (!isNumber || !(number > 0.0))
+    {
+      return "--model-size expects a positive size in metres, got '" + value + "'";
+    }
+    s.ModelSize = number;
+  }
+  else if (arg == "--tiles")
+  {
+    if (!rap::ParsePaperSize(value, s.Paper))
+    {
+      return "--tiles expects a paper size (a0 to a6, letter, legal or WxH millimetres), got '" +
+        value + "'";
+    }
+  }
+  else if (arg == "--photo-corners")
+  {
+    if (!ParseNumbers(value, s.PhotoCorners) || s.PhotoCorners.size() != 8)
+    {
+      return "--photo-corners expects 8 numbers x,y,... (near-left, near-right, far-right, "
+             "far-left corners in photo pixels), got '" +
+        value + "'";
+    }
+  }
+  else
+  {
+    const bool png = arg != "--photo";
+    if (value.empty() || (png && !EndsWith(value, ".png")))
+    {
+      return arg + " expects a " + (png ? ".png file" : "file") + " name, got '" + value + "'";
+    }
+    (arg == "--preview" ? s.Preview : arg == "--photo" ? s.Photo : s.Composite) = value;
+  }
+  return "";
+}
+
+// What the street options given together cannot mean ("" when they can).
+std::string CheckStreetOptions(const Options& o)
+{
+  const StreetOptions& s = o.Street;
+  if (!s.Enabled)
+  {
+    return s.Given.empty() ? "" : s.Given[0] + " needs --street-art";
+  }
+  if (!o.CameraOptions.empty())
+  {
+    return o.CameraOptions[0] + " does not apply with --street-art: the eye fixes the camera "
+                                "(use --eye-azimuth to turn it)";
+  }
+  if (!s.Photo.empty() != !s.PhotoCorners.empty() || !s.Photo.empty() != !s.Composite.empty())
+  {
+    return "--photo, --photo-corners and --composite go together: the photo, where the "
+           "painting's corners are in it, and the file to write";
+  }
+  if (!(s.ModelBase < s.EyeHeight))
+  {
+    char height[32];
+    std::snprintf(height, sizeof height, "%g", s.EyeHeight);
+    return std::string("--model-base must be below the eye's height (") + height +
+      " m): nothing at or above the eye can be painted on the ground";
+  }
+  return "";
+}
 
 // Returns -1 to go on, otherwise the exit status.
 int ParseOptions(int argc, char* argv[], Options& o)
@@ -333,6 +519,10 @@ int ParseOptions(int argc, char* argv[], Options& o)
       if (!next(value) || !ParseDouble(value, v))
       {
         return BadOption(arg + " expects a number, got '" + value + "'");
+      }
+      if (arg != "--rap-size")
+      {
+        o.CameraOptions.push_back(arg);
       }
       if (arg == "--azimuth")
       {
@@ -415,6 +605,18 @@ int ParseOptions(int argc, char* argv[], Options& o)
     {
       o.LIC = true;
     }
+    else if (IsStreetOption(arg))
+    {
+      if (!next(value))
+      {
+        return needs("a value");
+      }
+      const std::string why = ParseStreetOption(arg, value, o.Street);
+      if (!why.empty())
+      {
+        return BadOption(why);
+      }
+    }
     else if (!arg.empty() && arg[0] == '-' && arg != "-")
     {
       return BadOption("unknown option '" + arg + "' (see --help)");
@@ -427,6 +629,11 @@ int ParseOptions(int argc, char* argv[], Options& o)
     {
       return BadOption("more than one mesh given ('" + o.Mesh + "' and '" + arg + "')");
     }
+  }
+  const std::string street = CheckStreetOptions(o);
+  if (!street.empty())
+  {
+    return BadOption(street);
   }
   return -1;
 }
@@ -645,6 +852,190 @@ int WriteFiles(vtkRAPIllusion* illusion, const Options& o, const Reporter& repor
     std::to_string(dims[1]) + ")");
   return 0;
 }
+
+// --street-art: a photo of the site as 8-bit RGB (nullptr after printing why).
+vtkSmartPointer<vtkImageData> ReadPhoto(const std::string& path)
+{
+  vtkSmartPointer<vtkImageReader2> reader =
+    vtkSmartPointer<vtkImageReader2>::Take(vtkImageReader2Factory::CreateImageReader2(path.c_str()));
+  if (!reader)
+  {
+    Fail("read", "cannot read the photo '" + path + "': " +
+        (vtksys::SystemTools::FileExists(path) ? "not a PNG, JPEG, TIFF or BMP picture"
+                                               : "no such file"));
+    return nullptr;
+  }
+  rap::MessageObserver messages;
+  messages.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* photo = reader->GetOutput();
+  if (messages.HasError() || !photo || photo->GetNumberOfPoints() == 0)
+  {
+    Fail("read", "cannot read the photo '" + path + "'" +
+        (messages.HasError() ? ": " + messages.GetFirstError() : std::string()));
+    return nullptr;
+  }
+  return photo;
+}
+
+// --street-art: the painting, its preview and the photo composite; false
+// after printing the failing stage and its reason.
+bool RunStreetArt(vtkRAPStreetArt* art, const Options& o, const Reporter& report)
+{
+  const StreetOptions& s = o.Street;
+  art->SetEyeHeight(s.EyeHeight);
+  art->SetEyeDistance(s.EyeDistance);
+  art->SetEyeAzimuth(s.EyeAzimuth);
+  art->SetGroundSize(s.Ground[0], s.Ground[1]);
+  art->SetPixelsPerMetre(s.PixelsPerMetre);
+  art->SetModelSize(s.ModelSize);
+  art->SetModelBase(s.ModelBase);
+  art->SetModelTilt(s.ModelTilt);
+  const std::string settings = art->GetSettingsError();
+  if (!settings.empty())
+  {
+    Fail("settings", settings);
+    return false;
+  }
+  vtkNew<vtkCallbackCommand> onProgress;
+  std::string stage;
+  struct ProgressState
+  {
+    std::string* Stage;
+    const Reporter* Report;
+  } state{ &stage, &report };
+  onProgress->SetClientData(&state);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto* st = static_cast<ProgressState*>(client);
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    if (text && *st->Stage != text)
+    {
+      *st->Stage = text;
+      st->Report->Progress("stage: " + *st->Stage);
+    }
+  });
+  art->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  rap::MessageObserver messages;
+  messages.SetCallback([&report](const rap::Message& m) {
+    if (!m.IsError)
+    {
+      report.Warning(m.Text);
+    }
+  });
+  messages.Watch(art);
+  art->Update();
+  if (art->GetFailedStage()[0] != '\0')
+  {
+    Fail(art->GetFailedStage(), art->GetLastErrorText());
+    return false;
+  }
+  vtkRAPIllusion* illusion = art->GetIllusion();
+  if (illusion->GetVisibleCurveLength() > 0.0)
+  {
+    auto percent = [](double share) { return std::to_string(std::lround(100.0 * share)) + "%"; };
+    report.Progress("seen from the eye: opposite flow across " +
+      percent(illusion->GetOppositeShare()) + " of visible salient curves (the same way across " +
+      percent(illusion->GetAlignedShare()) + ")");
+  }
+  char line[200];
+  std::snprintf(line, sizeof line,
+    "painted %g x %g m: the model %.2f m across its largest side, its lowest point %g m above "
+    "the ground; the narrowest RAP bands %.1f ground pixels wide",
+    s.Ground[0], s.Ground[1], art->GetModelSize() > 0.0 ? art->GetModelSize() : art->GetPlacedSize(),
+    s.ModelBase, art->GetNarrowestBand());
+  report.Progress(line);
+  return true;
+}
+
+// --street-art's files, all or nothing: the ground picture (and its sheets),
+// the preview, the composite, the export; the exit status.
+int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& report)
+{
+  const StreetOptions& s = o.Street;
+  OutputFiles files;
+  std::string error;
+  std::vector<std::string> written;
+  auto writePNG = [&](vtkImageData* image, int x, int y, int w, int h, double ppm,
+                    const std::string& path) {
+    int dims[3];
+    image->GetDimensions(dims);
+    const rap::PictureView view{ static_cast<const std::uint8_t*>(image->GetScalarPointer()),
+      dims[0], dims[1], image->GetNumberOfScalarComponents() };
+    const std::vector<std::uint8_t> png = rap::EncodeScaledPNG(view, x, y, w, h, ppm, error);
+    if (png.empty() || !files.WriteBytes(png.data(), png.size(), path, error))
+    {
+      return false;
+    }
+    written.push_back(path + " (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+    return true;
+  };
+  vtkImageData* ground = art->GetGroundPicture();
+  int dims[3];
+  ground->GetDimensions(dims);
+  if (!writePNG(ground, 0, 0, dims[0], dims[1], s.PixelsPerMetre, o.Output))
+  {
+    return Fail("write", error);
+  }
+  if (s.Paper[0] > 0.0)
+  {
+    const int tw = std::max(1, static_cast<int>(std::lround(s.Paper[0] * 1e-3 * s.PixelsPerMetre)));
+    const int th = std::max(1, static_cast<int>(std::lround(s.Paper[1] * 1e-3 * s.PixelsPerMetre)));
+    for (const rap::PaperTile& tile : rap::PaperTiles(dims[0], dims[1], tw, th))
+    {
+      if (!writePNG(ground, tile.X, tile.Y, tile.Width, tile.Height, s.PixelsPerMetre,
+            rap::TileFileName(o.Output, tile)))
+      {
+        return Fail("write", error);
+      }
+    }
+  }
+  vtkImageData* preview = art->GetPreview();
+  preview->GetDimensions(dims);
+  if (!s.Preview.empty() && !writePNG(preview, 0, 0, dims[0], dims[1], 0.0, s.Preview))
+  {
+    return Fail("write", error);
+  }
+  if (!s.Photo.empty())
+  {
+    vtkSmartPointer<vtkImageData> photo = ReadPhoto(s.Photo);
+    if (!photo)
+    {
+      return 1;
+    }
+    vtkImageData* composite = art->ComposeOnPhoto(photo, s.PhotoCorners.data());
+    if (!composite)
+    {
+      return Fail(art->GetFailedStage(), art->GetLastErrorText());
+    }
+    composite->GetDimensions(dims);
+    if (!writePNG(composite, 0, 0, dims[0], dims[1], 0.0, s.Composite))
+    {
+      return Fail("write", error);
+    }
+  }
+  if (!o.Export.empty())
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(art->GetIllusion()->GetProcessedMesh());
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    if (!files.Write(writer.Get(), o.Export, error))
+    {
+      return Fail("write", error);
+    }
+    written.push_back(o.Export);
+  }
+  if (!files.Commit(error))
+  {
+    return Fail("write", error);
+  }
+  for (const std::string& file : written)
+  {
+    report.Progress("wrote " + file);
+  }
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -669,6 +1060,16 @@ int main(int argc, char* argv[])
   if (options.Field.empty())
   {
     options.Field = "crest";
+  }
+  if (options.Street.Enabled)
+  {
+    vtkNew<vtkRAPStreetArt> art;
+    art->SetInputData(mesh);
+    if (!Configure(art->GetIllusion(), options, report) || !RunStreetArt(art, options, report))
+    {
+      return 1;
+    }
+    return WriteStreetFiles(art, options, report);
   }
   vtkNew<vtkRAPIllusion> illusion;
   illusion->SetInputData(mesh);

@@ -57,10 +57,10 @@ target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
-# Street art: the geometry cores (OpenCV, Eigen) and the rendering.
+# Street art: the geometry cores (OpenCV, Eigen), the rendering and the program.
 rap_add_test(TestStreetArt RENDERING LIBRARIES opencv_core opencv_imgproc VTK::FiltersSources)
 target_compile_definitions(TestStreetArt PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
-foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput)
+foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput TestStreetArt)
   target_compile_definitions(${program_test} PRIVATE
     RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
   add_dependencies(${program_test} rap-illusion)

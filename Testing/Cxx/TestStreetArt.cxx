@@ -3,8 +3,10 @@
 // eye against the eye's own picture (measured misalignment), the painted
 // sphere's stretch against the analytic ellipse of its shadow from the eye,
 // the decoded motion and the four RAP bands after the projection, the photo
-// composite, the PNG's print scale and paper tiles. The pictures are written to the build folder to be looked at.
+// composite, the PNG's print scale and paper tiles, and the program's
+// options. The pictures are written to the build folder to be looked at.
 #include "rapPatterns.h"
+#include "rapProgramFixture.h"
 #include "rapScaledPNG.h"
 #include "rapStreetArt.h"
 #include "rapTestImages.h"
@@ -553,4 +555,51 @@ TEST(StreetArt, SettingsThatCannotWorkAreNamed)
   art->SetGroundSize(100.0, 100.0);
   art->SetPixelsPerMetre(10000.0);
   EXPECT_NE(art->GetSettingsError().find("lower PixelsPerMetre"), std::string::npos);
+}
+
+namespace
+{
+class StreetArtProgram : public test::ProgramTest
+{
+};
+}
+
+TEST_F(StreetArtProgram, WritesTheGroundPictureAtScaleThePreviewAndTheSheets)
+{
+  const test::ProgramResult r = this->Run("-q --street-art 1.6,4 --ground 2x3 --ppm 100 "
+                                          "--size 480x270 -o ground.png --preview preview.png "
+                                          "--tiles a1");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  const test::RGBImage ground = test::ReadPNG(this->Dir + "/ground.png");
+  EXPECT_EQ(ground.Width, 200);
+  EXPECT_EQ(ground.Height, 300);
+  const std::string bytes = ReadFile(this->Dir + "/ground.png");
+  EXPECT_EQ(ReadPixelsPerMetre(std::vector<std::uint8_t>(bytes.begin(), bytes.end())), 100.0);
+  const test::RGBImage preview = test::ReadPNG(this->Dir + "/preview.png");
+  EXPECT_EQ(preview.Width, 480);
+  EXPECT_EQ(preview.Height, 270);
+  // A1 (594 x 841 mm) at 100 px/m: 59 x 84 pixel sheets, 4 x 4 of them.
+  EXPECT_TRUE(this->Exists("ground_r1_c1.png"));
+  EXPECT_TRUE(this->Exists("ground_r4_c4.png"));
+  EXPECT_FALSE(this->Exists("ground_r5_c1.png"));
+  const test::RGBImage sheet = test::ReadPNG(this->Dir + "/ground_r4_c4.png");
+  EXPECT_EQ(sheet.Width, 59);
+  EXPECT_EQ(sheet.Height, 84);
+  EXPECT_EQ(this->Files().size(), 18u) << "ground, preview and 16 sheets, no temporaries";
+}
+
+TEST_F(StreetArtProgram, BadStreetOptionsSayWhichAndWhy)
+{
+  this->ExpectCleanFailure("--street-art 1.6", "options", "--street-art expects EYE_HEIGHT,DISTANCE", 2);
+  this->ExpectCleanFailure("--street-art 1.6,4 --ground 2", "options", "--ground expects WxL", 2);
+  this->ExpectCleanFailure("--ppm 100", "options", "--ppm needs --street-art", 2);
+  this->ExpectCleanFailure(
+    "--street-art 1.6,4 --azimuth 20", "options", "--azimuth does not apply with --street-art", 2);
+  this->ExpectCleanFailure("--street-art 1.6,4 --photo site.jpg", "options",
+    "--photo, --photo-corners and --composite go together", 2);
+  this->ExpectCleanFailure(
+    "--street-art 1.6,4 --model-base 2", "options", "--model-base must be below the eye", 2);
+  this->ExpectCleanFailure("--street-art 1.6,4 --tiles b5", "options", "--tiles expects", 2);
+  this->ExpectCleanFailure("--street-art 1.6,4 --size 160x90 --model-size 1.7", "placement",
+    "is not below the eye", 1);
 }
