@@ -498,10 +498,11 @@ int vtkRAPStreetArt::RequestData(
   // vtkRAPMapper keeps RAPs within a factor sqrt(2) of RAPSize on screen.
   this->NarrowestBand = rap::SmallestStretch(h, nx, ny) * this->Illusion->GetRAPSize() /
     (6.0 * std::sqrt(2.0));
-  // Below a pixel and a half, bilinear sampling starts to merge neighbouring bands.
-  if (this->NarrowestBand < 1.5)
+  // A band narrower than a ground pixel cannot be painted: it merges with
+  // its neighbours.
+  if (this->NarrowestBand < 1.0)
   {
-    const double needed = this->PixelsPerMetre * 1.5 / this->NarrowestBand;
+    const double needed = this->PixelsPerMetre / this->NarrowestBand;
     this->Warn("ground", "the narrowest RAP bands are " + Number(this->NarrowestBand) +
         " ground pixels wide near the eye, too narrow to survive; use at least " +
         Number(std::ceil(needed)) + " PixelsPerMetre");

@@ -43,7 +43,7 @@
  * (the settings, naming the one that cannot work), "placement", the
  * illusion's own, "ground" and "preview". Warnings (GetWarningText()): a
  * model whose painting leaves the rectangle (ModelSize too large), and RAP
- * bands narrower than 1.5 ground pixels near the eye (PixelsPerMetre too low
+ * bands narrower than a ground pixel near the eye (PixelsPerMetre too low
  * for them to survive).
  *
  * @sa vtkRAPIllusion

@@ -479,7 +479,7 @@ TEST(StreetArt, ThePreviewMovesAsTheEyesPictureAndKeepsTheFourBands)
     EXPECT_NEAR(inPreview[b] / inEye[b], 1.0, 0.25) << "band " << b;
     EXPECT_GT(onGround[b], 0.01) << "band " << b;
   }
-  EXPECT_GT(art->GetNarrowestBand(), 1.5);
+  EXPECT_GT(art->GetNarrowestBand(), 1.0);
 }
 
 TEST(StreetArt, TooFewPixelsPerMetreAreSaidWithoutRenderingAgain)
@@ -489,7 +489,7 @@ TEST(StreetArt, TooFewPixelsPerMetreAreSaidWithoutRenderingAgain)
   const vtkMTimeType rendered = art->GetIllusion()->GetOutput()->GetMTime();
   art->SetPixelsPerMetre(10);
   art->Update();
-  EXPECT_LT(art->GetNarrowestBand(), 1.5);
+  EXPECT_LT(art->GetNarrowestBand(), 1.0);
   EXPECT_NE(std::string(art->GetWarningText()).find("PixelsPerMetre"), std::string::npos)
     << art->GetWarningText();
   EXPECT_EQ(art->GetIllusion()->GetOutput()->GetMTime(), rendered)
