@@ -20,7 +20,6 @@
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
@@ -117,7 +116,8 @@ Street art (an anamorphic ground painting that looks 3D from one spot):
 
 Errors are one line on stderr, "rap-illusion: STAGE: REASON" (STAGE: options,
 read, settings, input, field, crest lines, curvature, propagate, orient, flow
-adjust, render or write); warnings one line each, "rap-illusion: warning:
+adjust, render or write; with --street-art also placement, ground, preview and
+photo); warnings one line each, "rap-illusion: warning:
 STAGE: TEXT". A failed run writes no file: the picture and the export appear
 together or not at all.
 

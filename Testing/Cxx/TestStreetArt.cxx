@@ -603,3 +603,48 @@ TEST_F(StreetArtProgram, BadStreetOptionsSayWhichAndWhy)
   this->ExpectCleanFailure("--street-art 1.6,4 --size 160x90 --model-size 1.7", "placement",
     "is not below the eye", 1);
 }
+
+TEST_F(StreetArtProgram, LaysThePaintingIntoAPhotoFromItsMarkedCorners)
+{
+  // A grey 320 x 240 "photo"; the painting's corners marked as a trapezoid,
+  // near edge at the bottom, as a camera at the eye would see it.
+  test::RGBImage photo;
+  photo.Width = 320;
+  photo.Height = 240;
+  photo.Data.assign(320 * 240 * 3, 60);
+  test::WritePNG(photo, this->Dir + "/site.png");
+  const std::string corners = "20,220,300,220,230,80,90,80";
+  const test::ProgramResult r = this->Run("-q --street-art 1.6,4 --size 320x180 --ppm 50 "
+                                          "-o ground.png --photo site.png --photo-corners " +
+    corners + " --composite site-painted.png");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  const test::RGBImage composite = test::ReadPNG(this->Dir + "/site-painted.png");
+  ASSERT_EQ(composite.Width, 320);
+  ASSERT_EQ(composite.Height, 240);
+  // Inside the marked corners the painting, outside the photo as it was
+  // (rows from the bottom: the photo's row 150 from the top is row 89).
+  int painted = 0;
+  for (int x = 100; x < 220; ++x)
+  {
+    const std::uint8_t* p = composite.At(x, 89);
+    painted += p[0] != 60 || p[1] != 60 || p[2] != 60 ? 1 : 0;
+  }
+  EXPECT_GT(painted, 100);
+  EXPECT_EQ(composite.At(5, 5)[0], 60);
+  EXPECT_EQ(composite.At(160, 230)[0], 60) << "above the far edge";
+  // Corners out of order: one line, the reason, no file.
+  this->ExpectCleanFailure("--street-art 1.6,4 --size 160x90 --ppm 20 -o g.png --photo site.png "
+                           "--photo-corners 300,220,20,220,230,80,90,80 --composite c.png",
+    "photo", "near-left, near-right, far-right, far-left");
+  this->ExpectCleanFailure("--street-art 1.6,4 --size 160x90 --ppm 20 -o g.png --photo none.png "
+                           "--photo-corners " +
+      corners + " --composite c.png",
+    "read", "no such file");
+  const test::ProgramResult help = this->Run("--help");
+  for (const char* option : { "--street-art", "--ground", "--ppm", "--eye-azimuth",
+         "--model-size", "--model-base", "--model-tilt", "--preview", "--tiles", "--photo",
+         "--photo-corners", "--composite" })
+  {
+    EXPECT_NE(help.Out.find(option), std::string::npos) << option;
+  }
+}
