@@ -20,6 +20,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 
@@ -647,4 +648,35 @@ TEST_F(StreetArtProgram, LaysThePaintingIntoAPhotoFromItsMarkedCorners)
   {
     EXPECT_NE(help.Out.find(option), std::string::npos) << option;
   }
+}
+
+TEST(StreetArt, TheModelsUnitsDoNotMatter)
+{
+  // The same flower in units 1e5 times smaller: vtkRAPIllusion runs it in
+  // its unit frame, and the eye's camera must follow it there.
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->Update();
+  vtkNew<vtkPolyData> tiny;
+  tiny->DeepCopy(flower->GetOutput());
+  for (vtkIdType i = 0; i < tiny->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    tiny->GetPoint(i, p);
+    tiny->GetPoints()->SetPoint(i, 1e-5 * p[0], 1e-5 * p[1], 1e-5 * p[2] + 3e-5);
+  }
+  vtkNew<vtkRAPStreetArt> art;
+  art->SetInputData(tiny);
+  art->GetIllusion()->SetImageSize(960, 540);
+  art->GetIllusion()->SetRAPSize(32);
+  art->Update();
+  ASSERT_STREQ(art->GetFailedStage(), "") << art->GetLastErrorText();
+  vtkRAPStreetArt* unit = Flower();
+  ASSERT_STREQ(unit->GetFailedStage(), "") << unit->GetLastErrorText();
+  EXPECT_NEAR(art->GetPlacedSize(), unit->GetPlacedSize(), 1e-9);
+  cv::Mat difference;
+  cv::absdiff(View(art->GetGroundPicture()), View(unit->GetGroundPicture()), difference);
+  const cv::Scalar mean = cv::mean(difference);
+  std::printf("tiny and unit flower: mean ground picture difference %.3f of 255\n",
+    (mean[0] + mean[1] + mean[2]) / 3.0);
+  EXPECT_LT((mean[0] + mean[1] + mean[2]) / 3.0, 2.0);
 }
