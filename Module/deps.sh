@@ -7,7 +7,7 @@ set -eu
 # paraview, paraview-dev, openmpi-bin: the ParaView plugin (Plugin/) and its
 # pvpython / pvbatch tests (mpiexec). python3-numpy: those tests decode
 # screenshots with it.
-packages="cmake make g++ libvtk9-dev python3-vtk9 libeigen3-dev libopencv-dev \
+packages="cmake make g++ libvtk9-dev python3-vtk9 libeigen3-dev libopencv-dev libpng-dev \
 libgtest-dev xvfb xauth clang-14 libclang-rt-14-dev \
 paraview paraview-dev openmpi-bin python3-numpy"
 missing=""

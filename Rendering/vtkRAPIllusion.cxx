@@ -21,6 +21,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkUnsignedCharArray.h"
@@ -291,6 +292,45 @@ void vtkRAPIllusion::SetCurvesData(vtkPolyData* curves)
   this->SetInputData(1, curves);
 }
 
+void vtkRAPIllusion::SetUserCamera(vtkCamera* camera)
+{
+  if (this->UserCamera != camera)
+  {
+    this->UserCamera = camera;
+    this->Modified();
+  }
+}
+
+vtkCamera* vtkRAPIllusion::GetUserCamera() const
+{
+  return this->UserCamera;
+}
+
+vtkMTimeType vtkRAPIllusion::GetMTime()
+{
+  const vtkMTimeType own = this->Superclass::GetMTime();
+  return this->UserCamera ? std::max(own, this->UserCamera->GetMTime()) : own;
+}
+
+void vtkRAPIllusion::ApplyCamera(vtkCamera* camera, const double centre[3], double scale) const
+{
+  double position[3], focal[3];
+  this->UserCamera->GetPosition(position);
+  this->UserCamera->GetFocalPoint(focal);
+  for (int k = 0; k < 3; ++k)
+  {
+    position[k] = (position[k] - centre[k]) / scale;
+    focal[k] = (focal[k] - centre[k]) / scale;
+  }
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focal);
+  camera->SetViewUp(this->UserCamera->GetViewUp());
+  camera->SetViewAngle(this->UserCamera->GetViewAngle());
+  camera->SetParallelProjection(this->UserCamera->GetParallelProjection());
+  camera->SetParallelScale(this->UserCamera->GetParallelScale() / scale);
+  camera->OrthogonalizeViewUp();
+}
+
 vtkPolyData* vtkRAPIllusion::GetProcessedMesh()
 {
   return this->ProcessedMesh;
@@ -318,6 +358,16 @@ std::string vtkRAPIllusion::GetSettingsError() const
     if (!this->FieldArrayName || !*this->FieldArrayName)
     {
       return "the vector and tensor field sources need a point array name";
+    }
+  }
+  if (this->UserCamera)
+  {
+    const double* p = this->UserCamera->GetPosition();
+    const double* f = this->UserCamera->GetFocalPoint();
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, f));
+    if (!std::isfinite(d + p[0] + p[1] + p[2] + f[0] + f[1] + f[2]) || !(d > 0.0))
+    {
+      return "the camera's position and focal point must be finite and apart";
     }
   }
   // NaN passes the clamping setters and would give a picture of nothing.
@@ -815,7 +865,15 @@ int vtkRAPIllusion::RequestData(
   this->BeginStage("view");
   this->UpdateProgress(0.3);
   vtkCamera* camera = renderer->GetActiveCamera();
-  this->PlaceCamera(camera, input, curves);
+  if (this->UserCamera)
+  {
+    this->ApplyCamera(camera, frame.Centre, frame.Scale);
+    renderer->ResetCameraClippingRange(input->GetBounds());
+  }
+  else
+  {
+    this->PlaceCamera(camera, input, curves);
+  }
   const double pixelsPerUnit = this->ImageSize[1] /
     (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
 
@@ -1122,6 +1180,7 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Azimuth: " << this->Azimuth << "\n";
   os << indent << "Elevation: " << this->Elevation << "\n";
   os << indent << "Zoom: " << this->Zoom << "\n";
+  os << indent << "UserCamera: " << (this->UserCamera ? "the caller's" : "(none: View chooses)") << "\n";
   os << indent << "ShadingMode: " << this->ShadingMode << "\n";
   os << indent << "FlowAdjust: " << this->FlowAdjust << "\n";
   os << indent << "BackgroundFlow: " << this->BackgroundFlow << "\n";

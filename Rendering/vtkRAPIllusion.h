@@ -221,6 +221,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * A camera of the caller's, in the input's coordinates (default none).
+   * When set, the picture is taken through a copy of it (position, focal
+   * point, view up, view angle; the clipping range is fitted to the
+   * surface) instead of the view that View, FrameFill and the turns give
+   * (they are ignored). The RAP size holds at its focal point, and the flow
+   * adjustment and the background flow are those of its view.
+   * vtkRAPStreetArt uses it for the eye of an anamorphic painting.
+   */
+  void SetUserCamera(vtkCamera* camera);
+  vtkCamera* GetUserCamera() const;
+  ///@}
+
+  /** Modified also when the UserCamera moves. */
+  vtkMTimeType GetMTime() override;
+
+  ///@{
   /** Shading, a vtkRAPMapper mode (default PHONG). */
   vtkSetMacro(ShadingMode, int);
   vtkGetMacro(ShadingMode, int);
@@ -361,6 +378,11 @@ protected:
   void PlaceCamera(vtkCamera* camera, vtkPolyData* surface, vtkPolyData* curves);
   /** Keep the chain's camera in the user's coordinates (GetCamera, "RAPCamera"). */
   void RecordCamera(vtkCamera* camera, const double centre[3], double scale);
+  /**
+   * Point camera as UserCamera (the caller's, user coordinates) is, in the
+   * chain's coordinates (chain = (user - centre) / scale).
+   */
+  void ApplyCamera(vtkCamera* camera, const double centre[3], double scale) const;
 
   int FieldSource;
   char* FieldArrayName;
@@ -393,8 +415,9 @@ protected:
   double StageStart;
   double MemoryLimit;
 
-  vtkSmartPointer<vtkPolyData> ProcessedMesh;
   vtkSmartPointer<vtkCamera> Camera;
+  vtkSmartPointer<vtkPolyData> ProcessedMesh;
+  vtkSmartPointer<vtkCamera> UserCamera;
   std::string FailedStage;
   std::string LastErrorText;
   std::string WarningText;

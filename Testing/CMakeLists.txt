@@ -61,7 +61,11 @@ rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
 # Planar fields (.vti, image .vtk) through the program's image filters.
 rap_add_test(TestRapIllusionPlanar LIBRARIES VTK::IOXML VTK::IOLegacy VTK::IOImage)
-foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput TestRapIllusionPlanar)
+# Street art: the geometry cores (OpenCV, Eigen), the rendering and the program.
+rap_add_test(TestStreetArt RENDERING LIBRARIES opencv_core opencv_imgproc VTK::FiltersSources)
+target_compile_definitions(TestStreetArt PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
+foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput TestRapIllusionPlanar
+    TestStreetArt)
   target_compile_definitions(${program_test} PRIVATE
     RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
   add_dependencies(${program_test} rap-illusion)
