@@ -245,10 +245,33 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
     return result;
   }
   // The curves' segments first (few), then one pass over the polygons' edges
-  // to find the two cells of each.
+  // to find the two cells of each. Points at the same place are one point
+  // here: a mesh saved with per-corner normals or texture coordinates (OBJ)
+  // has its own points in every face, and a curve uses one of them.
   const vtkIdType np = surface->GetNumberOfPoints();
+  std::vector<vtkIdType> same(static_cast<size_t>(np));
+  {
+    struct Hash
+    {
+      size_t operator()(const std::array<double, 3>& p) const
+      {
+        const std::hash<double> h;
+        return h(p[0]) ^ (h(p[1]) * 31) ^ (h(p[2]) * 1031);
+      }
+    };
+    std::unordered_map<std::array<double, 3>, vtkIdType, Hash> first;
+    first.reserve(static_cast<size_t>(np));
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      std::array<double, 3> p;
+      surface->GetPoint(i, p.data());
+      same[i] = first.emplace(p, i).first->second;
+    }
+  }
   std::unordered_map<long long, size_t> index;
-  auto key = [np](vtkIdType a, vtkIdType b) {
+  auto key = [np, &same](vtkIdType a, vtkIdType b) {
+    a = same[a];
+    b = same[b];
     return static_cast<long long>(std::min(a, b)) * np + std::max(a, b);
   };
   auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
@@ -269,7 +292,7 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
   std::vector<char> onCurve(np, 0);
   for (const rap::CurveEdge& e : result)
   {
-    onCurve[e.A] = onCurve[e.B] = 1;
+    onCurve[same[e.A]] = onCurve[same[e.B]] = 1;
   }
   vtkIdType cell = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
   auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
@@ -280,7 +303,7 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
     it->GetCurrentCell(n, ids);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      if (!onCurve[ids[k]] || !onCurve[ids[(k + 1) % n]])
+      if (!onCurve[same[ids[k]]] || !onCurve[same[ids[(k + 1) % n]]])
       {
         continue;
       }

@@ -429,6 +429,73 @@ TEST(FlowAdjust, NeverLowersTheMeasure)
   EXPECT_EQ(reversed->GetComponent(0, 0), 0.0);
 }
 
+TEST(FlowAdjust, AMeshWithItsOwnPointsPerFaceIsMeasuredAsWelded)
+{
+  // The same strips and curve, once welded and once with every quad's own
+  // four points (as an OBJ with per-corner texture coordinates reads): the
+  // curve lies along the quads' edges all the same, and the measure sees it.
+  auto welded = Strips(2, 10);
+  SetMotions(welded, [](double x) { return x < 1.0 ? -1.0 : 1.0; });
+  auto own = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkDoubleArray> directions;
+  directions->SetName("RAPDirection");
+  directions->SetNumberOfComponents(3);
+  vtkDataArray* weldedDirections = welded->GetPointData()->GetArray("RAPDirection");
+  std::vector<vtkIdType> copy(welded->GetNumberOfPoints(), -1);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < welded->GetNumberOfCells(); ++c)
+  {
+    welded->GetCellPoints(c, ids);
+    quads->InsertNextCell(ids->GetNumberOfIds());
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType p = ids->GetId(k);
+      const vtkIdType q = points->InsertNextPoint(welded->GetPoint(p));
+      directions->InsertNextTuple(weldedDirections->GetTuple(p));
+      copy[p] = copy[p] < 0 ? q : copy[p];
+      quads->InsertCellPoint(q);
+    }
+  }
+  own->SetPoints(points);
+  own->SetPolys(quads);
+  own->GetCellData()->ShallowCopy(welded->GetCellData());
+  own->GetPointData()->AddArray(directions);
+  auto weldedCurve = Line(welded, 1.0);
+  auto ownCurve = vtkSmartPointer<vtkPolyData>::New();
+  ownCurve->SetPoints(points);
+  vtkNew<vtkCellArray> line;
+  vtkIdType n;
+  const vtkIdType* along;
+  weldedCurve->GetLines()->GetCellAtId(0, n, along);
+  line->InsertNextCell(static_cast<int>(n));
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    line->InsertCellPoint(copy[along[k]]);
+  }
+  ownCurve->SetLines(line);
+  double visible[2], opposite[2];
+  int run = 0;
+  for (auto pair : { std::make_pair(welded, weldedCurve), std::make_pair(own, ownCurve) })
+  {
+    vtkNew<vtkFlowAdjust> adjust;
+    adjust->SetInputData(pair.first);
+    adjust->SetCurvesData(pair.second);
+    auto camera = TopView(1.0);
+    adjust->SetCamera(camera);
+    adjust->SetImageSize(400, 200);
+    adjust->AdjustOff();
+    adjust->Update();
+    visible[run] = adjust->GetVisibleCurveLength();
+    opposite[run++] = adjust->GetOppositeShare();
+  }
+  EXPECT_GT(visible[0], 20.0);
+  EXPECT_NEAR(visible[1], visible[0], 1e-9);
+  EXPECT_GT(opposite[0], 0.95);
+  EXPECT_NEAR(opposite[1], opposite[0], 1e-9);
+}
+
 TEST(FlowAdjust, HiddenCurvesAreNotMeasured)
 {
   // The curve x = 1 on strips seen from above, half of it under a second,
