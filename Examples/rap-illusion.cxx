@@ -1115,8 +1115,11 @@ int RunPlanar(vtkImageData* image, Options& o, const Reporter& report)
   }
   auto choose = [&](vtkAlgorithm* filter) {
     filter->SetInputDataObject(0, input);
-    filter->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, field->GetName());
+    if (field->GetName()) // else the active vectors or tensors, the filters' default
+    {
+      filter->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, field->GetName());
+    }
   };
   vtkNew<vtkImageLIC> lic;
   choose(lic);
