@@ -10,7 +10,12 @@ set(rap_pvbatch_env
   "PYTHONPATH=${RAP_PARAVIEW_PYTHON_PREFIX}/usr/lib/python3/dist-packages"
   # CI runs as root; Open MPI refuses to unless told.
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  "OMPI_MCA_rmaps_base_oversubscribe=1")
+  "OMPI_MCA_rmaps_base_oversubscribe=1"
+  # Loopback TCP, not shared memory: twice on this VM, after earlier runs had
+  # been killed, the two ranks hung in MPI_Barrier over the shared-memory
+  # transport until the timeout (the same test passed in 6 s once the stale
+  # /dev/shm segments were gone).
+  "OMPI_MCA_btl=self,tcp" "OMPI_MCA_btl_tcp_if_include=lo")
 if (NOT RAP_PVPYTHON OR NOT RAP_PVBATCH OR NOT RAP_MPIEXEC)
   message(FATAL_ERROR "The ParaView plugin's tests need pvpython (${RAP_PVPYTHON}), pvbatch "
     "(${RAP_PVBATCH}) and mpiexec (${RAP_MPIEXEC}): run Module/deps.sh")
@@ -33,7 +38,8 @@ set_tests_properties(TestParaViewPython TestParaViewBatchSerial TestParaViewBatc
   # Exit codes of scripts run by pvbatch are not reliable: the output says.
   PASS_REGULAR_EXPRESSION "all checks passed"
   FAIL_REGULAR_EXPRESSION "FAIL |Traceback|ERR\\||ERROR"
-  TIMEOUT 300)
+  # Each passes in under 10 s; a hang should not cost CI five minutes.
+  TIMEOUT 120)
 set_tests_properties(TestParaViewBatchSerial TestParaViewBatchMPI PROPERTIES
   ENVIRONMENT "${rap_pvbatch_env}")
 # The runs write what the comparison reads.
