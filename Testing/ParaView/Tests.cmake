@@ -40,6 +40,10 @@ set_tests_properties(TestParaViewPython TestParaViewBatchSerial TestParaViewBatc
   FAIL_REGULAR_EXPRESSION "FAIL |Traceback|ERR\\||ERROR"
   # Each passes in under 10 s; a hang should not cost CI five minutes.
   TIMEOUT 120)
+# Under ctest -j the two MPI ranks, oversubscribed on a 2-core machine that
+# other tests load, hung in MPI_Barrier: the MPI run has the machine to
+# itself (CI runs the suite one test at a time anyway).
+set_tests_properties(TestParaViewBatchMPI PROPERTIES RUN_SERIAL TRUE)
 set_tests_properties(TestParaViewBatchSerial TestParaViewBatchMPI PROPERTIES
   ENVIRONMENT "${rap_pvbatch_env}")
 # The runs write what the comparison reads.
