@@ -71,6 +71,7 @@ vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window)
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff(); // the caller has just rendered the frame
   grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
@@ -191,6 +192,83 @@ std::string Gigabytes(double bytes)
 }
 }
 
+// What the chain keeps between updates (see "Cached chain" in the class
+// description): its input in the chain's frame, the stage filters with their
+// outputs, the automatic view's choice and the offscreen render objects.
+struct vtkRAPIllusion::vtkInternals
+{
+  // The chain's input and the user's curves, in the chain's frame, and what
+  // they were made from (object and modification time).
+  vtkPolyData* SourceInput = nullptr;
+  vtkMTimeType SourceInputTime = 0;
+  vtkPolyData* SourceCurves = nullptr;
+  vtkMTimeType SourceCurvesTime = 0;
+  ChainFrame Frame;
+  vtkSmartPointer<vtkPolyData> Input;
+  vtkSmartPointer<vtkPolyData> Curves;
+  // The surface as the view choice sees it, and the automatic view's choice
+  // with what it was chosen for.
+  rap::ViewScene Scene;
+  bool HaveAutoView = false;
+  vtkPolyData* AutoViewCurves = nullptr;
+  vtkMTimeType AutoViewCurvesTime = 0;
+  rap::ViewDirection AutoView;
+  // The stages, and each one's warnings from its last execution.
+  vtkNew<vtkPrincipalCurvatures> Curvatures;
+  vtkNew<vtkCrestLines> Crest;
+  vtkNew<vtkTensorFieldPropagate> Propagate;
+  vtkNew<vtkRAPOrient> Orient;
+  bool HaveTiles = false;
+  vtkNew<vtkFlowAdjust> Adjust;
+  vtkNew<vtkCamera> AdjustCamera; // changed only when the view changes
+  std::vector<std::pair<std::string, std::string>> StageWarnings;
+  // Rendering; the window last, so that it is released first.
+  vtkNew<vtkRAPMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+
+  vtkInternals()
+  {
+    // Raw per-face estimates are noisy near umbilics; two passes settle them.
+    this->Curvatures->SetSmoothingIterations(2);
+    this->Actor->SetMapper(this->Mapper);
+    this->Actor->GetProperty()->SetSpecular(0.0);
+    this->Renderer->SetBackground(0.5, 0.5, 0.5);
+    this->Renderer->AddActor(this->Actor);
+  }
+
+  std::string* Warnings(const std::string& stage)
+  {
+    for (auto& entry : this->StageWarnings)
+    {
+      if (entry.first == stage)
+      {
+        return &entry.second;
+      }
+    }
+    this->StageWarnings.emplace_back(stage, std::string());
+    return &this->StageWarnings.back().second;
+  }
+};
+
+namespace
+{
+// Whether two cameras give the same view (what the flow adjustment and the
+// tiles depend on; not the clipping range, which each render fits).
+bool SameView(vtkCamera* a, vtkCamera* b)
+{
+  auto same3 = [](const double* x, const double* y) {
+    return x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
+  };
+  return same3(a->GetPosition(), b->GetPosition()) &&
+    same3(a->GetFocalPoint(), b->GetFocalPoint()) && same3(a->GetViewUp(), b->GetViewUp()) &&
+    a->GetViewAngle() == b->GetViewAngle() &&
+    a->GetParallelProjection() == b->GetParallelProjection() &&
+    a->GetParallelScale() == b->GetParallelScale();
+}
+}
+
 vtkRAPIllusion::vtkRAPIllusion()
   : FieldSource(FIELD_CREST)
   , FieldArrayName(nullptr)
@@ -218,6 +296,9 @@ vtkRAPIllusion::vtkRAPIllusion()
   , NumberOfRegions(0)
   , StageStart(0.0)
   , MemoryLimit(0.0)
+  , TileSizeTolerance(1.0)
+  , CacheStale(false)
+  , Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
   this->Camera = vtkSmartPointer<vtkCamera>::New();
@@ -269,6 +350,7 @@ const char* vtkRAPIllusion::GetViewName(int view)
 
 vtkRAPIllusion::~vtkRAPIllusion()
 {
+  delete this->Internals;
   this->SetFieldArrayName(nullptr);
 }
 
@@ -389,13 +471,13 @@ std::string vtkRAPIllusion::GetSettingsError() const
 void vtkRAPIllusion::BeginStage(const char* name)
 {
   const double now = vtkTimerLog::GetUniversalTime();
-  if (!this->StageTimes.empty() && this->StageTimes.back().second < 0.0)
+  if (!this->StageTimes.empty() && this->StageTimes.back().Seconds < 0.0)
   {
-    this->StageTimes.back().second = now - this->StageStart;
+    this->StageTimes.back().Seconds = now - this->StageStart;
   }
   if (name)
   {
-    this->StageTimes.emplace_back(name, -1.0);
+    this->StageTimes.push_back({ name, -1.0, true });
     this->StageStart = now;
     this->SetProgressText(name);
   }
@@ -406,6 +488,7 @@ void vtkRAPIllusion::Fail(const std::string& message)
   const char* stage = this->GetProgressText();
   this->FailedStage = stage && *stage ? stage : "illusion";
   this->LastErrorText = message;
+  this->CacheStale = true;
   vtkErrorMacro(<< this->FailedStage << ": " << message);
 }
 
@@ -571,29 +654,21 @@ bool vtkRAPIllusion::CheckCoverage(vtkRenderWindow* window)
   return true;
 }
 
-void vtkRAPIllusion::PlaceCamera(vtkCamera* camera, vtkPolyData* surface, vtkPolyData* curves)
+void vtkRAPIllusion::PlaceCamera(vtkCamera* camera, vtkPolyData* curves)
 {
-  // The surface as points and triangles (polygons fanned: the view choice
-  // only needs what covers pixels).
-  rap::ViewScene scene;
-  scene.Points.resize(surface->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    surface->GetPoint(i, scene.Points[i].data());
-  }
-  vtkCellArray* polys = surface->GetPolys();
-  vtkNew<vtkIdList> cell;
-  for (polys->InitTraversal(); polys->GetNextCell(cell);)
-  {
-    for (vtkIdType k = 2; k < cell->GetNumberOfIds(); ++k)
-    {
-      scene.Triangles.push_back({ static_cast<int>(cell->GetId(0)),
-        static_cast<int>(cell->GetId(k - 1)), static_cast<int>(cell->GetId(k)) });
-    }
-  }
+  vtkInternals* I = this->Internals;
+  rap::ViewScene& scene = I->Scene;
   rap::ViewDirection view = rap::AxisView(static_cast<rap::ViewAxis>(this->View));
-  if (this->View == VIEW_AUTO)
+  const vtkMTimeType curvesTime = curves ? curves->GetMTime() : 0;
+  if (this->View == VIEW_AUTO && I->HaveAutoView && I->AutoViewCurves == curves &&
+    I->AutoViewCurvesTime == curvesTime)
   {
+    view = I->AutoView;
+  }
+  else if (this->View == VIEW_AUTO)
+  {
+    vtkNew<vtkIdList> cell;
+    scene.Curves.clear();
     vtkCellArray* lines = curves ? curves->GetLines() : nullptr;
     for (lines ? lines->InitTraversal() : void(); lines && lines->GetNextCell(cell);)
     {
@@ -607,6 +682,10 @@ void vtkRAPIllusion::PlaceCamera(vtkCamera* camera, vtkPolyData* surface, vtkPol
     }
     view = rap::ChooseView(scene, rap::AutomaticViewCandidates(), rap::ViewOptions(), rap::SMPFor)
              .View;
+    I->AutoView = view;
+    I->HaveAutoView = true;
+    I->AutoViewCurves = curves;
+    I->AutoViewCurvesTime = curvesTime;
   }
   // The user's turns on top, as vtkCamera makes them.
   camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -669,6 +748,221 @@ int vtkRAPIllusion::RequestInformation(
   return 1;
 }
 
+void vtkRAPIllusion::ReleaseCache()
+{
+  delete this->Internals;
+  this->Internals = new vtkInternals;
+}
+
+bool vtkRAPIllusion::PrepareInput(vtkPolyData* userInput, vtkPolyData* userCurves)
+{
+  vtkInternals* I = this->Internals;
+  if (!I->Input || I->SourceInput != userInput || I->SourceInputTime != userInput->GetMTime())
+  {
+    if (!this->CheckInput(userInput))
+    {
+      return false;
+    }
+    // The chain runs on a copy in its own frame (see the class description).
+    std::string error;
+    if (!I->Frame.Fit(userInput, error))
+    {
+      this->Fail(error);
+      return false;
+    }
+    I->Input = I->Frame.Apply(userInput, true);
+    I->SourceInput = userInput;
+    I->SourceInputTime = userInput->GetMTime();
+    I->SourceCurves = nullptr;
+    I->HaveAutoView = false;
+    // The surface as points and triangles (polygons fanned: the view choice
+    // only needs what covers pixels).
+    vtkPolyData* surface = I->Input;
+    I->Scene = rap::ViewScene();
+    I->Scene.Points.resize(surface->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      surface->GetPoint(i, I->Scene.Points[i].data());
+    }
+    vtkCellArray* polys = surface->GetPolys();
+    vtkNew<vtkIdList> cell;
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
+    {
+      for (vtkIdType k = 2; k < cell->GetNumberOfIds(); ++k)
+      {
+        I->Scene.Triangles.push_back({ static_cast<int>(cell->GetId(0)),
+          static_cast<int>(cell->GetId(k - 1)), static_cast<int>(cell->GetId(k)) });
+      }
+    }
+  }
+  if (this->FieldSource != FIELD_CURVES)
+  {
+    return true;
+  }
+  this->SetProgressText("field");
+  if (!userCurves || userCurves->GetNumberOfLines() == 0)
+  {
+    this->Fail("the curves field source needs polylines (input port 1), and none were given");
+    return false;
+  }
+  if (!I->Curves || I->SourceCurves != userCurves ||
+    I->SourceCurvesTime != userCurves->GetMTime())
+  {
+    std::string error;
+    if (!rap::CheckPointIds(userCurves, error))
+    {
+      this->Fail("the curves: " + error);
+      return false;
+    }
+    I->Curves = I->Frame.Apply(userCurves, false);
+    I->SourceCurves = userCurves;
+    I->SourceCurvesTime = userCurves->GetMTime();
+  }
+  return true;
+}
+
+bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
+  vtkPolyData*& curves, std::vector<std::pair<std::string, double>>& lengthArrays)
+{
+  vtkInternals* I = this->Internals;
+  vtkPolyData* input = I->Input;
+  const int symmetry = this->GetUsedSymmetry();
+  fieldMesh = input;
+  curves = nullptr;
+  fieldName = this->FieldArrayName ? this->FieldArrayName : "";
+  if (this->FieldSource == FIELD_CURVATURE)
+  {
+    this->BeginStage("curvature");
+    vtkPrincipalCurvatures* curvatures = I->Curvatures;
+    curvatures->SetInputData(input);
+    const std::string error = this->RunStage(curvatures, 0.0, 0.15);
+    if (!error.empty())
+    {
+      this->Fail(error);
+      return false;
+    }
+    fieldMesh = curvatures->GetOutput();
+    fieldName = curvatures->GetTensorArrayName();
+    for (const char* name : { curvatures->GetMaxCurvatureArrayName(),
+           curvatures->GetMinCurvatureArrayName(), curvatures->GetTensorArrayName() })
+    {
+      lengthArrays.emplace_back(name ? name : "", -1.0);
+    }
+    for (const char* name :
+      { curvatures->GetMaxDerivativeArrayName(), curvatures->GetMinDerivativeArrayName() })
+    {
+      lengthArrays.emplace_back(name ? name : "", -2.0);
+    }
+    return true;
+  }
+  if (this->FieldSource == FIELD_CREST || this->FieldSource == FIELD_CURVES)
+  {
+    if (this->FieldSource == FIELD_CREST)
+    {
+      this->BeginStage("crest lines");
+      I->Crest->SetInputData(input);
+      // A surface without crests (a sphere) gives no curves, and that is fine.
+      const std::string error = this->RunStage(I->Crest, 0.0, 0.1, true);
+      if (!error.empty())
+      {
+        this->Fail(error);
+        return false;
+      }
+      curves = I->Crest->GetOutput();
+    }
+    else
+    {
+      curves = I->Curves;
+    }
+    this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
+    this->BeginStage("propagate");
+    vtkTensorFieldPropagate* propagate = I->Propagate;
+    propagate->SetInputData(input);
+    propagate->SetSymmetryOrder(symmetry);
+    // A surface without crests (a sphere, a plane) still gets a field: the
+    // smoothest one.
+    curves = this->NumberOfCurves > 0 ? curves : nullptr;
+    propagate->SetConstraintCurvesData(curves);
+    const std::string error = this->RunStage(propagate, 0.1, 0.3);
+    if (!error.empty())
+    {
+      this->Fail(error);
+      return false;
+    }
+    fieldMesh = propagate->GetOutput();
+    // FieldTensor is a line field's own tensor; for vectors and crosses it is
+    // the power form at another angle, so vtkRAPOrient reads the directions.
+    fieldName = symmetry == 2 ? propagate->GetFieldTensorArrayName()
+                              : propagate->GetFieldDirectionArrayName();
+    return true;
+  }
+  vtkDataArray* field = input->GetPointData()->GetArray(fieldName.c_str());
+  if (!field)
+  {
+    std::string available;
+    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    {
+      const char* name = input->GetPointData()->GetArrayName(i);
+      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+    }
+    this->Fail("the mesh has no point array '" + fieldName +
+      "' (point arrays: " + (available.empty() ? "none" : available) + ")");
+    return false;
+  }
+  const int components = field->GetNumberOfComponents();
+  if (this->FieldSource == FIELD_VECTORS && components != 3)
+  {
+    this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
+      " components; vectors need 3");
+    return false;
+  }
+  if (this->FieldSource == FIELD_TENSORS && components != 6 && components != 9)
+  {
+    this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
+      " components; symmetric tensors need 6 or 9");
+    return false;
+  }
+  std::string error;
+  if (!rap::CheckArrayLength(field, input, vtkDataObject::POINT, error))
+  {
+    this->Fail(error);
+    return false;
+  }
+  this->CheckFieldDirections(input, field);
+  return true;
+}
+
+double vtkRAPIllusion::PlaceView(vtkPolyData* curves)
+{
+  vtkInternals* I = this->Internals;
+  vtkCamera* camera = I->Renderer->GetActiveCamera();
+  // The view on a fresh camera (the turns and the zoom apply to the view,
+  // not to the last update's camera); the renderer's camera and the flow
+  // adjustment's copy change only when the view does.
+  vtkNew<vtkCamera> view;
+  if (this->UserCamera)
+  {
+    this->ApplyCamera(view, I->Frame.Centre, I->Frame.Scale);
+  }
+  else
+  {
+    this->PlaceCamera(view, curves);
+  }
+  if (!SameView(view, camera) || !I->HaveTiles)
+  {
+    camera->DeepCopy(view); // vtkCamera::DeepCopy does not mark it modified
+    camera->Modified();
+    if (this->UserCamera)
+    {
+      I->Renderer->ResetCameraClippingRange(I->Input->GetBounds());
+    }
+    I->AdjustCamera->DeepCopy(camera);
+    I->AdjustCamera->Modified();
+  }
+  return this->ImageSize[1] /
+    (2.0 * camera->GetDistance() * std::tan(0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle())));
+}
+
 int vtkRAPIllusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -680,6 +974,13 @@ int vtkRAPIllusion::RequestData(
   this->VisibleCurveLength = this->NeutralShare = 0.0;
   this->NumberOfRegions = 0;
   this->StageTimes.clear();
+  if (this->CacheStale)
+  {
+    // A failed update may have left any stage half-way: start afresh.
+    this->ReleaseCache();
+    this->CacheStale = false;
+  }
+  vtkInternals* I = this->Internals;
   vtkPolyData* userInput = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   this->ProcessedMesh = vtkSmartPointer<vtkPolyData>::New();
@@ -699,164 +1000,39 @@ int vtkRAPIllusion::RequestData(
     this->Fail(settings);
     return 0;
   }
-  if (!this->CheckPictureMemory() || !this->CheckInput(userInput))
+  if (!this->CheckPictureMemory() ||
+    !this->PrepareInput(userInput, vtkPolyData::GetData(inputVector[1])))
   {
     return 0;
   }
-  // The chain runs on a copy in its own frame (see the class description).
-  ChainFrame frame;
-  std::string frameError;
-  if (!frame.Fit(userInput, frameError))
-  {
-    this->Fail(frameError);
-    return 0;
-  }
-  vtkSmartPointer<vtkPolyData> chainInput = frame.Apply(userInput, true);
-  vtkPolyData* input = chainInput;
-  std::vector<std::pair<std::string, double>> lengthArrays; // name, power of the length
 
   // The window first: a machine that cannot render fails before the stages.
-  const int symmetry = this->GetUsedSymmetry();
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.5, 0.5, 0.5);
   this->SetProgressText("render");
-  std::string windowError;
-  vtkSmartPointer<vtkRenderWindow> window = rap::NewOffscreenRenderWindow(windowError);
-  if (!window)
+  if (!I->Window)
   {
-    this->Fail("cannot render: " + windowError);
-    return 0;
+    std::string windowError;
+    I->Window = rap::NewOffscreenRenderWindow(windowError);
+    if (!I->Window)
+    {
+      this->Fail("cannot render: " + windowError);
+      return 0;
+    }
+    I->Window->SetMultiSamples(8);
+    I->Window->AddRenderer(I->Renderer);
   }
-  window->SetMultiSamples(8);
-  window->SetSize(this->ImageSize[0], this->ImageSize[1]);
-  window->AddRenderer(renderer);
+  I->Window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+
   // Stage 1: the field, as a point array of fieldMesh, and the salient curves
   // that separate regions (crest lines or the user's curves), if any.
   this->BeginStage("field");
   this->UpdateProgress(0.0);
-  vtkSmartPointer<vtkPolyData> fieldMesh = input;
-  vtkSmartPointer<vtkPolyData> curves;
-  std::string fieldName = this->FieldArrayName ? this->FieldArrayName : "";
-  if (this->FieldSource == FIELD_CURVATURE)
+  vtkPolyData* fieldMesh = nullptr;
+  vtkPolyData* curves = nullptr;
+  std::string fieldName;
+  std::vector<std::pair<std::string, double>> lengthArrays; // name, power of the length
+  if (!this->RunField(fieldMesh, fieldName, curves, lengthArrays))
   {
-    this->BeginStage("curvature");
-    vtkNew<vtkPrincipalCurvatures> curvatures;
-    curvatures->SetInputData(input);
-    // Raw per-face estimates are noisy near umbilics; two passes settle them.
-    curvatures->SetSmoothingIterations(2);
-    const std::string error = this->RunStage(curvatures, 0.0, 0.15);
-    if (!error.empty())
-    {
-      this->Fail(error);
-      return 0;
-    }
-    fieldMesh = curvatures->GetOutput();
-    fieldName = curvatures->GetTensorArrayName();
-    for (const char* name : { curvatures->GetMaxCurvatureArrayName(),
-           curvatures->GetMinCurvatureArrayName(), curvatures->GetTensorArrayName() })
-    {
-      lengthArrays.emplace_back(name ? name : "", -1.0);
-    }
-    for (const char* name :
-      { curvatures->GetMaxDerivativeArrayName(), curvatures->GetMinDerivativeArrayName() })
-    {
-      lengthArrays.emplace_back(name ? name : "", -2.0);
-    }
-  }
-  else if (this->FieldSource == FIELD_CREST || this->FieldSource == FIELD_CURVES)
-  {
-    if (this->FieldSource == FIELD_CREST)
-    {
-      this->BeginStage("crest lines");
-      vtkNew<vtkCrestLines> crest;
-      crest->SetInputData(input);
-      // A surface without crests (a sphere) gives no curves, and that is fine.
-      const std::string error = this->RunStage(crest, 0.0, 0.1, true);
-      if (!error.empty())
-      {
-        this->Fail(error);
-        return 0;
-      }
-      curves = crest->GetOutput();
-    }
-    else
-    {
-      curves = vtkPolyData::GetData(inputVector[1]);
-      if (!curves || curves->GetNumberOfLines() == 0)
-      {
-        this->Fail("the curves field source needs polylines (input port 1), and none were given");
-        return 0;
-      }
-      std::string error;
-      if (!rap::CheckPointIds(curves, error))
-      {
-        this->Fail("the curves: " + error);
-        return 0;
-      }
-      curves = frame.Apply(curves, false);
-    }
-    this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
-    this->BeginStage("propagate");
-    vtkNew<vtkTensorFieldPropagate> propagate;
-    propagate->SetInputData(input);
-    propagate->SetSymmetryOrder(symmetry);
-    if (this->NumberOfCurves > 0)
-    {
-      propagate->SetConstraintCurvesData(curves);
-    }
-    else
-    {
-      // A surface without crests (a sphere, a plane) still gets a field: the
-      // smoothest one.
-      curves = nullptr;
-    }
-    const std::string error = this->RunStage(propagate, 0.1, 0.3);
-    if (!error.empty())
-    {
-      this->Fail(error);
-      return 0;
-    }
-    fieldMesh = propagate->GetOutput();
-    // FieldTensor is a line field's own tensor; for vectors and crosses it is
-    // the power form at another angle, so vtkRAPOrient reads the directions.
-    fieldName = symmetry == 2 ? propagate->GetFieldTensorArrayName()
-                              : propagate->GetFieldDirectionArrayName();
-  }
-  else
-  {
-    vtkDataArray* field = input->GetPointData()->GetArray(fieldName.c_str());
-    if (!field)
-    {
-      std::string available;
-      for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
-      {
-        const char* name = input->GetPointData()->GetArrayName(i);
-        available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
-      }
-      this->Fail("the mesh has no point array '" + fieldName +
-        "' (point arrays: " + (available.empty() ? "none" : available) + ")");
-      return 0;
-    }
-    const int components = field->GetNumberOfComponents();
-    if (this->FieldSource == FIELD_VECTORS && components != 3)
-    {
-      this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
-        " components; vectors need 3");
-      return 0;
-    }
-    if (this->FieldSource == FIELD_TENSORS && components != 6 && components != 9)
-    {
-      this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
-        " components; symmetric tensors need 6 or 9");
-      return 0;
-    }
-    std::string error;
-    if (!rap::CheckArrayLength(field, input, vtkDataObject::POINT, error))
-    {
-      this->Fail(error);
-      return 0;
-    }
-    this->CheckFieldDirections(input, field);
+    return 0;
   }
 
   // The view, once the salient curves are known (they count in the
@@ -864,53 +1040,45 @@ int vtkRAPIllusion::RequestData(
   // surface through the camera.
   this->BeginStage("view");
   this->UpdateProgress(0.3);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  if (this->UserCamera)
-  {
-    this->ApplyCamera(camera, frame.Centre, frame.Scale);
-    renderer->ResetCameraClippingRange(input->GetBounds());
-  }
-  else
-  {
-    this->PlaceCamera(camera, input, curves);
-  }
-  const double pixelsPerUnit = this->ImageSize[1] /
-    (2.0 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0));
+  const double pixelsPerUnit = this->PlaceView(curves);
 
-  // Stage 2: one direction per region, field-aligned tiles.
+  // Stage 2: one direction per region, field-aligned tiles. Cached tiles are
+  // kept while their size on screen stays within TileSizeTolerance.
   this->BeginStage("orient");
-  vtkNew<vtkRAPOrient> orient;
+  vtkRAPOrient* orient = I->Orient;
   orient->SetInputData(fieldMesh);
   orient->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
-  orient->SetSymmetry(symmetry);
+  orient->SetSymmetry(this->GetUsedSymmetry());
   orient->SetTilingMode(this->TilingMode);
-  orient->SetRAPSize(this->RAPSize / pixelsPerUnit);
-  if (curves)
+  const double wanted = this->RAPSize / pixelsPerUnit, used = orient->GetRAPSize();
+  const double change = used > 0.0 ? std::max(used / wanted, wanted / used) : VTK_DOUBLE_MAX;
+  if (!I->HaveTiles || (change > 1.0 + 1e-9 && change > this->TileSizeTolerance))
   {
-    orient->SetCurvesData(curves);
+    orient->SetRAPSize(wanted);
   }
+  orient->SetCurvesData(curves);
+  I->HaveTiles = false;
   const std::string orientError = this->RunStage(orient, 0.3, 0.8);
   if (!orientError.empty())
   {
     this->Fail(orientError);
     return 0;
   }
+  I->HaveTiles = true;
   this->ProcessedMesh->ShallowCopy(orient->GetOutput());
+  this->NumberOfRegions = orient->GetNumberOfRegions();
 
   // Stage 3: turn whole regions where opposing flows show best from here,
   // and measure what the picture shows along the curves.
-  this->NumberOfRegions = orient->GetNumberOfRegions();
   this->BeginStage("flow adjust");
-  vtkNew<vtkFlowAdjust> adjust;
-  adjust->SetInputData(this->ProcessedMesh);
-  vtkNew<vtkPolyData> meshCurves;
-  meshCurves->ShallowCopy(orient->GetOutput(2));
-  adjust->SetCurvesData(meshCurves);
+  vtkFlowAdjust* adjust = I->Adjust;
+  adjust->SetInputData(orient->GetOutput());
+  adjust->SetCurvesData(orient->GetOutput(2));
   adjust->SetSideOffset(std::max(2.0, 0.05 * this->RAPSize));
-  adjust->SetCamera(camera);
+  adjust->SetCamera(I->AdjustCamera);
   adjust->SetImageSize(this->ImageSize);
-  adjust->SetSymmetry(symmetry);
+  adjust->SetSymmetry(this->GetUsedSymmetry());
   adjust->SetAdjust(this->FlowAdjust);
   const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
   if (!adjustError.empty())
@@ -918,7 +1086,7 @@ int vtkRAPIllusion::RequestData(
     this->Fail(adjustError);
     return 0;
   }
-  this->ProcessedMesh->ShallowCopy(adjust->GetOutput());
+  vtkPolyData* mesh = adjust->GetOutput(); // in the chain's frame
   this->OppositeShare = adjust->GetOppositeShare();
   this->AlignedShare = adjust->GetAlignedShare();
   this->UnadjustedOppositeShare = adjust->GetUnadjustedOppositeShare();
@@ -928,51 +1096,61 @@ int vtkRAPIllusion::RequestData(
   // Stage 4: RAP placement and rendering.
   this->BeginStage("render");
   this->UpdateProgress(0.8);
-  vtkNew<vtkRAPMapper> mapper;
-  mapper->SetInputData(this->ProcessedMesh);
-  mapper->GetDefaultPatternSource()->SetPatternType(this->GetUsedPatternType());
-  mapper->SetShadingMode(this->ShadingMode);
-  mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetSpecular(0.0);
-  renderer->AddActor(actor);
-  renderer->ResetCameraClippingRange();
-  rap::MessageObserver mapperMessages;
-  mapperMessages.Watch(mapper);
-  window->Render();
-  if (mapperMessages.HasError())
-  {
-    this->Fail(mapperMessages.GetFirstError());
-    return 0;
-  }
-  if (!this->CheckCoverage(window))
+  if (!this->RenderPicture(mesh, output))
   {
     return 0;
-  }
-  this->UpdateProgress(0.9);
-  output->ShallowCopy(GrabRGB(window));
-  if (this->BackgroundFlow || this->UnsharpMask || this->LIC)
-  {
-    this->BeginStage("enhance");
-    this->Enhance(window, renderer, actor, output);
   }
   this->BeginStage(nullptr);
   output->GetPointData()->GetScalars()->SetName("Illusion");
   // The exported mesh: the user's points, curvatures in the user's units,
   // and the camera its view-dependent flips were made for.
+  this->ProcessedMesh->ShallowCopy(mesh);
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(mesh->GetFieldData());
+  this->ProcessedMesh->SetFieldData(fieldData);
   this->ProcessedMesh->SetPoints(userInput->GetPoints());
-  this->RecordCamera(camera, frame.Centre, frame.Scale);
+  this->RecordCamera(I->Renderer->GetActiveCamera(), I->Frame.Centre, I->Frame.Scale);
   for (const auto& array : lengthArrays)
   {
-    ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(frame.Scale, array.second));
+    ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(I->Frame.Scale, array.second));
   }
   this->UpdateProgress(1.0);
   return 1;
 }
 
-void vtkRAPIllusion::Enhance(
-  vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor, vtkImageData* picture)
+bool vtkRAPIllusion::RenderPicture(vtkPolyData* mesh, vtkImageData* output)
+{
+  vtkInternals* I = this->Internals;
+  vtkRAPMapper* mapper = I->Mapper;
+  mapper->SetInputData(mesh);
+  mapper->GetDefaultPatternSource()->SetPatternType(this->GetUsedPatternType());
+  mapper->SetShadingMode(this->ShadingMode);
+  mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
+  I->Renderer->ResetCameraClippingRange();
+  rap::MessageObserver mapperMessages;
+  mapperMessages.Watch(mapper);
+  I->Window->Render();
+  if (mapperMessages.HasError())
+  {
+    this->Fail(mapperMessages.GetFirstError());
+    return false;
+  }
+  if (!this->CheckCoverage(I->Window))
+  {
+    return false;
+  }
+  this->UpdateProgress(0.9);
+  output->ShallowCopy(GrabRGB(I->Window));
+  if (this->BackgroundFlow || this->UnsharpMask || this->LIC)
+  {
+    this->BeginStage("enhance");
+    this->Enhance(I->Window, I->Renderer, I->Actor, mesh, output);
+  }
+  return true;
+}
+
+void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
+  vtkPolyData* mesh, vtkImageData* picture)
 {
   const int w = this->ImageSize[0], h = this->ImageSize[1];
   vtkNew<vtkFloatArray> zbuffer;
@@ -983,7 +1161,6 @@ void vtkRAPIllusion::Enhance(
   vtkCamera* camera = renderer->GetActiveCamera();
   vtkMatrix4x4* m =
     camera->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
-  vtkPolyData* mesh = this->ProcessedMesh;
   vtkDataArray* directions = mesh->GetPointData()->GetArray("RAPDirection");
   vtkNew<vtkUnsignedCharArray> encoded;
   encoded->SetNumberOfComponents(3);
@@ -1125,20 +1302,56 @@ std::string vtkRAPIllusion::RunStage(vtkAlgorithm* stage, double from, double to
     w->Self->UpdateProgress(w->From + p * (w->To - w->From));
   });
   const std::string name = this->GetProgressText() ? this->GetProgressText() : "";
-  rap::MessageObserver messages;
-  messages.SetCallback([this, &name](const rap::Message& m) {
+  // This stage's warnings, kept for the updates that reuse its output.
+  std::string* kept = this->Internals->Warnings(name);
+  bool executed = false;
+  vtkNew<vtkCallbackCommand> start;
+  start->SetClientData(&executed);
+  start->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    *static_cast<bool*>(client) = true;
+  });
+  auto tell = [this, &name](const std::string& text, bool raise) {
     // A warning an earlier stage gave already (each stage repairs the same
     // mesh the same way) is said once, after the first stage that gave it.
-    if (!m.IsError && this->WarningText.find(": " + m.Text + "\n") == std::string::npos)
+    if (this->WarningText.find(": " + text + "\n") == std::string::npos)
     {
-      this->WarningText += name + ": " + m.Text + "\n";
-      vtkWarningMacro(<< name << ": " << m.Text);
+      this->WarningText += name + ": " + text + "\n";
+      if (raise)
+      {
+        vtkWarningMacro(<< name << ": " << text);
+      }
+    }
+  };
+  rap::MessageObserver messages;
+  messages.SetCallback([&tell, &kept](const rap::Message& m) {
+    if (!m.IsError)
+    {
+      *kept += m.Text + "\n";
+      tell(m.Text, true);
     }
   });
   messages.Watch(stage);
   const unsigned long p = stage->AddObserver(vtkCommand::ProgressEvent, progress);
+  const unsigned long s = stage->AddObserver(vtkCommand::StartEvent, start);
+  const std::string before = *kept;
+  kept->clear();
   const bool updated = stage->GetExecutive()->Update() != 0;
   stage->RemoveObserver(p);
+  stage->RemoveObserver(s);
+  if (!executed)
+  {
+    // The output is the last execution's: so are its warnings, said again
+    // in GetWarningText() (not raised again).
+    *kept = before;
+    for (std::size_t at = 0, end; (end = before.find('\n', at)) != std::string::npos; at = end + 1)
+    {
+      tell(before.substr(at, end - at), false);
+    }
+  }
+  if (!this->StageTimes.empty())
+  {
+    this->StageTimes.back().Executed = executed;
+  }
   if (messages.HasError())
   {
     return messages.GetFirstError();
@@ -1187,5 +1400,6 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UnsharpMask: " << this->UnsharpMask << "\n";
   os << indent << "LIC: " << this->LIC << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
+  os << indent << "TileSizeTolerance: " << this->TileSizeTolerance << "\n";
   os << indent << "FailedStage: " << this->FailedStage << "\n";
 }

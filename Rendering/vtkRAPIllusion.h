@@ -76,6 +76,22 @@
  *
  * Progress: UpdateProgress with ProgressText naming the running stage.
  *
+ * Cached chain: the object keeps its stage filters, their outputs and its
+ * offscreen window between updates, so that an update re-executes only the
+ * stages whose inputs or settings changed. A change of the input or of the
+ * field settings runs the chain again from the field; a change of the camera
+ * (View, Azimuth, Elevation, Roll, FrameFill, Zoom, a moved UserCamera) or of
+ * ImageSize runs the view, the flow adjustment, the render and the
+ * enhancements, and the orientation only when the tiles' wanted size on the
+ * surface changed (the view's distance, view angle or the picture's height):
+ * by more than TileSizeTolerance (default 1: any change re-tiles, so a cached
+ * update gives the picture a fresh object would). Orbiting a UserCamera about
+ * its focal point keeps the tiles. Shading, pattern and enhancement settings
+ * run only the render and the enhancements. GetStageExecuted() tells which
+ * stages ran in the last update; a reused stage's warnings are kept in
+ * GetWarningText() (not raised again). ReleaseCache() drops it all (the
+ * window's memory included); a failed update drops it before the next one.
+ *
  * @sa vtkRAPMapper vtkRAPPatternSource
  */
 #ifndef vtkRAPIllusion_h
@@ -286,11 +302,28 @@ public:
   ///@}
 
   ///@{
-  /** Wall-clock seconds of each stage of the last update, in order. */
+  /**
+   * Wall-clock seconds of each stage of the last update, in order, and
+   * whether the stage's filter executed (false: its cached output was
+   * reused; see "Cached chain" in the class description).
+   */
   int GetNumberOfStages() const { return static_cast<int>(this->StageTimes.size()); }
-  const char* GetStageName(int i) const { return this->StageTimes[i].first.c_str(); }
-  double GetStageSeconds(int i) const { return this->StageTimes[i].second; }
+  const char* GetStageName(int i) const { return this->StageTimes[i].Name.c_str(); }
+  double GetStageSeconds(int i) const { return this->StageTimes[i].Seconds; }
+  bool GetStageExecuted(int i) const { return this->StageTimes[i].Executed; }
   ///@}
+  ///@{
+  /**
+   * How far the tiles' wanted size on the surface may drift (a factor, at
+   * least 1, default 1) before a camera or picture-size change re-tiles the
+   * surface; within it the cached tiles are drawn, and their on-screen size
+   * follows the camera (an interactive view may allow 1.5 or 2).
+   */
+  vtkSetClampMacro(TileSizeTolerance, double, 1.0, 1e6);
+  vtkGetMacro(TileSizeTolerance, double);
+  ///@}
+  /** Drop the cached stages and the offscreen window (see the class description). */
+  void ReleaseCache();
 
   /** The surface with every array the chain computed (after Update). */
   vtkPolyData* GetProcessedMesh();
@@ -347,7 +380,23 @@ protected:
    * depth unsharp masking, LIC (rap::BackgroundField and friends).
    */
   void Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
-    vtkImageData* picture);
+    vtkPolyData* mesh, vtkImageData* picture);
+  /**
+   * The chain's input (and, for FIELD_CURVES, curves) in the chain's frame,
+   * made again only when the user's data changed; false after Fail.
+   */
+  bool PrepareInput(vtkPolyData* userInput, vtkPolyData* userCurves);
+  /**
+   * Stage 1: the mesh with the field (and its array's name), the salient
+   * curves (nullptr when none) and the arrays to bring back to the user's
+   * units (name, power of the length); false after Fail.
+   */
+  bool RunField(vtkPolyData*& fieldMesh, std::string& fieldName, vtkPolyData*& curves,
+    std::vector<std::pair<std::string, double>>& lengthArrays);
+  /** The view on the renderer's camera; returns pixels per unit length at the focal point. */
+  double PlaceView(vtkPolyData* curves);
+  /** Render mesh with vtkRAPMapper and enhance the picture into output; false after Fail. */
+  bool RenderPicture(vtkPolyData* mesh, vtkImageData* output);
   /** Start timing stage `name` (ending the previous one) and name it in ProgressText. */
   void BeginStage(const char* name);
   /**
@@ -375,7 +424,7 @@ protected:
    * salient curves, if any), Azimuth, Elevation and Roll, the silhouette
    * framing and Zoom.
    */
-  void PlaceCamera(vtkCamera* camera, vtkPolyData* surface, vtkPolyData* curves);
+  void PlaceCamera(vtkCamera* camera, vtkPolyData* curves);
   /** Keep the chain's camera in the user's coordinates (GetCamera, "RAPCamera"). */
   void RecordCamera(vtkCamera* camera, const double centre[3], double scale);
   /**
@@ -411,9 +460,19 @@ protected:
   double VisibleCurveLength;
   double NeutralShare;
   int NumberOfRegions;
-  std::vector<std::pair<std::string, double>> StageTimes;
+  struct StageTime
+  {
+    std::string Name;
+    double Seconds;
+    bool Executed;
+  };
+  std::vector<StageTime> StageTimes;
   double StageStart;
   double MemoryLimit;
+  double TileSizeTolerance;
+  bool CacheStale;
+  struct vtkInternals;
+  vtkInternals* Internals;
 
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkPolyData> ProcessedMesh;
