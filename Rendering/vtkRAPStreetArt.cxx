@@ -657,6 +657,46 @@ vtkImageData* vtkRAPStreetArt::ComposeOnPhoto(vtkImageData* photo, const double 
   return this->Composite;
 }
 
+vtkImageData* vtkRAPStreetArt::ComposeOnPhotoFromCamera(vtkImageData* photo, vtkCamera* camera)
+{
+  vtkImageData* ground = this->GetGroundPicture();
+  if (!ground || ground->GetNumberOfPoints() == 0 || !photo)
+  {
+    // ComposeOnPhoto gives the reason.
+    const double none[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    return this->ComposeOnPhoto(photo, none);
+  }
+  camera = camera ? camera : this->EyeCamera.GetPointer();
+  int g[3], p[3];
+  ground->GetDimensions(g);
+  photo->GetDimensions(p);
+  // Ground picture pixels to the photo's pixels (VTK's row order), as the
+  // ground picture was made from the eye's.
+  vtkMatrix4x4* composite = camera->GetCompositeProjectionTransformMatrix(
+    static_cast<double>(p[0]) / std::max(p[1], 1), -1.0, 1.0);
+  const cv::Matx33d h = rap::GroundToEyePixels(composite->GetData(), p[0], p[1]) *
+    rap::GroundPixelsToMetres(g[0], g[1], this->PixelsPerMetre);
+  // The picture's outer corners: near-left, near-right, far-right, far-left.
+  const double corners[4][2] = { { -0.5, -0.5 }, { g[0] - 0.5, -0.5 },
+    { g[0] - 0.5, g[1] - 0.5 }, { -0.5, g[1] - 0.5 } };
+  double marked[8];
+  for (int k = 0; k < 4; ++k)
+  {
+    const cv::Vec3d q = h * cv::Vec3d(corners[k][0], corners[k][1], 1.0);
+    if (!(q[2] > 0.0))
+    {
+      this->FailedStage.clear();
+      this->LastErrorText.clear();
+      this->Composite = nullptr;
+      this->Fail("photo", "a corner of the painting is behind the photo's camera");
+      return nullptr;
+    }
+    marked[2 * k] = q[0] / q[2];
+    marked[2 * k + 1] = p[1] - 1.0 - q[1] / q[2]; // from the top, as ComposeOnPhoto counts
+  }
+  return this->ComposeOnPhoto(photo, marked);
+}
+
 int vtkRAPStreetArt::WriteGround(const char* fileName)
 {
   return this->WriteGroundTiles(fileName, 0.0, 0.0);

@@ -165,6 +165,17 @@ public:
    */
   vtkImageData* ComposeOnPhoto(vtkImageData* photo, const double photoCorners[8]);
 
+  /**
+   * The same from the camera that took the photo instead of marked corners:
+   * camera in the scene's metres (position, focal point, view up, view
+   * angle: the photo's vertical field of view), or nullptr for the eye's
+   * own camera (GetEyeCamera(): a photo taken from the viewing spot with the
+   * eye picture's field of view). The painting's corners are where that
+   * camera sees them in a picture of the photo's size; a corner behind the
+   * camera fails with the reason.
+   */
+  vtkImageData* ComposeOnPhotoFromCamera(vtkImageData* photo, vtkCamera* camera);
+
   ///@{
   /**
    * Writes the ground picture (after Update) as PNG with its pixels per

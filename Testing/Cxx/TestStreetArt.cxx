@@ -541,6 +541,92 @@ TEST(StreetArt, ThePaintingLaidIntoAPhotoFromItsFourCorners)
   EXPECT_NE(std::string(art->GetLastErrorText()).find("near-left"), std::string::npos);
 }
 
+// The photo's camera instead of marked corners: the eye's own camera gives
+// exactly the marked-corner composite; a photo of twice the size from the
+// eye matches the preview; a camera moved to the right sees the painting
+// farther left; a camera looking away is refused with the reason.
+TEST(StreetArt, ThePaintingLaidIntoAPhotoFromItsCamera)
+{
+  vtkRAPStreetArt* art = Flower();
+  ASSERT_NE(art->GetGroundPicture()->GetNumberOfPoints(), 0); // shared: the last test failed on purpose
+  int g[3], e[3];
+  art->GetGroundPicture()->GetDimensions(g);
+  art->GetPreview()->GetDimensions(e);
+  auto grey = [](int w, int h) {
+    auto photo = vtkSmartPointer<vtkImageData>::New();
+    photo->SetDimensions(w, h, 1);
+    photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    View(photo).setTo(cv::Scalar(90, 90, 90));
+    return photo;
+  };
+  auto photo = grey(e[0], e[1]);
+  const cv::Matx33d h = GroundToEye(art);
+  const double corners[4][2] = { { -0.5, -0.5 }, { g[0] - 0.5, -0.5 }, { g[0] - 0.5, g[1] - 0.5 },
+    { -0.5, g[1] - 0.5 } };
+  double marked[8];
+  for (int k = 0; k < 4; ++k)
+  {
+    const cv::Vec3d p = h * cv::Vec3d(corners[k][0], corners[k][1], 1.0);
+    marked[2 * k] = p[0] / p[2];
+    marked[2 * k + 1] = e[1] - 1.0 - p[1] / p[2];
+  }
+  ASSERT_NE(art->ComposeOnPhoto(photo, marked), nullptr) << art->GetLastErrorText();
+  const cv::Mat fromCorners = View(art->ComposeOnPhoto(photo, marked)).clone();
+  vtkImageData* fromEye = art->ComposeOnPhotoFromCamera(photo, nullptr);
+  ASSERT_NE(fromEye, nullptr) << art->GetLastErrorText();
+  EXPECT_EQ(cv::norm(View(fromEye), fromCorners, cv::NORM_INF), 0.0);
+
+  // Twice the eye picture's size, from the eye: halved, it is the preview.
+  auto large = grey(2 * e[0], 2 * e[1]);
+  vtkImageData* twice = art->ComposeOnPhotoFromCamera(large, art->GetEyeCamera());
+  ASSERT_NE(twice, nullptr) << art->GetLastErrorText();
+  cv::Mat halved;
+  cv::resize(View(twice), halved, cv::Size(e[0], e[1]), 0, 0, cv::INTER_AREA);
+  const cv::Mat mask = InsidePainting(h, g[0], g[1], cv::Size(e[0], e[1]), 6);
+  const Misalignment m = Measure(View(art->GetPreview()), halved, mask);
+  std::printf("photo from the eye's camera at twice the size, halved, against the preview: "
+              "shift median %.3f px, max %.3f px\n",
+    m.Median, m.Max);
+  EXPECT_LT(m.Median, 0.5);
+  EXPECT_LT(m.Max, 2.0);
+
+  // Half a metre to the right (the eye looks along +y, so +x is its right).
+  vtkNew<vtkCamera> right;
+  right->DeepCopy(art->GetEyeCamera());
+  double position[3], focal[3];
+  right->GetPosition(position);
+  right->GetFocalPoint(focal);
+  position[0] += 0.5;
+  focal[0] += 0.5;
+  right->SetPosition(position);
+  right->SetFocalPoint(focal);
+  vtkImageData* moved = art->ComposeOnPhotoFromCamera(photo, right);
+  ASSERT_NE(moved, nullptr) << art->GetLastErrorText();
+  auto paintedCentreX = [](const cv::Mat& picture) {
+    cv::Mat painted;
+    cv::inRange(picture, cv::Scalar(90, 90, 90), cv::Scalar(90, 90, 90), painted);
+    const cv::Moments mo = cv::moments(255 - painted, true);
+    return mo.m10 / mo.m00;
+  };
+  const double shift = paintedCentreX(View(moved)) - paintedCentreX(fromCorners);
+  EXPECT_LT(shift, -0.05 * e[0]) << "the painting moves left in the photo";
+
+  // Looking away from the painting: its corners are behind the camera.
+  vtkNew<vtkCamera> away;
+  away->DeepCopy(art->GetEyeCamera());
+  away->GetPosition(position);
+  away->GetFocalPoint(focal);
+  for (int k = 0; k < 3; ++k)
+  {
+    focal[k] = 2.0 * position[k] - focal[k];
+  }
+  away->SetFocalPoint(focal);
+  EXPECT_EQ(art->ComposeOnPhotoFromCamera(photo, away), nullptr);
+  EXPECT_STREQ(art->GetFailedStage(), "photo");
+  EXPECT_NE(std::string(art->GetLastErrorText()).find("behind"), std::string::npos)
+    << art->GetLastErrorText();
+}
+
 TEST(StreetArt, SettingsThatCannotWorkAreNamed)
 {
   vtkNew<vtkRAPStreetArt> art;
