@@ -607,9 +607,10 @@ bool FieldPropagation::SolveLinear(const std::vector<char>& unknown,
 
 bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::string& error)
 {
-  // Smallest eigenvector of A z = mu M z by inverse iteration on A + eps M.
-  // eps, tiny next to the largest eigenvalues (about diag(A) / M), only makes
-  // the matrix definite where A has a kernel (a flat disk: uniform fields).
+  // Smallest eigenvector of A z = mu M z by block LOBPCG (rap::SmallestEigenvector),
+  // preconditioned by the factorisation or a V-cycle of A + eps M. eps, tiny
+  // next to the largest eigenvalues (about diag(A) / M), only makes the
+  // matrix definite where A has a kernel (a flat disk: uniform fields).
   const SurfaceMesh& mesh = this->Mesh;
   const int nv = mesh.NumberOfVertices();
   const int n = static_cast<int>(vertices.size());
@@ -646,53 +647,80 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
   }
   this->Stats.SetupSeconds += Seconds(start);
   this->Stats.UsedMultilevel = this->Stats.UsedMultilevel || multilevel;
+  if (multilevel)
+  {
+    this->Stats.Levels = std::max(this->Stats.Levels, solver.Iterative.NumberOfLevels());
+  }
   start = std::chrono::steady_clock::now();
 
-  auto massNorm = [&](
-                    const Vector& x) { return std::sqrt((mass.array() * x.array().abs2()).sum()); };
   // A deterministic, intrinsic start (it depends on vertex ids only), so that
-  // moving the mesh moves the field with it.
-  Vector x(n);
-  for (int k = 0; k < n; ++k)
+  // moving the mesh moves the field with it: phases from the fractional
+  // parts of multiples of irrational numbers, one per block column.
+  EigenOptions eigen;
+  const int blockSize = std::max(1, std::min(this->Settings.SmoothestBlockSize, n));
+  eigen.Shift = eps;
+  eigen.Tolerance = 1e-6;
+  eigen.MaximumIterations = 200;
+  const double tolerance = eigen.Tolerance;
+  eigen.Monitor = [this, tolerance](int, double residual) {
+    this->Report(0.3 + 0.65 * std::log(std::max(residual, tolerance)) / std::log(tolerance));
+  };
+  static const double kIrrational[] = { 0.6180339887498949,
+    0.4142135623730950,
+    0.7320508075688772,
+    0.2360679774997897,
+    0.6457513110645906,
+    0.3166247903554 };
+  Eigen::MatrixXcd block(n, blockSize);
+  for (int j = 0; j < blockSize; ++j)
   {
-    const double t = std::fmod(0.6180339887498949 * vertices[k], 1.0);
-    x[k] = std::polar(1.0, 2.0 * kPi * t);
-  }
-  x /= massNorm(x);
-  // Stop when the eigen-equation holds (residual in the M^-1 norm against
-  // mu + eps) or when the energy mu no longer falls: with nearly equal
-  // smallest eigenvalues the vector then mixes equally smooth fields, and
-  // with an iterative inner solver mu stalls at its accuracy.
-  Vector y;
-  double previous = std::numeric_limits<double>::infinity();
-  const int maximum = 200;
-  bool converged = false;
-  for (int it = 0; it < maximum && !converged; ++it)
-  {
-    const Vector rhs = mass.cast<Complex>().cwiseProduct(x);
-    if (it > 0)
+    const double g = kIrrational[j % 6] + 0.1 * (j / 6);
+    for (int k = 0; k < n; ++k)
     {
-      y = x / (previous + eps); // the next iterate, up to the eigenvalue gap
+      const double t = std::fmod(g * vertices[k], 1.0);
+      block(k, j) = std::polar(1.0, 2.0 * kPi * t);
     }
-    if (!solver.Solve(rhs, y, it > 0, error))
-    {
-      return false;
-    }
-    this->Stats.Iterations += multilevel ? solver.Iterative.Iterations() : 0;
-    y /= massNorm(y);
-    const Vector ay = a * y;
-    const double mu = y.dot(ay).real();
-    const Vector residual = ay - mu * mass.cast<Complex>().cwiseProduct(y);
-    const double r = std::sqrt((residual.array().abs2() / mass.array()).sum());
-    converged = r <= 1e-6 * (mu + eps) || previous - mu <= 1e-9 * (mu + eps);
-    previous = mu;
-    x = y;
-    this->Report(0.3 + 0.65 * (it + 1) / maximum);
   }
-  if (!converged)
+  auto precondition = [&solver, multilevel](const Vector& r, Vector& z) {
+    if (multilevel)
+    {
+      solver.Iterative.Precondition(r, z);
+    }
+    else
+    {
+      z = solver.Direct.solve(r);
+    }
+  };
+  Vector x;
+  EigenResult result;
+  // With a hierarchy, start from the coarsest level's eigenvectors.
+  const Eigen::MatrixXcd coarse =
+    multilevel ? solver.Iterative.CoarseEigenvectors(mass, blockSize) : Eigen::MatrixXcd();
+  if (!SmallestEigenvector(a,
+        mass,
+        precondition,
+        coarse.cols() == blockSize ? coarse : block,
+        eigen,
+        x,
+        result,
+        error))
   {
-    this->Warn(
-      "the smoothest field did not converge in " + std::to_string(maximum) + " inverse iterations");
+    return false;
+  }
+  // An eigenvector has no phase of its own, and a phase turns the whole field
+  // (by arg / N): take that of the start's M-projection onto it, the limit of
+  // inverse iteration from the same start, so that both solvers agree.
+  const Complex projection = (mass.cast<Complex>().cwiseProduct(x)).dot(block.col(0));
+  if (std::abs(projection) > 0.0)
+  {
+    x *= projection / std::abs(projection);
+  }
+  this->Stats.Iterations += result.Iterations;
+  if (!result.Converged)
+  {
+    this->Warn("the smoothest field did not converge in " +
+               std::to_string(eigen.MaximumIterations) + " iterations (residual " +
+               std::to_string(result.Residual) + ")");
   }
   const double rms = std::sqrt(mass.sum());
   for (int k = 0; k < n; ++k)

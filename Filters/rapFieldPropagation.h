@@ -34,8 +34,15 @@
  *
  * Components with no constraint and no guidance (or only zero ones) use
  * Options::Unconstrained: None is an error (never a silent zero field);
- * Smoothest takes the smallest eigenvector of A z = mu M z (inverse
- * iteration, M the vertex areas), scaled to area-weighted RMS magnitude 1;
+ * Smoothest takes the smallest eigenvector of A z = mu M z (M the vertex
+ * areas) by LOBPCG (rap::SmallestEigenvector) preconditioned by the
+ * factorisation or by one multigrid V-cycle of A + eps M, the multilevel one
+ * started from the coarsest level's eigenvector, so that it takes a few tens
+ * of iterations (each one V-cycle and one product with A) at any size,
+ * where inverse iteration with a CG solve per step took hundreds of CG
+ * iterations; its phase (which turns the whole field) is that of a fixed
+ * start's projection onto it, the limit of inverse iteration, so that both
+ * solvers give the same field; scaled to area-weighted RMS magnitude 1;
  * Curvature guides the field (as above, same SmoothingWeight) by the
  * traceless normal-cycle curvature tensor (Cohen-Steiner & Morvan 2003:
  * sum over edges of dihedral angle x length x e e^T per vertex area) with its
@@ -94,6 +101,8 @@ public:
     /** Multilevel: relative residual at which CG stops, and its iteration limit. */
     double Tolerance = 1e-5;
     int MaximumIterations = 500;
+    /** Smoothest fallback: the block size of its eigen-solver (rap::SmallestEigenvector). */
+    int SmoothestBlockSize = 1;
   };
 
   struct Statistics
@@ -105,6 +114,7 @@ public:
     int FallbackComponents = 0;
     bool UsedMultilevel = false;
     int Levels = 0;
+    /** CG iterations, plus the eigen-solver's for smoothest components (direct ones too). */
     int Iterations = 0;
     double RelativeResidual = 0.0;
     double AssemblySeconds = 0.0; ///< system matrices and right-hand sides

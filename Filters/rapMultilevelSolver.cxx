@@ -2,6 +2,8 @@
 
 #include "rapHugePages.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -574,6 +576,75 @@ void MultilevelSolver::VCycle(int l, const Vector& b, Vector& x)
   BackwardSweep(level.A, level.InverseDiagonal, b, x);
 }
 
+void MultilevelSolver::Precondition(const Vector& r, Vector& z)
+{
+  ResizeFreshDense(z, r.size());
+  this->VCycle(0, r, z);
+}
+
+Eigen::MatrixXcd MultilevelSolver::CoarseEigenvectors(const Eigen::VectorXd& mass, int count)
+{
+  const int levels = this->NumberOfLevels();
+  if (levels < 2 || mass.size() != this->Levels[0]->A.rows())
+  {
+    return Eigen::MatrixXcd();
+  }
+  // Each vertex's mass goes to the coarse unknowns in proportion to |P_ij|.
+  Eigen::VectorXd m = mass;
+  for (int l = 0; l + 1 < levels; ++l)
+  {
+    const Matrix& p = this->Levels[l]->P;
+    Eigen::VectorXd coarse = Eigen::VectorXd::Zero(p.cols());
+    for (int i = 0; i < p.rows(); ++i)
+    {
+      double sum = 0.0;
+      for (int q = p.outerIndexPtr()[i]; q < p.outerIndexPtr()[i + 1]; ++q)
+      {
+        sum += std::abs(p.valuePtr()[q]);
+      }
+      for (int q = p.outerIndexPtr()[i]; q < p.outerIndexPtr()[i + 1] && sum > 0.0; ++q)
+      {
+        coarse[p.innerIndexPtr()[q]] += m[i] * std::abs(p.valuePtr()[q]) / sum;
+      }
+    }
+    m = std::move(coarse);
+  }
+  const int nc = static_cast<int>(m.size());
+  count = std::max(1, std::min(count, nc));
+  if (!((m.array() > 0.0).all()))
+  {
+    return Eigen::MatrixXcd();
+  }
+  // A deterministic rough start on the coarsest level (golden-ratio phases).
+  Eigen::MatrixXcd start(nc, count);
+  for (int j = 0; j < count; ++j)
+  {
+    for (int i = 0; i < nc; ++i)
+    {
+      const double t = std::fmod(0.6180339887498949 * (i + 1) * (j + 1) + 0.1 * j, 1.0);
+      start(i, j) = std::polar(1.0, 6.283185307179586 * t);
+    }
+  }
+  EigenOptions options;
+  options.Tolerance = 1e-4;
+  options.MaximumIterations = 50;
+  Vector x;
+  EigenResult result;
+  std::string error;
+  Eigen::MatrixXcd block;
+  const auto precondition = [this](const Vector& r, Vector& z) { z = this->Coarsest.solve(r); };
+  if (!SmallestEigenvector(
+        this->Levels[levels - 1]->A, m, precondition, start, options, x, result, error, &block))
+  {
+    return Eigen::MatrixXcd();
+  }
+  for (int l = levels - 2; l >= 0; --l)
+  {
+    block = (this->Levels[l]->P * block).eval();
+  }
+  return block;
+}
+
 void MultilevelSolver::CoarseStart(const Vector& b, Vector& x)
 {
   // Full multigrid: restrict b to every level, solve the coarsest, then
@@ -685,6 +756,198 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
     const double rzNext = r.dot(z).real();
     p = z + (rzNext / rz) * p;
     rz = rzNext;
+  }
+  return true;
+}
+
+namespace {
+using Dense = Eigen::MatrixXcd;
+
+/**
+ * Rayleigh-Ritz on the span of the columns of s (as = A' s): the
+ * coefficients c (columns x k) of the k lowest Ritz vectors s c, orthonormal,
+ * and their values. Directions of the Gram matrix below 1e-10 of its largest
+ * eigenvalue are dropped; false when fewer than k remain.
+ */
+bool RayleighRitz(const Dense& s, const Dense& as, int k, Dense& c, Eigen::VectorXd& values)
+{
+  const int m = static_cast<int>(s.cols());
+  Dense lower = Dense::Zero(m, m);
+  lower.selfadjointView<Eigen::Lower>().rankUpdate(s.adjoint());
+  const Dense gram = lower.selfadjointView<Eigen::Lower>();
+  Dense energy = s.adjoint() * as;
+  energy = 0.5 * (energy + energy.adjoint()).eval();
+  Eigen::SelfAdjointEigenSolver<Dense> basis(gram);
+  if (basis.info() != Eigen::Success || !basis.eigenvalues().allFinite())
+  {
+    return false;
+  }
+  const double largest = basis.eigenvalues().maxCoeff();
+  int kept = 0;
+  for (int j = 0; j < m; ++j)
+  {
+    kept += basis.eigenvalues()[j] > 1e-10 * largest ? 1 : 0;
+  }
+  if (kept < k || !(largest > 0.0))
+  {
+    return false;
+  }
+  // Eigenvalues ascend: the kept directions are the last ones.
+  const Dense q =
+    basis.eigenvectors().rightCols(kept) *
+    basis.eigenvalues().tail(kept).cwiseSqrt().cwiseInverse().cast<Complex>().asDiagonal();
+  const Dense reduced = q.adjoint() * energy * q;
+  Eigen::SelfAdjointEigenSolver<Dense> ritz(0.5 * (reduced + reduced.adjoint()));
+  if (ritz.info() != Eigen::Success || !ritz.eigenvalues().allFinite())
+  {
+    return false;
+  }
+  c = q * ritz.eigenvectors().leftCols(k);
+  values = ritz.eigenvalues().head(k);
+  return true;
+}
+}
+
+bool SmallestEigenvector(const MultilevelSolver::Matrix& a,
+  const Eigen::VectorXd& mass,
+  const std::function<void(const MultilevelSolver::Vector&, MultilevelSolver::Vector&)>&
+    precondition,
+  const Eigen::MatrixXcd& start,
+  const EigenOptions& options,
+  MultilevelSolver::Vector& x,
+  EigenResult& result,
+  std::string& error,
+  Eigen::MatrixXcd* block)
+{
+  result = EigenResult();
+  const int n = static_cast<int>(a.rows());
+  const int k = static_cast<int>(start.cols());
+  if (n == 0 || a.cols() != n || mass.size() != n || start.rows() != n || k < 1 || k > n)
+  {
+    error = "the eigenproblem's matrix, masses and start block do not fit";
+    return false;
+  }
+  // y = M^1/2 x: A' = M^-1/2 A M^-1/2 and T' = M^1/2 T M^1/2.
+  const Eigen::VectorXd root = mass.cwiseSqrt();
+  const Eigen::VectorXd inverseRoot = root.cwiseInverse();
+  Vector in(n), out(n);
+  auto applyA = [&](const Dense& y, Dense& ay) {
+    ay.resize(n, y.cols());
+    for (int j = 0; j < y.cols(); ++j)
+    {
+      in = inverseRoot.cwiseProduct(y.col(j));
+      out.noalias() = a * in;
+      ay.col(j) = inverseRoot.cwiseProduct(out);
+    }
+  };
+  auto applyT = [&](const Dense& r, Dense& w) {
+    w.resize(n, r.cols());
+    for (int j = 0; j < r.cols(); ++j)
+    {
+      in = root.cwiseProduct(r.col(j));
+      precondition(in, out);
+      w.col(j) = root.cwiseProduct(out);
+      ++result.Preconditionings;
+    }
+  };
+  auto normalise = [](Dense& v, Dense& av) {
+    for (int j = 0; j < v.cols(); ++j)
+    {
+      const double norm = v.col(j).norm();
+      if (norm > 0.0)
+      {
+        v.col(j) /= norm;
+        av.col(j) /= norm;
+      }
+    }
+  };
+  const char* collapse = "the smallest-eigenvector iteration broke down (the system is not "
+                         "positive semi-definite, or not finite)";
+
+  // The first block: the start, preconditioned (one step of inverse iteration).
+  Dense y, ay;
+  Dense startY = root.cast<Complex>().asDiagonal() * start;
+  applyT(startY, y);
+  startY.resize(0, 0);
+  applyA(y, ay);
+  normalise(y, ay);
+  Dense c;
+  Eigen::VectorXd mu;
+  if (!RayleighRitz(y, ay, k, c, mu))
+  {
+    error = collapse;
+    return false;
+  }
+  y = y * c;
+  ay = ay * c;
+  Dense p, ap, w, aw, s, as;
+  const double scale = options.Shift;
+  for (int it = 0;; ++it)
+  {
+    Dense r = ay - y * mu.cast<Complex>().asDiagonal();
+    result.Value = mu[0];
+    result.Residual = r.col(0).norm() / (std::abs(mu[0]) + scale);
+    result.Iterations = it;
+    if (!std::isfinite(result.Residual))
+    {
+      error = collapse;
+      return false;
+    }
+    if (options.Monitor && it > 0)
+    {
+      options.Monitor(it, result.Residual);
+    }
+    if (result.Residual <= options.Tolerance)
+    {
+      result.Converged = true;
+      break;
+    }
+    if (it == options.MaximumIterations)
+    {
+      break;
+    }
+    applyT(r, w);
+    r.resize(0, 0);
+    applyA(w, aw);
+    normalise(w, aw);
+    const int blocks = p.cols() > 0 ? 3 : 2;
+    s.resize(n, blocks * k);
+    as.resize(n, blocks * k);
+    s.leftCols(k) = y;
+    s.middleCols(k, k) = w;
+    as.leftCols(k) = ay;
+    as.middleCols(k, k) = aw;
+    if (blocks == 3)
+    {
+      normalise(p, ap);
+      s.rightCols(k) = p;
+      as.rightCols(k) = ap;
+    }
+    if (!RayleighRitz(s, as, k, c, mu))
+    {
+      if (blocks == 3)
+      {
+        // The directions became dependent: restart without them.
+        p.resize(0, 0);
+        ap.resize(0, 0);
+        continue;
+      }
+      error = collapse;
+      return false;
+    }
+    const int rest = static_cast<int>(s.cols()) - k;
+    p.noalias() = s.rightCols(rest) * c.bottomRows(rest);
+    ap.noalias() = as.rightCols(rest) * c.bottomRows(rest);
+    y.noalias() = s.leftCols(k) * c.topRows(k);
+    ay.noalias() = as.leftCols(k) * c.topRows(k);
+    y += p;
+    ay += ap;
+  }
+  // The wanted vector, back in x = M^-1/2 y, with ||x||_M = 1.
+  x = inverseRoot.cwiseProduct(y.col(0) / y.col(0).norm());
+  if (block)
+  {
+    *block = inverseRoot.cast<Complex>().asDiagonal() * y;
   }
   return true;
 }

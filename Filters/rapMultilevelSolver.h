@@ -44,6 +44,7 @@
 
 #include "vtkRAPFiltersModule.h" // for export macro
 
+#include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -109,6 +110,24 @@ public:
   /** Called after every CG iteration with (iteration, relative residual). */
   std::function<void(int, double)> Monitor;
 
+  /**
+   * One V-cycle for A z = r from z = 0: the preconditioner of Solve, a
+   * Hermitian positive definite approximation of A^-1 (for
+   * SmallestEigenvector, for instance).
+   */
+  void Precondition(const Vector& r, Vector& z);
+
+  /**
+   * A start for SmallestEigenvector of A' x = mu M x, where this hierarchy
+   * is that of A' + sigma M: the `count` lowest Ritz vectors of the coarsest
+   * level's problem (its Galerkin matrix, and M carried down the levels by
+   * the prolongations' weights), found there by SmallestEigenvector with the
+   * coarsest factorisation, then prolonged to the finest level. They are
+   * right at the coarse scales, so the fine iteration only corrects the
+   * fine ones. Empty when the hierarchy has a single level.
+   */
+  Eigen::MatrixXcd CoarseEigenvectors(const Eigen::VectorXd& mass, int count);
+
   int NumberOfLevels() const { return static_cast<int>(this->Levels.size()); }
   /** Unknowns and stored non-zeros of level l (0 is the finest). */
   int LevelSize(int l) const;
@@ -130,6 +149,58 @@ private:
   double LastResidual = 0.0;
   bool LastConverged = false;
 };
+
+/**
+ * The smallest eigenpair of A x = mu M x, A Hermitian positive
+ * semi-definite, M diagonal positive (vertex areas): block LOBPCG (Knyazev
+ * 2001) on the M-orthonormal form M^-1/2 A M^-1/2, with a Hermitian positive
+ * definite preconditioner T ~ (A + sigma M)^-1 (a multigrid V-cycle, or an
+ * exact solve). Each iteration applies T and A once per block column and
+ * takes the Rayleigh-Ritz pairs of the span of the block, its preconditioned
+ * residuals and the previous search directions. The block converges at the
+ * gap between mu_1 and mu_{k+1} (k the block size), not mu_1 / mu_2 as
+ * inverse iteration does, and with a V-cycle for T the iterations do not
+ * grow with the mesh: no inner solves to convergence. The basis is
+ * orthonormalised through the eigen-decomposition of its Gram matrix,
+ * dropping directions below 1e-10 of the largest (near convergence the new
+ * directions are tiny and nearly dependent).
+ */
+struct EigenOptions
+{
+  /** Stop when ||A x - mu M x||_{M^-1} <= Tolerance (mu + Shift) ||x||_M. */
+  double Tolerance = 1e-6;
+  /** The scale of the criterion (the shift of the preconditioner). */
+  double Shift = 0.0;
+  int MaximumIterations = 200;
+  /** Called after every iteration with (iteration, residual as in EigenResult). */
+  std::function<void(int, double)> Monitor;
+};
+struct EigenResult
+{
+  double Value = 0.0;
+  /** ||A x - mu M x||_{M^-1} / (mu + Shift) for the returned x (||x||_M = 1). */
+  double Residual = 0.0;
+  int Iterations = 0;
+  int Preconditionings = 0;
+  bool Converged = false;
+};
+/**
+ * start: n x k, the first block (its columns need not be orthonormal, nor
+ * smooth: they are preconditioned first). x: the eigenvector, ||x||_M = 1;
+ * block, when given: all k Ritz vectors, M-orthonormal.
+ * False with a one-line error when A is not Hermitian positive semi-definite
+ * enough for the Rayleigh-Ritz steps (a NaN, or a block that collapses).
+ */
+VTKRAPFILTERS_EXPORT bool SmallestEigenvector(const MultilevelSolver::Matrix& a,
+  const Eigen::VectorXd& mass,
+  const std::function<void(const MultilevelSolver::Vector&, MultilevelSolver::Vector&)>&
+    precondition,
+  const Eigen::MatrixXcd& start,
+  const EigenOptions& options,
+  MultilevelSolver::Vector& x,
+  EigenResult& result,
+  std::string& error,
+  Eigen::MatrixXcd* block = nullptr);
 
 } // namespace rap
 

@@ -30,7 +30,9 @@
  * that triangle's nearest vertex with its segment's tangent. Curves that
  * carry their mesh location (point arrays SurfaceEdgeArrayName and
  * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) need no search:
- * each segment is put on the face that holds it. A
+ * each segment is put on the face that holds it (the faces around it found
+ * once per segment), and a located point is checked against its location.
+ * A point between two segments is snapped once and gives both tangents. A
  * vertex's constraint is the mean power form of its samples' tangents
  * projected to its tangent plane; for N = 2 and 4 a tangent's sign is
  * irrelevant, for N = 1 the polyline's point order gives the direction.
@@ -222,7 +224,9 @@ public:
   ///@{
   /**
    * About the last update: hard-constrained points, CG iterations (0 when
-   * direct), and edges flipped to make the operator's triangulation intrinsic
+   * direct) plus, for the smoothest field, the eigen-solver's iterations
+   * (one preconditioner application and one matrix product each, with either
+   * solver), and edges flipped to make the operator's triangulation intrinsic
    * Delaunay (0 when the mesh is Delaunay already).
    */
   vtkGetMacro(NumberOfConstrainedPoints, vtkIdType);

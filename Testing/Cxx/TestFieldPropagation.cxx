@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -718,4 +719,148 @@ TEST(FieldPropagation, MultilevelAndDirectSolversGiveTheSameField)
   // The default tolerance (relative residual 1e-5) is far inside 0.5 degrees.
   EXPECT_LT(angles[angles.size() / 2], 0.01 * kDegree);
   EXPECT_LT(angles[angles.size() * 99 / 100], 0.1 * kDegree);
+}
+
+namespace {
+// The connection Laplacian of field propagation (its Assemble) as a dense
+// matrix, and the vertex areas: brute force for small meshes.
+void DenseSystem(const SurfaceMesh& mesh, int symmetry, Eigen::MatrixXcd& a, Eigen::VectorXd& mass)
+{
+  const FieldConnection frames(mesh);
+  const int n = mesh.NumberOfVertices();
+  a = Eigen::MatrixXcd::Zero(n, n);
+  mass.resize(n);
+  for (int v = 0; v < n; ++v)
+  {
+    mass[v] = mesh.VertexArea(v);
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      a(v, v) += frames.Weight(s);
+      a(v, frames.Neighbour(s)) -=
+        frames.Weight(s) * std::polar(1.0, -symmetry * frames.Transport(s));
+    }
+  }
+}
+
+// |<x, y>_M| / (|x|_M |y|_M): 1 when the fields are the same up to a global phase.
+double MassCosine(const std::vector<Complex>& x,
+  const Eigen::VectorXcd& y,
+  const Eigen::VectorXd& m)
+{
+  Complex dot = 0.0;
+  double xx = 0.0, yy = 0.0;
+  for (int v = 0; v < m.size(); ++v)
+  {
+    dot += m[v] * std::conj(x[v]) * y[v];
+    xx += m[v] * std::norm(x[v]);
+    yy += m[v] * std::norm(y[v]);
+  }
+  return std::abs(dot) / std::sqrt(xx * yy);
+}
+}
+
+TEST(FieldPropagation, SmoothestFieldIsTheSmallestEigenvector)
+{
+  // A noisy triaxial ellipsoid: no symmetry makes the smallest eigenvalue
+  // of A z = mu M z multiple. Dense generalised eigen-decomposition as the
+  // reference, for both solvers.
+  MeshData data = Ellipsoid(2, 1.0, 0.7, 0.5);
+  AddNoise(data, 0.004, 5);
+  const SurfaceMesh mesh = data.Build();
+  for (int n : { 1, 2, 4 })
+  {
+    Eigen::MatrixXcd a;
+    Eigen::VectorXd mass;
+    DenseSystem(mesh, n, a, mass);
+    const Eigen::MatrixXcd m = mass.cast<Complex>().asDiagonal();
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXcd> reference(a, m);
+    ASSERT_EQ(reference.info(), Eigen::Success);
+    const Eigen::VectorXd mu = reference.eigenvalues();
+    // Where the smallest eigenvalue is well apart from the next (N = 1, 2
+    // here), the field is its eigenvector; the energy is mu_1 for any N.
+    const bool simple = mu[1] > 1.2 * mu[0];
+    EXPECT_TRUE(simple || n == 4) << "N = " << n;
+    for (Solver method : { Solver::Direct, Solver::Multilevel })
+    {
+      SCOPED_TRACE(method == Solver::Direct ? "direct" : "multilevel");
+      FieldPropagation propagation(mesh);
+      propagation.GetOptions().Symmetry = n;
+      propagation.GetOptions().Method = method;
+      std::string error;
+      ASSERT_TRUE(propagation.Solve(error)) << error;
+      EXPECT_TRUE(propagation.Warnings().empty()) << propagation.Warnings();
+      const std::vector<Complex>& z = propagation.Field();
+      // The eigenvector, up to a phase, to within the residual over the gap.
+      if (simple)
+      {
+        EXPECT_GT(MassCosine(z, reference.eigenvectors().col(0), mass), 1.0 - 1e-9) << "N = " << n;
+      }
+      Eigen::VectorXcd x(z.size());
+      for (size_t v = 0; v < z.size(); ++v)
+      {
+        x[v] = z[v];
+      }
+      const double rayleigh = x.dot(a * x).real() / x.dot(m * x).real();
+      EXPECT_NEAR(rayleigh, mu[0], 1e-9 * mu[0]) << "N = " << n;
+      EXPECT_LE(propagation.GetStatistics().Iterations, 30) << "N = " << n;
+    }
+  }
+}
+
+TEST(FieldPropagation, MultilevelSmoothestFieldAgreesWithTheDirectOne)
+{
+  // The default tolerances on a 10k-vertex noisy ellipsoid (a hierarchy of
+  // several levels): the same field as the direct solver's, in few
+  // iterations.
+  MeshData data = Ellipsoid(5, 1.0, 0.7, 0.5);
+  AddNoise(data, 0.001, 9);
+  const SurfaceMesh mesh = data.Build();
+  FieldPropagation direct(mesh), multilevel(mesh);
+  direct.GetOptions().Method = Solver::Direct;
+  multilevel.GetOptions().Method = Solver::Multilevel;
+  std::string error;
+  ASSERT_TRUE(direct.Solve(error)) << error;
+  ASSERT_TRUE(multilevel.Solve(error)) << error;
+  EXPECT_TRUE(multilevel.Warnings().empty()) << multilevel.Warnings();
+  EXPECT_TRUE(multilevel.GetStatistics().UsedMultilevel);
+  EXPECT_GE(multilevel.GetStatistics().Levels, 2);
+  EXPECT_LE(multilevel.GetStatistics().Iterations, 40);
+  std::vector<double> angles;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    angles.push_back(FieldAngle(direct.Direction(v), multilevel.Direction(v), 2));
+  }
+  std::sort(angles.begin(), angles.end());
+  EXPECT_LT(angles[angles.size() / 2], 0.01 * kDegree);
+  EXPECT_LT(angles.back(), 0.5 * kDegree);
+}
+
+TEST(FieldPropagation, SmoothestFieldMovesWithTheMesh)
+{
+  // Its start and phase depend on vertex ids only, and the solvers on the
+  // intrinsic matrix: a rotated and translated mesh gets the rotated field.
+  MeshData data = Ellipsoid(4, 1.0, 0.7, 0.5);
+  AddNoise(data, 0.002, 3);
+  MeshData moved = data;
+  const Eigen::Matrix3d rotation = RandomRotation(5);
+  Transform(moved, rotation, Vec3(-1.0, 4.0, 2.0));
+  const SurfaceMesh mesh = data.Build();
+  const SurfaceMesh movedMesh = moved.Build();
+  for (Solver method : { Solver::Direct, Solver::Multilevel })
+  {
+    FieldPropagation a(mesh), b(movedMesh);
+    for (FieldPropagation* p : { &a, &b })
+    {
+      p->GetOptions().Method = method;
+    }
+    std::string error;
+    ASSERT_TRUE(a.Solve(error)) << error;
+    ASSERT_TRUE(b.Solve(error)) << error;
+    double largest = 0.0;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      largest = std::max(largest, FieldAngle(rotation * a.Direction(v), b.Direction(v), 2));
+    }
+    EXPECT_LT(largest, 1e-4 * kDegree) << (method == Solver::Direct ? "direct" : "multilevel");
+  }
 }
