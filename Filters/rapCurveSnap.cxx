@@ -317,7 +317,7 @@ int CurveSnap::NearestCorner(const Vec3& x, double& distance, double maxDistance
 namespace
 {
 // The faces that share a corner with face f (f among them), each once.
-void FacesAround(const SurfaceMesh& mesh, int f, std::vector<int>& faces)
+void CollectFacesAround(const SurfaceMesh& mesh, int f, std::vector<int>& faces)
 {
   faces.clear();
   for (int v : mesh.Face(f))
@@ -334,11 +334,24 @@ void FacesAround(const SurfaceMesh& mesh, int f, std::vector<int>& faces)
 }
 }
 
+void CurveSnap::FacesAround(int face, std::vector<int>& faces) const
+{
+  CollectFacesAround(this->Mesh, face, faces);
+}
+
 int CurveSnap::NearestCornerOnFace(const Vec3& x, int face, double& distance) const
 {
   std::vector<int> around;
-  FacesAround(this->Mesh, face, around);
+  CollectFacesAround(this->Mesh, face, around);
+  return this->NearestCornerAmong(x, around, distance);
+}
+
+int CurveSnap::NearestCornerAmong(const Vec3& x,
+  const std::vector<int>& around,
+  double& distance) const
+{
   std::vector<std::pair<int, double>> faces;
+  faces.reserve(around.size());
   distance = HUGE_VAL;
   for (int f : around)
   {
@@ -351,7 +364,7 @@ int CurveSnap::NearestCornerOnFace(const Vec3& x, int face, double& distance) co
 double CurveSnap::DistanceAroundFace(const Vec3& x, int face) const
 {
   std::vector<int> around;
-  FacesAround(this->Mesh, face, around);
+  CollectFacesAround(this->Mesh, face, around);
   double distance = HUGE_VAL;
   for (int f : around)
   {
@@ -444,7 +457,7 @@ Vec3 CurveSnap::LocationPoint(const MeshLocation& location) const
 int CurveSnap::NearestVertexAroundFace(const Vec3& x, int face) const
 {
   std::vector<int> around;
-  FacesAround(this->Mesh, face, around);
+  CollectFacesAround(this->Mesh, face, around);
   int best = -1;
   double best2 = HUGE_VAL;
   for (int f : around)

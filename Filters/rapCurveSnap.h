@@ -95,6 +95,14 @@ public:
    * face and the faces that share a corner with it are looked at.
    */
   int NearestCornerOnFace(const Vec3& x, int face, double& distance) const;
+  /**
+   * The faces that share a corner with face `face` (it among them), each
+   * once: what NearestCornerOnFace and DistanceAroundFace look at. Samples
+   * of one segment share them: find them once (FacesAround) and give them to
+   * NearestCornerAmong, which is NearestCornerOnFace on these faces.
+   */
+  void FacesAround(int face, std::vector<int>& faces) const;
+  int NearestCornerAmong(const Vec3& x, const std::vector<int>& faces, double& distance) const;
   /** The distance of x from face `face` and the faces that share a corner with it. */
   double DistanceAroundFace(const Vec3& x, int face) const;
 

@@ -191,6 +191,7 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
   auto it = vtk::TakeSmartPointer(lines->NewIterator());
   vtkIdType line = 0;
   std::vector<rap::Vec3> polyline;
+  std::vector<int> around;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++line)
   {
     vtkIdType n;
@@ -207,6 +208,12 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
         return false;
       }
       const int face = snap.LocationFace(location(ids[k]));
+      // A located point is no farther from the surface than from its
+      // location (which is on the faces searched around it): no search then.
+      if (face >= 0 && (polyline[k] - snap.LocationPoint(location(ids[k]))).norm() <= tolerance)
+      {
+        continue;
+      }
       const double distance = face >= 0 ? snap.DistanceAroundFace(polyline[k], face)
                                         : snap.Nearest(polyline[k], reach).Distance;
       if (distance > tolerance)
@@ -219,6 +226,10 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
         return false;
       }
     }
+    // Samples every half edge length, both ends included; a point between
+    // two segments is the end sample of one and the first of the next: it
+    // is snapped once and gives both segments' tangents.
+    int previousEnd = -1;
     for (vtkIdType k = 0; k + 1 < n; ++k)
     {
       const rap::Vec3 tangent = polyline[k + 1] - polyline[k];
@@ -228,12 +239,21 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
         continue;
       }
       const int face = snap.SegmentFace(location(ids[k]), location(ids[k + 1]));
+      if (face >= 0)
+      {
+        snap.FacesAround(face, around);
+      }
       const int samples = static_cast<int>(std::ceil(length / step));
       for (int s = 0; s <= samples; ++s)
       {
+        if (s == 0 && previousEnd >= 0)
+        {
+          core.Propagation->AddCurveSample(previousEnd, tangent);
+          continue;
+        }
         double distance;
         const rap::Vec3 x = polyline[k] + (static_cast<double>(s) / samples) * tangent;
-        const int vertex = face >= 0 ? snap.NearestCornerOnFace(x, face, distance)
+        const int vertex = face >= 0 ? snap.NearestCornerAmong(x, around, distance)
                                      : snap.NearestCorner(x, distance, reach);
         if (distance > tolerance)
         {
@@ -248,6 +268,7 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
           return false;
         }
         core.Propagation->AddCurveSample(vertex, tangent);
+        previousEnd = vertex;
       }
     }
   }
