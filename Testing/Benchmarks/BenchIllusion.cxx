@@ -24,12 +24,15 @@
 //    the chain, and at the end. Peaks only grow: run one shape per process
 //    (Testing/Benchmarks/bench_illusion_sizes.py does) and give the shape as
 //    a cache file (--cache), so that making it does not count.
+// With --propagate-only it skips the chain and measures only the propagation
+// baselines (medians of --repeat runs) and peak memory.
 // Every shape's results also go to one machine-readable line starting
 // "result" (key=value pairs) for the driver script.
 // Not a test: nothing fails on a number.
 //
 // Usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]
 //                       [--cache DIR [--generate]] [--baselines]
+//                       [--propagate-only] [--repeat N]
 //   --write DIR also writes DIR/NAME.png (the picture), DIR/NAME.vtp (the
 //   processed mesh) and DIR/NAME-input.vtp (the shape as generated).
 //   --cache DIR reads the shape from DIR/NAME-N.vtp, making and writing it
@@ -68,6 +71,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -205,13 +209,74 @@ void WriteMesh(vtkPolyData* mesh, const std::string& file)
   writer->EncodeAppendedDataOff();
   writer->Write();
 }
+// vtkTensorFieldPropagate alone on the mesh, medians of `repeat` runs: with
+// the mesh's crest lines, without curves (the smoothest field) and on a
+// torus of the same size with two curves; printed and added to the result.
+template<class Add>
+void PropagateBaselines(vtkPolyData* mesh, int repeat, const Add& add)
+{
+  vtkNew<vtkCrestLines> crest;
+  crest->SetInputData(mesh);
+  crest->Update();
+  vtkPolyData* curves = crest->GetOutput();
+  std::vector<PropagateRun> with, without, torus;
+  for (int r = 0; r < repeat; ++r)
+  {
+    with.push_back(Propagate(mesh, curves));
+    without.push_back(Propagate(mesh, nullptr));
+    torus.push_back(TorusPropagate(mesh->GetNumberOfPoints()));
+  }
+  auto median = [](std::vector<PropagateRun> runs, double PropagateRun::*field) {
+    std::sort(runs.begin(), runs.end(), [field](const PropagateRun& a, const PropagateRun& b) {
+      return a.*field < b.*field;
+    });
+    return runs[runs.size() / 2].*field;
+  };
+  const double withSeconds = median(with, &PropagateRun::Seconds);
+  const double curveSeconds = median(with, &PropagateRun::CurveSeconds);
+  const double smoothest = median(without, &PropagateRun::Seconds);
+  const double torusSeconds = median(torus, &PropagateRun::Seconds);
+  std::printf("  vtkTensorFieldPropagate alone (medians of %d): %.3f s with %lld curves (curves "
+              "%.3f s = %.1f%%, solve %.3f s, %d iterations)%s; without curves (smoothest) %.3f "
+              "s = %.2fx (solve %.3f s, %d iterations)%s\n",
+    repeat,
+    withSeconds,
+    static_cast<long long>(curves->GetNumberOfLines()),
+    curveSeconds,
+    100.0 * curveSeconds / withSeconds,
+    median(with, &PropagateRun::SolveSeconds),
+    with[0].Iterations,
+    with[0].Failed ? " FAILED" : "",
+    smoothest,
+    smoothest / withSeconds,
+    median(without, &PropagateRun::SolveSeconds),
+    without[0].Iterations,
+    without[0].Failed ? " FAILED" : "");
+  std::printf("  torus of the same size, two curves: %.3f s (solve %.3f s, %d iterations); "
+              "this shape / torus %.2f, smoothest / torus %.2f\n",
+    torusSeconds,
+    median(torus, &PropagateRun::SolveSeconds),
+    torus[0].Iterations,
+    withSeconds / torusSeconds,
+    smoothest / torusSeconds);
+  add("propagate-alone", withSeconds);
+  add("propagate-curves", curveSeconds);
+  add("propagate-solve", median(with, &PropagateRun::SolveSeconds));
+  add("propagate-iterations", with[0].Iterations);
+  add("smoothest", smoothest);
+  add("smoothest-solve", median(without, &PropagateRun::SolveSeconds));
+  add("smoothest-iterations", without[0].Iterations);
+  add("torus", torusSeconds);
+  add("torus-solve", median(torus, &PropagateRun::SolveSeconds));
+}
 }
 
 int main(int argc, char* argv[])
 {
   int width = 1920, height = 1080, vertices = 20000;
   std::string only, write, cache;
-  bool generate = false, baselines = false;
+  bool generate = false, baselines = false, propagateOnly = false;
+  int repeat = 1;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -244,11 +309,20 @@ int main(int argc, char* argv[])
     {
       baselines = true;
     }
+    else if (arg == "--propagate-only")
+    {
+      propagateOnly = true;
+    }
+    else if (arg == "--repeat" && more)
+    {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    }
     else
     {
       std::fprintf(stderr,
         "usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]\n"
-        "                      [--cache DIR [--generate]] [--baselines]\n");
+        "                      [--cache DIR [--generate]] [--baselines] [--propagate-only]\n"
+        "                      [--repeat N]\n");
       return 2;
     }
   }
@@ -257,7 +331,7 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "bench-illusion: --generate needs --cache DIR\n");
     return 2;
   }
-  if (!generate)
+  if (!generate && !propagateOnly)
   {
     std::printf("%-15s %8s %6s %7s %9s %9s %8s %6s | %s\n", "shape", "vertices", "curves",
       "regions", "opposite", "unadjust", "aligned", "grey", "stage seconds (ratio to propagate)");
@@ -286,6 +360,27 @@ int main(int argc, char* argv[])
       continue;
     }
     const double inputPeak = PeakMiB();
+    if (propagateOnly)
+    {
+      std::string result = std::string("result shape=") + name +
+                           " vertices=" + std::to_string(mesh->GetNumberOfPoints());
+      auto add = [&result](const std::string& key, double value) {
+        char text[64];
+        std::snprintf(text, sizeof(text), " %s=%.4g", key.c_str(), value);
+        result += text;
+      };
+      std::printf("%s, %lld vertices: vtkTensorFieldPropagate only\n",
+        name,
+        static_cast<long long>(mesh->GetNumberOfPoints()));
+      PropagateBaselines(mesh, repeat, add);
+      std::printf(
+        "  peak memory: %.0f MiB with the mesh, %.0f MiB at the end\n", inputPeak, PeakMiB());
+      add("peak-input-MiB", inputPeak);
+      add("peak-end-MiB", PeakMiB());
+      std::printf("%s\n", result.c_str());
+      std::fflush(stdout);
+      continue;
+    }
     vtkNew<vtkRAPIllusion> illusion;
     illusion->SetInputData(mesh);
     illusion->SetImageSize(width, height);
@@ -345,42 +440,18 @@ int main(int argc, char* argv[])
 
     if (baselines)
     {
-      vtkNew<vtkCrestLines> crest;
-      crest->SetInputData(mesh);
-      crest->Update();
-      vtkPolyData* curves = crest->GetOutput();
-      const PropagateRun withCurves = Propagate(mesh, curves);
-      const PropagateRun smoothest = Propagate(mesh, nullptr);
-      const PropagateRun torus = TorusPropagate(mesh->GetNumberOfPoints());
+      PropagateBaselines(mesh, repeat, add);
       const FrameTimes plain = PlainFrames(illusion->GetProcessedMesh(), width, height);
       const double endPeak = PeakMiB();
-      std::printf("  vtkTensorFieldPropagate alone: %.3f s with %lld curves (curves %.3f s = "
-                  "%.1f%%, solve %.3f s, %d iterations)%s; without curves (smoothest) %.3f s "
-                  "(solve %.3f s, %d iterations)%s\n",
-        withCurves.Seconds, static_cast<long long>(curves->GetNumberOfLines()),
-        withCurves.CurveSeconds, 100.0 * withCurves.CurveSeconds / withCurves.Seconds,
-        withCurves.SolveSeconds, withCurves.Iterations, withCurves.Failed ? " FAILED" : "",
-        smoothest.Seconds, smoothest.SolveSeconds, smoothest.Iterations,
-        smoothest.Failed ? " FAILED" : "");
-      std::printf("  torus of the same size, two curves: %.3f s (solve %.3f s, %d iterations); "
-                  "this shape / torus %.2f\n",
-        torus.Seconds, torus.SolveSeconds, torus.Iterations, withCurves.Seconds / torus.Seconds);
       std::printf("  plain vtkPolyDataMapper %dx%d, 8 samples: first frame %.3f s, second %.3f "
                   "s; render stage / first plain frame %.1f\n",
         width, height, plain.First, plain.Second,
         plain.First > 0.0 ? seconds["render"] / plain.First : 0.0);
       std::printf("  peak memory: %.0f MiB with the mesh, %.0f MiB after the chain, %.0f MiB "
                   "after the baselines\n",
-        inputPeak, chainPeak, endPeak);
-      add("propagate-alone", withCurves.Seconds);
-      add("propagate-curves", withCurves.CurveSeconds);
-      add("propagate-solve", withCurves.SolveSeconds);
-      add("propagate-iterations", withCurves.Iterations);
-      add("smoothest", smoothest.Seconds);
-      add("smoothest-solve", smoothest.SolveSeconds);
-      add("smoothest-iterations", smoothest.Iterations);
-      add("torus", torus.Seconds);
-      add("torus-solve", torus.SolveSeconds);
+        inputPeak,
+        chainPeak,
+        endPeak);
       add("plain-first-frame", plain.First);
       add("plain-second-frame", plain.Second);
       add("peak-end-MiB", endPeak);

@@ -3,11 +3,16 @@
 // stages of rap::FieldPropagation with the multilevel solver (median of
 // --repeat runs), its iterations and peak memory, and, up to --direct-limit
 // vertices, the direct solve of the same system as the baseline: its time and
-// the angle between the two fields. With --vtk it also times the whole
-// vtkTensorFieldPropagate filter on the same mesh and curves.
+// the angle between the two fields. Then the same without curves (the
+// smoothest field, an eigenvector): its stages, iterations and peak memory,
+// its ratio to the constrained propagation of the same run, and, up to
+// --direct-limit, its angle to the direct solver's smoothest field. With
+// --vtk it also times the whole vtkTensorFieldPropagate filter on the same
+// mesh and curves.
 //
 //   bench-propagation [--sizes 10000,100000,1000000] [--repeat 3]
 //                     [--direct-limit 200000] [--tolerance 1e-5] [--vtk]
+//                     [--no-smoothest]
 #include "rapFieldPropagation.h"
 #include "rapTestMeshes.h"
 #include "vtkTensorFieldPropagate.h"
@@ -219,6 +224,7 @@ int main(int argc, char* argv[])
   int directLimit = 200000;
   double tolerance = 1e-5;
   bool vtk = false;
+  bool smoothest = true;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -248,11 +254,15 @@ int main(int argc, char* argv[])
     {
       vtk = true;
     }
+    else if (arg == "--no-smoothest")
+    {
+      smoothest = false;
+    }
     else
     {
       std::fprintf(stderr,
         "usage: bench-propagation [--sizes 10000,100000,1000000] [--repeat 3] "
-        "[--direct-limit 200000] [--tolerance 1e-5] [--vtk]\n");
+        "[--direct-limit 200000] [--tolerance 1e-5] [--vtk] [--no-smoothest]\n");
       return 2;
     }
   }
@@ -320,6 +330,53 @@ int main(int argc, char* argv[])
       std::printf("  multilevel vs direct: median %.2e deg, 99th percentile %.2e deg, "
                   "max %.2e deg\n",
         d[d.size() / 2], d[d.size() * 99 / 100], d.back());
+    }
+    if (smoothest)
+    {
+      std::vector<Run> free;
+      ResetPeakMemory();
+      for (int r = 0; r < repeat; ++r)
+      {
+        free.push_back(Propagate(torus, {}, FieldPropagation::Solver::Multilevel, tolerance));
+      }
+      const double freePeak = PeakMemoryMiB();
+      auto freeMedian = [&](double Run::*stage) {
+        std::vector<double> v;
+        for (const Run& run : free)
+        {
+          v.push_back(run.*stage);
+        }
+        return Median(v);
+      };
+      const double freeCore =
+        freeMedian(&Run::Assembly) + freeMedian(&Run::Setup) + freeMedian(&Run::Solve);
+      std::printf("  smoothest (no curves), multilevel: assembly %.3f  setup %.3f  solve %.3f | "
+                  "propagation %.3f = %.2fx the constrained one; total %.3f\n",
+        freeMedian(&Run::Assembly),
+        freeMedian(&Run::Setup),
+        freeMedian(&Run::Solve),
+        freeCore,
+        freeCore / core,
+        freeMedian(&Run::Total));
+      std::printf("  smoothest iterations %d (constrained %d), peak memory %.0f MiB\n",
+        free[0].Iterations,
+        runs[0].Iterations,
+        freePeak);
+      if (n <= directLimit)
+      {
+        const Run direct = Propagate(torus, {}, FieldPropagation::Solver::Direct, tolerance);
+        std::vector<double> d;
+        for (int v = 0; v < n; ++v)
+        {
+          d.push_back(std::abs(std::arg(free[0].Field[v] / direct.Field[v])) / 2.0 * 180.0 / kPi);
+        }
+        std::sort(d.begin(), d.end());
+        std::printf("  smoothest multilevel vs direct: %.3f s direct; median %.2e deg, max %.2e "
+                    "deg\n",
+          direct.Assembly + direct.Setup + direct.Solve,
+          d[d.size() / 2],
+          d.back());
+      }
     }
     if (vtk)
     {
