@@ -353,8 +353,22 @@ int CurveSnap::NearestCornerAmong(const Vec3& x,
   std::vector<std::pair<int, double>> faces;
   faces.reserve(around.size());
   distance = HUGE_VAL;
+  const SurfaceMesh& mesh = this->Mesh;
   for (int f : around)
   {
+    // The distance from the face's plane is a lower bound of that from the
+    // face: a face beyond the nearest one's slack by it cannot be a
+    // candidate of ChooseCorner (the bound only falls as faces come). Not
+    // for near-degenerate faces, whose normals rounding turns; a margin of
+    // 1e-6 half edges covers the others' rounding.
+    if (mesh.FaceArea(f) > 1e-6 * this->HalfEdge * this->HalfEdge)
+    {
+      const double plane = std::abs(mesh.FaceNormal(f).dot(x - mesh.Point(mesh.Face(f)[0])));
+      if (plane > distance + this->Slack(distance) + 1e-6 * this->HalfEdge)
+      {
+        continue;
+      }
+    }
     faces.emplace_back(f, this->FaceDistance(x, f));
     distance = std::min(distance, faces.back().second);
   }
