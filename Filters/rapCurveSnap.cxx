@@ -317,7 +317,7 @@ int CurveSnap::NearestCorner(const Vec3& x, double& distance, double maxDistance
 namespace
 {
 // The faces that share a corner with face f (f among them), each once.
-void FacesAround(const SurfaceMesh& mesh, int f, std::vector<int>& faces)
+void CollectFacesAround(const SurfaceMesh& mesh, int f, std::vector<int>& faces)
 {
   faces.clear();
   for (int v : mesh.Face(f))
@@ -334,14 +334,41 @@ void FacesAround(const SurfaceMesh& mesh, int f, std::vector<int>& faces)
 }
 }
 
+void CurveSnap::FacesAround(int face, std::vector<int>& faces) const
+{
+  CollectFacesAround(this->Mesh, face, faces);
+}
+
 int CurveSnap::NearestCornerOnFace(const Vec3& x, int face, double& distance) const
 {
   std::vector<int> around;
-  FacesAround(this->Mesh, face, around);
+  CollectFacesAround(this->Mesh, face, around);
+  return this->NearestCornerAmong(x, around, distance);
+}
+
+int CurveSnap::NearestCornerAmong(const Vec3& x,
+  const std::vector<int>& around,
+  double& distance) const
+{
   std::vector<std::pair<int, double>> faces;
+  faces.reserve(around.size());
   distance = HUGE_VAL;
+  const SurfaceMesh& mesh = this->Mesh;
   for (int f : around)
   {
+    // The distance from the face's plane is a lower bound of that from the
+    // face: a face beyond the nearest one's slack by it cannot be a
+    // candidate of ChooseCorner (the bound only falls as faces come). Not
+    // for near-degenerate faces, whose normals rounding turns; a margin of
+    // 1e-6 half edges covers the others' rounding.
+    if (mesh.FaceArea(f) > 1e-6 * this->HalfEdge * this->HalfEdge)
+    {
+      const double plane = std::abs(mesh.FaceNormal(f).dot(x - mesh.Point(mesh.Face(f)[0])));
+      if (plane > distance + this->Slack(distance) + 1e-6 * this->HalfEdge)
+      {
+        continue;
+      }
+    }
     faces.emplace_back(f, this->FaceDistance(x, f));
     distance = std::min(distance, faces.back().second);
   }
@@ -351,7 +378,7 @@ int CurveSnap::NearestCornerOnFace(const Vec3& x, int face, double& distance) co
 double CurveSnap::DistanceAroundFace(const Vec3& x, int face) const
 {
   std::vector<int> around;
-  FacesAround(this->Mesh, face, around);
+  CollectFacesAround(this->Mesh, face, around);
   double distance = HUGE_VAL;
   for (int f : around)
   {
@@ -444,7 +471,7 @@ Vec3 CurveSnap::LocationPoint(const MeshLocation& location) const
 int CurveSnap::NearestVertexAroundFace(const Vec3& x, int face) const
 {
   std::vector<int> around;
-  FacesAround(this->Mesh, face, around);
+  CollectFacesAround(this->Mesh, face, around);
   int best = -1;
   double best2 = HUGE_VAL;
   for (int f : around)
