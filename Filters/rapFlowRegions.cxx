@@ -40,6 +40,67 @@ double EdgeLength(const SurfaceMesh& mesh, int h)
 
 }
 
+// Per spoke k of every vertex v (in the mesh's spoke order): the edge to
+// that neighbour and v's own index among the neighbour's spokes, found once
+// from the fan faces so that the searches below need no FindHalfEdge (two
+// scans of two one-rings) for every edge they relax.
+struct SpokeTable
+{
+  std::vector<int> Start; // per vertex: its first spoke entry
+  std::vector<int> Edges;
+  std::vector<int> Back;
+
+  explicit SpokeTable(const SurfaceMesh& mesh)
+  {
+    const int nv = mesh.NumberOfVertices();
+    this->Start.resize(static_cast<size_t>(nv) + 1);
+    this->Start[0] = 0;
+    for (int v = 0; v < nv; ++v)
+    {
+      this->Start[v + 1] = this->Start[v] + mesh.NumberOfSpokes(v);
+    }
+    this->Edges.assign(this->Start.back(), -1);
+    this->Back.assign(this->Start.back(), -1);
+    for (int v = 0; v < nv; ++v)
+    {
+      const int spokes = mesh.NumberOfSpokes(v);
+      for (int k = 0; k < spokes; ++k)
+      {
+        const int w = mesh.Spoke(v, k);
+        // Spoke k lies on fan face k (between spokes k and k + 1) and on fan
+        // face k - 1; a boundary vertex's last spoke only on the latter.
+        int e = -1;
+        for (int f : { mesh.SpokeFace(v, k), mesh.SpokeFace(v, (k + spokes - 1) % spokes) })
+        {
+          for (int c = 0; c < 3 && e < 0 && f >= 0; ++c)
+          {
+            const int h = 3 * f + c;
+            const int a = mesh.From(h), b = mesh.To(h);
+            e = (a == v && b == w) || (a == w && b == v) ? mesh.EdgeOf(h) : -1;
+          }
+          if (e >= 0)
+          {
+            break;
+          }
+        }
+        if (e < 0)
+        {
+          // Not on a fan face (never for a valid one-ring): search as before.
+          int h = mesh.FindHalfEdge(v, w);
+          h = h >= 0 ? h : mesh.FindHalfEdge(w, v);
+          e = mesh.EdgeOf(h);
+        }
+        this->Edges[this->Start[v] + k] = e;
+        this->Back[this->Start[v] + k] = mesh.SpokeIndex(w, v);
+      }
+    }
+  }
+  /** The edge from v to its spoke k. */
+  int Edge(int v, int k) const { return this->Edges[this->Start[v] + k]; }
+  /** The index of v among the spokes of its spoke k. */
+  int BackIndex(int v, int k) const { return this->Back[this->Start[v] + k]; }
+};
+
 // Multi-source Dijkstra on the mesh edges. cost(e) >= 0; sources start at 0.
 struct EdgeDijkstra
 {
@@ -48,7 +109,7 @@ struct EdgeDijkstra
   std::vector<int> ParentEdge;
 
   template <class Cost>
-  void Run(const SurfaceMesh& mesh, const std::vector<int>& sources,
+  void Run(const SurfaceMesh& mesh, const SpokeTable& spokes, const std::vector<int>& sources,
     const std::vector<int>& sourceIds, const Cost& cost, double limit = HUGE_VAL)
   {
     const int nv = mesh.NumberOfVertices();
@@ -75,9 +136,7 @@ struct EdgeDijkstra
       for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
       {
         const int j = mesh.Spoke(i, k);
-        int h = mesh.FindHalfEdge(i, j);
-        h = h >= 0 ? h : mesh.FindHalfEdge(j, i);
-        const int e = mesh.EdgeOf(h);
+        const int e = spokes.Edge(i, k);
         const double d = top.first + cost(e);
         if (d < this->Distance[j] && d <= limit)
         {
@@ -480,10 +539,17 @@ struct RouteScratch
   std::vector<int> Vertices;
   std::vector<int> SlotStart; // per searched vertex: its first state slot
   std::vector<int> Best;      // per slot: the state, or -1
+  struct State
+  {
+    double Cost;
+    int Vertex, Edge, Previous, Slot;
+  };
+  std::vector<State> States;
+  std::vector<std::pair<double, int>> Heap;
 };
 
-std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
-  const std::vector<int>& path, int a, int b, RouteScratch& scratch)
+std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
+  const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch)
 {
   const std::vector<int>& of = *cost.Of;
   std::vector<int>& local = scratch.Local;
@@ -523,27 +589,28 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
     scratch.SlotStart[k + 1] = scratch.SlotStart[k] + 1 + mesh.NumberOfSpokes(vertices[k]);
   }
   scratch.Best.assign(scratch.SlotStart.back(), -1);
-  // The slot of (v, reached from u), u = -1 for a start.
-  auto slot = [&](int v, int u) {
-    return scratch.SlotStart[local[v]] + (u < 0 ? 0 : 1 + mesh.SpokeIndex(v, u));
-  };
-  struct State
-  {
-    double Cost;
-    int Vertex, Edge, Previous, Slot;
-  };
-  std::vector<State> states;
+  // The slot of (v, reached along the spoke of v with index back), back = -1
+  // for a start.
+  auto slot = [&](int v, int back) { return scratch.SlotStart[local[v]] + 1 + back; };
+  using State = RouteScratch::State;
   using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  auto push = [&](int v, int from, int e, int previous, double c) {
-    const int at = slot(v, from);
+  std::vector<State>& states = scratch.States;
+  states.clear();
+  // A binary heap on the scratch buffer (std::priority_queue's operations,
+  // so the same order of pops).
+  std::vector<Item>& heapItems = scratch.Heap;
+  heapItems.clear();
+  const std::greater<Item> later;
+  auto push = [&](int v, int back, int e, int previous, double c) {
+    const int at = slot(v, back);
     if (scratch.Best[at] >= 0 && states[scratch.Best[at]].Cost <= c)
     {
       return;
     }
     states.push_back({ c, v, e, previous, at });
     scratch.Best[at] = static_cast<int>(states.size()) - 1;
-    heap.emplace(c, static_cast<int>(states.size()) - 1);
+    heapItems.emplace_back(c, static_cast<int>(states.size()) - 1);
+    std::push_heap(heapItems.begin(), heapItems.end(), later);
   };
   for (int v : vertices)
   {
@@ -553,10 +620,11 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
     }
   }
   int found = -1;
-  while (!heap.empty())
+  while (!heapItems.empty())
   {
-    const Item top = heap.top();
-    heap.pop();
+    const Item top = heapItems.front();
+    std::pop_heap(heapItems.begin(), heapItems.end(), later);
+    heapItems.pop_back();
     const State s = states[top.second];
     if (scratch.Best[s.Slot] != top.second)
     {
@@ -581,12 +649,11 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const CutCost& cost,
       {
         continue;
       }
-      int h = mesh.FindHalfEdge(s.Vertex, w);
-      h = h >= 0 ? h : mesh.FindHalfEdge(w, s.Vertex);
-      const int e = mesh.EdgeOf(h);
+      const int e = spokes.Edge(s.Vertex, k);
       const Vec3 d = (mesh.Point(w) - mesh.Point(s.Vertex)).normalized();
       const Vec3 mean = (previousDirection + d).normalized();
-      push(w, s.Vertex, e, top.second, s.Cost + cost(e, mean.allFinite() ? mean : d));
+      push(w, spokes.BackIndex(s.Vertex, k), e, top.second,
+        s.Cost + cost(e, mean.allFinite() ? mean : d));
     }
   }
   for (int v : vertices)
@@ -726,6 +793,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   {
     return;
   }
+  const SpokeTable spokes(mesh);
   CutCost cost;
   cost.Mesh = &mesh;
   cost.Field = &field;
@@ -750,10 +818,10 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
       }
     }
     auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
-    nearest.Run(mesh, onCurve, {}, length, options.CurveClearance);
+    nearest.Run(mesh, spokes, onCurve, {}, length, options.CurveClearance);
     cost.Clearance = nearest.Distance;
     EdgeDijkstra fromEnds;
-    fromEnds.Run(mesh, ends, {}, length, options.CurveClearance);
+    fromEnds.Run(mesh, spokes, ends, {}, length, options.CurveClearance);
     cost.EndDistance = std::move(fromEnds.Distance);
     cost.NearCurveCost = options.NearCurveCost;
     cost.CurveClearance = options.CurveClearance;
@@ -776,8 +844,15 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
       sourceIds.push_back(r);
     }
   }
+  // Each edge's cost once (the search meets an edge from both ends, the
+  // bridges below once more).
+  std::vector<double> edgeCost(ne);
+  for (int e = 0; e < ne; ++e)
+  {
+    edgeCost[e] = cost(e);
+  }
   EdgeDijkstra cells;
-  cells.Run(mesh, sources, sourceIds, [&](int e) { return cost(e); });
+  cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
 
   // Mehlhorn: bridges between the terminals' cells, cheapest first, merging
   // while either side's holonomy is not yet zero (and it has no boundary).
@@ -798,7 +873,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     if (a >= 0 && b >= 0 && a != b)
     {
       bridges.push_back(
-        { cells.Distance[mesh.From(h)] + cost(e) + cells.Distance[mesh.To(h)], e });
+        { cells.Distance[mesh.From(h)] + edgeCost[e] + cells.Distance[mesh.To(h)], e });
     }
   }
   std::sort(bridges.begin(), bridges.end());
@@ -855,10 +930,10 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
     // Routed again around its last route until it settles (the first route
     // may lie further off than one corridor).
-    std::vector<int> routed = RoutePath(mesh, cost, path, a, b, scratch);
+    std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, scratch);
     for (int pass = 0; pass < 3; ++pass)
     {
-      std::vector<int> again = RoutePath(mesh, cost, routed, a, b, scratch);
+      std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, scratch);
       if (again == routed)
       {
         break;
