@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -172,7 +174,8 @@ int FlowRegions::MotionTurn(const SurfaceMesh& mesh, int h) const
 
 bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
   const std::vector<char>& holes, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options, std::string& error)
+  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
+  const ParallelFor& parallelFor)
 {
   const int nf = mesh.NumberOfFaces();
   if (options.Symmetry != 1 && options.Symmetry != 2 && options.Symmetry != 4)
@@ -205,7 +208,7 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
     this->Holes[f] = holes[f] != 0;
   }
   this->MakeLinks(mesh, curveEdges, turn);
-  this->ChooseCuts(mesh, field, curveEdges, options);
+  this->ChooseCuts(mesh, field, curveEdges, options, parallelFor);
   this->Propagate(mesh);
   this->FindRegions(mesh);
   this->MergedCount = 0;
@@ -776,7 +779,8 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
 }
 
 void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options)
+  const std::vector<signed char>& curveEdges, const Options& options,
+  const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
   const int ne = mesh.NumberOfEdges();
@@ -847,10 +851,12 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   // Each edge's cost once (the search meets an edge from both ends, the
   // bridges below once more).
   std::vector<double> edgeCost(ne);
-  for (int e = 0; e < ne; ++e)
-  {
-    edgeCost[e] = cost(e);
-  }
+  parallelFor(ne, [&](int first, int last) {
+    for (int e = first; e < last; ++e)
+    {
+      edgeCost[e] = cost(e);
+    }
+  });
   EdgeDijkstra cells;
   cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
 
@@ -901,45 +907,77 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   // Each chosen bridge with the shortest paths behind it joins two
   // terminals (or one and the boundary): routed again with the turn-aware
   // cost, that path is crossed last by the propagation.
-  RouteScratch scratch(nv);
-  for (int e : chosen)
+  // The routes are independent (each reads the costs and the search above
+  // only), so they run in parallel, each chunk with scratch from a pool
+  // (per-vertex tables reset after every call: any scratch gives the same
+  // route); the cuts are then marked in the order of the bridges.
+  const int routeCount = static_cast<int>(chosen.size());
+  std::vector<std::vector<int>> routes(routeCount);
+  std::vector<std::pair<int, int>> ends(routeCount);
+  std::vector<std::unique_ptr<RouteScratch>> pool;
+  std::mutex poolMutex;
+  parallelFor(routeCount, [&](int first, int last) {
+    std::unique_ptr<RouteScratch> scratch;
+    {
+      std::lock_guard<std::mutex> lock(poolMutex);
+      if (!pool.empty())
+      {
+        scratch = std::move(pool.back());
+        pool.pop_back();
+      }
+    }
+    if (!scratch)
+    {
+      scratch.reset(new RouteScratch(nv));
+    }
+    for (int r = first; r < last; ++r)
+    {
+      const int h = mesh.EdgeHalfEdgeOf(chosen[r]);
+      std::vector<int> path;
+      for (int v = mesh.From(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
+      {
+        path.push_back(v);
+        if (p < 0)
+        {
+          break;
+        }
+        const int ph = mesh.EdgeHalfEdgeOf(p);
+        v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
+      }
+      std::reverse(path.begin(), path.end());
+      for (int v = mesh.To(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
+      {
+        path.push_back(v);
+        if (p < 0)
+        {
+          break;
+        }
+        const int ph = mesh.EdgeHalfEdgeOf(p);
+        v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
+      }
+      const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
+      // Routed again around its last route until it settles (the first route
+      // may lie further off than one corridor).
+      std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch);
+      for (int pass = 0; pass < 3; ++pass)
+      {
+        std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, *scratch);
+        if (again == routed)
+        {
+          break;
+        }
+        routed.swap(again);
+      }
+      routes[r] = std::move(routed);
+      ends[r] = { a, b };
+    }
+    std::lock_guard<std::mutex> lock(poolMutex);
+    pool.push_back(std::move(scratch));
+  });
+  for (int r = 0; r < routeCount; ++r)
   {
-    const int h = mesh.EdgeHalfEdgeOf(e);
-    std::vector<int> path;
-    for (int v = mesh.From(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
-    {
-      path.push_back(v);
-      if (p < 0)
-      {
-        break;
-      }
-      const int ph = mesh.EdgeHalfEdgeOf(p);
-      v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
-    }
-    std::reverse(path.begin(), path.end());
-    for (int v = mesh.To(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
-    {
-      path.push_back(v);
-      if (p < 0)
-      {
-        break;
-      }
-      const int ph = mesh.EdgeHalfEdgeOf(p);
-      v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
-    }
-    const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
-    // Routed again around its last route until it settles (the first route
-    // may lie further off than one corridor).
-    std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, scratch);
-    for (int pass = 0; pass < 3; ++pass)
-    {
-      std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, scratch);
-      if (again == routed)
-      {
-        break;
-      }
-      routed.swap(again);
-    }
+    const std::vector<int>& routed = routes[r];
+    const int a = ends[r].first;
     const char kind = holdsEnd[components.Find(a)];
     for (size_t k = 0; k + 1 < routed.size(); ++k)
     {

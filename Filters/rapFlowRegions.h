@@ -57,6 +57,7 @@
 #define rapFlowRegions_h
 
 #include "rapHugePages.h" // for BigVector
+#include "rapParallelFor.h" // for ParallelFor
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -107,10 +108,13 @@ public:
    * Across a curve the motion turns by BoundaryTurn counter-clockwise (about
    * the outward normal) from the curve's left side to its right side.
    * Returns false with an error on bad input (sizes, symmetry).
+   * parallelFor runs the independent loops (the cuts' edge costs and their
+   * routes; see rapParallelFor.h): the result does not depend on it.
    */
   bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
     const std::vector<char>& holes, const std::vector<Vec3>& field,
-    const std::vector<signed char>& curveEdges, const Options& options, std::string& error);
+    const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
+    const ParallelFor& parallelFor = SequentialFor);
 
   int Symmetry() const { return this->N; }
   /** Turn of face f's motion, in units of 2 pi / N, relative to its direction a_f. */
@@ -144,7 +148,8 @@ public:
 private:
   void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
   void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-    const std::vector<signed char>& curveEdges, const Options& options);
+    const std::vector<signed char>& curveEdges, const Options& options,
+    const ParallelFor& parallelFor);
   void TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
     const EdgeDijkstra& nearest);

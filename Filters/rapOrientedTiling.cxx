@@ -109,7 +109,7 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   });
   FlowRegions::Options flow = options.Flow;
   flow.Symmetry = n;
-  if (!this->Flow.Compute(mesh, tiles, holes, directions, curveEdges, flow, error))
+  if (!this->Flow.Compute(mesh, tiles, holes, directions, curveEdges, flow, error, parallelFor))
   {
     return false;
   }
