@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -106,64 +107,73 @@ struct ScreenMotions
   const Vec2& Of(vtkIdType cell, int turn) const { return this->Values[cell * this->Turns + turn]; }
 };
 
-ScreenMotions ProjectMotions(const std::vector<Vec3>& points, const std::vector<char>& visible,
-  const std::vector<std::array<int, 3>>& triangles, const std::vector<vtkIdType>& triangleCell,
-  vtkDataArray* motion, vtkDataArray* directions, const Eigen::Matrix4d& matrix, const int size[2],
+ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
+  const std::vector<char>& visible,
+  const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<vtkIdType>& triangleCell,
+  vtkDataArray* motion,
+  vtkDataArray* directions,
+  const Eigen::Matrix4d& matrix,
+  const int size[2],
   int turns)
 {
   const vtkIdType numCells = static_cast<vtkIdType>(visible.size());
   ScreenMotions result;
   result.Turns = turns;
   result.Values.assign(static_cast<size_t>(numCells) * turns, Vec2::Zero());
-  for (size_t t = 0; t < triangles.size(); ++t)
-  {
-    const vtkIdType c = triangleCell[t];
-    if ((t > 0 && triangleCell[t - 1] == c) || !visible[c])
+  // Triangles in parallel: each writes its own cell's values only.
+  rap::SMPFor(static_cast<int>(triangles.size()), [&](int first, int last) {
+    for (int t = first; t < last; ++t)
     {
-      continue; // the cell's first triangle stands for it; unseen cells need none
-    }
-    const Vec3& a = points[triangles[t][0]];
-    const Vec3& b = points[triangles[t][1]];
-    const Vec3& d = points[triangles[t][2]];
-    const Vec3 centre = (a + b + d) / 3.0;
-    const Vec3 normal = (b - a).cross(d - a).normalized();
-    Vec3 m = Vec3::Zero();
-    if (motion)
-    {
-      motion->GetTuple(c, m.data());
-    }
-    else
-    {
-      for (int k = 0; k < 3; ++k)
+      const vtkIdType c = triangleCell[t];
+      if ((t > 0 && triangleCell[t - 1] == c) || !visible[c])
       {
-        Vec3 p;
-        directions->GetTuple(triangles[t][k], p.data());
-        m += p;
+        continue; // the cell's first triangle stands for it; unseen cells need none
+      }
+      const Vec3& a = points[triangles[t][0]];
+      const Vec3& b = points[triangles[t][1]];
+      const Vec3& d = points[triangles[t][2]];
+      const Vec3 centre = (a + b + d) / 3.0;
+      const Vec3 normal = (b - a).cross(d - a).normalized();
+      Vec3 m = Vec3::Zero();
+      if (motion)
+      {
+        motion->GetTuple(c, m.data());
+      }
+      else
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          Vec3 p;
+          directions->GetTuple(triangles[t][k], p.data());
+          m += p;
+        }
+      }
+      const Eigen::Vector4d h = matrix * Eigen::Vector4d(centre.x(), centre.y(), centre.z(), 1.0);
+      if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite() || !(h.w() > 0.0))
+      {
+        continue;
+      }
+      // The projection's derivative at the centre, in pixels per unit: the
+      // on-screen direction of every turn of the motion at one matrix product.
+      Eigen::Matrix<double, 2, 3> jacobian;
+      for (int r = 0; r < 2; ++r)
+      {
+        const double x = h[r] / h.w();
+        jacobian.row(r) =
+          0.5 * size[r] * (matrix.block<1, 3>(r, 0) - x * matrix.block<1, 3>(3, 0)) / h.w();
+      }
+      m.normalize();
+      for (int k = 0; k < turns; ++k)
+      {
+        const Vec2 s = jacobian * Turned(m, normal, k, turns);
+        if (s.squaredNorm() > 0.0 && s.allFinite())
+        {
+          result.Values[c * turns + k] = s.normalized();
+        }
       }
     }
-    const Eigen::Vector4d h = matrix * Eigen::Vector4d(centre.x(), centre.y(), centre.z(), 1.0);
-    if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite() || !(h.w() > 0.0))
-    {
-      continue;
-    }
-    // The projection's derivative at the centre, in pixels per unit: the
-    // on-screen direction of every turn of the motion at one matrix product.
-    Eigen::Matrix<double, 2, 3> jacobian;
-    for (int r = 0; r < 2; ++r)
-    {
-      const double x = h[r] / h.w();
-      jacobian.row(r) = 0.5 * size[r] * (matrix.block<1, 3>(r, 0) - x * matrix.block<1, 3>(3, 0)) / h.w();
-    }
-    m.normalize();
-    for (int k = 0; k < turns; ++k)
-    {
-      const Vec2 s = jacobian * Turned(m, normal, k, turns);
-      if (s.squaredNorm() > 0.0 && s.allFinite())
-      {
-        result.Values[c * turns + k] = s.normalized();
-      }
-    }
-  }
+  });
   return result;
 }
 
@@ -247,9 +257,13 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
   // The curves' segments first (few), then one pass over the polygons' edges
   // to find the two cells of each. Points at the same place are one point
   // here: a mesh saved with per-corner normals or texture coordinates (OBJ)
-  // has its own points in every face, and a curve uses one of them.
+  // has its own points in every face, and a curve uses one of them. Only the
+  // places of the curves' points matter (no other point is on a segment), so
+  // only those go into the hash: every point at one of them counts as the
+  // first point there, every other point as itself.
   const vtkIdType np = surface->GetNumberOfPoints();
   std::vector<vtkIdType> same(static_cast<size_t>(np));
+  std::iota(same.begin(), same.end(), vtkIdType(0));
   {
     struct Hash
     {
@@ -260,12 +274,32 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
       }
     };
     std::unordered_map<std::array<double, 3>, vtkIdType, Hash> first;
-    first.reserve(static_cast<size_t>(np));
-    for (vtkIdType i = 0; i < np; ++i)
+    auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+    for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      lines->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        if (ids[k] >= 0 && ids[k] < np)
+        {
+          std::array<double, 3> p;
+          surface->GetPoint(ids[k], p.data());
+          first.emplace(p, -1);
+        }
+      }
+    }
+    for (vtkIdType i = 0; i < np && !first.empty(); ++i)
     {
       std::array<double, 3> p;
       surface->GetPoint(i, p.data());
-      same[i] = first.emplace(p, i).first->second;
+      auto found = first.find(p);
+      if (found != first.end())
+      {
+        found->second = found->second < 0 ? i : found->second;
+        same[i] = found->second;
+      }
     }
   }
   std::unordered_map<long long, size_t> index;
