@@ -24,7 +24,8 @@
 // 1920 x 1080 picture (<= 10). After "|", the first repetition's tiling
 // quality as TestOrientation measures it: median and 95th percentile of the
 // angle (degrees) between grad u and the field, median period / RAP size,
-// percent singular faces.
+// percent singular faces. Last, the process's peak resident memory so far
+// (MiB; peaks only grow, so give one size per run to measure one size's).
 #include "rapOrientedTiling.h"
 #include "vtkFlowAdjust.h"
 #include "rapPolyData.h"
@@ -207,9 +208,9 @@ int main(int argc, char* argv[])
   std::printf(
     "torus grids, line field along the tube, %d open curves; medians of %d runs, seconds\n",
     curveCount, repeat);
-  std::printf("%9s %7s %7s %7s %7s %7s %7s %7s %9s %6s %7s | %7s %7s %6s %6s\n", "vertices",
+  std::printf("%9s %7s %7s %7s %7s %7s %7s %7s %9s %6s %7s | %7s %7s %6s %6s | %7s\n", "vertices",
     "mesh", "orient", "stripes", "coords", "motion", "filter", "flow", "propagate", "ratio",
-    "flow/cc", "align50", "align95", "size", "sing%");
+    "flow/cc", "align50", "align95", "size", "sing%", "peakMiB");
   vtkSmartPointer<vtkPolyData> curves = curveCount > 0 ? TubeArcs(curveCount) : nullptr;
   for (long target : sizes)
   {
@@ -305,12 +306,14 @@ int main(int argc, char* argv[])
     }
     const double filterSeconds = Median(filterTimes), flowSeconds = Median(flowTimes);
     const double baseline = Median(propagateTimes);
-    std::printf(
-      "%9d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %9.3f %6.2f %7.1f | %7.2f %7.2f %6.3f %6.2f\n",
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("%9d %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %9.3f %6.2f %7.1f | %7.2f %7.2f "
+                "%6.3f %6.2f | %7.0f\n",
       vertices, Median(meshTimes), Median(orientTimes), Median(stripeTimes), Median(coordTimes),
       Median(motionTimes), filterSeconds, flowSeconds, baseline,
       (filterSeconds + flowSeconds) / baseline, flowSeconds / Median(ccTimes), align50, align95,
-      size50, singular);
+      size50, singular, usage.ru_maxrss / 1024.0);
     std::fflush(stdout);
   }
   return 0;
