@@ -10,9 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <set>
+#include <thread>
 
 using namespace rap;
 using namespace rap::test;
@@ -564,6 +566,138 @@ TEST(FlowRegions, SmallRegionsJoinTheirNeighbour)
   // One of the two curves still turns the motion; the other, two edges off,
   // runs inside a region.
   EXPECT_NEAR(join.CurveAgreement(), 0.5, 1e-9);
+}
+
+TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
+{
+  // Many open arcs of latitudes on a noisy sphere whose field runs along the
+  // latitudes: their ends are joined by many cuts, each routed on its own
+  // (in parallel when a ParallelFor is given). Uneven chunks run on three
+  // threads in reverse order must give exactly the sequential result.
+  MeshData data = Icosphere(5);
+  for (size_t v = 0; v < data.Points.size(); ++v)
+  {
+    // Deterministic radial noise of about a tenth of an edge.
+    data.Points[v] *= 1.0 + 0.004 * std::sin(12.9898 * v + 78.233 * std::sin(0.37 * v));
+  }
+  const SurfaceMesh mesh = data.Build();
+  const Vec3 axis = Vec3::UnitZ();
+  const Field latitudes = [axis](const Vec3& p) { return Vec3(axis.cross(p)); };
+  auto nearest = [&mesh](const Vec3& x) {
+    int best = 0;
+    for (int v = 1; v < mesh.NumberOfVertices(); ++v)
+    {
+      best = (mesh.Point(v) - x).squaredNorm() < (mesh.Point(best) - x).squaredNorm() ? v : best;
+    }
+    return best;
+  };
+  // The mesh path from a to b with the fewest edges (breadth first).
+  auto join = [&mesh](int a, int b) {
+    std::vector<int> parent(mesh.NumberOfVertices(), -1), queue(1, a);
+    parent[a] = a;
+    for (size_t head = 0; head < queue.size() && parent[b] < 0; ++head)
+    {
+      for (int k = 0; k < mesh.NumberOfSpokes(queue[head]); ++k)
+      {
+        const int w = mesh.Spoke(queue[head], k);
+        if (parent[w] < 0)
+        {
+          parent[w] = queue[head];
+          queue.push_back(w);
+        }
+      }
+    }
+    std::vector<int> path;
+    for (int v = b; v != a; v = parent[v])
+    {
+      path.push_back(v);
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
+  std::vector<signed char> curves;
+  for (int arc = 0; arc < 6; ++arc)
+  {
+    const double z = -0.6 + 0.24 * arc, r = std::sqrt(1.0 - z * z);
+    const double phi0 = 1.1 * arc, phi1 = phi0 + 1.2 + 0.2 * arc;
+    std::vector<int> path(1, nearest(Vec3(r * std::cos(phi0), r * std::sin(phi0), z)));
+    for (int k = 1; k <= 40; ++k)
+    {
+      const double phi = phi0 + (phi1 - phi0) * k / 40.0;
+      const int v = nearest(Vec3(r * std::cos(phi), r * std::sin(phi), z));
+      if (v != path.back())
+      {
+        for (int w : join(path.back(), v))
+        {
+          path.push_back(w);
+        }
+      }
+    }
+    AddCurve(mesh, path, curves);
+  }
+  std::vector<char> holes(mesh.NumberOfFaces(), 0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    holes[f] = std::abs(mesh.Point(mesh.Face(f)[0]).z()) > 0.99;
+  }
+  const ParallelFor threaded = [](int count, const std::function<void(int, int)>& body) {
+    std::vector<std::pair<int, int>> chunks;
+    for (int begin = 0, size = 1; begin < count; begin += size, size = size % 3 + 1)
+    {
+      chunks.emplace_back(begin, std::min(count, begin + size));
+    }
+    std::atomic<int> next(static_cast<int>(chunks.size()));
+    auto work = [&] {
+      for (int k = --next; k >= 0; k = --next)
+      {
+        body(chunks[k].first, chunks[k].second);
+      }
+    };
+    std::thread a(work), b(work);
+    work();
+    a.join();
+    b.join();
+  };
+  for (double continuation : { 0.0, 6.0 })
+  {
+    FlowRegions::Options options = Tiles(0.1);
+    options.ContinuationLength = continuation;
+    FlowRegions sequential, parallel;
+    std::string error;
+    ASSERT_TRUE(sequential.Compute(mesh,
+      FaceField(mesh, latitudes),
+      holes,
+      VertexField(mesh, latitudes),
+      curves,
+      options,
+      error))
+      << error;
+    ASSERT_TRUE(parallel.Compute(mesh,
+      FaceField(mesh, latitudes),
+      holes,
+      VertexField(mesh, latitudes),
+      curves,
+      options,
+      error,
+      threaded))
+      << error;
+    // Routes were made: the twelve open ends (and the poles' holes) are joined by cuts.
+    EXPECT_GE(sequential.NumberOfTerminals(), 12);
+    EXPECT_GT(sequential.CutEdges().size(), 20u);
+    EXPECT_EQ(parallel.CutEdges(), sequential.CutEdges());
+    EXPECT_EQ(parallel.CutTurns(), sequential.CutTurns());
+    EXPECT_EQ(parallel.CutContinuesCurve(), sequential.CutContinuesCurve());
+    EXPECT_EQ(parallel.CutLength(), sequential.CutLength());
+    EXPECT_EQ(parallel.NumberOfRegions(), sequential.NumberOfRegions());
+    int differ = 0;
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      differ += parallel.FaceTurn(f) != sequential.FaceTurn(f) ||
+                parallel.FaceRegion(f) != sequential.FaceRegion(f);
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(OppositeShare(mesh, sequential, curves), 0.9);
+  }
 }
 
 TEST(FlowRegions, BadInput)
