@@ -17,6 +17,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
@@ -354,17 +355,30 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
 
 // Per cell, its on-screen motion with its region turned by turns[region]
 // (zero without a pattern).
-std::vector<Vec2> CellMotions(const std::vector<int>& cellRegion, const ScreenMotions& motions,
-  const std::vector<int>& turns, vtkDataArray* slices)
+// patterned: per cell, whether it has a region and a pattern (PatternedCells).
+std::vector<Vec2> CellMotions(const std::vector<int>& cellRegion,
+  const std::vector<char>& patterned, const ScreenMotions& motions, const std::vector<int>& turns)
 {
   std::vector<Vec2> result(cellRegion.size(), Vec2::Zero());
   for (size_t c = 0; c < cellRegion.size(); ++c)
   {
-    const int r = cellRegion[c];
-    if (r >= 0 && !(slices && slices->GetComponent(static_cast<vtkIdType>(c), 0) < 0.0))
+    if (patterned[c])
     {
-      result[c] = motions.Of(static_cast<vtkIdType>(c), turns[r]);
+      result[c] = motions.Of(static_cast<vtkIdType>(c), turns[cellRegion[c]]);
     }
+  }
+  return result;
+}
+
+// Per cell: in a region and with a pattern (no negative slice), read once
+// for the three CellMotions calls.
+std::vector<char> PatternedCells(const std::vector<int>& cellRegion, vtkDataArray* slices)
+{
+  std::vector<char> result(cellRegion.size(), 0);
+  for (size_t c = 0; c < cellRegion.size(); ++c)
+  {
+    result[c] = cellRegion[c] >= 0 &&
+      !(slices && slices->GetComponent(static_cast<vtkIdType>(c), 0) < 0.0);
   }
   return result;
 }
@@ -497,13 +511,21 @@ int vtkFlowAdjust::RequestData(
   std::unordered_map<long long, int> regionIndex;
   std::vector<int> cellRegion(numCells, -1);
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  long long lastKey = 0;
+  int lastIndex = -1; // neighbouring cells mostly share a region: no hash for them
   for (vtkIdType c = polyOffset; c < numCells; ++c)
   {
     const double r = regions->GetComponent(c, 0);
     if (std::isfinite(r))
     {
       const long long key = std::llround(r);
-      cellRegion[c] = regionIndex.emplace(key, static_cast<int>(regionIndex.size())).first->second;
+      if (lastIndex < 0 || key != lastKey)
+      {
+        lastIndex =
+          regionIndex.emplace(key, static_cast<int>(regionIndex.size())).first->second;
+        lastKey = key;
+      }
+      cellRegion[c] = lastIndex;
     }
   }
   const int nr = static_cast<int>(regionIndex.size());
@@ -531,10 +553,13 @@ int vtkFlowAdjust::RequestData(
   const Eigen::Matrix4d matrix =
     CameraMatrix(this->Camera, static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]);
   std::vector<Vec3> points(numPoints);
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    input->GetPoint(p, points[p].data());
-  }
+  vtkPoints* inputPoints = input->GetPoints();
+  rap::SMPFor(static_cast<int>(numPoints), [&](int first, int last) {
+    for (int p = first; p < last; ++p)
+    {
+      inputPoints->GetPoint(p, points[p].data());
+    }
+  });
   rap::ItemBuffer buffer;
   rap::ScreenScene scene;
   scene.Buffer = &buffer;
@@ -586,16 +611,17 @@ int vtkFlowAdjust::RequestData(
   rap::OppositionOptions measure;
   measure.SideOffset = std::max(1.0, scale * this->SideOffset);
   const std::vector<int> none(nr, 0);
+  const std::vector<char> patterned = PatternedCells(cellRegion, slices);
   const rap::OppositionResult before = rap::MeasureOpposition(
-    scene, CellMotions(cellRegion, motions, none, slices), curveEdges, measure);
-  std::vector<Vec2> cellMotion = CellMotions(cellRegion, motions, turns, slices);
+    scene, CellMotions(cellRegion, patterned, motions, none), curveEdges, measure);
+  std::vector<Vec2> cellMotion = CellMotions(cellRegion, patterned, motions, turns);
   std::vector<double> angles;
   rap::OppositionResult after =
     rap::MeasureOpposition(scene, cellMotion, curveEdges, measure, &angles);
   if (after.OppositeShare() < before.OppositeShare())
   {
     turns = none;
-    cellMotion = CellMotions(cellRegion, motions, turns, slices);
+    cellMotion = CellMotions(cellRegion, patterned, motions, turns);
     after = rap::MeasureOpposition(scene, cellMotion, curveEdges, measure, &angles);
     this->FinalEnergy = this->InitialEnergy;
   }
