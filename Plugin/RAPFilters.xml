@@ -369,8 +369,11 @@
         Orient's output where that shows more opposite flow across region
         boundaries (the paper's Eqs. 2-3) and, with the curve edges (RAP
         Orient's output 2) on the second input, measures the share of the
-        visible curve length with opposite flows on its two sides. The camera
-        is not followed live: set the properties again after moving it.
+        visible curve length with opposite flows on its two sides (the
+        information properties OppositeShare, AlignedShare,
+        UnadjustedOppositeShare, VisibleCurveLength). The camera is not
+        followed live: set the properties again after moving it (the RAP
+        Surface representation's RAPFlowAdjust follows the view by itself).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -442,6 +445,32 @@
       <IntVectorProperty name="NumberOfDirections" command="SetNumberOfDirections"
                          number_of_elements="1" default_values="36" panel_visibility="advanced">
         <IntRangeDomain name="range" min="2" max="360"/>
+      </IntVectorProperty>
+      <!-- What the last run measured (rank 0's, which runs on the whole surface). -->
+      <DoubleVectorProperty name="OppositeShare" command="GetOppositeShare" information_only="1"
+                            number_of_elements="1" default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Share of the visible curve length with opposite flows (over 120 degrees apart), after the adjustment.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AlignedShare" command="GetAlignedShare" information_only="1"
+                            number_of_elements="1" default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Share of the visible curve length with aligned flows (under 60 degrees apart).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="UnadjustedOppositeShare" command="GetUnadjustedOppositeShare" information_only="1"
+                            number_of_elements="1" default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The opposite share without the adjustment.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="VisibleCurveLength" command="GetVisibleCurveLength" information_only="1"
+                            number_of_elements="1" default_values="0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Visible curve length measured, pixels (0: nothing measured).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfReversedRegions" command="GetNumberOfReversedRegions"
+                         information_only="1" number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>Regions the adjustment turned.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Surface" index="0"/>
       <OutputPort name="Measured Curves" index="1"/>

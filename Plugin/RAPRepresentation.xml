@@ -56,6 +56,20 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
         <Documentation>Colour of cells without a pattern.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RAPFlowAdjust" command="SetFlowAdjust"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Flow adjustment follows the view: when the camera or the view size changed, vtkFlowAdjust turns the regions of RAP Orient's output for the view before it is drawn (only the adjustment runs again, not RAP Orient).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RAPFlowSymmetry" command="SetFlowSymmetry"
+                         number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Vector field"/>
+          <Entry value="2" text="Line field"/>
+          <Entry value="4" text="Cross field"/>
+        </EnumerationDomain>
+        <Documentation>The field's symmetry for the flow adjustment (as RAP Orient's): a line field's regions may reverse, a cross field's turn by quarter turns, a vector field's keep their signs.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">
@@ -77,6 +91,8 @@
           <Property name="RAPShadingFloor"/>
           <Property name="RAPGoochAngle"/>
           <Property name="RAPNeutralColor"/>
+          <Property name="RAPFlowAdjust"/>
+          <Property name="RAPFlowSymmetry"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>
