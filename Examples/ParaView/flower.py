@@ -28,7 +28,8 @@ view.CameraFocalPoint = [0.0, 0.0, 0.2]
 view.CameraViewUp = [0.0, 1.0, 0.0]
 ResetCamera(view)
 
-# Flow adjustment judges one view: give it the view's camera and size.
+# RAP Surface adjusts the flow for the view by itself (RAPFlowAdjust); the
+# filter judges one given camera and measures it (adjust.OppositeShare).
 adjust = RAPFlowAdjust(Input=OutputPort(orient, 0), Curves=OutputPort(orient, 2))
 adjust.CameraPosition = view.CameraPosition
 adjust.CameraFocalPoint = view.CameraFocalPoint

@@ -112,8 +112,9 @@ int vtkRAPSurfaceRepresentation::GetNumberOfReversedRegions() const
   return reversed;
 }
 
-int vtkRAPSurfaceRepresentation::ProcessViewRequest(
-  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+int vtkRAPSurfaceRepresentation::ProcessViewRequest(vtkInformationRequestKey* request_type,
+  vtkInformation* inInfo,
+  vtkInformation* outInfo)
 {
   if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
   {
@@ -132,13 +133,12 @@ int vtkRAPSurfaceRepresentation::ProcessViewRequest(
   return 1;
 }
 
-namespace
-{
+namespace {
 // What vtkFlowAdjust needs of a block (vtkRAPOrient's output has it all).
 bool HasOrientArrays(vtkPolyData* pd)
 {
   return pd && pd->GetNumberOfCells() > 0 && pd->GetCellData()->GetArray("RegionId") &&
-    (pd->GetCellData()->GetArray("RAPMotion") || pd->GetPointData()->GetArray("RAPDirection"));
+         (pd->GetCellData()->GetArray("RAPMotion") || pd->GetPointData()->GetArray("RAPDirection"));
 }
 
 // Copies what vtkFlowAdjust reads of a camera; true if anything changed.
@@ -152,7 +152,7 @@ bool CopyView(vtkCamera* from, vtkCamera* to)
     return !std::equal(a, a + 3, b);
   };
   if (vectorDiffers(&vtkCamera::GetPosition) || vectorDiffers(&vtkCamera::GetFocalPoint) ||
-    vectorDiffers(&vtkCamera::GetViewUp))
+      vectorDiffers(&vtkCamera::GetViewUp))
   {
     to->SetPosition(from->GetPosition());
     to->SetFocalPoint(from->GetFocalPoint());
@@ -160,9 +160,9 @@ bool CopyView(vtkCamera* from, vtkCamera* to)
     changed = true;
   }
   if (from->GetViewAngle() != to->GetViewAngle() ||
-    from->GetParallelProjection() != to->GetParallelProjection() ||
-    from->GetParallelScale() != to->GetParallelScale() ||
-    from->GetUseHorizontalViewAngle() != to->GetUseHorizontalViewAngle())
+      from->GetParallelProjection() != to->GetParallelProjection() ||
+      from->GetParallelScale() != to->GetParallelScale() ||
+      from->GetUseHorizontalViewAngle() != to->GetUseHorizontalViewAngle())
   {
     to->SetViewAngle(from->GetViewAngle());
     to->SetParallelProjection(from->GetParallelProjection());

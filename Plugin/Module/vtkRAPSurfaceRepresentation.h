@@ -41,8 +41,8 @@
 #ifndef vtkRAPSurfaceRepresentation_h
 #define vtkRAPSurfaceRepresentation_h
 
-#include "vtkCamera.h"                     // for vtkNew<vtkCamera>
-#include "vtkFlowAdjust.h"                 // for vtkSmartPointer<vtkFlowAdjust>
+#include "vtkCamera.h"     // for vtkNew<vtkCamera>
+#include "vtkFlowAdjust.h" // for vtkSmartPointer<vtkFlowAdjust>
 #include "vtkGeometryRepresentationWithFaces.h"
 #include "vtkNew.h"               // for vtkNew
 #include "vtkRAPParaViewModule.h" // for export macro
@@ -88,7 +88,8 @@ public:
    * delivered geometry to the mappers, then the full-resolution mapper gets
    * it adjusted for the view (AdjustForView).
    */
-  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+  int ProcessViewRequest(vtkInformationRequestKey* request_type,
+    vtkInformation* inInfo,
     vtkInformation* outInfo) override;
 
   /** Regions turned, summed over the blocks, by the last adjustment (0 before any). */

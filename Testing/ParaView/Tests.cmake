@@ -25,6 +25,11 @@ endif ()
 set(rap_retry sh "${rap_pv_dir}/retry_x.sh")
 add_test(NAME TestParaViewPython
   COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${rap_pv_dir}/test_pvpython.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}")
+add_test(NAME TestParaViewFollowCamera
+  COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${rap_pv_dir}/test_follow_camera.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}")
+add_test(NAME TestParaViewRAPLIC
+  COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${rap_pv_dir}/test_rap_lic.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}"
+    "${PROJECT_SOURCE_DIR}/Examples/ParaView/rap_lic.py")
 add_test(NAME TestParaViewBatchSerial
   COMMAND ${rap_retry} "${RAP_PVBATCH}" "${rap_pv_dir}/test_pvbatch.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" serial)
 add_test(NAME TestParaViewBatchMPI
@@ -32,8 +37,8 @@ add_test(NAME TestParaViewBatchMPI
     "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" mpi)
 add_test(NAME TestParaViewBatchSameField
   COMMAND ${rap_retry} "${RAP_PVPYTHON}" "${rap_pv_dir}/test_pvbatch.py" "${RAP_PARAVIEW_PLUGIN_FILE}" "${rap_pv_out}" compare)
-set_tests_properties(TestParaViewPython TestParaViewBatchSerial TestParaViewBatchMPI
-  TestParaViewBatchSameField PROPERTIES
+set_tests_properties(TestParaViewPython TestParaViewFollowCamera TestParaViewRAPLIC
+  TestParaViewBatchSerial TestParaViewBatchMPI TestParaViewBatchSameField PROPERTIES
   LABELS "rendering;paraview"
   # Exit codes of scripts run by pvbatch are not reliable: the output says.
   PASS_REGULAR_EXPRESSION "all checks passed"
