@@ -54,6 +54,15 @@ public:
 
   void Render(vtkRenderer* ren, vtkActor* actor) override;
 
+  /**
+   * The superclass rebuilds every block mapper (patterns, buffers) whenever
+   * its input connection changed. vtkRAPSurfaceRepresentation hands this
+   * mapper the same view-adjusted data through a new connection at every
+   * render and then calls this: the block mappers are kept unless the input
+   * data object or one of its blocks changed since the last call.
+   */
+  void KeepBlockMappersIfInputUnchanged();
+
   vtkRAPCompositeMapper(const vtkRAPCompositeMapper&) = delete;
   void operator=(const vtkRAPCompositeMapper&) = delete;
 
@@ -74,6 +83,9 @@ protected:
 
   // The block mappers (owned by the superclass, which drops them on rebuild).
   std::vector<vtkWeakPointer<vtkRAPMapper>> BlockMappers;
+  // The input at the last KeepBlockMappersIfInputUnchanged, and its newest MTime.
+  vtkWeakPointer<vtkDataObject> BuiltInput;
+  vtkMTimeType BuiltInputTime = 0;
 };
 
 #endif

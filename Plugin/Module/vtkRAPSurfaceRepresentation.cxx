@@ -128,6 +128,7 @@ int vtkRAPSurfaceRepresentation::ProcessViewRequest(vtkInformationRequestKey* re
     if (adjusted != data)
     {
       this->Mapper->SetInputDataObject(adjusted);
+      this->RAPMapper()->KeepBlockMappersIfInputUnchanged();
     }
   }
   return 1;
