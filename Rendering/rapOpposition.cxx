@@ -1,5 +1,8 @@
 #include "rapOpposition.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -153,4 +156,24 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
   return result;
 }
 
+
+Eigen::Vector2d ScreenMotion(const Eigen::Matrix<double, 2, 3>& jacobian,
+  const Eigen::Vector3d& normal, const Eigen::Vector3d& motion)
+{
+  const Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+  Eigen::Matrix2d tangent; // tangent coordinates to pixels
+  tangent.col(0) = jacobian * e1;
+  tangent.col(1) = jacobian * e2;
+  const double det = tangent.determinant();
+  const double scale = tangent.squaredNorm();
+  if (!(std::abs(det) > 1e-9 * scale) || !std::isfinite(det))
+  {
+    return Eigen::Vector2d::Zero(); // edge-on: no bands to see
+  }
+  // The phase m_t . u with u = tangent^-1 s: its gradient in s.
+  const Eigen::Vector2d m(e1.dot(motion), e2.dot(motion));
+  const Eigen::Vector2d g = tangent.inverse().transpose() * m;
+  const double n = g.norm();
+  return n > 0.0 && std::isfinite(n) ? Eigen::Vector2d(g / n) : Eigen::Vector2d::Zero();
+}
 } // namespace rap

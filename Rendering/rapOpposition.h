@@ -83,6 +83,19 @@ VTKRAPRENDERING_EXPORT OppositionResult MeasureOpposition(const ScreenScene& sce
 VTKRAPRENDERING_EXPORT double NeutralShare(
   const ScreenScene& scene, const std::vector<Eigen::Vector2d>& cellMotion);
 
+/**
+ * The on-screen direction in which a surface's RAPs appear to move, as a
+ * unit 2D vector (zero when the surface is seen edge-on): motion is a
+ * tangent direction at a point with unit normal, jacobian the projection's
+ * derivative there (pixels per unit length, 2 x 3). The bands are the
+ * phase's iso-lines, and motion is seen across them (the aperture
+ * problem), so the direction is the screen gradient of the phase
+ * motion . p, J_t^-T m_t in a tangent basis, not the projected vector
+ * J m: the two agree seen square-on and part in oblique views.
+ */
+VTKRAPRENDERING_EXPORT Eigen::Vector2d ScreenMotion(const Eigen::Matrix<double, 2, 3>& jacobian,
+  const Eigen::Vector3d& normal, const Eigen::Vector3d& motion);
+
 /** Range of the NDC depths of the covered pixels (0 when none). */
 VTKRAPRENDERING_EXPORT double DepthRange(const ItemBuffer& buffer);
 

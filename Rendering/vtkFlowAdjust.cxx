@@ -156,7 +156,7 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
         continue;
       }
       // The projection's derivative at the centre, in pixels per unit: the
-      // on-screen direction of every turn of the motion at one matrix product.
+      // on-screen motion of every turn of the cell's RAPs (rap::ScreenMotion).
       Eigen::Matrix<double, 2, 3> jacobian;
       for (int r = 0; r < 2; ++r)
       {
@@ -167,11 +167,7 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
       m.normalize();
       for (int k = 0; k < turns; ++k)
       {
-        const Vec2 s = jacobian * Turned(m, normal, k, turns);
-        if (s.squaredNorm() > 0.0 && s.allFinite())
-        {
-          result.Values[c * turns + k] = s.normalized();
-        }
+        result.Values[c * turns + k] = rap::ScreenMotion(jacobian, normal, Turned(m, normal, k, turns));
       }
     }
   });

@@ -4,6 +4,7 @@
 // runs opposite ways along it, also beyond an open curve's ends (along the
 // continuations, which follow the field), and vtkFlowAdjust's measure says the
 // same. The pictures are written to the build folder to be looked at.
+#include "rapOpposition.h"
 #include "rapPatterns.h"
 #include "rapRenderFixture.h"
 #include "rapTestMeshes.h"
@@ -15,6 +16,7 @@
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkMatrix4x4.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
@@ -175,4 +177,83 @@ TEST_F(OppositionRenderingTest, TwoCrossingOpenCurves)
   EXPECT_GT(measure->GetVisibleCurveLength(), 600.0);
   EXPECT_GE(measure->GetOppositeShare(), 0.85);
   EXPECT_GE(this->Orient->GetBoundaryAgreement(), 0.95);
+}
+
+// Seen obliquely, RAPs appear to move across their bands: along the screen
+// gradient of the phase (rap::ScreenMotion, what vtkFlowAdjust measures and
+// turns regions by), not along the projected motion vector. A plane with a
+// uniform vector field, tilted away from the camera, the field diagonal to
+// the foreshortening: the decoded motion follows ScreenMotion, which a brute
+// force construction of the bands' on-screen normal confirms, and the
+// projected vector is off by more than the decode's error.
+TEST_F(OppositionRenderingTest, ObliqueViewMotionIsAcrossTheBands)
+{
+  auto plane = ToPolyData(PlaneGrid(120, 2.0));
+  const Vec3 m = Vec3(1.0, 1.0, 0.0).normalized();
+  AddPointField(plane, "Field", [&m](const Vec3&) { return m; });
+  this->Orient->SetInputData(plane);
+  this->Orient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Field");
+  this->Orient->SetSymmetry(1);
+  this->Orient->SetRAPSize(0.08);
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputConnection(this->Orient->GetOutputPort());
+  mapper->SetShadingModeToNone();
+  this->CatchErrors(mapper);
+  this->CatchErrors(this->Orient);
+  const int w = 800, h = 600;
+  this->SetSize(w, h);
+  this->AddActor(mapper);
+  // Looking at the plane's centre from 20 degrees above it.
+  const Vec3 centre(1.0, 1.0, 0.0);
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  camera->ParallelProjectionOff();
+  camera->SetFocalPoint(centre.data());
+  const double e = 20.0 * kPi / 180.0;
+  camera->SetPosition(1.0, 1.0 - 2.0 * std::cos(e), 2.0 * std::sin(e));
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  this->Renderer->ResetCameraClippingRange();
+  const RGBImage image = this->Render();
+  ASSERT_TRUE(this->Errors.empty()) << this->Errors[0];
+  WritePNG(image, std::string(RAP_TEST_OUTPUT_DIR) + "/TestOppositionOblique.png");
+
+  // Pixels of a world point (row 0 at the bottom, as the picture's).
+  vtkMatrix4x4* matrix = camera->GetCompositeProjectionTransformMatrix(double(w) / h, -1, 1);
+  auto pixel = [&](const Vec3& p) {
+    double in[4] = { p.x(), p.y(), p.z(), 1.0 }, out[4];
+    matrix->MultiplyPoint(in, out);
+    return Eigen::Vector2d(0.5 * w * (out[0] / out[3] + 1.0), 0.5 * h * (out[1] / out[3] + 1.0));
+  };
+  const double eps = 1e-6;
+  Eigen::Matrix<double, 2, 3> jacobian;
+  for (int k = 0; k < 3; ++k)
+  {
+    jacobian.col(k) = (pixel(centre + eps * Vec3::Unit(k)) - pixel(centre)) / eps;
+  }
+  const Vec3 normal(0.0, 0.0, 1.0);
+  const Eigen::Vector2d predicted = ScreenMotion(jacobian, normal, m);
+  // Brute force: the bands' on-screen direction is where the iso-line
+  // (along normal x m) goes; motion is its normal, towards growing phase.
+  const Eigen::Vector2d iso = pixel(centre + eps * normal.cross(m)) - pixel(centre);
+  Eigen::Vector2d across(-iso.y(), iso.x());
+  across.normalize();
+  if (across.dot(pixel(centre + eps * m) - pixel(centre)) < 0.0)
+  {
+    across = -across;
+  }
+  EXPECT_LT((predicted - across).norm(), 1e-4);
+  const Eigen::Vector2d projected = (jacobian * m).normalized();
+  const double split = std::acos(std::min(1.0, predicted.dot(projected)));
+  EXPECT_GT(split, 15.0 * kPi / 180.0) << "the view must be oblique enough to tell them apart";
+
+  const Eigen::Vector2d c = pixel(centre);
+  const Motion decoded = DecodeMotion(image, int(c.x()) - 60, int(c.y()) - 40, int(c.x()) + 60,
+    int(c.y()) + 40, PatternStyle().Colours);
+  ASSERT_GT(decoded.Pairs, 1000);
+  const double angle = std::atan2(predicted.y(), predicted.x());
+  const double old = std::atan2(projected.y(), projected.x());
+  std::printf("oblique plane: decoded %.1f deg, ScreenMotion %.1f deg, projected vector %.1f deg\n",
+    decoded.Angle * 180.0 / kPi, angle * 180.0 / kPi, old * 180.0 / kPi);
+  EXPECT_LT(AngleDifference(decoded.Angle, angle), 6.0 * kPi / 180.0);
+  EXPECT_GT(AngleDifference(decoded.Angle, old), 10.0 * kPi / 180.0);
 }
