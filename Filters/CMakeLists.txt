@@ -6,8 +6,12 @@ set(rap_filters_classes
   vtkRAPFlowerSource
   vtkRAPOrient
   vtkTensorFieldPropagate)
-# VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not wrapped.
-set(rap_filters_nowrap_classes
+# VTK-free algorithm cores (namespace rap) and VTK conversion helpers: not
+# wrapped and not installed (the installed API is the classes above). The
+# tests, the program and RAP::Rendering use them from the source tree; what
+# they call is exported (VTKRAPFILTERS_EXPORT), since the module hides every
+# other symbol.
+set(rap_filters_private_classes
   rapCrestLines
   rapCurveSnap
   rapFieldConnection
@@ -26,7 +30,7 @@ set(rap_filters_nowrap_classes
   rapStreamline
   rapStripeParameterization
   rapSurfaceMesh)
-# Header-only helpers of the cores (not installed).
+# Header-only helpers of the cores.
 set(rap_filters_private_headers
   rapUnionFind.h)
 
@@ -34,11 +38,16 @@ if (rap_list_sources_only)
   return ()
 endif ()
 
-vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
+# Eigen: only the cores' (private) headers use it, so the installed package
+# needs none; in the build tree the tests that include them get it too.
+vtk_module_find_package(PRIVATE PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
 # std::thread (the stripes solve u and v at once): pthread on older glibc.
 vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(RAP::Filters
   CLASSES ${rap_filters_classes}
-  NOWRAP_CLASSES ${rap_filters_nowrap_classes}
+  PRIVATE_CLASSES ${rap_filters_private_classes}
   PRIVATE_HEADERS ${rap_filters_private_headers})
-vtk_module_link(RAP::Filters PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
+vtk_module_link(RAP::Filters PUBLIC "$<BUILD_INTERFACE:Eigen3::Eigen>" PRIVATE Threads::Threads)
+# Only what carries an export macro leaves the library, as on Windows: a
+# missing VTKRAPFILTERS_EXPORT fails the link here too.
+vtk_module_set_properties(RAP::Filters CXX_VISIBILITY_PRESET hidden)

@@ -224,7 +224,7 @@ private:
 };
 
 /** Wrap an angle to (-pi, pi]. */
-double WrapAngle(double a);
+VTKRAPFILTERS_EXPORT double WrapAngle(double a);
 
 } // namespace rap
 

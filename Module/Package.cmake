@@ -1,11 +1,13 @@
 # The CMake package for C++ users: find_package(vtkRAP) gives the module
-# targets RAP::Filters and RAP::Rendering (and finds VTK and Eigen for them).
+# targets RAP::Filters and RAP::Rendering (and finds VTK for them). Their
+# installed headers are the VTK classes' only, which include no third-party
+# header: users need neither Eigen nor OpenCV.
 include(CMakePackageConfigHelpers)
-# The VTK modules RAP::Filters and RAP::Rendering link (see their vtk.module).
+# The VTK modules RAP::Filters and RAP::Rendering link (the DEPENDS and
+# PRIVATE_DEPENDS of their vtk.module).
 set(rap_package_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry ImagingCore IOImage
-  RenderingCore RenderingOpenGL2)
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  FiltersCore FiltersSources RenderingCore RenderingOpenGL2)
 set(rap_config_dir "${CMAKE_BINARY_DIR}/${rap_cmake_destination}")
 configure_package_config_file(
   "${CMAKE_CURRENT_LIST_DIR}/vtkRAPConfig.cmake.in"

@@ -8,20 +8,16 @@ include("${CMAKE_CURRENT_LIST_DIR}/../Rendering/CMakeLists.txt")
 unset(rap_list_sources_only)
 
 set(rap_classes)
-set(rap_nowrap_classes)
 foreach (rap_class IN LISTS rap_filters_classes)
   list(APPEND rap_classes "Filters/${rap_class}")
 endforeach ()
 foreach (rap_class IN LISTS rap_rendering_classes)
   list(APPEND rap_classes "Rendering/${rap_class}")
 endforeach ()
-foreach (rap_class IN LISTS rap_filters_nowrap_classes)
-  list(APPEND rap_nowrap_classes "Filters/${rap_class}")
-endforeach ()
-foreach (rap_class IN LISTS rap_rendering_nowrap_classes)
-  list(APPEND rap_nowrap_classes "Rendering/${rap_class}")
-endforeach ()
 set(rap_private_classes)
+foreach (rap_class IN LISTS rap_filters_private_classes)
+  list(APPEND rap_private_classes "Filters/${rap_class}")
+endforeach ()
 foreach (rap_class IN LISTS rap_rendering_private_classes)
   list(APPEND rap_private_classes "Rendering/${rap_class}")
 endforeach ()
@@ -38,13 +34,12 @@ foreach (rap_part IN ITEMS Filters Rendering)
     "#pragma once\n#include \"vtkRAPModule.h\"\n#define VTKRAP${rap_upper}_EXPORT VTKRAP_EXPORT\n")
 endforeach ()
 
-vtk_module_find_package(PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
+vtk_module_find_package(PRIVATE PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
 vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc calib3d)
 vtk_module_find_package(PRIVATE PACKAGE PNG)
 vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(VTK::RAP
   CLASSES ${rap_classes}
-  NOWRAP_CLASSES ${rap_nowrap_classes}
   PRIVATE_CLASSES ${rap_private_classes}
   PRIVATE_HEADERS ${rap_private_headers}
   HEADERS "${rap_shim_dir}/vtkRAPFiltersModule.h" "${rap_shim_dir}/vtkRAPRenderingModule.h")
@@ -52,5 +47,6 @@ vtk_module_include(VTK::RAP PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Rendering>"
   "$<BUILD_INTERFACE:${rap_shim_dir}>")
-vtk_module_link(VTK::RAP PUBLIC Eigen3::Eigen PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG
-  Threads::Threads)
+vtk_module_link(VTK::RAP PUBLIC "$<BUILD_INTERFACE:Eigen3::Eigen>"
+  PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG Threads::Threads)
+vtk_module_set_properties(VTK::RAP CXX_VISIBILITY_PRESET hidden)

@@ -14,39 +14,45 @@ set(rap_rendering_classes
   vtkRAPMapper
   vtkRAPPatternSource
   vtkRAPStreetArt)
-set(rap_rendering_nowrap_classes
+# The cores (namespace rap): not wrapped and not installed (the installed API
+# is the classes above), so the package's users need neither OpenCV nor
+# Eigen. The tests and the program use them from the source tree; what they
+# call is exported (VTKRAPRENDERING_EXPORT), since the module hides every
+# other symbol. The image-space ones use OpenCV: the enhancements, the brick
+# tiling, the planar-field sampling, the vtkImageData <-> cv::Mat conversions
+# of the vtkImage* filters, and the street-art geometry (homographies: calib3d).
+set(rap_rendering_private_classes
+  rapBrickTexture
   rapFlowAdjust
+  rapImageData
+  rapImageEnhancements
   rapItemBuffer
   rapMessageObserver
   rapOffscreenWindow
   rapOpposition
   rapPatterns
-  rapViewSelection
-  rapScaledPNG)
-
-# Image-space cores use OpenCV; their headers stay private (not installed), so
-# the package's users need no OpenCV: the enhancements, the brick tiling, the
-# planar-field sampling, the vtkImageData <-> cv::Mat conversions of the
-# vtkImage* filters, and the street-art geometry (homographies: calib3d).
-set(rap_rendering_private_classes
-  rapBrickTexture
-  rapImageData
-  rapImageEnhancements
   rapPlanarField
-  rapStreetArt)
+  rapScaledPNG
+  rapStreetArt
+  rapViewSelection)
 
 if (rap_list_sources_only)
   return ()
 endif ()
 
 vtk_module_find_package(PRIVATE PACKAGE OpenCV VERSION 4 COMPONENTS core imgproc calib3d)
+# The view selection, the item buffer, the measure and the street-art
+# geometry use Eigen (in private headers: the build tree's tests get it).
+vtk_module_find_package(PRIVATE PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
 # rapScaledPNG writes the pHYs chunk (print scale), which vtkPNGWriter cannot.
 vtk_module_find_package(PRIVATE PACKAGE PNG)
 vtk_module_add_module(RAP::Rendering
   CLASSES ${rap_rendering_classes}
-  NOWRAP_CLASSES ${rap_rendering_nowrap_classes}
   PRIVATE_CLASSES ${rap_rendering_private_classes})
-vtk_module_link(RAP::Rendering PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
+vtk_module_link(RAP::Rendering PUBLIC "$<BUILD_INTERFACE:Eigen3::Eigen>"
+  PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
+# Only what carries an export macro leaves the library (see Filters/).
+vtk_module_set_properties(RAP::Rendering CXX_VISIBILITY_PRESET hidden)
 # rapOffscreenWindow connects to the X display itself (see its header).
 find_package(X11)
 if (X11_FOUND)

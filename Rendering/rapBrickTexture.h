@@ -17,6 +17,7 @@
 #define rapBrickTexture_h
 
 #include "rapParallelFor.h"
+#include "vtkRAPRenderingModule.h" // for export macro
 
 #include <opencv2/core.hpp>
 
@@ -30,7 +31,7 @@ namespace rap
 /** A polyline in pixel coordinates. */
 using Polyline2f = std::vector<cv::Point2f>;
 
-class BrickLayout
+class VTKRAPRENDERING_EXPORT BrickLayout
 {
 public:
   /** Bricks of tile pixels (at least 2) covering a width x height image. */
@@ -71,8 +72,9 @@ private:
  * curve. So a flip that must continue past a curve's end continues along the
  * field, where opposite flows run side by side (a shear boundary).
  */
-void OrientBricks(
-  const BrickLayout& layout, std::vector<cv::Vec2f>& axes, const std::vector<Polyline2f>& curves);
+VTKRAPRENDERING_EXPORT void OrientBricks(const BrickLayout& layout,
+  std::vector<cv::Vec2f>& axes,
+  const std::vector<Polyline2f>& curves);
 
 /**
  * Paint the bricks into image (CV_8UC3 RGB, or CV_8UC4 RGBA whose alpha gets
@@ -84,9 +86,15 @@ void OrientBricks(
  * gets neutral (RGBA) when given, slice 0 otherwise. Brick rows run in
  * parallel.
  */
-void PaintBricks(cv::Mat& image, const cv::Mat& mask, const BrickLayout& layout,
-  const std::vector<cv::Vec2f>& directions, const std::vector<std::uint8_t>& patterns, int tile,
-  int slices, const cv::Vec4b* neutral, const ParallelFor& parallelFor);
+VTKRAPRENDERING_EXPORT void PaintBricks(cv::Mat& image,
+  const cv::Mat& mask,
+  const BrickLayout& layout,
+  const std::vector<cv::Vec2f>& directions,
+  const std::vector<std::uint8_t>& patterns,
+  int tile,
+  int slices,
+  const cv::Vec4b* neutral,
+  const ParallelFor& parallelFor);
 
 } // namespace rap
 

@@ -41,6 +41,7 @@
 #define rapImageEnhancements_h
 
 #include "rapBrickTexture.h" // for Polyline2f, ParallelFor
+#include "vtkRAPRenderingModule.h" // for export macro
 
 #include <opencv2/core.hpp>
 
@@ -50,18 +51,23 @@
 namespace rap
 {
 
-void DepthUnsharpMask(
-  cv::Mat& rgb, const cv::Mat& depth, const cv::Mat& mask, double sigma, double strength);
+VTKRAPRENDERING_EXPORT void DepthUnsharpMask(cv::Mat& rgb,
+  const cv::Mat& depth,
+  const cv::Mat& mask,
+  double sigma,
+  double strength);
 
 /**
  * Returns CV_32F intensities in [0, 1] (0.5 off the surface): WhiteNoise(seed),
  * ConvolveAlongField, then StretchContrast over the mask.
  */
-cv::Mat LineIntegralConvolution(
-  const cv::Mat& direction, const cv::Mat& mask, int halfLength, std::uint32_t seed);
+VTKRAPRENDERING_EXPORT cv::Mat LineIntegralConvolution(const cv::Mat& direction,
+  const cv::Mat& mask,
+  int halfLength,
+  std::uint32_t seed);
 
 /** CV_32F uniform noise in [0, 1), drawn row by row from std::mt19937(seed). */
-cv::Mat WhiteNoise(int width, int height, std::uint32_t seed);
+VTKRAPRENDERING_EXPORT cv::Mat WhiteNoise(int width, int height, std::uint32_t seed);
 
 /**
  * The box-kernel LIC of noise (CV_32F, the size of direction): each pixel of
@@ -71,20 +77,28 @@ cv::Mat WhiteNoise(int width, int height, std::uint32_t seed);
  * streamline stops at the mask's edge, the image's edge or a zero direction.
  * Off the mask: 0.5. Rows run on parallelFor.
  */
-cv::Mat ConvolveAlongField(const cv::Mat& direction, const cv::Mat& mask, const cv::Mat& noise,
-  int halfLength, const ParallelFor& parallelFor);
+VTKRAPRENDERING_EXPORT cv::Mat ConvolveAlongField(const cv::Mat& direction,
+  const cv::Mat& mask,
+  const cv::Mat& noise,
+  int halfLength,
+  const ParallelFor& parallelFor);
 
 /** Linear stretch of the masked values to mean 0.5, standard deviation 0.18, clamped to [0, 1]. */
-void StretchContrast(cv::Mat& lic, const cv::Mat& mask);
+VTKRAPRENDERING_EXPORT void StretchContrast(cv::Mat& lic, const cv::Mat& mask);
 
 /** Histogram equalisation of the masked values (4096 bins) to a uniform spread over [0, 1]. */
-void EqualizeContrast(cv::Mat& lic, const cv::Mat& mask);
+VTKRAPRENDERING_EXPORT void EqualizeContrast(cv::Mat& lic, const cv::Mat& mask);
 
 /** Multiply the surface pixels by (1 - blend) + blend * 2 * lic, clamped. */
-void BlendLIC(cv::Mat& rgb, const cv::Mat& lic, const cv::Mat& mask, double blend);
+VTKRAPRENDERING_EXPORT void BlendLIC(cv::Mat& rgb,
+  const cv::Mat& lic,
+  const cv::Mat& mask,
+  double blend);
 
 /** CV_32FC2 unit directions for every pixel (the surface keeps its own). */
-cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening);
+VTKRAPRENDERING_EXPORT cv::Mat BackgroundField(const cv::Mat& direction,
+  const cv::Mat& mask,
+  int coarsening);
 
 /** Which way a curve's tangent runs as a boundary value. */
 enum class CurveSense
@@ -98,11 +112,14 @@ enum class CurveSense
  * cells that a curve crosses take its tangent (cells where crossing curves
  * cancel take nothing). With no curves the same as the function above.
  */
-cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening,
-  const std::vector<Polyline2f>& curves, CurveSense sense);
+VTKRAPRENDERING_EXPORT cv::Mat BackgroundField(const cv::Mat& direction,
+  const cv::Mat& mask,
+  int coarsening,
+  const std::vector<Polyline2f>& curves,
+  CurveSense sense);
 
 /** cv::parallel_for_ as a ParallelFor: the threads of the functions above. */
-void OpenCVFor(int count, const std::function<void(int, int)>& body);
+VTKRAPRENDERING_EXPORT void OpenCVFor(int count, const std::function<void(int, int)>& body);
 
 /**
  * Paint the background pixels (mask zero) with brick-laid RAP tiles of
@@ -110,22 +127,27 @@ void OpenCVFor(int count, const std::function<void(int, int)>& body);
  * row-major, slice k at angle 2 pi k / slices), slices its depth. Brick rows
  * run on parallelFor (by default OpenCV's threads).
  */
-void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
-  const std::vector<std::uint8_t>& patterns, int tile, int slices,
+VTKRAPRENDERING_EXPORT void BrickTiles(cv::Mat& rgb,
+  const cv::Mat& mask,
+  const cv::Mat& field,
+  double tileSize,
+  const std::vector<std::uint8_t>& patterns,
+  int tile,
+  int slices,
   const ParallelFor& parallelFor = OpenCVFor);
 
 /** CIELAB (D65) of an sRGB colour (components in [0, 1]). */
-cv::Vec3d SRGBToLab(const cv::Vec3d& srgb);
+VTKRAPRENDERING_EXPORT cv::Vec3d SRGBToLab(const cv::Vec3d& srgb);
 
 /** sRGB (components in [0, 1], clipped) of a CIELAB colour. */
-cv::Vec3d LabToSRGB(const cv::Vec3d& lab);
+VTKRAPRENDERING_EXPORT cv::Vec3d LabToSRGB(const cv::Vec3d& lab);
 
 /**
  * The sRGB colour with srgb's L* and its (a*, b*) turned by turn radians
  * (a' = a cos p - b sin p, b' = a sin p + b cos p); where that leaves the
  * gamut the chroma shrinks (bisection) until it fits, so L* and hue stay.
  */
-cv::Vec3d TurnChroma(const cv::Vec3d& srgb, double turn);
+VTKRAPRENDERING_EXPORT cv::Vec3d TurnChroma(const cv::Vec3d& srgb, double turn);
 
 /**
  * Gooch tone in CIELAB: each pixel of rgb (CV_8UC3 or CV_8UC4; alpha kept)
@@ -134,7 +156,10 @@ cv::Vec3d TurnChroma(const cv::Vec3d& srgb, double turn);
  * pixels turn by -maxTurn (yellow towards orange, warm), unlit ones by
  * +maxTurn (towards green, cool), as vtkRAPMapper's GOOCH shading does.
  */
-void GoochTone(cv::Mat& rgb, const cv::Mat& intensity, const cv::Mat& lightBand, double maxTurn,
+VTKRAPRENDERING_EXPORT void GoochTone(cv::Mat& rgb,
+  const cv::Mat& intensity,
+  const cv::Mat& lightBand,
+  double maxTurn,
   const ParallelFor& parallelFor);
 
 } // namespace rap

@@ -71,24 +71,26 @@ struct PatternStyle
 };
 
 /** Relative luminance (Rec. 709 / sRGB primaries) of an sRGB colour. */
-double RelativeLuminance(const Colour& c);
+VTKRAPRENDERING_EXPORT double RelativeLuminance(const Colour& c);
 
 /** Phase of a band: black 0, dark 0.25, white 0.5, light 0.75 (background 0.75). */
-double BandPhase(int band);
+VTKRAPRENDERING_EXPORT double BandPhase(int band);
 
 /**
  * Band at point (s, t) of the tile (taken modulo 1) for motion direction
  * angle (radians, from +s towards +t).
  */
-int PatternBand(const PatternStyle& style, double angle, double s, double t);
+VTKRAPRENDERING_EXPORT int PatternBand(const PatternStyle& style, double angle, double s, double t);
 
 /**
  * Rasterise one tile, size x size texels, RGBA (alpha = band phase, 255 for a
  * separate background), row-major with t increasing with the row, 4 x 4
  * supersampled so that band edges are anti-aliased.
  */
-void RasterizePattern(
-  const PatternStyle& style, double angle, int size, std::vector<std::uint8_t>& rgba);
+VTKRAPRENDERING_EXPORT void RasterizePattern(const PatternStyle& style,
+  double angle,
+  int size,
+  std::vector<std::uint8_t>& rgba);
 
 } // namespace rap
 

@@ -26,6 +26,8 @@
 #ifndef rapStreetArt_h
 #define rapStreetArt_h
 
+#include "vtkRAPRenderingModule.h" // for export macro
+
 #include <Eigen/Dense>
 #include <opencv2/core.hpp>
 
@@ -36,7 +38,7 @@
 namespace rap
 {
 
-struct StreetScene
+struct VTKRAPRENDERING_EXPORT StreetScene
 {
   double EyeHeight = 1.6;
   double EyeDistance = 4.0;
@@ -73,7 +75,7 @@ struct ModelPlacement
  * eye sees the model as rap-illusion's default camera does), then tilted
  * back by tilt degrees about the eye's right (90: lying face up).
  */
-Eigen::Matrix3d ModelRotation(const StreetScene& scene, double tiltDegrees);
+VTKRAPRENDERING_EXPORT Eigen::Matrix3d ModelRotation(const StreetScene& scene, double tiltDegrees);
 
 /**
  * Places the model (its points, model coordinates) for the eye: its bounding
@@ -85,12 +87,18 @@ Eigen::Matrix3d ModelRotation(const StreetScene& scene, double tiltDegrees);
  * when no size fits. paintedShare: the share of the points painted inside the
  * rectangle.
  */
-bool PlaceModel(const StreetScene& scene, const std::vector<Eigen::Vector3d>& points,
-  double size, double base, double tiltDegrees, ModelPlacement& placement,
-  double& paintedShare, std::string& error);
+VTKRAPRENDERING_EXPORT bool PlaceModel(const StreetScene& scene,
+  const std::vector<Eigen::Vector3d>& points,
+  double size,
+  double base,
+  double tiltDegrees,
+  ModelPlacement& placement,
+  double& paintedShare,
+  std::string& error);
 
 /** Painted extent of the placed points: min x, max x, min y, max y (metres). */
-std::array<double, 4> PaintedBounds(const StreetScene& scene, const ModelPlacement& placement,
+VTKRAPRENDERING_EXPORT std::array<double, 4> PaintedBounds(const StreetScene& scene,
+  const ModelPlacement& placement,
   const std::vector<Eigen::Vector3d>& points);
 
 /**
@@ -98,31 +106,39 @@ std::array<double, 4> PaintedBounds(const StreetScene& scene, const ModelPlaceme
  * points, camera at eye looking at focal with z up, for a width/height
  * aspect, with margin (relative); 0 when a point is not in front of the eye.
  */
-double FitViewAngle(const Eigen::Vector3d& eye, const Eigen::Vector3d& focal,
-  const std::vector<Eigen::Vector3d>& points, double aspect, double margin);
+VTKRAPRENDERING_EXPORT double FitViewAngle(const Eigen::Vector3d& eye,
+  const Eigen::Vector3d& focal,
+  const std::vector<Eigen::Vector3d>& points,
+  double aspect,
+  double margin);
 
 /** Ground picture pixels (i, j, 1) to ground metres (x, y, 1). */
-cv::Matx33d GroundPixelsToMetres(int nx, int ny, double ppm);
+VTKRAPRENDERING_EXPORT cv::Matx33d GroundPixelsToMetres(int nx, int ny, double ppm);
 
 /**
  * Ground metres (x, y, 1) to the eye's picture pixels (VTK order), from the
  * camera's composite projection (world to normalised device coordinates,
  * row major 4x4) and the picture size.
  */
-cv::Matx33d GroundToEyePixels(const double composite[16], int width, int height);
+VTKRAPRENDERING_EXPORT cv::Matx33d GroundToEyePixels(const double composite[16],
+  int width,
+  int height);
 
 /**
  * The ground picture: the eye's picture (CV_8UC3) seen through
  * groundToEye (ground picture pixels to eye pixels), nx x ny pixels.
  */
-cv::Mat PaintGround(const cv::Mat& eyePicture, const cv::Matx33d& groundToEye, int nx, int ny);
+VTKRAPRENDERING_EXPORT cv::Mat PaintGround(const cv::Mat& eyePicture,
+  const cv::Matx33d& groundToEye,
+  int nx,
+  int ny);
 
 /**
  * The smallest stretch from the eye's picture onto the ground picture over
  * the rectangle: ground pixels per eye pixel along the worst direction (the
  * smallest singular value of the map's Jacobian, on a 33 x 33 grid).
  */
-double SmallestStretch(const cv::Matx33d& groundToEye, int nx, int ny);
+VTKRAPRENDERING_EXPORT double SmallestStretch(const cv::Matx33d& groundToEye, int nx, int ny);
 
 /**
  * The ground picture composited onto a photograph (CV_8UC3, VTK order) whose
@@ -131,8 +147,10 @@ double SmallestStretch(const cv::Matx33d& groundToEye, int nx, int ny);
  * homography found by cv::findHomography. Empty, with the reason, when the
  * corners are not a convex quadrilateral in that order.
  */
-cv::Mat ComposeOnPhoto(const cv::Mat& photo, const cv::Mat& ground,
-  const std::array<cv::Point2d, 4>& photoCorners, std::string& error);
+VTKRAPRENDERING_EXPORT cv::Mat ComposeOnPhoto(const cv::Mat& photo,
+  const cv::Mat& ground,
+  const std::array<cv::Point2d, 4>& photoCorners,
+  std::string& error);
 
 } // namespace rap
 

@@ -13,12 +13,18 @@ set(examples "${RAP_SOURCE_DIR}/Examples")
 add_executable(fuzz-mesh-file FuzzMeshFile.cxx "${examples}/rapMeshFile.cxx"
   "${examples}/rapPLYFile.cxx"
   "${examples}/rapXMLFile.cxx")
-target_include_directories(fuzz-mesh-file PRIVATE "${examples}")
+# The program's file checks use two internal headers of the modules
+# (rapMessageObserver.h, rapPolyData.h and what it includes, some of it
+# Eigen), which the package does not install: they come from the sources,
+# their functions from the installed libraries, which export them.
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+target_include_directories(fuzz-mesh-file PRIVATE "${examples}" "${RAP_SOURCE_DIR}/Filters"
+  "${RAP_SOURCE_DIR}/Rendering")
 set(sanitizers -fsanitize=fuzzer,address,undefined)
 # -fno-sanitize=vptr: the VTK objects come from libraries g++ built, whose
 # type information clang's vptr check cannot match (false reports).
 target_compile_options(fuzz-mesh-file PRIVATE ${sanitizers} -fno-sanitize=vptr
   -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g -O1)
 target_link_options(fuzz-mesh-file PRIVATE ${sanitizers})
-target_link_libraries(fuzz-mesh-file PRIVATE RAP::Filters RAP::Rendering VTK::IOGeometry
-  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::FiltersGeometry)
+target_link_libraries(fuzz-mesh-file PRIVATE RAP::Filters RAP::Rendering Eigen3::Eigen
+  VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::FiltersGeometry)

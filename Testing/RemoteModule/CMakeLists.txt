@@ -4,9 +4,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(vtkRAPRemoteModuleCheck C CXX)
 include(GNUInstallDirs)
+# The modules the root vtk.module depends on.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-  CommonMath CommonTransforms FiltersCore FiltersGeneral FiltersGeometry ImagingCore IOImage
-  RenderingCore RenderingOpenGL2)
+  CommonMath CommonSystem FiltersCore FiltersSources RenderingCore RenderingOpenGL2)
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Remote/vtkRAP/vtk.module"
   REQUEST_MODULES  VTK::RAP
