@@ -16,6 +16,7 @@
 #include "rapScaledPNG.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
 #include "vtkErrorCode.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -799,7 +800,13 @@ int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& rep
     {
       return 1;
     }
-    vtkImageData* composite = art->ComposeOnPhoto(photo, o.PhotoCorners.data());
+    // Placed by its marked corners, or by the eye's camera with the photo's
+    // field of view.
+    vtkNew<vtkCamera> camera;
+    camera->DeepCopy(art->GetEyeCamera());
+    camera->SetViewAngle(o.PhotoFov);
+    vtkImageData* composite = o.PhotoFov > 0.0 ? art->ComposeOnPhotoFromCamera(photo, camera)
+                                               : art->ComposeOnPhoto(photo, o.PhotoCorners.data());
     if (!composite)
     {
       return Fail(art->GetFailedStage(), art->GetLastErrorText());

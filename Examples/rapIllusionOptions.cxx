@@ -540,6 +540,13 @@ const std::vector<OptionRow>& Table()
         "pixels)"),
       "a value" },
     { G::Street,
+      "--photo-fov",
+      "DEG",
+      "instead of --photo-corners: the photo was taken\n"
+      "from the eye, with this vertical field of view",
+      Number(&Options::PhotoFov, Range{ 1, 179 }, "degrees between 1 and 179"),
+      "a value" },
+    { G::Street,
       "--composite",
       "FILE.png",
       "the photo with the painting laid in",
@@ -589,10 +596,16 @@ std::string CheckStreetOptions(const Options& o)
     return camera + " does not apply with --street-art: the eye fixes the camera "
                     "(use --eye-azimuth to turn it)";
   }
-  if (!o.Photo.empty() != !o.PhotoCorners.empty() || !o.Photo.empty() != !o.Composite.empty())
+  if (!o.PhotoCorners.empty() && o.PhotoFov > 0.0)
+  {
+    return "--photo-corners and --photo-fov are two ways to place the photo: give one";
+  }
+  const bool placed = !o.PhotoCorners.empty() || o.PhotoFov > 0.0;
+  if (!o.Photo.empty() != placed || !o.Photo.empty() != !o.Composite.empty())
   {
     return "--photo, --photo-corners and --composite go together: the photo, where the "
-           "painting's corners are in it, and the file to write";
+           "painting's corners are in it (or --photo-fov, the field of view it was taken with "
+           "from the eye), and the file to write";
   }
   if (!(o.ModelBase < o.Eye[0]))
   {

@@ -70,6 +70,7 @@ struct IllusionOptions
   std::string Preview, Photo, Composite;
   double Paper[2] = { 0.0, 0.0 }; ///< --tiles in millimetres; 0: no sheets
   std::vector<double> PhotoCorners;
+  double PhotoFov = 0.0; ///< --photo-fov, degrees; 0: the photo is placed by its corners
 
   /** Each option given, as typed ("-o" or "--output"), in command-line order. */
   struct Given

@@ -4,8 +4,8 @@ A low version of rap_paraview.py's raised square through Crest Lines -> Tensor F
 Propagate -> RAP Orient with cross-field tiles turned a quarter turn across
 the ridge (Symmetry 4, BoundaryTurn 90): the two halves move 90 degrees apart
 on the surface, so whether one of them must reverse to look opposite on
-screen depends on the view. Seen low from azimuth -45 degrees (view A) they
-look nearly opposite as they are; seen low from azimuth 45 (view B, the
+screen depends on the view. Seen low from azimuth 45 degrees (view A) they
+look nearly opposite as they are; seen low from azimuth -45 (view B, the
 camera turned 90 degrees about the vertical) they look nearly aligned until
 one half reverses. A flow adjustment made for view A and kept for view B
 shows the halves aligned.
@@ -21,11 +21,11 @@ also what RAPFlowAdjust off draws): decoded along the measured crest edges
 shares of curve length whose sides move opposite ways (over 120 degrees
 apart) differ by more than half.
 
-The decoded shares are printed beside vtkFlowAdjust's own measure (NOTE
-lines) without an assertion: in these low diagonal views they disagree,
-because vtkFlowAdjust takes the projected motion vector as the on-screen
-motion while the picture's band order runs along the stripes' on-screen
-normal (see the end of this script).
+In all three pictures (view A, view B, view A's turns seen in view B) the
+decoded opposite share is vtkFlowAdjust's own measure within 0.1: it takes
+a cell's on-screen motion across its bands (rap::ScreenMotion), as the
+picture shows it. (With the projected motion vector, as before, the two
+were inverted in these low diagonal views.)
 
 Usage: pvpython test_follow_camera.py <plugin .so> <output folder>
 """
@@ -84,8 +84,8 @@ def camera_from(azimuth):
 # Seen low along a diagonal, the picture foreshortens the surface along that
 # diagonal: motions 90 degrees apart look nearly opposite from one diagonal
 # and nearly aligned from the other, until one half reverses.
-VIEW_A = camera_from(-45)
-VIEW_B = camera_from(45)
+VIEW_A = camera_from(45)
+VIEW_B = camera_from(-45)
 
 view = rp.top_view()
 display = Show(orient, view)
@@ -246,15 +246,12 @@ check(differing(shot_b, pictures['stale']) > 0.05 and abs(share_b - share_stale)
       '(%.2f of the pixels differ; decoded opposite shares %.2f and %.2f)'
       % (differing(shot_b, pictures['stale']), share_b, share_stale))
 
-# What vtkFlowAdjust measures and what the pictures decode to. vtkFlowAdjust
-# takes a cell's on-screen motion as the projected motion vector (J m, J the
-# projection's derivative); the band order in the picture runs along the
-# stripes' on-screen normal (J^-T m). Seen low along a diagonal the two
-# differ: here they disagree about which turns look opposite.
-print('NOTE vtkFlowAdjust opposite shares: view A %.2f, view B %.2f, view A\'s turns in view B %.2f'
-      % (opp(lib_a), opp(lib_b), opp(stale)))
-print('NOTE decoded opposite shares:        view A %.2f, view B %.2f, view A\'s turns in view B %.2f'
-      % (share_a, share_b, share_stale))
+# What vtkFlowAdjust measures is what the pictures decode to.
+for name, measured, decoded in (('view A', opp(lib_a), share_a), ('view B', opp(lib_b), share_b),
+                                ("view A's turns in view B", opp(stale), share_stale)):
+    check(abs(measured - decoded) <= 0.1,
+          '%s: vtkFlowAdjust measures the opposite share the picture shows (%.2f measured, '
+          '%.2f decoded)' % (name, measured, decoded))
 
 if failures:
     print('%d check(s) failed' % len(failures))
