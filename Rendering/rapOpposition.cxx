@@ -157,6 +157,23 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
 }
 
 
+bool ProjectionJacobian(const Eigen::Matrix4d& matrix, const Eigen::Vector3d& p,
+  const int size[2], Eigen::Matrix<double, 2, 3>& jacobian)
+{
+  const Eigen::Vector4d h = matrix * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  if (!(h.w() > 0.0))
+  {
+    return false;
+  }
+  for (int r = 0; r < 2; ++r)
+  {
+    const double x = h[r] / h.w();
+    jacobian.row(r) =
+      0.5 * size[r] * (matrix.block<1, 3>(r, 0) - x * matrix.block<1, 3>(3, 0)) / h.w();
+  }
+  return true;
+}
+
 Eigen::Vector2d ScreenMotion(const Eigen::Matrix<double, 2, 3>& jacobian,
   const Eigen::Vector3d& normal, const Eigen::Vector3d& motion)
 {

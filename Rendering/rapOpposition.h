@@ -84,6 +84,15 @@ VTKRAPRENDERING_EXPORT double NeutralShare(
   const ScreenScene& scene, const std::vector<Eigen::Vector2d>& cellMotion);
 
 /**
+ * The derivative of the projection to pixels at point p (2 x 3, pixels per
+ * unit length): matrix is the camera's composite projection (world to
+ * normalised device coordinates), size the picture's width and height.
+ * False (and jacobian untouched) when p is not in front of the camera.
+ */
+VTKRAPRENDERING_EXPORT bool ProjectionJacobian(const Eigen::Matrix4d& matrix,
+  const Eigen::Vector3d& p, const int size[2], Eigen::Matrix<double, 2, 3>& jacobian);
+
+/**
  * The on-screen direction in which a surface's RAPs appear to move, as a
  * unit 2D vector (zero when the surface is seen edge-on): motion is a
  * tangent direction at a point with unit normal, jacobian the projection's

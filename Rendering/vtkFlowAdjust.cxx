@@ -150,19 +150,13 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
           m += p;
         }
       }
-      const Eigen::Vector4d h = matrix * Eigen::Vector4d(centre.x(), centre.y(), centre.z(), 1.0);
-      if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite() || !(h.w() > 0.0))
-      {
-        continue;
-      }
       // The projection's derivative at the centre, in pixels per unit: the
       // on-screen motion of every turn of the cell's RAPs (rap::ScreenMotion).
       Eigen::Matrix<double, 2, 3> jacobian;
-      for (int r = 0; r < 2; ++r)
+      if (!(m.squaredNorm() > 0.0) || !m.allFinite() || !normal.allFinite() ||
+        !rap::ProjectionJacobian(matrix, centre, size, jacobian))
       {
-        const double x = h[r] / h.w();
-        jacobian.row(r) =
-          0.5 * size[r] * (matrix.block<1, 3>(r, 0) - x * matrix.block<1, 3>(3, 0)) / h.w();
+        continue;
       }
       m.normalize();
       for (int k = 0; k < turns; ++k)

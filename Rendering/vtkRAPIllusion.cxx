@@ -47,12 +47,14 @@
 
 #include "rapMessageObserver.h"
 #include "rapOffscreenWindow.h"
+#include "rapOpposition.h"
 #include "rapPolyData.h"
 #include "rapViewSelection.h"
 
 #include <vtksys/SystemInformation.hxx>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -182,6 +184,48 @@ void ScaleArray(vtkPolyData* mesh, const char* name, double factor)
     scaled->SetComponent(t, c, scaled->GetComponent(t, c) * factor);
   }
   mesh->GetPointData()->AddArray(scaled);
+}
+
+// Unit normals at the points: the mesh's own, or the area-weighted sum of
+// its polygons' (zero where no polygon uses a point).
+std::vector<Eigen::Vector3d> VertexNormals(vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<Eigen::Vector3d> normals(n, Eigen::Vector3d::Zero());
+  vtkDataArray* given = mesh->GetPointData()->GetNormals();
+  if (given && given->GetNumberOfComponents() == 3 && given->GetNumberOfTuples() == n)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      given->GetTuple(i, normals[i].data());
+    }
+  }
+  else
+  {
+    vtkCellArray* polys = mesh->GetPolys();
+    vtkNew<vtkIdList> cell;
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
+    {
+      Eigen::Vector3d a, b, c;
+      mesh->GetPoint(cell->GetId(0), a.data());
+      for (vtkIdType k = 2; k < cell->GetNumberOfIds(); ++k)
+      {
+        mesh->GetPoint(cell->GetId(k - 1), b.data());
+        mesh->GetPoint(cell->GetId(k), c.data());
+        const Eigen::Vector3d area = (b - a).cross(c - a);
+        for (vtkIdType j : { cell->GetId(0), cell->GetId(k - 1), cell->GetId(k) })
+        {
+          normals[j] += area;
+        }
+      }
+    }
+  }
+  for (Eigen::Vector3d& v : normals)
+  {
+    const double length = v.norm();
+    v = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(v / length) : Eigen::Vector3d::Zero();
+  }
+  return normals;
 }
 
 std::string Gigabytes(double bytes)
@@ -1165,29 +1209,33 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   vtkNew<vtkUnsignedCharArray> encoded;
   encoded->SetNumberOfComponents(3);
   encoded->SetNumberOfTuples(mesh->GetNumberOfPoints());
-  const double eps = 1e-3 * mesh->GetLength();
-  auto toPixels = [&](const double p[3], double q[2]) {
-    double in[4] = { p[0], p[1], p[2], 1.0 }, out[4];
-    m->MultiplyPoint(in, out);
-    q[0] = 0.5 * w * out[0] / out[3];
-    q[1] = 0.5 * h * out[1] / out[3];
-  };
+  Eigen::Matrix4d matrix;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      matrix(i, j) = m->GetElement(i, j);
+    }
+  }
+  // The motion as the picture shows it, across the bands (rap::ScreenMotion,
+  // as vtkFlowAdjust judges it), at each point with its surface normal.
+  const std::vector<Eigen::Vector3d> normals = VertexNormals(mesh);
+  const int size[2] = { w, h };
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
-    double p[3], d[3] = { 0, 0, 0 }, q0[2], q1[2];
-    mesh->GetPoint(i, p);
+    Eigen::Vector3d p, d = Eigen::Vector3d::Zero();
+    mesh->GetPoint(i, p.data());
     if (directions)
     {
-      directions->GetTuple(i, d);
+      directions->GetTuple(i, d.data());
     }
-    const double p1[3] = { p[0] + eps * d[0], p[1] + eps * d[1], p[2] + eps * d[2] };
-    toPixels(p, q0);
-    toPixels(p1, q1);
-    double dx = q1[0] - q0[0], dy = q1[1] - q0[1];
-    const double len = std::hypot(dx, dy);
-    dx = len > 0.0 ? dx / len : 0.0;
-    dy = len > 0.0 ? dy / len : 0.0;
-    encoded->SetTuple3(i, 127.5 + 127.5 * dx, 127.5 + 127.5 * dy, 255);
+    Eigen::Matrix<double, 2, 3> jacobian;
+    Eigen::Vector2d s = Eigen::Vector2d::Zero();
+    if (rap::ProjectionJacobian(matrix, p, size, jacobian))
+    {
+      s = rap::ScreenMotion(jacobian, normals[i], d);
+    }
+    encoded->SetTuple3(i, 127.5 + 127.5 * s.x(), 127.5 + 127.5 * s.y(), 255);
   }
   vtkNew<vtkPolyData> flow;
   flow->ShallowCopy(mesh);
