@@ -753,28 +753,26 @@ TEST_F(StreetArtProgram, LaysThePaintingIntoAPhotoFromItsFieldOfView)
   const test::RGBImage composite = test::ReadPNG(this->Dir + "/site-painted.png");
   ASSERT_EQ(composite.Width, 320);
   ASSERT_EQ(composite.Height, 180);
-  int painted = 0, grey = 0;
-  for (std::size_t i = 0; i + 2 < composite.Data.size(); i += 3)
-  {
-    const bool untouched =
-      composite.Data[i] == 60 && composite.Data[i + 1] == 60 && composite.Data[i + 2] == 60;
-    painted += untouched ? 0 : 1;
-    grey += untouched ? 1 : 0;
-  }
+  // Pixels the painting changed (the photo is all 60 grey).
+  auto paintedPixels = [](const test::RGBImage& picture) {
+    int painted = 0;
+    for (std::size_t i = 0; i + 2 < picture.Data.size(); i += 3)
+    {
+      painted += picture.Data[i] == 60 && picture.Data[i + 1] == 60 && picture.Data[i + 2] == 60
+        ? 0
+        : 1;
+    }
+    return painted;
+  };
+  const int painted = paintedPixels(composite);
   EXPECT_GT(painted, 320 * 180 / 10) << "the painting is in the photo";
-  EXPECT_GT(grey, 320 * 180 / 10) << "and the photo around it";
+  EXPECT_LT(painted, 320 * 180 * 9 / 10) << "and the photo around it";
   // A wider field of view shows the painting smaller.
   ASSERT_EQ(this->Run("-q --street-art 1.6,4 --size 320x180 --ppm 50 -o ground.png --photo "
                       "site.png --photo-fov 60 --composite wide.png")
               .Status,
     0);
-  const test::RGBImage wide = test::ReadPNG(this->Dir + "/wide.png");
-  int widePainted = 0;
-  for (std::size_t i = 0; i + 2 < wide.Data.size(); i += 3)
-  {
-    widePainted += wide.Data[i] == 60 && wide.Data[i + 1] == 60 && wide.Data[i + 2] == 60 ? 0 : 1;
-  }
-  EXPECT_LT(widePainted, 0.5 * painted);
+  EXPECT_LT(paintedPixels(test::ReadPNG(this->Dir + "/wide.png")), 0.5 * painted);
   this->ExpectCleanFailure("--street-art 1.6,4 --size 160x90 --ppm 20 -o g.png --photo site.png "
                            "--photo-corners 20,220,300,220,230,80,90,80 --photo-fov 30 "
                            "--composite c.png",

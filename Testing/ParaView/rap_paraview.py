@@ -20,6 +20,25 @@ BANDS = np.array([[0, 0, 0], [40, 105, 255], [255, 255, 255], [209, 211, 18]], f
 GREY = np.array([128, 128, 128], float)
 
 
+class Checks:
+    """A test's checks: check(condition, what) prints an "ok" or "FAIL" line;
+    finish() reports and exits 1 if any failed."""
+
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, condition, what):
+        print(("ok   " if condition else "FAIL ") + what)
+        if not condition:
+            self.failures.append(what)
+
+    def finish(self):
+        if self.failures:
+            print('%d check(s) failed' % len(self.failures))
+            raise SystemExit(1)
+        print('all checks passed')
+
+
 def load_plugin(path):
     LoadPlugin(path, ns=globals())
     return globals()

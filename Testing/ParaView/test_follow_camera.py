@@ -41,13 +41,7 @@ from vtkmodules.vtkRenderingCore import vtkCamera  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 import numpy as np  # noqa: E402
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
+check = rp.Checks()
 
 
 plugin_path, out = sys.argv[1], sys.argv[2]
@@ -253,7 +247,4 @@ for name, measured, decoded in (('view A', opp(lib_a), share_a), ('view B', opp(
           '%s: vtkFlowAdjust measures the opposite share the picture shows (%.2f measured, '
           '%.2f decoded)' % (name, measured, decoded))
 
-if failures:
-    print('%d check(s) failed' % len(failures))
-    sys.exit(1)
-print('all checks passed')
+check.finish()

@@ -64,12 +64,7 @@ def read(name):
 
 
 def compare():
-    failures = []
-
-    def check(condition, what):
-        print(("ok   " if condition else "FAIL ") + what)
-        if not condition:
-            failures.append(what)
+    check = rp.Checks()
 
     with open(os.path.join(out, 'mpi_ranks.txt')) as f:
         low, high = map(int, f.read().split())
@@ -95,10 +90,7 @@ def compare():
     check(len(differences) > 100 and np.median(differences) < 1.0,
           'the same decoded picture (%d blocks, median %.3g deg)'
           % (len(differences), np.median(differences) if differences else -1))
-    if failures:
-        print('%d check(s) failed' % len(failures))
-        sys.exit(1)
-    print('all checks passed')
+    check.finish()
 
 
 if mode == 'compare':

@@ -20,13 +20,7 @@ from paraview import servermanager  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 import numpy as np  # noqa: E402
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
+check = rp.Checks()
 
 
 plugin_path, out = sys.argv[1], sys.argv[2]
@@ -109,7 +103,4 @@ SaveScreenshot(gooch, view, ImageResolution=[rp.SIZE, rp.SIZE])
 check(np.abs(rp.read_png(gooch) - rp.read_png(shot)).mean() > 1.0,
       'RAPShading Gooch changes the picture')
 
-if failures:
-    print('%d check(s) failed' % len(failures))
-    sys.exit(1)
-print('all checks passed')
+check.finish()

@@ -27,13 +27,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rap_paraview as rp  # noqa: E402
 import numpy as np  # noqa: E402
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
+check = rp.Checks()
 
 
 plugin_path, out, example = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -121,7 +115,4 @@ print("     mean |dL| inside a band, along / across the LIC's streaks: RAP %.1f 
 check(x_c > 1.5 * a_c and x_c > x_r + 6, "the combined panel carries the LIC's streaks")
 check(x_r < 1.2 * a_r, 'the plain RAP panel has none (no direction: its bands are flat)')
 
-if failures:
-    print('%d check(s) failed' % len(failures))
-    sys.exit(1)
-print('all checks passed')
+check.finish()
