@@ -28,6 +28,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -499,6 +500,40 @@ TEST(StreetArt, TooFewPixelsPerMetreAreSaidWithoutRenderingAgain)
   art->Update();
 }
 
+namespace
+{
+// A uniform grey (90) photo of width x height pixels.
+vtkSmartPointer<vtkImageData> GreyPhoto(int width, int height)
+{
+  auto photo = vtkSmartPointer<vtkImageData>::New();
+  photo->SetDimensions(width, height, 1);
+  photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  View(photo).setTo(cv::Scalar(90, 90, 90));
+  return photo;
+}
+
+// The ground picture's corners where the eye sees them in its picture, as a
+// user marks them in an editor (pixels from the top-left; near-left,
+// near-right, far-right, far-left).
+std::array<double, 8> EyeCorners(vtkRAPStreetArt* art)
+{
+  int g[3], e[3];
+  art->GetGroundPicture()->GetDimensions(g);
+  art->GetPreview()->GetDimensions(e);
+  const cv::Matx33d h = GroundToEye(art);
+  const double corners[4][2] = { { -0.5, -0.5 }, { g[0] - 0.5, -0.5 }, { g[0] - 0.5, g[1] - 0.5 },
+    { -0.5, g[1] - 0.5 } };
+  std::array<double, 8> marked;
+  for (int k = 0; k < 4; ++k)
+  {
+    const cv::Vec3d p = h * cv::Vec3d(corners[k][0], corners[k][1], 1.0);
+    marked[2 * k] = p[0] / p[2];
+    marked[2 * k + 1] = e[1] - 1.0 - p[1] / p[2];
+  }
+  return marked;
+}
+}
+
 TEST(StreetArt, ThePaintingLaidIntoAPhotoFromItsFourCorners)
 {
   vtkRAPStreetArt* art = Flower();
@@ -507,21 +542,10 @@ TEST(StreetArt, ThePaintingLaidIntoAPhotoFromItsFourCorners)
   int g[3], e[3];
   art->GetGroundPicture()->GetDimensions(g);
   art->GetPreview()->GetDimensions(e);
-  vtkNew<vtkImageData> photo;
-  photo->SetDimensions(e[0], e[1], 1);
-  photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  View(photo).setTo(cv::Scalar(90, 90, 90));
+  auto photo = GreyPhoto(e[0], e[1]);
   const cv::Matx33d h = GroundToEye(art);
-  const double corners[4][2] = { { -0.5, -0.5 }, { g[0] - 0.5, -0.5 }, { g[0] - 0.5, g[1] - 0.5 },
-    { -0.5, g[1] - 0.5 } };
-  double marked[8];
-  for (int k = 0; k < 4; ++k)
-  {
-    const cv::Vec3d p = h * cv::Vec3d(corners[k][0], corners[k][1], 1.0);
-    marked[2 * k] = p[0] / p[2];
-    marked[2 * k + 1] = e[1] - 1.0 - p[1] / p[2]; // from the top, as marked in an editor
-  }
-  vtkImageData* composite = art->ComposeOnPhoto(photo, marked);
+  std::array<double, 8> marked = EyeCorners(art);
+  vtkImageData* composite = art->ComposeOnPhoto(photo, marked.data());
   ASSERT_NE(composite, nullptr) << art->GetLastErrorText();
   Save(composite, "street_flower_composite.png");
   const cv::Mat mask = InsidePainting(h, g[0], g[1], cv::Size(e[0], e[1]), 4);
@@ -536,7 +560,7 @@ TEST(StreetArt, ThePaintingLaidIntoAPhotoFromItsFourCorners)
   // Corners in the wrong order are refused with the reason.
   std::swap(marked[0], marked[2]);
   std::swap(marked[1], marked[3]);
-  EXPECT_EQ(art->ComposeOnPhoto(photo, marked), nullptr);
+  EXPECT_EQ(art->ComposeOnPhoto(photo, marked.data()), nullptr);
   EXPECT_STREQ(art->GetFailedStage(), "photo");
   EXPECT_NE(std::string(art->GetLastErrorText()).find("near-left"), std::string::npos);
 }
@@ -552,32 +576,18 @@ TEST(StreetArt, ThePaintingLaidIntoAPhotoFromItsCamera)
   int g[3], e[3];
   art->GetGroundPicture()->GetDimensions(g);
   art->GetPreview()->GetDimensions(e);
-  auto grey = [](int w, int h) {
-    auto photo = vtkSmartPointer<vtkImageData>::New();
-    photo->SetDimensions(w, h, 1);
-    photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-    View(photo).setTo(cv::Scalar(90, 90, 90));
-    return photo;
-  };
-  auto photo = grey(e[0], e[1]);
+  auto photo = GreyPhoto(e[0], e[1]);
   const cv::Matx33d h = GroundToEye(art);
-  const double corners[4][2] = { { -0.5, -0.5 }, { g[0] - 0.5, -0.5 }, { g[0] - 0.5, g[1] - 0.5 },
-    { -0.5, g[1] - 0.5 } };
-  double marked[8];
-  for (int k = 0; k < 4; ++k)
-  {
-    const cv::Vec3d p = h * cv::Vec3d(corners[k][0], corners[k][1], 1.0);
-    marked[2 * k] = p[0] / p[2];
-    marked[2 * k + 1] = e[1] - 1.0 - p[1] / p[2];
-  }
-  ASSERT_NE(art->ComposeOnPhoto(photo, marked), nullptr) << art->GetLastErrorText();
-  const cv::Mat fromCorners = View(art->ComposeOnPhoto(photo, marked)).clone();
+  const std::array<double, 8> marked = EyeCorners(art);
+  vtkImageData* cornered = art->ComposeOnPhoto(photo, marked.data());
+  ASSERT_NE(cornered, nullptr) << art->GetLastErrorText();
+  const cv::Mat fromCorners = View(cornered).clone();
   vtkImageData* fromEye = art->ComposeOnPhotoFromCamera(photo, nullptr);
   ASSERT_NE(fromEye, nullptr) << art->GetLastErrorText();
   EXPECT_EQ(cv::norm(View(fromEye), fromCorners, cv::NORM_INF), 0.0);
 
   // Twice the eye picture's size, from the eye: halved, it is the preview.
-  auto large = grey(2 * e[0], 2 * e[1]);
+  auto large = GreyPhoto(2 * e[0], 2 * e[1]);
   vtkImageData* twice = art->ComposeOnPhotoFromCamera(large, art->GetEyeCamera());
   ASSERT_NE(twice, nullptr) << art->GetLastErrorText();
   cv::Mat halved;
@@ -691,15 +701,21 @@ TEST_F(StreetArtProgram, BadStreetOptionsSayWhichAndWhy)
     "is not below the eye", 1);
 }
 
+// A uniform grey (60) "photo" of the site, written as PNG.
+static void WriteGreyPhoto(int width, int height, const std::string& path)
+{
+  test::RGBImage photo;
+  photo.Width = width;
+  photo.Height = height;
+  photo.Data.assign(static_cast<std::size_t>(width) * height * 3, 60);
+  test::WritePNG(photo, path);
+}
+
 TEST_F(StreetArtProgram, LaysThePaintingIntoAPhotoFromItsMarkedCorners)
 {
   // A grey 320 x 240 "photo"; the painting's corners marked as a trapezoid,
   // near edge at the bottom, as a camera at the eye would see it.
-  test::RGBImage photo;
-  photo.Width = 320;
-  photo.Height = 240;
-  photo.Data.assign(320 * 240 * 3, 60);
-  test::WritePNG(photo, this->Dir + "/site.png");
+  WriteGreyPhoto(320, 240, this->Dir + "/site.png");
   const std::string corners = "20,220,300,220,230,80,90,80";
   const test::ProgramResult r = this->Run("-q --street-art 1.6,4 --size 320x180 --ppm 50 "
                                           "-o ground.png --photo site.png --photo-corners " +
@@ -741,11 +757,7 @@ TEST_F(StreetArtProgram, LaysThePaintingIntoAPhotoFromItsFieldOfView)
   // A grey "photo" of the eye picture's size, taken from the eye with the
   // eye's own field of view: the composite is the preview where the painting
   // is (--photo-fov instead of marked corners).
-  test::RGBImage photo;
-  photo.Width = 320;
-  photo.Height = 180;
-  photo.Data.assign(320 * 180 * 3, 60);
-  test::WritePNG(photo, this->Dir + "/site.png");
+  WriteGreyPhoto(320, 180, this->Dir + "/site.png");
   const test::ProgramResult r = this->Run("-q --street-art 1.6,4 --size 320x180 --ppm 50 "
                                           "-o ground.png --preview preview.png --photo site.png "
                                           "--photo-fov 30 --composite site-painted.png");
