@@ -13,7 +13,10 @@
  * tested, so hidden boundaries do not count; front and back faces alike, as
  * the mapper draws them), and builds the region adjacency graph from the
  * pixels: per boundary its length on screen and, along it, the cosines
- * between the two sides' on-screen motions for every pair of turns. It then
+ * between the two sides' on-screen motions for every pair of turns (a cell's
+ * on-screen motion is the one seen across its bands, the screen gradient of
+ * the stripes' phase: rap::ScreenMotion, not the projected motion vector,
+ * which parts from it in oblique views). It then
  * chooses a turn per region (rap::ChooseRegionTurns: the paper's Eqs. 2-3,
  * weights Alpha l N + Beta A, light edges collapsed, energy
  * sum w acos(mean cosine) maximised, exactly for small graphs). With

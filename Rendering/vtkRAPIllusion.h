@@ -27,7 +27,8 @@
  * BackgroundFlow (default on) tiles the background with brick-laid RAPs in
  * complementary colours flowing against the surface across its silhouette,
  * UnsharpMask darkens the far side of depth edges, LIC streaks the surface
- * along the projected field.
+ * along the motion seen on screen (across the bands, rap::ScreenMotion, as
+ * vtkFlowAdjust judges it).
  *
  * The view (stage "view", after the field so that the salient curves count):
  * VIEW_AUTO (default) chooses the direction by a measured criterion over 48
