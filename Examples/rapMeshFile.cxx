@@ -454,6 +454,25 @@ vtkSmartPointer<vtkAlgorithm> NewLegacyReader(const std::string& path, std::stri
   return reader;
 }
 
+// A VTK XML reader for path, after its own check and rapXMLFile's.
+template <class Reader>
+vtkSmartPointer<vtkAlgorithm> NewXMLReader(
+  const std::string& path, const char* kind, std::string& error)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    error = "cannot read '" + path + "': it is not a VTK XML " + kind + " file";
+    return nullptr;
+  }
+  if (!rap::CheckXMLFile(path, error))
+  {
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 // The reader for path's extension, after the checks its format needs.
 vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& error)
 {
@@ -461,33 +480,11 @@ vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path, std::string& er
     vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
   if (ext == ".vtp")
   {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    if (!reader->CanReadFile(path.c_str()))
-    {
-      error = "cannot read '" + path + "': it is not a VTK XML PolyData file";
-      return nullptr;
-    }
-    if (!rap::CheckXMLFile(path, error))
-    {
-      return nullptr;
-    }
-    reader->SetFileName(path.c_str());
-    return reader;
+    return NewXMLReader<vtkXMLPolyDataReader>(path, "PolyData", error);
   }
   if (ext == ".vti")
   {
-    auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    if (!reader->CanReadFile(path.c_str()))
-    {
-      error = "cannot read '" + path + "': it is not a VTK XML ImageData file";
-      return nullptr;
-    }
-    if (!rap::CheckXMLFile(path, error))
-    {
-      return nullptr;
-    }
-    reader->SetFileName(path.c_str());
-    return reader;
+    return NewXMLReader<vtkXMLImageDataReader>(path, "ImageData", error);
   }
   if (ext == ".vtk")
   {
