@@ -43,8 +43,8 @@ set_tests_properties(TestParaViewPython TestParaViewFollowCamera TestParaViewRAP
   # Exit codes of scripts run by pvbatch are not reliable: the output says.
   PASS_REGULAR_EXPRESSION "all checks passed"
   FAIL_REGULAR_EXPRESSION "FAIL |Traceback|ERR\\||ERROR"
-  # Each passes in under 10 s; a hang should not cost CI five minutes.
-  TIMEOUT 120)
+  # Each passes in under 10 s; retry_x.sh gives a try 45 s, three tries.
+  TIMEOUT 160)
 # Under ctest -j the two MPI ranks, oversubscribed on a 2-core machine that
 # other tests load, hung in MPI_Barrier: the MPI run has the machine to
 # itself (CI runs the suite one test at a time anyway).
