@@ -19,8 +19,8 @@ namespace
 constexpr double kWhite[3] = { 0.95047, 1.0, 1.08883 };
 }
 
-void DepthUnsharpMask(
-  cv::Mat& rgb, const cv::Mat& depth, const cv::Mat& mask, double sigma, double strength)
+void DepthUnsharpMask(cv::Mat& rgb, const cv::Mat& depth, const cv::Mat& mask, double sigma,
+  double strength, const ParallelFor& parallelFor)
 {
   CV_Assert(rgb.type() == CV_8UC3 && depth.type() == CV_32F && mask.type() == CV_8U);
   double lo = 1.0, hi = 0.0, unused = 0.0;
@@ -32,8 +32,8 @@ void DepthUnsharpMask(
   const double range = std::max(hi - lo, 1e-3);
   cv::Mat blurred;
   cv::GaussianBlur(depth, blurred, cv::Size(0, 0), std::max(sigma, 0.5));
-  cv::parallel_for_(cv::Range(0, rgb.rows), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y)
+  parallelFor(rgb.rows, [&](int firstRow, int lastRow) {
+    for (int y = firstRow; y < lastRow; ++y)
     {
       const float* d = depth.ptr<float>(y);
       const float* b = blurred.ptr<float>(y);
@@ -53,11 +53,6 @@ void DepthUnsharpMask(
       }
     }
   });
-}
-
-void OpenCVFor(int count, const std::function<void(int, int)>& body)
-{
-  cv::parallel_for_(cv::Range(0, count), [&](const cv::Range& r) { body(r.start, r.end); });
 }
 
 cv::Mat WhiteNoise(int width, int height, std::uint32_t seed)
@@ -329,12 +324,12 @@ void EqualizeContrast(cv::Mat& lic, const cv::Mat& mask)
   }
 }
 
-cv::Mat LineIntegralConvolution(
-  const cv::Mat& direction, const cv::Mat& mask, int halfLength, std::uint32_t seed)
+cv::Mat LineIntegralConvolution(const cv::Mat& direction, const cv::Mat& mask, int halfLength,
+  std::uint32_t seed, const ParallelFor& parallelFor)
 {
   CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U);
   const cv::Mat noise = WhiteNoise(direction.cols, direction.rows, seed);
-  cv::Mat lic = ConvolveAlongField(direction, mask, noise, halfLength, OpenCVFor);
+  cv::Mat lic = ConvolveAlongField(direction, mask, noise, halfLength, parallelFor);
   StretchContrast(lic, mask);
   return lic;
 }

@@ -32,10 +32,11 @@
  *   6): a light-band pixel keeps its L* and its (a*, b*) chroma turns about
  *   the L axis by an angle set by the shading intensity.
  *
- * The loops of LineIntegralConvolution and DepthUnsharpMask run on
- * cv::parallel_for_, as BrickTiles does by default; the functions that take a
- * ParallelFor run on the one they are given (the vtkImage* filters, which
- * vtkRAPIllusion uses, pass vtkSMPTools).
+ * The loops of the functions that take a ParallelFor run on the one they are
+ * given: the vtkImage* filters, which vtkRAPIllusion uses, pass rap::SMPFor
+ * (vtkSMPTools), so the project's own loops share one thread pool; tests may
+ * pass rap::SequentialFor. (OpenCV's own calls inside, such as GaussianBlur,
+ * keep OpenCV's threads.)
  */
 #ifndef rapImageEnhancements_h
 #define rapImageEnhancements_h
@@ -55,7 +56,8 @@ VTKRAPRENDERING_EXPORT void DepthUnsharpMask(cv::Mat& rgb,
   const cv::Mat& depth,
   const cv::Mat& mask,
   double sigma,
-  double strength);
+  double strength,
+  const ParallelFor& parallelFor);
 
 /**
  * Returns CV_32F intensities in [0, 1] (0.5 off the surface): WhiteNoise(seed),
@@ -64,7 +66,8 @@ VTKRAPRENDERING_EXPORT void DepthUnsharpMask(cv::Mat& rgb,
 VTKRAPRENDERING_EXPORT cv::Mat LineIntegralConvolution(const cv::Mat& direction,
   const cv::Mat& mask,
   int halfLength,
-  std::uint32_t seed);
+  std::uint32_t seed,
+  const ParallelFor& parallelFor);
 
 /** CV_32F uniform noise in [0, 1), drawn row by row from std::mt19937(seed). */
 VTKRAPRENDERING_EXPORT cv::Mat WhiteNoise(int width, int height, std::uint32_t seed);
@@ -118,14 +121,11 @@ VTKRAPRENDERING_EXPORT cv::Mat BackgroundField(const cv::Mat& direction,
   const std::vector<Polyline2f>& curves,
   CurveSense sense);
 
-/** cv::parallel_for_ as a ParallelFor: the threads of the functions above. */
-VTKRAPRENDERING_EXPORT void OpenCVFor(int count, const std::function<void(int, int)>& body);
-
 /**
  * Paint the background pixels (mask zero) with brick-laid RAP tiles of
  * tileSize pixels: patterns is the volume of slices (tile x tile x slices RGBA,
  * row-major, slice k at angle 2 pi k / slices), slices its depth. Brick rows
- * run on parallelFor (by default OpenCV's threads).
+ * run on parallelFor.
  */
 VTKRAPRENDERING_EXPORT void BrickTiles(cv::Mat& rgb,
   const cv::Mat& mask,
@@ -134,7 +134,7 @@ VTKRAPRENDERING_EXPORT void BrickTiles(cv::Mat& rgb,
   const std::vector<std::uint8_t>& patterns,
   int tile,
   int slices,
-  const ParallelFor& parallelFor = OpenCVFor);
+  const ParallelFor& parallelFor);
 
 /** CIELAB (D65) of an sRGB colour (components in [0, 1]). */
 VTKRAPRENDERING_EXPORT cv::Vec3d SRGBToLab(const cv::Vec3d& srgb);

@@ -2,6 +2,7 @@
 
 #include "rapImageData.h"
 #include "rapImageEnhancements.h"
+#include "rapPolyData.h" // for SMPFor
 
 #include "vtkImageData.h"
 #include "vtkInformationVector.h"
@@ -38,7 +39,8 @@ std::string vtkImageDepthUnsharpMask::Enhance(
   cv::Mat surface;
   cv::compare(depth, this->BackgroundDepth, surface, cv::CMP_LT);
   rap::OnRGB(picture.Colours, [&](cv::Mat& rgb) {
-    rap::DepthUnsharpMask(rgb, depth, surface, this->StandardDeviation, this->Strength);
+    rap::DepthUnsharpMask(
+      rgb, depth, surface, this->StandardDeviation, this->Strength, rap::SMPFor);
   });
   return std::string();
 }

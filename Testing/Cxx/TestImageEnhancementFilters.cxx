@@ -158,7 +158,7 @@ TEST(ImageBackgroundFlow, IsTheIllusionsBackgroundAndRunsAgainstTheSurface)
   const std::vector<std::uint8_t> slices(texels, texels + 64 * 64 * 36 * 4);
   cv::Mat expected = s.Picture.clone();
   rap::BrickTiles(
-    expected, s.Mask, rap::BackgroundField(s.Direction, s.Mask, 8), 24.0, slices, 64, 36);
+    expected, s.Mask, rap::BackgroundField(s.Direction, s.Mask, 8), 24.0, slices, 64, 36, rap::SequentialFor);
   EXPECT_EQ(cv::norm(expected, b.Picture, cv::NORM_INF), 0.0);
 
   // Decoded: the bricks just outside the silhouette run against the surface
@@ -269,7 +269,7 @@ TEST(ImageDepthUnsharpMask, IsTheIllusionsHaloAndKeepsAlpha)
   unsharp->Update();
   const cv::Mat out = ToMat(unsharp->GetOutput(), CV_8UC4);
   cv::Mat expected = s.Picture.clone();
-  rap::DepthUnsharpMask(expected, s.Depth, s.Mask, 6.0, 1.0);
+  rap::DepthUnsharpMask(expected, s.Depth, s.Mask, 6.0, 1.0, rap::SequentialFor);
   cv::Mat rgb, alpha;
   cv::cvtColor(out, rgb, cv::COLOR_RGBA2RGB);
   cv::extractChannel(out, alpha, 3);

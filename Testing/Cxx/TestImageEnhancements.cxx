@@ -72,7 +72,7 @@ TEST(ImageEnhancements, UnsharpMaskDarkensOnlyTheFarSideOfDepthEdges)
   const cv::Rect square(40, 30, 40, 40);
   depth(square).setTo(0.5f);
   mask(square).setTo(255);
-  DepthUnsharpMask(rgb, depth, mask, 4.0, 0.7);
+  DepthUnsharpMask(rgb, depth, mask, 4.0, 0.7, SequentialFor);
   // The surface (near side) is untouched; the background just outside it is
   // darker; far from the edge nothing changes.
   for (int y = 30; y < 70; ++y)
@@ -98,7 +98,7 @@ TEST(ImageEnhancements, LICStreaksFollowTheField)
   {
     cv::Mat direction(h, w, CV_32FC2,
       cv::Scalar(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))));
-    const cv::Mat lic = LineIntegralConvolution(direction, mask, 10, 7u);
+    const cv::Mat lic = LineIntegralConvolution(direction, mask, 10, 7u, SequentialFor);
     const double along = angle == 0.0 ? Correlation(lic, 4, 0, mask) : Correlation(lic, 0, 4, mask);
     const double across = angle == 0.0 ? Correlation(lic, 0, 4, mask) : Correlation(lic, 4, 0, mask);
     EXPECT_GT(along, 0.6) << angle;
@@ -112,7 +112,7 @@ TEST(ImageEnhancements, LICStreaksFollowTheField)
   cv::Mat direction(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f));
   cv::Mat half = cv::Mat::zeros(h, w, CV_8U);
   half(cv::Rect(0, 0, w / 2, h)).setTo(255);
-  const cv::Mat lic = LineIntegralConvolution(direction, half, 10, 7u);
+  const cv::Mat lic = LineIntegralConvolution(direction, half, 10, 7u, SequentialFor);
   EXPECT_EQ(lic.at<float>(60, 150), 0.5f);
 }
 
@@ -164,7 +164,7 @@ TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
     cv::Mat rgb(h, w, CV_8UC3, cv::Scalar(128, 128, 128));
     cv::Mat field(h, w, CV_32FC2,
       cv::Scalar(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a))));
-    BrickTiles(rgb, cv::Mat::zeros(h, w, CV_8U), field, 24.0, patterns, tile, slices);
+    BrickTiles(rgb, cv::Mat::zeros(h, w, CV_8U), field, 24.0, patterns, tile, slices, SequentialFor);
     test::RGBImage image;
     image.Width = w;
     image.Height = h;
@@ -177,7 +177,7 @@ TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
   // between rows.
   cv::Mat rgb(h, w, CV_8UC3, cv::Scalar(128, 128, 128));
   BrickTiles(rgb, cv::Mat::zeros(h, w, CV_8U),
-    cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices);
+    cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices, SequentialFor);
   auto firstBlack = [&](int y) {
     for (int x = 0; x < w; ++x)
     {
@@ -196,7 +196,7 @@ TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
   // Masked (surface) pixels are left alone.
   cv::Mat keep(h, w, CV_8UC3, cv::Scalar(1, 2, 3));
   BrickTiles(keep, cv::Mat(h, w, CV_8U, cv::Scalar(255)),
-    cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices);
+    cv::Mat(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f)), 24.0, patterns, tile, slices, SequentialFor);
   EXPECT_EQ(keep.at<cv::Vec3b>(50, 50), cv::Vec3b(1, 2, 3));
 }
 

@@ -211,7 +211,7 @@ TEST(ImageLIC, ReproducesTheIllusionsLIC)
   lic->SetSeed(7);
   lic->Update();
   const Plane p = ToPlane(lic->GetOutput());
-  const cv::Mat expected = rap::LineIntegralConvolution(direction, mask, 10, 7u);
+  const cv::Mat expected = rap::LineIntegralConvolution(direction, mask, 10, 7u, rap::SequentialFor);
   int differ = 0;
   for (int y = 0; y < h; ++y)
   {
