@@ -60,6 +60,91 @@ rap::CurvatureField OnVertices(const rap::PolyDataMesh& mesh, const rap::Curvatu
   vertices.MinDerivative = mesh.ToVertices(points.MinDerivative);
   return vertices;
 }
+
+/** The output arrays' names, in the order vtkCrestLines declares them. */
+struct ArrayNames
+{
+  const char* Type;
+  const char* Strength;
+  const char* Length;
+  const char* CurveId;
+  const char* Tangent;
+  const char* SurfaceEdge;
+  const char* SurfaceEdgeWeight;
+};
+
+/**
+ * The core's curves as polylines with their arrays: per point the tangent and
+ * the mesh edge it lies on (ends as input point ids) with its weight; per line
+ * the type, strength, length and curve id.
+ */
+void WriteCurves(const rap::CrestLines& core, const rap::PolyDataMesh& converted,
+  const ArrayNames& names, vtkPolyData* output)
+{
+  const vtkIdType np = static_cast<vtkIdType>(core.Points().size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  vtkNew<vtkDoubleArray> tangents;
+  tangents->SetName(names.Tangent);
+  tangents->SetNumberOfComponents(3);
+  tangents->SetNumberOfTuples(np);
+  vtkNew<vtkIdTypeArray> edges;
+  edges->SetName(names.SurfaceEdge);
+  edges->SetNumberOfComponents(2);
+  edges->SetNumberOfTuples(np);
+  vtkNew<vtkDoubleArray> weights;
+  weights->SetName(names.SurfaceEdgeWeight);
+  weights->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    points->SetPoint(i, core.Points()[i].data());
+    tangents->SetTypedTuple(i, core.Tangents()[i].data());
+    // The edge's ends as input point ids (a repaired mesh numbers its own vertices).
+    const rap::CrestLines::Location& where = core.Locations()[i];
+    const vtkIdType ids[2] = { converted.PointOfVertex(where.A), converted.PointOfVertex(where.B) };
+    edges->SetTypedTuple(i, ids);
+    weights->SetValue(i, where.Weight);
+  }
+
+  const vtkIdType nl = static_cast<vtkIdType>(core.Lines().size());
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> types;
+  types->SetName(names.Type);
+  types->SetNumberOfTuples(nl);
+  vtkNew<vtkDoubleArray> strengths;
+  strengths->SetName(names.Strength);
+  strengths->SetNumberOfTuples(nl);
+  vtkNew<vtkDoubleArray> lengths;
+  lengths->SetName(names.Length);
+  lengths->SetNumberOfTuples(nl);
+  vtkNew<vtkIntArray> curveIds;
+  curveIds->SetName(names.CurveId);
+  curveIds->SetNumberOfTuples(nl);
+  for (vtkIdType l = 0; l < nl; ++l)
+  {
+    const rap::CrestLines::Line& line = core.Lines()[l];
+    lines->InsertNextCell(static_cast<vtkIdType>(line.PointIds.size()));
+    for (int id : line.PointIds)
+    {
+      lines->InsertCellPoint(id);
+    }
+    types->SetValue(l, static_cast<int>(line.Type));
+    strengths->SetValue(l, line.Strength);
+    lengths->SetValue(l, line.Length);
+    curveIds->SetValue(l, static_cast<int>(l));
+  }
+
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(tangents);
+  output->GetPointData()->AddArray(edges);
+  output->GetPointData()->AddArray(weights);
+  output->GetCellData()->AddArray(types);
+  output->GetCellData()->AddArray(strengths);
+  output->GetCellData()->AddArray(lengths);
+  output->GetCellData()->AddArray(curveIds);
+}
 }
 
 vtkCrestLines::vtkCrestLines()
@@ -210,69 +295,10 @@ int vtkCrestLines::RequestData(
   rap::CrestLines& core = *this->Crests;
   core.Extract(converted.Mesh, field, options);
 
-  const vtkIdType np = static_cast<vtkIdType>(core.Points().size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(np);
-  vtkNew<vtkDoubleArray> tangents;
-  tangents->SetName(this->TangentArrayName);
-  tangents->SetNumberOfComponents(3);
-  tangents->SetNumberOfTuples(np);
-  vtkNew<vtkIdTypeArray> edges;
-  edges->SetName(this->SurfaceEdgeArrayName);
-  edges->SetNumberOfComponents(2);
-  edges->SetNumberOfTuples(np);
-  vtkNew<vtkDoubleArray> weights;
-  weights->SetName(this->SurfaceEdgeWeightArrayName);
-  weights->SetNumberOfTuples(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    points->SetPoint(i, core.Points()[i].data());
-    tangents->SetTypedTuple(i, core.Tangents()[i].data());
-    // The edge's ends as input point ids (a repaired mesh numbers its own vertices).
-    const rap::CrestLines::Location& where = core.Locations()[i];
-    const vtkIdType ids[2] = { converted.PointOfVertex(where.A), converted.PointOfVertex(where.B) };
-    edges->SetTypedTuple(i, ids);
-    weights->SetValue(i, where.Weight);
-  }
-
-  const vtkIdType nl = static_cast<vtkIdType>(core.Lines().size());
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> types;
-  types->SetName(this->TypeArrayName);
-  types->SetNumberOfTuples(nl);
-  vtkNew<vtkDoubleArray> strengths;
-  strengths->SetName(this->StrengthArrayName);
-  strengths->SetNumberOfTuples(nl);
-  vtkNew<vtkDoubleArray> lengths;
-  lengths->SetName(this->LengthArrayName);
-  lengths->SetNumberOfTuples(nl);
-  vtkNew<vtkIntArray> curveIds;
-  curveIds->SetName(this->CurveIdArrayName);
-  curveIds->SetNumberOfTuples(nl);
-  for (vtkIdType l = 0; l < nl; ++l)
-  {
-    const rap::CrestLines::Line& line = core.Lines()[l];
-    lines->InsertNextCell(static_cast<vtkIdType>(line.PointIds.size()));
-    for (int id : line.PointIds)
-    {
-      lines->InsertCellPoint(id);
-    }
-    types->SetValue(l, static_cast<int>(line.Type));
-    strengths->SetValue(l, line.Strength);
-    lengths->SetValue(l, line.Length);
-    curveIds->SetValue(l, static_cast<int>(l));
-  }
-
-  output->SetPoints(points);
-  output->SetLines(lines);
-  output->GetPointData()->AddArray(tangents);
-  output->GetPointData()->AddArray(edges);
-  output->GetPointData()->AddArray(weights);
-  output->GetCellData()->AddArray(types);
-  output->GetCellData()->AddArray(strengths);
-  output->GetCellData()->AddArray(lengths);
-  output->GetCellData()->AddArray(curveIds);
+  WriteCurves(core, converted,
+    { this->TypeArrayName, this->StrengthArrayName, this->LengthArrayName, this->CurveIdArrayName,
+      this->TangentArrayName, this->SurfaceEdgeArrayName, this->SurfaceEdgeWeightArrayName },
+    output);
   this->UpdateProgress(1.0);
   return 1;
 }
