@@ -26,11 +26,18 @@
 
 vtkStandardNewMacro(vtkTensorFieldPropagate);
 
-// What one execution holds: the mesh and the VTK-free propagation on it.
+// What an execution works on: the mesh, the VTK-free propagation on it
+// (with the mesh's connection) and the curve index; kept between updates
+// while the input surface stays the same (ReuseMesh).
 struct vtkTensorFieldPropagate::Core
 {
   rap::PolyDataMesh Surface;
   std::unique_ptr<rap::FieldPropagation> Propagation;
+  std::unique_ptr<rap::CurveSnap> Snap;
+  std::string BuildWarnings;
+  // The input it was built from: compared, never dereferenced.
+  const vtkPolyData* Input = nullptr;
+  vtkMTimeType InputTime = 0;
 };
 
 vtkTensorFieldPropagate::vtkTensorFieldPropagate()
@@ -54,11 +61,44 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , NumberOfIntrinsicFlips(0)
   , CurveSeconds(0.0)
   , SolveSeconds(0.0)
+  , ReuseMesh(true)
+  , MeshReused(false)
 {
   this->SetNumberOfInputPorts(2);
 }
 
 vtkTensorFieldPropagate::~vtkTensorFieldPropagate() = default;
+
+void vtkTensorFieldPropagate::ReleaseCache()
+{
+  this->Cache.reset();
+}
+
+vtkTensorFieldPropagate::Core* vtkTensorFieldPropagate::SurfaceCore(
+  vtkPolyData* input, std::string& error)
+{
+  if (this->ReuseMesh && this->Cache && this->Cache->Input == input &&
+    this->Cache->InputTime == input->GetMTime())
+  {
+    this->MeshReused = true;
+    this->Cache->Propagation->ClearInputs();
+    return this->Cache.get();
+  }
+  this->Cache.reset();
+  auto core = std::make_unique<Core>();
+  if (!core->Surface.Build(
+        input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
+  {
+    return nullptr;
+  }
+  core->BuildWarnings = core->Surface.Warnings();
+  core->Propagation = std::make_unique<rap::FieldPropagation>(core->Surface.Mesh);
+  core->Snap = std::make_unique<rap::CurveSnap>(core->Surface.Mesh);
+  core->Input = input;
+  core->InputTime = input->GetMTime();
+  this->Cache = std::move(core);
+  return this->Cache.get();
+}
 
 void vtkTensorFieldPropagate::SetConstraintCurvesConnection(vtkAlgorithmOutput* output)
 {
@@ -159,6 +199,7 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
 bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::string& error)
 {
   const rap::SurfaceMesh& mesh = core.Surface.Mesh;
+  rap::CurveSnap& snap = *core.Snap;
   vtkCellArray* lines = curves->GetLines();
   if (!lines || lines->GetNumberOfCells() == 0)
   {
@@ -177,7 +218,6 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
   {
     return false;
   }
-  rap::CurveSnap snap(mesh);
   const std::vector<rap::MeshLocation> locations = rap::ReadCurveLocations(curves, core.Surface,
     this->SurfaceEdgeArrayName.c_str(), this->SurfaceEdgeWeightArrayName.c_str());
   auto location = [&locations](vtkIdType id) {
@@ -349,22 +389,35 @@ int vtkTensorFieldPropagate::RequestData(
     return 0;
   }
   std::string error;
-  Core core;
+  this->MeshReused = false;
   this->SetProgressText("mesh");
-  if (!core.Surface.Build(
-        input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
+  Core* kept = this->SurfaceCore(input, error);
+  if (!kept)
   {
     vtkErrorMacro("bad surface: " << error);
     return 0;
   }
-  const std::string warnings = core.Surface.Warnings();
-  if (!warnings.empty())
+  Core& core = *kept;
+  // A failed update must not leave a half-fed core for the next one.
+  struct Release
   {
-    vtkWarningMacro(<< warnings);
+    vtkTensorFieldPropagate* Self;
+    bool Done = false;
+    ~Release()
+    {
+      if (!this->Done || !this->Self->ReuseMesh)
+      {
+        this->Self->ReleaseCache();
+      }
+    }
+  } release{ this };
+  // The input is repaired on every update, kept or not: say so each time.
+  if (!core.BuildWarnings.empty())
+  {
+    vtkWarningMacro(<< core.BuildWarnings);
   }
   this->UpdateProgress(0.1);
 
-  core.Propagation = std::make_unique<rap::FieldPropagation>(core.Surface.Mesh);
   rap::FieldPropagation::Options& options = core.Propagation->GetOptions();
   options.Symmetry = this->SymmetryOrder;
   options.Unconstrained = this->Fallback == FALLBACK_NONE
@@ -416,8 +469,10 @@ int vtkTensorFieldPropagate::RequestData(
   this->SolveSeconds =
     statistics.AssemblySeconds + statistics.SetupSeconds + statistics.SolveSeconds;
 
+
   this->SetProgressText("output");
   this->FillOutput(input, core, output);
+  release.Done = true;
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -449,4 +504,6 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIntrinsicFlips: " << this->NumberOfIntrinsicFlips << "\n";
   os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
   os << indent << "SolveSeconds: " << this->SolveSeconds << "\n";
+  os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";
+  os << indent << "MeshReused: " << (this->MeshReused ? "On" : "Off") << "\n";
 }

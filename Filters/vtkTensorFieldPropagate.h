@@ -98,6 +98,7 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
+#include <memory> // for std::unique_ptr
 #include <string> // for the array names
 
 class VTKRAPFILTERS_EXPORT vtkTensorFieldPropagate : public vtkPolyDataAlgorithm
@@ -245,6 +246,27 @@ public:
   vtkGetMacro(SolveSeconds, double);
   ///@}
 
+  ///@{
+  /**
+   * Keep the surface's structures between updates (default on): the
+   * repaired half-edge mesh, its intrinsic Delaunay connection and the
+   * curve index are built once and reused while the input surface is the
+   * same object with the same modification time, so that an update after a
+   * change of the curves, the data or the settings only snaps the curves and
+   * solves (what a live window needs after a curve edit). The result is the
+   * one a fresh filter gives, bit for bit. Off builds everything each update
+   * and keeps nothing; ReleaseCache() frees the kept structures now.
+   * (Starting CG from the last field instead of the coarse solution was
+   * tried: after a curve edit it took as many iterations.)
+   */
+  vtkSetMacro(ReuseMesh, bool);
+  vtkGetMacro(ReuseMesh, bool);
+  vtkBooleanMacro(ReuseMesh, bool);
+  void ReleaseCache();
+  /** Whether the last update reused the kept surface. */
+  vtkGetMacro(MeshReused, bool);
+  ///@}
+
   vtkTensorFieldPropagate(const vtkTensorFieldPropagate&) = delete;
   void operator=(const vtkTensorFieldPropagate&) = delete;
 
@@ -277,9 +299,15 @@ protected:
   int NumberOfIntrinsicFlips;
   double CurveSeconds;
   double SolveSeconds;
+  bool ReuseMesh;
+  bool MeshReused;
 
 private:
   struct Core;
+  /** The kept surface structures (ReuseMesh), or null. */
+  std::unique_ptr<Core> Cache;
+  /** Core for this input: the kept one if it is still valid, else a new one (null on error). */
+  Core* SurfaceCore(vtkPolyData* input, std::string& error);
   bool ReadInputArrays(vtkPolyData* input, Core& core, std::string& error);
   bool SnapCurves(vtkPolyData* curves, Core& core, std::string& error);
   void FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output);

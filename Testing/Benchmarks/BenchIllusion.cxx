@@ -48,8 +48,10 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
 #include "vtkPNGWriter.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -113,6 +115,40 @@ PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
   run.SolveSeconds = propagate->GetSolveSeconds();
   run.Iterations = propagate->GetNumberOfIterations();
   run.Failed = propagate->GetOutput()->GetNumberOfPoints() == 0;
+  return run;
+}
+
+// A curve edit as a live window makes it: one filter propagates from the
+// curves without their first line, then from all of them; the second update
+// (the surface kept, vtkTensorFieldPropagate::ReuseMesh) is timed.
+PropagateRun EditPropagate(vtkPolyData* mesh, vtkPolyData* curves)
+{
+  vtkNew<vtkCellArray> fewer;
+  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (it->GoToFirstCell(), it->GoToNextCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    fewer->InsertNextCell(n, ids);
+  }
+  vtkNew<vtkPolyData> before;
+  before->SetPoints(curves->GetPoints());
+  before->GetPointData()->ShallowCopy(curves->GetPointData());
+  before->SetLines(fewer);
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(mesh);
+  propagate->SetConstraintCurvesData(before);
+  propagate->Update();
+  propagate->SetConstraintCurvesData(curves);
+  const auto start = Clock::now();
+  propagate->Update();
+  PropagateRun run;
+  run.Seconds = Since(start);
+  run.CurveSeconds = propagate->GetCurveSeconds();
+  run.SolveSeconds = propagate->GetSolveSeconds();
+  run.Iterations = propagate->GetNumberOfIterations();
+  run.Failed = !propagate->GetMeshReused() || propagate->GetOutput()->GetNumberOfPoints() == 0;
   return run;
 }
 
@@ -219,10 +255,14 @@ void PropagateBaselines(vtkPolyData* mesh, int repeat, const Add& add)
   crest->SetInputData(mesh);
   crest->Update();
   vtkPolyData* curves = crest->GetOutput();
-  std::vector<PropagateRun> with, without, torus;
+  std::vector<PropagateRun> with, without, torus, edit;
   for (int r = 0; r < repeat; ++r)
   {
     with.push_back(Propagate(mesh, curves));
+    if (curves->GetNumberOfLines() > 1)
+    {
+      edit.push_back(EditPropagate(mesh, curves));
+    }
     without.push_back(Propagate(mesh, nullptr));
     torus.push_back(TorusPropagate(mesh->GetNumberOfPoints()));
   }
@@ -268,6 +308,17 @@ void PropagateBaselines(vtkPolyData* mesh, int repeat, const Add& add)
   add("smoothest-iterations", without[0].Iterations);
   add("torus", torusSeconds);
   add("torus-solve", median(torus, &PropagateRun::SolveSeconds));
+  if (!edit.empty())
+  {
+    const double editSeconds = median(edit, &PropagateRun::Seconds);
+    std::printf("  after a curve edit (one line added, the surface kept): %.3f s = %.2fx of a "
+                "fresh propagate (solve %.3f s)%s\n",
+      editSeconds,
+      editSeconds / withSeconds,
+      median(edit, &PropagateRun::SolveSeconds),
+      edit[0].Failed ? " FAILED" : "");
+    add("propagate-edit", editSeconds);
+  }
 }
 }
 

@@ -3,6 +3,7 @@
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
+#include "rapTestShapes.h"
 #include "rapCurveSnap.h"
 #include "rapPolyData.h"
 #include "vtkCrestLines.h"
@@ -11,6 +12,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -797,4 +799,126 @@ TEST(TensorFieldPropagateBadInput, CurvesWithoutLinesAreIgnoredWithAWarning)
   run.Filter->SetConstraintCurvesData(vertsOnly);
   EXPECT_GT(run.Update()->GetNumberOfPoints(), 0); // the smoothest field
   EXPECT_NE(run.Log.Warnings.find("no lines"), std::string::npos) << run.Log.Warnings;
+}
+
+namespace
+{
+// The crest lines without line `drop` (points and their mesh locations kept).
+vtkSmartPointer<vtkPolyData> WithoutLine(vtkPolyData* curves, vtkIdType drop)
+{
+  vtkNew<vtkCellArray> kept;
+  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  vtkIdType line = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++line)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (line != drop)
+    {
+      kept->InsertNextCell(n, ids);
+    }
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(curves->GetPoints());
+  result->GetPointData()->ShallowCopy(curves->GetPointData());
+  result->SetLines(kept);
+  return result;
+}
+
+// The largest difference between two propagations' field tensors.
+double FieldDifference(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkDataArray* ta = a->GetPointData()->GetArray("FieldTensor");
+  vtkDataArray* tb = b->GetPointData()->GetArray("FieldTensor");
+  double largest = ta->GetNumberOfTuples() == tb->GetNumberOfTuples() ? 0.0 : 1e300;
+  for (vtkIdType i = 0; i < ta->GetNumberOfTuples() && largest < 1e300; ++i)
+  {
+    for (int c = 0; c < 9; ++c)
+    {
+      largest = std::max(largest, std::abs(ta->GetComponent(i, c) - tb->GetComponent(i, c)));
+    }
+  }
+  return largest;
+}
+}
+
+TEST(TensorFieldPropagate, ACurveEditReusesTheSurfaceAndStartsFromTheLastField)
+{
+  // What a live window does after the user adds a curve: the surface is the
+  // same object, only the curves change. The kept mesh is reused, and the
+  // result is bit for bit what a fresh filter gives.
+  vtkSmartPointer<vtkPolyData> surface =
+    rap::test::MakeShape(rap::test::Shape::ScannedOrganic, 12000);
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputData(surface);
+  crests->Update();
+  vtkPolyData* all = crests->GetOutput();
+  ASSERT_GT(all->GetNumberOfLines(), 20);
+  // The longest line is the edit.
+  vtkDataArray* lengths = all->GetCellData()->GetArray("CrestLength");
+  ASSERT_NE(lengths, nullptr);
+  vtkIdType longest = 0;
+  for (vtkIdType l = 1; l < lengths->GetNumberOfTuples(); ++l)
+  {
+    longest = lengths->GetTuple1(l) > lengths->GetTuple1(longest) ? l : longest;
+  }
+  vtkSmartPointer<vtkPolyData> before = WithoutLine(all, longest);
+
+  for (int solver : { vtkTensorFieldPropagate::SOLVER_MULTILEVEL,
+         vtkTensorFieldPropagate::SOLVER_DIRECT })
+  {
+    SCOPED_TRACE(solver == vtkTensorFieldPropagate::SOLVER_DIRECT ? "direct" : "multilevel");
+    vtkNew<vtkTensorFieldPropagate> live;
+    live->SetSolver(solver);
+    live->SetInputData(surface);
+    live->SetConstraintCurvesData(before);
+    live->Update();
+    EXPECT_FALSE(live->GetMeshReused());
+    live->SetConstraintCurvesData(all);
+    live->Update();
+    EXPECT_TRUE(live->GetMeshReused());
+
+    vtkNew<vtkTensorFieldPropagate> fresh;
+    fresh->SetSolver(solver);
+    fresh->SetInputData(surface);
+    fresh->SetConstraintCurvesData(all);
+    fresh->Update();
+    EXPECT_EQ(live->GetNumberOfConstrainedPoints(), fresh->GetNumberOfConstrainedPoints());
+    EXPECT_EQ(live->GetNumberOfIterations(), fresh->GetNumberOfIterations());
+    EXPECT_EQ(FieldDifference(live->GetOutput(), fresh->GetOutput()), 0.0);
+    // Back to the curves before: the first field again.
+    live->SetConstraintCurvesData(before);
+    live->Update();
+    EXPECT_TRUE(live->GetMeshReused());
+    fresh->SetConstraintCurvesData(before);
+    fresh->Update();
+    EXPECT_EQ(FieldDifference(live->GetOutput(), fresh->GetOutput()), 0.0);
+  }
+
+  // A moved point changes the surface: built again, as a fresh filter.
+  vtkNew<vtkPolyData> moving;
+  moving->DeepCopy(surface);
+  vtkNew<vtkTensorFieldPropagate> live;
+  live->SetInputData(moving);
+  live->SetConstraintCurvesData(all);
+  live->Update();
+  double x[3];
+  moving->GetPoint(7, x);
+  x[0] += 0.01;
+  moving->GetPoints()->SetPoint(7, x);
+  moving->GetPoints()->Modified();
+  live->Update();
+  EXPECT_FALSE(live->GetMeshReused());
+  vtkNew<vtkTensorFieldPropagate> fresh;
+  fresh->SetInputData(moving);
+  fresh->SetConstraintCurvesData(all);
+  fresh->Update();
+  EXPECT_EQ(FieldDifference(live->GetOutput(), fresh->GetOutput()), 0.0);
+
+  // ReuseMesh off keeps nothing.
+  live->ReuseMeshOff();
+  live->SetConstraintCurvesData(before);
+  live->Update();
+  EXPECT_FALSE(live->GetMeshReused());
 }
