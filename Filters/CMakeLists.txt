@@ -32,6 +32,7 @@ set(rap_filters_private_classes
   rapSurfaceMesh)
 # Header-only helpers of the cores.
 set(rap_filters_private_headers
+  rapMath.h
   rapUnionFind.h)
 
 if (rap_list_sources_only)

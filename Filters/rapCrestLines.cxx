@@ -1,15 +1,12 @@
 #include "rapCrestLines.h"
 
+#include "rapMath.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace rap
 {
-
-namespace
-{
-constexpr double kPi = 3.14159265358979323846;
-}
 
 void CrestLines::Extract(
   const SurfaceMesh& mesh, const CurvatureField* field, const Options& options)
@@ -21,7 +18,7 @@ void CrestLines::Extract(
   std::vector<char> featureVertex(mesh.NumberOfVertices(), 0);
   if (options.FeatureEdges)
   {
-    this->ExtractFeatureEdges(mesh, options.FeatureAngle * kPi / 180.0, featureVertex);
+    this->ExtractFeatureEdges(mesh, options.FeatureAngle * rap::Pi / 180.0, featureVertex);
   }
   if (field && field->Size() == mesh.NumberOfVertices())
   {

@@ -1,5 +1,7 @@
 #include "rapFieldConnection.h"
 
+#include "rapMath.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,15 +10,13 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 // Largest fan a boundary frame keeps at its true size (see the header).
-constexpr double kMaxBoundaryFan = 1.5 * kPi;
+constexpr double kMaxBoundaryFan = 1.5 * rap::Pi;
 
 double PositiveAngle(double a)
 {
-  a = std::fmod(a, kTwoPi);
-  return a < 0.0 ? a + kTwoPi : a;
+  a = std::fmod(a, rap::TwoPi);
+  return a < 0.0 ? a + rap::TwoPi : a;
 }
 
 // Cotangent weight of the edge between v and its spoke k.
@@ -99,7 +99,7 @@ void FieldConnection::SpokesFromMesh()
       // weights, exactly, however close to zero.
       this->Weights[s] = SpokeWeight(mesh, v, k);
       const double back = this->SpokeFrameAngle(w, mesh.SpokeIndex(w, v));
-      this->Transports[s] = back + kPi - this->SpokeFrameAngle(v, k);
+      this->Transports[s] = back + rap::Pi - this->SpokeFrameAngle(v, k);
     }
   }
 }
@@ -193,7 +193,7 @@ void FieldConnection::SpokesFromIntrinsicEdges()
     const IntrinsicTriangulation::Edge edge = idt.GetEdge(e);
     const double thetaA = scale(edge.A) * edge.AngleA;
     const double thetaB = scale(edge.B) * edge.AngleB;
-    edges.Add(edge.A, edge.B, std::max(0.0, edge.Weight), thetaB + kPi - thetaA);
+    edges.Add(edge.A, edge.B, std::max(0.0, edge.Weight), thetaB + rap::Pi - thetaA);
   }
   edges.EliminateInserted();
 
@@ -283,8 +283,8 @@ bool FieldConnection::DirectionAngle(int v, const Vec3& direction, double& angle
     }
   }
   // Outside the surface: the rest of the circle, linearly.
-  const double t = (psi - fan.Psi[last]) / (kTwoPi - fan.Psi[last]);
-  angle = fan.Theta[last] + t * (kTwoPi - fan.Theta[last]);
+  const double t = (psi - fan.Psi[last]) / (rap::TwoPi - fan.Psi[last]);
+  angle = fan.Theta[last] + t * (rap::TwoPi - fan.Theta[last]);
   return true;
 }
 
@@ -312,8 +312,8 @@ Vec3 FieldConnection::DirectionVector(int v, double angle) const
   }
   else
   {
-    const double t = (a - fan.Theta[last]) / (kTwoPi - fan.Theta[last]);
-    psi = fan.Psi[last] + t * (kTwoPi - fan.Psi[last]);
+    const double t = (a - fan.Theta[last]) / (rap::TwoPi - fan.Theta[last]);
+    psi = fan.Psi[last] + t * (rap::TwoPi - fan.Psi[last]);
   }
   Vec3 b1, b2;
   mesh.TangentBasis(v, b1, b2);
@@ -340,7 +340,7 @@ FieldConnection::Complex FieldConnection::PowerFromVector(
   Complex sum = 0.0;
   for (int k = 0; k < symmetry; ++k)
   {
-    const double a = kTwoPi * k / symmetry;
+    const double a = rap::TwoPi * k / symmetry;
     double phi = 0.0;
     if (this->DirectionAngle(v, std::cos(a) * u + std::sin(a) * e, phi))
     {
@@ -415,7 +415,7 @@ int FieldConnection::FaceIndex(int f, const std::vector<Complex>& z, int symmetr
 {
   const SurfaceMesh& mesh = *this->Surface;
   const Triangle& t = mesh.Face(f);
-  double holonomy = -kPi;
+  double holonomy = -rap::Pi;
   double jumps = 0.0;
   for (int k = 0; k < 3; ++k)
   {
@@ -424,11 +424,11 @@ int FieldConnection::FaceIndex(int f, const std::vector<Complex>& z, int symmetr
     holonomy += this->Scales[v] * mesh.CornerAngle(f, k);
     // The transport across the mesh's own edge (the operator's edge may have
     // been flipped): the same frames, so the same formula.
-    const double transport = this->SpokeFrameAngle(j, mesh.SpokeIndex(j, v)) + kPi -
+    const double transport = this->SpokeFrameAngle(j, mesh.SpokeIndex(j, v)) + rap::Pi -
       this->SpokeFrameAngle(v, mesh.SpokeIndex(v, j));
     jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * transport);
   }
-  return static_cast<int>(std::lround((jumps + symmetry * holonomy) / kTwoPi));
+  return static_cast<int>(std::lround((jumps + symmetry * holonomy) / rap::TwoPi));
 }
 
 } // namespace rap

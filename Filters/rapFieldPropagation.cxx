@@ -1,5 +1,7 @@
 #include "rapFieldPropagation.h"
 
+#include "rapMath.h"
+
 #include "rapMultilevelSolver.h"
 
 #include <Eigen/SparseCholesky>
@@ -17,7 +19,6 @@ namespace
 using Complex = std::complex<double>;
 using Matrix = MultilevelSolver::Matrix;
 using Vector = MultilevelSolver::Vector;
-constexpr double kPi = 3.14159265358979323846;
 
 double Seconds(std::chrono::steady_clock::time_point since)
 {
@@ -678,7 +679,7 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
     for (int k = 0; k < n; ++k)
     {
       const double t = std::fmod(g * vertices[k], 1.0);
-      block(k, j) = std::polar(1.0, 2.0 * kPi * t);
+      block(k, j) = std::polar(1.0, 2.0 * rap::Pi * t);
     }
   }
   auto precondition = [&solver, multilevel](const Vector& r, Vector& z) {

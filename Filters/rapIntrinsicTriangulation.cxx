@@ -1,5 +1,7 @@
 #include "rapIntrinsicTriangulation.h"
 
+#include "rapMath.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,8 +10,6 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 // Four times the area of a triangle with side lengths x, y, z: Kahan's
 // rearrangement of Heron's formula, accurate for needle-like triangles.
 double FourTimesArea(double x, double y, double z)
@@ -41,7 +41,7 @@ double OppositeAngle(double a, double b, double c)
 
 double IntrinsicTriangulation::AngleSum(int v) const
 {
-  return v < this->Mesh.NumberOfVertices() ? this->Mesh.AngleSum(v) : kPi;
+  return v < this->Mesh.NumberOfVertices() ? this->Mesh.AngleSum(v) : rap::Pi;
 }
 
 bool IntrinsicTriangulation::IsBoundaryVertex(int v) const

@@ -1,5 +1,7 @@
 #include "rapOrientation.h"
 
+#include "rapMath.h"
+
 #include "rapUnionFind.h"
 
 #include <algorithm>
@@ -13,9 +15,6 @@ namespace rap
 
 namespace
 {
-constexpr double kTwoPi = 6.28318530717958647692;
-
-
 int CornerOf(const SurfaceMesh& mesh, int f, int v)
 {
   const Triangle& t = mesh.Face(f);
@@ -26,7 +25,7 @@ int CornerOf(const SurfaceMesh& mesh, int f, int v)
 Vec3 Orientation::Direction(const SurfaceMesh& mesh, int v, int b) const
 {
   const Vec3& d = this->Directions[v];
-  const double a = b * kTwoPi / this->N;
+  const double a = b * rap::TwoPi / this->N;
   return std::cos(a) * d + std::sin(a) * mesh.VertexNormal(v).cross(d);
 }
 

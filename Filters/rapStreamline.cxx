@@ -1,5 +1,7 @@
 #include "rapStreamline.h"
 
+#include "rapMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -10,8 +12,6 @@ namespace rap
 
 namespace
 {
-constexpr double kTwoPi = 6.28318530717958647692;
-
 // d turned about n to the branch (of n) nearest to heading.
 Vec3 NearestBranch(const Vec3& d, const Vec3& n, const Vec3& heading, int symmetry)
 {
@@ -19,7 +19,7 @@ Vec3 NearestBranch(const Vec3& d, const Vec3& n, const Vec3& heading, int symmet
   double bestDot = -HUGE_VAL;
   for (int k = 0; k < symmetry; ++k)
   {
-    const double a = k * kTwoPi / symmetry;
+    const double a = k * rap::TwoPi / symmetry;
     const Vec3 b = std::cos(a) * d + std::sin(a) * n.cross(d);
     if (b.dot(heading) > bestDot)
     {

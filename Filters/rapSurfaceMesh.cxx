@@ -1,5 +1,7 @@
 #include "rapSurfaceMesh.h"
 
+#include "rapMath.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -12,9 +14,6 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
-
 double AngleBetween(const Vec3& a, const Vec3& b)
 {
   return std::atan2(a.cross(b).norm(), a.dot(b));
@@ -23,14 +22,14 @@ double AngleBetween(const Vec3& a, const Vec3& b)
 
 double WrapAngle(double a)
 {
-  a = std::fmod(a, kTwoPi);
-  if (a <= -kPi)
+  a = std::fmod(a, rap::TwoPi);
+  if (a <= -rap::Pi)
   {
-    a += kTwoPi;
+    a += rap::TwoPi;
   }
-  else if (a > kPi)
+  else if (a > rap::Pi)
   {
-    a -= kTwoPi;
+    a -= rap::TwoPi;
   }
   return a;
 }
@@ -456,7 +455,7 @@ void SurfaceMesh::BuildVertexGeometry()
     {
       continue;
     }
-    const double s = (this->Boundary[v] ? kPi : kTwoPi) / this->AngleSums[v];
+    const double s = (this->Boundary[v] ? rap::Pi : rap::TwoPi) / this->AngleSums[v];
     this->AngleScales[v] = s;
     double theta = 0.0;
     const int begin = this->SpokeStart[v];
@@ -484,7 +483,7 @@ void SurfaceMesh::BuildVertexGeometry()
       double psi = std::atan2(e.dot(b2), e.dot(b1));
       if (psi < 0.0)
       {
-        psi += kTwoPi;
+        psi += rap::TwoPi;
       }
       if (k == 0)
       {
@@ -628,7 +627,7 @@ bool SurfaceMesh::DirectionAngle(int v, const Vec3& direction, double& angle) co
   const int begin = this->SpokeStart[v];
   const int spokes = this->NumberOfSpokes(v);
   const bool boundary = this->Boundary[v] != 0;
-  const double thetaEnd = boundary ? kPi : kTwoPi;
+  const double thetaEnd = boundary ? rap::Pi : rap::TwoPi;
   // Piecewise-linear map from the tangent-plane angle psi of the projected
   // spokes to the intrinsic frame angle theta: spokes map exactly, and
   // DirectionVector is its exact inverse.
@@ -636,7 +635,7 @@ bool SurfaceMesh::DirectionAngle(int v, const Vec3& direction, double& angle) co
     for (int k = 0; k < spokes; ++k)
     {
       const double p0 = this->SpokePsi[begin + k];
-      const double p1 = k + 1 < spokes ? this->SpokePsi[begin + k + 1] : kTwoPi;
+      const double p1 = k + 1 < spokes ? this->SpokePsi[begin + k + 1] : rap::TwoPi;
       const double t0 = this->SpokeTheta[begin + k];
       const double t1 = k + 1 < spokes ? this->SpokeTheta[begin + k + 1] : thetaEnd;
       if (boundary && k + 1 == spokes)
@@ -654,28 +653,28 @@ bool SurfaceMesh::DirectionAngle(int v, const Vec3& direction, double& angle) co
   double psi = std::atan2(y, x);
   if (psi < 0.0)
   {
-    psi += kTwoPi;
+    psi += rap::TwoPi;
   }
   double phi = 0.0;
   if (!toFrame(psi, phi))
   {
     // Boundary gap: the opposite direction lies in the fan (or use the
     // nearer end of the fan when the fan is narrower than a half turn).
-    const double opposite = psi >= kPi ? psi - kPi : psi + kPi;
+    const double opposite = psi >= rap::Pi ? psi - rap::Pi : psi + rap::Pi;
     if (toFrame(opposite, phi))
     {
-      phi += kPi;
+      phi += rap::Pi;
     }
     else
     {
       const double last = this->SpokePsi[begin + spokes - 1];
-      phi = (psi - last < kTwoPi - psi) ? kPi : 0.0;
+      phi = (psi - last < rap::TwoPi - psi) ? rap::Pi : 0.0;
     }
   }
-  angle = std::fmod(phi, kTwoPi);
+  angle = std::fmod(phi, rap::TwoPi);
   if (angle < 0.0)
   {
-    angle += kTwoPi;
+    angle += rap::TwoPi;
   }
   return true;
 }
@@ -686,21 +685,21 @@ Vec3 SurfaceMesh::DirectionVector(int v, double angle) const
   {
     return Vec3::UnitX();
   }
-  double a = std::fmod(angle, kTwoPi);
+  double a = std::fmod(angle, rap::TwoPi);
   if (a < 0.0)
   {
-    a += kTwoPi;
+    a += rap::TwoPi;
   }
   double sign = 1.0;
   const bool boundary = this->Boundary[v] != 0;
-  if (boundary && a > kPi)
+  if (boundary && a > rap::Pi)
   {
-    a -= kPi;
+    a -= rap::Pi;
     sign = -1.0;
   }
   const int begin = this->SpokeStart[v];
   const int spokes = this->NumberOfSpokes(v);
-  const double thetaEnd = boundary ? kPi : kTwoPi;
+  const double thetaEnd = boundary ? rap::Pi : rap::TwoPi;
   const int sectors = boundary ? spokes - 1 : spokes;
   double psi = 0.0;
   for (int k = 0; k < sectors; ++k)
@@ -710,7 +709,7 @@ Vec3 SurfaceMesh::DirectionVector(int v, double angle) const
     if (a <= t1 || k + 1 == sectors)
     {
       const double p0 = this->SpokePsi[begin + k];
-      const double p1 = k + 1 < spokes ? this->SpokePsi[begin + k + 1] : kTwoPi;
+      const double p1 = k + 1 < spokes ? this->SpokePsi[begin + k + 1] : rap::TwoPi;
       psi = p0 + (t1 > t0 ? (a - t0) / (t1 - t0) : 0.0) * (p1 - p0);
       break;
     }
@@ -726,13 +725,13 @@ double SurfaceMesh::TransportAngle(int h) const
   const int j = this->To(h);
   const double thetaIJ = this->SpokeAngle(i, this->SpokeIndex(i, j));
   const double thetaJI = this->SpokeAngle(j, this->SpokeIndex(j, i));
-  return thetaJI + kPi - thetaIJ;
+  return thetaJI + rap::Pi - thetaIJ;
 }
 
 int SurfaceMesh::FaceIndex(int f, const std::vector<std::complex<double>>& z, int symmetry) const
 {
   // Holonomy of the face: sum of s_v * alpha_v - pi (derivation in algorithms.md).
-  double holonomy = -kPi;
+  double holonomy = -rap::Pi;
   double jumps = 0.0;
   for (int k = 0; k < 3; ++k)
   {
@@ -742,7 +741,7 @@ int SurfaceMesh::FaceIndex(int f, const std::vector<std::complex<double>>& z, in
     const int j = this->To(h);
     jumps += WrapAngle(std::arg(z[j]) - std::arg(z[v]) - symmetry * this->TransportAngle(h));
   }
-  return static_cast<int>(std::lround((jumps + symmetry * holonomy) / kTwoPi));
+  return static_cast<int>(std::lround((jumps + symmetry * holonomy) / rap::TwoPi));
 }
 
 } // namespace rap

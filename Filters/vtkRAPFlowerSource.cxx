@@ -1,5 +1,6 @@
 #include "vtkRAPFlowerSource.h"
 
+#include "vtkMath.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
@@ -18,8 +19,6 @@ vtkStandardNewMacro(vtkRAPFlowerSource);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 struct Flower
 {
   int Petals;
@@ -92,7 +91,7 @@ int vtkRAPFlowerSource::RequestData(
   // Poles: 0 (top, +Z) and numPoints - 1 (bottom).
   double top[3], bottom[3];
   flower.Point(0.0, 0.0, top);
-  flower.Point(kPi, 0.0, bottom);
+  flower.Point(vtkMath::Pi(), 0.0, bottom);
   points->SetPoint(0, top);
   points->SetPoint(numPoints - 1, bottom);
   normals->SetTuple3(0, 0, 0, 1);
@@ -103,10 +102,10 @@ int vtkRAPFlowerSource::RequestData(
   const double h = 1e-5;
   for (int i = 1; i < nt; ++i)
   {
-    const double theta = kPi * i / nt;
+    const double theta = vtkMath::Pi() * i / nt;
     for (int j = 0; j < np; ++j)
     {
-      const double phi = 2.0 * kPi * j / np;
+      const double phi = 2.0 * vtkMath::Pi() * j / np;
       const vtkIdType id = 1 + static_cast<vtkIdType>(i - 1) * np + j;
       double p[3], a[3], b[3], c[3], d[3];
       flower.Point(theta, phi, p);

@@ -1,5 +1,7 @@
 #include "rapBrickTexture.h"
 
+#include "rapMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -9,8 +11,6 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 double Shift(int row, double tile)
 {
   return (row % 2) ? 0.5 * tile : 0.0;
@@ -240,7 +240,7 @@ void PaintBricks(cv::Mat& image, const cv::Mat& mask, const BrickLayout& layout,
       const bool blank = neutral && d.dot(d) < 1e-12f;
       const double angle = std::atan2(d[1], d[0]);
       const int slice =
-        ((static_cast<int>(std::lround(angle / (2.0 * kPi) * slices)) % slices) + slices) % slices;
+        ((static_cast<int>(std::lround(angle / rap::TwoPi * slices)) % slices) + slices) % slices;
       const std::uint8_t* base = &patterns[static_cast<size_t>(slice) * tile * tile * 4];
       const cv::Point2d corner = layout.Corner(b);
       const double x0 = corner.x, y0 = corner.y;

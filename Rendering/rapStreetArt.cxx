@@ -1,5 +1,7 @@
 #include "rapStreetArt.h"
 
+#include "rapMath.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -11,7 +13,6 @@ namespace rap
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 // How far in from each edge the fitted model's painting stays (share of the side).
 constexpr double kFitMargin = 0.04;
 
@@ -98,7 +99,7 @@ std::string Metres(double value)
 
 Eigen::Vector3d StreetScene::Heading() const
 {
-  const double a = this->EyeAzimuth * kPi / 180.0;
+  const double a = this->EyeAzimuth * rap::Pi / 180.0;
   return Eigen::Vector3d(std::sin(a), std::cos(a), 0.0);
 }
 
@@ -139,7 +140,7 @@ Eigen::Matrix3d ModelRotation(const StreetScene& scene, double tiltDegrees)
 {
   const Eigen::Vector3d heading = scene.Heading(), up(0.0, 0.0, 1.0);
   const Eigen::Vector3d right = heading.cross(up);
-  const double t = tiltDegrees * kPi / 180.0;
+  const double t = tiltDegrees * rap::Pi / 180.0;
   Eigen::Matrix3d r;
   r.col(0) = right;
   r.col(1) = std::cos(t) * up + std::sin(t) * heading;
@@ -263,7 +264,7 @@ double FitViewAngle(const Eigen::Vector3d& eye, const Eigen::Vector3d& focal,
     }
     tangent = std::max({ tangent, std::abs(d.dot(u)) / z, std::abs(d.dot(r)) / (z * aspect) });
   }
-  return 2.0 * std::atan(tangent * (1.0 + margin)) * 180.0 / kPi;
+  return 2.0 * std::atan(tangent * (1.0 + margin)) * 180.0 / rap::Pi;
 }
 
 cv::Matx33d GroundPixelsToMetres(int nx, int ny, double ppm)

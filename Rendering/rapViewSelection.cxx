@@ -1,5 +1,7 @@
 #include "rapViewSelection.h"
 
+#include "rapMath.h"
+
 #include "rapItemBuffer.h"
 #include "rapOpposition.h"
 
@@ -14,8 +16,6 @@ namespace rap
 {
 namespace
 {
-const double kPi = 3.14159265358979323846;
-
 struct AxisEntry
 {
   ViewAxis Axis;
@@ -108,7 +108,7 @@ ViewDirection AxisView(ViewAxis axis)
 
 ViewDirection TurnedView(double azimuth, double elevation)
 {
-  const double a = azimuth * kPi / 180.0, e = elevation * kPi / 180.0;
+  const double a = azimuth * rap::Pi / 180.0, e = elevation * rap::Pi / 180.0;
   ViewDirection view;
   view.Azimuth = azimuth;
   view.Elevation = elevation;
@@ -149,7 +149,7 @@ Eigen::Matrix4d ViewMatrix(const Eigen::Vector3d& position, const ViewDirection&
   const double depth = d.dot(centre - position);
   const double farPlane = depth + 1.01 * radius;
   const double nearPlane = std::max(depth - 1.01 * radius, 1e-3 * farPlane);
-  const double f = 1.0 / std::tan(0.5 * viewAngle * kPi / 180.0);
+  const double f = 1.0 / std::tan(0.5 * viewAngle * rap::Pi / 180.0);
   Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
   projection(0, 0) = f / aspect;
   projection(1, 1) = f;
@@ -169,7 +169,7 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
   BoundingSphere(scene.Points, centre, radius);
   // The bounding sphere fitted to a square buffer: the area's scale is the
   // same for every direction.
-  const double half = 0.5 * options.ViewAngle * kPi / 180.0;
+  const double half = 0.5 * options.ViewAngle * rap::Pi / 180.0;
   const double distance = radius / std::sin(half);
   const Eigen::Vector3d position = centre - distance * view.Direction.normalized();
   const int n = std::max(8, options.Resolution);
@@ -179,7 +179,7 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
   buffer.Rasterize(n, n, screen, scene.Triangles, parallelFor);
   const double pixelsPerUnit = n / (2.0 * distance * std::tan(half));
   const double area = static_cast<double>(buffer.CoveredPixels()) / (pixelsPerUnit * pixelsPerUnit);
-  score.Area = area / (kPi * radius * radius);
+  score.Area = area / (rap::Pi * radius * radius);
 
   double total = 0.0, seen = 0.0;
   const double tolerance = options.DepthTolerance * DepthRange(buffer);
@@ -258,7 +258,7 @@ ViewFrame FrameSilhouette(const std::vector<Eigen::Vector3d>& points, const View
   const Eigen::Vector3d d = view.Direction.normalized();
   const Eigen::Vector3d right = d.cross(view.Up).normalized();
   const Eigen::Vector3d up = right.cross(d);
-  const double t = std::tan(0.5 * viewAngle * kPi / 180.0);
+  const double t = std::tan(0.5 * viewAngle * rap::Pi / 180.0);
   fill = std::min(std::max(fill, 1e-3), 1.0);
   // The eye: centre + across * right + upward * up - distance * d.
   double across = 0.0, upward = 0.0;

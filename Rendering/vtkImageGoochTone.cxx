@@ -5,6 +5,7 @@
 #include "rapPatterns.h"
 #include "rapPolyData.h" // for SMPFor
 
+#include "vtkMath.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformationVector.h"
@@ -17,8 +18,6 @@ vtkStandardNewMacro(vtkImageGoochTone);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 /** Light-band pixels of an RGB picture: the nearest band colour is the light one, within tolerance.
  */
 cv::Mat LightBandByColour(
@@ -107,7 +106,8 @@ std::string vtkImageGoochTone::Enhance(
       { this->BlackColor, this->DarkColor, this->WhiteColor, this->LightColor },
       this->ColourTolerance);
   }
-  rap::GoochTone(picture.Colours, intensity, light, this->GoochAngle * kPi / 180.0, rap::SMPFor);
+  rap::GoochTone(picture.Colours, intensity, light,
+    this->GoochAngle * vtkMath::Pi() / 180.0, rap::SMPFor);
   return std::string();
 }
 

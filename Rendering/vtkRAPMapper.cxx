@@ -1,5 +1,6 @@
 #include "vtkRAPMapper.h"
 
+#include "vtkMath.h"
 #include "vtkRAPPatternSource.h"
 
 #include "rapPolyData.h"
@@ -42,8 +43,6 @@ vtkStandardNewMacro(vtkRAPMapper);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 // Corner key for sharing vertices whose render attributes agree.
 struct CornerKey
 {
@@ -517,7 +516,8 @@ bool RenderBuilder::SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
       return false;
     }
     const double angle = std::atan2(dq.y(), dq.x());
-    slice = std::fmod(std::round(angle / (2.0 * kPi) * this->Slices) + this->Slices, this->Slices);
+    slice = std::fmod(
+      std::round(angle / (2.0 * vtkMath::Pi()) * this->Slices) + this->Slices, this->Slices);
   }
   if (a.Sign)
   {
@@ -885,7 +885,7 @@ double vtkRAPMapper::EstimateTileScreenSize(vtkRenderer* ren, vtkActor* actor)
       return 0.0;
     }
     pixelsPerUnit =
-      size[1] / (2.0 * depth * std::tan(0.5 * cam->GetViewAngle() * kPi / 180.0));
+      size[1] / (2.0 * depth * std::tan(0.5 * cam->GetViewAngle() * vtkMath::Pi() / 180.0));
   }
   return this->TileObjectSize * scale / this->PatternScale * pixelsPerUnit;
 }
@@ -949,7 +949,7 @@ void vtkRAPMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
   gl->Scale = static_cast<float>(this->PatternScale * std::ldexp(1.0, this->CurrentLevel));
   gl->Shading = this->ShadingMode;
   gl->Floor = static_cast<float>(this->ShadingFloor);
-  gl->GoochTurn = static_cast<float>(this->GoochAngle * kPi / 180.0);
+  gl->GoochTurn = static_cast<float>(this->GoochAngle * vtkMath::Pi() / 180.0);
   for (int i = 0; i < 3; ++i)
   {
     gl->Neutral[i] = static_cast<float>(this->NeutralColor[i]);

@@ -2,6 +2,7 @@
 
 #include "rapPatterns.h"
 
+#include "vtkMath.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -19,7 +20,6 @@ vtkStandardNewMacro(vtkRAPPatternSource);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 const char* const kTypeNames[] = { "circle", "quad", "nested", "diamond" };
 }
 
@@ -123,7 +123,7 @@ int vtkRAPPatternSource::RequestData(
     std::vector<std::uint8_t> rgba;
     for (vtkIdType k = begin; k < end; ++k)
     {
-      rap::RasterizePattern(style, 2.0 * kPi * k / slices, n, rgba);
+      rap::RasterizePattern(style, 2.0 * vtkMath::Pi() * k / slices, n, rgba);
       std::memcpy(out + k * sliceBytes, rgba.data(), sliceBytes);
     }
   });
