@@ -59,7 +59,7 @@ set(rap_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry
   ImagingCore IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
-  RenderingCore RenderingOpenGL2 InteractionStyle)
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle)
 if (RAP_WRAP_PYTHON)
   list(APPEND rap_vtk_components Python WrappingPythonCore)
 endif ()

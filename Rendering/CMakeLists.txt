@@ -11,6 +11,7 @@ set(rap_rendering_classes
   vtkImageRAPLICBlend
   vtkImageRAPTexture
   vtkRAPIllusion
+  vtkRAPInteractiveView
   vtkRAPMapper
   vtkRAPPatternSource
   vtkRAPStreetArt)

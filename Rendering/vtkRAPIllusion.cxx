@@ -1162,14 +1162,19 @@ int vtkRAPIllusion::RequestData(
   return 1;
 }
 
+void vtkRAPIllusion::ConfigureMapper(vtkRAPMapper* mapper) const
+{
+  mapper->GetDefaultPatternSource()->SetPatternType(this->GetUsedPatternType());
+  mapper->SetShadingMode(this->ShadingMode);
+  mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
+}
+
 bool vtkRAPIllusion::RenderPicture(vtkPolyData* mesh, vtkImageData* output)
 {
   vtkInternals* I = this->Internals;
   vtkRAPMapper* mapper = I->Mapper;
   mapper->SetInputData(mesh);
-  mapper->GetDefaultPatternSource()->SetPatternType(this->GetUsedPatternType());
-  mapper->SetShadingMode(this->ShadingMode);
-  mapper->SetScreenSizeRange(this->RAPSize / 1.41421356, this->RAPSize * 1.41421356);
+  this->ConfigureMapper(mapper);
   I->Renderer->ResetCameraClippingRange();
   rap::MessageObserver mapperMessages;
   mapperMessages.Watch(mapper);

@@ -110,6 +110,7 @@ class vtkActor;
 class vtkCamera;
 class vtkDataArray;
 class vtkPolyData;
+class vtkRAPMapper;
 class vtkRenderWindow;
 class vtkRenderer;
 
@@ -328,6 +329,14 @@ public:
 
   /** The surface with every array the chain computed (after Update). */
   vtkPolyData* GetProcessedMesh();
+
+  /**
+   * Sets mapper up as the render stage sets its own (pattern type, shading,
+   * the on-screen size range around RAPSize), so that the processed mesh
+   * drawn by it looks like the picture's surface (vtkRAPInteractiveView's
+   * drag-time view).
+   */
+  void ConfigureMapper(vtkRAPMapper* mapper) const;
 
   /**
    * The last update's error: the stage that failed ("" after a successful

@@ -18,7 +18,8 @@ add_library(rapTestSupport STATIC
   Support/rapTilingChecks.cxx
   Support/rapTestMessages.cxx
   Support/rapTestShapes.cxx
-  Support/rapTestFields.cxx)
+  Support/rapTestFields.cxx
+  Support/rapTestIllusion.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 # rapTestFields decodes bricks with rapBrickTexture (OpenCV types).
 target_link_libraries(rapTestSupport PUBLIC
@@ -26,14 +27,17 @@ target_link_libraries(rapTestSupport PUBLIC
   PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling
   VTK::CommonComputationalGeometry)
 
-# rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
+# rap_add_test(<name> [RENDERING] [LIBRARIES ...] [AUTOINIT ...]): Cxx/<name>.cxx as
+# one CTest test; AUTOINIT: more VTK modules whose implementations it registers.
 function (rap_add_test name)
-  cmake_parse_arguments(arg "RENDERING" "" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "RENDERING" "" "LIBRARIES;AUTOINIT" ${ARGN})
   add_executable(${name} Cxx/${name}.cxx)
-  target_link_libraries(${name} PRIVATE rapTestSupport GTest::gtest_main ${arg_LIBRARIES})
+  target_link_libraries(${name} PRIVATE rapTestSupport GTest::gtest_main ${arg_LIBRARIES}
+    ${arg_AUTOINIT})
   add_test(NAME ${name} COMMAND ${name})
   if (arg_RENDERING)
-    vtk_module_autoinit(TARGETS ${name} MODULES RAP::Rendering VTK::RenderingOpenGL2)
+    vtk_module_autoinit(TARGETS ${name} MODULES RAP::Rendering VTK::RenderingOpenGL2
+      ${arg_AUTOINIT})
     set_tests_properties(${name} PROPERTIES LABELS "rendering")
   endif ()
 endfunction ()
@@ -58,6 +62,9 @@ target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 rap_add_test(TestRapIllusionView RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestRapIllusionCache RENDERING)
+# The live window (vtkRAPInteractiveView): events sent to an on-screen interactor.
+rap_add_test(TestRapInteractiveView RENDERING AUTOINIT VTK::RenderingUI VTK::InteractionStyle)
+target_compile_definitions(TestRapInteractiveView PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
 # Planar fields (.vti, image .vtk) through the program's image filters.
@@ -115,6 +122,14 @@ if (RAP_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flower_scene.py"
       "${CMAKE_CURRENT_BINARY_DIR}/flower_scene.png")
   set_tests_properties(ExampleFlowerScene PROPERTIES
+    LABELS "rendering;python;example"
+    ENVIRONMENT "${rap_python_env}")
+  # The live window example, scripted (an orbit and keys sent to its
+  # interactor; it checks what they did).
+  add_test(NAME ExampleInteractiveView
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/interactive_view.py"
+      --script -o "${CMAKE_CURRENT_BINARY_DIR}/interactive_view.png")
+  set_tests_properties(ExampleInteractiveView PROPERTIES
     LABELS "rendering;python;example"
     ENVIRONMENT "${rap_python_env}")
   # The crest-line editing example runs (and checks itself) so it cannot rot.

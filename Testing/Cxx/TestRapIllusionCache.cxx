@@ -2,6 +2,7 @@
 // inputs or settings changed (counted from GetStageExecuted and from the
 // stage filters' own executions), and a cached update gives the picture that
 // a fresh object with the same settings gives.
+#include "rapTestIllusion.h"
 #include "rapTestImages.h"
 #include "rapTestShapes.h"
 #include "vtkRAPIllusion.h"
@@ -28,38 +29,6 @@ using namespace rap::test;
 
 namespace
 {
-// Which stages executed in the last update, by name.
-std::map<std::string, bool> Executed(vtkRAPIllusion* illusion)
-{
-  std::map<std::string, bool> executed;
-  for (int i = 0; i < illusion->GetNumberOfStages(); ++i)
-  {
-    executed[illusion->GetStageName(i)] = illusion->GetStageExecuted(i);
-  }
-  return executed;
-}
-
-// Share of pixels whose colour differs by more than 24 in any channel.
-double DifferentShare(vtkImageData* a, vtkImageData* b)
-{
-  const RGBImage x = FromImageData(a), y = FromImageData(b);
-  EXPECT_EQ(x.Width, y.Width);
-  EXPECT_EQ(x.Height, y.Height);
-  std::size_t different = 0;
-  for (std::size_t i = 0; i + 2 < x.Data.size() && i + 2 < y.Data.size(); i += 3)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (std::abs(int(x.Data[i + c]) - int(y.Data[i + c])) > 24)
-      {
-        ++different;
-        break;
-      }
-    }
-  }
-  return static_cast<double>(different) / (x.Data.size() / 3);
-}
-
 // Counts an algorithm's executions (VTK invokes StartEvent before each).
 struct ExecutionCounter
 {
@@ -112,7 +81,7 @@ TEST_F(RapIllusionCache, CameraOrbitRunsOnlyTheViewDependentStages)
   ExecutionCounter runs(illusion);
   illusion->Update();
   ASSERT_STREQ(illusion->GetFailedStage(), "");
-  auto first = Executed(illusion);
+  auto first = StagesExecuted(illusion);
   for (const char* stage : { "crest lines", "propagate", "orient", "flow adjust" })
   {
     EXPECT_TRUE(first[stage]) << stage;
@@ -122,7 +91,7 @@ TEST_F(RapIllusionCache, CameraOrbitRunsOnlyTheViewDependentStages)
   camera->Azimuth(60.0);
   illusion->Update();
   ASSERT_STREQ(illusion->GetFailedStage(), "");
-  auto second = Executed(illusion);
+  auto second = StagesExecuted(illusion);
   EXPECT_FALSE(second["crest lines"]);
   EXPECT_FALSE(second["propagate"]);
   EXPECT_FALSE(second["orient"]) << "the orbit keeps the distance, so the tiles' size";
@@ -155,7 +124,7 @@ TEST_F(RapIllusionCache, ShadingChangeRunsOnlyTheRender)
   illusion->SetUnsharpMask(true);
   illusion->Update();
   ASSERT_STREQ(illusion->GetFailedStage(), "");
-  for (const auto& stage : Executed(illusion))
+  for (const auto& stage : StagesExecuted(illusion))
   {
     if (stage.first != "render" && stage.first != "enhance" && stage.first != "field" &&
       stage.first != "view")
@@ -180,7 +149,7 @@ TEST_F(RapIllusionCache, ZoomRetilesUnlessTolerated)
   ASSERT_STREQ(illusion->GetFailedStage(), "");
   illusion->SetZoom(1.5);
   illusion->Update();
-  auto zoomed = Executed(illusion);
+  auto zoomed = StagesExecuted(illusion);
   EXPECT_FALSE(zoomed["crest lines"]);
   EXPECT_FALSE(zoomed["propagate"]);
   EXPECT_TRUE(zoomed["orient"]);
@@ -194,10 +163,10 @@ TEST_F(RapIllusionCache, ZoomRetilesUnlessTolerated)
   illusion->SetZoom(1.2);
   illusion->Update();
   ASSERT_STREQ(illusion->GetFailedStage(), "");
-  EXPECT_FALSE(Executed(illusion)["orient"]);
+  EXPECT_FALSE(StagesExecuted(illusion)["orient"]);
   illusion->SetZoom(0.5); // a factor 3 from the tiles: beyond the tolerance
   illusion->Update();
-  EXPECT_TRUE(Executed(illusion)["orient"]);
+  EXPECT_TRUE(StagesExecuted(illusion)["orient"]);
 }
 
 // A new input runs everything again; a failed update drops the cache, and
@@ -218,7 +187,7 @@ TEST_F(RapIllusionCache, InputChangesAndFailuresRunEverything)
   ASSERT_STREQ(illusion->GetFailedStage(), "");
   for (const char* stage : { "crest lines", "propagate", "orient", "flow adjust" })
   {
-    EXPECT_TRUE(Executed(illusion)[stage]) << stage;
+    EXPECT_TRUE(StagesExecuted(illusion)[stage]) << stage;
   }
 
   illusion->SetFieldSource(vtkRAPIllusion::FIELD_VECTORS);
@@ -233,7 +202,7 @@ TEST_F(RapIllusionCache, InputChangesAndFailuresRunEverything)
   ASSERT_STREQ(illusion->GetFailedStage(), "");
   for (const char* stage : { "crest lines", "propagate", "orient", "flow adjust" })
   {
-    EXPECT_TRUE(Executed(illusion)[stage]) << stage;
+    EXPECT_TRUE(StagesExecuted(illusion)[stage]) << stage;
   }
   auto fresh = NewIllusion(this->Mesh);
   fresh->Update();
@@ -259,5 +228,5 @@ TEST_F(RapIllusionCache, ReusedStagesKeepTheirWarnings)
   ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
   EXPECT_FALSE(text.empty());
   EXPECT_EQ(text, illusion->GetWarningText());
-  EXPECT_FALSE(Executed(illusion)["propagate"]);
+  EXPECT_FALSE(StagesExecuted(illusion)["propagate"]);
 }

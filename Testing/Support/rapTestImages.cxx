@@ -9,6 +9,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,6 +53,34 @@ RGBImage Capture(vtkRenderWindow* window)
   grab->ReadFrontBufferOff();
   grab->Update();
   return FromImageData(grab->GetOutput());
+}
+
+double DifferentShare(const RGBImage& a, const RGBImage& b, int threshold)
+{
+  EXPECT_EQ(a.Width, b.Width);
+  EXPECT_EQ(a.Height, b.Height);
+  if (a.Width != b.Width || a.Height != b.Height || a.Data.empty())
+  {
+    return 1.0;
+  }
+  std::size_t different = 0;
+  for (std::size_t i = 0; i + 2 < a.Data.size(); i += 3)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (std::abs(int(a.Data[i + c]) - int(b.Data[i + c])) > threshold)
+      {
+        ++different;
+        break;
+      }
+    }
+  }
+  return static_cast<double>(different) / (a.Data.size() / 3);
+}
+
+double DifferentShare(vtkImageData* a, vtkImageData* b, int threshold)
+{
+  return DifferentShare(FromImageData(a), FromImageData(b), threshold);
 }
 
 RGBImage ReadPNG(const std::string& path)

@@ -65,6 +65,14 @@ std::vector<double> BlockMotionAngles(const RGBImage& image, double block,
 std::array<double, 5> BandFractions(
   const RGBImage& image, const std::array<Colour, 4>& colours, double tolerance = 1000.0);
 
+/**
+ * Share of the pixels of a whose colour differs from b's by more than
+ * threshold (0-255) in any channel; two pictures of different sizes fail
+ * the calling test (and give 1).
+ */
+double DifferentShare(const RGBImage& a, const RGBImage& b, int threshold = 24);
+double DifferentShare(vtkImageData* a, vtkImageData* b, int threshold = 24);
+
 /** Smallest absolute difference of two angles, radians. */
 double AngleDifference(double a, double b);
 

@@ -1,0 +1,187 @@
+/**
+ * @class   vtkRAPInteractiveView
+ * @brief   A live illusion window: the whole picture of vtkRAPIllusion, made
+ *          again for the view whenever the camera stops.
+ *
+ * vtkRAPInteractiveView shows a vtkRAPIllusion (GetIllusion(): give it the
+ * surface and its settings) in the render window of a
+ * vtkRenderWindowInteractor (SetInteractor()), with two ways of drawing:
+ *
+ * - while the user drags (between the interactor style's
+ *   StartInteractionEvent and EndInteractionEvent: an orbit, pan or zoom,
+ *   whatever the style does with the button), the last processed mesh drawn
+ *   by a vtkRAPMapper on an actor in the window's renderer, as fast as a
+ *   plain mapper: the tiles and the flow directions of the last stop, on a
+ *   plain grey background;
+ * - when the camera stops (the drag's EndInteractionEvent, 0.3 s after the
+ *   last mouse-wheel step or window resize, a key, or UpdatePicture()), the
+ *   illusion's cached update for the renderer's camera
+ *   (vtkRAPIllusion::SetUserCamera) and the window's size: the
+ *   view-dependent stages only (view, flow adjustment, render,
+ *   enhancements; the field and the tiles are kept, see "Cached chain" in
+ *   vtkRAPIllusion), whose full picture (background flow, shading, unsharp
+ *   mask, LIC) then fills the window as the renderer's textured background,
+ *   pixel for pixel, until the next drag starts. The first update
+ *   (Initialize()) uses the illusion's own camera (View, turns, framing),
+ *   which becomes the renderer's and the one that "reset view" goes back to.
+ *
+ * The interactor style is the caller's (vtkInteractorStyleTrackballCamera
+ * orbits about the focal point, which keeps the tiles): the view observes
+ * the interactor and the style it has when a button is pressed, so the
+ * library needs no interaction module. A vtkInteractorStyleSwitch (VTK's
+ * default) sends those events from the style it switches to, which the view
+ * does not see: SetInteractor warns about it.
+ *
+ * The tiles keep their on-screen size through orbits (the distance to the
+ * focal point does not change); a zoom re-tiles unless the illusion's
+ * TileSizeTolerance allows the change (the view sets it to 1.5; the mapper
+ * keeps the patterns within a factor sqrt(2) of RAPSize meanwhile), and the
+ * RAP size keys always re-tile.
+ *
+ * Keys (the CharEvent of the interactor, taken before the style's own, so
+ * that the trackball style's 'w', 's', 'p', 'r' and 'u' do not act; each
+ * maps onto one vtkRAPIllusion setting, and the help overlay lists them with
+ * their current values):
+ *   b  background flow on/off (BackgroundFlow)
+ *   s  shading none, phong, gooch (ShadingMode)
+ *   l  LIC on/off (LIC)
+ *   u  unsharp mask on/off (UnsharpMask)
+ *   a  flow adjustment on/off (FlowAdjust)
+ *   p  next pattern: circle, quad, nested, diamond (PatternType)
+ *   +  (or =) RAP size x 1.25, -  RAP size / 1.25 (RAPSize)
+ *   w  write the picture to SnapshotFileName (PNG)
+ *   r  reset the view to the first update's camera
+ *   h  help overlay on/off
+ * and the style's own 'q' or 'e' to quit. HandleKey() does what a key does
+ * (scripts and tests call it, or send CharEvent to the interactor).
+ *
+ * Failures: a failed update (the surface covers no pixel, say) leaves the
+ * mapper view on screen and puts the illusion's "<stage>: <reason>" on the
+ * overlay's status line (GetStatusText()); UpdatePicture() returns false. VTK
+ * prints nothing itself for the illusion's errors.
+ *
+ * From Python: Examples/Python/interactive_view.py; from the command line:
+ * rap-illusion --interactive.
+ *
+ * @sa vtkRAPIllusion vtkRAPMapper
+ */
+#ifndef vtkRAPInteractiveView_h
+#define vtkRAPInteractiveView_h
+
+#include "vtkObject.h"
+#include "vtkRAPRenderingModule.h" // for export macro
+#include "vtkSmartPointer.h"       // for vtkSmartPointer
+
+#include <string> // for std::string
+
+class vtkImageData;
+class vtkRAPIllusion;
+class vtkRenderer;
+class vtkRenderWindowInteractor;
+
+class VTKRAPRENDERING_EXPORT vtkRAPInteractiveView : public vtkObject
+{
+public:
+  static vtkRAPInteractiveView* New();
+  vtkTypeMacro(vtkRAPInteractiveView, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The illusion the view shows (its input and settings are the caller's). */
+  vtkRAPIllusion* GetIllusion();
+
+  ///@{
+  /**
+   * The interactor whose render window shows the illusion. Setting it adds
+   * the view's renderer to the window and observes the interactor's events
+   * (buttons, wheel, keys, resizes, timers); nullptr detaches.
+   */
+  void SetInteractor(vtkRenderWindowInteractor* interactor);
+  vtkRenderWindowInteractor* GetInteractor();
+  ///@}
+
+  /**
+   * The renderer (its active camera is the illusion's UserCamera after
+   * Initialize); the style moves its camera.
+   */
+  vtkRenderer* GetRenderer();
+
+  /**
+   * The first update, with the illusion's own camera, and the first render;
+   * false when it fails (see the class description).
+   */
+  bool Initialize();
+
+  /**
+   * The camera-stop update: the illusion for the renderer's camera and the
+   * window's size, shown in the window (which is rendered); false when it
+   * fails.
+   */
+  bool UpdatePicture();
+
+  /** Back to the first update's camera, and UpdatePicture(). */
+  bool ResetView();
+
+  /**
+   * Does what key does (see the class description); false for a key without
+   * a binding.
+   */
+  bool HandleKey(char key);
+
+  /** Writes the current picture as a PNG; false (with the reason in GetStatusText()) when it
+   * cannot. */
+  bool SaveSnapshot(const char* fileName);
+
+  ///@{
+  /** Where the 'w' key writes the picture (default "rap-view.png"). */
+  vtkSetStringMacro(SnapshotFileName);
+  vtkGetStringMacro(SnapshotFileName);
+  ///@}
+
+  ///@{
+  /** Whether the help overlay (key bindings and status line) shows (default on). */
+  void SetShowHelp(bool show);
+  vtkGetMacro(ShowHelp, bool);
+  ///@}
+
+  /** Whether the window shows the full picture (true) or the drag-time mapper view. */
+  vtkGetMacro(ShowingPicture, bool);
+
+  /** The picture on screen (the last successful update's; nullptr before one). */
+  vtkImageData* GetPicture();
+
+  /** The overlay's text: the key bindings with their current values. */
+  std::string GetHelpText() const;
+
+  /** The overlay's status line: the last update's time and stages, or its error. */
+  const char* GetStatusText() const { return this->StatusText.c_str(); }
+
+  /** Wall-clock seconds of the last UpdatePicture (the update and the render). */
+  vtkGetMacro(LastUpdateSeconds, double);
+
+  vtkRAPInteractiveView(const vtkRAPInteractiveView&) = delete;
+  void operator=(const vtkRAPInteractiveView&) = delete;
+
+protected:
+  vtkRAPInteractiveView();
+  ~vtkRAPInteractiveView() override;
+
+  /** Drag time: the mapper view on screen instead of the picture. */
+  void ShowMapperView();
+  /** Rewrites the overlay from the settings and the status line. */
+  void UpdateOverlay();
+  /** Runs the illusion's update; false after setting StatusText to its error. */
+  bool RunIllusion();
+
+  static void OnEvent(vtkObject* caller, unsigned long event, void* client, void* data);
+
+  char* SnapshotFileName;
+  bool ShowHelp;
+  bool ShowingPicture;
+  bool Initialized;
+  double LastUpdateSeconds;
+  std::string StatusText;
+  struct vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif
