@@ -12,6 +12,7 @@
 #include "rapMessageObserver.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPIllusion.h"
+#include "vtkRAPInteractiveView.h"
 #include "vtkRAPStreetArt.h"
 #include "rapScaledPNG.h"
 
@@ -26,9 +27,12 @@
 #include "vtkPointData.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
+#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -40,6 +44,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -841,6 +846,43 @@ int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& rep
 }
 }
 
+// --interactive: the illusion in a window (vtkRAPInteractiveView), made again
+// for the view whenever the camera stops; the exit status.
+int RunInteractive(vtkPolyData* mesh, const Options& o, const Reporter& report)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return Fail("window", "--interactive needs an X display, and DISPLAY is not set");
+  }
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkRAPInteractiveView> view;
+  const bool sized = std::any_of(o.GivenOptions.begin(), o.GivenOptions.end(),
+    [](const Options::Given& given) { return given.Name == "--size"; });
+  window->SetSize(sized ? o.Size[0] : 1280, sized ? o.Size[1] : 720);
+  window->SetWindowName("rap-illusion");
+  interactor->SetRenderWindow(window);
+  vtkNew<vtkInteractorStyleTrackballCamera> style; // orbits about the focal point: keeps the tiles
+  interactor->SetInteractorStyle(style);
+  view->SetInteractor(interactor);
+  view->GetIllusion()->SetInputData(mesh);
+  if (!Configure(view->GetIllusion(), o, report))
+  {
+    return 1;
+  }
+  view->SetSnapshotFileName(o.Output.c_str());
+  interactor->Initialize();
+  report.Progress("making the first picture");
+  if (!view->Initialize())
+  {
+    return Fail(view->GetIllusion()->GetFailedStage(), view->GetIllusion()->GetLastErrorText());
+  }
+  report.Progress(view->GetStatusText());
+  interactor->Start();
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
   Options options;
@@ -861,6 +903,10 @@ int main(int argc, char* argv[])
   }
   vtkSmartPointer<vtkImageData> image;
   vtkSmartPointer<vtkPolyData> mesh = LoadSurface(options, report, image);
+  if (image && options.Interactive)
+  {
+    return BadOption("--interactive shows a surface; '" + options.Mesh + "' is a planar field");
+  }
   if (image)
   {
     return options.StreetArt()
@@ -884,6 +930,10 @@ int main(int argc, char* argv[])
       return 1;
     }
     return WriteStreetFiles(art, options, report);
+  }
+  if (options.Interactive)
+  {
+    return RunInteractive(mesh, options, report);
   }
   vtkNew<vtkRAPIllusion> illusion;
   illusion->SetInputData(mesh);

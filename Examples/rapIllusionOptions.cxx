@@ -314,6 +314,16 @@ const std::vector<OptionRow>& Table()
       "picture size in pixels (default 1920x1080)",
       Pair(&Options::Size, Range{ 16, 16384 }, "WxH with both between 16 and 16384") },
     { G::Output,
+      "--interactive",
+      nullptr,
+      "open a window on the illusion instead of writing\n"
+      "it: drag to orbit (shift: pan, wheel: zoom), and\n"
+      "the picture is made again for the view when the\n"
+      "camera stops; keys listed on screen ('w' writes\n"
+      "the -o file); --size is the window's (default\n"
+      "1280x720)",
+      Switch(&Options::Interactive) },
+    { G::Output,
       "--export",
       "FILE.vtp",
       "also write the processed mesh with every array",
@@ -582,9 +592,15 @@ const OptionRow* FindOption(const std::string& name)
   return nullptr;
 }
 
-// What the street-art options given together cannot mean ("" when they can).
-std::string CheckStreetOptions(const Options& o)
+// What options given together cannot mean ("" when they can): the street-art
+// ones, and --interactive's (one surface's illusion, without a run's files).
+std::string CheckCombinations(const Options& o)
 {
+  if (o.Interactive && (o.StreetArt() || !o.Export.empty()))
+  {
+    return std::string(o.StreetArt() ? "--street-art" : "--export") +
+      " does not go with --interactive, which shows the illusion in a window";
+  }
   if (!o.StreetArt())
   {
     const std::string first = o.FirstGiven(OptionGroup::Street);
@@ -749,8 +765,8 @@ int ParseIllusionOptions(int argc, char* argv[], IllusionOptions& o)
       return 0;
     }
   }
-  const std::string street = CheckStreetOptions(o);
-  return street.empty() ? -1 : BadOption(street);
+  const std::string combination = CheckCombinations(o);
+  return combination.empty() ? -1 : BadOption(combination);
 }
 
 } // namespace rap

@@ -60,6 +60,7 @@ struct IllusionOptions
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, LICOnly = false;
   int Shading = vtkRAPMapper::PHONG;
   bool Quiet = false, Help = false;
+  bool Interactive = false; ///< --interactive: a window instead of the picture file
 
   // --street-art (see --help); Eye is empty without it.
   std::vector<double> Eye; ///< the eye's height and distance, metres

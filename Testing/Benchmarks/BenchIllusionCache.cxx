@@ -7,20 +7,36 @@
 //    adjustment, render, enhancements);
 //  - shading: the same object updated after only ShadingMode changed (the
 //    render and the enhancements);
-// with the medians over --repeat runs, each cached update's ratio to the full
-// one, the stages that executed in each, and the peak memory (ru_maxrss).
-// Not a test: nothing fails on a number.
+//  - stop: vtkRAPInteractiveView's camera-stop update (UpdatePicture) after
+//    its renderer's camera turned 30 degrees: the same view-dependent stages,
+//    the picture's upload as the window's background and the window's render;
+//  - plain: one render of the same mesh with a plain vtkPolyDataMapper in a
+//    window of the same size (the camera turned 3 degrees before each, and
+//    one pixel read back so that the render has finished), the baseline of
+//    the orbit and stop ratios;
+// with the medians over --repeat runs (plain: 10 renders per run), each
+// cached update's ratio to the full one, the orbit's and the stop's ratio to
+// the plain render, the stages that executed in each, and the peak memory
+// (ru_maxrss). Not a test: nothing fails on a number.
 //
 // Usage: bench-illusion-cache [--vertices N] [--size WxH] [--repeat R]
 //   defaults: 50000 vertices (about 100k triangles), 1920x1080, 3 repeats.
+//   Needs an X display (xvfb-run) like the illusion itself.
 #include "rapTestShapes.h"
 #include "vtkRAPIllusion.h"
+#include "vtkRAPInteractiveView.h"
 #include "vtkRAPMapper.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
 #include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <sys/resource.h>
 
@@ -93,15 +109,45 @@ int main(int argc, char* argv[])
   std::printf("scanned-organic: %lld vertices, %lld triangles, %dx%d, %d repeats\n",
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfPolys()), width, height, repeat);
-  std::vector<double> full, orbit, shading;
-  for (int r = 0; r < repeat; ++r)
-  {
-    vtkNew<vtkCamera> camera;
-    const double* b = mesh->GetBounds();
-    const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double* b = mesh->GetBounds();
+  const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  auto placeCamera = [&](vtkCamera* camera) {
     camera->SetFocalPoint(centre);
     camera->SetPosition(centre[0], centre[1], centre[2] + 2.5 * mesh->GetLength());
     camera->SetViewAngle(30.0);
+  };
+
+  // The baseline: a plain mapper's render of the mesh at the same size.
+  std::vector<double> plain;
+  vtkNew<vtkRenderWindow> plainWindow;
+  plainWindow->SetOffScreenRendering(1);
+  plainWindow->SetSize(width, height);
+  vtkNew<vtkRenderer> plainRenderer;
+  plainWindow->AddRenderer(plainRenderer);
+  vtkNew<vtkPolyDataMapper> plainMapper;
+  plainMapper->SetInputData(mesh);
+  vtkNew<vtkActor> plainActor;
+  plainActor->SetMapper(plainMapper);
+  plainRenderer->AddActor(plainActor);
+  placeCamera(plainRenderer->GetActiveCamera());
+  plainRenderer->ResetCameraClippingRange();
+  vtkNew<vtkUnsignedCharArray> pixel;
+  plainWindow->Render(); // uploads the mesh: not timed
+  for (int k = 0; k < 10 * repeat; ++k)
+  {
+    plainRenderer->GetActiveCamera()->Azimuth(3.0);
+    const double t = Now();
+    plainWindow->Render();
+    plainWindow->GetPixelData(0, 0, 0, 0, 0, pixel, 0);
+    plain.push_back(Now() - t);
+  }
+  std::printf("plain   %.4f s (median of %d renders)\n", Median(plain), 10 * repeat);
+
+  std::vector<double> full, orbit, shading, stop;
+  for (int r = 0; r < repeat; ++r)
+  {
+    vtkNew<vtkCamera> camera;
+    placeCamera(camera);
     vtkNew<vtkRAPIllusion> illusion;
     illusion->SetInputData(mesh);
     illusion->SetImageSize(width, height);
@@ -126,9 +172,37 @@ int main(int argc, char* argv[])
     shading.push_back(Now() - t);
     std::printf("shading %.3f s:%s\n", shading.back(), Stages(illusion).c_str());
   }
-  const double f = Median(full), o = Median(orbit), s = Median(shading);
+  // The interactive view's camera stop, in a window of the same size.
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(width, height);
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    interactor->SetRenderWindow(window);
+    vtkNew<vtkRAPInteractiveView> view;
+    view->SetInteractor(interactor);
+    view->GetIllusion()->SetInputData(mesh);
+    if (!view->Initialize())
+    {
+      std::fprintf(stderr, "bench-illusion-cache: %s\n", view->GetStatusText());
+      return 1;
+    }
+    for (int r = 0; r < repeat; ++r)
+    {
+      view->GetRenderer()->GetActiveCamera()->Azimuth(30.0);
+      const double t = Now();
+      view->UpdatePicture();
+      stop.push_back(Now() - t);
+      std::printf("stop    %.3f s:%s\n", stop.back(), Stages(view->GetIllusion()).c_str());
+    }
+  }
+  const double f = Median(full), o = Median(orbit), s = Median(shading), p = Median(plain),
+               v = Median(stop);
   std::printf("medians: full %.3f s, orbit %.3f s (full/orbit %.1f), shading %.3f s "
               "(full/shading %.1f); peak %.0f MiB\n",
     f, o, f / o, s, f / s, PeakMiB());
+  std::printf("camera stop: orbit/plain %.1f, stop/plain %.1f (plain render %.4f s, "
+              "stop %.3f s)\n",
+    o / p, v / p, p, v);
   return 0;
 }

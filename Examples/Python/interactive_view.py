@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""The live illusion window from Python: vtkRAPInteractiveView shows the whole
+picture of vtkRAPIllusion (background flow, shading, unsharp mask, LIC) in a
+VTK window, and makes it again for the view each time the camera stops; while
+you drag, the surface is drawn by vtkRAPMapper alone. The keys are listed on
+screen ('w' writes the picture to OUT.png).
+
+    PYTHONPATH=build/lib/python3.11/dist-packages /usr/bin/python3 \\
+        Examples/Python/interactive_view.py [MESH] [-o OUT.png]
+
+MESH: .vtp, .vtk, .stl, .ply or .obj (default: the built-in flower).
+With --script (no user needed, as the test runs it) an orbit and the keys
+'l' (LIC on) and 'w' are sent to the interactor instead of waiting for you,
+and the script checks what they did.
+"""
+import os
+import sys
+
+import vtkrap
+from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
+import vtkmodules.vtkRenderingFreeType  # noqa: F401  (the help overlay's text)
+import vtkmodules.vtkRenderingUI  # noqa: F401  (the X interactor and its event loop)
+from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderWindowInteractor
+
+
+def read_mesh(path):
+    from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+    from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    readers = {".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader, ".stl": vtkSTLReader,
+               ".ply": vtkPLYReader, ".obj": vtkOBJReader}
+    extension = os.path.splitext(path)[1].lower()
+    if extension not in readers:
+        raise SystemExit("interactive_view: cannot read '%s' (.vtp .vtk .stl .ply .obj)" % path)
+    reader = readers[extension]()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def drag(interactor, start, end, steps=8):
+    """A left-button drag, as the window system would send it."""
+    interactor.SetEventInformation(*start)
+    interactor.InvokeEvent("LeftButtonPressEvent")
+    for i in range(1, steps + 1):
+        interactor.SetEventInformation(start[0] + (end[0] - start[0]) * i // steps,
+                                       start[1] + (end[1] - start[1]) * i // steps)
+        interactor.InvokeEvent("MouseMoveEvent")
+    interactor.InvokeEvent("LeftButtonReleaseEvent")
+
+
+def press(interactor, key):
+    interactor.SetKeyEventInformation(0, 0, key, 0, key)
+    interactor.InvokeEvent("CharEvent")
+
+
+def run_script(view, interactor, output):
+    """What a user would do, and checks of what it did; the exit status."""
+    illusion = view.GetIllusion()
+    width, height = view.GetRenderer().GetSize()
+    drag(interactor, (width // 2, height // 2), (width // 2 + width // 4, height // 2))
+    executed = {illusion.GetStageName(i): illusion.GetStageExecuted(i)
+                for i in range(illusion.GetNumberOfStages())}
+    print("after the orbit:", view.GetStatusText())
+    problems = []
+    if not view.GetShowingPicture():
+        problems.append("the window does not show the picture after the orbit")
+    if executed.get("orient", True) or executed.get("propagate", True):
+        problems.append("the orbit re-ran view-independent stages: %s" % executed)
+    if not executed.get("flow adjust", False):
+        problems.append("the orbit did not adjust the flow for the new view")
+    press(interactor, "l")
+    if not illusion.GetLIC():
+        problems.append("'l' did not turn LIC on")
+    if os.path.exists(output):
+        os.remove(output)
+    press(interactor, "w")
+    print(view.GetStatusText())
+    if not os.path.exists(output):
+        problems.append("'w' wrote no %s" % output)
+    for problem in problems:
+        print("interactive_view: " + problem, file=sys.stderr)
+    return 1 if problems else 0
+
+
+def main(argv):
+    args = argv[1:]
+    script = "--script" in args
+    args = [a for a in args if a != "--script"]
+    output = "interactive_view.png"
+    if "-o" in args:
+        at = args.index("-o")
+        output = args[at + 1]
+        del args[at:at + 2]
+    if args:
+        mesh = read_mesh(args[0])
+    else:
+        flower = vtkrap.vtkRAPFlowerSource()
+        flower.Update()
+        mesh = flower.GetOutput()
+
+    window = vtkRenderWindow()
+    window.SetSize(640, 400) if script else window.SetSize(1280, 720)
+    window.SetWindowName("vtkRAP interactive view")
+    interactor = vtkRenderWindowInteractor()
+    interactor.SetRenderWindow(window)
+    style = vtkInteractorStyleTrackballCamera()   # orbits about the focal point: keeps the tiles
+    interactor.SetInteractorStyle(style)
+    view = vtkrap.vtkRAPInteractiveView()
+    view.SetInteractor(interactor)
+    illusion = view.GetIllusion()       # every vtkRAPIllusion setting applies
+    illusion.SetInputData(mesh)
+    illusion.SetRAPSize(32)
+    view.SetSnapshotFileName(output)
+    interactor.Initialize()
+    if not view.Initialize():
+        print("interactive_view: " + view.GetStatusText(), file=sys.stderr)
+        return 1
+    print("first picture:", view.GetStatusText())
+    if script:
+        return run_script(view, interactor, output)
+    interactor.Start()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
