@@ -589,7 +589,7 @@ std::string vtkRAPInteractiveView::GetHelpText() const
   {
     char line[128];
     const std::string value = binding.Value ? binding.Value(self) : std::string();
-    std::snprintf(line, sizeof line, "%-4s %-16s%s\n", binding.Keys, binding.Name, value.c_str());
+    std::snprintf(line, sizeof line, "%-4s %-17s %s\n", binding.Keys, binding.Name, value.c_str());
     text += line;
   }
   return text + "drag: orbit, shift-drag: pan, wheel: zoom";

@@ -225,8 +225,10 @@ add_executable(bench-illusion Benchmarks/BenchIllusion.cxx)
 target_link_libraries(bench-illusion PRIVATE rapTestSupport VTK::IOXML VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS bench-illusion MODULES RAP::Rendering VTK::RenderingOpenGL2)
 add_executable(bench-illusion-cache Benchmarks/BenchIllusionCache.cxx)
-target_link_libraries(bench-illusion-cache PRIVATE rapTestSupport VTK::CommonSystem VTK::RenderingOpenGL2)
-vtk_module_autoinit(TARGETS bench-illusion-cache MODULES RAP::Rendering VTK::RenderingOpenGL2)
+target_link_libraries(bench-illusion-cache PRIVATE rapTestSupport VTK::CommonSystem VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS bench-illusion-cache MODULES RAP::Rendering VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
 add_executable(bench-image Benchmarks/BenchImage.cxx)
 target_link_libraries(bench-image PRIVATE RAP::Rendering VTK::ImagingGeneral)
 add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)

@@ -11,7 +11,8 @@ screen ('w' writes the picture to OUT.png).
 MESH: .vtp, .vtk, .stl, .ply or .obj (default: the built-in flower).
 With --script (no user needed, as the test runs it) an orbit and the keys
 'l' (LIC on) and 'w' are sent to the interactor instead of waiting for you,
-and the script checks what they did.
+and the script checks what they did; --screenshot FILE.png writes the
+window as it looks after the orbit, help overlay included.
 """
 import os
 import sys
@@ -20,7 +21,8 @@ import vtkrap
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (the help overlay's text)
 import vtkmodules.vtkRenderingUI  # noqa: F401  (the X interactor and its event loop)
-from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderWindowInteractor
+from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderWindowInteractor,
+                                         vtkWindowToImageFilter)
 
 
 def read_mesh(path):
@@ -55,7 +57,18 @@ def press(interactor, key):
     interactor.InvokeEvent("CharEvent")
 
 
-def run_script(view, interactor, output):
+def write_window(window, path):
+    """The window as it looks, help overlay included, as a PNG."""
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    writer = vtkPNGWriter()
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.SetFileName(path)
+    writer.Write()
+
+
+def run_script(view, interactor, output, screenshot):
     """What a user would do, and checks of what it did; the exit status."""
     illusion = view.GetIllusion()
     width, height = view.GetRenderer().GetSize()
@@ -70,6 +83,8 @@ def run_script(view, interactor, output):
         problems.append("the orbit re-ran view-independent stages: %s" % executed)
     if not executed.get("flow adjust", False):
         problems.append("the orbit did not adjust the flow for the new view")
+    if screenshot:
+        write_window(interactor.GetRenderWindow(), screenshot)
     press(interactor, "l")
     if not illusion.GetLIC():
         problems.append("'l' did not turn LIC on")
@@ -88,6 +103,11 @@ def main(argv):
     args = argv[1:]
     script = "--script" in args
     args = [a for a in args if a != "--script"]
+    screenshot = None
+    if "--screenshot" in args:
+        at = args.index("--screenshot")
+        screenshot = args[at + 1]
+        del args[at:at + 2]
     output = "interactive_view.png"
     if "-o" in args:
         at = args.index("-o")
@@ -101,7 +121,7 @@ def main(argv):
         mesh = flower.GetOutput()
 
     window = vtkRenderWindow()
-    window.SetSize(640, 400) if script else window.SetSize(1280, 720)
+    window.SetSize(800, 500) if script else window.SetSize(1280, 720)
     window.SetWindowName("vtkRAP interactive view")
     interactor = vtkRenderWindowInteractor()
     interactor.SetRenderWindow(window)
@@ -119,7 +139,7 @@ def main(argv):
         return 1
     print("first picture:", view.GetStatusText())
     if script:
-        return run_script(view, interactor, output)
+        return run_script(view, interactor, output, screenshot)
     interactor.Start()
     return 0
 

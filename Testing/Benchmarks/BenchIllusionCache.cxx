@@ -29,6 +29,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -179,6 +180,8 @@ int main(int argc, char* argv[])
     window->SetSize(width, height);
     vtkNew<vtkRenderWindowInteractor> interactor;
     interactor->SetRenderWindow(window);
+    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    interactor->SetInteractorStyle(style);
     vtkNew<vtkRAPInteractiveView> view;
     view->SetInteractor(interactor);
     view->GetIllusion()->SetInputData(mesh);

@@ -293,6 +293,18 @@ TEST_F(RapIllusionProgram, MalformedOptions)
   this->ExpectCleanFailure("--rap-size", "options", "--rap-size expects a number", 2);
 }
 
+// --interactive shows one surface in a window (TestRapInteractiveView drives
+// the window): what would write files is refused before anything opens.
+TEST_F(RapIllusionProgram, InteractiveRefusesWhatItCannotShow)
+{
+  this->ExpectCleanFailure(
+    "--interactive --export m.vtp", "options", "--export does not go with --interactive", 2);
+  this->ExpectCleanFailure("--interactive --street-art 1.6,4", "options",
+    "--street-art does not go with --interactive", 2);
+  const test::ProgramResult help = this->Run("--help");
+  EXPECT_NE(help.Out.find("--interactive"), std::string::npos);
+}
+
 TEST_F(RapIllusionProgram, EnhancementsChangeWhatTheyShould)
 {
   const std::string common = "-q --size 480x270 ";
