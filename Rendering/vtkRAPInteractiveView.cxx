@@ -143,6 +143,7 @@ struct vtkRAPInteractiveView::vtkInternals
   vtkWeakPointer<vtkRenderWindowInteractor> Interactor;
   std::vector<std::pair<vtkWeakPointer<vtkObject>, unsigned long>> Observed;
   int StopTimer = 0; // a wheel zoom or a resize: the picture once it settles
+  bool HavePicture = false;
   bool Dragging = false;
   bool WheelStep = false;
   // The interactor's style, whose Start/EndInteractionEvent mark a drag.
@@ -177,7 +178,6 @@ struct vtkRAPInteractiveView::vtkInternals
     }
     this->Style = nullptr;
   }
-  bool HavePicture = false;
 
   void Forget()
   {
@@ -488,7 +488,9 @@ bool vtkRAPInteractiveView::UpdatePicture()
         ran += std::string(ran.empty() ? "" : ", ") + illusion->GetStageName(i);
       }
     }
-    this->StatusText = "updated (" + ran + ") in ";
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f s", vtkTimerLog::GetUniversalTime() - start);
+    this->StatusText = "updated (" + ran + ") in " + seconds;
   }
   else
   {
@@ -500,13 +502,6 @@ bool vtkRAPInteractiveView::UpdatePicture()
     I->Interactor->GetRenderWindow()->Render();
   }
   this->LastUpdateSeconds = vtkTimerLog::GetUniversalTime() - start;
-  if (ok)
-  {
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%.2f s", this->LastUpdateSeconds);
-    this->StatusText += seconds;
-    this->UpdateOverlay(); // shows on the next render
-  }
   return ok;
 }
 

@@ -152,10 +152,13 @@ public:
   /** The overlay's text: the key bindings with their current values. */
   std::string GetHelpText() const;
 
-  /** The overlay's status line: the last update's time and stages, or its error. */
+  /**
+   * The overlay's status line: the stages the last update ran and how long
+   * the illusion took (the window's render not counted), or its error.
+   */
   const char* GetStatusText() const { return this->StatusText.c_str(); }
 
-  /** Wall-clock seconds of the last UpdatePicture (the update and the render). */
+  /** Wall-clock seconds of the last UpdatePicture (the update and the window's render). */
   vtkGetMacro(LastUpdateSeconds, double);
 
   vtkRAPInteractiveView(const vtkRAPInteractiveView&) = delete;

@@ -260,3 +260,52 @@ TEST_F(RapInteractiveView, SaveKeyWritesThePictureAsPNG)
   EXPECT_FALSE(this->View->SaveSnapshot("/no/such/folder/view.png"));
   EXPECT_NE(std::string(this->View->GetStatusText()).find("cannot write"), std::string::npos);
 }
+
+// A camera that looks away from the surface: the update fails with the
+// illusion's stage and reason on the status line, the window keeps the
+// mapper view, and 'r' brings the picture back.
+TEST_F(RapInteractiveView, AFailedUpdateSaysWhyAndResetRecovers)
+{
+  vtkCamera* camera = this->View->GetRenderer()->GetActiveCamera();
+  camera->Yaw(180.0);
+  EXPECT_FALSE(this->View->UpdatePicture());
+  EXPECT_EQ(
+    std::string(this->View->GetStatusText()).rfind("render: the surface covers no pixel", 0), 0u)
+    << this->View->GetStatusText();
+  EXPECT_FALSE(this->View->GetShowingPicture());
+  this->Key('r');
+  EXPECT_TRUE(this->View->GetShowingPicture()) << this->View->GetStatusText();
+  this->Key('h');
+  EXPECT_LT(DifferentShare(Capture(this->Window), FromImageData(this->Fresh())), 0.002);
+}
+
+// Settings that cannot work: Initialize fails with the illusion's reason and
+// nothing crashes afterwards (keys, a drag).
+TEST(RapInteractiveViewBadInput, MissingArraySaysWhy)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(200, 150);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(window);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  interactor->SetInteractorStyle(style);
+  vtkNew<vtkRAPInteractiveView> view;
+  view->SetInteractor(interactor);
+  view->GetIllusion()->SetInputData(MakeShape(Shape::NoisyBlob, 1000));
+  view->GetIllusion()->SetFieldSource(vtkRAPIllusion::FIELD_VECTORS);
+  view->GetIllusion()->SetFieldArrayName("Nope");
+  interactor->Initialize();
+  EXPECT_FALSE(view->Initialize());
+  EXPECT_NE(std::string(view->GetStatusText()).find("field: the mesh has no point array 'Nope'"),
+    std::string::npos)
+    << view->GetStatusText();
+  EXPECT_EQ(view->GetPicture(), nullptr);
+  EXPECT_FALSE(view->SaveSnapshot("never.png"));
+  EXPECT_TRUE(view->HandleKey('b'));
+  interactor->SetEventInformation(100, 75);
+  interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  interactor->SetEventInformation(140, 75);
+  interactor->InvokeEvent(vtkCommand::MouseMoveEvent);
+  interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+  EXPECT_FALSE(view->GetShowingPicture());
+}

@@ -11,7 +11,8 @@ class VtkrapPackage(unittest.TestCase):
     def test_exports_the_wrapped_classes(self):
         for name in ("vtkRAPFlowerSource", "vtkRAPPatternSource", "vtkRAPMapper",
                      "vtkRAPIllusion", "vtkRAPOrient", "vtkPrincipalCurvatures",
-                     "vtkCrestLines", "vtkTensorFieldPropagate", "vtkFlowAdjust"):
+                     "vtkCrestLines", "vtkTensorFieldPropagate", "vtkFlowAdjust",
+                     "vtkRAPInteractiveView"):
             self.assertIn(name, vtkrap.__all__)
             self.assertTrue(hasattr(vtkrap, name))
 
