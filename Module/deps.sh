@@ -6,9 +6,10 @@ set -eu
 # program's input path.
 # paraview, paraview-dev, openmpi-bin: the ParaView plugin (Plugin/) and its
 # pvpython / pvbatch tests (mpiexec). python3-numpy: those tests decode
-# screenshots with it.
+# screenshots with it. xdotool: the suite's test of rap-illusion --interactive
+# (mouse and key events through the X server).
 packages="cmake make g++ libvtk9-dev python3-vtk9 libeigen3-dev libopencv-dev libpng-dev \
-libgtest-dev xvfb xauth clang-14 libclang-rt-14-dev \
+libgtest-dev xvfb xauth xdotool clang-14 libclang-rt-14-dev \
 paraview paraview-dev openmpi-bin python3-numpy"
 missing=""
 for p in $packages; do

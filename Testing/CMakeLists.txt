@@ -78,6 +78,17 @@ foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput Te
     RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
   add_dependencies(${program_test} rap-illusion)
 endforeach ()
+# rap-illusion --interactive driven through the X server (xdotool: Module/deps.sh).
+find_program(RAP_XDOTOOL xdotool)
+if (RAP_XDOTOOL)
+  add_test(NAME TestInteractiveProgram
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Program/interactive.sh" "$<TARGET_FILE:rap-illusion>"
+      "${CMAKE_CURRENT_BINARY_DIR}/InteractiveProgram")
+  # Alone: XTEST events go to whichever window is under the pointer.
+  set_tests_properties(TestInteractiveProgram PROPERTIES LABELS "rendering" TIMEOUT 300 RUN_SERIAL ON)
+else ()
+  message(STATUS "xdotool not found: TestInteractiveProgram (rap-illusion --interactive) is not added")
+endif ()
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestItemBuffer)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
