@@ -18,7 +18,8 @@ add_library(rapTestSupport STATIC
   Support/rapTilingChecks.cxx
   Support/rapTestMessages.cxx
   Support/rapTestShapes.cxx
-  Support/rapTestFields.cxx)
+  Support/rapTestFields.cxx
+  Support/rapTestIllusion.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 # rapTestFields decodes bricks with rapBrickTexture (OpenCV types).
 target_link_libraries(rapTestSupport PUBLIC
@@ -26,14 +27,17 @@ target_link_libraries(rapTestSupport PUBLIC
   PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling
   VTK::CommonComputationalGeometry)
 
-# rap_add_test(<name> [RENDERING] [LIBRARIES ...]): Cxx/<name>.cxx as one CTest test.
+# rap_add_test(<name> [RENDERING] [LIBRARIES ...] [AUTOINIT ...]): Cxx/<name>.cxx as
+# one CTest test; AUTOINIT: more VTK modules whose implementations it registers.
 function (rap_add_test name)
-  cmake_parse_arguments(arg "RENDERING" "" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "RENDERING" "" "LIBRARIES;AUTOINIT" ${ARGN})
   add_executable(${name} Cxx/${name}.cxx)
-  target_link_libraries(${name} PRIVATE rapTestSupport GTest::gtest_main ${arg_LIBRARIES})
+  target_link_libraries(${name} PRIVATE rapTestSupport GTest::gtest_main ${arg_LIBRARIES}
+    ${arg_AUTOINIT})
   add_test(NAME ${name} COMMAND ${name})
   if (arg_RENDERING)
-    vtk_module_autoinit(TARGETS ${name} MODULES RAP::Rendering VTK::RenderingOpenGL2)
+    vtk_module_autoinit(TARGETS ${name} MODULES RAP::Rendering VTK::RenderingOpenGL2
+      ${arg_AUTOINIT})
     set_tests_properties(${name} PROPERTIES LABELS "rendering")
   endif ()
 endfunction ()
@@ -58,6 +62,9 @@ target_compile_definitions(TestOppositionRendering PRIVATE RAP_TEST_OUTPUT_DIR="
 rap_add_test(TestRapIllusionProgram RENDERING LIBRARIES VTK::IOXML)
 rap_add_test(TestRapIllusionView RENDERING LIBRARIES VTK::FiltersSources)
 rap_add_test(TestRapIllusionCache RENDERING)
+# The live window (vtkRAPInteractiveView): events sent to an on-screen interactor.
+rap_add_test(TestRapInteractiveView RENDERING AUTOINIT VTK::RenderingUI VTK::InteractionStyle)
+target_compile_definitions(TestRapInteractiveView PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
 # Planar fields (.vti, image .vtk) through the program's image filters.
@@ -71,6 +78,17 @@ foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput Te
     RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
   add_dependencies(${program_test} rap-illusion)
 endforeach ()
+# rap-illusion --interactive driven through the X server (xdotool: Module/deps.sh).
+find_program(RAP_XDOTOOL xdotool)
+if (RAP_XDOTOOL)
+  add_test(NAME TestInteractiveProgram
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Program/interactive.sh" "$<TARGET_FILE:rap-illusion>"
+      "${CMAKE_CURRENT_BINARY_DIR}/InteractiveProgram")
+  # Alone: XTEST events go to whichever window is under the pointer.
+  set_tests_properties(TestInteractiveProgram PROPERTIES LABELS "rendering" TIMEOUT 300 RUN_SERIAL ON)
+else ()
+  message(STATUS "xdotool not found: TestInteractiveProgram (rap-illusion --interactive) is not added")
+endif ()
 rap_add_test(TestFlowAdjust)
 rap_add_test(TestItemBuffer)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
@@ -115,6 +133,14 @@ if (RAP_WRAP_PYTHON)
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flower_scene.py"
       "${CMAKE_CURRENT_BINARY_DIR}/flower_scene.png")
   set_tests_properties(ExampleFlowerScene PROPERTIES
+    LABELS "rendering;python;example"
+    ENVIRONMENT "${rap_python_env}")
+  # The live window example, scripted (an orbit and keys sent to its
+  # interactor; it checks what they did).
+  add_test(NAME ExampleInteractiveView
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/interactive_view.py"
+      --script -o "${CMAKE_CURRENT_BINARY_DIR}/interactive_view.png")
+  set_tests_properties(ExampleInteractiveView PROPERTIES
     LABELS "rendering;python;example"
     ENVIRONMENT "${rap_python_env}")
   # The crest-line editing example runs (and checks itself) so it cannot rot.
@@ -210,8 +236,10 @@ add_executable(bench-illusion Benchmarks/BenchIllusion.cxx)
 target_link_libraries(bench-illusion PRIVATE rapTestSupport VTK::IOXML VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS bench-illusion MODULES RAP::Rendering VTK::RenderingOpenGL2)
 add_executable(bench-illusion-cache Benchmarks/BenchIllusionCache.cxx)
-target_link_libraries(bench-illusion-cache PRIVATE rapTestSupport VTK::CommonSystem VTK::RenderingOpenGL2)
-vtk_module_autoinit(TARGETS bench-illusion-cache MODULES RAP::Rendering VTK::RenderingOpenGL2)
+target_link_libraries(bench-illusion-cache PRIVATE rapTestSupport VTK::CommonSystem VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS bench-illusion-cache MODULES RAP::Rendering VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
 add_executable(bench-image Benchmarks/BenchImage.cxx)
 target_link_libraries(bench-image PRIVATE RAP::Rendering VTK::ImagingGeneral)
 add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
