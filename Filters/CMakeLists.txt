@@ -41,7 +41,7 @@ endif ()
 # Eigen: only the cores' (private) headers use it, so the installed package
 # needs none; in the build tree the tests that include them get it too.
 vtk_module_find_package(PRIVATE PACKAGE Eigen3 VERSION 3.3 CONFIG_MODE)
-# std::thread (the stripes solve u and v at once): pthread on older glibc.
+# std::mutex (rap::FlowRegions' scratch pool): pthread on older glibc.
 vtk_module_find_package(PRIVATE PACKAGE Threads)
 vtk_module_add_module(RAP::Filters
   CLASSES ${rap_filters_classes}

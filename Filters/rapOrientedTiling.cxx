@@ -85,7 +85,7 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   if (options.FieldAligned)
   {
     start = std::chrono::steady_clock::now();
-    if (!this->ComputeStripes(mesh, options, error))
+    if (!this->ComputeStripes(mesh, options, error, parallelFor))
     {
       return false;
     }
@@ -248,8 +248,10 @@ void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
   }
 }
 
-bool OrientedTiling::ComputeStripes(
-  const SurfaceMesh& mesh, const Options& options, std::string& error)
+bool OrientedTiling::ComputeStripes(const SurfaceMesh& mesh,
+  const Options& options,
+  std::string& error,
+  const ParallelFor& parallelFor)
 {
   const int nf = mesh.NumberOfFaces();
   const int nv = mesh.NumberOfVertices();
@@ -273,7 +275,7 @@ bool OrientedTiling::ComputeStripes(
   {
     skip[f] = this->Orient.IsBranchFace(f);
   }
-  return this->Stripes.Compute(mesh, oriented, turns, skip, options.Stripes, error);
+  return this->Stripes.Compute(mesh, oriented, turns, skip, options.Stripes, error, parallelFor);
 }
 
 void OrientedTiling::ComputeCoordinates(

@@ -48,8 +48,9 @@ public:
 
   /**
    * directions: a representative per vertex; curveEdges: the salient curves,
-   * see rap::FlowRegions::Compute (or empty). The per-face loops run through
-   * parallelFor (each face independent, so the result does not depend on it;
+   * see rap::FlowRegions::Compute (or empty). The per-face loops and the
+   * stripes' independent solves run through parallelFor (each face and each
+   * solve independent, so the result does not depend on it;
    * vtkRAPOrient passes rap::SMPFor).
    */
   bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
@@ -92,7 +93,10 @@ public:
   ///@}
 
 private:
-  bool ComputeStripes(const SurfaceMesh& mesh, const Options& options, std::string& error);
+  bool ComputeStripes(const SurfaceMesh& mesh,
+    const Options& options,
+    std::string& error,
+    const ParallelFor& parallelFor);
   void ComputeCoordinates(const SurfaceMesh& mesh, const ParallelFor& parallelFor, bool motion);
   void FillStripeWindings(const SurfaceMesh& mesh);
 

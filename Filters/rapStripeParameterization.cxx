@@ -9,7 +9,6 @@
 #include <cmath>
 #include <numeric>
 #include <queue>
-#include <thread>
 
 namespace rap
 {
@@ -85,9 +84,13 @@ StripeParameterization::Link StripeParameterization::MakeLink(
   return Link{ 2 * i + s, 2 * j + (q & 1), weight[e], omega, q >= 2 };
 }
 
-bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-  const std::vector<int>& quarterTurns, const std::vector<char>& skipFaces, const Options& options,
-  std::string& error)
+bool StripeParameterization::Compute(const SurfaceMesh& mesh,
+  const std::vector<Vec3>& directions,
+  const std::vector<int>& quarterTurns,
+  const std::vector<char>& skipFaces,
+  const Options& options,
+  std::string& error,
+  const ParallelFor& parallelFor)
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
@@ -279,8 +282,8 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
     }
   }
 
-  // Solve each problem (on two threads where there are several; each
-  // problem's result depends on itself only, so the output is deterministic).
+  // Solve each problem through parallelFor (each problem's result depends
+  // on itself only, so the output does not depend on the split).
   AssignFresh(this->Psi, nn, Complex(0.0, 0.0));
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
@@ -295,37 +298,20 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
       ? this->SolveMultilevel(context, p, doubled[p] != 0, iterations[p], errors[p])
       : this->SolveDirect(context, p, errors[p]);
   };
+  // Largest first, so that the big problems (the u and v sheets) start
+  // together and the small ones fill in after them.
   std::vector<int> order(np);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-    [&nodes](int a, int b) { return nodes[a].size() > nodes[b].size(); });
-  // Largest first, each to the lighter of two queues.
-  std::vector<int> queues[2];
-  size_t load[2] = { 0, 0 };
-  for (int p : order)
-  {
-    const int q = load[1] < load[0] ? 1 : 0;
-    queues[q].push_back(p);
-    load[q] += nodes[p].size();
-  }
+  std::stable_sort(order.begin(), order.end(), [&nodes](int a, int b) {
+    return nodes[a].size() > nodes[b].size();
+  });
   std::vector<char> ok(np, 1);
-  auto work = [&](int q) {
-    for (int p : queues[q])
+  parallelFor(np, [&](int first, int last) {
+    for (int k = first; k < last; ++k)
     {
-      ok[p] = solve(p);
+      ok[order[k]] = solve(order[k]);
     }
-  };
-  if (options.Threads && !queues[1].empty() && load[1] > 2000)
-  {
-    std::thread helper(work, 1);
-    work(0);
-    helper.join();
-  }
-  else
-  {
-    work(0);
-    work(1);
-  }
+  });
   for (int p = 0; p < np; ++p)
   {
     if (!ok[p])

@@ -48,7 +48,8 @@
  *    loose solves tile as well as the direct solution on a torus and on two
  *    icospheres (median alignment within 0.5 degree, 95th percentile within 1).
  * Independent problems (the u and v sheets of a line or vector field) are
- * solved on two threads (Options::Threads); each problem's result depends on it
+ * solved through the ParallelFor given to Compute (rap::SMPFor from
+ * vtkRAPOrient: VTK's one thread pool); each problem's result depends on it
  * alone, so the output does not depend on the scheduling.
  *
  * Coordinates: u = arg(psi_u) / 2 pi, v = arg(psi_v) / 2 pi, one tile per unit
@@ -63,6 +64,7 @@
 
 #include "rapHugePages.h" // for BigVector
 #include "rapLinearSolver.h"
+#include "rapParallelFor.h"
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -107,8 +109,6 @@ public:
      * cheaper for the same tiling quality (see the class description).
      */
     bool SmoothProlongation = false;
-    /** Solve independent problems (such as the u and v sheets) on two threads. */
-    bool Threads = true;
     /** The direct solver; empty means NewDirectSolver(). */
     LinearSolverFactory DirectSolver;
   };
@@ -116,11 +116,17 @@ public:
   /**
    * directions: one unit tangent vector per vertex. quarterTurns: one per half-edge
    * (3 f + k), 0 to 3. skipFaces: per face, non-zero to leave its cotangent
-   * weights out (branch faces of the field), or empty.
+   * weights out (branch faces of the field), or empty. The independent
+   * problems (such as the u and v sheets) are solved through parallelFor,
+   * largest first; the result does not depend on it.
    */
-  bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& directions,
-    const std::vector<int>& quarterTurns, const std::vector<char>& skipFaces,
-    const Options& options, std::string& error);
+  bool Compute(const SurfaceMesh& mesh,
+    const std::vector<Vec3>& directions,
+    const std::vector<int>& quarterTurns,
+    const std::vector<char>& skipFaces,
+    const Options& options,
+    std::string& error,
+    const ParallelFor& parallelFor = SequentialFor);
 
   /** Stripe phase of vertex v along its direction turned by q quarter turns. */
   std::complex<double> Phase(int v, int q) const;

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -38,6 +39,24 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
+
+const char* const kStepNames[] = { "mesh",
+  "field",
+  "curves",
+  "orientation",
+  "stripes",
+  "coordinates",
+  "flow regions",
+  "arrays" };
+constexpr int kSteps = static_cast<int>(sizeof(kStepNames) / sizeof(kStepNames[0]));
+
+double SecondsSince(std::chrono::steady_clock::time_point& start)
+{
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - start).count();
+  start = now;
+  return seconds;
+}
 
 // Representative unit tangent directions of the field; false with an error on
 // bad values. Points where the field vanishes (or is normal to the surface, or
@@ -298,6 +317,7 @@ vtkRAPOrient::vtkRAPOrient()
   , BoundaryAgreement(1.0)
   , UsedQuadCells(false)
   , NumberOfCurveGaps(0)
+  , StepSeconds{}
   , Tiling(new rap::OrientedTiling)
 {
   this->SetNumberOfInputPorts(2);
@@ -357,6 +377,8 @@ int vtkRAPOrient::RequestData(
   this->UsedRAPSize = 0.0;
   this->UsedQuadCells = false;
   this->NumberOfCurveGaps = 0;
+  std::fill(this->StepSeconds, this->StepSeconds + kSteps, 0.0);
+  auto clock = std::chrono::steady_clock::now();
 
   const int n = this->Symmetry;
   if (n != 1 && n != 2 && n != 4)
@@ -385,6 +407,7 @@ int vtkRAPOrient::RequestData(
     return 0;
   }
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  this->StepSeconds[0] = SecondsSince(clock);
 
   // The field.
   vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
@@ -418,6 +441,8 @@ int vtkRAPOrient::RequestData(
     return 0;
   }
 
+  this->StepSeconds[1] = SecondsSince(clock);
+
   // The curves.
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
@@ -437,6 +462,8 @@ int vtkRAPOrient::RequestData(
       << this->NumberOfCurveGaps << (this->NumberOfCurveGaps == 1 ? " place" : " places")
       << " (they jump between parts of the surface); they were split there");
   }
+
+  this->StepSeconds[2] = SecondsSince(clock);
 
   // Quads or field-aligned.
   const vtkIdType numCells = input->GetNumberOfCells();
@@ -522,6 +549,11 @@ int vtkRAPOrient::RequestData(
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
   }
+  SecondsSince(clock);
+  this->StepSeconds[3] = tiling.OrientSeconds;
+  this->StepSeconds[4] = tiling.StripeSeconds;
+  this->StepSeconds[5] = tiling.CoordinateSeconds;
+  this->StepSeconds[6] = tiling.FlowSeconds;
   this->SetProgressText("arrays");
   this->UpdateProgress(0.9);
   const rap::Orientation& orient = tiling.GetOrientation();
@@ -779,8 +811,24 @@ int vtkRAPOrient::RequestData(
   {
     vtkWarningMacro("vtkRAPOrient: " << warnings);
   }
+  this->StepSeconds[7] = SecondsSince(clock);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+int vtkRAPOrient::GetNumberOfSteps()
+{
+  return kSteps;
+}
+
+const char* vtkRAPOrient::GetStepName(int i)
+{
+  return i >= 0 && i < kSteps ? kStepNames[i] : nullptr;
+}
+
+double vtkRAPOrient::GetStepSeconds(int i) const
+{
+  return i >= 0 && i < kSteps ? this->StepSeconds[i] : 0.0;
 }
 
 void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)

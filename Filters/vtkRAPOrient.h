@@ -238,6 +238,20 @@ public:
   vtkGetMacro(NumberOfCurveGaps, int);
   ///@}
 
+  ///@{
+  /**
+   * Wall-clock seconds of the parts of the last update, for benchmarks and
+   * profiles: 0 "mesh" (the half-edge mesh and its repair), 1 "field", 2
+   * "curves" (following them along the edges), 3 "orientation" (the tiles'
+   * signs, rap::Orientation), 4 "stripes" (rap::StripeParameterization), 5
+   * "coordinates" (per-face (u, v)), 6 "flow regions" (rap::FlowRegions), 7
+   * "arrays" (the outputs). Step i out of GetNumberOfSteps().
+   */
+  static int GetNumberOfSteps();
+  static const char* GetStepName(int i);
+  double GetStepSeconds(int i) const;
+  ///@}
+
   vtkRAPOrient(const vtkRAPOrient&) = delete;
   void operator=(const vtkRAPOrient&) = delete;
 
@@ -279,6 +293,7 @@ protected:
   double BoundaryAgreement;
   bool UsedQuadCells;
   int NumberOfCurveGaps;
+  double StepSeconds[8];
 
   std::unique_ptr<rap::OrientedTiling> Tiling;
 };
