@@ -15,6 +15,10 @@ struct MultilevelSolver::Level
 {
   Matrix A;
   Eigen::VectorXd InverseDiagonal;
+  // Per row, the end of its entries left of the diagonal (columns below the
+  // row's index): rows are sorted by column, so these come first. Empty
+  // when a row is not sorted (the sweep then tests every entry).
+  BigVector<int> LowerEnd;
   Matrix P; // prolongation to this level from the next coarser one (restriction: P^H)
   // Scratch vectors of the V-cycle at this level.
   Vector Residual, CoarseRhs, CoarseX;
@@ -427,8 +431,12 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
  * adds its lower entries' share to r once x_j is known, and no second pass over
  * A is needed.
  */
-void ForwardSweepWithResidual(
-  const Matrix& a, const Eigen::VectorXd& inverseDiagonal, const Vector& b, Vector& x, Vector& r)
+void ForwardSweepWithResidual(const Matrix& a,
+  const Eigen::VectorXd& inverseDiagonal,
+  const BigVector<int>& lowerEnd,
+  const Vector& b,
+  Vector& x,
+  Vector& r)
 {
   const int n = static_cast<int>(a.rows());
   const int* outer = a.outerIndexPtr();
@@ -436,27 +444,72 @@ void ForwardSweepWithResidual(
   const Complex* value = a.valuePtr();
   Complex* xs = x.data();
   Complex* rs = r.data();
+  if (lowerEnd.empty())
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      Complex s = b[i];
+      for (int p = outer[i]; p < outer[i + 1]; ++p)
+      {
+        if (inner[p] < i)
+        {
+          s -= value[p] * xs[inner[p]];
+        }
+      }
+      const Complex xi = s * inverseDiagonal[i];
+      xs[i] = xi;
+      rs[i] = 0.0;
+      for (int p = outer[i]; p < outer[i + 1]; ++p)
+      {
+        if (inner[p] < i)
+        {
+          rs[inner[p]] -= std::conj(value[p]) * xi;
+        }
+      }
+    }
+    return;
+  }
+  // The same entries in the same order, without a test per entry.
   for (int i = 0; i < n; ++i)
   {
+    const int end = lowerEnd[i];
     Complex s = b[i];
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    for (int p = outer[i]; p < end; ++p)
     {
-      if (inner[p] < i)
-      {
-        s -= value[p] * xs[inner[p]];
-      }
+      s -= value[p] * xs[inner[p]];
     }
     const Complex xi = s * inverseDiagonal[i];
     xs[i] = xi;
     rs[i] = 0.0;
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    for (int p = outer[i]; p < end; ++p)
     {
-      if (inner[p] < i)
-      {
-        rs[inner[p]] -= std::conj(value[p]) * xi;
-      }
+      rs[inner[p]] -= std::conj(value[p]) * xi;
     }
   }
+}
+
+// Where each row's entries left of the diagonal end, or empty when a row is
+// not sorted by column.
+BigVector<int> LowerEnds(const Matrix& a)
+{
+  const int n = static_cast<int>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  BigVector<int> ends(n);
+  for (int i = 0; i < n; ++i)
+  {
+    int end = outer[i];
+    for (int p = outer[i]; p < outer[i + 1]; ++p)
+    {
+      if (p > outer[i] && inner[p] <= inner[p - 1])
+      {
+        return BigVector<int>();
+      }
+      end = inner[p] < i ? p + 1 : end;
+    }
+    ends[i] = end;
+  }
+  return ends;
 }
 
 // Backward Gauss-Seidel sweep (rows in decreasing order).
@@ -545,6 +598,7 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
       ? SmoothedProlongation(level->A, strong, aggregate, phase, coarse)
       : TentativeProlongation(aggregate, phase, coarse);
     level->P.swap(p);
+    level->LowerEnd = LowerEnds(level->A);
     auto next = std::make_unique<Level>();
     // P^H as rows only for the Galerkin product: the V-cycle restricts with
     // P's adjoint directly, so the copy is not kept (less memory at the peak).
@@ -569,7 +623,7 @@ void MultilevelSolver::VCycle(int l, const Vector& b, Vector& x)
     x = this->Coarsest.solve(b);
     return;
   }
-  ForwardSweepWithResidual(level.A, level.InverseDiagonal, b, x, level.Residual);
+  ForwardSweepWithResidual(level.A, level.InverseDiagonal, level.LowerEnd, b, x, level.Residual);
   level.CoarseRhs.noalias() = level.P.adjoint() * level.Residual;
   this->VCycle(l + 1, level.CoarseRhs, level.CoarseX);
   x.noalias() += level.P * level.CoarseX;

@@ -29,7 +29,10 @@
  * and a backward one after the coarse correction, so it is Hermitian positive
  * definite as CG requires. The forward sweep starts from zero, which lets it
  * produce the residual in the same pass over the matrix (A is Hermitian: each
- * row's lower entries carry the upper part's share of the earlier rows).
+ * row's lower entries carry the upper part's share of the earlier rows);
+ * with rows sorted by column (as Setup's own matrices are), the lower
+ * entries are a prefix of each row, found once in Setup, so the sweep tests
+ * no entry.
  * Warm start: the right-hand side is restricted to the coarsest level,
  * solved there, and prolonged back level by level with
  * one V-cycle correction each (full multigrid), so CG starts from a solution
