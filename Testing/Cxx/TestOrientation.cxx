@@ -11,6 +11,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <thread>
 
 using namespace rap;
 using namespace rap::test;
@@ -346,6 +347,96 @@ TEST(StripeTiling, SameResultForAnySplitOfTheFaceLoops)
     for (int c = 0; c < 3; ++c)
     {
       EXPECT_EQ(runs[0].Tiling.FaceCoordinates(f)[c], runs[1].Tiling.FaceCoordinates(f)[c]);
+    }
+  }
+}
+
+TEST(StripeTiling, SameStripesForAnyScheduleOfTheSolves)
+{
+  // The stripes' independent eigen-problems (the u and v sheets of each
+  // connected part) run through the ParallelFor too: solved one by one in
+  // reverse order, or all at once on their own threads, they must give the
+  // sequential result bit for bit. Two parts, a torus (the tube direction,
+  // random signs) and a sphere (latitudes: +1/2 branch faces and cuts, the
+  // double cover), so at least four problems, each solver in turn.
+  MeshData data = Torus(60, 24);
+  const MeshData sphere = Icosphere(3);
+  const int offset = static_cast<int>(data.Points.size());
+  const Vec3 shift(4.0, 0.0, 0.0);
+  for (const Vec3& p : sphere.Points)
+  {
+    data.Points.push_back(p + shift);
+  }
+  for (const Triangle& t : sphere.Triangles)
+  {
+    data.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+  const Field field = [&shift](const Vec3& p) {
+    if (p.x() > 2.5)
+    {
+      return kLatitudes(p - shift);
+    }
+    const Vec3 ring = Vec3(p.x(), p.y(), 0.0).normalized();
+    return Vec3(Vec3(-p.y(), p.x(), 0.0).normalized().cross(p - ring));
+  };
+  const ParallelFor oneByOneReversed = [](int count, const std::function<void(int, int)>& body) {
+    for (int k = count - 1; k >= 0; --k)
+    {
+      body(k, k + 1);
+    }
+  };
+  const ParallelFor allAtOnce = [](int count, const std::function<void(int, int)>& body) {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < count; ++k)
+    {
+      threads.emplace_back([&body, k] { body(k, k + 1); });
+    }
+    for (std::thread& t : threads)
+    {
+      t.join();
+    }
+  };
+  using Solver = StripeParameterization::Options::Solver;
+  for (Solver method : { Solver::Automatic, Solver::Multilevel })
+  {
+    const SurfaceMesh mesh = data.Build();
+    const std::vector<Vec3> directions = FieldDirections(mesh, field, true);
+    OrientedTiling::Options options;
+    options.Orient.Symmetry = 2;
+    options.Stripes.Spacing = 0.15;
+    options.Stripes.Method = method;
+    OrientedTiling tilings[3];
+    const ParallelFor schedules[3] = { SequentialFor, oneByOneReversed, allAtOnce };
+    for (int k = 0; k < 3; ++k)
+    {
+      std::string error;
+      ASSERT_TRUE(tilings[k].Compute(mesh, directions, {}, options, error, schedules[k])) << error;
+    }
+    const StripeParameterization& reference = tilings[0].GetStripes();
+    EXPECT_GE(reference.NumberOfProblems(), 4);
+    EXPECT_GE(reference.NumberOfDoubledProblems(), method == Solver::Multilevel ? 1 : 0);
+    for (int k = 1; k < 3; ++k)
+    {
+      const StripeParameterization& stripes = tilings[k].GetStripes();
+      EXPECT_EQ(stripes.NumberOfProblems(), reference.NumberOfProblems());
+      EXPECT_EQ(stripes.NumberOfSolverIterations(), reference.NumberOfSolverIterations());
+      int differences = 0;
+      for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+      {
+        for (int q = 0; q < 2; ++q)
+        {
+          differences += stripes.Phase(v, q) != reference.Phase(v, q);
+        }
+      }
+      for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+      {
+        differences += tilings[k].IsSingular(f) != tilings[0].IsSingular(f);
+        for (int c = 0; c < 3; ++c)
+        {
+          differences += tilings[k].FaceCoordinates(f)[c] != tilings[0].FaceCoordinates(f)[c];
+        }
+      }
+      EXPECT_EQ(differences, 0) << "schedule " << k;
     }
   }
 }
