@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Where the picture's flows oppose each other: the default chain run filter by
 filter on a mesh (crest lines -> vtkTensorFieldPropagate -> vtkRAPOrient ->
-vtkFlowAdjust for the program's default view), drawn as a motion map: every
+vtkFlowAdjust for the program's default view, the camera of
+vtkRAPIllusion's automatic view), drawn as a motion map: every
 cell coloured by the direction its pattern moves on screen (hue: right red,
 up yellow-green, left cyan, down violet), cells without a pattern grey, the
 salient curves green where their two sides move opposite ways, red where the
@@ -70,17 +71,26 @@ def main(argv):
     orient.SetInputConnection(propagate.GetOutputPort())
     orient.SetCurvesConnection(crest.GetOutputPort())
 
+    # The program's default view: vtkRAPIllusion's automatic view direction
+    # and silhouette framing for a picture of this aspect ratio (a small
+    # picture is enough: the camera depends on the aspect ratio, not the size).
+    illusion = vtkrap.vtkRAPIllusion()
+    illusion.SetInputData(mesh)
+    illusion.SetImageSize(width // 8, height // 8)
+    illusion.SetBackgroundFlow(False)
+    illusion.Update()
+    if illusion.GetFailedStage():
+        print("motion_map: %s: %s" % (illusion.GetFailedStage(), illusion.GetLastErrorText()))
+        return 1
+
     renderer = vtkRenderer()
     renderer.SetBackground(0.5, 0.5, 0.5)
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetSize(width, height)
     window.AddRenderer(renderer)
-    camera = renderer.GetActiveCamera()  # looking along -Z (rap-illusion --view -z)
-    camera.SetPosition(0, 0, 1)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 1, 0)
-    renderer.ResetCamera(mesh.GetBounds())
+    camera = renderer.GetActiveCamera()
+    camera.DeepCopy(illusion.GetCamera())
 
     adjust = vtkrap.vtkFlowAdjust()
     adjust.SetInputConnection(orient.GetOutputPort())
