@@ -79,6 +79,24 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
       this->References[f] = best;
     }
   });
+  // Faces that share a vertex with a singularity of the field (where it
+  // turns as fast as across a jump) keep their corners' own stripes.
+  this->NearSingular.assign(nf, 0);
+  {
+    std::vector<char> vertexNear(nv, 0);
+    for (int f = 0; f < nf; ++f)
+    {
+      for (int k = 0; k < 3 && this->Singular[f]; ++k)
+      {
+        vertexNear[mesh.Face(f)[k]] = 1;
+      }
+    }
+    for (int f = 0; f < nf; ++f)
+    {
+      const Triangle& t = mesh.Face(f);
+      this->NearSingular[f] = vertexNear[t[0]] || vertexNear[t[1]] || vertexNear[t[2]];
+    }
+  }
   this->OrientSeconds = Since(start);
   this->StripeSeconds = this->CoordinateSeconds = this->FlowSeconds = 0.0;
   this->UV.clear();
@@ -295,7 +313,7 @@ void OrientedTiling::ComputeCoordinates(
       const int v = mesh.Face(f)[r];
       const int branch = this->Orient.CornerBranch(f, r) + turn;
       const int q = (((branch - this->Orient.VertexBranch(v)) % n + n) % n) * (4 / n);
-      if (!this->Stripes.FaceCoordinates(mesh, f, r, q, this->UV[f]))
+      if (!this->Stripes.FaceCoordinates(mesh, f, r, q, this->UV[f], !this->NearSingular[f]))
       {
         this->Singular[f] = 1;
       }

@@ -7,7 +7,10 @@
  * tiling, rap::StripeParameterization on the oriented field (the stripe
  * energy leaves out the branch faces, whose field has no direction). Each face
  * takes the direction of the corner that agrees with most of the others (so
- * a cut runs between faces, not through them). A face is singular where the
+ * a cut runs between faces, not through them). Where the field jumps (turns
+ * by more than 60 degrees along an edge, rap::DirectionContinues) a face
+ * continues its reference corner's stripes over the corners across the jump,
+ * except next to a singularity of the field. A face is singular where the
  * field has a non-zero index around it or the phase of u or v winds. Then
  * rap::FlowRegions turns each patterned face's motion (a multiple of 2 pi / N)
  * so that it is continuous inside regions and turned across the salient
@@ -104,6 +107,7 @@ private:
   BigVector<int> Indices;
   BigVector<int> References;
   BigVector<char> Singular;
+  std::vector<char> NearSingular; // shares a vertex with a singularity of the field
   BigVector<std::array<Eigen::Vector2d, 3>> UV;
   std::vector<int> Source;
 };

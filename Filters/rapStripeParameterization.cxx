@@ -18,6 +18,8 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
+// DirectionContinues: the cosine of the largest turn along one edge.
+constexpr double kContinuesCosine = 0.5; // cos 60 degrees
 }
 
 // One coupling of the energy: node B's phase should be R(node A's phase), with
@@ -52,15 +54,37 @@ std::complex<double> StripeParameterization::Phase(int v, int q) const
   return q >= 2 ? std::conj(p) : p;
 }
 
+bool DirectionContinues(const SurfaceMesh& mesh, int i, const Vec3& a, int j, const Vec3& b)
+{
+  // b turned from j's tangent plane into i's by the smallest rotation
+  // (Rodrigues about ni x nj), so that a crease between i and j does not count
+  // as a turn of the field.
+  const Vec3& ni = mesh.VertexNormal(i);
+  const Vec3& nj = mesh.VertexNormal(j);
+  const Vec3 axis = nj.cross(ni);
+  const double c = nj.dot(ni);
+  const double s2 = axis.squaredNorm();
+  Vec3 bi = b;
+  if (s2 > 1e-24)
+  {
+    bi = b * c + axis.cross(b) + axis * (axis.dot(b) * (1.0 - c) / s2);
+  }
+  return a.dot(bi) >= kContinuesCosine * a.norm() * b.norm() && a.squaredNorm() > 0.0 &&
+         b.squaredNorm() > 0.0;
+}
+
+Vec3 StripeParameterization::Direction(int v, int q) const
+{
+  q &= 3;
+  const Vec3& d = (q & 1) ? this->Y[v] : this->X[v];
+  return q >= 2 ? Vec3(-d) : d;
+}
+
 double StripeParameterization::Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const
 {
-  auto direction = [this](int v, int q) -> Vec3 {
-    q &= 3;
-    const Vec3& d = (q & 1) ? this->Y[v] : this->X[v];
-    return q >= 2 ? Vec3(-d) : d;
-  };
   const Vec3 e = mesh.Point(j) - mesh.Point(i);
-  const double omega = 0.5 * this->Frequency * (direction(i, qi).dot(e) + direction(j, qj).dot(e));
+  const double omega =
+    0.5 * this->Frequency * (this->Direction(i, qi).dot(e) + this->Direction(j, qj).dot(e));
   // The phase difference closest to omega.
   return omega -
     std::arg(std::polar(1.0, omega) * this->Phase(i, qi) * std::conj(this->Phase(j, qj)));
@@ -151,6 +175,21 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh, const std::vector<
   for (double& w : weight)
   {
     w = std::max(w, 1e-2 * mean);
+  }
+  // Where the field turns abruptly along an edge (a jump, not a continuous
+  // field: by 60 degrees or more once matched), the two ends' stripes cannot
+  // agree; coupling them would bend both sides' stripes into broken tiles
+  // along the jump. Such edges keep only the floor weight, so each side tiles
+  // cleanly up to the jump (FaceCoordinates continues the reference corner's
+  // side over the faces on it).
+  for (int e = 0; e < ne; ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int i = mesh.From(h), j = mesh.To(h);
+    if (!DirectionContinues(mesh, i, this->X[i], j, this->Direction(j, this->Turns[h])))
+    {
+      weight[e] = 1e-2 * mean;
+    }
   }
 
   // The couplings, sheet by sheet: node 2 v + s is the s sheet of vertex v,
@@ -668,8 +707,12 @@ void StripeParameterization::Lift(const SurfaceMesh& mesh)
   }
 }
 
-bool StripeParameterization::FaceCoordinates(
-  const SurfaceMesh& mesh, int f, int reference, int q, std::array<Eigen::Vector2d, 3>& uv) const
+bool StripeParameterization::FaceCoordinates(const SurfaceMesh& mesh,
+  int f,
+  int reference,
+  int q,
+  std::array<Eigen::Vector2d, 3>& uv,
+  bool continueAcrossJumps) const
 {
   const Triangle& t = mesh.Face(f);
   const int r = reference;
@@ -678,34 +721,82 @@ bool StripeParameterization::FaceCoordinates(
   qc[r] = q & 3;
   qc[r1] = (q + this->Turn(f, r, r1)) & 3;
   qc[r2] = (q + this->Turn(f, r, r2)) & 3;
-  bool winds = false;
-  double alpha[2][3];
-  for (int sheet = 0; sheet < 2; ++sheet)
+  // Corners across a jump of the field from the reference corner (see
+  // Compute) have the phases of the other side of the jump. Where with them
+  // the face winds or its tile is stretched or squeezed by more than 1.5
+  // times, those corners take the reference's stripes continued over the
+  // face instead, so that the face is a whole piece of the reference
+  // corner's tiles. (Not with continueAcrossJumps false, as next to a
+  // singularity, where the field turns as fast: there the corners' own
+  // phases keep the face continuous with its neighbours.)
+  bool across[3] = { false, false, false };
+  bool anyAcross = false;
+  for (int c : { r1, r2 })
   {
-    const int i = t[r];
-    alpha[sheet][r] = std::arg(this->Phase(i, qc[r] + sheet));
-    // Start from the lifted value where the reference corner's own frame is used.
-    if (qc[r] == 0 && !std::isnan(this->Lifted[2 * i + sheet]))
+    across[c] = continueAcrossJumps &&
+                !DirectionContinues(
+                  mesh, t[r], this->Direction(t[r], qc[r]), t[c], this->Direction(t[c], qc[c]));
+    anyAcross = anyAcross || across[c];
+  }
+  const Vec3 p = mesh.Point(t[r]);
+  Eigen::Matrix<double, 3, 2> edges;
+  edges.col(0) = mesh.Point(t[r1]) - p;
+  edges.col(1) = mesh.Point(t[r2]) - p;
+  const Eigen::Matrix2d gram = edges.transpose() * edges;
+  double alpha[2][3];
+  // The corners' values (continuing the reference's stripes over the corners
+  // across a jump, or not); true where they wind or stretch the tile.
+  auto corners = [&](bool continueReference) {
+    bool bad = false;
+    for (int sheet = 0; sheet < 2; ++sheet)
     {
-      alpha[sheet][r] = this->Lifted[2 * i + sheet];
-    }
-    for (int c : { r1, r2 })
-    {
-      alpha[sheet][c] =
-        alpha[sheet][r] + this->Increment(mesh, i, qc[r] + sheet, t[c], qc[c] + sheet);
-    }
-    const double closing = alpha[sheet][r1] +
-      this->Increment(mesh, t[r1], qc[r1] + sheet, t[r2], qc[r2] + sheet) - alpha[sheet][r2];
-    winds = winds || std::lround(closing / kTwoPi) != 0;
-    // Corners in their own frames take their lifted values when these agree.
-    for (int c : { r1, r2 })
-    {
-      const double lifted = this->Lifted[2 * t[c] + sheet];
-      if (qc[c] == 0 && qc[r] == 0 && std::abs(lifted - alpha[sheet][c]) < 1e-6)
+      const int i = t[r];
+      alpha[sheet][r] = std::arg(this->Phase(i, qc[r] + sheet));
+      // Start from the lifted value where the reference corner's own frame is used.
+      if (qc[r] == 0 && !std::isnan(this->Lifted[2 * i + sheet]))
       {
-        alpha[sheet][c] = lifted;
+        alpha[sheet][r] = this->Lifted[2 * i + sheet];
+      }
+      for (int c : { r1, r2 })
+      {
+        alpha[sheet][c] =
+          continueReference && across[c]
+            ? alpha[sheet][r] +
+                this->Frequency * this->Direction(i, qc[r] + sheet).dot(edges.col(c == r1 ? 0 : 1))
+            : alpha[sheet][r] + this->Increment(mesh, i, qc[r] + sheet, t[c], qc[c] + sheet);
+      }
+      if (!continueReference)
+      {
+        const double closing = alpha[sheet][r1] +
+                               this->Increment(mesh, t[r1], qc[r1] + sheet, t[r2], qc[r2] + sheet) -
+                               alpha[sheet][r2];
+        bad = bad || std::lround(closing / kTwoPi) != 0;
+        if (anyAcross)
+        {
+          // The tile's period along the gradient against the spacing.
+          const Eigen::Vector2d d(
+            alpha[sheet][r1] - alpha[sheet][r], alpha[sheet][r2] - alpha[sheet][r]);
+          const double ratio = this->Frequency / (edges * gram.ldlt().solve(d)).norm();
+          bad = bad || !(ratio > 1.0 / 1.5 && ratio < 1.5);
+        }
+      }
+      // Corners in their own frames take their lifted values when these agree.
+      for (int c : { r1, r2 })
+      {
+        const double lifted = this->Lifted[2 * t[c] + sheet];
+        if (qc[c] == 0 && qc[r] == 0 && std::abs(lifted - alpha[sheet][c]) < 1e-6)
+        {
+          alpha[sheet][c] = lifted;
+        }
       }
     }
+    return bad;
+  };
+  bool winds = corners(false);
+  if (winds && anyAcross)
+  {
+    corners(true);
+    winds = false;
   }
   for (int c = 0; c < 3; ++c)
   {

@@ -14,8 +14,10 @@
  * each end; across a flip the far end's phase is conjugated and across a quarter
  * turn the u sheet continues as the v sheet. The phases minimise
  * sum_ij w_ij |psi_j - exp(i omega_ij) psi_i|^2 (w the cotangent weights, clamped
- * to a small positive floor, without the faces listed as skipped) relative to the
- * lumped mass: the smallest eigenvector, found by inverse iteration per connected
+ * to a small positive floor, without the faces listed as skipped; edges along
+ * which the field jumps, DirectionContinues false, keep only the floor, so
+ * that the two sides of a jump do not bend each other's stripes) relative to
+ * the lumped mass: the smallest eigenvector, found by inverse iteration per connected
  * set of sheets (a "problem": u and v separately unless quarter turns join them).
  * The iterates are normalised pointwise (|psi| = 1 at every vertex) after every
  * solve, the unit-modulus problem the eigenvector relaxes: on an icosphere with
@@ -54,7 +56,11 @@
  * Coordinates: u = arg(psi_u) / 2 pi, v = arg(psi_v) / 2 pi, one tile per unit
  * square. Per face, the corners are put on one branch by adding to the reference
  * corner's value the phase difference closest to omega along each edge; a face
- * where these do not close up (the phase winds) is singular. Vertices also get a
+ * where these do not close up (the phase winds) is singular. Corners across a
+ * jump of the field from the reference corner have the other side's phases:
+ * where with them the face winds or its tile is stretched or squeezed by more
+ * than 1.5 times, they take the reference's stripes continued over the face
+ * instead, so the face is a whole piece of the reference corner's tiles. Vertices also get a
  * lifted value (unwrapped along continuous edges) so that a vertex has the same
  * coordinates in all its faces wherever no cut or winding intervenes.
  */
@@ -73,6 +79,20 @@
 
 namespace rap
 {
+
+/**
+ * Whether direction b at vertex j continues direction a at vertex i (both
+ * tangent, not necessarily unit): within 60 degrees once b is turned into i's
+ * tangent plane by the smallest rotation, so that a crease between them is no
+ * turn. A field that turns further along one edge jumps there (zero vectors
+ * never continue): the stripes do not couple across it, and a face on it
+ * continues its reference corner's stripes (FaceCoordinates).
+ */
+VTKRAPFILTERS_EXPORT bool DirectionContinues(const SurfaceMesh& mesh,
+  int i,
+  const Vec3& a,
+  int j,
+  const Vec3& b);
 
 class VTKRAPFILTERS_EXPORT StripeParameterization
 {
@@ -129,9 +149,16 @@ public:
    * Per-corner (u, v) of face f, in tile units, on one branch, for the motion
    * direction of corner `reference` turned by q quarter turns (u along it, v
    * across it). Returns false where the phase winds around the face (singular).
+   * continueAcrossJumps: corners across a jump of the field from the
+   * reference may continue the reference's stripes (see the class
+   * description); false next to a singularity of the field.
    */
-  bool FaceCoordinates(
-    const SurfaceMesh& mesh, int f, int reference, int q, std::array<Eigen::Vector2d, 3>& uv) const;
+  bool FaceCoordinates(const SurfaceMesh& mesh,
+    int f,
+    int reference,
+    int q,
+    std::array<Eigen::Vector2d, 3>& uv,
+    bool continueAcrossJumps = true) const;
 
   /** Number of eigen-problems solved (connected sets of sheets). */
   int NumberOfProblems() const { return this->Problems; }
@@ -148,6 +175,8 @@ private:
   Link MakeLink(const SurfaceMesh& mesh, const BigVector<double>& weight, int k) const;
   bool SolveDirect(const Problem& c, int p, std::string& error);
   bool SolveMultilevel(const Problem& c, int p, bool doubled, int& iterations, std::string& error);
+  /** Direction of vertex v turned by q quarter turns (X, Y = n x X, -X, -Y). */
+  Vec3 Direction(int v, int q) const;
   double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
   /** Quarter turns from corner `from` to corner `to` of face f. */
   int Turn(int f, int from, int to) const;

@@ -90,7 +90,7 @@ double DepthRange(const ItemBuffer& buffer)
   return hi >= lo ? static_cast<double>(hi - lo) : 0.0;
 }
 
-double NeutralShare(const ScreenScene& scene, const std::vector<Eigen::Vector2d>& cellMotion)
+double NeutralShare(const ScreenScene& scene, const std::vector<char>& patterned)
 {
   size_t covered = 0, neutral = 0;
   for (int item : scene.Buffer->Items())
@@ -98,7 +98,7 @@ double NeutralShare(const ScreenScene& scene, const std::vector<Eigen::Vector2d>
     if (item >= 0)
     {
       ++covered;
-      neutral += cellMotion[scene.ItemCell[item]].squaredNorm() == 0.0 ? 1 : 0;
+      neutral += patterned[scene.ItemCell[item]] ? 0 : 1;
     }
   }
   return covered > 0 ? static_cast<double>(neutral) / covered : 0.0;

@@ -79,9 +79,14 @@ VTKRAPRENDERING_EXPORT OppositionResult MeasureOpposition(const ScreenScene& sce
   const std::vector<Eigen::Vector2d>& cellMotion, const std::vector<CurveEdge>& curves,
   const OppositionOptions& options = OppositionOptions(), std::vector<double>* angles = nullptr);
 
-/** Share of the covered pixels whose cell has no motion (no pattern). */
-VTKRAPRENDERING_EXPORT double NeutralShare(
-  const ScreenScene& scene, const std::vector<Eigen::Vector2d>& cellMotion);
+/**
+ * Share of the covered pixels whose cell shows no pattern (patterned: per
+ * cell, non-zero where it has one), as the picture shows them: the neutral
+ * colour, not cells whose pattern merely has no motion on screen (seen
+ * edge-on).
+ */
+VTKRAPRENDERING_EXPORT double NeutralShare(const ScreenScene& scene,
+  const std::vector<char>& patterned);
 
 /**
  * The derivative of the projection to pixels at point p (2 x 3, pixels per

@@ -620,7 +620,7 @@ int vtkFlowAdjust::RequestData(
   this->OppositeShare = after.OppositeShare();
   this->AlignedShare = after.AlignedShare();
   this->VisibleCurveLength = after.VisibleLength / scale;
-  this->NeutralShare = rap::NeutralShare(scene, cellMotion);
+  this->NeutralShare = rap::NeutralShare(scene, patterned);
   for (int t : turns)
   {
     this->NumberOfReversedRegions += t != 0 ? 1 : 0;

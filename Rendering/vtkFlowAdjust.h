@@ -166,7 +166,10 @@ public:
    * The measure (with curves on port 1): share of the visible curve length
    * with opposite flows (over 120 degrees apart) and with aligned ones (under
    * 60), that share without the adjustment, the visible length in pixels
-   * (0: nothing to measure) and the share of surface pixels without a pattern.
+   * (0: nothing to measure) and the share of surface pixels without a pattern
+   * (cells with a negative slice or no region: what the picture shows in the
+   * neutral colour; a pattern seen edge-on, without motion on screen, is
+   * not neutral).
    */
   vtkGetMacro(OppositeShare, double);
   vtkGetMacro(AlignedShare, double);

@@ -168,7 +168,7 @@ TEST(Opposition, TwoFacingSheetsAndAHiddenCurve)
   EXPECT_EQ(r.OppositeLength + r.AlignedLength, 0.0);
   EXPECT_EQ(angles[0], -2.0);
   // Cell 1 covers two thirds of the covered pixels.
-  EXPECT_NEAR(NeutralShare(scene, { Eigen::Vector2d(0, 1), Eigen::Vector2d::Zero() }), 2.0 / 3.0, 0.02);
+  EXPECT_NEAR(NeutralShare(scene, { 1, 0 }), 2.0 / 3.0, 0.02);
 
   // The nearer third triangle (cell 2) over y > 60 hides the curve's upper part.
   ItemBuffer covered;

@@ -1,11 +1,14 @@
 // vtkRAPOrient as a VTK filter: field-aligned tiles on a sphere and a torus,
 // opposite directions across a salient curve, one RAP per quad, cuts,
 // float and double input, and every kind of bad input.
+#include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
 #include "rapTilingChecks.h"
+#include "vtkCrestLines.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPOrient.h"
+#include "vtkTensorFieldPropagate.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -23,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 #include <string>
@@ -179,6 +183,70 @@ TEST(RAPOrient, TorusTubeFromTensors)
   EXPECT_LE(Quantile(m.Angles, 0.95), 15.0);
   EXPECT_NEAR(Quantile(m.Sizes, 0.5), 1.0, 0.15);
   EXPECT_EQ(m.WrongSlices, 0);
+}
+
+// Tiles broken into fragments: the share of patterned cells whose tile is
+// stretched or squeezed by more than 1.5 times the RAP size along u or v
+// (Measure's Sizes, two per cell).
+double BrokenTileShare(const Measured& m)
+{
+  size_t broken = 0;
+  for (size_t k = 0; k + 1 < m.Sizes.size(); k += 2)
+  {
+    auto off = [](double r) { return !(r > 1.0 / 1.5 && r < 1.5); };
+    broken += off(m.Sizes[k]) || off(m.Sizes[k + 1]) ? 1 : 0;
+  }
+  return m.Sizes.empty() ? 1.0 : 2.0 * broken / m.Sizes.size();
+}
+
+// The default chain on a creased box (sharp right-angled edges, as a CAD
+// export comes; tilted), clean and with noise: the field propagated from
+// the crest lines jumps by a quarter turn along the lines where the nearest
+// crease changes. The stripes must not couple across those jumps, or the
+// tiles near them break into stretched fragments (a band along every jump:
+// 6 to 7 % of the cells before); each side tiles cleanly up to the jump.
+TEST(RAPOrient, TilesStayWholeOnACreasedBox)
+{
+  for (double noise : { 0.0, 0.03 })
+  {
+    MeshData box = Cube(32);
+    for (Vec3& p : box.Points)
+    {
+      p = Vec3(0.8 * p.x(), 0.5 * p.y(), 0.6 * p.z());
+    }
+    Transform(box,
+      (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
+        Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
+        .toRotationMatrix(),
+      Vec3::Zero());
+    if (noise > 0.0)
+    {
+      AddNoise(box, noise * box.Build().MeanEdgeLength(), 7);
+    }
+    vtkSmartPointer<vtkPolyData> input = ToPolyData(box);
+    vtkNew<vtkCrestLines> crests;
+    crests->SetInputData(input);
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    propagate->SetInputData(input);
+    propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+    vtkNew<vtkRAPOrient> orient;
+    orient->SetInputConnection(propagate->GetOutputPort());
+    orient->SetCurvesConnection(crests->GetOutputPort());
+    orient->SetRAPSize(0.15);
+    orient->Update();
+    vtkPolyData* out = orient->GetOutput();
+    ASSERT_EQ(out->GetNumberOfCells(), static_cast<vtkIdType>(box.Triangles.size()));
+    const Measured m = Measure(out, 0.15);
+    const double broken = BrokenTileShare(m);
+    const double singular = static_cast<double>(m.Singular) / out->GetNumberOfCells();
+    std::printf("creased box, noise %.2f edges: broken tiles %.4f, singular cells %.4f\n",
+      noise,
+      broken,
+      singular);
+    EXPECT_LT(broken, 0.02) << "noise " << noise;
+    EXPECT_LT(singular, 0.01) << "noise " << noise;
+    EXPECT_NEAR(Quantile(m.Sizes, 0.5), 1.0, 0.1) << "noise " << noise;
+  }
 }
 
 TEST(RAPOrient, OppositeDirectionsAcrossASalientCurve)
