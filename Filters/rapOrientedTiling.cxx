@@ -180,12 +180,12 @@ void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
   // 0 there) continues the stripes of its patterned neighbour across their
   // shared edge: the neighbour's affine (u, v) at the unfolded third corner.
   // Neighbours are the faces patterned before each pass (the lowest index
-  // wins), so the result does not depend on the order; three passes reach
+  // wins), so the result does not depend on the order; eight passes reach
   // over small clusters. The seam moves to the face's other two edges. A
   // face between neighbours that move different ways (on a curve or a cut)
   // stays without a pattern.
   const int nf = mesh.NumberOfFaces();
-  for (int pass = 0; pass < 3; ++pass)
+  for (int pass = 0; pass < 8; ++pass)
   {
     std::vector<std::array<int, 3>> fills; // face, its edge, the neighbour
     for (int f = 0; f < nf; ++f)
@@ -206,14 +206,17 @@ void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
         }
       }
       // Not across a turn of the motion (a curve or a cut next to the face):
-      // every patterned neighbour must move the neighbour's way.
+      // every patterned neighbour must move the neighbour's way, compared in
+      // the neighbour's plane (across a crease too).
       bool agree = best >= 0;
       for (int k = 0; k < 3 && agree; ++k)
       {
         const int twin = mesh.Twin(3 * f + k);
         const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
-        agree = g < 0 || this->Singular[g] ||
-          this->FaceDirection(mesh, g).dot(this->FaceDirection(mesh, best)) > 0.0;
+        agree =
+          g < 0 || this->Singular[g] ||
+          TurnIntoPlane(this->FaceDirection(mesh, g), mesh.FaceNormal(g), mesh.FaceNormal(best))
+              .dot(this->FaceDirection(mesh, best)) > 0.0;
       }
       if (agree)
       {

@@ -54,21 +54,20 @@ std::complex<double> StripeParameterization::Phase(int v, int q) const
   return q >= 2 ? std::conj(p) : p;
 }
 
+Vec3 TurnIntoPlane(const Vec3& b, const Vec3& from, const Vec3& to)
+{
+  // Rodrigues about from x to, by the angle between the normals.
+  const Vec3 axis = from.cross(to);
+  const double c = from.dot(to);
+  const double s2 = axis.squaredNorm();
+  return s2 > 1e-24 ? Vec3(b * c + axis.cross(b) + axis * (axis.dot(b) * (1.0 - c) / s2)) : b;
+}
+
 bool DirectionContinues(const SurfaceMesh& mesh, int i, const Vec3& a, int j, const Vec3& b)
 {
-  // b turned from j's tangent plane into i's by the smallest rotation
-  // (Rodrigues about ni x nj), so that a crease between i and j does not count
-  // as a turn of the field.
-  const Vec3& ni = mesh.VertexNormal(i);
-  const Vec3& nj = mesh.VertexNormal(j);
-  const Vec3 axis = nj.cross(ni);
-  const double c = nj.dot(ni);
-  const double s2 = axis.squaredNorm();
-  Vec3 bi = b;
-  if (s2 > 1e-24)
-  {
-    bi = b * c + axis.cross(b) + axis * (axis.dot(b) * (1.0 - c) / s2);
-  }
+  // b turned from j's tangent plane into i's, so that a crease between i and
+  // j does not count as a turn of the field.
+  const Vec3 bi = TurnIntoPlane(b, mesh.VertexNormal(j), mesh.VertexNormal(i));
   return a.dot(bi) >= kContinuesCosine * a.norm() * b.norm() && a.squaredNorm() > 0.0 &&
          b.squaredNorm() > 0.0;
 }

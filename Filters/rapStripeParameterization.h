@@ -81,6 +81,13 @@ namespace rap
 {
 
 /**
+ * Tangent vector b of a plane with unit normal `from` turned into the plane
+ * with unit normal `to` by the smallest rotation (b itself for parallel
+ * normals): a direction compared across a crease.
+ */
+VTKRAPFILTERS_EXPORT Vec3 TurnIntoPlane(const Vec3& b, const Vec3& from, const Vec3& to);
+
+/**
  * Whether direction b at vertex j continues direction a at vertex i (both
  * tangent, not necessarily unit): within 60 degrees once b is turned into i's
  * tangent plane by the smallest rotation, so that a crease between them is no

@@ -660,6 +660,7 @@ int vtkRAPOrient::RequestData(
       else
       {
         // Field-aligned: chain the fan triangles onto the first one's branch.
+        const bool singularFace = bad;
         bool have = false;
         set.assign(npts, 0);
         pointKey.resize(npts);
@@ -705,6 +706,33 @@ int vtkRAPOrient::RequestData(
         for (vtkIdType k = 0; k < npts; ++k)
         {
           bad = bad || !set[k];
+        }
+        if (bad && !singularFace && npts > 3)
+        {
+          // A polygon whose triangles' tiles do not meet on its diagonals (a
+          // seam of the stripes, a jump of the field or a cut runs through
+          // it), none singular: the first triangle's tiles continued over
+          // the whole polygon (its affine map at every corner), rather than
+          // a pattern-free polygon.
+          const int f = faces[0];
+          const rap::Triangle& t = mesh.Face(f);
+          const auto& uv = tiling.FaceCoordinates(f);
+          Eigen::Matrix<double, 3, 2> g;
+          g.col(0) = mesh.Point(t[1]) - mesh.Point(t[0]);
+          g.col(1) = mesh.Point(t[2]) - mesh.Point(t[0]);
+          Eigen::Matrix2d d;
+          d.col(0) = uv[1] - uv[0];
+          d.col(1) = uv[2] - uv[0];
+          const Eigen::Matrix2d gram = g.transpose() * g;
+          if (std::abs(gram.determinant()) > 1e-24 * gram.squaredNorm())
+          {
+            const Eigen::Matrix<double, 2, 3> map = d * gram.inverse() * g.transpose();
+            for (vtkIdType k = 0; k < npts; ++k)
+            {
+              q[k] = uv[0] + map * (p[k] - mesh.Point(t[0]));
+            }
+            bad = false;
+          }
         }
         slices[c] = bad ? -1 : flip;
       }

@@ -43,7 +43,11 @@
  * AUTOMATIC (default): QUAD_CELLS when every polygon is a quad and the quads'
  * mean side is within a factor 1.6 of RAPSize (any size while RAPSize is 0),
  * else FIELD_ALIGNED. The three corners of a cell use one branch of the periodic
- * coordinates (they may jump by whole periods between cells, never inside one).
+ * coordinates (they may jump by whole periods between cells, never inside one);
+ * a polygon whose triangles' tiles do not meet on its diagonals (a seam of
+ * the stripes, a jump of the field or a cut runs through it) takes its first
+ * triangle's tiles continued over it, and only polygons with a singular
+ * triangle get no pattern.
  *
  * Output port 0: the input with its arrays, plus (names settable):
  * - point "RAPDirection": the motion's unit direction (at a point on a curve

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -246,6 +247,119 @@ TEST(RAPOrient, TilesStayWholeOnACreasedBox)
     EXPECT_LT(broken, 0.02) << "noise " << noise;
     EXPECT_LT(singular, 0.01) << "noise " << noise;
     EXPECT_NEAR(Quantile(m.Sizes, 0.5), 1.0, 0.1) << "noise " << noise;
+  }
+}
+
+// A coarse all-quad box (n x n quads a side, as a CAD export or a subdivided
+// cube comes), tilted, as vtkPolyData quads; corners: per point, 1 at the
+// box's eight corners.
+vtkSmartPointer<vtkPolyData> QuadBox(int n, std::vector<char>& corners)
+{
+  std::map<std::array<int, 3>, vtkIdType> ids;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
+                                Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
+                                 .toRotationMatrix();
+  auto id = [&](const std::array<int, 3>& ijk) {
+    auto it = ids.find(ijk);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    const Vec3 p = tilt * Vec3(1.0 * (2.0 * ijk[0] / n - 1.0),
+                            0.7 * (2.0 * ijk[1] / n - 1.0),
+                            0.8 * (2.0 * ijk[2] / n - 1.0));
+    const vtkIdType newId = points->InsertNextPoint(p.data());
+    corners.push_back((ijk[0] % n == 0 && ijk[1] % n == 0 && ijk[2] % n == 0) ? 1 : 0);
+    return ids[ijk] = newId;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+    for (int side : { 0, n })
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          auto at = [&](int ii, int jj) {
+            std::array<int, 3> ijk;
+            ijk[axis] = side;
+            ijk[b] = ii;
+            ijk[c] = jj;
+            return id(ijk);
+          };
+          vtkIdType q[4] = { at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) };
+          if (side == 0)
+          {
+            std::swap(q[1], q[3]);
+          }
+          quads->InsertNextCell(4, q);
+        }
+      }
+    }
+  }
+  vtkNew<vtkPolyData> box;
+  box->SetPoints(points);
+  box->SetPolys(quads);
+  return box;
+}
+
+// A coarse all-quad box through the default chain, tiled along the field
+// (its quads are several RAPs wide): the quads holding singularities of the
+// field (at the box's corners and where the crease-parallel lines of a side
+// meet) stay without a pattern, the rest must not. A quad whose two
+// triangles' tiles do not meet on its diagonal (a seam of the stripes, a jump
+// of the field) continues its first triangle's tiles, and stripe windings
+// next to a crease continue their neighbours' tiles; before, such quads went
+// grey too (the program's picture of the 3 x 3 box: 25 of 54 quads grey, 13
+// after).
+TEST(RAPOrient, CoarseQuadBoxHasPatternsAwayFromSingularities)
+{
+  for (int n : { 3, 4 })
+  {
+    std::vector<char> corners;
+    vtkSmartPointer<vtkPolyData> input = QuadBox(n, corners);
+    vtkNew<vtkCrestLines> crests;
+    crests->SetInputData(input);
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    propagate->SetInputData(input);
+    propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+    vtkNew<vtkRAPOrient> orient;
+    orient->SetInputConnection(propagate->GetOutputPort());
+    orient->SetCurvesConnection(crests->GetOutputPort());
+    orient->SetTilingModeToFieldAligned();
+    orient->SetRAPSize(0.4 / n);
+    orient->Update();
+    vtkPolyData* out = orient->GetOutput();
+    ASSERT_EQ(out->GetNumberOfCells(), 6 * n * n);
+    vtkDataArray* singular = out->GetCellData()->GetArray("RAPSingular");
+    ASSERT_NE(singular, nullptr);
+    int grey = 0, greyAwayFromCorners = 0;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      if (singular->GetComponent(c, 0) == 0.0)
+      {
+        continue;
+      }
+      ++grey;
+      out->GetCellPoints(c, ids);
+      bool corner = false;
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        corner = corner || corners[ids->GetId(k)];
+      }
+      greyAwayFromCorners += corner ? 0 : 1;
+    }
+    std::printf("quad box %d x %d a side: %d of %d quads grey, %d away from the corners\n",
+      n,
+      n,
+      grey,
+      6 * n * n,
+      greyAwayFromCorners);
+    EXPECT_LE(grey, 0.22 * 6 * n * n) << n;
   }
 }
 
