@@ -79,6 +79,24 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
       this->References[f] = best;
     }
   });
+  // Faces that share a vertex with a singularity of the field (where it
+  // turns as fast as across a jump) keep their corners' own stripes.
+  this->NearSingular.assign(nf, 0);
+  {
+    std::vector<char> vertexNear(nv, 0);
+    for (int f = 0; f < nf; ++f)
+    {
+      for (int k = 0; k < 3 && this->Singular[f]; ++k)
+      {
+        vertexNear[mesh.Face(f)[k]] = 1;
+      }
+    }
+    for (int f = 0; f < nf; ++f)
+    {
+      const Triangle& t = mesh.Face(f);
+      this->NearSingular[f] = vertexNear[t[0]] || vertexNear[t[1]] || vertexNear[t[2]];
+    }
+  }
   this->OrientSeconds = Since(start);
   this->StripeSeconds = this->CoordinateSeconds = this->FlowSeconds = 0.0;
   this->UV.clear();
@@ -162,12 +180,12 @@ void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
   // 0 there) continues the stripes of its patterned neighbour across their
   // shared edge: the neighbour's affine (u, v) at the unfolded third corner.
   // Neighbours are the faces patterned before each pass (the lowest index
-  // wins), so the result does not depend on the order; three passes reach
+  // wins), so the result does not depend on the order; eight passes reach
   // over small clusters. The seam moves to the face's other two edges. A
   // face between neighbours that move different ways (on a curve or a cut)
   // stays without a pattern.
   const int nf = mesh.NumberOfFaces();
-  for (int pass = 0; pass < 3; ++pass)
+  for (int pass = 0; pass < 8; ++pass)
   {
     std::vector<std::array<int, 3>> fills; // face, its edge, the neighbour
     for (int f = 0; f < nf; ++f)
@@ -188,14 +206,17 @@ void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
         }
       }
       // Not across a turn of the motion (a curve or a cut next to the face):
-      // every patterned neighbour must move the neighbour's way.
+      // every patterned neighbour must move the neighbour's way, compared in
+      // the neighbour's plane (across a crease too).
       bool agree = best >= 0;
       for (int k = 0; k < 3 && agree; ++k)
       {
         const int twin = mesh.Twin(3 * f + k);
         const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
-        agree = g < 0 || this->Singular[g] ||
-          this->FaceDirection(mesh, g).dot(this->FaceDirection(mesh, best)) > 0.0;
+        agree =
+          g < 0 || this->Singular[g] ||
+          TurnIntoPlane(this->FaceDirection(mesh, g), mesh.FaceNormal(g), mesh.FaceNormal(best))
+              .dot(this->FaceDirection(mesh, best)) > 0.0;
       }
       if (agree)
       {
@@ -297,7 +318,7 @@ void OrientedTiling::ComputeCoordinates(
       const int v = mesh.Face(f)[r];
       const int branch = this->Orient.CornerBranch(f, r) + turn;
       const int q = (((branch - this->Orient.VertexBranch(v)) % n + n) % n) * (4 / n);
-      if (!this->Stripes.FaceCoordinates(mesh, f, r, q, this->UV[f]))
+      if (!this->Stripes.FaceCoordinates(mesh, f, r, q, this->UV[f], !this->NearSingular[f]))
       {
         this->Singular[f] = 1;
       }
