@@ -18,23 +18,6 @@ namespace rap
 namespace
 {
 
-// v turned by k 2 pi / n (n = 1, 2 or 4) about the unit normal: exact, and
-// without a sine for every edge.
-Vec3 Turned(const Vec3& v, const Vec3& normal, int k, int n)
-{
-  switch ((k * (4 / n)) & 3)
-  {
-    case 0:
-      return v;
-    case 1:
-      return normal.cross(v);
-    case 2:
-      return -v;
-    default:
-      return -normal.cross(v);
-  }
-}
-
 double EdgeLength(const SurfaceMesh& mesh, int h)
 {
   return (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm();

@@ -1,5 +1,7 @@
 #include "rapOrientedTiling.h"
 
+#include "rapMath.h"
+
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -9,7 +11,6 @@ namespace rap
 
 namespace
 {
-constexpr double kTwoPi = 6.28318530717958647692;
 
 double Since(std::chrono::steady_clock::time_point start)
 {
@@ -54,7 +55,7 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
       {
         turn += WrapAngle(n * (angle[(k + 1) % 3] - angle[k]));
       }
-      this->Indices[f] = static_cast<int>(std::lround(turn / kTwoPi));
+      this->Indices[f] = static_cast<int>(std::lround(turn / rap::TwoPi));
       this->Singular[f] = this->Indices[f] != 0 || this->Orient.IsBranchFace(f);
       // The corner that agrees with most others across the face's edges.
       int best = 0, bestCount = -1;

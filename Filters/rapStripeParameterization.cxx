@@ -1,5 +1,7 @@
 #include "rapStripeParameterization.h"
 
+#include "rapMath.h"
+
 #include "rapHugePages.h"
 #include "rapMultilevelSolver.h"
 
@@ -15,8 +17,6 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 // DirectionContinues: the cosine of the largest turn along one edge.
 constexpr double kContinuesCosine = 0.5; // cos 60 degrees
 }
@@ -133,7 +133,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
     error = "the RAP size (stripe spacing) must be positive";
     return false;
   }
-  this->Frequency = kTwoPi / options.Spacing;
+  this->Frequency = rap::TwoPi / options.Spacing;
   // Huge-page memory throughout (BigVector): on big meshes, 4 KiB page faults
   // on fresh buffers would otherwise cost more than the arithmetic.
   ResizeFresh(this->X, nv);
@@ -755,7 +755,7 @@ bool StripeParameterization::FaceCoordinates(const SurfaceMesh& mesh,
         const double closing = alpha[sheet][r1] +
                                this->Increment(mesh, t[r1], qc[r1] + sheet, t[r2], qc[r2] + sheet) -
                                alpha[sheet][r2];
-        bad = bad || std::lround(closing / kTwoPi) != 0;
+        bad = bad || std::lround(closing / rap::TwoPi) != 0;
         if (anyAcross)
         {
           // The tile's period along the gradient against the spacing.
@@ -785,7 +785,7 @@ bool StripeParameterization::FaceCoordinates(const SurfaceMesh& mesh,
   }
   for (int c = 0; c < 3; ++c)
   {
-    uv[c] = Eigen::Vector2d(alpha[0][c], alpha[1][c]) / kTwoPi;
+    uv[c] = Eigen::Vector2d(alpha[0][c], alpha[1][c]) / rap::TwoPi;
   }
   return !winds;
 }

@@ -54,6 +54,25 @@ namespace rap
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
 
+/**
+ * v turned by k 2 pi / n (n = 1, 2 or 4) about the unit normal: exact, and
+ * without a sine (the turns of N-direction fields between regions).
+ */
+inline Vec3 Turned(const Vec3& v, const Vec3& normal, int k, int n)
+{
+  switch ((k * (4 / n)) & 3)
+  {
+    case 0:
+      return v;
+    case 1:
+      return normal.cross(v);
+    case 2:
+      return -v;
+    default:
+      return -normal.cross(v);
+  }
+}
+
 class VTKRAPFILTERS_EXPORT SurfaceMesh
 {
 public:

@@ -37,8 +37,6 @@ vtkStandardNewMacro(vtkRAPOrient);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 
 const char* const kStepNames[] = { "mesh",
   "field",
@@ -282,7 +280,8 @@ int SliceOf(const std::vector<rap::Vec3>& p, const std::vector<Eigen::Vector2d>&
     return -1;
   }
   const double angle = std::atan2(dq.y(), dq.x());
-  return static_cast<int>(std::fmod(std::round(angle / kTwoPi * slices) + slices, slices));
+  return static_cast<int>(
+    std::fmod(std::round(angle / (2.0 * vtkMath::Pi()) * slices) + slices, slices));
 }
 }
 

@@ -1,5 +1,7 @@
 #include "rapOpposition.h"
 
+#include "rapMath.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -12,7 +14,6 @@ namespace rap
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 bool Inside(const ItemBuffer& buffer, const Eigen::Vector2d& p, int& x, int& y)
 {
@@ -116,8 +117,8 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
   const ItemBuffer& buffer = *scene.Buffer;
   const double range = scene.Depths >= 0.0 ? scene.Depths : DepthRange(buffer);
   const double tolerance = options.DepthTolerance * std::max(range, 1e-6);
-  const double opposite = std::cos(options.OppositeAngle * kPi / 180.0);
-  const double aligned = std::cos(options.AlignedAngle * kPi / 180.0);
+  const double opposite = std::cos(options.OppositeAngle * rap::Pi / 180.0);
+  const double aligned = std::cos(options.AlignedAngle * rap::Pi / 180.0);
   for (size_t k = 0; k < curves.size(); ++k)
   {
     const CurveEdge& edge = curves[k];
@@ -146,7 +147,7 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
       const double c = std::min(1.0, std::max(-1.0, l.normalized().dot(r.normalized())));
       result.OppositeLength += c < opposite ? length : 0.0;
       result.AlignedLength += c > aligned ? length : 0.0;
-      angle = std::acos(c) * 180.0 / kPi;
+      angle = std::acos(c) * 180.0 / rap::Pi;
     }
     if (angles)
     {

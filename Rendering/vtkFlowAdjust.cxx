@@ -82,22 +82,6 @@ Eigen::Matrix4d CameraMatrix(vtkCamera* camera, double aspect)
   return matrix;
 }
 
-// v turned by turn 2 pi / n (n = 1, 2 or 4) about the unit normal: exact.
-Vec3 Turned(const Vec3& v, const Vec3& normal, int turn, int n)
-{
-  switch ((turn * (4 / n)) & 3)
-  {
-    case 0:
-      return v;
-    case 1:
-      return normal.cross(v);
-    case 2:
-      return -v;
-    default:
-      return -normal.cross(v);
-  }
-}
-
 // Per cell, its motion turned by each of the turns, as a unit vector on
 // screen (zero where the cell has no motion or it does not show).
 struct ScreenMotions
@@ -161,7 +145,7 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
       m.normalize();
       for (int k = 0; k < turns; ++k)
       {
-        result.Values[c * turns + k] = rap::ScreenMotion(jacobian, normal, Turned(m, normal, k, turns));
+        result.Values[c * turns + k] = rap::ScreenMotion(jacobian, normal, rap::Turned(m, normal, k, turns));
       }
     }
   });
@@ -699,7 +683,7 @@ void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
       {
         Vec3 v;
         array->GetTuple(i, v.data());
-        copy->SetTuple(i, Turned(v, perCell ? normal[i] : pointNormal[i], t, n).data());
+        copy->SetTuple(i, rap::Turned(v, perCell ? normal[i] : pointNormal[i], t, n).data());
       }
     }
     return copy;
