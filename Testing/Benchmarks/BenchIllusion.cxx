@@ -99,14 +99,9 @@ struct PropagateRun
   bool Failed = false;
 };
 
-PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
+// One timed update of the filter as it is set up, with its own statistics.
+PropagateRun TimedUpdate(vtkTensorFieldPropagate* propagate)
 {
-  vtkNew<vtkTensorFieldPropagate> propagate;
-  propagate->SetInputData(mesh);
-  if (curves && curves->GetNumberOfLines() > 0)
-  {
-    propagate->SetConstraintCurvesData(curves);
-  }
   const auto start = Clock::now();
   propagate->Update();
   PropagateRun run;
@@ -116,6 +111,17 @@ PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
   run.Iterations = propagate->GetNumberOfIterations();
   run.Failed = propagate->GetOutput()->GetNumberOfPoints() == 0;
   return run;
+}
+
+PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
+{
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(mesh);
+  if (curves && curves->GetNumberOfLines() > 0)
+  {
+    propagate->SetConstraintCurvesData(curves);
+  }
+  return TimedUpdate(propagate);
 }
 
 // A curve edit as a live window makes it: one filter propagates from the
@@ -141,14 +147,8 @@ PropagateRun EditPropagate(vtkPolyData* mesh, vtkPolyData* curves)
   propagate->SetConstraintCurvesData(before);
   propagate->Update();
   propagate->SetConstraintCurvesData(curves);
-  const auto start = Clock::now();
-  propagate->Update();
-  PropagateRun run;
-  run.Seconds = Since(start);
-  run.CurveSeconds = propagate->GetCurveSeconds();
-  run.SolveSeconds = propagate->GetSolveSeconds();
-  run.Iterations = propagate->GetNumberOfIterations();
-  run.Failed = !propagate->GetMeshReused() || propagate->GetOutput()->GetNumberOfPoints() == 0;
+  PropagateRun run = TimedUpdate(propagate);
+  run.Failed = run.Failed || !propagate->GetMeshReused();
   return run;
 }
 

@@ -186,6 +186,20 @@ TEST(RAPOrient, TorusTubeFromTensors)
   EXPECT_EQ(m.WrongSlices, 0);
 }
 
+// The default chain on a surface: crest lines, the field propagated from
+// them, and vtkRAPOrient (set up by the caller) on both.
+void OrientByCrestLines(vtkRAPOrient* orient, vtkPolyData* input)
+{
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputData(input);
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(input);
+  propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+  orient->SetInputConnection(propagate->GetOutputPort());
+  orient->SetCurvesConnection(crests->GetOutputPort());
+  orient->Update();
+}
+
 // Tiles broken into fragments: the share of patterned cells whose tile is
 // stretched or squeezed by more than 1.5 times the RAP size along u or v
 // (Measure's Sizes, two per cell).
@@ -225,16 +239,9 @@ TEST(RAPOrient, TilesStayWholeOnACreasedBox)
       AddNoise(box, noise * box.Build().MeanEdgeLength(), 7);
     }
     vtkSmartPointer<vtkPolyData> input = ToPolyData(box);
-    vtkNew<vtkCrestLines> crests;
-    crests->SetInputData(input);
-    vtkNew<vtkTensorFieldPropagate> propagate;
-    propagate->SetInputData(input);
-    propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
     vtkNew<vtkRAPOrient> orient;
-    orient->SetInputConnection(propagate->GetOutputPort());
-    orient->SetCurvesConnection(crests->GetOutputPort());
     orient->SetRAPSize(0.15);
-    orient->Update();
+    OrientByCrestLines(orient, input);
     vtkPolyData* out = orient->GetOutput();
     ASSERT_EQ(out->GetNumberOfCells(), static_cast<vtkIdType>(box.Triangles.size()));
     const Measured m = Measure(out, 0.15);
@@ -321,17 +328,10 @@ TEST(RAPOrient, CoarseQuadBoxHasPatternsAwayFromSingularities)
   {
     std::vector<char> corners;
     vtkSmartPointer<vtkPolyData> input = QuadBox(n, corners);
-    vtkNew<vtkCrestLines> crests;
-    crests->SetInputData(input);
-    vtkNew<vtkTensorFieldPropagate> propagate;
-    propagate->SetInputData(input);
-    propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
     vtkNew<vtkRAPOrient> orient;
-    orient->SetInputConnection(propagate->GetOutputPort());
-    orient->SetCurvesConnection(crests->GetOutputPort());
     orient->SetTilingModeToFieldAligned();
     orient->SetRAPSize(0.4 / n);
-    orient->Update();
+    OrientByCrestLines(orient, input);
     vtkPolyData* out = orient->GetOutput();
     ASSERT_EQ(out->GetNumberOfCells(), 6 * n * n);
     vtkDataArray* singular = out->GetCellData()->GetArray("RAPSingular");
