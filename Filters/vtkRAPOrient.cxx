@@ -283,6 +283,451 @@ int SliceOf(const std::vector<rap::Vec3>& p, const std::vector<Eigen::Vector2d>&
   return static_cast<int>(
     std::fmod(std::round(angle / (2.0 * vtkMath::Pi()) * slices) + slices, slices));
 }
+
+// The triangles of each cell, as compressed rows (one allocation, not one per cell).
+struct CellFaces
+{
+  std::vector<int> Start;
+  std::vector<int> List;
+  FaceRange Of(vtkIdType c) const
+  {
+    return FaceRange{ this->List.data() + this->Start[c], this->List.data() + this->Start[c + 1] };
+  }
+};
+
+CellFaces FacesOfCells(const rap::PolyDataMesh& pmesh, vtkIdType numCells)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  CellFaces cells;
+  cells.Start.assign(static_cast<size_t>(numCells) + 1, 0);
+  cells.List.resize(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    ++cells.Start[pmesh.FaceCell[f] + 1];
+  }
+  std::partial_sum(cells.Start.begin(), cells.Start.end(), cells.Start.begin());
+  std::vector<int> fill(cells.Start.begin(), cells.Start.end() - 1);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    cells.List[fill[pmesh.FaceCell[f]]++] = f;
+  }
+  return cells;
+}
+
+// The input's polygons: how many, how many are quads (not strips of four
+// points) and their mean side length, and the most corners of a cell.
+struct QuadCount
+{
+  vtkIdType Quads = 0;
+  vtkIdType Polygons = 0;
+  double MeanSide = 0.0;
+  int MaxCorners = 3;
+};
+
+QuadCount CountQuads(vtkPolyData* input, vtkIdType polyOffset, vtkIdType numCells)
+{
+  QuadCount count;
+  double quadSides = 0.0; // sum of the quads' mean side lengths
+  for (vtkIdType c = polyOffset; c < numCells; ++c)
+  {
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    input->GetCellPoints(c, npts, pts);
+    count.MaxCorners = std::max(count.MaxCorners, static_cast<int>(npts));
+    count.Polygons += 1;
+    if (npts == 4 && input->GetCellType(c) != VTK_TRIANGLE_STRIP)
+    {
+      count.Quads += 1;
+      for (int k = 0; k < 4; ++k)
+      {
+        double a[3], b[3];
+        input->GetPoint(pts[k], a);
+        input->GetPoint(pts[(k + 1) % 4], b);
+        quadSides += 0.25 * std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      }
+    }
+  }
+  count.MeanSide = count.Quads > 0 ? quadSides / static_cast<double>(count.Quads) : 0.0;
+  return count;
+}
+
+// The cell arrays from the tiling of the mesh: each input cell's region,
+// tile corner coordinates, slice, singular flag and motion. Cells are
+// independent, so Fill may run on any split of the cells.
+struct CellTiling
+{
+  vtkPolyData* Input;
+  const rap::PolyDataMesh& PMesh;
+  const rap::OrientedTiling& Tiling;
+  const rap::Orientation& Orient;
+  const rap::FlowRegions& Flow;
+  const CellFaces& Faces;
+  const signed char* Signs;
+  bool QuadCells;
+  int Directions;
+  int CornerValues;
+  int* Regions;
+  float* Motions;
+  float* Corners;
+  int* Slices;
+  unsigned char* Singulars;
+
+  // A cell's corners are input points, a face's corners mesh vertices: they
+  // match by the vertex's input point. A welded seam point counts as its
+  // vertex's point (welded copies are other point ids of the same vertex), a
+  // split vertex's copy as the point it was split from.
+  vtkIdType KeyOf(vtkIdType point) const
+  {
+    const int v = this->PMesh.VertexOfPoint(point);
+    return v >= 0 ? this->PMesh.PointOfVertex(v) : point;
+  }
+
+  // A quad cell: one RAP on the unit square, its direction the mean of its
+  // corners' oriented directions (each corner in the cell's region, from a
+  // fan triangle that holds it). Returns the slice, or -1.
+  int QuadCell(vtkIdList* ids, FaceRange faces, const std::vector<rap::Vec3>& p,
+    std::vector<Eigen::Vector2d>& q, rap::Vec3& cellMotion) const
+  {
+    const rap::SurfaceMesh& mesh = this->PMesh.Mesh;
+    const vtkIdType npts = ids->GetNumberOfIds();
+    q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
+    rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      const vtkIdType pointKey = this->KeyOf(ids->GetId(k));
+      for (int f : faces)
+      {
+        const rap::Triangle& t = mesh.Face(f);
+        int j = -1;
+        for (int c = 0; c < 3; ++c)
+        {
+          j = pointKey == this->PMesh.PointOfVertex(t[c]) ? c : j;
+        }
+        if (j >= 0)
+        {
+          const rap::Vec3 d =
+            this->Orient.Direction(mesh, t[j], this->Tiling.MotionBranch(f, j));
+          w += d;
+          first = k == 0 ? d : first;
+          break;
+        }
+      }
+    }
+    if (w.norm() < 0.5)
+    {
+      w = first;
+    }
+    cellMotion = w.normalized();
+    return SliceOf(p, q, w, this->Directions);
+  }
+
+  // A field-aligned cell: the fan triangles' tile coordinates chained onto
+  // the first one's branch. Returns whether the cell gets no pattern.
+  bool FieldAlignedCell(vtkIdList* ids, FaceRange faces, const std::vector<rap::Vec3>& p,
+    std::vector<Eigen::Vector2d>& q, std::vector<char>& set, std::vector<vtkIdType>& pointKey,
+    bool singularFace) const
+  {
+    const rap::SurfaceMesh& mesh = this->PMesh.Mesh;
+    const vtkIdType npts = ids->GetNumberOfIds();
+    bool bad = singularFace;
+    bool have = false;
+    set.assign(npts, 0);
+    pointKey.resize(npts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      pointKey[k] = this->KeyOf(ids->GetId(k));
+    }
+    for (int f : faces)
+    {
+      const auto& uv = this->Tiling.FaceCoordinates(f);
+      Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+      bool shifted = false;
+      for (int j = 0; j < 3 && have; ++j)
+      {
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          if (pointKey[k] == this->PMesh.PointOfVertex(mesh.Face(f)[j]) && set[k] && !shifted)
+          {
+            shift = (q[k] - uv[j]).array().round().matrix();
+            shifted = true;
+          }
+        }
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          if (pointKey[k] != this->PMesh.PointOfVertex(mesh.Face(f)[j]))
+          {
+            continue;
+          }
+          const Eigen::Vector2d value = uv[j] + shift;
+          if (set[k] && (value - q[k]).norm() > 1e-6)
+          {
+            bad = true;
+          }
+          q[k] = value;
+          set[k] = 1;
+        }
+      }
+      have = true;
+    }
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      bad = bad || !set[k];
+    }
+    if (bad && !singularFace && npts > 3)
+    {
+      // A polygon whose triangles' tiles do not meet on its diagonals (a
+      // seam of the stripes, a jump of the field or a cut runs through
+      // it), none singular: the first triangle's tiles continued over
+      // the whole polygon (its affine map at every corner), rather than
+      // a pattern-free polygon.
+      const int f = faces[0];
+      const rap::Triangle& t = mesh.Face(f);
+      const auto& uv = this->Tiling.FaceCoordinates(f);
+      Eigen::Matrix<double, 3, 2> g;
+      g.col(0) = mesh.Point(t[1]) - mesh.Point(t[0]);
+      g.col(1) = mesh.Point(t[2]) - mesh.Point(t[0]);
+      Eigen::Matrix2d d;
+      d.col(0) = uv[1] - uv[0];
+      d.col(1) = uv[2] - uv[0];
+      const Eigen::Matrix2d gram = g.transpose() * g;
+      if (std::abs(gram.determinant()) > 1e-24 * gram.squaredNorm())
+      {
+        const Eigen::Matrix<double, 2, 3> map = d * gram.inverse() * g.transpose();
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          q[k] = uv[0] + map * (p[k] - mesh.Point(t[0]));
+        }
+        bad = false;
+      }
+    }
+    return bad;
+  }
+
+  // Cells [firstCell, lastCell); returns how many of them are singular.
+  int Fill(vtkIdType firstCell, vtkIdType lastCell) const
+  {
+    const rap::SurfaceMesh& mesh = this->PMesh.Mesh;
+    vtkNew<vtkIdList> ids;
+    std::vector<rap::Vec3> p;
+    std::vector<Eigen::Vector2d> q;
+    std::vector<char> set;
+    std::vector<vtkIdType> pointKey;
+    int badCells = 0;
+    for (vtkIdType c = firstCell; c < lastCell; ++c)
+    {
+      float* cq = this->Corners + c * this->CornerValues;
+      std::fill(cq, cq + this->CornerValues, 0.0f);
+      const FaceRange faces = this->Faces.Of(c);
+      this->Regions[c] =
+        faces.empty() ? -1 : this->Flow.FaceRegion(this->Tiling.PatternFace(faces[0]));
+      this->Slices[c] = -1;
+      this->Singulars[c] = 1;
+      std::fill(this->Motions + 3 * c, this->Motions + 3 * c + 3, 0.0f);
+      if (faces.empty())
+      {
+        continue;
+      }
+      rap::Vec3 cellMotion = this->Tiling.FaceDirection(mesh, faces[0]);
+      this->Input->GetCellPoints(c, ids);
+      const vtkIdType npts = ids->GetNumberOfIds();
+      p.resize(npts);
+      q.assign(npts, Eigen::Vector2d::Zero());
+      int signSum = 0;
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        this->Input->GetPoint(ids->GetId(k), p[k].data());
+        signSum += this->Signs[ids->GetId(k)];
+      }
+      const int flip = signSum < 0 ? this->Directions / 2 : 0;
+      bool bad = false;
+      for (int f : faces)
+      {
+        bad = bad || this->Tiling.IsSingular(f) ||
+          (this->QuadCells && this->Tiling.FaceIndex(f) != 0);
+      }
+      if (this->QuadCells)
+      {
+        if (npts != 4 || this->Input->GetCellType(c) == VTK_TRIANGLE_STRIP)
+        {
+          continue;
+        }
+        const int s = this->QuadCell(ids, faces, p, q, cellMotion);
+        bad = bad || s < 0;
+        this->Slices[c] = bad ? -1 : (s + flip) % this->Directions;
+      }
+      else
+      {
+        bad = this->FieldAlignedCell(ids, faces, p, q, set, pointKey, bad);
+        this->Slices[c] = bad ? -1 : flip;
+      }
+      this->Singulars[c] = bad ? 1 : 0;
+      for (int k = 0; k < 3 && cellMotion.allFinite(); ++k)
+      {
+        this->Motions[3 * c + k] = static_cast<float>(cellMotion[k]);
+      }
+      for (vtkIdType k = 0; k < npts && 2 * k + 1 < this->CornerValues; ++k)
+      {
+        cq[2 * k] = static_cast<float>(q[k].x());
+        cq[2 * k + 1] = static_cast<float>(q[k].y());
+      }
+      badCells += bad ? 1 : 0;
+    }
+    return badCells;
+  }
+};
+
+// The tiling's options from the filter's settings (after UsedRAPSize is set).
+rap::OrientedTiling::Options TilingOptions(
+  vtkRAPOrient* self, int n, double turnUnits, bool quadCells, double meanEdgeLength)
+{
+  rap::OrientedTiling::Options options;
+  options.Orient.Symmetry = n;
+  options.Flow.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
+  // Regions and cuts at the scale of the tiles (defaults: no region smaller
+  // than a tile or narrower than a third of one); cuts kept 1.5 tiles off the
+  // curves, continuations traced for up to 60 tiles.
+  const double tile = quadCells ? 2.0 * meanEdgeLength : self->GetUsedRAPSize();
+  options.Flow.MinimumRegionArea = self->GetMinimumRegionArea() * tile * tile;
+  options.Flow.MinimumRegionWidth = self->GetMinimumRegionWidth() * tile;
+  options.Flow.CurveClearance = 1.5 * tile;
+  options.Flow.NearCurveCost = 8.0;
+  options.Flow.ContinuationLength = 60.0 * tile;
+  options.FieldAligned = !quadCells;
+  options.Stripes.Spacing = self->GetUsedRAPSize();
+  options.Stripes.Iterations = self->GetStripeIterations();
+  return options;
+}
+
+// The output arrays' names, as vtkRAPOrient's settings give them.
+struct ArrayNames
+{
+  const char* Direction;
+  const char* Sign;
+  const char* Region;
+  const char* Corners;
+  const char* Slice;
+  const char* Singular;
+  const char* Motion;
+};
+
+// The point arrays (oriented direction, sign) and the cell arrays (region,
+// tile corners, slice, singular flag, motion) of the tiling, written into
+// huge-page memory in parallel and added to output; returns the number of
+// singular cells.
+int WriteArrays(const rap::PolyDataMesh& pmesh, const rap::OrientedTiling& tiling, int n,
+  const CellFaces& cellFaces, bool quadCells, int directionCount, int maxCorners,
+  const ArrayNames& names, vtkPolyData* input, vtkPolyData* output)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  const rap::Orientation& orient = tiling.GetOrientation();
+  const rap::FlowRegions& flow = tiling.GetFlowRegions();
+  // Point arrays, written directly into huge-page memory, points in parallel.
+  const vtkIdType np = input->GetNumberOfPoints();
+  auto direction = rap::NewHugeArray<vtkDoubleArray>(names.Direction, 3, np);
+  auto sign = rap::NewHugeArray<vtkSignedCharArray>(names.Sign, 1, np);
+  double* directions = direction->GetPointer(0);
+  signed char* signs = sign->GetPointer(0);
+  vtkSMPTools::For(0, np, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType p = first; p < last; ++p)
+    {
+      const int v = pmesh.VertexOfPoint(p);
+      rap::Vec3 d = rap::Vec3::Zero();
+      int s = 1;
+      if (v >= 0)
+      {
+        d = orient.Direction(mesh, v, tiling.VertexMotionBranch(v));
+        s = (tiling.VertexMotionBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
+      }
+      std::copy(d.data(), d.data() + 3, directions + 3 * p);
+      signs[p] = static_cast<signed char>(s);
+    }
+  });
+
+  // Cell arrays, the same way (cells are independent; the cell structure is
+  // built by the first GetCellPoints above, so reading it is thread safe).
+  const vtkIdType numCells = input->GetNumberOfCells();
+  const int cornerValues = 2 * maxCorners;
+  auto region = rap::NewHugeArray<vtkIntArray>(names.Region, 1, numCells);
+  auto corners =
+    rap::NewHugeArray<vtkFloatArray>(names.Corners, cornerValues, numCells);
+  auto slice = rap::NewHugeArray<vtkIntArray>(names.Slice, 1, numCells);
+  auto singular = rap::NewHugeArray<vtkUnsignedCharArray>(names.Singular, 1, numCells);
+  auto motion = rap::NewHugeArray<vtkFloatArray>(names.Motion, 3, numCells);
+  int* regions = region->GetPointer(0);
+  float* motions = motion->GetPointer(0);
+  float* cornerCoordinates = corners->GetPointer(0);
+  int* slices = slice->GetPointer(0);
+  unsigned char* singulars = singular->GetPointer(0);
+
+  const CellTiling cells{ input, pmesh, tiling, orient, flow, cellFaces, signs, quadCells,
+    directionCount, cornerValues, regions, motions, cornerCoordinates, slices, singulars };
+  std::atomic<int> singularCells(0);
+  vtkSMPTools::For(0, numCells, [&](vtkIdType firstCell, vtkIdType lastCell) {
+    singularCells += cells.Fill(firstCell, lastCell);
+  });
+  output->GetPointData()->AddArray(direction);
+  output->GetPointData()->AddArray(sign);
+  output->GetCellData()->AddArray(region);
+  output->GetCellData()->AddArray(corners);
+  output->GetCellData()->AddArray(slice);
+  output->GetCellData()->AddArray(singular);
+  output->GetCellData()->AddArray(motion);
+  return singularCells;
+}
+
+// The cuts (where the motion turns away from the curves) as lines of the
+// input's points, with their turn in degrees and whether each continues a
+// curve; returns the continuations' length.
+double WriteCuts(const rap::FlowRegions& flow, const rap::PolyDataMesh& pmesh, int n,
+  vtkPolyData* input, vtkPolyData* cutOutput)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkFloatArray> turns;
+  turns->SetName("CutTurn");
+  vtkNew<vtkUnsignedCharArray> continues;
+  continues->SetName("ContinuesCurve");
+  double continuation = 0.0;
+  for (size_t k = 0; k < flow.CutEdges().size(); ++k)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(flow.CutEdges()[k]);
+    const vtkIdType line[2] = { pmesh.PointOfVertex(mesh.From(h)), pmesh.PointOfVertex(mesh.To(h)) };
+    lines->InsertNextCell(2, line);
+    turns->InsertNextValue(static_cast<float>(flow.CutTurns()[k] * 360.0 / n));
+    continues->InsertNextValue(flow.CutContinuesCurve()[k]);
+    continuation +=
+      flow.CutContinuesCurve()[k] ? (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm() : 0.0;
+  }
+  cutOutput->SetPoints(input->GetPoints());
+  cutOutput->SetLines(lines);
+  cutOutput->GetCellData()->AddArray(turns);
+  cutOutput->GetCellData()->AddArray(continues);
+  return continuation;
+}
+
+// The curves as the mesh edges they were snapped to, in their direction.
+void WriteCurves(const rap::PolyDataMesh& pmesh, const std::vector<signed char>& curveEdges,
+  vtkPolyData* input, vtkPolyData* curveOutput)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  vtkNew<vtkCellArray> curveLines;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    if (curveEdges[e])
+    {
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      const int a = curveEdges[e] > 0 ? mesh.From(h) : mesh.To(h);
+      const int b = curveEdges[e] > 0 ? mesh.To(h) : mesh.From(h);
+      const vtkIdType line[2] = { pmesh.PointOfVertex(a), pmesh.PointOfVertex(b) };
+      curveLines->InsertNextCell(2, line);
+    }
+  }
+  curveOutput->SetPoints(input->GetPoints());
+  curveOutput->SetLines(curveLines);
+}
 }
 
 vtkRAPOrient::vtkRAPOrient()
@@ -357,6 +802,47 @@ int vtkRAPOrient::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
+vtkDataArray* vtkRAPOrient::FindField(vtkPolyData* input, vtkInformationVector** inputVector)
+{
+  vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
+  vtkInformation* fieldInfo = this->GetInputArrayInformation(0);
+  const char* fieldName = fieldInfo && fieldInfo->Has(vtkDataObject::FIELD_NAME())
+    ? fieldInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!field && fieldName && std::string(fieldName) == "FieldTensor")
+  {
+    field = input->GetPointData()->GetArray("FieldDirection");
+  }
+  if (!field || input->GetPointData()->GetArray(field->GetName()) != field)
+  {
+    std::string available;
+    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
+    {
+      const char* name = input->GetPointData()->GetArrayName(i);
+      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+    }
+    vtkErrorMacro("vtkRAPOrient: the surface has no point field array '"
+      << (fieldName ? fieldName : "(none)")
+      << (fieldName && std::string(fieldName) == "FieldTensor" ? "' (nor 'FieldDirection')" : "'")
+      << "; point arrays: " << (available.empty() ? "none" : available));
+    return nullptr;
+  }
+  return field;
+}
+
+void vtkRAPOrient::ClearResults()
+{
+  this->NumberOfRegions = this->NumberOfCutEdges = this->NumberOfBranchFaces = 0;
+  this->NumberOfSingularCells = this->NumberOfFilledPoints = 0;
+  this->CutLength = this->ContinuationLength = 0.0;
+  this->NumberOfMergedRegions = 0;
+  this->BoundaryAgreement = 1.0;
+  this->UsedRAPSize = 0.0;
+  this->UsedQuadCells = false;
+  this->NumberOfCurveGaps = 0;
+  std::fill(this->StepSeconds, this->StepSeconds + kSteps, 0.0);
+}
+
 int vtkRAPOrient::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -368,15 +854,7 @@ int vtkRAPOrient::RequestData(
   output->Initialize();
   cutOutput->Initialize();
   curveOutput->Initialize();
-  this->NumberOfRegions = this->NumberOfCutEdges = this->NumberOfBranchFaces = 0;
-  this->NumberOfSingularCells = this->NumberOfFilledPoints = 0;
-  this->CutLength = this->ContinuationLength = 0.0;
-  this->NumberOfMergedRegions = 0;
-  this->BoundaryAgreement = 1.0;
-  this->UsedRAPSize = 0.0;
-  this->UsedQuadCells = false;
-  this->NumberOfCurveGaps = 0;
-  std::fill(this->StepSeconds, this->StepSeconds + kSteps, 0.0);
+  this->ClearResults();
   auto clock = std::chrono::steady_clock::now();
 
   const int n = this->Symmetry;
@@ -409,27 +887,9 @@ int vtkRAPOrient::RequestData(
   this->StepSeconds[0] = SecondsSince(clock);
 
   // The field.
-  vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
-  vtkInformation* fieldInfo = this->GetInputArrayInformation(0);
-  const char* fieldName = fieldInfo && fieldInfo->Has(vtkDataObject::FIELD_NAME())
-    ? fieldInfo->Get(vtkDataObject::FIELD_NAME())
-    : nullptr;
-  if (!field && fieldName && std::string(fieldName) == "FieldTensor")
+  vtkDataArray* field = this->FindField(input, inputVector);
+  if (!field)
   {
-    field = input->GetPointData()->GetArray("FieldDirection");
-  }
-  if (!field || input->GetPointData()->GetArray(field->GetName()) != field)
-  {
-    std::string available;
-    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
-    {
-      const char* name = input->GetPointData()->GetArrayName(i);
-      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
-    }
-    vtkErrorMacro("vtkRAPOrient: the surface has no point field array '"
-      << (fieldName ? fieldName : "(none)")
-      << (fieldName && std::string(fieldName) == "FieldTensor" ? "' (nor 'FieldDirection')" : "'")
-      << "; point arrays: " << (available.empty() ? "none" : available));
     return 0;
   }
   std::vector<rap::Vec3> representatives;
@@ -467,52 +927,10 @@ int vtkRAPOrient::RequestData(
   // Quads or field-aligned.
   const vtkIdType numCells = input->GetNumberOfCells();
   const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  // The triangles of each cell, as compressed rows (one allocation, not one per cell).
-  std::vector<int> cellFaceStart(static_cast<size_t>(numCells) + 1, 0);
-  std::vector<int> cellFaceList(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    ++cellFaceStart[pmesh.FaceCell[f] + 1];
-  }
-  std::partial_sum(cellFaceStart.begin(), cellFaceStart.end(), cellFaceStart.begin());
-  {
-    std::vector<int> fill(cellFaceStart.begin(), cellFaceStart.end() - 1);
-    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-    {
-      cellFaceList[fill[pmesh.FaceCell[f]]++] = f;
-    }
-  }
-  auto cellSize = [input](vtkIdType c) {
-    vtkIdType npts = 0;
-    const vtkIdType* pts = nullptr;
-    input->GetCellPoints(c, npts, pts);
-    return npts;
-  };
-  vtkIdType quads = 0, polygons = 0;
-  double quadSides = 0.0; // sum of the quads' mean side lengths
-  for (vtkIdType c = polyOffset; c < numCells; ++c)
-  {
-    const int type = input->GetCellType(c);
-    polygons += 1;
-    if (cellSize(c) == 4 && type != VTK_TRIANGLE_STRIP)
-    {
-      quads += 1;
-      vtkIdType npts = 0;
-      const vtkIdType* pts = nullptr;
-      input->GetCellPoints(c, npts, pts);
-      for (int k = 0; k < 4; ++k)
-      {
-        double a[3], b[3];
-        input->GetPoint(pts[k], a);
-        input->GetPoint(pts[(k + 1) % 4], b);
-        quadSides += 0.25 * std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-      }
-    }
-  }
-  // One RAP per quad only where a quad is about one RAP long (within a factor
-  // 1.6 of RAPSize, when set): a fine simulation grid would give RAPs of a
-  // few pixels, a coarse one huge RAPs.
-  const double quadSide = quads > 0 ? quadSides / static_cast<double>(quads) : 0.0;
+  const CellFaces cellFaces = FacesOfCells(pmesh, numCells);
+  const QuadCount count = CountQuads(input, polyOffset, numCells);
+  const vtkIdType quads = count.Quads, polygons = count.Polygons;
+  const double quadSide = count.MeanSide;
   const bool quadsAreRAPSized = this->RAPSize <= 0.0 ||
     (quadSide > this->RAPSize / 1.6 && quadSide < this->RAPSize * 1.6);
   bool quadCells = this->TilingMode == QUAD_CELLS ||
@@ -527,21 +945,8 @@ int vtkRAPOrient::RequestData(
 
   this->SetProgressText("orient");
   this->UpdateProgress(0.2);
-  rap::OrientedTiling::Options options;
-  options.Orient.Symmetry = n;
-  options.Flow.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
-  // Regions and cuts at the scale of the tiles (defaults: no region smaller
-  // than a tile or narrower than a third of one); cuts kept 1.5 tiles off the
-  // curves, continuations traced for up to 60 tiles.
-  const double tile = quadCells ? 2.0 * mesh.MeanEdgeLength() : this->UsedRAPSize;
-  options.Flow.MinimumRegionArea = this->MinimumRegionArea * tile * tile;
-  options.Flow.MinimumRegionWidth = this->MinimumRegionWidth * tile;
-  options.Flow.CurveClearance = 1.5 * tile;
-  options.Flow.NearCurveCost = 8.0;
-  options.Flow.ContinuationLength = 60.0 * tile;
-  options.FieldAligned = !quadCells;
-  options.Stripes.Spacing = this->UsedRAPSize;
-  options.Stripes.Iterations = this->StripeIterations;
+  const rap::OrientedTiling::Options options =
+    TilingOptions(this, n, turnUnits, quadCells, mesh.MeanEdgeLength());
   rap::OrientedTiling& tiling = *this->Tiling;
   if (!tiling.Compute(mesh, representatives, curveEdges, options, error, rap::SMPFor))
   {
@@ -558,274 +963,16 @@ int vtkRAPOrient::RequestData(
   const rap::Orientation& orient = tiling.GetOrientation();
   const rap::FlowRegions& flow = tiling.GetFlowRegions();
 
-  // Point arrays, written directly into huge-page memory, points in parallel.
   output->ShallowCopy(input);
-  const vtkIdType np = input->GetNumberOfPoints();
-  auto direction = rap::NewHugeArray<vtkDoubleArray>(this->DirectionArrayName, 3, np);
-  auto sign = rap::NewHugeArray<vtkSignedCharArray>(this->SignArrayName, 1, np);
-  double* directions = direction->GetPointer(0);
-  signed char* signs = sign->GetPointer(0);
-  vtkSMPTools::For(0, np, [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType p = first; p < last; ++p)
-    {
-      const int v = pmesh.VertexOfPoint(p);
-      rap::Vec3 d = rap::Vec3::Zero();
-      int s = 1;
-      if (v >= 0)
-      {
-        d = orient.Direction(mesh, v, tiling.VertexMotionBranch(v));
-        s = (tiling.VertexMotionBranch(v) * (4 / n)) % 4 < 2 ? 1 : -1;
-      }
-      std::copy(d.data(), d.data() + 3, directions + 3 * p);
-      signs[p] = static_cast<signed char>(s);
-    }
-  });
+  this->NumberOfSingularCells = WriteArrays(pmesh, tiling, n, cellFaces, quadCells,
+    this->NumberOfDirections, count.MaxCorners,
+    { this->DirectionArrayName, this->SignArrayName, this->RegionArrayName,
+      this->CornerCoordinatesArrayName, this->SliceArrayName, this->SingularArrayName,
+      this->MotionArrayName },
+    input, output);
 
-  // Cell arrays, the same way (cells are independent; the cell structure is
-  // built by the first GetCellPoints above, so reading it is thread safe).
-  int maxCorners = 3;
-  for (vtkIdType c = polyOffset; c < numCells; ++c)
-  {
-    maxCorners = std::max(maxCorners, static_cast<int>(cellSize(c)));
-  }
-  const int cornerValues = 2 * maxCorners;
-  auto region = rap::NewHugeArray<vtkIntArray>(this->RegionArrayName, 1, numCells);
-  auto corners =
-    rap::NewHugeArray<vtkFloatArray>(this->CornerCoordinatesArrayName, cornerValues, numCells);
-  auto slice = rap::NewHugeArray<vtkIntArray>(this->SliceArrayName, 1, numCells);
-  auto singular = rap::NewHugeArray<vtkUnsignedCharArray>(this->SingularArrayName, 1, numCells);
-  auto motion = rap::NewHugeArray<vtkFloatArray>(this->MotionArrayName, 3, numCells);
-  int* regions = region->GetPointer(0);
-  float* motions = motion->GetPointer(0);
-  float* cornerCoordinates = corners->GetPointer(0);
-  int* slices = slice->GetPointer(0);
-  unsigned char* singulars = singular->GetPointer(0);
-
-  const int directionCount = this->NumberOfDirections;
-  // A cell's corners are input points, a face's corners mesh vertices: they
-  // match by the vertex's input point. A welded seam point counts as its
-  // vertex's point (welded copies are other point ids of the same vertex), a
-  // split vertex's copy as the point it was split from.
-  auto KeyOf = [&pmesh](vtkIdType point) {
-    const int v = pmesh.VertexOfPoint(point);
-    return v >= 0 ? pmesh.PointOfVertex(v) : point;
-  };
-  std::atomic<int> singularCells(0);
-  vtkSMPTools::For(0, numCells, [&](vtkIdType firstCell, vtkIdType lastCell) {
-    vtkNew<vtkIdList> ids;
-    std::vector<rap::Vec3> p;
-    std::vector<Eigen::Vector2d> q;
-    std::vector<char> set;
-    std::vector<vtkIdType> pointKey;
-    int badCells = 0;
-    for (vtkIdType c = firstCell; c < lastCell; ++c)
-    {
-      float* cq = cornerCoordinates + c * cornerValues;
-      std::fill(cq, cq + cornerValues, 0.0f);
-      const FaceRange faces{ cellFaceList.data() + cellFaceStart[c],
-        cellFaceList.data() + cellFaceStart[c + 1] };
-      regions[c] = faces.empty() ? -1 : flow.FaceRegion(tiling.PatternFace(faces[0]));
-      slices[c] = -1;
-      singulars[c] = 1;
-      std::fill(motions + 3 * c, motions + 3 * c + 3, 0.0f);
-      if (faces.empty())
-      {
-        continue;
-      }
-      rap::Vec3 cellMotion = tiling.FaceDirection(mesh, faces[0]);
-      input->GetCellPoints(c, ids);
-      const vtkIdType npts = ids->GetNumberOfIds();
-      p.resize(npts);
-      q.assign(npts, Eigen::Vector2d::Zero());
-      int signSum = 0;
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        input->GetPoint(ids->GetId(k), p[k].data());
-        signSum += signs[ids->GetId(k)];
-      }
-      const int flip = signSum < 0 ? directionCount / 2 : 0;
-      bool bad = false;
-      for (int f : faces)
-      {
-        bad = bad || tiling.IsSingular(f) || (quadCells && tiling.FaceIndex(f) != 0);
-      }
-      if (quadCells)
-      {
-        if (npts != 4 || input->GetCellType(c) == VTK_TRIANGLE_STRIP)
-        {
-          continue;
-        }
-        q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
-        // The cell's direction: the mean of its corners' oriented directions
-        // (each corner in the cell's region, from a fan triangle that holds it).
-        rap::Vec3 w = rap::Vec3::Zero(), first = rap::Vec3::Zero();
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          const vtkIdType pointKey = KeyOf(ids->GetId(k));
-          for (int f : faces)
-          {
-            const rap::Triangle& t = mesh.Face(f);
-            int j = -1;
-            for (int c = 0; c < 3; ++c)
-            {
-              j = pointKey == pmesh.PointOfVertex(t[c]) ? c : j;
-            }
-            if (j >= 0)
-            {
-              const rap::Vec3 d = orient.Direction(mesh, t[j], tiling.MotionBranch(f, j));
-              w += d;
-              first = k == 0 ? d : first;
-              break;
-            }
-          }
-        }
-        if (w.norm() < 0.5)
-        {
-          w = first;
-        }
-        cellMotion = w.normalized();
-        const int s = SliceOf(p, q, w, directionCount);
-        bad = bad || s < 0;
-        slices[c] = bad ? -1 : (s + flip) % directionCount;
-      }
-      else
-      {
-        // Field-aligned: chain the fan triangles onto the first one's branch.
-        const bool singularFace = bad;
-        bool have = false;
-        set.assign(npts, 0);
-        pointKey.resize(npts);
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          pointKey[k] = KeyOf(ids->GetId(k));
-        }
-        for (int f : faces)
-        {
-          const auto& uv = tiling.FaceCoordinates(f);
-          Eigen::Vector2d shift = Eigen::Vector2d::Zero();
-          bool shifted = false;
-          for (int j = 0; j < 3 && have; ++j)
-          {
-            for (vtkIdType k = 0; k < npts; ++k)
-            {
-              if (pointKey[k] == pmesh.PointOfVertex(mesh.Face(f)[j]) && set[k] && !shifted)
-              {
-                shift = (q[k] - uv[j]).array().round().matrix();
-                shifted = true;
-              }
-            }
-          }
-          for (int j = 0; j < 3; ++j)
-          {
-            for (vtkIdType k = 0; k < npts; ++k)
-            {
-              if (pointKey[k] != pmesh.PointOfVertex(mesh.Face(f)[j]))
-              {
-                continue;
-              }
-              const Eigen::Vector2d value = uv[j] + shift;
-              if (set[k] && (value - q[k]).norm() > 1e-6)
-              {
-                bad = true;
-              }
-              q[k] = value;
-              set[k] = 1;
-            }
-          }
-          have = true;
-        }
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          bad = bad || !set[k];
-        }
-        if (bad && !singularFace && npts > 3)
-        {
-          // A polygon whose triangles' tiles do not meet on its diagonals (a
-          // seam of the stripes, a jump of the field or a cut runs through
-          // it), none singular: the first triangle's tiles continued over
-          // the whole polygon (its affine map at every corner), rather than
-          // a pattern-free polygon.
-          const int f = faces[0];
-          const rap::Triangle& t = mesh.Face(f);
-          const auto& uv = tiling.FaceCoordinates(f);
-          Eigen::Matrix<double, 3, 2> g;
-          g.col(0) = mesh.Point(t[1]) - mesh.Point(t[0]);
-          g.col(1) = mesh.Point(t[2]) - mesh.Point(t[0]);
-          Eigen::Matrix2d d;
-          d.col(0) = uv[1] - uv[0];
-          d.col(1) = uv[2] - uv[0];
-          const Eigen::Matrix2d gram = g.transpose() * g;
-          if (std::abs(gram.determinant()) > 1e-24 * gram.squaredNorm())
-          {
-            const Eigen::Matrix<double, 2, 3> map = d * gram.inverse() * g.transpose();
-            for (vtkIdType k = 0; k < npts; ++k)
-            {
-              q[k] = uv[0] + map * (p[k] - mesh.Point(t[0]));
-            }
-            bad = false;
-          }
-        }
-        slices[c] = bad ? -1 : flip;
-      }
-      singulars[c] = bad ? 1 : 0;
-      for (int k = 0; k < 3 && cellMotion.allFinite(); ++k)
-      {
-        motions[3 * c + k] = static_cast<float>(cellMotion[k]);
-      }
-      for (vtkIdType k = 0; k < npts && 2 * k + 1 < cornerValues; ++k)
-      {
-        cq[2 * k] = static_cast<float>(q[k].x());
-        cq[2 * k + 1] = static_cast<float>(q[k].y());
-      }
-      badCells += bad ? 1 : 0;
-    }
-    singularCells += badCells;
-  });
-  this->NumberOfSingularCells = singularCells;
-  output->GetPointData()->AddArray(direction);
-  output->GetPointData()->AddArray(sign);
-  output->GetCellData()->AddArray(region);
-  output->GetCellData()->AddArray(corners);
-  output->GetCellData()->AddArray(slice);
-  output->GetCellData()->AddArray(singular);
-  output->GetCellData()->AddArray(motion);
-
-  // The cuts: where the motion turns away from the curves.
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkFloatArray> turns;
-  turns->SetName("CutTurn");
-  vtkNew<vtkUnsignedCharArray> continues;
-  continues->SetName("ContinuesCurve");
-  for (size_t k = 0; k < flow.CutEdges().size(); ++k)
-  {
-    const int h = mesh.EdgeHalfEdgeOf(flow.CutEdges()[k]);
-    const vtkIdType line[2] = { pmesh.PointOfVertex(mesh.From(h)), pmesh.PointOfVertex(mesh.To(h)) };
-    lines->InsertNextCell(2, line);
-    turns->InsertNextValue(static_cast<float>(flow.CutTurns()[k] * 360.0 / n));
-    continues->InsertNextValue(flow.CutContinuesCurve()[k]);
-    this->ContinuationLength +=
-      flow.CutContinuesCurve()[k] ? (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm() : 0.0;
-  }
-  cutOutput->SetPoints(input->GetPoints());
-  cutOutput->SetLines(lines);
-  cutOutput->GetCellData()->AddArray(turns);
-  cutOutput->GetCellData()->AddArray(continues);
-
-  // The curves as the mesh edges they were snapped to, in their direction.
-  vtkNew<vtkCellArray> curveLines;
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    if (curveEdges[e])
-    {
-      const int h = mesh.EdgeHalfEdgeOf(e);
-      const int a = curveEdges[e] > 0 ? mesh.From(h) : mesh.To(h);
-      const int b = curveEdges[e] > 0 ? mesh.To(h) : mesh.From(h);
-      const vtkIdType line[2] = { pmesh.PointOfVertex(a), pmesh.PointOfVertex(b) };
-      curveLines->InsertNextCell(2, line);
-    }
-  }
-  curveOutput->SetPoints(input->GetPoints());
-  curveOutput->SetLines(curveLines);
+  this->ContinuationLength = WriteCuts(flow, pmesh, n, input, cutOutput);
+  WriteCurves(pmesh, curveEdges, input, curveOutput);
 
   this->NumberOfRegions = flow.NumberOfRegions();
   this->NumberOfCutEdges = static_cast<int>(flow.CutEdges().size());

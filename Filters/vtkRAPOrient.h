@@ -265,6 +265,13 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /**
+   * The field array to orient (FieldDirection stands in for a missing
+   * FieldTensor); null after an error that names what is there.
+   */
+  vtkDataArray* FindField(vtkPolyData* input, vtkInformationVector** inputVector);
+  /** The results an update reports (counts, lengths, step times), as before any. */
+  void ClearResults();
 
   int Symmetry;
   double BoundaryTurn;
