@@ -1007,6 +1007,26 @@ double vtkRAPIllusion::PlaceView(vtkPolyData* curves)
     (2.0 * camera->GetDistance() * std::tan(0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle())));
 }
 
+bool vtkRAPIllusion::PrepareWindow()
+{
+  vtkInternals* I = this->Internals;
+  this->SetProgressText("render");
+  if (!I->Window)
+  {
+    std::string windowError;
+    I->Window = rap::NewOffscreenRenderWindow(windowError);
+    if (!I->Window)
+    {
+      this->Fail("cannot render: " + windowError);
+      return false;
+    }
+    I->Window->SetMultiSamples(8);
+    I->Window->AddRenderer(I->Renderer);
+  }
+  I->Window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+  return true;
+}
+
 int vtkRAPIllusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -1051,20 +1071,10 @@ int vtkRAPIllusion::RequestData(
   }
 
   // The window first: a machine that cannot render fails before the stages.
-  this->SetProgressText("render");
-  if (!I->Window)
+  if (!this->PrepareWindow())
   {
-    std::string windowError;
-    I->Window = rap::NewOffscreenRenderWindow(windowError);
-    if (!I->Window)
-    {
-      this->Fail("cannot render: " + windowError);
-      return 0;
-    }
-    I->Window->SetMultiSamples(8);
-    I->Window->AddRenderer(I->Renderer);
+    return 0;
   }
-  I->Window->SetSize(this->ImageSize[0], this->ImageSize[1]);
 
   // Stage 1: the field, as a point array of fieldMesh, and the salient curves
   // that separate regions (crest lines or the user's curves), if any.

@@ -396,6 +396,8 @@ protected:
    * made again only when the user's data changed; false after Fail.
    */
   bool PrepareInput(vtkPolyData* userInput, vtkPolyData* userCurves);
+  /** The offscreen window at the picture's size, made on first use; false after Fail. */
+  bool PrepareWindow();
   /**
    * Stage 1: the mesh with the field (and its array's name), the salient
    * curves (nullptr when none) and the arrays to bring back to the user's
