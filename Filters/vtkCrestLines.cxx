@@ -209,10 +209,11 @@ int vtkCrestLines::RequestData(
   {
     return 1; // nothing in, nothing out
   }
-  const char* names[] = { this->TypeArrayName, this->StrengthArrayName, this->LengthArrayName,
+  const ArrayNames names{ this->TypeArrayName, this->StrengthArrayName, this->LengthArrayName,
     this->CurveIdArrayName, this->TangentArrayName, this->SurfaceEdgeArrayName,
     this->SurfaceEdgeWeightArrayName };
-  for (const char* name : names)
+  for (const char* name : { names.Type, names.Strength, names.Length, names.CurveId, names.Tangent,
+         names.SurfaceEdge, names.SurfaceEdgeWeight })
   {
     if (!name || !*name)
     {
@@ -295,10 +296,7 @@ int vtkCrestLines::RequestData(
   rap::CrestLines& core = *this->Crests;
   core.Extract(converted.Mesh, field, options);
 
-  WriteCurves(core, converted,
-    { this->TypeArrayName, this->StrengthArrayName, this->LengthArrayName, this->CurveIdArrayName,
-      this->TangentArrayName, this->SurfaceEdgeArrayName, this->SurfaceEdgeWeightArrayName },
-    output);
+  WriteCurves(core, converted, names, output);
   this->UpdateProgress(1.0);
   return 1;
 }
