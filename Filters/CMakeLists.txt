@@ -3,6 +3,7 @@
 set(rap_filters_classes
   vtkCrestLines
   vtkPrincipalCurvatures
+  vtkRAPArrays
   vtkRAPFlowerSource
   vtkRAPOrient
   vtkTensorFieldPropagate)
@@ -29,7 +30,8 @@ set(rap_filters_private_classes
   rapPrincipalCurvatures
   rapStreamline
   rapStripeParameterization
-  rapSurfaceMesh)
+  rapSurfaceMesh
+  rapTileFrame)
 # Header-only helpers of the cores.
 set(rap_filters_private_headers
   rapMath.h

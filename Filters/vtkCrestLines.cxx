@@ -1,5 +1,6 @@
 #include "vtkCrestLines.h"
 
+#include "vtkRAPArrays.h"
 #include "rapCrestLines.h"
 #include "rapPolyData.h"
 #include "rapPrincipalCurvatures.h"
@@ -166,13 +167,13 @@ vtkCrestLines::vtkCrestLines()
   , Curvatures(new rap::PrincipalCurvatures)
   , Crests(new rap::CrestLines)
 {
-  this->SetTypeArrayName("CrestType");
-  this->SetStrengthArrayName("CrestStrength");
-  this->SetLengthArrayName("CrestLength");
-  this->SetCurveIdArrayName("CurveId");
-  this->SetTangentArrayName("CrestTangent");
-  this->SetSurfaceEdgeArrayName("SurfaceEdge");
-  this->SetSurfaceEdgeWeightArrayName("SurfaceEdgeWeight");
+  this->SetTypeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CREST_TYPE));
+  this->SetStrengthArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CREST_STRENGTH));
+  this->SetLengthArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CREST_LENGTH));
+  this->SetCurveIdArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CURVE_ID));
+  this->SetTangentArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CREST_TANGENT));
+  this->SetSurfaceEdgeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
+  this->SetSurfaceEdgeWeightArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
   const char* inputs[] = { "MaxCurvature", "MinCurvature", "MaxCurvatureDirection",
     "MinCurvatureDirection", "MaxCurvatureDerivative", "MinCurvatureDerivative" };
   for (int i = 0; i < 6; ++i)

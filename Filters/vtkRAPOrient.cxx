@@ -1,8 +1,10 @@
 #include "vtkRAPOrient.h"
 
+#include "vtkRAPArrays.h"
 #include "rapCurveSnap.h"
 #include "rapOrientedTiling.h"
 #include "rapPolyData.h"
+#include "rapTileFrame.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -253,35 +255,15 @@ struct FaceRange
 };
 
 // Slice (0..slices-1) of world direction w in a cell whose corners p have RAP
-// coordinates q, fitted as vtkRAPMapper does; -1 if it is undefined.
+// coordinates q, by the rule vtkRAPMapper uses too (rapTileFrame); -1 if it
+// is undefined.
 int SliceOf(const std::vector<rap::Vec3>& p, const std::vector<Eigen::Vector2d>& q,
   const rap::Vec3& w, int slices)
 {
-  rap::Vec3 pc = rap::Vec3::Zero();
-  Eigen::Vector2d qc = Eigen::Vector2d::Zero();
-  for (size_t k = 0; k < p.size(); ++k)
-  {
-    pc += p[k];
-    qc += q[k];
-  }
-  pc /= static_cast<double>(p.size());
-  qc /= static_cast<double>(p.size());
-  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-  Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
-  for (size_t k = 0; k < p.size(); ++k)
-  {
-    a += (q[k] - qc) * (q[k] - qc).transpose();
-    b += (p[k] - pc) * (q[k] - qc).transpose();
-  }
-  const Eigen::Matrix<double, 3, 2> jac = b * a.inverse();
-  const Eigen::Vector2d dq = (jac.transpose() * jac).ldlt().solve(jac.transpose() * w);
-  if (!dq.allFinite() || dq.norm() == 0.0)
-  {
-    return -1;
-  }
-  const double angle = std::atan2(dq.y(), dq.x());
-  return static_cast<int>(
-    std::fmod(std::round(angle / (2.0 * vtkMath::Pi()) * slices) + slices, slices));
+  rap::TileFrame frame;
+  return rap::FitTileFrame(p.data(), q.data(), p.size(), frame)
+    ? rap::SliceOfDirection(frame, w, slices)
+    : -1;
 }
 
 // The triangles of each cell, as compressed rows (one allocation, not one per cell).
@@ -541,7 +523,6 @@ struct CellTiling
         this->Input->GetPoint(ids->GetId(k), p[k].data());
         signSum += this->Signs[ids->GetId(k)];
       }
-      const int flip = signSum < 0 ? this->Directions / 2 : 0;
       bool bad = false;
       for (int f : faces)
       {
@@ -556,12 +537,12 @@ struct CellTiling
         }
         const int s = this->QuadCell(ids, faces, p, q, cellMotion);
         bad = bad || s < 0;
-        this->Slices[c] = bad ? -1 : (s + flip) % this->Directions;
+        this->Slices[c] = bad ? -1 : vtkRAPArrays::SignedSlice(s, signSum, this->Directions);
       }
       else
       {
         bad = this->FieldAlignedCell(ids, faces, p, q, set, pointKey, bad);
-        this->Slices[c] = bad ? -1 : flip;
+        this->Slices[c] = bad ? -1 : vtkRAPArrays::SignedSlice(0, signSum, this->Directions);
       }
       this->Singulars[c] = bad ? 1 : 0;
       for (int k = 0; k < 3 && cellMotion.allFinite(); ++k)
@@ -687,9 +668,9 @@ double WriteCuts(const rap::FlowRegions& flow, const rap::PolyDataMesh& pmesh, i
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkFloatArray> turns;
-  turns->SetName("CutTurn");
+  turns->SetName(vtkRAPArrays::GetName(vtkRAPArrays::CUT_TURN));
   vtkNew<vtkUnsignedCharArray> continues;
-  continues->SetName("ContinuesCurve");
+  continues->SetName(vtkRAPArrays::GetName(vtkRAPArrays::CONTINUES_CURVE));
   double continuation = 0.0;
   for (size_t k = 0; k < flow.CutEdges().size(); ++k)
   {
@@ -767,16 +748,16 @@ vtkRAPOrient::vtkRAPOrient()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
   this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "FieldTensor");
-  this->SetDirectionArrayName("RAPDirection");
-  this->SetSignArrayName("RAPSign");
-  this->SetRegionArrayName("RegionId");
-  this->SetCornerCoordinatesArrayName("RAPCornerCoordinates");
-  this->SetSliceArrayName("RAPSlice");
-  this->SetSingularArrayName("RAPSingular");
-  this->SetMotionArrayName("RAPMotion");
-  this->SetSurfaceEdgeArrayName("SurfaceEdge");
-  this->SetSurfaceEdgeWeightArrayName("SurfaceEdgeWeight");
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkRAPArrays::GetName(vtkRAPArrays::FIELD_TENSOR));
+  this->SetDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
+  this->SetSignArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SIGN));
+  this->SetRegionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::REGION_ID));
+  this->SetCornerCoordinatesArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_CORNER_COORDINATES));
+  this->SetSliceArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SLICE));
+  this->SetSingularArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SINGULAR));
+  this->SetMotionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_MOTION));
+  this->SetSurfaceEdgeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
+  this->SetSurfaceEdgeWeightArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
 }
 
 vtkRAPOrient::~vtkRAPOrient()
@@ -809,9 +790,12 @@ vtkDataArray* vtkRAPOrient::FindField(vtkPolyData* input, vtkInformationVector**
   const char* fieldName = fieldInfo && fieldInfo->Has(vtkDataObject::FIELD_NAME())
     ? fieldInfo->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
-  if (!field && fieldName && std::string(fieldName) == "FieldTensor")
+  const std::string tensorName = vtkRAPArrays::GetName(vtkRAPArrays::FIELD_TENSOR);
+  const char* directionName = vtkRAPArrays::GetName(vtkRAPArrays::FIELD_DIRECTION);
+  const bool defaultField = fieldName && fieldName == tensorName;
+  if (!field && defaultField)
   {
-    field = input->GetPointData()->GetArray("FieldDirection");
+    field = input->GetPointData()->GetArray(directionName);
   }
   if (!field || input->GetPointData()->GetArray(field->GetName()) != field)
   {
@@ -823,7 +807,7 @@ vtkDataArray* vtkRAPOrient::FindField(vtkPolyData* input, vtkInformationVector**
     }
     vtkErrorMacro("vtkRAPOrient: the surface has no point field array '"
       << (fieldName ? fieldName : "(none)")
-      << (fieldName && std::string(fieldName) == "FieldTensor" ? "' (nor 'FieldDirection')" : "'")
+      << (defaultField ? "' (nor '" + std::string(directionName) + "')" : std::string("'"))
       << "; point arrays: " << (available.empty() ? "none" : available));
     return nullptr;
   }

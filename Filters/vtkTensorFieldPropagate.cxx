@@ -1,5 +1,6 @@
 #include "vtkTensorFieldPropagate.h"
 
+#include "vtkRAPArrays.h"
 #include "rapCurveSnap.h"
 #include "rapFieldPropagation.h"
 #include "rapPolyData.h"
@@ -50,12 +51,12 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , DirectSolverMaximumSize(5000)
   , SolverTolerance(1e-5)
   , MaximumIterations(500)
-  , FieldTensorArrayName("FieldTensor")
-  , FieldDirectionArrayName("FieldDirection")
-  , FieldMagnitudeArrayName("FieldMagnitude")
-  , SingularityIndexArrayName("SingularityIndex")
-  , SurfaceEdgeArrayName("SurfaceEdge")
-  , SurfaceEdgeWeightArrayName("SurfaceEdgeWeight")
+  , FieldTensorArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FIELD_TENSOR))
+  , FieldDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FIELD_DIRECTION))
+  , FieldMagnitudeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FIELD_MAGNITUDE))
+  , SingularityIndexArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SINGULARITY_INDEX))
+  , SurfaceEdgeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE))
+  , SurfaceEdgeWeightArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT))
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
   , NumberOfIntrinsicFlips(0)

@@ -1,5 +1,6 @@
 #include "vtkRAPIllusion.h"
 
+#include "vtkRAPArrays.h"
 #include "vtkRAPMapper.h"
 #include "vtkCrestLines.h"
 #include "vtkFlowAdjust.h"
@@ -1220,7 +1221,7 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   vtkCamera* camera = renderer->GetActiveCamera();
   vtkMatrix4x4* m =
     camera->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
-  vtkDataArray* directions = mesh->GetPointData()->GetArray("RAPDirection");
+  vtkDataArray* directions = mesh->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
   vtkNew<vtkUnsignedCharArray> encoded;
   encoded->SetNumberOfComponents(3);
   encoded->SetNumberOfTuples(mesh->GetNumberOfPoints());

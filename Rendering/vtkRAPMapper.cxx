@@ -1,9 +1,11 @@
 #include "vtkRAPMapper.h"
 
+#include "vtkRAPArrays.h"
 #include "vtkMath.h"
 #include "vtkRAPPatternSource.h"
 
 #include "rapPolyData.h"
+#include "rapTileFrame.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -305,11 +307,11 @@ vtkRAPMapper::vtkRAPMapper()
   , Delegate(vtkSmartPointer<vtkRAPOpenGLDelegate>::New())
 {
   this->SetNumberOfInputPorts(2);
-  this->SetCornerCoordinatesArrayName("RAPCornerCoordinates");
-  this->SetSliceArrayName("RAPSlice");
-  this->SetDirectionArrayName("RAPDirection");
-  this->SetSignArrayName("RAPSign");
-  this->SetSingularArrayName("RAPSingular");
+  this->SetCornerCoordinatesArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_CORNER_COORDINATES));
+  this->SetSliceArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SLICE));
+  this->SetDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
+  this->SetSignArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SIGN));
+  this->SetSingularArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SINGULAR));
   this->ScreenSizeRange[0] = this->ScreenSizeRange[1] = 0.0;
   this->NeutralColor[0] = this->NeutralColor[1] = this->NeutralColor[2] = 0.5;
   this->ScalarVisibilityOff();
@@ -423,8 +425,8 @@ public:
 private:
   bool Coordinates(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
     vtkIdType cellSize, bool quad);
-  bool SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
-    const Eigen::Matrix<double, 3, 2>& jac, double& slice) const;
+  bool SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const rap::TileFrame& jac,
+    double& slice) const;
 
   vtkPolyData* Input;
   const RenderArrays& Arrays;
@@ -479,21 +481,22 @@ bool RenderBuilder::Coordinates(vtkIdType cellId, vtkIdType n, const vtkIdType* 
   return finite;
 }
 
-// The direction slice: the slice array, or the direction's angle in the
-// cell's (s, t) frame (jac maps coordinate directions to space), then the sign.
+// The direction slice: the slice array, or the direction's slice in the
+// cell's (s, t) frame (jac maps coordinate directions to space; the rule of
+// vtkRAPOrient, rapTileFrame), then the sign rule (vtkRAPArrays::SignedSlice).
 bool RenderBuilder::SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
-  const Eigen::Matrix<double, 3, 2>& jac, double& slice) const
+  const rap::TileFrame& jac, double& slice) const
 {
   const RenderArrays& a = this->Arrays;
-  slice = 0.0;
+  int s = 0;
   if (a.Slice)
   {
-    slice = std::round(a.Slice->GetComponent(cellId, 0));
-    if (!(slice >= 0.0))
+    const double value = std::round(a.Slice->GetComponent(cellId, 0));
+    if (!(value >= 0.0))
     {
       return false;
     }
-    slice = std::fmod(slice, static_cast<double>(this->Slices));
+    s = static_cast<int>(std::fmod(value, static_cast<double>(this->Slices)));
   }
   else if (a.Direction)
   {
@@ -509,28 +512,18 @@ bool RenderBuilder::SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
     {
       w = first;
     }
-    const Eigen::Matrix2d g = jac.transpose() * jac;
-    const Eigen::Vector2d dq = g.ldlt().solve(jac.transpose() * w);
-    if (!w.allFinite() || !dq.allFinite() || !(dq.norm() > 0.0))
+    s = rap::SliceOfDirection(jac, w, this->Slices);
+    if (s < 0)
     {
       return false;
     }
-    const double angle = std::atan2(dq.y(), dq.x());
-    slice = std::fmod(
-      std::round(angle / (2.0 * vtkMath::Pi()) * this->Slices) + this->Slices, this->Slices);
   }
-  if (a.Sign)
+  double signSum = 0.0;
+  for (vtkIdType k = 0; a.Sign && k < (a.SignOnPoints ? n : 1); ++k)
   {
-    double s = 0.0;
-    for (vtkIdType k = 0; k < (a.SignOnPoints ? n : 1); ++k)
-    {
-      s += a.Sign->GetComponent(a.SignOnPoints ? pts[k] : cellId, 0);
-    }
-    if (s < 0.0)
-    {
-      slice = std::fmod(slice + this->Slices / 2, static_cast<double>(this->Slices));
-    }
+    signSum += a.Sign->GetComponent(a.SignOnPoints ? pts[k] : cellId, 0);
   }
+  slice = vtkRAPArrays::SignedSlice(s, signSum, this->Slices);
   return true;
 }
 
@@ -548,28 +541,8 @@ void RenderBuilder::Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, con
     pattern = false;
   }
   // Affine fit P ~ Pc + J (Q - Qc): J maps coordinate directions to space.
-  Eigen::Vector3d pc = Eigen::Vector3d::Zero();
-  Eigen::Vector2d qc = Eigen::Vector2d::Zero();
-  for (vtkIdType k = 0; k < n; ++k)
-  {
-    pc += this->P[k];
-    qc += this->Q[k];
-  }
-  pc /= static_cast<double>(n);
-  qc /= static_cast<double>(n);
-  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-  Eigen::Matrix<double, 3, 2> b = Eigen::Matrix<double, 3, 2>::Zero();
-  for (vtkIdType k = 0; k < n; ++k)
-  {
-    a += (this->Q[k] - qc) * (this->Q[k] - qc).transpose();
-    b += (this->P[k] - pc) * (this->Q[k] - qc).transpose();
-  }
-  Eigen::Matrix<double, 3, 2> jac = Eigen::Matrix<double, 3, 2>::Zero();
-  pattern = pattern && std::abs(a.determinant()) > 1e-20 * (a.squaredNorm() + 1e-300);
-  if (pattern)
-  {
-    jac = b * a.inverse();
-  }
+  rap::TileFrame jac = rap::TileFrame::Zero();
+  pattern = pattern && rap::FitTileFrame(this->P.data(), this->Q.data(), this->P.size(), jac);
   double slice = 0.0;
   pattern = pattern && this->SliceOf(cellId, n, pts, jac, slice);
   if (pattern)

@@ -90,6 +90,7 @@ else ()
   message(STATUS "xdotool not found: TestInteractiveProgram (rap-illusion --interactive) is not added")
 endif ()
 rap_add_test(TestFlowAdjust)
+rap_add_test(TestRapArrays LIBRARIES VTK::RenderingCore)
 rap_add_test(TestItemBuffer)
 rap_add_test(TestImageEnhancements LIBRARIES opencv_core opencv_imgproc)
 # The public image filters (vtkImage*): planar-field textures and enhancements.

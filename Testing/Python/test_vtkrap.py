@@ -12,7 +12,7 @@ class VtkrapPackage(unittest.TestCase):
         for name in ("vtkRAPFlowerSource", "vtkRAPPatternSource", "vtkRAPMapper",
                      "vtkRAPIllusion", "vtkRAPOrient", "vtkPrincipalCurvatures",
                      "vtkCrestLines", "vtkTensorFieldPropagate", "vtkFlowAdjust",
-                     "vtkRAPInteractiveView"):
+                     "vtkRAPInteractiveView", "vtkRAPArrays"):
             self.assertIn(name, vtkrap.__all__)
             self.assertTrue(hasattr(vtkrap, name))
 
@@ -52,10 +52,20 @@ class VtkrapPackage(unittest.TestCase):
             self.assertIn(stage, stages)
         self.assertGreater(illusion.GetNumberOfCurves(), 10)
         mesh = illusion.GetProcessedMesh()
-        for name in ("FieldTensor", "RAPDirection", "RAPSign"):
-            self.assertIsNotNone(mesh.GetPointData().GetArray(name), name)
-        for name in ("RAPCornerCoordinates", "RAPSlice", "RegionId", "RAPMotion", "FlowReversed"):
-            self.assertIsNotNone(mesh.GetCellData().GetArray(name), name)
+        # The arrays of the stage contract, by the contract's names and places.
+        contract = vtkrap.vtkRAPArrays
+        for array in (contract.FIELD_TENSOR, contract.RAP_DIRECTION, contract.RAP_SIGN,
+                      contract.RAP_CORNER_COORDINATES, contract.RAP_SLICE, contract.REGION_ID,
+                      contract.RAP_MOTION, contract.FLOW_REVERSED):
+            name = contract.GetName(array)
+            data = (mesh.GetPointData() if contract.GetAssociation(array) == 0
+                    else mesh.GetCellData())
+            found = data.GetArray(name)
+            self.assertIsNotNone(found, name)
+            self.assertGreaterEqual(found.GetNumberOfComponents(),
+                                    contract.GetMinimumNumberOfComponents(array))
+            self.assertLessEqual(found.GetNumberOfComponents(),
+                                 contract.GetMaximumNumberOfComponents(array))
         # What the picture achieves, after Update: the shape cue along the crests.
         self.assertGreater(illusion.GetVisibleCurveLength(), 100.0)
         self.assertGreaterEqual(illusion.GetOppositeShare(), 0.8)

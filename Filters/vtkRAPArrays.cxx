@@ -1,0 +1,165 @@
+#include "vtkRAPArrays.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+#include <cstring>
+
+vtkStandardNewMacro(vtkRAPArrays);
+
+namespace
+{
+struct Entry
+{
+  const char* Name;
+  int Association;
+  int MinComponents;
+  int MaxComponents;
+  const char* Producer;
+};
+
+constexpr int Point = vtkDataObject::POINT;
+constexpr int Cell = vtkDataObject::CELL;
+
+// In the order of vtkRAPArrays::Array.
+const Entry Table[vtkRAPArrays::NUMBER_OF_ARRAYS] = {
+  { "CrestType", Cell, 1, 1, "vtkCrestLines" },
+  { "CrestStrength", Cell, 1, 1, "vtkCrestLines" },
+  { "CrestLength", Cell, 1, 1, "vtkCrestLines" },
+  { "CurveId", Cell, 1, 1, "vtkCrestLines" },
+  { "CrestTangent", Point, 3, 3, "vtkCrestLines" },
+  { "SurfaceEdge", Point, 2, 2, "vtkCrestLines" },
+  { "SurfaceEdgeWeight", Point, 1, 1, "vtkCrestLines" },
+  { "FieldTensor", Point, 6, 9, "vtkTensorFieldPropagate" },
+  { "FieldDirection", Point, 3, 3, "vtkTensorFieldPropagate" },
+  { "FieldMagnitude", Point, 1, 1, "vtkTensorFieldPropagate" },
+  { "SingularityIndex", Cell, 1, 1, "vtkTensorFieldPropagate" },
+  { "RAPDirection", Point, 3, 3, "vtkRAPOrient" },
+  { "RAPSign", Point, 1, 1, "vtkRAPOrient" },
+  { "RegionId", Cell, 1, 1, "vtkRAPOrient" },
+  { "RAPCornerCoordinates", Cell, 6, VTK_INT_MAX, "vtkRAPOrient" },
+  { "RAPSlice", Cell, 1, 1, "vtkRAPOrient" },
+  { "RAPSingular", Cell, 1, 1, "vtkRAPOrient" },
+  { "RAPMotion", Cell, 3, 3, "vtkRAPOrient" },
+  { "CutTurn", Cell, 1, 1, "vtkRAPOrient" },
+  { "ContinuesCurve", Cell, 1, 1, "vtkRAPOrient" },
+  { "FlowReversed", Cell, 1, 1, "vtkFlowAdjust" },
+  { "OppositionAngle", Cell, 1, 1, "vtkFlowAdjust" },
+  { "Opposition", Cell, 1, 1, "vtkFlowAdjust" },
+};
+
+const Entry* EntryOf(int array)
+{
+  return array >= 0 && array < vtkRAPArrays::NUMBER_OF_ARRAYS ? &Table[array] : nullptr;
+}
+}
+
+const char* vtkRAPArrays::GetName(int array)
+{
+  const Entry* e = EntryOf(array);
+  return e ? e->Name : nullptr;
+}
+
+int vtkRAPArrays::GetAssociation(int array)
+{
+  const Entry* e = EntryOf(array);
+  return e ? e->Association : -1;
+}
+
+int vtkRAPArrays::GetMinimumNumberOfComponents(int array)
+{
+  const Entry* e = EntryOf(array);
+  return e ? e->MinComponents : 0;
+}
+
+int vtkRAPArrays::GetMaximumNumberOfComponents(int array)
+{
+  const Entry* e = EntryOf(array);
+  return e ? e->MaxComponents : 0;
+}
+
+const char* vtkRAPArrays::GetProducer(int array)
+{
+  const Entry* e = EntryOf(array);
+  return e ? e->Producer : nullptr;
+}
+
+int vtkRAPArrays::FromName(const char* name)
+{
+  for (int a = 0; name && a < NUMBER_OF_ARRAYS; ++a)
+  {
+    if (std::strcmp(Table[a].Name, name) == 0)
+    {
+      return a;
+    }
+  }
+  return -1;
+}
+
+int vtkRAPArrays::SignedSlice(int slice, double signSum, int slices)
+{
+  if (slice < 0 || slices < 1)
+  {
+    return slice < 0 ? -1 : slice;
+  }
+  return signSum < 0.0 ? (slice + slices / 2) % slices : slice % slices;
+}
+
+vtkDataArray* vtkRAPArrays::Find(vtkDataSet* data, int array, const char* name, std::string& error)
+{
+  error.clear();
+  const Entry* e = EntryOf(array);
+  if (!e)
+  {
+    error = "vtkRAPArrays: no array " + std::to_string(array) + " in the contract";
+    return nullptr;
+  }
+  name = name && *name ? name : e->Name;
+  const bool onPoints = e->Association == Point;
+  vtkDataSetAttributes* attributes = !data ? nullptr
+                                     : onPoints
+                                       ? static_cast<vtkDataSetAttributes*>(data->GetPointData())
+                                       : data->GetCellData();
+  vtkDataArray* a = attributes ? attributes->GetArray(name) : nullptr;
+  if (!a)
+  {
+    return nullptr;
+  }
+  const char* kind = onPoints ? "point" : "cell";
+  const vtkIdType tuples = onPoints ? data->GetNumberOfPoints() : data->GetNumberOfCells();
+  const int comps = a->GetNumberOfComponents();
+  if (comps < e->MinComponents || comps > e->MaxComponents ||
+      (array == RAP_CORNER_COORDINATES && comps % 2 != 0))
+  {
+    error =
+      std::string(kind) + " array '" + name + "' has " + std::to_string(comps) + " components; " +
+      (array == RAP_CORNER_COORDINATES         ? "it needs (s, t) pairs, at least 3"
+        : e->MinComponents == e->MaxComponents ? "expected " + std::to_string(e->MinComponents)
+                                               : "expected " + std::to_string(e->MinComponents) +
+                                                   " to " + std::to_string(e->MaxComponents));
+    return nullptr;
+  }
+  if (a->GetNumberOfTuples() != tuples)
+  {
+    error = std::string(kind) + " array '" + name + "' has " +
+            std::to_string(a->GetNumberOfTuples()) + " values; the data has " +
+            std::to_string(tuples) + " " + kind + "s";
+    return nullptr;
+  }
+  return a;
+}
+
+void vtkRAPArrays::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  for (int a = 0; a < NUMBER_OF_ARRAYS; ++a)
+  {
+    os << indent << Table[a].Name << ": " << (Table[a].Association == Point ? "point" : "cell")
+       << ", from " << Table[a].Producer << "\n";
+  }
+}

@@ -1,0 +1,217 @@
+// vtkRAPArrays, the contract between the stages: every stage's output carries
+// each array of the contract under its default name, with the contract's
+// association and shape; the sign rule and the tile-frame rule that orient
+// and the mapper share (rapTileFrame) against brute force.
+#include "vtkRAPArrays.h"
+
+#include "rapTileFrame.h"
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCrestLines.h"
+#include "vtkDataArray.h"
+#include "vtkFlowAdjust.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRAPFlowerSource.h"
+#include "vtkRAPOrient.h"
+#include "vtkTensorFieldPropagate.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <string>
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// The arrays a data set carries that the contract names, checked by Find.
+void ExpectCarries(vtkPolyData* data, std::initializer_list<int> arrays, const char* stage)
+{
+  for (int a : arrays)
+  {
+    std::string error;
+    vtkDataArray* found = vtkRAPArrays::Find(data, a, nullptr, error);
+    EXPECT_NE(found, nullptr) << stage << " lacks " << vtkRAPArrays::GetName(a) << " " << error;
+    EXPECT_TRUE(error.empty()) << error;
+    EXPECT_STREQ(vtkRAPArrays::GetProducer(a), stage);
+  }
+}
+}
+
+TEST(RapArrays, TableIsComplete)
+{
+  std::set<std::string> names;
+  for (int a = 0; a < vtkRAPArrays::NUMBER_OF_ARRAYS; ++a)
+  {
+    ASSERT_NE(vtkRAPArrays::GetName(a), nullptr);
+    EXPECT_TRUE(names.insert(vtkRAPArrays::GetName(a)).second)
+      << "twice: " << vtkRAPArrays::GetName(a);
+    EXPECT_EQ(vtkRAPArrays::FromName(vtkRAPArrays::GetName(a)), a);
+    const int association = vtkRAPArrays::GetAssociation(a);
+    EXPECT_TRUE(association == vtkDataObject::POINT || association == vtkDataObject::CELL);
+    EXPECT_GE(
+      vtkRAPArrays::GetMaximumNumberOfComponents(a), vtkRAPArrays::GetMinimumNumberOfComponents(a));
+    EXPECT_GE(vtkRAPArrays::GetMinimumNumberOfComponents(a), 1);
+  }
+  EXPECT_EQ(vtkRAPArrays::GetName(vtkRAPArrays::NUMBER_OF_ARRAYS), nullptr);
+  EXPECT_EQ(vtkRAPArrays::GetName(-1), nullptr);
+  EXPECT_EQ(vtkRAPArrays::FromName("NoSuchArray"), -1);
+  EXPECT_EQ(vtkRAPArrays::FromName(nullptr), -1);
+}
+
+// Each stage's defaults are the contract's names, and its output carries
+// them in the contract's shape: crest lines -> propagate -> orient -> flow
+// adjustment on the flower.
+TEST(RapArrays, EveryStageWritesTheContract)
+{
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->SetThetaResolution(24);
+  flower->SetPhiResolution(48);
+  flower->OutputTrianglesOn();
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputConnection(flower->GetOutputPort());
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputConnection(flower->GetOutputPort());
+  propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetInputConnection(propagate->GetOutputPort());
+  orient->SetCurvesConnection(crests->GetOutputPort());
+  orient->SetRAPSize(0.15);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0.0, 0.0, 5.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  vtkNew<vtkFlowAdjust> adjust;
+  adjust->SetInputConnection(orient->GetOutputPort(0));
+  adjust->SetCurvesConnection(orient->GetOutputPort(2));
+  adjust->SetCamera(camera);
+  adjust->SetImageSize(200, 200);
+  adjust->Update();
+
+  vtkPolyData* curves = crests->GetOutput();
+  ASSERT_GT(curves->GetNumberOfCells(), 0);
+  using A = vtkRAPArrays;
+  ExpectCarries(curves,
+    { A::CREST_TYPE, A::CREST_STRENGTH, A::CREST_LENGTH, A::CURVE_ID, A::CREST_TANGENT,
+      A::SURFACE_EDGE, A::SURFACE_EDGE_WEIGHT },
+    "vtkCrestLines");
+  ExpectCarries(propagate->GetOutput(),
+    { A::FIELD_TENSOR, A::FIELD_DIRECTION, A::FIELD_MAGNITUDE, A::SINGULARITY_INDEX },
+    "vtkTensorFieldPropagate");
+  ExpectCarries(orient->GetOutput(0),
+    { A::RAP_DIRECTION, A::RAP_SIGN, A::REGION_ID, A::RAP_CORNER_COORDINATES, A::RAP_SLICE,
+      A::RAP_SINGULAR, A::RAP_MOTION },
+    "vtkRAPOrient");
+  vtkPolyData* cuts = orient->GetOutput(1);
+  ASSERT_GT(cuts->GetNumberOfCells(), 0) << "the flower's open crest lines have continuations";
+  ExpectCarries(cuts, { A::CUT_TURN, A::CONTINUES_CURVE }, "vtkRAPOrient");
+  ExpectCarries(adjust->GetOutput(0), { A::FLOW_REVERSED }, "vtkFlowAdjust");
+  ASSERT_GT(adjust->GetOutput(1)->GetNumberOfCells(), 0);
+  ExpectCarries(adjust->GetOutput(1), { A::OPPOSITION_ANGLE, A::OPPOSITION }, "vtkFlowAdjust");
+
+  // Find reports a wrong shape in one line naming the array, and nothing
+  // for an absent array.
+  std::string error;
+  EXPECT_EQ(A::Find(orient->GetOutput(0), A::RAP_DIRECTION, "RAPSign", error), nullptr);
+  EXPECT_NE(error.find("'RAPSign' has 1 components; expected 3"), std::string::npos) << error;
+  EXPECT_EQ(A::Find(orient->GetOutput(0), A::RAP_SLICE, "NoSuchArray", error), nullptr);
+  EXPECT_TRUE(error.empty());
+  vtkNew<vtkPolyData> fewer;
+  fewer->ShallowCopy(orient->GetOutput(0));
+  vtkNew<vtkPolyData> half;
+  half->SetPoints(fewer->GetPoints());
+  half->GetCellData()->AddArray(fewer->GetCellData()->GetArray("RAPSlice"));
+  EXPECT_EQ(A::Find(half, A::RAP_SLICE, nullptr, error), nullptr);
+  EXPECT_NE(error.find("the data has 0 cells"), std::string::npos) << error;
+}
+
+// The sign rule is its own inverse, keeps -1, and turns by half a turn
+// exactly where the sign sum is negative.
+TEST(RapArrays, SignRuleIsAnInvolution)
+{
+  for (int slices : { 1, 2, 4, 8, 16 })
+  {
+    for (int s = -1; s < slices; ++s)
+    {
+      for (double sum : { -3.0, -1.0, 0.0, 1.0, 4.0 })
+      {
+        const int once = vtkRAPArrays::SignedSlice(s, sum, slices);
+        EXPECT_EQ(vtkRAPArrays::SignedSlice(once, sum, slices), s);
+        EXPECT_EQ(once, s < 0 ? -1 : sum < 0.0 ? (s + slices / 2) % slices : s);
+      }
+    }
+  }
+}
+
+// FitTileFrame recovers an affine map exactly, and SliceOfDirection agrees
+// with the brute-force nearest slice of the direction's coordinate angle.
+TEST(RapArrays, TileFrameAgainstBruteForce)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    rap::TileFrame truth;
+    for (int i = 0; i < 3; ++i)
+    {
+      truth(i, 0) = u(random);
+      truth(i, 1) = u(random);
+    }
+    if (truth.col(0).cross(truth.col(1)).norm() < 0.05)
+    {
+      continue;
+    }
+    const Eigen::Vector3d origin(u(random), u(random), u(random));
+    const int n = 3 + trial % 2;
+    std::vector<Eigen::Vector2d> q(n);
+    std::vector<Eigen::Vector3d> p(n);
+    for (int k = 0; k < n; ++k)
+    {
+      q[k] = Eigen::Vector2d(u(random), u(random)) * 5.0;
+      p[k] = origin + truth * q[k];
+    }
+    rap::TileFrame frame;
+    ASSERT_TRUE(rap::FitTileFrame(p.data(), q.data(), p.size(), frame));
+    EXPECT_LT((frame - truth).norm(), 1e-9 * truth.norm());
+    // A direction in the tile plane at a known coordinate angle.
+    const double angle = u(random) * kPi;
+    const Eigen::Vector2d dq(std::cos(angle), std::sin(angle));
+    const Eigen::Vector3d w = truth * dq * (1.0 + u(random) * 0.5 + 0.6);
+    for (int slices : { 4, 8, 16 })
+    {
+      int best = -1;
+      double bestDistance = 10.0;
+      for (int s = 0; s < slices; ++s)
+      {
+        const double d = std::abs(std::remainder(angle - 2.0 * kPi * s / slices, 2.0 * kPi));
+        if (d < bestDistance - 1e-12)
+        {
+          bestDistance = d;
+          best = s;
+        }
+      }
+      if (std::abs(bestDistance - kPi / slices) > 1e-6) // not on a tie
+      {
+        EXPECT_EQ(rap::SliceOfDirection(frame, w, slices), best);
+      }
+    }
+  }
+  // Degenerate coordinates (all on a line) and zero directions: undefined.
+  const std::vector<Eigen::Vector2d> line = { { 0, 0 }, { 1, 1 }, { 2, 2 } };
+  const std::vector<Eigen::Vector3d> pts = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  rap::TileFrame frame;
+  EXPECT_FALSE(rap::FitTileFrame(pts.data(), line.data(), 3, frame));
+  EXPECT_EQ(rap::SliceOfDirection(frame, Eigen::Vector3d(1, 0, 0), 8), -1);
+  const std::vector<Eigen::Vector2d> square = { { 0, 0 }, { 1, 0 }, { 0, 1 } };
+  ASSERT_TRUE(rap::FitTileFrame(pts.data(), square.data(), 3, frame));
+  EXPECT_EQ(rap::SliceOfDirection(frame, Eigen::Vector3d::Zero(), 8), -1);
+  EXPECT_EQ(rap::SliceOfDirection(frame, Eigen::Vector3d(0, 1, 0), 8), 2);
+  EXPECT_EQ(rap::SliceOfDirection(frame, Eigen::Vector3d(-1, 0, 0), 8), 4);
+}
