@@ -717,7 +717,7 @@ vtkRAPOrient::vtkRAPOrient()
   , TilingMode(AUTOMATIC)
   , RAPSize(0.0)
   , UsedRAPSize(0.0)
-  , CurveTolerance(0.0)
+  , CurveTolerance(0.01)
   , NumberOfDirections(36)
   , StripeIterations(4)
   , MinimumRegionArea(1.0)
@@ -890,8 +890,7 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
   std::vector<signed char> curveEdges;
-  const double tolerance =
-    this->CurveTolerance > 0.0 ? this->CurveTolerance : mesh.MeanEdgeLength();
+  const double tolerance = this->CurveTolerance * mesh.BoundsDiagonal();
   if (!SnapCurves(pmesh, curves, tolerance, this->SurfaceEdgeArrayName,
         this->SurfaceEdgeWeightArrayName, curveEdges, this->NumberOfCurveGaps, error))
   {

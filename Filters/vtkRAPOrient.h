@@ -15,7 +15,8 @@
  * Input port 1 (optional): salient curves, polylines (vtkCrestLines output or
  * the user's own) on or near the surface, followed along mesh edges through
  * the vertices their samples snap to (rap::CurveEdges; an error if a curve
- * point is farther from the surface than CurveTolerance). Curves that carry
+ * point is farther from the surface than CurveTolerance of the bounding-box
+ * diagonal). Curves that carry
  * their mesh location (point arrays SurfaceEdgeArrayName and
  * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) stay on the
  * sheet of the surface they were made on; others snap to the nearest
@@ -112,8 +113,12 @@ public:
   void SetCurvesData(vtkDataObject* curves) { this->SetInputData(1, curves); }
 
   ///@{
-  /** Symmetry of the field: 1 vector, 2 line (default), 4 cross. */
-  vtkSetMacro(Symmetry, int);
+  /**
+   * Symmetry of the field: 1 vector, 2 line (default), 4 cross (clamped to
+   * 1-4; 3 is an error when the filter runs). The setting of the same name in
+   * vtkTensorFieldPropagate, vtkFlowAdjust and vtkRAPIllusion.
+   */
+  vtkSetClampMacro(Symmetry, int, 1, 4);
   vtkGetMacro(Symmetry, int);
   ///@}
 
@@ -157,10 +162,12 @@ public:
 
   ///@{
   /**
-   * Largest distance of a curve point from the surface (default 0: one mean edge
-   * length of the surface).
+   * Largest distance of a curve point from the surface, as a fraction of the
+   * surface's bounding-box diagonal (default 0.01): the unit and default of
+   * vtkTensorFieldPropagate's CurveTolerance, so that curves the field stage
+   * takes are taken here too.
    */
-  vtkSetMacro(CurveTolerance, double);
+  vtkSetClampMacro(CurveTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CurveTolerance, double);
   ///@}
 

@@ -42,7 +42,7 @@ struct vtkTensorFieldPropagate::Core
 };
 
 vtkTensorFieldPropagate::vtkTensorFieldPropagate()
-  : SymmetryOrder(2)
+  : Symmetry(2)
   , Fallback(FALLBACK_SMOOTHEST)
   , SoftGuidance(true)
   , SmoothingWeight(1.0)
@@ -101,12 +101,12 @@ vtkTensorFieldPropagate::Core* vtkTensorFieldPropagate::SurfaceCore(
   return this->Cache.get();
 }
 
-void vtkTensorFieldPropagate::SetConstraintCurvesConnection(vtkAlgorithmOutput* output)
+void vtkTensorFieldPropagate::SetCurvesConnection(vtkAlgorithmOutput* output)
 {
   this->SetInputConnection(1, output);
 }
 
-void vtkTensorFieldPropagate::SetConstraintCurvesData(vtkDataObject* curves)
+void vtkTensorFieldPropagate::SetCurvesData(vtkDataObject* curves)
 {
   this->SetInputData(1, curves);
 }
@@ -383,10 +383,10 @@ int vtkTensorFieldPropagate::RequestData(
   this->NumberOfIterations = 0;
   this->NumberOfIntrinsicFlips = 0;
   this->CurveSeconds = this->SolveSeconds = 0.0;
-  if (this->SymmetryOrder != 1 && this->SymmetryOrder != 2 && this->SymmetryOrder != 4)
+  if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {
     vtkErrorMacro(
-      "SymmetryOrder must be 1 (vectors), 2 (lines) or 4 (crosses), not " << this->SymmetryOrder);
+      "Symmetry must be 1 (vectors), 2 (lines) or 4 (crosses), not " << this->Symmetry);
     return 0;
   }
   std::string error;
@@ -420,7 +420,7 @@ int vtkTensorFieldPropagate::RequestData(
   this->UpdateProgress(0.1);
 
   rap::FieldPropagation::Options& options = core.Propagation->GetOptions();
-  options.Symmetry = this->SymmetryOrder;
+  options.Symmetry = this->Symmetry;
   options.Unconstrained = this->Fallback == FALLBACK_NONE
     ? rap::FieldPropagation::Fallback::None
     : (this->Fallback == FALLBACK_PRINCIPAL_CURVATURE ? rap::FieldPropagation::Fallback::Curvature
@@ -483,7 +483,7 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   static const char* fallbacks[] = { "None", "Smoothest", "PrincipalCurvature" };
   static const char* solvers[] = { "Automatic", "Direct", "Multilevel" };
-  os << indent << "SymmetryOrder: " << this->SymmetryOrder << "\n";
+  os << indent << "Symmetry: " << this->Symmetry << "\n";
   os << indent << "Fallback: " << fallbacks[this->Fallback] << "\n";
   os << indent << "ConstraintMaskArrayName: "
      << (this->ConstraintMaskArrayName.empty() ? "(none)" : this->ConstraintMaskArrayName) << "\n";

@@ -6,7 +6,7 @@
  * vtkTensorFieldPropagate solves Laplace's equation for a tangential
  * symmetric traceless tensor field with parallel transport between vertex
  * tangent planes (the paper's Sect. 4.1; shared/docs/algorithms.md section
- * 2), in the power form of an N-direction field: SymmetryOrder 1 (vector
+ * 2), in the power form of an N-direction field: Symmetry 1 (vector
  * field), 2 (line field, the default) or 4 (cross field). The work is done by
  * the VTK-free rap::FieldPropagation, which this class holds while it
  * executes; this class validates, converts arrays, snaps the curves to the
@@ -85,7 +85,7 @@
  * SOLVER_AUTOMATIC (default): direct up to DirectSolverMaximumSize unknowns,
  * where it is as fast and exact, multilevel above.
  *
- * Defaults: SymmetryOrder 2, FALLBACK_SMOOTHEST, no mask, SoftGuidance on,
+ * Defaults: Symmetry 2, FALLBACK_SMOOTHEST, no mask, SoftGuidance on,
  * SmoothingWeight 1, CurveTolerance 0.01, SOLVER_AUTOMATIC,
  * DirectSolverMaximumSize 5000, SolverTolerance 1e-5, MaximumIterations 500.
  *
@@ -122,15 +122,37 @@ public:
   };
 
   ///@{
-  /** The constraint polylines (input port 1, optional). */
-  void SetConstraintCurvesConnection(vtkAlgorithmOutput* output);
-  void SetConstraintCurvesData(vtkDataObject* curves);
+  /**
+   * The constraint polylines (input port 1, optional): the curves port, named
+   * as in vtkRAPOrient, vtkFlowAdjust and vtkRAPIllusion.
+   */
+  void SetCurvesConnection(vtkAlgorithmOutput* output);
+  void SetCurvesData(vtkDataObject* curves);
   ///@}
 
   ///@{
-  /** 1 (vector field), 2 (line field) or 4 (cross field); default 2. */
-  vtkSetMacro(SymmetryOrder, int);
-  vtkGetMacro(SymmetryOrder, int);
+  /**
+   * 1 (vector field), 2 (line field) or 4 (cross field); default 2, the
+   * setting of the same name in vtkRAPOrient, vtkFlowAdjust and
+   * vtkRAPIllusion. Values are clamped to 1-4; 3 is an error when the filter
+   * runs.
+   */
+  vtkSetClampMacro(Symmetry, int, 1, 4);
+  vtkGetMacro(Symmetry, int);
+  ///@}
+
+  ///@{
+  /**
+   * The names of earlier versions, kept for scripts: SetConstraintCurves* is
+   * SetCurves*, SymmetryOrder is Symmetry.
+   */
+  void SetConstraintCurvesConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetCurvesConnection(output);
+  }
+  void SetConstraintCurvesData(vtkDataObject* curves) { this->SetCurvesData(curves); }
+  void SetSymmetryOrder(int symmetry) { this->SetSymmetry(symmetry); }
+  int GetSymmetryOrder() { return this->GetSymmetry(); }
   ///@}
 
   ///@{
@@ -277,7 +299,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SymmetryOrder;
+  int Symmetry;
   int Fallback;
   std::string ConstraintMaskArrayName;
   bool SoftGuidance;

@@ -191,7 +191,7 @@
         <InputArrayDomain name="guidance_array" attribute_type="point" number_of_components="3,6,9" optional="1"/>
         <Documentation>The surface.</Documentation>
       </InputProperty>
-      <InputProperty name="ConstraintCurves" command="SetInputConnection" port_index="1">
+      <InputProperty name="Curves" command="SetInputConnection" port_index="1">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
         <Hints><Optional/></Hints>
@@ -205,7 +205,7 @@
         <Hints><NoDefault/></Hints>
         <Documentation>Point array guiding the field (3-vectors, or 6- or 9-component tensors); None: the curves only.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="SymmetryOrder" command="SetSymmetryOrder"
+      <IntVectorProperty name="Symmetry" command="SetSymmetry"
                          number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="1" text="Vector field"/>
@@ -329,9 +329,9 @@
         <Documentation>Object-space length of one tile (field-aligned tiling); 0: 1/40 of the bounding-box diagonal.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CurveTolerance" command="SetCurveTolerance"
-                            number_of_elements="1" default_values="0">
+                            number_of_elements="1" default_values="0.01">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Largest distance of a curve point from the surface (0: one mean edge length).</Documentation>
+        <Documentation>Largest distance of a curve point from the surface, relative to its bounding-box diagonal (as in Tensor Field Propagate).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfDirections" command="SetNumberOfDirections"
                          number_of_elements="1" default_values="36" panel_visibility="advanced">

@@ -147,7 +147,7 @@ public:
    * field source's own (see the class description). GetUsedSymmetry() is the
    * one the settings give.
    */
-  vtkSetMacro(Symmetry, int);
+  vtkSetClampMacro(Symmetry, int, 0, 4);
   vtkGetMacro(Symmetry, int);
   int GetUsedSymmetry() const;
   ///@}

@@ -15,7 +15,7 @@ LoadPlugin(plugin, ns=globals())
 
 flower = RAPFlower()
 crest = CrestLines(Input=flower)
-field = TensorFieldPropagate(Input=flower, ConstraintCurves=crest)
+field = TensorFieldPropagate(Input=flower, Curves=crest)
 orient = RAPOrient(Input=field, Curves=crest)
 
 view = GetActiveViewOrCreate('RenderView')

@@ -66,7 +66,7 @@ def main(argv):
     crest.SetInputData(mesh)
     propagate = vtkrap.vtkTensorFieldPropagate()
     propagate.SetInputData(mesh)
-    propagate.SetConstraintCurvesConnection(crest.GetOutputPort())
+    propagate.SetCurvesConnection(crest.GetOutputPort())
     orient = vtkrap.vtkRAPOrient()
     orient.SetInputConnection(propagate.GetOutputPort())
     orient.SetCurvesConnection(crest.GetOutputPort())

@@ -56,8 +56,8 @@ def main(argv):
 
     propagate = vtkrap.vtkTensorFieldPropagate()
     propagate.SetInputConnection(flower.GetOutputPort())
-    propagate.SetConstraintCurvesConnection(curves.GetOutputPort())
-    propagate.SetSymmetryOrder(args.symmetry)
+    propagate.SetCurvesConnection(curves.GetOutputPort())
+    propagate.SetSymmetry(args.symmetry)
 
     writer = vtkXMLPolyDataWriter()
     writer.SetInputConnection(propagate.GetOutputPort())

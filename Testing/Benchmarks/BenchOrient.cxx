@@ -75,7 +75,7 @@ double PropagateSeconds(vtkPolyData* poly)
   const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(poly);
-  propagate->SetSymmetryOrder(2);
+  propagate->SetSymmetry(2);
   propagate->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "FieldDirection");
   propagate->Update();

@@ -205,7 +205,7 @@ double FilterSeconds(const rap::test::MeshData& data, const std::vector<Curve>& 
   polylines->SetLines(lines);
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(surface);
-  propagate->SetConstraintCurvesData(polylines);
+  propagate->SetCurvesData(polylines);
   const auto start = Clock::now();
   propagate->Update();
   const double seconds = Since(start);

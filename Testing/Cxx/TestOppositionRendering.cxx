@@ -74,7 +74,7 @@ protected:
     }
     auto plane = ToPolyData(grid);
     this->Propagate->SetInputData(plane);
-    this->Propagate->SetConstraintCurvesData(curves);
+    this->Propagate->SetCurvesData(curves);
     this->Orient->SetInputConnection(this->Propagate->GetOutputPort());
     this->Orient->SetCurvesData(curves);
     this->Orient->SetRAPSize(0.06);

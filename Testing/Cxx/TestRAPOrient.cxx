@@ -194,7 +194,7 @@ void OrientByCrestLines(vtkRAPOrient* orient, vtkPolyData* input)
   crests->SetInputData(input);
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(input);
-  propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+  propagate->SetCurvesConnection(crests->GetOutputPort());
   orient->SetInputConnection(propagate->GetOutputPort());
   orient->SetCurvesConnection(crests->GetOutputPort());
   orient->Update();
@@ -558,6 +558,71 @@ TEST(RAPOrient, QuadGridSliceFollowsTheField)
       EXPECT_EQ(drawn, first);
     }
   }
+}
+
+// CurveTolerance is a share of the surface's bounding-box diagonal in both
+// stages that snap curves (vtkTensorFieldPropagate and vtkRAPOrient): a curve
+// lifted off a plane is taken or refused by both alike, and the same at any
+// scale of the scene.
+TEST(RAPOrient, CurveToleranceIsAShareOfTheDiagonalAsInPropagate)
+{
+  for (double scale : { 1.0, 1000.0 })
+  {
+    // Diagonal sqrt(2) scale: 0.004 scale is 0.003 of it, 0.03 scale 0.021.
+    for (double lift : { 0.004, 0.03 })
+    {
+      MeshData grid = PlaneGrid(20, 1.0);
+      for (Vec3& p : grid.Points)
+      {
+        p *= scale;
+      }
+      auto plane = ToPolyData(grid);
+      AddPointField(plane, "Guide", [](const Vec3&) { return Vec3(1.0, 0.2, 0.0); });
+      vtkNew<vtkPolyData> curve;
+      vtkNew<vtkPoints> points;
+      points->InsertNextPoint(0.5 * scale, 0.1 * scale, lift * scale);
+      points->InsertNextPoint(0.5 * scale, 0.9 * scale, lift * scale);
+      vtkNew<vtkCellArray> line;
+      const vtkIdType ids[2] = { 0, 1 };
+      line->InsertNextCell(2, ids);
+      curve->SetPoints(points);
+      curve->SetLines(line);
+      vtkNew<vtkTensorFieldPropagate> propagate;
+      propagate->SetInputData(plane);
+      propagate->SetCurvesData(curve);
+      propagate->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Guide");
+      rap::test::MessageLog propagateLog(propagate);
+      propagate->Update();
+      vtkNew<vtkRAPOrient> orient;
+      orient->SetCurvesData(curve);
+      rap::test::MessageLog orientLog(orient);
+      vtkNew<vtkPolyData> field;
+      field->ShallowCopy(plane);
+      field->GetPointData()->AddArray(plane->GetPointData()->GetArray("Guide"));
+      orient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Guide");
+      auto out = RunOrient(orient, field);
+      const bool taken = lift < 0.01;
+      EXPECT_EQ(propagate->GetOutput()->GetNumberOfPoints() > 0, taken)
+        << "scale " << scale << " lift " << lift << ": " << propagateLog.Errors;
+      EXPECT_EQ(out->GetNumberOfPoints() > 0, taken)
+        << "scale " << scale << " lift " << lift << ": " << orientLog.Errors;
+      EXPECT_EQ(orientLog.HasError("the curve tolerance is"), !taken) << orientLog.Errors;
+      EXPECT_EQ(propagateLog.HasError("farther than the tolerance"), !taken)
+        << propagateLog.Errors;
+    }
+  }
+  // The setters clamp: no negative tolerance, symmetry within 1-4.
+  vtkNew<vtkRAPOrient> orient;
+  orient->SetCurveTolerance(-1.0);
+  EXPECT_EQ(orient->GetCurveTolerance(), 0.0);
+  orient->SetSymmetry(9);
+  EXPECT_EQ(orient->GetSymmetry(), 4);
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetSymmetryOrder(1); // the earlier name still works
+  EXPECT_EQ(propagate->GetSymmetry(), 1);
+  propagate->SetSymmetry(0);
+  EXPECT_EQ(propagate->GetSymmetry(), 1);
 }
 
 TEST(RAPOrient, CrossFieldTurnsAQuarterAcrossTheCurve)

@@ -79,7 +79,7 @@ TEST(RapArrays, EveryStageWritesTheContract)
   crests->SetInputConnection(flower->GetOutputPort());
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputConnection(flower->GetOutputPort());
-  propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+  propagate->SetCurvesConnection(crests->GetOutputPort());
   vtkNew<vtkRAPOrient> orient;
   orient->SetInputConnection(propagate->GetOutputPort());
   orient->SetCurvesConnection(crests->GetOutputPort());

@@ -107,7 +107,7 @@ TEST(TensorFieldPropagate, CurvesOnPort1GiveAUniformFieldOnAPlane)
   plane->GetPointData()->AddArray(other);
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(plane);
-  propagate->SetConstraintCurvesData(LineAcrossThePlane());
+  propagate->SetCurvesData(LineAcrossThePlane());
   propagate->Update();
   vtkPolyData* out = propagate->GetOutput();
   ASSERT_EQ(out->GetNumberOfPoints(), plane->GetNumberOfPoints());
@@ -149,9 +149,9 @@ TEST(TensorFieldPropagate, SphereWithAnEquatorPolyline)
   for (int n : { 1, 2, 4 })
   {
     vtkNew<vtkTensorFieldPropagate> propagate;
-    propagate->SetSymmetryOrder(n);
+    propagate->SetSymmetry(n);
     propagate->SetInputData(sphere);
-    propagate->SetConstraintCurvesData(Polylines({ equator }));
+    propagate->SetCurvesData(Polylines({ equator }));
     propagate->Update();
     vtkPolyData* out = propagate->GetOutput();
     ASSERT_GT(out->GetNumberOfPoints(), 0);
@@ -227,7 +227,7 @@ TEST(TensorFieldPropagate, CrestLinesAreLocatedByTheirArraysAsASearchWouldPutThe
   {
     vtkNew<vtkTensorFieldPropagate> propagate;
     propagate->SetInputConnection(flower->GetOutputPort());
-    propagate->SetConstraintCurvesData(k == 0 ? located : plain.Get());
+    propagate->SetCurvesData(k == 0 ? located : plain.Get());
     propagate->Update();
     fields[k] = propagate->GetOutput();
     constrained[k] = propagate->GetNumberOfConstrainedPoints();
@@ -256,7 +256,7 @@ TEST(TensorFieldPropagate, QuadIndicesAreTheSumsOfTheirTriangles)
   for (int n : { 2, 4 })
   {
     vtkNew<vtkTensorFieldPropagate> propagate;
-    propagate->SetSymmetryOrder(n);
+    propagate->SetSymmetry(n);
     propagate->SetInputConnection(flower->GetOutputPort());
     propagate->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "PetalDirection");
@@ -292,7 +292,7 @@ TEST(TensorFieldPropagate, FloatAndDoublePointsGiveTheSameField)
   {
     vtkNew<vtkTensorFieldPropagate> propagate;
     propagate->SetInputData(precision == 0 ? single : twice);
-    propagate->SetConstraintCurvesData(Polylines({ curve }));
+    propagate->SetCurvesData(Polylines({ curve }));
     propagate->Update();
     outputs[precision] = propagate->GetOutput();
   }
@@ -347,12 +347,12 @@ TEST(TensorFieldPropagate, RotatingAndTranslatingRotatesTheField)
     vtkNew<vtkTensorFieldPropagate> a, b;
     for (vtkTensorFieldPropagate* p : { a.Get(), b.Get() })
     {
-      p->SetSymmetryOrder(n);
+      p->SetSymmetry(n);
     }
     a->SetInputData(mesh);
-    a->SetConstraintCurvesData(curves);
+    a->SetCurvesData(curves);
     b->SetInputConnection(movedMesh->GetOutputPort());
-    b->SetConstraintCurvesConnection(movedCurves->GetOutputPort());
+    b->SetCurvesConnection(movedCurves->GetOutputPort());
     a->Update();
     b->Update();
     vtkDataArray* da = a->GetOutput()->GetPointData()->GetArray("FieldDirection");
@@ -465,7 +465,7 @@ TEST(TensorFieldPropagate, VectorsKeepTheirSignAndCrossesIgnoreQuarterTurns)
 
   vtkNew<vtkTensorFieldPropagate> vector;
   vector->SetInputData(disk);
-  vector->SetSymmetryOrder(1);
+  vector->SetSymmetry(1);
   vector->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Flow");
   vector->SetConstraintMaskArrayName("Rim");
   vector->SoftGuidanceOff();
@@ -485,7 +485,7 @@ TEST(TensorFieldPropagate, VectorsKeepTheirSignAndCrossesIgnoreQuarterTurns)
   {
     vtkNew<vtkTensorFieldPropagate> cross;
     cross->SetInputData(disk);
-    cross->SetSymmetryOrder(4);
+    cross->SetSymmetry(4);
     cross->SetInputArrayToProcess(
       0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, k == 0 ? "Flow" : "Turned");
     cross->Update();
@@ -507,7 +507,7 @@ TEST(TensorFieldPropagate, ArrayNamesAreSettable)
 {
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(ToPolyData(rap::test::PlaneGrid(4)));
-  propagate->SetConstraintCurvesData(LineAcrossThePlane());
+  propagate->SetCurvesData(LineAcrossThePlane());
   propagate->SetFieldTensorArrayName("T");
   propagate->SetFieldDirectionArrayName("D");
   propagate->SetFieldMagnitudeArrayName("M");
@@ -525,7 +525,7 @@ TEST(TensorFieldPropagate, ReportsProgressAndPrintsItsSettings)
 {
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(ToPolyData(rap::test::PlaneGrid(8)));
-  propagate->SetConstraintCurvesData(LineAcrossThePlane());
+  propagate->SetCurvesData(LineAcrossThePlane());
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> callback;
   callback->SetClientData(&progress);
@@ -540,7 +540,7 @@ TEST(TensorFieldPropagate, ReportsProgressAndPrintsItsSettings)
 
   std::ostringstream printed;
   propagate->Print(printed);
-  for (const char* label : { "SymmetryOrder: 2", "Fallback: Smoothest",
+  for (const char* label : { "Symmetry: 2", "Fallback: Smoothest",
          "ConstraintMaskArrayName: (none)", "SoftGuidance: On", "SmoothingWeight: 1",
          "CurveTolerance: 0.01", "Solver: Automatic", "DirectSolverMaximumSize: 5000",
          "SolverTolerance: 1e-05", "MaximumIterations: 500", "FieldTensorArrayName: FieldTensor",
@@ -557,7 +557,7 @@ TEST(TensorFieldPropagate, PointsOutsideThePolygonsGetZeros)
   data.Points.emplace_back(3.0, 3.0, 3.0); // used by no triangle
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(ToPolyData(data));
-  propagate->SetConstraintCurvesData(LineAcrossThePlane());
+  propagate->SetCurvesData(LineAcrossThePlane());
   propagate->Update();
   vtkPolyData* out = propagate->GetOutput();
   const vtkIdType lonely = out->GetNumberOfPoints() - 1;
@@ -596,7 +596,7 @@ TEST(TensorFieldPropagateBadInput, CurvesFartherThanTheTolerance)
 {
   FilterRun run;
   run.Filter->SetInputData(ToPolyData(rap::test::PlaneGrid(10)));
-  run.Filter->SetConstraintCurvesData(Polylines({ { Vec3(0.2, 0.2, 0.0), Vec3(0.5, 0.5, 0.1) } }));
+  run.Filter->SetCurvesData(Polylines({ { Vec3(0.2, 0.2, 0.0), Vec3(0.5, 0.5, 0.1) } }));
   EXPECT_EQ(run.Update()->GetNumberOfPoints(), 0);
   EXPECT_NE(run.Log.Errors.find("farther than the tolerance"), std::string::npos) << run.Log.Errors;
   // 0.1 is 7 % of the diagonal: a looser tolerance accepts the curve.
@@ -613,14 +613,14 @@ TEST(TensorFieldPropagateBadInput, NaNCoordinatesOrTensors)
     data.Points[3].y() = std::nan("");
     FilterRun run;
     run.Filter->SetInputData(ToPolyData(data));
-    run.Filter->SetConstraintCurvesData(LineAcrossThePlane());
+    run.Filter->SetCurvesData(LineAcrossThePlane());
     EXPECT_EQ(run.Update()->GetNumberOfPoints(), 0);
     EXPECT_NE(run.Log.Errors.find("NaN"), std::string::npos) << run.Log.Errors;
   }
   {
     FilterRun run;
     run.Filter->SetInputData(ToPolyData(rap::test::PlaneGrid(4)));
-    run.Filter->SetConstraintCurvesData(
+    run.Filter->SetCurvesData(
       Polylines({ { Vec3(0.1, 0.1, 0.0), Vec3(std::nan(""), 0.5, 0.0) } }));
     EXPECT_EQ(run.Update()->GetNumberOfPoints(), 0);
     EXPECT_NE(run.Log.Errors.find("NaN"), std::string::npos) << run.Log.Errors;
@@ -648,7 +648,7 @@ TEST(TensorFieldPropagateBadInput, ZeroAreaTrianglesAreIgnoredWithAWarning)
   data.Triangles.push_back({ 0, 1, 2 }); // collinear points on the bottom edge
   FilterRun run;
   run.Filter->SetInputData(ToPolyData(data));
-  run.Filter->SetConstraintCurvesData(LineAcrossThePlane());
+  run.Filter->SetCurvesData(LineAcrossThePlane());
   vtkPolyData* out = run.Update();
   EXPECT_TRUE(run.Log.Errors.empty()) << run.Log.Errors;
   EXPECT_NE(run.Log.Warnings.find("zero-area"), std::string::npos) << run.Log.Warnings;
@@ -671,7 +671,7 @@ TEST(TensorFieldPropagateBadInput, NonManifoldEdgeIsSplitOff)
   data.Triangles.push_back({ 5, 6, static_cast<int>(data.Points.size()) - 1 });
   FilterRun run;
   run.Filter->SetInputData(ToPolyData(data));
-  run.Filter->SetConstraintCurvesData(LineAcrossThePlane());
+  run.Filter->SetCurvesData(LineAcrossThePlane());
   vtkPolyData* out = run.Update();
   EXPECT_TRUE(run.Log.Errors.empty()) << run.Log.Errors;
   EXPECT_NE(run.Log.Warnings.find("split 1 non-manifold edge"), std::string::npos)
@@ -766,9 +766,9 @@ TEST(TensorFieldPropagateBadInput, SymmetryOrderAndTensorsWithoutSign)
   {
     FilterRun run;
     run.Filter->SetInputData(plane);
-    run.Filter->SetSymmetryOrder(3);
+    run.Filter->SetSymmetry(3);
     EXPECT_EQ(run.Update()->GetNumberOfPoints(), 0);
-    EXPECT_NE(run.Log.Errors.find("SymmetryOrder must be 1"), std::string::npos) << run.Log.Errors;
+    EXPECT_NE(run.Log.Errors.find("Symmetry must be 1"), std::string::npos) << run.Log.Errors;
   }
   vtkNew<vtkDoubleArray> stress;
   stress->SetName("Stress");
@@ -778,7 +778,7 @@ TEST(TensorFieldPropagateBadInput, SymmetryOrderAndTensorsWithoutSign)
   plane->GetPointData()->AddArray(stress);
   FilterRun run;
   run.Filter->SetInputData(plane);
-  run.Filter->SetSymmetryOrder(1);
+  run.Filter->SetSymmetry(1);
   run.Filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Stress");
   EXPECT_EQ(run.Update()->GetNumberOfPoints(), 0);
   EXPECT_NE(run.Log.Errors.find("no sign"), std::string::npos) << run.Log.Errors;
@@ -796,7 +796,7 @@ TEST(TensorFieldPropagateBadInput, CurvesWithoutLinesAreIgnoredWithAWarning)
   vertsOnly->SetVerts(verts);
   FilterRun run;
   run.Filter->SetInputData(ToPolyData(rap::test::PlaneGrid(4)));
-  run.Filter->SetConstraintCurvesData(vertsOnly);
+  run.Filter->SetCurvesData(vertsOnly);
   EXPECT_GT(run.Update()->GetNumberOfPoints(), 0); // the smoothest field
   EXPECT_NE(run.Log.Warnings.find("no lines"), std::string::npos) << run.Log.Warnings;
 }
@@ -872,26 +872,26 @@ TEST(TensorFieldPropagate, ACurveEditReusesTheSurfaceAndStartsFromTheLastField)
     vtkNew<vtkTensorFieldPropagate> live;
     live->SetSolver(solver);
     live->SetInputData(surface);
-    live->SetConstraintCurvesData(before);
+    live->SetCurvesData(before);
     live->Update();
     EXPECT_FALSE(live->GetMeshReused());
-    live->SetConstraintCurvesData(all);
+    live->SetCurvesData(all);
     live->Update();
     EXPECT_TRUE(live->GetMeshReused());
 
     vtkNew<vtkTensorFieldPropagate> fresh;
     fresh->SetSolver(solver);
     fresh->SetInputData(surface);
-    fresh->SetConstraintCurvesData(all);
+    fresh->SetCurvesData(all);
     fresh->Update();
     EXPECT_EQ(live->GetNumberOfConstrainedPoints(), fresh->GetNumberOfConstrainedPoints());
     EXPECT_EQ(live->GetNumberOfIterations(), fresh->GetNumberOfIterations());
     EXPECT_EQ(FieldDifference(live->GetOutput(), fresh->GetOutput()), 0.0);
     // Back to the curves before: the first field again.
-    live->SetConstraintCurvesData(before);
+    live->SetCurvesData(before);
     live->Update();
     EXPECT_TRUE(live->GetMeshReused());
-    fresh->SetConstraintCurvesData(before);
+    fresh->SetCurvesData(before);
     fresh->Update();
     EXPECT_EQ(FieldDifference(live->GetOutput(), fresh->GetOutput()), 0.0);
   }
@@ -901,7 +901,7 @@ TEST(TensorFieldPropagate, ACurveEditReusesTheSurfaceAndStartsFromTheLastField)
   moving->DeepCopy(surface);
   vtkNew<vtkTensorFieldPropagate> live;
   live->SetInputData(moving);
-  live->SetConstraintCurvesData(all);
+  live->SetCurvesData(all);
   live->Update();
   double x[3];
   moving->GetPoint(7, x);
@@ -912,13 +912,13 @@ TEST(TensorFieldPropagate, ACurveEditReusesTheSurfaceAndStartsFromTheLastField)
   EXPECT_FALSE(live->GetMeshReused());
   vtkNew<vtkTensorFieldPropagate> fresh;
   fresh->SetInputData(moving);
-  fresh->SetConstraintCurvesData(all);
+  fresh->SetCurvesData(all);
   fresh->Update();
   EXPECT_EQ(FieldDifference(live->GetOutput(), fresh->GetOutput()), 0.0);
 
   // ReuseMesh off keeps nothing.
   live->ReuseMeshOff();
-  live->SetConstraintCurvesData(before);
+  live->SetCurvesData(before);
   live->Update();
   EXPECT_FALSE(live->GetMeshReused());
 }

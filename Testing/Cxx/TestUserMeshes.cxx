@@ -59,7 +59,7 @@ StageRun RunStages(vtkPolyData* input)
   curvatures->SetInputData(input);
   crests->SetInputConnection(curvatures->GetOutputPort());
   propagate->SetInputData(input);
-  propagate->SetConstraintCurvesConnection(crests->GetOutputPort());
+  propagate->SetCurvesConnection(crests->GetOutputPort());
   propagate->Update();
   StageRun run;
   run.Curvatures = curvatures->GetOutput();
@@ -390,7 +390,7 @@ TEST(UserMeshes, NeedlesGiveTheFieldOfTheWellShapedMesh)
     vtkNew<vtkTensorFieldPropagate> propagate;
     MessageLog log(propagate);
     propagate->SetInputData(ToPolyData(data));
-    propagate->SetConstraintCurvesData(curve);
+    propagate->SetCurvesData(curve);
     propagate->SetCurveTolerance(0.05);
     propagate->Update();
     EXPECT_TRUE(log.Errors.empty()) << log.Errors;

@@ -18,7 +18,7 @@ LoadPlugin(sys.argv[1], ns=globals())
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
 flower = RAPFlower()
 crest = CrestLines(Input=flower)
-field = TensorFieldPropagate(Input=flower, ConstraintCurves=crest)
+field = TensorFieldPropagate(Input=flower, Curves=crest)
 orient = RAPOrient(Input=field, Curves=crest)
 view = CreateRenderView()
 view.ViewSize = [800, 800]

@@ -61,7 +61,7 @@ def ridge_surface(split=False):
 def chain(surface, plugin):
     """Crest lines -> propagate -> orient, as a user builds it in the GUI."""
     crest = plugin['CrestLines'](Input=surface, ExtractValleys=0)
-    field = plugin['TensorFieldPropagate'](Input=surface, ConstraintCurves=crest)
+    field = plugin['TensorFieldPropagate'](Input=surface, Curves=crest)
     orient = plugin['RAPOrient'](Input=field, Curves=crest)
     return crest, field, orient
 

@@ -36,8 +36,8 @@ crest, field, orient = rp.chain(surface, plugin)
 # Property panels: enumerations with their texts, array lists from the input.
 check(orient.GetProperty('TilingMode').Available == ['Automatic', 'One RAP per quad', 'Field aligned'],
       'RAP Orient TilingMode is a drop-down of its three modes')
-check(field.GetProperty('SymmetryOrder').Available == ['Vector field', 'Line field', 'Cross field'],
-      'Tensor Field Propagate SymmetryOrder is a drop-down')
+check(field.GetProperty('Symmetry').Available == ['Vector field', 'Line field', 'Cross field'],
+      'Tensor Field Propagate Symmetry is a drop-down')
 orient.UpdatePipeline()
 domain = orient.GetProperty('Field').SMProperty.GetDomain('array_list')
 listed = [domain.GetString(i) for i in range(domain.GetNumberOfStrings())]

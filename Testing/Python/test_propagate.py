@@ -33,7 +33,7 @@ class TensorFieldPropagate(unittest.TestCase):
         propagate = vtkrap.vtkTensorFieldPropagate()
         propagate.SetInputConnection(flower.GetOutputPort())
         curves = ridge(flower)  # kept: a port does not keep its producer alive
-        propagate.SetConstraintCurvesConnection(curves.GetOutputPort())
+        propagate.SetCurvesConnection(curves.GetOutputPort())
         propagate.Update()
         mesh = propagate.GetOutput()
         self.assertEqual(mesh.GetNumberOfPoints(), flower.GetOutput().GetNumberOfPoints())
