@@ -29,8 +29,66 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   }
   const int n = this->Orient.Symmetry();
   const int nf = mesh.NumberOfFaces();
-  const int nv = mesh.NumberOfVertices();
-  const std::vector<Vec3>& representative = directions;
+  this->ClassifyFaces(mesh, directions, parallelFor);
+  this->MarkNearSingular(mesh);
+  this->OrientSeconds = Since(start);
+  this->StripeSeconds = this->CoordinateSeconds = this->FlowSeconds = 0.0;
+  this->UV.clear();
+  if (options.FieldAligned)
+  {
+    start = std::chrono::steady_clock::now();
+    if (!this->ComputeStripes(mesh, options, error, parallelFor))
+    {
+      return false;
+    }
+    this->StripeSeconds = Since(start);
+    start = std::chrono::steady_clock::now();
+    this->UV.resize(nf);
+    this->ComputeCoordinates(mesh, parallelFor, false);
+    this->CoordinateSeconds = Since(start);
+  }
+
+  // The motion: each patterned face's tile direction turned by FlowRegions.
+  start = std::chrono::steady_clock::now();
+  std::vector<Vec3> tiles(nf, Vec3::Zero());
+  std::vector<char> holes(this->Singular.begin(), this->Singular.end());
+  parallelFor(nf, [&](int first, int last) {
+    for (int f = first; f < last; ++f)
+    {
+      const int r = this->References[f];
+      tiles[f] = this->Orient.Direction(mesh, mesh.Face(f)[r], this->Orient.CornerBranch(f, r));
+    }
+  });
+  FlowRegions::Options flow = options.Flow;
+  flow.Symmetry = n;
+  if (!this->Flow.Compute(mesh, tiles, holes, directions, curveEdges, flow, error, parallelFor))
+  {
+    return false;
+  }
+  this->FlowSeconds = Since(start);
+  if (options.FieldAligned)
+  {
+    start = std::chrono::steady_clock::now();
+    this->ComputeCoordinates(mesh, parallelFor, true);
+    this->CoordinateSeconds += Since(start);
+  }
+  this->ComputeVertexMotion(mesh);
+  this->Source.resize(nf);
+  std::iota(this->Source.begin(), this->Source.end(), 0);
+  if (options.FieldAligned)
+  {
+    this->FillStripeWindings(mesh);
+  }
+  return true;
+}
+
+// Per face: its field index (in the face's own plane), whether it is
+// singular, and the corner whose branch most of the others agree with.
+void OrientedTiling::ClassifyFaces(
+  const SurfaceMesh& mesh, const std::vector<Vec3>& representative, const ParallelFor& parallelFor)
+{
+  const int n = this->Orient.Symmetry();
+  const int nf = mesh.NumberOfFaces();
   this->Indices.resize(nf);
   this->References.resize(nf);
   this->Singular.assign(nf, 0);
@@ -80,68 +138,36 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
       this->References[f] = best;
     }
   });
-  // Faces that share a vertex with a singularity of the field (where it
-  // turns as fast as across a jump) keep their corners' own stripes.
-  this->NearSingular.assign(nf, 0);
-  {
-    std::vector<char> vertexNear(nv, 0);
-    for (int f = 0; f < nf; ++f)
-    {
-      for (int k = 0; k < 3 && this->Singular[f]; ++k)
-      {
-        vertexNear[mesh.Face(f)[k]] = 1;
-      }
-    }
-    for (int f = 0; f < nf; ++f)
-    {
-      const Triangle& t = mesh.Face(f);
-      this->NearSingular[f] = vertexNear[t[0]] || vertexNear[t[1]] || vertexNear[t[2]];
-    }
-  }
-  this->OrientSeconds = Since(start);
-  this->StripeSeconds = this->CoordinateSeconds = this->FlowSeconds = 0.0;
-  this->UV.clear();
-  if (options.FieldAligned)
-  {
-    start = std::chrono::steady_clock::now();
-    if (!this->ComputeStripes(mesh, options, error, parallelFor))
-    {
-      return false;
-    }
-    this->StripeSeconds = Since(start);
-    start = std::chrono::steady_clock::now();
-    this->UV.resize(nf);
-    this->ComputeCoordinates(mesh, parallelFor, false);
-    this->CoordinateSeconds = Since(start);
-  }
+}
 
-  // The motion: each patterned face's tile direction turned by FlowRegions.
-  start = std::chrono::steady_clock::now();
-  std::vector<Vec3> tiles(nf, Vec3::Zero());
-  std::vector<char> holes(this->Singular.begin(), this->Singular.end());
-  parallelFor(nf, [&](int first, int last) {
-    for (int f = first; f < last; ++f)
+// Faces that share a vertex with a singularity of the field (where it turns
+// as fast as across a jump): they keep their corners' own stripes.
+void OrientedTiling::MarkNearSingular(const SurfaceMesh& mesh)
+{
+  const int nf = mesh.NumberOfFaces();
+  std::vector<char> vertexNear(mesh.NumberOfVertices(), 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3 && this->Singular[f]; ++k)
     {
-      const int r = this->References[f];
-      tiles[f] = this->Orient.Direction(mesh, mesh.Face(f)[r], this->Orient.CornerBranch(f, r));
+      vertexNear[mesh.Face(f)[k]] = 1;
     }
-  });
-  FlowRegions::Options flow = options.Flow;
-  flow.Symmetry = n;
-  if (!this->Flow.Compute(mesh, tiles, holes, directions, curveEdges, flow, error, parallelFor))
-  {
-    return false;
   }
-  this->FlowSeconds = Since(start);
-  if (options.FieldAligned)
+  this->NearSingular.assign(nf, 0);
+  for (int f = 0; f < nf; ++f)
   {
-    start = std::chrono::steady_clock::now();
-    this->ComputeCoordinates(mesh, parallelFor, true);
-    this->CoordinateSeconds += Since(start);
+    const Triangle& t = mesh.Face(f);
+    this->NearSingular[f] = vertexNear[t[0]] || vertexNear[t[1]] || vertexNear[t[2]];
   }
-  // A vertex moves as its first patterned fan face does (a singular face's
-  // corners need not agree with their neighbours), in its own branch closest
-  // to that face's motion (its corner's branch may differ next to a cut).
+}
+
+// A vertex moves as its first patterned fan face does (a singular face's
+// corners need not agree with their neighbours), in its own branch closest to
+// that face's motion (its corner's branch may differ next to a cut).
+void OrientedTiling::ComputeVertexMotion(const SurfaceMesh& mesh)
+{
+  const int n = this->Orient.Symmetry();
+  const int nv = mesh.NumberOfVertices();
   this->VertexMotion.assign(nv, 0);
   for (int v = 0; v < nv; ++v)
   {
@@ -166,13 +192,6 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
       }
     }
   }
-  this->Source.resize(nf);
-  std::iota(this->Source.begin(), this->Source.end(), 0);
-  if (options.FieldAligned)
-  {
-    this->FillStripeWindings(mesh);
-  }
-  return true;
 }
 
 void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)

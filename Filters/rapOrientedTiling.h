@@ -96,6 +96,10 @@ public:
   ///@}
 
 private:
+  void ClassifyFaces(const SurfaceMesh& mesh, const std::vector<Vec3>& representative,
+    const ParallelFor& parallelFor);
+  void MarkNearSingular(const SurfaceMesh& mesh);
+  void ComputeVertexMotion(const SurfaceMesh& mesh);
   bool ComputeStripes(const SurfaceMesh& mesh,
     const Options& options,
     std::string& error,
