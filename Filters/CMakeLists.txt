@@ -13,29 +13,37 @@ set(rap_filters_classes
 # they call is exported (VTKRAPFILTERS_EXPORT), since the module hides every
 # other symbol.
 set(rap_filters_private_classes
-  rapCrestLines
-  rapCurveSnap
-  rapFieldConnection
-  rapFieldPropagation
-  rapFlowRegions
-  rapHugePages
-  rapIntrinsicTriangulation
-  rapLinearSolver
-  rapMeshRepair
-  rapMultilevelSolver
-  rapOrientation
-  rapOrientedTiling
-  rapParallelFor
-  rapPolyData
-  rapPrincipalCurvatures
-  rapStreamline
-  rapStripeParameterization
-  rapSurfaceMesh
-  rapTileFrame)
+  # Mesh/: the half-edge mesh, its repair, vtkPolyData conversion, curve snapping
+  Mesh/rapCurveSnap
+  Mesh/rapIntrinsicTriangulation
+  Mesh/rapMeshRepair
+  Mesh/rapPolyData
+  Mesh/rapSurfaceMesh
+  # Curves/: curvature and crest lines (vtkPrincipalCurvatures, vtkCrestLines)
+  Curves/rapCrestLines
+  Curves/rapPrincipalCurvatures
+  # Field/: field propagation (vtkTensorFieldPropagate) and streamlines
+  Field/rapFieldConnection
+  Field/rapFieldPropagation
+  Field/rapStreamline
+  # Tiling/: signs, motion regions, stripes, tiles (vtkRAPOrient)
+  Tiling/rapFlowRegions
+  Tiling/rapOrientation
+  Tiling/rapOrientedTiling
+  Tiling/rapStripeParameterization
+  Tiling/rapTileFrame
+  # Numerics/: solvers, loops, memory, constants
+  Numerics/rapHugePages
+  Numerics/rapLinearSolver
+  Numerics/rapMultilevelSolver
+  Numerics/rapParallelFor)
 # Header-only helpers of the cores.
 set(rap_filters_private_headers
-  rapMath.h
-  rapUnionFind.h)
+  Numerics/rapMath.h
+  Numerics/rapUnionFind.h)
+
+# The cores' folders, one per stage (see the README's "What is where").
+set(rap_filters_core_dirs Mesh Curves Field Tiling Numerics)
 
 if (rap_list_sources_only)
   return ()
@@ -50,6 +58,11 @@ vtk_module_add_module(RAP::Filters
   CLASSES ${rap_filters_classes}
   PRIVATE_CLASSES ${rap_filters_private_classes}
   PRIVATE_HEADERS ${rap_filters_private_headers})
+# The cores' headers by bare name, for the module itself, RAP::Rendering and
+# the tests (build tree only: they are not installed).
+foreach (rap_dir IN LISTS rap_filters_core_dirs)
+  vtk_module_include(RAP::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${rap_dir}>")
+endforeach ()
 vtk_module_link(RAP::Filters PUBLIC "$<BUILD_INTERFACE:Eigen3::Eigen>" PRIVATE Threads::Threads)
 # Only what carries an export macro leaves the library, as on Windows: a
 # missing VTKRAPFILTERS_EXPORT fails the link here too.

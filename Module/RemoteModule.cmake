@@ -47,6 +47,13 @@ vtk_module_include(VTK::RAP PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Rendering>"
   "$<BUILD_INTERFACE:${rap_shim_dir}>")
+foreach (rap_dir IN LISTS rap_filters_core_dirs)
+  vtk_module_include(VTK::RAP PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Filters/${rap_dir}>")
+endforeach ()
+foreach (rap_dir IN LISTS rap_rendering_core_dirs)
+  vtk_module_include(VTK::RAP PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Rendering/${rap_dir}>")
+endforeach ()
 vtk_module_link(VTK::RAP PUBLIC "$<BUILD_INTERFACE:Eigen3::Eigen>"
   PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG Threads::Threads)
 vtk_module_set_properties(VTK::RAP CXX_VISIBILITY_PRESET hidden)

@@ -23,19 +23,25 @@ set(rap_rendering_classes
 # tiling, the planar-field sampling, the vtkImageData <-> cv::Mat conversions
 # of the vtkImage* filters, and the street-art geometry (homographies: calib3d).
 set(rap_rendering_private_classes
-  rapBrickTexture
-  rapFlowAdjust
-  rapImageData
-  rapImageEnhancements
-  rapItemBuffer
-  rapMessageObserver
-  rapOffscreenWindow
-  rapOpposition
-  rapPatterns
-  rapPlanarField
-  rapScaledPNG
-  rapStreetArt
-  rapViewSelection)
+  # View/: view choice, flow adjustment, the opposition measure, item buffer
+  View/rapFlowAdjust
+  View/rapItemBuffer
+  View/rapOpposition
+  View/rapViewSelection
+  # Image/: patterns, image enhancements, planar fields, PNG, street art
+  Image/rapBrickTexture
+  Image/rapImageData
+  Image/rapImageEnhancements
+  Image/rapPatterns
+  Image/rapPlanarField
+  Image/rapScaledPNG
+  Image/rapStreetArt
+  # Window/: offscreen window, VTK message capture
+  Window/rapMessageObserver
+  Window/rapOffscreenWindow)
+
+# The cores' folders, one per stage (see the README's "What is where").
+set(rap_rendering_core_dirs View Image Window)
 
 if (rap_list_sources_only)
   return ()
@@ -50,6 +56,10 @@ vtk_module_find_package(PRIVATE PACKAGE PNG)
 vtk_module_add_module(RAP::Rendering
   CLASSES ${rap_rendering_classes}
   PRIVATE_CLASSES ${rap_rendering_private_classes})
+# The cores' headers by bare name (build tree only, as in Filters/).
+foreach (rap_dir IN LISTS rap_rendering_core_dirs)
+  vtk_module_include(RAP::Rendering PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${rap_dir}>")
+endforeach ()
 vtk_module_link(RAP::Rendering PUBLIC "$<BUILD_INTERFACE:Eigen3::Eigen>"
   PRIVATE opencv_core opencv_imgproc opencv_calib3d PNG::PNG)
 # Only what carries an export macro leaves the library (see Filters/).

@@ -18,8 +18,19 @@ add_executable(fuzz-mesh-file FuzzMeshFile.cxx "${examples}/rapMeshFile.cxx"
 # Eigen), which the package does not install: they come from the sources,
 # their functions from the installed libraries, which export them.
 find_package(Eigen3 3.3 REQUIRED CONFIG)
+# The cores' folders come from the modules' own lists.
+set(rap_list_sources_only ON)
+include("${RAP_SOURCE_DIR}/Filters/CMakeLists.txt")
+include("${RAP_SOURCE_DIR}/Rendering/CMakeLists.txt")
+unset(rap_list_sources_only)
 target_include_directories(fuzz-mesh-file PRIVATE "${examples}" "${RAP_SOURCE_DIR}/Filters"
   "${RAP_SOURCE_DIR}/Rendering")
+foreach (rap_dir IN LISTS rap_filters_core_dirs)
+  target_include_directories(fuzz-mesh-file PRIVATE "${RAP_SOURCE_DIR}/Filters/${rap_dir}")
+endforeach ()
+foreach (rap_dir IN LISTS rap_rendering_core_dirs)
+  target_include_directories(fuzz-mesh-file PRIVATE "${RAP_SOURCE_DIR}/Rendering/${rap_dir}")
+endforeach ()
 set(sanitizers -fsanitize=fuzzer,address,undefined)
 # -fno-sanitize=vptr: the VTK objects come from libraries g++ built, whose
 # type information clang's vptr check cannot match (false reports).
