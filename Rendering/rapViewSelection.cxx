@@ -159,6 +159,44 @@ Eigen::Matrix4d ViewMatrix(const Eigen::Vector3d& position, const ViewDirection&
   return projection * look;
 }
 
+namespace {
+// Whether curve segment k can show opposite flows from this view (see the
+// file comment): the field runs along the curve, so each side moves along
+// it, one side each way, seen across its own bands.
+bool Reads(const ViewScene& scene,
+  std::ptrdiff_t k,
+  const Eigen::Matrix4d& matrix,
+  int n,
+  const ViewOptions& options)
+{
+  if (scene.CurveSides.size() != scene.Curves.size())
+  {
+    return true;
+  }
+  const std::array<Eigen::Vector3d, 2>& sides = scene.CurveSides[k];
+  const std::array<Eigen::Vector3d, 2>& segment = scene.Curves[k];
+  const Eigen::Vector3d t = segment[1] - segment[0];
+  if (sides[0].squaredNorm() == 0.0 || sides[1].squaredNorm() == 0.0 || !(t.norm() > 0.0))
+  {
+    return true;
+  }
+  const int size[2] = { n, n };
+  Eigen::Matrix<double, 2, 3> jacobian;
+  if (!ProjectionJacobian(matrix, 0.5 * (segment[0] + segment[1]), size, jacobian))
+  {
+    return true;
+  }
+  const Eigen::Vector3d along = t.normalized();
+  const Eigen::Vector2d left = ScreenMotion(jacobian, sides[0], along);
+  const Eigen::Vector2d right = ScreenMotion(jacobian, sides[1], -along);
+  if (left.squaredNorm() == 0.0 || right.squaredNorm() == 0.0)
+  {
+    return false; // a side seen edge-on shows no motion
+  }
+  return left.dot(right) < std::cos(options.OppositeAngle * rap::Pi / 180.0);
+}
+}
+
 ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const ViewOptions& options,
   const ParallelFor& parallelFor)
 {
@@ -209,7 +247,7 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
           m.Position.z() <= buffer.Depth(px, py) + tolerance;
       }
     }
-    if (visible)
+    if (visible && Reads(scene, &segment - scene.Curves.data(), matrix, n, options))
     {
       seen += (b.Position - a.Position).head<2>().norm() / pixelsPerUnit;
     }

@@ -21,13 +21,19 @@
  * sphere's radius, so the first term is in [0, 1] (1 for a sphere); C is the
  * share of the salient curves' length the view shows, foreshortened (visible
  * projected length over the curves' 3D length, both at the focal plane's
- * scale). Both terms are absolute, so scores of different candidate sets
- * compare; the last factor prefers level views a little (an upright model is
- * seen from about its height, a flat one still from above, where its face
- * shows). This is the viewpoint-entropy family (Vazquez et al. 2001) cut to
- * its two strongest cues: how much of the surface a view shows and how much
- * of its shape-defining curves. The first candidate (-Z) wins ties: a model
- * the criterion cannot tell apart keeps today's default view.
+ * scale), counting only what can read as opposite flows from there: where a
+ * curve runs along a crease (its two sides' normals given, CurveSides), the
+ * motions along it on the two faces are seen across their bands
+ * (rap::ScreenMotion), and the bands of a face seen obliquely slant on screen
+ * (chevrons at the crease), so the two sides' motions, opposite along the
+ * curve on the surface, part by less than OppositeAngle on screen in views
+ * that show one face skewed; such a segment does not count (a curve inside
+ * a face, with one normal on both sides, always reads). Both terms are absolute, so scores of
+ * different candidate sets compare; the last factor prefers level views a little (an upright model
+ * is seen from about its height, a flat one still from above, where its face shows). This is the
+ * viewpoint-entropy family (Vazquez et al. 2001) cut to its two strongest cues: how much of the
+ * surface a view shows and how much of its shape-defining curves. The first candidate (-Z) wins
+ * ties: a model the criterion cannot tell apart keeps today's default view.
  *
  * The framing places the camera for a given view so that the projected
  * silhouette (all surface points through the perspective projection) is
@@ -94,6 +100,12 @@ struct VTKRAPRENDERING_EXPORT ViewScene
   std::vector<std::array<int, 3>> Triangles;
   /** Salient-curve segments, as pairs of points (optional). */
   std::vector<std::array<Eigen::Vector3d, 2>> Curves;
+  /**
+   * Per segment of Curves (or empty: none known), the unit normals of the
+   * surface on its two sides: the faces of the mesh edge it runs along (a
+   * zero normal: not on a mesh edge, one face on both sides).
+   */
+  std::vector<std::array<Eigen::Vector3d, 2>> CurveSides;
 };
 
 struct VTKRAPRENDERING_EXPORT ViewOptions
@@ -105,6 +117,11 @@ struct VTKRAPRENDERING_EXPORT ViewOptions
   double ViewAngle = 30.0;
   /** A curve point is visible within this share of the buffer's depth range. */
   double DepthTolerance = 0.02;
+  /**
+   * Degrees by which the two sides' on-screen motions must part for a crease
+   * segment to count (rap::OppositionOptions' OppositeAngle).
+   */
+  double OppositeAngle = 120.0;
 };
 
 struct VTKRAPRENDERING_EXPORT ViewScore

@@ -8,6 +8,7 @@
 #include "rapTestImages.h"
 #include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
+#include "rapTestShapes.h"
 #include "rapViewSelection.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPMapper.h"
@@ -26,6 +27,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkPolyData.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -443,6 +445,84 @@ TEST(ViewSelection, SalientCurvesDecideBetweenFrontAndBack)
     EXPECT_GT(chosen.Curves, 0.7);
     // The opposite view sees none of the ring.
     EXPECT_LT(ScoreView(scene, AxisView(side > 0 ? ViewAxis::PlusZ : ViewAxis::MinusZ)).Curves, 0.05);
+  }
+}
+
+// A crease reads as opposite flows only where the two faces' bands, across
+// the crease on the surface (the field runs along it), meet it at about the
+// same angle on screen; a view that shows one face skewed makes chevrons,
+// the two sides' motions part by under 120 degrees, and the view choice
+// must not count that length. A box's edge between its +Y and +Z faces,
+// seen square-on between the faces (from +Y+Z) and from a corner view that
+// skews both faces (as a 3/4 view of a box does).
+TEST(ViewSelection, CreasesCountWhereTheirSidesReadOpposite)
+{
+  ViewScene scene = SceneOf(Cube(8));
+  for (int k = 0; k < 16; ++k)
+  {
+    scene.Curves.push_back({ Eigen::Vector3d(-1.0 + k / 8.0, 1.0, 1.0),
+      Eigen::Vector3d(-1.0 + (k + 1) / 8.0, 1.0, 1.0) });
+  }
+  ViewScene creased = scene;
+  creased.CurveSides.assign(
+    creased.Curves.size(), { Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ() });
+  const ViewDirection between = TurnedView(0.0, 45.0);
+  const ViewDirection corner = TurnedView(-60.0, 15.0);
+  // Both views show the edge (the plain criterion counts it)...
+  EXPECT_GT(ScoreView(scene, between).Curves, 0.4);
+  EXPECT_GT(ScoreView(scene, corner).Curves, 0.3);
+  // ...but only the first shows it with the faces' bands continuing across.
+  EXPECT_NEAR(ScoreView(creased, between).Curves, ScoreView(scene, between).Curves, 1e-12);
+  EXPECT_EQ(ScoreView(creased, corner).Curves, 0.0);
+  // Sides that agree (a curve inside a smooth face) always read.
+  ViewScene flat = scene;
+  flat.CurveSides.assign(
+    flat.Curves.size(), { Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ() });
+  EXPECT_NEAR(ScoreView(flat, corner).Curves, ScoreView(scene, corner).Curves, 1e-12);
+}
+
+// The default chain on box-like models with right-angled creases (a rounded
+// box with sharp caps, as bench-illusion makes it, and a creased box, both
+// tilted): the field runs along the creases and the motion turns across
+// them, but from the views a plain criterion picks, the faces' bands make
+// chevrons at the rims and the picture showed opposite flows along 46 % and
+// 25 % of the visible curves. The automatic view now counts only the crease
+// length that reads as opposite.
+TEST(IllusionView, CreasedModelsShowOppositeFlowsAlongTheirCreases)
+{
+  MeshData box = Cube(24);
+  for (Vec3& p : box.Points)
+  {
+    p = Vec3(0.8 * p.x(), 0.5 * p.y(), 0.6 * p.z());
+  }
+  Transform(box,
+    (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
+      Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
+      .toRotationMatrix(),
+    Vec3::Zero());
+  const struct
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPolyData> Mesh;
+  } shapes[] = { { "rounded box", MakeShape(Shape::RoundedBox, 8000) },
+    { "creased box", ToPolyData(box) } };
+  for (const auto& shape : shapes)
+  {
+    vtkNew<vtkRAPIllusion> illusion;
+    illusion->SetInputData(shape.Mesh);
+    illusion->SetImageSize(640, 360);
+    illusion->Update();
+    ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+    std::printf("%s: opposite %.3f (unadjusted %.3f), aligned %.3f, grey %.4f\n",
+      shape.Name,
+      illusion->GetOppositeShare(),
+      illusion->GetUnadjustedOppositeShare(),
+      illusion->GetAlignedShare(),
+      illusion->GetNeutralShare());
+    EXPECT_GT(illusion->GetVisibleCurveLength(), 100.0) << shape.Name;
+    EXPECT_GE(illusion->GetOppositeShare(), 0.8) << shape.Name;
+    EXPECT_GE(illusion->GetOppositeShare(), illusion->GetUnadjustedOppositeShare()) << shape.Name;
+    EXPECT_LT(illusion->GetNeutralShare(), 0.02) << shape.Name;
   }
 }
 
