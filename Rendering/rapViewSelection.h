@@ -28,12 +28,14 @@
  * (chevrons at the crease), so the two sides' motions, opposite along the
  * curve on the surface, part by less than OppositeAngle on screen in views
  * that show one face skewed; such a segment does not count (a curve inside
- * a face, with one normal on both sides, always reads). Both terms are absolute, so scores of
- * different candidate sets compare; the last factor prefers level views a little (an upright model
- * is seen from about its height, a flat one still from above, where its face shows). This is the
- * viewpoint-entropy family (Vazquez et al. 2001) cut to its two strongest cues: how much of the
- * surface a view shows and how much of its shape-defining curves. The first candidate (-Z) wins
- * ties: a model the criterion cannot tell apart keeps today's default view.
+ * a face, with one normal on both sides, always reads). Both terms are
+ * absolute, so scores of different candidate sets compare; the last factor
+ * prefers level views a little (an upright model is seen from about its
+ * height, a flat one still from above, where its face shows). This is the
+ * viewpoint-entropy family (Vazquez et al. 2001) cut to its two strongest
+ * cues: how much of the surface a view shows and how much of its
+ * shape-defining curves. The first candidate (-Z) wins ties: a model the
+ * criterion cannot tell apart keeps today's default view.
  *
  * The framing places the camera for a given view so that the projected
  * silhouette (all surface points through the perspective projection) is
@@ -102,8 +104,8 @@ struct VTKRAPRENDERING_EXPORT ViewScene
   std::vector<std::array<Eigen::Vector3d, 2>> Curves;
   /**
    * Per segment of Curves (or empty: none known), the unit normals of the
-   * surface on its two sides: the faces of the mesh edge it runs along (a
-   * zero normal: not on a mesh edge, one face on both sides).
+   * surface on its two sides (at a crease, its two faces'; equal or zero
+   * inside a smooth face: the segment always counts).
    */
   std::vector<std::array<Eigen::Vector3d, 2>> CurveSides;
 };
