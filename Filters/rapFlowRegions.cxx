@@ -761,26 +761,20 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
   }
 }
 
-void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options,
-  const ParallelFor& parallelFor)
+namespace {
+
+// The cut cost of ChooseCuts' options, with the distances from the curves
+// (and from their ends) when cuts near curves cost more; nearest: the
+// search from the curves, within CurveClearance (kept for the continuations).
+CutCost MakeCutCost(const SurfaceMesh& mesh,
+  const SpokeTable& spokes,
+  const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges,
+  const FlowRegions::Options& options,
+  const FlowTerminals& nodes,
+  int n,
+  EdgeDijkstra& nearest)
 {
-  const int nv = mesh.NumberOfVertices();
-  const int ne = mesh.NumberOfEdges();
-  this->Deferred.assign(ne, 0);
-  this->Continues.assign(ne, 0);
-  this->TerminalCount = 0;
-  if (this->N == 1)
-  {
-    return;
-  }
-  FlowTerminals nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
-  this->TerminalCount = nodes.TerminalCount;
-  if (nodes.TerminalCount == 0)
-  {
-    return;
-  }
-  const SpokeTable spokes(mesh);
   CutCost cost;
   cost.Mesh = &mesh;
   cost.Field = &field;
@@ -788,39 +782,52 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
   cost.Of = &nodes.Of;
   cost.AlignedCost = options.AlignedCost;
   cost.CurveWeight = options.CurveWeight;
-  cost.N = this->N;
-  EdgeDijkstra nearest; // from the curves, within CurveClearance
-  if (options.CurveClearance > 0.0 && options.NearCurveCost > 0.0 && !curveEdges.empty())
+  cost.N = n;
+  if (!(options.CurveClearance > 0.0 && options.NearCurveCost > 0.0 && !curveEdges.empty()))
   {
-    std::vector<int> onCurve, ends;
-    for (int v = 0; v < nv; ++v)
-    {
-      if (nodes.CurveDegree[v] > 0)
-      {
-        onCurve.push_back(v);
-      }
-      if (nodes.CurveDegree[v] % 2 == 1)
-      {
-        ends.push_back(v);
-      }
-    }
-    auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
-    nearest.Run(mesh, spokes, onCurve, {}, length, options.CurveClearance);
-    cost.Clearance = nearest.Distance;
-    EdgeDijkstra fromEnds;
-    fromEnds.Run(mesh, spokes, ends, {}, length, options.CurveClearance);
-    cost.EndDistance = std::move(fromEnds.Distance);
-    cost.NearCurveCost = options.NearCurveCost;
-    cost.CurveClearance = options.CurveClearance;
+    return cost;
   }
-  if (options.ContinuationLength > 0.0)
+  std::vector<int> onCurve, ends;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
   {
-    this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);
-    if (nodes.TerminalCount == 0)
+    if (nodes.CurveDegree[v] > 0)
     {
-      return;
+      onCurve.push_back(v);
+    }
+    if (nodes.CurveDegree[v] % 2 == 1)
+    {
+      ends.push_back(v);
     }
   }
+  auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
+  nearest.Run(mesh, spokes, onCurve, {}, length, options.CurveClearance);
+  cost.Clearance = nearest.Distance;
+  EdgeDijkstra fromEnds;
+  fromEnds.Run(mesh, spokes, ends, {}, length, options.CurveClearance);
+  cost.EndDistance = std::move(fromEnds.Distance);
+  cost.NearCurveCost = options.NearCurveCost;
+  cost.CurveClearance = options.CurveClearance;
+  return cost;
+}
+
+// The Steiner forest's bridges (Mehlhorn): the terminals' (and the
+// boundary's) Voronoi cells on the mesh edges (cells), then the cheapest
+// edges between two cells in Kruskal order, merging while either side's
+// holonomy is not yet zero (and it has no boundary). Returns the chosen
+// bridge edges in order; holdsEnd: per super-node root, whether its merged
+// component holds a curve end; components: the merges.
+std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
+  const SpokeTable& spokes,
+  const CutCost& cost,
+  const FlowTerminals& nodes,
+  int n,
+  const ParallelFor& parallelFor,
+  EdgeDijkstra& cells,
+  UnionFind& components,
+  std::vector<char>& holdsEnd)
+{
+  const int nv = mesh.NumberOfVertices();
+  const int ne = mesh.NumberOfEdges();
   std::vector<int> sources, sourceIds;
   for (int v = 0; v < nv; ++v)
   {
@@ -840,11 +847,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
       edgeCost[e] = cost(e);
     }
   });
-  EdgeDijkstra cells;
   cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
-
-  // Mehlhorn: bridges between the terminals' cells, cheapest first, merging
-  // while either side's holonomy is not yet zero (and it has no boundary).
   struct Bridge
   {
     double Cost;
@@ -866,11 +869,11 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     }
   }
   std::sort(bridges.begin(), bridges.end());
-  UnionFind components(nv + 1);
   std::vector<int> sum(nodes.Holonomy);
-  std::vector<char> free(nv + 1, 0), holdsEnd(nodes.CurveEnd);
+  std::vector<char> free(nv + 1, 0);
+  holdsEnd = nodes.CurveEnd;
   free[nodes.Sink] = 1;
-  auto active = [&](int r) { return !free[r] && Mod(sum[r], this->N) != 0; };
+  auto active = [&](int r) { return !free[r] && Mod(sum[r], n) != 0; };
   std::vector<int> chosen;
   for (const Bridge& bridge : bridges)
   {
@@ -887,16 +890,52 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     holdsEnd[r] = holdsEnd[a] || holdsEnd[b];
     chosen.push_back(bridge.Edge);
   }
-  // Each chosen bridge with the shortest paths behind it joins two
-  // terminals (or one and the boundary): routed again with the turn-aware
-  // cost, that path is crossed last by the propagation.
-  // The routes are independent (each reads the costs and the search above
-  // only), so they run in parallel, each chunk with scratch from a pool
-  // (per-vertex tables reset after every call: any scratch gives the same
-  // route); the cuts are then marked in the order of the bridges.
+  return chosen;
+}
+
+// The vertices from the bridge edge's ends back to their cells' sources, in
+// order (from one source over the bridge to the other).
+std::vector<int> BridgePath(const SurfaceMesh& mesh, const EdgeDijkstra& cells, int bridge)
+{
+  const int h = mesh.EdgeHalfEdgeOf(bridge);
+  std::vector<int> path;
+  auto back = [&](int v) {
+    for (int p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
+    {
+      path.push_back(v);
+      if (p < 0)
+      {
+        break;
+      }
+      const int ph = mesh.EdgeHalfEdgeOf(p);
+      v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
+    }
+  };
+  back(mesh.From(h));
+  std::reverse(path.begin(), path.end());
+  back(mesh.To(h));
+  return path;
+}
+
+// Each chosen bridge with the shortest paths behind it joins two terminals
+// (or one and the boundary), routed again with the turn-aware cost until it
+// settles (the first route may lie further off than one corridor). The
+// routes are independent (each reads the costs and the search only), so they
+// run in parallel, each chunk with scratch from a pool (per-vertex tables
+// reset after every call: any scratch gives the same route). Returns per
+// bridge its route's vertices; ends: its two super-nodes.
+std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
+  const SpokeTable& spokes,
+  const CutCost& cost,
+  const FlowTerminals& nodes,
+  const EdgeDijkstra& cells,
+  const std::vector<int>& chosen,
+  const ParallelFor& parallelFor,
+  std::vector<std::pair<int, int>>& ends)
+{
   const int routeCount = static_cast<int>(chosen.size());
   std::vector<std::vector<int>> routes(routeCount);
-  std::vector<std::pair<int, int>> ends(routeCount);
+  ends.assign(routeCount, { -1, -1 });
   std::vector<std::unique_ptr<RouteScratch>> pool;
   std::mutex poolMutex;
   parallelFor(routeCount, [&](int first, int last) {
@@ -911,36 +950,12 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     }
     if (!scratch)
     {
-      scratch.reset(new RouteScratch(nv));
+      scratch.reset(new RouteScratch(mesh.NumberOfVertices()));
     }
     for (int r = first; r < last; ++r)
     {
-      const int h = mesh.EdgeHalfEdgeOf(chosen[r]);
-      std::vector<int> path;
-      for (int v = mesh.From(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
-      {
-        path.push_back(v);
-        if (p < 0)
-        {
-          break;
-        }
-        const int ph = mesh.EdgeHalfEdgeOf(p);
-        v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
-      }
-      std::reverse(path.begin(), path.end());
-      for (int v = mesh.To(h), p = cells.ParentEdge[v];; p = cells.ParentEdge[v])
-      {
-        path.push_back(v);
-        if (p < 0)
-        {
-          break;
-        }
-        const int ph = mesh.EdgeHalfEdgeOf(p);
-        v = mesh.From(ph) == v ? mesh.To(ph) : mesh.From(ph);
-      }
+      const std::vector<int> path = BridgePath(mesh, cells, chosen[r]);
       const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
-      // Routed again around its last route until it settles (the first route
-      // may lie further off than one corridor).
       std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch);
       for (int pass = 0; pass < 3; ++pass)
       {
@@ -957,11 +972,57 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& f
     std::lock_guard<std::mutex> lock(poolMutex);
     pool.push_back(std::move(scratch));
   });
-  for (int r = 0; r < routeCount; ++r)
+  return routes;
+}
+
+}
+
+void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
+  const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges,
+  const Options& options,
+  const ParallelFor& parallelFor)
+{
+  const int ne = mesh.NumberOfEdges();
+  this->Deferred.assign(ne, 0);
+  this->Continues.assign(ne, 0);
+  this->TerminalCount = 0;
+  if (this->N == 1)
+  {
+    return;
+  }
+  FlowTerminals nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
+  this->TerminalCount = nodes.TerminalCount;
+  if (nodes.TerminalCount == 0)
+  {
+    return;
+  }
+  const SpokeTable spokes(mesh);
+  EdgeDijkstra nearest; // from the curves, within CurveClearance
+  const CutCost cost =
+    MakeCutCost(mesh, spokes, field, curveEdges, options, nodes, this->N, nearest);
+  if (options.ContinuationLength > 0.0)
+  {
+    this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);
+    if (nodes.TerminalCount == 0)
+    {
+      return;
+    }
+  }
+  EdgeDijkstra cells;
+  UnionFind components(mesh.NumberOfVertices() + 1);
+  std::vector<char> holdsEnd;
+  const std::vector<int> chosen =
+    ChooseBridges(mesh, spokes, cost, nodes, this->N, parallelFor, cells, components, holdsEnd);
+  std::vector<std::pair<int, int>> ends;
+  const std::vector<std::vector<int>> routes =
+    RouteBridges(mesh, spokes, cost, nodes, cells, chosen, parallelFor, ends);
+  // The routes are crossed last by the propagation, marked in the order of
+  // the bridges.
+  for (size_t r = 0; r < routes.size(); ++r)
   {
     const std::vector<int>& routed = routes[r];
-    const int a = ends[r].first;
-    const char kind = holdsEnd[components.Find(a)];
+    const char kind = holdsEnd[components.Find(ends[r].first)];
     for (size_t k = 0; k + 1 < routed.size(); ++k)
     {
       int g = mesh.FindHalfEdge(routed[k], routed[k + 1]);
