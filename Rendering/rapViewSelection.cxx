@@ -176,7 +176,8 @@ bool Reads(const ViewScene& scene,
   const std::array<Eigen::Vector3d, 2>& sides = scene.CurveSides[k];
   const std::array<Eigen::Vector3d, 2>& segment = scene.Curves[k];
   const Eigen::Vector3d t = segment[1] - segment[0];
-  if (sides[0].squaredNorm() == 0.0 || sides[1].squaredNorm() == 0.0 || !(t.norm() > 0.0))
+  if (sides[0].squaredNorm() == 0.0 || sides[1].squaredNorm() == 0.0 || !(t.norm() > 0.0) ||
+      sides[0].dot(sides[1]) > std::cos(options.CreaseAngle * rap::Pi / 180.0))
   {
     return true;
   }

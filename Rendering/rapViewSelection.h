@@ -124,6 +124,11 @@ struct VTKRAPRENDERING_EXPORT ViewOptions
    * segment to count (rap::OppositionOptions' OppositeAngle).
    */
   double OppositeAngle = 120.0;
+  /**
+   * Degrees by which a curve's two side normals must part for it to count
+   * as a crease (smaller turns, a smooth crest on a coarse mesh, always count).
+   */
+  double CreaseAngle = 75.0;
 };
 
 struct VTKRAPRENDERING_EXPORT ViewScore
