@@ -22,7 +22,8 @@
  * share of the salient curves' length the view shows, foreshortened (visible
  * projected length over the curves' 3D length, both at the focal plane's
  * scale), counting only what can read as opposite flows from there: where a
- * curve runs along a crease (its two sides' normals given, CurveSides), the
+ * curve runs along a crease (its two sides' normals, CurveSides, part by more
+ * than CreaseAngle), the
  * motions along it on the two faces are seen across their bands
  * (rap::ScreenMotion), and the bands of a face seen obliquely slant on screen
  * (chevrons at the crease), so the two sides' motions, opposite along the

@@ -33,7 +33,9 @@
  * The view (stage "view", after the field so that the salient curves count):
  * VIEW_AUTO (default) chooses the direction by a measured criterion over 48
  * candidates that keep the model's +Y axis up (projected area and the visible
- * share of the salient curves' length, from low-resolution item buffers:
+ * share of the salient curves' length, from low-resolution item buffers,
+ * where a curve on a sharp crease counts only from views in which its two
+ * faces' bands let the flows read as opposite, not as a chevron:
  * rap::ChooseView, rapViewSelection.h); VIEW_MINUS_Z (looking along -Z with
  * +Y up, the view before the automatic one existed), VIEW_PLUS_Z,
  * VIEW_MINUS_X, VIEW_PLUS_X (+Y up), VIEW_MINUS_Y (+Z up) and VIEW_PLUS_Y (-Z
