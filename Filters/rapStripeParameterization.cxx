@@ -19,6 +19,33 @@ namespace
 {
 // DirectionContinues: the cosine of the largest turn along one edge.
 constexpr double kContinuesCosine = 0.5; // cos 60 degrees
+
+// Columns in increasing order within each row of a compressed-row matrix
+// (insertion sort: a handful of entries each), as rap::MultilevelSolver's
+// sweeps expect.
+void SortRowsByColumn(MultilevelSolver::Matrix& matrix)
+{
+  const int n = static_cast<int>(matrix.rows());
+  const int* outer = matrix.outerIndexPtr();
+  int* inner = matrix.innerIndexPtr();
+  std::complex<double>* value = matrix.valuePtr();
+  for (int i = 0; i < n; ++i)
+  {
+    for (int q = outer[i] + 1; q < outer[i + 1]; ++q)
+    {
+      const int column = inner[q];
+      const std::complex<double> v = value[q];
+      int t = q;
+      for (; t > outer[i] && inner[t - 1] > column; --t)
+      {
+        inner[t] = inner[t - 1];
+        value[t] = value[t - 1];
+      }
+      inner[t] = column;
+      value[t] = v;
+    }
+  }
+}
 }
 
 // One coupling of the energy: node B's phase should be R(node A's phase), with
@@ -30,20 +57,23 @@ struct StripeParameterization::Link
   bool Conjugate;
 };
 
-// What the solve of one connected set of sheets reads.
-struct StripeParameterization::Problem
+// The couplings of all problems, made once by Compute, and what the solve of
+// each problem (connected set of sheets) reads from them.
+struct StripeParameterization::Couplings
 {
   const SurfaceMesh& Mesh;
-  const BigVector<double>& Weight; // per edge
-  const BigVector<int>& EdgeStart;   // per vertex, into VertexEdges
-  const BigVector<int>& VertexEdges; // the edges at each vertex
-  const BigVector<int>& ProblemLinks; // link indices, problem by problem
-  const BigVector<int>& LinkStart;    // per problem, into ProblemLinks
-  const std::vector<BigVector<int>>& Nodes;
-  const BigVector<int>& Local;   // per node, its index in its problem
-  const BigVector<char>& Label;  // per node, conjugated unknown
-  const BigVector<Complex>& Start;
   const Options& Settings;
+  BigVector<double> Weight;          // per edge
+  BigVector<int> EdgeStart;          // per vertex, into VertexEdges
+  BigVector<int> VertexEdges;        // the edges at each vertex
+  BigVector<int> NodeProblem;        // per node, its problem (-1: unused vertex)
+  BigVector<int> Local;              // per node, its index in its problem
+  BigVector<char> Label;             // per node, conjugated unknown
+  BigVector<Complex> Start;          // per node, the start of inverse iteration
+  std::vector<BigVector<int>> Nodes; // per problem, its nodes
+  std::vector<char> Doubled;         // per problem, solved as the double cover
+  BigVector<int> ProblemLinks;       // link indices, problem by problem
+  BigVector<int> LinkStart;          // per problem, into ProblemLinks
 };
 
 std::complex<double> StripeParameterization::Phase(int v, int q) const
@@ -134,8 +164,28 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
     return false;
   }
   this->Frequency = rap::TwoPi / options.Spacing;
+  this->SetFrames(mesh, directions, quarterTurns);
+  Couplings c{ mesh, options };
+  this->EdgeWeights(mesh, skipFaces, c.Weight);
+  VertexEdgeLists(mesh, c);
+  this->FindProblems(c);
+  this->Problems = static_cast<int>(c.Nodes.size());
+  GroupLinks(c);
+  if (!this->SolveProblems(c, parallelFor, error))
+  {
+    return false;
+  }
+  this->Lift(mesh);
+  return true;
+}
+
+void StripeParameterization::SetFrames(const SurfaceMesh& mesh,
+  const std::vector<Vec3>& directions,
+  const std::vector<int>& quarterTurns)
+{
   // Huge-page memory throughout (BigVector): on big meshes, 4 KiB page faults
   // on fresh buffers would otherwise cost more than the arithmetic.
+  const int nv = mesh.NumberOfVertices();
   ResizeFresh(this->X, nv);
   ResizeFresh(this->Y, nv);
   for (int v = 0; v < nv; ++v)
@@ -151,11 +201,17 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
   {
     this->Turns[h] = quarterTurns[h] & 3;
   }
+}
 
+void StripeParameterization::EdgeWeights(const SurfaceMesh& mesh,
+  const std::vector<char>& skipFaces,
+  BigVector<double>& weight) const
+{
   // Cotangent weights without the skipped faces, floored at a small positive value
   // so that no vertex is left without neighbours.
+  const int nf = mesh.NumberOfFaces();
   const int ne = mesh.NumberOfEdges();
-  BigVector<double> weight(ne, 0.0);
+  AssignFresh(weight, ne, 0.0);
   for (int f = 0; f < nf; ++f)
   {
     if (!skipFaces.empty() && skipFaces[f])
@@ -193,155 +249,174 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
       weight[e] = 1e-2 * mean;
     }
   }
+}
 
+void StripeParameterization::VertexEdgeLists(const SurfaceMesh& mesh, Couplings& c)
+{
   // The couplings, sheet by sheet: node 2 v + s is the s sheet of vertex v,
   // link 2 e + s couples the s sheet of edge e's first end to the other end
   // (MakeLink: recomputed where needed rather than stored). The edges at each
   // vertex give each node's links.
-  const int nn = 2 * nv;
-  const int nl = 2 * ne;
-  BigVector<int> edgeStart(nv + 1, 0), vertexEdges(2 * static_cast<size_t>(ne));
+  const int nv = mesh.NumberOfVertices();
+  const int ne = mesh.NumberOfEdges();
+  AssignFresh(c.EdgeStart, nv + 1, 0);
+  ResizeFresh(c.VertexEdges, 2 * static_cast<size_t>(ne));
   for (int e = 0; e < ne; ++e)
   {
     const int h = mesh.EdgeHalfEdgeOf(e);
-    ++edgeStart[mesh.From(h) + 1];
-    ++edgeStart[mesh.To(h) + 1];
+    ++c.EdgeStart[mesh.From(h) + 1];
+    ++c.EdgeStart[mesh.To(h) + 1];
   }
-  std::partial_sum(edgeStart.begin(), edgeStart.end(), edgeStart.begin());
+  std::partial_sum(c.EdgeStart.begin(), c.EdgeStart.end(), c.EdgeStart.begin());
+  BigVector<int> fill(c.EdgeStart.begin(), c.EdgeStart.end() - 1);
+  for (int e = 0; e < ne; ++e)
   {
-    BigVector<int> fill(edgeStart.begin(), edgeStart.end() - 1);
-    for (int e = 0; e < ne; ++e)
-    {
-      const int h = mesh.EdgeHalfEdgeOf(e);
-      vertexEdges[fill[mesh.From(h)]++] = e;
-      vertexEdges[fill[mesh.To(h)]++] = e;
-    }
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    c.VertexEdges[fill[mesh.From(h)]++] = e;
+    c.VertexEdges[fill[mesh.To(h)]++] = e;
   }
+}
 
+void StripeParameterization::FindProblems(Couplings& c) const
+{
   // Breadth first over the links: the connected sets of sheets (problems),
   // per node its conjugation label (the spanning tree's links become
   // complex-linear) and the start of inverse iteration, the phase integrated
   // along the tree (x_B = T(x_A), T rotation by omega then conjugation if
   // the link conjugates).
-  BigVector<int> problem(nn, -1), local(nn, -1);
-  BigVector<char> label(nn, 0);
-  BigVector<Complex> start(nn, Complex(0.0, 0.0));
-  std::vector<BigVector<int>> nodes;
-  std::vector<char> doubled;
+  const SurfaceMesh& mesh = c.Mesh;
+  const int nn = 2 * mesh.NumberOfVertices();
+  AssignFresh(c.NodeProblem, nn, -1);
+  AssignFresh(c.Local, nn, -1);
+  AssignFresh(c.Label, nn, char(0));
+  AssignFresh(c.Start, nn, Complex(0.0, 0.0));
+  BigVector<int> queue;
+  queue.reserve(nn);
+  for (int seed = 0; seed < nn; ++seed)
   {
-    BigVector<int> queue;
-    queue.reserve(nn);
-    for (int seed = 0; seed < nn; ++seed)
+    if (c.NodeProblem[seed] >= 0 || !mesh.IsUsedVertex(seed / 2))
     {
-      if (problem[seed] >= 0 || !mesh.IsUsedVertex(seed / 2))
-      {
-        continue;
-      }
-      const int p = static_cast<int>(nodes.size());
-      nodes.emplace_back();
-      doubled.push_back(0);
-      BigVector<int>& members = nodes.back();
-      problem[seed] = p;
-      local[seed] = 0;
-      start[seed] = Complex(1.0, 0.0);
-      members.push_back(seed);
-      queue.clear();
-      queue.push_back(seed);
-      for (size_t head = 0; head < queue.size(); ++head)
-      {
-        const int a = queue[head];
-        const int v = a / 2;
-        for (int k = edgeStart[v]; k < edgeStart[v + 1]; ++k)
-        {
-          // The link of edge e at node a: its s sheet if v is the edge's
-          // first end, else the sheet that continues as a's.
-          const int e = vertexEdges[k];
-          const int h = mesh.EdgeHalfEdgeOf(e);
-          const bool first = mesh.From(h) == v;
-          const int sheet = first ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
-          // The link's far end and whether it conjugates, without its omega
-          // (MakeLink's), which only the tree links need.
-          const int q = (sheet + this->Turns[h]) & 3;
-          const int b = first ? 2 * mesh.To(h) + (q & 1) : 2 * mesh.From(h) + sheet;
-          if (problem[b] >= 0)
-          {
-            // A link that the labels leave antilinear: the double cover.
-            if (label[a] ^ label[b] ^ static_cast<char>(q >= 2))
-            {
-              doubled[p] = 1;
-            }
-            continue;
-          }
-          const Link l = this->MakeLink(mesh, weight, 2 * e + sheet);
-          problem[b] = p;
-          local[b] = static_cast<int>(members.size());
-          members.push_back(b);
-          label[b] = label[a] ^ static_cast<char>(l.Conjugate);
-          if (l.A == a)
-          {
-            const Complex r = std::polar(1.0, l.Omega) * start[a];
-            start[b] = l.Conjugate ? std::conj(r) : r;
-          }
-          else
-          {
-            // x_A = exp(-i omega) C(x_B), C conjugation if the link conjugates.
-            start[b] = std::polar(1.0, -l.Omega) * (l.Conjugate ? std::conj(start[a]) : start[a]);
-          }
-          queue.push_back(b);
-        }
-      }
+      continue;
+    }
+    const int p = static_cast<int>(c.Nodes.size());
+    c.Nodes.emplace_back();
+    c.Doubled.push_back(0);
+    c.NodeProblem[seed] = p;
+    c.Local[seed] = 0;
+    c.Start[seed] = Complex(1.0, 0.0);
+    c.Nodes.back().push_back(seed);
+    queue.clear();
+    queue.push_back(seed);
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      this->VisitLinks(c, p, queue[head], queue);
     }
   }
-  const int np = static_cast<int>(nodes.size());
-  this->Problems = np;
+}
+
+void StripeParameterization::VisitLinks(Couplings& c, int p, int a, BigVector<int>& queue) const
+{
+  // The links at node a of problem p: the far end of each joins the problem
+  // (label, start, queued) unless it is in already.
+  const SurfaceMesh& mesh = c.Mesh;
+  BigVector<int>& members = c.Nodes[p];
+  const int v = a / 2;
+  for (int k = c.EdgeStart[v]; k < c.EdgeStart[v + 1]; ++k)
+  {
+    // The link of edge e at node a: its s sheet if v is the edge's
+    // first end, else the sheet that continues as a's.
+    const int e = c.VertexEdges[k];
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const bool first = mesh.From(h) == v;
+    const int sheet = first ? (a & 1) : (((a & 1) + this->Turns[h]) & 1);
+    // The link's far end and whether it conjugates, without its omega
+    // (MakeLink's), which only the tree links need.
+    const int q = (sheet + this->Turns[h]) & 3;
+    const int b = first ? 2 * mesh.To(h) + (q & 1) : 2 * mesh.From(h) + sheet;
+    if (c.NodeProblem[b] >= 0)
+    {
+      // A link that the labels leave antilinear: the double cover.
+      if (c.Label[a] ^ c.Label[b] ^ static_cast<char>(q >= 2))
+      {
+        c.Doubled[p] = 1;
+      }
+      continue;
+    }
+    const Link l = this->MakeLink(mesh, c.Weight, 2 * e + sheet);
+    c.NodeProblem[b] = p;
+    c.Local[b] = static_cast<int>(members.size());
+    members.push_back(b);
+    c.Label[b] = c.Label[a] ^ static_cast<char>(l.Conjugate);
+    if (l.A == a)
+    {
+      const Complex r = std::polar(1.0, l.Omega) * c.Start[a];
+      c.Start[b] = l.Conjugate ? std::conj(r) : r;
+    }
+    else
+    {
+      // x_A = exp(-i omega) C(x_B), C conjugation if the link conjugates.
+      c.Start[b] = std::polar(1.0, -l.Omega) * (l.Conjugate ? std::conj(c.Start[a]) : c.Start[a]);
+    }
+    queue.push_back(b);
+  }
+}
+
+void StripeParameterization::GroupLinks(Couplings& c)
+{
   // The links of each problem, contiguous. (A problem whose labels leave an
   // antilinear link, the flips not being a coboundary, needs the double cover:
-  // found above, as every link not in the tree is met from one of its ends after
-  // both are labelled.)
-  BigVector<int> problemLinkStart(np + 1, 0), problemLinks(nl);
+  // found by FindProblems, as every link not in the tree is met from one of
+  // its ends after both are labelled.)
+  const SurfaceMesh& mesh = c.Mesh;
+  const int np = static_cast<int>(c.Nodes.size());
+  const int nl = 2 * mesh.NumberOfEdges();
+  AssignFresh(c.LinkStart, np + 1, 0);
+  ResizeFresh(c.ProblemLinks, nl);
   for (int k = 0; k < nl; ++k)
   {
     const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
-    if (problem[a] >= 0)
+    if (c.NodeProblem[a] >= 0)
     {
-      ++problemLinkStart[problem[a] + 1];
+      ++c.LinkStart[c.NodeProblem[a] + 1];
     }
   }
-  std::partial_sum(problemLinkStart.begin(), problemLinkStart.end(), problemLinkStart.begin());
+  std::partial_sum(c.LinkStart.begin(), c.LinkStart.end(), c.LinkStart.begin());
+  BigVector<int> fill(c.LinkStart.begin(), c.LinkStart.end() - 1);
+  for (int k = 0; k < nl; ++k)
   {
-    BigVector<int> fill(problemLinkStart.begin(), problemLinkStart.end() - 1);
-    for (int k = 0; k < nl; ++k)
+    const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
+    if (c.NodeProblem[a] >= 0)
     {
-      const int a = 2 * mesh.From(mesh.EdgeHalfEdgeOf(k / 2)) + (k & 1);
-      if (problem[a] >= 0)
-      {
-        problemLinks[fill[problem[a]]++] = k;
-      }
+      c.ProblemLinks[fill[c.NodeProblem[a]]++] = k;
     }
   }
+}
 
+bool StripeParameterization::SolveProblems(const Couplings& c,
+  const ParallelFor& parallelFor,
+  std::string& error)
+{
   // Solve each problem through parallelFor (each problem's result depends
   // on itself only, so the output does not depend on the split).
-  AssignFresh(this->Psi, nn, Complex(0.0, 0.0));
+  const Options& options = c.Settings;
+  const int np = static_cast<int>(c.Nodes.size());
+  AssignFresh(this->Psi, 2 * static_cast<size_t>(c.Mesh.NumberOfVertices()), Complex(0.0, 0.0));
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);
-  Problem context{ mesh, weight, edgeStart, vertexEdges, problemLinks, problemLinkStart, nodes, local, label, start,
-    options };
   auto solve = [&](int p) {
-    const int unknowns = static_cast<int>(nodes[p].size()) * (doubled[p] ? 2 : 1);
+    const int unknowns = static_cast<int>(c.Nodes[p].size()) * (c.Doubled[p] ? 2 : 1);
     multilevel[p] = options.Method == Options::Solver::Multilevel ||
       (options.Method == Options::Solver::Automatic && unknowns > options.DirectMaximumSize);
-    return multilevel[p]
-      ? this->SolveMultilevel(context, p, doubled[p] != 0, iterations[p], errors[p])
-      : this->SolveDirect(context, p, errors[p]);
+    return multilevel[p] ? this->SolveMultilevel(c, p, c.Doubled[p] != 0, iterations[p], errors[p])
+                         : this->SolveDirect(c, p, errors[p]);
   };
   // Largest first, so that the big problems (the u and v sheets) start
   // together and the small ones fill in after them.
   std::vector<int> order(np);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&nodes](int a, int b) {
-    return nodes[a].size() > nodes[b].size();
+  std::stable_sort(order.begin(), order.end(), [&c](int a, int b) {
+    return c.Nodes[a].size() > c.Nodes[b].size();
   });
   std::vector<char> ok(np, 1);
   parallelFor(np, [&](int first, int last) {
@@ -359,13 +434,15 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
     }
     this->SolverIterations += iterations[p];
     this->MultilevelProblems += multilevel[p];
-    this->DoubledProblems += multilevel[p] && doubled[p];
+    this->DoubledProblems += multilevel[p] && c.Doubled[p];
   }
-  this->Lift(mesh);
   return true;
 }
 
-bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& error)
+void StripeParameterization::AssembleDirect(const Couplings& c,
+  int p,
+  LinearSolver::Matrix& matrix,
+  Eigen::VectorXd& mass) const
 {
   // Real 2 x 2-block matrix K = A + sigma M (conjugation is real-linear only),
   // lower triangle.
@@ -406,7 +483,7 @@ bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& e
       }
     }
   }
-  Eigen::VectorXd mass(2 * m);
+  mass.resize(2 * m);
   for (int a = 0; a < m; ++a)
   {
     mass[2 * a] = mass[2 * a + 1] = c.Mesh.VertexArea(members[a] / 2);
@@ -420,8 +497,19 @@ bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& e
     entries.emplace_back(2 * a, 2 * a, d);
     entries.emplace_back(2 * a + 1, 2 * a + 1, d);
   }
-  LinearSolver::Matrix matrix(2 * m, 2 * m);
+  matrix.resize(2 * m, 2 * m);
   matrix.setFromTriplets(entries.begin(), entries.end());
+}
+
+bool StripeParameterization::SolveDirect(const Couplings& c, int p, std::string& error)
+{
+  // The real form of the energy (AssembleDirect), factorised once, then
+  // inverse iteration with pointwise normalisation.
+  const BigVector<int>& members = c.Nodes[p];
+  const int m = static_cast<int>(members.size());
+  LinearSolver::Matrix matrix;
+  Eigen::VectorXd mass;
+  this->AssembleDirect(c, p, matrix, mass);
   std::unique_ptr<LinearSolver> solver =
     c.Settings.DirectSolver ? c.Settings.DirectSolver() : NewDirectSolver();
   if (!solver || !solver->Factorize(matrix))
@@ -461,49 +549,60 @@ bool StripeParameterization::SolveDirect(const Problem& c, int p, std::string& e
   return true;
 }
 
-bool StripeParameterization::SolveMultilevel(
-  const Problem& c, int p, bool doubled, int& iterations, std::string& error)
+template<class Visit>
+void StripeParameterization::ForEachCoupling(const Couplings& c,
+  int p,
+  bool doubled,
+  Visit&& visit) const
 {
   // Complex unknowns y = C^label(x) (C conjugation), and with the double
   // cover also y' = conj(y) as unknowns m..2m-1. A link A -> B asks
   // y_B = exp(i w) y_A (copy s to copy s) when label_A ^ label_B equals its
   // conjugation, else y_B = exp(-i w) y'_A (copy s to the other copy), with
   // w = +-omega by label_A, and the mirror relation for the other copy.
-  const BigVector<int>& members = c.Nodes[p];
-  const int m = static_cast<int>(members.size());
-  const int copies = doubled ? 2 : 1;
-  const int n = copies * m;
-  // The couplings y_B = exp(i w) y_A in the unknowns' numbering, visited as
-  // (A, B, weight, w) without being stored.
-  auto forEachCoupling = [this, &c, p, m, doubled](auto&& visit) {
-    for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
+  // visit(A, B, weight, w) for each such coupling, in the unknowns'
+  // numbering, without storing them.
+  const int m = static_cast<int>(c.Nodes[p].size());
+  for (int k = c.LinkStart[p]; k < c.LinkStart[p + 1]; ++k)
+  {
+    const Link l = this->MakeLink(c.Mesh, c.Weight, c.ProblemLinks[k]);
+    const bool anti = (c.Label[l.A] ^ c.Label[l.B] ^ static_cast<char>(l.Conjugate)) != 0;
+    const double omega = c.Label[l.A] ? -l.Omega : l.Omega;
+    const int a = c.Local[l.A], b = c.Local[l.B];
+    if (!anti)
     {
-      const Link l = this->MakeLink(c.Mesh, c.Weight, c.ProblemLinks[k]);
-      const bool anti = (c.Label[l.A] ^ c.Label[l.B] ^ static_cast<char>(l.Conjugate)) != 0;
-      const double omega = c.Label[l.A] ? -l.Omega : l.Omega;
-      const int a = c.Local[l.A], b = c.Local[l.B];
-      if (!anti)
+      visit(a, b, l.Weight, omega);
+      if (doubled)
       {
-        visit(a, b, l.Weight, omega);
-        if (doubled)
-        {
-          visit(a + m, b + m, l.Weight, -omega);
-        }
-      }
-      else
-      {
-        visit(a + m, b, l.Weight, -omega);
-        visit(a, b + m, l.Weight, omega);
+        visit(a + m, b + m, l.Weight, -omega);
       }
     }
-  };
+    else
+    {
+      visit(a + m, b, l.Weight, -omega);
+      visit(a, b + m, l.Weight, omega);
+    }
+  }
+}
+
+void StripeParameterization::MultilevelDiagonal(const Couplings& c,
+  int p,
+  bool doubled,
+  Eigen::VectorXd& diagonal,
+  Eigen::VectorXd& mass,
+  BigVector<int>& count)
+{
   // Every edge at a node's vertex gives the node exactly one link of this
   // problem (and each copy of it one coupling), so the rows' lengths and
   // diagonals come from the edges at the vertex without visiting the links.
-  Eigen::VectorXd diagonal, mass;
+  // diagonal: that of K = A + sigma M; count[i + 1]: row i's off-diagonal
+  // entries.
+  const BigVector<int>& members = c.Nodes[p];
+  const int m = static_cast<int>(members.size());
+  const int n = (doubled ? 2 : 1) * m;
   ResizeFreshDense(diagonal, n);
   ResizeFreshDense(mass, n);
-  BigVector<int> count(n + 1);
+  ResizeFresh(count, n + 1);
   count[0] = 0;
   double weightSum = 0.0, areaSum = 0.0; // weightSum: the single copy's diagonal, as in the direct path
   for (int a = 0; a < m; ++a)
@@ -529,51 +628,59 @@ bool StripeParameterization::SolveMultilevel(
   // The same tiny shift as the direct path.
   const double sigma = areaSum > 0.0 ? 1e-6 * weightSum / areaSum : 1e-6;
   diagonal += sigma * mass;
+}
 
-  // K = A + sigma M, Hermitian, both triangles, as compressed rows.
-  MultilevelSolver::Matrix matrix(n, n);
+void StripeParameterization::AssembleMultilevel(const Couplings& c,
+  int p,
+  bool doubled,
+  MultilevelSolver::Matrix& matrix,
+  Eigen::VectorXd& mass) const
+{
+  // K = A + sigma M, Hermitian, both triangles, as compressed rows written
+  // in place: the counts give each row's room, the diagonal comes first, the
+  // couplings are scattered in, and each row is then sorted by column.
+  Eigen::VectorXd diagonal;
+  BigVector<int> count;
+  MultilevelDiagonal(c, p, doubled, diagonal, mass, count);
+  const int n = static_cast<int>(diagonal.size());
+  for (int i = 0; i < n; ++i)
   {
-    for (int i = 0; i < n; ++i)
-    {
-      count[i + 1] += count[i] + 1; // and the diagonal
-    }
-    matrix.resizeNonZeros(count[n]);
-    AdviseHugePagesForEntries(matrix);
-    int* outer = matrix.outerIndexPtr();
-    int* inner = matrix.innerIndexPtr();
-    Complex* value = matrix.valuePtr();
-    std::copy(count.begin(), count.end(), outer);
-    for (int i = 0; i < n; ++i)
-    {
-      inner[count[i]] = i;
-      value[count[i]++] = diagonal[i];
-    }
-    forEachCoupling([&](int a, int b, double w, double omega) {
-      // Energy w |y_B - R y_A|^2: entry -w R at (B, A), -w conj(R) at (A, B).
-      const Complex r = std::polar(w, omega);
-      inner[count[b]] = a;
-      value[count[b]++] = -r;
-      inner[count[a]] = b;
-      value[count[a]++] = -std::conj(r);
-    });
-    // Columns in increasing order within each row (a handful of entries each).
-    for (int i = 0; i < n; ++i)
-    {
-      for (int q = outer[i] + 1; q < outer[i + 1]; ++q)
-      {
-        const int column = inner[q];
-        const Complex v = value[q];
-        int t = q;
-        for (; t > outer[i] && inner[t - 1] > column; --t)
-        {
-          inner[t] = inner[t - 1];
-          value[t] = value[t - 1];
-        }
-        inner[t] = column;
-        value[t] = v;
-      }
-    }
+    count[i + 1] += count[i] + 1; // and the diagonal
   }
+  matrix.resize(n, n);
+  matrix.resizeNonZeros(count[n]);
+  AdviseHugePagesForEntries(matrix);
+  int* outer = matrix.outerIndexPtr();
+  int* inner = matrix.innerIndexPtr();
+  Complex* value = matrix.valuePtr();
+  std::copy(count.begin(), count.end(), outer);
+  for (int i = 0; i < n; ++i)
+  {
+    inner[count[i]] = i;
+    value[count[i]++] = diagonal[i];
+  }
+  this->ForEachCoupling(c, p, doubled, [&](int a, int b, double w, double omega) {
+    // Energy w |y_B - R y_A|^2: entry -w R at (B, A), -w conj(R) at (A, B).
+    const Complex r = std::polar(w, omega);
+    inner[count[b]] = a;
+    value[count[b]++] = -r;
+    inner[count[a]] = b;
+    value[count[a]++] = -std::conj(r);
+  });
+  SortRowsByColumn(matrix);
+}
+
+bool StripeParameterization::SolveMultilevel(const Couplings& c,
+  int p,
+  bool doubled,
+  int& iterations,
+  std::string& error)
+{
+  // The energy in the unknowns of ForEachCoupling, its hierarchy, then
+  // inverse iteration with loose warm-started solves (IterateMultilevel).
+  MultilevelSolver::Matrix matrix;
+  Eigen::VectorXd mass;
+  this->AssembleMultilevel(c, p, doubled, matrix, mass);
   MultilevelSolver solver;
   solver.GetOptions().Tolerance = c.Settings.Tolerance;
   solver.GetOptions().MaximumIterations = std::max(c.Settings.SolverIterations, 1);
@@ -583,8 +690,21 @@ bool StripeParameterization::SolveMultilevel(
     error = "stripe parameterisation: " + error;
     return false;
   }
+  return this->IterateMultilevel(c, p, doubled, mass, solver, iterations, error);
+}
 
+bool StripeParameterization::IterateMultilevel(const Couplings& c,
+  int p,
+  bool doubled,
+  const Eigen::VectorXd& mass,
+  MultilevelSolver& solver,
+  int& iterations,
+  std::string& error)
+{
   // Unit-modulus start in the unknowns' frames.
+  const BigVector<int>& members = c.Nodes[p];
+  const int m = static_cast<int>(members.size());
+  const int n = static_cast<int>(mass.size());
   MultilevelSolver::Vector y, b, x;
   ResizeFreshDense(y, n);
   ResizeFreshDense(b, n);

@@ -81,6 +81,7 @@
 
 namespace rap
 {
+class MultilevelSolver;
 
 /**
  * Tangent vector b of a plane with unit normal `from` turned into the plane
@@ -183,11 +184,60 @@ public:
 
 private:
   struct Link;
-  struct Problem;
+  struct Couplings;
   /** Link k = 2 e + s: the s sheet of edge e's first end to the other end. */
   Link MakeLink(const SurfaceMesh& mesh, const BigVector<double>& weight, int k) const;
-  bool SolveDirect(const Problem& c, int p, std::string& error);
-  bool SolveMultilevel(const Problem& c, int p, bool doubled, int& iterations, std::string& error);
+  // Compute's steps, in order: the unit frames X, Y and the turns per
+  // half-edge; the edges' cotangent weights (floored, jumps at the floor);
+  // the edges at each vertex; the problems (breadth first over the links:
+  // membership, labels, starts, double cover or not); each problem's links;
+  // the solves.
+  void SetFrames(const SurfaceMesh& mesh,
+    const std::vector<Vec3>& directions,
+    const std::vector<int>& quarterTurns);
+  void EdgeWeights(const SurfaceMesh& mesh,
+    const std::vector<char>& skipFaces,
+    BigVector<double>& weight) const;
+  static void VertexEdgeLists(const SurfaceMesh& mesh, Couplings& c);
+  void FindProblems(Couplings& c) const;
+  /** One breadth-first step of FindProblems: the links at node a of problem p. */
+  void VisitLinks(Couplings& c, int p, int a, BigVector<int>& queue) const;
+  static void GroupLinks(Couplings& c);
+  bool SolveProblems(const Couplings& c, const ParallelFor& parallelFor, std::string& error);
+  /** The direct path: the energy as a real 2 x 2-block matrix (lower triangle) and the masses. */
+  void AssembleDirect(const Couplings& c,
+    int p,
+    LinearSolver::Matrix& matrix,
+    Eigen::VectorXd& mass) const;
+  bool SolveDirect(const Couplings& c, int p, std::string& error);
+  // The multilevel path: the couplings in the complex unknowns (labelled,
+  // doubled or not), the Hermitian matrix's diagonal, masses and row
+  // lengths, the matrix itself, and inverse iteration with its hierarchy.
+  template<class Visit>
+  void ForEachCoupling(const Couplings& c, int p, bool doubled, Visit&& visit) const;
+  static void MultilevelDiagonal(const Couplings& c,
+    int p,
+    bool doubled,
+    Eigen::VectorXd& diagonal,
+    Eigen::VectorXd& mass,
+    BigVector<int>& count);
+  void AssembleMultilevel(const Couplings& c,
+    int p,
+    bool doubled,
+    Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor, int>& matrix,
+    Eigen::VectorXd& mass) const;
+  bool SolveMultilevel(const Couplings& c,
+    int p,
+    bool doubled,
+    int& iterations,
+    std::string& error);
+  bool IterateMultilevel(const Couplings& c,
+    int p,
+    bool doubled,
+    const Eigen::VectorXd& mass,
+    MultilevelSolver& solver,
+    int& iterations,
+    std::string& error);
   /** Direction of vertex v turned by q quarter turns (X, Y = n x X, -X, -Y). */
   Vec3 Direction(int v, int q) const;
   double Increment(const SurfaceMesh& mesh, int i, int qi, int j, int qj) const;
