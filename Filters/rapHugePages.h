@@ -16,6 +16,8 @@
 
 #include <cstddef>
 #include <cstdlib>
+#include <new>
+#include <type_traits>
 #include <vector>
 
 namespace rap
@@ -134,14 +136,54 @@ void ResizeFreshDense(Dense& v, Index n)
 }
 
 /**
- * AdviseHugePages for the storage of an Eigen sparse matrix that was just
- * given room (resizeNonZeros) and not yet written: its values and indices.
+ * For Eigen sparse matrices: room for exactly `entries` stored entries (as
+ * resizeNonZeros: the values and inner indices; old entries are not kept,
+ * the outer index is left as it is), in fresh memory with AdviseHugePages on
+ * it before anything touches it, and left unwritten for the caller to fill.
+ * Eigen's own allocation (new Scalar[n]) value-initialises std::complex
+ * values, so the first touch of a big matrix was a zero fill in 4 KiB page
+ * faults before any advice could act: half of the orient stage's page
+ * faults at 100k vertices. The storage is handed to the matrix through the
+ * storage's swap, and Eigen releases it as its own (delete[] of a trivially
+ * destructible type, matching operator new[]).
  */
-template <class SparseMatrix>
-void AdviseHugePagesForEntries(SparseMatrix& m)
+template<class SparseMatrix>
+void ResizeFreshEntries(SparseMatrix& m, std::ptrdiff_t entries)
 {
-  AdviseHugePages(m.valuePtr(), static_cast<size_t>(m.data().allocatedSize()) * sizeof(*m.valuePtr()));
-  AdviseHugePages(m.innerIndexPtr(), static_cast<size_t>(m.data().allocatedSize()) * sizeof(*m.innerIndexPtr()));
+  using Storage = typename std::remove_reference<decltype(m.data())>::type;
+  using Scalar = typename SparseMatrix::Scalar;
+  using StorageIndex = typename SparseMatrix::StorageIndex;
+  static_assert(std::is_trivially_destructible<Scalar>::value &&
+                  std::is_trivially_destructible<StorageIndex>::value,
+    "delete[] of the raw storage must not run destructors");
+  // A storage (Eigen's CompressedStorage) whose arrays come from raw
+  // operator new[], which does not initialise them.
+  struct Fresh : Storage
+  {
+    explicit Fresh(std::ptrdiff_t n)
+    {
+      const size_t count = static_cast<size_t>(n > 0 ? n : 0);
+      void* values = ::operator new[](count * sizeof(Scalar));
+      void* indices = nullptr;
+      try
+      {
+        indices = ::operator new[](count * sizeof(StorageIndex));
+      }
+      catch (...)
+      {
+        ::operator delete[](values);
+        throw;
+      }
+      AdviseHugePages(values, count * sizeof(Scalar));
+      AdviseHugePages(indices, count * sizeof(StorageIndex));
+      this->m_values = static_cast<Scalar*>(values);
+      this->m_indices = static_cast<StorageIndex*>(indices);
+      this->m_size = n;
+      this->m_allocatedSize = n;
+    }
+  };
+  Fresh fresh(entries);
+  m.data().swap(fresh); // fresh now holds the old arrays and releases them
 }
 
 } // namespace rap

@@ -190,8 +190,7 @@ Matrix TentativeProlongation(
 {
   const int n = static_cast<int>(aggregate.size());
   Matrix result(n, coarse);
-  result.resizeNonZeros(n);
-  AdviseHugePagesForEntries(result);
+  ResizeFreshEntries(result, n);
   int* outer = result.outerIndexPtr();
   for (int i = 0; i < n; ++i)
   {
@@ -267,8 +266,7 @@ Matrix SmoothedProlongation(const Matrix& a, const BigVector<char>& strong,
     count(aggregate[i]);
   }
   Matrix result(n, coarse);
-  result.resizeNonZeros(static_cast<Eigen::Index>(entries));
-  AdviseHugePagesForEntries(result);
+  ResizeFreshEntries(result, static_cast<Eigen::Index>(entries));
   int* pOuter = result.outerIndexPtr();
   int* pInner = result.innerIndexPtr();
   Complex* pValue = result.valuePtr();
@@ -326,8 +324,7 @@ Matrix AdjointOf(const Matrix& p)
   const int* pInner = p.innerIndexPtr();
   const Complex* pValue = p.valuePtr();
   Matrix r(nc, n);
-  r.resizeNonZeros(p.nonZeros());
-  AdviseHugePagesForEntries(r);
+  ResizeFreshEntries(r, p.nonZeros());
   int* rOuter = r.outerIndexPtr();
   int* rInner = r.innerIndexPtr();
   Complex* rValue = r.valuePtr();
@@ -383,8 +380,7 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
     counts[row + 1] = counts[row] + count;
   }
   Matrix c(nc, nc);
-  c.resizeNonZeros(counts[nc]);
-  AdviseHugePagesForEntries(c);
+  ResizeFreshEntries(c, counts[nc]);
   int* cOuter = c.outerIndexPtr();
   int* cInner = c.innerIndexPtr();
   Complex* cValue = c.valuePtr();

@@ -648,8 +648,7 @@ void StripeParameterization::AssembleMultilevel(const Couplings& c,
     count[i + 1] += count[i] + 1; // and the diagonal
   }
   matrix.resize(n, n);
-  matrix.resizeNonZeros(count[n]);
-  AdviseHugePagesForEntries(matrix);
+  ResizeFreshEntries(matrix, count[n]);
   int* outer = matrix.outerIndexPtr();
   int* inner = matrix.innerIndexPtr();
   Complex* value = matrix.valuePtr();
