@@ -147,14 +147,14 @@ void ResizeFreshDense(Dense& v, Index n)
  * storage's swap, and Eigen releases it as its own (delete[] of a trivially
  * destructible type, matching operator new[]).
  */
-template<class SparseMatrix>
+template <class SparseMatrix>
 void ResizeFreshEntries(SparseMatrix& m, std::ptrdiff_t entries)
 {
   using Storage = typename std::remove_reference<decltype(m.data())>::type;
   using Scalar = typename SparseMatrix::Scalar;
   using StorageIndex = typename SparseMatrix::StorageIndex;
   static_assert(std::is_trivially_destructible<Scalar>::value &&
-                  std::is_trivially_destructible<StorageIndex>::value,
+      std::is_trivially_destructible<StorageIndex>::value,
     "delete[] of the raw storage must not run destructors");
   // A storage (Eigen's CompressedStorage) whose arrays come from raw
   // operator new[], which does not initialise them.

@@ -40,7 +40,8 @@
  * one Solve to the next, so repeated solves with one hierarchy (inverse
  * iteration) reuse them instead of allocating four fine-level vectors each;
  * the prolongations and coarse matrices, the largest fresh buffers of Setup,
- * get huge-page advice (rapHugePages.h).
+ * get their entries' storage fresh, with huge-page advice before its first
+ * touch and without Eigen's zero fill (ResizeFreshEntries, rapHugePages.h).
  */
 #ifndef rapMultilevelSolver_h
 #define rapMultilevelSolver_h
