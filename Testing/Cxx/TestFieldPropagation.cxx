@@ -3,6 +3,7 @@
 // fallbacks, and the multilevel solver against the direct one.
 #include "rapFieldConnection.h"
 #include "rapFieldPropagation.h"
+#include "rapHugePages.h"
 #include "rapMultilevelSolver.h"
 #include "rapTestMeshes.h"
 
@@ -627,6 +628,57 @@ TEST(FieldConnection, AgreesWithTheMeshOnClosedSurfacesAndInvertsItsMaps)
       EXPECT_NEAR(back, a, 1e-9);
       EXPECT_NEAR(d.dot(cylinder.VertexNormal(v)), 0.0, 1e-12);
     }
+  }
+}
+
+// rap::ResizeFreshEntries hands Eigen raw, advised storage through the
+// storage's swap: the matrix written into it must be the one Eigen builds
+// itself, usable by Eigen's products, and it must release the storage as its
+// own (a second resize frees the first; ASan checks the pairing).
+TEST(HugePages, FreshEntriesMakeTheSameMatrixAsEigen)
+{
+  const int n = 60000; // 180k entries, over the 2 MiB of the huge-page advice
+  MultilevelSolver::Matrix fresh(n, n);
+  for (int round = 0; round < 2; ++round)
+  {
+    const int rows = round == 0 ? n : n / 3;
+    fresh.resize(rows, rows);
+    const Eigen::Index entries = 3 * static_cast<Eigen::Index>(rows) - 2;
+    ResizeFreshEntries(fresh, entries);
+    EXPECT_EQ(fresh.data().size(), entries);
+    EXPECT_EQ(fresh.data().allocatedSize(), entries);
+    // Hermitian tridiagonal, rows sorted by column, as the callers write it.
+    int* outer = fresh.outerIndexPtr();
+    int* inner = fresh.innerIndexPtr();
+    Complex* value = fresh.valuePtr();
+    std::vector<Eigen::Triplet<Complex>> triplets;
+    int fill = 0;
+    for (int i = 0; i < rows; ++i)
+    {
+      outer[i] = fill;
+      for (int j = std::max(i - 1, 0); j <= std::min(i + 1, rows - 1); ++j)
+      {
+        const Complex v = j == i ? Complex(4.0 + i % 7, 0.0)
+                                 : std::polar(1.0 + 0.001 * std::min(i, j), 0.3 * (j - i));
+        inner[fill] = j;
+        value[fill++] = v;
+        triplets.emplace_back(i, j, v);
+      }
+    }
+    outer[rows] = fill;
+    ASSERT_EQ(fill, entries);
+    EXPECT_EQ(fresh.nonZeros(), entries);
+    MultilevelSolver::Matrix eigen(rows, rows);
+    eigen.setFromTriplets(triplets.begin(), triplets.end());
+    EXPECT_EQ((fresh - eigen).norm(), 0.0);
+    MultilevelSolver::Vector x(rows);
+    for (int i = 0; i < rows; ++i)
+    {
+      x[i] = std::polar(1.0, 0.01 * i);
+    }
+    const MultilevelSolver::Vector a = fresh * x, b = eigen * x, c = fresh.adjoint() * x;
+    EXPECT_EQ((a - b).norm(), 0.0);
+    EXPECT_LE((c - a).norm(), 1e-12 * a.norm()); // Hermitian
   }
 }
 
