@@ -250,6 +250,12 @@ struct vtkRAPIllusion::vtkInternals
   ChainFrame Frame;
   vtkSmartPointer<vtkPolyData> Input;
   vtkSmartPointer<vtkPolyData> Curves;
+  // The salient curves of the last update (chain frame), and their copy in
+  // the user's frame (GetSalientCurves) with the time it was made.
+  vtkSmartPointer<vtkPolyData> UsedCurves;
+  vtkSmartPointer<vtkPolyData> UserCurves;
+  vtkPolyData* UserCurvesSource = nullptr;
+  vtkMTimeType UserCurvesTime = 0;
   // The surface as the view choice sees it, and the automatic view's choice
   // with what it was chosen for.
   rap::ViewScene Scene;
@@ -844,7 +850,7 @@ bool vtkRAPIllusion::PrepareInput(vtkPolyData* userInput, vtkPolyData* userCurve
     return true;
   }
   this->SetProgressText("field");
-  if (!userCurves || userCurves->GetNumberOfLines() == 0)
+  if (!userCurves)
   {
     this->Fail("the curves field source needs polylines (input port 1), and none were given");
     return false;
@@ -1084,10 +1090,12 @@ int vtkRAPIllusion::RequestData(
   vtkPolyData* curves = nullptr;
   std::string fieldName;
   std::vector<std::pair<std::string, double>> lengthArrays; // name, power of the length
+  I->UsedCurves = nullptr;
   if (!this->RunField(fieldMesh, fieldName, curves, lengthArrays))
   {
     return 0;
   }
+  I->UsedCurves = curves;
 
   // The view, once the salient curves are known (they count in the
   // automatic choice); the RAP size in pixels fixes the tiles' size on the
@@ -1170,6 +1178,40 @@ int vtkRAPIllusion::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+vtkPolyData* vtkRAPIllusion::GetSalientCurves()
+{
+  vtkInternals* I = this->Internals;
+  if (!I->UsedCurves || !this->FailedStage.empty())
+  {
+    return nullptr;
+  }
+  if (!I->UserCurves || I->UserCurvesSource != I->UsedCurves ||
+    I->UserCurvesTime != I->UsedCurves->GetMTime())
+  {
+    // chain = (user - Centre) / Scale
+    vtkPolyData* chain = I->UsedCurves;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(chain->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < chain->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      chain->GetPoint(i, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = p[k] * I->Frame.Scale + I->Frame.Centre[k];
+      }
+      points->SetPoint(i, p);
+    }
+    I->UserCurves = vtkSmartPointer<vtkPolyData>::New();
+    I->UserCurves->ShallowCopy(chain);
+    I->UserCurves->SetPoints(points);
+    I->UserCurvesSource = chain;
+    I->UserCurvesTime = chain->GetMTime();
+  }
+  return I->UserCurves;
 }
 
 void vtkRAPIllusion::ConfigureMapper(vtkRAPMapper* mapper) const

@@ -12,7 +12,7 @@
  * the input; principal curvature directions (vtkPrincipalCurvatures); or salient
  * curves, crest lines (vtkCrestLines) or the user's polylines on input port 1,
  * propagated over the surface (vtkTensorFieldPropagate; a surface without
- * crests gets the smoothest field)), orientation and tiling
+ * crests, or a curves input without lines, gets the smoothest field)), orientation and tiling
  * (vtkRAPOrient: one direction per region, field-aligned RAP tiles whose
  * on-screen length is RAPSize pixels at the focal point), view-dependent flow
  * adjustment (vtkFlowAdjust, with FlowAdjust on), RAP placement
@@ -284,6 +284,14 @@ public:
 
   /** Salient curves the last update used (crest lines or the user's). */
   vtkGetMacro(NumberOfCurves, vtkIdType);
+
+  /**
+   * Those curves as polylines in the input's coordinates (the crest lines
+   * with their arrays, or the user's curves as the chain used them; nullptr
+   * when the last update had none or failed). vtkRAPInteractiveView's curve
+   * mode starts its edits from them.
+   */
+  vtkPolyData* GetSalientCurves();
 
   ///@{
   /**

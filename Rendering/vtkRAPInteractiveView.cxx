@@ -7,12 +7,19 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellLocator.h"
 #include "vtkCommand.h"
+#include "vtkDijkstraGraphGeodesicPath.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInteractorObserver.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPNGWriter.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -22,6 +29,8 @@
 #include "vtkTexture.h"
 #include "vtkTimerLog.h"
 #include "vtkWeakPointer.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include "rapMessageObserver.h"
 
@@ -31,6 +40,8 @@
 VTK_MODULE_INIT(vtkRenderingFreeType);
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <vector>
@@ -48,14 +59,25 @@ const char* ShadingName(int mode)
   return mode == vtkRAPMapper::NONE ? "none" : mode == vtkRAPMapper::GOOCH ? "gooch" : "phong";
 }
 
+// What the window does after a key's action: a new picture (a setting
+// changed), a redraw (the overlay changed), or nothing (the action updated
+// the picture itself, or had nothing to show).
+enum class Then
+{
+  Update,
+  Redraw,
+  Nothing
+};
+
 // One key binding: the keys, what the help calls it, its current value (""
-// for an action) and what it does.
+// for an action), what it does and what follows.
 struct Binding
 {
   const char* Keys;
   const char* Name;
   std::function<std::string(vtkRAPInteractiveView*)> Value;
   std::function<void(vtkRAPInteractiveView*)> Act;
+  Then After = Then::Update;
 };
 
 void Toggle(vtkRAPIllusion* illusion,
@@ -119,17 +141,530 @@ const std::vector<Binding>& Bindings()
     { "w",
       "write PNG",
       [](V* v) { return std::string(v->GetSnapshotFileName() ? v->GetSnapshotFileName() : ""); },
-      [](V* v) { v->SaveSnapshot(v->GetSnapshotFileName()); } },
-    { "r", "reset view", nullptr, [](V* v) { v->ResetView(); } },
-    { "h", "help on/off", nullptr, [](V* v) { v->SetShowHelp(!v->GetShowHelp()); } },
+      [](V* v) { v->SaveSnapshot(v->GetSnapshotFileName()); },
+      Then::Redraw },
+    { "r", "reset view", nullptr, [](V* v) { v->ResetView(); }, Then::Nothing },
+    { "c",
+      "curve mode",
+      [](V* v) { return std::string(OnOff(v->GetCurveMode())); },
+      [](V* v) { v->SetCurveMode(!v->GetCurveMode()); },
+      Then::Redraw },
+    { "f", "finish curve", nullptr, [](V* v) { v->FinishCurve(); }, Then::Nothing },
+    { "x", "delete point", nullptr, [](V* v) { v->DeleteCurvePoint(); }, Then::Nothing },
+    { "v",
+      "save curves",
+      [](V* v) { return std::string(v->GetCurvesFileName() ? v->GetCurvesFileName() : ""); },
+      [](V* v) { v->SaveCurves(v->GetCurvesFileName()); },
+      Then::Redraw },
+    { "o",
+      "load curves",
+      nullptr,
+      [](V* v) { v->LoadCurves(v->GetCurvesFileName()); },
+      Then::Nothing },
+    { "h", "help on/off", nullptr, [](V* v) { v->SetShowHelp(!v->GetShowHelp()); }, Then::Redraw },
     { "q", "quit", nullptr, nullptr }, // the style's own
   };
   return bindings;
 }
 }
 
+namespace {
+// How near (pixels) the mouse must come to a curve or a curve point to pick it.
+const double kPickPixels = 8.0;
+
+// Distance from p to the segment ab in the plane, and the parameter of the
+// nearest point.
+double SegmentDistance(const double p[2], const double a[2], const double b[2], double& t)
+{
+  const double d[2] = { b[0] - a[0], b[1] - a[1] };
+  const double length2 = d[0] * d[0] + d[1] * d[1];
+  t = length2 > 0.0 ? ((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / length2 : 0.0;
+  t = std::min(1.0, std::max(0.0, t));
+  const double q[2] = { a[0] + t * d[0] - p[0], a[1] + t * d[1] - p[1] };
+  return std::sqrt(q[0] * q[0] + q[1] * q[1]);
+}
+
+// An overlay actor of the curve mode: lines (or points) in one colour.
+void SetUpOverlay(vtkActor* actor, vtkPolyData* data, double r, double g, double b, double width)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->SetPointSize(width);
+  actor->GetProperty()->RenderPointsAsSpheresOn();
+  actor->PickableOff();
+}
+
+// The curve mode's state and geometry (see "Curve mode" in the header): the
+// edited curves in the input's coordinates are the kept polylines (crest
+// lines, loaded curves) and the drawn curves (control points on surface
+// vertices joined by shortest paths along the surface's edges); the
+// illusion's curves input is made of both (the curve being drawn only once
+// it is finished). Picking projects the curves and the points through the
+// overlay's camera and keeps what the surface does not hide (rays cast
+// against a cell locator of the surface).
+struct vtkRAPCurveEditor
+{
+  using Polyline = std::vector<std::array<double, 3>>;
+  std::vector<Polyline> Kept;
+  std::vector<std::vector<vtkIdType>> Controls; // of each drawn curve
+  std::vector<std::vector<vtkIdType>> Paths;    // its surface vertices, in order
+  bool Drawing = false;       // the last drawn curve is being drawn (not yet a curve)
+  vtkNew<vtkPolyData> Curves; // the illusion's curves input in curve mode
+  vtkIdType Hovered = -1;     // the cell of Curves under the mouse
+  int MovingCurve = -1, MovingPoint = -1;
+  bool Moved = false;
+  // The surface (the illusion's input) with its locator and its edge graph.
+  vtkWeakPointer<vtkPolyData> Surface;
+  vtkMTimeType SurfaceTime = 0;
+  double Diagonal = 1.0;
+  double Centre[3] = { 0.0, 0.0, 0.0 };
+  vtkNew<vtkCellLocator> Locator;
+  vtkNew<vtkDijkstraGraphGeodesicPath> Geodesic;
+  // The overlay: its own renderer on layer 1 with a copy of the view's
+  // camera (clipping range fitted to the surface), so that the curves draw
+  // over the picture.
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkPolyData> ShownCurves, ShownHover, ShownDrawn, ShownPoints;
+  vtkNew<vtkActor> CurvesActor, HoverActor, DrawnActor, PointsActor;
+
+  vtkRAPCurveEditor()
+  {
+    this->Renderer->SetLayer(1);
+    this->Renderer->InteractiveOff();
+    // Colours that none of the picture's (the bands, the background's
+    // complements) come near.
+    SetUpOverlay(this->CurvesActor, this->ShownCurves, 1.0, 0.1, 0.9, 2.0);
+    SetUpOverlay(this->HoverActor, this->ShownHover, 0.1, 1.0, 0.1, 5.0);
+    SetUpOverlay(this->DrawnActor, this->ShownDrawn, 1.0, 0.5, 0.0, 3.0);
+    SetUpOverlay(this->PointsActor, this->ShownPoints, 1.0, 0.5, 0.0, 9.0);
+    for (vtkActor* actor : { this->CurvesActor.Get(),
+           this->HoverActor.Get(),
+           this->DrawnActor.Get(),
+           this->PointsActor.Get() })
+    {
+      this->Renderer->AddActor(actor);
+    }
+    this->Renderer->DrawOff();
+    this->Geodesic->StopWhenEndReachedOn();
+  }
+
+  // The surface's structures, made again when the surface changed; false
+  // when there is no surface with cells.
+  bool PrepareSurface(vtkPolyData* surface)
+  {
+    if (!surface || surface->GetNumberOfCells() == 0)
+    {
+      return false;
+    }
+    if (this->Surface != surface || this->SurfaceTime != surface->GetMTime())
+    {
+      this->Surface = surface;
+      this->SurfaceTime = surface->GetMTime();
+      this->Locator->SetDataSet(surface);
+      this->Locator->BuildLocator();
+      this->Geodesic->SetInputData(surface);
+      this->Diagonal = std::max(surface->GetLength(), 1e-300);
+      surface->GetCenter(this->Centre);
+    }
+    return true;
+  }
+
+  // The overlay's camera is the view's, its clipping range fitted to the surface.
+  void SyncCamera(vtkCamera* view)
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(view->GetPosition());
+    camera->SetFocalPoint(view->GetFocalPoint());
+    camera->SetViewUp(view->GetViewUp());
+    camera->SetViewAngle(view->GetViewAngle());
+    camera->SetParallelProjection(view->GetParallelProjection());
+    camera->SetParallelScale(view->GetParallelScale());
+    if (this->Surface)
+    {
+      this->Renderer->ResetCameraClippingRange(this->Surface->GetBounds());
+    }
+  }
+
+  bool ToDisplay(const double p[3], double d[2])
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    double dop[3], eye[3];
+    camera->GetDirectionOfProjection(dop);
+    camera->GetPosition(eye);
+    if (!camera->GetParallelProjection() &&
+        (p[0] - eye[0]) * dop[0] + (p[1] - eye[1]) * dop[1] + (p[2] - eye[2]) * dop[2] <= 0.0)
+    {
+      return false; // behind the eye
+    }
+    this->Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    this->Renderer->WorldToDisplay();
+    const double* display = this->Renderer->GetDisplayPoint();
+    d[0] = display[0];
+    d[1] = display[1];
+    return true;
+  }
+
+  // Where the ray through display point (x, y) starts (the eye) and its unit direction.
+  void Ray(double x, double y, double start[3], double direction[3])
+  {
+    double ends[2][3];
+    for (int z = 0; z < 2; ++z)
+    {
+      this->Renderer->SetDisplayPoint(x, y, z);
+      this->Renderer->DisplayToWorld();
+      const double* h = this->Renderer->GetWorldPoint();
+      for (int k = 0; k < 3; ++k)
+      {
+        ends[z][k] = h[k] / h[3];
+      }
+    }
+    vtkMath::Subtract(ends[1], ends[0], direction);
+    vtkMath::Normalize(direction);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    if (camera->GetParallelProjection())
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        start[k] = ends[0][k] - 2.0 * this->Diagonal * direction[k];
+      }
+    }
+    else
+    {
+      camera->GetPosition(start);
+    }
+  }
+
+  // The first surface point on the ray through (x, y), and its nearest vertex.
+  bool HitSurface(double x, double y, double hit[3], vtkIdType& vertex)
+  {
+    if (!this->Surface)
+    {
+      return false;
+    }
+    double start[3], direction[3], end[3];
+    this->Ray(x, y, start, direction);
+    const double reach =
+      std::sqrt(vtkMath::Distance2BetweenPoints(start, this->Centre)) + this->Diagonal;
+    for (int k = 0; k < 3; ++k)
+    {
+      end[k] = start[k] + reach * direction[k];
+    }
+    double t, pcoords[3];
+    int subId;
+    vtkIdType cell;
+    if (!this->Locator->IntersectWithLine(start, end, 0.0, t, hit, pcoords, subId, cell))
+    {
+      return false;
+    }
+    vtkIdType count;
+    const vtkIdType* ids;
+    this->Surface->GetCellPoints(cell, count, ids);
+    double best = VTK_DOUBLE_MAX;
+    vertex = -1;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      double p[3];
+      this->Surface->GetPoint(ids[i], p);
+      const double d2 = vtkMath::Distance2BetweenPoints(p, hit);
+      if (d2 < best)
+      {
+        best = d2;
+        vertex = ids[i];
+      }
+    }
+    return vertex >= 0;
+  }
+
+  // Whether the surface leaves p (on or near it) in sight of the overlay's camera.
+  bool Visible(const double p[3])
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    double start[3], direction[3];
+    if (camera->GetParallelProjection())
+    {
+      camera->GetDirectionOfProjection(direction);
+      for (int k = 0; k < 3; ++k)
+      {
+        start[k] = p[k] - 2.0 * this->Diagonal * direction[k];
+      }
+    }
+    else
+    {
+      camera->GetPosition(start);
+    }
+    double to[3];
+    vtkMath::Subtract(p, start, to);
+    const double length = vtkMath::Normalize(to);
+    const double margin = 0.01 * this->Diagonal; // the point's own faces do not hide it
+    if (length <= margin)
+    {
+      return true;
+    }
+    double end[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      end[k] = start[k] + (length - margin) * to[k];
+    }
+    double t, x[3], pcoords[3];
+    int subId;
+    vtkIdType cell;
+    return !this->Locator->IntersectWithLine(start, end, 0.0, t, x, pcoords, subId, cell);
+  }
+
+  // The visible cell of lines nearest to (x, y) within kPickPixels, or -1.
+  vtkIdType PickLine(vtkPolyData* lines, double x, double y)
+  {
+    if (!this->Surface || !lines->GetLines())
+    {
+      return -1;
+    }
+    struct Candidate
+    {
+      double Distance;
+      vtkIdType Cell;
+      double Point[3];
+    };
+    std::vector<Candidate> candidates;
+    const double mouse[2] = { x, y };
+    vtkIdType count;
+    const vtkIdType* ids;
+    vtkCellArray* cells = lines->GetLines();
+    vtkIdType cell = 0;
+    for (cells->InitTraversal(); cells->GetNextCell(count, ids); ++cell)
+    {
+      double a[3], b[3], da[2], db[2];
+      for (vtkIdType i = 0; i + 1 < count; ++i)
+      {
+        lines->GetPoint(ids[i], a);
+        lines->GetPoint(ids[i + 1], b);
+        if (!this->ToDisplay(a, da) || !this->ToDisplay(b, db))
+        {
+          continue;
+        }
+        double t;
+        const double distance = SegmentDistance(mouse, da, db, t);
+        if (distance <= kPickPixels)
+        {
+          Candidate c{ distance, cell, { 0.0, 0.0, 0.0 } };
+          for (int k = 0; k < 3; ++k)
+          {
+            c.Point[k] = a[k] + t * (b[k] - a[k]);
+          }
+          candidates.push_back(c);
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& p, const Candidate& q) {
+      return p.Distance < q.Distance;
+    });
+    for (const Candidate& c : candidates)
+    {
+      if (this->Visible(c.Point))
+      {
+        return c.Cell;
+      }
+    }
+    return -1;
+  }
+
+  // The visible control point nearest to (x, y) within kPickPixels.
+  bool PickControl(double x, double y, int& curve, int& point)
+  {
+    double best = kPickPixels;
+    curve = point = -1;
+    for (size_t j = 0; j < this->Controls.size() && this->Surface; ++j)
+    {
+      for (size_t i = 0; i < this->Controls[j].size(); ++i)
+      {
+        double p[3], d[2];
+        this->Surface->GetPoint(this->Controls[j][i], p);
+        if (this->ToDisplay(p, d))
+        {
+          const double distance = std::hypot(d[0] - x, d[1] - y);
+          if (distance <= best && this->Visible(p))
+          {
+            best = distance;
+            curve = static_cast<int>(j);
+            point = static_cast<int>(i);
+          }
+        }
+      }
+    }
+    return curve >= 0;
+  }
+
+  // Drawn curve j's path: the shortest paths along the surface's edges
+  // between its successive control points.
+  void MakePath(size_t j)
+  {
+    std::vector<vtkIdType>& path = this->Paths[j];
+    const std::vector<vtkIdType>& controls = this->Controls[j];
+    path.clear();
+    for (size_t i = 0; i < controls.size(); ++i)
+    {
+      if (i == 0 || controls[i] == controls[i - 1])
+      {
+        if (i == 0)
+        {
+          path.push_back(controls[0]);
+        }
+        continue;
+      }
+      this->Geodesic->SetStartVertex(controls[i - 1]);
+      this->Geodesic->SetEndVertex(controls[i]);
+      this->Geodesic->Update();
+      vtkIdList* ids = this->Geodesic->GetIdList(); // from the end vertex back to the start
+      std::vector<vtkIdType> leg(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+      if (!leg.empty() && leg.front() != controls[i - 1])
+      {
+        std::reverse(leg.begin(), leg.end());
+      }
+      if (leg.size() < 2 || leg.front() != controls[i - 1] || leg.back() != controls[i])
+      {
+        leg = { controls[i - 1], controls[i] }; // another piece of the surface: a straight chord
+      }
+      path.insert(path.end(), leg.begin() + 1, leg.end());
+    }
+  }
+
+  // Number of drawn curves that are curves (the one being drawn is not).
+  size_t FinishedDrawn() const { return this->Controls.size() - (this->Drawing ? 1 : 0); }
+
+  // The illusion's curves input from the kept and the finished drawn curves
+  // (cells in that order).
+  void MakeCurves()
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    for (const Polyline& line : this->Kept)
+    {
+      lines->InsertNextCell(static_cast<int>(line.size()));
+      for (const auto& p : line)
+      {
+        lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+      }
+    }
+    for (size_t j = 0; j < this->FinishedDrawn(); ++j)
+    {
+      lines->InsertNextCell(static_cast<int>(this->Paths[j].size()));
+      for (vtkIdType id : this->Paths[j])
+      {
+        lines->InsertCellPoint(points->InsertNextPoint(this->Surface->GetPoint(id)));
+      }
+    }
+    this->Curves->Initialize();
+    this->Curves->SetPoints(points);
+    this->Curves->SetLines(lines);
+    this->Curves->Modified();
+    this->Hovered = -1;
+  }
+
+  // The visible pieces of polylines (cells of lines; only cell `only` when
+  // it is >= 0) as two-point lines in shown.
+  void ShowVisible(vtkPolyData* lines, vtkIdType only, vtkPolyData* shown)
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    vtkCellArray* source = lines->GetLines();
+    vtkIdType count;
+    const vtkIdType* ids;
+    vtkIdType cell = 0;
+    for (source->InitTraversal(); source && source->GetNextCell(count, ids); ++cell)
+    {
+      if (only >= 0 && cell != only)
+      {
+        continue;
+      }
+      double a[3], b[3], mid[3];
+      for (vtkIdType i = 0; i + 1 < count; ++i)
+      {
+        lines->GetPoint(ids[i], a);
+        lines->GetPoint(ids[i + 1], b);
+        for (int k = 0; k < 3; ++k)
+        {
+          mid[k] = 0.5 * (a[k] + b[k]);
+        }
+        if (this->Visible(mid))
+        {
+          cells->InsertNextCell(2);
+          cells->InsertCellPoint(points->InsertNextPoint(a));
+          cells->InsertCellPoint(points->InsertNextPoint(b));
+        }
+      }
+    }
+    shown->Initialize();
+    shown->SetPoints(points);
+    shown->SetLines(cells);
+  }
+
+  // The overlay's geometry for the current camera (the kept curves too when all).
+  void Show(bool curveMode, bool all)
+  {
+    for (vtkActor* actor : { this->CurvesActor.Get(),
+           this->HoverActor.Get(),
+           this->DrawnActor.Get(),
+           this->PointsActor.Get() })
+    {
+      actor->SetVisibility(curveMode && this->Surface);
+    }
+    this->Renderer->SetDraw(curveMode && this->Surface);
+    if (!curveMode || !this->Surface)
+    {
+      return;
+    }
+    if (all)
+    {
+      this->ShowVisible(this->Curves, -1, this->ShownCurves);
+    }
+    if (this->Hovered >= 0)
+    {
+      this->ShowVisible(this->Curves, this->Hovered, this->ShownHover);
+    }
+    else
+    {
+      this->ShownHover->Initialize();
+    }
+    vtkNew<vtkPolyData> drawing;
+    vtkNew<vtkPoints> points, controlPoints;
+    vtkNew<vtkCellArray> line, verts;
+    if (this->Drawing && !this->Paths.empty())
+    {
+      line->InsertNextCell(static_cast<int>(this->Paths.back().size()));
+      for (vtkIdType id : this->Paths.back())
+      {
+        line->InsertCellPoint(points->InsertNextPoint(this->Surface->GetPoint(id)));
+      }
+    }
+    drawing->SetPoints(points);
+    drawing->SetLines(line);
+    this->ShowVisible(drawing, -1, this->ShownDrawn);
+    for (const auto& controls : this->Controls)
+    {
+      for (vtkIdType id : controls)
+      {
+        if (this->Visible(this->Surface->GetPoint(id)))
+        {
+          verts->InsertNextCell(1);
+          verts->InsertCellPoint(controlPoints->InsertNextPoint(this->Surface->GetPoint(id)));
+        }
+      }
+    }
+    this->ShownPoints->Initialize();
+    this->ShownPoints->SetPoints(controlPoints);
+    this->ShownPoints->SetVerts(verts);
+  }
+};
+}
+
 struct vtkRAPInteractiveView::vtkInternals
 {
+  vtkRAPCurveEditor Editor;
   vtkNew<vtkRAPIllusion> Illusion;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRAPMapper> Mapper;
@@ -200,14 +735,17 @@ struct vtkRAPInteractiveView::vtkInternals
 
 vtkRAPInteractiveView::vtkRAPInteractiveView()
   : SnapshotFileName(nullptr)
+  , CurvesFileName(nullptr)
   , ShowHelp(true)
   , ShowingPicture(false)
+  , CurveMode(false)
   , Initialized(false)
   , LastUpdateSeconds(0.0)
   , Internals(new vtkInternals)
 {
   vtkInternals* I = this->Internals;
   this->SetSnapshotFileName("rap-view.png");
+  this->SetCurvesFileName("rap-curves.vtp");
   // Zooms within a factor 1.5 keep the tiles (the mapper keeps the patterns
   // within a factor sqrt(2) of the RAP size on screen meanwhile).
   I->Illusion->SetTileSizeTolerance(1.5);
@@ -237,6 +775,7 @@ vtkRAPInteractiveView::~vtkRAPInteractiveView()
   this->SetInteractor(nullptr);
   delete this->Internals;
   this->SetSnapshotFileName(nullptr);
+  this->SetCurvesFileName(nullptr);
 }
 
 vtkRAPIllusion* vtkRAPInteractiveView::GetIllusion()
@@ -270,14 +809,19 @@ void vtkRAPInteractiveView::SetInteractor(vtkRenderWindowInteractor* interactor)
   if (I->Interactor && I->Interactor->GetRenderWindow())
   {
     I->Interactor->GetRenderWindow()->RemoveRenderer(I->Renderer);
+    I->Interactor->GetRenderWindow()->RemoveRenderer(I->Editor.Renderer);
   }
   I->Interactor = interactor;
   if (interactor)
   {
-    if (interactor->GetRenderWindow())
+    if (vtkRenderWindow* window = interactor->GetRenderWindow())
     {
-      interactor->GetRenderWindow()->AddRenderer(I->Renderer);
+      window->AddRenderer(I->Renderer);
+      // The curve mode's overlay draws over the picture, on its own layer.
+      window->SetNumberOfLayers(std::max(window->GetNumberOfLayers(), 2));
+      window->AddRenderer(I->Editor.Renderer);
     }
+    I->Observe(I->Editor.Renderer, vtkCommand::StartEvent, 0.0f);
     // Before the style's own handling (priority 0): the keys, which the
     // view's keys then do not reach, and the buttons and the wheel, which
     // tell which style acts (the style's StartInteractionEvent and
@@ -285,6 +829,8 @@ void vtkRAPInteractiveView::SetInteractor(vtkRenderWindowInteractor* interactor)
     // events for itself until the button's release).
     for (unsigned long event : { vtkCommand::CharEvent,
            vtkCommand::LeftButtonPressEvent,
+           vtkCommand::LeftButtonReleaseEvent,
+           vtkCommand::MouseMoveEvent,
            vtkCommand::MiddleButtonPressEvent,
            vtkCommand::RightButtonPressEvent,
            vtkCommand::MouseWheelForwardEvent,
@@ -312,6 +858,17 @@ void vtkRAPInteractiveView::OnEvent(vtkObject*, unsigned long event, void* clien
   vtkRenderWindowInteractor* interactor = I->Interactor;
   if (!interactor)
   {
+    return;
+  }
+  if (event == vtkCommand::StartEvent) // the overlay's render
+  {
+    I->Editor.SyncCamera(I->Renderer->GetActiveCamera());
+    return;
+  }
+  const int* position = interactor->GetEventPosition();
+  if (self->CurveMode && self->CurveEvent(event, position[0], position[1]))
+  {
+    I->Command->SetAbortFlag(1); // the curve mode's, not the style's
     return;
   }
   // Waits for the camera or the window to settle, with the mapper view on
@@ -393,6 +950,373 @@ void vtkRAPInteractiveView::ShowMapperView()
   I->Actor->SetVisibility(I->Mapper->GetInput() != nullptr);
   I->Renderer->ResetCameraClippingRange();
   this->ShowingPicture = false;
+}
+
+bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  switch (event)
+  {
+    case vtkCommand::LeftButtonPressEvent: {
+      if (!this->Initialized || !this->PrepareCurves())
+      {
+        return false;
+      }
+      E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+      int curve, point;
+      if (E.PickControl(x, y, curve, point))
+      {
+        E.MovingCurve = curve; // a drag moves it, until the release
+        E.MovingPoint = point;
+        E.Moved = false;
+        return true;
+      }
+      if (!E.Drawing)
+      {
+        const vtkIdType picked = E.PickLine(E.Curves, x, y);
+        if (picked >= 0)
+        {
+          this->RemoveCurve(picked);
+          return true;
+        }
+      }
+      // On the surface: a point of the curve being drawn; off it the style orbits.
+      return this->AddCurvePoint(x, y);
+    }
+    case vtkCommand::MouseMoveEvent: {
+      if (E.MovingCurve >= 0)
+      {
+        double hit[3];
+        vtkIdType vertex;
+        E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+        if (E.HitSurface(x, y, hit, vertex) && vertex != E.Controls[E.MovingCurve][E.MovingPoint])
+        {
+          E.Controls[E.MovingCurve][E.MovingPoint] = vertex;
+          E.MakePath(E.MovingCurve);
+          E.Moved = true;
+          this->RedrawCurves(false);
+        }
+        return true;
+      }
+      if (!this->Internals->Dragging && !E.Drawing && this->Initialized && E.Surface)
+      {
+        E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+        const vtkIdType hovered = E.PickLine(E.Curves, x, y);
+        if (hovered != E.Hovered)
+        {
+          E.Hovered = hovered; // highlighted: a click removes it
+          this->RedrawCurves(false);
+        }
+      }
+      return false; // the style's drags go on
+    }
+    case vtkCommand::LeftButtonReleaseEvent: {
+      if (E.MovingCurve < 0)
+      {
+        return false;
+      }
+      const bool finished = static_cast<size_t>(E.MovingCurve) < E.FinishedDrawn();
+      E.MovingCurve = E.MovingPoint = -1;
+      if (E.Moved && finished)
+      {
+        this->CurvesChanged();
+      }
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+bool vtkRAPInteractiveView::PrepareCurves()
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  return E.PrepareSurface(
+    vtkPolyData::SafeDownCast(this->Internals->Illusion->GetInputDataObject(0, 0)));
+}
+
+void vtkRAPInteractiveView::RedrawCurves(bool all)
+{
+  vtkInternals* I = this->Internals;
+  I->Editor.SyncCamera(I->Renderer->GetActiveCamera());
+  I->Editor.Show(this->CurveMode, all);
+  this->UpdateOverlay();
+  if (I->Interactor && I->Interactor->GetRenderWindow())
+  {
+    I->Interactor->GetRenderWindow()->Render();
+  }
+}
+
+void vtkRAPInteractiveView::CurvesChanged()
+{
+  vtkInternals* I = this->Internals;
+  I->Editor.MakeCurves();
+  I->Illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
+  I->Illusion->SetCurvesData(I->Editor.Curves);
+  if (!this->UpdatePicture()) // the picture redraws the curves (all of them)
+  {
+    this->RedrawCurves(true);
+  }
+}
+
+void vtkRAPInteractiveView::SetCurveMode(bool on)
+{
+  vtkInternals* I = this->Internals;
+  vtkRAPCurveEditor& E = I->Editor;
+  if (on == this->CurveMode)
+  {
+    return;
+  }
+  if (on && !this->PrepareCurves())
+  {
+    this->StatusText = "curve mode: the illusion has no surface yet";
+    this->UpdateOverlay();
+    return;
+  }
+  this->CurveMode = on;
+  E.Hovered = -1;
+  E.MovingCurve = E.MovingPoint = -1;
+  vtkRAPIllusion* illusion = I->Illusion;
+  const bool editing = illusion->GetFieldSource() == vtkRAPIllusion::FIELD_CURVES &&
+                       illusion->GetInputDataObject(1, 0) == E.Curves.Get();
+  if (on && !editing)
+  {
+    // The edits start from the curves of the picture on screen: its crest
+    // lines, or the user's curves.
+    E.Kept.clear();
+    E.Controls.clear();
+    E.Paths.clear();
+    E.Drawing = false;
+    if (vtkPolyData* used = illusion->GetSalientCurves())
+    {
+      vtkIdType count;
+      const vtkIdType* ids;
+      vtkCellArray* lines = used->GetLines();
+      for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+      {
+        vtkRAPCurveEditor::Polyline line(count);
+        for (vtkIdType i = 0; i < count; ++i)
+        {
+          used->GetPoint(ids[i], line[i].data());
+        }
+        E.Kept.push_back(line);
+      }
+    }
+    E.MakeCurves(); // the illusion's curves when the first edit comes
+  }
+  this->StatusText =
+    on ? "curve mode: click a curve to remove it, click the surface to draw one" : "curve mode off";
+  this->RedrawCurves(true);
+  this->Modified();
+}
+
+vtkPolyData* vtkRAPInteractiveView::GetCurves()
+{
+  return this->Internals->Editor.Curves;
+}
+
+int vtkRAPInteractiveView::GetNumberOfDrawnPoints() const
+{
+  const vtkRAPCurveEditor& E = this->Internals->Editor;
+  return E.Drawing ? static_cast<int>(E.Controls.back().size()) : 0;
+}
+
+vtkIdType vtkRAPInteractiveView::PickCurve(double x, double y)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  if (!this->CurveMode || !this->PrepareCurves())
+  {
+    return -1;
+  }
+  E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+  return E.PickLine(E.Curves, x, y);
+}
+
+bool vtkRAPInteractiveView::RemoveCurve(vtkIdType cell)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  const vtkIdType kept = static_cast<vtkIdType>(E.Kept.size());
+  if (!this->CurveMode || cell < 0 || cell >= kept + static_cast<vtkIdType>(E.FinishedDrawn()))
+  {
+    return false;
+  }
+  if (cell < kept)
+  {
+    E.Kept.erase(E.Kept.begin() + cell);
+  }
+  else
+  {
+    E.Controls.erase(E.Controls.begin() + (cell - kept));
+    E.Paths.erase(E.Paths.begin() + (cell - kept));
+  }
+  this->CurvesChanged();
+  return true;
+}
+
+bool vtkRAPInteractiveView::AddCurvePoint(double x, double y)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  if (!this->CurveMode || !this->PrepareCurves())
+  {
+    return false;
+  }
+  E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+  double hit[3];
+  vtkIdType vertex;
+  if (!E.HitSurface(x, y, hit, vertex))
+  {
+    return false;
+  }
+  if (!E.Drawing)
+  {
+    E.Controls.emplace_back();
+    E.Paths.emplace_back();
+    E.Drawing = true;
+  }
+  E.Controls.back().push_back(vertex);
+  E.MakePath(E.Controls.size() - 1);
+  this->StatusText = "drawing a curve: " + std::to_string(E.Controls.back().size()) +
+                     " points ('f' finishes it, 'x' deletes a point)";
+  this->RedrawCurves(false);
+  return true;
+}
+
+bool vtkRAPInteractiveView::FinishCurve()
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  if (!this->CurveMode || !E.Drawing || E.Paths.back().size() < 2)
+  {
+    this->StatusText = "finish: no curve of two points or more is being drawn";
+    this->RedrawCurves(false);
+    return false;
+  }
+  E.Drawing = false;
+  this->CurvesChanged();
+  return true;
+}
+
+bool vtkRAPInteractiveView::DeleteCurvePoint()
+{
+  vtkInternals* I = this->Internals;
+  vtkRAPCurveEditor& E = I->Editor;
+  if (!this->CurveMode || E.Controls.empty())
+  {
+    return false;
+  }
+  int curve = -1, point = -1;
+  if (I->Interactor)
+  {
+    const int* position = I->Interactor->GetEventPosition();
+    E.SyncCamera(I->Renderer->GetActiveCamera());
+    E.PickControl(position[0], position[1], curve, point);
+  }
+  if (curve < 0)
+  {
+    if (!E.Drawing)
+    {
+      this->StatusText = "delete point: no curve point under the mouse";
+      this->RedrawCurves(false);
+      return false;
+    }
+    curve = static_cast<int>(E.Controls.size()) - 1; // the last point of the one being drawn
+    point = static_cast<int>(E.Controls.back().size()) - 1;
+  }
+  const bool finished = static_cast<size_t>(curve) < E.FinishedDrawn();
+  std::vector<vtkIdType>& controls = E.Controls[curve];
+  controls.erase(controls.begin() + point);
+  E.MakePath(curve);
+  if (controls.empty() || (finished && E.Paths[curve].size() < 2))
+  {
+    if (!finished)
+    {
+      E.Drawing = false;
+    }
+    E.Controls.erase(E.Controls.begin() + curve);
+    E.Paths.erase(E.Paths.begin() + curve);
+  }
+  if (finished)
+  {
+    this->CurvesChanged();
+  }
+  else
+  {
+    this->RedrawCurves(false);
+  }
+  return true;
+}
+
+bool vtkRAPInteractiveView::SaveCurves(const char* fileName)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  if (!this->CurveMode && E.Curves->GetNumberOfLines() == 0)
+  {
+    this->StatusText = "save curves: no edited curves (curve mode 'c' starts them)";
+    return false;
+  }
+  if (!fileName || !*fileName)
+  {
+    this->StatusText = "save curves: no file name";
+    return false;
+  }
+  E.MakeCurves();
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(E.Curves);
+  writer->SetFileName(fileName);
+  rap::MessageObserver messages;
+  messages.Watch(writer);
+  const int ok = writer->Write();
+  if (!ok || messages.HasError() || writer->GetErrorCode() != 0)
+  {
+    this->StatusText = std::string("save curves: cannot write '") + fileName + "'" +
+                       (messages.HasError() ? ": " + messages.GetFirstError() : "");
+    return false;
+  }
+  this->StatusText =
+    "wrote " + std::to_string(E.Curves->GetNumberOfLines()) + " curves to " + fileName;
+  return true;
+}
+
+bool vtkRAPInteractiveView::LoadCurves(const char* fileName)
+{
+  vtkInternals* I = this->Internals;
+  vtkRAPCurveEditor& E = I->Editor;
+  vtkNew<vtkXMLPolyDataReader> reader;
+  rap::MessageObserver messages;
+  messages.Watch(reader);
+  // (A file the reader cannot read makes VTK's pipeline print its own error.)
+  const bool readable = fileName && *fileName && reader->CanReadFile(fileName);
+  if (readable)
+  {
+    reader->SetFileName(fileName);
+    reader->Update();
+  }
+  vtkPolyData* curves = reader->GetOutput();
+  if (!readable || messages.HasError() || curves->GetNumberOfLines() == 0)
+  {
+    this->StatusText = std::string("load curves: cannot read polylines from '") +
+                       (fileName ? fileName : "") + "'" +
+                       (messages.HasError() ? ": " + messages.GetFirstError() : "");
+    this->RedrawCurves(false);
+    return false;
+  }
+  E.Kept.clear();
+  E.Controls.clear();
+  E.Paths.clear();
+  E.Drawing = false;
+  vtkIdType count;
+  const vtkIdType* ids;
+  vtkCellArray* lines = curves->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+  {
+    vtkRAPCurveEditor::Polyline line(count);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      curves->GetPoint(ids[i], line[i].data());
+    }
+    E.Kept.push_back(line);
+  }
+  this->CurvesChanged();
+  return true;
 }
 
 bool vtkRAPInteractiveView::RunIllusion()
@@ -496,6 +1420,12 @@ bool vtkRAPInteractiveView::UpdatePicture()
   {
     this->ShowMapperView();
   }
+  if (this->CurveMode)
+  {
+    // The overlay for this camera (what the surface hides is not drawn).
+    I->Editor.SyncCamera(I->Renderer->GetActiveCamera());
+    I->Editor.Show(true, true);
+  }
   this->UpdateOverlay();
   if (I->Interactor && I->Interactor->GetRenderWindow())
   {
@@ -523,9 +1453,7 @@ bool vtkRAPInteractiveView::HandleKey(char key)
     if (binding.Act && binding.Keys[0] == key && binding.Keys[1] == '\0')
     {
       binding.Act(this);
-      // A setting changed: the picture for it (the help and the snapshot
-      // keys only redraw).
-      if (key == 'h' || key == 'w')
+      if (binding.After == Then::Redraw)
       {
         this->UpdateOverlay();
         if (this->Internals->Interactor)
@@ -533,7 +1461,7 @@ bool vtkRAPInteractiveView::HandleKey(char key)
           this->Internals->Interactor->Render();
         }
       }
-      else if (key != 'r') // ResetView updated already
+      else if (binding.After == Then::Update) // a setting changed: the picture for it
       {
         this->UpdatePicture();
       }
@@ -587,6 +1515,11 @@ std::string vtkRAPInteractiveView::GetHelpText() const
     std::snprintf(line, sizeof line, "%-4s %-17s %s\n", binding.Keys, binding.Name, value.c_str());
     text += line;
   }
+  if (this->CurveMode)
+  {
+    return text + "click a curve: remove it; click the surface: draw;\n"
+                  "drag a point: move it; drag off the surface: orbit";
+  }
   return text + "drag: orbit, shift-drag: pan, wheel: zoom";
 }
 
@@ -602,7 +1535,9 @@ void vtkRAPInteractiveView::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SnapshotFileName: " << (this->SnapshotFileName ? this->SnapshotFileName : "")
      << "\n";
+  os << indent << "CurvesFileName: " << (this->CurvesFileName ? this->CurvesFileName : "") << "\n";
   os << indent << "ShowHelp: " << this->ShowHelp << "\n";
+  os << indent << "CurveMode: " << this->CurveMode << "\n";
   os << indent << "ShowingPicture: " << this->ShowingPicture << "\n";
   os << indent << "LastUpdateSeconds: " << this->LastUpdateSeconds << "\n";
   os << indent << "StatusText: " << this->StatusText << "\n";

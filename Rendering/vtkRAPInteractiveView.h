@@ -51,9 +51,46 @@
  *   +  (or =) RAP size x 1.25, -  RAP size / 1.25 (RAPSize)
  *   w  write the picture to SnapshotFileName (PNG)
  *   r  reset the view to the first update's camera
+ *   c  curve mode on/off (see below)
+ *   f  finish the curve being drawn (FinishCurve)
+ *   x  delete the curve point under the mouse, else the last point of the
+ *      curve being drawn (DeleteCurvePoint)
+ *   v  save the edited curves to CurvesFileName (.vtp, SaveCurves)
+ *   o  load curves from CurvesFileName (LoadCurves)
  *   h  help overlay on/off
  * and the style's own 'q' or 'e' to quit. HandleKey() does what a key does
  * (scripts and tests call it, or send CharEvent to the interactor).
+ *
+ * Curve mode (the paper's semi-automatic design: remove unwanted crest
+ * lines, draw curves of one's own): the salient curves are drawn over the
+ * picture (magenta; what the surface hides is left out, by rays cast against
+ * a vtkCellLocator of the surface, on an overlay renderer of layer 1 with the
+ * view's camera). Entering it, the curves of the picture on screen (the
+ * illusion's GetSalientCurves: its crest lines, or the user's curves) become
+ * the edited curves (GetCurves(), in the input's coordinates), and the
+ * illusion's field source becomes FIELD_CURVES with them as its curves input
+ * from the first edit on (they stay when the mode ends). With the left
+ * button:
+ *   - the curve under the mouse is highlighted (green, thicker); a click
+ *     removes it (RemoveCurve);
+ *   - a click on the surface adds a point to the curve being drawn
+ *     (AddCurvePoint; orange): the points snap to the nearest surface vertex
+ *     and are joined by the shortest paths along the surface's edges
+ *     (vtkDijkstraGraphGeodesicPath), so the curve lies on the surface; 'f'
+ *     finishes it; while one is being drawn, clicks near other curves add
+ *     points rather than remove them;
+ *   - a drag that starts on a drawn curve's point moves it (on the
+ *     surface), 'x' deletes it;
+ *   - a drag that starts off the surface and off the curves orbits (the
+ *     style's); the middle button and the wheel pan and zoom as usual.
+ * Each edit of the curves (a removal, a finished curve, a moved or deleted
+ * point of a finished curve, a load) updates the picture at once through
+ * the illusion's cached chain: the curves changed, so the propagation (its
+ * mesh structures kept, vtkTensorFieldPropagate ReuseMesh), the orientation,
+ * the flow adjustment, the render and the enhancements run; the view and the
+ * surface's structures are reused. The saved .vtp holds the curves as
+ * polylines, which `rap-illusion --field curves:FILE` and LoadCurves read
+ * back (drawn curves come back as plain polylines, without their points).
  *
  * Failures: a failed update (the surface covers no pixel, say) leaves the
  * mapper view on screen and puts the illusion's "<stage>: <reason>" on the
@@ -75,6 +112,7 @@
 #include <string> // for std::string
 
 class vtkImageData;
+class vtkPolyData;
 class vtkRAPIllusion;
 class vtkRenderer;
 class vtkRenderWindowInteractor;
@@ -138,6 +176,66 @@ public:
   ///@}
 
   ///@{
+  /** Curve mode on or off (default off; the 'c' key, see the class description). */
+  void SetCurveMode(bool on);
+  vtkGetMacro(CurveMode, bool);
+  ///@}
+
+  /**
+   * The edited curves, polylines in the input's coordinates: the kept
+   * curves, then the finished drawn ones (the one being drawn is not among
+   * them). Empty before curve mode was first entered.
+   */
+  vtkPolyData* GetCurves();
+
+  /**
+   * The cell of GetCurves() drawn within 8 pixels of display point (x, y)
+   * and not hidden by the surface (the nearest), or -1; curve mode only.
+   */
+  vtkIdType PickCurve(double x, double y);
+
+  /** Removes cell `cell` of GetCurves() and updates the picture; false when there is none. */
+  bool RemoveCurve(vtkIdType cell);
+
+  /**
+   * Adds the surface point under display point (x, y) to the curve being
+   * drawn (starting one); false when the ray misses the surface.
+   */
+  bool AddCurvePoint(double x, double y);
+
+  /** Points of the curve being drawn (0 when none is). */
+  int GetNumberOfDrawnPoints() const;
+
+  /**
+   * The curve being drawn becomes one of the curves (it needs two points);
+   * the picture updates. False (status line says why) when there is none.
+   */
+  bool FinishCurve();
+
+  /**
+   * Deletes the drawn curves' point under the interactor's last event
+   * position, else the last point of the curve being drawn; a finished curve
+   * left with one point goes. False when there was no point to delete.
+   */
+  bool DeleteCurvePoint();
+
+  ///@{
+  /**
+   * Write the edited curves as a .vtp of polylines (input's coordinates), and
+   * read curves from one (they replace the edited curves, and the picture
+   * updates); false with the reason on the status line.
+   */
+  bool SaveCurves(const char* fileName);
+  bool LoadCurves(const char* fileName);
+  ///@}
+
+  ///@{
+  /** Where the 'v' and 'o' keys save and load the curves (default "rap-curves.vtp"). */
+  vtkSetStringMacro(CurvesFileName);
+  vtkGetStringMacro(CurvesFileName);
+  ///@}
+
+  ///@{
   /** Whether the help overlay (key bindings and status line) shows (default on). */
   void SetShowHelp(bool show);
   vtkGetMacro(ShowHelp, bool);
@@ -174,12 +272,22 @@ protected:
   void UpdateOverlay();
   /** Runs the illusion's update; false after setting StatusText to its error. */
   bool RunIllusion();
+  /** The curve mode's handling of a mouse event; true when it took the event. */
+  bool CurveEvent(unsigned long event, int x, int y);
+  /** The curve editor's surface structures for the illusion's input; false without one. */
+  bool PrepareCurves();
+  /** Redraws the curve overlay (the kept curves' visible pieces too when all). */
+  void RedrawCurves(bool all);
+  /** The edited curves become the illusion's, and the picture updates. */
+  void CurvesChanged();
 
   static void OnEvent(vtkObject* caller, unsigned long event, void* client, void* data);
 
   char* SnapshotFileName;
+  char* CurvesFileName;
   bool ShowHelp;
   bool ShowingPicture;
+  bool CurveMode;
   bool Initialized;
   double LastUpdateSeconds;
   std::string StatusText;

@@ -65,6 +65,10 @@ rap_add_test(TestRapIllusionCache RENDERING)
 # The live window (vtkRAPInteractiveView): events sent to an on-screen interactor.
 rap_add_test(TestRapInteractiveView RENDERING AUTOINIT VTK::RenderingUI VTK::InteractionStyle)
 target_compile_definitions(TestRapInteractiveView PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
+# Its curve mode: a crest removed, a curve drawn, the picture decoded; the curves through the program.
+rap_add_test(TestRapCurveDesign RENDERING LIBRARIES VTK::IOXML
+  AUTOINIT VTK::RenderingUI VTK::InteractionStyle)
+target_compile_definitions(TestRapCurveDesign PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 rap_add_test(TestRapIllusionBadInput RENDERING LIBRARIES
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::FiltersCore)
 # Planar fields (.vti, image .vtk) through the program's image filters.
@@ -73,7 +77,7 @@ rap_add_test(TestRapIllusionPlanar LIBRARIES VTK::IOXML VTK::IOLegacy VTK::IOIma
 rap_add_test(TestStreetArt RENDERING LIBRARIES opencv_core opencv_imgproc VTK::FiltersSources)
 target_compile_definitions(TestStreetArt PRIVATE RAP_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}")
 foreach (program_test IN ITEMS TestRapIllusionProgram TestRapIllusionBadInput TestRapIllusionPlanar
-    TestStreetArt)
+    TestStreetArt TestRapCurveDesign)
   target_compile_definitions(${program_test} PRIVATE
     RAP_ILLUSION_EXE="$<TARGET_FILE:rap-illusion>")
   add_dependencies(${program_test} rap-illusion)

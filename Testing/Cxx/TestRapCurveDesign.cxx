@@ -1,0 +1,460 @@
+// Curve design in vtkRAPInteractiveView, driven as a user would drive it:
+// mouse and key events sent to the interactor of an on-screen window (Xvfb).
+// The surface is a noisy roof (two slopes meeting at a sharp ridge along y),
+// whose one salient crest line is the ridge. The test orbits, enters curve
+// mode, hovers the ridge (drawn highlighted), clicks it away, draws a curve
+// across the roof (points clicked on the surface, one of them dragged to a
+// new place and one deleted), and asserts what the picture shows afterwards,
+// decoded from the rendered image: the motion on the two sides of the new
+// curve runs opposite ways, and across the removed ridge, where it ran
+// opposite ways before, it now runs the same way. The edited curves saved
+// as .vtp come back unchanged, and rap-illusion --field curves:FILE makes
+// from them the picture a vtkRAPIllusion makes from the view's curves.
+#include "rapPatterns.h"
+#include "rapProgramFixture.h"
+#include "rapTestIllusion.h"
+#include "rapTestImages.h"
+#include "vtkRAPIllusion.h"
+#include "vtkRAPInteractiveView.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace rap::test;
+
+namespace {
+const int kWidth = 360, kHeight = 270;
+const double kRidge = 0.45; // the roof's height at the ridge x = 0
+
+double RoofHeight(double x)
+{
+  return kRidge * (1.0 - std::abs(x));
+}
+
+// The roof over [-1, 1]^2: a grid of n x n points (the ridge's column in the
+// middle), triangulated with alternating diagonals, with scanner-like noise.
+vtkSmartPointer<vtkPolyData> Roof(int n = 61)
+{
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / (n - 1), y = -1.0 + 2.0 * j / (n - 1);
+      points->InsertNextPoint(
+        x + 0.3 * noise(random), y + 0.3 * noise(random), RoofHeight(x) + noise(random));
+    }
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const vtkIdType a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      const vtkIdType t1[2][3] = { { a, b, d }, { a, d, c } };
+      const vtkIdType t2[2][3] = { { a, b, c }, { b, d, c } };
+      const auto& pair = (i + j) % 2 ? t1 : t2;
+      triangles->InsertNextCell(3, pair[0]);
+      triangles->InsertNextCell(3, pair[1]);
+    }
+  }
+  auto roof = vtkSmartPointer<vtkPolyData>::New();
+  roof->SetPoints(points);
+  roof->SetPolys(triangles);
+  return roof;
+}
+
+// The cell of curves that lies along the ridge (|x| small, long in y), or -1.
+vtkIdType RidgeCell(vtkPolyData* curves)
+{
+  if (!curves || !curves->GetLines())
+  {
+    return -1;
+  }
+  vtkIdType count;
+  const vtkIdType* ids;
+  vtkIdType cell = 0;
+  vtkCellArray* lines = curves->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(count, ids); ++cell)
+  {
+    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX, wide = 0.0;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const double* p = curves->GetPoint(ids[i]);
+      lo = std::min(lo, p[1]);
+      hi = std::max(hi, p[1]);
+      wide = std::max(wide, std::abs(p[0]));
+    }
+    if (wide < 0.06 && hi - lo > 1.0)
+    {
+      return cell;
+    }
+  }
+  return -1;
+}
+
+// Points of curves near the ridge away from the middle (|x| < 0.06, |y| > 0.2).
+int PointsOnTheRidge(vtkPolyData* curves)
+{
+  int near = 0;
+  for (vtkIdType i = 0; curves && i < curves->GetNumberOfPoints(); ++i)
+  {
+    const double* p = curves->GetPoint(i);
+    near += std::abs(p[0]) < 0.06 && std::abs(p[1]) > 0.2;
+  }
+  return near;
+}
+}
+
+class RapCurveDesign : public ProgramTest
+{
+protected:
+  void SetUp() override
+  {
+    ProgramTest::SetUp();
+    this->Mesh = Roof();
+    this->Window->SetSize(kWidth, kHeight);
+    this->Window->SetMultiSamples(0);
+    this->Interactor->SetRenderWindow(this->Window);
+    this->Interactor->SetInteractorStyle(this->Style);
+    this->View->SetInteractor(this->Interactor);
+    vtkRAPIllusion* illusion = this->View->GetIllusion();
+    illusion->SetInputData(this->Mesh);
+    illusion->SetRAPSize(20);
+    illusion->SetView(vtkRAPIllusion::VIEW_MINUS_Z); // from above, the ridge up the picture
+    this->Interactor->Initialize();
+    ASSERT_TRUE(this->View->Initialize()) << this->View->GetStatusText();
+  }
+
+  // Where the roof's point (x, y) shows in the window.
+  std::array<double, 2> Display(double x, double y)
+  {
+    vtkRenderer* renderer = this->View->GetRenderer();
+    renderer->SetWorldPoint(x, y, RoofHeight(x), 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    return { d[0], d[1] };
+  }
+
+  void Event(unsigned long event, const std::array<double, 2>& at)
+  {
+    this->Interactor->SetEventInformation(
+      static_cast<int>(std::lround(at[0])), static_cast<int>(std::lround(at[1])));
+    this->Interactor->InvokeEvent(event);
+  }
+
+  void Click(const std::array<double, 2>& at)
+  {
+    this->Event(vtkCommand::MouseMoveEvent, at);
+    this->Event(vtkCommand::LeftButtonPressEvent, at);
+    this->Event(vtkCommand::LeftButtonReleaseEvent, at);
+  }
+
+  // A left-button drag in steps, as the X server would send it.
+  void Drag(const std::array<double, 2>& from, const std::array<double, 2>& to)
+  {
+    this->Event(vtkCommand::MouseMoveEvent, from);
+    this->Event(vtkCommand::LeftButtonPressEvent, from);
+    for (int i = 1; i <= 8; ++i)
+    {
+      this->Event(vtkCommand::MouseMoveEvent,
+        { from[0] + (to[0] - from[0]) * i / 8, from[1] + (to[1] - from[1]) * i / 8 });
+    }
+    this->Event(vtkCommand::LeftButtonReleaseEvent, to);
+  }
+
+  void Key(char key)
+  {
+    const char text[2] = { key, '\0' };
+    this->Interactor->SetKeyEventInformation(0, 0, key, 0, text);
+    this->Interactor->InvokeEvent(vtkCommand::KeyPressEvent);
+    this->Interactor->InvokeEvent(vtkCommand::CharEvent);
+    this->Interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
+  }
+
+  // The decoded motion angle in a square window of the picture about the
+  // roof's point (x, y); NaN when too few pixels decode.
+  double MotionAt(const RGBImage& picture, double x, double y)
+  {
+    const std::array<double, 2> c = this->Display(x, y);
+    const int h = 11, cx = static_cast<int>(c[0]), cy = static_cast<int>(c[1]);
+    const Motion m =
+      DecodeMotion(picture, cx - h, cy - h, cx + h, cy + h, rap::PatternStyle().Colours);
+    return m.Pairs > 150 ? m.Angle : std::nan("");
+  }
+
+  // Angles between the motions on the two sides of a line, at pairs of roof
+  // points (x, y) and (x', y'); each NaN-free pair gives one.
+  std::vector<double> Across(const RGBImage& picture,
+    const std::vector<std::array<double, 4>>& pairs)
+  {
+    std::vector<double> angles;
+    for (const auto& p : pairs)
+    {
+      const double a = this->MotionAt(picture, p[0], p[1]), b = this->MotionAt(picture, p[2], p[3]);
+      if (!std::isnan(a) && !std::isnan(b))
+      {
+        angles.push_back(AngleDifference(a, b));
+      }
+    }
+    return angles;
+  }
+
+  // Green pixels (the hovered curve's colour) within r pixels of a point of the window.
+  int GreenNear(const std::array<double, 2>& at, int r = 12)
+  {
+    const RGBImage window = Capture(this->Window);
+    int green = 0;
+    for (int y = static_cast<int>(at[1]) - r; y <= static_cast<int>(at[1]) + r; ++y)
+    {
+      for (int x = static_cast<int>(at[0]) - r; x <= static_cast<int>(at[0]) + r; ++x)
+      {
+        if (x >= 0 && y >= 0 && x < window.Width && y < window.Height)
+        {
+          const std::uint8_t* p = window.At(x, y);
+          green += p[1] > 200 && p[0] < 80 && p[2] < 80;
+        }
+      }
+    }
+    return green;
+  }
+
+  vtkSmartPointer<vtkPolyData> Mesh;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> Style;
+  vtkNew<vtkRAPInteractiveView> View;
+};
+
+// Pairs of points on the two sides of the ridge (x = -+0.2), away from the
+// new curve (y = 0), and on the two sides of the new curve (y = -+0.2).
+const std::vector<std::array<double, 4>> kAcrossRidge = { { -0.2, 0.45, 0.2, 0.45 },
+  { -0.2, 0.65, 0.2, 0.65 },
+  { -0.2, -0.45, 0.2, -0.45 },
+  { -0.2, -0.65, 0.2, -0.65 } };
+const std::vector<std::array<double, 4>> kAcrossCurve = { { -0.65, -0.2, -0.65, 0.2 },
+  { -0.4, -0.2, -0.4, 0.2 },
+  { 0.4, -0.2, 0.4, 0.2 },
+  { 0.65, -0.2, 0.65, 0.2 } };
+
+TEST_F(RapCurveDesign, RemoveTheRidgeAndDrawACurveAcross)
+{
+  vtkRAPIllusion* illusion = this->View->GetIllusion();
+  ASSERT_GE(RidgeCell(illusion->GetSalientCurves()), 0) << "the ridge is a crest line";
+  this->Key('h');
+
+  // An orbit, from the background (the picture's corner).
+  this->Drag({ 30.0, 30.0 }, { 50.0, 40.0 });
+  ASSERT_TRUE(this->View->GetShowingPicture()) << this->View->GetStatusText();
+  const RGBImage before = FromImageData(this->View->GetPicture());
+  const std::vector<double> ridgeBefore = this->Across(before, kAcrossRidge);
+  ASSERT_GE(ridgeBefore.size(), 3u);
+  EXPECT_GT(Median(ridgeBefore), 2.1) << "the ridge separates opposite flows";
+  WritePNG(before, std::string(RAP_TEST_OUTPUT_DIR) + "/curve_design_before.png");
+
+  // Curve mode: the ridge is highlighted under the mouse, and a click removes it.
+  this->Key('c');
+  ASSERT_TRUE(this->View->GetCurveMode());
+  const vtkIdType ridge = RidgeCell(this->View->GetCurves());
+  ASSERT_GE(ridge, 0);
+  const vtkIdType curves = this->View->GetCurves()->GetNumberOfLines();
+  EXPECT_EQ(curves, illusion->GetNumberOfCurves());
+  const std::array<double, 2> onRidge = this->Display(0.0, 0.5);
+  const int greenBefore = this->GreenNear(onRidge);
+  this->Event(vtkCommand::MouseMoveEvent, onRidge);
+  EXPECT_EQ(this->View->PickCurve(onRidge[0], onRidge[1]), ridge);
+  EXPECT_GT(this->GreenNear(onRidge), greenBefore + 15) << "the hovered ridge is drawn green";
+  WritePNG(Capture(this->Window), std::string(RAP_TEST_OUTPUT_DIR) + "/curve_design_hover.png");
+  this->Click(onRidge);
+  ASSERT_STREQ(illusion->GetFailedStage(), "") << this->View->GetStatusText();
+  EXPECT_TRUE(this->View->GetShowingPicture());
+  EXPECT_EQ(this->View->GetCurves()->GetNumberOfLines(), curves - 1);
+  EXPECT_LT(RidgeCell(this->View->GetCurves()), 0);
+  EXPECT_EQ(illusion->GetNumberOfCurves(), curves - 1) << this->View->GetStatusText();
+
+  // A curve across the roof: three clicks, the third dragged from off the
+  // line onto it, a fourth deleted with 'x', then 'f'.
+  this->Click(this->Display(-0.8, 0.0));
+  this->Click(this->Display(0.0, 0.0));
+  this->Click(this->Display(0.8, 0.4));
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 3);
+  this->Drag(this->Display(0.8, 0.4), this->Display(0.8, 0.0));
+  this->Click(this->Display(0.5, -0.6));
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 4);
+  this->Key('x');
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 3);
+  EXPECT_EQ(this->View->GetCurves()->GetNumberOfLines(), curves - 1) << "not finished yet";
+  this->Key('f');
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 0);
+  ASSERT_EQ(this->View->GetCurves()->GetNumberOfLines(), curves) << this->View->GetStatusText();
+  ASSERT_TRUE(this->View->GetShowingPicture()) << this->View->GetStatusText();
+  WritePNG(Capture(this->Window), std::string(RAP_TEST_OUTPUT_DIR) + "/curve_design_window.png");
+
+  // The new curve lies on the surface, across it from x = -0.8 to 0.8 along
+  // y = 0 (the dragged point moved; the deleted one is not on it).
+  vtkPolyData* edited = this->View->GetCurves();
+  vtkIdType count;
+  const vtkIdType* ids;
+  edited->GetCellPoints(curves - 1, count, ids);
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX, off = 0.0;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double* p = edited->GetPoint(ids[i]);
+    lo = std::min(lo, p[0]);
+    hi = std::max(hi, p[0]);
+    off = std::max(off, std::abs(p[1]));
+    EXPECT_LT(std::abs(p[2] - RoofHeight(p[0])), 0.02) << "on the surface";
+  }
+  EXPECT_LT(lo, -0.7);
+  EXPECT_GT(hi, 0.7);
+  EXPECT_LT(off, 0.1);
+
+  // The chain ran from the propagation on (no crest lines), and the curves
+  // that reached it are the edited ones: the ridge is not among them.
+  auto executed = StagesExecuted(illusion);
+  EXPECT_FALSE(executed["crest lines"]);
+  for (const char* stage : { "propagate", "orient", "flow adjust", "render" })
+  {
+    EXPECT_TRUE(executed[stage]) << stage;
+  }
+  EXPECT_EQ(illusion->GetFieldSource(), vtkRAPIllusion::FIELD_CURVES);
+  EXPECT_EQ(illusion->GetNumberOfCurves(), curves);
+  EXPECT_EQ(PointsOnTheRidge(illusion->GetSalientCurves()), 0);
+  EXPECT_GT(illusion->GetOppositeShare(), 0.6) << "along the curves, the new one among them";
+
+  // What the picture shows: opposite motions across the new curve, the same
+  // motion across the removed ridge.
+  const RGBImage after = FromImageData(this->View->GetPicture());
+  WritePNG(after, std::string(RAP_TEST_OUTPUT_DIR) + "/curve_design_after.png");
+  const std::vector<double> curveAfter = this->Across(after, kAcrossCurve);
+  const std::vector<double> ridgeAfter = this->Across(after, kAcrossRidge);
+  ASSERT_GE(curveAfter.size(), 3u);
+  ASSERT_GE(ridgeAfter.size(), 3u);
+  std::printf("across the ridge before %.2f rad, after %.2f; across the new curve %.2f (medians)\n",
+    Median(ridgeBefore),
+    Median(ridgeAfter),
+    Median(curveAfter));
+  for (double angle : curveAfter)
+  {
+    EXPECT_GT(angle, 2.1) << "opposite across the new curve";
+  }
+  for (double angle : ridgeAfter)
+  {
+    EXPECT_LT(angle, 1.05) << "the same way across the removed ridge";
+  }
+}
+
+// 'v' writes the edited curves as .vtp: read back, they are the same
+// polylines; rap-illusion --field curves:FILE on the same mesh makes the
+// picture that a vtkRAPIllusion makes from the view's curves; 'o' loads them.
+TEST_F(RapCurveDesign, SavedCurvesComeBackThroughTheProgram)
+{
+  this->Key('c');
+  const vtkIdType ridge = RidgeCell(this->View->GetCurves());
+  ASSERT_GE(ridge, 0);
+  ASSERT_TRUE(this->View->RemoveCurve(ridge));
+  ASSERT_STREQ(this->View->GetIllusion()->GetFailedStage(), "") << this->View->GetStatusText();
+  ASSERT_TRUE(this->View->AddCurvePoint(this->Display(-0.8, 0.1)[0], this->Display(-0.8, 0.1)[1]));
+  ASSERT_TRUE(this->View->AddCurvePoint(this->Display(0.8, -0.1)[0], this->Display(0.8, -0.1)[1]));
+  ASSERT_TRUE(this->View->FinishCurve());
+  ASSERT_STREQ(this->View->GetIllusion()->GetFailedStage(), "") << this->View->GetStatusText();
+  vtkPolyData* curves = this->View->GetCurves();
+  ASSERT_GT(curves->GetNumberOfLines(), 0);
+
+  const std::string file = this->Dir + "/edited.vtp";
+  this->View->SetCurvesFileName(file.c_str());
+  this->Key('v');
+  ASSERT_NE(std::string(this->View->GetStatusText()).find("wrote"), std::string::npos)
+    << this->View->GetStatusText();
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* read = reader->GetOutput();
+  ASSERT_EQ(read->GetNumberOfLines(), curves->GetNumberOfLines());
+  ASSERT_EQ(read->GetNumberOfPoints(), curves->GetNumberOfPoints());
+  for (vtkIdType cell = 0; cell < curves->GetNumberOfCells(); ++cell)
+  {
+    vtkIdType n1, n2;
+    const vtkIdType *ids1, *ids2;
+    curves->GetCellPoints(cell, n1, ids1);
+    read->GetCellPoints(cell, n2, ids2);
+    ASSERT_EQ(n1, n2);
+    for (vtkIdType i = 0; i < n1; ++i)
+    {
+      double a[3], b[3];
+      curves->GetPoint(ids1[i], a);
+      read->GetPoint(ids2[i], b);
+      EXPECT_EQ(vtkMath::Distance2BetweenPoints(a, b), 0.0);
+    }
+  }
+
+  // The program reads them back: its picture is a fresh illusion's with the
+  // view's curves.
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(this->Mesh);
+  writer->SetFileName((this->Dir + "/roof.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const ProgramResult r = this->Run(
+    "-q roof.vtp --field curves:edited.vtp --view -z --size 360x270 --rap-size 20 -o out.png");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  vtkNew<vtkRAPIllusion> fresh;
+  fresh->SetInputData(this->Mesh);
+  fresh->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
+  fresh->SetCurvesData(curves);
+  fresh->SetView(vtkRAPIllusion::VIEW_MINUS_Z);
+  fresh->SetImageSize(kWidth, kHeight);
+  fresh->SetRAPSize(20);
+  fresh->Update();
+  ASSERT_STREQ(fresh->GetFailedStage(), "") << fresh->GetLastErrorText();
+  EXPECT_LT(
+    DifferentShare(ReadPNG(this->Dir + "/out.png"), FromImageData(fresh->GetOutput())), 0.002);
+  EXPECT_EQ(fresh->GetNumberOfCurves(), curves->GetNumberOfLines());
+
+  // 'o' loads them into a view that starts from the crest lines again.
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(kWidth, kHeight);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(window);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  interactor->SetInteractorStyle(style);
+  vtkNew<vtkRAPInteractiveView> other;
+  other->SetInteractor(interactor);
+  other->GetIllusion()->SetInputData(this->Mesh);
+  other->GetIllusion()->SetRAPSize(20);
+  interactor->Initialize();
+  ASSERT_TRUE(other->Initialize());
+  other->SetCurvesFileName(file.c_str());
+  ASSERT_TRUE(other->HandleKey('o'));
+  EXPECT_EQ(other->GetIllusion()->GetFieldSource(), vtkRAPIllusion::FIELD_CURVES);
+  EXPECT_EQ(other->GetIllusion()->GetNumberOfCurves(), curves->GetNumberOfLines());
+  EXPECT_EQ(PointsOnTheRidge(other->GetIllusion()->GetSalientCurves()), 0);
+  // A file that is not there: the status line says so, the curves stay.
+  EXPECT_FALSE(other->LoadCurves((this->Dir + "/nothere.vtp").c_str()));
+  EXPECT_NE(
+    std::string(other->GetStatusText()).find("load curves: cannot read"), std::string::npos);
+  EXPECT_EQ(other->GetIllusion()->GetNumberOfCurves(), curves->GetNumberOfLines());
+}
