@@ -34,6 +34,8 @@
 
 #include "rapMessageObserver.h"
 
+#include <vtksys/SystemTools.hxx>
+
 // The overlay's text needs VTK's FreeType text renderer, which programs
 // would otherwise have to register themselves (vtk_module_autoinit).
 #include "vtkAutoInit.h"
@@ -78,6 +80,7 @@ struct Binding
   std::function<std::string(vtkRAPInteractiveView*)> Value;
   std::function<void(vtkRAPInteractiveView*)> Act;
   Then After = Then::Update;
+  bool CurveModeOnly = false; // listed in the help while in curve mode only
 };
 
 void Toggle(vtkRAPIllusion* illusion,
@@ -149,8 +152,8 @@ const std::vector<Binding>& Bindings()
       [](V* v) { return std::string(OnOff(v->GetCurveMode())); },
       [](V* v) { v->SetCurveMode(!v->GetCurveMode()); },
       Then::Redraw },
-    { "f", "finish curve", nullptr, [](V* v) { v->FinishCurve(); }, Then::Nothing },
-    { "x", "delete point", nullptr, [](V* v) { v->DeleteCurvePoint(); }, Then::Nothing },
+    { "f", "finish curve", nullptr, [](V* v) { v->FinishCurve(); }, Then::Nothing, true },
+    { "x", "delete point", nullptr, [](V* v) { v->DeleteCurvePoint(); }, Then::Nothing, true },
     { "v",
       "save curves",
       [](V* v) { return std::string(v->GetCurvesFileName() ? v->GetCurvesFileName() : ""); },
@@ -1258,7 +1261,13 @@ bool vtkRAPInteractiveView::SaveCurves(const char* fileName)
     this->StatusText = "save curves: no file name";
     return false;
   }
-  E.MakeCurves();
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
+  if (!folder.empty() && !vtksys::SystemTools::FileIsDirectory(folder))
+  {
+    this->StatusText = std::string("save curves: cannot write '") + fileName + "': the folder '" +
+                       folder + "' does not exist";
+    return false;
+  }
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(E.Curves);
   writer->SetFileName(fileName);
@@ -1510,6 +1519,10 @@ std::string vtkRAPInteractiveView::GetHelpText() const
   std::string text;
   for (const Binding& binding : Bindings())
   {
+    if (binding.CurveModeOnly && !this->CurveMode)
+    {
+      continue;
+    }
     char line[128];
     const std::string value = binding.Value ? binding.Value(self) : std::string();
     std::snprintf(line, sizeof line, "%-4s %-17s %s\n", binding.Keys, binding.Name, value.c_str());

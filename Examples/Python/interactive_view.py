@@ -11,8 +11,17 @@ screen ('w' writes the picture to OUT.png).
 MESH: .vtp, .vtk, .stl, .ply or .obj (default: the built-in flower).
 With --script (no user needed, as the test runs it) an orbit and the keys
 'l' (LIC on) and 'w' are sent to the interactor instead of waiting for you,
-and the script checks what they did; --screenshot FILE.png writes the
-window as it looks after the orbit, help overlay included.
+then curve mode: 'c', the mouse over a crest line (highlighted), a click
+that removes it, a curve drawn with two clicks on the surface and 'f', and
+'v' (the curves saved as OUT-curves.vtp); the script checks what they did.
+--screenshot FILE.png writes the window as it looks after the orbit, help
+overlay included, and --curve-screenshot FILE.png as it looks in curve mode
+with the new curve drawn and the crest line highlighted.
+
+In the window, 'c' enters curve mode (see vtkRAPInteractiveView.h): click a
+crest line to remove it, click the surface to draw a curve ('f' finishes
+it, 'x' deletes a point, drag a point to move it), 'v' saves the curves,
+which `rap-illusion --field curves:FILE` reads back.
 """
 import os
 import sys
@@ -57,6 +66,77 @@ def press(interactor, key):
     interactor.InvokeEvent("CharEvent")
 
 
+def mouse(interactor, event, at):
+    interactor.SetEventInformation(int(round(at[0])), int(round(at[1])))
+    interactor.InvokeEvent(event)
+
+
+def click(interactor, at):
+    for event in ("MouseMoveEvent", "LeftButtonPressEvent", "LeftButtonReleaseEvent"):
+        mouse(interactor, event, at)
+
+
+def on_screen_curve_point(view):
+    """A display point on one of the edited curves that the view can pick."""
+    renderer = view.GetRenderer()
+    curves = view.GetCurves()
+    width, height = renderer.GetSize()
+    for i in range(0, curves.GetNumberOfPoints(), 3):
+        renderer.SetWorldPoint(*curves.GetPoint(i), 1.0)
+        renderer.WorldToDisplay()
+        x, y, _ = renderer.GetDisplayPoint()
+        if 0.2 * width < x < 0.8 * width and 0.2 * height < y < 0.8 * height and \
+                view.PickCurve(x, y) >= 0:
+            return (x, y)
+    return None
+
+
+def design_curves(view, interactor, output, screenshot, problems):
+    """Curve mode as a user would use it: remove a crest line, draw a curve, save."""
+    illusion = view.GetIllusion()
+    width, height = view.GetRenderer().GetSize()
+    press(interactor, "c")
+    curves = view.GetCurves().GetNumberOfLines()
+    at = on_screen_curve_point(view)
+    if not view.GetCurveMode() or curves == 0 or at is None:
+        problems.append("curve mode shows no crest line to pick (%d curves)" % curves)
+        return
+    mouse(interactor, "MouseMoveEvent", at)   # highlighted under the mouse
+    # A curve being drawn: its first click away from the curves (a click on
+    # one removes it), the next anywhere on the surface.
+    # (The window's centre is the focal point's, on the surface.)
+    starts = [(width * (0.5 - 0.01 * k), height * 0.5) for k in range(10)]
+    start = next((p for p in starts if view.PickCurve(*p) < 0), starts[0])
+    end = (start[0] + 0.08 * width, start[1] - 0.12 * height)
+    click(interactor, start)
+    click(interactor, end)
+    if view.GetNumberOfDrawnPoints() != 2:
+        problems.append("two clicks on the surface drew %d points" % view.GetNumberOfDrawnPoints())
+    press(interactor, "x")                      # the last point deleted ...
+    click(interactor, end)                      # ... and clicked again
+    press(interactor, "f")
+    print("after the new curve:", view.GetStatusText())
+    if view.GetCurves().GetNumberOfLines() != curves + 1:
+        problems.append("'f' did not add the drawn curve")
+    mouse(interactor, "MouseMoveEvent", at)     # the crest line highlighted again
+    if screenshot:
+        write_window(interactor.GetRenderWindow(), screenshot)
+    click(interactor, at)                       # the crest line removed
+    print("after the removal:", view.GetStatusText())
+    if view.GetCurves().GetNumberOfLines() != curves or \
+            illusion.GetNumberOfCurves() != curves or not view.GetShowingPicture():
+        problems.append("the click did not remove the crest line from the picture: %s"
+                        % view.GetStatusText())
+    curves_file = os.path.splitext(output)[0] + "-curves.vtp"
+    view.SetCurvesFileName(curves_file)
+    if os.path.exists(curves_file):
+        os.remove(curves_file)
+    press(interactor, "v")
+    print(view.GetStatusText())
+    if not os.path.exists(curves_file):
+        problems.append("'v' wrote no %s" % curves_file)
+
+
 def write_window(window, path):
     """The window as it looks, help overlay included, as a PNG."""
     from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -68,7 +148,7 @@ def write_window(window, path):
     writer.Write()
 
 
-def run_script(view, interactor, output, screenshot):
+def run_script(view, interactor, output, screenshot, curve_screenshot):
     """What a user would do, and checks of what it did; the exit status."""
     illusion = view.GetIllusion()
     width, height = view.GetRenderer().GetSize()
@@ -94,6 +174,7 @@ def run_script(view, interactor, output, screenshot):
     print(view.GetStatusText())
     if not os.path.exists(output):
         problems.append("'w' wrote no %s" % output)
+    design_curves(view, interactor, output, curve_screenshot, problems)
     for problem in problems:
         print("interactive_view: " + problem, file=sys.stderr)
     return 1 if problems else 0
@@ -103,11 +184,12 @@ def main(argv):
     args = argv[1:]
     script = "--script" in args
     args = [a for a in args if a != "--script"]
-    screenshot = None
-    if "--screenshot" in args:
-        at = args.index("--screenshot")
-        screenshot = args[at + 1]
-        del args[at:at + 2]
+    screenshots = {}
+    for option in ("--screenshot", "--curve-screenshot"):
+        if option in args:
+            at = args.index(option)
+            screenshots[option] = args[at + 1]
+            del args[at:at + 2]
     output = "interactive_view.png"
     if "-o" in args:
         at = args.index("-o")
@@ -139,7 +221,8 @@ def main(argv):
         return 1
     print("first picture:", view.GetStatusText())
     if script:
-        return run_script(view, interactor, output, screenshot)
+        return run_script(view, interactor, output, screenshots.get("--screenshot"),
+                          screenshots.get("--curve-screenshot"))
     interactor.Start()
     return 0
 
