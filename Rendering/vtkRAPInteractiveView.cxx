@@ -8,10 +8,10 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
-#include "vtkCellLocator.h"
 #include "vtkCommand.h"
 #include "vtkDijkstraGraphGeodesicPath.h"
 #include "vtkIdList.h"
+#include "vtkMatrix4x4.h"
 #include "vtkImageData.h"
 #include "vtkInteractorObserver.h"
 #include "vtkMath.h"
@@ -32,7 +32,10 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "rapItemBuffer.h"
 #include "rapMessageObserver.h"
+#include "rapOpposition.h"
+#include "rapPolyData.h" // rap::SMPFor
 
 #include <vtksys/SystemTools.hxx>
 
@@ -46,6 +49,7 @@ VTK_MODULE_INIT(vtkRenderingFreeType);
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkRAPInteractiveView);
@@ -208,8 +212,9 @@ void SetUpOverlay(vtkActor* actor, vtkPolyData* data, double r, double g, double
 // vertices joined by shortest paths along the surface's edges); the
 // illusion's curves input is made of both (the curve being drawn only once
 // it is finished). Picking projects the curves and the points through the
-// overlay's camera and keeps what the surface does not hide (rays cast
-// against a cell locator of the surface).
+// overlay's camera and keeps what the surface does not hide, and a click
+// finds the surface under it, both from the surface's rap::ItemBuffer for
+// that camera.
 struct vtkRAPCurveEditor
 {
   using Polyline = std::vector<std::array<double, 3>>;
@@ -221,13 +226,20 @@ struct vtkRAPCurveEditor
   vtkIdType Hovered = -1;     // the cell of Curves under the mouse
   int MovingCurve = -1, MovingPoint = -1;
   bool Moved = false;
-  // The surface (the illusion's input) with its locator and its edge graph.
+  // The surface (the illusion's input) as points and triangles, its edge
+  // graph, and its item buffer for the overlay's camera (rap::ItemBuffer,
+  // as the flow adjustment sees the picture: what shows at each pixel).
   vtkWeakPointer<vtkPolyData> Surface;
   vtkMTimeType SurfaceTime = 0;
-  double Diagonal = 1.0;
-  double Centre[3] = { 0.0, 0.0, 0.0 };
-  vtkNew<vtkCellLocator> Locator;
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 3>> Triangles;
   vtkNew<vtkDijkstraGraphGeodesicPath> Geodesic;
+  rap::ItemBuffer Buffer;
+  std::vector<rap::ItemBuffer::ScreenPoint> Screen;
+  Eigen::Matrix4d Matrix = Eigen::Matrix4d::Zero();
+  int Size[2] = { 0, 0 };
+  double Tolerance = 0.0; // NDC depth within which a point shows
+  bool HaveBuffer = false;
   // The overlay: its own renderer on layer 1 with a copy of the view's
   // camera (clipping range fitted to the surface), so that the curves draw
   // over the picture.
@@ -257,10 +269,10 @@ struct vtkRAPCurveEditor
   }
 
   // The surface's structures, made again when the surface changed; false
-  // when there is no surface with cells.
+  // when there is no surface with polygons.
   bool PrepareSurface(vtkPolyData* surface)
   {
-    if (!surface || surface->GetNumberOfCells() == 0)
+    if (!surface || surface->GetNumberOfPolys() == 0)
     {
       return false;
     }
@@ -268,17 +280,33 @@ struct vtkRAPCurveEditor
     {
       this->Surface = surface;
       this->SurfaceTime = surface->GetMTime();
-      this->Locator->SetDataSet(surface);
-      this->Locator->BuildLocator();
+      this->Points.resize(surface->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+      {
+        surface->GetPoint(i, this->Points[i].data());
+      }
+      this->Triangles.clear();
+      vtkIdType count;
+      const vtkIdType* ids;
+      vtkCellArray* polys = surface->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+      {
+        for (vtkIdType k = 2; k < count; ++k) // polygons fanned
+        {
+          this->Triangles.push_back(
+            { static_cast<int>(ids[0]), static_cast<int>(ids[k - 1]), static_cast<int>(ids[k]) });
+        }
+      }
       this->Geodesic->SetInputData(surface);
-      this->Diagonal = std::max(surface->GetLength(), 1e-300);
-      surface->GetCenter(this->Centre);
+      this->HaveBuffer = false;
     }
     return true;
   }
 
-  // The overlay's camera is the view's, its clipping range fitted to the surface.
-  void SyncCamera(vtkCamera* view)
+  // The overlay's camera is the view's, its clipping range fitted to the
+  // surface; with buffer, the item buffer is made again when the projection
+  // changed (not for every frame of a drag).
+  void SyncCamera(vtkCamera* view, bool buffer = true)
   {
     vtkCamera* camera = this->Renderer->GetActiveCamera();
     camera->SetPosition(view->GetPosition());
@@ -287,136 +315,98 @@ struct vtkRAPCurveEditor
     camera->SetViewAngle(view->GetViewAngle());
     camera->SetParallelProjection(view->GetParallelProjection());
     camera->SetParallelScale(view->GetParallelScale());
-    if (this->Surface)
-    {
-      this->Renderer->ResetCameraClippingRange(this->Surface->GetBounds());
-    }
-  }
-
-  bool ToDisplay(const double p[3], double d[2])
-  {
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    double dop[3], eye[3];
-    camera->GetDirectionOfProjection(dop);
-    camera->GetPosition(eye);
-    if (!camera->GetParallelProjection() &&
-        (p[0] - eye[0]) * dop[0] + (p[1] - eye[1]) * dop[1] + (p[2] - eye[2]) * dop[2] <= 0.0)
-    {
-      return false; // behind the eye
-    }
-    this->Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
-    this->Renderer->WorldToDisplay();
-    const double* display = this->Renderer->GetDisplayPoint();
-    d[0] = display[0];
-    d[1] = display[1];
-    return true;
-  }
-
-  // Where the ray through display point (x, y) starts (the eye) and its unit direction.
-  void Ray(double x, double y, double start[3], double direction[3])
-  {
-    double ends[2][3];
-    for (int z = 0; z < 2; ++z)
-    {
-      this->Renderer->SetDisplayPoint(x, y, z);
-      this->Renderer->DisplayToWorld();
-      const double* h = this->Renderer->GetWorldPoint();
-      for (int k = 0; k < 3; ++k)
-      {
-        ends[z][k] = h[k] / h[3];
-      }
-    }
-    vtkMath::Subtract(ends[1], ends[0], direction);
-    vtkMath::Normalize(direction);
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    if (camera->GetParallelProjection())
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        start[k] = ends[0][k] - 2.0 * this->Diagonal * direction[k];
-      }
-    }
-    else
-    {
-      camera->GetPosition(start);
-    }
-  }
-
-  // The first surface point on the ray through (x, y), and its nearest vertex.
-  bool HitSurface(double x, double y, double hit[3], vtkIdType& vertex)
-  {
     if (!this->Surface)
     {
+      return;
+    }
+    this->Renderer->ResetCameraClippingRange(this->Surface->GetBounds());
+    const int* size = this->Renderer->GetSize();
+    if (!buffer || size[0] < 1 || size[1] < 1)
+    {
+      return;
+    }
+    vtkMatrix4x4* m =
+      camera->GetCompositeProjectionTransformMatrix(static_cast<double>(size[0]) / size[1], -1, 1);
+    Eigen::Matrix4d matrix;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        matrix(i, j) = m->GetElement(i, j);
+      }
+    }
+    if (this->HaveBuffer && matrix == this->Matrix && size[0] == this->Size[0] &&
+        size[1] == this->Size[1])
+    {
+      return;
+    }
+    this->Matrix = matrix;
+    this->Size[0] = size[0];
+    this->Size[1] = size[1];
+    this->Screen = rap::ItemBuffer::Project(this->Points, matrix, size[0], size[1]);
+    this->Buffer.Rasterize(size[0], size[1], this->Screen, this->Triangles, rap::SMPFor);
+    // The opposition measure's tolerance (rap::MeasureOpposition).
+    this->Tolerance =
+      rap::OppositionOptions().DepthTolerance * std::max(rap::DepthRange(this->Buffer), 1e-6);
+    this->HaveBuffer = true;
+  }
+
+  bool ToDisplay(const double p[3], double d[2]) const
+  {
+    const rap::ItemBuffer::ScreenPoint s = rap::ItemBuffer::ProjectPoint(
+      Eigen::Vector3d(p[0], p[1], p[2]), this->Matrix, this->Size[0], this->Size[1]);
+    d[0] = s.Position.x();
+    d[1] = s.Position.y();
+    return s.Valid;
+  }
+
+  // The surface vertex shown at display point (x, y): the corner of the
+  // triangle there nearest to it on screen.
+  bool HitSurface(double x, double y, vtkIdType& vertex) const
+  {
+    const int i = static_cast<int>(std::floor(x)), j = static_cast<int>(std::floor(y));
+    if (!this->HaveBuffer || i < 0 || j < 0 || i >= this->Buffer.Width() ||
+        j >= this->Buffer.Height() || this->Buffer.Item(i, j) < 0)
+    {
       return false;
     }
-    double start[3], direction[3], end[3];
-    this->Ray(x, y, start, direction);
-    const double reach =
-      std::sqrt(vtkMath::Distance2BetweenPoints(start, this->Centre)) + this->Diagonal;
-    for (int k = 0; k < 3; ++k)
-    {
-      end[k] = start[k] + reach * direction[k];
-    }
-    double t, pcoords[3];
-    int subId;
-    vtkIdType cell;
-    if (!this->Locator->IntersectWithLine(start, end, 0.0, t, hit, pcoords, subId, cell))
-    {
-      return false;
-    }
-    vtkIdType count;
-    const vtkIdType* ids;
-    this->Surface->GetCellPoints(cell, count, ids);
     double best = VTK_DOUBLE_MAX;
-    vertex = -1;
-    for (vtkIdType i = 0; i < count; ++i)
+    for (int corner : this->Triangles[this->Buffer.Item(i, j)])
     {
-      double p[3];
-      this->Surface->GetPoint(ids[i], p);
-      const double d2 = vtkMath::Distance2BetweenPoints(p, hit);
+      const Eigen::Vector3d& s = this->Screen[corner].Position;
+      const double d2 = (s.x() - x) * (s.x() - x) + (s.y() - y) * (s.y() - y);
       if (d2 < best)
       {
         best = d2;
-        vertex = ids[i];
+        vertex = corner;
       }
     }
-    return vertex >= 0;
+    return true;
   }
 
-  // Whether the surface leaves p (on or near it) in sight of the overlay's camera.
-  bool Visible(const double p[3])
+  // Whether the surface leaves p (on or near it) in sight: no pixel about
+  // it shows the surface nearer by more than the opposition measure's depth
+  // tolerance.
+  bool Visible(const double p[3]) const
   {
-    vtkCamera* camera = this->Renderer->GetActiveCamera();
-    double start[3], direction[3];
-    if (camera->GetParallelProjection())
+    const rap::ItemBuffer::ScreenPoint s = rap::ItemBuffer::ProjectPoint(
+      Eigen::Vector3d(p[0], p[1], p[2]), this->Matrix, this->Size[0], this->Size[1]);
+    const int x = static_cast<int>(std::floor(s.Position.x())),
+              y = static_cast<int>(std::floor(s.Position.y()));
+    if (!this->HaveBuffer || !s.Valid || x < 0 || y < 0 || x >= this->Buffer.Width() ||
+        y >= this->Buffer.Height())
     {
-      camera->GetDirectionOfProjection(direction);
-      for (int k = 0; k < 3; ++k)
+      return false;
+    }
+    float nearest = std::numeric_limits<float>::infinity();
+    for (int j = std::max(0, y - 1); j <= std::min(this->Buffer.Height() - 1, y + 1); ++j)
+    {
+      for (int i = std::max(0, x - 1); i <= std::min(this->Buffer.Width() - 1, x + 1); ++i)
       {
-        start[k] = p[k] - 2.0 * this->Diagonal * direction[k];
+        nearest = std::min(nearest, this->Buffer.Depth(i, j));
       }
     }
-    else
-    {
-      camera->GetPosition(start);
-    }
-    double to[3];
-    vtkMath::Subtract(p, start, to);
-    const double length = vtkMath::Normalize(to);
-    const double margin = 0.01 * this->Diagonal; // the point's own faces do not hide it
-    if (length <= margin)
-    {
-      return true;
-    }
-    double end[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      end[k] = start[k] + (length - margin) * to[k];
-    }
-    double t, x[3], pcoords[3];
-    int subId;
-    vtkIdType cell;
-    return !this->Locator->IntersectWithLine(start, end, 0.0, t, x, pcoords, subId, cell);
+    return s.Position.z() <= nearest + this->Tolerance;
   }
 
   // The visible cell of lines nearest to (x, y) within kPickPixels, or -1.
@@ -865,7 +855,7 @@ void vtkRAPInteractiveView::OnEvent(vtkObject*, unsigned long event, void* clien
   }
   if (event == vtkCommand::StartEvent) // the overlay's render
   {
-    I->Editor.SyncCamera(I->Renderer->GetActiveCamera());
+    I->Editor.SyncCamera(I->Renderer->GetActiveCamera(), false);
     return;
   }
   const int* position = interactor->GetEventPosition();
@@ -989,10 +979,9 @@ bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
     case vtkCommand::MouseMoveEvent: {
       if (E.MovingCurve >= 0)
       {
-        double hit[3];
         vtkIdType vertex;
         E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-        if (E.HitSurface(x, y, hit, vertex) && vertex != E.Controls[E.MovingCurve][E.MovingPoint])
+        if (E.HitSurface(x, y, vertex) && vertex != E.Controls[E.MovingCurve][E.MovingPoint])
         {
           E.Controls[E.MovingCurve][E.MovingPoint] = vertex;
           E.MakePath(E.MovingCurve);
@@ -1164,9 +1153,8 @@ bool vtkRAPInteractiveView::AddCurvePoint(double x, double y)
     return false;
   }
   E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-  double hit[3];
   vtkIdType vertex;
-  if (!E.HitSurface(x, y, hit, vertex))
+  if (!E.HitSurface(x, y, vertex))
   {
     return false;
   }

@@ -63,9 +63,9 @@
  *
  * Curve mode (the paper's semi-automatic design: remove unwanted crest
  * lines, draw curves of one's own): the salient curves are drawn over the
- * picture (magenta; what the surface hides is left out, by rays cast against
- * a vtkCellLocator of the surface, on an overlay renderer of layer 1 with the
- * view's camera). Entering it, the curves of the picture on screen (the
+ * picture (magenta; what the surface hides is left out, judged from the
+ * surface's rap::ItemBuffer for the camera as the opposition measure judges
+ * it; on an overlay renderer of layer 1 with the view's camera). Entering it, the curves of the picture on screen (the
  * illusion's GetSalientCurves: its crest lines, or the user's curves) become
  * the edited curves (GetCurves(), in the input's coordinates), and the
  * illusion's field source becomes FIELD_CURVES with them as its curves input

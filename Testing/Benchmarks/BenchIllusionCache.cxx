@@ -10,13 +10,21 @@
 //  - stop: vtkRAPInteractiveView's camera-stop update (UpdatePicture) after
 //    its renderer's camera turned 30 degrees: the same view-dependent stages,
 //    the picture's upload as the window's background and the window's render;
+//  - edit: vtkRAPInteractiveView's curve edits in curve mode, from the call
+//    to the picture in the window: a crest line removed (RemoveCurve) and a
+//    curve drawn across the surface finished (FinishCurve; its two clicks,
+//    AddCurvePoint, are not timed): the propagation (its mesh kept), the
+//    orientation, the view-dependent stages, the upload and the window's
+//    render, and the curve overlay made for the new picture; alternately, so
+//    that the number of curves stays;
 //  - plain: one render of the same mesh with a plain vtkPolyDataMapper in a
 //    window of the same size (the camera turned 3 degrees before each, and
 //    one pixel read back so that the render has finished), the baseline of
 //    the orbit and stop ratios;
 // with the medians over --repeat runs (plain: 10 renders per run), each
 // cached update's ratio to the full one, the orbit's and the stop's ratio to
-// the plain render, the stages that executed in each, and the peak memory
+// the plain render, the edits' ratio to the full update, the stages that
+// executed in each, and the peak memory
 // (ru_maxrss). Not a test: nothing fails on a number.
 //
 // Usage: bench-illusion-cache [--vertices N] [--size WxH] [--repeat R]
@@ -144,7 +152,7 @@ int main(int argc, char* argv[])
   }
   std::printf("plain   %.4f s (median of %d renders)\n", Median(plain), 10 * repeat);
 
-  std::vector<double> full, orbit, shading, stop;
+  std::vector<double> full, orbit, shading, stop, removeEdit, drawEdit;
   for (int r = 0; r < repeat; ++r)
   {
     vtkNew<vtkCamera> camera;
@@ -198,6 +206,38 @@ int main(int argc, char* argv[])
       stop.push_back(Now() - t);
       std::printf("stop    %.3f s:%s\n", stop.back(), Stages(view->GetIllusion()).c_str());
     }
+    // Curve edits: the crest lines are the edited curves.
+    view->SetCurveMode(true);
+    const int* size = view->GetRenderer()->GetSize();
+    for (int r = 0; r < repeat; ++r)
+    {
+      const vtkIdType curves = view->GetCurves()->GetNumberOfLines();
+      double t = Now();
+      const bool removed = view->RemoveCurve(curves / 2);
+      removeEdit.push_back(Now() - t);
+      std::printf("remove  %.3f s:%s\n", removeEdit.back(), Stages(view->GetIllusion()).c_str());
+      if (!removed || !view->GetShowingPicture())
+      {
+        std::fprintf(stderr, "bench-illusion-cache: remove: %s\n", view->GetStatusText());
+        return 1;
+      }
+      // A curve across the middle of the window, on the surface.
+      bool drawn = true;
+      for (double x : { 0.4, 0.5, 0.6 })
+      {
+        drawn = view->AddCurvePoint(x * size[0], (0.4 + 0.2 * x) * size[1]) && drawn;
+      }
+      t = Now();
+      drawn = drawn && view->FinishCurve();
+      drawEdit.push_back(Now() - t);
+      std::printf("draw    %.3f s:%s\n", drawEdit.back(), Stages(view->GetIllusion()).c_str());
+      if (!drawn || !view->GetShowingPicture() ||
+        view->GetCurves()->GetNumberOfLines() != curves)
+      {
+        std::fprintf(stderr, "bench-illusion-cache: draw: %s\n", view->GetStatusText());
+        return 1;
+      }
+    }
   }
   const double f = Median(full), o = Median(orbit), s = Median(shading), p = Median(plain),
                v = Median(stop);
@@ -207,5 +247,9 @@ int main(int argc, char* argv[])
   std::printf("camera stop: orbit/plain %.1f, stop/plain %.1f (plain render %.4f s, "
               "stop %.3f s)\n",
     o / p, v / p, p, v);
+  const double re = Median(removeEdit), de = Median(drawEdit);
+  std::printf("curve edit to picture: remove %.3f s (remove/full %.2f), draw %.3f s "
+              "(draw/full %.2f)\n",
+    re, re / f, de, de / f);
   return 0;
 }
