@@ -872,6 +872,11 @@ int RunInteractive(vtkPolyData* mesh, const Options& o, const Reporter& report)
     return 1;
   }
   view->SetSnapshotFileName(o.Output.c_str());
+  // Curve mode's 'v' and 'o': the -o file's name with -curves.vtp, which
+  // --field curves:FILE reads back.
+  const std::string stem = vtksys::SystemTools::GetFilenameWithoutLastExtension(o.Output);
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(o.Output);
+  view->SetCurvesFileName(((folder.empty() ? "" : folder + "/") + stem + "-curves.vtp").c_str());
   interactor->Initialize();
   report.Progress("making the first picture");
   if (!view->Initialize())

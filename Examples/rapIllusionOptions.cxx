@@ -320,8 +320,11 @@ const std::vector<OptionRow>& Table()
       "it: drag to orbit (shift: pan, wheel: zoom), and\n"
       "the picture is made again for the view when the\n"
       "camera stops; keys listed on screen ('w' writes\n"
-      "the -o file); --size is the window's (default\n"
-      "1280x720)",
+      "the -o file; 'c' curve mode: click a crest line\n"
+      "to remove it, click the surface to draw a curve,\n"
+      "'f' finishes it, 'v' saves the curves as\n"
+      "OUT-curves.vtp for --field curves:FILE); --size\n"
+      "is the window's (default 1280x720)",
       Switch(&Options::Interactive) },
     { G::Output,
       "--export",

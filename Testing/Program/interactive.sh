@@ -3,7 +3,11 @@
 # drive it (xdotool's XTEST events; TestRapInteractiveView drives the class
 # itself): the window opens with the first picture, 'w' writes it, a drag
 # with the left button orbits, 'w' then writes the new view's picture (it
-# differs, and both are 480x300 PNGs), and 'q' quits with status 0.
+# differs, and both are 480x300 PNGs); 'c' enters curve mode and 'v' saves
+# the curves (the crest lines) as view-curves.vtp, two clicks on the surface
+# and 'f' edit them (a crest line clicked away, or a curve drawn) and 'v'
+# saves different curves; 'q' quits with status 0, and rap-illusion
+# --field curves:view-curves.vtp makes a picture from the saved curves.
 #
 # Usage: interactive.sh RAP_ILLUSION WORK_DIR   (needs DISPLAY and xdotool)
 exe=$1
@@ -15,7 +19,7 @@ fail() {
   exit 1
 }
 mkdir -p "$dir" && cd "$dir" || exit 1
-rm -f view.png first.png log.txt
+rm -f view.png first.png log.txt view-curves.vtp first-curves.vtp fromcurves.png
 "$exe" --interactive --size 480x300 -o view.png > log.txt 2>&1 &
 pid=$!
 i=0
@@ -55,6 +59,30 @@ for step in 1 2 3 4 5 6 7 8; do
 done
 xdotool mouseup 1
 save first.png
+
+# Press 'v' until the curves are written (and differ from $1, if given).
+save_curves() {
+  i=0
+  while :; do
+    xdotool key v
+    sleep 1
+    if [ -f view-curves.vtp ] && ! { [ -n "$1" ] && cmp -s view-curves.vtp "$1"; }; then
+      return 0
+    fi
+    i=$((i + 1))
+    [ $i -gt 60 ] && fail "'v' wrote no new curves in 60 s"
+  done
+}
+xdotool key c
+save_curves ""
+mv view-curves.vtp first-curves.vtp
+# The window's centre is the focal point's, on the surface.
+xdotool mousemove "$cx" "$cy" click 1
+sleep 1
+xdotool mousemove $((cx + 40)) $((cy - 25)) click 1
+sleep 1
+xdotool key f
+save_curves first-curves.vtp
 xdotool key q
 i=0
 while kill -0 "$pid" 2>/dev/null; do
@@ -68,4 +96,8 @@ for png in first.png view.png; do
   size=$(od -An -tu1 -j16 -N8 "$png" | tr -s ' ' | sed 's/^ //')
   [ "$size" = "0 0 1 224 0 0 1 44" ] || fail "$png is not 480x300 (IHDR: $size)"
 done
-echo "interactive.sh: the window orbited and wrote both pictures"
+"$exe" -q --field curves:view-curves.vtp --size 480x300 -o fromcurves.png > log.txt 2>&1 ||
+  fail "rap-illusion --field curves:view-curves.vtp failed"
+size=$(od -An -tu1 -j16 -N8 fromcurves.png | tr -s ' ' | sed 's/^ //')
+[ "$size" = "0 0 1 224 0 0 1 44" ] || fail "fromcurves.png is not 480x300 (IHDR: $size)"
+echo "interactive.sh: the window orbited, wrote both pictures and the edited curves, which the program read back"
