@@ -13,7 +13,8 @@ With --script (no user needed, as the test runs it) an orbit and the keys
 'l' (LIC on) and 'w' are sent to the interactor instead of waiting for you,
 then curve mode: 'c', the mouse over a crest line (highlighted), a click
 that removes it, a curve drawn with two clicks on the surface and 'f', and
-'v' (the curves saved as OUT-curves.vtp); the script checks what they did.
+'v' (the curves saved as OUT-curves.vtp, where 'v' and 'o' save and load
+them); the script checks what they did.
 --screenshot FILE.png writes the window as it looks after the orbit, help
 overlay included, and --curve-screenshot FILE.png as it looks in curve mode
 with the new curve drawn and the crest line highlighted.
@@ -127,8 +128,7 @@ def design_curves(view, interactor, output, screenshot, problems):
             illusion.GetNumberOfCurves() != curves or not view.GetShowingPicture():
         problems.append("the click did not remove the crest line from the picture: %s"
                         % view.GetStatusText())
-    curves_file = os.path.splitext(output)[0] + "-curves.vtp"
-    view.SetCurvesFileName(curves_file)
+    curves_file = view.GetCurvesFileName()
     if os.path.exists(curves_file):
         os.remove(curves_file)
     press(interactor, "v")
@@ -215,6 +215,7 @@ def main(argv):
     illusion.SetInputData(mesh)
     illusion.SetRAPSize(32)
     view.SetSnapshotFileName(output)
+    view.SetCurvesFileName(os.path.splitext(output)[0] + "-curves.vtp")   # 'v' and 'o'
     interactor.Initialize()
     if not view.Initialize():
         print("interactive_view: " + view.GetStatusText(), file=sys.stderr)
