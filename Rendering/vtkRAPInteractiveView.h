@@ -65,8 +65,9 @@
  * lines, draw curves of one's own): the salient curves are drawn over the
  * picture (magenta; what the surface hides is left out, judged from the
  * surface's rap::ItemBuffer for the camera as the opposition measure judges
- * it; on an overlay renderer of layer 1 with the view's camera). Entering it, the curves of the picture on screen (the
- * illusion's GetSalientCurves: its crest lines, or the user's curves) become
+ * it; on an overlay renderer of layer 1 with the view's camera). Entering
+ * it, the curves of the picture on screen (the illusion's
+ * GetSalientCurves: its crest lines, or the user's curves) become
  * the edited curves (GetCurves(), in the input's coordinates), and the
  * illusion's field source becomes FIELD_CURVES with them as its curves input
  * from the first edit on (they stay when the mode ends). With the left
@@ -130,8 +131,10 @@ public:
   ///@{
   /**
    * The interactor whose render window shows the illusion. Setting it adds
-   * the view's renderer to the window and observes the interactor's events
-   * (buttons, wheel, keys, resizes, timers); nullptr detaches.
+   * the view's renderer to the window, and the curve mode's overlay renderer
+   * on layer 1 (the window gets at least two layers), and observes the
+   * interactor's events (buttons, mouse moves, wheel, keys, resizes,
+   * timers); nullptr detaches.
    */
   void SetInteractor(vtkRenderWindowInteractor* interactor);
   vtkRenderWindowInteractor* GetInteractor();
