@@ -28,6 +28,7 @@ set(rap_filters_private_classes
   Field/rapStreamline
   # Tiling/: signs, motion regions, stripes, tiles (vtkRAPOrient)
   Tiling/rapFlowRegions
+  Tiling/rapOrientArrays
   Tiling/rapOrientation
   Tiling/rapOrientedTiling
   Tiling/rapStripeParameterization
