@@ -1,5 +1,6 @@
 #include "vtkFlowAdjust.h"
 
+#include "vtkRAPArrays.h"
 #include "rapFlowAdjust.h"
 #include "rapItemBuffer.h"
 #include "rapOpposition.h"
@@ -387,11 +388,11 @@ vtkFlowAdjust::vtkFlowAdjust()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   this->ImageSize[0] = this->ImageSize[1] = 1000;
-  this->SetRegionArrayName("RegionId");
-  this->SetDirectionArrayName("RAPDirection");
-  this->SetSliceArrayName("RAPSlice");
-  this->SetMotionArrayName("RAPMotion");
-  this->SetReversedArrayName("FlowReversed");
+  this->SetRegionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::REGION_ID));
+  this->SetDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
+  this->SetSliceArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SLICE));
+  this->SetMotionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_MOTION));
+  this->SetReversedArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FLOW_REVERSED));
 }
 
 vtkFlowAdjust::~vtkFlowAdjust()
@@ -621,9 +622,9 @@ void vtkFlowAdjust::WriteMeasuredCurves(vtkPolyData* input,
 {
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkFloatArray> angle;
-  angle->SetName("OppositionAngle");
+  angle->SetName(vtkRAPArrays::GetName(vtkRAPArrays::OPPOSITION_ANGLE));
   vtkNew<vtkUnsignedCharArray> kind;
-  kind->SetName("Opposition");
+  kind->SetName(vtkRAPArrays::GetName(vtkRAPArrays::OPPOSITION));
   for (size_t k = 0; k < edges.size(); ++k)
   {
     const vtkIdType line[2] = { edges[k].A, edges[k].B };

@@ -1020,11 +1020,11 @@ bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
     this->BeginStage("propagate");
     vtkTensorFieldPropagate* propagate = I->Propagate;
     propagate->SetInputData(input);
-    propagate->SetSymmetryOrder(symmetry);
+    propagate->SetSymmetry(symmetry);
     // A surface without crests (a sphere, a plane) still gets a field: the
     // smoothest one.
     curves = this->NumberOfCurves > 0 ? curves : nullptr;
-    propagate->SetConstraintCurvesData(curves);
+    propagate->SetCurvesData(curves);
     const std::string error = this->RunStage(propagate, 0.1, 0.3);
     if (!error.empty())
     {

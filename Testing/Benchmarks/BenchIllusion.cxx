@@ -119,7 +119,7 @@ PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
   propagate->SetInputData(mesh);
   if (curves && curves->GetNumberOfLines() > 0)
   {
-    propagate->SetConstraintCurvesData(curves);
+    propagate->SetCurvesData(curves);
   }
   return TimedUpdate(propagate);
 }
@@ -144,9 +144,9 @@ PropagateRun EditPropagate(vtkPolyData* mesh, vtkPolyData* curves)
   before->SetLines(fewer);
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(mesh);
-  propagate->SetConstraintCurvesData(before);
+  propagate->SetCurvesData(before);
   propagate->Update();
-  propagate->SetConstraintCurvesData(curves);
+  propagate->SetCurvesData(curves);
   PropagateRun run = TimedUpdate(propagate);
   run.Failed = run.Failed || !propagate->GetMeshReused();
   return run;
