@@ -278,6 +278,29 @@ struct vtkRAPCurveEditor
     }
     if (this->Surface != surface || this->SurfaceTime != surface->GetMTime())
     {
+      // The drawn curves are vertex ids of the old surface: the finished
+      // ones become kept polylines (their points stay where they were), the
+      // one being drawn is dropped, and nothing is hovered or moved.
+      for (size_t j = 0; j < this->FinishedDrawn() && j < this->Paths.size(); ++j)
+      {
+        Polyline line;
+        for (vtkIdType v : this->Paths[j])
+        {
+          if (v >= 0 && static_cast<size_t>(v) < this->Points.size())
+          {
+            line.push_back({ this->Points[v].x(), this->Points[v].y(), this->Points[v].z() });
+          }
+        }
+        if (line.size() >= 2)
+        {
+          this->Kept.push_back(line);
+        }
+      }
+      this->Controls.clear();
+      this->Paths.clear();
+      this->Drawing = false;
+      this->Hovered = -1;
+      this->MovingCurve = this->MovingPoint = -1;
       this->Surface = surface;
       this->SurfaceTime = surface->GetMTime();
       this->Points.resize(surface->GetNumberOfPoints());
@@ -977,6 +1000,13 @@ bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
       return this->AddCurvePoint(x, y);
     }
     case vtkCommand::MouseMoveEvent: {
+      // A key may have changed the curves during the drag (o, x, a removal).
+      if (E.MovingCurve >= 0 &&
+        (static_cast<size_t>(E.MovingCurve) >= E.Controls.size() || E.MovingPoint < 0 ||
+          static_cast<size_t>(E.MovingPoint) >= E.Controls[E.MovingCurve].size()))
+      {
+        E.MovingCurve = E.MovingPoint = -1;
+      }
       if (E.MovingCurve >= 0)
       {
         vtkIdType vertex;
@@ -1079,6 +1109,7 @@ void vtkRAPInteractiveView::SetCurveMode(bool on)
     E.Controls.clear();
     E.Paths.clear();
     E.Drawing = false;
+    E.MovingCurve = E.MovingPoint = -1;
     if (vtkPolyData* used = illusion->GetSalientCurves())
     {
       vtkIdType count;
@@ -1300,6 +1331,7 @@ bool vtkRAPInteractiveView::LoadCurves(const char* fileName)
   E.Controls.clear();
   E.Paths.clear();
   E.Drawing = false;
+  E.MovingCurve = E.MovingPoint = -1;
   vtkIdType count;
   const vtkIdType* ids;
   vtkCellArray* lines = curves->GetLines();
