@@ -7,7 +7,8 @@ include(CMakePackageConfigHelpers)
 # PRIVATE_DEPENDS of their vtk.module).
 set(rap_package_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  FiltersCore FiltersSources IOImage RenderingCore RenderingFreeType RenderingOpenGL2)
+  FiltersCore FiltersModeling FiltersSources IOImage IOXML RenderingCore RenderingFreeType
+  RenderingOpenGL2)
 set(rap_config_dir "${CMAKE_BINARY_DIR}/${rap_cmake_destination}")
 configure_package_config_file(
   "${CMAKE_CURRENT_LIST_DIR}/vtkRAPConfig.cmake.in"

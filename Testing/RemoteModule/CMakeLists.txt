@@ -6,7 +6,8 @@ project(vtkRAPRemoteModuleCheck C CXX)
 include(GNUInstallDirs)
 # The modules the root vtk.module depends on.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-  CommonMath CommonSystem FiltersCore FiltersSources RenderingCore RenderingOpenGL2)
+  CommonMath CommonSystem FiltersCore FiltersModeling FiltersSources IOImage IOXML RenderingCore
+  RenderingFreeType RenderingOpenGL2)
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Remote/vtkRAP/vtk.module"
   REQUEST_MODULES  VTK::RAP
