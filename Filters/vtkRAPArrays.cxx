@@ -110,6 +110,15 @@ int vtkRAPArrays::SignedSlice(int slice, double signSum, int slices)
   return signSum < 0.0 ? (slice + slices / 2) % slices : slice % slices;
 }
 
+int vtkRAPArrays::UnsignedSlice(int slice, double signSum, int slices)
+{
+  if (slice < 0 || slices < 1)
+  {
+    return slice < 0 ? -1 : slice;
+  }
+  return signSum < 0.0 ? (slice + slices - slices / 2) % slices : slice % slices;
+}
+
 vtkDataArray* vtkRAPArrays::Find(vtkDataSet* data, int array, const char* name, std::string& error)
 {
   error.clear();

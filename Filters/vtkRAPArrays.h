@@ -138,15 +138,15 @@ public:
   static int FromName(const char* name);
 
   /**
-   * The sign rule that relates RAPSlice, RAPSign and the oriented motion: the
-   * slice turned by half a turn (slices / 2) where the sum of the cell's
-   * RAPSign values is negative, as itself otherwise; -1 stays -1. For an even
-   * number of slices (vtkRAPOrient's 2, 4 or 8 directions, the mapper's
-   * PatternSlices) it is its own inverse: vtkRAPOrient writes
-   * SignedSlice(motion slice) so that
-   * vtkRAPMapper's SignedSlice(RAPSlice) is the motion's slice again.
+   * The sign rule that relates RAPSlice, RAPSign and the oriented motion:
+   * SignedSlice reads it, the motion's slice from a cell's RAPSlice value
+   * (turned by half a turn, slices / 2, where the sum of the cell's RAPSign
+   * values is negative, as itself otherwise; -1 stays -1), as vtkRAPMapper
+   * does; UnsignedSlice is its inverse for any number of slices (odd ones
+   * too), the RAPSlice value that vtkRAPOrient writes for a motion slice.
    */
   static int SignedSlice(int slice, double signSum, int slices);
+  static int UnsignedSlice(int slice, double signSum, int slices);
 
 #ifndef __VTK_WRAP__
   /**

@@ -22,7 +22,7 @@
  * operator is built on the intrinsic Delaunay triangulation of the surface
  * (rap::IntrinsicTriangulation), so that needle-like triangles up to 180
  * degrees keep the system positive definite. Input port 1
- * (optional, SetConstraintCurvesConnection): polylines on or near the surface,
+ * (optional, SetCurvesConnection): polylines on or near the surface,
  * e.g. vtkCrestLines' output or curves a user drew. Each polyline point must
  * lie within CurveTolerance (relative to the surface's bounding-box diagonal)
  * of the surface; the polyline is sampled every half mean edge length, each

@@ -14,6 +14,8 @@
 
 #include "vtkRAPFiltersModule.h" // for export macro
 
+#include <Eigen/Core> // for EIGEN_VERSION_AT_LEAST
+
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -145,11 +147,20 @@ void ResizeFreshDense(Dense& v, Index n)
  * faults before any advice could act: half of the orient stage's page
  * faults at 100k vertices. The storage is handed to the matrix through the
  * storage's swap, and Eigen releases it as its own (delete[] of a trivially
- * destructible type, matching operator new[]).
+ * destructible type, matching operator new[]: Eigen 3.4's CompressedStorage;
+ * later versions, which free through their aligned allocator, take Eigen's
+ * own allocation, resizeNonZeros).
  */
 template <class SparseMatrix>
 void ResizeFreshEntries(SparseMatrix& m, std::ptrdiff_t entries)
 {
+#if EIGEN_VERSION_AT_LEAST(3, 4, 90)
+  // Later Eigen releases the storage through its own aligned allocator, which
+  // raw operator new[] would not match: Eigen's own allocation there.
+  m.resizeNonZeros(entries);
+  AdviseHugePages(m.valuePtr(), static_cast<size_t>(entries) * sizeof(*m.valuePtr()));
+  AdviseHugePages(m.innerIndexPtr(), static_cast<size_t>(entries) * sizeof(*m.innerIndexPtr()));
+#else
   using Storage = typename std::remove_reference<decltype(m.data())>::type;
   using Scalar = typename SparseMatrix::Scalar;
   using StorageIndex = typename SparseMatrix::StorageIndex;
@@ -184,6 +195,7 @@ void ResizeFreshEntries(SparseMatrix& m, std::ptrdiff_t entries)
   };
   Fresh fresh(entries);
   m.data().swap(fresh); // fresh now holds the old arrays and releases them
+#endif
 }
 
 } // namespace rap

@@ -296,12 +296,12 @@ struct CellTiling
         }
         const int s = this->QuadCell(ids, faces, p, q, cellMotion);
         bad = bad || s < 0;
-        this->Slices[c] = bad ? -1 : vtkRAPArrays::SignedSlice(s, signSum, this->Directions);
+        this->Slices[c] = bad ? -1 : vtkRAPArrays::UnsignedSlice(s, signSum, this->Directions);
       }
       else
       {
         bad = this->FieldAlignedCell(ids, faces, p, q, set, pointKey, bad);
-        this->Slices[c] = bad ? -1 : vtkRAPArrays::SignedSlice(0, signSum, this->Directions);
+        this->Slices[c] = bad ? -1 : vtkRAPArrays::UnsignedSlice(0, signSum, this->Directions);
       }
       this->Singulars[c] = bad ? 1 : 0;
       for (int k = 0; k < 3 && cellMotion.allFinite(); ++k)

@@ -132,19 +132,26 @@ TEST(RapArrays, EveryStageWritesTheContract)
   EXPECT_NE(error.find("the data has 0 cells"), std::string::npos) << error;
 }
 
-// The sign rule is its own inverse, keeps -1, and turns by half a turn
-// exactly where the sign sum is negative.
-TEST(RapArrays, SignRuleIsAnInvolution)
+// The sign rule: UnsignedSlice (what orient writes) and SignedSlice (what
+// the mapper reads) are inverses for every number of slices, odd ones too,
+// keep -1, and turn by half a turn exactly where the sign sum is negative;
+// for an even number each is its own inverse.
+TEST(RapArrays, SignRuleRoundTrips)
 {
-  for (int slices : { 1, 2, 4, 8, 16 })
+  for (int slices : { 1, 2, 3, 4, 8, 9, 16, 36, 37 })
   {
     for (int s = -1; s < slices; ++s)
     {
       for (double sum : { -3.0, -1.0, 0.0, 1.0, 4.0 })
       {
-        const int once = vtkRAPArrays::SignedSlice(s, sum, slices);
-        EXPECT_EQ(vtkRAPArrays::SignedSlice(once, sum, slices), s);
-        EXPECT_EQ(once, s < 0 ? -1 : sum < 0.0 ? (s + slices / 2) % slices : s);
+        const int written = vtkRAPArrays::UnsignedSlice(s, sum, slices);
+        EXPECT_EQ(vtkRAPArrays::SignedSlice(written, sum, slices), s) << slices << " " << s;
+        const int read = vtkRAPArrays::SignedSlice(s, sum, slices);
+        EXPECT_EQ(read, s < 0 ? -1 : sum < 0.0 ? (s + slices / 2) % slices : s);
+        if (slices % 2 == 0)
+        {
+          EXPECT_EQ(written, read);
+        }
       }
     }
   }
