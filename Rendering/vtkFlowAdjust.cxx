@@ -358,6 +358,138 @@ std::vector<char> PatternedCells(const std::vector<int>& cellRegion, vtkDataArra
   return result;
 }
 
+// The input arrays vtkFlowAdjust reads (see the class description).
+struct InputArrays
+{
+  vtkDataArray* Regions = nullptr;
+  vtkDataArray* Slices = nullptr;
+  vtkDataArray* Motion = nullptr;
+  vtkDataArray* Directions = nullptr;
+};
+
+// The input arrays by the filter's names, checked; false with an error
+// naming the first that is missing or of the wrong shape.
+bool FindInputs(vtkFlowAdjust* self, vtkPolyData* input, InputArrays& a, std::string& error)
+{
+  auto cellArray = [&](const char* name) {
+    return name ? input->GetCellData()->GetArray(name) : nullptr;
+  };
+  a.Regions = cellArray(self->GetRegionArrayName());
+  a.Slices = cellArray(self->GetSliceArrayName());
+  a.Motion = cellArray(self->GetMotionArrayName());
+  a.Directions = self->GetDirectionArrayName()
+    ? input->GetPointData()->GetArray(self->GetDirectionArrayName())
+    : nullptr;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  const char* directionName = self->GetDirectionArrayName();
+  if (!rap::CheckArray(a.Regions, 1, 1, numCells, "cell", self->GetRegionArrayName(), error) ||
+    (a.Motion &&
+      !rap::CheckArray(a.Motion, 3, 3, numCells, "cell", self->GetMotionArrayName(), error)) ||
+    (!a.Motion && !rap::CheckArray(a.Directions, 3, 3, numPoints, "point", directionName, error)) ||
+    (a.Directions &&
+      !rap::CheckArray(a.Directions, 3, 3, numPoints, "point", directionName, error)) ||
+    (a.Slices &&
+      !rap::CheckArray(a.Slices, 1, 1, numCells, "cell", self->GetSliceArrayName(), error)))
+  {
+    error += " (vtkRAPOrient's output has them all)";
+    return false;
+  }
+  return true;
+}
+
+// Compact region indices (0 to the number of regions - 1) of the polygon
+// cells, -1 for the others; returns the number of regions.
+int CompactRegions(vtkPolyData* input, vtkDataArray* regions, std::vector<int>& cellRegion)
+{
+  const vtkIdType numCells = input->GetNumberOfCells();
+  std::unordered_map<long long, int> regionIndex;
+  cellRegion.assign(numCells, -1);
+  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  long long lastKey = 0;
+  int lastIndex = -1; // neighbouring cells mostly share a region: no hash for them
+  for (vtkIdType c = polyOffset; c < numCells; ++c)
+  {
+    const double r = regions->GetComponent(c, 0);
+    if (std::isfinite(r))
+    {
+      const long long key = std::llround(r);
+      if (lastIndex < 0 || key != lastKey)
+      {
+        lastIndex =
+          regionIndex.emplace(key, static_cast<int>(regionIndex.size())).first->second;
+        lastKey = key;
+      }
+      cellRegion[c] = lastIndex;
+    }
+  }
+  return static_cast<int>(regionIndex.size());
+}
+
+// What the picture shows and which way each cell moves on screen, in a
+// buffer of at most maximumBufferSize pixels on its long side (Scale: buffer
+// pixels per picture pixel). Made in place: Scene points at Buffer.
+struct Picture
+{
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<vtkIdType> TriangleCell;
+  rap::ItemBuffer Buffer;
+  rap::ScreenScene Scene;
+  ScreenMotions Motions;
+  double Scale = 1.0;
+
+  void Make(vtkPolyData* input, vtkCamera* camera, const int imageSize[2], int maximumBufferSize,
+    const std::vector<int>& cellRegion, const InputArrays& arrays, int symmetry)
+  {
+    const vtkIdType numCells = input->GetNumberOfCells();
+    const vtkIdType numPoints = input->GetNumberOfPoints();
+    Triangulate(input, this->Triangles, this->TriangleCell);
+    this->Scale = std::min(
+      1.0, static_cast<double>(maximumBufferSize) / std::max(imageSize[0], imageSize[1]));
+    const int size[2] = { std::max(1, static_cast<int>(std::lround(this->Scale * imageSize[0]))),
+      std::max(1, static_cast<int>(std::lround(this->Scale * imageSize[1]))) };
+    const Eigen::Matrix4d matrix =
+      CameraMatrix(camera, static_cast<double>(imageSize[0]) / imageSize[1]);
+    std::vector<Vec3> points(numPoints);
+    vtkPoints* inputPoints = input->GetPoints();
+    rap::SMPFor(static_cast<int>(numPoints), [&](int first, int last) {
+      for (int p = first; p < last; ++p)
+      {
+        inputPoints->GetPoint(p, points[p].data());
+      }
+    });
+    rap::ScreenScene& scene = this->Scene;
+    scene.Buffer = &this->Buffer;
+    scene.Points = rap::ItemBuffer::Project(points, matrix, size[0], size[1]);
+    this->Buffer.Rasterize(size[0], size[1], scene.Points, this->Triangles, rap::SMPFor);
+    scene.Depths = rap::DepthRange(this->Buffer);
+    scene.ItemCell.assign(this->TriangleCell.begin(), this->TriangleCell.end());
+    scene.CellRegion = cellRegion;
+    std::vector<char> visible(numCells, 0);
+    for (int item : this->Buffer.Items())
+    {
+      if (item >= 0)
+      {
+        visible[this->TriangleCell[item]] = 1;
+      }
+    }
+    // A cell's centre on screen: its first triangle's (inside the cell).
+    scene.CellCentre.resize(numCells);
+    for (size_t t = 0; t < this->Triangles.size(); ++t)
+    {
+      const vtkIdType cell = this->TriangleCell[t];
+      if ((t == 0 || cell != this->TriangleCell[t - 1]) && visible[cell])
+      {
+        const std::array<int, 3>& tri = this->Triangles[t];
+        const Vec3 centre = (points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0;
+        scene.CellCentre[cell] = rap::ItemBuffer::ProjectPoint(centre, matrix, size[0], size[1]);
+      }
+    }
+    this->Motions = ProjectMotions(points, visible, this->Triangles, this->TriangleCell,
+      arrays.Motion, arrays.Directions, matrix, size, symmetry);
+  }
+};
+
 }
 
 vtkFlowAdjust::vtkFlowAdjust()
@@ -446,26 +578,11 @@ int vtkFlowAdjust::RequestData(
     output->Initialize();
     return 0;
   };
-  auto cellArray = [&](const char* name) {
-    return name ? input->GetCellData()->GetArray(name) : nullptr;
-  };
-  vtkDataArray* regions = cellArray(this->RegionArrayName);
-  vtkDataArray* slices = cellArray(this->SliceArrayName);
-  vtkDataArray* motion = cellArray(this->MotionArrayName);
-  vtkDataArray* directions =
-    this->DirectionArrayName ? input->GetPointData()->GetArray(this->DirectionArrayName) : nullptr;
-  const vtkIdType numCells = input->GetNumberOfCells();
-  const vtkIdType numPoints = input->GetNumberOfPoints();
+  InputArrays arrays;
   std::string error;
-  if (!rap::CheckArray(regions, 1, 1, numCells, "cell", this->RegionArrayName, error) ||
-    (motion && !rap::CheckArray(motion, 3, 3, numCells, "cell", this->MotionArrayName, error)) ||
-    (!motion &&
-      !rap::CheckArray(directions, 3, 3, numPoints, "point", this->DirectionArrayName, error)) ||
-    (directions &&
-      !rap::CheckArray(directions, 3, 3, numPoints, "point", this->DirectionArrayName, error)) ||
-    (slices && !rap::CheckArray(slices, 1, 1, numCells, "cell", this->SliceArrayName, error)))
+  if (!FindInputs(this, input, arrays, error))
   {
-    return fail(error + " (vtkRAPOrient's output has them all)");
+    return fail(error);
   }
   // The loops below index points by the cells' point ids.
   if (!rap::CheckPointIds(input, error))
@@ -482,32 +599,12 @@ int vtkFlowAdjust::RequestData(
       " x " + std::to_string(this->ImageSize[1]));
   }
 
-  // Compact region indices.
-  std::unordered_map<long long, int> regionIndex;
-  std::vector<int> cellRegion(numCells, -1);
-  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  long long lastKey = 0;
-  int lastIndex = -1; // neighbouring cells mostly share a region: no hash for them
-  for (vtkIdType c = polyOffset; c < numCells; ++c)
-  {
-    const double r = regions->GetComponent(c, 0);
-    if (std::isfinite(r))
-    {
-      const long long key = std::llround(r);
-      if (lastIndex < 0 || key != lastKey)
-      {
-        lastIndex =
-          regionIndex.emplace(key, static_cast<int>(regionIndex.size())).first->second;
-        lastKey = key;
-      }
-      cellRegion[c] = lastIndex;
-    }
-  }
-  const int nr = static_cast<int>(regionIndex.size());
+  std::vector<int> cellRegion;
+  const int nr = CompactRegions(input, arrays.Regions, cellRegion);
   this->NumberOfRegions = nr;
   vtkNew<vtkUnsignedCharArray> reversed;
   reversed->SetName(this->ReversedArrayName);
-  reversed->SetNumberOfTuples(numCells);
+  reversed->SetNumberOfTuples(input->GetNumberOfCells());
   reversed->Fill(0);
   output->GetCellData()->AddArray(reversed);
   if (!this->Camera || nr == 0)
@@ -515,61 +612,18 @@ int vtkFlowAdjust::RequestData(
     return 1;
   }
 
-  // What the picture shows, and which way each cell moves on screen.
-  std::vector<std::array<int, 3>> triangles;
-  std::vector<vtkIdType> triangleCell;
-  Triangulate(input, triangles, triangleCell);
-  // What the picture shows, in a buffer of at most MaximumBufferSize pixels
-  // on its long side (lengths below are given in the picture's pixels).
-  const double scale = std::min(1.0,
-    static_cast<double>(this->MaximumBufferSize) / std::max(this->ImageSize[0], this->ImageSize[1]));
-  const int size[2] = { std::max(1, static_cast<int>(std::lround(scale * this->ImageSize[0]))),
-    std::max(1, static_cast<int>(std::lround(scale * this->ImageSize[1]))) };
-  const Eigen::Matrix4d matrix =
-    CameraMatrix(this->Camera, static_cast<double>(this->ImageSize[0]) / this->ImageSize[1]);
-  std::vector<Vec3> points(numPoints);
-  vtkPoints* inputPoints = input->GetPoints();
-  rap::SMPFor(static_cast<int>(numPoints), [&](int first, int last) {
-    for (int p = first; p < last; ++p)
-    {
-      inputPoints->GetPoint(p, points[p].data());
-    }
-  });
-  rap::ItemBuffer buffer;
-  rap::ScreenScene scene;
-  scene.Buffer = &buffer;
-  scene.Points = rap::ItemBuffer::Project(points, matrix, size[0], size[1]);
-  buffer.Rasterize(size[0], size[1], scene.Points, triangles, rap::SMPFor);
-  scene.Depths = rap::DepthRange(buffer);
-  scene.ItemCell.assign(triangleCell.begin(), triangleCell.end());
-  scene.CellRegion = cellRegion;
-  std::vector<char> visible(numCells, 0);
-  for (int item : buffer.Items())
-  {
-    if (item >= 0)
-    {
-      visible[triangleCell[item]] = 1;
-    }
-  }
-  // A cell's centre on screen: its first triangle's (inside the cell).
-  scene.CellCentre.resize(numCells);
-  for (size_t t = 0; t < triangles.size(); ++t)
-  {
-    if ((t == 0 || triangleCell[t] != triangleCell[t - 1]) && visible[triangleCell[t]])
-    {
-      const Vec3 centre =
-        (points[triangles[t][0]] + points[triangles[t][1]] + points[triangles[t][2]]) / 3.0;
-      scene.CellCentre[triangleCell[t]] =
-        rap::ItemBuffer::ProjectPoint(centre, matrix, size[0], size[1]);
-    }
-  }
-  const ScreenMotions motions = ProjectMotions(
-    points, visible, triangles, triangleCell, motion, directions, matrix, size, this->Symmetry);
+  Picture picture;
+  picture.Make(input, this->Camera, this->ImageSize, this->MaximumBufferSize, cellRegion, arrays,
+    this->Symmetry);
+  const rap::ScreenScene& scene = picture.Scene;
+  const ScreenMotions& motions = picture.Motions;
+  const double scale = picture.Scale;
 
   std::vector<int> turns(nr, 0);
   if (this->Adjust && this->Symmetry > 1 && nr > 1)
   {
-    const rap::RegionGraph graph = BuildGraph(buffer, triangleCell, cellRegion, nr, motions);
+    const rap::RegionGraph graph =
+      BuildGraph(picture.Buffer, picture.TriangleCell, cellRegion, nr, motions);
     rap::FlowAdjustOptions options;
     options.Alpha = this->Alpha;
     options.Beta = this->Beta;
@@ -586,7 +640,7 @@ int vtkFlowAdjust::RequestData(
   rap::OppositionOptions measure;
   measure.SideOffset = std::max(1.0, scale * this->SideOffset);
   const std::vector<int> none(nr, 0);
-  const std::vector<char> patterned = PatternedCells(cellRegion, slices);
+  const std::vector<char> patterned = PatternedCells(cellRegion, arrays.Slices);
   const rap::OppositionResult before = rap::MeasureOpposition(
     scene, CellMotions(cellRegion, patterned, motions, none), curveEdges, measure);
   std::vector<Vec2> cellMotion = CellMotions(cellRegion, patterned, motions, turns);
