@@ -76,8 +76,9 @@ vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window)
   grab->ReadFrontBufferOff();
   grab->ShouldRerenderOff(); // the caller has just rendered the frame
   grab->Update();
+  // The filter goes with this function: share its pixels, do not copy them.
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  image->ShallowCopy(grab->GetOutput());
   return image;
 }
 
@@ -278,6 +279,8 @@ struct vtkRAPIllusion::vtkInternals
   vtkNew<vtkActor> Actor;
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkRenderWindow> Window;
+  // The last frame's depth buffer, as CheckCoverage read it, for Enhance.
+  vtkNew<vtkFloatArray> Depth;
 
   vtkInternals()
   {
@@ -687,13 +690,12 @@ void vtkRAPIllusion::CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field
 bool vtkRAPIllusion::CheckCoverage(vtkRenderWindow* window)
 {
   const int w = this->ImageSize[0], h = this->ImageSize[1];
-  vtkNew<vtkFloatArray> depth;
+  // Kept for Enhance, which reads the same frame's depth.
+  vtkFloatArray* depth = this->Internals->Depth;
   window->GetZbufferData(0, 0, w - 1, h - 1, depth);
-  vtkIdType covered = 0;
-  for (vtkIdType i = 0; i < depth->GetNumberOfValues(); ++i)
-  {
-    covered += depth->GetValue(i) < 1.0f ? 1 : 0;
-  }
+  const float* z = depth->GetPointer(0);
+  const vtkIdType covered =
+    std::count_if(z, z + depth->GetNumberOfValues(), [](float v) { return v < 1.0f; });
   if (covered == 0)
   {
     char camera[160];
@@ -1346,8 +1348,8 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   vtkPolyData* mesh, vtkImageData* picture)
 {
   const int w = this->ImageSize[0], h = this->ImageSize[1];
-  vtkNew<vtkFloatArray> zbuffer;
-  window->GetZbufferData(0, 0, w - 1, h - 1, zbuffer);
+  // The picture's depth, as CheckCoverage read it just after the frame.
+  vtkFloatArray* zbuffer = this->Internals->Depth;
 
   // A second pass renders each surface pixel's projected motion direction,
   // encoded as a colour (x, y in red and green, blue marks the surface).
@@ -1421,18 +1423,22 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   mask->SetName("Mask");
   mask->SetNumberOfTuples(pixels);
   const unsigned char* f = static_cast<unsigned char*>(flowImage->GetScalarPointer());
-  for (vtkIdType i = 0; i < pixels; ++i)
-  {
-    const unsigned char* px = f + 3 * i;
-    const bool surface = px[2] > 250;
-    mask->SetValue(i, surface ? 255 : 0);
-    float d[2] = { px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f };
-    const float len = std::hypot(d[0], d[1]);
-    const float unit = surface && len > 0.2f ? 1.0f / len : 0.0f;
-    d[0] *= unit;
-    d[1] *= unit;
-    direction->SetTypedTuple(i, d);
-  }
+  float* directionOut = direction->GetPointer(0);
+  unsigned char* maskOut = mask->GetPointer(0);
+  rap::SMPFor(h, [&](int firstRow, int lastRow) {
+    for (vtkIdType i = static_cast<vtkIdType>(firstRow) * w;
+         i < static_cast<vtkIdType>(lastRow) * w; ++i)
+    {
+      const unsigned char* px = f + 3 * i;
+      const bool surface = px[2] > 250;
+      maskOut[i] = surface ? 255 : 0;
+      float d[2] = { px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f };
+      const float len = std::hypot(d[0], d[1]);
+      const float unit = surface && len > 0.2f ? 1.0f / len : 0.0f;
+      directionOut[2 * i] = d[0] * unit;
+      directionOut[2 * i + 1] = d[1] * unit;
+    }
+  });
   auto motion = newImage();
   motion->GetPointData()->AddArray(direction);
   motion->GetPointData()->SetScalars(mask);
