@@ -38,7 +38,6 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkRAPMapper);
@@ -54,20 +53,6 @@ struct CornerKey
   {
     return Point == o.Point && std::memcmp(&S, &o.S, sizeof(float)) == 0 &&
       std::memcmp(&T, &o.T, sizeof(float)) == 0 && Slice == o.Slice;
-  }
-};
-struct CornerKeyHash
-{
-  size_t operator()(const CornerKey& k) const
-  {
-    unsigned int s, t;
-    std::memcpy(&s, &k.S, sizeof s);
-    std::memcpy(&t, &k.T, sizeof t);
-    size_t h = static_cast<size_t>(k.Point) * 0x9E3779B97F4A7C15ull;
-    h ^= (static_cast<size_t>(s) + 0x7F4A7C15u + (h << 6) + (h >> 2));
-    h ^= (static_cast<size_t>(t) + 0x165667B1u + (h << 6) + (h >> 2));
-    h ^= (static_cast<size_t>(k.Slice + 2.0f) + (h << 6) + (h >> 2));
-    return h;
   }
 };
 
@@ -400,7 +385,9 @@ public:
     this->Normals->Allocate(3 * corners);
     this->Coords->Allocate(3 * corners);
     this->Triangles->AllocateEstimate(corners / 3 + 1, 3);
-    this->Shared.reserve(static_cast<size_t>(corners));
+    this->FirstShared.assign(static_cast<size_t>(input->GetNumberOfPoints()), -1);
+    this->Keys.reserve(static_cast<size_t>(corners));
+    this->NextShared.reserve(static_cast<size_t>(corners));
   }
 
   /**
@@ -435,7 +422,13 @@ private:
   vtkNew<vtkFloatArray> Normals;
   vtkNew<vtkFloatArray> Coords;
   vtkNew<vtkCellArray> Triangles;
-  std::unordered_map<CornerKey, vtkIdType, CornerKeyHash> Shared;
+  // The shared vertices, chained per input point (most points have one or
+  // a few): the first vertex of each point, each vertex's key and the next
+  // vertex of its point, -1 ending a chain. Vertex ids are in first-seen
+  // order, as a map from key to id would give them.
+  std::vector<vtkIdType> FirstShared;
+  std::vector<CornerKey> Keys;
+  std::vector<vtkIdType> NextShared;
   std::vector<Eigen::Vector2d> Q;
   std::vector<Eigen::Vector3d> P;
   std::vector<vtkIdType> Ids;
@@ -566,18 +559,24 @@ void RenderBuilder::Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, con
   {
     const CornerKey key{ pts[k], static_cast<float>(pattern ? this->Q[k].x() : 0.0),
       static_cast<float>(pattern ? this->Q[k].y() : 0.0), sliceValue };
-    auto it = this->Shared.find(key);
-    if (it == this->Shared.end())
+    vtkIdType id = this->FirstShared[pts[k]];
+    while (id >= 0 && !(this->Keys[id] == key))
     {
-      const vtkIdType id = this->Points->InsertNextPoint(this->P[k].data());
+      id = this->NextShared[id];
+    }
+    if (id < 0)
+    {
+      id = this->Points->InsertNextPoint(this->P[k].data());
       double normal[3];
       this->Arrays.Normals->GetTuple(pts[k], normal);
       this->Normals->InsertNextTuple(normal);
       const float c[3] = { key.S, key.T, sliceValue };
       this->Coords->InsertNextTypedTuple(c);
-      it = this->Shared.emplace(key, id).first;
+      this->Keys.push_back(key);
+      this->NextShared.push_back(this->FirstShared[pts[k]]);
+      this->FirstShared[pts[k]] = id;
     }
-    this->Ids[k] = it->second;
+    this->Ids[k] = id;
   }
   for (vtkIdType k = 1; k + 1 < n; ++k)
   {
