@@ -1427,7 +1427,8 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   unsigned char* maskOut = mask->GetPointer(0);
   rap::SMPFor(h, [&](int firstRow, int lastRow) {
     for (vtkIdType i = static_cast<vtkIdType>(firstRow) * w;
-         i < static_cast<vtkIdType>(lastRow) * w; ++i)
+         i < static_cast<vtkIdType>(lastRow) * w;
+         ++i)
     {
       const unsigned char* px = f + 3 * i;
       const bool surface = px[2] > 250;
