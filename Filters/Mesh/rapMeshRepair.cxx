@@ -1,5 +1,7 @@
 #include "rapMeshRepair.h"
 
+#include "rapUnionFind.h" // roots are the smallest ids of their sets
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,37 +14,6 @@ namespace rap
 
 namespace
 {
-// Union-find whose roots are the smallest ids of their sets.
-class UnionFind
-{
-public:
-  explicit UnionFind(int n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int a)
-  {
-    while (this->Parent[a] != a)
-    {
-      a = this->Parent[a] = this->Parent[this->Parent[a]];
-    }
-    return a;
-  }
-  void Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<int> Parent;
-};
-
 // One face's side k (from corner k to corner k + 1) on the undirected edge (Lo, Hi).
 struct EdgeUse
 {
