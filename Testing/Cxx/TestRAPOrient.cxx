@@ -224,16 +224,7 @@ TEST(RAPOrient, TilesStayWholeOnACreasedBox)
 {
   for (double noise : { 0.0, 0.03 })
   {
-    MeshData box = Cube(32);
-    for (Vec3& p : box.Points)
-    {
-      p = Vec3(0.8 * p.x(), 0.5 * p.y(), 0.6 * p.z());
-    }
-    Transform(box,
-      (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
-        Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
-        .toRotationMatrix(),
-      Vec3::Zero());
+    MeshData box = CreasedBox(32);
     if (noise > 0.0)
     {
       AddNoise(box, noise * box.Build().MeanEdgeLength(), 7);

@@ -490,16 +490,7 @@ TEST(ViewSelection, CreasesCountWhereTheirSidesReadOpposite)
 // length that reads as opposite.
 TEST(IllusionView, CreasedModelsShowOppositeFlowsAlongTheirCreases)
 {
-  MeshData box = Cube(24);
-  for (Vec3& p : box.Points)
-  {
-    p = Vec3(0.8 * p.x(), 0.5 * p.y(), 0.6 * p.z());
-  }
-  Transform(box,
-    (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
-      Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
-      .toRotationMatrix(),
-    Vec3::Zero());
+  MeshData box = CreasedBox(24);
   const struct
   {
     const char* Name;

@@ -280,6 +280,21 @@ MeshData Cube(int n)
   return m;
 }
 
+MeshData CreasedBox(int n)
+{
+  MeshData box = Cube(n);
+  for (Vec3& p : box.Points)
+  {
+    p = Vec3(0.8 * p.x(), 0.5 * p.y(), 0.6 * p.z());
+  }
+  Transform(box,
+    (Eigen::AngleAxisd(-30.0 * kPi / 180.0, Vec3::UnitY()) *
+      Eigen::AngleAxisd(35.0 * kPi / 180.0, Vec3::UnitX()))
+      .toRotationMatrix(),
+    Vec3::Zero());
+  return box;
+}
+
 MeshData RoundedBox(int n, double exponent)
 {
   MeshData m = Cube(n);

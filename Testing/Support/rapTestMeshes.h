@@ -45,6 +45,12 @@ MeshData Cube(int n);
  * eight edges around the flat caps z = +-1 stay sharp (90 degrees).
  */
 MeshData RoundedBox(int n, double exponent = 6.0);
+/**
+ * The creased box of the tests: Cube(n) squashed to 1.6 x 1.0 x 1.2 and
+ * tilted (-30 degrees about Y, then 35 about X), so that no face is seen
+ * square-on along an axis.
+ */
+MeshData CreasedBox(int n);
 
 /** n x n grid on [0, 1]^2 lifted to the bumps z = amplitude sin(2 pi x) sin(2 pi y). */
 MeshData BumpyGrid(int n, double amplitude = 0.1);
