@@ -152,7 +152,7 @@ std::string vtkImageBackgroundFlow::Enhance(
   const std::vector<rap::Polyline2f> curves =
     rap::ReadPixelCurves(vtkPolyData::GetData(inputVector[3]));
   this->UpdateProgress(0.2);
-  const cv::Mat field = rap::BackgroundField(directions, mask, this->Coarsening, curves,
+  const rap::BackgroundSolution field(directions, mask, this->Coarsening, curves,
     this->CurveSense == AS_GIVEN ? rap::CurveSense::AsGiven : rap::CurveSense::Aligned);
   this->UpdateProgress(0.7);
   const std::vector<std::uint8_t> slices = Slices(this->Patterns);
@@ -162,7 +162,7 @@ std::string vtkImageBackgroundFlow::Enhance(
   });
   if (this->OutputField)
   {
-    extra->GetPointData()->AddArray(rap::ToArray(field, "BackgroundDirection"));
+    extra->GetPointData()->AddArray(rap::ToArray(field.Field(rap::SMPFor), "BackgroundDirection"));
   }
   return std::string();
 }

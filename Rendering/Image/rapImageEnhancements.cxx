@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 namespace rap
@@ -554,50 +555,121 @@ cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coars
 cv::Mat BackgroundField(const cv::Mat& direction, const cv::Mat& mask, int coarsening,
   const std::vector<Polyline2f>& curves, CurveSense sense)
 {
+  return BackgroundSolution(direction, mask, coarsening, curves, sense).Field(SequentialFor);
+}
+
+BackgroundSolution::BackgroundSolution(const cv::Mat& direction, const cv::Mat& mask,
+  int coarsening, const std::vector<Polyline2f>& curves, CurveSense sense)
+  : Direction(direction)
+  , Mask(mask)
+{
   CV_Assert(direction.type() == CV_32FC2 && mask.type() == CV_8U);
-  const int w = direction.cols, h = direction.rows;
   CoarseGrid grid = CoarsenSurface(direction, mask, coarsening);
-  cv::Mat coarse = SolveCoarse(grid);
-  if (!curves.empty() && !coarse.empty())
+  this->Cell = grid.Cell;
+  this->Coarse = SolveCoarse(grid);
+  if (!curves.empty() && !this->Coarse.empty())
   {
-    AddCurves(grid, curves, sense == CurveSense::Aligned ? coarse : cv::Mat());
-    coarse = SolveCoarse(grid);
+    AddCurves(grid, curves, sense == CurveSense::Aligned ? this->Coarse : cv::Mat());
+    this->Coarse = SolveCoarse(grid);
   }
-  cv::Mat field(h, w, CV_32FC2, cv::Scalar(1.0f, 0.0f));
-  if (!coarse.empty())
+}
+
+namespace
+{
+// cv::resize's INTER_LINEAR source index and weight for destination index d
+// of an upsampling by cell (src n values): the same arithmetic, in float.
+void LinearTap(int d, int cell, int n, int& s, float& f)
+{
+  f = static_cast<float>((d + 0.5) * (1.0 / cell) - 0.5);
+  s = cvFloor(f);
+  f -= static_cast<float>(s);
+  if (s < 0)
   {
-    const int c = grid.Cell;
-    cv::resize(coarse, field, cv::Size(grid.Width * c, grid.Height * c), 0, 0, cv::INTER_LINEAR);
-    field = field(cv::Rect(0, 0, w, h)).clone();
+    s = 0;
+    f = 0.0f;
   }
-  for (int y = 0; y < h; ++y)
+  if (s >= n - 1)
   {
-    for (int x = 0; x < w; ++x)
+    s = n - 1;
+    f = 0.0f;
+  }
+}
+}
+
+cv::Vec2f BackgroundSolution::At(int x, int y) const
+{
+  if (this->Mask.at<uchar>(y, x))
+  {
+    return this->Direction.at<cv::Vec2f>(y, x);
+  }
+  cv::Vec2f f(1.0f, 0.0f);
+  if (!this->Coarse.empty())
+  {
+    int sx, sy;
+    float fx, fy;
+    LinearTap(x, this->Cell, this->Coarse.cols, sx, fx);
+    LinearTap(y, this->Cell, this->Coarse.rows, sy, fy);
+    const int sx1 = std::min(sx + 1, this->Coarse.cols - 1);
+    const int sy1 = std::min(sy + 1, this->Coarse.rows - 1);
+    const cv::Vec2f* row0 = this->Coarse.ptr<cv::Vec2f>(sy);
+    const cv::Vec2f* row1 = this->Coarse.ptr<cv::Vec2f>(sy1);
+    for (int c = 0; c < 2; ++c)
     {
-      cv::Vec2f& f = field.at<cv::Vec2f>(y, x);
-      if (mask.at<uchar>(y, x))
-      {
-        f = direction.at<cv::Vec2f>(y, x);
-        continue;
-      }
-      const float len = std::sqrt(f.dot(f));
-      f = len > 1e-6f ? f / len : cv::Vec2f(1.0f, 0.0f);
+      // Horizontal pass on both rows, then vertical, as cv::resize does.
+      const float h0 = row0[sx][c] * (1.0f - fx) + row0[sx1][c] * fx;
+      const float h1 = row1[sx][c] * (1.0f - fx) + row1[sx1][c] * fx;
+      f[c] = h0 * (1.0f - fy) + h1 * fy;
     }
   }
+  const float len = std::sqrt(f.dot(f));
+  return len > 1e-6f ? f / len : cv::Vec2f(1.0f, 0.0f);
+}
+
+cv::Mat BackgroundSolution::Field(const ParallelFor& parallelFor) const
+{
+  cv::Mat field(this->Direction.rows, this->Direction.cols, CV_32FC2);
+  parallelFor(field.rows, [&](int first, int last) {
+    for (int y = first; y < last; ++y)
+    {
+      cv::Vec2f* out = field.ptr<cv::Vec2f>(y);
+      for (int x = 0; x < field.cols; ++x)
+      {
+        out[x] = this->At(x, y);
+      }
+    }
+  });
   return field;
 }
 
-void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
+namespace
+{
+void BrickTilesAt(cv::Mat& rgb, const cv::Mat& mask,
+  const std::function<cv::Vec2f(const cv::Point&)>& fieldAt, double tileSize,
   const std::vector<std::uint8_t>& patterns, int tile, int slices, const ParallelFor& parallelFor)
 {
   const BrickLayout layout(rgb.cols, rgb.rows, tileSize);
   std::vector<cv::Vec2f> directions(layout.GetNumberOfBricks());
   for (int b = 0; b < layout.GetNumberOfBricks(); ++b)
   {
-    const cv::Point p = layout.SamplePixel(b);
-    directions[b] = field.at<cv::Vec2f>(p.y, p.x);
+    directions[b] = fieldAt(layout.SamplePixel(b));
   }
   PaintBricks(rgb, mask, layout, directions, patterns, tile, slices, nullptr, parallelFor);
+}
+}
+
+void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const cv::Mat& field, double tileSize,
+  const std::vector<std::uint8_t>& patterns, int tile, int slices, const ParallelFor& parallelFor)
+{
+  BrickTilesAt(rgb, mask, [&field](const cv::Point& p) { return field.at<cv::Vec2f>(p.y, p.x); },
+    tileSize, patterns, tile, slices, parallelFor);
+}
+
+void BrickTiles(cv::Mat& rgb, const cv::Mat& mask, const BackgroundSolution& field,
+  double tileSize, const std::vector<std::uint8_t>& patterns, int tile, int slices,
+  const ParallelFor& parallelFor)
+{
+  BrickTilesAt(rgb, mask, [&field](const cv::Point& p) { return field.At(p.x, p.y); }, tileSize,
+    patterns, tile, slices, parallelFor);
 }
 
 cv::Vec3d SRGBToLab(const cv::Vec3d& srgb)

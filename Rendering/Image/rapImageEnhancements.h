@@ -122,6 +122,35 @@ VTKRAPRENDERING_EXPORT cv::Mat BackgroundField(const cv::Mat& direction,
   CurveSense sense);
 
 /**
+ * The background field of BackgroundField kept at the coarse grid's size, so
+ * that a caller that needs a few pixels (BrickTiles reads one per brick) does
+ * not make the full-size field: At evaluates one pixel as the full field has
+ * it (the bilinear upsampling of cv::resize with INTER_LINEAR, then unit
+ * length; the surface pixels keep their own direction). The direction and
+ * mask matrices are shared, not copied: keep them unchanged while it is used.
+ */
+class VTKRAPRENDERING_EXPORT BackgroundSolution
+{
+public:
+  BackgroundSolution(const cv::Mat& direction,
+    const cv::Mat& mask,
+    int coarsening,
+    const std::vector<Polyline2f>& curves,
+    CurveSense sense);
+  /** The unit direction at pixel (x, y), inside the picture. */
+  cv::Vec2f At(int x, int y) const;
+  /** Every pixel's direction (what BackgroundField returns), rows on parallelFor. */
+  cv::Mat Field(const ParallelFor& parallelFor) const;
+  /** The coarse solution (CV_32FC2, a value per cell), before upsampling. */
+  const cv::Mat& GetCoarse() const { return this->Coarse; }
+
+private:
+  cv::Mat Direction, Mask;
+  cv::Mat Coarse; // CV_32FC2, one value per cell; empty when no cell is free
+  int Cell = 1;
+};
+
+/**
  * Paint the background pixels (mask zero) with brick-laid RAP tiles of
  * tileSize pixels: patterns is the volume of slices (tile x tile x slices RGBA,
  * row-major, slice k at angle 2 pi k / slices), slices its depth. Brick rows
@@ -130,6 +159,16 @@ VTKRAPRENDERING_EXPORT cv::Mat BackgroundField(const cv::Mat& direction,
 VTKRAPRENDERING_EXPORT void BrickTiles(cv::Mat& rgb,
   const cv::Mat& mask,
   const cv::Mat& field,
+  double tileSize,
+  const std::vector<std::uint8_t>& patterns,
+  int tile,
+  int slices,
+  const ParallelFor& parallelFor);
+
+/** BrickTiles with the field of a BackgroundSolution, read at the bricks' pixels only. */
+VTKRAPRENDERING_EXPORT void BrickTiles(cv::Mat& rgb,
+  const cv::Mat& mask,
+  const BackgroundSolution& field,
   double tileSize,
   const std::vector<std::uint8_t>& patterns,
   int tile,

@@ -6,6 +6,7 @@
 #include "rapTestImages.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <random>
@@ -143,6 +144,55 @@ TEST(ImageEnhancements, BackgroundFlowsAgainstTheSurfaceAtTheSilhouette)
   const cv::Mat none =
     BackgroundField(cv::Mat(h, w, CV_32FC2, cv::Scalar(0, 0)), cv::Mat::zeros(h, w, CV_8U), 4);
   EXPECT_EQ(none.at<cv::Vec2f>(10, 10), cv::Vec2f(1.0f, 0.0f));
+}
+
+TEST(ImageEnhancements, BackgroundSolutionUpsamplesAsCvResizeDoes)
+{
+  // A size that is not a multiple of the cells, so the last cells are cut.
+  const int w = 203, h = 157, cell = 8;
+  cv::Mat mask, direction;
+  Disk(w, h, 45.0, mask, direction);
+  const BackgroundSolution solution(direction, mask, cell, {}, CurveSense::Aligned);
+  const cv::Mat& coarse = solution.GetCoarse();
+  ASSERT_EQ(coarse.cols, (w + cell - 1) / cell);
+  ASSERT_EQ(coarse.rows, (h + cell - 1) / cell);
+  // The reference: the whole field upsampled by OpenCV, cut, made unit.
+  cv::Mat up;
+  cv::resize(coarse, up, cv::Size(coarse.cols * cell, coarse.rows * cell), 0, 0, cv::INTER_LINEAR);
+  const cv::Mat field = solution.Field(SequentialFor);
+  double worst = 0.0;
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const cv::Vec2f at = solution.At(x, y);
+      ASSERT_EQ(field.at<cv::Vec2f>(y, x), at);
+      if (mask.at<uchar>(y, x))
+      {
+        ASSERT_EQ(at, direction.at<cv::Vec2f>(y, x));
+        continue;
+      }
+      const cv::Vec2f u = up.at<cv::Vec2f>(y, x);
+      const cv::Vec2f r = u / std::sqrt(u.dot(u));
+      worst = std::max(worst, static_cast<double>(cv::norm(r - at)));
+    }
+  }
+  EXPECT_LT(worst, 1e-6); // float rounding only
+  // BrickTiles reads the solution at the bricks' pixels as it reads the full field.
+  PatternStyle style;
+  const int tile = 32, slices = 36;
+  std::vector<std::uint8_t> patterns;
+  for (int k = 0; k < slices; ++k)
+  {
+    std::vector<std::uint8_t> one;
+    RasterizePattern(style, 2.0 * kPi * k / slices, tile, one);
+    patterns.insert(patterns.end(), one.begin(), one.end());
+  }
+  cv::Mat fromField(h, w, CV_8UC3, cv::Scalar(0, 0, 0)), fromSolution = fromField.clone();
+  BrickTiles(fromField, mask, field, 24.0, patterns, tile, slices, SequentialFor);
+  BrickTiles(fromSolution, mask, solution, 24.0, patterns, tile, slices, SequentialFor);
+  EXPECT_EQ(cv::norm(fromField, fromSolution, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::countNonZero(fromField.reshape(1)), 0);
 }
 
 TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
