@@ -230,6 +230,43 @@ std::vector<Eigen::Vector3d> VertexNormals(vtkPolyData* mesh)
   return normals;
 }
 
+// The motion pass's picture (encoded as RenderMotionImage draws it) decoded:
+// each pixel's unit direction and the surface mask, as an image.
+vtkSmartPointer<vtkImageData> DecodeMotionImage(vtkImageData* flowImage, int w, int h)
+{
+  const vtkIdType pixels = static_cast<vtkIdType>(w) * h;
+  vtkNew<vtkFloatArray> direction;
+  direction->SetName("Direction");
+  direction->SetNumberOfComponents(2);
+  direction->SetNumberOfTuples(pixels);
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("Mask");
+  mask->SetNumberOfTuples(pixels);
+  const unsigned char* f = static_cast<unsigned char*>(flowImage->GetScalarPointer());
+  float* directionOut = direction->GetPointer(0);
+  unsigned char* maskOut = mask->GetPointer(0);
+  rap::SMPFor(h, [&](int firstRow, int lastRow) {
+    for (vtkIdType i = static_cast<vtkIdType>(firstRow) * w;
+         i < static_cast<vtkIdType>(lastRow) * w;
+         ++i)
+    {
+      const unsigned char* px = f + 3 * i;
+      const bool surface = px[2] > 250;
+      maskOut[i] = surface ? 255 : 0;
+      float d[2] = { px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f };
+      const float len = std::hypot(d[0], d[1]);
+      const float unit = surface && len > 0.2f ? 1.0f / len : 0.0f;
+      directionOut[2 * i] = d[0] * unit;
+      directionOut[2 * i + 1] = d[1] * unit;
+    }
+  });
+  vtkNew<vtkImageData> motion;
+  motion->SetDimensions(w, h, 1);
+  motion->GetPointData()->AddArray(direction);
+  motion->GetPointData()->SetScalars(mask);
+  return vtkSmartPointer<vtkImageData>(motion);
+}
+
 std::string Gigabytes(double bytes)
 {
   char text[32];
@@ -281,6 +318,18 @@ struct vtkRAPIllusion::vtkInternals
   vtkSmartPointer<vtkRenderWindow> Window;
   // The last frame's depth buffer, as CheckCoverage read it, for Enhance.
   vtkNew<vtkFloatArray> Depth;
+  // Enhance's second pass (the motion directions as colours) for the mesh it
+  // was made for, and the enhancement filters.
+  vtkNew<vtkPolyDataMapper> MotionMapper;
+  vtkNew<vtkPolyData> MotionPass;
+  vtkNew<vtkUnsignedCharArray> MotionColours;
+  vtkSmartPointer<vtkPolyData> MotionMesh;
+  vtkMTimeType MotionMeshTime = 0;
+  std::vector<Eigen::Vector3d> MotionNormals;
+  vtkNew<vtkImageBackgroundFlow> Background;
+  vtkNew<vtkImageDepthUnsharpMask> Unsharp;
+  vtkNew<vtkImageLIC> LICFilter;
+  vtkNew<vtkImageRAPLICBlend> LICBlend;
 
   vtkInternals()
   {
@@ -1339,27 +1388,18 @@ bool vtkRAPIllusion::RenderPicture(vtkPolyData* mesh, vtkImageData* output)
   if (this->BackgroundFlow || this->UnsharpMask || this->LIC)
   {
     this->BeginStage("enhance");
-    this->Enhance(I->Window, I->Renderer, I->Actor, mesh, output);
+    this->Enhance(mesh, output);
   }
   return true;
 }
 
-void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
-  vtkPolyData* mesh, vtkImageData* picture)
+vtkSmartPointer<vtkImageData> vtkRAPIllusion::RenderMotionImage(vtkPolyData* mesh)
 {
+  vtkInternals* I = this->Internals;
   const int w = this->ImageSize[0], h = this->ImageSize[1];
-  // The picture's depth, as CheckCoverage read it just after the frame.
-  vtkFloatArray* zbuffer = this->Internals->Depth;
-
-  // A second pass renders each surface pixel's projected motion direction,
-  // encoded as a colour (x, y in red and green, blue marks the surface).
-  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkCamera* camera = I->Renderer->GetActiveCamera();
   vtkMatrix4x4* m =
     camera->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
-  vtkDataArray* directions = mesh->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
-  vtkNew<vtkUnsignedCharArray> encoded;
-  encoded->SetNumberOfComponents(3);
-  encoded->SetNumberOfTuples(mesh->GetNumberOfPoints());
   Eigen::Matrix4d matrix;
   for (int i = 0; i < 4; ++i)
   {
@@ -1368,10 +1408,28 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
       matrix(i, j) = m->GetElement(i, j);
     }
   }
-  // The motion as the picture shows it, across the bands (rap::ScreenMotion,
-  // as vtkFlowAdjust judges it), at each point with its surface normal.
-  const std::vector<Eigen::Vector3d> normals = VertexNormals(mesh);
+  // The mesh, its normals and the second pass's mapper are kept while the
+  // mesh stays: a new view uploads only the colours below.
+  if (I->MotionMesh.GetPointer() != mesh || I->MotionMeshTime != mesh->GetMTime())
+  {
+    I->MotionNormals = VertexNormals(mesh);
+    I->MotionMesh = mesh;
+    I->MotionMeshTime = mesh->GetMTime();
+    I->MotionPass->ShallowCopy(mesh);
+    I->MotionColours->SetNumberOfComponents(3);
+    I->MotionColours->SetNumberOfTuples(mesh->GetNumberOfPoints());
+    I->MotionPass->GetPointData()->SetScalars(I->MotionColours);
+    I->MotionMapper->SetInputData(I->MotionPass);
+    I->MotionMapper->SetColorModeToDirectScalars();
+    I->MotionMapper->ScalarVisibilityOn();
+  }
+  // Each surface pixel's projected motion direction, encoded as a colour (x,
+  // y in red and green, blue marks the surface): the motion as the picture
+  // shows it, across the bands (rap::ScreenMotion, as vtkFlowAdjust judges it).
+  vtkDataArray* directions =
+    mesh->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
   const int size[2] = { w, h };
+  unsigned char* encoded = I->MotionColours->GetPointer(0);
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
     Eigen::Vector3d p, d = Eigen::Vector3d::Zero();
@@ -1384,69 +1442,41 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
     Eigen::Vector2d s = Eigen::Vector2d::Zero();
     if (rap::ProjectionJacobian(matrix, p, size, jacobian))
     {
-      s = rap::ScreenMotion(jacobian, normals[i], d);
+      s = rap::ScreenMotion(jacobian, I->MotionNormals[i], d);
     }
-    encoded->SetTuple3(i, 127.5 + 127.5 * s.x(), 127.5 + 127.5 * s.y(), 255);
+    // Truncated, as vtkDataArray::SetTuple3 converts (s is a unit vector).
+    unsigned char* px = encoded + 3 * i;
+    px[0] = static_cast<unsigned char>(127.5 + 127.5 * s.x());
+    px[1] = static_cast<unsigned char>(127.5 + 127.5 * s.y());
+    px[2] = 255;
   }
-  vtkNew<vtkPolyData> flow;
-  flow->ShallowCopy(mesh);
-  flow->GetPointData()->SetScalars(encoded);
-  vtkNew<vtkPolyDataMapper> flowMapper;
-  flowMapper->SetInputData(flow);
-  flowMapper->SetColorModeToDirectScalars();
-  flowMapper->ScalarVisibilityOn();
-  vtkMapper* rapMapper = actor->GetMapper();
-  actor->SetMapper(flowMapper);
-  actor->GetProperty()->LightingOff();
+  I->MotionColours->Modified();
+  vtkMapper* rapMapper = I->Actor->GetMapper();
+  I->Actor->SetMapper(I->MotionMapper);
+  I->Actor->GetProperty()->LightingOff();
   double background[3];
-  renderer->GetBackground(background);
-  renderer->SetBackground(0.0, 0.0, 0.0);
-  window->Render();
-  vtkSmartPointer<vtkImageData> flowImage = GrabRGB(window);
-  actor->SetMapper(rapMapper);
-  actor->GetProperty()->LightingOn();
-  renderer->SetBackground(background);
+  I->Renderer->GetBackground(background);
+  I->Renderer->SetBackground(0.0, 0.0, 0.0);
+  I->Window->Render();
+  vtkSmartPointer<vtkImageData> flowImage = GrabRGB(I->Window);
+  I->Actor->SetMapper(rapMapper);
+  I->Actor->GetProperty()->LightingOn();
+  I->Renderer->SetBackground(background);
 
-  // The surface's motion direction and mask, and the depth, as images of the
-  // picture's size, for the public enhancement filters.
-  auto newImage = [w, h]() {
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(w, h, 1);
-    return vtkSmartPointer<vtkImageData>(image);
-  };
-  const vtkIdType pixels = static_cast<vtkIdType>(w) * h;
-  vtkNew<vtkFloatArray> direction;
-  direction->SetName("Direction");
-  direction->SetNumberOfComponents(2);
-  direction->SetNumberOfTuples(pixels);
-  vtkNew<vtkUnsignedCharArray> mask;
-  mask->SetName("Mask");
-  mask->SetNumberOfTuples(pixels);
-  const unsigned char* f = static_cast<unsigned char*>(flowImage->GetScalarPointer());
-  float* directionOut = direction->GetPointer(0);
-  unsigned char* maskOut = mask->GetPointer(0);
-  rap::SMPFor(h, [&](int firstRow, int lastRow) {
-    for (vtkIdType i = static_cast<vtkIdType>(firstRow) * w;
-         i < static_cast<vtkIdType>(lastRow) * w;
-         ++i)
-    {
-      const unsigned char* px = f + 3 * i;
-      const bool surface = px[2] > 250;
-      maskOut[i] = surface ? 255 : 0;
-      float d[2] = { px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f };
-      const float len = std::hypot(d[0], d[1]);
-      const float unit = surface && len > 0.2f ? 1.0f / len : 0.0f;
-      directionOut[2 * i] = d[0] * unit;
-      directionOut[2 * i + 1] = d[1] * unit;
-    }
-  });
-  auto motion = newImage();
-  motion->GetPointData()->AddArray(direction);
-  motion->GetPointData()->SetScalars(mask);
-  auto depth = newImage();
-  zbuffer->SetName("Depth");
-  depth->GetPointData()->SetScalars(zbuffer);
+  return DecodeMotionImage(flowImage, w, h);
+}
 
+void vtkRAPIllusion::Enhance(vtkPolyData* mesh, vtkImageData* picture)
+{
+  vtkInternals* I = this->Internals;
+  vtkSmartPointer<vtkImageData> motion = this->RenderMotionImage(mesh);
+  // The picture's depth, as CheckCoverage read it just after the frame.
+  vtkNew<vtkImageData> depth;
+  depth->SetDimensions(this->ImageSize[0], this->ImageSize[1], 1);
+  I->Depth->SetName("Depth");
+  depth->GetPointData()->SetScalars(I->Depth);
+
+  // The filters are members, so that their pattern tiles are made once.
   vtkSmartPointer<vtkImageData> current = picture;
   auto apply = [&current](vtkImageAlgorithm* filter) {
     filter->SetInputData(0, current);
@@ -1457,7 +1487,7 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   {
     // The background is one more region, flowing against the surface across
     // the silhouette, in complementary colours (the filter's defaults).
-    vtkNew<vtkImageBackgroundFlow> background;
+    vtkImageBackgroundFlow* background = I->Background;
     background->SetInputDataObject(1, motion);
     background->SetInputDataObject(2, motion);
     background->SetInputArrayToProcess(
@@ -1469,21 +1499,21 @@ void vtkRAPIllusion::Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtk
   }
   if (this->UnsharpMask)
   {
-    vtkNew<vtkImageDepthUnsharpMask> unsharp;
+    vtkImageDepthUnsharpMask* unsharp = I->Unsharp;
     unsharp->SetInputDataObject(1, depth);
-    unsharp->SetStandardDeviation(0.012 * h);
+    unsharp->SetStandardDeviation(0.012 * this->ImageSize[1]);
     unsharp->SetStrength(1.0);
     apply(unsharp);
   }
   if (this->LIC)
   {
-    vtkNew<vtkImageLIC> lic;
+    vtkImageLIC* lic = I->LICFilter;
     lic->SetInputData(motion);
     lic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Direction");
     lic->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Mask");
     lic->SetHalfLength(std::max(4, static_cast<int>(0.4 * this->RAPSize)));
     lic->SetSeed(1u);
-    vtkNew<vtkImageRAPLICBlend> blend;
+    vtkImageRAPLICBlend* blend = I->LICBlend;
     blend->SetLICConnection(lic->GetOutputPort());
     blend->SetBlend(0.4);
     apply(blend);

@@ -399,8 +399,14 @@ protected:
    * The image-space enhancements on the rendered picture: background flow,
    * depth unsharp masking, LIC (rap::BackgroundField and friends).
    */
-  void Enhance(vtkRenderWindow* window, vtkRenderer* renderer, vtkActor* actor,
-    vtkPolyData* mesh, vtkImageData* picture);
+  void Enhance(vtkPolyData* mesh, vtkImageData* picture);
+  /**
+   * Enhance's second pass: the mesh rendered with each pixel's projected
+   * motion direction, as an image of the picture's size with the float
+   * 2-vectors "Direction" (unit, zero off the surface) and the scalars
+   * "Mask" (255 on the surface).
+   */
+  vtkSmartPointer<vtkImageData> RenderMotionImage(vtkPolyData* mesh);
   /**
    * The chain's input (and, for FIELD_CURVES, curves) in the chain's frame,
    * made again only when the user's data changed; false after Fail.
