@@ -1,14 +1,15 @@
 #include "rapImageEnhancements.h"
 
 #include "rapBrickTexture.h"
+#include "rapLinearSolver.h"
 
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <random>
 
 namespace rap
@@ -476,8 +477,14 @@ cv::Mat SolveCoarse(const CoarseGrid& g)
   }
   Eigen::SparseMatrix<double> a(n, n);
   a.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-  const Eigen::MatrixX2d u = solver.solve(rhs);
+  // The project's one direct solver (SimplicialLDLT), factorised once for both components.
+  const std::unique_ptr<LinearSolver> solver = NewDirectSolver();
+  Eigen::MatrixX2d u = Eigen::MatrixX2d::Zero(n, 2);
+  if (solver->Factorize(a))
+  {
+    u.col(0) = solver->Solve(rhs.col(0));
+    u.col(1) = solver->Solve(rhs.col(1));
+  }
   cv::Mat coarse(g.Height, g.Width, CV_32FC2, cv::Scalar(1.0f, 0.0f));
   for (int y = 0; y < g.Height; ++y)
   {
