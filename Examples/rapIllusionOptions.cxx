@@ -419,6 +419,18 @@ const std::vector<OptionRow>& Table()
       nullptr,
       true },
     { G::Field,
+      "--refine",
+      "SHARE",
+      "split a coarse mesh's edges down to SHARE of its\n"
+      "bounding-box diagonal for the field and the tiles\n"
+      "when its mean edge is over twice that (default\n"
+      "0.0125; 0: never); its crest lines stay the given\n"
+      "mesh's",
+      Number(&Options::Refine, Range{ 0, 1 }, "a share between 0 and 1"),
+      nullptr,
+      nullptr,
+      true },
+    { G::Field,
       "--rap-size",
       "PX",
       "RAP length on screen in pixels (default 48)",

@@ -56,6 +56,7 @@ struct IllusionOptions
   int Symmetry = 0;      ///< 0: the field source's own (vtkRAPIllusion)
   int Pattern = -1;      ///< vtkRAPPatternSource type; -1: the symmetry's own
   int Tiling = vtkRAPOrient::AUTOMATIC;
+  double Refine = 0.0125; ///< vtkRAPIllusion::RefineEdgeLength
   double RAPSize = 48.0;
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, LICOnly = false;
   int Shading = vtkRAPMapper::PHONG;

@@ -14,6 +14,7 @@
 #include "vtkRAPPatternSource.h"
 
 #include "vtkActor.h"
+#include "vtkAdaptiveSubdivisionFilter.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCamera.h"
@@ -132,6 +133,25 @@ struct ChainFrame
       this->SurfaceCentre[k] = (centre[k] - this->Centre[k]) / this->Scale;
     }
     return true;
+  }
+
+  // Points in chain coordinates back in the user's.
+  vtkSmartPointer<vtkPoints> ToUser(vtkPoints* chain) const
+  {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(chain->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < chain->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      chain->GetPoint(i, p);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = p[k] * this->Scale + this->Centre[k];
+      }
+      points->SetPoint(i, p);
+    }
+    return points;
   }
 
   // A shallow copy of data in chain coordinates; for the surface, points no
@@ -305,6 +325,14 @@ struct vtkRAPIllusion::vtkInternals
   // The stages, and each one's warnings from its last execution.
   vtkNew<vtkPrincipalCurvatures> Curvatures;
   vtkNew<vtkCrestLines> Crest;
+  vtkNew<vtkTriangleFilter> RefineTriangles;
+  vtkNew<vtkAdaptiveSubdivisionFilter> Refine;
+  bool Refined = false; // whether the last update tiled Refine's output
+  // The curves without their mesh locations (they name the given mesh's
+  // edges, which the refined copy splits), remade when the curves change.
+  vtkNew<vtkPolyData> RefineCurves;
+  vtkPolyData* RefineCurvesSource = nullptr;
+  vtkMTimeType RefineCurvesTime = 0;
   vtkNew<vtkTensorFieldPropagate> Propagate;
   vtkNew<vtkRAPOrient> Orient;
   bool HaveTiles = false;
@@ -400,6 +428,8 @@ vtkRAPIllusion::vtkRAPIllusion()
   , StageStart(0.0)
   , MemoryLimit(0.0)
   , TileSizeTolerance(1.0)
+  , RefineEdgeLength(0.0125)
+  , NumberOfRefinedTriangles(0)
   , CacheStale(false)
   , Internals(new vtkInternals)
 {
@@ -1014,6 +1044,86 @@ bool vtkRAPIllusion::PrepareInput(vtkPolyData* userInput, vtkPolyData* userCurve
   return true;
 }
 
+vtkPolyData* vtkRAPIllusion::RefineCoarseMesh(vtkPolyData* input)
+{
+  vtkInternals* I = this->Internals;
+  const double diagonal = input->GetLength();
+  double edges = 0.0;
+  vtkIdType count = 0, triangles = 0, quads = 0;
+  vtkCellArray* polys = input->GetPolys();
+  vtkNew<vtkIdList> cell;
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    triangles += cell->GetNumberOfIds() == 3;
+    quads += cell->GetNumberOfIds() == 4;
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      double a[3], b[3];
+      input->GetPoint(cell->GetId(k), a);
+      input->GetPoint(cell->GetId((k + 1) % cell->GetNumberOfIds()), b);
+      edges += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      ++count;
+    }
+  }
+  // Quads that vtkRAPOrient would tile one RAP each stay (QUAD_CELLS, or
+  // AUTOMATIC for quads up to about 1.6 RAPs: 48-pixel RAPs of the default
+  // picture are about 3.7% of a framed model's diagonal).
+  const vtkIdType cells = input->GetNumberOfPolys();
+  const bool allQuads = cells > 0 && quads == cells;
+  double limit = 2.0;
+  if (this->TilingMode == vtkRAPOrient::QUAD_CELLS && triangles < cells)
+  {
+    limit = VTK_DOUBLE_MAX;
+  }
+  else if (this->TilingMode == vtkRAPOrient::AUTOMATIC && allQuads)
+  {
+    limit = 5.0;
+  }
+  const double target = this->RefineEdgeLength * diagonal;
+  if (cells == 0 || input->GetNumberOfStrips() > 0 || !(target > 0.0) ||
+    !(edges > limit * target * count))
+  {
+    return input; // fine enough, or off
+  }
+  this->BeginStage("refine");
+  vtkAdaptiveSubdivisionFilter* refine = I->Refine;
+  if (triangles < cells)
+  {
+    I->RefineTriangles->SetInputData(input); // the subdivision takes triangles
+    refine->SetInputConnection(I->RefineTriangles->GetOutputPort());
+  }
+  else
+  {
+    refine->SetInputData(input);
+  }
+  refine->SetMaximumEdgeLength(target);
+  refine->SetMaximumTriangleArea(VTK_DOUBLE_MAX);
+  const std::string error = this->RunStage(refine, 0.1, 0.15);
+  if (!error.empty())
+  {
+    this->Fail(error);
+    return nullptr;
+  }
+  I->Refined = true;
+  vtkPolyData* refined = refine->GetOutput();
+  this->NumberOfRefinedTriangles = refined->GetNumberOfPolys();
+  char text[256];
+  std::snprintf(text, sizeof text,
+    "the mesh is coarse (mean edge %.1f%% of its diagonal): its %lld polygons were "
+    "split into %lld triangles (edges up to %.2f%%) for the field and the tiles",
+    100.0 * edges / count / diagonal, static_cast<long long>(cells),
+    static_cast<long long>(refined->GetNumberOfPolys()), 100.0 * this->RefineEdgeLength);
+  if (this->WarningText.find(text) == std::string::npos)
+  {
+    this->WarningText += std::string("refine: ") + text + "\n";
+    if (!this->StageTimes.empty() && this->StageTimes.back().Executed)
+    {
+      vtkWarningMacro(<< "refine: " << text);
+    }
+  }
+  return refined;
+}
+
 bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
   vtkPolyData*& curves, std::vector<std::pair<std::string, double>>& lengthArrays)
 {
@@ -1068,13 +1178,35 @@ bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
       curves = I->Curves;
     }
     this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
+    vtkPolyData* surface = this->RefineCoarseMesh(input);
+    if (!surface)
+    {
+      return false;
+    }
     this->BeginStage("propagate");
     vtkTensorFieldPropagate* propagate = I->Propagate;
-    propagate->SetInputData(input);
+    propagate->SetInputData(surface);
     propagate->SetSymmetry(symmetry);
     // A surface without crests (a sphere, a plane) still gets a field: the
     // smoothest one.
     curves = this->NumberOfCurves > 0 ? curves : nullptr;
+    if (curves && I->Refined)
+    {
+      if (I->RefineCurvesSource != curves || I->RefineCurvesTime < curves->GetMTime())
+      {
+        I->RefineCurves->ShallowCopy(curves);
+        vtkNew<vtkPointData> located;
+        located->ShallowCopy(curves->GetPointData());
+        for (auto a : { vtkRAPArrays::SURFACE_EDGE, vtkRAPArrays::SURFACE_EDGE_WEIGHT })
+        {
+          located->RemoveArray(vtkRAPArrays::GetName(a));
+        }
+        I->RefineCurves->GetPointData()->ShallowCopy(located);
+        I->RefineCurvesSource = curves;
+        I->RefineCurvesTime = curves->GetMTime();
+      }
+      curves = I->RefineCurves;
+    }
     propagate->SetCurvesData(curves);
     const std::string error = this->RunStage(propagate, 0.1, 0.3);
     if (!error.empty())
@@ -1186,6 +1318,8 @@ int vtkRAPIllusion::RequestData(
   this->OppositeShare = this->AlignedShare = this->UnadjustedOppositeShare = 0.0;
   this->VisibleCurveLength = this->NeutralShare = 0.0;
   this->NumberOfRegions = 0;
+  this->NumberOfRefinedTriangles = 0;
+  this->Internals->Refined = false;
   this->StageTimes.clear();
   if (this->CacheStale)
   {
@@ -1313,7 +1447,8 @@ int vtkRAPIllusion::RequestData(
   vtkNew<vtkFieldData> fieldData;
   fieldData->ShallowCopy(mesh->GetFieldData());
   this->ProcessedMesh->SetFieldData(fieldData);
-  this->ProcessedMesh->SetPoints(userInput->GetPoints());
+  this->ProcessedMesh->SetPoints(
+    I->Refined ? I->Frame.ToUser(mesh->GetPoints()).GetPointer() : userInput->GetPoints());
   this->RecordCamera(I->Renderer->GetActiveCamera(), I->Frame.Centre, I->Frame.Scale);
   for (const auto& array : lengthArrays)
   {
@@ -1635,5 +1770,6 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LIC: " << this->LIC << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
   os << indent << "TileSizeTolerance: " << this->TileSizeTolerance << "\n";
+  os << indent << "RefineEdgeLength: " << this->RefineEdgeLength << "\n";
   os << indent << "FailedStage: " << this->FailedStage << "\n";
 }

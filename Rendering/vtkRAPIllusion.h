@@ -74,8 +74,21 @@
  * onto the surface's centre for the chain, so they cannot stretch the
  * bounds. Triangle strips are split into triangles for the chain
  * (vtkRAPOrient gives each cell one tile direction), so the processed mesh
- * has those triangles. GetProcessedMesh() always has the input's own points,
- * and its curvature arrays are in the input's units.
+ * has those triangles. GetProcessedMesh() has the input's own points (see
+ * below for coarse meshes), and its curvature arrays are in the input's units.
+ *
+ * Coarse meshes (stage "refine", FIELD_CREST and FIELD_CURVES): a triangle
+ * mesh whose mean edge is longer than twice RefineEdgeLength (a share of the
+ * bounding-box diagonal, default 0.0125, about half a RAP in the default
+ * picture; 0 turns it off) keeps its crest lines from the mesh as given, and
+ * the field, the tiles and the picture are made on a copy whose edges are
+ * split (vtkAdaptiveSubdivisionFilter, linear: the surface's shape is kept
+ * exactly) down to RefineEdgeLength, with a warning saying so. A low-poly
+ * model then gets tiles smaller than its facets, so the few cells at the
+ * field's singularities are small, and regions that follow the curves; its
+ * curvature (and so its crest lines) stays that of the given facets. The
+ * processed mesh is then the refined one (the input's points first, as the
+ * filter keeps them, in the input's coordinates).
  *
  * Progress: UpdateProgress with ProgressText naming the running stage.
  *
@@ -334,6 +347,17 @@ public:
   vtkSetClampMacro(TileSizeTolerance, double, 1.0, 1e6);
   vtkGetMacro(TileSizeTolerance, double);
   ///@}
+  ///@{
+  /**
+   * Coarse meshes are refined to this edge length, a share of the bounding-box
+   * diagonal (default 0.0125; 0: never), when their mean edge is more than
+   * twice it (see "Coarse meshes" in the class description).
+   */
+  vtkSetClampMacro(RefineEdgeLength, double, 0.0, 1.0);
+  vtkGetMacro(RefineEdgeLength, double);
+  ///@}
+  /** Triangles of the refined copy the last update tiled (0 when the mesh was not refined). */
+  vtkGetMacro(NumberOfRefinedTriangles, vtkIdType);
   /** Drop the cached stages and the offscreen window (see the class description). */
   void ReleaseCache();
 
@@ -412,6 +436,11 @@ protected:
    * made again only when the user's data changed; false after Fail.
    */
   bool PrepareInput(vtkPolyData* userInput, vtkPolyData* userCurves);
+  /**
+   * The surface the field and the tiles are made on: input itself, or for a
+   * coarse triangle mesh its refined copy (stage "refine"); nullptr after Fail.
+   */
+  vtkPolyData* RefineCoarseMesh(vtkPolyData* input);
   /** The offscreen window at the picture's size, made on first use; false after Fail. */
   bool PrepareWindow();
   /**
@@ -498,6 +527,8 @@ protected:
   double StageStart;
   double MemoryLimit;
   double TileSizeTolerance;
+  double RefineEdgeLength;
+  vtkIdType NumberOfRefinedTriangles;
   bool CacheStale;
   struct vtkInternals;
   vtkInternals* Internals;

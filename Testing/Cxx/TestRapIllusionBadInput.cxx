@@ -434,14 +434,16 @@ TEST_F(RapIllusionBadInput, AFailedWriteLeavesNoFile)
     coarse->DeepCopy(flower->GetOutput());
   }
   this->WriteVTP(coarse, "coarse.vtp");
-  test::ProgramResult r = this->Run("-q coarse.vtp --size 1280x720 --export m.vtp -o p.png");
+  // (Not refined: the export stays smaller than the picture.)
+  test::ProgramResult r =
+    this->Run("-q coarse.vtp --refine 0 --size 1280x720 --export m.vtp -o p.png");
   ASSERT_EQ(r.Status, 0) << r.Err;
   const long long exported = static_cast<long long>(vtksys::SystemTools::FileLength(this->Dir + "/m.vtp"));
   const long long picture = static_cast<long long>(vtksys::SystemTools::FileLength(this->Dir + "/p.png"));
   ASSERT_LT(exported, picture / 2);
   test::ProgramLimits between;
   between.FileSize = (exported + picture) / 2;
-  this->ExpectCleanFailure("coarse.vtp --size 1280x720 --export m2.vtp -o p2.png", "write",
+  this->ExpectCleanFailure("coarse.vtp --refine 0 --size 1280x720 --export m2.vtp -o p2.png", "write",
     "cannot write 'p2.png'", 1, between);
 }
 

@@ -25,6 +25,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPlaneSource.h"
+#include "vtkSphereSource.h"
+#include "vtkCellLocator.h"
 #include "vtkPolyData.h"
 
 #include <Eigen/Geometry>
@@ -33,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -515,6 +518,99 @@ TEST(IllusionView, CreasedModelsShowOppositeFlowsAlongTheirCreases)
     EXPECT_GE(illusion->GetOppositeShare(), illusion->GetUnadjustedOppositeShare()) << shape.Name;
     EXPECT_LT(illusion->GetNeutralShare(), 0.02) << shape.Name;
   }
+}
+
+// A low-poly sphere (18 x 10 facets) with its points moved in and out by up
+// to 1.5% of the radius, as a coarse scanned or modelled mesh.
+vtkSmartPointer<vtkPolyData> CoarseNoisySphere()
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(18);
+  source->SetPhiResolution(10);
+  source->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(source->GetOutput());
+  mesh->GetPointData()->Initialize(); // no normals: the chain's own
+  std::mt19937 random(1u);
+  std::uniform_real_distribution<double> jitter(-0.015, 0.015);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    const double f = 1.0 + jitter(random);
+    mesh->GetPoints()->SetPoint(i, p[0] * f, p[1] * f, p[2] * f);
+  }
+  return mesh;
+}
+
+TEST(IllusionView, CoarseMeshesAreRefinedForTheFieldAndTheTiles)
+{
+  vtkSmartPointer<vtkPolyData> coarse = CoarseNoisySphere();
+  vtkNew<vtkRAPIllusion> plain, refined;
+  plain->SetRefineEdgeLength(0.0);
+  double grey[2] = { 0.0, 0.0 };
+  int k = 0;
+  for (vtkRAPIllusion* illusion : { plain.GetPointer(), refined.GetPointer() })
+  {
+    illusion->SetInputData(coarse);
+    PictureSettings(illusion, 480, 270);
+    illusion->Update();
+    ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+    grey[k++] = GreyShare(illusion, FromImageData(illusion->GetOutput()));
+    std::printf("refine %g: %lld triangles tiled, %lld curves, opposite %.3f, grey %.4f "
+                "(picture %.4f)\n",
+      illusion->GetRefineEdgeLength(), static_cast<long long>(illusion->GetNumberOfRefinedTriangles()),
+      static_cast<long long>(illusion->GetNumberOfCurves()), illusion->GetOppositeShare(),
+      illusion->GetNeutralShare(), grey[k - 1]);
+  }
+  EXPECT_EQ(plain->GetNumberOfRefinedTriangles(), 0);
+  EXPECT_EQ(std::string(plain->GetWarningText()).find("refine"), std::string::npos);
+  // Edges of about 10% of the diagonal split to 1.25%: over 60 triangles each.
+  EXPECT_GT(refined->GetNumberOfRefinedTriangles(), 60 * coarse->GetNumberOfPolys());
+  EXPECT_NE(std::string(refined->GetWarningText()).find("refine: the mesh is coarse"),
+    std::string::npos)
+    << refined->GetWarningText();
+  // The crest lines are the given facets' own.
+  EXPECT_EQ(refined->GetNumberOfCurves(), plain->GetNumberOfCurves());
+  // The refined copy is the same surface, in the input's coordinates.
+  vtkPolyData* processed = refined->GetProcessedMesh();
+  EXPECT_EQ(processed->GetNumberOfPolys(), refined->GetNumberOfRefinedTriangles());
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(coarse);
+  locator->BuildLocator();
+  double farthest = 0.0;
+  for (vtkIdType i = 0; i < processed->GetNumberOfPoints(); ++i)
+  {
+    double p[3], closest[3], d2;
+    vtkIdType cell;
+    int sub;
+    processed->GetPoint(i, p);
+    locator->FindClosestPoint(p, closest, cell, sub, d2);
+    farthest = std::max(farthest, std::sqrt(d2));
+  }
+  EXPECT_LT(farthest, 1e-9 * coarse->GetLength());
+  // Facets at singularities were grey slabs; split, they are specks. And
+  // the regions follow the curves, not the facets.
+  EXPECT_GT(grey[0], 0.03);
+  EXPECT_LT(grey[1], 0.01);
+  EXPECT_GE(refined->GetOppositeShare(), 0.8);
+  EXPECT_GT(refined->GetOppositeShare(), plain->GetOppositeShare());
+  // The picture moves along the claimed motion of the refined cells.
+  const std::vector<double> errors = MotionErrors(refined, FromImageData(refined->GetOutput()), 12);
+  EXPECT_GE(errors.size(), 20u);
+  EXPECT_LT(Median(errors), 15.0);
+  // A camera change keeps the refined copy (and the field made on it).
+  refined->SetAzimuth(40.0);
+  refined->Update();
+  for (int i = 0; i < refined->GetNumberOfStages(); ++i)
+  {
+    const std::string stage = refined->GetStageName(i);
+    if (stage == "refine" || stage == "propagate")
+    {
+      EXPECT_FALSE(refined->GetStageExecuted(i)) << stage;
+    }
+  }
+  EXPECT_GT(refined->GetNumberOfRefinedTriangles(), 0);
 }
 
 TEST(IllusionView, DefaultPictureFramesEachShape)
