@@ -25,6 +25,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPlaneSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkTriangleFilter.h"
 #include "vtkSphereSource.h"
 #include "vtkCellLocator.h"
 #include "vtkPolyData.h"
@@ -783,6 +785,139 @@ TEST(IllusionView, EveryFieldTypeRendersOrSaysWhyNot)
       }
     }
   }
+}
+
+// The RAP elements of a picture (the connected black, dark and white pixels
+// on the light surround, away from the border), each measured in the frame of
+// its own decoded motion: the share of its box along and across the motion
+// that it fills, 1 for a square with sides along and across the motion (the
+// quad RAP), 1/2 for a diamond with vertices along and across it. Median.
+double MedianElementFill(const RGBImage& image, int& elements)
+{
+  const int w = image.Width, h = image.Height;
+  const auto colours = PatternStyle().Colours;
+  std::vector<int> label(static_cast<size_t>(w) * h, -1);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const int band = ClassifyBand(image.At(x, y), colours, 60.0);
+      label[static_cast<size_t>(y) * w + x] = band >= 0 && band <= 2 ? 0 : -1;
+    }
+  }
+  std::vector<double> fills;
+  int next = 1;
+  for (size_t start = 0; start < label.size(); ++start)
+  {
+    if (label[start] != 0)
+    {
+      continue;
+    }
+    std::vector<size_t> pixels{ start };
+    label[start] = next;
+    bool border = false;
+    for (size_t i = 0; i < pixels.size(); ++i)
+    {
+      const int x = static_cast<int>(pixels[i] % w), y = static_cast<int>(pixels[i] / w);
+      border = border || x == 0 || y == 0 || x == w - 1 || y == h - 1;
+      const int nx[4] = { x + 1, x - 1, x, x }, ny[4] = { y, y, y + 1, y - 1 };
+      for (int k = 0; k < 4; ++k)
+      {
+        if (nx[k] >= 0 && ny[k] >= 0 && nx[k] < w && ny[k] < h)
+        {
+          const size_t j = static_cast<size_t>(ny[k]) * w + nx[k];
+          if (label[j] == 0)
+          {
+            label[j] = next;
+            pixels.push_back(j);
+          }
+        }
+      }
+    }
+    ++next;
+    if (border || pixels.size() < 40 || pixels.size() > 4000)
+    {
+      continue;
+    }
+    int x0 = w, y0 = h, x1 = 0, y1 = 0;
+    for (size_t p : pixels)
+    {
+      x0 = std::min(x0, static_cast<int>(p % w));
+      x1 = std::max(x1, static_cast<int>(p % w) + 1);
+      y0 = std::min(y0, static_cast<int>(p / w));
+      y1 = std::max(y1, static_cast<int>(p / w) + 1);
+    }
+    const Motion m = DecodeMotion(image, x0, y0, x1, y1, colours);
+    if (m.Pairs < 20)
+    {
+      continue;
+    }
+    const Eigen::Vector2d along(std::cos(m.Angle), std::sin(m.Angle));
+    const Eigen::Vector2d across(-along.y(), along.x());
+    double lo[2] = { 1e30, 1e30 }, hi[2] = { -1e30, -1e30 };
+    for (size_t p : pixels)
+    {
+      const Eigen::Vector2d q(static_cast<double>(p % w), static_cast<double>(p / w));
+      const double c[2] = { q.dot(along), q.dot(across) };
+      for (int k = 0; k < 2; ++k)
+      {
+        lo[k] = std::min(lo[k], c[k]);
+        hi[k] = std::max(hi[k], c[k]);
+      }
+    }
+    fills.push_back(pixels.size() / ((hi[0] - lo[0] + 1.0) * (hi[1] - lo[1] + 1.0)));
+  }
+  elements = static_cast<int>(fills.size());
+  return Median(fills);
+}
+
+TEST(IllusionView, CrossFieldsShowDiamondRAPs)
+{
+  // A plate facing the camera with a uniform cross field (arms along
+  // (1, 0.3) and across it), the program's default pattern for symmetry 4.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(60, 60);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  triangles->Update();
+  auto plate = vtkSmartPointer<vtkPolyData>::New();
+  plate->DeepCopy(triangles->GetOutput());
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("V");
+  field->SetNumberOfComponents(3);
+  field->SetNumberOfTuples(plate->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < plate->GetNumberOfPoints(); ++i)
+  {
+    field->SetTuple3(i, 1.0, 0.3, 0.0);
+  }
+  plate->GetPointData()->AddArray(field);
+  double fill[2] = { 0.0, 0.0 };
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkNew<vtkRAPIllusion> illusion;
+    illusion->SetInputData(plate);
+    illusion->SetFieldSource(vtkRAPIllusion::FIELD_VECTORS);
+    illusion->SetFieldArrayName("V");
+    illusion->SetSymmetry(4);
+    illusion->SetView(vtkRAPIllusion::VIEW_MINUS_Z);
+    PictureSettings(illusion, 480, 480);
+    illusion->SetRAPSize(28.0);
+    if (k == 1)
+    {
+      illusion->SetPatternType(vtkRAPPatternSource::QUAD); // the same field with quads, for contrast
+    }
+    illusion->Update();
+    ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+    EXPECT_EQ(illusion->GetUsedPatternType(),
+      k == 0 ? vtkRAPPatternSource::DIAMOND : vtkRAPPatternSource::QUAD);
+    int elements = 0;
+    fill[k] = MedianElementFill(FromImageData(illusion->GetOutput()), elements);
+    std::printf("%s: %d elements, median fill of their motion-aligned box %.3f\n",
+      k == 0 ? "diamond (default)" : "quad", elements, fill[k]);
+    EXPECT_GE(elements, 40) << k;
+  }
+  EXPECT_LT(fill[0], 0.6); // a diamond fills half its box (measured 0.49)
+  EXPECT_GT(fill[1], 0.7); // a square all of it, less its anti-aliased rim (0.77)
 }
 
 TEST(IllusionView, QuadsTileByTheirSizeAndPatternsKeepTheirSizeUnderZoom)
