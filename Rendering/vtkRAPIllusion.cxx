@@ -83,6 +83,25 @@ vtkSmartPointer<vtkImageData> GrabRGB(vtkRenderWindow* window)
   return image;
 }
 
+// A double-precision copy of points (none for nullptr), each point p (its
+// index i) changed by map(i, p).
+template <typename Map>
+vtkSmartPointer<vtkPoints> MapPoints(vtkPoints* in, Map map)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  const vtkIdType n = in ? in->GetNumberOfPoints() : 0;
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    in->GetPoint(i, p);
+    map(i, p);
+    points->SetPoint(i, p);
+  }
+  return points;
+}
+
 // Where the chain runs (see the class description): the user's coordinates,
 // or, for a surface too small, too large or too far from the origin for float
 // rendering and the cores' tolerances, a unit box around the origin.
@@ -138,20 +157,12 @@ struct ChainFrame
   // Points in chain coordinates back in the user's.
   vtkSmartPointer<vtkPoints> ToUser(vtkPoints* chain) const
   {
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(chain->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < chain->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      chain->GetPoint(i, p);
+    return MapPoints(chain, [this](vtkIdType, double p[3]) {
       for (int k = 0; k < 3; ++k)
       {
         p[k] = p[k] * this->Scale + this->Centre[k];
       }
-      points->SetPoint(i, p);
-    }
-    return points;
+    });
   }
 
   // A shallow copy of data in chain coordinates; for the surface, points no
@@ -169,21 +180,13 @@ struct ChainFrame
       triangles->Update();
       copy->ShallowCopy(triangles->GetOutput());
     }
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(data->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      data->GetPoint(i, p);
+    copy->SetPoints(MapPoints(data->GetPoints(), [this, surface](vtkIdType i, double p[3]) {
       for (int k = 0; k < 3; ++k)
       {
         p[k] = surface && !this->Used[i] ? this->SurfaceCentre[k]
                                          : (p[k] - this->Centre[k]) / this->Scale;
       }
-      points->SetPoint(i, p);
-    }
-    copy->SetPoints(points);
+    }));
     return copy;
   }
 };
