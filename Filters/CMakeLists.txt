@@ -40,6 +40,7 @@ set(rap_filters_private_classes
   Numerics/rapParallelFor)
 # Header-only helpers of the cores.
 set(rap_filters_private_headers
+  Mesh/rapArrayRanges.h
   Numerics/rapMath.h
   Numerics/rapUnionFind.h)
 

@@ -1,6 +1,7 @@
 #include "vtkCrestLines.h"
 
 #include "vtkRAPArrays.h"
+#include "rapArrayRanges.h"
 #include "rapCrestLines.h"
 #include "rapPolyData.h"
 #include "rapPrincipalCurvatures.h"
@@ -26,26 +27,22 @@ vtkStandardNewMacro(vtkCrestLines);
 
 namespace
 {
-// Reads one input curvature array into out (components values per tuple,
-// contiguous); false when it is missing or has the wrong shape.
-bool ReadArray(vtkDataArray* array, vtkIdType tuples, int components, double* out)
+// The curvature input arrays 0 to 5 (vtkPrincipalCurvatures' output).
+const int kCurvatureInputs[6] = { vtkRAPArrays::MAX_CURVATURE,
+  vtkRAPArrays::MIN_CURVATURE,
+  vtkRAPArrays::MAX_CURVATURE_DIRECTION,
+  vtkRAPArrays::MIN_CURVATURE_DIRECTION,
+  vtkRAPArrays::MAX_CURVATURE_DERIVATIVE,
+  vtkRAPArrays::MIN_CURVATURE_DERIVATIVE };
+
+// Reads one input curvature array (checked by vtkRAPArrays::FindInput) into
+// out (its components per tuple, contiguous), through the array's own type.
+void ReadArray(vtkDataArray* array, double* out)
 {
-  if (!array || array->GetNumberOfTuples() != tuples ||
-    array->GetNumberOfComponents() != components)
-  {
-    return false;
-  }
-  if (vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(array))
-  {
-    // vtkPrincipalCurvatures' own arrays: one copy.
-    std::copy(doubles->GetPointer(0), doubles->GetPointer(0) + tuples * components, out);
-    return true;
-  }
-  for (vtkIdType i = 0; i < tuples; ++i)
-  {
-    array->GetTuple(i, out + i * components);
-  }
-  return true;
+  rap::DispatchArray(array, [out](auto* typed) {
+    const auto values = vtk::DataArrayValueRange(typed);
+    std::copy(values.cbegin(), values.cend(), out);
+  });
 }
 
 // Per-point curvatures as per-vertex ones on a repaired mesh (the same
@@ -174,11 +171,9 @@ vtkCrestLines::vtkCrestLines()
   this->SetTangentArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CREST_TANGENT));
   this->SetSurfaceEdgeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
   this->SetSurfaceEdgeWeightArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
-  const char* inputs[] = { "MaxCurvature", "MinCurvature", "MaxCurvatureDirection",
-    "MinCurvatureDirection", "MaxCurvatureDerivative", "MinCurvatureDerivative" };
   for (int i = 0; i < 6; ++i)
   {
-    this->SetInputArrayToProcess(i, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, inputs[i]);
+    vtkRAPArrays::SetInputArray(this, i, 0, kCurvatureInputs[i]);
   }
 }
 
@@ -248,15 +243,30 @@ int vtkCrestLines::RequestData(
     given.Resize(static_cast<int>(n));
     // std::vector<Vec3> is contiguous: three doubles per point.
     static_assert(sizeof(rap::Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-    const bool present =
-      ReadArray(this->GetInputArrayToProcess(0, inputVector), n, 1, given.MaxCurvature.data()) &&
-      ReadArray(this->GetInputArrayToProcess(1, inputVector), n, 1, given.MinCurvature.data()) &&
-      ReadArray(
-        this->GetInputArrayToProcess(2, inputVector), n, 3, given.MaxDirection.data()->data()) &&
-      ReadArray(
-        this->GetInputArrayToProcess(3, inputVector), n, 3, given.MinDirection.data()->data()) &&
-      ReadArray(this->GetInputArrayToProcess(4, inputVector), n, 1, given.MaxDerivative.data()) &&
-      ReadArray(this->GetInputArrayToProcess(5, inputVector), n, 1, given.MinDerivative.data());
+    // Each array present in the contract's shape, or absent (then all are
+    // computed); a misshapen one is an error.
+    double* out[6] = { given.MaxCurvature.data(),
+      given.MinCurvature.data(),
+      given.MaxDirection.data()->data(),
+      given.MinDirection.data()->data(),
+      given.MaxDerivative.data(),
+      given.MinDerivative.data() };
+    vtkDataArray* arrays[6];
+    bool present = true;
+    for (int i = 0; i < 6; ++i)
+    {
+      arrays[i] = vtkRAPArrays::FindInput(this, i, input, kCurvatureInputs[i], error);
+      if (!error.empty())
+      {
+        vtkErrorMacro("vtkCrestLines: " << error);
+        return 0;
+      }
+      present = present && arrays[i];
+    }
+    for (int i = 0; i < 6 && present; ++i)
+    {
+      ReadArray(arrays[i], out[i]);
+    }
     if (present)
     {
       for (vtkIdType i = 0; i < n; ++i)

@@ -11,10 +11,11 @@
  * (concave ones). Reversing the surface's orientation swaps the two.
  *
  * Curvatures: when the input has the point arrays of vtkPrincipalCurvatures
- * (input arrays 0 to 5, by default "MaxCurvature", "MinCurvature",
- * "MaxCurvatureDirection", "MinCurvatureDirection", "MaxCurvatureDerivative",
- * "MinCurvatureDerivative"; change them with SetInputArrayToProcess) they are
- * used; otherwise they are computed with the same core, using
+ * (input arrays 0 to 5, by default vtkRAPArrays' "MaxCurvature",
+ * "MinCurvature", "MaxCurvatureDirection", "MinCurvatureDirection",
+ * "MaxCurvatureDerivative", "MinCurvatureDerivative"; change them with
+ * SetInputArrayToProcess) they are used; one of another shape than the
+ * contract's is an error. Otherwise they are computed with the same core, using
  * SmoothingIterations (default 2; vtkPrincipalCurvatures' default is 0, so
  * give it the same value upstream to get the same lines).
  *

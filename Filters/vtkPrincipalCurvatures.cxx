@@ -1,5 +1,7 @@
 #include "vtkPrincipalCurvatures.h"
 
+#include "vtkRAPArrays.h"
+
 #include "rapPolyData.h"
 #include "rapPrincipalCurvatures.h"
 
@@ -60,13 +62,13 @@ vtkPrincipalCurvatures::vtkPrincipalCurvatures()
   , MinDerivativeArrayName(nullptr)
   , Curvatures(new rap::PrincipalCurvatures)
 {
-  this->SetMaxCurvatureArrayName("MaxCurvature");
-  this->SetMinCurvatureArrayName("MinCurvature");
-  this->SetMaxDirectionArrayName("MaxCurvatureDirection");
-  this->SetMinDirectionArrayName("MinCurvatureDirection");
-  this->SetTensorArrayName("CurvatureTensor");
-  this->SetMaxDerivativeArrayName("MaxCurvatureDerivative");
-  this->SetMinDerivativeArrayName("MinCurvatureDerivative");
+  this->SetMaxCurvatureArrayName(vtkRAPArrays::GetName(vtkRAPArrays::MAX_CURVATURE));
+  this->SetMinCurvatureArrayName(vtkRAPArrays::GetName(vtkRAPArrays::MIN_CURVATURE));
+  this->SetMaxDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::MAX_CURVATURE_DIRECTION));
+  this->SetMinDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::MIN_CURVATURE_DIRECTION));
+  this->SetTensorArrayName(vtkRAPArrays::GetName(vtkRAPArrays::CURVATURE_TENSOR));
+  this->SetMaxDerivativeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::MAX_CURVATURE_DERIVATIVE));
+  this->SetMinDerivativeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::MIN_CURVATURE_DERIVATIVE));
 }
 
 vtkPrincipalCurvatures::~vtkPrincipalCurvatures()

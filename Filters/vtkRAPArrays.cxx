@@ -1,9 +1,11 @@
 #include "vtkRAPArrays.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
@@ -51,6 +53,13 @@ const Entry Table[vtkRAPArrays::NUMBER_OF_ARRAYS] = {
   { "FlowReversed", Cell, 1, 1, "vtkFlowAdjust" },
   { "OppositionAngle", Cell, 1, 1, "vtkFlowAdjust" },
   { "Opposition", Cell, 1, 1, "vtkFlowAdjust" },
+  { "MaxCurvature", Point, 1, 1, "vtkPrincipalCurvatures" },
+  { "MinCurvature", Point, 1, 1, "vtkPrincipalCurvatures" },
+  { "MaxCurvatureDirection", Point, 3, 3, "vtkPrincipalCurvatures" },
+  { "MinCurvatureDirection", Point, 3, 3, "vtkPrincipalCurvatures" },
+  { "CurvatureTensor", Point, 9, 9, "vtkPrincipalCurvatures" },
+  { "MaxCurvatureDerivative", Point, 1, 1, "vtkPrincipalCurvatures" },
+  { "MinCurvatureDerivative", Point, 1, 1, "vtkPrincipalCurvatures" },
 };
 
 const Entry* EntryOf(int array)
@@ -156,11 +165,91 @@ vtkDataArray* vtkRAPArrays::Find(vtkDataSet* data, int array, const char* name, 
   if (a->GetNumberOfTuples() != tuples)
   {
     error = std::string(kind) + " array '" + name + "' has " +
-            std::to_string(a->GetNumberOfTuples()) + " values; the data has " +
-            std::to_string(tuples) + " " + kind + "s";
+            std::to_string(a->GetNumberOfTuples()) + " tuples for its " + kind +
+            "s; it needs one per " + kind + " and the data has " + std::to_string(tuples) + " " +
+            kind + "s";
     return nullptr;
   }
   return a;
+}
+
+void vtkRAPArrays::SetInputArray(vtkAlgorithm* algorithm,
+  int index,
+  int port,
+  int array,
+  const char* name)
+{
+  const Entry* e = EntryOf(array);
+  if (!algorithm || !e)
+  {
+    return;
+  }
+  name = name ? name : e->Name;
+  if (*name)
+  {
+    algorithm->SetInputArrayToProcess(index,
+      port,
+      0,
+      e->Association == Point ? vtkDataObject::FIELD_ASSOCIATION_POINTS
+                              : vtkDataObject::FIELD_ASSOCIATION_CELLS,
+      name);
+    return;
+  }
+  // No array: SetInputArrayToProcess ignores an empty name, so drop it here.
+  vtkInformation* info = algorithm->GetInputArrayInformation(index);
+  if (info && info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    info->Remove(vtkDataObject::FIELD_NAME());
+    algorithm->Modified();
+  }
+}
+
+const char* vtkRAPArrays::GetInputArrayName(vtkAlgorithm* algorithm, int index)
+{
+  vtkInformation* info = algorithm ? algorithm->GetInputArrayInformation(index) : nullptr;
+  const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+                       ? info->Get(vtkDataObject::FIELD_NAME())
+                       : nullptr;
+  return name && *name ? name : nullptr;
+}
+
+vtkDataArray* vtkRAPArrays::FindInput(vtkAlgorithm* algorithm,
+  int index,
+  vtkDataSet* data,
+  int array,
+  std::string& error)
+{
+  error.clear();
+  const Entry* e = EntryOf(array);
+  const char* name = GetInputArrayName(algorithm, index);
+  if (!e || !name)
+  {
+    return nullptr;
+  }
+  vtkInformation* info = algorithm->GetInputArrayInformation(index);
+  const int association = info->Has(vtkDataObject::FIELD_ASSOCIATION())
+                            ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+                            : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  const bool either = association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS;
+  const bool pointsAsked = either || association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  const bool cellsAsked = either || association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  const bool onPoints = e->Association == Point;
+  if ((onPoints && !pointsAsked) || (!onPoints && !cellsAsked))
+  {
+    error = "input array " + std::to_string(index) + " ('" + name + "', " + e->Name +
+            ") must be a " + (onPoints ? "point" : "cell") + " array, not a " +
+            (association == vtkDataObject::FIELD_ASSOCIATION_CELLS     ? "cell"
+              : association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "point"
+                                                                       : "field") +
+            " array";
+    return nullptr;
+  }
+  vtkDataArray* found = Find(data, array, name, error);
+  if (!error.empty())
+  {
+    error += " (input array " + std::to_string(index) + ", " + e->Name + ")";
+  }
+  return found;
 }
 
 void vtkRAPArrays::PrintSelf(ostream& os, vtkIndent indent)

@@ -67,6 +67,26 @@
  * - OPPOSITION, cell "Opposition" (1): 0 not counted, 1 opposite, 2 aligned,
  *   3 other.
  *
+ * Curvatures (vtkPrincipalCurvatures output; vtkCrestLines reads all but the
+ * tensor when the input has them):
+ * - MAX_CURVATURE, MIN_CURVATURE, point "MaxCurvature", "MinCurvature" (1):
+ *   k_max >= k_min;
+ * - MAX_CURVATURE_DIRECTION, MIN_CURVATURE_DIRECTION, point
+ *   "MaxCurvatureDirection", "MinCurvatureDirection" (3): unit tangents;
+ * - CURVATURE_TENSOR, point "CurvatureTensor" (9, row-major);
+ * - MAX_CURVATURE_DERIVATIVE, MIN_CURVATURE_DERIVATIVE, point
+ *   "MaxCurvatureDerivative", "MinCurvatureDerivative" (1): the derivatives
+ *   of k_max and k_min along their directions.
+ *
+ * Input arrays: every stage chooses the arrays it reads with
+ * vtkAlgorithm::SetInputArrayToProcess (each stage's header lists its
+ * indices), by default under the names here; SetInputArray sets one in the
+ * contract's association, GetInputArrayName tells which name it asks for,
+ * and FindInput reads it back through Find, so a misshapen array is one
+ * error line naming the stage, the array and what is wrong. Values
+ * are read with array ranges on the concrete array type (rapArrayRanges.h,
+ * the generic vtkDataArray API as the fallback), not per-value virtual calls.
+ *
  * From Python: vtkRAPArrays.GetName(vtkRAPArrays.RAP_DIRECTION).
  *
  * @sa vtkCrestLines vtkTensorFieldPropagate vtkRAPOrient vtkFlowAdjust vtkRAPMapper
@@ -81,6 +101,7 @@
 #include <string> // for std::string
 #endif
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
 
@@ -117,6 +138,13 @@ public:
     FLOW_REVERSED,
     OPPOSITION_ANGLE,
     OPPOSITION,
+    MAX_CURVATURE,
+    MIN_CURVATURE,
+    MAX_CURVATURE_DIRECTION,
+    MIN_CURVATURE_DIRECTION,
+    CURVATURE_TENSOR,
+    MAX_CURVATURE_DERIVATIVE,
+    MIN_CURVATURE_DERIVATIVE,
     NUMBER_OF_ARRAYS
   };
 
@@ -156,6 +184,38 @@ public:
    * another shape (error: one line naming the array and what is wrong).
    */
   static vtkDataArray* Find(vtkDataSet* data, int array, const char* name, std::string& error);
+#endif
+
+  ///@{
+  /**
+   * A stage's input arrays, through vtkAlgorithm::SetInputArrayToProcess.
+   * SetInputArray asks the algorithm's input array index for the array named
+   * name (GetName(array) when name is null) on input port port, in the
+   * association of array; SetInputArray(..., "") asks for none (an optional
+   * array the stage then goes without). GetInputArrayName is the name index
+   * asks for (nullptr for none), whoever set it.
+   */
+  static void SetInputArray(vtkAlgorithm* algorithm,
+    int index,
+    int port,
+    int array,
+    const char* name = nullptr);
+  static const char* GetInputArrayName(vtkAlgorithm* algorithm, int index);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * Find for the algorithm's input array index on data: nullptr without an
+   * error when index asks for no array or data lacks it; nullptr with one
+   * line naming the array, the input array index and what is wrong when it
+   * has another shape, or when index was set to another association than the
+   * contract's (the stage puts its class name in front).
+   */
+  static vtkDataArray* FindInput(vtkAlgorithm* algorithm,
+    int index,
+    vtkDataSet* data,
+    int array,
+    std::string& error);
 #endif
 
   vtkRAPArrays(const vtkRAPArrays&) = delete;

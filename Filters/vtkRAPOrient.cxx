@@ -78,8 +78,6 @@ vtkRAPOrient::vtkRAPOrient()
   , SliceArrayName(nullptr)
   , SingularArrayName(nullptr)
   , MotionArrayName(nullptr)
-  , SurfaceEdgeArrayName(nullptr)
-  , SurfaceEdgeWeightArrayName(nullptr)
   , NumberOfRegions(0)
   , NumberOfCutEdges(0)
   , CutLength(0.0)
@@ -96,8 +94,10 @@ vtkRAPOrient::vtkRAPOrient()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkRAPArrays::GetName(vtkRAPArrays::FIELD_TENSOR));
+  // Input arrays: 0 the field, 1 and 2 the curves' mesh locations.
+  vtkRAPArrays::SetInputArray(this, 0, 0, vtkRAPArrays::FIELD_TENSOR);
+  vtkRAPArrays::SetInputArray(this, 1, 1, vtkRAPArrays::SURFACE_EDGE);
+  vtkRAPArrays::SetInputArray(this, 2, 1, vtkRAPArrays::SURFACE_EDGE_WEIGHT);
   this->SetDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
   this->SetSignArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SIGN));
   this->SetRegionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::REGION_ID));
@@ -105,8 +105,6 @@ vtkRAPOrient::vtkRAPOrient()
   this->SetSliceArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SLICE));
   this->SetSingularArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SINGULAR));
   this->SetMotionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_MOTION));
-  this->SetSurfaceEdgeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
-  this->SetSurfaceEdgeWeightArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
 }
 
 vtkRAPOrient::~vtkRAPOrient()
@@ -118,8 +116,26 @@ vtkRAPOrient::~vtkRAPOrient()
   this->SetSliceArrayName(nullptr);
   this->SetSingularArrayName(nullptr);
   this->SetMotionArrayName(nullptr);
-  this->SetSurfaceEdgeArrayName(nullptr);
-  this->SetSurfaceEdgeWeightArrayName(nullptr);
+}
+
+void vtkRAPOrient::SetSurfaceEdgeArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, 1, 1, vtkRAPArrays::SURFACE_EDGE, name ? name : "");
+}
+
+const char* vtkRAPOrient::GetSurfaceEdgeArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, 1);
+}
+
+void vtkRAPOrient::SetSurfaceEdgeWeightArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, 2, 1, vtkRAPArrays::SURFACE_EDGE_WEIGHT, name ? name : "");
+}
+
+const char* vtkRAPOrient::GetSurfaceEdgeWeightArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, 2);
 }
 
 int vtkRAPOrient::FillInputPortInformation(int port, vtkInformation* info)
@@ -239,9 +255,26 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
   std::vector<signed char> curveEdges;
-  const double tolerance = this->CurveTolerance * mesh.BoundsDiagonal();
-  if (!rap::SnapCurves(pmesh, curves, tolerance, this->SurfaceEdgeArrayName,
-        this->SurfaceEdgeWeightArrayName, curveEdges, this->NumberOfCurveGaps, error))
+  error.clear();
+  vtkDataArray* edgeArray =
+    curves ? vtkRAPArrays::FindInput(this, 1, curves, vtkRAPArrays::SURFACE_EDGE, error) : nullptr;
+  vtkDataArray* weightArray =
+    curves && error.empty()
+      ? vtkRAPArrays::FindInput(this, 2, curves, vtkRAPArrays::SURFACE_EDGE_WEIGHT, error)
+      : nullptr;
+  if (!error.empty())
+  {
+    vtkErrorMacro("vtkRAPOrient: the salient curves' " << error);
+    return 0;
+  }
+  if (!rap::SnapCurves(pmesh,
+        curves,
+        this->CurveTolerance,
+        edgeArray ? edgeArray->GetName() : nullptr,
+        weightArray ? weightArray->GetName() : nullptr,
+        curveEdges,
+        this->NumberOfCurveGaps,
+        error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
@@ -357,8 +390,8 @@ void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
   os << indent << "SingularArrayName: " << name(this->SingularArrayName) << "\n";
   os << indent << "MotionArrayName: " << name(this->MotionArrayName) << "\n";
-  os << indent << "SurfaceEdgeArrayName: " << name(this->SurfaceEdgeArrayName) << "\n";
-  os << indent << "SurfaceEdgeWeightArrayName: " << name(this->SurfaceEdgeWeightArrayName)
+  os << indent << "SurfaceEdgeArrayName: " << name(this->GetSurfaceEdgeArrayName()) << "\n";
+  os << indent << "SurfaceEdgeWeightArrayName: " << name(this->GetSurfaceEdgeWeightArrayName())
      << "\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "NumberOfCutEdges: " << this->NumberOfCutEdges << "\n";

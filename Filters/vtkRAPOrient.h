@@ -17,8 +17,8 @@
  * the vertices their samples snap to (rap::CurveEdges; an error if a curve
  * point is farther from the surface than CurveTolerance of the bounding-box
  * diagonal). Curves that carry
- * their mesh location (point arrays SurfaceEdgeArrayName and
- * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) stay on the
+ * their mesh location (point arrays "SurfaceEdge" and "SurfaceEdgeWeight", as
+ * vtkCrestLines writes them: input arrays 1 and 2) stay on the
  * sheet of the surface they were made on; others snap to the nearest
  * vertex. Where a curve cannot be followed along the edges (it jumps between
  * two sheets that nearly touch, or between parts of the surface) it is split
@@ -174,14 +174,16 @@ public:
   ///@{
   /**
    * The curves' point arrays that say where on the surface each curve point
-   * lies, as vtkCrestLines writes them (defaults "SurfaceEdge",
-   * "SurfaceEdgeWeight"). Curves without them, or whose locations do not fit
-   * this surface, are snapped by distance alone.
+   * lies, as vtkCrestLines writes them: input arrays 1 and 2 (on port 1, the
+   * curves; defaults vtkRAPArrays' "SurfaceEdge", "SurfaceEdgeWeight"); these
+   * setters forward to SetInputArrayToProcess. Curves without them, or whose
+   * locations do not fit this surface, are snapped by distance alone; an
+   * array of another shape is an error.
    */
-  vtkSetStringMacro(SurfaceEdgeArrayName);
-  vtkGetStringMacro(SurfaceEdgeArrayName);
-  vtkSetStringMacro(SurfaceEdgeWeightArrayName);
-  vtkGetStringMacro(SurfaceEdgeWeightArrayName);
+  void SetSurfaceEdgeArrayName(const char* name);
+  const char* GetSurfaceEdgeArrayName();
+  void SetSurfaceEdgeWeightArrayName(const char* name);
+  const char* GetSurfaceEdgeWeightArrayName();
   ///@}
 
   ///@{
@@ -297,8 +299,6 @@ protected:
   char* SliceArrayName;
   char* SingularArrayName;
   char* MotionArrayName;
-  char* SurfaceEdgeArrayName;
-  char* SurfaceEdgeWeightArrayName;
 
   int NumberOfRegions;
   int NumberOfCutEdges;

@@ -1,6 +1,7 @@
 #include "vtkTensorFieldPropagate.h"
 
 #include "vtkRAPArrays.h"
+#include "rapArrayRanges.h"
 #include "rapCurveSnap.h"
 #include "rapFieldPropagation.h"
 #include "rapPolyData.h"
@@ -55,8 +56,6 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , FieldDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FIELD_DIRECTION))
   , FieldMagnitudeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FIELD_MAGNITUDE))
   , SingularityIndexArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SINGULARITY_INDEX))
-  , SurfaceEdgeArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE))
-  , SurfaceEdgeWeightArrayName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT))
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
   , NumberOfIntrinsicFlips(0)
@@ -66,9 +65,51 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , MeshReused(false)
 {
   this->SetNumberOfInputPorts(2);
+  // Input arrays: 0 the field to propagate and 1 its mask (none by
+  // default), 2 and 3 the curves' mesh locations.
+  vtkRAPArrays::SetInputArray(this, 2, 1, vtkRAPArrays::SURFACE_EDGE);
+  vtkRAPArrays::SetInputArray(this, 3, 1, vtkRAPArrays::SURFACE_EDGE_WEIGHT);
 }
 
 vtkTensorFieldPropagate::~vtkTensorFieldPropagate() = default;
+
+void vtkTensorFieldPropagate::SetConstraintMaskArrayName(const char* name)
+{
+  if (name && *name)
+  {
+    this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+  }
+  else if (vtkRAPArrays::GetInputArrayName(this, 1))
+  {
+    this->GetInputArrayInformation(1)->Remove(vtkDataObject::FIELD_NAME());
+    this->Modified();
+  }
+}
+
+const char* vtkTensorFieldPropagate::GetConstraintMaskArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, 1);
+}
+
+void vtkTensorFieldPropagate::SetSurfaceEdgeArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, 2, 1, vtkRAPArrays::SURFACE_EDGE, name ? name : "");
+}
+
+const char* vtkTensorFieldPropagate::GetSurfaceEdgeArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, 2);
+}
+
+void vtkTensorFieldPropagate::SetSurfaceEdgeWeightArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, 3, 1, vtkRAPArrays::SURFACE_EDGE_WEIGHT, name ? name : "");
+}
+
+const char* vtkTensorFieldPropagate::GetSurfaceEdgeWeightArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, 3);
+}
 
 void vtkTensorFieldPropagate::ReleaseCache()
 {
@@ -172,26 +213,33 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
     }
     haveData = true;
   }
-  if (!this->ConstraintMaskArrayName.empty())
+  if (const char* maskName = this->GetConstraintMaskArrayName())
   {
-    vtkDataArray* mask = input->GetPointData()->GetArray(this->ConstraintMaskArrayName.c_str());
-    if (!mask || mask->GetNumberOfComponents() != 1)
+    const std::string name = maskName;
+    int association = -1;
+    vtkDataArray* mask = this->GetInputArrayToProcess(1, input, association);
+    if (!mask || mask->GetNumberOfComponents() != 1 ||
+        association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+        mask->GetNumberOfTuples() != points)
     {
-      error = "the constraint mask '" + this->ConstraintMaskArrayName +
-        "' is not a one-component point array of the input";
+      error = "the constraint mask '" + name +
+              "' (input array 1) is not a one-component point array of the input";
       return false;
     }
     if (!haveData)
     {
-      error = "a constraint mask ('" + this->ConstraintMaskArrayName +
-        "') needs an input array to propagate (SetInputArrayToProcess)";
+      error = "a constraint mask ('" + name +
+              "') needs an input array to propagate (SetInputArrayToProcess)";
       return false;
     }
     std::vector<char> hard(static_cast<size_t>(points));
-    for (vtkIdType i = 0; i < points; ++i)
-    {
-      hard[i] = mask->GetComponent(i, 0) != 0.0;
-    }
+    rap::DispatchArray(mask, [&](auto* typed) {
+      vtkIdType i = 0;
+      for (const auto value : vtk::DataArrayValueRange<1>(typed))
+      {
+        hard[i++] = static_cast<double>(value) != 0.0;
+      }
+    });
     core.Propagation->SetDataMask(core.Surface.ToVertices(std::move(hard)));
   }
   return true;
@@ -219,8 +267,20 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
   {
     return false;
   }
-  const std::vector<rap::MeshLocation> locations = rap::ReadCurveLocations(curves, core.Surface,
-    this->SurfaceEdgeArrayName.c_str(), this->SurfaceEdgeWeightArrayName.c_str());
+  vtkDataArray* edgeArray =
+    vtkRAPArrays::FindInput(this, 2, curves, vtkRAPArrays::SURFACE_EDGE, error);
+  vtkDataArray* weightArray =
+    error.empty()
+      ? vtkRAPArrays::FindInput(this, 3, curves, vtkRAPArrays::SURFACE_EDGE_WEIGHT, error)
+      : nullptr;
+  if (!error.empty())
+  {
+    return false;
+  }
+  const std::vector<rap::MeshLocation> locations = rap::ReadCurveLocations(curves,
+    core.Surface,
+    edgeArray ? edgeArray->GetName() : nullptr,
+    weightArray ? weightArray->GetName() : nullptr);
   auto location = [&locations](vtkIdType id) {
     return locations.empty() ? rap::MeshLocation() : locations[id];
   };
@@ -259,11 +319,8 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
                                         : snap.Nearest(polyline[k], reach).Distance;
       if (distance > tolerance)
       {
-        std::ostringstream text;
-        text << "point " << ids[k] << " of constraint curve " << line << " is " << distance
-             << " from the surface, farther than the tolerance " << tolerance << " (CurveTolerance "
-             << this->CurveTolerance << " of the bounding-box diagonal)";
-        error = text.str();
+        error = "point " + std::to_string(ids[k]) + " of constraint curve " + std::to_string(line) +
+                " is " + rap::CurveTooFar(distance, this->CurveTolerance, mesh.BoundsDiagonal());
         return false;
       }
     }
@@ -485,8 +542,8 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   static const char* solvers[] = { "Automatic", "Direct", "Multilevel" };
   os << indent << "Symmetry: " << this->Symmetry << "\n";
   os << indent << "Fallback: " << fallbacks[this->Fallback] << "\n";
-  os << indent << "ConstraintMaskArrayName: "
-     << (this->ConstraintMaskArrayName.empty() ? "(none)" : this->ConstraintMaskArrayName) << "\n";
+  const char* mask = this->GetConstraintMaskArrayName();
+  os << indent << "ConstraintMaskArrayName: " << (mask ? mask : "(none)") << "\n";
   os << indent << "SoftGuidance: " << (this->SoftGuidance ? "On" : "Off") << "\n";
   os << indent << "SmoothingWeight: " << this->SmoothingWeight << "\n";
   os << indent << "CurveTolerance: " << this->CurveTolerance << "\n";
@@ -498,8 +555,10 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FieldDirectionArrayName: " << this->FieldDirectionArrayName << "\n";
   os << indent << "FieldMagnitudeArrayName: " << this->FieldMagnitudeArrayName << "\n";
   os << indent << "SingularityIndexArrayName: " << this->SingularityIndexArrayName << "\n";
-  os << indent << "SurfaceEdgeArrayName: " << this->SurfaceEdgeArrayName << "\n";
-  os << indent << "SurfaceEdgeWeightArrayName: " << this->SurfaceEdgeWeightArrayName << "\n";
+  auto name = [](const char* n) { return n ? n : "(none)"; };
+  os << indent << "SurfaceEdgeArrayName: " << name(this->GetSurfaceEdgeArrayName()) << "\n";
+  os << indent << "SurfaceEdgeWeightArrayName: " << name(this->GetSurfaceEdgeWeightArrayName())
+     << "\n";
   os << indent << "NumberOfConstrainedPoints: " << this->NumberOfConstrainedPoints << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "NumberOfIntrinsicFlips: " << this->NumberOfIntrinsicFlips << "\n";

@@ -28,8 +28,9 @@
  * of the surface; the polyline is sampled every half mean edge length, each
  * sample snapped to the nearest surface point (rap::CurveSnap) and given to
  * that triangle's nearest vertex with its segment's tangent. Curves that
- * carry their mesh location (point arrays SurfaceEdgeArrayName and
- * SurfaceEdgeWeightArrayName, as vtkCrestLines writes them) need no search:
+ * carry their mesh location (point arrays "SurfaceEdge" and
+ * "SurfaceEdgeWeight", as vtkCrestLines writes them: input arrays 2 and 3)
+ * need no search:
  * each segment is put on the face that holds it (the faces around it found
  * once per segment), and a located point is checked against its location.
  * A point between two segments is snapped once and gives both tangents. A
@@ -46,8 +47,9 @@
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
  * name): 3-vectors, or symmetric 3x3 tensors with 6 (XX YY ZZ XY YZ XZ) or 9
  * components, e.g. a simulation's stress, projected to the tangent plane as
- * P S P (tensors need N = 2 or 4). Where the point array named by
- * ConstraintMaskArrayName is non-zero, its value is a hard constraint
+ * P S P (tensors need N = 2 or 4). Where the point array chosen as input
+ * array 1 (SetConstraintMaskArrayName, or SetInputArrayToProcess(1, 0, 0,
+ * vtkDataObject::FIELD_ASSOCIATION_POINTS, name)) is non-zero, its value is a hard constraint
  * (curves win where both constrain a vertex). Elsewhere, with SoftGuidance
  * on, it guides the field softly: SmoothingWeight 0 reproduces the projected
  * field, larger weights smooth it over about sqrt(SmoothingWeight) edges.
@@ -167,10 +169,11 @@ public:
   ///@{
   /**
    * Point array whose non-zero values mark where the input array is a hard
-   * constraint (default none: empty).
+   * constraint: input array 1 (default none; null or empty sets none,
+   * GetConstraintMaskArrayName then gives nullptr).
    */
-  vtkSetStdStringFromCharMacro(ConstraintMaskArrayName);
-  vtkGetCharFromStdStringMacro(ConstraintMaskArrayName);
+  void SetConstraintMaskArrayName(const char* name);
+  const char* GetConstraintMaskArrayName();
   ///@}
 
   ///@{
@@ -234,14 +237,16 @@ public:
   ///@{
   /**
    * Point arrays of the curves that say where on the mesh each curve point
-   * lies, as vtkCrestLines writes them (defaults SurfaceEdge, SurfaceEdgeWeight):
-   * curves that carry them are put on the mesh without a search. Curves
-   * without them, or whose locations do not fit this mesh, are searched for.
+   * lies, as vtkCrestLines writes them: input arrays 2 and 3 (on port 1;
+   * defaults vtkRAPArrays' SurfaceEdge, SurfaceEdgeWeight; these setters
+   * forward to SetInputArrayToProcess): curves that carry them are put on the
+   * mesh without a search. Curves without them, or whose locations do not
+   * fit this mesh, are searched for; an array of another shape is an error.
    */
-  vtkSetStdStringFromCharMacro(SurfaceEdgeArrayName);
-  vtkGetCharFromStdStringMacro(SurfaceEdgeArrayName);
-  vtkSetStdStringFromCharMacro(SurfaceEdgeWeightArrayName);
-  vtkGetCharFromStdStringMacro(SurfaceEdgeWeightArrayName);
+  void SetSurfaceEdgeArrayName(const char* name);
+  const char* GetSurfaceEdgeArrayName();
+  void SetSurfaceEdgeWeightArrayName(const char* name);
+  const char* GetSurfaceEdgeWeightArrayName();
   ///@}
 
   ///@{
@@ -301,7 +306,6 @@ protected:
 
   int Symmetry;
   int Fallback;
-  std::string ConstraintMaskArrayName;
   bool SoftGuidance;
   double SmoothingWeight;
   double CurveTolerance;
@@ -313,8 +317,6 @@ protected:
   std::string FieldDirectionArrayName;
   std::string FieldMagnitudeArrayName;
   std::string SingularityIndexArrayName;
-  std::string SurfaceEdgeArrayName;
-  std::string SurfaceEdgeWeightArrayName;
 
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;

@@ -197,8 +197,11 @@
         <Hints><Optional/></Hints>
         <Documentation>Polylines on or near the surface (Crest Lines' output) that the field follows.</Documentation>
       </InputProperty>
-      <StringVectorProperty name="GuidanceArray" command="SetGuidanceArrayName"
-                            number_of_elements="1" default_values="None">
+      <!-- Input arrays 0 (guidance) and 1 (mask) through SetInputArrayToProcess, as
+           ParaView's own filters choose theirs; "None" asks for none. -->
+      <StringVectorProperty name="GuidanceArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values_delimiter=";" default_values="0;0;0;0;None">
         <ArrayListDomain name="array_list" input_domain_name="guidance_array" none_string="None">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
@@ -223,8 +226,10 @@
         </EnumerationDomain>
         <Documentation>What a connected part without curves or guidance gets.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="ConstraintMask" command="SetMaskArrayName"
-                            number_of_elements="1" default_values="None" panel_visibility="advanced">
+      <StringVectorProperty name="ConstraintMask" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values_delimiter=";" default_values="1;0;0;0;None"
+                            panel_visibility="advanced">
         <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
@@ -294,8 +299,10 @@
         <Hints><Optional/></Hints>
         <Documentation>Salient curves (Crest Lines' output or your polylines) across which the motion turns.</Documentation>
       </InputProperty>
-      <StringVectorProperty name="Field" command="SetFieldArrayName"
-                            number_of_elements="1" default_values="FieldTensor">
+      <!-- Input array 0 through SetInputArrayToProcess, as ParaView's own filters. -->
+      <StringVectorProperty name="Field" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values_delimiter=";" default_values="0;0;0;0;FieldTensor">
         <ArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>

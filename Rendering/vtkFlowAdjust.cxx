@@ -1,6 +1,7 @@
 #include "vtkFlowAdjust.h"
 
 #include "vtkRAPArrays.h"
+#include "rapArrayRanges.h"
 #include "rapFlowAdjust.h"
 #include "rapItemBuffer.h"
 #include "rapOpposition.h"
@@ -30,6 +31,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <type_traits>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -97,8 +99,8 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
   const std::vector<char>& visible,
   const std::vector<std::array<int, 3>>& triangles,
   const std::vector<vtkIdType>& triangleCell,
-  vtkDataArray* motion,
-  vtkDataArray* directions,
+  const std::vector<Vec3>* motion,
+  const std::vector<Vec3>* directions,
   const Eigen::Matrix4d& matrix,
   const int size[2],
   int turns)
@@ -124,15 +126,13 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
       Vec3 m = Vec3::Zero();
       if (motion)
       {
-        motion->GetTuple(c, m.data());
+        m = (*motion)[c];
       }
       else
       {
         for (int k = 0; k < 3; ++k)
         {
-          Vec3 p;
-          directions->GetTuple(triangles[t][k], p.data());
-          m += p;
+          m += (*directions)[triangles[t][k]];
         }
       }
       // The projection's derivative at the centre, in pixels per unit: the
@@ -347,60 +347,128 @@ std::vector<Vec2> CellMotions(const std::vector<int>& cellRegion,
 
 // Per cell: in a region and with a pattern (no negative slice), read once
 // for the three CellMotions calls.
-std::vector<char> PatternedCells(const std::vector<int>& cellRegion, vtkDataArray* slices)
+std::vector<char> PatternedCells(const std::vector<int>& cellRegion,
+  const std::vector<double>* slices)
 {
   std::vector<char> result(cellRegion.size(), 0);
   for (size_t c = 0; c < cellRegion.size(); ++c)
   {
-    result[c] = cellRegion[c] >= 0 &&
-      !(slices && slices->GetComponent(static_cast<vtkIdType>(c), 0) < 0.0);
+    result[c] = cellRegion[c] >= 0 && !(slices && (*slices)[c] < 0.0);
   }
   return result;
 }
 
-// The input arrays vtkFlowAdjust reads (see the class description).
+// One-component values as doubles (as GetComponent gives them), read
+// through the array's own type.
+std::vector<double> ReadScalars(vtkDataArray* array)
+{
+  std::vector<double> values(static_cast<size_t>(array->GetNumberOfTuples()));
+  rap::DispatchArray(array, [&values](auto* typed) {
+    const auto range = vtk::DataArrayValueRange<1>(typed);
+    std::copy(range.cbegin(), range.cend(), values.begin());
+  });
+  return values;
+}
+
+// Three-component tuples as vectors, the same way.
+std::vector<Vec3> ReadVectors(vtkDataArray* array)
+{
+  std::vector<Vec3> values(static_cast<size_t>(array->GetNumberOfTuples()));
+  rap::DispatchArray(array, [&values](auto* typed) {
+    size_t i = 0;
+    for (const auto tuple : vtk::DataArrayTupleRange<3>(typed))
+    {
+      values[i++] = Vec3(static_cast<double>(tuple[0]),
+        static_cast<double>(tuple[1]),
+        static_cast<double>(tuple[2]));
+    }
+  });
+  return values;
+}
+
+// The input arrays vtkFlowAdjust reads (see the class description), and
+// their values.
 struct InputArrays
 {
   vtkDataArray* Regions = nullptr;
-  vtkDataArray* Slices = nullptr;
   vtkDataArray* Motion = nullptr;
   vtkDataArray* Directions = nullptr;
+  vtkDataArray* Slices = nullptr;
+  std::vector<double> RegionValues;
+  std::vector<double> SliceValues;
+  std::vector<Vec3> MotionValues;
+  std::vector<Vec3> DirectionValues;
+
+  const std::vector<double>* SliceValuesOrNull() const
+  {
+    return this->Slices ? &this->SliceValues : nullptr;
+  }
+  const std::vector<Vec3>* MotionValuesOrNull() const
+  {
+    return this->Motion ? &this->MotionValues : nullptr;
+  }
+  const std::vector<Vec3>* DirectionValuesOrNull() const
+  {
+    return this->Directions ? &this->DirectionValues : nullptr;
+  }
 };
 
-// The input arrays by the filter's names, checked; false with an error
-// naming the first that is missing or of the wrong shape.
-bool FindInputs(vtkFlowAdjust* self, vtkPolyData* input, InputArrays& a, std::string& error)
+// The input arrays 0 to 3 (vtkRAPArrays::FindInput), checked; false with an
+// error naming the first that is missing or of the wrong shape. Reads the
+// values when read is set.
+bool FindInputs(vtkFlowAdjust* self,
+  vtkPolyData* input,
+  bool read,
+  InputArrays& a,
+  std::string& error)
 {
-  auto cellArray = [&](const char* name) {
-    return name ? input->GetCellData()->GetArray(name) : nullptr;
+  using A = vtkRAPArrays;
+  a.Regions = A::FindInput(self, vtkFlowAdjust::REGION_INPUT, input, A::REGION_ID, error);
+  if (error.empty())
+  {
+    a.Motion = A::FindInput(self, vtkFlowAdjust::MOTION_INPUT, input, A::RAP_MOTION, error);
+  }
+  if (error.empty())
+  {
+    a.Directions =
+      A::FindInput(self, vtkFlowAdjust::DIRECTION_INPUT, input, A::RAP_DIRECTION, error);
+  }
+  if (error.empty())
+  {
+    a.Slices = A::FindInput(self, vtkFlowAdjust::SLICE_INPUT, input, A::RAP_SLICE, error);
+  }
+  auto missing = [](const char* kind, const char* name) {
+    return std::string("the surface has no ") + kind + " array '" + (name ? name : "(none)") + "'";
   };
-  a.Regions = cellArray(self->GetRegionArrayName());
-  a.Slices = cellArray(self->GetSliceArrayName());
-  a.Motion = cellArray(self->GetMotionArrayName());
-  a.Directions = self->GetDirectionArrayName()
-    ? input->GetPointData()->GetArray(self->GetDirectionArrayName())
-    : nullptr;
-  const vtkIdType numCells = input->GetNumberOfCells();
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  const char* directionName = self->GetDirectionArrayName();
-  if (!rap::CheckArray(a.Regions, 1, 1, numCells, "cell", self->GetRegionArrayName(), error) ||
-    (a.Motion &&
-      !rap::CheckArray(a.Motion, 3, 3, numCells, "cell", self->GetMotionArrayName(), error)) ||
-    (!a.Motion && !rap::CheckArray(a.Directions, 3, 3, numPoints, "point", directionName, error)) ||
-    (a.Directions &&
-      !rap::CheckArray(a.Directions, 3, 3, numPoints, "point", directionName, error)) ||
-    (a.Slices &&
-      !rap::CheckArray(a.Slices, 1, 1, numCells, "cell", self->GetSliceArrayName(), error)))
+  if (error.empty() && !a.Regions)
+  {
+    error = missing("cell", self->GetRegionArrayName());
+  }
+  if (error.empty() && !a.Motion && !a.Directions)
+  {
+    error = missing("point", self->GetDirectionArrayName());
+  }
+  if (!error.empty())
   {
     error += " (vtkRAPOrient's output has them all)";
     return false;
+  }
+  if (read)
+  {
+    a.RegionValues = ReadScalars(a.Regions);
+    a.SliceValues = a.Slices ? ReadScalars(a.Slices) : std::vector<double>();
+    a.MotionValues = a.Motion ? ReadVectors(a.Motion) : std::vector<Vec3>();
+    // Directions average into the motion only without RAPMotion.
+    a.DirectionValues = a.Directions && !a.Motion ? ReadVectors(a.Directions) : std::vector<Vec3>();
   }
   return true;
 }
 
 // Compact region indices (0 to the number of regions - 1) of the polygon
 // cells, -1 for the others; returns the number of regions.
-int CompactRegions(vtkPolyData* input, vtkDataArray* regions, std::vector<int>& cellRegion)
+int CompactRegions(vtkPolyData* input,
+  const std::vector<double>& regions,
+  std::vector<int>& cellRegion)
 {
   const vtkIdType numCells = input->GetNumberOfCells();
   std::unordered_map<long long, int> regionIndex;
@@ -410,7 +478,7 @@ int CompactRegions(vtkPolyData* input, vtkDataArray* regions, std::vector<int>& 
   int lastIndex = -1; // neighbouring cells mostly share a region: no hash for them
   for (vtkIdType c = polyOffset; c < numCells; ++c)
   {
-    const double r = regions->GetComponent(c, 0);
+    const double r = regions[c];
     if (std::isfinite(r))
     {
       const long long key = std::llround(r);
@@ -485,8 +553,15 @@ struct Picture
         scene.CellCentre[cell] = rap::ItemBuffer::ProjectPoint(centre, matrix, size[0], size[1]);
       }
     }
-    this->Motions = ProjectMotions(points, visible, this->Triangles, this->TriangleCell,
-      arrays.Motion, arrays.Directions, matrix, size, symmetry);
+    this->Motions = ProjectMotions(points,
+      visible,
+      this->Triangles,
+      this->TriangleCell,
+      arrays.MotionValuesOrNull(),
+      arrays.DirectionValuesOrNull(),
+      matrix,
+      size,
+      symmetry);
   }
 };
 
@@ -502,10 +577,6 @@ vtkFlowAdjust::vtkFlowAdjust()
   , NumberOfDirections(36)
   , SideOffset(2.0)
   , MaximumBufferSize(1024)
-  , RegionArrayName(nullptr)
-  , DirectionArrayName(nullptr)
-  , SliceArrayName(nullptr)
-  , MotionArrayName(nullptr)
   , ReversedArrayName(nullptr)
   , NumberOfRegions(0)
   , NumberOfReversedRegions(0)
@@ -520,21 +591,58 @@ vtkFlowAdjust::vtkFlowAdjust()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   this->ImageSize[0] = this->ImageSize[1] = 1000;
-  this->SetRegionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::REGION_ID));
-  this->SetDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
-  this->SetSliceArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SLICE));
-  this->SetMotionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_MOTION));
+  vtkRAPArrays::SetInputArray(this, REGION_INPUT, 0, vtkRAPArrays::REGION_ID);
+  vtkRAPArrays::SetInputArray(this, MOTION_INPUT, 0, vtkRAPArrays::RAP_MOTION);
+  vtkRAPArrays::SetInputArray(this, DIRECTION_INPUT, 0, vtkRAPArrays::RAP_DIRECTION);
+  vtkRAPArrays::SetInputArray(this, SLICE_INPUT, 0, vtkRAPArrays::RAP_SLICE);
   this->SetReversedArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FLOW_REVERSED));
 }
 
 vtkFlowAdjust::~vtkFlowAdjust()
 {
   this->SetCamera(nullptr);
-  this->SetRegionArrayName(nullptr);
-  this->SetDirectionArrayName(nullptr);
-  this->SetSliceArrayName(nullptr);
-  this->SetMotionArrayName(nullptr);
   this->SetReversedArrayName(nullptr);
+}
+
+void vtkFlowAdjust::SetRegionArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, REGION_INPUT, 0, vtkRAPArrays::REGION_ID, name ? name : "");
+}
+
+const char* vtkFlowAdjust::GetRegionArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, REGION_INPUT);
+}
+
+void vtkFlowAdjust::SetMotionArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, MOTION_INPUT, 0, vtkRAPArrays::RAP_MOTION, name ? name : "");
+}
+
+const char* vtkFlowAdjust::GetMotionArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, MOTION_INPUT);
+}
+
+void vtkFlowAdjust::SetDirectionArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(
+    this, DIRECTION_INPUT, 0, vtkRAPArrays::RAP_DIRECTION, name ? name : "");
+}
+
+const char* vtkFlowAdjust::GetDirectionArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, DIRECTION_INPUT);
+}
+
+void vtkFlowAdjust::SetSliceArrayName(const char* name)
+{
+  vtkRAPArrays::SetInputArray(this, SLICE_INPUT, 0, vtkRAPArrays::RAP_SLICE, name ? name : "");
+}
+
+const char* vtkFlowAdjust::GetSliceArrayName()
+{
+  return vtkRAPArrays::GetInputArrayName(this, SLICE_INPUT);
 }
 
 int vtkFlowAdjust::FillInputPortInformation(int port, vtkInformation* info)
@@ -580,7 +688,7 @@ int vtkFlowAdjust::RequestData(
   };
   InputArrays arrays;
   std::string error;
-  if (!FindInputs(this, input, arrays, error))
+  if (!FindInputs(this, input, true, arrays, error))
   {
     return fail(error);
   }
@@ -600,7 +708,7 @@ int vtkFlowAdjust::RequestData(
   }
 
   std::vector<int> cellRegion;
-  const int nr = CompactRegions(input, arrays.Regions, cellRegion);
+  const int nr = CompactRegions(input, arrays.RegionValues, cellRegion);
   this->NumberOfRegions = nr;
   vtkNew<vtkUnsignedCharArray> reversed;
   reversed->SetName(this->ReversedArrayName);
@@ -640,7 +748,7 @@ int vtkFlowAdjust::RequestData(
   rap::OppositionOptions measure;
   measure.SideOffset = std::max(1.0, scale * this->SideOffset);
   const std::vector<int> none(nr, 0);
-  const std::vector<char> patterned = PatternedCells(cellRegion, arrays.Slices);
+  const std::vector<char> patterned = PatternedCells(cellRegion, arrays.SliceValuesOrNull());
   const rap::OppositionResult before = rap::MeasureOpposition(
     scene, CellMotions(cellRegion, patterned, motions, none), curveEdges, measure);
   std::vector<Vec2> cellMotion = CellMotions(cellRegion, patterned, motions, turns);
@@ -728,54 +836,69 @@ void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
       }
     }
   }
+  // A copy of array with its turned tuples turned, read and written through
+  // the array's own type.
   auto turned = [&](vtkDataArray* array, bool perCell) {
     vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(array->NewInstance());
     copy->DeepCopy(array);
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-    {
-      const int t = perCell ? (cellRegion[i] >= 0 ? turns[cellRegion[i]] : 0) : pointTurn[i];
-      if (t > 0)
+    rap::DispatchArray(copy, [&](auto* typed) {
+      using T = vtk::GetAPIType<std::remove_pointer_t<decltype(typed)>>;
+      auto tuples = vtk::DataArrayTupleRange<3>(typed);
+      for (vtkIdType i = 0; i < tuples.size(); ++i)
       {
-        Vec3 v;
-        array->GetTuple(i, v.data());
-        copy->SetTuple(i, rap::Turned(v, perCell ? normal[i] : pointNormal[i], t, n).data());
+        const int t = perCell ? (cellRegion[i] >= 0 ? turns[cellRegion[i]] : 0) : pointTurn[i];
+        if (t > 0)
+        {
+          auto tuple = tuples[i];
+          const Vec3 v(static_cast<double>(tuple[0]),
+            static_cast<double>(tuple[1]),
+            static_cast<double>(tuple[2]));
+          const Vec3 w = rap::Turned(v, perCell ? normal[i] : pointNormal[i], t, n);
+          for (int k = 0; k < 3; ++k)
+          {
+            tuple[k] = static_cast<T>(w[k]);
+          }
+        }
       }
-    }
+    });
     return copy;
   };
-  vtkDataArray* directions = this->DirectionArrayName
-    ? input->GetPointData()->GetArray(this->DirectionArrayName)
-    : nullptr;
-  if (directions)
+  InputArrays arrays;
+  std::string error;
+  FindInputs(this, input, false, arrays, error);
+  if (arrays.Directions)
   {
-    output->GetPointData()->AddArray(turned(directions, false));
+    output->GetPointData()->AddArray(turned(arrays.Directions, false));
   }
-  vtkDataArray* motion =
-    this->MotionArrayName ? input->GetCellData()->GetArray(this->MotionArrayName) : nullptr;
-  if (motion)
+  if (arrays.Motion)
   {
-    output->GetCellData()->AddArray(turned(motion, true));
-  }
-  vtkDataArray* slices =
-    this->SliceArrayName ? input->GetCellData()->GetArray(this->SliceArrayName) : nullptr;
-  vtkSmartPointer<vtkDataArray> newSlices;
-  if (slices)
-  {
-    newSlices = vtk::TakeSmartPointer(slices->NewInstance());
-    newSlices->DeepCopy(slices);
-    output->GetCellData()->AddArray(newSlices);
+    output->GetCellData()->AddArray(turned(arrays.Motion, true));
   }
   const int step = this->NumberOfDirections / n;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    const int t = cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0;
-    reversed->SetValue(c, static_cast<unsigned char>(t));
-    if (t > 0 && newSlices && slices->GetComponent(c, 0) >= 0.0)
-    {
-      newSlices->SetComponent(c, 0,
-        std::fmod(std::round(slices->GetComponent(c, 0)) + t * step,
-          static_cast<double>(this->NumberOfDirections)));
-    }
+    reversed->SetValue(
+      c, static_cast<unsigned char>(cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0));
+  }
+  if (arrays.Slices)
+  {
+    vtkSmartPointer<vtkDataArray> newSlices = vtk::TakeSmartPointer(arrays.Slices->NewInstance());
+    newSlices->DeepCopy(arrays.Slices);
+    output->GetCellData()->AddArray(newSlices);
+    rap::DispatchArray(newSlices, [&](auto* typed) {
+      using T = vtk::GetAPIType<std::remove_pointer_t<decltype(typed)>>;
+      auto slices = vtk::DataArrayValueRange<1>(typed);
+      for (vtkIdType c = 0; c < numCells; ++c)
+      {
+        const int t = cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0;
+        const double slice = static_cast<double>(slices[c]);
+        if (t > 0 && slice >= 0.0)
+        {
+          slices[c] = static_cast<T>(
+            std::fmod(std::round(slice) + t * step, static_cast<double>(this->NumberOfDirections)));
+        }
+      }
+    });
   }
 }
 
@@ -793,10 +916,10 @@ void vtkFlowAdjust::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
   os << indent << "SideOffset: " << this->SideOffset << "\n";
   os << indent << "MaximumBufferSize: " << this->MaximumBufferSize << "\n";
-  os << indent << "RegionArrayName: " << name(this->RegionArrayName) << "\n";
-  os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
-  os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
-  os << indent << "MotionArrayName: " << name(this->MotionArrayName) << "\n";
+  os << indent << "RegionArrayName: " << name(this->GetRegionArrayName()) << "\n";
+  os << indent << "DirectionArrayName: " << name(this->GetDirectionArrayName()) << "\n";
+  os << indent << "SliceArrayName: " << name(this->GetSliceArrayName()) << "\n";
+  os << indent << "MotionArrayName: " << name(this->GetMotionArrayName()) << "\n";
   os << indent << "ReversedArrayName: " << name(this->ReversedArrayName) << "\n";
   os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
   os << indent << "NumberOfReversedRegions: " << this->NumberOfReversedRegions << "\n";

@@ -32,14 +32,20 @@
  * cells next to it (SideOffset pixels to each side). Output port 1 holds the
  * measured curve edges with cell arrays "OppositionAngle" (degrees between
  * the two sides' motions on screen; -1 not counted, -2 a side without a
- * pattern) and "Opposition" (0 not counted, 1 opposite, 2 aligned, 3 other). The adjustment is kept only if it does not lower the
- * opposite share (GetUnadjustedOppositeShare tells the share without it).
- * With Adjust off it only measures.
+ * pattern) and "Opposition" (0 not counted, 1 opposite, 2 aligned, 3 other). The adjustment is kept
+ * only if it does not lower the opposite share (GetUnadjustedOppositeShare tells the share without
+ * it). With Adjust off it only measures.
  *
- * Input: vtkRAPOrient's output (or any surface with the same arrays): cell
- * "RegionId", cell "RAPMotion" (unit motion per cell; without it the mean of
- * the cell's point "RAPDirection"), point "RAPDirection" and cell "RAPSlice"
- * (names settable). Output: the input with, in turned regions, RAPSlice
+ * Input: vtkRAPOrient's output (or any surface with the same arrays), the
+ * arrays chosen with SetInputArrayToProcess (defaults vtkRAPArrays' names):
+ * - 0: cell "RegionId" (required);
+ * - 1: cell "RAPMotion" (unit motion per cell; without it the mean of the
+ *   cell's point "RAPDirection");
+ * - 2: point "RAPDirection" (required without RAPMotion);
+ * - 3: cell "RAPSlice" (optional).
+ * The Set...ArrayName methods below forward to these. A present array of
+ * another shape (components, or tuples other than one per cell or point) is
+ * an error. Output: the input with, in turned regions, RAPSlice
  * turned by the same angle (NumberOfDirections / Symmetry slices per turn, so
  * vtkRAPMapper draws the turned motion), RAPMotion turned, and RAPDirection
  * turned at points whose first cell lies in a turned region; plus a cell
@@ -143,18 +149,35 @@ public:
   ///@}
 
   ///@{
-  /** Array names (defaults in the class description). */
-  vtkSetStringMacro(RegionArrayName);
-  vtkGetStringMacro(RegionArrayName);
-  vtkSetStringMacro(DirectionArrayName);
-  vtkGetStringMacro(DirectionArrayName);
-  vtkSetStringMacro(SliceArrayName);
-  vtkGetStringMacro(SliceArrayName);
-  vtkSetStringMacro(MotionArrayName);
-  vtkGetStringMacro(MotionArrayName);
+  /**
+   * The input arrays 0 to 3 by name (see the class description): these
+   * forward to SetInputArrayToProcess in the contract's association; null or
+   * empty asks for none (the getters then give nullptr).
+   */
+  void SetRegionArrayName(const char* name);
+  const char* GetRegionArrayName();
+  void SetMotionArrayName(const char* name);
+  const char* GetMotionArrayName();
+  void SetDirectionArrayName(const char* name);
+  const char* GetDirectionArrayName();
+  void SetSliceArrayName(const char* name);
+  const char* GetSliceArrayName();
+  ///@}
+
+  ///@{
+  /** The output cell array of the regions' turns (default "FlowReversed"). */
   vtkSetStringMacro(ReversedArrayName);
   vtkGetStringMacro(ReversedArrayName);
   ///@}
+
+  /** The input array indices, for SetInputArrayToProcess. */
+  enum InputArrayIndex
+  {
+    REGION_INPUT = 0,
+    MOTION_INPUT = 1,
+    DIRECTION_INPUT = 2,
+    SLICE_INPUT = 3
+  };
 
   ///@{
   /** What the last update did. */
@@ -204,10 +227,6 @@ protected:
   int NumberOfDirections;
   double SideOffset;
   int MaximumBufferSize;
-  char* RegionArrayName;
-  char* DirectionArrayName;
-  char* SliceArrayName;
-  char* MotionArrayName;
   char* ReversedArrayName;
   int NumberOfRegions;
   int NumberOfReversedRegions;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <queue>
+#include <sstream>
 #include <unordered_map>
 
 namespace rap
@@ -495,11 +496,20 @@ namespace
 constexpr int kShortLoop = 8;
 }
 
-CurveEdges::CurveEdges(const CurveSnap& snap, std::vector<char> blocked, double tolerance)
+std::string CurveTooFar(double distance, double share, double diagonal)
+{
+  std::ostringstream text;
+  text << distance << " from the surface, farther than the tolerance " << share * diagonal
+       << " (CurveTolerance " << share << " of the bounding-box diagonal)";
+  return text.str();
+}
+
+CurveEdges::CurveEdges(const CurveSnap& snap, std::vector<char> blocked, double curveTolerance)
   : Snapper(snap)
   , Mesh(snap.GetMesh())
   , Blocked(std::move(blocked))
-  , Tolerance(tolerance)
+  , Share(curveTolerance)
+  , Tolerance(curveTolerance * snap.GetMesh().BoundsDiagonal())
   , Edges(snap.GetMesh().NumberOfEdges(), 0)
   , Position(snap.GetMesh().NumberOfVertices(), -1)
 {
@@ -536,10 +546,18 @@ int CurveEdges::Snap(const Vec3& x, int face, std::string& error) const
   }
   if (vertex < 0 || distance > this->Tolerance)
   {
-    error = "a salient-curve point (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
-      ", " + std::to_string(x.z()) + ") is " +
-      (vertex < 0 ? std::string("not near") : std::to_string(distance) + " from") +
-      " the surface; the curve tolerance is " + std::to_string(this->Tolerance);
+    std::ostringstream text;
+    text << "a salient-curve point (" << x.x() << ", " << x.y() << ", " << x.z() << ") is ";
+    if (vertex < 0)
+    {
+      text << "not near the surface (CurveTolerance " << this->Share
+           << " of the bounding-box diagonal, " << this->Tolerance << ")";
+    }
+    else
+    {
+      text << CurveTooFar(distance, this->Share, this->Mesh.BoundsDiagonal());
+    }
+    error = text.str();
     return -1;
   }
   return vertex;

@@ -187,9 +187,11 @@ class VTKRAPFILTERS_EXPORT CurveEdges
 public:
   /**
    * blocked: per mesh edge, non-zero where no curve may run (empty: none).
+   * curveTolerance: how far a sample may be from the surface, as a share of
+   * the mesh's bounding-box diagonal (vtkRAPOrient's CurveTolerance).
    * The snapper (and its mesh) must outlive this object.
    */
-  CurveEdges(const CurveSnap& snap, std::vector<char> blocked, double tolerance);
+  CurveEdges(const CurveSnap& snap, std::vector<char> blocked, double curveTolerance);
 
   /**
    * Adds one polyline; locations is empty or holds one per point (unknown
@@ -217,12 +219,21 @@ private:
   const CurveSnap& Snapper;
   const SurfaceMesh& Mesh;
   std::vector<char> Blocked;
+  double Share;
   double Tolerance;
   std::vector<signed char> Edges;
   int Gaps = 0;
   std::vector<int> Walk;
   std::vector<int> Position; // per vertex: its place in Walk, or -1
 };
+
+/**
+ * The one wording of a curve point too far from the surface, for every stage
+ * that snaps curves (vtkRAPOrient through CurveEdges, vtkTensorFieldPropagate):
+ * "<distance> from the surface, farther than the tolerance <share * diagonal>
+ * (CurveTolerance <share> of the bounding-box diagonal)".
+ */
+VTKRAPFILTERS_EXPORT std::string CurveTooFar(double distance, double share, double diagonal);
 
 /**
  * The point of triangle abc nearest to p (Ericson, Real-Time Collision

@@ -1,5 +1,7 @@
 #include "rapPolyData.h"
 
+#include "rapArrayRanges.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -527,11 +529,22 @@ std::vector<MeshLocation> ReadCurveLocations(vtkPolyData* curves, const PolyData
   locations.resize(static_cast<size_t>(n));
   const double tolerance = 1e-4 * mesh.Mesh.MeanEdgeLength();
   const vtkIdType inputPoints = mesh.NumberOfInputPoints();
+  // The ends' ids and the weights as doubles (as GetComponent gives them),
+  // read through the arrays' own types.
+  std::vector<double> ends(2 * static_cast<size_t>(n)), weight(static_cast<size_t>(n));
+  DispatchArray(edges, [&](auto* typed) {
+    const auto values = vtk::DataArrayValueRange<2>(typed);
+    std::copy(values.cbegin(), values.cend(), ends.begin());
+  });
+  DispatchArray(weights, [&](auto* typed) {
+    const auto values = vtk::DataArrayValueRange<1>(typed);
+    std::copy(values.cbegin(), values.cend(), weight.begin());
+  });
   vtkSMPTools::For(0, n, [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType i = first; i < last; ++i)
     {
-      const double p0 = edges->GetComponent(i, 0), p1 = edges->GetComponent(i, 1);
-      const double w = weights->GetComponent(i, 0);
+      const double p0 = ends[2 * i], p1 = ends[2 * i + 1];
+      const double w = weight[i];
       if (!(p0 >= 0.0 && p0 < inputPoints && p1 >= 0.0 && p1 < inputPoints && w >= 0.0 &&
             w <= 1.0))
       {
@@ -589,9 +602,18 @@ bool ReadVectors(vtkDataArray* array, std::vector<Vec3>& values, std::string& er
   }
   const vtkIdType n = array->GetNumberOfTuples();
   values.resize(static_cast<size_t>(n));
+  DispatchArray(array, [&](auto* typed) {
+    const auto tuples = vtk::DataArrayTupleRange<3>(typed);
+    vtkIdType i = 0;
+    for (const auto tuple : tuples)
+    {
+      values[i++] = Vec3(static_cast<double>(tuple[0]),
+        static_cast<double>(tuple[1]),
+        static_cast<double>(tuple[2]));
+    }
+  });
   for (vtkIdType i = 0; i < n; ++i)
   {
-    array->GetTuple(i, values[i].data());
     if (!values[i].allFinite())
     {
       error = "array '" + std::string(array->GetName() ? array->GetName() : "") +
@@ -622,21 +644,32 @@ bool ReadSymmetricTensors(
   }
   const vtkIdType n = array->GetNumberOfTuples();
   values.resize(static_cast<size_t>(n));
-  double t[9];
+  // Read through the array's own type.
+  DispatchArray(array, [&](auto* typed) {
+    const auto tuples = vtk::DataArrayTupleRange(typed);
+    double t[9];
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const auto tuple = tuples[i];
+      for (int k = 0; k < comps; ++k)
+      {
+        t[k] = static_cast<double>(tuple[k]);
+      }
+      Eigen::Matrix3d& m = values[i];
+      if (comps == 6)
+      {
+        m << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
+      }
+      else
+      {
+        m << t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8];
+        m = 0.5 * (m + m.transpose()).eval();
+      }
+    }
+  });
   for (vtkIdType i = 0; i < n; ++i)
   {
-    array->GetTuple(i, t);
-    Eigen::Matrix3d& m = values[i];
-    if (comps == 6)
-    {
-      m << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
-    }
-    else
-    {
-      m << t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8];
-      m = 0.5 * (m + m.transpose()).eval();
-    }
-    if (!m.allFinite())
+    if (!values[i].allFinite())
     {
       error = "array '" + name + "' has a NaN or infinite value at tuple " + std::to_string(i);
       values.clear();

@@ -1,5 +1,6 @@
 #include "rapOrientArrays.h"
 
+#include "rapArrayRanges.h"
 #include "rapCurveSnap.h"
 #include "rapTileFrame.h"
 #include "vtkRAPArrays.h"
@@ -456,8 +457,13 @@ bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry
 // curveEdges[e] is +1 where a curve runs along edge e's half-edge
 // mesh.EdgeHalfEdgeOf(e), -1 where it runs against it; gaps counts where a
 // curve was split. False with an error for curves too far from the surface.
-bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tolerance,
-  const char* edgeArray, const char* weightArray, std::vector<signed char>& curveEdges, int& gaps,
+bool SnapCurves(const rap::PolyDataMesh& pmesh,
+  vtkPolyData* curves,
+  double curveTolerance,
+  const char* edgeArray,
+  const char* weightArray,
+  std::vector<signed char>& curveEdges,
+  int& gaps,
   std::string& error)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
@@ -474,9 +480,22 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tole
   }
   const rap::CurveSnap snap(mesh);
   // Diagonals inside quad cells are no edges of the surface.
-  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), tolerance);
+  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), curveTolerance);
   const std::vector<rap::MeshLocation> locations =
     rap::ReadCurveLocations(curves, pmesh, edgeArray, weightArray);
+  // The curves' points, read once through their array's own type.
+  std::vector<rap::Vec3> curvePoints(static_cast<size_t>(curves->GetNumberOfPoints()));
+  if (curves->GetPoints())
+  {
+    rap::DispatchArray(curves->GetPoints()->GetData(), [&](auto* typed) {
+      vtkIdType i = 0;
+      for (const auto p : vtk::DataArrayTupleRange<3>(typed))
+      {
+        curvePoints[i++] = rap::Vec3(
+          static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2]));
+      }
+    });
+  }
   auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
   std::vector<rap::Vec3> points;
   std::vector<rap::MeshLocation> where;
@@ -489,7 +508,7 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tole
     where.clear();
     for (vtkIdType k = 0; k < n; ++k)
     {
-      curves->GetPoint(ids[k], points[k].data());
+      points[k] = curvePoints[ids[k]];
       if (!locations.empty())
       {
         where.push_back(locations[ids[k]]);

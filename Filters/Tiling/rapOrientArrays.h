@@ -42,12 +42,19 @@ VTKRAPFILTERS_EXPORT bool ReadField(const PolyDataMesh& pmesh, vtkDataArray* arr
  * curveEdges[e] is +1 where a curve runs along edge e's half-edge
  * mesh.EdgeHalfEdgeOf(e), -1 where it runs against it; gaps counts where a
  * curve was split. Curves that carry their mesh location (edgeArray,
- * weightArray, as vtkCrestLines writes them) keep it. False with an error for
- * curves farther than tolerance (a distance) from the surface.
+ * weightArray, as vtkCrestLines writes them, checked by the caller; null
+ * names: none) keep it. False with an error (rap::CurveTooFar's wording) for
+ * curves farther than curveTolerance, a share of the bounding-box diagonal,
+ * from the surface.
  */
-VTKRAPFILTERS_EXPORT bool SnapCurves(const PolyDataMesh& pmesh, vtkPolyData* curves,
-  double tolerance, const char* edgeArray, const char* weightArray,
-  std::vector<signed char>& curveEdges, int& gaps, std::string& error);
+VTKRAPFILTERS_EXPORT bool SnapCurves(const PolyDataMesh& pmesh,
+  vtkPolyData* curves,
+  double curveTolerance,
+  const char* edgeArray,
+  const char* weightArray,
+  std::vector<signed char>& curveEdges,
+  int& gaps,
+  std::string& error);
 
 // The input's polygons: how many, how many are quads (not strips of four
 // points) and their mean side length, and the most corners of a cell.

@@ -1,6 +1,7 @@
 #include "vtkPVRAPOrient.h"
 
 #include "rapPieceGather.h"
+#include "vtkRAPArrays.h"
 #include "vtkDataObject.h"
 #include "vtkObjectFactory.h"
 
@@ -8,8 +9,12 @@ vtkStandardNewMacro(vtkPVRAPOrient);
 
 void vtkPVRAPOrient::SetFieldArrayName(const char* name)
 {
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name ? name : "FieldTensor");
+  // The field is a user's choice: 3-vectors or tensors, FieldTensor by default.
+  this->SetInputArrayToProcess(0,
+    0,
+    0,
+    vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    name ? name : vtkRAPArrays::GetName(vtkRAPArrays::FIELD_TENSOR));
 }
 
 int vtkPVRAPOrient::RequestData(

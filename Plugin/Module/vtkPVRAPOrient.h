@@ -21,7 +21,10 @@ public:
   static vtkPVRAPOrient* New();
   vtkTypeMacro(vtkPVRAPOrient, vtkRAPOrient);
 
-  /** The point field by name (ParaView's array list): SetInputArrayToProcess(0, ...). */
+  /**
+   * The point field by name: SetInputArrayToProcess(0, ...) (null:
+   * vtkRAPArrays' FieldTensor). The plugin's XML sets input array 0 itself.
+   */
   void SetFieldArrayName(const char* name);
 
   vtkPVRAPOrient(const vtkPVRAPOrient&) = delete;

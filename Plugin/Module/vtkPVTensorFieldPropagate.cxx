@@ -31,12 +31,32 @@ void vtkPVTensorFieldPropagate::SetGuidanceArrayName(const char* name)
     }
     return;
   }
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+  this->Superclass::SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
 }
 
 void vtkPVTensorFieldPropagate::SetMaskArrayName(const char* name)
 {
-  this->SetConstraintMaskArrayName(IsNone(name) ? "" : name);
+  this->SetConstraintMaskArrayName(IsNone(name) ? nullptr : name);
+}
+
+void vtkPVTensorFieldPropagate::SetInputArrayToProcess(int idx,
+  int port,
+  int connection,
+  int fieldAssociation,
+  const char* name)
+{
+  if (IsNone(name) && idx == 0)
+  {
+    this->SetGuidanceArrayName(nullptr);
+  }
+  else if (IsNone(name) && idx == 1)
+  {
+    this->SetConstraintMaskArrayName(nullptr);
+  }
+  else
+  {
+    this->Superclass::SetInputArrayToProcess(idx, port, connection, fieldAssociation, name);
+  }
 }
 
 void vtkPVTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)

@@ -3,13 +3,13 @@
  * @brief   vtkTensorFieldPropagate with its optional arrays chosen by name,
  *          "None" for none, as ParaView's array lists give them.
  *
- * vtkTensorFieldPropagate reads a guidance array only when one is requested
- * with SetInputArrayToProcess, and a constraint mask only when its name is not
- * empty; ParaView's array-list widgets always send a name, "None" when the
- * user picks none. SetGuidanceArrayName and SetMaskArrayName turn "None" (or
- * an empty name) into no request. Under MPI it runs on rank 0 on the
- * gathered pieces (rapPieceGather.h). Everything else is
- * vtkTensorFieldPropagate's.
+ * vtkTensorFieldPropagate reads a guidance array (input array 0) and a
+ * constraint mask (input array 1) only when one is requested with
+ * SetInputArrayToProcess; ParaView's array-list widgets always send a name,
+ * "None" when the user picks none. SetInputArrayToProcess here (what the
+ * XML's array lists call), SetGuidanceArrayName and SetMaskArrayName turn
+ * "None" (or an empty name) for input array 0 or 1 into no request. Under MPI it runs on rank 0 on
+ * the gathered pieces (rapPieceGather.h). Everything else is vtkTensorFieldPropagate's.
  *
  * @sa vtkTensorFieldPropagate
  */
@@ -30,6 +30,14 @@ public:
   void SetGuidanceArrayName(const char* name);
   /** Point array marking hard constraints; "None": none. */
   void SetMaskArrayName(const char* name);
+
+  using Superclass::SetInputArrayToProcess;
+  /** "None" or an empty name for input array 0 or 1: no request (see above). */
+  void SetInputArrayToProcess(int idx,
+    int port,
+    int connection,
+    int fieldAssociation,
+    const char* name) override;
 
   vtkPVTensorFieldPropagate(const vtkPVTensorFieldPropagate&) = delete;
   void operator=(const vtkPVTensorFieldPropagate&) = delete;

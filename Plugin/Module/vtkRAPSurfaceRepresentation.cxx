@@ -8,10 +8,12 @@
 #include "vtkPVView.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRAPArrays.h"
 #include "vtkRAPCompositeMapper.h"
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 vtkStandardNewMacro(vtkRAPSurfaceRepresentation);
 
@@ -135,11 +137,16 @@ int vtkRAPSurfaceRepresentation::ProcessViewRequest(vtkInformationRequestKey* re
 }
 
 namespace {
-// What vtkFlowAdjust needs of a block (vtkRAPOrient's output has it all).
+// What vtkFlowAdjust needs of a block (vtkRAPOrient's output has it all):
+// the contract's arrays in their shape.
 bool HasOrientArrays(vtkPolyData* pd)
 {
-  return pd && pd->GetNumberOfCells() > 0 && pd->GetCellData()->GetArray("RegionId") &&
-         (pd->GetCellData()->GetArray("RAPMotion") || pd->GetPointData()->GetArray("RAPDirection"));
+  auto has = [pd](int array) {
+    std::string error;
+    return vtkRAPArrays::Find(pd, array, nullptr, error) != nullptr;
+  };
+  return pd && pd->GetNumberOfCells() > 0 && has(vtkRAPArrays::REGION_ID) &&
+         (has(vtkRAPArrays::RAP_MOTION) || has(vtkRAPArrays::RAP_DIRECTION));
 }
 
 // Copies what vtkFlowAdjust reads of a camera; true if anything changed.

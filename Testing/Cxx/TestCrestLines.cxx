@@ -587,6 +587,36 @@ TEST(vtkCrestLines, OutputArraysAndReuseOfCurvatureArrays)
   reuse->Update();
   EXPECT_FALSE(reuse->GetComputedCurvatures());
   EXPECT_NE(reuse->GetOutput()->GetCellData()->GetArray("Kind"), nullptr);
+  // ... and give exactly the same lines.
+  ASSERT_EQ(reuse->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    out->GetPoint(p, a);
+    reuse->GetOutput()->GetPoint(p, b);
+    ASSERT_LT(std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]), 1e-12);
+  }
+
+  // A curvature array of another shape than the contract's is an error
+  // naming the stage, the array and its input index, with an empty output.
+  curvatures->Update();
+  vtkNew<vtkPolyData> misshapen;
+  misshapen->ShallowCopy(curvatures->GetOutput());
+  vtkNew<vtkDoubleArray> two;
+  two->SetName("EMax");
+  two->SetNumberOfComponents(2);
+  two->SetNumberOfTuples(misshapen->GetNumberOfPoints());
+  two->Fill(0.0);
+  misshapen->GetPointData()->AddArray(two);
+  vtkNew<vtkCrestLines> bad;
+  MessageLog log(bad);
+  bad->SetInputData(misshapen);
+  bad->SetInputArrayToProcess(4, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "EMax");
+  bad->Update();
+  EXPECT_TRUE(log.HasError("vtkCrestLines: point array 'EMax' has 2 components; expected 1 "
+                           "(input array 4, MaxCurvatureDerivative)"))
+    << log.Errors;
+  EXPECT_EQ(bad->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(vtkCrestLines, EditingWithThresholdAndAppend)

@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSOADataArrayTemplate.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
@@ -572,4 +573,186 @@ TEST(FlowAdjust, BadArraysAreErrors)
   pastTheEnd->GetCellData()->GetArray("RegionId")->InsertNextTuple1(10);
   pastTheEnd->GetCellData()->GetArray("RAPSlice")->InsertNextTuple1(9);
   expect(pastTheEnd, "refers to point 999, but the mesh has 21 points");
+}
+
+namespace {
+// A copy of array under another name, as a structure-of-arrays double array
+// (another memory layout than the stages write: the generic read path).
+vtkSmartPointer<vtkDataArray> RenamedCopy(vtkDataArray* array, const char* name)
+{
+  auto copy = vtkSmartPointer<vtkSOADataArrayTemplate<double>>::New();
+  copy->SetNumberOfComponents(array->GetNumberOfComponents());
+  copy->SetNumberOfTuples(array->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < array->GetNumberOfComponents(); ++k)
+    {
+      copy->SetComponent(i, k, array->GetComponent(i, k));
+    }
+  }
+  copy->SetName(name);
+  return copy;
+}
+
+// Every value of a and b, which must match exactly.
+void ExpectSameValues(vtkDataArray* a, vtkDataArray* b, const char* what)
+{
+  ASSERT_NE(a, nullptr) << what;
+  ASSERT_NE(b, nullptr) << what;
+  ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples()) << what;
+  ASSERT_EQ(a->GetNumberOfComponents(), b->GetNumberOfComponents()) << what;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+    {
+      ASSERT_EQ(a->GetComponent(i, k), b->GetComponent(i, k)) << what << " " << i << " " << k;
+    }
+  }
+}
+}
+
+// The four input arrays chosen with SetInputArrayToProcess under other names
+// (and in another memory layout) give exactly the output of the defaults,
+// with the turned arrays under the input's names; the Set...ArrayName
+// methods forward to the same requests.
+TEST(FlowAdjust, RenamedInputArraysGiveTheSameOutput)
+{
+  auto strips = Strips(4, 4);
+  // A slightly wavy sheet, motions with a sideways part: every turn changes values.
+  for (vtkIdType p = 0; p < strips->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    strips->GetPoint(p, x);
+    x[2] = 0.03 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1]);
+    strips->GetPoints()->SetPoint(p, x);
+  }
+  SetMotions(strips, [](double x) { return x < 2.0 ? 1.0 : -1.0; });
+  vtkDataArray* motion = strips->GetCellData()->GetArray("RAPMotion");
+  for (vtkIdType c = 0; c < motion->GetNumberOfTuples(); ++c)
+  {
+    motion->SetComponent(c, 0, 0.1 * std::sin(static_cast<double>(c)));
+  }
+  for (vtkIdType c = 0; c < strips->GetNumberOfCells(); c += 7)
+  {
+    strips->GetCellData()->GetArray("RAPSlice")->SetComponent(c, 0, -1.0); // no pattern
+  }
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(2.0, 0.5, 5.0);
+  camera->SetFocalPoint(2.0, 0.5, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+
+  vtkNew<vtkFlowAdjust> byDefault;
+  byDefault->SetInputData(strips);
+  byDefault->SetCurvesData(Line(strips, 2.0));
+  byDefault->SetCamera(camera);
+  byDefault->SetImageSize(300, 300);
+  byDefault->Update();
+  ASSERT_GT(byDefault->GetNumberOfReversedRegions(), 0);
+
+  vtkNew<vtkPolyData> renamed;
+  renamed->CopyStructure(strips);
+  const char* cellNames[][2] = {
+    { "RegionId", "Zone" }, { "RAPMotion", "Drift" }, { "RAPSlice", "Wedge" }
+  };
+  for (const auto& names : cellNames)
+  {
+    renamed->GetCellData()->AddArray(
+      RenamedCopy(strips->GetCellData()->GetArray(names[0]), names[1]));
+  }
+  renamed->GetPointData()->AddArray(
+    RenamedCopy(strips->GetPointData()->GetArray("RAPDirection"), "Heading"));
+  vtkNew<vtkFlowAdjust> byName;
+  byName->SetInputData(renamed);
+  byName->SetCurvesData(Line(renamed, 2.0));
+  byName->SetCamera(camera);
+  byName->SetImageSize(300, 300);
+  byName->SetInputArrayToProcess(
+    vtkFlowAdjust::REGION_INPUT, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Zone");
+  byName->SetInputArrayToProcess(
+    vtkFlowAdjust::MOTION_INPUT, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Drift");
+  byName->SetInputArrayToProcess(
+    vtkFlowAdjust::DIRECTION_INPUT, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Heading");
+  byName->SetSliceArrayName("Wedge"); // the forwarding setter
+  EXPECT_STREQ(byName->GetRegionArrayName(), "Zone");
+  EXPECT_STREQ(byName->GetSliceArrayName(), "Wedge");
+  byName->Update();
+
+  EXPECT_EQ(byName->GetNumberOfRegions(), byDefault->GetNumberOfRegions());
+  EXPECT_EQ(byName->GetNumberOfReversedRegions(), byDefault->GetNumberOfReversedRegions());
+  EXPECT_EQ(byName->GetFinalEnergy(), byDefault->GetFinalEnergy());
+  EXPECT_EQ(byName->GetOppositeShare(), byDefault->GetOppositeShare());
+  EXPECT_EQ(byName->GetNeutralShare(), byDefault->GetNeutralShare());
+  vtkPolyData* a = byDefault->GetOutput();
+  vtkPolyData* b = byName->GetOutput();
+  ExpectSameValues(a->GetCellData()->GetArray("FlowReversed"),
+    b->GetCellData()->GetArray("FlowReversed"),
+    "FlowReversed");
+  ExpectSameValues(
+    a->GetCellData()->GetArray("RAPMotion"), b->GetCellData()->GetArray("Drift"), "motion");
+  ExpectSameValues(
+    a->GetCellData()->GetArray("RAPSlice"), b->GetCellData()->GetArray("Wedge"), "slice");
+  ExpectSameValues(a->GetPointData()->GetArray("RAPDirection"),
+    b->GetPointData()->GetArray("Heading"),
+    "direction");
+  // The turns did change the motions (the comparison is not of copies).
+  int turned = 0;
+  for (vtkIdType c = 0; c < motion->GetNumberOfTuples(); ++c)
+  {
+    turned +=
+      a->GetCellData()->GetArray("RAPMotion")->GetComponent(c, 1) != motion->GetComponent(c, 1);
+  }
+  EXPECT_GT(turned, 0);
+}
+
+// A present input array of the wrong shape is one error line naming the
+// stage, the array, its input index and what is wrong; a request for another
+// association is one too.
+TEST(FlowAdjust, MisshapenInputArraysSayWhich)
+{
+  auto expect = [](vtkPolyData* input,
+                  const std::function<void(vtkFlowAdjust*)>& set,
+                  const std::string& message) {
+    vtkNew<vtkFlowAdjust> adjust;
+    rap::test::MessageLog log(adjust);
+    adjust->SetInputData(input);
+    auto camera = TopView(1.5);
+    adjust->SetCamera(camera);
+    set(adjust);
+    adjust->Update();
+    EXPECT_TRUE(log.HasError(message)) << "wanted '" << message << "', got '" << log.Errors << "'";
+    // One error, its reason on one line.
+    const size_t first = log.Errors.find("ERROR:");
+    EXPECT_EQ(log.Errors.find("ERROR:", first + 1), std::string::npos) << log.Errors;
+    const size_t at = log.Errors.find(message);
+    EXPECT_EQ(log.Errors.find('\n', at), log.Errors.find_first_of('\n', at + message.size()))
+      << log.Errors;
+    EXPECT_EQ(adjust->GetOutput()->GetNumberOfPoints(), 0);
+  };
+  auto strips = Strips(3, 2);
+  vtkNew<vtkDoubleArray> twoComponents;
+  twoComponents->SetName("Flat");
+  twoComponents->SetNumberOfComponents(2);
+  twoComponents->SetNumberOfTuples(strips->GetNumberOfCells());
+  twoComponents->Fill(1.0);
+  strips->GetCellData()->AddArray(twoComponents);
+  expect(
+    strips,
+    [](vtkFlowAdjust* a) { a->SetMotionArrayName("Flat"); },
+    "vtkFlowAdjust: cell array 'Flat' has 2 components; expected 3 (input array 1, RAPMotion)");
+  expect(
+    strips,
+    [](vtkFlowAdjust* a) { a->SetRegionArrayName("Flat"); },
+    "vtkFlowAdjust: cell array 'Flat' has 2 components; expected 1 (input array 0, RegionId)");
+  expect(
+    strips,
+    [](vtkFlowAdjust* a) {
+      a->SetInputArrayToProcess(
+        vtkFlowAdjust::REGION_INPUT, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "RegionId");
+    },
+    "vtkFlowAdjust: input array 0 ('RegionId', RegionId) must be a cell array, not a point array");
+  // No region array asked for: the surface has none.
+  expect(
+    strips,
+    [](vtkFlowAdjust* a) { a->SetRegionArrayName(nullptr); },
+    "the surface has no cell array '(none)'");
 }

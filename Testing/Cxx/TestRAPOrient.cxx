@@ -598,7 +598,10 @@ TEST(RAPOrient, CurveToleranceIsAShareOfTheDiagonalAsInPropagate)
         << "scale " << scale << " lift " << lift << ": " << propagateLog.Errors;
       EXPECT_EQ(out->GetNumberOfPoints() > 0, taken)
         << "scale " << scale << " lift " << lift << ": " << orientLog.Errors;
-      EXPECT_EQ(orientLog.HasError("the curve tolerance is"), !taken) << orientLog.Errors;
+      // One wording in both stages: the distance, the share and the limit.
+      EXPECT_EQ(orientLog.HasError("farther than the tolerance"), !taken) << orientLog.Errors;
+      EXPECT_EQ(orientLog.HasError("(CurveTolerance 0.01 of the bounding-box diagonal)"), !taken)
+        << orientLog.Errors;
       EXPECT_EQ(propagateLog.HasError("farther than the tolerance"), !taken)
         << propagateLog.Errors;
     }
@@ -1184,6 +1187,102 @@ TEST(RAPOrient, ACurveThatJumpsBetweenSheetsIsSplitWithOneWarning)
   EXPECT_EQ(again->GetNumberOfCurveGaps(), gaps);
 }
 
+// The field and the curves' mesh locations chosen with
+// SetInputArrayToProcess under other names give exactly the output of the
+// defaults (the locations matter here: without them the curve jumps sheets).
+TEST(RAPOrient, RenamedInputArraysGiveTheSameOutput)
+{
+  TwoSheets sheets(true);
+  vtkNew<vtkRAPOrient> byDefault;
+  byDefault->SetCurvesData(sheets.Curve);
+  byDefault->SetRAPSize(0.1);
+  auto expected = RunOrient(byDefault, sheets.Surface);
+  ASSERT_GT(expected->GetNumberOfPoints(), 0);
+  ASSERT_EQ(byDefault->GetNumberOfCurveGaps(), 0);
+
+  vtkNew<vtkPolyData> surface;
+  surface->CopyStructure(sheets.Surface);
+  vtkNew<vtkDoubleArray> flow;
+  flow->DeepCopy(sheets.Surface->GetPointData()->GetArray("FieldDirection"));
+  flow->SetName("Flow");
+  surface->GetPointData()->AddArray(flow);
+  vtkNew<vtkPolyData> curve;
+  curve->CopyStructure(sheets.Curve);
+  for (const char* name : { "SurfaceEdge", "SurfaceEdgeWeight" })
+  {
+    vtkSmartPointer<vtkDataArray> copy =
+      vtk::TakeSmartPointer(sheets.Curve->GetPointData()->GetArray(name)->NewInstance());
+    copy->DeepCopy(sheets.Curve->GetPointData()->GetArray(name));
+    copy->SetName(std::string(name) == "SurfaceEdge" ? "Where" : "How far");
+    curve->GetPointData()->AddArray(copy);
+  }
+  auto run = [&](const std::function<void(vtkRAPOrient*)>& names) {
+    vtkNew<vtkRAPOrient> orient;
+    MessageLog log(orient);
+    orient->SetCurvesData(curve);
+    orient->SetRAPSize(0.1);
+    orient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Flow");
+    names(orient);
+    vtkSmartPointer<vtkPolyData> out = RunOrient(orient, surface);
+    EXPECT_TRUE(log.Errors.empty()) << log.Errors;
+    return std::make_pair(out, orient->GetNumberOfCurveGaps());
+  };
+  const auto byName = run([](vtkRAPOrient* o) {
+    o->SetInputArrayToProcess(1, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Where");
+    o->SetSurfaceEdgeWeightArrayName("How far"); // forwards to input array 2
+    EXPECT_STREQ(o->GetSurfaceEdgeArrayName(), "Where");
+  });
+  ASSERT_EQ(byName.second, 0);
+  vtkPolyData* out = byName.first;
+  for (vtkDataSetAttributes* a : { static_cast<vtkDataSetAttributes*>(expected->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(expected->GetCellData()) })
+  {
+    vtkDataSetAttributes* b = a == expected->GetPointData()
+                                ? static_cast<vtkDataSetAttributes*>(out->GetPointData())
+                                : out->GetCellData();
+    for (const char* name : { "RAPDirection",
+           "RAPSign",
+           "RegionId",
+           "RAPCornerCoordinates",
+           "RAPSlice",
+           "RAPSingular",
+           "RAPMotion" })
+    {
+      vtkDataArray* x = a->GetArray(name);
+      if (!x)
+      {
+        continue;
+      }
+      vtkDataArray* y = b->GetArray(name);
+      ASSERT_NE(y, nullptr) << name;
+      ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues()) << name;
+      for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+      {
+        ASSERT_EQ(x->GetVariantValue(i), y->GetVariantValue(i)) << name << " " << i;
+      }
+    }
+  }
+  // The default names find no locations on these curves: they jump sheets.
+  EXPECT_GT(run([](vtkRAPOrient*) {}).second, 0);
+}
+
+// A curve location array of the wrong shape is one error line naming the
+// stage, the array and its input index.
+TEST_F(RAPOrientBadInput, MisshapenCurveLocations)
+{
+  TwoSheets sheets(true);
+  vtkNew<vtkDoubleArray> three;
+  three->SetName("SurfaceEdge");
+  three->SetNumberOfComponents(3);
+  three->SetNumberOfTuples(sheets.Curve->GetNumberOfPoints());
+  three->Fill(0.0);
+  sheets.Curve->GetPointData()->AddArray(three); // replaces the 2-component one
+  Expect(sheets.Surface,
+    "vtkRAPOrient: the salient curves' point array 'SurfaceEdge' has 3 components; expected 2 "
+    "(input array 1, SurfaceEdge)",
+    [&](vtkRAPOrient* o) { o->SetCurvesData(sheets.Curve); });
+}
+
 TEST(RAPOrient, NonManifoldEdgeIsSplitAndTiled)
 {
   // A fin: a third triangle on the interior edge (1, 4) of a plane. Any
@@ -1236,8 +1335,15 @@ TEST_F(RAPOrientBadInput, CurveFarFromTheSurface)
   line->InsertNextCell(2, ids);
   curve->SetPoints(points);
   curve->SetLines(line);
-  Expect(Sphere(), "from the surface; the curve tolerance is",
-    [&](vtkRAPOrient* o) { o->SetCurvesData(curve); });
+  // The distance, the limit and the share, as vtkTensorFieldPropagate says it.
+  for (const char* said : { "from the surface, farther than the tolerance ",
+         " (CurveTolerance 0.02 of the bounding-box diagonal)" })
+  {
+    Expect(Sphere(), said, [&](vtkRAPOrient* o) {
+      o->SetCurvesData(curve);
+      o->SetCurveTolerance(0.02);
+    });
+  }
 }
 
 TEST_F(RAPOrientBadInput, EmptyMesh)

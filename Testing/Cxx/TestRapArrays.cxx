@@ -10,10 +10,13 @@
 #include "vtkCellData.h"
 #include "vtkCrestLines.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFlowAdjust.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPrincipalCurvatures.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPOrient.h"
 #include "vtkTensorFieldPropagate.h"
@@ -98,6 +101,18 @@ TEST(RapArrays, EveryStageWritesTheContract)
   vtkPolyData* curves = crests->GetOutput();
   ASSERT_GT(curves->GetNumberOfCells(), 0);
   using A = vtkRAPArrays;
+  vtkNew<vtkPrincipalCurvatures> curvatures;
+  curvatures->SetInputConnection(flower->GetOutputPort());
+  curvatures->Update();
+  ExpectCarries(curvatures->GetOutput(),
+    { A::MAX_CURVATURE,
+      A::MIN_CURVATURE,
+      A::MAX_CURVATURE_DIRECTION,
+      A::MIN_CURVATURE_DIRECTION,
+      A::CURVATURE_TENSOR,
+      A::MAX_CURVATURE_DERIVATIVE,
+      A::MIN_CURVATURE_DERIVATIVE },
+    "vtkPrincipalCurvatures");
   ExpectCarries(curves,
     { A::CREST_TYPE, A::CREST_STRENGTH, A::CREST_LENGTH, A::CURVE_ID, A::CREST_TANGENT,
       A::SURFACE_EDGE, A::SURFACE_EDGE_WEIGHT },
@@ -130,6 +145,63 @@ TEST(RapArrays, EveryStageWritesTheContract)
   half->GetCellData()->AddArray(fewer->GetCellData()->GetArray("RAPSlice"));
   EXPECT_EQ(A::Find(half, A::RAP_SLICE, nullptr, error), nullptr);
   EXPECT_NE(error.find("the data has 0 cells"), std::string::npos) << error;
+}
+
+// The input-array side of the contract: SetInputArray asks a stage for an
+// array in the contract's association (the default name, another one, or
+// none), GetInputArrayName tells what it asks for, FindInput reads it back
+// through Find with the input index in the message.
+TEST(RapArrays, InputArraysThroughSetInputArrayToProcess)
+{
+  using A = vtkRAPArrays;
+  vtkNew<vtkFlowAdjust> stage;
+  // The stages' defaults are the contract's names.
+  EXPECT_STREQ(A::GetInputArrayName(stage, vtkFlowAdjust::REGION_INPUT), "RegionId");
+  EXPECT_STREQ(A::GetInputArrayName(stage, vtkFlowAdjust::DIRECTION_INPUT), "RAPDirection");
+  vtkNew<vtkRAPOrient> orient;
+  EXPECT_STREQ(orient->GetSurfaceEdgeArrayName(), "SurfaceEdge");
+  EXPECT_STREQ(A::GetInputArrayName(orient, 0), "FieldTensor");
+  vtkNew<vtkCrestLines> crests;
+  EXPECT_STREQ(A::GetInputArrayName(crests, 4), "MaxCurvatureDerivative");
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  EXPECT_STREQ(propagate->GetSurfaceEdgeWeightArrayName(), "SurfaceEdgeWeight");
+  EXPECT_EQ(propagate->GetConstraintMaskArrayName(), nullptr);
+
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(4);
+  data->SetPoints(points);
+  vtkNew<vtkDoubleArray> zone;
+  zone->SetName("Zone");
+  zone->SetNumberOfTuples(4);
+  zone->Fill(1.0);
+  data->GetPointData()->AddArray(zone);
+  std::string error;
+  A::SetInputArray(stage, 0, 0, A::RAP_SIGN, "Zone");
+  EXPECT_STREQ(A::GetInputArrayName(stage, 0), "Zone");
+  EXPECT_EQ(A::FindInput(stage, 0, data, A::RAP_SIGN, error), zone.Get());
+  EXPECT_TRUE(error.empty()) << error;
+  // Read as a 3-component array: one line with the index and the contract's name.
+  A::SetInputArray(stage, 2, 0, A::RAP_DIRECTION, "Zone");
+  EXPECT_EQ(A::FindInput(stage, 2, data, A::RAP_DIRECTION, error), nullptr);
+  EXPECT_EQ(error, "point array 'Zone' has 1 components; expected 3 (input array 2, RAPDirection)");
+  // Asked for as a point array where the contract has a cell array.
+  stage->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Zone");
+  EXPECT_EQ(A::FindInput(stage, 3, data, A::RAP_SLICE, error), nullptr);
+  EXPECT_NE(error.find("must be a cell array, not a point array"), std::string::npos) << error;
+  // Absent, or asked for none: no array and no error.
+  A::SetInputArray(stage, 0, 0, A::RAP_SIGN, "Nowhere");
+  EXPECT_EQ(A::FindInput(stage, 0, data, A::RAP_SIGN, error), nullptr);
+  EXPECT_TRUE(error.empty());
+  const vtkMTimeType before = stage->GetMTime();
+  A::SetInputArray(stage, 0, 0, A::RAP_SIGN, "");
+  EXPECT_GT(stage->GetMTime(), before);
+  EXPECT_EQ(A::GetInputArrayName(stage, 0), nullptr);
+  EXPECT_EQ(A::FindInput(stage, 0, data, A::RAP_SIGN, error), nullptr);
+  EXPECT_TRUE(error.empty());
+  // A null name is the contract's default.
+  A::SetInputArray(stage, 0, 0, A::REGION_ID);
+  EXPECT_STREQ(stage->GetRegionArrayName(), "RegionId");
 }
 
 // The sign rule: UnsignedSlice (what orient writes) and SignedSlice (what

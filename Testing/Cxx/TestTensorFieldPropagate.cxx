@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -921,4 +922,113 @@ TEST(TensorFieldPropagate, ACurveEditReusesTheSurfaceAndStartsFromTheLastField)
   live->SetCurvesData(before);
   live->Update();
   EXPECT_FALSE(live->GetMeshReused());
+}
+
+// The input arrays chosen with SetInputArrayToProcess under other names
+// give exactly the output of the defaults: the curves' mesh locations
+// (input arrays 2 and 3), the guidance and its mask (0 and 1); a location
+// array of the wrong shape is one error naming the stage and the array.
+TEST(TensorFieldPropagate, RenamedInputArraysGiveTheSameOutput)
+{
+  vtkNew<vtkRAPFlowerSource> flower;
+  flower->SetThetaResolution(24);
+  flower->SetPhiResolution(48);
+  flower->OutputTrianglesOn();
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputConnection(flower->GetOutputPort());
+  crests->Update();
+  vtkPolyData* curves = crests->GetOutput();
+  ASSERT_GT(curves->GetNumberOfLines(), 2);
+  flower->Update();
+  // A guidance field with a mask on every seventh point.
+  vtkNew<vtkPolyData> surface;
+  surface->ShallowCopy(flower->GetOutput());
+  vtkNew<vtkIntArray> mask;
+  mask->SetName("Pinned");
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    mask->InsertNextValue(i % 7 == 0 ? 3 : 0);
+  }
+  surface->GetPointData()->AddArray(mask);
+
+  vtkNew<vtkPolyData> renamedCurves;
+  renamedCurves->CopyStructure(curves);
+  for (const char* name : { "SurfaceEdge", "SurfaceEdgeWeight" })
+  {
+    vtkSmartPointer<vtkDataArray> copy =
+      vtk::TakeSmartPointer(curves->GetPointData()->GetArray(name)->NewInstance());
+    copy->DeepCopy(curves->GetPointData()->GetArray(name));
+    copy->SetName((std::string("My") + name).c_str());
+    renamedCurves->GetPointData()->AddArray(copy);
+  }
+  auto run = [&](
+               vtkPolyData* withCurves, const std::function<void(vtkTensorFieldPropagate*)>& set) {
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    rap::test::MessageLog log(propagate);
+    propagate->SetInputData(surface);
+    propagate->SetCurvesData(withCurves);
+    propagate->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "PetalDirection");
+    set(propagate);
+    propagate->Update();
+    EXPECT_TRUE(log.Errors.empty()) << log.Errors;
+    EXPECT_EQ(propagate->GetNumberOfConstrainedPoints() > 0, true);
+    vtkSmartPointer<vtkPolyData> out = propagate->GetOutput();
+    return out;
+  };
+  const auto expected = run(curves, [](vtkTensorFieldPropagate* p) {
+    p->SetConstraintMaskArrayName("Pinned");
+    EXPECT_STREQ(p->GetConstraintMaskArrayName(), "Pinned");
+  });
+  const auto renamed = run(renamedCurves, [](vtkTensorFieldPropagate* p) {
+    p->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Pinned");
+    p->SetInputArrayToProcess(2, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MySurfaceEdge");
+    p->SetSurfaceEdgeWeightArrayName("MySurfaceEdgeWeight");
+    EXPECT_STREQ(p->GetConstraintMaskArrayName(), "Pinned");
+    EXPECT_STREQ(p->GetSurfaceEdgeArrayName(), "MySurfaceEdge");
+  });
+  for (const char* name : { "FieldTensor", "FieldDirection", "FieldMagnitude" })
+  {
+    vtkDataArray* a = expected->GetPointData()->GetArray(name);
+    vtkDataArray* b = renamed->GetPointData()->GetArray(name);
+    ASSERT_TRUE(a && b) << name;
+    ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+    {
+      ASSERT_EQ(a->GetVariantValue(i), b->GetVariantValue(i)) << name << " " << i;
+    }
+  }
+  // Without the mask the guidance is soft everywhere: another field.
+  const auto unmasked = run(curves, [](vtkTensorFieldPropagate* p) {
+    p->SetConstraintMaskArrayName(nullptr);
+    EXPECT_EQ(p->GetConstraintMaskArrayName(), nullptr);
+  });
+  vtkDataArray* a = expected->GetPointData()->GetArray("FieldTensor");
+  vtkDataArray* c = unmasked->GetPointData()->GetArray("FieldTensor");
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    largest = std::max(
+      largest, std::abs(a->GetVariantValue(i).ToDouble() - c->GetVariantValue(i).ToDouble()));
+  }
+  EXPECT_GT(largest, 1e-6);
+
+  // A location array of another shape.
+  vtkNew<vtkPolyData> bad;
+  bad->ShallowCopy(curves);
+  vtkNew<vtkDoubleArray> weights;
+  weights->SetName("SurfaceEdgeWeight");
+  weights->SetNumberOfComponents(2);
+  weights->SetNumberOfTuples(curves->GetNumberOfPoints());
+  weights->Fill(0.0);
+  bad->GetPointData()->AddArray(weights);
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  rap::test::MessageLog log(propagate);
+  propagate->SetInputData(surface);
+  propagate->SetCurvesData(bad);
+  propagate->Update();
+  EXPECT_EQ(propagate->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(log.HasError("bad constraint curves: point array 'SurfaceEdgeWeight' has 2 "
+                           "components; expected 1 (input array 3, SurfaceEdgeWeight)"))
+    << log.Errors;
 }

@@ -43,9 +43,13 @@ domain = orient.GetProperty('Field').SMProperty.GetDomain('array_list')
 listed = [domain.GetString(i) for i in range(domain.GetNumberOfStrings())]
 check('FieldTensor' in listed and 'FieldDirection' in listed,
       "RAP Orient's Field lists the input's point arrays (%s)" % listed)
-check(orient.Field == 'FieldTensor',
+# The input arrays are SetInputArrayToProcess properties, as in ParaView's own filters.
+check(orient.Field.GetArrayName() == 'FieldTensor' and orient.Field.GetAssociation() == 'POINTS',
       "RAP Orient's Field defaults to Tensor Field Propagate's FieldTensor (%s)" % orient.Field)
-check(field.GuidanceArray == 'None', 'Tensor Field Propagate has no guidance array by default')
+check(field.GuidanceArray.GetArrayName() == 'None',
+      'Tensor Field Propagate has no guidance array by default')
+check(field.ConstraintMask.GetArrayName() == 'None',
+      'Tensor Field Propagate has no constraint mask by default')
 
 # The chain's results.
 crest.UpdatePipeline()
@@ -60,6 +64,33 @@ for name in ('RAPCornerCoordinates', 'RAPSlice', 'RAPMotion', 'RegionId'):
 direction = vtk_to_numpy(mesh.GetPointData().GetArray('FieldDirection'))
 along_y = np.median(np.abs(direction[:, 1]))
 check(along_y > 0.95, 'the propagated field runs along the ridge (median |d_y| %.3f)' % along_y)
+
+# Picking the input array in the XML's list works: the field copied under
+# another name, chosen as RAP Orient's Field, gives exactly the same tiles;
+# Tensor Field Propagate guided by FieldDirection with a mask runs too.
+renamed = ProgrammableFilter(Input=field)
+renamed.Script = ("out = self.GetOutput(); out.ShallowCopy(self.GetInput())\n"
+                  "a = out.GetPointData().GetArray('FieldTensor').NewInstance()\n"
+                  "a.DeepCopy(out.GetPointData().GetArray('FieldTensor')); a.SetName('MyTensor')\n"
+                  "out.GetPointData().RemoveArray('FieldTensor')\n"
+                  "out.GetPointData().RemoveArray('FieldDirection')\n"
+                  "out.GetPointData().AddArray(a)")
+chosen = plugin['RAPOrient'](Input=renamed, Curves=crest)
+chosen.Field = ['POINTS', 'MyTensor']
+chosen_mesh = servermanager.Fetch(chosen)
+for name in ('RAPSlice', 'RAPCornerCoordinates', 'RegionId', 'RAPMotion'):
+    a = vtk_to_numpy(mesh.GetCellData().GetArray(name))
+    b = chosen_mesh.GetCellData().GetArray(name)
+    check(b is not None and np.array_equal(a, vtk_to_numpy(b)),
+          "RAP Orient with Field = MyTensor gives the same %s as with FieldTensor" % name)
+guided = plugin['TensorFieldPropagate'](Input=field)
+guided.GuidanceArray = ['POINTS', 'FieldDirection']
+guided_mesh = servermanager.Fetch(guided)
+check(guided_mesh.GetPointData().GetArray('FieldTensor') is not None,
+      'Tensor Field Propagate runs with GuidanceArray picked from the list')
+guided_direction = vtk_to_numpy(guided_mesh.GetPointData().GetArray('FieldDirection'))
+check(np.median(np.abs(guided_direction[:, 1])) > 0.95,
+      'the guided field follows its guidance, along the ridge')
 
 # Expected on-screen motion of each half: the mean RAPMotion of its cells.
 motion = vtk_to_numpy(mesh.GetCellData().GetArray('RAPMotion'))

@@ -3,7 +3,8 @@ import sys
 import unittest
 
 import vtkrap
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 
 
@@ -88,6 +89,68 @@ class VtkrapPackage(unittest.TestCase):
         self.assertEqual(illusion.GetUsedSymmetry(), 2)
         self.assertTrue(all(illusion.GetStageSeconds(i) >= 0.0
                             for i in range(illusion.GetNumberOfStages())))
+
+    def test_stages_read_renamed_arrays_through_set_input_array_to_process(self):
+        # Propagate -> orient on the flower with its field under another name,
+        # chosen by SetInputArrayToProcess from Python: the same tiles as with
+        # the default name; a wrong-shaped array is one error naming the stage.
+        contract = vtkrap.vtkRAPArrays
+        flower = vtkrap.vtkRAPFlowerSource()
+        flower.SetThetaResolution(16)
+        flower.SetPhiResolution(32)
+        flower.OutputTrianglesOn()
+        propagate = vtkrap.vtkTensorFieldPropagate()
+        propagate.SetInputConnection(flower.GetOutputPort())
+        propagate.SetInputArrayToProcess(0, 0, 0, 0, "PetalDirection")
+        propagate.Update()
+        field = propagate.GetOutput()
+        renamed = field.NewInstance()
+        renamed.ShallowCopy(field)
+        tensor = renamed.GetPointData().GetArray(contract.GetName(contract.FIELD_TENSOR))
+        copy = tensor.NewInstance()
+        copy.DeepCopy(tensor)
+        copy.SetName("Stress")
+        renamed.GetPointData().RemoveArray(contract.GetName(contract.FIELD_TENSOR))
+        renamed.GetPointData().RemoveArray(contract.GetName(contract.FIELD_DIRECTION))
+        renamed.GetPointData().AddArray(copy)
+        outputs = []
+        for data, name in ((field, None), (renamed, "Stress")):
+            orient = vtkrap.vtkRAPOrient()
+            orient.SetInputData(data)
+            orient.SetRAPSize(0.2)
+            if name:
+                orient.SetInputArrayToProcess(0, 0, 0, 0, name)
+            orient.Update()
+            outputs.append(orient.GetOutput())
+        self.assertGreater(outputs[0].GetNumberOfCells(), 0)
+        for array in (contract.RAP_SLICE, contract.RAP_CORNER_COORDINATES, contract.REGION_ID):
+            a = outputs[0].GetCellData().GetArray(contract.GetName(array))
+            b = outputs[1].GetCellData().GetArray(contract.GetName(array))
+            self.assertEqual([a.GetValue(i) for i in range(a.GetNumberOfValues())],
+                             [b.GetValue(i) for i in range(b.GetNumberOfValues())])
+        # vtkFlowAdjust with its region array renamed to a 3-component one.
+        adjust = vtkrap.vtkFlowAdjust()
+        adjust.SetInputData(outputs[0])
+        adjust.SetInputArrayToProcess(vtkrap.vtkFlowAdjust.REGION_INPUT, 0, 0, 1,
+                                      contract.GetName(contract.RAP_MOTION))
+        errors = []
+
+        @calldata_type(VTK_STRING)
+        def on_error(obj, event, text):
+            errors.append(text)
+
+        adjust.AddObserver(vtkCommand.ErrorEvent, on_error)
+        # Errors reach observers only while the global display is on (another
+        # test turns it off).
+        shown = adjust.GetGlobalWarningDisplay()
+        adjust.GlobalWarningDisplayOn()
+        adjust.Update()
+        adjust.SetGlobalWarningDisplay(shown)
+        self.assertEqual(len(errors), 1)
+        self.assertIn("vtkFlowAdjust: cell array 'RAPMotion' has 3 components; expected 1 "
+                      "(input array 0, RegionId)", errors[0])
+        self.assertEqual(adjust.GetOutput().GetNumberOfPoints(), 0)
+        self.assertEqual(contract.GetInputArrayName(adjust, 0), "RAPMotion")
 
     def test_bad_array_name_is_an_error_not_a_crash(self):
         flower = vtkrap.vtkRAPFlowerSource()
