@@ -238,6 +238,8 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
   // only those go into the hash: every point at one of them counts as the
   // first point there, every other point as itself.
   const vtkIdType np = surface->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> coordinates;
+  rap::ReadPoints(surface->GetPoints(), coordinates);
   std::vector<vtkIdType> same(static_cast<size_t>(np));
   std::iota(same.begin(), same.end(), vtkIdType(0));
   {
@@ -260,17 +262,13 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
       {
         if (ids[k] >= 0 && ids[k] < np)
         {
-          std::array<double, 3> p;
-          surface->GetPoint(ids[k], p.data());
-          first.emplace(p, -1);
+          first.emplace(coordinates[ids[k]], -1);
         }
       }
     }
     for (vtkIdType i = 0; i < np && !first.empty(); ++i)
     {
-      std::array<double, 3> p;
-      surface->GetPoint(i, p.data());
-      auto found = first.find(p);
+      auto found = first.find(coordinates[i]);
       if (found != first.end())
       {
         found->second = found->second < 0 ? i : found->second;
@@ -510,7 +508,6 @@ struct Picture
     const std::vector<int>& cellRegion, const InputArrays& arrays, int symmetry)
   {
     const vtkIdType numCells = input->GetNumberOfCells();
-    const vtkIdType numPoints = input->GetNumberOfPoints();
     Triangulate(input, this->Triangles, this->TriangleCell);
     this->Scale = std::min(
       1.0, static_cast<double>(maximumBufferSize) / std::max(imageSize[0], imageSize[1]));
@@ -518,14 +515,8 @@ struct Picture
       std::max(1, static_cast<int>(std::lround(this->Scale * imageSize[1]))) };
     const Eigen::Matrix4d matrix =
       CameraMatrix(camera, static_cast<double>(imageSize[0]) / imageSize[1]);
-    std::vector<Vec3> points(numPoints);
-    vtkPoints* inputPoints = input->GetPoints();
-    rap::SMPFor(static_cast<int>(numPoints), [&](int first, int last) {
-      for (int p = first; p < last; ++p)
-      {
-        inputPoints->GetPoint(p, points[p].data());
-      }
-    });
+    std::vector<Vec3> points;
+    rap::ReadPoints(input->GetPoints(), points);
     rap::ScreenScene& scene = this->Scene;
     scene.Buffer = &this->Buffer;
     scene.Points = rap::ItemBuffer::Project(points, matrix, size[0], size[1]);
@@ -814,18 +805,16 @@ void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
   std::vector<Vec3> normal(numCells, Vec3::Zero());
   std::vector<int> pointTurn(input->GetNumberOfPoints(), -1);
   std::vector<Vec3> pointNormal(input->GetNumberOfPoints(), Vec3::Zero());
+  std::vector<Vec3> points;
+  rap::ReadPoints(input->GetPoints(), points);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
     input->GetCellPoints(c, ids);
     if (ids->GetNumberOfIds() >= 3)
     {
-      Vec3 p[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        input->GetPoint(ids->GetId(k), p[k].data());
-      }
-      normal[c] = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+      const Vec3& p0 = points[ids->GetId(0)];
+      normal[c] = (points[ids->GetId(1)] - p0).cross(points[ids->GetId(2)] - p0).normalized();
     }
     for (vtkIdType k = 0; k < ids->GetNumberOfIds() && cellRegion[c] >= 0; ++k)
     {

@@ -25,9 +25,11 @@
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkPoints.h"
 #include "vtkTypeList.h"
 
 #include <utility>
+#include <vector>
 
 namespace rap {
 
@@ -47,6 +49,30 @@ void DispatchArray(vtkDataArray* array, Body&& body)
   {
     body(array);
   }
+}
+
+/**
+ * The points' coordinates as 3-vectors (any type brace-built from three doubles,
+ * e.g. rap::Vec3), read once through the points' own array type: for loops
+ * that would call vtkPoints::GetPoint (a virtual GetTuple) per point.
+ */
+template<typename Vector>
+void ReadPoints(vtkPoints* points, std::vector<Vector>& out)
+{
+  out.clear();
+  if (!points)
+  {
+    return;
+  }
+  out.resize(static_cast<size_t>(points->GetNumberOfPoints()));
+  DispatchArray(points->GetData(), [&out](auto* typed) {
+    size_t i = 0;
+    for (const auto p : vtk::DataArrayTupleRange<3>(typed))
+    {
+      out[i++] = Vector{ static_cast<double>(p[0]), static_cast<double>(p[1]),
+        static_cast<double>(p[2]) };
+    }
+  });
 }
 
 } // namespace rap

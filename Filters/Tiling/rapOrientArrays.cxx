@@ -104,6 +104,7 @@ struct CellTiling
   const rap::Orientation& Orient;
   const rap::FlowRegions& Flow;
   const CellFaces& Faces;
+  const std::vector<rap::Vec3>& Points; // the input's, read once
   const signed char* Signs;
   bool QuadCells;
   int Directions;
@@ -280,7 +281,7 @@ struct CellTiling
       int signSum = 0;
       for (vtkIdType k = 0; k < npts; ++k)
       {
-        this->Input->GetPoint(ids->GetId(k), p[k].data());
+        p[k] = this->Points[ids->GetId(k)];
         signSum += this->Signs[ids->GetId(k)];
       }
       bool bad = false;
@@ -484,18 +485,8 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh,
   const std::vector<rap::MeshLocation> locations =
     rap::ReadCurveLocations(curves, pmesh, edgeArray, weightArray);
   // The curves' points, read once through their array's own type.
-  std::vector<rap::Vec3> curvePoints(static_cast<size_t>(curves->GetNumberOfPoints()));
-  if (curves->GetPoints())
-  {
-    rap::DispatchArray(curves->GetPoints()->GetData(), [&](auto* typed) {
-      vtkIdType i = 0;
-      for (const auto p : vtk::DataArrayTupleRange<3>(typed))
-      {
-        curvePoints[i++] = rap::Vec3(
-          static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2]));
-      }
-    });
-  }
+  std::vector<rap::Vec3> curvePoints;
+  rap::ReadPoints(curves->GetPoints(), curvePoints);
   auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
   std::vector<rap::Vec3> points;
   std::vector<rap::MeshLocation> where;
@@ -601,8 +592,24 @@ int WriteTilingArrays(const PolyDataMesh& pmesh, const OrientedTiling& tiling, i
   int* slices = slice->GetPointer(0);
   unsigned char* singulars = singular->GetPointer(0);
 
-  const CellTiling cells{ input, pmesh, tiling, orient, flow, cellFaces, signs, quadCells,
-    directionCount, cornerValues, regions, motions, cornerCoordinates, slices, singulars };
+  std::vector<rap::Vec3> points;
+  rap::ReadPoints(input->GetPoints(), points);
+  const CellTiling cells{ input,
+    pmesh,
+    tiling,
+    orient,
+    flow,
+    cellFaces,
+    points,
+    signs,
+    quadCells,
+    directionCount,
+    cornerValues,
+    regions,
+    motions,
+    cornerCoordinates,
+    slices,
+    singulars };
   std::atomic<int> singularCells(0);
   vtkSMPTools::For(0, numCells, [&](vtkIdType firstCell, vtkIdType lastCell) {
     singularCells += cells.Fill(firstCell, lastCell);
