@@ -1,5 +1,6 @@
 #include "rapOrientArrays.h"
 
+#include "rapArrayRanges.h"
 #include "rapCurveSnap.h"
 #include "rapTileFrame.h"
 #include "vtkRAPArrays.h"
@@ -103,6 +104,7 @@ struct CellTiling
   const rap::Orientation& Orient;
   const rap::FlowRegions& Flow;
   const CellFaces& Faces;
+  const std::vector<rap::Vec3>& Points; // the input's, read once
   const signed char* Signs;
   bool QuadCells;
   int Directions;
@@ -279,7 +281,7 @@ struct CellTiling
       int signSum = 0;
       for (vtkIdType k = 0; k < npts; ++k)
       {
-        this->Input->GetPoint(ids->GetId(k), p[k].data());
+        p[k] = this->Points[ids->GetId(k)];
         signSum += this->Signs[ids->GetId(k)];
       }
       bool bad = false;
@@ -456,8 +458,13 @@ bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry
 // curveEdges[e] is +1 where a curve runs along edge e's half-edge
 // mesh.EdgeHalfEdgeOf(e), -1 where it runs against it; gaps counts where a
 // curve was split. False with an error for curves too far from the surface.
-bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tolerance,
-  const char* edgeArray, const char* weightArray, std::vector<signed char>& curveEdges, int& gaps,
+bool SnapCurves(const rap::PolyDataMesh& pmesh,
+  vtkPolyData* curves,
+  double curveTolerance,
+  const char* edgeArray,
+  const char* weightArray,
+  std::vector<signed char>& curveEdges,
+  int& gaps,
   std::string& error)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
@@ -474,9 +481,12 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tole
   }
   const rap::CurveSnap snap(mesh);
   // Diagonals inside quad cells are no edges of the surface.
-  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), tolerance);
+  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), curveTolerance);
   const std::vector<rap::MeshLocation> locations =
     rap::ReadCurveLocations(curves, pmesh, edgeArray, weightArray);
+  // The curves' points, read once through their array's own type.
+  std::vector<rap::Vec3> curvePoints;
+  rap::ReadPoints(curves->GetPoints(), curvePoints);
   auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
   std::vector<rap::Vec3> points;
   std::vector<rap::MeshLocation> where;
@@ -489,7 +499,7 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh, vtkPolyData* curves, double tole
     where.clear();
     for (vtkIdType k = 0; k < n; ++k)
     {
-      curves->GetPoint(ids[k], points[k].data());
+      points[k] = curvePoints[ids[k]];
       if (!locations.empty())
       {
         where.push_back(locations[ids[k]]);
@@ -582,8 +592,24 @@ int WriteTilingArrays(const PolyDataMesh& pmesh, const OrientedTiling& tiling, i
   int* slices = slice->GetPointer(0);
   unsigned char* singulars = singular->GetPointer(0);
 
-  const CellTiling cells{ input, pmesh, tiling, orient, flow, cellFaces, signs, quadCells,
-    directionCount, cornerValues, regions, motions, cornerCoordinates, slices, singulars };
+  std::vector<rap::Vec3> points;
+  rap::ReadPoints(input->GetPoints(), points);
+  const CellTiling cells{ input,
+    pmesh,
+    tiling,
+    orient,
+    flow,
+    cellFaces,
+    points,
+    signs,
+    quadCells,
+    directionCount,
+    cornerValues,
+    regions,
+    motions,
+    cornerCoordinates,
+    slices,
+    singulars };
   std::atomic<int> singularCells(0);
   vtkSMPTools::For(0, numCells, [&](vtkIdType firstCell, vtkIdType lastCell) {
     singularCells += cells.Fill(firstCell, lastCell);
