@@ -36,12 +36,14 @@ set(rap_rendering_private_classes
   Image/rapPlanarField
   Image/rapScaledPNG
   Image/rapStreetArt
+  # Tiles/: what vtkRAPMapper draws, the tile-vertex build
+  Tiles/rapTileVertices
   # Window/: offscreen window, VTK message capture
   Window/rapMessageObserver
   Window/rapOffscreenWindow)
 
 # The cores' folders, one per stage (see the README's "What is where").
-set(rap_rendering_core_dirs View Image Window)
+set(rap_rendering_core_dirs View Image Tiles Window)
 
 if (rap_list_sources_only)
   return ()

@@ -1,27 +1,31 @@
 #include "vtkRAPMapper.h"
 
 #include "vtkRAPArrays.h"
-#include "vtkMath.h"
 #include "vtkRAPPatternSource.h"
 
 #include "rapPolyData.h"
-#include "rapTileFrame.h"
+#include "rapTileVertices.h"
 
 #include "vtkActor.h"
+#include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
+#include "vtkHardwareSelector.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLPolyDataMapper.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -30,31 +34,19 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtkUnsignedCharArray.h"
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <map>
 #include <vector>
 
 vtkStandardNewMacro(vtkRAPMapper);
 
-namespace
-{
-// Corner key for sharing vertices whose render attributes agree.
-struct CornerKey
-{
-  vtkIdType Point;
-  float S, T, Slice;
-  bool operator==(const CornerKey& o) const
-  {
-    return Point == o.Point && std::memcmp(&S, &o.S, sizeof(float)) == 0 &&
-      std::memcmp(&T, &o.T, sizeof(float)) == 0 && Slice == o.Slice;
-  }
-};
+namespace {
+// The names under which the render data carries the input's ids for
+// hardware selection (as in ProcessSelectorPixelBuffers).
+const char* const kInputCellIds = "vtkRAPInputCellId";
+const char* const kInputPointIds = "vtkRAPInputPointId";
 
 // GLSL declarations for the RAP colour.
 const char* const kFragmentDeclarations = R"(
@@ -128,86 +120,704 @@ vec3 rapGooch(vec3 srgb, float turn)
 )";
 }
 
-
-/**
- * The OpenGL2 mapper that draws vtkRAPMapper's render data: VTK's polydata
- * mapper plus the RAP shader code and the 3D pattern texture.
- */
-class vtkRAPOpenGLDelegate : public vtkOpenGLPolyDataMapper
+namespace {
+// The contract's array, default association and what the messages call it,
+// per input array index (vtkRAPMapper::InputArrays).
+struct InputArraySpec
 {
-public:
-  static vtkRAPOpenGLDelegate* New();
-  vtkTypeMacro(vtkRAPOpenGLDelegate, vtkOpenGLPolyDataMapper);
-
-  // Uniform values, set by vtkRAPMapper before each render.
-  float Scale = 1.0f;
-  int Shading = 1;
-  float Floor = 0.55f;
-  float GoochTurn = 0.0f;
-  float Neutral[3] = { 0.5f, 0.5f, 0.5f };
-
-  /** Upload the pattern volume if it changed; nullptr clears it. */
-  void SetPatterns(vtkImageData* image, vtkRenderer* ren);
-
-  void ReleaseGraphicsResources(vtkWindow* win) override
-  {
-    if (this->PatternTexture)
-    {
-      this->PatternTexture->ReleaseGraphicsResources(win);
-    }
-    this->PatternTexture = nullptr;
-    this->PatternImage = nullptr;
-    this->Superclass::ReleaseGraphicsResources(win);
-  }
-
-protected:
-  vtkRAPOpenGLDelegate()
-  {
-    this->MapDataArrayToVertexAttribute(
-      "rapCoordMC", "RAPCoordinate", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-  }
-
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override;
-  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
-  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override
-  {
-    // The shading mode is compiled into the shader.
-    auto it = this->ShaderShading.find(&cellBO);
-    return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor) ||
-      it == this->ShaderShading.end() || it->second != this->Shading;
-  }
-  void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
-  {
-    if (this->PatternTexture)
-    {
-      this->PatternTexture->Deactivate();
-    }
-    this->Superclass::RenderPieceFinish(ren, actor);
-  }
-
-  vtkSmartPointer<vtkTextureObject> PatternTexture;
-  vtkImageData* PatternImage = nullptr;
-  vtkMTimeType PatternImageTime = 0;
-  int Slices = 0;
-  std::map<const vtkOpenGLHelper*, int> ShaderShading;
-  int TileSize[2] = { 1, 1 };
-  int AtlasColumns = 1;
-  int AtlasSize[2] = { 1, 1 };
+  int Array;
+  int Association;
+  const char* What;
 };
-vtkStandardNewMacro(vtkRAPOpenGLDelegate);
+const InputArraySpec kInputArrays[vtkRAPMapper::NUMBER_OF_INPUT_ARRAYS] = {
+  { vtkRAPArrays::RAP_CORNER_COORDINATES,
+    vtkDataObject::FIELD_ASSOCIATION_CELLS,
+    "corner coordinate" },
+  { vtkRAPArrays::RAP_SLICE, vtkDataObject::FIELD_ASSOCIATION_CELLS, "slice" },
+  { vtkRAPArrays::RAP_DIRECTION, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, "direction" },
+  { vtkRAPArrays::RAP_SIGN, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, "sign" },
+  { vtkRAPArrays::RAP_SINGULAR, vtkDataObject::FIELD_ASSOCIATION_CELLS, "singular flag" },
+};
+}
 
-void vtkRAPOpenGLDelegate::SetPatterns(vtkImageData* image, vtkRenderer* ren)
+vtkRAPMapper::vtkRAPMapper()
+  : PatternScale(1.0)
+  , CurrentLevel(0)
+  , ShadingMode(PHONG)
+  , ShadingFloor(0.55)
+  , GoochAngle(35.0)
+  , TileObjectSize(0.0)
+  , LastBadPatterns(nullptr)
+  , PatternSlices(0)
+{
+  this->SetNumberOfInputPorts(2);
+  for (int i = 0; i < NUMBER_OF_INPUT_ARRAYS; ++i)
+  {
+    this->SetInputArrayToProcess(
+      i, 0, 0, kInputArrays[i].Association, vtkRAPArrays::GetName(kInputArrays[i].Array));
+  }
+  this->ScreenSizeRange[0] = this->ScreenSizeRange[1] = 0.0;
+  this->NeutralColor[0] = this->NeutralColor[1] = this->NeutralColor[2] = 0.5;
+  this->ScalarVisibilityOff();
+  this->MapDataArrayToVertexAttribute(
+    "rapCoordMC", "RAPCoordinate", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+}
+
+vtkRAPMapper::~vtkRAPMapper() = default;
+
+const char* vtkRAPMapper::GetInputArrayName(int index)
+{
+  vtkInformation* info = this->GetInputArrayInformation(index);
+  const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+                       ? info->Get(vtkDataObject::FIELD_NAME())
+                       : nullptr;
+  return name && *name ? name : nullptr;
+}
+
+int vtkRAPMapper::GetInputArrayAssociation(int index)
+{
+  vtkInformation* info = this->GetInputArrayInformation(index);
+  return info && info->Has(vtkDataObject::FIELD_ASSOCIATION())
+           ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+           : kInputArrays[index].Association;
+}
+
+#define vtkRAPMapperArrayName(Name, Index)                                                         \
+  void vtkRAPMapper::Set##Name##ArrayName(const char* name)                                        \
+  {                                                                                                \
+    const char* old = this->GetInputArrayName(Index);                                              \
+    name = name ? name : "";                                                                       \
+    if (std::strcmp(old ? old : "", name) == 0)                                                    \
+    {                                                                                              \
+      return;                                                                                      \
+    }                                                                                              \
+    this->SetInputArrayToProcess(Index, 0, 0, kInputArrays[Index].Association, name);              \
+  }                                                                                                \
+  const char* vtkRAPMapper::Get##Name##ArrayName()                                                 \
+  {                                                                                                \
+    return this->GetInputArrayName(Index);                                                         \
+  }
+vtkRAPMapperArrayName(CornerCoordinates, CORNER_COORDINATES_ARRAY);
+vtkRAPMapperArrayName(Slice, SLICE_ARRAY);
+vtkRAPMapperArrayName(Direction, DIRECTION_ARRAY);
+vtkRAPMapperArrayName(Sign, SIGN_ARRAY);
+vtkRAPMapperArrayName(Singular, SINGULAR_ARRAY);
+#undef vtkRAPMapperArrayName
+
+int vtkRAPMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+void vtkRAPMapper::SetPatternConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkRAPMapper::SetPatternData(vtkImageData* patterns)
+{
+  this->SetInputDataInternal(1, patterns);
+}
+
+vtkRAPPatternSource* vtkRAPMapper::GetDefaultPatternSource()
+{
+  return this->DefaultPatterns;
+}
+
+vtkIdType vtkRAPMapper::GetNumberOfRenderedPoints()
+{
+  return this->RenderData->GetNumberOfPoints();
+}
+
+vtkIdType vtkRAPMapper::GetNumberOfRenderedTriangles()
+{
+  return this->RenderData->GetNumberOfPolys();
+}
+
+namespace {
+// Copies the first comps components of every tuple of a into storage, as T:
+// array ranges, with a fast path for float and double arrays and the generic
+// one for the others.
+template<typename T>
+struct CopyTuples
+{
+  std::vector<T>& Storage;
+  int Comps;
+
+  template<typename ArrayT>
+  void operator()(ArrayT* a) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange(a);
+    this->Storage.resize(static_cast<size_t>(tuples.size()) * this->Comps);
+    T* out = this->Storage.data();
+    for (const auto tuple : tuples)
+    {
+      for (int c = 0; c < this->Comps; ++c)
+      {
+        *out++ = static_cast<T>(tuple[c]);
+      }
+    }
+  }
+};
+
+// The first comps components of a's tuples as contiguous T values: a's own
+// memory when it is an array of T with comps components, else a copy in
+// storage; nullptr for no array.
+template<typename T>
+const T* ContiguousValues(vtkDataArray* a, int comps, std::vector<T>& storage)
+{
+  if (!a)
+  {
+    return nullptr;
+  }
+  if (auto* same = vtkAOSDataArrayTemplate<T>::FastDownCast(a))
+  {
+    if (a->GetNumberOfComponents() == comps)
+    {
+      return same->GetPointer(0);
+    }
+  }
+  CopyTuples<T> copy{ storage, comps };
+  if (!vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(a, copy))
+  {
+    copy(a);
+  }
+  return storage.data();
+}
+
+// The input's arrays as the tile-vertex builder reads them (storage holds
+// what had to be copied).
+struct RenderArrays
+{
+  rap::TileVertexInput Input;
+  vtkSmartPointer<vtkPolyData> ComputedNormals; // owns the normals when they are computed
+  std::vector<double> Points, Corners, TCoords, Slice, Direction, Sign, Singular;
+  std::vector<float> Normals;
+};
+
+// The old messages' wording for an array that vtkRAPArrays::Find refused:
+// its components, else its length (rap::CheckArrayLength).
+std::string DescribeBadArray(vtkPolyData* input,
+  vtkDataArray* a,
+  int array,
+  const char* what,
+  int association,
+  const char* name)
+{
+  const int comps = a->GetNumberOfComponents();
+  const int lo = vtkRAPArrays::GetMinimumNumberOfComponents(array);
+  const int hi = vtkRAPArrays::GetMaximumNumberOfComponents(array);
+  if (comps < lo || comps > hi || (array == vtkRAPArrays::RAP_CORNER_COORDINATES && comps % 2))
+  {
+    return std::string(what) + " array '" + name + "' has " + std::to_string(comps) +
+           " components; expected " +
+           (array == vtkRAPArrays::RAP_CORNER_COORDINATES ? "(s, t) pairs"
+             : lo == hi                                   ? std::to_string(lo)
+                        : std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  std::string error;
+  rap::CheckArrayLength(a, input, association, error);
+  return std::string(what) + " " + error;
+}
+
+// The array in one association, checked with the contract's shape: through
+// vtkRAPArrays::Find in the contract's own association; in the other (cell
+// directions and signs) with the same component limits and one tuple per
+// cell. An array of the wrong shape is reported on self and left out.
+vtkDataArray* FindIn(vtkRAPMapper* self,
+  vtkPolyData* input,
+  int array,
+  const char* what,
+  const char* name,
+  int association)
+{
+  vtkDataSetAttributes* attributes = association == vtkDataObject::POINT
+                                       ? static_cast<vtkDataSetAttributes*>(input->GetPointData())
+                                       : input->GetCellData();
+  vtkDataArray* raw = attributes->GetArray(name);
+  if (!raw)
+  {
+    return nullptr;
+  }
+  std::string error;
+  vtkDataArray* a = nullptr;
+  if (association == vtkRAPArrays::GetAssociation(array))
+  {
+    a = vtkRAPArrays::Find(input, array, name, error);
+  }
+  else
+  {
+    const int comps = raw->GetNumberOfComponents();
+    const bool ok = comps >= vtkRAPArrays::GetMinimumNumberOfComponents(array) &&
+                    comps <= vtkRAPArrays::GetMaximumNumberOfComponents(array) &&
+                    raw->GetNumberOfTuples() == input->GetNumberOfCells();
+    a = ok ? raw : nullptr;
+  }
+  if (!a)
+  {
+    vtkErrorWithObjectMacro(self,
+      "vtkRAPMapper: " << DescribeBadArray(input, raw, array, what, association, name)
+                       << ". Ignoring it.");
+  }
+  return a;
+}
+
+// Input array index of self (see vtkRAPMapper::InputArrays): the name and
+// association chosen with SetInputArrayToProcess; onPoints tells where it was.
+vtkDataArray* FindInputArray(vtkRAPMapper* self,
+  vtkPolyData* input,
+  int index,
+  const char* name,
+  int association,
+  bool& onPoints)
+{
+  onPoints = false;
+  if (!name || !*name)
+  {
+    return nullptr;
+  }
+  const InputArraySpec& spec = kInputArrays[index];
+  const bool points = association == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+                      association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS;
+  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ||
+                     association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS;
+  // Coordinates, slices and singular flags live on cells only.
+  const bool pointsAllowed = spec.Association != vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  if (points && pointsAllowed && input->GetPointData()->GetArray(name))
+  {
+    onPoints = true;
+    return FindIn(self, input, spec.Array, spec.What, name, vtkDataObject::POINT);
+  }
+  return cells || !pointsAllowed
+           ? FindIn(self, input, spec.Array, spec.What, name, vtkDataObject::CELL)
+           : nullptr;
+}
+
+// The input's point normals, or smooth ones computed on the input topology
+// (no splitting, no reordering, so that cell corners keep their order).
+vtkDataArray* FindNormals(vtkPolyData* input, RenderArrays& arrays)
+{
+  vtkDataArray* normals = input->GetPointData()->GetNormals();
+  if (normals && normals->GetNumberOfComponents() == 3 &&
+      normals->GetNumberOfTuples() == input->GetNumberOfPoints())
+  {
+    return normals;
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->SetPoints(input->GetPoints());
+  copy->SetPolys(input->GetPolys());
+  copy->SetStrips(input->GetStrips());
+  vtkNew<vtkPolyDataNormals> normalFilter;
+  normalFilter->SetInputData(copy);
+  normalFilter->SplittingOff();
+  normalFilter->ConsistencyOff();
+  normalFilter->ComputeCellNormalsOff();
+  normalFilter->Update();
+  arrays.ComputedNormals = normalFilter->GetOutput();
+  return arrays.ComputedNormals->GetPointData()->GetNormals();
+}
+
+// The point texture coordinates if they are usable as RAP coordinates.
+vtkDataArray* FindTCoords(vtkRAPMapper* self, vtkPolyData* input)
+{
+  vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
+  std::string error;
+  if (tcoords && tcoords->GetNumberOfComponents() < 2)
+  {
+    vtkErrorWithObjectMacro(self,
+      "vtkRAPMapper: the texture coordinates have "
+        << tcoords->GetNumberOfComponents()
+        << " component; RAP coordinates need 2. Ignoring them.");
+    return nullptr;
+  }
+  if (tcoords && !rap::CheckArrayLength(tcoords, input, vtkDataObject::POINT, error))
+  {
+    vtkErrorWithObjectMacro(
+      self, "vtkRAPMapper: texture coordinates: " << error << ". Ignoring them.");
+    return nullptr;
+  }
+  return tcoords;
+}
+
+// The arrays BuildRenderData uses, as contiguous values (false: no normals).
+bool FindRenderArrays(vtkRAPMapper* self,
+  vtkPolyData* input,
+  const std::vector<std::string>& names,
+  const std::vector<int>& associations,
+  int slices,
+  RenderArrays& arrays)
+{
+  rap::TileVertexInput& in = arrays.Input;
+  bool onPoints = false;
+  auto find = [&](int index) {
+    return FindInputArray(self, input, index, names[index].c_str(), associations[index], onPoints);
+  };
+  vtkDataArray* corners = find(vtkRAPMapper::CORNER_COORDINATES_ARRAY);
+  in.CornerComponents = corners ? corners->GetNumberOfComponents() : 0;
+  in.Corners = ContiguousValues(corners, in.CornerComponents, arrays.Corners);
+  in.TCoords = ContiguousValues(FindTCoords(self, input), 2, arrays.TCoords);
+  in.Slice = ContiguousValues(find(vtkRAPMapper::SLICE_ARRAY), 1, arrays.Slice);
+  in.Direction = ContiguousValues(find(vtkRAPMapper::DIRECTION_ARRAY), 3, arrays.Direction);
+  in.DirectionOnPoints = onPoints;
+  in.Sign = ContiguousValues(find(vtkRAPMapper::SIGN_ARRAY), 1, arrays.Sign);
+  in.SignOnPoints = onPoints;
+  in.Singular = ContiguousValues(find(vtkRAPMapper::SINGULAR_ARRAY), 1, arrays.Singular);
+  vtkDataArray* normals = FindNormals(input, arrays);
+  if (!normals)
+  {
+    return false;
+  }
+  in.Normals = ContiguousValues(normals, 3, arrays.Normals);
+  in.Points = ContiguousValues(input->GetPoints()->GetData(), 3, arrays.Points);
+  in.NumberOfPoints = input->GetNumberOfPoints();
+  in.Slices = std::max(slices, 1);
+  return true;
+}
+}
+
+namespace {
+// The polygons and strips of input into builder, with their input cell ids.
+void AddCells(vtkPolyData* input, rap::TileVertexBuilder& builder)
+{
+  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType numPolys = input->GetNumberOfPolys();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkIdType index = 0;
+  auto iter = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++index)
+  {
+    iter->GetCurrentCell(npts, pts);
+    builder.AddPolygon(polyOffset + index, npts, pts);
+  }
+  iter = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+  index = 0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++index)
+  {
+    iter->GetCurrentCell(npts, pts);
+    builder.AddStrip(polyOffset + numPolys + index, npts, pts);
+  }
+}
+
+// The ids the render data reports to hardware selection: ids[k] of the
+// input, or the input's vtkIdTypeArray idArray (if named and present) there.
+vtkSmartPointer<vtkIdTypeArray> SelectionIds(const std::vector<vtkIdType>& ids,
+  vtkDataSetAttributes* data,
+  const char* idArray,
+  const char* name)
+{
+  auto out = vtkSmartPointer<vtkIdTypeArray>::New();
+  out->SetName(name);
+  out->SetNumberOfValues(static_cast<vtkIdType>(ids.size()));
+  vtkIdTypeArray* user =
+    idArray ? vtkArrayDownCast<vtkIdTypeArray>(data->GetArray(idArray)) : nullptr;
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    out->SetValue(static_cast<vtkIdType>(i), user ? user->GetValue(ids[i]) : ids[i]);
+  }
+  return out;
+}
+
+// A typed VTK array holding values (copied).
+template<typename ArrayT, typename T>
+vtkSmartPointer<ArrayT> ArrayOf(const std::vector<T>& values, int comps, const char* name)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(comps);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / comps));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+}
+
+void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
+{
+  this->RenderData->Initialize();
+  this->RenderDataTime.Modified();
+  this->TileObjectSize = 0.0;
+
+  const vtkIdType numPolys = input->GetNumberOfPolys(), numStrips = input->GetNumberOfStrips();
+  if (!input->GetPoints() || input->GetNumberOfPoints() == 0 || numPolys + numStrips == 0)
+  {
+    vtkErrorMacro("vtkRAPMapper: the input has no polygons to texture ("
+                  << input->GetNumberOfPoints() << " points, " << input->GetNumberOfCells()
+                  << " cells, none of them polygons or triangle strips)");
+    return;
+  }
+  std::string error;
+  if (!rap::CheckPointIds(input, error))
+  {
+    vtkErrorMacro("vtkRAPMapper: " << error << "; nothing is drawn");
+    return;
+  }
+  std::vector<std::string> names;
+  std::vector<int> associations;
+  for (int i = 0; i < NUMBER_OF_INPUT_ARRAYS; ++i)
+  {
+    const char* name = this->GetInputArrayName(i);
+    names.emplace_back(name ? name : "");
+    associations.push_back(this->GetInputArrayAssociation(i));
+  }
+  RenderArrays arrays;
+  if (!FindRenderArrays(this, input, names, associations, this->PatternSlices, arrays))
+  {
+    vtkErrorMacro("vtkRAPMapper: no normals could be computed; nothing is drawn");
+    return;
+  }
+  const vtkIdType corners = input->GetPolys()->GetNumberOfConnectivityIds() +
+                            3 * input->GetStrips()->GetNumberOfConnectivityIds();
+  rap::TileVertexBuilder builder(arrays.Input, corners);
+  AddCells(input, builder);
+  const rap::TileVertices tiles = builder.Finish();
+  if (tiles.WithoutCoordinates > 0)
+  {
+    vtkErrorMacro(
+      "vtkRAPMapper: "
+      << tiles.WithoutCoordinates << " of " << numPolys + numStrips
+      << " polygons have no RAP coordinates (no cell array '" << names[CORNER_COORDINATES_ARRAY]
+      << "', no texture coordinates, and they are not quads); they get the neutral colour. "
+         "vtkRAPOrient computes coordinates for triangle meshes.");
+  }
+  this->TileObjectSize = tiles.TileObjectSize;
+
+  vtkNew<vtkPoints> points;
+  points->SetData(ArrayOf<vtkDoubleArray>(tiles.Points, 3, nullptr));
+  vtkNew<vtkCellArray> triangles;
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(tiles.InputCell.size()) + 1);
+  for (vtkIdType i = 0; i < offsets->GetNumberOfValues(); ++i)
+  {
+    offsets->SetValue(i, 3 * i);
+  }
+  triangles->SetData(offsets, ArrayOf<vtkIdTypeArray>(tiles.Triangles, 1, nullptr));
+  this->RenderData->SetPoints(points);
+  this->RenderData->SetPolys(triangles);
+  vtkPointData* pd = this->RenderData->GetPointData();
+  pd->SetNormals(ArrayOf<vtkFloatArray>(tiles.Normals, 3, "Normals"));
+  pd->AddArray(ArrayOf<vtkFloatArray>(tiles.Coordinates, 3, "RAPCoordinate"));
+  pd->AddArray(
+    SelectionIds(tiles.InputPoint, input->GetPointData(), this->PointIdArrayName, kInputPointIds));
+  this->RenderData->GetCellData()->AddArray(
+    SelectionIds(tiles.InputCell, input->GetCellData(), this->CellIdArrayName, kInputCellIds));
+}
+
+bool vtkRAPMapper::UpdateRenderData(vtkPolyData* input)
+{
+  // Rebuild only when the input or what the render data depends on changed
+  // (not for shading or screen-size settings, which are uniforms).
+  std::string key;
+  for (int i = 0; i < NUMBER_OF_INPUT_ARRAYS; ++i)
+  {
+    const char* name = this->GetInputArrayName(i);
+    key += std::string(name ? name : "") + '\n' + std::to_string(this->GetInputArrayAssociation(i));
+  }
+  for (const char* name : { this->PointIdArrayName, this->CellIdArrayName })
+  {
+    key += '\n' + std::string(name ? name : "");
+  }
+  key += '\n' + std::to_string(this->PatternSlices);
+  if (this->RenderDataTime < input->GetMTime() || key != this->RenderDataKey)
+  {
+    this->BuildRenderData(input);
+    this->RenderDataKey = key;
+  }
+  return this->RenderData->GetNumberOfPolys() > 0;
+}
+
+vtkImageData* vtkRAPMapper::UpdatePatterns()
+{
+  vtkImageData* image = nullptr;
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    this->GetInputAlgorithm(1, 0)->Update();
+    image = vtkImageData::SafeDownCast(this->GetInputDataObject(1, 0));
+  }
+  else
+  {
+    this->DefaultPatterns->Update();
+    image = this->DefaultPatterns->GetOutput();
+  }
+  vtkDataArray* texels = image ? image->GetPointData()->GetScalars() : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (!texels || dims[0] < 2 || dims[1] < 2 || dims[2] < 1 ||
+      texels->GetDataType() != VTK_UNSIGNED_CHAR ||
+      (texels->GetNumberOfComponents() != 3 && texels->GetNumberOfComponents() != 4))
+  {
+    if (this->LastBadPatterns != image)
+    {
+      vtkErrorMacro("vtkRAPMapper: the pattern input must be a 3D image of unsigned char RGB or "
+                    "RGBA scalars, one slice per direction; rendering without patterns");
+      this->LastBadPatterns = image;
+    }
+    this->PatternSlices = 0;
+    return nullptr;
+  }
+  this->LastBadPatterns = nullptr;
+  this->PatternSlices = dims[2];
+  return image;
+}
+
+double vtkRAPMapper::EstimateTileScreenSize(vtkRenderer* ren, vtkActor* actor)
+{
+  vtkCamera* cam = ren ? ren->GetActiveCamera() : nullptr;
+  if (!cam || !(this->TileObjectSize > 0.0))
+  {
+    return 0.0;
+  }
+  double bounds[6];
+  if (actor)
+  {
+    actor->GetBounds(bounds);
+  }
+  else
+  {
+    this->GetBounds(bounds);
+  }
+  double scale = 1.0;
+  if (actor)
+  {
+    vtkMatrix4x4* m = actor->GetMatrix();
+    double det = 0.0;
+    const double(*e)[4] = m->Element;
+    det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+          e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+          e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    scale = std::cbrt(std::abs(det));
+  }
+  const int* size = ren->GetSize();
+  double pixelsPerUnit = 0.0;
+  if (cam->GetParallelProjection())
+  {
+    pixelsPerUnit = size[1] / (2.0 * cam->GetParallelScale());
+  }
+  else
+  {
+    const double* pos = cam->GetPosition();
+    const double* dop = cam->GetDirectionOfProjection();
+    const double centre[3] = {
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+    };
+    const double depth =
+      (centre[0] - pos[0]) * dop[0] + (centre[1] - pos[1]) * dop[1] + (centre[2] - pos[2]) * dop[2];
+    if (!(depth > 0.0))
+    {
+      return 0.0;
+    }
+    pixelsPerUnit =
+      size[1] / (2.0 * depth * std::tan(0.5 * cam->GetViewAngle() * vtkMath::Pi() / 180.0));
+  }
+  return this->TileObjectSize * scale / this->PatternScale * pixelsPerUnit;
+}
+
+int vtkRAPMapper::ChooseLevel(vtkRenderer* ren, vtkActor* actor)
+{
+  int level = 0;
+  if (this->ScreenSizeRange[0] > 0.0)
+  {
+    const double lo = this->ScreenSizeRange[0];
+    const double hi = std::max(this->ScreenSizeRange[1], 2.0 * lo);
+    double pixels = this->EstimateTileScreenSize(ren, actor);
+    // Only finer levels nest inside the coordinates' own tiles.
+    while (pixels > hi && level < 20)
+    {
+      pixels *= 0.5;
+      ++level;
+    }
+  }
+  return level;
+}
+
+// vtkOpenGLPolyDataMapper::RenderPiece updates the input (unless Static)
+// and calls these three: from RenderPieceStart on, every pass (buffers,
+// shaders, selection) sees the render data as CurrentInput.
+void vtkRAPMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
+{
+  vtkImageData* patterns = this->UpdatePatterns();
+  this->SkipDraw = !this->UpdateRenderData(this->CurrentInput);
+  if (this->SkipDraw)
+  {
+    return;
+  }
+  this->CurrentLevel = this->ChooseLevel(ren, actor);
+  this->UploadPatterns(patterns, ren);
+  this->CurrentInput = this->RenderData;
+  this->Superclass::RenderPieceStart(ren, actor);
+}
+
+void vtkRAPMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
+{
+  if (!this->SkipDraw)
+  {
+    this->Superclass::RenderPieceDraw(ren, actor);
+  }
+}
+
+void vtkRAPMapper::ProcessSelectorPixelBuffers(vtkHardwareSelector* sel,
+  std::vector<unsigned int>& pixeloffsets,
+  vtkProp* prop)
+{
+  if (this->CurrentInput != this->RenderData.GetPointer())
+  {
+    return;
+  }
+  // The render data's id arrays map its triangles and vertices to the
+  // input's cells and points (composed with the user's id arrays): the
+  // superclass reads the arrays named here (swapped in without Modified,
+  // which would rebuild the buffers).
+  std::string cellIds = kInputCellIds, pointIds = kInputPointIds;
+  char* userCellIds = this->CellIdArrayName;
+  char* userPointIds = this->PointIdArrayName;
+  this->CellIdArrayName = &cellIds[0];
+  this->PointIdArrayName = &pointIds[0];
+  this->Superclass::ProcessSelectorPixelBuffers(sel, pixeloffsets, prop);
+  this->CellIdArrayName = userCellIds;
+  this->PointIdArrayName = userPointIds;
+}
+
+bool vtkRAPMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* actor)
+{
+  // The shading mode is compiled into the shader.
+  auto it = this->ShaderShading.find(&cellBO);
+  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor) ||
+         it == this->ShaderShading.end() || it->second != this->ShadingMode;
+}
+
+void vtkRAPMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
+{
+  if (this->SkipDraw)
+  {
+    return;
+  }
+  if (this->PatternTexture)
+  {
+    this->PatternTexture->Deactivate();
+  }
+  this->Superclass::RenderPieceFinish(ren, actor);
+}
+
+void vtkRAPMapper::UploadPatterns(vtkImageData* image, vtkRenderer* ren)
 {
   if (!image)
   {
     this->PatternTexture = nullptr;
     this->PatternImage = nullptr;
-    this->Slices = 0;
     return;
   }
   if (this->PatternTexture && this->PatternImage == image &&
-    image->GetMTime() == this->PatternImageTime)
+      image->GetMTime() == this->PatternImageTime)
   {
     return;
   }
@@ -259,10 +869,9 @@ void vtkRAPOpenGLDelegate::SetPatterns(vtkImageData* image, vtkRenderer* ren)
   this->PatternTexture->SetMagnificationFilter(vtkTextureObject::Linear);
   if (!this->PatternTexture->Create2DFromRaw(atlasW, atlasH, 4, VTK_UNSIGNED_CHAR, atlas.data()))
   {
-    vtkErrorMacro("vtkRAPMapper: could not create the pattern texture ("
-      << atlasW << " x " << atlasH << " texels)");
+    vtkErrorMacro("vtkRAPMapper: could not create the pattern texture (" << atlasW << " x "
+                                                                         << atlasH << " texels)");
     this->PatternTexture = nullptr;
-    this->Slices = 0;
     return;
   }
   this->TileSize[0] = w;
@@ -272,679 +881,23 @@ void vtkRAPOpenGLDelegate::SetPatterns(vtkImageData* image, vtkRenderer* ren)
   this->AtlasSize[1] = atlasH;
   this->PatternImage = image;
   this->PatternImageTime = image->GetMTime();
-  this->Slices = dims[2];
 }
 
-vtkRAPMapper::vtkRAPMapper()
-  : CornerCoordinatesArrayName(nullptr)
-  , SliceArrayName(nullptr)
-  , DirectionArrayName(nullptr)
-  , SignArrayName(nullptr)
-  , SingularArrayName(nullptr)
-  , PatternScale(1.0)
-  , CurrentLevel(0)
-  , ShadingMode(PHONG)
-  , ShadingFloor(0.55)
-  , GoochAngle(35.0)
-  , TileObjectSize(0.0)
-  , LastBadPatterns(nullptr)
-  , PatternSlices(0)
-  , Delegate(vtkSmartPointer<vtkRAPOpenGLDelegate>::New())
-{
-  this->SetNumberOfInputPorts(2);
-  this->SetCornerCoordinatesArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_CORNER_COORDINATES));
-  this->SetSliceArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SLICE));
-  this->SetDirectionArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_DIRECTION));
-  this->SetSignArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SIGN));
-  this->SetSingularArrayName(vtkRAPArrays::GetName(vtkRAPArrays::RAP_SINGULAR));
-  this->ScreenSizeRange[0] = this->ScreenSizeRange[1] = 0.0;
-  this->NeutralColor[0] = this->NeutralColor[1] = this->NeutralColor[2] = 0.5;
-  this->ScalarVisibilityOff();
-  this->Delegate->ScalarVisibilityOff();
-  this->Delegate->StaticOn();
-}
-
-vtkRAPMapper::~vtkRAPMapper()
-{
-  this->SetCornerCoordinatesArrayName(nullptr);
-  this->SetSliceArrayName(nullptr);
-  this->SetDirectionArrayName(nullptr);
-  this->SetSignArrayName(nullptr);
-  this->SetSingularArrayName(nullptr);
-}
-
-int vtkRAPMapper::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
-}
-
-void vtkRAPMapper::SetPatternConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-void vtkRAPMapper::SetPatternData(vtkImageData* patterns)
-{
-  this->SetInputDataInternal(1, patterns);
-}
-
-vtkRAPPatternSource* vtkRAPMapper::GetDefaultPatternSource()
-{
-  return this->DefaultPatterns;
-}
-
-vtkIdType vtkRAPMapper::GetNumberOfRenderedPoints()
-{
-  return this->RenderData->GetNumberOfPoints();
-}
-
-vtkIdType vtkRAPMapper::GetNumberOfRenderedTriangles()
-{
-  return this->RenderData->GetNumberOfPolys();
-}
-
-namespace
-{
-// The input arrays the render data comes from (see the class description).
-struct RenderArrays
-{
-  vtkDataArray* Corners = nullptr;
-  vtkDataArray* TCoords = nullptr;
-  vtkDataArray* Slice = nullptr;
-  vtkDataArray* Direction = nullptr;
-  bool DirectionOnPoints = false;
-  vtkDataArray* Sign = nullptr;
-  bool SignOnPoints = false;
-  vtkDataArray* Singular = nullptr;
-  vtkDataArray* Normals = nullptr;
-  vtkSmartPointer<vtkPolyData> ComputedNormals; // owns Normals when they are computed
-};
-
-// Builds the render data one polygon (or strip triangle) at a time: corners
-// whose point, coordinates and slice agree share one vertex.
-class RenderBuilder
-{
-public:
-  RenderBuilder(vtkPolyData* input, const RenderArrays& arrays, int slices, vtkIdType corners)
-    : Input(input)
-    , Arrays(arrays)
-    , Slices(slices)
-  {
-    this->Points->SetDataTypeToDouble();
-    this->Normals->SetName("Normals");
-    this->Normals->SetNumberOfComponents(3);
-    this->Coords->SetName("RAPCoordinate");
-    this->Coords->SetNumberOfComponents(3);
-    this->Points->Allocate(corners);
-    this->Normals->Allocate(3 * corners);
-    this->Coords->Allocate(3 * corners);
-    this->Triangles->AllocateEstimate(corners / 3 + 1, 3);
-    this->FirstShared.assign(static_cast<size_t>(input->GetNumberOfPoints()), -1);
-    this->Keys.reserve(static_cast<size_t>(corners));
-    this->NextShared.reserve(static_cast<size_t>(corners));
-  }
-
-  /**
-   * One polygon of cell cellId: n points pts, whose per-corner coordinates
-   * are corner[k] of the cell's cellSize corners; quad: a polygon cell of 4
-   * points (the quad's own corners are its fallback coordinates).
-   */
-  void Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
-    vtkIdType cellSize, bool quad);
-
-  void Finish(vtkPolyData* output)
-  {
-    output->SetPoints(this->Points);
-    output->SetPolys(this->Triangles);
-    output->GetPointData()->SetNormals(this->Normals);
-    output->GetPointData()->AddArray(this->Coords);
-  }
-
-  vtkIdType WithoutCoordinates = 0;
-  double SizeSum = 0.0, SizeWeight = 0.0;
-
-private:
-  bool Coordinates(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
-    vtkIdType cellSize, bool quad);
-  bool SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const rap::TileFrame& jac,
-    double& slice) const;
-
-  vtkPolyData* Input;
-  const RenderArrays& Arrays;
-  const int Slices;
-  vtkNew<vtkPoints> Points;
-  vtkNew<vtkFloatArray> Normals;
-  vtkNew<vtkFloatArray> Coords;
-  vtkNew<vtkCellArray> Triangles;
-  // The shared vertices, chained per input point (most points have one or
-  // a few): the first vertex of each point, each vertex's key and the next
-  // vertex of its point, -1 ending a chain. Vertex ids are in first-seen
-  // order, as a map from key to id would give them.
-  std::vector<vtkIdType> FirstShared;
-  std::vector<CornerKey> Keys;
-  std::vector<vtkIdType> NextShared;
-  std::vector<Eigen::Vector2d> Q;
-  std::vector<Eigen::Vector3d> P;
-  std::vector<vtkIdType> Ids;
-};
-
-// The corners' RAP coordinates into Q: per-corner array, texture
-// coordinates, or the quad's own corners; false when there are none.
-bool RenderBuilder::Coordinates(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
-  const int* corner, vtkIdType cellSize, bool quad)
-{
-  vtkDataArray* corners = this->Arrays.Corners;
-  this->Q.assign(n, Eigen::Vector2d::Zero());
-  if (corners && corners->GetNumberOfComponents() >= 2 * cellSize)
-  {
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      this->Q[k] = { corners->GetComponent(cellId, 2 * corner[k]),
-        corners->GetComponent(cellId, 2 * corner[k] + 1) };
-    }
-  }
-  else if (this->Arrays.TCoords)
-  {
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      this->Q[k] = { this->Arrays.TCoords->GetComponent(pts[k], 0),
-        this->Arrays.TCoords->GetComponent(pts[k], 1) };
-    }
-  }
-  else if (quad)
-  {
-    this->Q = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, 1.0 }, { 0.0, 1.0 } };
-  }
-  else
-  {
-    ++this->WithoutCoordinates;
-    return false;
-  }
-  bool finite = true;
-  for (const Eigen::Vector2d& c : this->Q)
-  {
-    finite = finite && c.allFinite();
-  }
-  return finite;
-}
-
-// The direction slice: the slice array, or the direction's slice in the
-// cell's (s, t) frame (jac maps coordinate directions to space; the rule of
-// vtkRAPOrient, rapTileFrame), then the sign rule (vtkRAPArrays::SignedSlice).
-bool RenderBuilder::SliceOf(vtkIdType cellId, vtkIdType n, const vtkIdType* pts,
-  const rap::TileFrame& jac, double& slice) const
-{
-  const RenderArrays& a = this->Arrays;
-  int s = 0;
-  if (a.Slice)
-  {
-    const double value = std::round(a.Slice->GetComponent(cellId, 0));
-    if (!(value >= 0.0))
-    {
-      return false;
-    }
-    s = static_cast<int>(std::fmod(value, static_cast<double>(this->Slices)));
-  }
-  else if (a.Direction)
-  {
-    Eigen::Vector3d w = Eigen::Vector3d::Zero(), first = Eigen::Vector3d::Zero();
-    for (vtkIdType k = 0; k < (a.DirectionOnPoints ? n : 1); ++k)
-    {
-      Eigen::Vector3d d;
-      a.Direction->GetTuple(a.DirectionOnPoints ? pts[k] : cellId, d.data());
-      w += d;
-      first = k == 0 ? d : first;
-    }
-    if (a.DirectionOnPoints && w.norm() < 1e-6 * first.norm())
-    {
-      w = first;
-    }
-    s = rap::SliceOfDirection(jac, w, this->Slices);
-    if (s < 0)
-    {
-      return false;
-    }
-  }
-  double signSum = 0.0;
-  for (vtkIdType k = 0; a.Sign && k < (a.SignOnPoints ? n : 1); ++k)
-  {
-    signSum += a.Sign->GetComponent(a.SignOnPoints ? pts[k] : cellId, 0);
-  }
-  slice = vtkRAPArrays::SignedSlice(s, signSum, this->Slices);
-  return true;
-}
-
-void RenderBuilder::Add(vtkIdType cellId, vtkIdType n, const vtkIdType* pts, const int* corner,
-  vtkIdType cellSize, bool quad)
-{
-  this->P.resize(n);
-  for (vtkIdType k = 0; k < n; ++k)
-  {
-    this->Input->GetPoint(pts[k], this->P[k].data());
-  }
-  bool pattern = this->Coordinates(cellId, n, pts, corner, cellSize, quad);
-  if (pattern && this->Arrays.Singular && this->Arrays.Singular->GetComponent(cellId, 0) != 0.0)
-  {
-    pattern = false;
-  }
-  // Affine fit P ~ Pc + J (Q - Qc): J maps coordinate directions to space.
-  rap::TileFrame jac = rap::TileFrame::Zero();
-  pattern = pattern && rap::FitTileFrame(this->P.data(), this->Q.data(), this->P.size(), jac);
-  double slice = 0.0;
-  pattern = pattern && this->SliceOf(cellId, n, pts, jac, slice);
-  if (pattern)
-  {
-    // World area of one unit of coordinate area: a tile's area.
-    const double tileArea = jac.col(0).cross(jac.col(1)).norm();
-    double worldArea = 0.0;
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      worldArea += 0.5 * (this->P[k] - this->P[0]).cross(this->P[k + 1] - this->P[0]).norm();
-    }
-    if (tileArea > 0.0)
-    {
-      this->SizeSum += worldArea * std::sqrt(tileArea);
-      this->SizeWeight += worldArea;
-    }
-  }
-  const float sliceValue = pattern ? static_cast<float>(slice) : -1.0f;
-  this->Ids.resize(n);
-  for (vtkIdType k = 0; k < n; ++k)
-  {
-    const CornerKey key{ pts[k], static_cast<float>(pattern ? this->Q[k].x() : 0.0),
-      static_cast<float>(pattern ? this->Q[k].y() : 0.0), sliceValue };
-    vtkIdType id = this->FirstShared[pts[k]];
-    while (id >= 0 && !(this->Keys[id] == key))
-    {
-      id = this->NextShared[id];
-    }
-    if (id < 0)
-    {
-      id = this->Points->InsertNextPoint(this->P[k].data());
-      double normal[3];
-      this->Arrays.Normals->GetTuple(pts[k], normal);
-      this->Normals->InsertNextTuple(normal);
-      const float c[3] = { key.S, key.T, sliceValue };
-      this->Coords->InsertNextTypedTuple(c);
-      this->Keys.push_back(key);
-      this->NextShared.push_back(this->FirstShared[pts[k]]);
-      this->FirstShared[pts[k]] = id;
-    }
-    this->Ids[k] = id;
-  }
-  for (vtkIdType k = 1; k + 1 < n; ++k)
-  {
-    const vtkIdType tri[3] = { this->Ids[0], this->Ids[k], this->Ids[k + 1] };
-    this->Triangles->InsertNextCell(3, tri);
-  }
-}
-}
-
-namespace
-{
-// The cell (or point) array name of the right shape, else nullptr: an
-// array of the wrong shape is reported on self and left out, and the render
-// goes on without it.
-vtkDataArray* FindArray(vtkRAPMapper* self, vtkPolyData* input, const char* name,
-  bool pointsAllowed, bool cellsAllowed, int minComps, int maxComps, const char* what,
-  bool& onPoints)
-{
-  onPoints = false;
-  if (!name || !*name)
-  {
-    return nullptr;
-  }
-  vtkDataArray* a = cellsAllowed ? input->GetCellData()->GetArray(name) : nullptr;
-  if (!a && pointsAllowed)
-  {
-    a = input->GetPointData()->GetArray(name);
-    onPoints = a != nullptr;
-  }
-  std::string error;
-  if (a && (a->GetNumberOfComponents() < minComps || a->GetNumberOfComponents() > maxComps))
-  {
-    vtkErrorWithObjectMacro(self, "vtkRAPMapper: "
-        << what << " array '" << name << "' has " << a->GetNumberOfComponents()
-        << " components; expected "
-        << (minComps == maxComps ? std::to_string(minComps)
-                                 : std::to_string(minComps) + " to " + std::to_string(maxComps))
-        << ". Ignoring it.");
-    return nullptr;
-  }
-  const int association = onPoints ? vtkDataObject::POINT : vtkDataObject::CELL;
-  if (a && !rap::CheckArrayLength(a, input, association, error))
-  {
-    vtkErrorWithObjectMacro(self, "vtkRAPMapper: " << what << " " << error << ". Ignoring it.");
-    return nullptr;
-  }
-  return a;
-}
-
-// The input's point normals, or smooth ones computed on the input topology
-// (no splitting, no reordering, so that cell corners keep their order).
-void FindNormals(vtkPolyData* input, RenderArrays& arrays)
-{
-  arrays.Normals = input->GetPointData()->GetNormals();
-  if (arrays.Normals && arrays.Normals->GetNumberOfComponents() == 3 &&
-    arrays.Normals->GetNumberOfTuples() == input->GetNumberOfPoints())
-  {
-    return;
-  }
-  vtkNew<vtkPolyData> copy;
-  copy->SetPoints(input->GetPoints());
-  copy->SetPolys(input->GetPolys());
-  copy->SetStrips(input->GetStrips());
-  vtkNew<vtkPolyDataNormals> normalFilter;
-  normalFilter->SetInputData(copy);
-  normalFilter->SplittingOff();
-  normalFilter->ConsistencyOff();
-  normalFilter->ComputeCellNormalsOff();
-  normalFilter->Update();
-  arrays.ComputedNormals = normalFilter->GetOutput();
-  arrays.Normals = arrays.ComputedNormals->GetPointData()->GetNormals();
-}
-
-// The arrays BuildRenderData uses (see FindArray).
-RenderArrays FindRenderArrays(vtkRAPMapper* self, vtkPolyData* input)
-{
-  RenderArrays arrays;
-  bool onPoints = false;
-  arrays.Corners = FindArray(self, input, self->GetCornerCoordinatesArrayName(), false, true, 6,
-    VTK_INT_MAX, "corner coordinate", onPoints);
-  if (arrays.Corners && arrays.Corners->GetNumberOfComponents() % 2 != 0)
-  {
-    vtkErrorWithObjectMacro(self, "vtkRAPMapper: corner coordinate array '"
-        << self->GetCornerCoordinatesArrayName() << "' has "
-        << arrays.Corners->GetNumberOfComponents()
-        << " components; it needs (s, t) pairs. Ignoring it.");
-    arrays.Corners = nullptr;
-  }
-  std::string error;
-  arrays.TCoords = input->GetPointData()->GetTCoords();
-  if (arrays.TCoords && arrays.TCoords->GetNumberOfComponents() < 2)
-  {
-    vtkErrorWithObjectMacro(self, "vtkRAPMapper: the texture coordinates have "
-        << arrays.TCoords->GetNumberOfComponents()
-        << " component; RAP coordinates need 2. Ignoring them.");
-    arrays.TCoords = nullptr;
-  }
-  if (arrays.TCoords && !rap::CheckArrayLength(arrays.TCoords, input, vtkDataObject::POINT, error))
-  {
-    vtkErrorWithObjectMacro(
-      self, "vtkRAPMapper: texture coordinates: " << error << ". Ignoring them.");
-    arrays.TCoords = nullptr;
-  }
-  arrays.Slice =
-    FindArray(self, input, self->GetSliceArrayName(), false, true, 1, 1, "slice", onPoints);
-  arrays.Direction = FindArray(self, input, self->GetDirectionArrayName(), true, true, 3, 3,
-    "direction", arrays.DirectionOnPoints);
-  arrays.Sign = FindArray(
-    self, input, self->GetSignArrayName(), true, true, 1, 1, "sign", arrays.SignOnPoints);
-  arrays.Singular = FindArray(
-    self, input, self->GetSingularArrayName(), false, true, 1, 1, "singular flag", onPoints);
-  FindNormals(input, arrays);
-  return arrays;
-}
-}
-
-void vtkRAPMapper::BuildRenderData(vtkPolyData* input)
-{
-  this->RenderData->Initialize();
-  this->RenderDataTime.Modified();
-  this->TileObjectSize = 0.0;
-
-  vtkCellArray* polys = input->GetPolys();
-  vtkCellArray* strips = input->GetStrips();
-  const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
-  const vtkIdType numStrips = strips ? strips->GetNumberOfCells() : 0;
-  if (!input->GetPoints() || input->GetNumberOfPoints() == 0 || numPolys + numStrips == 0)
-  {
-    vtkErrorMacro("vtkRAPMapper: the input has no polygons to texture ("
-      << input->GetNumberOfPoints() << " points, " << input->GetNumberOfCells()
-      << " cells, none of them polygons or triangle strips)");
-    return;
-  }
-  std::string error;
-  if (!rap::CheckPointIds(input, error))
-  {
-    vtkErrorMacro("vtkRAPMapper: " << error << "; nothing is drawn");
-    return;
-  }
-  const RenderArrays arrays = FindRenderArrays(this, input);
-  if (!arrays.Normals)
-  {
-    vtkErrorMacro("vtkRAPMapper: no normals could be computed; nothing is drawn");
-    return;
-  }
-  const vtkIdType corners = (numPolys ? polys->GetNumberOfConnectivityIds() : 0) +
-    (numStrips ? 3 * strips->GetNumberOfConnectivityIds() : 0);
-  RenderBuilder builder(input, arrays, std::max(this->PatternSlices, 1), corners);
-  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  std::vector<int> identity;
-  vtkIdType index = 0;
-  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++index)
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    iter->GetCurrentCell(npts, pts);
-    for (vtkIdType k = static_cast<vtkIdType>(identity.size()); k < npts; ++k)
-    {
-      identity.push_back(static_cast<int>(k));
-    }
-    if (npts >= 3)
-    {
-      builder.Add(polyOffset + index, npts, pts, identity.data(), npts, npts == 4);
-    }
-  }
-  // Strips: each triangle on its own, every other one turned to keep the
-  // strip's orientation; its corners index the strip's corner list.
-  iter = vtk::TakeSmartPointer(strips->NewIterator());
-  index = 0;
-  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++index)
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    iter->GetCurrentCell(npts, pts);
-    for (vtkIdType k = 0; k + 2 < npts; ++k)
-    {
-      const bool odd = k % 2 != 0;
-      const int corner[3] = { static_cast<int>(odd ? k + 1 : k), static_cast<int>(odd ? k : k + 1),
-        static_cast<int>(k + 2) };
-      const vtkIdType tri[3] = { pts[corner[0]], pts[corner[1]], pts[corner[2]] };
-      builder.Add(polyOffset + numPolys + index, 3, tri, corner, npts, false);
-    }
-  }
-  if (builder.WithoutCoordinates > 0)
-  {
-    vtkErrorMacro("vtkRAPMapper: "
-      << builder.WithoutCoordinates << " of " << numPolys + numStrips
-      << " polygons have no RAP coordinates (no cell array '"
-      << (this->CornerCoordinatesArrayName ? this->CornerCoordinatesArrayName : "")
-      << "', no texture coordinates, and they are not quads); they get the neutral colour. "
-         "vtkRAPOrient computes coordinates for triangle meshes.");
-  }
-  this->TileObjectSize = builder.SizeWeight > 0.0 ? builder.SizeSum / builder.SizeWeight : 0.0;
-  builder.Finish(this->RenderData);
-}
-
-vtkImageData* vtkRAPMapper::UpdatePatterns()
-{
-  vtkImageData* image = nullptr;
-  if (this->GetNumberOfInputConnections(1) > 0)
-  {
-    this->GetInputAlgorithm(1, 0)->Update();
-    image = vtkImageData::SafeDownCast(this->GetInputDataObject(1, 0));
-  }
-  else
-  {
-    this->DefaultPatterns->Update();
-    image = this->DefaultPatterns->GetOutput();
-  }
-  vtkDataArray* texels = image ? image->GetPointData()->GetScalars() : nullptr;
-  int dims[3] = { 0, 0, 0 };
-  if (image)
-  {
-    image->GetDimensions(dims);
-  }
-  if (!texels || dims[0] < 2 || dims[1] < 2 || dims[2] < 1 ||
-    texels->GetDataType() != VTK_UNSIGNED_CHAR ||
-    (texels->GetNumberOfComponents() != 3 && texels->GetNumberOfComponents() != 4))
-  {
-    if (this->LastBadPatterns != image)
-    {
-      vtkErrorMacro("vtkRAPMapper: the pattern input must be a 3D image of unsigned char RGB or "
-                    "RGBA scalars, one slice per direction; rendering without patterns");
-      this->LastBadPatterns = image;
-    }
-    this->PatternSlices = 0;
-    return nullptr;
-  }
-  this->LastBadPatterns = nullptr;
-  this->PatternSlices = dims[2];
-  return image;
-}
-
-double vtkRAPMapper::EstimateTileScreenSize(vtkRenderer* ren, vtkActor* actor)
-{
-  vtkCamera* cam = ren ? ren->GetActiveCamera() : nullptr;
-  if (!cam || !(this->TileObjectSize > 0.0))
-  {
-    return 0.0;
-  }
-  double bounds[6];
-  if (actor)
-  {
-    actor->GetBounds(bounds);
-  }
-  else
-  {
-    this->GetBounds(bounds);
-  }
-  double scale = 1.0;
-  if (actor)
-  {
-    vtkMatrix4x4* m = actor->GetMatrix();
-    double det = 0.0;
-    const double(*e)[4] = m->Element;
-    det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    scale = std::cbrt(std::abs(det));
-  }
-  const int* size = ren->GetSize();
-  double pixelsPerUnit = 0.0;
-  if (cam->GetParallelProjection())
-  {
-    pixelsPerUnit = size[1] / (2.0 * cam->GetParallelScale());
-  }
-  else
-  {
-    const double* pos = cam->GetPosition();
-    const double* dop = cam->GetDirectionOfProjection();
-    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-      0.5 * (bounds[4] + bounds[5]) };
-    const double depth = (centre[0] - pos[0]) * dop[0] + (centre[1] - pos[1]) * dop[1] +
-      (centre[2] - pos[2]) * dop[2];
-    if (!(depth > 0.0))
-    {
-      return 0.0;
-    }
-    pixelsPerUnit =
-      size[1] / (2.0 * depth * std::tan(0.5 * cam->GetViewAngle() * vtkMath::Pi() / 180.0));
-  }
-  return this->TileObjectSize * scale / this->PatternScale * pixelsPerUnit;
-}
-
-void vtkRAPMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
-{
-  vtkPolyData* input = this->GetInput();
-  if (!input)
-  {
-    vtkErrorMacro("vtkRAPMapper: no input");
-    return;
-  }
-  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
-  if (!this->Static)
-  {
-    this->GetInputAlgorithm()->Update();
-  }
-  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
-  input = this->GetInput();
-  if (!input)
-  {
-    return;
-  }
-  vtkImageData* patterns = this->UpdatePatterns();
-  // Rebuild only when the input or what the render data depends on changed
-  // (not for shading or screen-size settings, which are uniforms).
-  auto name = [](const char* s) { return std::string(s ? s : "") + '\n'; };
-  const std::string key = name(this->CornerCoordinatesArrayName) + name(this->SliceArrayName) +
-    name(this->DirectionArrayName) + name(this->SignArrayName) + name(this->SingularArrayName) +
-    std::to_string(this->PatternSlices);
-  if (this->RenderDataTime < input->GetMTime() || key != this->RenderDataKey)
-  {
-    this->BuildRenderData(input);
-    this->RenderDataKey = key;
-  }
-  if (this->RenderData->GetNumberOfPolys() == 0)
-  {
-    return;
-  }
-
-  this->CurrentLevel = 0;
-  if (this->ScreenSizeRange[0] > 0.0)
-  {
-    const double lo = this->ScreenSizeRange[0];
-    const double hi = std::max(this->ScreenSizeRange[1], 2.0 * lo);
-    double pixels = this->EstimateTileScreenSize(ren, actor);
-    // Only finer levels nest inside the coordinates' own tiles.
-    while (pixels > hi && this->CurrentLevel < 20)
-    {
-      pixels *= 0.5;
-      ++this->CurrentLevel;
-    }
-  }
-
-  vtkRAPOpenGLDelegate* gl = this->Delegate;
-  if (gl->GetInput() != this->RenderData)
-  {
-    gl->SetInputData(this->RenderData);
-  }
-  gl->SetPatterns(patterns, ren);
-  gl->Scale = static_cast<float>(this->PatternScale * std::ldexp(1.0, this->CurrentLevel));
-  gl->Shading = this->ShadingMode;
-  gl->Floor = static_cast<float>(this->ShadingFloor);
-  gl->GoochTurn = static_cast<float>(this->GoochAngle * vtkMath::Pi() / 180.0);
-  for (int i = 0; i < 3; ++i)
-  {
-    gl->Neutral[i] = static_cast<float>(this->NeutralColor[i]);
-  }
-  // Forward what the outer mapper's users may set on it.
-  gl->SetResolveCoincidentTopology(this->GetResolveCoincidentTopology());
-  gl->SetClippingPlanes(this->GetClippingPlanes());
-  gl->RenderPiece(ren, actor);
-}
-
-void vtkRAPOpenGLDelegate::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
+void vtkRAPMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+  vtkRenderer* ren,
+  vtkActor* actor)
 {
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  vtkShaderProgram::Substitute(vs, "//VTK::TCoord::Dec",
+  vtkShaderProgram::Substitute(vs,
+    "//VTK::TCoord::Dec",
     "//VTK::TCoord::Dec\nin vec3 rapCoordMC;\nout vec3 rapCoordVSOutput;\n");
   vtkShaderProgram::Substitute(
     vs, "//VTK::TCoord::Impl", "//VTK::TCoord::Impl\n  rapCoordVSOutput = rapCoordMC;\n");
 
   // Normals exist in the fragment shader only when the actor is lit.
-  const bool lit = this->LastBoundBO &&
-    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0;
+  const bool lit =
+    this->LastBoundBO && this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0;
   std::string impl = R"(//VTK::TCoord::Impl
   {
     vec3 rapColour = rapNeutral;
@@ -963,13 +916,14 @@ void vtkRAPOpenGLDelegate::ReplaceShaderValues(
 )";
   if (lit)
   {
-    impl += "    rapLight = clamp(dot(normalize(normalVCVSOutput), vec3(0.0, 0.0, 1.0)), 0.0, 1.0);\n";
+    impl +=
+      "    rapLight = clamp(dot(normalize(normalVCVSOutput), vec3(0.0, 0.0, 1.0)), 0.0, 1.0);\n";
   }
-  if (this->Shading == vtkRAPMapper::PHONG)
+  if (this->ShadingMode == PHONG)
   {
     impl += "    rapColour *= rapFloor + (1.0 - rapFloor) * rapLight;\n";
   }
-  else if (this->Shading == vtkRAPMapper::GOOCH)
+  else if (this->ShadingMode == GOOCH)
   {
     // Light band: chroma towards warm where lit, towards cool where not.
     impl += "    if (rapPhase > 0.6 && rapPhase < 0.9)\n"
@@ -978,18 +932,20 @@ void vtkRAPOpenGLDelegate::ReplaceShaderValues(
             "    }\n";
   }
   impl += "    gl_FragData[0] = vec4(rapColour, gl_FragData[0].a);\n  }\n";
-  this->ShaderShading[this->LastBoundBO] = this->Shading;
-  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Dec",
+  this->ShaderShading[this->LastBoundBO] = this->ShadingMode;
+  vtkShaderProgram::Substitute(fs,
+    "//VTK::TCoord::Dec",
     std::string("//VTK::TCoord::Dec\n") + kFragmentDeclarations +
-      (this->Shading == vtkRAPMapper::GOOCH ? kGoochFunctions : ""));
+      (this->ShadingMode == GOOCH ? kGoochFunctions : ""));
   vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", impl);
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
 }
 
-void vtkRAPOpenGLDelegate::SetMapperShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+void vtkRAPMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
+  vtkRenderer* ren,
+  vtkActor* actor)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
   vtkShaderProgram* program = cellBO.Program;
@@ -997,14 +953,15 @@ void vtkRAPOpenGLDelegate::SetMapperShaderParameters(
   {
     return;
   }
-  const bool have = this->PatternTexture && this->Slices > 0;
+  const bool have = this->PatternTexture && this->PatternSlices > 0;
   if (have)
   {
     this->PatternTexture->Activate();
     program->SetUniformi("rapPatterns", this->PatternTexture->GetTextureUnit());
   }
   program->SetUniformi("rapHavePatterns", have ? 1 : 0);
-  program->SetUniformf("rapScale", this->Scale);
+  program->SetUniformf(
+    "rapScale", static_cast<float>(this->PatternScale * std::ldexp(1.0, this->CurrentLevel)));
   const float tile[2] = { static_cast<float>(this->TileSize[0]),
     static_cast<float>(this->TileSize[1]) };
   const float atlas[2] = { static_cast<float>(this->AtlasSize[0]),
@@ -1012,14 +969,24 @@ void vtkRAPOpenGLDelegate::SetMapperShaderParameters(
   program->SetUniform2f("rapTileSize", tile);
   program->SetUniformf("rapAtlasColumns", static_cast<float>(this->AtlasColumns));
   program->SetUniform2f("rapAtlasSize", atlas);
-  program->SetUniformf("rapFloor", this->Floor);
-  program->SetUniformf("rapGoochAngle", this->GoochTurn);
-  program->SetUniform3f("rapNeutral", this->Neutral);
+  program->SetUniformf("rapFloor", static_cast<float>(this->ShadingFloor));
+  program->SetUniformf(
+    "rapGoochAngle", static_cast<float>(this->GoochAngle * vtkMath::Pi() / 180.0));
+  const float neutral[3] = { static_cast<float>(this->NeutralColor[0]),
+    static_cast<float>(this->NeutralColor[1]),
+    static_cast<float>(this->NeutralColor[2]) };
+  program->SetUniform3f("rapNeutral", neutral);
 }
 
 void vtkRAPMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  this->Delegate->ReleaseGraphicsResources(win);
+  if (this->PatternTexture)
+  {
+    this->PatternTexture->ReleaseGraphicsResources(win);
+  }
+  this->PatternTexture = nullptr;
+  this->PatternImage = nullptr;
+  this->ShaderShading.clear();
   this->Superclass::ReleaseGraphicsResources(win);
 }
 
@@ -1027,11 +994,16 @@ void vtkRAPMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   auto name = [](const char* s) { return s ? s : "(none)"; };
-  os << indent << "CornerCoordinatesArrayName: " << name(this->CornerCoordinatesArrayName) << "\n";
-  os << indent << "SliceArrayName: " << name(this->SliceArrayName) << "\n";
-  os << indent << "DirectionArrayName: " << name(this->DirectionArrayName) << "\n";
-  os << indent << "SignArrayName: " << name(this->SignArrayName) << "\n";
-  os << indent << "SingularArrayName: " << name(this->SingularArrayName) << "\n";
+  const char* labels[NUMBER_OF_INPUT_ARRAYS] = { "CornerCoordinatesArrayName",
+    "SliceArrayName",
+    "DirectionArrayName",
+    "SignArrayName",
+    "SingularArrayName" };
+  for (int i = 0; i < NUMBER_OF_INPUT_ARRAYS; ++i)
+  {
+    os << indent << labels[i] << ": " << name(this->GetInputArrayName(i)) << " (association "
+       << this->GetInputArrayAssociation(i) << ")\n";
+  }
   os << indent << "PatternScale: " << this->PatternScale << "\n";
   os << indent << "ScreenSizeRange: (" << this->ScreenSizeRange[0] << ", "
      << this->ScreenSizeRange[1] << ")\n";

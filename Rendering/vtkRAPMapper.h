@@ -2,12 +2,25 @@
  * @class   vtkRAPMapper
  * @brief   Renders repeated asymmetric patterns (RAPs) on the cells of a surface.
  *
- * vtkRAPMapper is a polydata mapper for the OpenGL2 back end (it renders
- * through an internal vtkOpenGLPolyDataMapper with its own shader code and the
- * pattern slices packed into one 2D texture atlas). It textures every polygon with
+ * vtkRAPMapper is a vtkOpenGLPolyDataMapper (as VTK's vtkSurfaceLICMapper
+ * is) with its own shader code and the pattern slices packed into one 2D
+ * texture atlas. It draws a copy of the input whose points are split where
+ * the cells' RAP coordinates or slices disagree (rap::TileVertexBuilder,
+ * rebuilt only when the input or the array choice changes), and every
+ * vtkMapper and vtkOpenGLPolyDataMapper setting applies to that drawing as
+ * it would to the input's: clipping planes, coincident-topology resolution
+ * (polygon offset), Static, the vertex-buffer shift and scale, and
+ * hardware selection (vtkHardwareSelector), which reports the INPUT's cell
+ * and point ids (composed with CellIdArrayName / PointIdArrayName when
+ * these name vtkIdTypeArrays of the input). GetBounds is the input's.
+ * Scalar colouring does not apply (the pattern is the colour). It textures every polygon with
  * one tile of the RAP volume texture (vtkRAPPatternSource, input port 1, or a
  * default one). Each cell needs RAP coordinates for its corners and a
  * direction slice; the mapper takes them, in this order of preference, from:
+ *
+ * The input arrays are chosen with SetInputArrayToProcess (indices in
+ * InputArrays below; the Set*ArrayName methods set them by name) and read
+ * through vtkRAPArrays::Find, with the contract's shapes:
  *
  * - coordinates: a cell array of per-corner (s, t) pairs
  *   (CornerCoordinatesArrayName, default "RAPCornerCoordinates", at least
@@ -18,9 +31,10 @@
  * - slice: a cell array (SliceArrayName, default "RAPSlice", 0 to
  *   NumberOfDirections - 1, negative for no pattern); else the angle of a
  *   direction array (DirectionArrayName, default "RAPDirection", point or cell
- *   3-vectors) mapped into the cell's (s, t) frame; else slice 0, motion
- *   along +s.
- * - sign: a point or cell array (SignArrayName, default "RAPSign"); a negative
+ *   3-vectors, points first) mapped into the cell's (s, t) frame; else slice 0,
+ *   motion along +s.
+ * - sign: a point or cell array (SignArrayName, default "RAPSign", points
+ *   first); a negative
  *   value reverses the motion (the slice turns by 180 degrees). Per-point signs
  *   are resolved per cell by the sign of their sum.
  * - singular cells: a cell array (SingularArrayName, default "RAPSingular");
@@ -53,24 +67,27 @@
 #ifndef vtkRAPMapper_h
 #define vtkRAPMapper_h
 
-#include "vtkPolyDataMapper.h"
+#include "vtkOpenGLPolyDataMapper.h"
 #include "vtkRAPRenderingModule.h" // for export macro
 
 #include "vtkNew.h"          // for vtkNew
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <map>    // for std::map
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkImageData;
 class vtkPolyData;
-class vtkRAPOpenGLDelegate;
+class vtkHardwareSelector;
+class vtkTextureObject;
 class vtkRAPPatternSource;
 
-class VTKRAPRENDERING_EXPORT vtkRAPMapper : public vtkPolyDataMapper
+class VTKRAPRENDERING_EXPORT vtkRAPMapper : public vtkOpenGLPolyDataMapper
 {
 public:
   static vtkRAPMapper* New();
-  vtkTypeMacro(vtkRAPMapper, vtkPolyDataMapper);
+  vtkTypeMacro(vtkRAPMapper, vtkOpenGLPolyDataMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -85,18 +102,39 @@ public:
   vtkRAPPatternSource* GetDefaultPatternSource();
   ///@}
 
+  /**
+   * The indices of SetInputArrayToProcess(index, 0, 0, association, name)
+   * (defaults: the names in the class description). The association is
+   * vtkDataObject::FIELD_ASSOCIATION_CELLS for CORNER_COORDINATES_ARRAY,
+   * SLICE_ARRAY and SINGULAR_ARRAY, FIELD_ASSOCIATION_POINTS_THEN_CELLS
+   * (the default) or one of the two for DIRECTION_ARRAY and SIGN_ARRAY. A
+   * null or empty name turns the array off.
+   */
+  enum InputArrays
+  {
+    CORNER_COORDINATES_ARRAY = 0,
+    SLICE_ARRAY,
+    DIRECTION_ARRAY,
+    SIGN_ARRAY,
+    SINGULAR_ARRAY,
+    NUMBER_OF_INPUT_ARRAYS
+  };
+
   ///@{
-  /** Array names (defaults in the class description). */
-  vtkSetStringMacro(CornerCoordinatesArrayName);
-  vtkGetStringMacro(CornerCoordinatesArrayName);
-  vtkSetStringMacro(SliceArrayName);
-  vtkGetStringMacro(SliceArrayName);
-  vtkSetStringMacro(DirectionArrayName);
-  vtkGetStringMacro(DirectionArrayName);
-  vtkSetStringMacro(SignArrayName);
-  vtkGetStringMacro(SignArrayName);
-  vtkSetStringMacro(SingularArrayName);
-  vtkGetStringMacro(SingularArrayName);
+  /**
+   * Array names: SetInputArrayToProcess on the index above, with its
+   * default association (Get: the name chosen, or nullptr).
+   */
+  void SetCornerCoordinatesArrayName(const char* name);
+  const char* GetCornerCoordinatesArrayName();
+  void SetSliceArrayName(const char* name);
+  const char* GetSliceArrayName();
+  void SetDirectionArrayName(const char* name);
+  const char* GetDirectionArrayName();
+  void SetSignArrayName(const char* name);
+  const char* GetSignArrayName();
+  void SetSingularArrayName(const char* name);
+  const char* GetSingularArrayName();
   ///@}
 
   ///@{
@@ -165,8 +203,11 @@ public:
   vtkIdType GetNumberOfRenderedPoints();
   vtkIdType GetNumberOfRenderedTriangles();
 
-  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
   void ReleaseGraphicsResources(vtkWindow* win) override;
+  /** Reports the input's cell and point ids (see the class description). */
+  void ProcessSelectorPixelBuffers(vtkHardwareSelector* sel,
+    std::vector<unsigned int>& pixeloffsets,
+    vtkProp* prop) override;
 
   vtkRAPMapper(const vtkRAPMapper&) = delete;
   void operator=(const vtkRAPMapper&) = delete;
@@ -178,19 +219,36 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   /**
-   * Rebuild the per-corner render data from the input's polygons and
-   * triangle strips (after checking that every cell refers to existing
-   * points; nothing is drawn otherwise).
+   * Rebuild the render data (the split copy drawn) from the input's
+   * polygons and triangle strips (after checking that every cell refers to
+   * existing points; nothing is drawn otherwise).
    */
   void BuildRenderData(vtkPolyData* input);
+  /** The render data for input, rebuilt if it is out of date; false: nothing to draw. */
+  bool UpdateRenderData(vtkPolyData* input);
+  /** The nested level for ScreenSizeRange at this render (0 without it). */
+  int ChooseLevel(vtkRenderer* ren, vtkActor* actor);
   /** The pattern volume to use, or nullptr (with an error) if it is unusable. */
   vtkImageData* UpdatePatterns();
+  /** Upload the pattern volume as the texture atlas if it changed; nullptr clears it. */
+  void UploadPatterns(vtkImageData* image, vtkRenderer* ren);
 
-  char* CornerCoordinatesArrayName;
-  char* SliceArrayName;
-  char* DirectionArrayName;
-  char* SignArrayName;
-  char* SingularArrayName;
+  // The RAP shader code and uniforms (vtkOpenGLPolyDataMapper's hooks).
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+    vtkRenderer* ren,
+    vtkActor* actor) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
+    vtkRenderer* ren,
+    vtkActor* actor) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
+  void RenderPieceStart(vtkRenderer* ren, vtkActor* actor) override;
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* actor) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override;
+
+  /** The input array index's name and field association. */
+  const char* GetInputArrayName(int index);
+  int GetInputArrayAssociation(int index);
+
   double PatternScale;
   double ScreenSizeRange[2];
   int CurrentLevel;
@@ -206,7 +264,16 @@ protected:
   vtkNew<vtkRAPPatternSource> DefaultPatterns;
   vtkImageData* LastBadPatterns;
   int PatternSlices;
-  vtkSmartPointer<vtkRAPOpenGLDelegate> Delegate;
+
+  // The pattern atlas on the GPU and the shading compiled into each shader.
+  vtkSmartPointer<vtkTextureObject> PatternTexture;
+  vtkImageData* PatternImage = nullptr;
+  vtkMTimeType PatternImageTime = 0;
+  int TileSize[2] = { 1, 1 };
+  int AtlasColumns = 1;
+  int AtlasSize[2] = { 1, 1 };
+  std::map<const vtkOpenGLHelper*, int> ShaderShading;
+  bool SkipDraw = false; // nothing to draw at this render
 };
 
 #endif

@@ -1,6 +1,8 @@
 // vtkRAPMapper rendered offscreen and decoded: motion direction, sign flips,
 // all 36 slices, band proportions, triangle meshes, screen-size levels,
-// shading that keeps the band order, and bad input.
+// shading that keeps the band order, bad input, and the vtkMapper settings
+// (clipping planes, polygon offset, hardware selection of the input's cells,
+// Static, bounds, released resources, input arrays by index).
 #include "rapRenderFixture.h"
 #include "vtkRAPMapper.h"
 #include "vtkRAPPatternSource.h"
@@ -8,10 +10,15 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkHardwareSelector.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkPlane.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -22,7 +29,10 @@
 #include "vtkSphereSource.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 using namespace rap;
@@ -637,4 +647,338 @@ TEST_F(RAPMapperTest, BadInputGivesErrorsAndAPlainRender)
   px = image.At(256, 256);
   EXPECT_EQ(px[0], 255);
   EXPECT_EQ(px[1], 0);
+}
+
+namespace
+{
+// An n x n grid on [0, n]^2 with its inner points moved by up to a quarter
+// of a cell, each cell a quad or (every third one) two triangles, with
+// per-corner coordinates that jump from cell to cell (so that the mapper
+// splits every point): what a user's tiled mesh with cuts looks like.
+vtkSmartPointer<vtkPolyData> JitteredMixedGrid(int n)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const bool inner = i > 0 && j > 0 && i < n && j < n;
+      const double dx = inner ? jitter(random) : 0.0, dy = inner ? jitter(random) : 0.0;
+      points->InsertNextPoint(i + dx, j + dy, 0.0);
+    }
+  }
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkFloatArray> corners;
+  corners->SetName("RAPCornerCoordinates");
+  corners->SetNumberOfComponents(8);
+  std::uniform_real_distribution<double> shift(0.0, 1.0);
+  auto addCorners = [&](int count) {
+    const double s0 = shift(random), t0 = shift(random);
+    const double unit[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    float c[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    for (int k = 0; k < count; ++k)
+    {
+      c[2 * k] = static_cast<float>(s0 + unit[k][0]);
+      c[2 * k + 1] = static_cast<float>(t0 + unit[k][1]);
+    }
+    corners->InsertNextTypedTuple(c);
+  };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      if ((i + j) % 3 == 0)
+      {
+        const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d };
+        cells->InsertNextCell(3, t0);
+        addCorners(3);
+        cells->InsertNextCell(3, t1);
+        addCorners(3);
+      }
+      else
+      {
+        const vtkIdType q[4] = { a, b, c, d };
+        cells->InsertNextCell(4, q);
+        addCorners(4);
+      }
+    }
+  }
+  poly->SetPoints(points);
+  poly->SetPolys(cells);
+  poly->GetCellData()->AddArray(corners);
+  return poly;
+}
+
+bool IsBackground(const std::uint8_t* px)
+{
+  return px[0] >= 126 && px[0] <= 129 && px[1] >= 126 && px[1] <= 129 && px[2] >= 126 &&
+    px[2] <= 129;
+}
+
+// The input cell whose projection holds display point (x, y) at least margin
+// pixels inside its edges (by brute force over every cell); -1 for none, -2
+// when the point is within margin of an edge of the cell that holds it.
+vtkIdType CellUnderPixel(
+  vtkRenderer* renderer, vtkPolyData* mesh, double x, double y, double margin)
+{
+  std::vector<std::array<double, 2>> display(static_cast<size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double w[3];
+    mesh->GetPoint(p, w);
+    renderer->SetWorldPoint(w[0], w[1], w[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    display[p] = { d[0], d[1] };
+  }
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkIdType cellId = 0;
+  auto iter = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cellId)
+  {
+    iter->GetCurrentCell(npts, pts);
+    // Convex polygons: inside when on the left of every edge.
+    double nearest = std::numeric_limits<double>::max();
+    bool inside = true;
+    for (vtkIdType k = 0; k < npts && inside; ++k)
+    {
+      const auto& a = display[pts[k]];
+      const auto& b = display[pts[(k + 1) % npts]];
+      const double ex = b[0] - a[0], ey = b[1] - a[1];
+      const double side = (ex * (y - a[1]) - ey * (x - a[0])) / std::hypot(ex, ey);
+      inside = side >= 0.0;
+      nearest = std::min(nearest, side);
+    }
+    if (inside)
+    {
+      return nearest >= margin ? cellId : -2;
+    }
+  }
+  return -1;
+}
+}
+
+TEST_F(RAPMapperTest, ClippingPlaneRemovesThePatternOnItsSide)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(QuadGrid(6, 0.0));
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(3.0, 3.0, 3.0);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(2.0, 0.0, 0.0);
+  plane->SetNormal(1.0, 0.0, 0.0); // keeps x >= 2: pixels 171 and up
+  mapper->AddClippingPlane(plane);
+  const RGBImage image = this->Render();
+  int leftPattern = 0, rightBackground = 0;
+  for (int y = 0; y < image.Height; ++y)
+  {
+    for (int x = 0; x < image.Width; ++x)
+    {
+      const bool background = IsBackground(image.At(x, y));
+      leftPattern += x < 168 && !background;
+      rightBackground += x >= 174 && background;
+    }
+  }
+  EXPECT_EQ(leftPattern, 0);
+  EXPECT_LT(rightBackground, image.Width * image.Height / 50);
+  const Motion kept = DecodeMotion(image, 174, 0, image.Width, image.Height, DefaultColours());
+  EXPECT_GT(kept.Pairs, 1000);
+  EXPECT_LT(AngleDifference(kept.Angle, 0.0) / kDegree, 5.0);
+  EXPECT_EQ(DecodeMotion(image, 0, 0, 168, image.Height, DefaultColours()).Pairs, 0);
+
+  // Without the plane the whole grid is patterned again.
+  mapper->RemoveAllClippingPlanes();
+  const RGBImage whole = this->Render();
+  EXPECT_GT(DecodeMotion(whole, 0, 0, 168, whole.Height, DefaultColours()).Pairs, 1000);
+}
+
+TEST_F(RAPMapperTest, PolygonOffsetDecidesBetweenCoplanarSurfaces)
+{
+  const int oldMode = vtkMapper::GetResolveCoincidentTopology();
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(QuadGrid(6, 0.0));
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  // A red plain surface on the same plane, drawn after it: it wins a tie.
+  vtkNew<vtkPolyDataMapper> plain;
+  plain->SetInputData(QuadGrid(6, 0.0));
+  vtkActor* red = this->AddActor(plain);
+  red->GetProperty()->SetColor(1.0, 0.0, 0.0);
+  red->GetProperty()->LightingOff();
+  this->LookDown(3.0, 3.0, 3.0);
+  auto redShare = [](const RGBImage& image) {
+    int count = 0;
+    for (int y = 0; y < image.Height; ++y)
+    {
+      for (int x = 0; x < image.Width; ++x)
+      {
+        const std::uint8_t* px = image.At(x, y);
+        count += px[0] > 240 && px[1] < 15 && px[2] < 15;
+      }
+    }
+    return count / static_cast<double>(image.Width * image.Height);
+  };
+  RGBImage image = this->Render();
+  EXPECT_GT(redShare(image), 0.95);
+  // Pulled towards the camera by its own offset: the pattern wins.
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-4.0, -40.0);
+  image = this->Render();
+  EXPECT_LT(redShare(image), 0.01);
+  EXPECT_LE(this->MedianError(image, 0.0), 5.0);
+  vtkMapper::SetResolveCoincidentTopology(oldMode);
+}
+
+TEST_F(RAPMapperTest, HardwareSelectionReportsTheInputCells)
+{
+  auto mesh = JitteredMixedGrid(6);
+  vtkNew<vtkIdTypeArray> global;
+  global->SetName("GlobalCellId");
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    global->InsertNextValue(1000 + 7 * c);
+  }
+  mesh->GetCellData()->AddArray(global);
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(mesh);
+  this->AddActor(mapper);
+  this->LookDown(3.0, 3.0, 3.0);
+  const RGBImage before = this->Render();
+  EXPECT_GT(DecodeMotion(before, 0, 0, 512, 512, DefaultColours()).Pairs, 1000);
+  // The split copy has other cells and points than the input.
+  ASSERT_GT(mapper->GetNumberOfRenderedPoints(), 2 * mesh->GetNumberOfPoints());
+  ASSERT_GT(mapper->GetNumberOfRenderedTriangles(), mesh->GetNumberOfCells());
+
+  for (const char* idArray : { static_cast<const char*>(nullptr), "GlobalCellId" })
+  {
+    mapper->SetCellIdArrayName(idArray);
+    vtkNew<vtkHardwareSelector> selector;
+    selector->SetRenderer(this->Renderer);
+    selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    selector->SetArea(0, 0, 511, 511);
+    ASSERT_TRUE(selector->CaptureBuffers());
+    int compared = 0, agreed = 0;
+    for (unsigned int y = 4; y < 512; y += 9)
+    {
+      for (unsigned int x = 4; x < 512; x += 9)
+      {
+        const vtkIdType expected = CellUnderPixel(this->Renderer, mesh, x + 0.5, y + 0.5, 1.5);
+        if (expected == -2)
+        {
+          continue;
+        }
+        const unsigned int pos[2] = { x, y };
+        const vtkHardwareSelector::PixelInformation info = selector->GetPixelInformation(pos);
+        const vtkIdType got = info.Valid ? info.AttributeID : -1;
+        const vtkIdType want = expected < 0 ? -1 : (idArray ? 1000 + 7 * expected : expected);
+        ++compared;
+        agreed += got == want;
+        EXPECT_EQ(got, want) << "pixel " << x << ", " << y << (idArray ? " (GlobalCellId)" : "");
+      }
+    }
+    selector->ClearBuffers();
+    EXPECT_GT(compared, 2000);
+    EXPECT_EQ(agreed, compared);
+  }
+  // Selection leaves the picture as it was.
+  mapper->SetCellIdArrayName(nullptr);
+  EXPECT_EQ(this->Render().Data, before.Data);
+}
+
+TEST_F(RAPMapperTest, StaticBoundsAndReleasedResources)
+{
+  // A plane source: 6 x 6 quads on [0, 6]^2 whose texture coordinates span
+  // one unit, six tiles across at PatternScale 6.
+  vtkNew<vtkPlaneSource> source;
+  source->SetOrigin(0.0, 0.0, 0.0);
+  source->SetPoint1(6.0, 0.0, 0.0);
+  source->SetPoint2(0.0, 6.0, 0.0);
+  source->SetResolution(6, 6);
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  mapper->SetPatternScale(6.0);
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(3.0, 3.0, 3.0);
+  const RGBImage first = this->Render();
+  EXPECT_LE(this->MedianError(first, 0.0), 5.0);
+
+  // GetBounds: the input's.
+  double bounds[6];
+  mapper->GetBounds(bounds);
+  const double* inputBounds = source->GetOutput()->GetBounds();
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_EQ(bounds[i], inputBounds[i]) << i;
+  }
+
+  // Static: the mapper does not update its input, so the moved plane is not seen.
+  mapper->StaticOn();
+  source->SetCenter(103.0, 3.0, 0.0);
+  RGBImage image = this->Render();
+  EXPECT_EQ(image.Data, first.Data);
+  mapper->StaticOff();
+  image = this->Render();
+  EXPECT_TRUE(IsBackground(image.At(256, 256)));
+  mapper->GetBounds(bounds);
+  EXPECT_EQ(bounds[0], 100.0);
+
+  // After ReleaseGraphicsResources the next render rebuilds the same picture.
+  source->SetCenter(3.0, 3.0, 0.0);
+  image = this->Render();
+  EXPECT_EQ(image.Data, first.Data);
+  mapper->ReleaseGraphicsResources(this->Window);
+  image = this->Render();
+  EXPECT_EQ(image.Data, first.Data);
+}
+
+TEST_F(RAPMapperTest, InputArraysChosenByIndexGiveTheSamePicture)
+{
+  vtkNew<vtkRAPMapper> mapper;
+  mapper->SetInputData(QuadGrid(6, 60.0 * kDegree));
+  mapper->SetShadingModeToNone();
+  this->AddActor(mapper);
+  this->LookDown(3.0, 3.0, 3.0);
+  const RGBImage reference = this->Render();
+  EXPECT_LE(this->MedianError(reference, 60.0 * kDegree), 5.0);
+
+  // The direction renamed and chosen with SetInputArrayToProcess.
+  auto renamed = QuadGrid(6, 60.0 * kDegree);
+  renamed->GetPointData()->GetArray("RAPDirection")->SetName("MyDirection");
+  mapper->SetInputData(renamed);
+  mapper->SetInputArrayToProcess(vtkRAPMapper::DIRECTION_ARRAY, 0, 0,
+    vtkDataObject::FIELD_ASSOCIATION_POINTS, "MyDirection");
+  EXPECT_STREQ(mapper->GetDirectionArrayName(), "MyDirection");
+  EXPECT_EQ(this->Render().Data, reference.Data);
+
+  // The same direction as a cell array, chosen as cells.
+  auto onCells = QuadGrid(6, 0.0);
+  onCells->GetPointData()->RemoveArray("RAPDirection");
+  vtkNew<vtkDoubleArray> cellDirection;
+  cellDirection->SetName("CellDirection");
+  cellDirection->SetNumberOfComponents(3);
+  for (vtkIdType c = 0; c < onCells->GetNumberOfCells(); ++c)
+  {
+    cellDirection->InsertNextTuple3(std::cos(60.0 * kDegree), std::sin(60.0 * kDegree), 0.0);
+  }
+  onCells->GetCellData()->AddArray(cellDirection);
+  mapper->SetInputData(onCells);
+  mapper->SetInputArrayToProcess(vtkRAPMapper::DIRECTION_ARRAY, 0, 0,
+    vtkDataObject::FIELD_ASSOCIATION_CELLS, "CellDirection");
+  EXPECT_EQ(this->Render().Data, reference.Data);
+
+  // Set*ArrayName forwards: the name back to the default association; an
+  // empty name turns the array off (slice 0, motion along +s).
+  mapper->SetInputData(QuadGrid(6, 60.0 * kDegree));
+  mapper->SetDirectionArrayName("RAPDirection");
+  EXPECT_EQ(this->Render().Data, reference.Data);
+  mapper->SetDirectionArrayName(nullptr);
+  EXPECT_EQ(mapper->GetDirectionArrayName(), nullptr);
+  EXPECT_LE(this->MedianError(this->Render(), 0.0), 5.0);
 }
