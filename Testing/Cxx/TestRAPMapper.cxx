@@ -886,6 +886,36 @@ TEST_F(RAPMapperTest, HardwareSelectionReportsTheInputCells)
     EXPECT_GT(compared, 2000);
     EXPECT_EQ(agreed, compared);
   }
+  // Point selection: the input point drawn at a projected inner point's pixel.
+  {
+    vtkNew<vtkHardwareSelector> selector;
+    selector->SetRenderer(this->Renderer);
+    selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    selector->SetArea(0, 0, 511, 511);
+    ASSERT_TRUE(selector->CaptureBuffers());
+    int compared = 0, agreed = 0;
+    for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+    {
+      double w[3];
+      mesh->GetPoint(p, w);
+      this->Renderer->SetWorldPoint(w[0], w[1], w[2], 1.0);
+      this->Renderer->WorldToDisplay();
+      const double* d = this->Renderer->GetDisplayPoint();
+      if (d[0] < 2.0 || d[1] < 2.0 || d[0] > 510.0 || d[1] > 510.0)
+      {
+        continue;
+      }
+      const unsigned int pos[2] = { static_cast<unsigned int>(d[0]),
+        static_cast<unsigned int>(d[1]) };
+      const vtkHardwareSelector::PixelInformation info = selector->GetPixelInformation(pos);
+      ++compared;
+      agreed += info.Valid && info.AttributeID == p;
+    }
+    selector->ClearBuffers();
+    EXPECT_GT(compared, 20);
+    EXPECT_EQ(agreed, compared);
+  }
+
   // Selection leaves the picture as it was.
   mapper->SetCellIdArrayName(nullptr);
   EXPECT_EQ(this->Render().Data, before.Data);
