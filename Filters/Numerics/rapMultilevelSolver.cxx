@@ -750,14 +750,15 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   }
   // The work vectors persist between solves: repeated solves with one
   // hierarchy (inverse iteration) then touch no fresh memory.
+  // A p and the preconditioned residual z share one vector: A p is dead once
+  // r is updated, before the V-cycle writes z (one fine-level vector less).
   Vector& r = this->WorkResidual;
   Vector& z = this->WorkPreconditioned;
   Vector& p = this->WorkDirection;
-  Vector& ap = this->WorkProduct;
+  Vector& ap = z;
   ResizeFreshDense(r, n);
   ResizeFreshDense(z, n);
   ResizeFreshDense(p, n);
-  ResizeFreshDense(ap, n);
   if (zero)
   {
     r = b;

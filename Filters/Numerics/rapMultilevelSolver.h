@@ -38,7 +38,8 @@
  * one V-cycle correction each (full multigrid), so CG starts from a solution
  * that is already right at coarse scales. The CG work vectors are kept from
  * one Solve to the next, so repeated solves with one hierarchy (inverse
- * iteration) reuse them instead of allocating four fine-level vectors each;
+ * iteration) reuse them instead of allocating three fine-level vectors each
+ * (A p lives in the preconditioned residual's vector, dead by then);
  * the prolongations and coarse matrices, the largest fresh buffers of Setup,
  * get their entries' storage fresh, with huge-page advice before its first
  * touch and without Eigen's zero fill (ResizeFreshEntries, rapHugePages.h).
@@ -148,7 +149,8 @@ private:
   Options Settings;
   std::vector<std::unique_ptr<Level>> Levels;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> Coarsest;
-  Vector WorkResidual, WorkPreconditioned, WorkDirection, WorkProduct; // CG, kept between solves
+  // CG's vectors, kept between solves (A p shares z's: see Solve).
+  Vector WorkResidual, WorkPreconditioned, WorkDirection;
   int LastIterations = 0;
   double LastResidual = 0.0;
   bool LastConverged = false;

@@ -148,6 +148,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
   this->Problems = 0;
+  this->OneAfterAnother = false;
   this->MultilevelProblems = 0;
   this->DoubledProblems = 0;
   this->SolverIterations = 0;
@@ -397,17 +398,24 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
   std::string& error)
 {
   // Solve each problem through parallelFor (each problem's result depends
-  // on itself only, so the output does not depend on the split).
+  // on itself only, so the output does not depend on the split), or one
+  // after the other where together they would need more memory than
+  // Options::ParallelMemoryBudget.
   const Options& options = c.Settings;
   const int np = static_cast<int>(c.Nodes.size());
   AssignFresh(this->Psi, 2 * static_cast<size_t>(c.Mesh.NumberOfVertices()), Complex(0.0, 0.0));
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);
-  auto solve = [&](int p) {
+  double bytes = 0.0;
+  for (int p = 0; p < np; ++p)
+  {
     const int unknowns = static_cast<int>(c.Nodes[p].size()) * (c.Doubled[p] ? 2 : 1);
     multilevel[p] = options.Method == Options::Solver::Multilevel ||
       (options.Method == Options::Solver::Automatic && unknowns > options.DirectMaximumSize);
+    bytes += multilevel[p] ? this->MultilevelBytes(c, p) : 0.0;
+  }
+  auto solve = [&](int p) {
     return multilevel[p] ? this->SolveMultilevel(c, p, c.Doubled[p] != 0, iterations[p], errors[p])
                          : this->SolveDirect(c, p, errors[p]);
   };
@@ -419,12 +427,21 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
     return c.Nodes[a].size() > c.Nodes[b].size();
   });
   std::vector<char> ok(np, 1);
-  parallelFor(np, [&](int first, int last) {
+  auto range = [&](int first, int last) {
     for (int k = first; k < last; ++k)
     {
       ok[order[k]] = solve(order[k]);
     }
-  });
+  };
+  this->OneAfterAnother = np > 1 && bytes > options.ParallelMemoryBudget;
+  if (this->OneAfterAnother)
+  {
+    range(0, np);
+  }
+  else
+  {
+    parallelFor(np, range);
+  }
   for (int p = 0; p < np; ++p)
   {
     if (!ok[p])
@@ -437,6 +454,26 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
     this->DoubledProblems += multilevel[p] && c.Doubled[p];
   }
   return true;
+}
+
+double StripeParameterization::MultilevelBytes(const Couplings& c, int p)
+{
+  // The level-0 matrix (a complex value and a column per entry: the
+  // diagonal and one coupling per edge at the node's vertex, per copy),
+  // about half as much again for the coarser levels and the prolongations,
+  // and about ten fine-level vectors (the mass, the inverse diagonal, the
+  // V-cycle's residual, CG's three and inverse iteration's two, the
+  // assembly's scratch).
+  double entries = 0.0;
+  for (int node : c.Nodes[p])
+  {
+    const int v = node / 2;
+    entries += 1 + c.EdgeStart[v + 1] - c.EdgeStart[v];
+  }
+  const double copies = c.Doubled[p] ? 2.0 : 1.0;
+  const double unknowns = copies * static_cast<double>(c.Nodes[p].size());
+  constexpr double entryBytes = sizeof(Complex) + sizeof(int);
+  return 1.5 * entryBytes * copies * entries + 10.0 * sizeof(Complex) * unknowns;
 }
 
 void StripeParameterization::AssembleDirect(const Couplings& c,
@@ -700,21 +737,22 @@ bool StripeParameterization::IterateMultilevel(const Couplings& c,
   int& iterations,
   std::string& error)
 {
-  // Unit-modulus start in the unknowns' frames.
+  // Unit-modulus start in the unknowns' frames. The iterate y lives in x
+  // (no vector of its own): b = M y and y^H M y are taken from it before the
+  // solve overwrites it, and the normalisation writes the next y back into x.
   const BigVector<int>& members = c.Nodes[p];
   const int m = static_cast<int>(members.size());
   const int n = static_cast<int>(mass.size());
-  MultilevelSolver::Vector y, b, x;
-  ResizeFreshDense(y, n);
+  MultilevelSolver::Vector b, x;
   ResizeFreshDense(b, n);
   ResizeFreshDense(x, n);
   for (int a = 0; a < m; ++a)
   {
     const Complex s = c.Start[members[a]];
-    y[a] = c.Label[members[a]] ? std::conj(s) : s;
+    x[a] = c.Label[members[a]] ? std::conj(s) : s;
     if (doubled)
     {
-      y[a + m] = std::conj(y[a]);
+      x[a + m] = std::conj(x[a]);
     }
   }
   const int steps = std::max(c.Settings.Iterations, 1);
@@ -722,13 +760,14 @@ bool StripeParameterization::IterateMultilevel(const Couplings& c,
   double lambda = 0.0;
   for (int it = 0; it < steps; ++it)
   {
-    b = mass.cwiseProduct(y);
+    b = mass.cwiseProduct(x);
+    const double yMy = x.dot(b).real();
     // Warm start: were y an eigenvector of K relative to M with eigenvalue
     // lambda, the solution would be y / lambda. lambda is estimated from the
     // last solve (y_old^H M y_old / y_old^H M x); the first solve starts at 0.
     if (lambda > 0.0)
     {
-      x = y / lambda;
+      x = x / lambda; // complex / real, as y / lambda was (not /=, a complex division)
     }
     const MultilevelSolver::Start from =
       lambda > 0.0 ? MultilevelSolver::Start::Guess : MultilevelSolver::Start::Zero;
@@ -743,26 +782,25 @@ bool StripeParameterization::IterateMultilevel(const Couplings& c,
       error = "stripe parameterisation: the linear solve produced NaN";
       return false;
     }
-    const double yMy = y.dot(b).real();
     const double yMx = std::abs(b.dot(x));
     lambda = yMx > 0.0 ? yMy / yMx : 0.0;
     // Back to the conjugate-symmetric subspace (the double cover's solution
-    // keeps it up to rounding), then unit modulus.
+    // keeps it up to rounding), then unit modulus: the next y, in place.
     for (int a = 0; a < m; ++a)
     {
       Complex v = doubled ? 0.5 * (x[a] + std::conj(x[a + m])) : x[a];
       const double r = std::sqrt(std::norm(v)); // not std::abs (hypot): no overflow here
       v = r > 0.0 ? v / r : v;
-      y[a] = v;
+      x[a] = v;
       if (doubled)
       {
-        y[a + m] = std::conj(v);
+        x[a + m] = std::conj(v);
       }
     }
   }
   for (int a = 0; a < m; ++a)
   {
-    this->Psi[members[a]] = c.Label[members[a]] ? std::conj(y[a]) : y[a];
+    this->Psi[members[a]] = c.Label[members[a]] ? std::conj(x[a]) : x[a];
   }
   return true;
 }

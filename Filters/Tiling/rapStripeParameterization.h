@@ -51,8 +51,10 @@
  *    icospheres (median alignment within 0.5 degree, 95th percentile within 1).
  * Independent problems (the u and v sheets of a line or vector field) are
  * solved through the ParallelFor given to Compute (rap::SMPFor from
- * vtkRAPOrient: VTK's one thread pool); each problem's result depends on it
- * alone, so the output does not depend on the scheduling.
+ * vtkRAPOrient: VTK's one thread pool), or one after the other where their
+ * estimated memory together exceeds Options::ParallelMemoryBudget (1 GiB:
+ * meshes of about 700k vertices and more); each problem's result depends on
+ * it alone, so the output does not depend on the scheduling.
  *
  * Coordinates: u = arg(psi_u) / 2 pi, v = arg(psi_v) / 2 pi, one tile per unit
  * square. Per face, the corners are put on one branch by adding to the reference
@@ -137,6 +139,15 @@ public:
      * cheaper for the same tiling quality (see the class description).
      */
     bool SmoothProlongation = false;
+    /**
+     * Estimated memory, in bytes, up to which the multilevel problems (the
+     * u and v sheets) are solved side by side through Compute's ParallelFor;
+     * above it they are solved one after the other, so that only one
+     * problem's matrices, hierarchy and vectors are alive at a time (at 1M
+     * vertices each sheet, a double cover of about 1.9M complex unknowns,
+     * takes about 700 MB). The result is the same either way.
+     */
+    double ParallelMemoryBudget = 1024.0 * 1024.0 * 1024.0;
     /** The direct solver; empty means NewDirectSolver(). */
     LinearSolverFactory DirectSolver;
   };
@@ -181,6 +192,12 @@ public:
   int NumberOfDoubledProblems() const { return this->DoubledProblems; }
   /** Conjugate-gradient iterations of the last Compute, all problems together. */
   int NumberOfSolverIterations() const { return this->SolverIterations; }
+  /**
+   * Whether the last Compute solved its problems one after the other
+   * (their estimated memory over Options::ParallelMemoryBudget) rather than
+   * through the ParallelFor.
+   */
+  bool SolvedOneAfterAnother() const { return this->OneAfterAnother; }
 
 private:
   struct Link;
@@ -204,6 +221,8 @@ private:
   void VisitLinks(Couplings& c, int p, int a, BigVector<int>& queue) const;
   static void GroupLinks(Couplings& c);
   bool SolveProblems(const Couplings& c, const ParallelFor& parallelFor, std::string& error);
+  /** Estimated peak memory of problem p's multilevel solve, bytes. */
+  static double MultilevelBytes(const Couplings& c, int p);
   /** The direct path: the energy as a real 2 x 2-block matrix (lower triangle) and the masses. */
   void AssembleDirect(const Couplings& c,
     int p,
@@ -250,6 +269,7 @@ private:
   int MultilevelProblems = 0;
   int DoubledProblems = 0;
   int SolverIterations = 0;
+  bool OneAfterAnother = false;
   // Per vertex or half-edge: huge-page memory, whose first touch is cheap.
   BigVector<Vec3> X;
   BigVector<Vec3> Y;

@@ -405,17 +405,24 @@ TEST(StripeTiling, SameStripesForAnyScheduleOfTheSolves)
     options.Orient.Symmetry = 2;
     options.Stripes.Spacing = 0.15;
     options.Stripes.Method = method;
-    OrientedTiling tilings[3];
-    const ParallelFor schedules[3] = { SequentialFor, oneByOneReversed, allAtOnce };
-    for (int k = 0; k < 3; ++k)
+    // The fourth run: all at once offered, but a memory budget of 0 makes
+    // the solves go one after the other.
+    OrientedTiling tilings[4];
+    const ParallelFor schedules[4] = { SequentialFor, oneByOneReversed, allAtOnce, allAtOnce };
+    for (int k = 0; k < 4; ++k)
     {
+      OrientedTiling::Options run = options;
+      run.Stripes.ParallelMemoryBudget = k == 3 ? 0.0 : options.Stripes.ParallelMemoryBudget;
       std::string error;
-      ASSERT_TRUE(tilings[k].Compute(mesh, directions, {}, options, error, schedules[k])) << error;
+      ASSERT_TRUE(tilings[k].Compute(mesh, directions, {}, run, error, schedules[k])) << error;
+      EXPECT_EQ(tilings[k].GetStripes().SolvedOneAfterAnother(),
+        k == 3 && tilings[k].GetStripes().NumberOfMultilevelProblems() > 0)
+        << "schedule " << k;
     }
     const StripeParameterization& reference = tilings[0].GetStripes();
     EXPECT_GE(reference.NumberOfProblems(), 4);
     EXPECT_GE(reference.NumberOfDoubledProblems(), method == Solver::Multilevel ? 1 : 0);
-    for (int k = 1; k < 3; ++k)
+    for (int k = 1; k < 4; ++k)
     {
       const StripeParameterization& stripes = tilings[k].GetStripes();
       EXPECT_EQ(stripes.NumberOfProblems(), reference.NumberOfProblems());
