@@ -773,6 +773,7 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
   const FlowRegions::Options& options,
   const FlowTerminals& nodes,
   int n,
+  const ParallelFor& parallelFor,
   EdgeDijkstra& nearest)
 {
   CutCost cost;
@@ -800,10 +801,17 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
     }
   }
   auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
-  nearest.Run(mesh, spokes, onCurve, {}, length, options.CurveClearance);
-  cost.Clearance = nearest.Distance;
+  // The two searches are independent (each writes its own tables): side by
+  // side through parallelFor, the same result as one after the other.
   EdgeDijkstra fromEnds;
-  fromEnds.Run(mesh, spokes, ends, {}, length, options.CurveClearance);
+  parallelFor(2, [&](int first, int last) {
+    for (int k = first; k < last; ++k)
+    {
+      EdgeDijkstra& search = k == 0 ? nearest : fromEnds;
+      search.Run(mesh, spokes, k == 0 ? onCurve : ends, {}, length, options.CurveClearance);
+    }
+  });
+  cost.Clearance = nearest.Distance;
   cost.EndDistance = std::move(fromEnds.Distance);
   cost.NearCurveCost = options.NearCurveCost;
   cost.CurveClearance = options.CurveClearance;
@@ -1000,7 +1008,7 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   const SpokeTable spokes(mesh);
   EdgeDijkstra nearest; // from the curves, within CurveClearance
   const CutCost cost =
-    MakeCutCost(mesh, spokes, field, curveEdges, options, nodes, this->N, nearest);
+    MakeCutCost(mesh, spokes, field, curveEdges, options, nodes, this->N, parallelFor, nearest);
   if (options.ContinuationLength > 0.0)
   {
     this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);

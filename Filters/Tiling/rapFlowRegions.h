@@ -108,8 +108,9 @@ public:
    * Across a curve the motion turns by BoundaryTurn counter-clockwise (about
    * the outward normal) from the curve's left side to its right side.
    * Returns false with an error on bad input (sizes, symmetry).
-   * parallelFor runs the independent loops (the cuts' edge costs and their
-   * routes; see rapParallelFor.h): the result does not depend on it.
+   * parallelFor runs the independent loops (the cuts' edge costs, the two searches
+   * from the curves and from their ends, and the routes; see rapParallelFor.h):
+   * the result does not depend on it.
    */
   bool Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
     const std::vector<char>& holes, const std::vector<Vec3>& field,

@@ -572,8 +572,10 @@ TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
 {
   // Many open arcs of latitudes on a noisy sphere whose field runs along the
   // latitudes: their ends are joined by many cuts, each routed on its own
-  // (in parallel when a ParallelFor is given). Uneven chunks run on three
-  // threads in reverse order must give exactly the sequential result.
+  // (in parallel when a ParallelFor is given, as are the two clearance
+  // searches, from the curves and from their ends, that the cut cost reads).
+  // Uneven chunks run on three threads in reverse order must give exactly
+  // the sequential result.
   MeshData data = Icosphere(5);
   for (size_t v = 0; v < data.Points.size(); ++v)
   {
