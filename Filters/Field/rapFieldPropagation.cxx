@@ -2,6 +2,7 @@
 
 #include "rapMath.h"
 
+#include "rapHugePages.h"
 #include "rapMultilevelSolver.h"
 
 #include <Eigen/SparseCholesky>
@@ -525,6 +526,9 @@ bool FieldPropagation::Solve(std::string& error)
       return false;
     }
   }
+  // The solves' matrices and hierarchies are freed: back to the system, not
+  // left resident for the later stages (rap::ReleaseFreeMemory).
+  ReleaseFreeMemory();
   this->Report(1.0);
   return true;
 }

@@ -6,6 +6,9 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace rap
 {
@@ -55,6 +58,13 @@ void* AllocateHuge(size_t bytes)
     throw std::bad_alloc();
   }
   return memory;
+}
+
+void ReleaseFreeMemory()
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 } // namespace rap

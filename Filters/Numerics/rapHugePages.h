@@ -77,6 +77,17 @@ using BigVector = std::vector<T, HugePageAllocator<T>>;
 VTKRAPFILTERS_EXPORT void AdviseHugePages(void* data, size_t bytes);
 
 /**
+ * Hand the memory that the allocator holds free back to the system (glibc's
+ * malloc_trim; nothing elsewhere). glibc keeps freed blocks under its mmap
+ * threshold, which rises to 32 MiB as big blocks are freed, in its heaps,
+ * still resident: on a 1M-vertex chain several hundred MiB of them sat
+ * beside the stripe solve's fresh (mmapped) matrices at its peak. Called
+ * where a big solve has just freed its hierarchy, before the next big
+ * allocations; values are not affected.
+ */
+VTKRAPFILTERS_EXPORT void ReleaseFreeMemory();
+
+/**
  * For vectors with the ordinary allocator (the points and triangles handed to
  * SurfaceMesh::Build, CurvatureField): values.resize(n) (old values are not
  * kept), with AdviseHugePages on fresh

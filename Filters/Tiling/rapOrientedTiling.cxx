@@ -1,5 +1,7 @@
 #include "rapOrientedTiling.h"
 
+#include "rapHugePages.h" // for ReleaseFreeMemory
+
 #include "rapMath.h"
 
 #include <chrono>
@@ -79,6 +81,7 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   {
     this->FillStripeWindings(mesh);
   }
+  ReleaseFreeMemory(); // the steps' scratch, not left resident for the later stages
   return true;
 }
 

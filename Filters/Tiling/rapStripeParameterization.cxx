@@ -416,8 +416,15 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
     bytes += multilevel[p] ? this->MultilevelBytes(c, p) : 0.0;
   }
   auto solve = [&](int p) {
-    return multilevel[p] ? this->SolveMultilevel(c, p, c.Doubled[p] != 0, iterations[p], errors[p])
-                         : this->SolveDirect(c, p, errors[p]);
+    if (!multilevel[p])
+    {
+      return this->SolveDirect(c, p, errors[p]);
+    }
+    const bool solved = this->SolveMultilevel(c, p, c.Doubled[p] != 0, iterations[p], errors[p]);
+    // Its hierarchy is freed: back to the system before the next problem
+    // allocates its own (ReleaseFreeMemory).
+    ReleaseFreeMemory();
+    return solved;
   };
   // Largest first, so that the big problems (the u and v sheets) start
   // together and the small ones fill in after them.
@@ -427,6 +434,7 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
     return c.Nodes[a].size() > c.Nodes[b].size();
   });
   std::vector<char> ok(np, 1);
+  ReleaseFreeMemory(); // what the steps before freed
   auto range = [&](int first, int last) {
     for (int k = first; k < last; ++k)
     {
