@@ -47,8 +47,11 @@ Matrix Assemble(const FieldConnection& frames, int symmetry, const std::vector<i
       upper += 1 + frames.SpokeBegin(v + 1) - frames.SpokeBegin(v);
     }
   }
+  // Fresh entries (rap::ResizeFreshEntries, as the stripes' and the
+  // hierarchy's matrices): Eigen's resizeNonZeros zero-fills the values in
+  // 4 KiB page faults before any huge-page advice can act.
   Matrix a(n, n);
-  a.resizeNonZeros(static_cast<Eigen::Index>(upper));
+  ResizeFreshEntries(a, static_cast<std::ptrdiff_t>(upper));
   int* outer = a.outerIndexPtr();
   int* inner = a.innerIndexPtr();
   Complex* value = a.valuePtr();
