@@ -529,9 +529,6 @@ bool FieldPropagation::Solve(std::string& error)
       return false;
     }
   }
-  // The solves' matrices and hierarchies are freed: back to the system, not
-  // left resident for the later stages (rap::ReleaseFreeMemory).
-  ReleaseFreeMemory();
   this->Report(1.0);
   return true;
 }

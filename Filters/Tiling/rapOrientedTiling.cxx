@@ -1,7 +1,5 @@
 #include "rapOrientedTiling.h"
 
-#include "rapHugePages.h" // for ReleaseFreeMemory
-
 #include "rapMath.h"
 
 #include <chrono>
@@ -81,7 +79,6 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   {
     this->FillStripeWindings(mesh);
   }
-  ReleaseFreeMemory(); // the steps' scratch, not left resident for the later stages
   return true;
 }
 

@@ -421,9 +421,13 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
       return this->SolveDirect(c, p, errors[p]);
     }
     const bool solved = this->SolveMultilevel(c, p, c.Doubled[p] != 0, iterations[p], errors[p]);
-    // Its hierarchy is freed: back to the system before the next problem
-    // allocates its own (ReleaseFreeMemory).
-    ReleaseFreeMemory();
+    if (this->OneAfterAnother)
+    {
+      // Its hierarchy is freed: back to the system before the next problem
+      // allocates its own (ReleaseFreeMemory; only here, where memory is
+      // short: the pages handed back cost faults when they are used again).
+      ReleaseFreeMemory();
+    }
     return solved;
   };
   // Largest first, so that the big problems (the u and v sheets) start
@@ -434,7 +438,6 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
     return c.Nodes[a].size() > c.Nodes[b].size();
   });
   std::vector<char> ok(np, 1);
-  ReleaseFreeMemory(); // what the steps before freed
   auto range = [&](int first, int last) {
     for (int k = first; k < last; ++k)
     {
@@ -444,6 +447,7 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
   this->OneAfterAnother = np > 1 && bytes > options.ParallelMemoryBudget;
   if (this->OneAfterAnother)
   {
+    ReleaseFreeMemory(); // what the steps before freed
     range(0, np);
   }
   else
