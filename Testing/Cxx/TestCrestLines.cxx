@@ -570,14 +570,17 @@ TEST(vtkCrestLines, OutputArraysAndReuseOfCurvatureArrays)
   reuse->Update();
   EXPECT_FALSE(reuse->GetComputedCurvatures());
   ASSERT_EQ(reuse->GetOutput()->GetNumberOfLines(), out->GetNumberOfLines());
-  ASSERT_EQ(reuse->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    out->GetPoint(p, a);
-    reuse->GetOutput()->GetPoint(p, b);
-    ASSERT_LT(std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]), 1e-12);
-  }
+  auto sameLines = [&]() {
+    ASSERT_EQ(reuse->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      double a[3], b[3];
+      out->GetPoint(p, a);
+      reuse->GetOutput()->GetPoint(p, b);
+      ASSERT_LT(std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]), 1e-12);
+    }
+  };
+  sameLines();
 
   // Renamed arrays are found through SetInputArrayToProcess, and renamed
   // outputs are written.
@@ -588,14 +591,7 @@ TEST(vtkCrestLines, OutputArraysAndReuseOfCurvatureArrays)
   EXPECT_FALSE(reuse->GetComputedCurvatures());
   EXPECT_NE(reuse->GetOutput()->GetCellData()->GetArray("Kind"), nullptr);
   // ... and give exactly the same lines.
-  ASSERT_EQ(reuse->GetOutput()->GetNumberOfPoints(), out->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    out->GetPoint(p, a);
-    reuse->GetOutput()->GetPoint(p, b);
-    ASSERT_LT(std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]), 1e-12);
-  }
+  sameLines();
 
   // A curvature array of another shape than the contract's is an error
   // naming the stage, the array and its input index, with an empty output.

@@ -146,6 +146,22 @@ TEST(ImageEnhancements, BackgroundFlowsAgainstTheSurfaceAtTheSilhouette)
   EXPECT_EQ(none.at<cv::Vec2f>(10, 10), cv::Vec2f(1.0f, 0.0f));
 }
 
+namespace
+{
+// The volume BrickTiles reads: slices tiles of tile x tile RGBA, slice k at 2 pi k / slices.
+std::vector<std::uint8_t> PatternSlices(const PatternStyle& style, int tile, int slices)
+{
+  std::vector<std::uint8_t> patterns;
+  for (int k = 0; k < slices; ++k)
+  {
+    std::vector<std::uint8_t> one;
+    RasterizePattern(style, 2.0 * kPi * k / slices, tile, one);
+    patterns.insert(patterns.end(), one.begin(), one.end());
+  }
+  return patterns;
+}
+}
+
 TEST(ImageEnhancements, BackgroundSolutionUpsamplesAsCvResizeDoes)
 {
   // A size that is not a multiple of the cells, so the last cells are cut.
@@ -181,13 +197,7 @@ TEST(ImageEnhancements, BackgroundSolutionUpsamplesAsCvResizeDoes)
   // BrickTiles reads the solution at the bricks' pixels as it reads the full field.
   PatternStyle style;
   const int tile = 32, slices = 36;
-  std::vector<std::uint8_t> patterns;
-  for (int k = 0; k < slices; ++k)
-  {
-    std::vector<std::uint8_t> one;
-    RasterizePattern(style, 2.0 * kPi * k / slices, tile, one);
-    patterns.insert(patterns.end(), one.begin(), one.end());
-  }
+  const std::vector<std::uint8_t> patterns = PatternSlices(style, tile, slices);
   cv::Mat fromField(h, w, CV_8UC3, cv::Scalar(0, 0, 0)), fromSolution = fromField.clone();
   BrickTiles(fromField, mask, field, 24.0, patterns, tile, slices, SequentialFor);
   BrickTiles(fromSolution, mask, solution, 24.0, patterns, tile, slices, SequentialFor);
@@ -200,13 +210,7 @@ TEST(ImageEnhancements, BrickTilesMoveAlongTheBackgroundField)
   PatternStyle style;
   style.Type = PatternType::Circle;
   const int tile = 32, slices = 36;
-  std::vector<std::uint8_t> patterns;
-  for (int k = 0; k < slices; ++k)
-  {
-    std::vector<std::uint8_t> one;
-    RasterizePattern(style, 2.0 * kPi * k / slices, tile, one);
-    patterns.insert(patterns.end(), one.begin(), one.end());
-  }
+  const std::vector<std::uint8_t> patterns = PatternSlices(style, tile, slices);
   const int w = 240, h = 192;
   for (double degrees : { 0.0, 90.0, 200.0 })
   {
