@@ -58,6 +58,28 @@ rap::OrientedTiling::Options TilingOptions(
   return options;
 }
 
+// The salient curves as mesh edges (rap::SnapCurves), their mesh locations
+// read from input arrays 1 and 2 when the curves carry them; false with the
+// reason in error.
+bool CurveEdgesOf(vtkRAPOrient* self, const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
+  std::vector<signed char>& curveEdges, int& gaps, std::string& error)
+{
+  error.clear();
+  vtkDataArray* edgeArray =
+    curves ? vtkRAPArrays::FindInput(self, 1, curves, vtkRAPArrays::SURFACE_EDGE, error) : nullptr;
+  vtkDataArray* weightArray = curves && error.empty()
+    ? vtkRAPArrays::FindInput(self, 2, curves, vtkRAPArrays::SURFACE_EDGE_WEIGHT, error)
+    : nullptr;
+  if (!error.empty())
+  {
+    error = "the salient curves' " + error;
+    return false;
+  }
+  return rap::SnapCurves(pmesh, curves, self->GetCurveTolerance(),
+    edgeArray ? edgeArray->GetName() : nullptr, weightArray ? weightArray->GetName() : nullptr,
+    curveEdges, gaps, error);
+}
+
 }
 
 vtkRAPOrient::vtkRAPOrient()
@@ -255,26 +277,7 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
   std::vector<signed char> curveEdges;
-  error.clear();
-  vtkDataArray* edgeArray =
-    curves ? vtkRAPArrays::FindInput(this, 1, curves, vtkRAPArrays::SURFACE_EDGE, error) : nullptr;
-  vtkDataArray* weightArray =
-    curves && error.empty()
-      ? vtkRAPArrays::FindInput(this, 2, curves, vtkRAPArrays::SURFACE_EDGE_WEIGHT, error)
-      : nullptr;
-  if (!error.empty())
-  {
-    vtkErrorMacro("vtkRAPOrient: the salient curves' " << error);
-    return 0;
-  }
-  if (!rap::SnapCurves(pmesh,
-        curves,
-        this->CurveTolerance,
-        edgeArray ? edgeArray->GetName() : nullptr,
-        weightArray ? weightArray->GetName() : nullptr,
-        curveEdges,
-        this->NumberOfCurveGaps,
-        error))
+  if (!CurveEdgesOf(this, pmesh, curves, curveEdges, this->NumberOfCurveGaps, error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
