@@ -290,6 +290,16 @@ vtkSmartPointer<vtkImageData> DecodeMotionImage(vtkImageData* flowImage, int w, 
   return vtkSmartPointer<vtkImageData>(motion);
 }
 
+// Summed polygon side lengths (each side of each polygon) and the polygon
+// kinds of a mesh, for vtkRAPIllusion::RefineCoarseMesh.
+struct MeshEdgeStats
+{
+  vtkPolyData* Input = nullptr; // what they were counted on (not owned)
+  vtkMTimeType Time = 0;
+  double Length = 0.0;
+  vtkIdType Edges = 0, Triangles = 0, Quads = 0;
+};
+
 std::string Gigabytes(double bytes)
 {
   char text[32];
@@ -328,6 +338,7 @@ struct vtkRAPIllusion::vtkInternals
   // The stages, and each one's warnings from its last execution.
   vtkNew<vtkPrincipalCurvatures> Curvatures;
   vtkNew<vtkCrestLines> Crest;
+  MeshEdgeStats EdgeStats; // of the chain's input, for the refine decision
   vtkNew<vtkTriangleFilter> RefineTriangles;
   vtkNew<vtkAdaptiveSubdivisionFilter> Refine;
   bool Refined = false; // whether the last update tiled Refine's output
@@ -1051,23 +1062,31 @@ vtkPolyData* vtkRAPIllusion::RefineCoarseMesh(vtkPolyData* input)
 {
   vtkInternals* I = this->Internals;
   const double diagonal = input->GetLength();
-  double edges = 0.0;
-  vtkIdType count = 0, triangles = 0, quads = 0;
-  vtkCellArray* polys = input->GetPolys();
-  vtkNew<vtkIdList> cell;
-  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  // The edge statistics, made again only for a new input.
+  MeshEdgeStats& stats = I->EdgeStats;
+  if (stats.Input != input || stats.Time != input->GetMTime())
   {
-    triangles += cell->GetNumberOfIds() == 3;
-    quads += cell->GetNumberOfIds() == 4;
-    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    stats = MeshEdgeStats();
+    stats.Input = input;
+    stats.Time = input->GetMTime();
+    vtkCellArray* polys = input->GetPolys();
+    vtkNew<vtkIdList> cell;
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
     {
-      double a[3], b[3];
-      input->GetPoint(cell->GetId(k), a);
-      input->GetPoint(cell->GetId((k + 1) % cell->GetNumberOfIds()), b);
-      edges += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-      ++count;
+      stats.Triangles += cell->GetNumberOfIds() == 3;
+      stats.Quads += cell->GetNumberOfIds() == 4;
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+      {
+        double a[3], b[3];
+        input->GetPoint(cell->GetId(k), a);
+        input->GetPoint(cell->GetId((k + 1) % cell->GetNumberOfIds()), b);
+        stats.Length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        ++stats.Edges;
+      }
     }
   }
+  const double edges = stats.Length;
+  const vtkIdType count = stats.Edges, triangles = stats.Triangles, quads = stats.Quads;
   // Quads that vtkRAPOrient would tile one RAP each stay (QUAD_CELLS, or
   // AUTOMATIC for quads up to about 1.6 RAPs: 48-pixel RAPs of the default
   // picture are about 3.7% of a framed model's diagonal).
