@@ -49,7 +49,7 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , SmoothingWeight(1.0)
   , CurveTolerance(0.01)
   , Solver(SOLVER_AUTOMATIC)
-  , DirectSolverMaximumSize(5000)
+  , DirectSolverMaximumSize(rap::SolverChoice().DirectMaximumSize)
   , SolverTolerance(1e-5)
   , MaximumIterations(500)
   , FieldTensorArrayName(vtkRAPArrays::GetName(vtkRAPArrays::FIELD_TENSOR))
@@ -488,7 +488,7 @@ int vtkTensorFieldPropagate::RequestData(
     ? rap::FieldPropagation::Solver::Direct
     : (this->Solver == SOLVER_MULTILEVEL ? rap::FieldPropagation::Solver::Multilevel
                                          : rap::FieldPropagation::Solver::Automatic);
-  options.DirectSolverMaximumSize = this->DirectSolverMaximumSize;
+  options.DirectMaximumSize = this->DirectSolverMaximumSize;
   options.Tolerance = this->SolverTolerance;
   options.MaximumIterations = this->MaximumIterations;
 

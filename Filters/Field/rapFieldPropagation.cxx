@@ -564,8 +564,7 @@ bool FieldPropagation::SolveLinear(const std::vector<char>& unknown,
   this->Stats.AssemblySeconds += Seconds(start);
   this->Report(0.15);
 
-  const bool multilevel = this->Settings.Method == Solver::Multilevel ||
-    (this->Settings.Method == Solver::Automatic && n > this->Settings.DirectSolverMaximumSize);
+  const bool multilevel = this->Settings.UseMultilevel(n);
   start = std::chrono::steady_clock::now();
   SystemSolver solver;
   const double tolerance = this->Settings.Tolerance;
@@ -643,8 +642,7 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
   this->Stats.Unknowns += n;
 
   start = std::chrono::steady_clock::now();
-  const bool multilevel = this->Settings.Method == Solver::Multilevel ||
-    (this->Settings.Method == Solver::Automatic && n > this->Settings.DirectSolverMaximumSize);
+  const bool multilevel = this->Settings.UseMultilevel(n);
   SystemSolver solver;
   if (!solver.Setup(std::move(shifted), multilevel, this->Settings, nullptr, error))
   {

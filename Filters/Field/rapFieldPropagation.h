@@ -50,14 +50,16 @@
  * direction; N must be even, and a component without curvature anisotropy
  * (a plane) falls back to Smoothest with a warning.
  *
- * Solvers: Direct (Eigen SimplicialLDLT), Multilevel (rap::MultilevelSolver,
- * warm-started from its coarse solution) or Automatic (direct up to
- * DirectSolverMaximumSize unknowns, where it is as fast and exact).
+ * Solvers (rap::SolverChoice, the rule the stripes use too): Direct (Eigen
+ * SimplicialLDLT), Multilevel (rap::MultilevelSolver, warm-started from its
+ * coarse solution) or Automatic (direct up to DirectMaximumSize unknowns,
+ * where it is as fast and exact).
  */
 #ifndef rapFieldPropagation_h
 #define rapFieldPropagation_h
 
 #include "rapFieldConnection.h"
+#include "rapLinearSolver.h"
 #include "rapSurfaceMesh.h"
 #include "vtkRAPFiltersModule.h" // for export macro
 
@@ -80,14 +82,10 @@ public:
     Smoothest,
     Curvature
   };
-  enum class Solver
-  {
-    Automatic,
-    Direct,
-    Multilevel
-  };
+  using Solver = SolverMethod;
 
-  struct Options
+  /** With the solver choice of rap::SolverChoice (Method, DirectMaximumSize). */
+  struct Options : SolverChoice
   {
     int Symmetry = 2;
     Fallback Unconstrained = Fallback::Smoothest;
@@ -95,9 +93,6 @@ public:
     bool SoftGuidance = true;
     /** Smoothness against guidance (see the energy); 0 reproduces the guidance. */
     double SmoothingWeight = 1.0;
-    Solver Method = Solver::Automatic;
-    /** Automatic: direct solver up to this many unknowns. */
-    int DirectSolverMaximumSize = 5000;
     /** Multilevel: relative residual at which CG stops, and its iteration limit. */
     double Tolerance = 1e-5;
     int MaximumIterations = 500;

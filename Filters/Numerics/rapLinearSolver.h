@@ -11,6 +11,10 @@
  * SimplicialLDLT (AMD ordering); another can replace it through a
  * LinearSolverFactory (Options::DirectSolver). Larger problems are recast as
  * complex Hermitian systems and go to rap::MultilevelSolver instead.
+ *
+ * rap::SolverChoice is the one rule by which the cores (the field
+ * propagation and the stripes) choose between their direct solver and
+ * rap::MultilevelSolver; their Options derive from it.
  */
 #ifndef rapLinearSolver_h
 #define rapLinearSolver_h
@@ -35,6 +39,31 @@ public:
   virtual bool Factorize(const Matrix& a) = 0;
   /** Solve a x = b with the last factorisation. */
   virtual Eigen::VectorXd Solve(const Eigen::VectorXd& b) const = 0;
+};
+
+/** Direct or multilevel: one rule for every core that solves. */
+enum class SolverMethod
+{
+  Automatic, ///< direct up to SolverChoice::DirectMaximumSize unknowns, multilevel above
+  Direct,
+  Multilevel
+};
+
+struct VTKRAPFILTERS_EXPORT SolverChoice
+{
+  SolverMethod Method = SolverMethod::Automatic;
+  /**
+   * Automatic: the direct solver for problems of up to this many unknowns,
+   * where it is as fast as the multilevel one and exact.
+   */
+  int DirectMaximumSize = 5000;
+
+  /** Whether a problem of this many unknowns goes to rap::MultilevelSolver. */
+  bool UseMultilevel(long long unknowns) const
+  {
+    return this->Method == SolverMethod::Multilevel ||
+      (this->Method == SolverMethod::Automatic && unknowns > this->DirectMaximumSize);
+  }
 };
 
 using LinearSolverFactory = std::function<std::unique_ptr<LinearSolver>()>;

@@ -411,8 +411,7 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
   for (int p = 0; p < np; ++p)
   {
     const int unknowns = static_cast<int>(c.Nodes[p].size()) * (c.Doubled[p] ? 2 : 1);
-    multilevel[p] = options.Method == Options::Solver::Multilevel ||
-      (options.Method == Options::Solver::Automatic && unknowns > options.DirectMaximumSize);
+    multilevel[p] = options.UseMultilevel(unknowns);
     bytes += multilevel[p] ? this->MultilevelBytes(c, p) : 0.0;
   }
   auto solve = [&](int p) {

@@ -111,24 +111,19 @@ class VTKRAPFILTERS_EXPORT StripeParameterization
 public:
   using Complex = std::complex<double>;
 
-  struct Options
+  /**
+   * With the solver choice of rap::SolverChoice (Method, DirectMaximumSize:
+   * Automatic takes the direct solver for problems of up to DirectMaximumSize
+   * complex unknowns, the multilevel one above), the rule the field
+   * propagation uses too.
+   */
+  struct Options : SolverChoice
   {
+    using Solver = SolverMethod;
     /** Object-space length of one period (one tile). */
     double Spacing = 1.0;
     /** Inverse iterations, each followed by pointwise normalisation. */
     int Iterations = 4;
-    /**
-     * Automatic: the direct solver for problems of up to DirectMaximumSize
-     * complex unknowns, the multilevel one above.
-     */
-    enum class Solver
-    {
-      Automatic,
-      Direct,
-      Multilevel
-    };
-    Solver Method = Solver::Automatic;
-    int DirectMaximumSize = 5000;
     /** Multilevel solves stop at this relative residual or after SolverIterations. */
     double Tolerance = 1e-2;
     int SolverIterations = 4;
