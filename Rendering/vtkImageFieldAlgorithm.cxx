@@ -71,18 +71,7 @@ int vtkImageFieldAlgorithm::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Streamlines and bricks reach anywhere: every input wants all of itself.
-  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
-  {
-    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
-    {
-      vtkInformation* info = inputVector[port]->GetInformationObject(i);
-      if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-      {
-        info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-          info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-      }
-    }
-  }
+  rap::RequestWholeInputs(this, inputVector);
   return 1;
 }
 

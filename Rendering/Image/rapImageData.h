@@ -25,12 +25,21 @@
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkImageData;
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace rap
 {
+
+/**
+ * RequestUpdateExtent of the image filters whose work reaches across the
+ * picture (blurs, Laplace solves, streamlines, bricks): every input of every
+ * port asks for its whole extent.
+ */
+void RequestWholeInputs(vtkAlgorithm* algorithm, vtkInformationVector** inputVector);
 
 struct PlanarGrid
 {
