@@ -59,6 +59,8 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
   , NumberOfIntrinsicFlips(0)
+  , NumberOfCurveSegments(0)
+  , NumberOfLocatedCurveSegments(0)
   , CurveSeconds(0.0)
   , SolveSeconds(0.0)
   , ReuseMesh(true)
@@ -337,8 +339,10 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
         continue;
       }
       const int face = snap.SegmentFace(location(ids[k]), location(ids[k + 1]));
+      ++this->NumberOfCurveSegments;
       if (face >= 0)
       {
+        ++this->NumberOfLocatedCurveSegments;
         snap.FacesAround(face, around);
       }
       const int samples = static_cast<int>(std::ceil(length / step));
@@ -439,6 +443,7 @@ int vtkTensorFieldPropagate::RequestData(
   this->NumberOfConstrainedPoints = 0;
   this->NumberOfIterations = 0;
   this->NumberOfIntrinsicFlips = 0;
+  this->NumberOfCurveSegments = this->NumberOfLocatedCurveSegments = 0;
   this->CurveSeconds = this->SolveSeconds = 0.0;
   if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {

@@ -264,6 +264,17 @@ public:
 
   ///@{
   /**
+   * About the last update's curves: their segments of non-zero length, and
+   * those of them whose face came from the points' mesh locations
+   * (SurfaceEdge, SurfaceEdgeWeight), sampled among the faces around it
+   * without a search of the surface.
+   */
+  vtkGetMacro(NumberOfCurveSegments, vtkIdType);
+  vtkGetMacro(NumberOfLocatedCurveSegments, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Where the last update's time went, in seconds: putting the curves on the
    * mesh (CurveSeconds), and the linear algebra of the propagation
    * (SolveSeconds: assembly, factorisation or multigrid setup, and the
@@ -321,6 +332,8 @@ protected:
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;
   int NumberOfIntrinsicFlips;
+  vtkIdType NumberOfCurveSegments;
+  vtkIdType NumberOfLocatedCurveSegments;
   double CurveSeconds;
   double SolveSeconds;
   bool ReuseMesh;
