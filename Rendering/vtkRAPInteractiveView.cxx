@@ -1,5 +1,6 @@
 #include "vtkRAPInteractiveView.h"
 
+#include "vtkRAPArrays.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPMapper.h"
 #include "vtkRAPPatternSource.h"
@@ -10,12 +11,15 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDijkstraGraphGeodesicPath.h"
+#include "vtkDoubleArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkImageData.h"
 #include "vtkInteractorObserver.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPNGWriter.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -176,7 +180,8 @@ const std::vector<Binding>& Bindings()
 }
 
 namespace {
-// How near (pixels) the mouse must come to a curve or a curve point to pick it.
+// How near (pixels) the mouse must come to a drawn curve's point to pick it
+// (the curves' own distance is the view's CurvePickDistance).
 const double kPickPixels = 8.0;
 
 // Distance from p to the segment ab in the plane, and the parameter of the
@@ -217,7 +222,17 @@ void SetUpOverlay(vtkActor* actor, vtkPolyData* data, double r, double g, double
 // that camera.
 struct vtkRAPCurveEditor
 {
-  using Polyline = std::vector<std::array<double, 3>>;
+  // A point of a kept curve: where it is, and where on the surface (the
+  // vtkRAPArrays SurfaceEdge encoding: the input points of the mesh edge it
+  // lies on, the same id twice on a vertex, and the weight w along it; -1
+  // ids where it is not known).
+  struct CurvePoint
+  {
+    std::array<double, 3> X;
+    vtkIdType Edge[2] = { -1, -1 };
+    double Weight = 0.0;
+  };
+  using Polyline = std::vector<CurvePoint>;
   std::vector<Polyline> Kept;
   std::vector<std::vector<vtkIdType>> Controls; // of each drawn curve
   std::vector<std::vector<vtkIdType>> Paths;    // its surface vertices, in order
@@ -234,6 +249,7 @@ struct vtkRAPCurveEditor
   std::vector<Eigen::Vector3d> Points;
   std::vector<std::array<int, 3>> Triangles;
   vtkNew<vtkDijkstraGraphGeodesicPath> Geodesic;
+  vtkNew<vtkPolyData> Edges; // the surface's polygon edges, the shortest paths' graph
   rap::ItemBuffer Buffer;
   std::vector<rap::ItemBuffer::ScreenPoint> Screen;
   Eigen::Matrix4d Matrix = Eigen::Matrix4d::Zero();
@@ -280,7 +296,16 @@ struct vtkRAPCurveEditor
     {
       // The drawn curves are vertex ids of the old surface: the finished
       // ones become kept polylines (their points stay where they were), the
-      // one being drawn is dropped, and nothing is hovered or moved.
+      // one being drawn is dropped, and nothing is hovered or moved. The
+      // kept curves' surface locations were the old surface's: unknown now
+      // (the propagation and the orientation snap them again).
+      for (Polyline& line : this->Kept)
+      {
+        for (CurvePoint& p : line)
+        {
+          p.Edge[0] = p.Edge[1] = -1;
+        }
+      }
       for (size_t j = 0; j < this->FinishedDrawn() && j < this->Paths.size(); ++j)
       {
         Polyline line;
@@ -288,7 +313,9 @@ struct vtkRAPCurveEditor
         {
           if (v >= 0 && static_cast<size_t>(v) < this->Points.size())
           {
-            line.push_back({ this->Points[v].x(), this->Points[v].y(), this->Points[v].z() });
+            CurvePoint p;
+            p.X = { this->Points[v].x(), this->Points[v].y(), this->Points[v].z() };
+            line.push_back(p);
           }
         }
         if (line.size() >= 2)
@@ -312,6 +339,11 @@ struct vtkRAPCurveEditor
       vtkIdType count;
       const vtkIdType* ids;
       vtkCellArray* polys = surface->GetPolys();
+      // The shortest paths run on the polygons' edges as lines:
+      // vtkDijkstraGraphGeodesicPath (VTK 9.1) joins the points of
+      // triangles, polygons and lines, not of quads, and the edges are the
+      // surface's own for every polygon (no quad's diagonal).
+      vtkNew<vtkCellArray> edges;
       for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
       {
         for (vtkIdType k = 2; k < count; ++k) // polygons fanned
@@ -319,8 +351,16 @@ struct vtkRAPCurveEditor
           this->Triangles.push_back(
             { static_cast<int>(ids[0]), static_cast<int>(ids[k - 1]), static_cast<int>(ids[k]) });
         }
+        for (vtkIdType k = 0; k < count && count > 1; ++k)
+        {
+          const vtkIdType edge[2] = { ids[k], ids[(k + 1) % count] };
+          edges->InsertNextCell(2, edge);
+        }
       }
-      this->Geodesic->SetInputData(surface);
+      this->Edges->Initialize();
+      this->Edges->SetPoints(surface->GetPoints());
+      this->Edges->SetLines(edges);
+      this->Geodesic->SetInputData(this->Edges);
       this->HaveBuffer = false;
     }
     return true;
@@ -432,8 +472,8 @@ struct vtkRAPCurveEditor
     return s.Position.z() <= nearest + this->Tolerance;
   }
 
-  // The visible cell of lines nearest to (x, y) within kPickPixels, or -1.
-  vtkIdType PickLine(vtkPolyData* lines, double x, double y)
+  // The visible cell of lines nearest to (x, y) within reach pixels, or -1.
+  vtkIdType PickLine(vtkPolyData* lines, double x, double y, double reach)
   {
     if (!this->Surface || !lines->GetLines())
     {
@@ -464,7 +504,7 @@ struct vtkRAPCurveEditor
         }
         double t;
         const double distance = SegmentDistance(mouse, da, db, t);
-        if (distance <= kPickPixels)
+        if (distance <= reach)
         {
           Candidate c{ distance, cell, { 0.0, 0.0, 0.0 } };
           for (int k = 0; k < 3; ++k)
@@ -515,9 +555,13 @@ struct vtkRAPCurveEditor
   }
 
   // Drawn curve j's path: the shortest paths along the surface's edges
-  // between its successive control points.
-  void MakePath(size_t j)
+  // between its successive control points; false when two of them are on
+  // different pieces of the surface (joined by a straight chord then, which
+  // the propagation would reject as leaving the surface: the callers undo
+  // the point that made it).
+  bool MakePath(size_t j)
   {
+    bool joined = true;
     std::vector<vtkIdType>& path = this->Paths[j];
     const std::vector<vtkIdType>& controls = this->Controls[j];
     path.clear();
@@ -543,27 +587,94 @@ struct vtkRAPCurveEditor
       if (leg.size() < 2 || leg.front() != controls[i - 1] || leg.back() != controls[i])
       {
         leg = { controls[i - 1], controls[i] }; // another piece of the surface: a straight chord
+        joined = false;
       }
       path.insert(path.end(), leg.begin() + 1, leg.end());
     }
+    return joined;
   }
 
   // Number of drawn curves that are curves (the one being drawn is not).
   size_t FinishedDrawn() const { return this->Controls.size() - (this->Drawing ? 1 : 0); }
 
+  // The polylines of curves become the kept curves (replacing them), with
+  // the surface locations their points carry (vtkRAPArrays' SurfaceEdge and
+  // SurfaceEdgeWeight: crest lines, curves saved by the view) when the
+  // arrays have their contract's shape; nothing is drawn or moved after.
+  void KeepCurves(vtkPolyData* curves)
+  {
+    this->Kept.clear();
+    this->Controls.clear();
+    this->Paths.clear();
+    this->Drawing = false;
+    this->MovingCurve = this->MovingPoint = -1;
+    if (!curves || !curves->GetLines())
+    {
+      return;
+    }
+    vtkDataArray* edges =
+      curves->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
+    vtkDataArray* weights =
+      curves->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
+    const vtkIdType n = curves->GetNumberOfPoints();
+    if (!edges || !weights || edges->GetNumberOfComponents() != 2 ||
+        weights->GetNumberOfComponents() != 1 || edges->GetNumberOfTuples() != n ||
+        weights->GetNumberOfTuples() != n)
+    {
+      edges = weights = nullptr;
+    }
+    vtkIdType count;
+    const vtkIdType* ids;
+    vtkCellArray* lines = curves->GetLines();
+    for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+    {
+      Polyline line(count);
+      for (vtkIdType i = 0; i < count; ++i)
+      {
+        curves->GetPoint(ids[i], line[i].X.data());
+        if (edges)
+        {
+          // (Ids that are no points of the surface, or a point away from
+          // its location, are found out by rap::ReadCurveLocations.)
+          line[i].Edge[0] = static_cast<vtkIdType>(edges->GetComponent(ids[i], 0));
+          line[i].Edge[1] = static_cast<vtkIdType>(edges->GetComponent(ids[i], 1));
+          line[i].Weight = weights->GetComponent(ids[i], 0);
+        }
+      }
+      this->Kept.push_back(line);
+    }
+  }
+
   // The illusion's curves input from the kept and the finished drawn curves
-  // (cells in that order).
+  // (cells in that order), with their points' surface locations (vtkRAPArrays
+  // SurfaceEdge and SurfaceEdgeWeight, as vtkCrestLines writes them) where
+  // any is known: the kept curves' own, and the drawn curves' vertices (id
+  // twice, weight 0), so that the propagation and the orientation take the
+  // curves' faces from them rather than search the surface for every point.
   void MakeCurves()
   {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIdTypeArray> edges;
+    edges->SetName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
+    edges->SetNumberOfComponents(2);
+    vtkNew<vtkDoubleArray> weights;
+    weights->SetName(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
+    bool located = false;
+    auto add = [&](const double x[3], vtkIdType a, vtkIdType b, double w) {
+      lines->InsertCellPoint(points->InsertNextPoint(x));
+      const vtkIdType edge[2] = { a, b };
+      edges->InsertNextTypedTuple(edge);
+      weights->InsertNextValue(w);
+      located = located || a >= 0;
+    };
     for (const Polyline& line : this->Kept)
     {
       lines->InsertNextCell(static_cast<int>(line.size()));
-      for (const auto& p : line)
+      for (const CurvePoint& p : line)
       {
-        lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+        add(p.X.data(), p.Edge[0], p.Edge[1], p.Weight);
       }
     }
     for (size_t j = 0; j < this->FinishedDrawn(); ++j)
@@ -571,12 +682,17 @@ struct vtkRAPCurveEditor
       lines->InsertNextCell(static_cast<int>(this->Paths[j].size()));
       for (vtkIdType id : this->Paths[j])
       {
-        lines->InsertCellPoint(points->InsertNextPoint(this->Surface->GetPoint(id)));
+        add(this->Surface->GetPoint(id), id, id, 0.0);
       }
     }
     this->Curves->Initialize();
     this->Curves->SetPoints(points);
     this->Curves->SetLines(lines);
+    if (located)
+    {
+      this->Curves->GetPointData()->AddArray(edges);
+      this->Curves->GetPointData()->AddArray(weights);
+    }
     this->Curves->Modified();
     this->Hovered = -1;
   }
@@ -756,6 +872,7 @@ vtkRAPInteractiveView::vtkRAPInteractiveView()
   , ShowingPicture(false)
   , CurveMode(false)
   , Initialized(false)
+  , CurvePickDistance(4.0)
   , LastUpdateSeconds(0.0)
   , Internals(new vtkInternals)
 {
@@ -971,6 +1088,8 @@ void vtkRAPInteractiveView::ShowMapperView()
 bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
 {
   vtkRAPCurveEditor& E = this->Internals->Editor;
+  vtkRenderWindowInteractor* interactor = this->Internals->Interactor;
+  const bool shift = interactor && interactor->GetShiftKey();
   switch (event)
   {
     case vtkCommand::LeftButtonPressEvent: {
@@ -987,17 +1106,22 @@ bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
         E.Moved = false;
         return true;
       }
-      if (!E.Drawing)
+      // A click within CurvePickDistance of a curve (the one highlighted)
+      // removes it, unless a curve is being drawn or shift is held; any
+      // other click on the surface adds a point.
+      if (!E.Drawing && !shift)
       {
-        const vtkIdType picked = E.PickLine(E.Curves, x, y);
+        const vtkIdType picked = E.PickLine(E.Curves, x, y, this->CurvePickDistance);
         if (picked >= 0)
         {
           this->RemoveCurve(picked);
           return true;
         }
       }
-      // On the surface: a point of the curve being drawn; off it the style orbits.
-      return this->AddCurvePoint(x, y);
+      // On the surface: a point of the curve being drawn (or refused, on
+      // another piece); off it the style orbits.
+      vtkIdType vertex;
+      return this->AddCurvePoint(x, y) || E.HitSurface(x, y, vertex);
     }
     case vtkCommand::MouseMoveEvent: {
       // A key may have changed the curves during the drag (o, x, a removal).
@@ -1011,11 +1135,20 @@ bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
       {
         vtkIdType vertex;
         E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-        if (E.HitSurface(x, y, vertex) && vertex != E.Controls[E.MovingCurve][E.MovingPoint])
+        vtkIdType& moving = E.Controls[E.MovingCurve][E.MovingPoint];
+        if (E.HitSurface(x, y, vertex) && vertex != moving)
         {
-          E.Controls[E.MovingCurve][E.MovingPoint] = vertex;
-          E.MakePath(E.MovingCurve);
-          E.Moved = true;
+          const vtkIdType from = moving;
+          moving = vertex;
+          if (E.MakePath(E.MovingCurve))
+          {
+            E.Moved = true;
+          }
+          else // not onto another piece of the surface
+          {
+            moving = from;
+            E.MakePath(E.MovingCurve);
+          }
           this->RedrawCurves(false);
         }
         return true;
@@ -1023,7 +1156,8 @@ bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
       if (!this->Internals->Dragging && !E.Drawing && this->Initialized && E.Surface)
       {
         E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-        const vtkIdType hovered = E.PickLine(E.Curves, x, y);
+        // Highlighted is what a click would remove.
+        const vtkIdType hovered = shift ? -1 : E.PickLine(E.Curves, x, y, this->CurvePickDistance);
         if (hovered != E.Hovered)
         {
           E.Hovered = hovered; // highlighted: a click removes it
@@ -1104,27 +1238,8 @@ void vtkRAPInteractiveView::SetCurveMode(bool on)
   if (on && !editing)
   {
     // The edits start from the curves of the picture on screen: its crest
-    // lines, or the user's curves.
-    E.Kept.clear();
-    E.Controls.clear();
-    E.Paths.clear();
-    E.Drawing = false;
-    E.MovingCurve = E.MovingPoint = -1;
-    if (vtkPolyData* used = illusion->GetSalientCurves())
-    {
-      vtkIdType count;
-      const vtkIdType* ids;
-      vtkCellArray* lines = used->GetLines();
-      for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
-      {
-        vtkRAPCurveEditor::Polyline line(count);
-        for (vtkIdType i = 0; i < count; ++i)
-        {
-          used->GetPoint(ids[i], line[i].data());
-        }
-        E.Kept.push_back(line);
-      }
-    }
+    // lines (with their surface locations), or the user's curves.
+    E.KeepCurves(illusion->GetSalientCurves());
     E.MakeCurves(); // the illusion's curves when the first edit comes
   }
   this->StatusText =
@@ -1152,7 +1267,7 @@ vtkIdType vtkRAPInteractiveView::PickCurve(double x, double y)
     return -1;
   }
   E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-  return E.PickLine(E.Curves, x, y);
+  return E.PickLine(E.Curves, x, y, this->CurvePickDistance);
 }
 
 bool vtkRAPInteractiveView::RemoveCurve(vtkIdType cell)
@@ -1196,7 +1311,17 @@ bool vtkRAPInteractiveView::AddCurvePoint(double x, double y)
     E.Drawing = true;
   }
   E.Controls.back().push_back(vertex);
-  E.MakePath(E.Controls.size() - 1);
+  if (!E.MakePath(E.Controls.size() - 1))
+  {
+    // A curve stays on one piece of the surface (a chord through the air
+    // between two would not be on it).
+    E.Controls.back().pop_back();
+    E.MakePath(E.Controls.size() - 1);
+    this->StatusText = "drawing a curve: that point is on another piece of the surface than the "
+                       "curve's; click on the same piece";
+    this->RedrawCurves(false);
+    return false;
+  }
   this->StatusText = "drawing a curve: " + std::to_string(E.Controls.back().size()) +
                      " points ('f' finishes it, 'x' deletes a point)";
   this->RedrawCurves(false);
@@ -1327,23 +1452,7 @@ bool vtkRAPInteractiveView::LoadCurves(const char* fileName)
     this->RedrawCurves(false);
     return false;
   }
-  E.Kept.clear();
-  E.Controls.clear();
-  E.Paths.clear();
-  E.Drawing = false;
-  E.MovingCurve = E.MovingPoint = -1;
-  vtkIdType count;
-  const vtkIdType* ids;
-  vtkCellArray* lines = curves->GetLines();
-  for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
-  {
-    vtkRAPCurveEditor::Polyline line(count);
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      curves->GetPoint(ids[i], line[i].data());
-    }
-    E.Kept.push_back(line);
-  }
+  E.KeepCurves(curves);
   this->CurvesChanged();
   return true;
 }
@@ -1550,8 +1659,9 @@ std::string vtkRAPInteractiveView::GetHelpText() const
   }
   if (this->CurveMode)
   {
-    return text + "click a curve: remove it; click the surface: draw;\n"
-                  "drag a point: move it; drag off the surface: orbit";
+    return text + "click the green curve: remove it; click the surface\n"
+                  "(shift-click anywhere on it): draw; drag a point: move it;\n"
+                  "drag off the surface: orbit";
   }
   return text + "drag: orbit, shift-drag: pan, wheel: zoom";
 }
@@ -1571,6 +1681,7 @@ void vtkRAPInteractiveView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurvesFileName: " << (this->CurvesFileName ? this->CurvesFileName : "") << "\n";
   os << indent << "ShowHelp: " << this->ShowHelp << "\n";
   os << indent << "CurveMode: " << this->CurveMode << "\n";
+  os << indent << "CurvePickDistance: " << this->CurvePickDistance << "\n";
   os << indent << "ShowingPicture: " << this->ShowingPicture << "\n";
   os << indent << "LastUpdateSeconds: " << this->LastUpdateSeconds << "\n";
   os << indent << "StatusText: " << this->StatusText << "\n";

@@ -72,14 +72,20 @@
  * illusion's field source becomes FIELD_CURVES with them as its curves input
  * from the first edit on (they stay when the mode ends). With the left
  * button:
- *   - the curve under the mouse is highlighted (green, thicker); a click
- *     removes it (RemoveCurve);
- *   - a click on the surface adds a point to the curve being drawn
+ *   - the curve within CurvePickDistance pixels of the mouse on screen (4
+ *     by default; the nearest, where the surface leaves it in sight) is
+ *     highlighted (green, thicker), and a click removes it (RemoveCurve):
+ *     what is highlighted is what a click removes, and nothing else is;
+ *   - any other click on the surface adds a point to the curve being drawn
  *     (AddCurvePoint; orange): the points snap to the nearest surface vertex
  *     and are joined by the shortest paths along the surface's edges
- *     (vtkDijkstraGraphGeodesicPath), so the curve lies on the surface; 'f'
+ *     (vtkDijkstraGraphGeodesicPath), so the curve lies on the surface (a
+ *     point on another piece of the surface than the curve's is refused,
+ *     and a drag does not move a point there); 'f'
  *     finishes it; while one is being drawn, clicks near other curves add
- *     points rather than remove them;
+ *     points rather than remove them, and a shift-click always adds one
+ *     (nothing is highlighted while shift is held): on a surface dense with
+ *     crest lines, a curve can start anywhere;
  *   - a drag that starts on a drawn curve's point moves it (on the
  *     surface), 'x' deletes it;
  *   - a drag that starts off the surface and off the curves orbits (the
@@ -92,6 +98,16 @@
  * surface's structures are reused. The saved .vtp holds the curves as
  * polylines, which `rap-illusion --field curves:FILE` and LoadCurves read
  * back (drawn curves come back as plain polylines, without their points).
+ *
+ * The curves keep their places on the surface through the edits: the crest
+ * lines' point arrays SurfaceEdge and SurfaceEdgeWeight (vtkRAPArrays: the
+ * mesh edge a point lies on and where along it) stay on the curves that an
+ * edit leaves, and a drawn curve's points, surface vertices, carry the same
+ * encoding (the vertex id twice, weight 0). GetCurves() has both arrays
+ * (ids -1 where a point's place is unknown: curves loaded without them),
+ * and so does the saved .vtp. vtkTensorFieldPropagate and vtkRAPOrient then
+ * take each segment's face from them instead of searching the surface for
+ * every curve point (rap::ReadCurveLocations checks each against the mesh).
  *
  * Failures: a failed update (the surface covers no pixel, say) leaves the
  * mapper view on screen and puts the illusion's "<stage>: <reason>" on the
@@ -192,17 +208,30 @@ public:
   vtkPolyData* GetCurves();
 
   /**
-   * The cell of GetCurves() drawn within 8 pixels of display point (x, y)
-   * and not hidden by the surface (the nearest), or -1; curve mode only.
+   * The cell of GetCurves() drawn within CurvePickDistance pixels of display
+   * point (x, y) and not hidden by the surface (the nearest), or -1: the
+   * curve a click there removes; curve mode only.
    */
   vtkIdType PickCurve(double x, double y);
+
+  ///@{
+  /**
+   * How near (pixels on screen) the mouse must be to a curve for a click to
+   * remove it (and for it to be highlighted); default 4. Farther clicks on
+   * the surface draw. (A drawn curve's points are picked within 8 pixels.)
+   */
+  vtkSetClampMacro(CurvePickDistance, double, 0.5, 100.0);
+  vtkGetMacro(CurvePickDistance, double);
+  ///@}
 
   /** Removes cell `cell` of GetCurves() and updates the picture; false when there is none. */
   bool RemoveCurve(vtkIdType cell);
 
   /**
    * Adds the surface point under display point (x, y) to the curve being
-   * drawn (starting one); false when the ray misses the surface.
+   * drawn (starting one); false when the ray misses the surface, or when the
+   * point is on another piece of the surface than the curve's (no path along
+   * the surface joins them: the status line says so).
    */
   bool AddCurvePoint(double x, double y);
 
@@ -292,6 +321,7 @@ protected:
   bool ShowingPicture;
   bool CurveMode;
   bool Initialized;
+  double CurvePickDistance;
   double LastUpdateSeconds;
   std::string StatusText;
   struct vtkInternals;

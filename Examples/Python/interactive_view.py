@@ -20,9 +20,10 @@ overlay included, and --curve-screenshot FILE.png as it looks in curve mode
 with the new curve drawn and the crest line highlighted.
 
 In the window, 'c' enters curve mode (see vtkRAPInteractiveView.h): click a
-crest line to remove it, click the surface to draw a curve ('f' finishes
-it, 'x' deletes a point, drag a point to move it), 'v' saves the curves,
-which `rap-illusion --field curves:FILE` reads back.
+crest line to remove it (within 4 pixels of it, where it shows green),
+click elsewhere on the surface, or shift-click anywhere on it, to draw a
+curve ('f' finishes it, 'x' deletes a point, drag a point to move it), 'v'
+saves the curves, which `rap-illusion --field curves:FILE` reads back.
 """
 import os
 import sys

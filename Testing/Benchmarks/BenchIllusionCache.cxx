@@ -17,6 +17,11 @@
 //    orientation, the view-dependent stages, the upload and the window's
 //    render, and the curve overlay made for the new picture; alternately, so
 //    that the number of curves stays;
+//  - snap: what the edited curves' surface locations (SurfaceEdge arrays,
+//    kept through the edits) save the propagation: a vtkTensorFieldPropagate
+//    with its mesh kept, given the view's edited curves with the arrays and
+//    without them (every point searched for), alternately; its CurveSeconds
+//    and its located segments;
 //  - plain: one render of the same mesh with a plain vtkPolyDataMapper in a
 //    window of the same size (the camera turned 3 degrees before each, and
 //    one pixel read back so that the render has finished), the baseline of
@@ -34,11 +39,13 @@
 #include "vtkRAPIllusion.h"
 #include "vtkRAPInteractiveView.h"
 #include "vtkRAPMapper.h"
+#include "vtkTensorFieldPropagate.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
@@ -152,7 +159,8 @@ int main(int argc, char* argv[])
   }
   std::printf("plain   %.4f s (median of %d renders)\n", Median(plain), 10 * repeat);
 
-  std::vector<double> full, orbit, shading, stop, removeEdit, drawEdit;
+  std::vector<double> full, orbit, shading, stop, removeEdit, drawEdit, snapLocated, snapSearched;
+  vtkIdType locatedSegments = 0, segments = 0;
   for (int r = 0; r < repeat; ++r)
   {
     vtkNew<vtkCamera> camera;
@@ -238,6 +246,29 @@ int main(int argc, char* argv[])
         return 1;
       }
     }
+    // The propagation's curve placement with and without the locations.
+    vtkNew<vtkPolyData> located, bare;
+    located->DeepCopy(view->GetCurves());
+    bare->ShallowCopy(located);
+    bare->GetPointData()->Initialize(); // the points alone (its own point data)
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    propagate->SetInputData(mesh);
+    propagate->SetCurvesData(located);
+    propagate->Update(); // builds the mesh structures: not timed
+    for (int r = 0; r < repeat; ++r)
+    {
+      for (vtkPolyData* curves : { bare.Get(), located.Get() })
+      {
+        propagate->SetCurvesData(curves);
+        propagate->Update();
+        (curves == bare ? snapSearched : snapLocated).push_back(propagate->GetCurveSeconds());
+        if (curves == located)
+        {
+          locatedSegments = propagate->GetNumberOfLocatedCurveSegments();
+          segments = propagate->GetNumberOfCurveSegments();
+        }
+      }
+    }
   }
   const double f = Median(full), o = Median(orbit), s = Median(shading), p = Median(plain),
                v = Median(stop);
@@ -251,5 +282,12 @@ int main(int argc, char* argv[])
   std::printf("curve edit to picture: remove %.3f s (remove/full %.2f), draw %.3f s "
               "(draw/full %.2f)\n",
     re, re / f, de, de / f);
+  std::printf("propagate's curve placement (%lld of %lld segments located): with the locations "
+              "%.4f s, without %.4f s (%.1fx)\n",
+    static_cast<long long>(locatedSegments),
+    static_cast<long long>(segments),
+    Median(snapLocated),
+    Median(snapSearched),
+    Median(snapSearched) / std::max(Median(snapLocated), 1e-9));
   return 0;
 }

@@ -10,12 +10,20 @@
 // opposite ways before, it now runs the same way. The edited curves saved
 // as .vtp come back unchanged, and rap-illusion --field curves:FILE makes
 // from them the picture a vtkRAPIllusion makes from the view's curves.
+// Through the edits the curves keep their places on the surface (the
+// SurfaceEdge arrays), so that the propagation puts every segment on its
+// face without a search. On a scanned-looking surface dense with crest
+// lines, a click removes a crest only within CurvePickDistance of it on
+// screen, and a shift-click always draws.
 #include "rapPatterns.h"
+#include "rapPolyData.h"
 #include "rapProgramFixture.h"
 #include "rapTestIllusion.h"
 #include "rapTestImages.h"
+#include "rapTestShapes.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPInteractiveView.h"
+#include "vtkTensorFieldPropagate.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -24,6 +32,7 @@
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
@@ -38,6 +47,7 @@
 #include <cstdio>
 #include <cmath>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,8 +63,9 @@ double RoofHeight(double x)
 }
 
 // The roof over [-1, 1]^2: a grid of n x n points (the ridge's column in the
-// middle), triangulated with alternating diagonals, with scanner-like noise.
-vtkSmartPointer<vtkPolyData> Roof(int n = 61)
+// middle), triangulated with alternating diagonals (or quads), with
+// scanner-like noise.
+vtkSmartPointer<vtkPolyData> Roof(int n = 61, bool quads = false)
 {
   std::mt19937 random(7);
   std::normal_distribution<double> noise(0.0, 0.003);
@@ -78,6 +89,12 @@ vtkSmartPointer<vtkPolyData> Roof(int n = 61)
       const vtkIdType t1[2][3] = { { a, b, d }, { a, d, c } };
       const vtkIdType t2[2][3] = { { a, b, c }, { b, d, c } };
       const auto& pair = (i + j) % 2 ? t1 : t2;
+      if (quads)
+      {
+        const vtkIdType quad[4] = { a, b, d, c };
+        triangles->InsertNextCell(4, quad);
+        continue;
+      }
       triangles->InsertNextCell(3, pair[0]);
       triangles->InsertNextCell(3, pair[1]);
     }
@@ -117,6 +134,43 @@ vtkIdType RidgeCell(vtkPolyData* curves)
   return -1;
 }
 
+// Points of curves whose surface location (SurfaceEdge, SurfaceEdgeWeight)
+// is unknown or does not hold on mesh, as the propagation reads them.
+vtkIdType UnlocatedPoints(vtkPolyData* curves, vtkPolyData* mesh)
+{
+  rap::PolyDataMesh surface;
+  std::string error;
+  if (!surface.Build(
+        mesh, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
+  {
+    ADD_FAILURE() << error;
+    return -1;
+  }
+  const std::vector<rap::MeshLocation> locations =
+    rap::ReadCurveLocations(curves, surface, "SurfaceEdge", "SurfaceEdgeWeight");
+  if (locations.empty())
+  {
+    return curves->GetNumberOfPoints();
+  }
+  vtkIdType unknown = 0;
+  for (const rap::MeshLocation& l : locations)
+  {
+    unknown += !l.IsKnown();
+  }
+  return unknown;
+}
+
+// The segments of curves that a propagation on mesh puts on their faces from
+// their locations, and all its segments.
+std::array<vtkIdType, 2> LocatedSegments(vtkPolyData* curves, vtkPolyData* mesh)
+{
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(mesh);
+  propagate->SetCurvesData(curves);
+  propagate->Update();
+  return { propagate->GetNumberOfLocatedCurveSegments(), propagate->GetNumberOfCurveSegments() };
+}
+
 // Points of curves near the ridge away from the middle (|x| < 0.06, |y| > 0.2).
 int PointsOnTheRidge(vtkPolyData* curves)
 {
@@ -136,7 +190,7 @@ protected:
   void SetUp() override
   {
     ProgramTest::SetUp();
-    this->Mesh = Roof();
+    this->Mesh = this->MakeMesh();
     this->Window->SetSize(kWidth, kHeight);
     this->Window->SetMultiSamples(0);
     this->Interactor->SetRenderWindow(this->Window);
@@ -146,9 +200,13 @@ protected:
     illusion->SetInputData(this->Mesh);
     illusion->SetRAPSize(20);
     illusion->SetView(vtkRAPIllusion::VIEW_MINUS_Z); // from above, the ridge up the picture
+    this->Configure(illusion);
     this->Interactor->Initialize();
     ASSERT_TRUE(this->View->Initialize()) << this->View->GetStatusText();
   }
+
+  virtual vtkSmartPointer<vtkPolyData> MakeMesh() { return Roof(); }
+  virtual void Configure(vtkRAPIllusion*) {}
 
   // Where the roof's point (x, y) shows in the window.
   std::array<double, 2> Display(double x, double y)
@@ -163,7 +221,7 @@ protected:
   void Event(unsigned long event, const std::array<double, 2>& at)
   {
     this->Interactor->SetEventInformation(
-      static_cast<int>(std::lround(at[0])), static_cast<int>(std::lround(at[1])));
+      static_cast<int>(std::lround(at[0])), static_cast<int>(std::lround(at[1])), 0, this->Shift);
     this->Interactor->InvokeEvent(event);
   }
 
@@ -244,6 +302,7 @@ protected:
   }
 
   vtkSmartPointer<vtkPolyData> Mesh;
+  int Shift = 0; // the shift key held in the mouse events
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;
   vtkNew<vtkInteractorStyleTrackballCamera> Style;
@@ -295,6 +354,8 @@ TEST_F(RapCurveDesign, RemoveTheRidgeAndDrawACurveAcross)
   EXPECT_EQ(this->View->GetCurves()->GetNumberOfLines(), curves - 1);
   EXPECT_LT(RidgeCell(this->View->GetCurves()), 0);
   EXPECT_EQ(illusion->GetNumberOfCurves(), curves - 1) << this->View->GetStatusText();
+  // The crest lines that stay keep their places on the surface.
+  EXPECT_EQ(UnlocatedPoints(this->View->GetCurves(), this->Mesh), 0);
 
   // A curve across the roof: three clicks, the third dragged from off the
   // line onto it, a fourth deleted with 'x', then 'f'.
@@ -332,6 +393,12 @@ TEST_F(RapCurveDesign, RemoveTheRidgeAndDrawACurveAcross)
   EXPECT_LT(lo, -0.7);
   EXPECT_GT(hi, 0.7);
   EXPECT_LT(off, 0.1);
+  // The drawn curve's points are surface vertices, and say so: every
+  // segment of the edited curves goes on its face without a search.
+  EXPECT_EQ(UnlocatedPoints(edited, this->Mesh), 0);
+  const std::array<vtkIdType, 2> segments = LocatedSegments(edited, this->Mesh);
+  EXPECT_GT(segments[1], 30);
+  EXPECT_EQ(segments[0], segments[1]);
 
   // The chain ran from the propagation on (no crest lines), and the curves
   // that reached it are the edited ones: the ridge is not among them.
@@ -411,6 +478,8 @@ TEST_F(RapCurveDesign, SavedCurvesComeBackThroughTheProgram)
       EXPECT_EQ(vtkMath::Distance2BetweenPoints(a, b), 0.0);
     }
   }
+  // With their places on the surface.
+  EXPECT_EQ(UnlocatedPoints(read, this->Mesh), 0);
 
   // The program reads them back: its picture is a fresh illusion's with the
   // view's curves.
@@ -452,9 +521,169 @@ TEST_F(RapCurveDesign, SavedCurvesComeBackThroughTheProgram)
   EXPECT_EQ(other->GetIllusion()->GetFieldSource(), vtkRAPIllusion::FIELD_CURVES);
   EXPECT_EQ(other->GetIllusion()->GetNumberOfCurves(), curves->GetNumberOfLines());
   EXPECT_EQ(PointsOnTheRidge(other->GetIllusion()->GetSalientCurves()), 0);
+  EXPECT_EQ(UnlocatedPoints(other->GetCurves(), this->Mesh), 0) << "loaded with their places";
   // A file that is not there: the status line says so, the curves stay.
   EXPECT_FALSE(other->LoadCurves((this->Dir + "/nothere.vtp").c_str()));
   EXPECT_NE(
     std::string(other->GetStatusText()).find("load curves: cannot read"), std::string::npos);
   EXPECT_EQ(other->GetIllusion()->GetNumberOfCurves(), curves->GetNumberOfLines());
+}
+
+// A scanned-looking surface dense with crest lines (bumpy, noisy,
+// Loop-subdivided): nearly every point of the picture is within a few
+// pixels of some crest. A click removes a crest only within the view's
+// CurvePickDistance of it on screen (what the hover highlights); a click
+// farther off, or a shift-click anywhere on the surface, starts a curve.
+class RapCurveDesignDense : public RapCurveDesign
+{
+protected:
+  vtkSmartPointer<vtkPolyData> MakeMesh() override
+  {
+    return MakeShape(Shape::ScannedOrganic, 6000);
+  }
+  void Configure(vtkRAPIllusion* illusion) override
+  {
+    illusion->SetView(vtkRAPIllusion::VIEW_AUTO);
+  }
+
+  // The pixels of the window's middle (a third each way: the surface) on a
+  // grid every 3 pixels where a click removes a crest (within), and those
+  // where one does not although a crest shows within reach pixels (near:
+  // PickCurve with CurvePickDistance reach).
+  void Survey(double reach,
+    std::vector<std::array<double, 2>>& near,
+    std::vector<std::array<double, 2>>& within)
+  {
+    const double kept = this->View->GetCurvePickDistance();
+    for (int y = kHeight / 3; y < 2 * kHeight / 3; y += 3)
+    {
+      for (int x = kWidth / 3; x < 2 * kWidth / 3; x += 3)
+      {
+        this->View->SetCurvePickDistance(reach);
+        const bool close = this->View->PickCurve(x, y) >= 0;
+        this->View->SetCurvePickDistance(kept);
+        if (this->View->PickCurve(x, y) >= 0)
+        {
+          within.push_back({ double(x), double(y) });
+        }
+        else if (close)
+        {
+          near.push_back({ double(x), double(y) });
+        }
+      }
+    }
+  }
+};
+
+TEST_F(RapCurveDesignDense, AClickRemovesACrestOnlyOnIt)
+{
+  this->Key('c');
+  ASSERT_TRUE(this->View->GetCurveMode());
+  const vtkIdType crests = this->View->GetCurves()->GetNumberOfLines();
+  ASSERT_GE(crests, 40) << "a surface dense with crest lines";
+  EXPECT_EQ(this->View->GetCurvePickDistance(), 4.0);
+  // Where 8 pixels (the earlier rule) would remove a crest and the 4 do not.
+  std::vector<std::array<double, 2>> near, within;
+  this->Survey(8.0, near, within);
+  std::printf(
+    "grid pixels within 4 px of a visible crest %zu, 4 to 8 px %zu\n", within.size(), near.size());
+  ASSERT_GT(near.size(), 20u);
+  ASSERT_GT(within.size(), 20u);
+
+  // A click 4 to 8 pixels from a crest starts a curve and removes nothing;
+  // 'x' takes its point back.
+  const std::array<double, 2> off = near[near.size() / 2];
+  this->Event(vtkCommand::MouseMoveEvent, off);
+  this->Click(off);
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 1);
+  EXPECT_EQ(this->View->GetCurves()->GetNumberOfLines(), crests);
+  this->Key('x');
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 0);
+
+  // On a crest: highlighted (green), and a shift-click there draws, not removes.
+  const std::array<double, 2> on = within[within.size() / 2];
+  const vtkIdType crest = this->View->PickCurve(on[0], on[1]);
+  ASSERT_GE(crest, 0);
+  const int greenBefore = this->GreenNear(on, 6);
+  this->Event(vtkCommand::MouseMoveEvent, on);
+  EXPECT_GT(this->GreenNear(on, 6), greenBefore) << "the crest under the mouse is drawn green";
+  this->Shift = 1;
+  this->Click(on);
+  this->Shift = 0;
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 1);
+  EXPECT_EQ(this->View->GetCurves()->GetNumberOfLines(), crests);
+  this->Key('x');
+  ASSERT_EQ(this->View->GetNumberOfDrawnPoints(), 0);
+
+  // A plain click there removes that crest, and only it; the others keep
+  // their places on the surface.
+  vtkNew<vtkPolyData> before;
+  before->DeepCopy(this->View->GetCurves());
+  this->Event(vtkCommand::MouseMoveEvent, on);
+  this->Click(on);
+  ASSERT_STREQ(this->View->GetIllusion()->GetFailedStage(), "") << this->View->GetStatusText();
+  vtkPolyData* after = this->View->GetCurves();
+  ASSERT_EQ(after->GetNumberOfLines(), crests - 1);
+  EXPECT_EQ(this->View->GetNumberOfDrawnPoints(), 0);
+  vtkIdType n1, n2;
+  const vtkIdType *ids1, *ids2;
+  for (vtkIdType cell = 0, kept = 0; cell < crests; ++cell)
+  {
+    if (cell == crest)
+    {
+      continue;
+    }
+    before->GetCellPoints(cell, n1, ids1);
+    after->GetCellPoints(kept++, n2, ids2);
+    ASSERT_EQ(n1, n2) << cell;
+    EXPECT_EQ(
+      vtkMath::Distance2BetweenPoints(before->GetPoint(ids1[0]), after->GetPoint(ids2[0])), 0.0);
+  }
+  EXPECT_EQ(UnlocatedPoints(after, this->Mesh), 0);
+  EXPECT_EQ(this->View->GetIllusion()->GetNumberOfCurves(), crests - 1);
+}
+
+// The roof made of quads (as the built-in flower is): a curve drawn with two
+// clicks follows the quads' edges (vtkDijkstraGraphGeodesicPath joins no
+// quad's points itself: the view gives it the edges), not a chord.
+class RapCurveDesignQuads : public RapCurveDesign
+{
+protected:
+  vtkSmartPointer<vtkPolyData> MakeMesh() override { return Roof(41, true); }
+};
+
+TEST_F(RapCurveDesignQuads, ADrawnCurveFollowsTheQuadsEdges)
+{
+  this->Key('c');
+  const vtkIdType curves = this->View->GetCurves()->GetNumberOfLines();
+  this->Click(this->Display(-0.8, 0.05));
+  this->Click(this->Display(0.8, -0.05));
+  ASSERT_EQ(this->View->GetNumberOfDrawnPoints(), 2) << this->View->GetStatusText();
+  this->Key('f');
+  ASSERT_STREQ(this->View->GetIllusion()->GetFailedStage(), "") << this->View->GetStatusText();
+  vtkPolyData* edited = this->View->GetCurves();
+  ASSERT_EQ(edited->GetNumberOfLines(), curves + 1);
+  // Each step of the new curve is an edge of one of the quads.
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkCellArray* quads = this->Mesh->GetPolys();
+  for (quads->InitTraversal(); quads->GetNextCell(n, ids);)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      edges.insert(std::minmax(ids[k], ids[(k + 1) % n]));
+    }
+  }
+  vtkDataArray* where = edited->GetPointData()->GetArray("SurfaceEdge");
+  ASSERT_NE(where, nullptr);
+  edited->GetCellPoints(curves, n, ids);
+  EXPECT_GT(n, 30) << "along the surface, over the ridge";
+  for (vtkIdType i = 0; i + 1 < n; ++i)
+  {
+    const vtkIdType a = static_cast<vtkIdType>(where->GetComponent(ids[i], 0)),
+                    b = static_cast<vtkIdType>(where->GetComponent(ids[i + 1], 0));
+    EXPECT_EQ(edges.count(std::minmax(a, b)), 1u) << i;
+  }
+  EXPECT_EQ(UnlocatedPoints(edited, this->Mesh), 0);
 }

@@ -76,10 +76,12 @@ save_curves() {
 xdotool key c
 save_curves ""
 mv view-curves.vtp first-curves.vtp
-# The window's centre is the focal point's, on the surface.
+# The window's centre is the focal point's, on the surface; the second click
+# near it, on the same piece of the flower (a point on another piece is
+# refused: a curve stays on one).
 xdotool mousemove "$cx" "$cy" click 1
 sleep 1
-xdotool mousemove $((cx + 40)) $((cy - 25)) click 1
+xdotool mousemove $((cx + 12)) $((cy - 8)) click 1
 sleep 1
 xdotool key f
 save_curves first-curves.vtp
