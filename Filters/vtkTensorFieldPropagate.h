@@ -294,8 +294,12 @@ public:
    * solves (what a live window needs after a curve edit). The result is the
    * one a fresh filter gives, bit for bit. Off builds everything each update
    * and keeps nothing; ReleaseCache() frees the kept structures now.
-   * (Starting CG from the last field instead of the coarse solution was
-   * tried: after a curve edit it took as many iterations.)
+   * (Starting CG from the last field instead of the coarse solution is not
+   * done: measured on a noisy 99k-vertex sphere with 803 crest lines, one
+   * line added or removed, it took 4 or 5 iterations instead of 7, but the
+   * solve, whose time is the assembly and the multigrid setup for the new
+   * system, took 0.17 to 0.26 s against 0.18 to 0.33 s, within the noise;
+   * the field differed from a fresh solve by 5e-6 relative.)
    */
   vtkSetMacro(ReuseMesh, bool);
   vtkGetMacro(ReuseMesh, bool);
