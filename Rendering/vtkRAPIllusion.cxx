@@ -802,91 +802,34 @@ bool vtkRAPIllusion::CheckCoverage(vtkRenderWindow* window)
 
 namespace {
 // Per segment of the curves' lines (in scene.Curves' order), the normals of
-// the surface on its two sides: of the faces around the surface vertices
-// next to the segment (those of the edges its points lie on, point arrays
-// as vtkCrestLines writes them), the two that part the most. At a crease
-// they are the two faces; inside a smooth rounding they nearly agree. Empty
-// when the curves do not carry their mesh location.
+// the surface on its two sides (rap::CurveSideNormals), from the surface
+// vertices next to the segment: those of the edges its points lie on (point
+// arrays as vtkCrestLines writes them). Empty when the curves do not carry
+// their mesh location.
 std::vector<std::array<Eigen::Vector3d, 2>> CurveSideNormals(vtkPolyData* curves,
   const rap::ViewScene& scene,
   const char* edgeName)
 {
-  std::vector<std::array<Eigen::Vector3d, 2>> sides;
   vtkDataArray* edges = curves ? curves->GetPointData()->GetArray(edgeName) : nullptr;
   if (!edges || edges->GetNumberOfComponents() != 2)
   {
-    return sides;
+    return {};
   }
-  const int nv = static_cast<int>(scene.Points.size());
-  const int nf = static_cast<int>(scene.Triangles.size());
-  // Faces around each vertex (compressed rows) and each face's normal.
-  std::vector<int> start(nv + 1, 0), faces(3 * static_cast<size_t>(nf));
-  std::vector<Eigen::Vector3d> normals(nf);
-  for (int f = 0; f < nf; ++f)
-  {
-    const std::array<int, 3>& t = scene.Triangles[f];
-    normals[f] = (scene.Points[t[1]] - scene.Points[t[0]])
-                   .cross(scene.Points[t[2]] - scene.Points[t[0]])
-                   .normalized();
-    for (int v : t)
-    {
-      ++start[v + 1];
-    }
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    start[v + 1] += start[v];
-  }
-  std::vector<int> next(start.begin(), start.end() - 1);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int v : scene.Triangles[f])
-    {
-      faces[next[v]++] = f;
-    }
-  }
+  std::vector<std::array<int, 4>> near;
   vtkNew<vtkIdList> cell;
-  std::vector<int> near;
   vtkCellArray* lines = curves->GetLines();
   for (lines->InitTraversal(); lines->GetNextCell(cell);)
   {
     for (vtkIdType k = 1; k < cell->GetNumberOfIds(); ++k)
     {
-      near.clear();
-      for (vtkIdType p : { cell->GetId(k - 1), cell->GetId(k) })
-      {
-        for (int c = 0; c < 2; ++c)
-        {
-          const int v = static_cast<int>(edges->GetComponent(p, c));
-          for (int i = v >= 0 && v < nv ? start[v] : 0; v >= 0 && v < nv && i < start[v + 1]; ++i)
-          {
-            near.push_back(faces[i]);
-          }
-        }
-      }
-      std::sort(near.begin(), near.end());
-      near.erase(std::unique(near.begin(), near.end()), near.end());
-      std::array<Eigen::Vector3d, 2> pair = { Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero() };
-      double lowest = 2.0;
-      for (size_t i = 0; i < near.size(); ++i)
-      {
-        for (size_t j = i + 1; j < near.size(); ++j)
-        {
-          const double c = normals[near[i]].dot(normals[near[j]]);
-          if (c < lowest)
-          {
-            lowest = c;
-            pair = { normals[near[i]], normals[near[j]] };
-          }
-        }
-      }
-      sides.push_back(
-        pair[0].allFinite() && pair[1].allFinite()
-          ? pair
-          : std::array<Eigen::Vector3d, 2>{ Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero() });
+      const vtkIdType a = cell->GetId(k - 1), b = cell->GetId(k);
+      near.push_back({ static_cast<int>(edges->GetComponent(a, 0)),
+        static_cast<int>(edges->GetComponent(a, 1)),
+        static_cast<int>(edges->GetComponent(b, 0)),
+        static_cast<int>(edges->GetComponent(b, 1)) });
     }
   }
-  return sides;
+  return rap::CurveSideNormals(scene, near);
 }
 }
 

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace rap
 {
@@ -259,6 +260,109 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
   const double level = std::sqrt(std::max(0.0, 1.0 - std::pow(view.Direction.normalized().y(), 2)));
   score.Score = (score.Area + options.CurveWeight * score.Curves) * std::sqrt(level);
   return score;
+}
+
+std::vector<std::array<Eigen::Vector3d, 2>> CurveSideNormals(const ViewScene& scene,
+  const std::vector<std::array<int, 4>>& near)
+{
+  const int nv = static_cast<int>(scene.Points.size());
+  const int nf = static_cast<int>(scene.Triangles.size());
+  // Points at the same place as a vertex near a curve are that place's first
+  // point (only those places go into the hash; every other point is itself).
+  struct Hash
+  {
+    size_t operator()(const Eigen::Vector3d& p) const
+    {
+      const std::hash<double> h;
+      return h(p.x()) ^ (h(p.y()) * 31) ^ (h(p.z()) * 1031);
+    }
+  };
+  std::unordered_map<Eigen::Vector3d, int, Hash> first;
+  for (const std::array<int, 4>& vertices : near)
+  {
+    for (int v : vertices)
+    {
+      if (v >= 0 && v < nv)
+      {
+        first.emplace(scene.Points[v], -1);
+      }
+    }
+  }
+  std::vector<int> same(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    auto found = first.find(scene.Points[v]);
+    if (found == first.end())
+    {
+      same[v] = v;
+      continue;
+    }
+    found->second = found->second < 0 ? v : found->second;
+    same[v] = found->second;
+  }
+  // Triangles around each place (compressed rows) and their normals.
+  std::vector<int> start(static_cast<size_t>(nv) + 1, 0), faces(3 * static_cast<size_t>(nf));
+  std::vector<Eigen::Vector3d> normals(nf);
+  for (int f = 0; f < nf; ++f)
+  {
+    const std::array<int, 3>& t = scene.Triangles[f];
+    normals[f] = (scene.Points[t[1]] - scene.Points[t[0]])
+                   .cross(scene.Points[t[2]] - scene.Points[t[0]])
+                   .normalized();
+    for (int v : t)
+    {
+      ++start[same[v] + 1];
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int v : scene.Triangles[f])
+    {
+      faces[next[same[v]]++] = f;
+    }
+  }
+  std::vector<std::array<Eigen::Vector3d, 2>> sides;
+  sides.reserve(near.size());
+  std::vector<int> around;
+  for (const std::array<int, 4>& vertices : near)
+  {
+    around.clear();
+    for (int v : vertices)
+    {
+      for (int i = v >= 0 && v < nv ? start[same[v]] : 0;
+           v >= 0 && v < nv && i < start[same[v] + 1];
+           ++i)
+      {
+        around.push_back(faces[i]);
+      }
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    std::array<Eigen::Vector3d, 2> pair = { Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero() };
+    double lowest = 2.0;
+    for (size_t i = 0; i < around.size(); ++i)
+    {
+      for (size_t j = i + 1; j < around.size(); ++j)
+      {
+        const double c = normals[around[i]].dot(normals[around[j]]);
+        if (c < lowest)
+        {
+          lowest = c;
+          pair = { normals[around[i]], normals[around[j]] };
+        }
+      }
+    }
+    const bool finite = pair[0].allFinite() && pair[1].allFinite();
+    sides.push_back(
+      finite ? pair
+             : std::array<Eigen::Vector3d, 2>{ Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero() });
+  }
+  return sides;
 }
 
 ViewScore ChooseView(const ViewScene& scene, const std::vector<ViewDirection>& candidates,

@@ -142,6 +142,21 @@ struct VTKRAPRENDERING_EXPORT ViewScore
   double Score = 0.0;
 };
 
+/**
+ * ViewScene::CurveSides for the scene's surface (Points, Triangles) and
+ * curves: near holds per segment of Curves the surface vertices next to it
+ * (the ends of the mesh edges its two points lie on, as vtkCrestLines'
+ * "SurfaceEdge" gives them; -1 for none). Of the triangles around those
+ * vertices, the normals of the two that part the most (at a crease its two
+ * faces; zero where there are fewer than two). Points at the same place
+ * are one vertex here, so a surface whose faces have their own points along
+ * the creases (flat-shaded, as OBJ and STL files with per-face normals
+ * store a CAD part or a box) still shows each crease's two faces.
+ */
+VTKRAPRENDERING_EXPORT std::vector<std::array<Eigen::Vector3d, 2>> CurveSideNormals(
+  const ViewScene& scene,
+  const std::vector<std::array<int, 4>>& near);
+
 /** The automatic view's candidates, -Z first. */
 VTKRAPRENDERING_EXPORT std::vector<ViewDirection> AutomaticViewCandidates();
 

@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -119,6 +120,38 @@ ViewScene SceneOf(const MeshData& mesh)
     scene.Triangles.push_back({ t[0], t[1], t[2] });
   }
   return scene;
+}
+
+// The mesh with every face's own points where its neighbour's normal parts
+// from its own by more than 45 degrees (a box: one set of points per side),
+// as a flat-shaded model with per-face normals comes in an OBJ or STL file.
+MeshData SplitAtCreases(const MeshData& mesh)
+{
+  MeshData split;
+  std::map<std::pair<int, std::array<long, 3>>, int> ids;
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const Vec3 n = (mesh.Points[t[1]] - mesh.Points[t[0]])
+                     .cross(mesh.Points[t[2]] - mesh.Points[t[0]])
+                     .normalized();
+    // Normals within 45 degrees of one axis direction share points.
+    int axis = 0;
+    n.cwiseAbs().maxCoeff(&axis);
+    std::array<long, 3> key = { 0, 0, 0 };
+    key[axis] = n[axis] > 0.0 ? 1 : -1;
+    Triangle u;
+    for (int k = 0; k < 3; ++k)
+    {
+      auto it = ids.emplace(std::make_pair(t[k], key), static_cast<int>(split.Points.size()));
+      if (it.second)
+      {
+        split.Points.push_back(mesh.Points[t[k]]);
+      }
+      u[k] = it.first->second;
+    }
+    split.Triangles.push_back(u);
+  }
+  return split;
 }
 
 // Dense candidates for the brute force: every 10 degrees of azimuth and elevation.
@@ -486,13 +519,63 @@ TEST(ViewSelection, CreasesCountWhereTheirSidesReadOpposite)
   EXPECT_NEAR(ScoreView(flat, corner).Curves, ScoreView(scene, corner).Curves, 1e-12);
 }
 
+// The sides of a crease are its two faces also where each face has its own
+// points along it (the crease's vertices are several points at one place).
+TEST(ViewSelection, CreaseSidesAreFoundWhereFacesHaveTheirOwnPoints)
+{
+  const MeshData welded = Cube(8);
+  const MeshData split = SplitAtCreases(welded);
+  ASSERT_GT(split.Points.size(), welded.Points.size() + 40);
+  for (const MeshData* mesh : { &welded, &split })
+  {
+    ViewScene scene = SceneOf(*mesh);
+    // The edge between the +Y and +Z faces (away from its corners, where
+    // a third face meets), each segment with the points at its ends (the
+    // first point at each place), and one segment inside the +Z face.
+    auto pointAt = [&](const Vec3& p) {
+      for (size_t i = 0; i < mesh->Points.size(); ++i)
+      {
+        if ((mesh->Points[i] - p).norm() < 1e-12)
+        {
+          return static_cast<int>(i);
+        }
+      }
+      return -1;
+    };
+    std::vector<std::array<int, 4>> near;
+    for (int k = 1; k < 7; ++k)
+    {
+      const Vec3 a(-1.0 + k / 4.0, 1.0, 1.0), b(-1.0 + (k + 1) / 4.0, 1.0, 1.0);
+      scene.Curves.push_back({ a, b });
+      near.push_back({ pointAt(a), pointAt(a), pointAt(b), pointAt(b) });
+    }
+    const Vec3 a(-0.5, 0.0, 1.0), b(-0.25, 0.0, 1.0);
+    scene.Curves.push_back({ a, b });
+    near.push_back({ pointAt(a), pointAt(a), pointAt(b), pointAt(b) });
+    const std::vector<std::array<Eigen::Vector3d, 2>> sides = CurveSideNormals(scene, near);
+    ASSERT_EQ(sides.size(), scene.Curves.size());
+    for (size_t k = 0; k + 1 < sides.size(); ++k)
+    {
+      // The +Y and +Z faces' normals, in either order.
+      const Vec3 lo = sides[k][0].cwiseMin(sides[k][1]), hi = sides[k][0].cwiseMax(sides[k][1]);
+      EXPECT_NEAR(sides[k][0].dot(sides[k][1]), 0.0, 1e-9) << k;
+      EXPECT_NEAR((hi - Vec3(0.0, 1.0, 1.0)).norm(), 0.0, 1e-9) << k;
+      EXPECT_NEAR(lo.norm(), 0.0, 1e-9) << k;
+    }
+    EXPECT_NEAR(sides.back()[0].dot(sides.back()[1]), 1.0, 1e-9);
+  }
+}
+
 // The default chain on box-like models with right-angled creases (a rounded
 // box with sharp caps, as bench-illusion makes it, and a creased box, both
 // tilted): the field runs along the creases and the motion turns across
 // them, but from the views a plain criterion picks, the faces' bands make
 // chevrons at the rims and the picture showed opposite flows along 46 % and
 // 25 % of the visible curves. The automatic view now counts only the crease
-// length that reads as opposite.
+// length that reads as opposite. The same box with each side's own points
+// along the creases (a flat-shaded model) showed 10 % from a view that
+// skewed its creases: the view choice did not find the creases' two faces
+// there.
 TEST(IllusionView, CreasedModelsShowOppositeFlowsAlongTheirCreases)
 {
   MeshData box = CreasedBox(24);
@@ -501,7 +584,8 @@ TEST(IllusionView, CreasedModelsShowOppositeFlowsAlongTheirCreases)
     const char* Name;
     vtkSmartPointer<vtkPolyData> Mesh;
   } shapes[] = { { "rounded box", MakeShape(Shape::RoundedBox, 8000) },
-    { "creased box", ToPolyData(box) } };
+    { "creased box", ToPolyData(box) },
+    { "creased box, faces with their own points", ToPolyData(SplitAtCreases(box)) } };
   for (const auto& shape : shapes)
   {
     vtkNew<vtkRAPIllusion> illusion;
