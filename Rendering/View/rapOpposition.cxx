@@ -37,8 +37,15 @@ float NearestAround(const ItemBuffer& buffer, int x, int y)
 }
 
 // Does the picture show cell c's region next to the edge point m (screen
-// position and depth), offset pixels towards c's centre?
-bool ShowsSide(const ScreenScene& scene, const Eigen::Vector3d& m, int c, double offset,
+// position and depth), offset pixels across the edge (unit normal on
+// screen, across) on the side of c's centre? Across the edge, not towards the
+// centre: the centre of a cell seen foreshortened next to a crease lies
+// nearly along the edge on screen, and a step towards it stays on the edge.
+bool ShowsSide(const ScreenScene& scene,
+  const Eigen::Vector3d& m,
+  const Eigen::Vector2d& across,
+  int c,
+  double offset,
   double tolerance)
 {
   const ItemBuffer::ScreenPoint& centre = scene.CellCentre[c];
@@ -46,13 +53,12 @@ bool ShowsSide(const ScreenScene& scene, const Eigen::Vector3d& m, int c, double
   {
     return false;
   }
-  const Eigen::Vector2d towards = centre.Position.head<2>() - m.head<2>();
-  const double length = towards.norm();
-  if (!(length > 0.0))
+  const double side = across.dot(centre.Position.head<2>() - m.head<2>());
+  if (!(std::abs(side) > 0.0))
   {
     return false;
   }
-  const Eigen::Vector2d q = m.head<2>() + std::min(offset, length) * towards / length;
+  const Eigen::Vector2d q = m.head<2>() + std::copysign(offset, side) * across;
   int x, y;
   if (!Inside(*scene.Buffer, q, x, y))
   {
@@ -132,9 +138,14 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
     const double length = (b.Position - a.Position).head<2>().norm();
     int x, y;
     if (!(length > 0.0) || !Inside(buffer, m.head<2>(), x, y) ||
-      m.z() > NearestAround(buffer, x, y) + tolerance ||
-      !ShowsSide(scene, m, edge.Left, options.SideOffset, 4.0 * tolerance) ||
-      !ShowsSide(scene, m, edge.Right, options.SideOffset, 4.0 * tolerance))
+        m.z() > NearestAround(buffer, x, y) + tolerance)
+    {
+      continue;
+    }
+    const Eigen::Vector2d d = (b.Position - a.Position).head<2>() / length;
+    const Eigen::Vector2d across(-d.y(), d.x());
+    if (!ShowsSide(scene, m, across, edge.Left, options.SideOffset, 4.0 * tolerance) ||
+        !ShowsSide(scene, m, across, edge.Right, options.SideOffset, 4.0 * tolerance))
     {
       continue;
     }
