@@ -36,11 +36,31 @@ float NearestAround(const ItemBuffer& buffer, int x, int y)
   return nearest;
 }
 
+// Does the picture show cell c's region at q, at about the depth z?
+bool ShowsRegionAt(const ScreenScene& scene,
+  const Eigen::Vector2d& q,
+  double z,
+  int c,
+  double tolerance)
+{
+  int x, y;
+  if (!Inside(*scene.Buffer, q, x, y))
+  {
+    return false;
+  }
+  const int item = scene.Buffer->Item(x, y);
+  return item >= 0 && scene.CellRegion[scene.ItemCell[item]] == scene.CellRegion[c] &&
+         std::abs(scene.Buffer->Depth(x, y) - z) < tolerance;
+}
+
 // Does the picture show cell c's region next to the edge point m (screen
-// position and depth), offset pixels across the edge (unit normal on
-// screen, across) on the side of c's centre? Across the edge, not towards the
-// centre: the centre of a cell seen foreshortened next to a crease lies
-// nearly along the edge on screen, and a step towards it stays on the edge.
+// position and depth), offset pixels from it: towards c's centre (a step
+// that stays inside the cell, so that it does not cross a neighbouring
+// curve where the curve's edges zigzag), or else straight across the edge
+// (unit normal on screen, across) on the side of c's centre? The second
+// finds a cell seen foreshortened next to a crease, thinner than a pixel
+// on screen: its centre lies almost on the edge, and the pixel there shows
+// the other side.
 bool ShowsSide(const ScreenScene& scene,
   const Eigen::Vector3d& m,
   const Eigen::Vector2d& across,
@@ -53,20 +73,21 @@ bool ShowsSide(const ScreenScene& scene,
   {
     return false;
   }
-  const double side = across.dot(centre.Position.head<2>() - m.head<2>());
-  if (!(std::abs(side) > 0.0))
+  const Eigen::Vector2d towards = centre.Position.head<2>() - m.head<2>();
+  const double length = towards.norm();
+  if (!(length > 0.0))
   {
     return false;
   }
-  const Eigen::Vector2d q = m.head<2>() + std::copysign(offset, side) * across;
-  int x, y;
-  if (!Inside(*scene.Buffer, q, x, y))
+  if (ShowsRegionAt(
+        scene, m.head<2>() + std::min(offset, length) * towards / length, m.z(), c, tolerance))
   {
-    return false;
+    return true;
   }
-  const int item = scene.Buffer->Item(x, y);
-  return item >= 0 && scene.CellRegion[scene.ItemCell[item]] == scene.CellRegion[c] &&
-    std::abs(scene.Buffer->Depth(x, y) - m.z()) < tolerance;
+  const double side = across.dot(towards);
+  return std::abs(side) > 0.0 &&
+         ShowsRegionAt(
+           scene, m.head<2>() + std::copysign(offset, side) * across, m.z(), c, tolerance);
 }
 }
 

@@ -10,9 +10,12 @@
  * every cell's on-screen motion (a unit 2D vector, zero where it has no
  * pattern). An edge counts, with its length on screen, where the picture
  * shows both of its sides next to it: the pixel SideOffset pixels from the
- * edge's middle towards each side cell's centre shows that cell's region at
- * about the edge's depth (within DepthTolerance of the picture's depth
- * range; hidden edges and edges on a silhouette do not count). Of the
+ * edge's middle towards each side cell's centre, or else the one SideOffset
+ * pixels straight across the edge on that cell's side (a cell seen
+ * foreshortened next to a crease can be thinner than a pixel on screen),
+ * shows that cell's region at about the edge's depth (within
+ * DepthTolerance of the picture's depth range; hidden edges and edges on a
+ * silhouette do not count). Of the
  * counted length, the result tells the parts whose two sides' motions differ
  * by more than OppositeAngle (120 degrees: opposite) and by less than
  * AlignedAngle (60: the same way); a side without a pattern is neither.

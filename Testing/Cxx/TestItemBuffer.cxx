@@ -197,3 +197,48 @@ TEST(Opposition, TwoFacingSheetsAndAHiddenCurve)
   EXPECT_NEAR(r.VisibleLength, 60.0, 1e-9); // y from 0 to 60 in 10-pixel pieces
   EXPECT_DOUBLE_EQ(r.OppositeShare(), 1.0);
 }
+
+TEST(Opposition, ASideThinnerThanAPixelStillShows)
+{
+  // A horizontal curve at y = 50.6 between a face below (cell 0, region 0)
+  // and a face seen foreshortened above (region 1): its cell on the curve
+  // (cell 1) is 0.4 pixels tall, so no pixel centre lies in it, and the
+  // pixel at its centre (y = 50.73) is the face below's. The picture shows
+  // region 1 two pixels above the curve (cell 2): both sides show.
+  const double xyz[8][3] = { { 0, 0, 0 }, { 100, 0, 0 }, { 100, 50.6, 0 }, { 0, 50.6, 0 },
+    { 50, 51.0, 0 }, { 0, 100, 0 }, { 100, 100, 0 }, { 50, 50.6, 0 } };
+  std::vector<ItemBuffer::ScreenPoint> points(8);
+  for (int k = 0; k < 8; ++k)
+  {
+    points[k].Position = Eigen::Vector3d(xyz[k][0], xyz[k][1], xyz[k][2]);
+    points[k].Valid = true;
+  }
+  const std::vector<std::array<int, 3>> triangles = { { 0, 1, 2 }, { 0, 2, 3 }, { 3, 2, 4 },
+    { 3, 4, 5 }, { 4, 2, 6 }, { 5, 4, 6 } };
+  ItemBuffer buffer;
+  buffer.Rasterize(100, 100, points, triangles);
+  ScreenScene scene;
+  scene.Buffer = &buffer;
+  scene.ItemCell = { 0, 0, 1, 2, 2, 2 };
+  scene.CellRegion = { 0, 1, 1 };
+  scene.Points = points;
+  scene.CellCentre = { ItemBuffer::ScreenPoint{ Eigen::Vector3d(50, 25, 0), true },
+    ItemBuffer::ScreenPoint{ Eigen::Vector3d(50, 50.6 + 0.4 / 3.0, 0), true },
+    ItemBuffer::ScreenPoint{ Eigen::Vector3d(50, 80, 0), true } };
+  // No pixel shows cell 1; the one at its centre shows cell 0.
+  for (int item : buffer.Items())
+  {
+    ASSERT_NE(item, 2);
+  }
+  ASSERT_EQ(scene.ItemCell[buffer.Item(50, 50)], 0);
+  // Two edges along the curve, cell 1 on their left (above), cell 0 below.
+  const std::vector<CurveEdge> curve = { { 3, 7, 1, 0 }, { 7, 2, 1, 0 } };
+  const std::vector<Eigen::Vector2d> motion = { Eigen::Vector2d(-1, 0), Eigen::Vector2d(1, 0),
+    Eigen::Vector2d(1, 0) };
+  std::vector<double> angles;
+  const OppositionResult r = MeasureOpposition(scene, motion, curve, OppositionOptions(), &angles);
+  EXPECT_NEAR(r.VisibleLength, 100.0, 1e-9);
+  EXPECT_DOUBLE_EQ(r.OppositeShare(), 1.0);
+  EXPECT_NEAR(angles[0], 180.0, 1e-9);
+  EXPECT_NEAR(angles[1], 180.0, 1e-9);
+}
