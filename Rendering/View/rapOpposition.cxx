@@ -36,9 +36,36 @@ float NearestAround(const ItemBuffer& buffer, int x, int y)
   return nearest;
 }
 
+// Does the picture show cell c's region at q, at about the depth z?
+bool ShowsRegionAt(const ScreenScene& scene,
+  const Eigen::Vector2d& q,
+  double z,
+  int c,
+  double tolerance)
+{
+  int x, y;
+  if (!Inside(*scene.Buffer, q, x, y))
+  {
+    return false;
+  }
+  const int item = scene.Buffer->Item(x, y);
+  return item >= 0 && scene.CellRegion[scene.ItemCell[item]] == scene.CellRegion[c] &&
+         std::abs(scene.Buffer->Depth(x, y) - z) < tolerance;
+}
+
 // Does the picture show cell c's region next to the edge point m (screen
-// position and depth), offset pixels towards c's centre?
-bool ShowsSide(const ScreenScene& scene, const Eigen::Vector3d& m, int c, double offset,
+// position and depth), offset pixels from it: towards c's centre (a step
+// that stays inside the cell, so that it does not cross a neighbouring
+// curve where the curve's edges zigzag), or else straight across the edge
+// (unit normal on screen, across) on the side of c's centre? The second
+// finds a cell seen foreshortened next to a crease, thinner than a pixel
+// on screen: its centre lies almost on the edge, and the pixel there shows
+// the other side.
+bool ShowsSide(const ScreenScene& scene,
+  const Eigen::Vector3d& m,
+  const Eigen::Vector2d& across,
+  int c,
+  double offset,
   double tolerance)
 {
   const ItemBuffer::ScreenPoint& centre = scene.CellCentre[c];
@@ -52,15 +79,15 @@ bool ShowsSide(const ScreenScene& scene, const Eigen::Vector3d& m, int c, double
   {
     return false;
   }
-  const Eigen::Vector2d q = m.head<2>() + std::min(offset, length) * towards / length;
-  int x, y;
-  if (!Inside(*scene.Buffer, q, x, y))
+  if (ShowsRegionAt(
+        scene, m.head<2>() + std::min(offset, length) * towards / length, m.z(), c, tolerance))
   {
-    return false;
+    return true;
   }
-  const int item = scene.Buffer->Item(x, y);
-  return item >= 0 && scene.CellRegion[scene.ItemCell[item]] == scene.CellRegion[c] &&
-    std::abs(scene.Buffer->Depth(x, y) - m.z()) < tolerance;
+  const double side = across.dot(towards);
+  return std::abs(side) > 0.0 &&
+         ShowsRegionAt(
+           scene, m.head<2>() + std::copysign(offset, side) * across, m.z(), c, tolerance);
 }
 }
 
@@ -132,9 +159,14 @@ OppositionResult MeasureOpposition(const ScreenScene& scene,
     const double length = (b.Position - a.Position).head<2>().norm();
     int x, y;
     if (!(length > 0.0) || !Inside(buffer, m.head<2>(), x, y) ||
-      m.z() > NearestAround(buffer, x, y) + tolerance ||
-      !ShowsSide(scene, m, edge.Left, options.SideOffset, 4.0 * tolerance) ||
-      !ShowsSide(scene, m, edge.Right, options.SideOffset, 4.0 * tolerance))
+        m.z() > NearestAround(buffer, x, y) + tolerance)
+    {
+      continue;
+    }
+    const Eigen::Vector2d d = (b.Position - a.Position).head<2>() / length;
+    const Eigen::Vector2d across(-d.y(), d.x());
+    if (!ShowsSide(scene, m, across, edge.Left, options.SideOffset, 4.0 * tolerance) ||
+        !ShowsSide(scene, m, across, edge.Right, options.SideOffset, 4.0 * tolerance))
     {
       continue;
     }
