@@ -8,13 +8,53 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkCellArray.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkRAPOrient);
+
+// What depends on the surface alone: the repaired mesh, its quads and their
+// diagonals, and the curve snapper; kept between updates while the input's
+// points and cells stay the same (ReuseMesh).
+struct vtkRAPOrient::Core
+{
+  rap::PolyDataMesh Surface;
+  rap::QuadCount Count;
+  std::vector<char> Diagonals;
+  std::unique_ptr<rap::CurveSnap> Snap;
+  // What it was built from: compared, never dereferenced.
+  struct Key
+  {
+    const vtkObject* Object = nullptr;
+    vtkMTimeType Time = 0;
+    bool operator==(const Key& o) const { return this->Object == o.Object && this->Time == o.Time; }
+  };
+  std::array<Key, 5> Keys; // points, verts, lines, polys, strips
+  vtkIdType Points = 0, Cells = 0;
+
+  static std::array<Key, 5> KeysOf(vtkPolyData* input)
+  {
+    std::array<Key, 5> keys;
+    vtkObject* parts[5] = { input->GetPoints(), input->GetVerts(), input->GetLines(),
+      input->GetPolys(), input->GetStrips() };
+    for (int k = 0; k < 5; ++k)
+    {
+      keys[k] = { parts[k], parts[k] ? parts[k]->GetMTime() : 0 };
+    }
+    return keys;
+  }
+  bool Fits(vtkPolyData* input) const
+  {
+    return this->Keys == KeysOf(input) && this->Points == input->GetNumberOfPoints() &&
+      this->Cells == input->GetNumberOfCells();
+  }
+};
 
 namespace
 {
@@ -61,7 +101,8 @@ rap::OrientedTiling::Options TilingOptions(
 // The salient curves as mesh edges (rap::SnapCurves), their mesh locations
 // read from input arrays 1 and 2 when the curves carry them; false with the
 // reason in error.
-bool CurveEdgesOf(vtkRAPOrient* self, const rap::PolyDataMesh& pmesh, vtkPolyData* curves,
+bool CurveEdgesOf(vtkRAPOrient* self, const rap::PolyDataMesh& pmesh,
+  const rap::CurveSnap& snap, const std::vector<char>& diagonals, vtkPolyData* curves,
   std::vector<signed char>& curveEdges, int& gaps, std::string& error)
 {
   error.clear();
@@ -77,7 +118,7 @@ bool CurveEdgesOf(vtkRAPOrient* self, const rap::PolyDataMesh& pmesh, vtkPolyDat
   }
   return rap::SnapCurves(pmesh, curves, self->GetCurveTolerance(),
     edgeArray ? edgeArray->GetName() : nullptr, weightArray ? weightArray->GetName() : nullptr,
-    curveEdges, gaps, error);
+    curveEdges, gaps, error, &snap, &diagonals);
 }
 
 }
@@ -112,6 +153,8 @@ vtkRAPOrient::vtkRAPOrient()
   , UsedQuadCells(false)
   , NumberOfCurveGaps(0)
   , StepSeconds{}
+  , ReuseMesh(true)
+  , MeshReused(false)
   , Tiling(new rap::OrientedTiling)
 {
   this->SetNumberOfInputPorts(2);
@@ -138,6 +181,36 @@ vtkRAPOrient::~vtkRAPOrient()
   this->SetSliceArrayName(nullptr);
   this->SetSingularArrayName(nullptr);
   this->SetMotionArrayName(nullptr);
+}
+
+void vtkRAPOrient::ReleaseCache()
+{
+  this->Cache.reset();
+}
+
+vtkRAPOrient::Core* vtkRAPOrient::SurfaceCore(vtkPolyData* input, std::string& error)
+{
+  if (this->ReuseMesh && this->Cache && this->Cache->Fits(input))
+  {
+    this->MeshReused = true;
+    return this->Cache.get();
+  }
+  this->Cache.reset();
+  auto core = std::make_unique<Core>();
+  if (!core->Surface.Build(
+        input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
+  {
+    return nullptr;
+  }
+  core->Count = rap::CountQuads(
+    input, input->GetNumberOfVerts() + input->GetNumberOfLines(), input->GetNumberOfCells());
+  core->Diagonals = core->Surface.QuadDiagonals();
+  core->Snap = std::make_unique<rap::CurveSnap>(core->Surface.Mesh);
+  core->Keys = Core::KeysOf(input);
+  core->Points = input->GetNumberOfPoints();
+  core->Cells = input->GetNumberOfCells();
+  this->Cache = std::move(core);
+  return this->Cache.get();
 }
 
 void vtkRAPOrient::SetSurfaceEdgeArrayName(const char* name)
@@ -246,14 +319,28 @@ int vtkRAPOrient::RequestData(
 
   this->SetProgressText("mesh");
   this->UpdateProgress(0.0);
-  rap::PolyDataMesh pmesh;
   std::string error;
-  if (!input ||
-    !pmesh.Build(input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
+  this->MeshReused = false;
+  Core* kept = input ? this->SurfaceCore(input, error) : nullptr;
+  if (!kept)
   {
     vtkErrorMacro("vtkRAPOrient: " << (input ? error : std::string("no input")));
     return 0;
   }
+  // A failed update keeps nothing; with ReuseMesh off nothing is kept either.
+  struct Release
+  {
+    vtkRAPOrient* Self;
+    bool Done = false;
+    ~Release()
+    {
+      if (!this->Done || !this->Self->ReuseMesh)
+      {
+        this->Self->ReleaseCache();
+      }
+    }
+  } release{ this };
+  const rap::PolyDataMesh& pmesh = kept->Surface;
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   this->StepSeconds[0] = SecondsSince(clock);
 
@@ -277,7 +364,8 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
   std::vector<signed char> curveEdges;
-  if (!CurveEdgesOf(this, pmesh, curves, curveEdges, this->NumberOfCurveGaps, error))
+  if (!CurveEdgesOf(this, pmesh, *kept->Snap, kept->Diagonals, curves, curveEdges,
+        this->NumberOfCurveGaps, error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
@@ -293,9 +381,7 @@ int vtkRAPOrient::RequestData(
   this->StepSeconds[2] = SecondsSince(clock);
 
   // Quads or field-aligned.
-  const vtkIdType numCells = input->GetNumberOfCells();
-  const vtkIdType polyOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  const rap::QuadCount count = rap::CountQuads(input, polyOffset, numCells);
+  const rap::QuadCount& count = kept->Count;
   const vtkIdType quads = count.Quads, polygons = count.Polygons;
   const double quadSide = count.MeanSide;
   const bool quadsAreRAPSized = this->RAPSize <= 0.0 ||
@@ -354,6 +440,7 @@ int vtkRAPOrient::RequestData(
   }
   this->StepSeconds[7] = SecondsSince(clock);
   this->UpdateProgress(1.0);
+  release.Done = true;
   return 1;
 }
 
@@ -407,4 +494,6 @@ void vtkRAPOrient::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BoundaryAgreement: " << this->BoundaryAgreement << "\n";
   os << indent << "UsedQuadCells: " << this->UsedQuadCells << "\n";
   os << indent << "NumberOfCurveGaps: " << this->NumberOfCurveGaps << "\n";
+  os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";
+  os << indent << "MeshReused: " << (this->MeshReused ? "On" : "Off") << "\n";
 }

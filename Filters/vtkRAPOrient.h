@@ -95,6 +95,7 @@
 #include "vtkRAPFiltersModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 namespace rap
 {
@@ -254,7 +255,8 @@ public:
   ///@{
   /**
    * Wall-clock seconds of the parts of the last update, for benchmarks and
-   * profiles: 0 "mesh" (the half-edge mesh and its repair), 1 "field", 2
+   * profiles: 0 "mesh" (the half-edge mesh and its repair, or the check
+   * that the kept one fits: ReuseMesh), 1 "field", 2
    * "curves" (following them along the edges), 3 "orientation" (the tiles'
    * signs, rap::Orientation), 4 "stripes" (rap::StripeParameterization), 5
    * "coordinates" (per-face (u, v)), 6 "flow regions" (rap::FlowRegions), 7
@@ -263,6 +265,29 @@ public:
   static int GetNumberOfSteps();
   static const char* GetStepName(int i);
   double GetStepSeconds(int i) const;
+  ///@}
+
+  ///@{
+  /**
+   * Keep the surface's structures between updates (default on): the
+   * repaired half-edge mesh, its quad count and diagonals and the curve
+   * snapper (with its spatial index, once a curve without a mesh location
+   * needed it) are built once and reused while the input surface is the
+   * same: its points and its cells are the same objects with the same
+   * modification times (a field stage that shallow-copies the surface, such
+   * as vtkTensorFieldPropagate, passes them on unchanged), so that an update
+   * after a change of the field, the curves or the settings only reads them
+   * and tiles (what a live window needs after a curve edit). The result is
+   * the one a fresh filter gives, bit for bit. Off builds everything each
+   * update and keeps nothing; ReleaseCache() frees the kept structures now.
+   * The setting and names of vtkTensorFieldPropagate's.
+   */
+  vtkSetMacro(ReuseMesh, bool);
+  vtkGetMacro(ReuseMesh, bool);
+  vtkBooleanMacro(ReuseMesh, bool);
+  void ReleaseCache();
+  /** Whether the last update reused the kept surface. */
+  vtkGetMacro(MeshReused, bool);
   ///@}
 
   vtkRAPOrient(const vtkRAPOrient&) = delete;
@@ -312,8 +337,17 @@ protected:
   bool UsedQuadCells;
   int NumberOfCurveGaps;
   double StepSeconds[8];
+  bool ReuseMesh;
+  bool MeshReused;
 
   std::unique_ptr<rap::OrientedTiling> Tiling;
+
+private:
+  struct Core;
+  /** The kept surface structures (ReuseMesh), or null. */
+  std::unique_ptr<Core> Cache;
+  /** Core for this input: the kept one if it is still valid, else a new one (null on error). */
+  Core* SurfaceCore(vtkPolyData* input, std::string& error);
 };
 
 #endif

@@ -86,6 +86,92 @@ struct SpokeTable
   int BackIndex(int v, int k) const { return this->Back[this->Start[v] + k]; }
 };
 
+// A min-heap of vertices keyed on (Distance[v], v), 4-ary, with its
+// vertices' places so that a lower distance moves a vertex up instead of
+// adding an entry (the search's heap holds each vertex once, not once per
+// relaxation). Ties go to the lower vertex id: the order in which
+// std::priority_queue on (distance, vertex) pairs pops its live entries, so
+// a search gives the same distances, sources and parents with either.
+struct VertexHeap
+{
+  std::vector<int> Items;
+  std::vector<int> Place; // per vertex: its index in Items, -1 outside
+  const double* Key = nullptr;
+
+  void Reset(int vertices, const double* key)
+  {
+    this->Items.clear();
+    this->Place.assign(vertices, -1);
+    this->Key = key;
+  }
+  bool Empty() const { return this->Items.empty(); }
+  bool Before(int a, int b) const
+  {
+    const double ka = this->Key[a], kb = this->Key[b];
+    return ka < kb || (ka == kb && a < b);
+  }
+  /** Add v, or move it up after its key went down. */
+  void Update(int v)
+  {
+    int at = this->Place[v];
+    if (at < 0)
+    {
+      at = static_cast<int>(this->Items.size());
+      this->Items.push_back(v);
+    }
+    while (at > 0)
+    {
+      const int parent = (at - 1) / 4;
+      const int p = this->Items[parent];
+      if (!this->Before(v, p))
+      {
+        break;
+      }
+      this->Items[at] = p;
+      this->Place[p] = at;
+      at = parent;
+    }
+    this->Items[at] = v;
+    this->Place[v] = at;
+  }
+  int Pop()
+  {
+    const int top = this->Items.front();
+    this->Place[top] = -1;
+    const int last = this->Items.back();
+    this->Items.pop_back();
+    const int size = static_cast<int>(this->Items.size());
+    if (size > 0)
+    {
+      int at = 0;
+      for (;;)
+      {
+        const int first = 4 * at + 1;
+        if (first >= size)
+        {
+          break;
+        }
+        int best = first;
+        const int end = std::min(first + 4, size);
+        for (int c = first + 1; c < end; ++c)
+        {
+          best = this->Before(this->Items[c], this->Items[best]) ? c : best;
+        }
+        if (!this->Before(this->Items[best], last))
+        {
+          break;
+        }
+        this->Items[at] = this->Items[best];
+        this->Place[this->Items[at]] = at;
+        at = best;
+      }
+      this->Items[at] = last;
+      this->Place[last] = at;
+    }
+    return top;
+  }
+};
+
 // Multi-source Dijkstra on the mesh edges. cost(e) >= 0; sources start at 0.
 struct EdgeDijkstra
 {
@@ -101,34 +187,30 @@ struct EdgeDijkstra
     this->Distance.assign(nv, HUGE_VAL);
     this->Source.assign(nv, -1);
     this->ParentEdge.assign(nv, -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    VertexHeap heap;
+    heap.Reset(nv, this->Distance.data());
     for (size_t k = 0; k < sources.size(); ++k)
     {
       this->Distance[sources[k]] = 0.0;
       this->Source[sources[k]] = sourceIds.empty() ? sources[k] : sourceIds[k];
-      heap.emplace(0.0, sources[k]);
+      heap.Update(sources[k]);
     }
-    while (!heap.empty())
+    while (!heap.Empty())
     {
-      const Item top = heap.top();
-      heap.pop();
-      const int i = top.second;
-      if (top.first > this->Distance[i])
-      {
-        continue;
-      }
-      for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
+      const int i = heap.Pop();
+      const double di = this->Distance[i];
+      const int first = spokes.Start[i];
+      const int count = spokes.Start[i + 1] - first;
+      for (int k = 0; k < count; ++k)
       {
         const int j = mesh.Spoke(i, k);
-        const int e = spokes.Edge(i, k);
-        const double d = top.first + cost(e);
+        const double d = di + cost(spokes.Edges[first + k]);
         if (d < this->Distance[j] && d <= limit)
         {
           this->Distance[j] = d;
           this->Source[j] = this->Source[i];
-          this->ParentEdge[j] = e;
-          heap.emplace(d, j);
+          this->ParentEdge[j] = spokes.Edges[first + k];
+          heap.Update(j);
         }
       }
     }

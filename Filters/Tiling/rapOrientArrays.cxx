@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -465,7 +466,9 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh,
   const char* weightArray,
   std::vector<signed char>& curveEdges,
   int& gaps,
-  std::string& error)
+  std::string& error,
+  const rap::CurveSnap* snap,
+  const std::vector<char>* quadDiagonals)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   curveEdges.assign(mesh.NumberOfEdges(), 0);
@@ -479,9 +482,15 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh,
     error = "the salient curves: " + error;
     return false;
   }
-  const rap::CurveSnap snap(mesh);
+  std::unique_ptr<rap::CurveSnap> ownSnap;
+  if (!snap)
+  {
+    ownSnap.reset(new rap::CurveSnap(mesh));
+    snap = ownSnap.get();
+  }
   // Diagonals inside quad cells are no edges of the surface.
-  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), curveTolerance);
+  rap::CurveEdges follow(
+    *snap, quadDiagonals ? *quadDiagonals : pmesh.QuadDiagonals(), curveTolerance);
   const std::vector<rap::MeshLocation> locations =
     rap::ReadCurveLocations(curves, pmesh, edgeArray, weightArray);
   // The curves' points, read once through their array's own type.

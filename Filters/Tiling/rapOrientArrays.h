@@ -45,7 +45,9 @@ VTKRAPFILTERS_EXPORT bool ReadField(const PolyDataMesh& pmesh, vtkDataArray* arr
  * weightArray, as vtkCrestLines writes them, checked by the caller; null
  * names: none) keep it. False with an error (rap::CurveTooFar's wording) for
  * curves farther than curveTolerance, a share of the bounding-box diagonal,
- * from the surface.
+ * from the surface. snap and quadDiagonals (pmesh.QuadDiagonals()) may be
+ * given, built on pmesh.Mesh, by a caller that keeps them between calls
+ * (vtkRAPOrient's ReuseMesh); null: made here for this call.
  */
 VTKRAPFILTERS_EXPORT bool SnapCurves(const PolyDataMesh& pmesh,
   vtkPolyData* curves,
@@ -54,7 +56,9 @@ VTKRAPFILTERS_EXPORT bool SnapCurves(const PolyDataMesh& pmesh,
   const char* weightArray,
   std::vector<signed char>& curveEdges,
   int& gaps,
-  std::string& error);
+  std::string& error,
+  const CurveSnap* snap = nullptr,
+  const std::vector<char>* quadDiagonals = nullptr);
 
 // The input's polygons: how many, how many are quads (not strips of four
 // points) and their mean side length, and the most corners of a cell.

@@ -23,6 +23,10 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   const ParallelFor& parallelFor)
 {
   auto start = std::chrono::steady_clock::now();
+  // Nothing of the last Compute may show through: the vertex motion below
+  // reads PatternFace, which is each face itself until FillStripeWindings
+  // (a second Compute on another field used to see the last one's sources).
+  this->Source.clear();
   if (!this->Orient.Compute(mesh, directions, options.Orient, error))
   {
     return false;

@@ -4,6 +4,7 @@
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
+#include "rapTestShapes.h"
 #include "rapTilingChecks.h"
 #include "vtkCrestLines.h"
 #include "vtkRAPFlowerSource.h"
@@ -11,6 +12,7 @@
 #include "vtkTensorFieldPropagate.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -27,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <random>
 #include <set>
@@ -1350,4 +1353,160 @@ TEST_F(RAPOrientBadInput, EmptyMesh)
 {
   vtkNew<vtkPolyData> empty;
   Expect(empty, "the mesh is empty");
+}
+
+namespace
+{
+// Two outputs the same bit for bit: points, cells and every point and cell
+// array's bytes.
+void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what)
+{
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << what;
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << what;
+  auto sameBytes = [&](vtkDataArray* x, vtkDataArray* y, const std::string& name) {
+    ASSERT_TRUE(x && y) << what << " " << name;
+    ASSERT_EQ(x->GetDataType(), y->GetDataType()) << what << " " << name;
+    ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues()) << what << " " << name;
+    const size_t bytes = static_cast<size_t>(x->GetNumberOfValues()) * x->GetDataTypeSize();
+    EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0), bytes), 0)
+      << what << " " << name;
+  };
+  if (a->GetNumberOfPoints() > 0)
+  {
+    sameBytes(a->GetPoints()->GetData(), b->GetPoints()->GetData(), "points");
+  }
+  vtkCellArray* cellsA[4] = { a->GetVerts(), a->GetLines(), a->GetPolys(), a->GetStrips() };
+  vtkCellArray* cellsB[4] = { b->GetVerts(), b->GetLines(), b->GetPolys(), b->GetStrips() };
+  for (int k = 0; k < 4; ++k)
+  {
+    sameBytes(cellsA[k]->GetConnectivityArray(), cellsB[k]->GetConnectivityArray(), "cells");
+    sameBytes(cellsA[k]->GetOffsetsArray(), cellsB[k]->GetOffsetsArray(), "offsets");
+  }
+  for (int which = 0; which < 2; ++which)
+  {
+    vtkDataSetAttributes* x = which == 0 ? static_cast<vtkDataSetAttributes*>(a->GetPointData())
+                                         : static_cast<vtkDataSetAttributes*>(a->GetCellData());
+    vtkDataSetAttributes* y = which == 0 ? static_cast<vtkDataSetAttributes*>(b->GetPointData())
+                                         : static_cast<vtkDataSetAttributes*>(b->GetCellData());
+    ASSERT_EQ(x->GetNumberOfArrays(), y->GetNumberOfArrays()) << what;
+    for (int i = 0; i < x->GetNumberOfArrays(); ++i)
+    {
+      const std::string name = x->GetArrayName(i) ? x->GetArrayName(i) : "";
+      sameBytes(x->GetArray(i), y->GetArray(name.c_str()), name);
+    }
+  }
+}
+}
+
+// ReuseMesh: on a scanned-looking surface with hundreds of crest lines, an
+// update after the curves and the field changed (a crest line removed, the
+// rest without their mesh locations, so snapped through the kept index, and
+// the field propagated again: a new vtkPolyData on the same points and
+// cells) reuses the kept mesh and gives bit for bit what a fresh filter
+// gives; a change of the points or ReuseMesh off builds it again.
+TEST(RAPOrient, ReusedMeshGivesAFreshFiltersOutput)
+{
+  vtkSmartPointer<vtkPolyData> input = MakeShape(Shape::ScannedOrganic, 6000);
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputData(input);
+  crests->Update();
+  vtkNew<vtkPolyData> curvesA;
+  curvesA->DeepCopy(crests->GetOutput());
+  ASSERT_GT(curvesA->GetNumberOfLines(), 20);
+  // Curves B: all lines but the first, without their mesh locations.
+  vtkNew<vtkPolyData> curvesB;
+  {
+    vtkNew<vtkCellArray> lines;
+    auto it = vtk::TakeSmartPointer(curvesA->GetLines()->NewIterator());
+    bool first = true;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      if (!first)
+      {
+        lines->InsertNextCell(it->GetCurrentCell());
+      }
+      first = false;
+    }
+    curvesB->SetPoints(curvesA->GetPoints());
+    curvesB->SetLines(lines);
+  }
+  auto field = [&](vtkPolyData* curves) {
+    vtkNew<vtkTensorFieldPropagate> propagate;
+    propagate->SetInputData(input);
+    propagate->SetCurvesData(curves);
+    propagate->Update();
+    vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(propagate->GetOutput());
+    return out;
+  };
+  vtkSmartPointer<vtkPolyData> fieldA = field(curvesA), fieldB = field(curvesB);
+  ASSERT_EQ(fieldA->GetPoints(), input->GetPoints());
+  auto run = [&](vtkRAPOrient* orient, vtkPolyData* surface, vtkPolyData* curves) {
+    MessageLog log(orient);
+    orient->SetInputData(surface);
+    orient->SetCurvesData(curves);
+    orient->SetRAPSize(0.05);
+    orient->Modified(); // runs even where nothing changed (after ReleaseCache)
+    orient->Update();
+    EXPECT_TRUE(log.Errors.empty()) << log.Errors;
+    vtkSmartPointer<vtkPolyData> out[3];
+    for (int port = 0; port < 3; ++port)
+    {
+      out[port] = vtkSmartPointer<vtkPolyData>::New();
+      out[port]->DeepCopy(orient->GetOutput(port));
+    }
+    return std::vector<vtkSmartPointer<vtkPolyData>>(out, out + 3);
+  };
+  auto fresh = [&](vtkPolyData* surface, vtkPolyData* curves) {
+    vtkNew<vtkRAPOrient> orient;
+    return run(orient, surface, curves);
+  };
+  auto expectFresh = [&](const std::vector<vtkSmartPointer<vtkPolyData>>& got,
+                       vtkPolyData* surface, vtkPolyData* curves, const std::string& what) {
+    const std::vector<vtkSmartPointer<vtkPolyData>> want = fresh(surface, curves);
+    for (int port = 0; port < 3; ++port)
+    {
+      ExpectSameBits(got[port], want[port], what + ", port " + std::to_string(port));
+    }
+  };
+  vtkNew<vtkRAPOrient> kept;
+  EXPECT_TRUE(kept->GetReuseMesh());
+  const auto a = run(kept, fieldA, curvesA);
+  EXPECT_FALSE(kept->GetMeshReused());
+  ASSERT_GT(a[0]->GetNumberOfCells(), 0);
+  ASSERT_GT(kept->GetNumberOfRegions(), 1);
+  const auto b = run(kept, fieldB, curvesB);
+  EXPECT_TRUE(kept->GetMeshReused());
+  expectFresh(b, fieldB, curvesB, "curve edit");
+  const auto again = run(kept, fieldA, curvesA);
+  EXPECT_TRUE(kept->GetMeshReused());
+  for (int port = 0; port < 3; ++port)
+  {
+    ExpectSameBits(again[port], a[port], "back to the first curves, port " + std::to_string(port));
+  }
+  // The points move (the same object, modified): built again.
+  vtkPoints* points = input->GetPoints();
+  double p[3];
+  points->GetPoint(0, p);
+  p[0] += 1e-3;
+  points->SetPoint(0, p);
+  points->Modified();
+  const auto moved = run(kept, fieldA, curvesA);
+  EXPECT_FALSE(kept->GetMeshReused());
+  expectFresh(moved, fieldA, curvesA, "moved point");
+  kept->SetReuseMesh(false);
+  run(kept, fieldA, curvesA);
+  EXPECT_FALSE(kept->GetMeshReused());
+  run(kept, fieldA, curvesA);
+  EXPECT_FALSE(kept->GetMeshReused());
+  // On again: the first update builds, the next reuses; ReleaseCache forgets.
+  kept->SetReuseMesh(true);
+  run(kept, fieldA, curvesA);
+  EXPECT_FALSE(kept->GetMeshReused());
+  run(kept, fieldB, curvesB);
+  EXPECT_TRUE(kept->GetMeshReused());
+  kept->ReleaseCache();
+  const auto released = run(kept, fieldB, curvesB);
+  EXPECT_FALSE(kept->GetMeshReused());
+  expectFresh(released, fieldB, curvesB, "after ReleaseCache");
 }
