@@ -41,8 +41,11 @@ struct vtkRAPOrient::Core
   static std::array<Key, 5> KeysOf(vtkPolyData* input)
   {
     std::array<Key, 5> keys;
-    vtkObject* parts[5] = { input->GetPoints(), input->GetVerts(), input->GetLines(),
-      input->GetPolys(), input->GetStrips() };
+    vtkObject* parts[5] = { input->GetPoints(),
+      input->GetVerts(),
+      input->GetLines(),
+      input->GetPolys(),
+      input->GetStrips() };
     for (int k = 0; k < 5; ++k)
     {
       keys[k] = { parts[k], parts[k] ? parts[k]->GetMTime() : 0 };
@@ -52,7 +55,7 @@ struct vtkRAPOrient::Core
   bool Fits(vtkPolyData* input) const
   {
     return this->Keys == KeysOf(input) && this->Points == input->GetNumberOfPoints() &&
-      this->Cells == input->GetNumberOfCells();
+           this->Cells == input->GetNumberOfCells();
   }
 };
 
@@ -101,9 +104,14 @@ rap::OrientedTiling::Options TilingOptions(
 // The salient curves as mesh edges (rap::SnapCurves), their mesh locations
 // read from input arrays 1 and 2 when the curves carry them; false with the
 // reason in error.
-bool CurveEdgesOf(vtkRAPOrient* self, const rap::PolyDataMesh& pmesh,
-  const rap::CurveSnap& snap, const std::vector<char>& diagonals, vtkPolyData* curves,
-  std::vector<signed char>& curveEdges, int& gaps, std::string& error)
+bool CurveEdgesOf(vtkRAPOrient* self,
+  const rap::PolyDataMesh& pmesh,
+  const rap::CurveSnap& snap,
+  const std::vector<char>& diagonals,
+  vtkPolyData* curves,
+  std::vector<signed char>& curveEdges,
+  int& gaps,
+  std::string& error)
 {
   error.clear();
   vtkDataArray* edgeArray =
@@ -116,9 +124,16 @@ bool CurveEdgesOf(vtkRAPOrient* self, const rap::PolyDataMesh& pmesh,
     error = "the salient curves' " + error;
     return false;
   }
-  return rap::SnapCurves(pmesh, curves, self->GetCurveTolerance(),
-    edgeArray ? edgeArray->GetName() : nullptr, weightArray ? weightArray->GetName() : nullptr,
-    curveEdges, gaps, error, &snap, &diagonals);
+  return rap::SnapCurves(pmesh,
+    curves,
+    self->GetCurveTolerance(),
+    edgeArray ? edgeArray->GetName() : nullptr,
+    weightArray ? weightArray->GetName() : nullptr,
+    curveEdges,
+    gaps,
+    error,
+    &snap,
+    &diagonals);
 }
 
 }
@@ -364,8 +379,14 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("curves");
   this->UpdateProgress(0.1);
   std::vector<signed char> curveEdges;
-  if (!CurveEdgesOf(this, pmesh, *kept->Snap, kept->Diagonals, curves, curveEdges,
-        this->NumberOfCurveGaps, error))
+  if (!CurveEdgesOf(this,
+        pmesh,
+        *kept->Snap,
+        kept->Diagonals,
+        curves,
+        curveEdges,
+        this->NumberOfCurveGaps,
+        error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;

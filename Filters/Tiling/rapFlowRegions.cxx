@@ -491,7 +491,11 @@ struct CutCost
     {
       return 0.0;
     }
-    const double length = EdgeLength(mesh, h);
+    return this->OfLength(e, i, j, EdgeLength(mesh, h), dir, squared);
+  }
+  // The same, for edge e from i to j (either way) of the given length.
+  double OfLength(int e, int i, int j, double length, const Vec3& dir, bool squared) const
+  {
     if (!this->Curves->empty() && (*this->Curves)[e])
     {
       return length * this->CurveWeight;
@@ -614,6 +618,12 @@ struct RouteScratch
   };
   std::vector<State> States;
   std::vector<std::pair<double, int>> Heap;
+  // Per slot of a searched vertex (its spoke k at slot 1 + k): the unit
+  // direction to that neighbour and the edge's length, made when the vertex
+  // is first expanded (Known), the same values as made at each use.
+  std::vector<Vec3> SpokeDirection;
+  std::vector<double> SpokeLength;
+  std::vector<char> Known; // per searched vertex
 };
 
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
@@ -657,6 +667,9 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
     scratch.SlotStart[k + 1] = scratch.SlotStart[k] + 1 + mesh.NumberOfSpokes(vertices[k]);
   }
   scratch.Best.assign(scratch.SlotStart.back(), -1);
+  scratch.SpokeDirection.resize(scratch.SlotStart.back());
+  scratch.SpokeLength.resize(scratch.SlotStart.back());
+  scratch.Known.assign(vertices.size(), 0);
   // The slot of (v, reached along the spoke of v with index back), back = -1
   // for a start.
   auto slot = [&](int v, int back) { return scratch.SlotStart[local[v]] + 1 + back; };
@@ -687,6 +700,11 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       push(v, -1, -1, -1, 0.0);
     }
   }
+  // Below what cost(e, dir) gives per unit length for any direction (the
+  // factor is at least min(AlignedCost, 1), and CurveWeight on the curves),
+  // with room for rounding.
+  const double cheapest =
+    std::max(0.0, 0.5 * std::min({ cost.AlignedCost, 1.0, cost.CurveWeight }));
   int found = -1;
   while (!heapItems.empty())
   {
@@ -703,25 +721,62 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       found = top.second;
       break;
     }
+    // The vertex's spokes, once: directions and lengths, computed as
+    // (Point(w) - Point(v)).normalized() and EdgeLength would (the length of
+    // w - v and of v - w are the same bits, and so is a negated direction).
+    const int at = local[s.Vertex];
+    const int first = scratch.SlotStart[at] + 1;
+    const int count = mesh.NumberOfSpokes(s.Vertex);
+    Vec3* spokeDirection = scratch.SpokeDirection.data() + first;
+    double* spokeLength = scratch.SpokeLength.data() + first;
+    if (!scratch.Known[at])
+    {
+      scratch.Known[at] = 1;
+      const Vec3 p = mesh.Point(s.Vertex);
+      for (int k = 0; k < count; ++k)
+      {
+        const Vec3 t = mesh.Point(mesh.Spoke(s.Vertex, k)) - p;
+        spokeLength[k] = t.norm();
+        spokeDirection[k] = t.normalized();
+      }
+    }
+    // The edge it was reached by, from its other end: minus the direction
+    // to that end (s.Slot is the slot of that spoke).
     Vec3 previousDirection = Vec3::Zero();
-    if (s.Edge >= 0)
+    if (s.Edge >= 0 && s.Slot >= first)
+    {
+      previousDirection = -spokeDirection[s.Slot - first];
+    }
+    else if (s.Edge >= 0) // not reached along a spoke of its own (never on a valid one-ring)
     {
       const int h = mesh.EdgeHalfEdgeOf(s.Edge);
       const int from = mesh.From(h) == s.Vertex ? mesh.To(h) : mesh.From(h);
       previousDirection = (mesh.Point(s.Vertex) - mesh.Point(from)).normalized();
     }
-    for (int k = 0; k < mesh.NumberOfSpokes(s.Vertex); ++k)
+    const int of0 = of[s.Vertex];
+    for (int k = 0; k < count; ++k)
     {
       const int w = mesh.Spoke(s.Vertex, k);
       if (local[w] < 0)
       {
         continue;
       }
+      // A state that cannot beat its slot's best even at the cheapest an
+      // edge can cost is dropped before its cost is made (push would drop it).
+      const int target = slot(w, spokes.BackIndex(s.Vertex, k));
+      const double least = of0 == of[w] ? s.Cost : s.Cost + spokeLength[k] * cheapest;
+      if (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least)
+      {
+        continue;
+      }
       const int e = spokes.Edge(s.Vertex, k);
-      const Vec3 d = (mesh.Point(w) - mesh.Point(s.Vertex)).normalized();
+      const Vec3& d = spokeDirection[k];
       const Vec3 mean = (previousDirection + d).normalized();
-      push(w, spokes.BackIndex(s.Vertex, k), e, top.second,
-        s.Cost + cost(e, mean.allFinite() ? mean : d));
+      const double c =
+        of0 == of[w]
+          ? 0.0
+          : cost.OfLength(e, s.Vertex, w, spokeLength[k], mean.allFinite() ? mean : d, false);
+      push(w, spokes.BackIndex(s.Vertex, k), e, top.second, s.Cost + c);
     }
   }
   for (int v : vertices)

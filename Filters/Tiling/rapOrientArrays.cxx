@@ -560,6 +560,13 @@ int WriteTilingArrays(const PolyDataMesh& pmesh, const OrientedTiling& tiling, i
   vtkPolyData* input, vtkPolyData* output)
 {
   const CellFaces cellFaces = FacesOfCells(pmesh, input->GetNumberOfCells());
+  // The cell structure that GetCellPoints reads, built here before the
+  // parallel loops below read it (CountQuads may not have run on this
+  // object: vtkRAPOrient keeps its count with the mesh, ReuseMesh).
+  if (input->NeedToBuildCells())
+  {
+    input->BuildCells();
+  }
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   const rap::Orientation& orient = tiling.GetOrientation();
   const rap::FlowRegions& flow = tiling.GetFlowRegions();
@@ -586,7 +593,7 @@ int WriteTilingArrays(const PolyDataMesh& pmesh, const OrientedTiling& tiling, i
   });
 
   // Cell arrays, the same way (cells are independent; the cell structure is
-  // built by the first GetCellPoints above, so reading it is thread safe).
+  // built above, so reading it is thread safe).
   const vtkIdType numCells = input->GetNumberOfCells();
   const int cornerValues = 2 * maxCorners;
   auto region = rap::NewHugeArray<vtkIntArray>(names.Region, 1, numCells);

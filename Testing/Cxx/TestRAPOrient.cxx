@@ -1355,8 +1355,7 @@ TEST_F(RAPOrientBadInput, EmptyMesh)
   Expect(empty, "the mesh is empty");
 }
 
-namespace
-{
+namespace {
 // Two outputs the same bit for bit: points, cells and every point and cell
 // array's bytes.
 void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what)
@@ -1462,7 +1461,9 @@ TEST(RAPOrient, ReusedMeshGivesAFreshFiltersOutput)
     return run(orient, surface, curves);
   };
   auto expectFresh = [&](const std::vector<vtkSmartPointer<vtkPolyData>>& got,
-                       vtkPolyData* surface, vtkPolyData* curves, const std::string& what) {
+                       vtkPolyData* surface,
+                       vtkPolyData* curves,
+                       const std::string& what) {
     const std::vector<vtkSmartPointer<vtkPolyData>> want = fresh(surface, curves);
     for (int port = 0; port < 3; ++port)
     {
