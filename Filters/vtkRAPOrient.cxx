@@ -168,7 +168,7 @@ vtkRAPOrient::vtkRAPOrient()
   , UsedQuadCells(false)
   , NumberOfCurveGaps(0)
   , StepSeconds{}
-  , ReuseMesh(true)
+  , ReuseMesh(false)
   , MeshReused(false)
   , Tiling(new rap::OrientedTiling)
 {

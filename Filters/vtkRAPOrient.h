@@ -269,7 +269,7 @@ public:
 
   ///@{
   /**
-   * Keep the surface's structures between updates (default on): the
+   * Keep the surface's structures between updates (default off): the
    * repaired half-edge mesh, its quad count and diagonals and the curve
    * snapper (with its spatial index, once a curve without a mesh location
    * needed it) are built once and reused while the input surface is the
@@ -280,7 +280,11 @@ public:
    * and tiles (what a live window needs after a curve edit). The result is
    * the one a fresh filter gives, bit for bit. Off builds everything each
    * update and keeps nothing; ReleaseCache() frees the kept structures now.
-   * The setting and names of vtkTensorFieldPropagate's.
+   * The setting and names of vtkTensorFieldPropagate's, but off by default:
+   * the kept mesh stays resident after the update (about 50 MiB at 100k
+   * vertices, 360 MiB at 1M), which in a one-shot chain lifts the peak of
+   * the stages after orient (the render) above the 1M chain's peak; a live
+   * window that edits curves turns it on.
    */
   vtkSetMacro(ReuseMesh, bool);
   vtkGetMacro(ReuseMesh, bool);

@@ -1397,7 +1397,7 @@ void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what)
 }
 }
 
-// ReuseMesh: on a scanned-looking surface with hundreds of crest lines, an
+// ReuseMesh (on here): on a scanned-looking surface with hundreds of crest lines, an
 // update after the curves and the field changed (a crest line removed, the
 // rest without their mesh locations, so snapped through the kept index, and
 // the field propagated again: a new vtkPolyData on the same points and
@@ -1471,7 +1471,8 @@ TEST(RAPOrient, ReusedMeshGivesAFreshFiltersOutput)
     }
   };
   vtkNew<vtkRAPOrient> kept;
-  EXPECT_TRUE(kept->GetReuseMesh());
+  EXPECT_FALSE(kept->GetReuseMesh()); // off by default (the kept mesh's memory)
+  kept->ReuseMeshOn();
   const auto a = run(kept, fieldA, curvesA);
   EXPECT_FALSE(kept->GetMeshReused());
   ASSERT_GT(a[0]->GetNumberOfCells(), 0);
