@@ -391,6 +391,12 @@ int vtkRAPOrient::RequestData(
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;
   }
+  if (!this->ReuseMesh)
+  {
+    // Not kept: the snapper (and its spatial index, where one was built)
+    // goes now, not at the end, as when SnapCurves made its own.
+    kept->Snap.reset();
+  }
   if (this->NumberOfCurveGaps > 0)
   {
     vtkWarningMacro("vtkRAPOrient: the salient curves could not be followed along the mesh "
