@@ -86,6 +86,92 @@ struct SpokeTable
   int BackIndex(int v, int k) const { return this->Back[this->Start[v] + k]; }
 };
 
+// A min-heap of vertices keyed on (Distance[v], v), 4-ary, with its
+// vertices' places so that a lower distance moves a vertex up instead of
+// adding an entry (the search's heap holds each vertex once, not once per
+// relaxation). Ties go to the lower vertex id: the order in which
+// std::priority_queue on (distance, vertex) pairs pops its live entries, so
+// a search gives the same distances, sources and parents with either.
+struct VertexHeap
+{
+  std::vector<int> Items;
+  std::vector<int> Place; // per vertex: its index in Items, -1 outside
+  const double* Key = nullptr;
+
+  void Reset(int vertices, const double* key)
+  {
+    this->Items.clear();
+    this->Place.assign(vertices, -1);
+    this->Key = key;
+  }
+  bool Empty() const { return this->Items.empty(); }
+  bool Before(int a, int b) const
+  {
+    const double ka = this->Key[a], kb = this->Key[b];
+    return ka < kb || (ka == kb && a < b);
+  }
+  /** Add v, or move it up after its key went down. */
+  void Update(int v)
+  {
+    int at = this->Place[v];
+    if (at < 0)
+    {
+      at = static_cast<int>(this->Items.size());
+      this->Items.push_back(v);
+    }
+    while (at > 0)
+    {
+      const int parent = (at - 1) / 4;
+      const int p = this->Items[parent];
+      if (!this->Before(v, p))
+      {
+        break;
+      }
+      this->Items[at] = p;
+      this->Place[p] = at;
+      at = parent;
+    }
+    this->Items[at] = v;
+    this->Place[v] = at;
+  }
+  int Pop()
+  {
+    const int top = this->Items.front();
+    this->Place[top] = -1;
+    const int last = this->Items.back();
+    this->Items.pop_back();
+    const int size = static_cast<int>(this->Items.size());
+    if (size > 0)
+    {
+      int at = 0;
+      for (;;)
+      {
+        const int first = 4 * at + 1;
+        if (first >= size)
+        {
+          break;
+        }
+        int best = first;
+        const int end = std::min(first + 4, size);
+        for (int c = first + 1; c < end; ++c)
+        {
+          best = this->Before(this->Items[c], this->Items[best]) ? c : best;
+        }
+        if (!this->Before(this->Items[best], last))
+        {
+          break;
+        }
+        this->Items[at] = this->Items[best];
+        this->Place[this->Items[at]] = at;
+        at = best;
+      }
+      this->Items[at] = last;
+      this->Place[last] = at;
+    }
+    return top;
+  }
+};
+
 // Multi-source Dijkstra on the mesh edges. cost(e) >= 0; sources start at 0.
 struct EdgeDijkstra
 {
@@ -101,34 +187,30 @@ struct EdgeDijkstra
     this->Distance.assign(nv, HUGE_VAL);
     this->Source.assign(nv, -1);
     this->ParentEdge.assign(nv, -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    VertexHeap heap;
+    heap.Reset(nv, this->Distance.data());
     for (size_t k = 0; k < sources.size(); ++k)
     {
       this->Distance[sources[k]] = 0.0;
       this->Source[sources[k]] = sourceIds.empty() ? sources[k] : sourceIds[k];
-      heap.emplace(0.0, sources[k]);
+      heap.Update(sources[k]);
     }
-    while (!heap.empty())
+    while (!heap.Empty())
     {
-      const Item top = heap.top();
-      heap.pop();
-      const int i = top.second;
-      if (top.first > this->Distance[i])
-      {
-        continue;
-      }
-      for (int k = 0; k < mesh.NumberOfSpokes(i); ++k)
+      const int i = heap.Pop();
+      const double di = this->Distance[i];
+      const int first = spokes.Start[i];
+      const int count = spokes.Start[i + 1] - first;
+      for (int k = 0; k < count; ++k)
       {
         const int j = mesh.Spoke(i, k);
-        const int e = spokes.Edge(i, k);
-        const double d = top.first + cost(e);
+        const double d = di + cost(spokes.Edges[first + k]);
         if (d < this->Distance[j] && d <= limit)
         {
           this->Distance[j] = d;
           this->Source[j] = this->Source[i];
-          this->ParentEdge[j] = e;
-          heap.emplace(d, j);
+          this->ParentEdge[j] = spokes.Edges[first + k];
+          heap.Update(j);
         }
       }
     }
@@ -409,7 +491,11 @@ struct CutCost
     {
       return 0.0;
     }
-    const double length = EdgeLength(mesh, h);
+    return this->OfLength(e, i, j, EdgeLength(mesh, h), dir, squared);
+  }
+  // The same, for edge e from i to j (either way) of the given length.
+  double OfLength(int e, int i, int j, double length, const Vec3& dir, bool squared) const
+  {
     if (!this->Curves->empty() && (*this->Curves)[e])
     {
       return length * this->CurveWeight;
@@ -532,6 +618,12 @@ struct RouteScratch
   };
   std::vector<State> States;
   std::vector<std::pair<double, int>> Heap;
+  // Per slot of a searched vertex (its spoke k at slot 1 + k): the unit
+  // direction to that neighbour and the edge's length, made when the vertex
+  // is first expanded (Known), the same values as made at each use.
+  std::vector<Vec3> SpokeDirection;
+  std::vector<double> SpokeLength;
+  std::vector<char> Known; // per searched vertex
 };
 
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
@@ -575,6 +667,9 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
     scratch.SlotStart[k + 1] = scratch.SlotStart[k] + 1 + mesh.NumberOfSpokes(vertices[k]);
   }
   scratch.Best.assign(scratch.SlotStart.back(), -1);
+  scratch.SpokeDirection.resize(scratch.SlotStart.back());
+  scratch.SpokeLength.resize(scratch.SlotStart.back());
+  scratch.Known.assign(vertices.size(), 0);
   // The slot of (v, reached along the spoke of v with index back), back = -1
   // for a start.
   auto slot = [&](int v, int back) { return scratch.SlotStart[local[v]] + 1 + back; };
@@ -605,6 +700,11 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       push(v, -1, -1, -1, 0.0);
     }
   }
+  // Below what cost(e, dir) gives per unit length for any direction (the
+  // factor is at least min(AlignedCost, 1), and CurveWeight on the curves),
+  // with room for rounding.
+  const double cheapest =
+    std::max(0.0, 0.5 * std::min({ cost.AlignedCost, 1.0, cost.CurveWeight }));
   int found = -1;
   while (!heapItems.empty())
   {
@@ -621,25 +721,62 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       found = top.second;
       break;
     }
+    // The vertex's spokes, once: directions and lengths, computed as
+    // (Point(w) - Point(v)).normalized() and EdgeLength would (the length of
+    // w - v and of v - w are the same bits, and so is a negated direction).
+    const int at = local[s.Vertex];
+    const int first = scratch.SlotStart[at] + 1;
+    const int count = mesh.NumberOfSpokes(s.Vertex);
+    Vec3* spokeDirection = scratch.SpokeDirection.data() + first;
+    double* spokeLength = scratch.SpokeLength.data() + first;
+    if (!scratch.Known[at])
+    {
+      scratch.Known[at] = 1;
+      const Vec3 p = mesh.Point(s.Vertex);
+      for (int k = 0; k < count; ++k)
+      {
+        const Vec3 t = mesh.Point(mesh.Spoke(s.Vertex, k)) - p;
+        spokeLength[k] = t.norm();
+        spokeDirection[k] = t.normalized();
+      }
+    }
+    // The edge it was reached by, from its other end: minus the direction
+    // to that end (s.Slot is the slot of that spoke).
     Vec3 previousDirection = Vec3::Zero();
-    if (s.Edge >= 0)
+    if (s.Edge >= 0 && s.Slot >= first)
+    {
+      previousDirection = -spokeDirection[s.Slot - first];
+    }
+    else if (s.Edge >= 0) // not reached along a spoke of its own (never on a valid one-ring)
     {
       const int h = mesh.EdgeHalfEdgeOf(s.Edge);
       const int from = mesh.From(h) == s.Vertex ? mesh.To(h) : mesh.From(h);
       previousDirection = (mesh.Point(s.Vertex) - mesh.Point(from)).normalized();
     }
-    for (int k = 0; k < mesh.NumberOfSpokes(s.Vertex); ++k)
+    const int of0 = of[s.Vertex];
+    for (int k = 0; k < count; ++k)
     {
       const int w = mesh.Spoke(s.Vertex, k);
       if (local[w] < 0)
       {
         continue;
       }
+      // A state that cannot beat its slot's best even at the cheapest an
+      // edge can cost is dropped before its cost is made (push would drop it).
+      const int target = slot(w, spokes.BackIndex(s.Vertex, k));
+      const double least = of0 == of[w] ? s.Cost : s.Cost + spokeLength[k] * cheapest;
+      if (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least)
+      {
+        continue;
+      }
       const int e = spokes.Edge(s.Vertex, k);
-      const Vec3 d = (mesh.Point(w) - mesh.Point(s.Vertex)).normalized();
+      const Vec3& d = spokeDirection[k];
       const Vec3 mean = (previousDirection + d).normalized();
-      push(w, spokes.BackIndex(s.Vertex, k), e, top.second,
-        s.Cost + cost(e, mean.allFinite() ? mean : d));
+      const double c =
+        of0 == of[w]
+          ? 0.0
+          : cost.OfLength(e, s.Vertex, w, spokeLength[k], mean.allFinite() ? mean : d, false);
+      push(w, spokes.BackIndex(s.Vertex, k), e, top.second, s.Cost + c);
     }
   }
   for (int v : vertices)

@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -465,7 +466,9 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh,
   const char* weightArray,
   std::vector<signed char>& curveEdges,
   int& gaps,
-  std::string& error)
+  std::string& error,
+  const rap::CurveSnap* snap,
+  const std::vector<char>* quadDiagonals)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   curveEdges.assign(mesh.NumberOfEdges(), 0);
@@ -479,9 +482,15 @@ bool SnapCurves(const rap::PolyDataMesh& pmesh,
     error = "the salient curves: " + error;
     return false;
   }
-  const rap::CurveSnap snap(mesh);
+  std::unique_ptr<rap::CurveSnap> ownSnap;
+  if (!snap)
+  {
+    ownSnap.reset(new rap::CurveSnap(mesh));
+    snap = ownSnap.get();
+  }
   // Diagonals inside quad cells are no edges of the surface.
-  rap::CurveEdges follow(snap, pmesh.QuadDiagonals(), curveTolerance);
+  rap::CurveEdges follow(
+    *snap, quadDiagonals ? *quadDiagonals : pmesh.QuadDiagonals(), curveTolerance);
   const std::vector<rap::MeshLocation> locations =
     rap::ReadCurveLocations(curves, pmesh, edgeArray, weightArray);
   // The curves' points, read once through their array's own type.
@@ -551,6 +560,13 @@ int WriteTilingArrays(const PolyDataMesh& pmesh, const OrientedTiling& tiling, i
   vtkPolyData* input, vtkPolyData* output)
 {
   const CellFaces cellFaces = FacesOfCells(pmesh, input->GetNumberOfCells());
+  // The cell structure that GetCellPoints reads, built here before the
+  // parallel loops below read it (CountQuads may not have run on this
+  // object: vtkRAPOrient keeps its count with the mesh, ReuseMesh).
+  if (input->NeedToBuildCells())
+  {
+    input->BuildCells();
+  }
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   const rap::Orientation& orient = tiling.GetOrientation();
   const rap::FlowRegions& flow = tiling.GetFlowRegions();
@@ -577,7 +593,7 @@ int WriteTilingArrays(const PolyDataMesh& pmesh, const OrientedTiling& tiling, i
   });
 
   // Cell arrays, the same way (cells are independent; the cell structure is
-  // built by the first GetCellPoints above, so reading it is thread safe).
+  // built above, so reading it is thread safe).
   const vtkIdType numCells = input->GetNumberOfCells();
   const int cornerValues = 2 * maxCorners;
   auto region = rap::NewHugeArray<vtkIntArray>(names.Region, 1, numCells);
