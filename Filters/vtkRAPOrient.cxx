@@ -343,18 +343,7 @@ int vtkRAPOrient::RequestData(
     return 0;
   }
   // A failed update keeps nothing; with ReuseMesh off nothing is kept either.
-  struct Release
-  {
-    vtkRAPOrient* Self;
-    bool Done = false;
-    ~Release()
-    {
-      if (!this->Done || !this->Self->ReuseMesh)
-      {
-        this->Self->ReleaseCache();
-      }
-    }
-  } release{ this };
+  rap::KeptMeshGuard<vtkRAPOrient> release(this);
   const rap::PolyDataMesh& pmesh = kept->Surface;
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
   this->StepSeconds[0] = SecondsSince(clock);
@@ -467,7 +456,7 @@ int vtkRAPOrient::RequestData(
   }
   this->StepSeconds[7] = SecondsSince(clock);
   this->UpdateProgress(1.0);
-  release.Done = true;
+  release.Keep();
   return 1;
 }
 

@@ -462,18 +462,7 @@ int vtkTensorFieldPropagate::RequestData(
   }
   Core& core = *kept;
   // A failed update must not leave a half-fed core for the next one.
-  struct Release
-  {
-    vtkTensorFieldPropagate* Self;
-    bool Done = false;
-    ~Release()
-    {
-      if (!this->Done || !this->Self->ReuseMesh)
-      {
-        this->Self->ReleaseCache();
-      }
-    }
-  } release{ this };
+  rap::KeptMeshGuard<vtkTensorFieldPropagate> release(this);
   // The input is repaired on every update, kept or not: say so each time.
   if (!core.BuildWarnings.empty())
   {
@@ -535,7 +524,7 @@ int vtkTensorFieldPropagate::RequestData(
 
   this->SetProgressText("output");
   this->FillOutput(input, core, output);
-  release.Done = true;
+  release.Keep();
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -218,6 +218,37 @@ vtkSmartPointer<ArrayType> NewHugeArray(const char* name, int components, vtkIdT
   return array;
 }
 
+/**
+ * The end of the update of a filter that keeps its mesh structures between
+ * updates (ReuseMesh, ReleaseCache(): vtkTensorFieldPropagate, vtkRAPOrient):
+ * unless the update reached Keep() and the filter keeps them, they are
+ * released when the guard goes (a failed update keeps nothing).
+ */
+template <class Filter>
+class KeptMeshGuard
+{
+public:
+  explicit KeptMeshGuard(Filter* filter)
+    : Self(filter)
+  {
+  }
+  ~KeptMeshGuard()
+  {
+    if (!this->Kept || !this->Self->GetReuseMesh())
+    {
+      this->Self->ReleaseCache();
+    }
+  }
+  KeptMeshGuard(const KeptMeshGuard&) = delete;
+  KeptMeshGuard& operator=(const KeptMeshGuard&) = delete;
+  /** The update succeeded: what it built may be kept. */
+  void Keep() { this->Kept = true; }
+
+private:
+  Filter* Self;
+  bool Kept = false;
+};
+
 } // namespace rap
 
 #endif
