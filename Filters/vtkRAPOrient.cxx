@@ -28,35 +28,7 @@ struct vtkRAPOrient::Core
   rap::QuadCount Count;
   std::vector<char> Diagonals;
   std::unique_ptr<rap::CurveSnap> Snap;
-  // What it was built from: compared, never dereferenced.
-  struct Key
-  {
-    const vtkObject* Object = nullptr;
-    vtkMTimeType Time = 0;
-    bool operator==(const Key& o) const { return this->Object == o.Object && this->Time == o.Time; }
-  };
-  std::array<Key, 5> Keys; // points, verts, lines, polys, strips
-  vtkIdType Points = 0, Cells = 0;
-
-  static std::array<Key, 5> KeysOf(vtkPolyData* input)
-  {
-    std::array<Key, 5> keys;
-    vtkObject* parts[5] = { input->GetPoints(),
-      input->GetVerts(),
-      input->GetLines(),
-      input->GetPolys(),
-      input->GetStrips() };
-    for (int k = 0; k < 5; ++k)
-    {
-      keys[k] = { parts[k], parts[k] ? parts[k]->GetMTime() : 0 };
-    }
-    return keys;
-  }
-  bool Fits(vtkPolyData* input) const
-  {
-    return this->Keys == KeysOf(input) && this->Points == input->GetNumberOfPoints() &&
-           this->Cells == input->GetNumberOfCells();
-  }
+  rap::SurfaceKey Key; // what it was built from
 };
 
 namespace
@@ -205,7 +177,7 @@ void vtkRAPOrient::ReleaseCache()
 
 vtkRAPOrient::Core* vtkRAPOrient::SurfaceCore(vtkPolyData* input, std::string& error)
 {
-  if (this->ReuseMesh && this->Cache && this->Cache->Fits(input))
+  if (this->ReuseMesh && this->Cache && this->Cache->Key == rap::SurfaceKey(input))
   {
     this->MeshReused = true;
     return this->Cache.get();
@@ -221,9 +193,7 @@ vtkRAPOrient::Core* vtkRAPOrient::SurfaceCore(vtkPolyData* input, std::string& e
     input, input->GetNumberOfVerts() + input->GetNumberOfLines(), input->GetNumberOfCells());
   core->Diagonals = core->Surface.QuadDiagonals();
   core->Snap = std::make_unique<rap::CurveSnap>(core->Surface.Mesh);
-  core->Keys = Core::KeysOf(input);
-  core->Points = input->GetNumberOfPoints();
-  core->Cells = input->GetNumberOfCells();
+  core->Key = rap::SurfaceKey(input);
   this->Cache = std::move(core);
   return this->Cache.get();
 }

@@ -37,9 +37,7 @@ struct vtkTensorFieldPropagate::Core
   std::unique_ptr<rap::FieldPropagation> Propagation;
   std::unique_ptr<rap::CurveSnap> Snap;
   std::string BuildWarnings;
-  // The input it was built from: compared, never dereferenced.
-  const vtkPolyData* Input = nullptr;
-  vtkMTimeType InputTime = 0;
+  rap::SurfaceKey Key; // what it was built from
 };
 
 vtkTensorFieldPropagate::vtkTensorFieldPropagate()
@@ -121,8 +119,7 @@ void vtkTensorFieldPropagate::ReleaseCache()
 vtkTensorFieldPropagate::Core* vtkTensorFieldPropagate::SurfaceCore(
   vtkPolyData* input, std::string& error)
 {
-  if (this->ReuseMesh && this->Cache && this->Cache->Input == input &&
-    this->Cache->InputTime == input->GetMTime())
+  if (this->ReuseMesh && this->Cache && this->Cache->Key == rap::SurfaceKey(input))
   {
     this->MeshReused = true;
     this->Cache->Propagation->ClearInputs();
@@ -138,8 +135,7 @@ vtkTensorFieldPropagate::Core* vtkTensorFieldPropagate::SurfaceCore(
   core->BuildWarnings = core->Surface.Warnings();
   core->Propagation = std::make_unique<rap::FieldPropagation>(core->Surface.Mesh);
   core->Snap = std::make_unique<rap::CurveSnap>(core->Surface.Mesh);
-  core->Input = input;
-  core->InputTime = input->GetMTime();
+  core->Key = rap::SurfaceKey(input);
   this->Cache = std::move(core);
   return this->Cache.get();
 }

@@ -289,8 +289,9 @@ public:
    * Keep the surface's structures between updates (default on): the
    * repaired half-edge mesh, its intrinsic Delaunay connection and the
    * curve index are built once and reused while the input surface is the
-   * same object with the same modification time, so that an update after a
-   * change of the curves, the data or the settings only snaps the curves and
+   * same: its points and its cells are the same objects with the same
+   * modification times (rap::SurfaceKey, as in vtkRAPOrient), so that an
+   * update after a change of the curves, the data or the settings only snaps the curves and
    * solves (what a live window needs after a curve edit). The result is the
    * one a fresh filter gives, bit for bit. Off builds everything each update
    * and keeps nothing; ReleaseCache() frees the kept structures now.

@@ -679,4 +679,32 @@ bool ReadSymmetricTensors(
   return true;
 }
 
+SurfaceKey::SurfaceKey(vtkPolyData* input)
+  : Points(input->GetNumberOfPoints())
+  , Cells(input->GetNumberOfCells())
+{
+  vtkObject* parts[5] = { input->GetPoints(),
+    input->GetVerts(),
+    input->GetLines(),
+    input->GetPolys(),
+    input->GetStrips() };
+  for (int k = 0; k < 5; ++k)
+  {
+    this->Parts[k] = { parts[k], parts[k] ? parts[k]->GetMTime() : 0 };
+  }
+}
+
+bool SurfaceKey::operator==(const SurfaceKey& other) const
+{
+  for (int k = 0; k < 5; ++k)
+  {
+    if (this->Parts[k].Object != other.Parts[k].Object ||
+      this->Parts[k].Time != other.Parts[k].Time)
+    {
+      return false;
+    }
+  }
+  return this->Points == other.Points && this->Cells == other.Cells;
+}
+
 } // namespace rap

@@ -31,6 +31,7 @@
 #include "vtkSmartPointer.h"     // for NewHugeArray
 #include "vtkType.h"             // for vtkIdType
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -217,6 +218,32 @@ vtkSmartPointer<ArrayType> NewHugeArray(const char* name, int components, vtkIdT
     vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return array;
 }
+
+/**
+ * What a kept mesh was built from (ReuseMesh of vtkTensorFieldPropagate and
+ * vtkRAPOrient): the input's points and cell arrays as objects with their
+ * modification times, and its numbers of points and cells. Compared, never
+ * dereferenced: equal keys mean the same geometry and topology, whatever
+ * happened to the input's data arrays, and also for a new vtkPolyData that
+ * shares them (an upstream filter's new output).
+ */
+class VTKRAPFILTERS_EXPORT SurfaceKey
+{
+public:
+  SurfaceKey() = default;
+  explicit SurfaceKey(vtkPolyData* input);
+  bool operator==(const SurfaceKey& other) const;
+  bool operator!=(const SurfaceKey& other) const { return !(*this == other); }
+
+private:
+  struct Part
+  {
+    const void* Object = nullptr;
+    vtkMTimeType Time = 0;
+  };
+  std::array<Part, 5> Parts{}; // points, verts, lines, polys, strips
+  vtkIdType Points = 0, Cells = 0;
+};
 
 /**
  * The end of the update of a filter that keeps its mesh structures between
