@@ -272,6 +272,44 @@ void vtkRAPOrient::ClearResults()
   std::fill(this->StepSeconds, this->StepSeconds + kSteps, 0.0);
 }
 
+bool vtkRAPOrient::CheckSettings(double& turnUnits)
+{
+  const int n = this->Symmetry;
+  if (n != 1 && n != 2 && n != 4)
+  {
+    vtkErrorMacro("vtkRAPOrient: symmetry must be 1, 2 or 4, not " << n);
+    return false;
+  }
+  // A vector field has no sign to choose: the turn only matters for lines and crosses.
+  turnUnits = n == 1 ? 0.0 : this->BoundaryTurn * n / 360.0;
+  if (!(std::abs(turnUnits - std::round(turnUnits)) < 1e-6))
+  {
+    vtkErrorMacro("vtkRAPOrient: the boundary turn " << this->BoundaryTurn
+                                                     << " degrees is not a multiple of "
+                                                     << 360.0 / n << " (symmetry " << n << ")");
+    return false;
+  }
+  return true;
+}
+
+bool vtkRAPOrient::ChooseTiling(const rap::QuadCount& count, const rap::SurfaceMesh& mesh)
+{
+  const vtkIdType quads = count.Quads, polygons = count.Polygons;
+  const double quadSide = count.MeanSide;
+  const bool quadsAreRAPSized = this->RAPSize <= 0.0 ||
+    (quadSide > this->RAPSize / 1.6 && quadSide < this->RAPSize * 1.6);
+  const bool quadCells = this->TilingMode == QUAD_CELLS ||
+    (this->TilingMode == AUTOMATIC && quads == polygons && quads > 0 && quadsAreRAPSized);
+  if (quadCells && quads == 0)
+  {
+    vtkErrorMacro("vtkRAPOrient: quad-cell tiling was asked for, but the surface has no quads");
+    return false;
+  }
+  this->UsedQuadCells = quadCells;
+  this->UsedRAPSize = this->RAPSize > 0.0 ? this->RAPSize : mesh.BoundsDiagonal() / 40.0;
+  return true;
+}
+
 int vtkRAPOrient::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -287,18 +325,9 @@ int vtkRAPOrient::RequestData(
   auto clock = std::chrono::steady_clock::now();
 
   const int n = this->Symmetry;
-  if (n != 1 && n != 2 && n != 4)
+  double turnUnits = 0.0;
+  if (!this->CheckSettings(turnUnits))
   {
-    vtkErrorMacro("vtkRAPOrient: symmetry must be 1, 2 or 4, not " << n);
-    return 0;
-  }
-  // A vector field has no sign to choose: the turn only matters for lines and crosses.
-  const double turnUnits = n == 1 ? 0.0 : this->BoundaryTurn * n / 360.0;
-  if (!(std::abs(turnUnits - std::round(turnUnits)) < 1e-6))
-  {
-    vtkErrorMacro("vtkRAPOrient: the boundary turn " << this->BoundaryTurn
-                                                     << " degrees is not a multiple of "
-                                                     << 360.0 / n << " (symmetry " << n << ")");
     return 0;
   }
 
@@ -368,19 +397,11 @@ int vtkRAPOrient::RequestData(
 
   // Quads or field-aligned.
   const rap::QuadCount& count = kept->Count;
-  const vtkIdType quads = count.Quads, polygons = count.Polygons;
-  const double quadSide = count.MeanSide;
-  const bool quadsAreRAPSized = this->RAPSize <= 0.0 ||
-    (quadSide > this->RAPSize / 1.6 && quadSide < this->RAPSize * 1.6);
-  bool quadCells = this->TilingMode == QUAD_CELLS ||
-    (this->TilingMode == AUTOMATIC && quads == polygons && quads > 0 && quadsAreRAPSized);
-  if (quadCells && quads == 0)
+  if (!this->ChooseTiling(count, mesh))
   {
-    vtkErrorMacro("vtkRAPOrient: quad-cell tiling was asked for, but the surface has no quads");
     return 0;
   }
-  this->UsedQuadCells = quadCells;
-  this->UsedRAPSize = this->RAPSize > 0.0 ? this->RAPSize : mesh.BoundsDiagonal() / 40.0;
+  const bool quadCells = this->UsedQuadCells;
 
   this->SetProgressText("orient");
   this->UpdateProgress(0.2);

@@ -100,6 +100,8 @@
 namespace rap
 {
 class OrientedTiling;
+struct QuadCount;
+class SurfaceMesh;
 }
 
 class VTKRAPFILTERS_EXPORT vtkRAPOrient : public vtkPolyDataAlgorithm
@@ -310,6 +312,10 @@ protected:
   vtkDataArray* FindField(vtkPolyData* input, vtkInformationVector** inputVector);
   /** The results an update reports (counts, lengths, step times), as before any. */
   void ClearResults();
+  /** Symmetry and BoundaryTurn valid (the turn in units of 360 / Symmetry degrees), else an error. */
+  bool CheckSettings(double& turnUnits);
+  /** Quad cells or field-aligned tiles (UsedQuadCells, UsedRAPSize), else an error. */
+  bool ChooseTiling(const rap::QuadCount& count, const rap::SurfaceMesh& mesh);
 
   int Symmetry;
   double BoundaryTurn;

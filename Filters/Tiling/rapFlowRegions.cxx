@@ -624,6 +624,71 @@ struct RouteScratch
   std::vector<Vec3> SpokeDirection;
   std::vector<double> SpokeLength;
   std::vector<char> Known; // per searched vertex
+
+  // The searched vertices (the path and eight rings of neighbours around
+  // it) and their state slots. States: (vertex, the edge it was reached by);
+  // the cost of an edge depends on the previous one. A vertex's slots: one
+  // for no edge (a start), then one per spoke, the edge to that neighbour.
+  void Gather(const SurfaceMesh& mesh, const std::vector<int>& path)
+  {
+    this->Vertices.clear();
+    auto add = [this](int v) {
+      if (this->Local[v] < 0)
+      {
+        this->Local[v] = static_cast<int>(this->Vertices.size());
+        this->Vertices.push_back(v);
+      }
+    };
+    for (int v : path)
+    {
+      add(v);
+    }
+    const int rings = 8;
+    for (int r = 0, begin = 0; r < rings; ++r)
+    {
+      const int end = static_cast<int>(this->Vertices.size());
+      for (int k = begin; k < end; ++k)
+      {
+        for (int s = 0; s < mesh.NumberOfSpokes(this->Vertices[k]); ++s)
+        {
+          add(mesh.Spoke(this->Vertices[k], s));
+        }
+      }
+      begin = end;
+    }
+    const size_t n = this->Vertices.size();
+    this->SlotStart.resize(n + 1);
+    this->SlotStart[0] = 0;
+    for (size_t k = 0; k < n; ++k)
+    {
+      this->SlotStart[k + 1] = this->SlotStart[k] + 1 + mesh.NumberOfSpokes(this->Vertices[k]);
+    }
+    this->Best.assign(this->SlotStart.back(), -1);
+    this->SpokeDirection.resize(this->SlotStart.back());
+    this->SpokeLength.resize(this->SlotStart.back());
+    this->Known.assign(n, 0);
+  }
+
+  // A searched vertex's spokes, once: directions and lengths, computed as
+  // (Point(w) - Point(v)).normalized() and EdgeLength would (the length of
+  // w - v and of v - w are the same bits, and so is a negated direction).
+  void KnowSpokes(const SurfaceMesh& mesh, int v)
+  {
+    const int at = this->Local[v];
+    if (this->Known[at])
+    {
+      return;
+    }
+    this->Known[at] = 1;
+    const int first = this->SlotStart[at] + 1;
+    const Vec3 p = mesh.Point(v);
+    for (int k = 0; k < mesh.NumberOfSpokes(v); ++k)
+    {
+      const Vec3 t = mesh.Point(mesh.Spoke(v, k)) - p;
+      this->SpokeLength[first + k] = t.norm();
+      this->SpokeDirection[first + k] = t.normalized();
+    }
+  }
 };
 
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
@@ -632,44 +697,7 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   const std::vector<int>& of = *cost.Of;
   std::vector<int>& local = scratch.Local;
   std::vector<int>& vertices = scratch.Vertices;
-  vertices.clear();
-  auto add = [&](int v) {
-    if (local[v] < 0)
-    {
-      local[v] = static_cast<int>(vertices.size());
-      vertices.push_back(v);
-    }
-  };
-  for (int v : path)
-  {
-    add(v);
-  }
-  const int rings = 8;
-  for (int r = 0, begin = 0; r < rings; ++r)
-  {
-    const int end = static_cast<int>(vertices.size());
-    for (int k = begin; k < end; ++k)
-    {
-      for (int s = 0; s < mesh.NumberOfSpokes(vertices[k]); ++s)
-      {
-        add(mesh.Spoke(vertices[k], s));
-      }
-    }
-    begin = end;
-  }
-  // States: (vertex, the edge it was reached by); the cost of an edge depends
-  // on the previous one. A vertex's slots: one for no edge (a start), then
-  // one per spoke, the edge to that neighbour.
-  scratch.SlotStart.resize(vertices.size() + 1);
-  scratch.SlotStart[0] = 0;
-  for (size_t k = 0; k < vertices.size(); ++k)
-  {
-    scratch.SlotStart[k + 1] = scratch.SlotStart[k] + 1 + mesh.NumberOfSpokes(vertices[k]);
-  }
-  scratch.Best.assign(scratch.SlotStart.back(), -1);
-  scratch.SpokeDirection.resize(scratch.SlotStart.back());
-  scratch.SpokeLength.resize(scratch.SlotStart.back());
-  scratch.Known.assign(vertices.size(), 0);
+  scratch.Gather(mesh, path);
   // The slot of (v, reached along the spoke of v with index back), back = -1
   // for a start.
   auto slot = [&](int v, int back) { return scratch.SlotStart[local[v]] + 1 + back; };
@@ -721,25 +749,12 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       found = top.second;
       break;
     }
-    // The vertex's spokes, once: directions and lengths, computed as
-    // (Point(w) - Point(v)).normalized() and EdgeLength would (the length of
-    // w - v and of v - w are the same bits, and so is a negated direction).
     const int at = local[s.Vertex];
     const int first = scratch.SlotStart[at] + 1;
     const int count = mesh.NumberOfSpokes(s.Vertex);
-    Vec3* spokeDirection = scratch.SpokeDirection.data() + first;
-    double* spokeLength = scratch.SpokeLength.data() + first;
-    if (!scratch.Known[at])
-    {
-      scratch.Known[at] = 1;
-      const Vec3 p = mesh.Point(s.Vertex);
-      for (int k = 0; k < count; ++k)
-      {
-        const Vec3 t = mesh.Point(mesh.Spoke(s.Vertex, k)) - p;
-        spokeLength[k] = t.norm();
-        spokeDirection[k] = t.normalized();
-      }
-    }
+    scratch.KnowSpokes(mesh, s.Vertex);
+    const Vec3* spokeDirection = scratch.SpokeDirection.data() + first;
+    const double* spokeLength = scratch.SpokeLength.data() + first;
     // The edge it was reached by, from its other end: minus the direction
     // to that end (s.Slot is the slot of that spoke).
     Vec3 previousDirection = Vec3::Zero();
