@@ -187,25 +187,6 @@ private:
   std::unordered_map<Key, std::vector<int>, KeyHash> Cells;
 };
 
-// Per point its representative: the smallest id among the candidates within
-// the tolerance of it, chained (clusters); other points map to themselves.
-std::vector<int> WeldMap(
-  const std::vector<Vec3>& points, const std::vector<int>& candidates, double tolerance)
-{
-  UnionFind clusters(static_cast<int>(points.size()));
-  PointGrid grid(points, tolerance);
-  for (int p : candidates)
-  {
-    grid.Visit(p, [&](int q) { clusters.Join(p, q); });
-    grid.Insert(p);
-  }
-  std::vector<int> representative(points.size());
-  for (size_t p = 0; p < points.size(); ++p)
-  {
-    representative[p] = clusters.Find(static_cast<int>(p));
-  }
-  return representative;
-}
 
 // The steps of RepairTriangles, in order, on one soup (see the header).
 class Repairer
@@ -621,6 +602,24 @@ void Repairer::Output(RepairedTriangles& out) const
 }
 
 } // namespace
+
+std::vector<int> WeldMap(
+  const std::vector<Vec3>& points, const std::vector<int>& candidates, double tolerance)
+{
+  UnionFind clusters(static_cast<int>(points.size()));
+  PointGrid grid(points, tolerance);
+  for (int p : candidates)
+  {
+    grid.Visit(p, [&](int q) { clusters.Join(p, q); });
+    grid.Insert(p);
+  }
+  std::vector<int> representative(points.size());
+  for (size_t p = 0; p < points.size(); ++p)
+  {
+    representative[p] = clusters.Find(static_cast<int>(p));
+  }
+  return representative;
+}
 
 bool RepairTriangles(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
   RepairedTriangles& out, std::string& error, double weldTolerance)

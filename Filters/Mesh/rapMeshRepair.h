@@ -95,6 +95,15 @@ VTKRAPFILTERS_EXPORT bool RepairTriangles(const std::vector<Vec3>& points,
   double weldTolerance = DefaultWeldTolerance);
 
 /**
+ * Per point its representative: the smallest id among the candidates within
+ * tolerance (absolute) of it, chained into clusters; the other points map to
+ * themselves. RepairTriangles' welding (step 2), for other stages that must
+ * treat points at one place as one (the view choice's crease sides).
+ */
+VTKRAPFILTERS_EXPORT std::vector<int> WeldMap(
+  const std::vector<Vec3>& points, const std::vector<int>& candidates, double tolerance);
+
+/**
  * Whether two of the candidate points lie within tolerance (absolute) of each
  * other: the cheap test for seams on a mesh that built cleanly.
  */

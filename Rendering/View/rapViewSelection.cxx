@@ -3,6 +3,7 @@
 #include "rapMath.h"
 
 #include "rapItemBuffer.h"
+#include "rapMeshRepair.h"
 #include "rapOpposition.h"
 
 #include <Eigen/Geometry>
@@ -11,7 +12,6 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace rap
 {
@@ -267,38 +267,25 @@ std::vector<std::array<Eigen::Vector3d, 2>> CurveSideNormals(const ViewScene& sc
 {
   const int nv = static_cast<int>(scene.Points.size());
   const int nf = static_cast<int>(scene.Triangles.size());
-  // Points at the same place as a vertex near a curve are that place's first
-  // point (only those places go into the hash; every other point is itself).
-  struct Hash
+  // Points at one place (within RepairTriangles' weld tolerance) are one
+  // place, their smallest id: a crease whose faces have their own points
+  // then has both faces around its vertices.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d hi = -lo;
+  for (const Eigen::Vector3d& p : scene.Points)
   {
-    size_t operator()(const Eigen::Vector3d& p) const
-    {
-      const std::hash<double> h;
-      return h(p.x()) ^ (h(p.y()) * 31) ^ (h(p.z()) * 1031);
-    }
-  };
-  std::unordered_map<Eigen::Vector3d, int, Hash> first;
-  for (const std::array<int, 4>& vertices : near)
-  {
-    for (int v : vertices)
-    {
-      if (v >= 0 && v < nv)
-      {
-        first.emplace(scene.Points[v], -1);
-      }
-    }
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   }
+  const double diagonal = nv > 0 ? (hi - lo).norm() : 0.0;
   std::vector<int> same(nv);
   for (int v = 0; v < nv; ++v)
   {
-    auto found = first.find(scene.Points[v]);
-    if (found == first.end())
-    {
-      same[v] = v;
-      continue;
-    }
-    found->second = found->second < 0 ? v : found->second;
-    same[v] = found->second;
+    same[v] = v;
+  }
+  if (diagonal > 0.0)
+  {
+    same = WeldMap(scene.Points, same, DefaultWeldTolerance * diagonal);
   }
   // Triangles around each place (compressed rows) and their normals.
   std::vector<int> start(static_cast<size_t>(nv) + 1, 0), faces(3 * static_cast<size_t>(nf));
