@@ -612,14 +612,12 @@ struct vtkRAPCurveEditor
     {
       return;
     }
-    vtkDataArray* edges =
-      curves->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE));
+    // Locations in another shape are not used (the stages then snap).
+    std::string why;
+    vtkDataArray* edges = vtkRAPArrays::Find(curves, vtkRAPArrays::SURFACE_EDGE, nullptr, why);
     vtkDataArray* weights =
-      curves->GetPointData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::SURFACE_EDGE_WEIGHT));
-    const vtkIdType n = curves->GetNumberOfPoints();
-    if (!edges || !weights || edges->GetNumberOfComponents() != 2 ||
-        weights->GetNumberOfComponents() != 1 || edges->GetNumberOfTuples() != n ||
-        weights->GetNumberOfTuples() != n)
+      vtkRAPArrays::Find(curves, vtkRAPArrays::SURFACE_EDGE_WEIGHT, nullptr, why);
+    if (!edges || !weights)
     {
       edges = weights = nullptr;
     }
