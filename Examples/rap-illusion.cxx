@@ -10,6 +10,7 @@
 #include "rapIllusionOptions.h"
 #include "rapMeshFile.h"
 #include "rapMessageObserver.h"
+#include "vtkRAPArrays.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPInteractiveView.h"
@@ -401,13 +402,7 @@ int WriteFiles(vtkRAPIllusion* illusion, const Options& o, const Reporter& repor
 vtkDataArray* PlanarField(vtkImageData* image, const Options& o, bool& tensors)
 {
   vtkPointData* arrays = image->GetPointData();
-  std::string names;
-  for (int i = 0; i < arrays->GetNumberOfArrays(); ++i)
-  {
-    const char* name = arrays->GetArrayName(i);
-    names += std::string(names.empty() ? "" : ", ") + (name ? name : "(unnamed)");
-  }
-  names = names.empty() ? "none" : names;
+  const std::string names = vtkRAPArrays::DescribeArrays(image, vtkDataObject::POINT);
   vtkDataArray* array = nullptr;
   if (o.FieldSource < 0)
   {

@@ -1,5 +1,7 @@
 #include "vtkRAPArrays.h"
 
+#include "rapPolyData.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -149,25 +151,22 @@ vtkDataArray* vtkRAPArrays::Find(vtkDataSet* data, int array, const char* name, 
     return nullptr;
   }
   const char* kind = onPoints ? "point" : "cell";
-  const vtkIdType tuples = onPoints ? data->GetNumberOfPoints() : data->GetNumberOfCells();
   const int comps = a->GetNumberOfComponents();
   if (comps < e->MinComponents || comps > e->MaxComponents ||
-      (array == RAP_CORNER_COORDINATES && comps % 2 != 0))
+      (array == RAP_CORNER_COORDINATES && comps % 2 != 0) ||
+      (array == FIELD_TENSOR && comps != 6 && comps != 9))
   {
     error =
       std::string(kind) + " array '" + name + "' has " + std::to_string(comps) + " components; " +
       (array == RAP_CORNER_COORDINATES         ? "it needs (s, t) pairs, at least 3"
+        : array == FIELD_TENSOR                ? "expected 6 (XX YY ZZ XY YZ XZ) or 9"
         : e->MinComponents == e->MaxComponents ? "expected " + std::to_string(e->MinComponents)
                                                : "expected " + std::to_string(e->MinComponents) +
                                                    " to " + std::to_string(e->MaxComponents));
     return nullptr;
   }
-  if (a->GetNumberOfTuples() != tuples)
+  if (!rap::CheckArrayLength(a, data, e->Association, error))
   {
-    error = std::string(kind) + " array '" + name + "' has " +
-            std::to_string(a->GetNumberOfTuples()) + " tuples for its " + kind +
-            "s; it needs one per " + kind + " and the data has " + std::to_string(tuples) + " " +
-            kind + "s";
     return nullptr;
   }
   return a;
@@ -250,6 +249,47 @@ vtkDataArray* vtkRAPArrays::FindInput(vtkAlgorithm* algorithm,
     error += " (input array " + std::to_string(index) + ", " + e->Name + ")";
   }
   return found;
+}
+
+vtkDataArray* vtkRAPArrays::FindField(vtkDataSet* data,
+  const char* name,
+  int array,
+  std::string& error)
+{
+  error.clear();
+  vtkDataArray* a = data && name ? data->GetPointData()->GetArray(name) : nullptr;
+  if (!a)
+  {
+    return nullptr;
+  }
+  const int comps = a->GetNumberOfComponents();
+  const bool vectors = comps == 3 && array != FIELD_TENSOR;
+  const bool tensors = (comps == 6 || comps == 9) && array != FIELD_DIRECTION;
+  if (!vectors && !tensors)
+  {
+    error = std::string("point array '") + name + "' has " + std::to_string(comps) +
+            " components; " +
+            (array == FIELD_DIRECTION ? "vectors need 3"
+              : array == FIELD_TENSOR ? "symmetric tensors need 6 (XX YY ZZ XY YZ XZ) or 9"
+                                      : "the field needs 3 (vectors), 6 or 9 (symmetric tensors)");
+    return nullptr;
+  }
+  return rap::CheckArrayLength(a, data, Point, error) ? a : nullptr;
+}
+
+std::string vtkRAPArrays::DescribeArrays(vtkDataSet* data, int association)
+{
+  vtkDataSetAttributes* attributes = !data ? nullptr
+                                     : association == Point
+                                       ? static_cast<vtkDataSetAttributes*>(data->GetPointData())
+                                       : data->GetCellData();
+  std::string names;
+  for (int i = 0; attributes && i < attributes->GetNumberOfArrays(); ++i)
+  {
+    const char* name = attributes->GetArrayName(i);
+    names += std::string(names.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+  }
+  return names.empty() ? "none" : names;
 }
 
 void vtkRAPArrays::PrintSelf(ostream& os, vtkIndent indent)

@@ -184,6 +184,24 @@ public:
    * another shape (error: one line naming the array and what is wrong).
    */
   static vtkDataArray* Find(vtkDataSet* data, int array, const char* name, std::string& error);
+
+  /**
+   * A field to lay tiles along, the point array of data named name, checked:
+   * with array FIELD_DIRECTION it must have 3 components (vectors or
+   * directions), with FIELD_TENSOR 6 or 9 (a symmetric tensor, as
+   * FieldTensor), with -1 either; and one tuple per point. nullptr when it is
+   * absent (error empty) or has another shape (error: one line naming the
+   * array and what the field needs). vtkRAPOrient's input array 0 and
+   * vtkRAPIllusion's vector and tensor sources are read through it.
+   */
+  static vtkDataArray* FindField(vtkDataSet* data, const char* name, int array, std::string& error);
+
+  /**
+   * The names of data's point (association vtkDataObject::POINT) or cell
+   * arrays, comma-separated ("none" when it has none), for messages that say
+   * what a missing array could have been.
+   */
+  static std::string DescribeArrays(vtkDataSet* data, int association);
 #endif
 
   ///@{

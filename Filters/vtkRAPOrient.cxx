@@ -177,25 +177,12 @@ void vtkRAPOrient::ReleaseCache()
 
 vtkRAPOrient::Core* vtkRAPOrient::SurfaceCore(vtkPolyData* input, std::string& error)
 {
-  if (this->ReuseMesh && this->Cache && this->Cache->Key == rap::SurfaceKey(input))
-  {
-    this->MeshReused = true;
-    return this->Cache.get();
-  }
-  this->Cache.reset();
-  auto core = std::make_unique<Core>();
-  if (!core->Surface.Build(
-        input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
-  {
-    return nullptr;
-  }
-  core->Count = rap::CountQuads(
-    input, input->GetNumberOfVerts() + input->GetNumberOfLines(), input->GetNumberOfCells());
-  core->Diagonals = core->Surface.QuadDiagonals();
-  core->Snap = std::make_unique<rap::CurveSnap>(core->Surface.Mesh);
-  core->Key = rap::SurfaceKey(input);
-  this->Cache = std::move(core);
-  return this->Cache.get();
+  return rap::KeptSurface(
+    this->Cache, this->ReuseMesh, input, this->MeshReused, error, [input](Core& core) {
+      core.Count = rap::CountQuads(
+        input, input->GetNumberOfVerts() + input->GetNumberOfLines(), input->GetNumberOfCells());
+      core.Diagonals = core.Surface.QuadDiagonals();
+    });
 }
 
 void vtkRAPOrient::SetSurfaceEdgeArrayName(const char* name)
@@ -244,17 +231,18 @@ vtkDataArray* vtkRAPOrient::FindField(vtkPolyData* input, vtkInformationVector**
   }
   if (!field || input->GetPointData()->GetArray(field->GetName()) != field)
   {
-    std::string available;
-    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
-    {
-      const char* name = input->GetPointData()->GetArrayName(i);
-      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
-    }
-    vtkErrorMacro("vtkRAPOrient: the surface has no point field array '"
+    vtkErrorMacro(
+      "vtkRAPOrient: the surface has no point field array '"
       << (fieldName ? fieldName : "(none)")
       << (defaultField ? "' (nor '" + std::string(directionName) + "')" : std::string("'"))
-      << "; point arrays: " << (available.empty() ? "none" : available));
+      << "; point arrays: " << vtkRAPArrays::DescribeArrays(input, vtkDataObject::POINT));
     return nullptr;
+  }
+  std::string error;
+  field = vtkRAPArrays::FindField(input, field->GetName(), -1, error);
+  if (!field)
+  {
+    vtkErrorMacro("vtkRAPOrient: " << error);
   }
   return field;
 }
@@ -354,8 +342,7 @@ int vtkRAPOrient::RequestData(
     return 0;
   }
   std::vector<rap::Vec3> representatives;
-  if (!rap::CheckArray(field, 1, 9, input->GetNumberOfPoints(), "point", field->GetName(), error) ||
-    !rap::ReadField(pmesh, field, n, representatives, this->NumberOfFilledPoints, error))
+  if (!rap::ReadField(pmesh, field, n, representatives, this->NumberOfFilledPoints, error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
     return 0;

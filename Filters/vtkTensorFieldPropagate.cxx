@@ -119,25 +119,16 @@ void vtkTensorFieldPropagate::ReleaseCache()
 vtkTensorFieldPropagate::Core* vtkTensorFieldPropagate::SurfaceCore(
   vtkPolyData* input, std::string& error)
 {
-  if (this->ReuseMesh && this->Cache && this->Cache->Key == rap::SurfaceKey(input))
+  Core* core =
+    rap::KeptSurface(this->Cache, this->ReuseMesh, input, this->MeshReused, error, [](Core& built) {
+      built.BuildWarnings = built.Surface.Warnings();
+      built.Propagation = std::make_unique<rap::FieldPropagation>(built.Surface.Mesh);
+    });
+  if (core && this->MeshReused)
   {
-    this->MeshReused = true;
-    this->Cache->Propagation->ClearInputs();
-    return this->Cache.get();
+    core->Propagation->ClearInputs();
   }
-  this->Cache.reset();
-  auto core = std::make_unique<Core>();
-  if (!core->Surface.Build(
-        input, error, rap::SurfaceMesh::BuildLevel::Full, rap::PolyDataMesh::Repair::Full))
-  {
-    return nullptr;
-  }
-  core->BuildWarnings = core->Surface.Warnings();
-  core->Propagation = std::make_unique<rap::FieldPropagation>(core->Surface.Mesh);
-  core->Snap = std::make_unique<rap::CurveSnap>(core->Surface.Mesh);
-  core->Key = rap::SurfaceKey(input);
-  this->Cache = std::move(core);
-  return this->Cache.get();
+  return core;
 }
 
 void vtkTensorFieldPropagate::SetCurvesConnection(vtkAlgorithmOutput* output)

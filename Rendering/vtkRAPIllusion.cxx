@@ -1186,36 +1186,16 @@ bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
                               : propagate->GetFieldDirectionArrayName();
     return true;
   }
-  vtkDataArray* field = input->GetPointData()->GetArray(fieldName.c_str());
+  std::string error;
+  vtkDataArray* field = vtkRAPArrays::FindField(input,
+    fieldName.c_str(),
+    this->FieldSource == FIELD_VECTORS ? vtkRAPArrays::FIELD_DIRECTION : vtkRAPArrays::FIELD_TENSOR,
+    error);
   if (!field)
   {
-    std::string available;
-    for (int i = 0; i < input->GetPointData()->GetNumberOfArrays(); ++i)
-    {
-      const char* name = input->GetPointData()->GetArrayName(i);
-      available += std::string(available.empty() ? "" : ", ") + (name ? name : "(unnamed)");
-    }
-    this->Fail("the mesh has no point array '" + fieldName +
-      "' (point arrays: " + (available.empty() ? "none" : available) + ")");
-    return false;
-  }
-  const int components = field->GetNumberOfComponents();
-  if (this->FieldSource == FIELD_VECTORS && components != 3)
-  {
-    this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
-      " components; vectors need 3");
-    return false;
-  }
-  if (this->FieldSource == FIELD_TENSORS && components != 6 && components != 9)
-  {
-    this->Fail("point array '" + fieldName + "' has " + std::to_string(components) +
-      " components; symmetric tensors need 6 or 9");
-    return false;
-  }
-  std::string error;
-  if (!rap::CheckArrayLength(field, input, vtkDataObject::POINT, error))
-  {
-    this->Fail(error);
+    this->Fail(!error.empty() ? error
+                              : "the mesh has no point array '" + fieldName + "' (point arrays: " +
+                                  vtkRAPArrays::DescribeArrays(input, vtkDataObject::POINT) + ")");
     return false;
   }
   this->CheckFieldDirections(input, field);

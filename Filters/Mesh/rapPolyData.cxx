@@ -6,6 +6,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
@@ -204,7 +205,7 @@ bool CheckPointIds(vtkPolyData* mesh, std::string& error)
   return true;
 }
 
-bool CheckArrayLength(vtkDataArray* array, vtkPolyData* mesh, int association, std::string& error)
+bool CheckArrayLength(vtkDataArray* array, vtkDataSet* mesh, int association, std::string& error)
 {
   const bool points = association == vtkDataObject::POINT;
   const vtkIdType expected = points ? mesh->GetNumberOfPoints() : mesh->GetNumberOfCells();
@@ -481,32 +482,6 @@ vtkSmartPointer<vtkPolyData> PolyDataMesh::NewTrianglePolyData() const
   surface->SetPoints(points);
   surface->SetPolys(triangles);
   return surface;
-}
-
-bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents, vtkIdType tuples,
-  const char* kind, const char* name, std::string& error)
-{
-  const std::string label = std::string(kind) + " array '" + (name ? name : "") + "'";
-  if (!array)
-  {
-    error = "the surface has no " + label;
-    return false;
-  }
-  const int comps = array->GetNumberOfComponents();
-  if (comps < minComponents || comps > maxComponents)
-  {
-    error = label + " has " + std::to_string(comps) + " components; it needs " +
-      std::to_string(minComponents) +
-      (maxComponents > minComponents ? " to " + std::to_string(maxComponents) : std::string());
-    return false;
-  }
-  if (array->GetNumberOfTuples() < tuples)
-  {
-    error = label + " has " + std::to_string(array->GetNumberOfTuples()) + " tuples for " +
-      std::to_string(tuples) + " " + kind + "s";
-    return false;
-  }
-  return true;
 }
 
 std::vector<MeshLocation> ReadCurveLocations(vtkPolyData* curves, const PolyDataMesh& mesh,

@@ -32,10 +32,12 @@
 #include "vtkType.h"             // for vtkIdType
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
+class vtkDataSet;
 class vtkPolyData;
 
 namespace rap
@@ -146,8 +148,10 @@ private:
  * of mesh. Both return false with a one-line error naming the first fault.
  */
 VTKRAPFILTERS_EXPORT bool CheckPointIds(vtkPolyData* mesh, std::string& error);
-VTKRAPFILTERS_EXPORT bool CheckArrayLength(
-  vtkDataArray* array, vtkPolyData* mesh, int association, std::string& error);
+VTKRAPFILTERS_EXPORT bool CheckArrayLength(vtkDataArray* array,
+  vtkDataSet* mesh,
+  int association,
+  std::string& error);
 
 /**
  * Which points the surface cells (polygons and strips) use: 1 per used point.
@@ -173,14 +177,6 @@ VTKRAPFILTERS_EXPORT bool ReadVectors(
   vtkDataArray* array, std::vector<Vec3>& values, std::string& error);
 VTKRAPFILTERS_EXPORT bool ReadSymmetricTensors(
   vtkDataArray* array, std::vector<Eigen::Matrix3d>& values, std::string& error);
-
-/**
- * Check an input array: present, minComponents to maxComponents components
- * and at least `tuples` tuples (one per point or cell; `kind` says which, for
- * the message). Returns false with a one-line error naming it otherwise.
- */
-VTKRAPFILTERS_EXPORT bool CheckArray(vtkDataArray* array, int minComponents, int maxComponents,
-  vtkIdType tuples, const char* kind, const char* name, std::string& error);
 
 /**
  * The mesh locations that curve points carry, as vtkCrestLines writes them:
@@ -275,6 +271,41 @@ private:
   Filter* Self;
   bool Kept = false;
 };
+
+/**
+ * The mesh structures a filter keeps between updates (ReuseMesh:
+ * vtkTensorFieldPropagate, vtkRAPOrient), built or found again. Core has
+ * members Surface (PolyDataMesh), Snap (std::unique_ptr<CurveSnap>) and Key
+ * (SurfaceKey). With reuse on and cache built from input's points and cells
+ * as they are now, returns cache (reused true); else builds a new Core in
+ * cache: the fully repaired mesh, its curve snapper, then finish(core) for
+ * what the filter adds. nullptr with error when the surface cannot be built.
+ */
+template<class Core, class Finish>
+Core* KeptSurface(std::unique_ptr<Core>& cache,
+  bool reuse,
+  vtkPolyData* input,
+  bool& reused,
+  std::string& error,
+  Finish&& finish)
+{
+  if (reuse && cache && cache->Key == SurfaceKey(input))
+  {
+    reused = true;
+    return cache.get();
+  }
+  cache.reset();
+  auto core = std::make_unique<Core>();
+  if (!core->Surface.Build(input, error, SurfaceMesh::BuildLevel::Full, PolyDataMesh::Repair::Full))
+  {
+    return nullptr;
+  }
+  core->Snap = std::make_unique<CurveSnap>(core->Surface.Mesh);
+  finish(*core);
+  core->Key = SurfaceKey(input); // as the next update will see it
+  cache = std::move(core);
+  return cache.get();
+}
 
 } // namespace rap
 

@@ -144,7 +144,64 @@ TEST(RapArrays, EveryStageWritesTheContract)
   half->SetPoints(fewer->GetPoints());
   half->GetCellData()->AddArray(fewer->GetCellData()->GetArray("RAPSlice"));
   EXPECT_EQ(A::Find(half, A::RAP_SLICE, nullptr, error), nullptr);
-  EXPECT_NE(error.find("the data has 0 cells"), std::string::npos) << error;
+  EXPECT_NE(error.find("tuples for 0 cells; it needs one per cell"), std::string::npos) << error;
+}
+
+// FindField: the one shape rule for a field to tile along (vtkRAPOrient's
+// input array 0, vtkRAPIllusion's vectors and tensors): 3 components for
+// vectors, 6 or 9 for tensors, either for -1, one tuple per point.
+TEST(RapArrays, FindFieldChecksTheFieldShapes)
+{
+  using A = vtkRAPArrays;
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(4);
+  mesh->SetPoints(points);
+  for (int comps : { 1, 2, 3, 4, 5, 6, 7, 8, 9 })
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(("F" + std::to_string(comps)).c_str());
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(4);
+    mesh->GetPointData()->AddArray(a);
+  }
+  vtkNew<vtkDoubleArray> shortField;
+  shortField->SetName("Short");
+  shortField->SetNumberOfComponents(3);
+  shortField->SetNumberOfTuples(3);
+  mesh->GetPointData()->AddArray(shortField);
+  for (int comps = 1; comps <= 9; ++comps)
+  {
+    const std::string name = "F" + std::to_string(comps);
+    for (int kind : { -1, int(A::FIELD_DIRECTION), int(A::FIELD_TENSOR) })
+    {
+      const bool vectors = comps == 3 && kind != A::FIELD_TENSOR;
+      const bool tensors = (comps == 6 || comps == 9) && kind != A::FIELD_DIRECTION;
+      std::string error;
+      vtkDataArray* found = A::FindField(mesh, name.c_str(), kind, error);
+      EXPECT_EQ(found != nullptr, vectors || tensors) << name << " kind " << kind;
+      EXPECT_EQ(error.empty(), vectors || tensors) << name << " kind " << kind << ": " << error;
+      if (!error.empty())
+      {
+        EXPECT_EQ(
+          error.find("point array '" + name + "' has " + std::to_string(comps) + " components; "),
+          0u)
+          << error;
+      }
+    }
+  }
+  std::string error;
+  EXPECT_EQ(A::FindField(mesh, "Short", -1, error), nullptr);
+  EXPECT_EQ(error, "point array 'Short' has 3 tuples for 4 points; it needs one per point");
+  EXPECT_EQ(A::FindField(mesh, "Absent", -1, error), nullptr);
+  EXPECT_TRUE(error.empty());
+  // The tensor entry of the contract takes 6 or 9 components, not 7 or 8.
+  EXPECT_EQ(A::Find(mesh, A::FIELD_TENSOR, "F7", error), nullptr);
+  EXPECT_NE(error.find("expected 6 (XX YY ZZ XY YZ XZ) or 9"), std::string::npos) << error;
+  EXPECT_NE(A::Find(mesh, A::FIELD_TENSOR, "F6", error), nullptr);
+  EXPECT_EQ(
+    A::DescribeArrays(mesh, vtkDataObject::POINT), "F1, F2, F3, F4, F5, F6, F7, F8, F9, Short");
+  EXPECT_EQ(A::DescribeArrays(mesh, vtkDataObject::CELL), "none");
 }
 
 // The input-array side of the contract: SetInputArray asks a stage for an
