@@ -12,6 +12,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -215,7 +216,8 @@ int vtkRAPOrient::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-vtkDataArray* vtkRAPOrient::FindField(vtkPolyData* input, vtkInformationVector** inputVector)
+vtkDataArray* vtkRAPOrient::FindField(
+  vtkPolyData* input, vtkInformationVector** inputVector, std::string& error)
 {
   vtkDataArray* field = this->GetInputArrayToProcess(0, inputVector);
   vtkInformation* fieldInfo = this->GetInputArrayInformation(0);
@@ -231,20 +233,13 @@ vtkDataArray* vtkRAPOrient::FindField(vtkPolyData* input, vtkInformationVector**
   }
   if (!field || input->GetPointData()->GetArray(field->GetName()) != field)
   {
-    vtkErrorMacro(
-      "vtkRAPOrient: the surface has no point field array '"
-      << (fieldName ? fieldName : "(none)")
-      << (defaultField ? "' (nor '" + std::string(directionName) + "')" : std::string("'"))
-      << "; point arrays: " << vtkRAPArrays::DescribeArrays(input, vtkDataObject::POINT));
+    error = std::string("the surface has no point field array '") +
+      (fieldName ? fieldName : "(none)") +
+      (defaultField ? "' (nor '" + std::string(directionName) + "')" : std::string("'")) +
+      "; point arrays: " + vtkRAPArrays::DescribeArrays(input, vtkDataObject::POINT);
     return nullptr;
   }
-  std::string error;
-  field = vtkRAPArrays::FindField(input, field->GetName(), -1, error);
-  if (!field)
-  {
-    vtkErrorMacro("vtkRAPOrient: " << error);
-  }
-  return field;
+  return vtkRAPArrays::FindField(input, field->GetName(), -1, error);
 }
 
 void vtkRAPOrient::ClearResults()
@@ -298,79 +293,28 @@ bool vtkRAPOrient::ChooseTiling(const rap::QuadCount& count, const rap::SurfaceM
   return true;
 }
 
-int vtkRAPOrient::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkRAPOrient::PlaceCurves(
+  Core& kept, vtkPolyData* curves, std::vector<signed char>& curveEdges)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* cutOutput = vtkPolyData::GetData(outputVector, 1);
-  vtkPolyData* curveOutput = vtkPolyData::GetData(outputVector, 2);
-  output->Initialize();
-  cutOutput->Initialize();
-  curveOutput->Initialize();
-  this->ClearResults();
-  auto clock = std::chrono::steady_clock::now();
-
-  const int n = this->Symmetry;
-  double turnUnits = 0.0;
-  if (!this->CheckSettings(turnUnits))
-  {
-    return 0;
-  }
-
-  this->SetProgressText("mesh");
-  this->UpdateProgress(0.0);
   std::string error;
-  this->MeshReused = false;
-  Core* kept = input ? this->SurfaceCore(input, error) : nullptr;
-  if (!kept)
-  {
-    vtkErrorMacro("vtkRAPOrient: " << (input ? error : std::string("no input")));
-    return 0;
-  }
-  // A failed update keeps nothing; with ReuseMesh off nothing is kept either.
-  rap::KeptMeshGuard<vtkRAPOrient> release(this);
-  const rap::PolyDataMesh& pmesh = kept->Surface;
-  const rap::SurfaceMesh& mesh = pmesh.Mesh;
-  this->StepSeconds[0] = SecondsSince(clock);
-
-  // The field.
-  vtkDataArray* field = this->FindField(input, inputVector);
-  if (!field)
-  {
-    return 0;
-  }
-  std::vector<rap::Vec3> representatives;
-  if (!rap::ReadField(pmesh, field, n, representatives, this->NumberOfFilledPoints, error))
-  {
-    vtkErrorMacro("vtkRAPOrient: " << error);
-    return 0;
-  }
-
-  this->StepSeconds[1] = SecondsSince(clock);
-
-  // The curves.
-  this->SetProgressText("curves");
-  this->UpdateProgress(0.1);
-  std::vector<signed char> curveEdges;
+  const rap::PolyDataMesh& pmesh = kept.Surface;
   if (!CurveEdgesOf(this,
         pmesh,
-        *kept->Snap,
-        kept->Diagonals,
+        *kept.Snap,
+        kept.Diagonals,
         curves,
         curveEdges,
         this->NumberOfCurveGaps,
         error))
   {
     vtkErrorMacro("vtkRAPOrient: " << error);
-    return 0;
+    return false;
   }
   if (!this->ReuseMesh)
   {
     // Not kept: the snapper (and its spatial index, where one was built)
     // goes now, not at the end, as when SnapCurves made its own.
-    kept->Snap.reset();
+    kept.Snap.reset();
   }
   if (this->NumberOfCurveGaps > 0)
   {
@@ -379,40 +323,25 @@ int vtkRAPOrient::RequestData(
       << this->NumberOfCurveGaps << (this->NumberOfCurveGaps == 1 ? " place" : " places")
       << " (they jump between parts of the surface); they were split there");
   }
+  return true;
+}
 
-  this->StepSeconds[2] = SecondsSince(clock);
-
-  // Quads or field-aligned.
-  const rap::QuadCount& count = kept->Count;
-  if (!this->ChooseTiling(count, mesh))
-  {
-    return 0;
-  }
+void vtkRAPOrient::WriteOutputs(const Core& kept, vtkPolyData* input,
+  const std::vector<signed char>& curveEdges, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* cutOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* curveOutput = vtkPolyData::GetData(outputVector, 2);
+  const rap::PolyDataMesh& pmesh = kept.Surface;
+  const rap::OrientedTiling& tiling = *this->Tiling;
+  const int n = this->Symmetry;
   const bool quadCells = this->UsedQuadCells;
-
-  this->SetProgressText("orient");
-  this->UpdateProgress(0.2);
-  const rap::OrientedTiling::Options options =
-    TilingOptions(this, n, turnUnits, quadCells, mesh.MeanEdgeLength());
-  rap::OrientedTiling& tiling = *this->Tiling;
-  if (!tiling.Compute(mesh, representatives, curveEdges, options, error, rap::SMPFor))
-  {
-    vtkErrorMacro("vtkRAPOrient: " << error);
-    return 0;
-  }
-  SecondsSince(clock);
-  this->StepSeconds[3] = tiling.OrientSeconds;
-  this->StepSeconds[4] = tiling.StripeSeconds;
-  this->StepSeconds[5] = tiling.CoordinateSeconds;
-  this->StepSeconds[6] = tiling.FlowSeconds;
-  this->SetProgressText("arrays");
-  this->UpdateProgress(0.9);
   const rap::Orientation& orient = tiling.GetOrientation();
   const rap::FlowRegions& flow = tiling.GetFlowRegions();
 
   output->ShallowCopy(input);
   this->NumberOfSingularCells = rap::WriteTilingArrays(pmesh, tiling, n, quadCells,
-    this->NumberOfDirections, count.MaxCorners,
+    this->NumberOfDirections, kept.Count.MaxCorners,
     { this->DirectionArrayName, this->SignArrayName, this->RegionArrayName,
       this->CornerCoordinatesArrayName, this->SliceArrayName, this->SingularArrayName,
       this->MotionArrayName },
@@ -432,6 +361,84 @@ int vtkRAPOrient::RequestData(
   {
     vtkWarningMacro("vtkRAPOrient: " << warnings);
   }
+}
+
+int vtkRAPOrient::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
+  for (int port = 0; port < 3; ++port)
+  {
+    vtkPolyData::GetData(outputVector, port)->Initialize();
+  }
+  this->ClearResults();
+  auto clock = std::chrono::steady_clock::now();
+  const int n = this->Symmetry;
+  double turnUnits = 0.0;
+  if (!this->CheckSettings(turnUnits))
+  {
+    return 0;
+  }
+  this->SetProgressText("mesh");
+  this->UpdateProgress(0.0);
+  std::string error;
+  this->MeshReused = false;
+  Core* kept = input ? this->SurfaceCore(input, error) : nullptr;
+  if (!kept)
+  {
+    vtkErrorMacro("vtkRAPOrient: " << (input ? error : std::string("no input")));
+    return 0;
+  }
+  // A failed update keeps nothing; with ReuseMesh off nothing is kept either.
+  rap::KeptMeshGuard<vtkRAPOrient> release(this);
+  const rap::PolyDataMesh& pmesh = kept->Surface;
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  this->StepSeconds[0] = SecondsSince(clock);
+
+  // The field.
+  vtkDataArray* field = this->FindField(input, inputVector, error);
+  std::vector<rap::Vec3> representatives;
+  if (!field ||
+    !rap::ReadField(pmesh, field, n, representatives, this->NumberOfFilledPoints, error))
+  {
+    vtkErrorMacro("vtkRAPOrient: " << error);
+    return 0;
+  }
+  this->StepSeconds[1] = SecondsSince(clock);
+
+  // The curves.
+  this->SetProgressText("curves");
+  this->UpdateProgress(0.1);
+  std::vector<signed char> curveEdges;
+  if (!this->PlaceCurves(*kept, curves, curveEdges))
+  {
+    return 0;
+  }
+  this->StepSeconds[2] = SecondsSince(clock);
+
+  // Quads or field-aligned, then the tiles.
+  if (!this->ChooseTiling(kept->Count, mesh))
+  {
+    return 0;
+  }
+  this->SetProgressText("orient");
+  this->UpdateProgress(0.2);
+  const rap::OrientedTiling::Options options =
+    TilingOptions(this, n, turnUnits, this->UsedQuadCells, mesh.MeanEdgeLength());
+  rap::OrientedTiling& tiling = *this->Tiling;
+  if (!tiling.Compute(mesh, representatives, curveEdges, options, error, rap::SMPFor))
+  {
+    vtkErrorMacro("vtkRAPOrient: " << error);
+    return 0;
+  }
+  SecondsSince(clock);
+  const double tilingSteps[] = { tiling.OrientSeconds, tiling.StripeSeconds,
+    tiling.CoordinateSeconds, tiling.FlowSeconds };
+  std::copy(tilingSteps, tilingSteps + 4, this->StepSeconds + 3);
+  this->SetProgressText("arrays");
+  this->UpdateProgress(0.9);
+  this->WriteOutputs(*kept, input, curveEdges, outputVector);
   this->StepSeconds[7] = SecondsSince(clock);
   this->UpdateProgress(1.0);
   release.Keep();

@@ -96,6 +96,7 @@
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 namespace rap
 {
@@ -307,9 +308,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /**
    * The field array to orient (FieldDirection stands in for a missing
-   * FieldTensor); null after an error that names what is there.
+   * FieldTensor); null with an error that names what is there.
    */
-  vtkDataArray* FindField(vtkPolyData* input, vtkInformationVector** inputVector);
+  vtkDataArray* FindField(
+    vtkPolyData* input, vtkInformationVector** inputVector, std::string& error);
   /** The results an update reports (counts, lengths, step times), as before any. */
   void ClearResults();
   /** Symmetry and BoundaryTurn valid (the turn in units of 360 / Symmetry degrees), else an error. */
@@ -358,6 +360,14 @@ private:
   std::unique_ptr<Core> Cache;
   /** Core for this input: the kept one if it is still valid, else a new one (null on error). */
   Core* SurfaceCore(vtkPolyData* input, std::string& error);
+  /**
+   * The curves on the kept surface's edges (curveEdges, as rap::SnapCurves
+   * marks them), a warning where they had to be split; false after an error.
+   */
+  bool PlaceCurves(Core& kept, vtkPolyData* curves, std::vector<signed char>& curveEdges);
+  /** The tiles' arrays on output 0, the cuts (1), the curve edges (2) and the counts. */
+  void WriteOutputs(const Core& kept, vtkPolyData* input,
+    const std::vector<signed char>& curveEdges, vtkInformationVector* outputVector);
 };
 
 #endif

@@ -1253,8 +1253,7 @@ bool vtkRAPIllusion::PrepareWindow()
   return true;
 }
 
-int vtkRAPIllusion::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkRAPIllusion::ClearResults()
 {
   this->FailedStage.clear();
   this->LastErrorText.clear();
@@ -1266,6 +1265,90 @@ int vtkRAPIllusion::RequestData(
   this->NumberOfRefinedTriangles = 0;
   this->Internals->Refined = false;
   this->StageTimes.clear();
+}
+
+bool vtkRAPIllusion::RunOrient(
+  vtkPolyData* fieldMesh, const std::string& fieldName, vtkPolyData* curves, double pixelsPerUnit)
+{
+  vtkInternals* I = this->Internals;
+  // Cached tiles are kept while their size on screen stays within
+  // TileSizeTolerance.
+  this->BeginStage("orient");
+  vtkRAPOrient* orient = I->Orient;
+  orient->SetInputData(fieldMesh);
+  orient->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
+  orient->SetSymmetry(this->GetUsedSymmetry());
+  orient->SetTilingMode(this->TilingMode);
+  const double wanted = this->RAPSize / pixelsPerUnit, used = orient->GetRAPSize();
+  const double change = used > 0.0 ? std::max(used / wanted, wanted / used) : VTK_DOUBLE_MAX;
+  if (!I->HaveTiles || (change > 1.0 + 1e-9 && change > this->TileSizeTolerance))
+  {
+    orient->SetRAPSize(wanted);
+  }
+  orient->SetCurvesData(curves);
+  I->HaveTiles = false;
+  const std::string orientError = this->RunStage(orient, 0.3, 0.8);
+  if (!orientError.empty())
+  {
+    this->Fail(orientError);
+    return false;
+  }
+  I->HaveTiles = true;
+  this->ProcessedMesh->ShallowCopy(orient->GetOutput());
+  this->NumberOfRegions = orient->GetNumberOfRegions();
+  return true;
+}
+
+vtkPolyData* vtkRAPIllusion::RunFlowAdjust()
+{
+  vtkInternals* I = this->Internals;
+  this->BeginStage("flow adjust");
+  vtkFlowAdjust* adjust = I->Adjust;
+  adjust->SetInputData(I->Orient->GetOutput());
+  adjust->SetCurvesData(I->Orient->GetOutput(2));
+  adjust->SetSideOffset(std::max(2.0, 0.05 * this->RAPSize));
+  adjust->SetCamera(I->AdjustCamera);
+  adjust->SetImageSize(this->ImageSize);
+  adjust->SetSymmetry(this->GetUsedSymmetry());
+  adjust->SetAdjust(this->FlowAdjust);
+  const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
+  if (!adjustError.empty())
+  {
+    this->Fail(adjustError);
+    return nullptr;
+  }
+  this->OppositeShare = adjust->GetOppositeShare();
+  this->AlignedShare = adjust->GetAlignedShare();
+  this->UnadjustedOppositeShare = adjust->GetUnadjustedOppositeShare();
+  this->VisibleCurveLength = adjust->GetVisibleCurveLength();
+  this->NeutralShare = adjust->GetNeutralShare();
+  return adjust->GetOutput();
+}
+
+void vtkRAPIllusion::ExportMesh(vtkPolyData* mesh, vtkPolyData* userInput,
+  const std::vector<std::pair<std::string, double>>& lengthArrays)
+{
+  vtkInternals* I = this->Internals;
+  // The exported mesh: the user's points, curvatures in the user's units,
+  // and the camera its view-dependent flips were made for.
+  this->ProcessedMesh->ShallowCopy(mesh);
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(mesh->GetFieldData());
+  this->ProcessedMesh->SetFieldData(fieldData);
+  this->ProcessedMesh->SetPoints(
+    I->Refined ? I->Frame.ToUser(mesh->GetPoints()).GetPointer() : userInput->GetPoints());
+  this->RecordCamera(I->Renderer->GetActiveCamera(), I->Frame.Centre, I->Frame.Scale);
+  for (const auto& array : lengthArrays)
+  {
+    ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(I->Frame.Scale, array.second));
+  }
+}
+
+int vtkRAPIllusion::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->ClearResults();
   if (this->CacheStale)
   {
     // A failed update may have left any stage half-way: start afresh.
@@ -1326,56 +1409,19 @@ int vtkRAPIllusion::RequestData(
   this->UpdateProgress(0.3);
   const double pixelsPerUnit = this->PlaceView(curves);
 
-  // Stage 2: one direction per region, field-aligned tiles. Cached tiles are
-  // kept while their size on screen stays within TileSizeTolerance.
-  this->BeginStage("orient");
-  vtkRAPOrient* orient = I->Orient;
-  orient->SetInputData(fieldMesh);
-  orient->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
-  orient->SetSymmetry(this->GetUsedSymmetry());
-  orient->SetTilingMode(this->TilingMode);
-  const double wanted = this->RAPSize / pixelsPerUnit, used = orient->GetRAPSize();
-  const double change = used > 0.0 ? std::max(used / wanted, wanted / used) : VTK_DOUBLE_MAX;
-  if (!I->HaveTiles || (change > 1.0 + 1e-9 && change > this->TileSizeTolerance))
+  // Stage 2: one direction per region, field-aligned tiles.
+  if (!this->RunOrient(fieldMesh, fieldName, curves, pixelsPerUnit))
   {
-    orient->SetRAPSize(wanted);
-  }
-  orient->SetCurvesData(curves);
-  I->HaveTiles = false;
-  const std::string orientError = this->RunStage(orient, 0.3, 0.8);
-  if (!orientError.empty())
-  {
-    this->Fail(orientError);
     return 0;
   }
-  I->HaveTiles = true;
-  this->ProcessedMesh->ShallowCopy(orient->GetOutput());
-  this->NumberOfRegions = orient->GetNumberOfRegions();
 
   // Stage 3: turn whole regions where opposing flows show best from here,
   // and measure what the picture shows along the curves.
-  this->BeginStage("flow adjust");
-  vtkFlowAdjust* adjust = I->Adjust;
-  adjust->SetInputData(orient->GetOutput());
-  adjust->SetCurvesData(orient->GetOutput(2));
-  adjust->SetSideOffset(std::max(2.0, 0.05 * this->RAPSize));
-  adjust->SetCamera(I->AdjustCamera);
-  adjust->SetImageSize(this->ImageSize);
-  adjust->SetSymmetry(this->GetUsedSymmetry());
-  adjust->SetAdjust(this->FlowAdjust);
-  const std::string adjustError = this->RunStage(adjust, 0.8, 0.85);
-  if (!adjustError.empty())
+  vtkPolyData* mesh = this->RunFlowAdjust(); // in the chain's frame
+  if (!mesh)
   {
-    this->Fail(adjustError);
     return 0;
   }
-  vtkPolyData* mesh = adjust->GetOutput(); // in the chain's frame
-  this->OppositeShare = adjust->GetOppositeShare();
-  this->AlignedShare = adjust->GetAlignedShare();
-  this->UnadjustedOppositeShare = adjust->GetUnadjustedOppositeShare();
-  this->VisibleCurveLength = adjust->GetVisibleCurveLength();
-  this->NeutralShare = adjust->GetNeutralShare();
 
   // Stage 4: RAP placement and rendering.
   this->BeginStage("render");
@@ -1386,19 +1432,7 @@ int vtkRAPIllusion::RequestData(
   }
   this->BeginStage(nullptr);
   output->GetPointData()->GetScalars()->SetName("Illusion");
-  // The exported mesh: the user's points, curvatures in the user's units,
-  // and the camera its view-dependent flips were made for.
-  this->ProcessedMesh->ShallowCopy(mesh);
-  vtkNew<vtkFieldData> fieldData;
-  fieldData->ShallowCopy(mesh->GetFieldData());
-  this->ProcessedMesh->SetFieldData(fieldData);
-  this->ProcessedMesh->SetPoints(
-    I->Refined ? I->Frame.ToUser(mesh->GetPoints()).GetPointer() : userInput->GetPoints());
-  this->RecordCamera(I->Renderer->GetActiveCamera(), I->Frame.Centre, I->Frame.Scale);
-  for (const auto& array : lengthArrays)
-  {
-    ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(I->Frame.Scale, array.second));
-  }
+  this->ExportMesh(mesh, userInput, lengthArrays);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -452,6 +452,23 @@ protected:
     std::vector<std::pair<std::string, double>>& lengthArrays);
   /** The view on the renderer's camera; returns pixels per unit length at the focal point. */
   double PlaceView(vtkPolyData* curves);
+  /**
+   * Stage 2: vtkRAPOrient on fieldMesh's field fieldName with the curves, its
+   * tiles sized for pixelsPerUnit (kept while within TileSizeTolerance);
+   * false after Fail.
+   */
+  bool RunOrient(vtkPolyData* fieldMesh, const std::string& fieldName, vtkPolyData* curves,
+    double pixelsPerUnit);
+  /** Stage 3: vtkFlowAdjust on the tiles for this view and its measure; nullptr after Fail. */
+  vtkPolyData* RunFlowAdjust();
+  /** Clear what the last update measured and produced. */
+  void ClearResults();
+  /**
+   * ProcessedMesh from the final mesh: the user's points, length arrays
+   * back in the user's units, and the camera it was adjusted for.
+   */
+  void ExportMesh(vtkPolyData* mesh, vtkPolyData* userInput,
+    const std::vector<std::pair<std::string, double>>& lengthArrays);
   /** Render mesh with vtkRAPMapper and enhance the picture into output; false after Fail. */
   bool RenderPicture(vtkPolyData* mesh, vtkImageData* output);
   /** Start timing stage `name` (ending the previous one) and name it in ProgressText. */
