@@ -273,10 +273,80 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
     this->Holes[f] = holes[f] != 0;
   }
   this->MakeLinks(mesh, curveEdges, turn);
+  this->Avoid.clear();
+  this->Plan(mesh, field, curveEdges, options, parallelFor);
+  // A small region that joined a neighbour gave up the turn of the curves on
+  // its boundary (a pocket between a curve and a cut one cell or so away from
+  // it keeps its curve only as a region of its own). The cuts are chosen
+  // again with the cut edges of such pockets as dear as curve edges, so that
+  // they go around where they can, while that keeps more curve length.
+  struct Kept
+  {
+    BigVector<int> Turns, Regions;
+    BigVector<char> Deferred, Continues;
+    int RegionCount = 0, MergedCount = 0, TerminalCount = 0;
+    double Agreement = -1.0;
+  } best;
+  for (int replan = 0; this->MergedCount > 0 && this->Agreement < 1.0; ++replan)
+  {
+    if (replan >= options.Replans)
+    {
+      break;
+    }
+    bool more = false;
+    if (this->Avoid.empty())
+    {
+      this->Avoid.assign(mesh.NumberOfEdges(), 0);
+    }
+    for (size_t e = 0; e < this->Pockets.size(); ++e)
+    {
+      more = more || (this->Pockets[e] && !this->Avoid[e]);
+      this->Avoid[e] = static_cast<char>(this->Avoid[e] || this->Pockets[e]);
+    }
+    if (!more)
+    {
+      break;
+    }
+    if (this->Agreement > best.Agreement)
+    {
+      best.Turns = this->Turns;
+      best.Regions = this->Regions;
+      best.Deferred = this->Deferred;
+      best.Continues = this->Continues;
+      best.RegionCount = this->RegionCount;
+      best.MergedCount = this->MergedCount;
+      best.TerminalCount = this->TerminalCount;
+      best.Agreement = this->Agreement;
+    }
+    this->Plan(mesh, field, curveEdges, options, parallelFor);
+  }
+  if (this->Agreement <= best.Agreement)
+  {
+    this->Turns = std::move(best.Turns);
+    this->Regions = std::move(best.Regions);
+    this->Deferred = std::move(best.Deferred);
+    this->Continues = std::move(best.Continues);
+    this->RegionCount = best.RegionCount;
+    this->MergedCount = best.MergedCount;
+    this->TerminalCount = best.TerminalCount;
+    this->Summarise(mesh);
+  }
+  this->Avoid.clear();
+  this->Pockets.clear();
+  return true;
+}
+
+void FlowRegions::Plan(const SurfaceMesh& mesh,
+  const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges,
+  const Options& options,
+  const ParallelFor& parallelFor)
+{
   this->ChooseCuts(mesh, field, curveEdges, options, parallelFor);
   this->Propagate(mesh);
   this->FindRegions(mesh);
   this->MergedCount = 0;
+  this->Pockets.assign(mesh.NumberOfEdges(), 0);
   // Parts: the regions before any join, then joined as the small ones join.
   this->Parts.assign(this->Regions.begin(), this->Regions.end());
   this->PartSets = std::vector<int>(this->RegionCount);
@@ -292,7 +362,6 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
   this->Parts.clear();
   this->PartSets.clear();
   this->Summarise(mesh);
-  return true;
 }
 
 int FlowRegions::PartOf(int f)
@@ -463,6 +532,8 @@ struct CutCost
   std::vector<double> EndDistance;
   double AlignedCost = 0.05, CurveWeight = 10.0, NearCurveCost = 0.0, CurveClearance = 0.0;
   int N = 2;
+  // Per edge non-zero where a cut costs as much as leaving a curve edge (or null).
+  const BigVector<char>* Avoid = nullptr;
 
   // |sin| of the angle of direction t to the field's line at v (of twice it,
   // to a cross's arms): linear near the field, so that a cut does not trade
@@ -496,7 +567,7 @@ struct CutCost
   // The same, for edge e from i to j (either way) of the given length.
   double OfLength(int e, int i, int j, double length, const Vec3& dir, bool squared) const
   {
-    if (!this->Curves->empty() && (*this->Curves)[e])
+    if ((!this->Curves->empty() && (*this->Curves)[e]) || (this->Avoid && (*this->Avoid)[e]))
     {
       return length * this->CurveWeight;
     }
@@ -1159,8 +1230,9 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   }
   const SpokeTable spokes(mesh);
   EdgeDijkstra nearest; // from the curves, within CurveClearance
-  const CutCost cost =
+  CutCost cost =
     MakeCutCost(mesh, spokes, field, curveEdges, options, nodes, this->N, parallelFor, nearest);
+  cost.Avoid = this->Avoid.empty() ? nullptr : &this->Avoid;
   if (options.ContinuationLength > 0.0)
   {
     this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);
@@ -1439,6 +1511,25 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     for (int f : faces[s])
     {
       this->Turns[f] = Mod(this->Turns[f] - delta, this->N);
+    }
+    // Its cut edges, where it loses curve length, for the next plan to avoid.
+    double curve = 0.0;
+    for (int t = 0; t < this->N; ++t)
+    {
+      curve += t == delta ? 0.0 : kept[t];
+    }
+    for (int f : faces[s])
+    {
+      for (int k = 0; k < 3 && curve > 0.0; ++k)
+      {
+        const int h = 3 * f + k;
+        const int t = mesh.Twin(h);
+        if (t >= 0 && this->Wanted[t] >= 0 && !this->OnCurve[mesh.EdgeOf(h)] &&
+            this->Regions[SurfaceMesh::FaceOf(t)] != s)
+        {
+          this->Pockets[mesh.EdgeOf(h)] = 1;
+        }
+      }
     }
     // The joined region's part goes with its neighbour's from now on.
     const int a = this->PartOf(faces[s][0]), b = this->PartOf(first[best / this->N]);

@@ -52,6 +52,18 @@
  * regions turn where that gives curves back their turn (a sliver between two
  * curves joined to one side leaves both without; turning the other side
  * restores one).
+ *
+ * A join cannot give a curve its turn back where the small region is a
+ * pocket between the curve and a cut a cell or so away (on a mesh whose
+ * cells are about a tile, cuts from the ends of close crest lines leave
+ * many): the region on the pocket's far side is the one across the curve,
+ * so the curve runs inside one region after the join. The cuts are then
+ * chosen again (up to Replans times) with the cut edges of every pocket that
+ * lost curve length costing what a curve edge costs (CurveWeight), so that
+ * the Steiner forest's paths go around them; of the plans, the one that
+ * keeps the most curve length (CurveAgreement) is kept, so a replan never
+ * keeps less than the first plan. (The streamline continuations are traced
+ * as before; only the paths the forest chooses and routes see the cost.)
  */
 #ifndef rapFlowRegions_h
 #define rapFlowRegions_h
@@ -96,6 +108,11 @@ public:
     double MinimumRegionArea = 0.0;
     /** Regions narrower than this (2 area / perimeter) join a neighbour (0: none). */
     double MinimumRegionWidth = 0.0;
+    /**
+     * Times the cuts are chosen again around the pockets whose joins lost
+     * curve length (0: never; see the class description).
+     */
+    int Replans = 2;
   };
 
   /**
@@ -143,11 +160,17 @@ public:
   double CurveAgreement() const { return this->Agreement; }
   /** Terminals found (open curve ends, odd junctions, fractional singularities). */
   int NumberOfTerminals() const { return this->TerminalCount; }
-  /** Regions that were joined to a neighbour for being too small or narrow. */
+  /** Regions that were joined to a neighbour for being too small or narrow (in the kept plan). */
   int NumberOfMergedRegions() const { return this->MergedCount; }
 
 private:
   void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
+  /** Cuts, turns, regions, the joins of small ones and Summarise, avoiding Avoid's edges. */
+  void Plan(const SurfaceMesh& mesh,
+    const std::vector<Vec3>& field,
+    const std::vector<signed char>& curveEdges,
+    const Options& options,
+    const ParallelFor& parallelFor);
   void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options,
     const ParallelFor& parallelFor);
@@ -190,6 +213,11 @@ private:
   // sets of those that joined (union-find parents).
   std::vector<int> Parts;
   std::vector<int> PartSets;
+  // Per edge: a cut edge of a small region that joined a neighbour and lost
+  // curve length by it (Pockets, made by each plan), and the edges the next
+  // plan's cuts avoid (those of the earlier plans).
+  BigVector<char> Pockets;
+  BigVector<char> Avoid;
   std::vector<int> Cuts;
   std::vector<int> CutTurnValues;
   std::vector<char> CutKinds;

@@ -568,6 +568,78 @@ TEST(FlowRegions, SmallRegionsJoinTheirNeighbour)
   EXPECT_NEAR(join.CurveAgreement(), 0.5, 1e-9);
 }
 
+TEST(FlowRegions, PocketsBetweenCloseCurvesAndCutsKeepTheCurvesTurn)
+{
+  // Short staggered crest-like curves one to a few edges apart on a bumpy
+  // surface, a wavy field along them, tiles 1.5 edges long (a coarse mesh,
+  // as scanned meshes are next to the tiles): cuts from the curves' ends
+  // pass a cell or so from a neighbouring curve and leave pockets of one or
+  // two cells between them. A pocket is too small to stay a region, and
+  // joining it to a neighbour takes the turn off the curve on its boundary
+  // (the region on its other side is the same); the cuts are chosen again
+  // around such pockets' edges, which gives the curves their turn back. With
+  // one plan, 5 of these 12 layouts kept 94.9-99.0% of the curve length.
+  const int n = 36;
+  const SurfaceMesh mesh = BumpyGrid(n, 0.08).Build();
+  const Field wavy = [](const Vec3& p) {
+    return Vec3(1.0, 0.25 * std::sin(5.0 * p.y() + 3.0 * p.x()), 0.0);
+  };
+  const double tile = 1.5 / n;
+  const FlowRegions::Options options = Tiles(tile);
+  double sum = 0.0;
+  for (int layout = 1; layout <= 12; ++layout)
+  {
+    std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+    unsigned state = 12345u * static_cast<unsigned>(layout);
+    auto draw = [&state](int m) {
+      state = state * 1103515245u + 12345u;
+      return static_cast<int>((state >> 16) % static_cast<unsigned>(m));
+    };
+    for (int c = 0; c < 10; ++c)
+    {
+      const int j = 4 + draw(28), i0 = 2 + draw(20), length = 6 + draw(12);
+      std::vector<int> path;
+      for (int i = i0; i <= std::min(n - 2, i0 + length); ++i)
+      {
+        path.push_back(GridId(n, i, j));
+      }
+      AddCurve(mesh, path, curves);
+    }
+    FlowRegions flow;
+    std::string error;
+    ASSERT_TRUE(flow.Compute(
+      mesh, FaceField(mesh, wavy), {}, VertexField(mesh, wavy), curves, options, error))
+      << error;
+    EXPECT_GE(flow.CurveAgreement(), 0.99) << "layout " << layout;
+    EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), flow.CurveAgreement()) << layout;
+    sum += flow.CurveAgreement();
+    ExpectContinuousRegions(mesh, flow, curves);
+    // No region of a handful of cells is left: each is at least the minimum
+    // area and width.
+    std::vector<double> area(flow.NumberOfRegions(), 0.0), perimeter(area.size(), 0.0);
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      area[flow.FaceRegion(f)] += mesh.FaceArea(f);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int t = mesh.Twin(3 * f + k);
+        if (t >= 0 && flow.FaceRegion(SurfaceMesh::FaceOf(t)) != flow.FaceRegion(f))
+        {
+          perimeter[flow.FaceRegion(f)] +=
+            (mesh.Point(mesh.To(3 * f + k)) - mesh.Point(mesh.From(3 * f + k))).norm();
+        }
+      }
+    }
+    for (size_t r = 0; r < area.size(); ++r)
+    {
+      EXPECT_GE(area[r], options.MinimumRegionArea) << "layout " << layout << " region " << r;
+      EXPECT_GE(perimeter[r] > 0.0 ? 2.0 * area[r] / perimeter[r] : 1.0, options.MinimumRegionWidth)
+        << "layout " << layout << " region " << r;
+    }
+  }
+  EXPECT_GE(sum / 12.0, 0.998);
+}
+
 TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
 {
   // Many open arcs of latitudes on a noisy sphere whose field runs along the
