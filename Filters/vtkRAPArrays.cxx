@@ -251,30 +251,30 @@ vtkDataArray* vtkRAPArrays::FindInput(vtkAlgorithm* algorithm,
   return found;
 }
 
-vtkDataArray* vtkRAPArrays::FindField(vtkDataSet* data,
-  const char* name,
-  int array,
-  std::string& error)
+vtkDataArray* vtkRAPArrays::FindField(
+  vtkDataSet* data, const char* name, int array, std::string& error)
 {
   error.clear();
   vtkDataArray* a = data && name ? data->GetPointData()->GetArray(name) : nullptr;
-  if (!a)
-  {
-    return nullptr;
-  }
+  return a && CheckField(data, a, array, error) ? a : nullptr;
+}
+
+bool vtkRAPArrays::CheckField(vtkDataSet* data, vtkDataArray* a, int array, std::string& error)
+{
   const int comps = a->GetNumberOfComponents();
   const bool vectors = comps == 3 && array != FIELD_TENSOR;
   const bool tensors = (comps == 6 || comps == 9) && array != FIELD_DIRECTION;
   if (!vectors && !tensors)
   {
-    error = std::string("point array '") + name + "' has " + std::to_string(comps) +
-            " components; " +
-            (array == FIELD_DIRECTION ? "vectors need 3"
-              : array == FIELD_TENSOR ? "symmetric tensors need 6 (XX YY ZZ XY YZ XZ) or 9"
-                                      : "the field needs 3 (vectors), 6 or 9 (symmetric tensors)");
-    return nullptr;
+    error = std::string("point array '") + (a->GetName() ? a->GetName() : "(unnamed)") +
+      "' has " + std::to_string(comps) + " components; " +
+      (array == FIELD_DIRECTION ? "vectors need 3"
+          : array == FIELD_TENSOR
+          ? "symmetric tensors need 6 (XX YY ZZ XY YZ XZ) or 9"
+          : "the field needs 3 (vectors), 6 or 9 (symmetric tensors)");
+    return false;
   }
-  return rap::CheckArrayLength(a, data, Point, error) ? a : nullptr;
+  return rap::CheckArrayLength(a, data, Point, error);
 }
 
 std::string vtkRAPArrays::DescribeArrays(vtkDataSet* data, int association)

@@ -192,9 +192,12 @@ public:
    * FieldTensor), with -1 either; and one tuple per point. nullptr when it is
    * absent (error empty) or has another shape (error: one line naming the
    * array and what the field needs). vtkRAPOrient's input array 0 and
-   * vtkRAPIllusion's vector and tensor sources are read through it.
+   * vtkRAPIllusion's vector and tensor sources and the array
+   * vtkTensorFieldPropagate propagates are read through it.
    */
   static vtkDataArray* FindField(vtkDataSet* data, const char* name, int array, std::string& error);
+  /** FindField's check of a field array a of data: false with the error line. */
+  static bool CheckField(vtkDataSet* data, vtkDataArray* a, int array, std::string& error);
 
   /**
    * The names of data's point (association vtkDataObject::POINT) or cell

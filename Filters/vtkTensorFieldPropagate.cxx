@@ -169,14 +169,16 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
       error = "the input has no point array '" + name + "' to propagate";
       return false;
     }
-    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS ||
-      array->GetNumberOfTuples() != points)
+    if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
     {
       error = "the array to propagate ('" + name + "') must be a point array";
       return false;
     }
-    const int components = array->GetNumberOfComponents();
-    if (components == 3)
+    if (!vtkRAPArrays::CheckField(input, array, -1, error))
+    {
+      return false;
+    }
+    if (array->GetNumberOfComponents() == 3)
     {
       std::vector<rap::Vec3> vectors;
       if (!rap::ReadVectors(array, vectors, error))
@@ -185,7 +187,7 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
       }
       core.Propagation->SetDataVectors(core.Surface.ToVertices(std::move(vectors)));
     }
-    else if (components == 6 || components == 9)
+    else
     {
       std::vector<Eigen::Matrix3d> tensors;
       if (!rap::ReadSymmetricTensors(array, tensors, error))
@@ -193,12 +195,6 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
         return false;
       }
       core.Propagation->SetDataTensors(core.Surface.ToVertices(std::move(tensors)));
-    }
-    else
-    {
-      error = "array '" + name + "' has " + std::to_string(components) +
-        " components; give 3 (vectors) or 6 or 9 (symmetric tensors)";
-      return false;
     }
     haveData = true;
   }
@@ -234,10 +230,125 @@ bool vtkTensorFieldPropagate::ReadInputArrays(vtkPolyData* input, Core& core, st
   return true;
 }
 
+namespace
+{
+// Puts constraint curves' samples on mesh vertices (rap::CurveSnap): each
+// sample goes to the corner nearest to it among the mesh faces nearest to it
+// (NearestCorner). Every mesh edge may carry a curve; the curves snap to
+// vertices, not edges, so no edge of a strip or fan is avoided. Curves made
+// on this mesh (vtkCrestLines) say which face each segment lies in: no search
+// then.
+struct CurveSampler
+{
+  rap::CurveSnap& Snap;
+  const std::vector<rap::MeshLocation>& Locations; // per curve point, or empty
+  double RelativeTolerance;                        // CurveTolerance
+  double Diagonal;                                 // of the mesh's bounds
+  double Tolerance;                                // absolute
+  double Reach;                                    // where the search stops
+  double Step;                                     // between samples
+  vtkIdType Segments = 0, LocatedSegments = 0;
+  std::vector<int> Around; // faces around a located segment's face
+
+  rap::MeshLocation Location(vtkIdType id) const
+  {
+    return this->Locations.empty() ? rap::MeshLocation() : this->Locations[id];
+  }
+
+  // Line `line`'s points into polyline; false when one is not finite or is
+  // farther from the surface than the tolerance.
+  bool ReadLine(vtkPolyData* curves, vtkIdType n, const vtkIdType* ids, vtkIdType line,
+    std::vector<rap::Vec3>& polyline, std::string& error) const
+  {
+    polyline.resize(static_cast<size_t>(n));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      curves->GetPoint(ids[k], polyline[k].data());
+      if (!polyline[k].allFinite())
+      {
+        error = "point " + std::to_string(ids[k]) + " of constraint curve " + std::to_string(line) +
+          " has a NaN or infinite coordinate";
+        return false;
+      }
+      const int face = this->Snap.LocationFace(this->Location(ids[k]));
+      // A located point is no farther from the surface than from its
+      // location (which is on the faces searched around it): no search then.
+      if (face >= 0 &&
+        (polyline[k] - this->Snap.LocationPoint(this->Location(ids[k]))).norm() <= this->Tolerance)
+      {
+        continue;
+      }
+      const double distance = face >= 0 ? this->Snap.DistanceAroundFace(polyline[k], face)
+                                        : this->Snap.Nearest(polyline[k], this->Reach).Distance;
+      if (distance > this->Tolerance)
+      {
+        error = "point " + std::to_string(ids[k]) + " of constraint curve " + std::to_string(line) +
+          " is " + rap::CurveTooFar(distance, this->RelativeTolerance, this->Diagonal);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The line's samples, every half edge length with both ends included, as
+  // curve samples of propagation; a point between two segments is the end
+  // sample of one and the first of the next: it is snapped once and gives
+  // both segments' tangents. False where a chord leaves the surface.
+  bool SampleLine(const std::vector<rap::Vec3>& polyline, const vtkIdType* ids, vtkIdType line,
+    rap::FieldPropagation& propagation, std::string& error)
+  {
+    int previousEnd = -1;
+    for (size_t k = 0; k + 1 < polyline.size(); ++k)
+    {
+      const rap::Vec3 tangent = polyline[k + 1] - polyline[k];
+      const double length = tangent.norm();
+      if (!(length > 0.0))
+      {
+        continue;
+      }
+      const int face = this->Snap.SegmentFace(this->Location(ids[k]), this->Location(ids[k + 1]));
+      ++this->Segments;
+      if (face >= 0)
+      {
+        ++this->LocatedSegments;
+        this->Snap.FacesAround(face, this->Around);
+      }
+      const int samples = static_cast<int>(std::ceil(length / this->Step));
+      for (int s = 0; s <= samples; ++s)
+      {
+        if (s == 0 && previousEnd >= 0)
+        {
+          propagation.AddCurveSample(previousEnd, tangent);
+          continue;
+        }
+        double distance;
+        const rap::Vec3 x = polyline[k] + (static_cast<double>(s) / samples) * tangent;
+        const int vertex = face >= 0 ? this->Snap.NearestCornerAmong(x, this->Around, distance)
+                                     : this->Snap.NearestCorner(x, distance, this->Reach);
+        if (distance > this->Tolerance)
+        {
+          // A chord that cuts through the surface: where it snaps to is
+          // arbitrary, so say so rather than guess.
+          std::ostringstream text;
+          text << "the segment between points " << ids[k] << " and " << ids[k + 1]
+               << " of constraint curve " << line << " leaves the surface by " << distance
+               << ", farther than the tolerance " << this->Tolerance
+               << "; give the curve more points along the surface";
+          error = text.str();
+          return false;
+        }
+        propagation.AddCurveSample(vertex, tangent);
+        previousEnd = vertex;
+      }
+    }
+    return true;
+  }
+};
+}
+
 bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::string& error)
 {
   const rap::SurfaceMesh& mesh = core.Surface.Mesh;
-  rap::CurveSnap& snap = *core.Snap;
   vtkCellArray* lines = curves->GetLines();
   if (!lines || lines->GetNumberOfCells() == 0)
   {
@@ -247,11 +358,6 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
     }
     return true;
   }
-  // Each sample goes to the corner nearest to it among the mesh faces
-  // nearest to it (rap::CurveSnap's NearestCorner). Every mesh edge may carry
-  // a curve; the curves snap to vertices, not edges, so no edge of a strip or
-  // fan is avoided. Curves made on this mesh (vtkCrestLines) say which face
-  // each segment lies in: no search then.
   if (!rap::CheckPointIds(curves, error))
   {
     return false;
@@ -270,98 +376,25 @@ bool vtkTensorFieldPropagate::SnapCurves(vtkPolyData* curves, Core& core, std::s
     core.Surface,
     edgeArray ? edgeArray->GetName() : nullptr,
     weightArray ? weightArray->GetName() : nullptr);
-  auto location = [&locations](vtkIdType id) {
-    return locations.empty() ? rap::MeshLocation() : locations[id];
-  };
-
   const double tolerance = this->CurveTolerance * mesh.BoundsDiagonal();
   // A point farther than this is an error anyway: the search stops there.
-  const double reach = 2.0 * tolerance + mesh.BoundsDiagonal();
-  const double step = 0.5 * mesh.MeanEdgeLength();
+  CurveSampler sampler{ *core.Snap, locations, this->CurveTolerance, mesh.BoundsDiagonal(),
+    tolerance, 2.0 * tolerance + mesh.BoundsDiagonal(), 0.5 * mesh.MeanEdgeLength() };
   auto it = vtk::TakeSmartPointer(lines->NewIterator());
   vtkIdType line = 0;
   std::vector<rap::Vec3> polyline;
-  std::vector<int> around;
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++line)
+  bool ok = true;
+  for (it->GoToFirstCell(); ok && !it->IsDoneWithTraversal(); it->GoToNextCell(), ++line)
   {
     vtkIdType n;
     const vtkIdType* ids;
     it->GetCurrentCell(n, ids);
-    polyline.resize(static_cast<size_t>(n));
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      curves->GetPoint(ids[k], polyline[k].data());
-      if (!polyline[k].allFinite())
-      {
-        error = "point " + std::to_string(ids[k]) + " of constraint curve " + std::to_string(line) +
-          " has a NaN or infinite coordinate";
-        return false;
-      }
-      const int face = snap.LocationFace(location(ids[k]));
-      // A located point is no farther from the surface than from its
-      // location (which is on the faces searched around it): no search then.
-      if (face >= 0 && (polyline[k] - snap.LocationPoint(location(ids[k]))).norm() <= tolerance)
-      {
-        continue;
-      }
-      const double distance = face >= 0 ? snap.DistanceAroundFace(polyline[k], face)
-                                        : snap.Nearest(polyline[k], reach).Distance;
-      if (distance > tolerance)
-      {
-        error = "point " + std::to_string(ids[k]) + " of constraint curve " + std::to_string(line) +
-                " is " + rap::CurveTooFar(distance, this->CurveTolerance, mesh.BoundsDiagonal());
-        return false;
-      }
-    }
-    // Samples every half edge length, both ends included; a point between
-    // two segments is the end sample of one and the first of the next: it
-    // is snapped once and gives both segments' tangents.
-    int previousEnd = -1;
-    for (vtkIdType k = 0; k + 1 < n; ++k)
-    {
-      const rap::Vec3 tangent = polyline[k + 1] - polyline[k];
-      const double length = tangent.norm();
-      if (!(length > 0.0))
-      {
-        continue;
-      }
-      const int face = snap.SegmentFace(location(ids[k]), location(ids[k + 1]));
-      ++this->NumberOfCurveSegments;
-      if (face >= 0)
-      {
-        ++this->NumberOfLocatedCurveSegments;
-        snap.FacesAround(face, around);
-      }
-      const int samples = static_cast<int>(std::ceil(length / step));
-      for (int s = 0; s <= samples; ++s)
-      {
-        if (s == 0 && previousEnd >= 0)
-        {
-          core.Propagation->AddCurveSample(previousEnd, tangent);
-          continue;
-        }
-        double distance;
-        const rap::Vec3 x = polyline[k] + (static_cast<double>(s) / samples) * tangent;
-        const int vertex = face >= 0 ? snap.NearestCornerAmong(x, around, distance)
-                                     : snap.NearestCorner(x, distance, reach);
-        if (distance > tolerance)
-        {
-          // A chord that cuts through the surface: where it snaps to is
-          // arbitrary, so say so rather than guess.
-          std::ostringstream text;
-          text << "the segment between points " << ids[k] << " and " << ids[k + 1]
-               << " of constraint curve " << line << " leaves the surface by " << distance
-               << ", farther than the tolerance " << tolerance
-               << "; give the curve more points along the surface";
-          error = text.str();
-          return false;
-        }
-        core.Propagation->AddCurveSample(vertex, tangent);
-        previousEnd = vertex;
-      }
-    }
+    ok = sampler.ReadLine(curves, n, ids, line, polyline, error) &&
+      sampler.SampleLine(polyline, ids, line, *core.Propagation, error);
   }
-  return true;
+  this->NumberOfCurveSegments += sampler.Segments;
+  this->NumberOfLocatedCurveSegments += sampler.LocatedSegments;
+  return ok;
 }
 
 void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output)
@@ -421,6 +454,25 @@ void vtkTensorFieldPropagate::FillOutput(vtkPolyData* input, const Core& core, v
   output->GetCellData()->AddArray(index);
 }
 
+void vtkTensorFieldPropagate::SetCoreOptions(Core& core) const
+{
+  rap::FieldPropagation::Options& options = core.Propagation->GetOptions();
+  options.Symmetry = this->Symmetry;
+  options.Unconstrained = this->Fallback == FALLBACK_NONE
+    ? rap::FieldPropagation::Fallback::None
+    : (this->Fallback == FALLBACK_PRINCIPAL_CURVATURE ? rap::FieldPropagation::Fallback::Curvature
+                                                      : rap::FieldPropagation::Fallback::Smoothest);
+  options.SoftGuidance = this->SoftGuidance;
+  options.SmoothingWeight = this->SmoothingWeight;
+  options.Method = this->Solver == SOLVER_DIRECT
+    ? rap::FieldPropagation::Solver::Direct
+    : (this->Solver == SOLVER_MULTILEVEL ? rap::FieldPropagation::Solver::Multilevel
+                                         : rap::FieldPropagation::Solver::Automatic);
+  options.DirectMaximumSize = this->DirectSolverMaximumSize;
+  options.Tolerance = this->SolverTolerance;
+  options.MaximumIterations = this->MaximumIterations;
+}
+
 int vtkTensorFieldPropagate::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -457,21 +509,7 @@ int vtkTensorFieldPropagate::RequestData(
   }
   this->UpdateProgress(0.1);
 
-  rap::FieldPropagation::Options& options = core.Propagation->GetOptions();
-  options.Symmetry = this->Symmetry;
-  options.Unconstrained = this->Fallback == FALLBACK_NONE
-    ? rap::FieldPropagation::Fallback::None
-    : (this->Fallback == FALLBACK_PRINCIPAL_CURVATURE ? rap::FieldPropagation::Fallback::Curvature
-                                                      : rap::FieldPropagation::Fallback::Smoothest);
-  options.SoftGuidance = this->SoftGuidance;
-  options.SmoothingWeight = this->SmoothingWeight;
-  options.Method = this->Solver == SOLVER_DIRECT
-    ? rap::FieldPropagation::Solver::Direct
-    : (this->Solver == SOLVER_MULTILEVEL ? rap::FieldPropagation::Solver::Multilevel
-                                         : rap::FieldPropagation::Solver::Automatic);
-  options.DirectMaximumSize = this->DirectSolverMaximumSize;
-  options.Tolerance = this->SolverTolerance;
-  options.MaximumIterations = this->MaximumIterations;
+  this->SetCoreOptions(core);
 
   if (!this->ReadInputArrays(input, core, error))
   {
@@ -507,8 +545,6 @@ int vtkTensorFieldPropagate::RequestData(
   const rap::FieldPropagation::Statistics& statistics = core.Propagation->GetStatistics();
   this->SolveSeconds =
     statistics.AssemblySeconds + statistics.SetupSeconds + statistics.SolveSeconds;
-
-
   this->SetProgressText("output");
   this->FillOutput(input, core, output);
   release.Keep();

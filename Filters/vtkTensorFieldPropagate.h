@@ -350,6 +350,8 @@ private:
   std::unique_ptr<Core> Cache;
   /** Core for this input: the kept one if it is still valid, else a new one (null on error). */
   Core* SurfaceCore(vtkPolyData* input, std::string& error);
+  /** The core's propagation options from this filter's settings. */
+  void SetCoreOptions(Core& core) const;
   bool ReadInputArrays(vtkPolyData* input, Core& core, std::string& error);
   bool SnapCurves(vtkPolyData* curves, Core& core, std::string& error);
   void FillOutput(vtkPolyData* input, const Core& core, vtkPolyData* output);
