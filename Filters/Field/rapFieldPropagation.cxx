@@ -176,6 +176,45 @@ std::vector<Eigen::Matrix3d> NormalCycleTensors(const SurfaceMesh& mesh)
   }
   return t;
 }
+
+// A deterministic, intrinsic start for the smoothest field's eigensolver (it
+// depends on vertex ids only), so that moving the mesh moves the field with
+// it: phases from the fractional parts of multiples of irrational numbers,
+// one per block column.
+Eigen::MatrixXcd IntrinsicStart(const std::vector<int>& vertices, int blockSize)
+{
+  static const double kIrrational[] = { 0.6180339887498949,
+    0.4142135623730950,
+    0.7320508075688772,
+    0.2360679774997897,
+    0.6457513110645906,
+    0.3166247903554 };
+  const int n = static_cast<int>(vertices.size());
+  Eigen::MatrixXcd block(n, blockSize);
+  for (int j = 0; j < blockSize; ++j)
+  {
+    const double g = kIrrational[j % 6] + 0.1 * (j / 6);
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = std::fmod(g * vertices[k], 1.0);
+      block(k, j) = std::polar(1.0, 2.0 * rap::Pi * t);
+    }
+  }
+  return block;
+}
+
+// An eigenvector has no phase of its own, and a phase turns the whole field
+// (by arg / N): take that of the start's M-projection onto it, the limit of
+// inverse iteration from the same start (its first column), so that both
+// solvers agree.
+void AlignPhase(const Eigen::VectorXd& mass, const Eigen::MatrixXcd& start, Vector& x)
+{
+  const Complex projection = (mass.cast<Complex>().cwiseProduct(x)).dot(start.col(0));
+  if (std::abs(projection) > 0.0)
+  {
+    x *= projection / std::abs(projection);
+  }
+}
 }
 
 FieldPropagation::FieldPropagation(const SurfaceMesh& mesh)
@@ -233,11 +272,9 @@ void FieldPropagation::Report(double fraction) const
   }
 }
 
-bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
-  std::vector<Complex>& guide, std::vector<double>& guideWeight, std::string& error)
+bool FieldPropagation::CheckData(std::string& error) const
 {
-  const SurfaceMesh& mesh = this->Mesh;
-  const int nv = mesh.NumberOfVertices();
+  const int nv = this->Mesh.NumberOfVertices();
   const int n = this->Settings.Symmetry;
   const bool vectors = !this->DataVectors.empty();
   const bool tensors = !this->DataTensors.empty();
@@ -265,19 +302,15 @@ bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
       std::to_string(nv) + " points";
     return false;
   }
-  for (const auto& c : this->Explicit)
-  {
-    if (c.first < 0 || c.first >= nv || !mesh.IsUsedVertex(c.first))
-    {
-      error = "a constraint refers to point " + std::to_string(c.first) +
-        ", which is not a vertex of the surface";
-      return false;
-    }
-    this->Hard[c.first] = 1;
-    hardValue[c.first] = c.second;
-  }
+  return true;
+}
 
-  // Curve samples: the mean power form of the projected unit tangents.
+bool FieldPropagation::CurveConstraints(std::vector<Complex>& hardValue, std::string& error)
+{
+  // The mean power form of the projected unit tangents.
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  const int n = this->Settings.Symmetry;
   std::vector<Complex> sum(nv, 0.0);
   std::vector<int> count(nv, 0);
   for (const auto& sample : this->CurveSamples)
@@ -303,6 +336,36 @@ bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
       this->Hard[v] = 1;
       hardValue[v] = sum[v] / static_cast<double>(count[v]);
     }
+  }
+  return true;
+}
+
+bool FieldPropagation::CollectConstraints(std::vector<Complex>& hardValue,
+  std::vector<Complex>& guide, std::vector<double>& guideWeight, std::string& error)
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  const int n = this->Settings.Symmetry;
+  const bool vectors = !this->DataVectors.empty();
+  const bool tensors = !this->DataTensors.empty();
+  if (!this->CheckData(error))
+  {
+    return false;
+  }
+  for (const auto& c : this->Explicit)
+  {
+    if (c.first < 0 || c.first >= nv || !mesh.IsUsedVertex(c.first))
+    {
+      error = "a constraint refers to point " + std::to_string(c.first) +
+        ", which is not a vertex of the surface";
+      return false;
+    }
+    this->Hard[c.first] = 1;
+    hardValue[c.first] = c.second;
+  }
+  if (!this->CurveConstraints(hardValue, error))
+  {
+    return false;
   }
 
   if (vectors || tensors)
@@ -429,6 +492,63 @@ int FieldPropagation::ClassifyComponents(std::vector<Complex>& guide,
   return undetermined;
 }
 
+bool FieldPropagation::CheckFallback(int undetermined, int components, std::string& error) const
+{
+  const int n = this->Settings.Symmetry;
+  if (undetermined > 0 && this->Settings.Unconstrained == Fallback::None)
+  {
+    if (undetermined == components)
+    {
+      error = "there is nothing to propagate: no constraint curves, no data array and no "
+              "fallback (choose the smoothest field or principal curvature alignment)";
+    }
+    else
+    {
+      error = std::to_string(undetermined) + " of the surface's " + std::to_string(components) +
+        " connected components have no constraint and the fallback is None";
+    }
+    return false;
+  }
+  const bool curvature = undetermined > 0 && this->Settings.Unconstrained == Fallback::Curvature;
+  if (curvature && n % 2 != 0)
+  {
+    error = "principal curvature directions have no sign, so they cannot guide a field of "
+            "symmetry order " +
+      std::to_string(n) + " (use the smoothest fallback, or N = 2 or 4)";
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::vector<int>> FieldPropagation::ApplyFallback(bool curvature,
+  const std::vector<std::vector<int>>& loose, std::vector<char>& determined,
+  std::vector<Complex>& guide, std::vector<double>& guideWeight)
+{
+  const std::vector<Eigen::Matrix3d> tensors =
+    curvature ? NormalCycleTensors(this->Mesh) : std::vector<Eigen::Matrix3d>();
+  std::vector<std::vector<int>> smoothest;
+  for (size_t c = 0; c < determined.size(); ++c)
+  {
+    if (determined[c])
+    {
+      continue;
+    }
+    ++this->Stats.FallbackComponents;
+    if (curvature && this->CurvatureGuidance(loose[c], tensors, guide, guideWeight))
+    {
+      determined[c] = 1;
+      continue;
+    }
+    if (curvature)
+    {
+      this->Warn("a surface component has no curvature anisotropy (it is flat or "
+                 "umbilic); it got the smoothest field instead");
+    }
+    smoothest.push_back(loose[c]);
+  }
+  return smoothest;
+}
+
 bool FieldPropagation::Solve(std::string& error)
 {
   const SurfaceMesh& mesh = this->Mesh;
@@ -464,50 +584,13 @@ bool FieldPropagation::Solve(std::string& error)
   const int undetermined =
     this->ClassifyComponents(guide, guideWeight, component, determined, loose);
   const int components = static_cast<int>(determined.size());
-  if (undetermined > 0 && this->Settings.Unconstrained == Fallback::None)
+  if (!this->CheckFallback(undetermined, components, error))
   {
-    if (undetermined == components)
-    {
-      error = "there is nothing to propagate: no constraint curves, no data array and no "
-              "fallback (choose the smoothest field or principal curvature alignment)";
-    }
-    else
-    {
-      error = std::to_string(undetermined) + " of the surface's " + std::to_string(components) +
-        " connected components have no constraint and the fallback is None";
-    }
     return false;
   }
   const bool curvature = undetermined > 0 && this->Settings.Unconstrained == Fallback::Curvature;
-  if (curvature && n % 2 != 0)
-  {
-    error = "principal curvature directions have no sign, so they cannot guide a field of "
-            "symmetry order " +
-      std::to_string(n) + " (use the smoothest fallback, or N = 2 or 4)";
-    return false;
-  }
-  const std::vector<Eigen::Matrix3d> tensors =
-    curvature ? NormalCycleTensors(mesh) : std::vector<Eigen::Matrix3d>();
-  std::vector<std::vector<int>> smoothest;
-  for (int c = 0; c < components; ++c)
-  {
-    if (determined[c])
-    {
-      continue;
-    }
-    ++this->Stats.FallbackComponents;
-    if (curvature && this->CurvatureGuidance(loose[c], tensors, guide, guideWeight))
-    {
-      determined[c] = 1;
-      continue;
-    }
-    if (curvature)
-    {
-      this->Warn("a surface component has no curvature anisotropy (it is flat or "
-                 "umbilic); it got the smoothest field instead");
-    }
-    smoothest.push_back(loose[c]);
-  }
+  const std::vector<std::vector<int>> smoothest =
+    this->ApplyFallback(curvature, loose, determined, guide, guideWeight);
   for (int v = 0; v < nv; ++v)
   {
     this->Stats.ConstrainedVertices += this->Hard[v] ? 1 : 0;
@@ -609,42 +692,61 @@ bool FieldPropagation::SolveLinear(const std::vector<char>& unknown,
   return true;
 }
 
+struct FieldPropagation::SmoothestProblem
+{
+  Matrix A;
+  Matrix Shifted;
+  Eigen::VectorXd Mass;
+  double Shift = 0.0;
+};
+
+FieldPropagation::SmoothestProblem FieldPropagation::AssembleSmoothest(
+  const std::vector<int>& vertices)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const SurfaceMesh& mesh = this->Mesh;
+  const int nv = mesh.NumberOfVertices();
+  const int n = static_cast<int>(vertices.size());
+  std::vector<int> index(nv, -1);
+  SmoothestProblem problem;
+  problem.Mass.resize(n);
+  for (int k = 0; k < n; ++k)
+  {
+    index[vertices[k]] = k;
+    problem.Mass[k] = mesh.VertexArea(vertices[k]);
+  }
+  problem.A = Assemble(this->Frames, this->Settings.Symmetry, index, n, {}, this->Z, nullptr);
+  double diagonal = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    diagonal += problem.A.coeff(k, k).real();
+  }
+  problem.Shift = 1e-6 * diagonal / problem.Mass.sum();
+  problem.Shifted = problem.A;
+  for (int k = 0; k < n; ++k)
+  {
+    problem.Shifted.coeffRef(k, k) += problem.Shift * problem.Mass[k];
+  }
+  this->Stats.AssemblySeconds += Seconds(start);
+  this->Stats.Unknowns += n;
+  return problem;
+}
+
 bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::string& error)
 {
   // Smallest eigenvector of A z = mu M z by block LOBPCG (rap::SmallestEigenvector),
   // preconditioned by the factorisation or a V-cycle of A + eps M. eps, tiny
   // next to the largest eigenvalues (about diag(A) / M), only makes the
   // matrix definite where A has a kernel (a flat disk: uniform fields).
-  const SurfaceMesh& mesh = this->Mesh;
-  const int nv = mesh.NumberOfVertices();
   const int n = static_cast<int>(vertices.size());
-  std::vector<int> index(nv, -1);
-  Eigen::VectorXd mass(n);
-  for (int k = 0; k < n; ++k)
-  {
-    index[vertices[k]] = k;
-    mass[k] = mesh.VertexArea(vertices[k]);
-  }
-  auto start = std::chrono::steady_clock::now();
-  const Matrix a = Assemble(this->Frames, this->Settings.Symmetry, index, n, {}, this->Z, nullptr);
-  double diagonal = 0.0;
-  for (int k = 0; k < n; ++k)
-  {
-    diagonal += a.coeff(k, k).real();
-  }
-  const double eps = 1e-6 * diagonal / mass.sum();
-  Matrix shifted = a;
-  for (int k = 0; k < n; ++k)
-  {
-    shifted.coeffRef(k, k) += eps * mass[k];
-  }
-  this->Stats.AssemblySeconds += Seconds(start);
-  this->Stats.Unknowns += n;
+  SmoothestProblem problem = this->AssembleSmoothest(vertices);
+  const Matrix& a = problem.A;
+  const Eigen::VectorXd& mass = problem.Mass;
 
-  start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   const bool multilevel = this->Settings.UseMultilevel(n);
   SystemSolver solver;
-  if (!solver.Setup(std::move(shifted), multilevel, this->Settings, nullptr, error))
+  if (!solver.Setup(std::move(problem.Shifted), multilevel, this->Settings, nullptr, error))
   {
     return false;
   }
@@ -656,34 +758,16 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
   }
   start = std::chrono::steady_clock::now();
 
-  // A deterministic, intrinsic start (it depends on vertex ids only), so that
-  // moving the mesh moves the field with it: phases from the fractional
-  // parts of multiples of irrational numbers, one per block column.
   EigenOptions eigen;
   const int blockSize = std::max(1, std::min(this->Settings.SmoothestBlockSize, n));
-  eigen.Shift = eps;
+  eigen.Shift = problem.Shift;
   eigen.Tolerance = 1e-6;
   eigen.MaximumIterations = 200;
   const double tolerance = eigen.Tolerance;
   eigen.Monitor = [this, tolerance](int, double residual) {
     this->Report(0.3 + 0.65 * std::log(std::max(residual, tolerance)) / std::log(tolerance));
   };
-  static const double kIrrational[] = { 0.6180339887498949,
-    0.4142135623730950,
-    0.7320508075688772,
-    0.2360679774997897,
-    0.6457513110645906,
-    0.3166247903554 };
-  Eigen::MatrixXcd block(n, blockSize);
-  for (int j = 0; j < blockSize; ++j)
-  {
-    const double g = kIrrational[j % 6] + 0.1 * (j / 6);
-    for (int k = 0; k < n; ++k)
-    {
-      const double t = std::fmod(g * vertices[k], 1.0);
-      block(k, j) = std::polar(1.0, 2.0 * rap::Pi * t);
-    }
-  }
+  const Eigen::MatrixXcd block = IntrinsicStart(vertices, blockSize);
   auto precondition = [&solver, multilevel](const Vector& r, Vector& z) {
     if (multilevel)
     {
@@ -710,14 +794,7 @@ bool FieldPropagation::SolveSmoothest(const std::vector<int>& vertices, std::str
   {
     return false;
   }
-  // An eigenvector has no phase of its own, and a phase turns the whole field
-  // (by arg / N): take that of the start's M-projection onto it, the limit of
-  // inverse iteration from the same start, so that both solvers agree.
-  const Complex projection = (mass.cast<Complex>().cwiseProduct(x)).dot(block.col(0));
-  if (std::abs(projection) > 0.0)
-  {
-    x *= projection / std::abs(projection);
-  }
+  AlignPhase(mass, block, x);
   this->Stats.Iterations += result.Iterations;
   if (!result.Converged)
   {

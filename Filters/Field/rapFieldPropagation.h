@@ -159,6 +159,21 @@ public:
   ///@}
 
 private:
+  /** The smoothest field's problem on one component: A z = mu M z, and A + Shift M. */
+  struct SmoothestProblem;
+
+  /** The data field's and the mask's sizes against the mesh and the symmetry order. */
+  bool CheckData(std::string& error) const;
+  /** Curve samples become hard constraints: the mean power form of their unit tangents. */
+  bool CurveConstraints(std::vector<Complex>& hardValue, std::string& error);
+  /** Whether the fallback can handle the undetermined components; false with error if not. */
+  bool CheckFallback(int undetermined, int components, std::string& error) const;
+  /** Per undetermined component: curvature guidance, else the smoothest field (its vertices). */
+  std::vector<std::vector<int>> ApplyFallback(bool curvature,
+    const std::vector<std::vector<int>>& loose, std::vector<char>& determined,
+    std::vector<Complex>& guide, std::vector<double>& guideWeight);
+  /** Assembles the smoothest field's operator, mass and shift on the given vertices. */
+  SmoothestProblem AssembleSmoothest(const std::vector<int>& vertices);
   bool CollectConstraints(std::vector<Complex>& hardValue, std::vector<Complex>& guide,
     std::vector<double>& guideWeight, std::string& error);
   /** Undetermined components (with their vertices in loose); returns their count. */
