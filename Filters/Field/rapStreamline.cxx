@@ -152,6 +152,87 @@ void EraseShortLoops(std::vector<int>& path, int loop)
   }
   path.swap(kept);
 }
+
+// Where a streamline is: inside Face (entered over half-edge Entry, -1 when
+// it entered from a vertex), at Point, heading along Heading.
+struct Walk
+{
+  int Face = -1, Entry = -1;
+  Vec3 Point, Heading;
+
+  // Into the fan face of vertex v that holds direction d, just inside it (a
+  // line through a vertex, as one along the mesh's edges is, goes on there).
+  bool Enter(const SurfaceMesh& mesh, int v, const Vec3& d)
+  {
+    this->Face = mesh.IsUsedVertex(v) ? StartFace(mesh, v, d) : -1;
+    if (this->Face < 0)
+    {
+      return false;
+    }
+    const Triangle& t = mesh.Face(this->Face);
+    this->Point = 0.999 * mesh.Point(v) +
+      0.001 * (mesh.Point(t[0]) + mesh.Point(t[1]) + mesh.Point(t[2])) / 3.0;
+    const Vec3& n = mesh.FaceNormal(this->Face);
+    this->Heading = d - d.dot(n) * n;
+    this->Heading = this->Heading.norm() > 0.0 ? Vec3(this->Heading.normalized()) : this->Heading;
+    this->Entry = -1;
+    return true;
+  }
+
+  // Over the hinge of half-edge h, left at q heading along w, into the next face.
+  void Cross(const SurfaceMesh& mesh, int h, const Vec3& q, const Vec3& w)
+  {
+    const int twin = mesh.Twin(h);
+    const int g = SurfaceMesh::FaceOf(twin);
+    const Vec3 e = (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).normalized();
+    this->Heading =
+      w.dot(e) * e + w.dot(mesh.FaceNormal(this->Face).cross(e)) * mesh.FaceNormal(g).cross(e);
+    this->Heading.normalize();
+    this->Point = q;
+    this->Face = g;
+    this->Entry = twin;
+  }
+};
+
+// One step across the walk's face.
+struct Step
+{
+  int Edge = -1;       // the half-edge it leaves by, -1 if none
+  Vec3 Heading;        // the field's heading it took
+  double Length = 0.0; // from the walk's point to Exit
+  Vec3 Exit;
+  double Along = 0.5; // Exit's parameter along Edge
+};
+
+// Midpoint rule: the heading at the start of the step, then at its middle
+// (taken when it leaves the face too and does not turn back; its exit's
+// length and point stand either way).
+Step MidpointStep(
+  const SurfaceMesh& mesh, const std::vector<Vec3>& field, int symmetry, const Walk& at)
+{
+  Step step;
+  const int f = at.Face;
+  step.Heading = FieldAt(mesh, field, f, at.Point, at.Heading, symmetry);
+  step.Edge = step.Heading.squaredNorm() > 0.0
+    ? Exit(mesh, f, at.Point, step.Heading, at.Entry, step.Length, step.Exit, step.Along)
+    : -1;
+  if (step.Edge >= 0)
+  {
+    const Vec3 wm =
+      FieldAt(mesh, field, f, at.Point + 0.5 * step.Length * step.Heading, step.Heading, symmetry);
+    double um = 0.5;
+    const int hm = wm.squaredNorm() > 0.0
+      ? Exit(mesh, f, at.Point, wm, at.Entry, step.Length, step.Exit, um)
+      : -1;
+    if (hm >= 0 && wm.dot(at.Heading) > -0.5)
+    {
+      step.Edge = hm;
+      step.Heading = wm;
+      step.Along = um;
+    }
+  }
+  return step;
+}
 }
 
 Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& field, int start,
@@ -160,24 +241,9 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
   Streamline line;
   line.Points.push_back(mesh.Point(start));
   line.Vertices.push_back(start);
-  int f = -1, entry = -1;
-  Vec3 p, dir = heading;
-  // Into the fan face of vertex v that holds direction d, just inside it (a
-  // line through a vertex, as one along the mesh's edges is, goes on there).
-  auto enter = [&](int v, const Vec3& d) {
-    f = mesh.IsUsedVertex(v) ? StartFace(mesh, v, d) : -1;
-    if (f < 0)
-    {
-      return false;
-    }
-    const Triangle& t = mesh.Face(f);
-    p = 0.999 * mesh.Point(v) + 0.001 * (mesh.Point(t[0]) + mesh.Point(t[1]) + mesh.Point(t[2])) / 3.0;
-    dir = d - d.dot(mesh.FaceNormal(f)) * mesh.FaceNormal(f);
-    dir = dir.norm() > 0.0 ? Vec3(dir.normalized()) : dir;
-    entry = -1;
-    return true;
-  };
-  if (!enter(start, heading))
+  Walk at;
+  at.Heading = heading;
+  if (!at.Enter(mesh, start, heading))
   {
     line.Reason = Streamline::End::Singular;
     return line;
@@ -189,37 +255,22 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
   std::unordered_set<int> visited;
   for (int faces = 0; faces < options.MaximumFaces; ++faces)
   {
-    if (!visited.insert(f).second)
+    if (!visited.insert(at.Face).second)
     {
       line.Reason = Streamline::End::Singular;
       break;
     }
-    line.Faces.push_back(f);
-    // Midpoint rule: the heading at the start of the step, then at its middle.
-    Vec3 w = FieldAt(mesh, field, f, p, dir, options.Symmetry);
-    double s = 0.0, u = 0.5;
-    Vec3 q;
-    int h = w.squaredNorm() > 0.0 ? Exit(mesh, f, p, w, entry, s, q, u) : -1;
-    if (h >= 0)
-    {
-      const Vec3 wm = FieldAt(mesh, field, f, p + 0.5 * s * w, w, options.Symmetry);
-      double um = 0.5;
-      const int hm = wm.squaredNorm() > 0.0 ? Exit(mesh, f, p, wm, entry, s, q, um) : -1;
-      if (hm >= 0 && wm.dot(dir) > -0.5)
-      {
-        h = hm;
-        w = wm;
-        u = um;
-      }
-    }
-    if (h < 0 || w.dot(dir) < -0.5)
+    line.Faces.push_back(at.Face);
+    const Step step = MidpointStep(mesh, field, options.Symmetry, at);
+    const int h = step.Edge;
+    if (h < 0 || step.Heading.dot(at.Heading) < -0.5)
     {
       line.Reason = Streamline::End::Singular;
       break;
     }
-    line.Length += s;
-    line.Points.push_back(q);
-    const int v = NearerEnd(mesh, h, q);
+    line.Length += step.Length;
+    line.Points.push_back(step.Exit);
+    const int v = NearerEnd(mesh, h, step.Exit);
     if (v != line.Vertices.back())
     {
       line.Vertices.push_back(v);
@@ -232,24 +283,17 @@ Streamline TraceStreamline(const SurfaceMesh& mesh, const std::vector<Vec3>& fie
                                               : Streamline::End::Stopped;
       break;
     }
-    if (u < 1e-3 || u > 1.0 - 1e-3)
+    if (step.Along < 1e-3 || step.Along > 1.0 - 1e-3)
     {
       // Through a vertex: on from there, into the face that holds the heading.
-      if (!enter(v, w))
+      if (!at.Enter(mesh, v, step.Heading))
       {
         line.Reason = Streamline::End::Singular;
         break;
       }
       continue;
     }
-    // Over the hinge into the next face.
-    const int g = SurfaceMesh::FaceOf(twin);
-    const Vec3 e = (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).normalized();
-    dir = w.dot(e) * e + w.dot(mesh.FaceNormal(f).cross(e)) * mesh.FaceNormal(g).cross(e);
-    dir.normalize();
-    p = q;
-    f = g;
-    entry = twin;
+    at.Cross(mesh, h, step.Exit, step.Heading);
   }
   EraseShortLoops(line.Vertices, 8);
   return line;
