@@ -182,43 +182,52 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
       const int h = order[i];
       bucket.emplace_back(std::max(this->From(h), this->To(h)), h);
     }
-    // Insertion sort: buckets hold about six half-edges.
-    for (size_t i = 1; i < bucket.size(); ++i)
+    if (!this->PairBucket(bucket, error))
     {
-      const std::pair<int, int> key = bucket[i];
-      size_t j = i;
-      for (; j > 0 && key < bucket[j - 1]; --j)
-      {
-        bucket[j] = bucket[j - 1];
-      }
-      bucket[j] = key;
+      return false;
     }
-    for (size_t i = 0; i < bucket.size();)
+  }
+  return true;
+}
+
+bool SurfaceMesh::PairBucket(std::vector<std::pair<int, int>>& bucket, std::string& error)
+{
+  // Insertion sort: buckets hold about six half-edges.
+  for (size_t i = 1; i < bucket.size(); ++i)
+  {
+    const std::pair<int, int> key = bucket[i];
+    size_t j = i;
+    for (; j > 0 && key < bucket[j - 1]; --j)
     {
-      size_t j = i + 1;
-      while (j < bucket.size() && bucket[j].first == bucket[i].first)
-      {
-        ++j;
-      }
-      const int h = bucket[i].second;
-      if (j - i > 2)
-      {
-        error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
-          std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
-        return false;
-      }
-      const int e = static_cast<int>(this->EdgeHalfEdge.size());
-      this->EdgeHalfEdge.push_back(h);
-      this->HalfEdgeEdge[h] = e;
-      if (j - i == 2)
-      {
-        const int g = bucket[i + 1].second;
-        this->HalfEdgeTwin[h] = g;
-        this->HalfEdgeTwin[g] = h;
-        this->HalfEdgeEdge[g] = e;
-      }
-      i = j;
+      bucket[j] = bucket[j - 1];
     }
+    bucket[j] = key;
+  }
+  for (size_t i = 0; i < bucket.size();)
+  {
+    size_t j = i + 1;
+    while (j < bucket.size() && bucket[j].first == bucket[i].first)
+    {
+      ++j;
+    }
+    const int h = bucket[i].second;
+    if (j - i > 2)
+    {
+      error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
+        std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
+      return false;
+    }
+    const int e = static_cast<int>(this->EdgeHalfEdge.size());
+    this->EdgeHalfEdge.push_back(h);
+    this->HalfEdgeEdge[h] = e;
+    if (j - i == 2)
+    {
+      const int g = bucket[i + 1].second;
+      this->HalfEdgeTwin[h] = g;
+      this->HalfEdgeTwin[g] = h;
+      this->HalfEdgeEdge[g] = e;
+    }
+    i = j;
   }
   return true;
 }
@@ -345,46 +354,54 @@ bool SurfaceMesh::BuildFans(std::string& error)
         std::to_string(boundaryStarts) + " separate fans";
       return false;
     }
-    const int begin = this->SpokeStart[v];
-    const int count = this->SpokeStart[v + 1] - begin - this->Boundary[v];
-    if (count == 0)
+    if (!this->WalkFan(v, fanStart[v], error))
     {
-      continue;
-    }
-    const int start = fanStart[v];
-    int h = start;
-    int last = -1;
-    int size = 0;
-    do
-    {
-      if (size < count)
-      {
-        this->SpokeVertex[begin + size] = this->To(h);
-        this->SpokeFaceIds[begin + size] = FaceOf(h);
-      }
-      ++size;
-      const int back = this->HalfEdgeTwin[Prev(h)];
-      if (back < 0)
-      {
-        last = Prev(h);
-        break;
-      }
-      h = back;
-    } while (h != start && size <= count);
-    // A boundary vertex's walk ends on its incoming boundary edge, an
-    // interior one's back at its start (see OrientConsistently: every
-    // interior edge has one half-edge each way).
-    if (size != count || (last >= 0) != (this->Boundary[v] != 0))
-    {
-      error = "non-manifold vertex " + std::to_string(v) +
-        ": its triangles do not form one fan around it";
       return false;
     }
-    if (last >= 0)
+  }
+  return true;
+}
+
+bool SurfaceMesh::WalkFan(int v, int start, std::string& error)
+{
+  const int begin = this->SpokeStart[v];
+  const int count = this->SpokeStart[v + 1] - begin - this->Boundary[v];
+  if (count == 0)
+  {
+    return true;
+  }
+  int h = start;
+  int last = -1;
+  int size = 0;
+  do
+  {
+    if (size < count)
     {
-      this->SpokeVertex[begin + count] = this->From(last);
-      this->SpokeFaceIds[begin + count] = -1;
+      this->SpokeVertex[begin + size] = this->To(h);
+      this->SpokeFaceIds[begin + size] = FaceOf(h);
     }
+    ++size;
+    const int back = this->HalfEdgeTwin[Prev(h)];
+    if (back < 0)
+    {
+      last = Prev(h);
+      break;
+    }
+    h = back;
+  } while (h != start && size <= count);
+  // A boundary vertex's walk ends on its incoming boundary edge, an
+  // interior one's back at its start (see OrientConsistently: every
+  // interior edge has one half-edge each way).
+  if (size != count || (last >= 0) != (this->Boundary[v] != 0))
+  {
+    error = "non-manifold vertex " + std::to_string(v) +
+      ": its triangles do not form one fan around it";
+    return false;
+  }
+  if (last >= 0)
+  {
+    this->SpokeVertex[begin + count] = this->From(last);
+    this->SpokeFaceIds[begin + count] = -1;
   }
   return true;
 }
@@ -451,57 +468,61 @@ void SurfaceMesh::BuildVertexGeometry()
   {
     const double norm = this->VertexNormals[v].norm();
     this->VertexNormals[v] = norm > 0.0 ? Vec3(this->VertexNormals[v] / norm) : Vec3::UnitZ();
-    if (!this->IsUsedVertex(v))
+    if (this->IsUsedVertex(v))
     {
-      continue;
+      this->BuildSpokeAngles(v);
     }
-    const double s = (this->Boundary[v] ? rap::Pi : rap::TwoPi) / this->AngleSums[v];
-    this->AngleScales[v] = s;
-    double theta = 0.0;
-    const int begin = this->SpokeStart[v];
+  }
+}
+
+void SurfaceMesh::BuildSpokeAngles(int v)
+{
+  const double s = (this->Boundary[v] ? rap::Pi : rap::TwoPi) / this->AngleSums[v];
+  this->AngleScales[v] = s;
+  double theta = 0.0;
+  const int begin = this->SpokeStart[v];
+  for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+  {
+    this->SpokeTheta[begin + k] = theta;
+    const int f = this->SpokeFaceIds[begin + k];
+    if (f >= 0)
+    {
+      const Triangle& t = this->Triangles[f];
+      const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      theta += s * this->CornerAngles[3 * f + corner];
+    }
+  }
+  // Angles of the spokes projected to the tangent plane, increasing. A fan
+  // that folds over itself in projection falls back to the frame angles,
+  // which keeps the direction maps bijective.
+  Vec3 b1, b2;
+  this->TangentBasis(v, b1, b2);
+  bool monotone = true;
+  double previous = 0.0;
+  for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+  {
+    const Vec3 e = this->Points[this->Spoke(v, k)] - this->Points[v];
+    double psi = std::atan2(e.dot(b2), e.dot(b1));
+    if (psi < 0.0)
+    {
+      psi += rap::TwoPi;
+    }
+    if (k == 0)
+    {
+      psi = 0.0;
+    }
+    else if (!(psi > previous))
+    {
+      monotone = false;
+    }
+    this->SpokePsi[begin + k] = psi;
+    previous = psi;
+  }
+  if (!monotone)
+  {
     for (int k = 0; k < this->NumberOfSpokes(v); ++k)
     {
-      this->SpokeTheta[begin + k] = theta;
-      const int f = this->SpokeFaceIds[begin + k];
-      if (f >= 0)
-      {
-        const Triangle& t = this->Triangles[f];
-        const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        theta += s * this->CornerAngles[3 * f + corner];
-      }
-    }
-    // Angles of the spokes projected to the tangent plane, increasing. A fan
-    // that folds over itself in projection falls back to the frame angles,
-    // which keeps the direction maps bijective.
-    Vec3 b1, b2;
-    this->TangentBasis(v, b1, b2);
-    bool monotone = true;
-    double previous = 0.0;
-    for (int k = 0; k < this->NumberOfSpokes(v); ++k)
-    {
-      const Vec3 e = this->Points[this->Spoke(v, k)] - this->Points[v];
-      double psi = std::atan2(e.dot(b2), e.dot(b1));
-      if (psi < 0.0)
-      {
-        psi += rap::TwoPi;
-      }
-      if (k == 0)
-      {
-        psi = 0.0;
-      }
-      else if (!(psi > previous))
-      {
-        monotone = false;
-      }
-      this->SpokePsi[begin + k] = psi;
-      previous = psi;
-    }
-    if (!monotone)
-    {
-      for (int k = 0; k < this->NumberOfSpokes(v); ++k)
-      {
-        this->SpokePsi[begin + k] = this->SpokeTheta[begin + k];
-      }
+      this->SpokePsi[begin + k] = this->SpokeTheta[begin + k];
     }
   }
 }

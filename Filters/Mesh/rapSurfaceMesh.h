@@ -46,6 +46,7 @@
 #include <array>
 #include <complex>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rap
@@ -208,10 +209,16 @@ public:
 
 private:
   bool BuildConnectivity(std::string& error);
+  /** Sorts one bucket of (larger vertex, half-edge) keys and numbers and twins its edges. */
+  bool PairBucket(std::vector<std::pair<int, int>>& bucket, std::string& error);
   bool OrientConsistently(std::string& error);
   bool BuildFans(std::string& error);
+  /** Vertex v's spokes, walked through the twins from half-edge start; false if no one fan. */
+  bool WalkFan(int v, int start, std::string& error);
   void BuildFaceGeometry();
   void BuildVertexGeometry();
+  /** Vertex v's angle scale and its spokes' intrinsic (theta) and projected (psi) angles. */
+  void BuildSpokeAngles(int v);
 
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
