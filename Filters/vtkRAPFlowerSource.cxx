@@ -37,6 +37,9 @@ struct Flower
     const double s = std::sin(theta);
     p[2] = this->Height * std::cos(theta) + this->Curl * s * s * (petal - 0.5);
   }
+  // The point at (theta, phi) with its outward unit normal n and its unit
+  // petal direction (along increasing theta), by central differences.
+  void Frame(double theta, double phi, double p[3], double n[3], double dTheta[3]) const;
 };
 
 void Normalize(double v[3])
@@ -49,6 +52,96 @@ void Normalize(double v[3])
     v[2] /= n;
   }
 }
+
+void Flower::Frame(double theta, double phi, double p[3], double n[3], double dTheta[3]) const
+{
+  const double h = 1e-5;
+  double a[3], b[3], c[3], d[3];
+  this->Point(theta, phi, p);
+  this->Point(theta + h, phi, a);
+  this->Point(theta - h, phi, b);
+  this->Point(theta, phi + h, c);
+  this->Point(theta, phi - h, d);
+  double dPhi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    dTheta[k] = a[k] - b[k];
+    dPhi[k] = c[k] - d[k];
+  }
+  // d/dtheta x d/dphi points outwards for theta measured from +Z.
+  n[0] = dTheta[1] * dPhi[2] - dTheta[2] * dPhi[1];
+  n[1] = dTheta[2] * dPhi[0] - dTheta[0] * dPhi[2];
+  n[2] = dTheta[0] * dPhi[1] - dTheta[1] * dPhi[0];
+  Normalize(n);
+  Normalize(dTheta);
+}
+
+// The flower's cells (fans at the poles, quads or triangle pairs between) and
+// their per-corner RAP coordinates from (i, j) grid indices; j is not
+// wrapped, so the last strip ends at t = TilesAround instead of jumping back
+// to 0.
+struct FlowerCells
+{
+  int Nt, Np;
+  double SStep, TStep;
+  vtkNew<vtkCellArray> Polys;
+  vtkNew<vtkFloatArray> Corners;
+
+  vtkIdType Ring(int i, int j) const
+  {
+    return 1 + static_cast<vtkIdType>(i - 1) * this->Np + ((j % this->Np) + this->Np) % this->Np;
+  }
+  void Add(std::initializer_list<vtkIdType> ids,
+    std::initializer_list<std::pair<double, double>> grid)
+  {
+    this->Polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.begin());
+    float c[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    int k = 0;
+    for (const auto& ij : grid)
+    {
+      c[2 * k] = static_cast<float>(ij.first * this->SStep);
+      c[2 * k + 1] = static_cast<float>(ij.second * this->TStep);
+      ++k;
+    }
+    this->Corners->InsertNextTypedTuple(c);
+  }
+  void Build(bool triangles)
+  {
+    const int nt = this->Nt, np = this->Np;
+    const vtkIdType numPoints = static_cast<vtkIdType>(nt - 1) * np + 2;
+    this->Corners->SetName("RAPCornerCoordinates");
+    this->Corners->SetNumberOfComponents(8);
+    for (int j = 0; j < np; ++j)
+    {
+      this->Add({ 0, this->Ring(1, j), this->Ring(1, j + 1) },
+        { { 0, j + 0.5 }, { 1, j }, { 1, j + 1 } });
+    }
+    for (int i = 1; i < nt - 1; ++i)
+    {
+      for (int j = 0; j < np; ++j)
+      {
+        // Counter-clockwise seen from outside: down the meridian, then around.
+        const vtkIdType q[4] = { this->Ring(i, j), this->Ring(i + 1, j),
+          this->Ring(i + 1, j + 1), this->Ring(i, j + 1) };
+        if (triangles)
+        {
+          this->Add({ q[0], q[1], q[2] }, { { i, j }, { i + 1, j }, { i + 1, j + 1 } });
+          this->Add({ q[0], q[2], q[3] }, { { i, j }, { i + 1, j + 1 }, { i, j + 1 } });
+        }
+        else
+        {
+          this->Add({ q[0], q[1], q[2], q[3] },
+            { { i, j }, { i + 1, j }, { i + 1, j + 1 }, { i, j + 1 } });
+        }
+      }
+    }
+    for (int j = 0; j < np; ++j)
+    {
+      this->Add({ numPoints - 1, this->Ring(nt - 1, j + 1), this->Ring(nt - 1, j) },
+        { { nt, j + 0.5 }, { nt - 1, j + 1 }, { nt - 1, j } });
+    }
+  }
+};
 }
 
 vtkRAPFlowerSource::vtkRAPFlowerSource()
@@ -99,7 +192,6 @@ int vtkRAPFlowerSource::RequestData(
   petalDirection->SetTuple3(0, 1, 0, 0);
   petalDirection->SetTuple3(numPoints - 1, 1, 0, 0);
 
-  const double h = 1e-5;
   for (int i = 1; i < nt; ++i)
   {
     const double theta = vtkMath::Pi() * i / nt;
@@ -107,81 +199,20 @@ int vtkRAPFlowerSource::RequestData(
     {
       const double phi = 2.0 * vtkMath::Pi() * j / np;
       const vtkIdType id = 1 + static_cast<vtkIdType>(i - 1) * np + j;
-      double p[3], a[3], b[3], c[3], d[3];
-      flower.Point(theta, phi, p);
-      flower.Point(theta + h, phi, a);
-      flower.Point(theta - h, phi, b);
-      flower.Point(theta, phi + h, c);
-      flower.Point(theta, phi - h, d);
-      double dTheta[3], dPhi[3], n[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        dTheta[k] = a[k] - b[k];
-        dPhi[k] = c[k] - d[k];
-      }
-      // d/dtheta x d/dphi points outwards for theta measured from +Z.
-      n[0] = dTheta[1] * dPhi[2] - dTheta[2] * dPhi[1];
-      n[1] = dTheta[2] * dPhi[0] - dTheta[0] * dPhi[2];
-      n[2] = dTheta[0] * dPhi[1] - dTheta[1] * dPhi[0];
-      Normalize(n);
-      Normalize(dTheta);
+      double p[3], n[3], dTheta[3];
+      flower.Frame(theta, phi, p, n, dTheta);
       points->SetPoint(id, p);
       normals->SetTuple(id, n);
       petalDirection->SetTuple(id, dTheta);
     }
   }
 
-  auto ring = [&](int i, int j) -> vtkIdType {
-    return 1 + static_cast<vtkIdType>(i - 1) * np + ((j % np) + np) % np;
-  };
-  // Per-corner RAP coordinates from (i, j) grid indices; j is not wrapped, so
-  // the last strip ends at t = TilesAround instead of jumping back to 0.
-  const double sStep = static_cast<double>(this->TilesAlong) / nt;
-  const double tStep = static_cast<double>(this->TilesAround) / np;
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkFloatArray> corners;
-  corners->SetName("RAPCornerCoordinates");
-  corners->SetNumberOfComponents(8);
-  auto addCell = [&](std::initializer_list<vtkIdType> ids,
-                   std::initializer_list<std::pair<double, double>> grid) {
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.begin());
-    float c[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
-    int k = 0;
-    for (const auto& ij : grid)
-    {
-      c[2 * k] = static_cast<float>(ij.first * sStep);
-      c[2 * k + 1] = static_cast<float>(ij.second * tStep);
-      ++k;
-    }
-    corners->InsertNextTypedTuple(c);
-  };
-  for (int j = 0; j < np; ++j)
-  {
-    addCell({ 0, ring(1, j), ring(1, j + 1) }, { { 0, j + 0.5 }, { 1, j }, { 1, j + 1 } });
-  }
-  for (int i = 1; i < nt - 1; ++i)
-  {
-    for (int j = 0; j < np; ++j)
-    {
-      // Counter-clockwise seen from outside: down the meridian, then around.
-      const vtkIdType q[4] = { ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j + 1) };
-      if (this->OutputTriangles)
-      {
-        addCell({ q[0], q[1], q[2] }, { { i, j }, { i + 1, j }, { i + 1, j + 1 } });
-        addCell({ q[0], q[2], q[3] }, { { i, j }, { i + 1, j + 1 }, { i, j + 1 } });
-      }
-      else
-      {
-        addCell({ q[0], q[1], q[2], q[3] },
-          { { i, j }, { i + 1, j }, { i + 1, j + 1 }, { i, j + 1 } });
-      }
-    }
-  }
-  for (int j = 0; j < np; ++j)
-  {
-    addCell({ numPoints - 1, ring(nt - 1, j + 1), ring(nt - 1, j) },
-      { { nt, j + 0.5 }, { nt - 1, j + 1 }, { nt - 1, j } });
-  }
+  // Per-corner RAP coordinates from (i, j) grid indices.
+  FlowerCells cells{ nt, np, static_cast<double>(this->TilesAlong) / nt,
+    static_cast<double>(this->TilesAround) / np };
+  cells.Build(this->OutputTriangles);
+  vtkCellArray* polys = cells.Polys;
+  vtkFloatArray* corners = cells.Corners;
 
   output->SetPoints(points);
   output->SetPolys(polys);
