@@ -72,6 +72,46 @@ rap::StreetScene Scene(const vtkRAPStreetArt* self)
   return scene;
 }
 
+// The surface's points that its cells use, the non-finite left out.
+std::vector<Eigen::Vector3d> ModelPoints(vtkPolyData* surface)
+{
+  const std::vector<char> used = rap::SurfacePoints(surface);
+  std::vector<Eigen::Vector3d> points;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    if (used[i] && std::isfinite(p[0] + p[1] + p[2]))
+    {
+      points.emplace_back(p[0], p[1], p[2]);
+    }
+  }
+  return points;
+}
+
+// The eye's view in the model's coordinates, into camera: the picture of a
+// rotated and uniformly scaled scene through the camera moved with it is the
+// same, and the model keeps its own arrays (vectors, tensors) untouched.
+void ViewInModel(vtkCamera* eyeCamera, const rap::ModelPlacement& placement, vtkCamera* camera)
+{
+  auto toModel = [&placement](const double w[3]) {
+    return Eigen::Vector3d(
+      placement.Rotation.transpose() * (Eigen::Vector3d(w[0], w[1], w[2]) - placement.Position) /
+        placement.Scale +
+      placement.ModelCentre);
+  };
+  const Eigen::Vector3d modelEye = toModel(eyeCamera->GetPosition());
+  const Eigen::Vector3d modelFocal = toModel(eyeCamera->GetFocalPoint());
+  double viewUp[3];
+  eyeCamera->GetViewUp(viewUp);
+  const Eigen::Vector3d modelUp =
+    placement.Rotation.transpose() * Eigen::Vector3d(viewUp[0], viewUp[1], viewUp[2]);
+  camera->SetPosition(modelEye.data());
+  camera->SetFocalPoint(modelFocal.data());
+  camera->SetViewUp(modelUp.data());
+  camera->SetViewAngle(eyeCamera->GetViewAngle());
+}
+
 // A cv::Mat view of an unsigned char image's scalars (VTK row order).
 cv::Mat View(vtkImageData* image)
 {
@@ -295,17 +335,7 @@ int vtkRAPStreetArt::RequestInformation(
 bool vtkRAPStreetArt::PlaceEye(vtkPolyData* surface)
 {
   const rap::StreetScene scene = Scene(this);
-  const std::vector<char> used = rap::SurfacePoints(surface);
-  std::vector<Eigen::Vector3d> points;
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    surface->GetPoint(i, p);
-    if (used[i] && std::isfinite(p[0] + p[1] + p[2]))
-    {
-      points.emplace_back(p[0], p[1], p[2]);
-    }
-  }
+  const std::vector<Eigen::Vector3d> points = ModelPoints(surface);
   rap::ModelPlacement placement;
   std::string error;
   if (!rap::PlaceModel(scene, points, this->ModelSize, this->ModelBase, this->ModelTilt,
@@ -356,25 +386,9 @@ bool vtkRAPStreetArt::PlaceEye(vtkPolyData* surface)
   this->EyeCamera->SetViewAngle(angle);
   this->EyeCamera->OrthogonalizeViewUp();
 
-  // The same view in the model's coordinates: the picture of a rotated and
-  // uniformly scaled scene through the camera moved with it is the same, and
-  // the model keeps its own arrays (vectors, tensors) untouched.
-  auto toModel = [&placement](const Eigen::Vector3d& w) {
-    return Eigen::Vector3d(
-      placement.Rotation.transpose() * (w - placement.Position) / placement.Scale +
-      placement.ModelCentre);
-  };
-  const Eigen::Vector3d modelEye = toModel(eye), modelFocal = toModel(focal);
-  double viewUp[3];
-  this->EyeCamera->GetViewUp(viewUp);
-  const Eigen::Vector3d modelUp =
-    placement.Rotation.transpose() * Eigen::Vector3d(viewUp[0], viewUp[1], viewUp[2]);
   // One camera, moved: the illusion runs again only when the view changed.
   vtkCamera* camera = this->IllusionCamera;
-  camera->SetPosition(modelEye.data());
-  camera->SetFocalPoint(modelFocal.data());
-  camera->SetViewUp(modelUp.data());
-  camera->SetViewAngle(angle);
+  ViewInModel(this->EyeCamera, placement, camera);
   if (this->Illusion->GetUserCamera() != camera)
   {
     this->Illusion->SetUserCamera(camera);
@@ -382,57 +396,36 @@ bool vtkRAPStreetArt::PlaceEye(vtkPolyData* surface)
   return true;
 }
 
-int vtkRAPStreetArt::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkRAPStreetArt::CheckInput(vtkPolyData* surface)
 {
-  this->FailedStage.clear();
-  this->LastErrorText.clear();
-  this->WarningText.clear();
-  this->PaintedShare = this->NarrowestBand = this->PlacedSize = 0.0;
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
-  vtkImageData* ground = vtkImageData::GetData(outputVector, 0);
-  vtkImageData* preview = vtkImageData::GetData(outputVector, 1);
-  ground->Initialize();
-  preview->Initialize();
-
-  this->SetProgressText("street art");
   const std::string settings = this->GetSettingsError();
   if (!settings.empty())
   {
     this->Fail("street art", settings);
-    return 0;
+    return false;
   }
   if (!surface || surface->GetNumberOfPoints() == 0)
   {
     this->Fail("input", "the mesh is empty (no points)");
-    return 0;
+    return false;
   }
   if (surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
   {
     this->Fail("input", "the mesh has no polygons (" + std::to_string(surface->GetNumberOfCells()) +
         " cells, none of them triangles, quads or polygons)");
-    return 0;
+    return false;
   }
   std::string error;
   if (!rap::CheckPointIds(surface, error))
   {
     this->Fail("input", error);
-    return 0;
+    return false;
   }
-  this->SetProgressText("placement");
-  if (!this->PlaceEye(surface))
-  {
-    return 0;
-  }
-  if (this->PaintedShare < 0.999)
-  {
-    char share[32];
-    std::snprintf(share, sizeof share, "%.0f%%", 100.0 * (1.0 - this->PaintedShare));
-    this->Warn("placement", std::string("the painting of the model leaves the rectangle (") +
-        share + " of its points lie outside and are cut); lower ModelSize or use 0 to fit");
-  }
+  return true;
+}
 
+vtkImageData* vtkRAPStreetArt::RunIllusion(vtkPolyData* surface, vtkPolyData* curves)
+{
   // The illusion seen from the eye, its stages' progress in [0, 0.8] of ours.
   this->Illusion->SetInputData(surface);
   if (curves)
@@ -466,18 +459,20 @@ int vtkRAPStreetArt::RequestData(
   if (this->Illusion->GetFailedStage()[0] != '\0')
   {
     this->Fail(this->Illusion->GetFailedStage(), this->Illusion->GetLastErrorText());
-    return 0;
+    return nullptr;
   }
   vtkImageData* eyePicture = this->Illusion->GetOutput();
   if (!eyePicture || eyePicture->GetNumberOfPoints() == 0)
   {
     this->Fail("render", messages.HasError() ? messages.GetFirstError() : "no picture came out");
-    return 0;
+    return nullptr;
   }
+  return eyePicture;
+}
 
-  // The ground picture: each ground pixel shows what the eye sees there.
-  this->SetProgressText("ground");
-  this->UpdateProgress(0.8);
+void vtkRAPStreetArt::PaintGroundPicture(vtkImageData* eyePicture, vtkImageData* ground)
+{
+  // Each ground pixel shows what the eye sees there.
   int nx, ny, eyeSize[3];
   this->GroundPixels(nx, ny);
   eyePicture->GetDimensions(eyeSize);
@@ -507,6 +502,48 @@ int vtkRAPStreetArt::RequestData(
         " ground pixels wide near the eye, too narrow to survive; use at least " +
         Number(std::ceil(needed)) + " PixelsPerMetre");
   }
+}
+
+int vtkRAPStreetArt::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->FailedStage.clear();
+  this->LastErrorText.clear();
+  this->WarningText.clear();
+  this->PaintedShare = this->NarrowestBand = this->PlacedSize = 0.0;
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* curves = vtkPolyData::GetData(inputVector[1]);
+  vtkImageData* ground = vtkImageData::GetData(outputVector, 0);
+  vtkImageData* preview = vtkImageData::GetData(outputVector, 1);
+  ground->Initialize();
+  preview->Initialize();
+
+  this->SetProgressText("street art");
+  if (!this->CheckInput(surface))
+  {
+    return 0;
+  }
+  this->SetProgressText("placement");
+  if (!this->PlaceEye(surface))
+  {
+    return 0;
+  }
+  if (this->PaintedShare < 0.999)
+  {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.0f%%", 100.0 * (1.0 - this->PaintedShare));
+    this->Warn("placement", std::string("the painting of the model leaves the rectangle (") +
+        share + " of its points lie outside and are cut); lower ModelSize or use 0 to fit");
+  }
+
+  vtkImageData* eyePicture = this->RunIllusion(surface, curves);
+  if (!eyePicture)
+  {
+    return 0;
+  }
+  this->SetProgressText("ground");
+  this->UpdateProgress(0.8);
+  this->PaintGroundPicture(eyePicture, ground);
 
   this->SetProgressText("preview");
   this->UpdateProgress(0.9);

@@ -239,6 +239,14 @@ protected:
   std::string FailedStage;
   std::string LastErrorText;
   std::string WarningText;
+
+private:
+  /** The settings and the input mesh checked; false after Fail. */
+  bool CheckInput(vtkPolyData* surface);
+  /** The illusion from the eye, its progress and warnings forwarded; nullptr after Fail. */
+  vtkImageData* RunIllusion(vtkPolyData* surface, vtkPolyData* curves);
+  /** Output 0 and NarrowestBand from the eye's picture (a warning when bands are too narrow). */
+  void PaintGroundPicture(vtkImageData* eyePicture, vtkImageData* ground);
 };
 
 #endif

@@ -409,17 +409,24 @@ long CellOf(const CoarseGrid& g, double x, double y)
   return static_cast<long>(cy) * g.Width + cx;
 }
 
-/**
- * Solve Laplace's equation for the background cells: Dirichlet values minus
- * the surface's direction in neighbouring surface cells and the curves'
- * tangents in curve cells; Neumann at the image border. Returns the coarse
- * field (surface cells hold minus their summed direction), or an empty
- * matrix when no cell is free.
- */
-cv::Mat SolveCoarse(const CoarseGrid& g)
+/** The coarse Laplace system: its unknowns (the free cells) and equations. */
+struct CoarseSystem
 {
+  /** The unknown of each cell, -1 for surface and curve cells. */
+  std::vector<int> Index;
+  int Unknowns = 0;
+  Eigen::SparseMatrix<double> A;
+  /** One right-hand side per component of the direction. */
+  Eigen::MatrixX2d Rhs;
+};
+
+/** Numbers the free cells and assembles their five-point Laplacian with the Dirichlet values. */
+CoarseSystem AssembleCoarse(const CoarseGrid& g)
+{
+  CoarseSystem system;
   const size_t cells = g.Surface.size();
-  std::vector<int> index(cells, -1);
+  std::vector<int>& index = system.Index;
+  index.assign(cells, -1);
   int n = 0;
   for (size_t k = 0; k < cells; ++k)
   {
@@ -428,12 +435,14 @@ cv::Mat SolveCoarse(const CoarseGrid& g)
       index[k] = n++;
     }
   }
+  system.Unknowns = n;
   if (n == 0)
   {
-    return cv::Mat();
+    return system;
   }
   std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  Eigen::MatrixX2d& rhs = system.Rhs;
+  rhs = Eigen::MatrixX2d::Zero(n, 2);
   const int dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
   // A tiny pull towards +x keeps components that touch no surface solvable.
   const double pull = 1e-6;
@@ -475,8 +484,29 @@ cv::Mat SolveCoarse(const CoarseGrid& g)
       entries.emplace_back(i, i, diagonal);
     }
   }
-  Eigen::SparseMatrix<double> a(n, n);
-  a.setFromTriplets(entries.begin(), entries.end());
+  system.A.resize(n, n);
+  system.A.setFromTriplets(entries.begin(), entries.end());
+  return system;
+}
+
+/**
+ * Solve Laplace's equation for the background cells: Dirichlet values minus
+ * the surface's direction in neighbouring surface cells and the curves'
+ * tangents in curve cells; Neumann at the image border. Returns the coarse
+ * field (surface cells hold minus their summed direction), or an empty
+ * matrix when no cell is free.
+ */
+cv::Mat SolveCoarse(const CoarseGrid& g)
+{
+  const CoarseSystem system = AssembleCoarse(g);
+  const int n = system.Unknowns;
+  if (n == 0)
+  {
+    return cv::Mat();
+  }
+  const std::vector<int>& index = system.Index;
+  const Eigen::SparseMatrix<double>& a = system.A;
+  const Eigen::MatrixX2d& rhs = system.Rhs;
   // The project's one direct solver (SimplicialLDLT), factorised once for both components.
   const std::unique_ptr<LinearSolver> solver = NewDirectSolver();
   Eigen::MatrixX2d u = Eigen::MatrixX2d::Zero(n, 2);

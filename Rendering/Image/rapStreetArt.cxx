@@ -89,6 +89,22 @@ bool PlaceAt(const StreetScene& scene, const std::vector<Eigen::Vector3d>& point
   return painted.AllBelowEye && b[0] >= -w && b[1] <= w && b[2] >= -l && b[3] <= l;
 }
 
+// The share of the placed points painted inside the rectangle.
+double PaintedShare(const StreetScene& scene, const ModelPlacement& placement,
+  const std::vector<Eigen::Vector3d>& points)
+{
+  size_t inside = 0;
+  for (const Eigen::Vector3d& m : points)
+  {
+    Eigen::Vector2d g;
+    inside += scene.Paint(placement.Apply(m), g) && std::abs(g.x()) <= 0.5 * scene.GroundWidth &&
+        std::abs(g.y()) <= 0.5 * scene.GroundLength
+      ? 1
+      : 0;
+  }
+  return static_cast<double>(inside) / points.size();
+}
+
 std::string Metres(double value)
 {
   char text[32];
@@ -223,16 +239,7 @@ bool PlaceModel(const StreetScene& scene, const std::vector<Eigen::Vector3d>& po
       "): a painting on the ground cannot show it; make the model smaller or lower";
     return false;
   }
-  size_t inside = 0;
-  for (const Eigen::Vector3d& m : points)
-  {
-    Eigen::Vector2d g;
-    inside += scene.Paint(placement.Apply(m), g) && std::abs(g.x()) <= 0.5 * scene.GroundWidth &&
-        std::abs(g.y()) <= 0.5 * scene.GroundLength
-      ? 1
-      : 0;
-  }
-  paintedShare = static_cast<double>(inside) / points.size();
+  paintedShare = PaintedShare(scene, placement, points);
   return true;
 }
 
