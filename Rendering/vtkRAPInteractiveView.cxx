@@ -1002,16 +1002,6 @@ void vtkRAPInteractiveView::OnEvent(vtkObject*, unsigned long event, void* clien
     I->Command->SetAbortFlag(1); // the curve mode's, not the style's
     return;
   }
-  // Waits for the camera or the window to settle, with the mapper view on
-  // screen meanwhile.
-  auto settle = [self, I, interactor]() {
-    self->ShowMapperView();
-    if (I->StopTimer)
-    {
-      interactor->DestroyTimer(I->StopTimer);
-    }
-    I->StopTimer = interactor->CreateOneShotTimer(300);
-  };
   switch (event)
   {
     case vtkCommand::LeftButtonPressEvent:
@@ -1036,7 +1026,7 @@ void vtkRAPInteractiveView::OnEvent(vtkObject*, unsigned long event, void* clien
       if (I->WheelStep)
       {
         I->WheelStep = false;
-        settle(); // a wheel turns in steps: the picture once they stop
+        self->SettleLater(); // a wheel turns in steps: the picture once they stop
       }
       else
       {
@@ -1055,7 +1045,7 @@ void vtkRAPInteractiveView::OnEvent(vtkObject*, unsigned long event, void* clien
       I->Picture->GetDimensions(dims);
       if (self->Initialized && (!I->HavePicture || size[0] != dims[0] || size[1] != dims[1]))
       {
-        settle();
+        self->SettleLater();
       }
       break;
     }
@@ -1074,6 +1064,17 @@ void vtkRAPInteractiveView::OnEvent(vtkObject*, unsigned long event, void* clien
   }
 }
 
+void vtkRAPInteractiveView::SettleLater()
+{
+  vtkInternals* I = this->Internals;
+  this->ShowMapperView();
+  if (I->StopTimer)
+  {
+    I->Interactor->DestroyTimer(I->StopTimer);
+  }
+  I->StopTimer = I->Interactor->CreateOneShotTimer(300);
+}
+
 void vtkRAPInteractiveView::ShowMapperView()
 {
   vtkInternals* I = this->Internals;
@@ -1085,101 +1086,115 @@ void vtkRAPInteractiveView::ShowMapperView()
 
 bool vtkRAPInteractiveView::CurveEvent(unsigned long event, int x, int y)
 {
-  vtkRAPCurveEditor& E = this->Internals->Editor;
   vtkRenderWindowInteractor* interactor = this->Internals->Interactor;
   const bool shift = interactor && interactor->GetShiftKey();
   switch (event)
   {
-    case vtkCommand::LeftButtonPressEvent: {
-      if (!this->Initialized || !this->PrepareCurves())
-      {
-        return false;
-      }
-      E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-      int curve, point;
-      if (E.PickControl(x, y, curve, point))
-      {
-        E.MovingCurve = curve; // a drag moves it, until the release
-        E.MovingPoint = point;
-        E.Moved = false;
-        return true;
-      }
-      // A click within CurvePickDistance of a curve (the one highlighted)
-      // removes it, unless a curve is being drawn or shift is held; any
-      // other click on the surface adds a point.
-      if (!E.Drawing && !shift)
-      {
-        const vtkIdType picked = E.PickLine(E.Curves, x, y, this->CurvePickDistance);
-        if (picked >= 0)
-        {
-          this->RemoveCurve(picked);
-          return true;
-        }
-      }
-      // On the surface: a point of the curve being drawn (or refused, on
-      // another piece); off it the style orbits.
-      vtkIdType vertex;
-      return this->AddCurvePoint(x, y) || E.HitSurface(x, y, vertex);
-    }
-    case vtkCommand::MouseMoveEvent: {
-      // A key may have changed the curves during the drag (o, x, a removal).
-      if (E.MovingCurve >= 0 &&
-        (static_cast<size_t>(E.MovingCurve) >= E.Controls.size() || E.MovingPoint < 0 ||
-          static_cast<size_t>(E.MovingPoint) >= E.Controls[E.MovingCurve].size()))
-      {
-        E.MovingCurve = E.MovingPoint = -1;
-      }
-      if (E.MovingCurve >= 0)
-      {
-        vtkIdType vertex;
-        E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-        vtkIdType& moving = E.Controls[E.MovingCurve][E.MovingPoint];
-        if (E.HitSurface(x, y, vertex) && vertex != moving)
-        {
-          const vtkIdType from = moving;
-          moving = vertex;
-          if (E.MakePath(E.MovingCurve))
-          {
-            E.Moved = true;
-          }
-          else // not onto another piece of the surface
-          {
-            moving = from;
-            E.MakePath(E.MovingCurve);
-          }
-          this->RedrawCurves(false);
-        }
-        return true;
-      }
-      if (!this->Internals->Dragging && !E.Drawing && this->Initialized && E.Surface)
-      {
-        E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
-        // Highlighted is what a click would remove.
-        const vtkIdType hovered = shift ? -1 : E.PickLine(E.Curves, x, y, this->CurvePickDistance);
-        if (hovered != E.Hovered)
-        {
-          E.Hovered = hovered; // highlighted: a click removes it
-          this->RedrawCurves(false);
-        }
-      }
-      return false; // the style's drags go on
-    }
-    case vtkCommand::LeftButtonReleaseEvent: {
-      if (E.MovingCurve < 0)
-      {
-        return false;
-      }
-      const bool finished = static_cast<size_t>(E.MovingCurve) < E.FinishedDrawn();
-      E.MovingCurve = E.MovingPoint = -1;
-      if (E.Moved && finished)
-      {
-        this->CurvesChanged();
-      }
-      return true;
-    }
+    case vtkCommand::LeftButtonPressEvent:
+      return this->CurvePress(x, y, shift);
+    case vtkCommand::MouseMoveEvent:
+      return this->CurveMove(x, y, shift);
+    case vtkCommand::LeftButtonReleaseEvent:
+      return this->CurveRelease();
     default:
       return false;
   }
+}
+
+bool vtkRAPInteractiveView::CurvePress(int x, int y, bool shift)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  if (!this->Initialized || !this->PrepareCurves())
+  {
+    return false;
+  }
+  E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+  int curve, point;
+  if (E.PickControl(x, y, curve, point))
+  {
+    E.MovingCurve = curve; // a drag moves it, until the release
+    E.MovingPoint = point;
+    E.Moved = false;
+    return true;
+  }
+  // A click within CurvePickDistance of a curve (the one highlighted)
+  // removes it, unless a curve is being drawn or shift is held; any
+  // other click on the surface adds a point.
+  if (!E.Drawing && !shift)
+  {
+    const vtkIdType picked = E.PickLine(E.Curves, x, y, this->CurvePickDistance);
+    if (picked >= 0)
+    {
+      this->RemoveCurve(picked);
+      return true;
+    }
+  }
+  // On the surface: a point of the curve being drawn (or refused, on
+  // another piece); off it the style orbits.
+  vtkIdType vertex;
+  return this->AddCurvePoint(x, y) || E.HitSurface(x, y, vertex);
+}
+
+bool vtkRAPInteractiveView::CurveMove(int x, int y, bool shift)
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  // A key may have changed the curves during the drag (o, x, a removal).
+  if (E.MovingCurve >= 0 &&
+    (static_cast<size_t>(E.MovingCurve) >= E.Controls.size() || E.MovingPoint < 0 ||
+      static_cast<size_t>(E.MovingPoint) >= E.Controls[E.MovingCurve].size()))
+  {
+    E.MovingCurve = E.MovingPoint = -1;
+  }
+  if (E.MovingCurve >= 0)
+  {
+    vtkIdType vertex;
+    E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+    vtkIdType& moving = E.Controls[E.MovingCurve][E.MovingPoint];
+    if (E.HitSurface(x, y, vertex) && vertex != moving)
+    {
+      const vtkIdType from = moving;
+      moving = vertex;
+      if (E.MakePath(E.MovingCurve))
+      {
+        E.Moved = true;
+      }
+      else // not onto another piece of the surface
+      {
+        moving = from;
+        E.MakePath(E.MovingCurve);
+      }
+      this->RedrawCurves(false);
+    }
+    return true;
+  }
+  if (!this->Internals->Dragging && !E.Drawing && this->Initialized && E.Surface)
+  {
+    E.SyncCamera(this->Internals->Renderer->GetActiveCamera());
+    // Highlighted is what a click would remove.
+    const vtkIdType hovered = shift ? -1 : E.PickLine(E.Curves, x, y, this->CurvePickDistance);
+    if (hovered != E.Hovered)
+    {
+      E.Hovered = hovered; // highlighted: a click removes it
+      this->RedrawCurves(false);
+    }
+  }
+  return false; // the style's drags go on
+}
+
+bool vtkRAPInteractiveView::CurveRelease()
+{
+  vtkRAPCurveEditor& E = this->Internals->Editor;
+  if (E.MovingCurve < 0)
+  {
+    return false;
+  }
+  const bool finished = static_cast<size_t>(E.MovingCurve) < E.FinishedDrawn();
+  E.MovingCurve = E.MovingPoint = -1;
+  if (E.Moved && finished)
+  {
+    this->CurvesChanged();
+  }
+  return true;
 }
 
 bool vtkRAPInteractiveView::PrepareCurves()

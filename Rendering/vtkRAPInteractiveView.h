@@ -326,6 +326,16 @@ protected:
   std::string StatusText;
   struct vtkInternals;
   vtkInternals* Internals;
+
+private:
+  /** The curve mode's left press: grab a control point, remove a curve or add a point. */
+  bool CurvePress(int x, int y, bool shift);
+  /** The curve mode's mouse move: drag the grabbed control point, or highlight a curve. */
+  bool CurveMove(int x, int y, bool shift);
+  /** The curve mode's left release: a moved point of a finished curve changes the curves. */
+  bool CurveRelease();
+  /** Waits for the camera or the window to settle, with the mapper view on screen meanwhile. */
+  void SettleLater();
 };
 
 #endif
