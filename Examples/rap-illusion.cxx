@@ -747,41 +747,53 @@ bool RunStreetArt(vtkRAPStreetArt* art, const Options& o, const Reporter& report
   return true;
 }
 
-// --street-art's files, all or nothing: the ground picture (and its sheets),
-// the preview, the composite, the export; the exit status.
-int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& report)
+// --street-art's pictures, written as temporaries until Commit, with the
+// list of what they are for the report.
+struct StreetFiles
 {
-  OutputFiles files;
-  std::string error;
-  std::vector<std::string> written;
-  auto writePNG = [&](vtkImageData* image, int x, int y, int w, int h, double ppm,
-                    const std::string& path) {
+  OutputFiles Files;
+  std::string Error;
+  std::vector<std::string> Written;
+
+  // The w x h piece of image at (x, y), as PNG with ppm pixels per metre (0: none).
+  bool Piece(vtkImageData* image, int x, int y, int w, int h, double ppm, const std::string& path)
+  {
     int dims[3];
     image->GetDimensions(dims);
     const rap::PictureView view{ static_cast<const std::uint8_t*>(image->GetScalarPointer()),
       dims[0], dims[1], image->GetNumberOfScalarComponents() };
-    const std::vector<std::uint8_t> png = rap::EncodeScaledPNG(view, x, y, w, h, ppm, error);
-    if (png.empty() || !files.WriteBytes(png.data(), png.size(), path, error))
+    const std::vector<std::uint8_t> png =
+      rap::EncodeScaledPNG(view, x, y, w, h, ppm, this->Error);
+    if (png.empty() || !this->Files.WriteBytes(png.data(), png.size(), path, this->Error))
     {
       return false;
     }
-    written.push_back(path + " (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+    this->Written.push_back(path + " (" + std::to_string(w) + "x" + std::to_string(h) + ")");
     return true;
-  };
-  vtkImageData* ground = art->GetGroundPicture();
-  int dims[3];
-  ground->GetDimensions(dims);
-  if (!writePNG(ground, 0, 0, dims[0], dims[1], o.PixelsPerMetre, o.Output))
-  {
-    return Fail("write", error);
   }
-  if (o.Paper[0] > 0.0)
+
+  // The whole image.
+  bool Picture(vtkImageData* image, double ppm, const std::string& path)
   {
+    int dims[3];
+    image->GetDimensions(dims);
+    return this->Piece(image, 0, 0, dims[0], dims[1], ppm, path);
+  }
+
+  // The ground picture cut into --paper sheets (none without --paper).
+  bool Sheets(vtkImageData* ground, const Options& o)
+  {
+    if (!(o.Paper[0] > 0.0))
+    {
+      return true;
+    }
+    int dims[3];
+    ground->GetDimensions(dims);
     const int tw = std::max(1, static_cast<int>(std::lround(o.Paper[0] * 1e-3 * o.PixelsPerMetre)));
     const int th = std::max(1, static_cast<int>(std::lround(o.Paper[1] * 1e-3 * o.PixelsPerMetre)));
     for (const rap::PaperTile& tile : rap::PaperTiles(dims[0], dims[1], tw, th))
     {
-      if (!writePNG(ground,
+      if (!this->Piece(ground,
             tile.X,
             tile.Y,
             tile.Width,
@@ -789,15 +801,23 @@ int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& rep
             o.PixelsPerMetre,
             rap::TileFileName(o.Output, tile)))
       {
-        return Fail("write", error);
+        return false;
       }
     }
+    return true;
   }
-  vtkImageData* preview = art->GetPreview();
-  preview->GetDimensions(dims);
-  if (!o.Preview.empty() && !writePNG(preview, 0, 0, dims[0], dims[1], 0.0, o.Preview))
+};
+
+// --street-art's files, all or nothing: the ground picture (and its sheets),
+// the preview, the composite, the export; the exit status.
+int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& report)
+{
+  StreetFiles files;
+  if (!files.Picture(art->GetGroundPicture(), o.PixelsPerMetre, o.Output) ||
+    !files.Sheets(art->GetGroundPicture(), o) ||
+    (!o.Preview.empty() && !files.Picture(art->GetPreview(), 0.0, o.Preview)))
   {
-    return Fail("write", error);
+    return Fail("write", files.Error);
   }
   if (!o.Photo.empty())
   {
@@ -817,10 +837,9 @@ int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& rep
     {
       return Fail(art->GetFailedStage(), art->GetLastErrorText());
     }
-    composite->GetDimensions(dims);
-    if (!writePNG(composite, 0, 0, dims[0], dims[1], 0.0, o.Composite))
+    if (!files.Picture(composite, 0.0, o.Composite))
     {
-      return Fail("write", error);
+      return Fail("write", files.Error);
     }
   }
   if (!o.Export.empty())
@@ -829,17 +848,17 @@ int WriteStreetFiles(vtkRAPStreetArt* art, const Options& o, const Reporter& rep
     writer->SetInputData(art->GetIllusion()->GetProcessedMesh());
     writer->SetDataModeToAppended();
     writer->SetCompressorTypeToZLib();
-    if (!files.Write(writer.Get(), o.Export, error))
+    if (!files.Files.Write(writer.Get(), o.Export, files.Error))
     {
-      return Fail("write", error);
+      return Fail("write", files.Error);
     }
-    written.push_back(o.Export);
+    files.Written.push_back(o.Export);
   }
-  if (!files.Commit(error))
+  if (!files.Files.Commit(files.Error))
   {
-    return Fail("write", error);
+    return Fail("write", files.Error);
   }
-  for (const std::string& file : written)
+  for (const std::string& file : files.Written)
   {
     report.Progress("wrote " + file);
   }

@@ -297,6 +297,7 @@ const std::pair<OptionGroup, const char*> kGroups[] = { { OptionGroup::Output, "
   { OptionGroup::General, "" } };
 
 // Every option of rap-illusion.
+// Long by design: the option table is data, one row per option (flags, group, help, mapping).
 const std::vector<OptionRow>& Table()
 {
   using G = OptionGroup;

@@ -32,6 +32,8 @@ vtkDataArray* GlobalIds(vtkDataSetAttributes* attributes, const char* fallbackNa
 }
 
 // Pieces with global ids: points and cells in global-id order, each once.
+// Long by design: one merge whose three passes (index by global id, points, cells) share the
+// id maps, the field lists and the new-id table.
 vtkSmartPointer<vtkPolyData> MergeByGlobalIds(const std::vector<vtkPolyData*>& pieces)
 {
   // (global id) -> (piece, local id), first occurrence wins.
