@@ -18,6 +18,22 @@ double AngleBetween(const Vec3& a, const Vec3& b)
 {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
+
+// Insertion sort of one bucket of (larger vertex, half-edge) keys: buckets
+// hold about six half-edges.
+void SortBucket(std::vector<std::pair<int, int>>& bucket)
+{
+  for (size_t i = 1; i < bucket.size(); ++i)
+  {
+    const std::pair<int, int> key = bucket[i];
+    size_t j = i;
+    for (; j > 0 && key < bucket[j - 1]; --j)
+    {
+      bucket[j] = bucket[j - 1];
+    }
+    bucket[j] = key;
+  }
+}
 }
 
 double WrapAngle(double a)
@@ -170,8 +186,15 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
   ResizeFresh(this->HalfEdgeEdge, nh);
   this->EdgeHalfEdge.clear();
   ReserveFresh(this->EdgeHalfEdge, nh / 2 + nv);
+  return this->PairEdges(start, order, error);
+}
+
+bool SurfaceMesh::PairEdges(
+  const BigVector<int>& start, const BigVector<int>& order, std::string& error)
+{
   // Each bucket is sorted on a local copy of (larger vertex, h) keys, so the
   // comparisons read no triangles.
+  const int nv = static_cast<int>(this->Points.size());
   std::vector<std::pair<int, int>> bucket;
   for (int a = 0; a < nv; ++a)
   {
@@ -182,52 +205,33 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
       const int h = order[i];
       bucket.emplace_back(std::max(this->From(h), this->To(h)), h);
     }
-    if (!this->PairBucket(bucket, error))
+    SortBucket(bucket);
+    for (size_t i = 0; i < bucket.size();)
     {
-      return false;
+      size_t j = i + 1;
+      while (j < bucket.size() && bucket[j].first == bucket[i].first)
+      {
+        ++j;
+      }
+      const int h = bucket[i].second;
+      if (j - i > 2)
+      {
+        error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
+          std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
+        return false;
+      }
+      const int e = static_cast<int>(this->EdgeHalfEdge.size());
+      this->EdgeHalfEdge.push_back(h);
+      this->HalfEdgeEdge[h] = e;
+      if (j - i == 2)
+      {
+        const int g = bucket[i + 1].second;
+        this->HalfEdgeTwin[h] = g;
+        this->HalfEdgeTwin[g] = h;
+        this->HalfEdgeEdge[g] = e;
+      }
+      i = j;
     }
-  }
-  return true;
-}
-
-bool SurfaceMesh::PairBucket(std::vector<std::pair<int, int>>& bucket, std::string& error)
-{
-  // Insertion sort: buckets hold about six half-edges.
-  for (size_t i = 1; i < bucket.size(); ++i)
-  {
-    const std::pair<int, int> key = bucket[i];
-    size_t j = i;
-    for (; j > 0 && key < bucket[j - 1]; --j)
-    {
-      bucket[j] = bucket[j - 1];
-    }
-    bucket[j] = key;
-  }
-  for (size_t i = 0; i < bucket.size();)
-  {
-    size_t j = i + 1;
-    while (j < bucket.size() && bucket[j].first == bucket[i].first)
-    {
-      ++j;
-    }
-    const int h = bucket[i].second;
-    if (j - i > 2)
-    {
-      error = "non-manifold edge between points " + std::to_string(this->From(h)) + " and " +
-        std::to_string(this->To(h)) + ": " + std::to_string(j - i) + " triangles share it";
-      return false;
-    }
-    const int e = static_cast<int>(this->EdgeHalfEdge.size());
-    this->EdgeHalfEdge.push_back(h);
-    this->HalfEdgeEdge[h] = e;
-    if (j - i == 2)
-    {
-      const int g = bucket[i + 1].second;
-      this->HalfEdgeTwin[h] = g;
-      this->HalfEdgeTwin[g] = h;
-      this->HalfEdgeEdge[g] = e;
-    }
-    i = j;
   }
   return true;
 }
@@ -362,7 +366,9 @@ bool SurfaceMesh::BuildFans(std::string& error)
   return true;
 }
 
-bool SurfaceMesh::WalkFan(int v, int start, std::string& error)
+// Inline: called once a vertex (the class is exported, so a plain call would go
+// through the PLT).
+inline bool SurfaceMesh::WalkFan(int v, int start, std::string& error)
 {
   const int begin = this->SpokeStart[v];
   const int count = this->SpokeStart[v + 1] - begin - this->Boundary[v];
@@ -475,7 +481,9 @@ void SurfaceMesh::BuildVertexGeometry()
   }
 }
 
-void SurfaceMesh::BuildSpokeAngles(int v)
+// Inline: called once a vertex (the class is exported, so a plain call would go
+// through the PLT).
+inline void SurfaceMesh::BuildSpokeAngles(int v)
 {
   const double s = (this->Boundary[v] ? rap::Pi : rap::TwoPi) / this->AngleSums[v];
   this->AngleScales[v] = s;

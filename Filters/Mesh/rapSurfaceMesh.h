@@ -46,7 +46,6 @@
 #include <array>
 #include <complex>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace rap
@@ -209,8 +208,8 @@ public:
 
 private:
   bool BuildConnectivity(std::string& error);
-  /** Sorts one bucket of (larger vertex, half-edge) keys and numbers and twins its edges. */
-  bool PairBucket(std::vector<std::pair<int, int>>& bucket, std::string& error);
+  /** Numbers and twins the edges, bucket by bucket (half-edges in order, by smaller vertex). */
+  bool PairEdges(const BigVector<int>& start, const BigVector<int>& order, std::string& error);
   bool OrientConsistently(std::string& error);
   bool BuildFans(std::string& error);
   /** Vertex v's spokes, walked through the twins from half-edge start; false if no one fan. */
