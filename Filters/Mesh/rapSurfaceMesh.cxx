@@ -18,6 +18,22 @@ double AngleBetween(const Vec3& a, const Vec3& b)
 {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
+
+// Insertion sort of one bucket of (larger vertex, half-edge) keys: buckets
+// hold about six half-edges.
+void SortBucket(std::vector<std::pair<int, int>>& bucket)
+{
+  for (size_t i = 1; i < bucket.size(); ++i)
+  {
+    const std::pair<int, int> key = bucket[i];
+    size_t j = i;
+    for (; j > 0 && key < bucket[j - 1]; --j)
+    {
+      bucket[j] = bucket[j - 1];
+    }
+    bucket[j] = key;
+  }
+}
 }
 
 double WrapAngle(double a)
@@ -170,8 +186,15 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
   ResizeFresh(this->HalfEdgeEdge, nh);
   this->EdgeHalfEdge.clear();
   ReserveFresh(this->EdgeHalfEdge, nh / 2 + nv);
+  return this->PairEdges(start, order, error);
+}
+
+bool SurfaceMesh::PairEdges(
+  const BigVector<int>& start, const BigVector<int>& order, std::string& error)
+{
   // Each bucket is sorted on a local copy of (larger vertex, h) keys, so the
   // comparisons read no triangles.
+  const int nv = static_cast<int>(this->Points.size());
   std::vector<std::pair<int, int>> bucket;
   for (int a = 0; a < nv; ++a)
   {
@@ -182,17 +205,7 @@ bool SurfaceMesh::BuildConnectivity(std::string& error)
       const int h = order[i];
       bucket.emplace_back(std::max(this->From(h), this->To(h)), h);
     }
-    // Insertion sort: buckets hold about six half-edges.
-    for (size_t i = 1; i < bucket.size(); ++i)
-    {
-      const std::pair<int, int> key = bucket[i];
-      size_t j = i;
-      for (; j > 0 && key < bucket[j - 1]; --j)
-      {
-        bucket[j] = bucket[j - 1];
-      }
-      bucket[j] = key;
-    }
+    SortBucket(bucket);
     for (size_t i = 0; i < bucket.size();)
     {
       size_t j = i + 1;
@@ -345,46 +358,56 @@ bool SurfaceMesh::BuildFans(std::string& error)
         std::to_string(boundaryStarts) + " separate fans";
       return false;
     }
-    const int begin = this->SpokeStart[v];
-    const int count = this->SpokeStart[v + 1] - begin - this->Boundary[v];
-    if (count == 0)
+    if (!this->WalkFan(v, fanStart[v], error))
     {
-      continue;
-    }
-    const int start = fanStart[v];
-    int h = start;
-    int last = -1;
-    int size = 0;
-    do
-    {
-      if (size < count)
-      {
-        this->SpokeVertex[begin + size] = this->To(h);
-        this->SpokeFaceIds[begin + size] = FaceOf(h);
-      }
-      ++size;
-      const int back = this->HalfEdgeTwin[Prev(h)];
-      if (back < 0)
-      {
-        last = Prev(h);
-        break;
-      }
-      h = back;
-    } while (h != start && size <= count);
-    // A boundary vertex's walk ends on its incoming boundary edge, an
-    // interior one's back at its start (see OrientConsistently: every
-    // interior edge has one half-edge each way).
-    if (size != count || (last >= 0) != (this->Boundary[v] != 0))
-    {
-      error = "non-manifold vertex " + std::to_string(v) +
-        ": its triangles do not form one fan around it";
       return false;
     }
-    if (last >= 0)
+  }
+  return true;
+}
+
+// Inline: called once a vertex (the class is exported, so a plain call would go
+// through the PLT).
+inline bool SurfaceMesh::WalkFan(int v, int start, std::string& error)
+{
+  const int begin = this->SpokeStart[v];
+  const int count = this->SpokeStart[v + 1] - begin - this->Boundary[v];
+  if (count == 0)
+  {
+    return true;
+  }
+  int h = start;
+  int last = -1;
+  int size = 0;
+  do
+  {
+    if (size < count)
     {
-      this->SpokeVertex[begin + count] = this->From(last);
-      this->SpokeFaceIds[begin + count] = -1;
+      this->SpokeVertex[begin + size] = this->To(h);
+      this->SpokeFaceIds[begin + size] = FaceOf(h);
     }
+    ++size;
+    const int back = this->HalfEdgeTwin[Prev(h)];
+    if (back < 0)
+    {
+      last = Prev(h);
+      break;
+    }
+    h = back;
+  } while (h != start && size <= count);
+  // A boundary vertex's walk ends on its incoming boundary edge, an
+  // interior one's back at its start (see OrientConsistently: every
+  // interior edge has one half-edge each way).
+  if (size != count || (last >= 0) != (this->Boundary[v] != 0))
+  {
+    error = "non-manifold vertex " + std::to_string(v) +
+      ": its triangles do not form one fan around it";
+    return false;
+  }
+  if (last >= 0)
+  {
+    this->SpokeVertex[begin + count] = this->From(last);
+    this->SpokeFaceIds[begin + count] = -1;
   }
   return true;
 }
@@ -451,57 +474,63 @@ void SurfaceMesh::BuildVertexGeometry()
   {
     const double norm = this->VertexNormals[v].norm();
     this->VertexNormals[v] = norm > 0.0 ? Vec3(this->VertexNormals[v] / norm) : Vec3::UnitZ();
-    if (!this->IsUsedVertex(v))
+    if (this->IsUsedVertex(v))
     {
-      continue;
+      this->BuildSpokeAngles(v);
     }
-    const double s = (this->Boundary[v] ? rap::Pi : rap::TwoPi) / this->AngleSums[v];
-    this->AngleScales[v] = s;
-    double theta = 0.0;
-    const int begin = this->SpokeStart[v];
+  }
+}
+
+// Inline: called once a vertex (the class is exported, so a plain call would go
+// through the PLT).
+inline void SurfaceMesh::BuildSpokeAngles(int v)
+{
+  const double s = (this->Boundary[v] ? rap::Pi : rap::TwoPi) / this->AngleSums[v];
+  this->AngleScales[v] = s;
+  double theta = 0.0;
+  const int begin = this->SpokeStart[v];
+  for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+  {
+    this->SpokeTheta[begin + k] = theta;
+    const int f = this->SpokeFaceIds[begin + k];
+    if (f >= 0)
+    {
+      const Triangle& t = this->Triangles[f];
+      const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      theta += s * this->CornerAngles[3 * f + corner];
+    }
+  }
+  // Angles of the spokes projected to the tangent plane, increasing. A fan
+  // that folds over itself in projection falls back to the frame angles,
+  // which keeps the direction maps bijective.
+  Vec3 b1, b2;
+  this->TangentBasis(v, b1, b2);
+  bool monotone = true;
+  double previous = 0.0;
+  for (int k = 0; k < this->NumberOfSpokes(v); ++k)
+  {
+    const Vec3 e = this->Points[this->Spoke(v, k)] - this->Points[v];
+    double psi = std::atan2(e.dot(b2), e.dot(b1));
+    if (psi < 0.0)
+    {
+      psi += rap::TwoPi;
+    }
+    if (k == 0)
+    {
+      psi = 0.0;
+    }
+    else if (!(psi > previous))
+    {
+      monotone = false;
+    }
+    this->SpokePsi[begin + k] = psi;
+    previous = psi;
+  }
+  if (!monotone)
+  {
     for (int k = 0; k < this->NumberOfSpokes(v); ++k)
     {
-      this->SpokeTheta[begin + k] = theta;
-      const int f = this->SpokeFaceIds[begin + k];
-      if (f >= 0)
-      {
-        const Triangle& t = this->Triangles[f];
-        const int corner = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        theta += s * this->CornerAngles[3 * f + corner];
-      }
-    }
-    // Angles of the spokes projected to the tangent plane, increasing. A fan
-    // that folds over itself in projection falls back to the frame angles,
-    // which keeps the direction maps bijective.
-    Vec3 b1, b2;
-    this->TangentBasis(v, b1, b2);
-    bool monotone = true;
-    double previous = 0.0;
-    for (int k = 0; k < this->NumberOfSpokes(v); ++k)
-    {
-      const Vec3 e = this->Points[this->Spoke(v, k)] - this->Points[v];
-      double psi = std::atan2(e.dot(b2), e.dot(b1));
-      if (psi < 0.0)
-      {
-        psi += rap::TwoPi;
-      }
-      if (k == 0)
-      {
-        psi = 0.0;
-      }
-      else if (!(psi > previous))
-      {
-        monotone = false;
-      }
-      this->SpokePsi[begin + k] = psi;
-      previous = psi;
-    }
-    if (!monotone)
-    {
-      for (int k = 0; k < this->NumberOfSpokes(v); ++k)
-      {
-        this->SpokePsi[begin + k] = this->SpokeTheta[begin + k];
-      }
+      this->SpokePsi[begin + k] = this->SpokeTheta[begin + k];
     }
   }
 }

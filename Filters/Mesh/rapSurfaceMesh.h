@@ -208,10 +208,16 @@ public:
 
 private:
   bool BuildConnectivity(std::string& error);
+  /** Numbers and twins the edges, bucket by bucket (half-edges in order, by smaller vertex). */
+  bool PairEdges(const BigVector<int>& start, const BigVector<int>& order, std::string& error);
   bool OrientConsistently(std::string& error);
   bool BuildFans(std::string& error);
+  /** Vertex v's spokes, walked through the twins from half-edge start; false if no one fan. */
+  bool WalkFan(int v, int start, std::string& error);
   void BuildFaceGeometry();
   void BuildVertexGeometry();
+  /** Vertex v's angle scale and its spokes' intrinsic (theta) and projected (psi) angles. */
+  void BuildSpokeAngles(int v);
 
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
