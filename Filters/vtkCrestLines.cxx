@@ -195,6 +195,63 @@ void vtkCrestLines::SetModeToFeatureEdges()
   this->SetExtractFeatureEdges(true);
 }
 
+namespace
+{
+// The input's six curvature arrays (input arrays 0-5) into given, per mesh
+// vertex of converted: present false (and given untouched) unless all six
+// are there in the contract's shape; false with an error for a misshapen one
+// or a value that is not finite.
+bool ReadGivenCurvatures(vtkAlgorithm* self, vtkPolyData* input,
+  const rap::PolyDataMesh& converted, rap::CurvatureField& given, bool& present, std::string& error)
+{
+  vtkDataArray* arrays[6];
+  present = true;
+  for (int i = 0; i < 6; ++i)
+  {
+    arrays[i] = vtkRAPArrays::FindInput(self, i, input, kCurvatureInputs[i], error);
+    if (!error.empty())
+    {
+      return false;
+    }
+    present = present && arrays[i];
+  }
+  if (!present)
+  {
+    return true;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  given.Resize(static_cast<int>(n));
+  // std::vector<Vec3> is contiguous: three doubles per point.
+  static_assert(sizeof(rap::Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+  double* out[6] = { given.MaxCurvature.data(),
+    given.MinCurvature.data(),
+    given.MaxDirection.data()->data(),
+    given.MinDirection.data()->data(),
+    given.MaxDerivative.data(),
+    given.MinDerivative.data() };
+  for (int i = 0; i < 6; ++i)
+  {
+    ReadArray(arrays[i], out[i]);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(given.MaxCurvature[i]) || !std::isfinite(given.MinCurvature[i]) ||
+      !given.MaxDirection[i].allFinite() || !given.MinDirection[i].allFinite() ||
+      !std::isfinite(given.MaxDerivative[i]) || !std::isfinite(given.MinDerivative[i]))
+    {
+      error = "the input curvature arrays have a NaN or infinite value at point " +
+        std::to_string(i);
+      return false;
+    }
+  }
+  if (!converted.KeepsPointIds())
+  {
+    given = OnVertices(converted, given); // a repaired mesh: values per vertex
+  }
+  return true;
+}
+}
+
 int vtkCrestLines::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -239,50 +296,14 @@ int vtkCrestLines::RequestData(
   rap::CurvatureField given;
   if (crests)
   {
-    const vtkIdType n = input->GetNumberOfPoints();
-    given.Resize(static_cast<int>(n));
-    // std::vector<Vec3> is contiguous: three doubles per point.
-    static_assert(sizeof(rap::Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-    // Each array present in the contract's shape, or absent (then all are
-    // computed); a misshapen one is an error.
-    double* out[6] = { given.MaxCurvature.data(),
-      given.MinCurvature.data(),
-      given.MaxDirection.data()->data(),
-      given.MinDirection.data()->data(),
-      given.MaxDerivative.data(),
-      given.MinDerivative.data() };
-    vtkDataArray* arrays[6];
-    bool present = true;
-    for (int i = 0; i < 6; ++i)
+    bool present = false;
+    if (!ReadGivenCurvatures(this, input, converted, given, present, error))
     {
-      arrays[i] = vtkRAPArrays::FindInput(this, i, input, kCurvatureInputs[i], error);
-      if (!error.empty())
-      {
-        vtkErrorMacro("vtkCrestLines: " << error);
-        return 0;
-      }
-      present = present && arrays[i];
-    }
-    for (int i = 0; i < 6 && present; ++i)
-    {
-      ReadArray(arrays[i], out[i]);
+      vtkErrorMacro("vtkCrestLines: " << error);
+      return 0;
     }
     if (present)
     {
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        if (!std::isfinite(given.MaxCurvature[i]) || !std::isfinite(given.MinCurvature[i]) ||
-          !given.MaxDirection[i].allFinite() || !given.MinDirection[i].allFinite() ||
-          !std::isfinite(given.MaxDerivative[i]) || !std::isfinite(given.MinDerivative[i]))
-        {
-          vtkErrorMacro("the input curvature arrays have a NaN or infinite value at point " << i);
-          return 0;
-        }
-      }
-      if (!converted.KeepsPointIds())
-      {
-        given = OnVertices(converted, given); // a repaired mesh: values per vertex
-      }
       field = &given;
     }
     else

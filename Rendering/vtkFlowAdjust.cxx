@@ -220,9 +220,59 @@ rap::RegionGraph BuildGraph(const rap::ItemBuffer& buffer,
   return graph;
 }
 
+// Per surface point the point it counts as: points at the place of a curve
+// point count as the first point there, every other point as itself. A mesh
+// saved with per-corner normals or texture coordinates (OBJ) has its own
+// points in every face, and a curve uses one of them. Only the places of the
+// curves' points matter (no other point is on a segment), so only those go
+// into the hash (exact equality: the curves' points are surface points).
+std::vector<vtkIdType> SamePlace(vtkPolyData* curves, vtkPolyData* surface)
+{
+  const vtkIdType np = surface->GetNumberOfPoints();
+  std::vector<std::array<double, 3>> coordinates;
+  rap::ReadPoints(surface->GetPoints(), coordinates);
+  std::vector<vtkIdType> same(static_cast<size_t>(np));
+  std::iota(same.begin(), same.end(), vtkIdType(0));
+  struct Hash
+  {
+    size_t operator()(const std::array<double, 3>& p) const
+    {
+      const std::hash<double> h;
+      return h(p[0]) ^ (h(p[1]) * 31) ^ (h(p[2]) * 1031);
+    }
+  };
+  std::unordered_map<std::array<double, 3>, vtkIdType, Hash> first;
+  auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    lines->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] >= 0 && ids[k] < np)
+      {
+        first.emplace(coordinates[ids[k]], -1);
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < np && !first.empty(); ++i)
+  {
+    auto found = first.find(coordinates[i]);
+    if (found != first.end())
+    {
+      found->second = found->second < 0 ? i : found->second;
+      same[i] = found->second;
+    }
+  }
+  return same;
+}
+
 // The curve lines' segments that are edges of the surface (the lines share
 // the surface's points, as vtkRAPOrient's output port 2 does), each with the
-// cells on its two sides.
+// cells on its two sides: the curves' segments first (few), then one pass
+// over the polygons' edges to find the two cells of each; points at one
+// place are one point here (SamePlace).
 std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface)
 {
   std::vector<rap::CurveEdge> result;
@@ -230,52 +280,8 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
   {
     return result;
   }
-  // The curves' segments first (few), then one pass over the polygons' edges
-  // to find the two cells of each. Points at the same place are one point
-  // here: a mesh saved with per-corner normals or texture coordinates (OBJ)
-  // has its own points in every face, and a curve uses one of them. Only the
-  // places of the curves' points matter (no other point is on a segment), so
-  // only those go into the hash: every point at one of them counts as the
-  // first point there, every other point as itself.
   const vtkIdType np = surface->GetNumberOfPoints();
-  std::vector<std::array<double, 3>> coordinates;
-  rap::ReadPoints(surface->GetPoints(), coordinates);
-  std::vector<vtkIdType> same(static_cast<size_t>(np));
-  std::iota(same.begin(), same.end(), vtkIdType(0));
-  {
-    struct Hash
-    {
-      size_t operator()(const std::array<double, 3>& p) const
-      {
-        const std::hash<double> h;
-        return h(p[0]) ^ (h(p[1]) * 31) ^ (h(p[2]) * 1031);
-      }
-    };
-    std::unordered_map<std::array<double, 3>, vtkIdType, Hash> first;
-    auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
-    for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      lines->GetCurrentCell(n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        if (ids[k] >= 0 && ids[k] < np)
-        {
-          first.emplace(coordinates[ids[k]], -1);
-        }
-      }
-    }
-    for (vtkIdType i = 0; i < np && !first.empty(); ++i)
-    {
-      auto found = first.find(coordinates[i]);
-      if (found != first.end())
-      {
-        found->second = found->second < 0 ? i : found->second;
-        same[i] = found->second;
-      }
-    }
-  }
+  const std::vector<vtkIdType> same = SamePlace(curves, surface);
   std::unordered_map<long long, size_t> index;
   auto key = [np, &same](vtkIdType a, vtkIdType b) {
     a = same[a];
@@ -556,6 +562,66 @@ struct Picture
   }
 };
 
+// A new cell array of output named name, all zero.
+vtkUnsignedCharArray* AddZeroCellArray(vtkPolyData* output, const char* name)
+{
+  vtkNew<vtkUnsignedCharArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(output->GetNumberOfCells());
+  array->Fill(0);
+  output->GetCellData()->AddArray(array);
+  return array;
+}
+
+// What in the settings cannot work, as one line ("" when they can).
+std::string SettingsError(int symmetry, const int imageSize[2])
+{
+  if (symmetry != 1 && symmetry != 2 && symmetry != 4)
+  {
+    return "symmetry must be 1, 2 or 4, not " + std::to_string(symmetry);
+  }
+  if (imageSize[0] < 1 || imageSize[1] < 1)
+  {
+    return "the image size must be positive, not " + std::to_string(imageSize[0]) + " x " +
+      std::to_string(imageSize[1]);
+  }
+  return std::string();
+}
+
+// The measure along curveEdges with the regions turned by turns, and with
+// none; the turns are kept only if they do not lower it (then Turns is
+// all zero again and After the same as Before).
+struct Measured
+{
+  rap::OppositionResult Before, After;
+  std::vector<int> Turns;
+  std::vector<double> Angles; // per curve edge, with the kept turns
+  std::vector<char> Patterned;
+
+  Measured(const Picture& picture, const std::vector<rap::CurveEdge>& curveEdges,
+    const std::vector<int>& cellRegion, const InputArrays& arrays, std::vector<int> turns,
+    double sideOffset)
+    : Turns(std::move(turns))
+    , Patterned(PatternedCells(cellRegion, arrays.SliceValuesOrNull()))
+  {
+    rap::OppositionOptions measure;
+    measure.SideOffset = std::max(1.0, picture.Scale * sideOffset);
+    const std::vector<int> none(this->Turns.size(), 0);
+    auto motion = [&](const std::vector<int>& t) {
+      return CellMotions(cellRegion, this->Patterned, picture.Motions, t);
+    };
+    this->Before = rap::MeasureOpposition(picture.Scene, motion(none), curveEdges, measure);
+    this->After = rap::MeasureOpposition(
+      picture.Scene, motion(this->Turns), curveEdges, measure, &this->Angles);
+    if (this->After.OppositeShare() < this->Before.OppositeShare())
+    {
+      this->Turns = none;
+      this->After = rap::MeasureOpposition(
+        picture.Scene, motion(this->Turns), curveEdges, measure, &this->Angles);
+    }
+  }
+};
+
 }
 
 vtkFlowAdjust::vtkFlowAdjust()
@@ -679,50 +745,28 @@ int vtkFlowAdjust::RequestData(
   };
   InputArrays arrays;
   std::string error;
-  if (!FindInputs(this, input, true, arrays, error))
-  {
-    return fail(error);
-  }
   // The loops below index points by the cells' point ids.
-  if (!rap::CheckPointIds(input, error))
+  if (!FindInputs(this, input, true, arrays, error) || !rap::CheckPointIds(input, error) ||
+    !(error = SettingsError(this->Symmetry, this->ImageSize)).empty())
   {
     return fail(error);
   }
-  if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
-  {
-    return fail("symmetry must be 1, 2 or 4, not " + std::to_string(this->Symmetry));
-  }
-  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1)
-  {
-    return fail("the image size must be positive, not " + std::to_string(this->ImageSize[0]) +
-      " x " + std::to_string(this->ImageSize[1]));
-  }
-
   std::vector<int> cellRegion;
   const int nr = CompactRegions(input, arrays.RegionValues, cellRegion);
   this->NumberOfRegions = nr;
-  vtkNew<vtkUnsignedCharArray> reversed;
-  reversed->SetName(this->ReversedArrayName);
-  reversed->SetNumberOfTuples(input->GetNumberOfCells());
-  reversed->Fill(0);
-  output->GetCellData()->AddArray(reversed);
+  vtkUnsignedCharArray* reversed = AddZeroCellArray(output, this->ReversedArrayName);
   if (!this->Camera || nr == 0)
   {
     return 1;
   }
-
   Picture picture;
   picture.Make(input, this->Camera, this->ImageSize, this->MaximumBufferSize, cellRegion, arrays,
     this->Symmetry);
-  const rap::ScreenScene& scene = picture.Scene;
-  const ScreenMotions& motions = picture.Motions;
-  const double scale = picture.Scale;
-
   std::vector<int> turns(nr, 0);
   if (this->Adjust && this->Symmetry > 1 && nr > 1)
   {
     const rap::RegionGraph graph =
-      BuildGraph(picture.Buffer, picture.TriangleCell, cellRegion, nr, motions);
+      BuildGraph(picture.Buffer, picture.TriangleCell, cellRegion, nr, picture.Motions);
     rap::FlowAdjustOptions options;
     options.Alpha = this->Alpha;
     options.Beta = this->Beta;
@@ -736,29 +780,19 @@ int vtkFlowAdjust::RequestData(
   // The measure, with and without the turns; keep the turns only if they do
   // not lower it.
   const std::vector<rap::CurveEdge> curveEdges = CurveEdges(curves, input);
-  rap::OppositionOptions measure;
-  measure.SideOffset = std::max(1.0, scale * this->SideOffset);
-  const std::vector<int> none(nr, 0);
-  const std::vector<char> patterned = PatternedCells(cellRegion, arrays.SliceValuesOrNull());
-  const rap::OppositionResult before = rap::MeasureOpposition(
-    scene, CellMotions(cellRegion, patterned, motions, none), curveEdges, measure);
-  std::vector<Vec2> cellMotion = CellMotions(cellRegion, patterned, motions, turns);
-  std::vector<double> angles;
-  rap::OppositionResult after =
-    rap::MeasureOpposition(scene, cellMotion, curveEdges, measure, &angles);
-  if (after.OppositeShare() < before.OppositeShare())
+  const Measured measured(picture, curveEdges, cellRegion, arrays, turns, this->SideOffset);
+  if (measured.Turns != turns)
   {
-    turns = none;
-    cellMotion = CellMotions(cellRegion, patterned, motions, turns);
-    after = rap::MeasureOpposition(scene, cellMotion, curveEdges, measure, &angles);
     this->FinalEnergy = this->InitialEnergy;
   }
-  this->WriteMeasuredCurves(input, curveEdges, angles, vtkPolyData::GetData(outputVector, 1));
-  this->UnadjustedOppositeShare = before.OppositeShare();
-  this->OppositeShare = after.OppositeShare();
-  this->AlignedShare = after.AlignedShare();
-  this->VisibleCurveLength = after.VisibleLength / scale;
-  this->NeutralShare = rap::NeutralShare(scene, patterned);
+  turns = measured.Turns;
+  this->WriteMeasuredCurves(
+    input, curveEdges, measured.Angles, vtkPolyData::GetData(outputVector, 1));
+  this->UnadjustedOppositeShare = measured.Before.OppositeShare();
+  this->OppositeShare = measured.After.OppositeShare();
+  this->AlignedShare = measured.After.AlignedShare();
+  this->VisibleCurveLength = measured.After.VisibleLength / picture.Scale;
+  this->NeutralShare = rap::NeutralShare(picture.Scene, measured.Patterned);
   for (int t : turns)
   {
     this->NumberOfReversedRegions += t != 0 ? 1 : 0;
@@ -794,55 +828,67 @@ void vtkFlowAdjust::WriteMeasuredCurves(vtkPolyData* input,
   output->GetCellData()->AddArray(kind);
 }
 
-void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
-  const std::vector<int>& cellRegion, const std::vector<int>& turns,
-  vtkUnsignedCharArray* reversed)
+namespace
 {
-  // Slices turn by NumberOfDirections / Symmetry per turn; motions and
-  // directions turn about their cell's normal (a point: its first cell's).
-  const int n = this->Symmetry;
-  const vtkIdType numCells = input->GetNumberOfCells();
-  std::vector<Vec3> normal(numCells, Vec3::Zero());
-  std::vector<int> pointTurn(input->GetNumberOfPoints(), -1);
-  std::vector<Vec3> pointNormal(input->GetNumberOfPoints(), Vec3::Zero());
-  std::vector<Vec3> points;
-  rap::ReadPoints(input->GetPoints(), points);
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < numCells; ++c)
+// Where ApplyTurns turns motions and directions: about their cell's normal,
+// a point about its first cell's (the turn of that cell's region).
+struct TurnFrames
+{
+  std::vector<Vec3> CellNormal, PointNormal;
+  std::vector<int> CellTurn, PointTurn; // 0 (or -1: a point of no region's cell) for none
+
+  TurnFrames(vtkPolyData* input, const std::vector<int>& cellRegion, const std::vector<int>& turns)
   {
-    input->GetCellPoints(c, ids);
-    if (ids->GetNumberOfIds() >= 3)
+    const vtkIdType numCells = input->GetNumberOfCells();
+    this->CellNormal.assign(numCells, Vec3::Zero());
+    this->CellTurn.assign(numCells, 0);
+    this->PointTurn.assign(input->GetNumberOfPoints(), -1);
+    this->PointNormal.assign(input->GetNumberOfPoints(), Vec3::Zero());
+    std::vector<Vec3> points;
+    rap::ReadPoints(input->GetPoints(), points);
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < numCells; ++c)
     {
-      const Vec3& p0 = points[ids->GetId(0)];
-      normal[c] = (points[ids->GetId(1)] - p0).cross(points[ids->GetId(2)] - p0).normalized();
-    }
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds() && cellRegion[c] >= 0; ++k)
-    {
-      if (pointTurn[ids->GetId(k)] < 0)
+      input->GetCellPoints(c, ids);
+      this->CellTurn[c] = cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0;
+      if (ids->GetNumberOfIds() >= 3)
       {
-        pointTurn[ids->GetId(k)] = turns[cellRegion[c]];
-        pointNormal[ids->GetId(k)] = normal[c];
+        const Vec3& p0 = points[ids->GetId(0)];
+        this->CellNormal[c] =
+          (points[ids->GetId(1)] - p0).cross(points[ids->GetId(2)] - p0).normalized();
+      }
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds() && cellRegion[c] >= 0; ++k)
+      {
+        if (this->PointTurn[ids->GetId(k)] < 0)
+        {
+          this->PointTurn[ids->GetId(k)] = this->CellTurn[c];
+          this->PointNormal[ids->GetId(k)] = this->CellNormal[c];
+        }
       }
     }
   }
-  // A copy of array with its turned tuples turned, read and written through
-  // the array's own type.
-  auto turned = [&](vtkDataArray* array, bool perCell) {
+
+  // A copy of array (3 components per cell, or per point) with its turned
+  // tuples turned by their turn in units of a 1/symmetry turn, read and
+  // written through the array's own type.
+  vtkSmartPointer<vtkDataArray> Turned(vtkDataArray* array, bool perCell, int symmetry) const
+  {
     vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(array->NewInstance());
     copy->DeepCopy(array);
+    const std::vector<int>& turn = perCell ? this->CellTurn : this->PointTurn;
+    const std::vector<Vec3>& normal = perCell ? this->CellNormal : this->PointNormal;
     rap::DispatchArray(copy, [&](auto* typed) {
       using T = vtk::GetAPIType<std::remove_pointer_t<decltype(typed)>>;
       auto tuples = vtk::DataArrayTupleRange<3>(typed);
       for (vtkIdType i = 0; i < tuples.size(); ++i)
       {
-        const int t = perCell ? (cellRegion[i] >= 0 ? turns[cellRegion[i]] : 0) : pointTurn[i];
-        if (t > 0)
+        if (turn[i] > 0)
         {
           auto tuple = tuples[i];
           const Vec3 v(static_cast<double>(tuple[0]),
             static_cast<double>(tuple[1]),
             static_cast<double>(tuple[2]));
-          const Vec3 w = rap::Turned(v, perCell ? normal[i] : pointNormal[i], t, n);
+          const Vec3 w = rap::Turned(v, normal[i], turn[i], symmetry);
           for (int k = 0; k < 3; ++k)
           {
             tuple[k] = static_cast<T>(w[k]);
@@ -851,23 +897,34 @@ void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
       }
     });
     return copy;
-  };
+  }
+};
+}
+
+void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
+  const std::vector<int>& cellRegion, const std::vector<int>& turns,
+  vtkUnsignedCharArray* reversed)
+{
+  // Slices turn by NumberOfDirections / Symmetry per turn; motions and
+  // directions turn about their cell's normal (TurnFrames).
+  const int n = this->Symmetry;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  const TurnFrames frames(input, cellRegion, turns);
   InputArrays arrays;
   std::string error;
   FindInputs(this, input, false, arrays, error);
   if (arrays.Directions)
   {
-    output->GetPointData()->AddArray(turned(arrays.Directions, false));
+    output->GetPointData()->AddArray(frames.Turned(arrays.Directions, false, n));
   }
   if (arrays.Motion)
   {
-    output->GetCellData()->AddArray(turned(arrays.Motion, true));
+    output->GetCellData()->AddArray(frames.Turned(arrays.Motion, true, n));
   }
   const int step = this->NumberOfDirections / n;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    reversed->SetValue(
-      c, static_cast<unsigned char>(cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0));
+    reversed->SetValue(c, static_cast<unsigned char>(frames.CellTurn[c]));
   }
   if (arrays.Slices)
   {
@@ -879,7 +936,7 @@ void vtkFlowAdjust::ApplyTurns(vtkPolyData* input, vtkPolyData* output,
       auto slices = vtk::DataArrayValueRange<1>(typed);
       for (vtkIdType c = 0; c < numCells; ++c)
       {
-        const int t = cellRegion[c] >= 0 ? turns[cellRegion[c]] : 0;
+        const int t = frames.CellTurn[c];
         const double slice = static_cast<double>(slices[c]);
         if (t > 0 && slice >= 0.0)
         {

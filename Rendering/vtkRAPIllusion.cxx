@@ -298,6 +298,33 @@ struct MeshEdgeStats
   vtkMTimeType Time = 0;
   double Length = 0.0;
   vtkIdType Edges = 0, Triangles = 0, Quads = 0;
+
+  // Counted again only for a new input (or a modified one).
+  void Update(vtkPolyData* input)
+  {
+    if (this->Input == input && this->Time == input->GetMTime())
+    {
+      return;
+    }
+    *this = MeshEdgeStats();
+    this->Input = input;
+    this->Time = input->GetMTime();
+    vtkCellArray* polys = input->GetPolys();
+    vtkNew<vtkIdList> cell;
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
+    {
+      this->Triangles += cell->GetNumberOfIds() == 3;
+      this->Quads += cell->GetNumberOfIds() == 4;
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+      {
+        double a[3], b[3];
+        input->GetPoint(cell->GetId(k), a);
+        input->GetPoint(cell->GetId((k + 1) % cell->GetNumberOfIds()), b);
+        this->Length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        ++this->Edges;
+      }
+    }
+  }
 };
 
 std::string Gigabytes(double bytes)
@@ -572,6 +599,12 @@ vtkCamera* vtkRAPIllusion::GetCamera()
 
 std::string vtkRAPIllusion::GetSettingsError() const
 {
+  if (this->ImageSize[0] < 16 || this->ImageSize[1] < 16 || this->ImageSize[0] > 16384 ||
+    this->ImageSize[1] > 16384)
+  {
+    return "image size " + std::to_string(this->ImageSize[0]) + "x" +
+      std::to_string(this->ImageSize[1]) + " is outside 16x16 to 16384x16384";
+  }
   if (this->Symmetry != 0 && this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
   {
     return "symmetry must be 1, 2 or 4 (or 0: the field source's own), not " +
@@ -1007,27 +1040,7 @@ vtkPolyData* vtkRAPIllusion::RefineCoarseMesh(vtkPolyData* input)
   const double diagonal = input->GetLength();
   // The edge statistics, made again only for a new input.
   MeshEdgeStats& stats = I->EdgeStats;
-  if (stats.Input != input || stats.Time != input->GetMTime())
-  {
-    stats = MeshEdgeStats();
-    stats.Input = input;
-    stats.Time = input->GetMTime();
-    vtkCellArray* polys = input->GetPolys();
-    vtkNew<vtkIdList> cell;
-    for (polys->InitTraversal(); polys->GetNextCell(cell);)
-    {
-      stats.Triangles += cell->GetNumberOfIds() == 3;
-      stats.Quads += cell->GetNumberOfIds() == 4;
-      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
-      {
-        double a[3], b[3];
-        input->GetPoint(cell->GetId(k), a);
-        input->GetPoint(cell->GetId((k + 1) % cell->GetNumberOfIds()), b);
-        stats.Length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-        ++stats.Edges;
-      }
-    }
-  }
+  stats.Update(input);
   const double edges = stats.Length;
   const vtkIdType count = stats.Edges, triangles = stats.Triangles, quads = stats.Quads;
   // Quads that vtkRAPOrient would tile one RAP each stay (QUAD_CELLS, or
@@ -1089,102 +1102,116 @@ vtkPolyData* vtkRAPIllusion::RefineCoarseMesh(vtkPolyData* input)
   return refined;
 }
 
-bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
-  vtkPolyData*& curves, std::vector<std::pair<std::string, double>>& lengthArrays)
+bool vtkRAPIllusion::RunCurvature(vtkPolyData*& fieldMesh, std::string& fieldName,
+  std::vector<std::pair<std::string, double>>& lengthArrays)
+{
+  vtkInternals* I = this->Internals;
+  this->BeginStage("curvature");
+  vtkPrincipalCurvatures* curvatures = I->Curvatures;
+  curvatures->SetInputData(I->Input);
+  const std::string error = this->RunStage(curvatures, 0.0, 0.15);
+  if (!error.empty())
+  {
+    this->Fail(error);
+    return false;
+  }
+  fieldMesh = curvatures->GetOutput();
+  fieldName = curvatures->GetTensorArrayName();
+  for (const char* name : { curvatures->GetMaxCurvatureArrayName(),
+         curvatures->GetMinCurvatureArrayName(), curvatures->GetTensorArrayName() })
+  {
+    lengthArrays.emplace_back(name ? name : "", -1.0);
+  }
+  for (const char* name :
+    { curvatures->GetMaxDerivativeArrayName(), curvatures->GetMinDerivativeArrayName() })
+  {
+    lengthArrays.emplace_back(name ? name : "", -2.0);
+  }
+  return true;
+}
+
+bool vtkRAPIllusion::RunPropagation(
+  vtkPolyData*& fieldMesh, std::string& fieldName, vtkPolyData*& curves)
 {
   vtkInternals* I = this->Internals;
   vtkPolyData* input = I->Input;
   const int symmetry = this->GetUsedSymmetry();
+  if (this->FieldSource == FIELD_CREST)
+  {
+    this->BeginStage("crest lines");
+    I->Crest->SetInputData(input);
+    // A surface without crests (a sphere) gives no curves, and that is fine.
+    const std::string error = this->RunStage(I->Crest, 0.0, 0.1, true);
+    if (!error.empty())
+    {
+      this->Fail(error);
+      return false;
+    }
+    curves = I->Crest->GetOutput();
+  }
+  else
+  {
+    curves = I->Curves;
+  }
+  this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
+  vtkPolyData* surface = this->RefineCoarseMesh(input);
+  if (!surface)
+  {
+    return false;
+  }
+  this->BeginStage("propagate");
+  vtkTensorFieldPropagate* propagate = I->Propagate;
+  propagate->SetInputData(surface);
+  propagate->SetSymmetry(symmetry);
+  // A surface without crests (a sphere, a plane) still gets a field: the
+  // smoothest one.
+  curves = this->NumberOfCurves > 0 ? curves : nullptr;
+  if (curves && I->Refined)
+  {
+    if (I->RefineCurvesSource != curves || I->RefineCurvesTime < curves->GetMTime())
+    {
+      I->RefineCurves->ShallowCopy(curves);
+      vtkNew<vtkPointData> located;
+      located->ShallowCopy(curves->GetPointData());
+      for (auto a : { vtkRAPArrays::SURFACE_EDGE, vtkRAPArrays::SURFACE_EDGE_WEIGHT })
+      {
+        located->RemoveArray(vtkRAPArrays::GetName(a));
+      }
+      I->RefineCurves->GetPointData()->ShallowCopy(located);
+      I->RefineCurvesSource = curves;
+      I->RefineCurvesTime = curves->GetMTime();
+    }
+    curves = I->RefineCurves;
+  }
+  propagate->SetCurvesData(curves);
+  const std::string error = this->RunStage(propagate, 0.1, 0.3);
+  if (!error.empty())
+  {
+    this->Fail(error);
+    return false;
+  }
+  fieldMesh = propagate->GetOutput();
+  // FieldTensor is a line field's own tensor; for vectors and crosses it is
+  // the power form at another angle, so vtkRAPOrient reads the directions.
+  fieldName = symmetry == 2 ? propagate->GetFieldTensorArrayName()
+                            : propagate->GetFieldDirectionArrayName();
+  return true;
+}
+
+bool vtkRAPIllusion::RunField(vtkPolyData*& fieldMesh, std::string& fieldName,
+  vtkPolyData*& curves, std::vector<std::pair<std::string, double>>& lengthArrays)
+{
+  vtkPolyData* input = this->Internals->Input;
   fieldMesh = input;
   curves = nullptr;
   fieldName = this->FieldArrayName ? this->FieldArrayName : "";
   if (this->FieldSource == FIELD_CURVATURE)
   {
-    this->BeginStage("curvature");
-    vtkPrincipalCurvatures* curvatures = I->Curvatures;
-    curvatures->SetInputData(input);
-    const std::string error = this->RunStage(curvatures, 0.0, 0.15);
-    if (!error.empty())
-    {
-      this->Fail(error);
-      return false;
-    }
-    fieldMesh = curvatures->GetOutput();
-    fieldName = curvatures->GetTensorArrayName();
-    for (const char* name : { curvatures->GetMaxCurvatureArrayName(),
-           curvatures->GetMinCurvatureArrayName(), curvatures->GetTensorArrayName() })
-    {
-      lengthArrays.emplace_back(name ? name : "", -1.0);
-    }
-    for (const char* name :
-      { curvatures->GetMaxDerivativeArrayName(), curvatures->GetMinDerivativeArrayName() })
-    {
-      lengthArrays.emplace_back(name ? name : "", -2.0);
-    }
-    return true;
+    return this->RunCurvature(fieldMesh, fieldName, lengthArrays);
   }
   if (this->FieldSource == FIELD_CREST || this->FieldSource == FIELD_CURVES)
   {
-    if (this->FieldSource == FIELD_CREST)
-    {
-      this->BeginStage("crest lines");
-      I->Crest->SetInputData(input);
-      // A surface without crests (a sphere) gives no curves, and that is fine.
-      const std::string error = this->RunStage(I->Crest, 0.0, 0.1, true);
-      if (!error.empty())
-      {
-        this->Fail(error);
-        return false;
-      }
-      curves = I->Crest->GetOutput();
-    }
-    else
-    {
-      curves = I->Curves;
-    }
-    this->NumberOfCurves = curves ? curves->GetNumberOfLines() : 0;
-    vtkPolyData* surface = this->RefineCoarseMesh(input);
-    if (!surface)
-    {
-      return false;
-    }
-    this->BeginStage("propagate");
-    vtkTensorFieldPropagate* propagate = I->Propagate;
-    propagate->SetInputData(surface);
-    propagate->SetSymmetry(symmetry);
-    // A surface without crests (a sphere, a plane) still gets a field: the
-    // smoothest one.
-    curves = this->NumberOfCurves > 0 ? curves : nullptr;
-    if (curves && I->Refined)
-    {
-      if (I->RefineCurvesSource != curves || I->RefineCurvesTime < curves->GetMTime())
-      {
-        I->RefineCurves->ShallowCopy(curves);
-        vtkNew<vtkPointData> located;
-        located->ShallowCopy(curves->GetPointData());
-        for (auto a : { vtkRAPArrays::SURFACE_EDGE, vtkRAPArrays::SURFACE_EDGE_WEIGHT })
-        {
-          located->RemoveArray(vtkRAPArrays::GetName(a));
-        }
-        I->RefineCurves->GetPointData()->ShallowCopy(located);
-        I->RefineCurvesSource = curves;
-        I->RefineCurvesTime = curves->GetMTime();
-      }
-      curves = I->RefineCurves;
-    }
-    propagate->SetCurvesData(curves);
-    const std::string error = this->RunStage(propagate, 0.1, 0.3);
-    if (!error.empty())
-    {
-      this->Fail(error);
-      return false;
-    }
-    fieldMesh = propagate->GetOutput();
-    // FieldTensor is a line field's own tensor; for vectors and crosses it is
-    // the power form at another angle, so vtkRAPOrient reads the directions.
-    fieldName = symmetry == 2 ? propagate->GetFieldTensorArrayName()
-                              : propagate->GetFieldDirectionArrayName();
-    return true;
+    return this->RunPropagation(fieldMesh, fieldName, curves);
   }
   std::string error;
   vtkDataArray* field = vtkRAPArrays::FindField(input,
@@ -1362,27 +1389,16 @@ int vtkRAPIllusion::RequestData(
   output->Initialize();
 
   this->SetProgressText("settings");
-  if (this->ImageSize[0] < 16 || this->ImageSize[1] < 16 || this->ImageSize[0] > 16384 ||
-    this->ImageSize[1] > 16384)
-  {
-    this->Fail("image size " + std::to_string(this->ImageSize[0]) + "x" +
-      std::to_string(this->ImageSize[1]) + " is outside 16x16 to 16384x16384");
-    return 0;
-  }
   const std::string settings = this->GetSettingsError();
   if (!settings.empty())
   {
     this->Fail(settings);
     return 0;
   }
+  // The window before the stages: a machine that cannot render fails first.
   if (!this->CheckPictureMemory() ||
-    !this->PrepareInput(userInput, vtkPolyData::GetData(inputVector[1])))
-  {
-    return 0;
-  }
-
-  // The window first: a machine that cannot render fails before the stages.
-  if (!this->PrepareWindow())
+    !this->PrepareInput(userInput, vtkPolyData::GetData(inputVector[1])) ||
+    !this->PrepareWindow())
   {
     return 0;
   }

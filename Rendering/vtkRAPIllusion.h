@@ -402,7 +402,8 @@ public:
 
   /**
    * What in the current settings cannot work (a symmetry other than 0, 1, 2
-   * or 4, a vector or tensor source without an array name, a pattern type that does
+   * or 4, an image size outside 16x16 to 16384x16384, a vector or tensor source
+   * without an array name, a pattern type that does
    * not exist, a NaN or infinite camera setting or RAP size), as one line (""
    * when everything can run).
    */
@@ -450,6 +451,11 @@ protected:
    */
   bool RunField(vtkPolyData*& fieldMesh, std::string& fieldName, vtkPolyData*& curves,
     std::vector<std::pair<std::string, double>>& lengthArrays);
+  /** RunField's principal curvature directions (FIELD_CURVATURE). */
+  bool RunCurvature(vtkPolyData*& fieldMesh, std::string& fieldName,
+    std::vector<std::pair<std::string, double>>& lengthArrays);
+  /** RunField's propagation from crest lines or the user's curves (refined when coarse). */
+  bool RunPropagation(vtkPolyData*& fieldMesh, std::string& fieldName, vtkPolyData*& curves);
   /** The view on the renderer's camera; returns pixels per unit length at the focal point. */
   double PlaceView(vtkPolyData* curves);
   /**

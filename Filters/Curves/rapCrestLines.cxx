@@ -34,6 +34,9 @@ void CrestLines::Extract(
   this->Finish(options);
 }
 
+// Long by design: its two steps (zero crossings on the edges, then the
+// triangles joining them) share the crest's curvature, direction and
+// derivative rules (the lambdas) and the node tables of step 1.
 void CrestLines::ExtractCrests(const SurfaceMesh& mesh, const CurvatureField& field,
   LineType type, const std::vector<char>& skipVertex)
 {
@@ -203,6 +206,8 @@ void CrestLines::ExtractFeatureEdges(
   this->Chain(nodes, segments, FeatureEdge);
 }
 
+// Long by design: the node-to-segment rows, the open lines from ends and
+// junctions and the closed loops left over walk the same used-segment flags.
 void CrestLines::Chain(
   const std::vector<Node>& nodes, const std::vector<Segment>& segments, LineType type)
 {

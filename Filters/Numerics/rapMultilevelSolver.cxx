@@ -70,6 +70,8 @@ BigVector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal, 
 
 // Greedy aggregation with transport phases (see the header). Fills aggregate
 // and phase per row; returns the number of aggregates.
+// Long by design: the three passes (roots, joins, the rest) share the
+// aggregate and phase tables and the transport rule.
 int Aggregate(const Matrix& a, const BigVector<char>& strong, BigVector<int>& aggregate,
   BigVector<Complex>& phase)
 {
@@ -208,6 +210,8 @@ Matrix TentativeProlongation(
  * transport (a_ii - |a_ij|), as is usual for smoothed aggregation: it keeps
  * P and the coarse matrices sparse where the problem is anisotropic.
  */
+// Long by design: the counting and filling passes of one sparse product,
+// kept together so that only entries that exist are allocated (see below).
 Matrix SmoothedProlongation(const Matrix& a, const BigVector<char>& strong,
   const BigVector<int>& aggregate, const BigVector<Complex>& phase, int coarse)
 {
@@ -719,6 +723,8 @@ void MultilevelSolver::CoarseStart(const Vector& b, Vector& x)
   x = std::move(current);
 }
 
+// Long by design: preconditioned conjugate gradients, whose recurrences
+// share every work vector (kept between solves) with the start and the checks.
 bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::string& error)
 {
   this->LastIterations = 0;
@@ -859,6 +865,9 @@ bool RayleighRitz(const Dense& s, const Dense& as, int k, Dense& c, Eigen::Vecto
 }
 }
 
+// Long by design: one block iteration in the mass-scaled space (the start,
+// preconditioned steps, Rayleigh-Ritz, the convergence test) whose blocks and
+// projections flow through every step.
 bool SmallestEigenvector(const MultilevelSolver::Matrix& a,
   const Eigen::VectorXd& mass,
   const std::function<void(const MultilevelSolver::Vector&, MultilevelSolver::Vector&)>&

@@ -237,10 +237,14 @@ int FlowRegions::MotionTurn(const SurfaceMesh& mesh, int h) const
   return this->Wanted[h] < 0 ? 0 : Mod(this->CurveTurn[h] + this->Jump(mesh, h), this->N);
 }
 
-bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
+namespace
+{
+// FlowRegions::Compute's inputs: a valid symmetry and one value per face,
+// vertex or edge; false with the error otherwise.
+bool CheckInputs(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
   const std::vector<char>& holes, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
-  const ParallelFor& parallelFor)
+  const std::vector<signed char>& curveEdges, const FlowRegions::Options& options,
+  std::string& error)
 {
   const int nf = mesh.NumberOfFaces();
   if (options.Symmetry != 1 && options.Symmetry != 2 && options.Symmetry != 4)
@@ -264,17 +268,14 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
     error = "curve edge flags must be one per edge";
     return false;
   }
-  this->N = options.Symmetry;
-  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
-  this->Directions.assign(faceDirections.begin(), faceDirections.end());
-  this->Holes.assign(nf, 0);
-  for (int f = 0; f < nf && !holes.empty(); ++f)
-  {
-    this->Holes[f] = holes[f] != 0;
-  }
-  this->MakeLinks(mesh, curveEdges, turn);
-  this->Avoid.clear();
-  this->Plan(mesh, field, curveEdges, options, parallelFor);
+  return true;
+}
+}
+
+void FlowRegions::Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options,
+  const ParallelFor& parallelFor)
+{
   // A small region that joined a neighbour gave up the turn of the curves on
   // its boundary (a pocket between a curve and a cut one cell or so away from
   // it keeps its curve only as a region of its own). The cuts are chosen
@@ -331,6 +332,30 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
     this->TerminalCount = best.TerminalCount;
     this->Summarise(mesh);
   }
+}
+
+bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
+  const std::vector<char>& holes, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
+  const ParallelFor& parallelFor)
+{
+  const int nf = mesh.NumberOfFaces();
+  if (!CheckInputs(mesh, faceDirections, holes, field, curveEdges, options, error))
+  {
+    return false;
+  }
+  this->N = options.Symmetry;
+  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
+  this->Directions.assign(faceDirections.begin(), faceDirections.end());
+  this->Holes.assign(nf, 0);
+  for (int f = 0; f < nf && !holes.empty(); ++f)
+  {
+    this->Holes[f] = holes[f] != 0;
+  }
+  this->MakeLinks(mesh, curveEdges, turn);
+  this->Avoid.clear();
+  this->Plan(mesh, field, curveEdges, options, parallelFor);
+  this->Replan(mesh, field, curveEdges, options, parallelFor);
   this->Avoid.clear();
   this->Pockets.clear();
   return true;
@@ -374,6 +399,8 @@ int FlowRegions::PartOf(int f)
   return a;
 }
 
+// Long by design: the part-pair table of kept curve length and the local
+// search that reads it are one small algorithm over the same maps.
 bool FlowRegions::TurnRegions(const SurfaceMesh& mesh)
 {
   // Joining a sliver between two curves makes the curves lose their turn on
@@ -515,6 +542,19 @@ struct FlowTerminals
   std::vector<char> Terminal;
   std::vector<int> CurveDegree;
   int TerminalCount = 0;
+
+  // Terminal and TerminalCount again from the holonomies: every used node
+  // but the sink whose holonomy is not a whole turn.
+  void CountTerminals(const SurfaceMesh& mesh, int symmetry)
+  {
+    this->TerminalCount = 0;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      this->Terminal[v] = mesh.IsUsedVertex(v) && this->Of[v] == v && v != this->Sink &&
+        Mod(this->Holonomy[v], symmetry) != 0;
+      this->TerminalCount += this->Terminal[v];
+    }
+  }
 };
 
 namespace
@@ -762,6 +802,9 @@ struct RouteScratch
   }
 };
 
+// Long by design: one label-setting search over (vertex, incoming spoke)
+// states whose inline heap, pruning bound and path read-back share the state
+// table and the scratch buffers; split, the hot loop would pass them all.
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch)
 {
@@ -883,6 +926,36 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
 }
 }
 
+namespace
+{
+// The vertex next to curve end v along its curve (-1: none).
+int CurveNeighbour(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int v)
+{
+  for (int k = 0; k < mesh.NumberOfSpokes(v); ++k)
+  {
+    const int u = mesh.Spoke(v, k);
+    int h = mesh.FindHalfEdge(v, u);
+    h = h >= 0 ? h : mesh.FindHalfEdge(u, v);
+    if (curveEdges[mesh.EdgeOf(h)])
+    {
+      return u;
+    }
+  }
+  return -1;
+}
+
+// path on from its last vertex along the shortest path to the nearest curve.
+void ExtendToCurve(const SurfaceMesh& mesh, const EdgeDijkstra& nearest, std::vector<int>& path)
+{
+  for (int u = path.back(), e = nearest.ParentEdge[u]; e >= 0; e = nearest.ParentEdge[u])
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    u = mesh.From(h) == u ? mesh.To(h) : mesh.From(h);
+    path.push_back(u);
+  }
+}
+}
+
 void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
   const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
   const EdgeDijkstra& nearest)
@@ -912,14 +985,7 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
     {
       continue;
     }
-    int w = -1;
-    for (int k = 0; k < mesh.NumberOfSpokes(v) && w < 0; ++k)
-    {
-      const int u = mesh.Spoke(v, k);
-      int h = mesh.FindHalfEdge(v, u);
-      h = h >= 0 ? h : mesh.FindHalfEdge(u, v);
-      w = curveEdges[mesh.EdgeOf(h)] ? u : -1;
-    }
+    const int w = CurveNeighbour(mesh, curveEdges, v);
     if (w < 0)
     {
       continue;
@@ -956,12 +1022,7 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
     if (line.Reason == Streamline::End::Stopped && !clearance.empty() &&
       nodes.CurveDegree[path.back()] == 0 && clearance[path.back()] < options.CurveClearance)
     {
-      for (int u = path.back(), e = nearest.ParentEdge[u]; e >= 0; e = nearest.ParentEdge[u])
-      {
-        const int h = mesh.EdgeHalfEdgeOf(e);
-        u = mesh.From(h) == u ? mesh.To(h) : mesh.From(h);
-        path.push_back(u);
-      }
+      ExtendToCurve(mesh, nearest, path);
     }
     for (size_t k = 0; k + 1 < path.size(); ++k)
     {
@@ -975,13 +1036,7 @@ void FlowRegions::TraceContinuations(const SurfaceMesh& mesh, const std::vector<
     nodes.Holonomy[r] = 0;
     nodes.CurveEnd[end] = 1;
   }
-  nodes.TerminalCount = 0;
-  for (int v = 0; v < nv; ++v)
-  {
-    nodes.Terminal[v] = mesh.IsUsedVertex(v) && nodes.Of[v] == v && v != nodes.Sink &&
-      Mod(nodes.Holonomy[v], this->N) != 0;
-    nodes.TerminalCount += nodes.Terminal[v];
-  }
+  nodes.CountTerminals(mesh, this->N);
 }
 
 namespace {
@@ -1265,6 +1320,8 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   }
 }
 
+// Long by design: the breadth-first sweep, the holes' turns and the region
+// numbering run in order over the same per-face turn and region arrays.
 void FlowRegions::Propagate(const SurfaceMesh& mesh)
 {
   // Breadth first over the links, crossing the chosen cuts only when nothing
@@ -1401,22 +1458,24 @@ void FlowRegions::FindRegions(const SurfaceMesh& mesh)
   }
 }
 
-bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& options)
+namespace
 {
-  if (this->N == 1 || (options.MinimumRegionArea <= 0.0 && options.MinimumRegionWidth <= 0.0))
-  {
-    return false;
-  }
+// The regions below the minimum area or width (2 area / perimeter), smallest
+// first, and their faces; false when there are none.
+bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
+  const FlowRegions::Options& options, std::vector<int>& order,
+  std::vector<std::vector<int>>& faces)
+{
   const int nf = mesh.NumberOfFaces();
-  std::vector<double> area(this->RegionCount, 0.0), perimeter(this->RegionCount, 0.0);
+  std::vector<double> area(count, 0.0), perimeter(count, 0.0);
   for (int f = 0; f < nf; ++f)
   {
-    const int r = this->Regions[f];
+    const int r = regions[f];
     area[r] += mesh.FaceArea(f);
     for (int k = 0; k < 3; ++k)
     {
       const int t = mesh.Twin(3 * f + k);
-      if (t < 0 || this->Regions[SurfaceMesh::FaceOf(t)] != r)
+      if (t < 0 || regions[SurfaceMesh::FaceOf(t)] != r)
       {
         perimeter[r] += EdgeLength(mesh, 3 * f + k);
       }
@@ -1426,8 +1485,7 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     return area[r] < options.MinimumRegionArea ||
       (perimeter[r] > 0.0 && 2.0 * area[r] / perimeter[r] < options.MinimumRegionWidth);
   };
-  std::vector<int> order;
-  for (int r = 0; r < this->RegionCount; ++r)
+  for (int r = 0; r < count; ++r)
   {
     if (small(r))
     {
@@ -1439,13 +1497,74 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     return false;
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
-  std::vector<std::vector<int>> faces(this->RegionCount);
   for (int f = 0; f < nf; ++f)
   {
-    if (small(this->Regions[f]))
+    if (small(regions[f]))
     {
-      faces[this->Regions[f]].push_back(f);
+      faces[regions[f]].push_back(f);
     }
+  }
+  return true;
+}
+}
+
+long long FlowRegions::ChooseJoin(
+  const SurfaceMesh& mesh, int s, const std::vector<int>& faces, std::vector<double>& kept) const
+{
+  std::unordered_map<long long, double> shared; // (neighbour, turn) -> length
+  kept.assign(this->N, 0.0);                    // turn -> curve length kept
+  for (int f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int h = 3 * f + k;
+      const int t = mesh.Twin(h);
+      if (t < 0 || this->Wanted[t] < 0)
+      {
+        continue;
+      }
+      const int n = this->Regions[SurfaceMesh::FaceOf(t)];
+      if (n == s)
+      {
+        continue;
+      }
+      const double length = EdgeLength(mesh, h);
+      shared[static_cast<long long>(n) * this->N + this->MotionTurn(mesh, t)] += length;
+      if (this->OnCurve[mesh.EdgeOf(h)])
+      {
+        kept[this->Jump(mesh, t)] += length;
+      }
+    }
+  }
+  long long best = -1;
+  double bestKept = -1.0, bestLength = 0.0;
+  for (const auto& kv : shared)
+  {
+    const double k = kept[kv.first % this->N];
+    if (k > bestKept || (k == bestKept && (kv.second > bestLength ||
+                                            (kv.second == bestLength && kv.first < best))))
+    {
+      best = kv.first;
+      bestKept = k;
+      bestLength = kv.second;
+    }
+  }
+  return best;
+}
+
+bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& options)
+{
+  if (this->N == 1 || (options.MinimumRegionArea <= 0.0 && options.MinimumRegionWidth <= 0.0))
+  {
+    return false;
+  }
+  const int nf = mesh.NumberOfFaces();
+  // Per small region its faces, smallest first.
+  std::vector<int> order;
+  std::vector<std::vector<int>> faces(this->RegionCount);
+  if (!FindSmallRegions(mesh, this->Regions, this->RegionCount, options, order, faces))
+  {
+    return false;
   }
   // Each pass joins a small region to a neighbour by turning it so that the
   // motion continues across their boundary: of the turns that do that for
@@ -1465,44 +1584,8 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     {
       continue;
     }
-    std::unordered_map<long long, double> shared; // (neighbour, turn) -> length
-    std::vector<double> kept(this->N, 0.0);       // turn -> curve length kept
-    for (int f : faces[s])
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const int h = 3 * f + k;
-        const int t = mesh.Twin(h);
-        if (t < 0 || this->Wanted[t] < 0)
-        {
-          continue;
-        }
-        const int n = this->Regions[SurfaceMesh::FaceOf(t)];
-        if (n == s)
-        {
-          continue;
-        }
-        const double length = EdgeLength(mesh, h);
-        shared[static_cast<long long>(n) * this->N + this->MotionTurn(mesh, t)] += length;
-        if (this->OnCurve[mesh.EdgeOf(h)])
-        {
-          kept[this->Jump(mesh, t)] += length;
-        }
-      }
-    }
-    long long best = -1;
-    double bestKept = -1.0, bestLength = 0.0;
-    for (const auto& kv : shared)
-    {
-      const double k = kept[kv.first % this->N];
-      if (k > bestKept || (k == bestKept && (kv.second > bestLength ||
-                                              (kv.second == bestLength && kv.first < best))))
-      {
-        best = kv.first;
-        bestKept = k;
-        bestLength = kv.second;
-      }
-    }
+    std::vector<double> kept;
+    const long long best = this->ChooseJoin(mesh, s, faces[s], kept);
     if (best < 0 || touched[best / this->N])
     {
       continue;

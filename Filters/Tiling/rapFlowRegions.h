@@ -165,6 +165,14 @@ public:
 
 private:
   void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
+  /**
+   * Plan again with the cut edges of pockets that lost curve length in a
+   * join as dear as curve edges (Options::Replans times at most), keeping
+   * the plan that keeps the most curve length.
+   */
+  void Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+    const std::vector<signed char>& curveEdges, const Options& options,
+    const ParallelFor& parallelFor);
   /** Cuts, turns, regions, the joins of small ones and Summarise, avoiding Avoid's edges. */
   void Plan(const SurfaceMesh& mesh,
     const std::vector<Vec3>& field,
@@ -180,6 +188,14 @@ private:
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
   bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * The join of small region s (its faces): the neighbour and the turn,
+   * neighbour * N + turn (-1: none), that keeps the most curve length on its
+   * boundary, then shares the longest boundary; kept: curve length kept per
+   * turn.
+   */
+  long long ChooseJoin(const SurfaceMesh& mesh, int s, const std::vector<int>& faces,
+    std::vector<double>& kept) const;
   bool TurnRegions(const SurfaceMesh& mesh);
   int PartOf(int f);
   void Summarise(const SurfaceMesh& mesh);

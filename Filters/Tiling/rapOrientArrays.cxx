@@ -323,90 +323,76 @@ struct CellTiling
 };
 } // namespace
 
-// Representative unit tangent directions of the field; false with an error on
-// bad values. Points where the field vanishes (or is normal to the surface, or
-// an isotropic tensor) take the mean direction of their neighbours (power form
-// in their tangent plane), layer by layer.
-bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry,
-  std::vector<rap::Vec3>& directions, vtkIdType& filled, std::string& error)
+namespace
+{
+// The tangential part of the vectors at the mesh's vertices: direction and
+// length (zero where none).
+bool TangentVectors(const rap::PolyDataMesh& pmesh, vtkDataArray* array,
+  std::vector<rap::Vec3>& directions, std::vector<double>& magnitude, std::string& error)
 {
   const rap::SurfaceMesh& mesh = pmesh.Mesh;
-  const int nv = mesh.NumberOfVertices();
-  const std::string name = array->GetName() ? array->GetName() : "(unnamed)";
-  std::vector<double> magnitude(nv, 0.0);
-  directions.assign(nv, rap::Vec3::Zero());
-  const int comps = array->GetNumberOfComponents();
-  if (comps == 3)
+  std::vector<rap::Vec3> vectors;
+  if (!rap::ReadVectors(array, vectors, error))
   {
-    std::vector<rap::Vec3> vectors;
-    if (!rap::ReadVectors(array, vectors, error))
-    {
-      return false;
-    }
-    vectors = pmesh.ToVertices(std::move(vectors));
-    for (int v = 0; v < nv; ++v)
-    {
-      const rap::Vec3& n = mesh.VertexNormal(v);
-      const rap::Vec3 tangent = vectors[v] - vectors[v].dot(n) * n;
-      if (mesh.IsUsedVertex(v) && tangent.norm() > 1e-12 * vectors[v].norm())
-      {
-        magnitude[v] = tangent.norm();
-        directions[v] = tangent / magnitude[v];
-      }
-    }
-  }
-  else if (comps == 6 || comps == 9)
-  {
-    if (symmetry == 1)
-    {
-      error = "point array '" + name +
-        "' holds tensors, whose lines have no sign: use symmetry 2 (lines) or 4 (crosses)";
-      return false;
-    }
-    std::vector<Eigen::Matrix3d> tensors;
-    if (!rap::ReadSymmetricTensors(array, tensors, error))
-    {
-      return false;
-    }
-    tensors = pmesh.ToVertices(std::move(tensors));
-    for (int v = 0; v < nv; ++v)
-    {
-      if (!mesh.IsUsedVertex(v))
-      {
-        continue;
-      }
-      rap::Vec3 b1, b2;
-      mesh.TangentBasis(v, b1, b2);
-      // The tangent-projected tensor in (b1, b2): its major direction.
-      const double t11 = b1.dot(tensors[v] * b1), t22 = b2.dot(tensors[v] * b2);
-      const double t12 = b1.dot(tensors[v] * b2);
-      // The representative: the eigenvector at angle (-90, 90] from b1.
-      const double t = 0.5 * std::atan2(2.0 * t12, t11 - t22);
-      directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
-      magnitude[v] = std::hypot(0.5 * (t11 - t22), t12);
-    }
-  }
-  else
-  {
-    error = "point array '" + name + "' has " + std::to_string(comps) +
-      " components; the field needs 3 (vectors), 6 or 9 (symmetric tensors)";
     return false;
   }
+  vectors = pmesh.ToVertices(std::move(vectors));
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const rap::Vec3& n = mesh.VertexNormal(v);
+    const rap::Vec3 tangent = vectors[v] - vectors[v].dot(n) * n;
+    if (mesh.IsUsedVertex(v) && tangent.norm() > 1e-12 * vectors[v].norm())
+    {
+      magnitude[v] = tangent.norm();
+      directions[v] = tangent / magnitude[v];
+    }
+  }
+  return true;
+}
 
-  const double largest = *std::max_element(magnitude.begin(), magnitude.end());
-  if (!(largest > 0.0))
+// The major direction of the tangent-projected symmetric tensors at the
+// mesh's vertices and their anisotropy (zero where isotropic).
+bool TangentTensorDirections(const rap::PolyDataMesh& pmesh, vtkDataArray* array,
+  std::vector<rap::Vec3>& directions, std::vector<double>& magnitude, std::string& error)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  std::vector<Eigen::Matrix3d> tensors;
+  if (!rap::ReadSymmetricTensors(array, tensors, error))
   {
-    error = "the field '" + name +
-      "' is zero (or normal to the surface, or isotropic) at every point";
     return false;
   }
-  std::vector<char> known(nv, 0);
-  std::queue<int> queue;
-  for (int v = 0; v < nv; ++v)
+  tensors = pmesh.ToVertices(std::move(tensors));
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
   {
-    if (magnitude[v] > 1e-9 * largest)
+    if (!mesh.IsUsedVertex(v))
     {
-      known[v] = 1;
+      continue;
+    }
+    rap::Vec3 b1, b2;
+    mesh.TangentBasis(v, b1, b2);
+    // The tangent-projected tensor in (b1, b2): its major direction.
+    const double t11 = b1.dot(tensors[v] * b1), t22 = b2.dot(tensors[v] * b2);
+    const double t12 = b1.dot(tensors[v] * b2);
+    // The representative: the eigenvector at angle (-90, 90] from b1.
+    const double t = 0.5 * std::atan2(2.0 * t12, t11 - t22);
+    directions[v] = std::cos(t) * b1 + std::sin(t) * b2;
+    magnitude[v] = std::hypot(0.5 * (t11 - t22), t12);
+  }
+  return true;
+}
+
+// Vertices whose magnitude is below 1e-9 of the largest take the mean
+// direction of their known neighbours (power form in their tangent plane),
+// layer by layer; filled counts them. The vertices already known are the
+// queue's start.
+void FillVanished(const rap::SurfaceMesh& mesh, int symmetry, std::vector<char>& known,
+  std::vector<rap::Vec3>& directions, vtkIdType& filled)
+{
+  std::queue<int> queue;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (known[v])
+    {
       queue.push(v);
     }
   }
@@ -442,6 +428,47 @@ bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry
       queue.push(j);
     }
   }
+}
+}
+
+// Representative unit tangent directions of the field; false with an error on
+// bad values. Points where the field vanishes (or is normal to the surface, or
+// an isotropic tensor) take the mean direction of their neighbours (power form
+// in their tangent plane), layer by layer.
+bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry,
+  std::vector<rap::Vec3>& directions, vtkIdType& filled, std::string& error)
+{
+  const rap::SurfaceMesh& mesh = pmesh.Mesh;
+  const int nv = mesh.NumberOfVertices();
+  const std::string name = array->GetName() ? array->GetName() : "(unnamed)";
+  std::vector<double> magnitude(nv, 0.0);
+  directions.assign(nv, rap::Vec3::Zero());
+  // Other shapes than 3, 6 or 9 components are ReadSymmetricTensors' error.
+  const bool vectors = array->GetNumberOfComponents() == 3;
+  if (vectors ? !TangentVectors(pmesh, array, directions, magnitude, error)
+              : !TangentTensorDirections(pmesh, array, directions, magnitude, error))
+  {
+    return false;
+  }
+  if (!vectors && symmetry == 1)
+  {
+    error = "point array '" + name +
+      "' holds tensors, whose lines have no sign: use symmetry 2 (lines) or 4 (crosses)";
+    return false;
+  }
+  const double largest = *std::max_element(magnitude.begin(), magnitude.end());
+  if (!(largest > 0.0))
+  {
+    error = "the field '" + name +
+      "' is zero (or normal to the surface, or isotropic) at every point";
+    return false;
+  }
+  std::vector<char> known(nv, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    known[v] = magnitude[v] > 1e-9 * largest;
+  }
+  FillVanished(mesh, symmetry, known, directions, filled);
   for (int v = 0; v < nv; ++v)
   {
     if (mesh.IsUsedVertex(v) && !known[v])

@@ -35,7 +35,6 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
-  const int ne = mesh.NumberOfEdges();
   if (options.Symmetry != 1 && options.Symmetry != 2 && options.Symmetry != 4)
   {
     error = "symmetry must be 1, 2 or 4, not " + std::to_string(options.Symmetry);
@@ -50,6 +49,38 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
   this->N = options.Symmetry;
   this->Directions.assign(directions.begin(), directions.end());
 
+  this->MatchBranches(mesh);
+  this->FindComponents(mesh);
+  this->OrientComponents(mesh);
+
+  this->VertexBranches.assign(nv, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (mesh.IsUsedVertex(v))
+    {
+      const int f = mesh.SpokeFace(v, 0);
+      this->VertexBranches[v] = this->Corners[3 * f + CornerOf(mesh, f, v)];
+    }
+  }
+  this->OrientedMatchings.resize(3 * nf);
+  for (int h = 0; h < 3 * nf; ++h)
+  {
+    this->OrientedMatchings[h] = Mod(this->VertexBranches[mesh.From(h)] +
+        this->HalfEdgeMatchings[h] - this->VertexBranches[mesh.To(h)], this->N);
+  }
+  this->FindCuts(mesh);
+  this->Blocked.clear();
+  this->Stamp.clear();
+  this->FaceLocal.clear();
+  this->VertexLocal.clear();
+  return true;
+}
+
+void Orientation::MatchBranches(const SurfaceMesh& mesh)
+{
+  const int nv = mesh.NumberOfVertices();
+  const int nf = mesh.NumberOfFaces();
+  const int ne = mesh.NumberOfEdges();
   // Matchings of the canonical half-edges: the branch at j whose 3D direction
   // is closest to branch 0 at i. Comparing tangent vectors directly (rather
   // than through the frames' transport) keeps a constant field on a plane
@@ -102,8 +133,13 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
       ++this->BranchFaceCount;
     }
   }
+}
 
-  this->FindComponents(mesh);
+void Orientation::OrientComponents(const SurfaceMesh& mesh)
+{
+  const int nv = mesh.NumberOfVertices();
+  const int nf = mesh.NumberOfFaces();
+  const int ne = mesh.NumberOfEdges();
   std::vector<BigVector<int>> componentFaces(this->ComponentCount);
   {
     std::vector<int> sizes(this->ComponentCount, 0);
@@ -129,28 +165,6 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
   {
     this->OrientComponent(mesh, componentFaces[r], r);
   }
-
-  this->VertexBranches.assign(nv, 0);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (mesh.IsUsedVertex(v))
-    {
-      const int f = mesh.SpokeFace(v, 0);
-      this->VertexBranches[v] = this->Corners[3 * f + CornerOf(mesh, f, v)];
-    }
-  }
-  this->OrientedMatchings.resize(3 * nf);
-  for (int h = 0; h < 3 * nf; ++h)
-  {
-    this->OrientedMatchings[h] = Mod(this->VertexBranches[mesh.From(h)] +
-        this->HalfEdgeMatchings[h] - this->VertexBranches[mesh.To(h)], this->N);
-  }
-  this->FindCuts(mesh);
-  this->Blocked.clear();
-  this->Stamp.clear();
-  this->FaceLocal.clear();
-  this->VertexLocal.clear();
-  return true;
 }
 
 void Orientation::FindComponents(const SurfaceMesh& mesh)
@@ -160,6 +174,9 @@ void Orientation::FindComponents(const SurfaceMesh& mesh)
   this->Components.assign(components.begin(), components.end());
 }
 
+// Long by design: Mehlhorn's Steiner-tree approximation in its steps
+// (terminals, multi-source Dijkstra on the dual graph, bridges in Kruskal
+// order, the paths behind the chosen bridges) over the same per-face tables.
 void Orientation::MarkSteinerCuts(const SurfaceMesh& mesh, const BigVector<int>& faces)
 {
   // Terminals: each branch face, and the mesh boundary as one terminal.
@@ -293,6 +310,66 @@ void Orientation::MarkSteinerCuts(const SurfaceMesh& mesh, const BigVector<int>&
   }
 }
 
+namespace
+{
+// An arc of a component's edge from vertex From to To (local numbers), the
+// branch matching along it, and whether it crosses a cut.
+struct Arc
+{
+  int From, To, Match;
+  bool Blocked;
+};
+
+// Each vertex's branch (start: the arcs' rows per vertex), breadth first
+// from vertex 0 over unblocked arcs; blocked arcs wait until nothing else is
+// left.
+BigVector<int> SpreadBranches(const BigVector<int>& start, const BigVector<Arc>& arcs, int n)
+{
+  BigVector<int> branch(start.size() - 1, -1);
+  // First in, first out between head and tail: each vertex enters once.
+  BigVector<int> queue(start.size() - 1);
+  size_t head = 0, tail = 0;
+  std::vector<int> deferred;
+  branch[0] = 0;
+  queue[tail++] = 0;
+  size_t next = 0;
+  while (true)
+  {
+    while (head < tail)
+    {
+      const int a = queue[head++];
+      for (int k = start[a]; k < start[a + 1]; ++k)
+      {
+        const Arc& arc = arcs[k];
+        if (branch[arc.To] >= 0)
+        {
+          continue;
+        }
+        if (arc.Blocked)
+        {
+          deferred.push_back(k);
+          continue;
+        }
+        branch[arc.To] = Mod(branch[a] + arc.Match, n);
+        queue[tail++] = arc.To;
+      }
+    }
+    while (next < deferred.size() && branch[arcs[deferred[next]].To] >= 0)
+    {
+      ++next;
+    }
+    if (next == deferred.size())
+    {
+      break;
+    }
+    const Arc& arc = arcs[deferred[next]];
+    branch[arc.To] = Mod(branch[arc.From] + arc.Match, n);
+    queue[tail++] = arc.To;
+  }
+  return branch;
+}
+}
+
 void Orientation::OrientComponent(
   const SurfaceMesh& mesh, const BigVector<int>& faces, int component)
 {
@@ -332,11 +409,6 @@ void Orientation::OrientComponent(
   {
     local[vertices[a]] = static_cast<int>(a);
   }
-  struct Arc
-  {
-    int From, To, Match;
-    bool Blocked;
-  };
   // Grouped by From in the order they are met (a stable counting sort).
   BigVector<int> start(vertices.size() + 1, 0);
   for (int f : faces)
@@ -366,48 +438,7 @@ void Orientation::OrientComponent(
     }
   }
 
-  // Breadth first over unblocked arcs; blocked arcs wait until nothing else is left.
-  BigVector<int> branch(vertices.size(), -1);
-  // First in, first out between head and tail: each vertex enters once.
-  BigVector<int> queue(vertices.size());
-  size_t head = 0, tail = 0;
-  std::vector<int> deferred;
-  branch[0] = 0;
-  queue[tail++] = 0;
-  size_t next = 0;
-  while (true)
-  {
-    while (head < tail)
-    {
-      const int a = queue[head++];
-      for (int k = start[a]; k < start[a + 1]; ++k)
-      {
-        const Arc& arc = arcs[k];
-        if (branch[arc.To] >= 0)
-        {
-          continue;
-        }
-        if (arc.Blocked)
-        {
-          deferred.push_back(k);
-          continue;
-        }
-        branch[arc.To] = Mod(branch[a] + arc.Match, this->N);
-        queue[tail++] = arc.To;
-      }
-    }
-    while (next < deferred.size() && branch[arcs[deferred[next]].To] >= 0)
-    {
-      ++next;
-    }
-    if (next == deferred.size())
-    {
-      break;
-    }
-    const Arc& arc = arcs[deferred[next]];
-    branch[arc.To] = Mod(branch[arc.From] + arc.Match, this->N);
-    queue[tail++] = arc.To;
-  }
+  const BigVector<int> branch = SpreadBranches(start, arcs, this->N);
   for (int f : faces)
   {
     for (int k = 0; k < 3; ++k)

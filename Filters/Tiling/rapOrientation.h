@@ -95,6 +95,10 @@ public:
   ///@}
 
 private:
+  /** Edge and half-edge matchings of the branches, and the branch faces. */
+  void MatchBranches(const SurfaceMesh& mesh);
+  /** Each component's corners (OrientComponent), after FindComponents. */
+  void OrientComponents(const SurfaceMesh& mesh);
   void FindComponents(const SurfaceMesh& mesh);
   void OrientComponent(const SurfaceMesh& mesh, const BigVector<int>& faces, int component);
   void MarkSteinerCuts(const SurfaceMesh& mesh, const BigVector<int>& faces);

@@ -198,6 +198,9 @@ void OrientedTiling::ComputeVertexMotion(const SurfaceMesh& mesh)
   }
 }
 
+// Long by design: each pass's snapshot of patterned faces, the unfolding of
+// a face's third corner and the check that its neighbours move alike are one
+// loop over the same face tables.
 void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
 {
   // A face where only the stripes wind (the field has a direction and index

@@ -860,6 +860,9 @@ void StripeParameterization::Lift(const SurfaceMesh& mesh)
   }
 }
 
+// Long by design: one face's corner phases, the jump and stretch test and
+// the fallback to the reference corner's continued stripes all work on the
+// same three corners' values.
 bool StripeParameterization::FaceCoordinates(const SurfaceMesh& mesh,
   int f,
   int reference,

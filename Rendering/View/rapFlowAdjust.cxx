@@ -37,6 +37,9 @@ struct Problem
   };
   std::vector<std::vector<Neighbour>> Neighbours;
 
+  void Fill(
+    const RegionGraph& graph, const FlowAdjustOptions& options, const std::vector<int>& group);
+
   double Local(int g, int t, const std::vector<int>& turns) const
   {
     double e = this->Unary[g][t];
@@ -203,6 +206,55 @@ std::vector<int> Collapse(
   }
   return group;
 }
+
+// Problem::Fill: per group its energy with each turn (the edges inside it)
+// and per neighbouring group the energy table of each pair of turns (the
+// edges between them), from the region graph and the regions' groups.
+void Problem::Fill(
+  const RegionGraph& graph, const FlowAdjustOptions& options, const std::vector<int>& group)
+{
+  const int L = this->L;
+  this->Unary.assign(this->G, std::vector<double>(L, 0.0));
+  this->Neighbours.resize(this->G);
+  std::map<std::pair<int, int>, std::vector<double>> tables;
+  for (const RegionGraph::Edge& e : graph.Edges)
+  {
+    const int ga = group[e.A], gb = group[e.B];
+    if (ga == gb)
+    {
+      for (int t = 0; t < L; ++t)
+      {
+        this->Unary[ga][t] += EdgeEnergy(graph, options, e, t, t);
+      }
+      continue;
+    }
+    // Stored once per pair, indexed by the lower group's turn first.
+    const bool swap = ga > gb;
+    std::vector<double>& table = tables[{ std::min(ga, gb), std::max(ga, gb) }];
+    table.resize(static_cast<size_t>(L) * L, 0.0);
+    for (int ta = 0; ta < L; ++ta)
+    {
+      for (int tb = 0; tb < L; ++tb)
+      {
+        table[swap ? tb * L + ta : ta * L + tb] += EdgeEnergy(graph, options, e, ta, tb);
+      }
+    }
+  }
+  for (const auto& kv : tables)
+  {
+    const int a = kv.first.first, b = kv.first.second;
+    std::vector<double> transposed(kv.second.size());
+    for (int ta = 0; ta < L; ++ta)
+    {
+      for (int tb = 0; tb < L; ++tb)
+      {
+        transposed[tb * L + ta] = kv.second[ta * L + tb];
+      }
+    }
+    this->Neighbours[a].push_back({ b, kv.second });
+    this->Neighbours[b].push_back({ a, transposed });
+  }
+}
 }
 
 double FlowEnergy(
@@ -231,46 +283,7 @@ FlowAdjustResult ChooseRegionTurns(const RegionGraph& graph, const FlowAdjustOpt
   problem.L = L;
   const std::vector<int> group = Collapse(graph, options, problem.G);
   result.Groups = problem.G;
-  problem.Unary.assign(problem.G, std::vector<double>(L, 0.0));
-  problem.Neighbours.resize(problem.G);
-  std::map<std::pair<int, int>, std::vector<double>> tables;
-  for (const RegionGraph::Edge& e : graph.Edges)
-  {
-    const int ga = group[e.A], gb = group[e.B];
-    if (ga == gb)
-    {
-      for (int t = 0; t < L; ++t)
-      {
-        problem.Unary[ga][t] += EdgeEnergy(graph, options, e, t, t);
-      }
-      continue;
-    }
-    // Stored once per pair, indexed by the lower group's turn first.
-    const bool swap = ga > gb;
-    std::vector<double>& table = tables[{ std::min(ga, gb), std::max(ga, gb) }];
-    table.resize(static_cast<size_t>(L) * L, 0.0);
-    for (int ta = 0; ta < L; ++ta)
-    {
-      for (int tb = 0; tb < L; ++tb)
-      {
-        table[swap ? tb * L + ta : ta * L + tb] += EdgeEnergy(graph, options, e, ta, tb);
-      }
-    }
-  }
-  for (const auto& kv : tables)
-  {
-    const int a = kv.first.first, b = kv.first.second;
-    std::vector<double> transposed(kv.second.size());
-    for (int ta = 0; ta < L; ++ta)
-    {
-      for (int tb = 0; tb < L; ++tb)
-      {
-        transposed[tb * L + ta] = kv.second[ta * L + tb];
-      }
-    }
-    problem.Neighbours[a].push_back({ b, kv.second });
-    problem.Neighbours[b].push_back({ a, transposed });
-  }
+  problem.Fill(graph, options, group);
 
   std::vector<int> turns;
   if (std::pow(static_cast<double>(L), problem.G) <= options.ExactStates)
