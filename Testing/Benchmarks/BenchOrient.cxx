@@ -7,8 +7,10 @@
 //
 //   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex counts...]
 //
-// --only runs just that filter, once per size, and prints its time and the
-// process's peak resident memory (for measuring one filter's memory); --only
+// --only runs just that filter, once per size, and prints its time, its CPU
+// time (user and system, all threads: steadier than wall time on a shared
+// machine) and the process's peak resident memory (for measuring one
+// filter's memory); --only
 // flow runs orient once and the flow adjustment repeat times, and prints the
 // flow adjustment's median.
 //
@@ -239,8 +241,15 @@ int main(int argc, char* argv[])
       }
       rusage after;
       getrusage(RUSAGE_SELF, &after);
-      std::printf("%9lld %s filter %.3f s, peak memory %.0f MiB (%.0f MiB before it)\n",
+      // CPU time too (all threads, user and system): on a shared machine
+      // wall time measures the load as much as the filter.
+      auto cpu = [](const timeval& a, const timeval& b) {
+        return (b.tv_sec - a.tv_sec) + 1e-6 * (b.tv_usec - a.tv_usec);
+      };
+      std::printf("%9lld %s filter %.3f s, cpu %.3f s user %.3f s system, peak memory %.0f MiB "
+                  "(%.0f MiB before it)\n",
         static_cast<long long>(poly->GetNumberOfPoints()), only.c_str(), seconds,
+        cpu(before.ru_utime, after.ru_utime), cpu(before.ru_stime, after.ru_stime),
         after.ru_maxrss / 1024.0, before.ru_maxrss / 1024.0);
       std::fflush(stdout);
       continue;
