@@ -221,7 +221,7 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
   const double area = static_cast<double>(buffer.CoveredPixels()) / (pixelsPerUnit * pixelsPerUnit);
   score.Area = area / (rap::Pi * radius * radius);
 
-  double total = 0.0, seen = 0.0;
+  double total = 0.0, seen = 0.0, shown = 0.0, measured = 0.0;
   const double tolerance = options.DepthTolerance * DepthRange(buffer);
   for (const auto& segment : scene.Curves)
   {
@@ -249,12 +249,43 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
           m.Position.z() <= buffer.Depth(px, py) + tolerance;
       }
     }
-    if (visible && Reads(scene, &segment - scene.Curves.data(), matrix, n, options))
+    if (!visible)
     {
-      seen += (b.Position - a.Position).head<2>().norm() / pixelsPerUnit;
+      continue;
+    }
+    const double projected = (b.Position - a.Position).head<2>().norm() / pixelsPerUnit;
+    const bool reads = Reads(scene, &segment - scene.Curves.data(), matrix, n, options);
+    if (reads)
+    {
+      seen += projected;
+    }
+    // The measure counts a segment only where the picture shows both of its
+    // sides next to it at about its depth: not along a silhouette, where the
+    // far side is the background or a surface behind (a crease whose second
+    // face turns away), which the prediction counted as unread.
+    const Eigen::Vector2d across = (b.Position - a.Position).head<2>();
+    bool bothSides = across.norm() > 1e-9;
+    if (bothSides)
+    {
+      const Eigen::Vector2d normal = Eigen::Vector2d(-across.y(), across.x()).normalized();
+      for (int side = -1; side <= 1 && bothSides; side += 2)
+      {
+        const Eigen::Vector2d q = m.Position.head<2>() + side * options.SideOffset * normal;
+        const int px = static_cast<int>(std::floor(q.x()));
+        const int py = static_cast<int>(std::floor(q.y()));
+        bothSides =
+          px >= 0 && py >= 0 && px < n && py < n && buffer.Item(px, py) >= 0 &&
+          std::abs(buffer.Depth(px, py) - m.Position.z()) <= options.SideDepthTolerance * tolerance;
+      }
+    }
+    if (bothSides)
+    {
+      shown += projected;
+      measured += reads ? projected : 0.0;
     }
   }
   score.Curves = total > 0.0 ? seen / total : 0.0;
+  score.Opposite = shown > 0.0 ? measured / shown : 0.0;
   // A mild preference for level views: an upright model is seen from about
   // its own height; a flat one still wins from above, where its face shows.
   const double level = std::sqrt(std::max(0.0, 1.0 - std::pow(view.Direction.normalized().y(), 2)));

@@ -38,6 +38,18 @@
  * shape-defining curves. The first candidate (-Z) wins ties: a model the
  * criterion cannot tell apart keeps today's default view.
  *
+ * ScoreView also predicts the picture's opposite share (ViewScore::Opposite,
+ * what rap::MeasureOpposition will measure from that direction): of the
+ * projected length of the segments whose two sides both show next to them
+ * (SideOffset buffer pixels straight across, at about the segment's depth),
+ * the share that reads as above. Silhouette segments (the far side is the
+ * background, or a crease's second face turns away) do not count there, as
+ * the measure does not count them; the score's C still counts them. On the
+ * fandisk (nine views, 1920x1080) the prediction is within 0.04 of the
+ * measure on average (0.10 before silhouettes were left out); it does not
+ * model the tiles (grey sides, regions joined), so on organic meshes it
+ * reads about 0.05-0.1 above the measure.
+ *
  * The framing places the camera for a given view so that the projected
  * silhouette (all surface points through the perspective projection) is
  * centred and fills Fill of the picture's limiting dimension (the larger of
@@ -121,6 +133,15 @@ struct VTKRAPRENDERING_EXPORT ViewOptions
   /** A curve point is visible within this share of the buffer's depth range. */
   double DepthTolerance = 0.02;
   /**
+   * Buffer pixels from a curve segment's middle, straight across it on
+   * screen, at which each of its two sides must show at about its depth
+   * (SideDepthTolerance times DepthTolerance's depth) for it to count as
+   * visible, as rap::MeasureOpposition counts an edge only where the picture
+   * shows both of its sides (0: the middle's neighbourhood alone).
+   */
+  double SideOffset = 0.5;
+  double SideDepthTolerance = 3.0;
+  /**
    * Degrees by which the two sides' on-screen motions must part for a crease
    * segment to count (rap::OppositionOptions' OppositeAngle).
    */
@@ -139,6 +160,12 @@ struct VTKRAPRENDERING_EXPORT ViewScore
   double Area = 0.0;
   /** Visible share of the curves' length (0 without curves). */
   double Curves = 0.0;
+  /**
+   * The predicted opposite share (rap::MeasureOpposition's, for this
+   * direction): of the visible curves' projected length, the share that
+   * reads as opposite flows (0 with none visible).
+   */
+  double Opposite = 0.0;
   double Score = 0.0;
 };
 

@@ -519,6 +519,66 @@ TEST(ViewSelection, CreasesCountWhereTheirSidesReadOpposite)
   EXPECT_NEAR(ScoreView(flat, corner).Curves, ScoreView(scene, corner).Curves, 1e-12);
 }
 
+// The prediction of the opposite share counts what the measure counts: a
+// curve only where the picture shows both of its sides next to it. A cube's
+// twelve edges seen from a corner direction: three run between faces that
+// both show, six along the silhouette (one face turned away: the measure does
+// not count them, and the prediction counted them as unread, 0.33 of its
+// visible length instead of 1), three are hidden.
+TEST(ViewSelection, PredictionCountsOnlyCurvesWithBothSidesShown)
+{
+  const ViewScene cube = SceneOf(Cube(8));
+  ViewScene all = cube, inside = cube;
+  const double s[2] = { -1.0, 1.0 };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (double su : s)
+    {
+      for (double sv : s)
+      {
+        // The edge along axis at (su, sv) on the other two axes, between
+        // the faces with normals su e_u and sv e_v.
+        const Eigen::Vector3d nu = su * Eigen::Vector3d::Unit(u),
+                              nv = sv * Eigen::Vector3d::Unit(v);
+        const bool front = su > 0.0 && sv > 0.0;
+        for (int k = 0; k < 16; ++k)
+        {
+          Eigen::Vector3d a = nu + nv, b = nu + nv;
+          a[axis] = -1.0 + k / 8.0;
+          b[axis] = -1.0 + (k + 1) / 8.0;
+          all.Curves.push_back({ a, b });
+          all.CurveSides.push_back({ nu, nv });
+          if (front)
+          {
+            inside.Curves.push_back({ a, b });
+            inside.CurveSides.push_back({ nu, nv });
+          }
+        }
+      }
+    }
+  }
+  // Looking from (+x, +y, +z): the +X, +Y and +Z faces show.
+  for (const ViewDirection& view : { TurnedView(15.0, 30.0),
+         TurnedView(20.0, 10.0),
+         TurnedView(30.0, 20.0),
+         TurnedView(50.0, 20.0),
+         TurnedView(60.0, 30.0) })
+  {
+    const ViewScore a = ScoreView(all, view), b = ScoreView(inside, view);
+    // Some of the inner edges read and some do not (chevrons where a face
+    // is seen skewed): a share strictly inside (0, 1) to compare.
+    ASSERT_GT(b.Opposite, 0.2) << view.Azimuth;
+    ASSERT_LT(b.Opposite, 0.9) << view.Azimuth;
+    // The silhouette edges and the hidden ones add nothing to the share
+    // (within the coarse buffer's pixels at the corners).
+    EXPECT_NEAR(a.Opposite, b.Opposite, 0.03) << view.Azimuth;
+    // What the score counts (the curves' length that shows and reads,
+    // silhouettes included) is not changed by it.
+    EXPECT_GE(a.Curves * all.Curves.size(), b.Curves * inside.Curves.size() - 1e-9);
+  }
+}
+
 // The sides of a crease are its two faces also where each face has its own
 // points along it (the crease's vertices are several points at one place).
 TEST(ViewSelection, CreaseSidesAreFoundWhereFacesHaveTheirOwnPoints)
