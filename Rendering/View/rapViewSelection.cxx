@@ -197,6 +197,54 @@ bool Reads(const ViewScene& scene,
   }
   return left.dot(right) < std::cos(options.OppositeAngle * rap::Pi / 180.0);
 }
+// Whether a pixel next to segment middle m shows the surface at its depth
+// (curves run on the surface, and along silhouettes).
+bool MiddleVisible(const ItemBuffer& buffer, const ItemBuffer::ScreenPoint& m, double tolerance)
+{
+  const int x = static_cast<int>(std::floor(m.Position.x()));
+  const int y = static_cast<int>(std::floor(m.Position.y()));
+  for (int dy = -1; dy <= 1; ++dy)
+  {
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      const int px = x + dx, py = y + dy;
+      if (px >= 0 && py >= 0 && px < buffer.Width() && py < buffer.Height() &&
+        buffer.Item(px, py) >= 0 && m.Position.z() <= buffer.Depth(px, py) + tolerance)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Whether the surface shows at about m's depth (within depthTolerance)
+// offset pixels from the middle m of segment ab, straight across it on
+// screen, on both sides.
+bool BothSidesShow(const ItemBuffer& buffer, const ItemBuffer::ScreenPoint& a,
+  const ItemBuffer::ScreenPoint& b, const ItemBuffer::ScreenPoint& m, double offset,
+  double depthTolerance)
+{
+  const Eigen::Vector2d across = (b.Position - a.Position).head<2>();
+  if (!(across.norm() > 1e-9))
+  {
+    return false;
+  }
+  const Eigen::Vector2d normal = Eigen::Vector2d(-across.y(), across.x()).normalized();
+  for (int side = -1; side <= 1; side += 2)
+  {
+    const Eigen::Vector2d q = m.Position.head<2>() + side * offset * normal;
+    const int px = static_cast<int>(std::floor(q.x()));
+    const int py = static_cast<int>(std::floor(q.y()));
+    if (!(px >= 0 && py >= 0 && px < buffer.Width() && py < buffer.Height() &&
+          buffer.Item(px, py) >= 0 &&
+          std::abs(buffer.Depth(px, py) - m.Position.z()) <= depthTolerance))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 }
 
 ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const ViewOptions& options,
@@ -235,21 +283,7 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
     {
       continue;
     }
-    // Visible where a pixel next to the middle shows the surface at its depth
-    // (curves run on the surface, and along silhouettes).
-    const int x = static_cast<int>(std::floor(m.Position.x()));
-    const int y = static_cast<int>(std::floor(m.Position.y()));
-    bool visible = false;
-    for (int dy = -1; dy <= 1 && !visible; ++dy)
-    {
-      for (int dx = -1; dx <= 1 && !visible; ++dx)
-      {
-        const int px = x + dx, py = y + dy;
-        visible = px >= 0 && py >= 0 && px < n && py < n && buffer.Item(px, py) >= 0 &&
-          m.Position.z() <= buffer.Depth(px, py) + tolerance;
-      }
-    }
-    if (!visible)
+    if (!MiddleVisible(buffer, m, tolerance))
     {
       continue;
     }
@@ -263,22 +297,7 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
     // sides next to it at about its depth: not along a silhouette, where the
     // far side is the background or a surface behind (a crease whose second
     // face turns away), which the prediction counted as unread.
-    const Eigen::Vector2d across = (b.Position - a.Position).head<2>();
-    bool bothSides = across.norm() > 1e-9;
-    if (bothSides)
-    {
-      const Eigen::Vector2d normal = Eigen::Vector2d(-across.y(), across.x()).normalized();
-      for (int side = -1; side <= 1 && bothSides; side += 2)
-      {
-        const Eigen::Vector2d q = m.Position.head<2>() + side * options.SideOffset * normal;
-        const int px = static_cast<int>(std::floor(q.x()));
-        const int py = static_cast<int>(std::floor(q.y()));
-        bothSides =
-          px >= 0 && py >= 0 && px < n && py < n && buffer.Item(px, py) >= 0 &&
-          std::abs(buffer.Depth(px, py) - m.Position.z()) <= options.SideDepthTolerance * tolerance;
-      }
-    }
-    if (bothSides)
+    if (BothSidesShow(buffer, a, b, m, options.SideOffset, options.SideDepthTolerance * tolerance))
     {
       shown += projected;
       measured += reads ? projected : 0.0;
@@ -293,6 +312,9 @@ ViewScore ScoreView(const ViewScene& scene, const ViewDirection& view, const Vie
   return score;
 }
 
+// Long by design: the weld of points at one place, the triangles around each
+// place and the pairing of each segment's two side faces share the same
+// compressed rows.
 std::vector<std::array<Eigen::Vector3d, 2>> CurveSideNormals(const ViewScene& scene,
   const std::vector<std::array<int, 4>>& near)
 {
