@@ -381,10 +381,9 @@ bool TangentTensorDirections(const rap::PolyDataMesh& pmesh, vtkDataArray* array
   return true;
 }
 
-// Vertices whose magnitude is below 1e-9 of the largest take the mean
-// direction of their known neighbours (power form in their tangent plane),
-// layer by layer; filled counts them. The vertices already known are the
-// queue's start.
+// Vertices not known (where the field vanishes) take the mean direction of
+// their known neighbours (power form in their tangent plane), layer by
+// layer from the known ones; filled counts them.
 void FillVanished(const rap::SurfaceMesh& mesh, int symmetry, std::vector<char>& known,
   std::vector<rap::Vec3>& directions, vtkIdType& filled)
 {
