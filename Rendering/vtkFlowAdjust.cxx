@@ -4,6 +4,7 @@
 #include "rapArrayRanges.h"
 #include "rapFlowAdjust.h"
 #include "rapItemBuffer.h"
+#include "rapMeshRepair.h"
 #include "rapOpposition.h"
 #include "rapPolyData.h"
 
@@ -221,27 +222,19 @@ rap::RegionGraph BuildGraph(const rap::ItemBuffer& buffer,
 }
 
 // Per surface point the point it counts as: points at the place of a curve
-// point count as the first point there, every other point as itself. A mesh
+// point (within the mesh repair's weld tolerance, as vtkRAPOrient welds)
+// count as the smallest point id there, every other point as itself. A mesh
 // saved with per-corner normals or texture coordinates (OBJ) has its own
 // points in every face, and a curve uses one of them. Only the places of the
-// curves' points matter (no other point is on a segment), so only those go
-// into the hash (exact equality: the curves' points are surface points).
+// curves' points matter (no other point is on a segment), so only those make
+// the weld's grid (rap::WeldMap with nearby points).
 std::vector<vtkIdType> SamePlace(vtkPolyData* curves, vtkPolyData* surface)
 {
   const vtkIdType np = surface->GetNumberOfPoints();
-  std::vector<std::array<double, 3>> coordinates;
+  std::vector<rap::Vec3> coordinates;
   rap::ReadPoints(surface->GetPoints(), coordinates);
-  std::vector<vtkIdType> same(static_cast<size_t>(np));
-  std::iota(same.begin(), same.end(), vtkIdType(0));
-  struct Hash
-  {
-    size_t operator()(const std::array<double, 3>& p) const
-    {
-      const std::hash<double> h;
-      return h(p[0]) ^ (h(p[1]) * 31) ^ (h(p[2]) * 1031);
-    }
-  };
-  std::unordered_map<std::array<double, 3>, vtkIdType, Hash> first;
+  std::vector<char> onCurve(static_cast<size_t>(np), 0);
+  std::vector<int> places;
   auto lines = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
   for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
   {
@@ -250,22 +243,20 @@ std::vector<vtkIdType> SamePlace(vtkPolyData* curves, vtkPolyData* surface)
     lines->GetCurrentCell(n, ids);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      if (ids[k] >= 0 && ids[k] < np)
+      if (ids[k] >= 0 && ids[k] < np && !onCurve[ids[k]])
       {
-        first.emplace(coordinates[ids[k]], -1);
+        onCurve[ids[k]] = 1;
+        places.push_back(static_cast<int>(ids[k]));
       }
     }
   }
-  for (vtkIdType i = 0; i < np && !first.empty(); ++i)
-  {
-    auto found = first.find(coordinates[i]);
-    if (found != first.end())
-    {
-      found->second = found->second < 0 ? i : found->second;
-      same[i] = found->second;
-    }
-  }
-  return same;
+  double bounds[6];
+  surface->GetPoints()->GetBounds(bounds);
+  const double diagonal =
+    rap::Vec3(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]).norm();
+  const std::vector<int> weld =
+    rap::WeldMap(coordinates, places, rap::DefaultWeldTolerance * diagonal, true);
+  return std::vector<vtkIdType>(weld.begin(), weld.end());
 }
 
 // The curve lines' segments that are edges of the surface (the lines share

@@ -121,29 +121,35 @@ bool Validate(
   return true;
 }
 
-// A hash grid of cell size `tolerance` over some points: two points within
-// the tolerance lie in neighbouring cells.
+// A hash grid of cell size four times `tolerance` over some points: Visit
+// looks only in the cells that the tolerance ball around a point touches
+// (on average 3.4 of them, where cells of the tolerance's size need 27).
 class PointGrid
 {
 public:
   PointGrid(const std::vector<Vec3>& points, double tolerance)
     : Points(points)
     , Tolerance(tolerance > 0.0 ? tolerance : 0.0)
-    , Cell(tolerance > 0.0 ? tolerance : 1.0)
+    , Cell(tolerance > 0.0 ? 4.0 * tolerance : 1.0)
   {
   }
   // Calls near(q) for each inserted point q within the tolerance of p.
   template <typename Near>
   void Visit(int p, Near near) const
   {
-    const Key c = this->CellOf(p);
-    for (int dx = -1; dx <= 1; ++dx)
+    // The ball's cell range per axis, widened by a hair so that rounding in
+    // x -/+ tolerance cannot leave out a cell that a point within the
+    // tolerance lies in.
+    const double reach = 1.000001 * this->Tolerance;
+    const Key lo = this->CellOf(this->Points[p] - Vec3::Constant(reach));
+    const Key hi = this->CellOf(this->Points[p] + Vec3::Constant(reach));
+    for (std::int64_t x = lo.X; x <= hi.X; ++x)
     {
-      for (int dy = -1; dy <= 1; ++dy)
+      for (std::int64_t y = lo.Y; y <= hi.Y; ++y)
       {
-        for (int dz = -1; dz <= 1; ++dz)
+        for (std::int64_t z = lo.Z; z <= hi.Z; ++z)
         {
-          auto it = this->Cells.find(Key{ c.X + dx, c.Y + dy, c.Z + dz });
+          auto it = this->Cells.find(Key{ x, y, z });
           if (it == this->Cells.end())
           {
             continue;
@@ -160,7 +166,7 @@ public:
       }
     }
   }
-  void Insert(int p) { this->Cells[this->CellOf(p)].push_back(p); }
+  void Insert(int p) { this->Cells[this->CellOf(this->Points[p])].push_back(p); }
 
 private:
   struct Key
@@ -176,9 +182,9 @@ private:
         static_cast<size_t>(k.Z * 83492791);
     }
   };
-  Key CellOf(int p) const
+  Key CellOf(const Vec3& point) const
   {
-    const Vec3 x = this->Points[p] / this->Cell;
+    const Vec3 x = point / this->Cell;
     return Key{ static_cast<std::int64_t>(std::floor(x.x())),
       static_cast<std::int64_t>(std::floor(x.y())), static_cast<std::int64_t>(std::floor(x.z())) };
   }
@@ -603,8 +609,10 @@ void Repairer::Output(RepairedTriangles& out) const
 
 } // namespace
 
-std::vector<int> WeldMap(
-  const std::vector<Vec3>& points, const std::vector<int>& candidates, double tolerance)
+std::vector<int> WeldMap(const std::vector<Vec3>& points,
+  const std::vector<int>& candidates,
+  double tolerance,
+  bool withNearby)
 {
   UnionFind clusters(static_cast<int>(points.size()));
   PointGrid grid(points, tolerance);
@@ -612,6 +620,22 @@ std::vector<int> WeldMap(
   {
     grid.Visit(p, [&](int q) { clusters.Join(p, q); });
     grid.Insert(p);
+  }
+  if (withNearby)
+  {
+    std::vector<char> candidate(points.size(), 0);
+    for (int p : candidates)
+    {
+      candidate[p] = 1;
+    }
+    for (size_t p = 0; p < points.size(); ++p)
+    {
+      if (!candidate[p])
+      {
+        const int point = static_cast<int>(p);
+        grid.Visit(point, [&](int q) { clusters.Join(point, q); });
+      }
+    }
   }
   std::vector<int> representative(points.size());
   for (size_t p = 0; p < points.size(); ++p)

@@ -98,10 +98,17 @@ VTKRAPFILTERS_EXPORT bool RepairTriangles(const std::vector<Vec3>& points,
  * Per point its representative: the smallest id among the candidates within
  * tolerance (absolute) of it, chained into clusters; the other points map to
  * themselves. RepairTriangles' welding (step 2), for other stages that must
- * treat points at one place as one (the view choice's crease sides).
+ * treat points at one place as one (the view choice's crease sides, the flow
+ * adjustment's curve edges). withNearby: every other point within tolerance
+ * of a candidate joins that candidate's cluster too (without chaining the
+ * others among themselves), so that a few places that matter (curve points)
+ * find all the mesh's points there at the cost of one grid of the few; the
+ * representative is then the smallest id of the whole cluster.
  */
-VTKRAPFILTERS_EXPORT std::vector<int> WeldMap(
-  const std::vector<Vec3>& points, const std::vector<int>& candidates, double tolerance);
+VTKRAPFILTERS_EXPORT std::vector<int> WeldMap(const std::vector<Vec3>& points,
+  const std::vector<int>& candidates,
+  double tolerance,
+  bool withNearby = false);
 
 /**
  * Whether two of the candidate points lie within tolerance (absolute) of each

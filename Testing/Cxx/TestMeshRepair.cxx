@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <numeric>
+#include <random>
 
 using namespace rap;
 using namespace rap::test;
@@ -224,4 +227,84 @@ TEST(MeshRepair, TheCheapTestsFindSeamsAndPillows)
   ASSERT_TRUE(pillow.Build(points, { { 0, 1, 3 }, { 0, 3, 1 } }, error)) << error;
   EXPECT_TRUE(HasPillowFaces(pillow));
   EXPECT_FALSE(HasPillowFaces(Icosphere(1).Build()));
+}
+
+// rap::WeldMap against brute force: clusters of points closer than the
+// tolerance, chained among the candidates; with nearby points, every other
+// point within the tolerance of a candidate joins the candidate's cluster
+// (and nothing else). Points sit on cell borders of the grid too (integer
+// multiples of the tolerance), where a ball-range bug would miss neighbours.
+TEST(MeshRepair, WeldMapMatchesBruteForce)
+{
+  const double tolerance = 0.25;
+  for (int layout = 0; layout < 6; ++layout)
+  {
+    std::mt19937 random(17 + layout);
+    std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
+    std::uniform_int_distribution<int> onGrid(-8, 8);
+    std::vector<Vec3> points;
+    for (int i = 0; i < 400; ++i)
+    {
+      if (i % 3 == 0)
+      {
+        // A cell border of the grid (cells are four tolerances), or a point
+        // within the tolerance of one, in every axis.
+        points.emplace_back(onGrid(random) * tolerance,
+          onGrid(random) * tolerance,
+          onGrid(random) * tolerance + (i % 2 ? 0.0 : 0.999 * tolerance));
+      }
+      else
+      {
+        points.emplace_back(coordinate(random), coordinate(random), coordinate(random) * 0.3);
+      }
+    }
+    std::vector<int> candidates;
+    std::vector<char> isCandidate(points.size(), 0);
+    for (int i = 0; i < static_cast<int>(points.size()); ++i)
+    {
+      if (random() % 3 != 0)
+      {
+        candidates.push_back(i);
+        isCandidate[i] = 1;
+      }
+    }
+    auto close = [&](size_t a, size_t b) {
+      return (points[a] - points[b]).squaredNorm() <= tolerance * tolerance;
+    };
+    for (bool nearby : { false, true })
+    {
+      // Brute force: union of every close candidate pair, then (nearby) of
+      // every other point with the candidates close to it; the smallest id.
+      std::vector<int> root(points.size());
+      std::iota(root.begin(), root.end(), 0);
+      std::function<int(int)> find = [&](int a) {
+        return root[a] == a ? a : root[a] = find(root[a]);
+      };
+      auto join = [&](int a, int b) {
+        a = find(a);
+        b = find(b);
+        root[std::max(a, b)] = std::min(a, b);
+      };
+      for (size_t a = 0; a < points.size(); ++a)
+      {
+        for (size_t b = 0; b < a; ++b)
+        {
+          if (close(a, b) && ((isCandidate[a] && isCandidate[b]) ||
+                               (nearby && (isCandidate[a] != isCandidate[b]))))
+          {
+            join(static_cast<int>(a), static_cast<int>(b));
+          }
+        }
+      }
+      const std::vector<int> weld = WeldMap(points, candidates, tolerance, nearby);
+      ASSERT_EQ(weld.size(), points.size());
+      int joined = 0;
+      for (size_t p = 0; p < points.size(); ++p)
+      {
+        EXPECT_EQ(weld[p], find(static_cast<int>(p))) << "layout " << layout << " point " << p;
+        joined += weld[p] != static_cast<int>(p);
+      }
+      EXPECT_GT(joined, 20) << "layout " << layout; // the layouts do weld
+    }
+  }
 }
