@@ -265,23 +265,21 @@ int vtkCrestLines::RequestData(
   const ArrayNames names{ this->TypeArrayName, this->StrengthArrayName, this->LengthArrayName,
     this->CurveIdArrayName, this->TangentArrayName, this->SurfaceEdgeArrayName,
     this->SurfaceEdgeWeightArrayName };
-  for (const char* name : { names.Type, names.Strength, names.Length, names.CurveId, names.Tangent,
-         names.SurfaceEdge, names.SurfaceEdgeWeight })
-  {
-    if (!name || !*name)
-    {
-      vtkErrorMacro("every output array needs a name");
-      return 0;
-    }
-  }
-
   // Crest lines and curvatures need no vertex frames: the lighter Topology build.
   rap::PolyDataMesh converted;
   std::string error;
-  if (!converted.Build(
-        input, error, rap::SurfaceMesh::BuildLevel::Topology, rap::PolyDataMesh::Repair::Full))
+  if (!converted.BuildTopologyFor(input,
+        { names.Type,
+          names.Strength,
+          names.Length,
+          names.CurveId,
+          names.Tangent,
+          names.SurfaceEdge,
+          names.SurfaceEdgeWeight },
+        "extract crest lines",
+        error))
   {
-    vtkErrorMacro("cannot extract crest lines: " << error);
+    vtkErrorMacro(<< error);
     return 0;
   }
   if (!converted.Warnings().empty())

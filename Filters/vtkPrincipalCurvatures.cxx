@@ -91,25 +91,21 @@ int vtkPrincipalCurvatures::RequestData(
   {
     return 1; // nothing in, nothing out
   }
-  const char* names[] = { this->MaxCurvatureArrayName, this->MinCurvatureArrayName,
-    this->MaxDirectionArrayName, this->MinDirectionArrayName, this->TensorArrayName,
-    this->MaxDerivativeArrayName, this->MinDerivativeArrayName };
-  for (const char* name : names)
-  {
-    if (!name || !*name)
-    {
-      vtkErrorMacro("every output array needs a name");
-      return 0;
-    }
-  }
-
   // Curvatures need no vertex frames: the lighter Topology build.
   rap::PolyDataMesh converted;
   std::string error;
-  if (!converted.Build(
-        input, error, rap::SurfaceMesh::BuildLevel::Topology, rap::PolyDataMesh::Repair::Full))
+  if (!converted.BuildTopologyFor(input,
+        { this->MaxCurvatureArrayName,
+          this->MinCurvatureArrayName,
+          this->MaxDirectionArrayName,
+          this->MinDirectionArrayName,
+          this->TensorArrayName,
+          this->MaxDerivativeArrayName,
+          this->MinDerivativeArrayName },
+        "compute curvatures",
+        error))
   {
-    vtkErrorMacro("cannot compute curvatures: " << error);
+    vtkErrorMacro(<< error);
     return 0;
   }
   if (!converted.Warnings().empty())

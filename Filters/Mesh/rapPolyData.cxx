@@ -552,6 +552,27 @@ void SMPFor(int count, const std::function<void(int, int)>& body)
     [&](vtkIdType begin, vtkIdType end) { body(static_cast<int>(begin), static_cast<int>(end)); });
 }
 
+bool PolyDataMesh::BuildTopologyFor(vtkPolyData* input,
+  const std::vector<const char*>& outputNames,
+  const char* task,
+  std::string& error)
+{
+  for (const char* name : outputNames)
+  {
+    if (!name || !*name)
+    {
+      error = "every output array needs a name";
+      return false;
+    }
+  }
+  if (!this->Build(input, error, SurfaceMesh::BuildLevel::Topology, Repair::Full))
+  {
+    error = std::string("cannot ") + task + ": " + error;
+    return false;
+  }
+  return true;
+}
+
 std::string PolyDataMesh::Warnings() const
 {
   // One line for everything: the repair's changes and SurfaceMesh's own drops and flips.

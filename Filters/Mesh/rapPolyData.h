@@ -75,6 +75,18 @@ struct VTKRAPFILTERS_EXPORT PolyDataMesh
   bool Build(vtkPolyData* input, std::string& error,
     SurfaceMesh::BuildLevel level = SurfaceMesh::BuildLevel::Full, Repair repair = Repair::None);
 
+  /**
+   * The start of the filters that read a surface's topology only
+   * (vtkCrestLines, vtkPrincipalCurvatures): every one of the output arrays'
+   * names set, then Build at the Topology level with the full repair. False
+   * with the whole message otherwise ("every output array needs a name", or
+   * "cannot " + task + ": " and Build's error).
+   */
+  bool BuildTopologyFor(vtkPolyData* input,
+    const std::vector<const char*>& outputNames,
+    const char* task,
+    std::string& error);
+
   /** One line for a warning: what was repaired, dropped or reoriented ("" if nothing). */
   std::string Warnings() const;
 

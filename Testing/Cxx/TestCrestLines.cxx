@@ -791,3 +791,41 @@ TEST(vtkCrestLines, DegenerateTrianglesAreSkipped)
   EXPECT_TRUE(run.Errors.empty()) << run.Errors;
   EXPECT_EQ(run.Output->GetNumberOfLines(), 2);
 }
+
+// The two topology-only filters start the same way (rap::PolyDataMesh::
+// BuildTopologyFor): an unnamed output array, or a surface no repair can
+// build, is an error that says which, with an empty output.
+TEST(vtkCrestLines, UnnamedOutputsAndUnbuildableSurfacesAreClearErrors)
+{
+  vtkSmartPointer<vtkPolyData> flower = Flower();
+  FilterRun unnamed = RunCrestLines(flower, [](vtkCrestLines* f) { f->SetTangentArrayName(""); });
+  EXPECT_NE(unnamed.Errors.find("every output array needs a name"), std::string::npos)
+    << unnamed.Errors;
+  EXPECT_EQ(unnamed.Output->GetNumberOfPoints(), 0);
+
+  vtkNew<vtkPolyData> noPolygons; // points and a line: nothing to build a surface from
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  noPolygons->SetPoints(points);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[2] = { 0, 1 };
+  lines->InsertNextCell(2, line);
+  noPolygons->SetLines(lines);
+  FilterRun empty = RunCrestLines(noPolygons);
+  EXPECT_NE(empty.Errors.find("cannot extract crest lines: "), std::string::npos) << empty.Errors;
+  EXPECT_EQ(empty.Output->GetNumberOfPoints(), 0);
+
+  vtkNew<vtkPrincipalCurvatures> curvatures;
+  MessageLog log(curvatures);
+  curvatures->SetInputData(noPolygons);
+  curvatures->Update();
+  EXPECT_NE(log.Errors.find("cannot compute curvatures: "), std::string::npos) << log.Errors;
+  EXPECT_EQ(curvatures->GetOutput()->GetNumberOfPoints(), 0);
+  log.Errors.clear();
+  curvatures->SetInputData(flower);
+  curvatures->SetMinDirectionArrayName(nullptr);
+  curvatures->Update();
+  EXPECT_NE(log.Errors.find("every output array needs a name"), std::string::npos) << log.Errors;
+  EXPECT_EQ(curvatures->GetOutput()->GetNumberOfPoints(), 0);
+}
