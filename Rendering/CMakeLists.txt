@@ -36,7 +36,8 @@ set(rap_rendering_private_classes
   Image/rapPlanarField
   Image/rapScaledPNG
   Image/rapStreetArt
-  # Tiles/: what vtkRAPMapper draws, the tile-vertex build
+  # Tiles/: what vtkRAPMapper draws, the tile-vertex build, the point normals
+  Tiles/rapPointNormals
   Tiles/rapTileVertices
   # Window/: offscreen window, VTK message capture
   Window/rapMessageObserver

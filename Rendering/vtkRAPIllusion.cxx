@@ -41,7 +41,6 @@
 #include "vtkWindowToImageFilter.h"
 
 #include "vtkExecutive.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkTriangleFilter.h"
 #include "vtkPoints.h"
 #include "vtkCellArray.h"
@@ -50,6 +49,7 @@
 #include "rapMessageObserver.h"
 #include "rapOffscreenWindow.h"
 #include "rapOpposition.h"
+#include "rapPointNormals.h"
 #include "rapPolyData.h"
 #include "rapViewSelection.h"
 
@@ -209,48 +209,6 @@ void ScaleArray(vtkPolyData* mesh, const char* name, double factor)
     scaled->SetComponent(t, c, scaled->GetComponent(t, c) * factor);
   }
   mesh->GetPointData()->AddArray(scaled);
-}
-
-// Unit normals at the points: the mesh's own, or the area-weighted sum of
-// its polygons' (zero where no polygon uses a point).
-std::vector<Eigen::Vector3d> VertexNormals(vtkPolyData* mesh)
-{
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  std::vector<Eigen::Vector3d> normals(n, Eigen::Vector3d::Zero());
-  vtkDataArray* given = mesh->GetPointData()->GetNormals();
-  if (given && given->GetNumberOfComponents() == 3 && given->GetNumberOfTuples() == n)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      given->GetTuple(i, normals[i].data());
-    }
-  }
-  else
-  {
-    vtkCellArray* polys = mesh->GetPolys();
-    vtkNew<vtkIdList> cell;
-    for (polys->InitTraversal(); polys->GetNextCell(cell);)
-    {
-      Eigen::Vector3d a, b, c;
-      mesh->GetPoint(cell->GetId(0), a.data());
-      for (vtkIdType k = 2; k < cell->GetNumberOfIds(); ++k)
-      {
-        mesh->GetPoint(cell->GetId(k - 1), b.data());
-        mesh->GetPoint(cell->GetId(k), c.data());
-        const Eigen::Vector3d area = (b - a).cross(c - a);
-        for (vtkIdType j : { cell->GetId(0), cell->GetId(k - 1), cell->GetId(k) })
-        {
-          normals[j] += area;
-        }
-      }
-    }
-  }
-  for (Eigen::Vector3d& v : normals)
-  {
-    const double length = v.norm();
-    v = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(v / length) : Eigen::Vector3d::Zero();
-  }
-  return normals;
 }
 
 // The motion pass's picture (encoded as RenderMotionImage draws it) decoded:
@@ -746,14 +704,11 @@ bool vtkRAPIllusion::CheckInput(vtkPolyData* input)
 
 void vtkRAPIllusion::CheckFieldDirections(vtkPolyData* mesh, vtkDataArray* field)
 {
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(mesh);
-  normals->SplittingOff();
-  normals->ConsistencyOff(); // the sign of the normal does not matter here
-  normals->ComputeCellNormalsOff();
-  normals->Update();
-  vtkDataArray* n = normals->GetOutput()->GetPointData()->GetNormals();
-  if (!n || n->GetNumberOfTuples() != mesh->GetNumberOfPoints())
+  // The surface's own normals, not the mesh's (the field's normal part is
+  // measured against the surface the field lies on).
+  vtkSmartPointer<vtkPolyData> owner;
+  vtkDataArray* n = rap::PointNormals(mesh, owner, false);
+  if (!n)
   {
     return;
   }
@@ -1542,7 +1497,7 @@ vtkSmartPointer<vtkImageData> vtkRAPIllusion::RenderMotionImage(vtkPolyData* mes
   // mesh stays: a new view uploads only the colours below.
   if (I->MotionMesh.GetPointer() != mesh || I->MotionMeshTime != mesh->GetMTime())
   {
-    I->MotionNormals = VertexNormals(mesh);
+    I->MotionNormals = rap::UnitPointNormals(mesh);
     I->MotionMesh = mesh;
     I->MotionMeshTime = mesh->GetMTime();
     I->MotionPass->ShallowCopy(mesh);

@@ -3,6 +3,7 @@
 #include "vtkRAPArrays.h"
 #include "vtkRAPPatternSource.h"
 
+#include "rapPointNormals.h"
 #include "rapPolyData.h"
 #include "rapTileVertices.h"
 
@@ -29,7 +30,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -403,24 +403,7 @@ vtkDataArray* FindInputArray(vtkRAPMapper* self,
 // (no splitting, no reordering, so that cell corners keep their order).
 vtkDataArray* FindNormals(vtkPolyData* input, RenderArrays& arrays)
 {
-  vtkDataArray* normals = input->GetPointData()->GetNormals();
-  if (normals && normals->GetNumberOfComponents() == 3 &&
-      normals->GetNumberOfTuples() == input->GetNumberOfPoints())
-  {
-    return normals;
-  }
-  vtkNew<vtkPolyData> copy;
-  copy->SetPoints(input->GetPoints());
-  copy->SetPolys(input->GetPolys());
-  copy->SetStrips(input->GetStrips());
-  vtkNew<vtkPolyDataNormals> normalFilter;
-  normalFilter->SetInputData(copy);
-  normalFilter->SplittingOff();
-  normalFilter->ConsistencyOff();
-  normalFilter->ComputeCellNormalsOff();
-  normalFilter->Update();
-  arrays.ComputedNormals = normalFilter->GetOutput();
-  return arrays.ComputedNormals->GetPointData()->GetNormals();
+  return rap::PointNormals(input, arrays.ComputedNormals);
 }
 
 // The point texture coordinates if they are usable as RAP coordinates.
