@@ -3,6 +3,7 @@
 // shading that keeps the band order, bad input, and the vtkMapper settings
 // (clipping planes, polygon offset, hardware selection of the input's cells,
 // Static, bounds, released resources, input arrays by index).
+#include "rapPointNormals.h"
 #include "rapRenderFixture.h"
 #include "vtkRAPMapper.h"
 #include "vtkRAPPatternSource.h"
@@ -1011,4 +1012,58 @@ TEST_F(RAPMapperTest, InputArraysChosenByIndexGiveTheSamePicture)
   mapper->SetDirectionArrayName(nullptr);
   EXPECT_EQ(mapper->GetDirectionArrayName(), nullptr);
   EXPECT_LE(this->MedianError(this->Render(), 0.0), 5.0);
+}
+
+// rap::PointNormals, the one rule for the point normals that the mapper
+// shades with and vtkRAPIllusion projects and checks the field with: the
+// mesh's own when asked for and usable; else computed, one per point (ids
+// kept), radial on a sphere; zero (UnitPointNormals) where no polygon uses a
+// point.
+TEST(PointNormals, GivenOrComputedOnePerPoint)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(16);
+  sphere->SetRadius(2.0);
+  sphere->Update();
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(sphere->GetOutput());
+  vtkDataArray* given = mesh->GetPointData()->GetNormals();
+  ASSERT_NE(given, nullptr);
+  vtkSmartPointer<vtkPolyData> owner;
+  EXPECT_EQ(rap::PointNormals(mesh, owner), given);
+  EXPECT_EQ(owner, nullptr);
+
+  // Given normals that point the wrong way are still the mesh's own; without
+  // them (useGiven false, or none) the computed ones are radial.
+  for (vtkIdType i = 0; i < given->GetNumberOfTuples(); ++i)
+  {
+    given->SetTuple3(i, 0.0, 0.0, 1.0);
+  }
+  vtkDataArray* computed = rap::PointNormals(mesh, owner, false);
+  ASSERT_NE(computed, nullptr);
+  ASSERT_NE(owner, nullptr);
+  EXPECT_NE(computed, given);
+  ASSERT_EQ(computed->GetNumberOfTuples(), mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3], n[3];
+    mesh->GetPoint(i, p);
+    computed->GetTuple(i, n);
+    const double radial = (p[0] * n[0] + p[1] * n[1] + p[2] * n[2]) / 2.0;
+    EXPECT_GT(std::abs(radial), 0.99) << i;
+  }
+  const std::vector<Eigen::Vector3d> fromGiven = rap::UnitPointNormals(mesh);
+  EXPECT_EQ(fromGiven[5], Eigen::Vector3d(0, 0, 1));
+
+  // A point that no polygon uses: zero, and the others keep their ids.
+  mesh->GetPointData()->SetNormals(nullptr);
+  mesh->GetPoints()->InsertNextPoint(10.0, 0.0, 0.0);
+  const std::vector<Eigen::Vector3d> unit = rap::UnitPointNormals(mesh);
+  ASSERT_EQ(static_cast<vtkIdType>(unit.size()), mesh->GetNumberOfPoints());
+  EXPECT_EQ(unit.back(), Eigen::Vector3d::Zero());
+  double p[3];
+  mesh->GetPoint(7, p);
+  EXPECT_NEAR(std::abs(unit[7].dot(Eigen::Vector3d(p[0], p[1], p[2]) / 2.0)), 1.0, 0.01);
+  EXPECT_NEAR(unit[7].norm(), 1.0, 1e-12);
 }
