@@ -336,6 +336,28 @@ void PrincipalCurvatures::FitFaceTensors(const SurfaceMesh& mesh, const Parallel
   });
 }
 
+template <typename Form>
+Form PrincipalCurvatures::SumOfFaceFits(const SurfaceMesh& mesh, int v, double& weight) const
+{
+  Form sum = Form::Zero();
+  weight = 0.0;
+  for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
+  {
+    const int f = mesh.SpokeFace(v, k);
+    if (!this->FaceValid[f])
+    {
+      continue;
+    }
+    const int corner = CornerOf(mesh.Face(f), v);
+    const Vec2& p = this->CornerRotations[3 * f + corner];
+    const double w = this->CornerAreas[f][corner];
+    const Form fit = this->FaceFits[f].template head<Form::RowsAtCompileTime>();
+    sum += w * ChangeBasis(fit, p, Vec2(-p[1], p[0]));
+    weight += w;
+  }
+  return sum;
+}
+
 void PrincipalCurvatures::GatherVertexTensors(
   const SurfaceMesh& mesh, const ParallelFor& parallelFor)
 {
@@ -344,21 +366,8 @@ void PrincipalCurvatures::GatherVertexTensors(
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
-      Tensor2 sum = Tensor2::Zero();
       double weight = 0.0;
-      for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
-      {
-        const int f = mesh.SpokeFace(v, k);
-        if (!this->FaceValid[f])
-        {
-          continue;
-        }
-        const int corner = CornerOf(mesh.Face(f), v);
-        const Vec2& p = this->CornerRotations[3 * f + corner];
-        const double w = this->CornerAreas[f][corner];
-        sum += w * ChangeBasis(Tensor2(this->FaceFits[f].head<3>()), p, Vec2(-p[1], p[0]));
-        weight += w;
-      }
+      const Tensor2 sum = SumOfFaceFits<Tensor2>(mesh, v, weight);
       this->VertexTensors[v] = weight > 0.0 ? Tensor2(sum / weight) : Tensor2::Zero();
     }
   });
@@ -503,23 +512,10 @@ void PrincipalCurvatures::GatherVertexDerivatives(
   parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v)
     {
-      Cubic2 sum = Cubic2::Zero();
       double weight = 0.0;
+      const Cubic2 sum = SumOfFaceFits<Cubic2>(mesh, v, weight);
       const Vec3& u = this->BasisU[v];
       const Vec3& n = this->Normals[v];
-      for (int k = 0; k < mesh.NumberOfFanFaces(v); ++k)
-      {
-        const int f = mesh.SpokeFace(v, k);
-        if (!this->FaceValid[f])
-        {
-          continue;
-        }
-        const int corner = CornerOf(mesh.Face(f), v);
-        const Vec2& p = this->CornerRotations[3 * f + corner];
-        const double w = this->CornerAreas[f][corner];
-        sum += w * ChangeBasis(Cubic2(this->FaceFits[f]), p, Vec2(-p[1], p[0]));
-        weight += w;
-      }
       if (!(weight > 0.0))
       {
         continue; // derivatives stay zero

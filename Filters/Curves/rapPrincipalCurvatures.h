@@ -121,6 +121,12 @@ private:
   void Diagonalise(const ParallelFor& parallelFor);
   void FitFaceDerivatives(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
   void GatherVertexDerivatives(const SurfaceMesh& mesh, const ParallelFor& parallelFor);
+  // The area-weighted sum, over the valid faces around v, of the faces' fits
+  // read as Form (the tensor's three coefficients or the cubic's four), each
+  // turned into v's tangent basis; the weights' sum in weight. What the
+  // tensors and the derivatives both gather.
+  template <typename Form>
+  Form SumOfFaceFits(const SurfaceMesh& mesh, int v, double& weight) const;
 
   int SmoothingIterations = 0;
   bool ComputeDerivatives = true;
