@@ -803,15 +803,7 @@ TEST(vtkCrestLines, UnnamedOutputsAndUnbuildableSurfacesAreClearErrors)
     << unnamed.Errors;
   EXPECT_EQ(unnamed.Output->GetNumberOfPoints(), 0);
 
-  vtkNew<vtkPolyData> noPolygons; // points and a line: nothing to build a surface from
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  points->InsertNextPoint(1, 0, 0);
-  noPolygons->SetPoints(points);
-  vtkNew<vtkCellArray> lines;
-  const vtkIdType line[2] = { 0, 1 };
-  lines->InsertNextCell(2, line);
-  noPolygons->SetLines(lines);
+  vtkSmartPointer<vtkPolyData> noPolygons = LineOnly(); // nothing to build a surface from
   FilterRun empty = RunCrestLines(noPolygons);
   EXPECT_NE(empty.Errors.find("cannot extract crest lines: "), std::string::npos) << empty.Errors;
   EXPECT_EQ(empty.Output->GetNumberOfPoints(), 0);

@@ -429,15 +429,7 @@ TEST(vtkPrincipalCurvatures, InputsWithoutSurfaces)
   EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);
 
   // Only lines: nothing to estimate curvature on, an error.
-  vtkNew<vtkPolyData> lines;
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  points->InsertNextPoint(1, 0, 0);
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType ids[2] = { 0, 1 };
-  cells->InsertNextCell(2, ids);
-  lines->SetPoints(points);
-  lines->SetLines(cells);
+  vtkSmartPointer<vtkPolyData> lines = LineOnly();
   run = RunFilter(lines);
   EXPECT_NE(run.Errors.find("no polygons"), std::string::npos) << run.Errors;
   EXPECT_EQ(run.Output->GetNumberOfPoints(), 0);

@@ -2,6 +2,7 @@
 // no crash) for each kind of bad input.
 #include "rapProgramFixture.h"
 #include "rapTestImages.h"
+#include "rapTestPolyData.h"
 #include "vtkCrestLines.h"
 #include "vtkFlowAdjust.h"
 #include "vtkRAPFlowerSource.h"
@@ -260,15 +261,7 @@ TEST_F(RapIllusionProgram, EmptyMesh)
 
 TEST_F(RapIllusionProgram, MeshWithoutPolygons)
 {
-  vtkNew<vtkPolyData> lines;
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  points->InsertNextPoint(1, 0, 0);
-  vtkNew<vtkCellArray> cells;
-  const vtkIdType ids[2] = { 0, 1 };
-  cells->InsertNextCell(2, ids);
-  lines->SetPoints(points);
-  lines->SetLines(cells);
+  vtkSmartPointer<vtkPolyData> lines = rap::test::LineOnly();
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(lines);
   writer->SetFileName((this->Dir + "/lines.vtp").c_str());

@@ -116,6 +116,20 @@ vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution)
   return source->GetOutput();
 }
 
+vtkSmartPointer<vtkPolyData> LineOnly()
+{
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType ids[2] = { 0, 1 };
+  cells->InsertNextCell(2, ids);
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  return lines;
+}
+
 vtkSmartPointer<vtkPolyData> StrippedSphere()
 {
   vtkNew<vtkSphereSource> sphere;

@@ -37,12 +37,15 @@ vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,
  *  - CappedCylinder(resolution): vtkCylinderSource with capping: quads around
  *    and two resolution-gon caps on points of their own (fanned into
  *    needles);
- *  - StrippedSphere(): vtkSphereSource through vtkStripper (triangle strips).
+ *  - StrippedSphere(): vtkSphereSource through vtkStripper (triangle strips);
+ *  - LineOnly(): two points and a line between them, no polygon: what no
+ *    surface stage can build a mesh from.
  */
 vtkSmartPointer<vtkPolyData> ParametricSurface(const std::string& name);
 vtkSmartPointer<vtkPolyData> ArrowSurface();
 vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution = 40);
 vtkSmartPointer<vtkPolyData> StrippedSphere();
+vtkSmartPointer<vtkPolyData> LineOnly();
 
 } // namespace test
 } // namespace rap
