@@ -7,6 +7,7 @@
 // same points and normals. Each frame turns the camera a little; the time is
 // the median over frames of Render() + glFinish, after one warm-up frame
 // (whose time, the upload, is reported separately).
+#include "vtkMath.h"
 #include "rapOffscreenWindow.h"
 #include "vtkRAPMapper.h"
 
@@ -34,7 +35,7 @@
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+const double kPi = vtkMath::Pi();
 
 vtkSmartPointer<vtkPolyData> Torus(int nu, int nv)
 {

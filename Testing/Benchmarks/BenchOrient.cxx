@@ -28,6 +28,7 @@
 // angle (degrees) between grad u and the field, median period / RAP size,
 // percent singular faces. Last, the process's peak resident memory so far
 // (MiB; peaks only grow, so give one size per run to measure one size's).
+#include "rapMath.h"
 #include "rapOrientedTiling.h"
 #include "vtkFlowAdjust.h"
 #include "rapPolyData.h"
@@ -94,11 +95,11 @@ vtkSmartPointer<vtkPolyData> TubeArcs(int k)
   vtkNew<vtkCellArray> lines;
   for (int a = 0; a < k; ++a)
   {
-    const double u = 2.0 * 3.14159265358979 * (a + 0.25) / k;
+    const double u = 2.0 * rap::Pi * (a + 0.25) / k;
     lines->InsertNextCell(41);
     for (int i = 0; i <= 40; ++i)
     {
-      const double v = 3.14159265358979 * i / 40.0;
+      const double v = rap::Pi * i / 40.0;
       const double w = 1.0 + 0.35 * std::cos(v);
       lines->InsertCellPoint(points->InsertNextPoint(w * std::cos(u), w * std::sin(u), 0.35 * std::sin(v)));
     }

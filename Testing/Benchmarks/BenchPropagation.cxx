@@ -13,6 +13,7 @@
 //   bench-propagation [--sizes 10000,100000,1000000] [--repeat 3]
 //                     [--direct-limit 200000] [--tolerance 1e-5] [--vtk]
 //                     [--no-smoothest]
+#include "rapMath.h"
 #include "rapFieldPropagation.h"
 #include "rapTestMeshes.h"
 #include "vtkTensorFieldPropagate.h"
@@ -35,7 +36,7 @@
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 using Clock = std::chrono::steady_clock;
 using rap::FieldPropagation;
 using rap::Vec3;

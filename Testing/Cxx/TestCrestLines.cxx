@@ -2,6 +2,7 @@
 // ellipsoid's principal section, an elliptic cylinder, a rounded box, the
 // flower), with noise, the feature-edge mode, structural invariants, editing
 // with ordinary VTK filters, and bad input.
+#include "rapMath.h"
 #include "rapCrestLines.h"
 #include "rapPolyData.h"
 #include "rapPrincipalCurvatures.h"
@@ -39,7 +40,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 struct Crests
 {

@@ -1,6 +1,7 @@
 // rap::FieldPropagation, rap::FieldConnection and rap::MultilevelSolver:
 // exact fields on flat domains, Poincare-Hopf, invariances, data fields,
 // fallbacks, and the multilevel solver against the direct one.
+#include "rapMath.h"
 #include "rapFieldConnection.h"
 #include "rapFieldPropagation.h"
 #include "rapHugePages.h"
@@ -21,7 +22,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 using Complex = std::complex<double>;
 using Solver = FieldPropagation::Solver;

@@ -1,5 +1,6 @@
 // Flow adjustment: the region-turn optimiser against brute force, and
 // vtkFlowAdjust with its measure on strips of a plane seen from above.
+#include "rapMath.h"
 #include "rapFlowAdjust.h"
 #include "rapTestMessages.h"
 #include "vtkFlowAdjust.h"
@@ -29,7 +30,7 @@ using namespace rap;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 double BruteForceBest(const RegionGraph& g, const FlowAdjustOptions& o)
 {

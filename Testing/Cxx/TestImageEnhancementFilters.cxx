@@ -2,6 +2,7 @@
 // background runs against the surface at the silhouette and follows the
 // curves near them), vtkImageDepthUnsharpMask and vtkImageGoochTone, each
 // checked against the cores vtkRAPIllusion calls and against what it must do.
+#include "rapMath.h"
 #include "rapImageEnhancements.h"
 #include "rapPatterns.h"
 #include "rapTestFields.h"
@@ -31,7 +32,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 constexpr int kW = 320, kH = 240;
 constexpr double kRadius = 60.0;

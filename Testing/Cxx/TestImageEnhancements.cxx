@@ -1,6 +1,7 @@
 // Image-space enhancements: depth unsharp masking, LIC, the background field
 // and its brick tiles, the CIELAB colour turn, on synthetic images with known
 // answers.
+#include "rapMath.h"
 #include "rapImageEnhancements.h"
 #include "rapPatterns.h"
 #include "rapTestImages.h"
@@ -16,7 +17,7 @@ using namespace rap;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 // A disk of radius r in the middle of a w x h image: mask and a rotation field.
 void Disk(int w, int h, double r, cv::Mat& mask, cv::Mat& direction)

@@ -2,6 +2,7 @@
 // not across it, a circular field gives circles, the noise input and the
 // contrast modes do what they say, the filter reproduces vtkRAPIllusion's
 // LIC, and the blend multiplies by the LIC intensity.
+#include "rapMath.h"
 #include "rapImageEnhancements.h"
 #include "rapTestFields.h"
 #include "rapTestMessages.h"
@@ -22,7 +23,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 
 /** A one-component float image's values with bilinear look-up. */

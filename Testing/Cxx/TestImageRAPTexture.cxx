@@ -2,6 +2,7 @@
 // (vectors with their sign, line fields consistently), curves reverse a line
 // field, the output honours spacing, origin, planes and OutputScale, and bad
 // input gives an error and an empty output.
+#include "rapMath.h"
 #include "rapBrickTexture.h"
 #include "rapPatterns.h"
 #include "rapTestFields.h"
@@ -27,7 +28,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 const std::array<rap::Colour, 4> kColours = rap::PatternStyle().Colours;
 

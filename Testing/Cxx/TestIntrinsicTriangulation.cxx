@@ -3,6 +3,7 @@
 // Delaunay without moving the surface, the connection Laplacian is positive
 // definite where the mesh's own is not, and the field on the needles matches
 // the field on a well-shaped mesh of the same surface.
+#include "rapMath.h"
 #include "rapFieldConnection.h"
 #include "rapFieldPropagation.h"
 #include "rapIntrinsicTriangulation.h"
@@ -22,7 +23,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 using Complex = std::complex<double>;
 

@@ -4,6 +4,7 @@
 // runs opposite ways along it, also beyond an open curve's ends (along the
 // continuations, which follow the field), and vtkFlowAdjust's measure says the
 // same. The pictures are written to the build folder to be looked at.
+#include "rapMath.h"
 #include "rapOpposition.h"
 #include "rapPatterns.h"
 #include "rapRenderFixture.h"
@@ -29,7 +30,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 vtkSmartPointer<vtkPolyData> Polylines(const std::vector<std::vector<Vec3>>& lines)
 {

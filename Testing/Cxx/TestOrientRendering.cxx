@@ -2,6 +2,7 @@
 // flower, triangulated, without its own parameterisation): the rendered RAP
 // tiles must move along the field. Decoded from the picture, which is also
 // written to the build folder (TestOrientRendering.png) to be looked at.
+#include "rapMath.h"
 #include "rapRenderFixture.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkRAPMapper.h"
@@ -19,7 +20,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 }
 
 class OrientRenderingTest : public OffscreenRenderTest

@@ -1,6 +1,7 @@
 // The VTK-free cores of vtkRAPOrient: rap::Orientation (the tiles' sign
 // choice, cuts), rap::StripeParameterization and rap::OrientedTiling
 // (field-aligned tile coordinates), on meshes with known fields.
+#include "rapMath.h"
 #include "rapOrientedTiling.h"
 #include "rapTestMeshes.h"
 #include "rapTilingChecks.h"
@@ -18,7 +19,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 using Field = std::function<Vec3(const Vec3&)>;
 

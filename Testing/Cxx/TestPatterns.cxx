@@ -1,5 +1,6 @@
 // rap::RasterizePattern and vtkRAPPatternSource: band order, widths, symmetry,
 // and the decoded motion direction of every precomputed slice.
+#include "rapMath.h"
 #include "rapPatterns.h"
 #include "rapTestImages.h"
 #include "vtkRAPPatternSource.h"
@@ -20,7 +21,7 @@ using namespace rap;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 const PatternType kTypes[] = { PatternType::Circle, PatternType::Quad, PatternType::NestedQuad,
   PatternType::Diamond };
 

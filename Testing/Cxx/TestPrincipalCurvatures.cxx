@@ -1,6 +1,7 @@
 // rap::PrincipalCurvatures and vtkPrincipalCurvatures against analytic
 // surfaces (sphere, cylinder, torus, elliptic cylinder), invariants (rigid
 // motions, the tensor's eigen-structure, orientation), noise, and bad input.
+#include "rapMath.h"
 #include "rapPrincipalCurvatures.h"
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
@@ -28,7 +29,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 struct Estimate
 {

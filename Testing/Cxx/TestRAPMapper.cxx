@@ -3,6 +3,7 @@
 // shading that keeps the band order, bad input, and the vtkMapper settings
 // (clipping planes, polygon offset, hardware selection of the input's cells,
 // Static, bounds, released resources, input arrays by index).
+#include "rapMath.h"
 #include "rapPointNormals.h"
 #include "rapRenderFixture.h"
 #include "vtkRAPMapper.h"
@@ -41,7 +42,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 
 // n x n unit quads on [0, n]^2, z = 0, with a uniform point direction array.

@@ -1,6 +1,7 @@
 // vtkRAPOrient as a VTK filter: field-aligned tiles on a sphere and a torus,
 // opposite directions across a salient curve, one RAP per quad, cuts,
 // float and double input, and every kind of bad input.
+#include "rapMath.h"
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
@@ -41,7 +42,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 using Field = std::function<Vec3(const Vec3&)>;
 
 // Circles around an axis slightly off Z, so that no vertex sits on a zero.

@@ -2,6 +2,7 @@
 // each array of the contract under its default name, with the contract's
 // association and shape; the sign rule and the tile-frame rule that orient
 // and the mapper share (rapTileFrame) against brute force.
+#include "rapMath.h"
 #include "vtkRAPArrays.h"
 
 #include "rapTileFrame.h"
@@ -32,7 +33,7 @@
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 // The arrays a data set carries that the contract names, checked by Find.
 void ExpectCarries(vtkPolyData* data, std::initializer_list<int> arrays, const char* stage)

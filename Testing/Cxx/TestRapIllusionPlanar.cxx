@@ -1,6 +1,7 @@
 // rap-illusion on planar fields (.vti and legacy image .vtk): the field's RAP
 // texture at the data's aspect ratio, the LIC blend, the LIC alone, and one
 // clear line (no file) for what a planar field cannot do.
+#include "rapMath.h"
 #include "rapProgramFixture.h"
 #include "rapTestFields.h"
 #include "rapTestImages.h"
@@ -24,7 +25,7 @@ using namespace rap;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 
 // The flower's band colours (the program's defaults).

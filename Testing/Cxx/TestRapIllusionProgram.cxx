@@ -1,5 +1,6 @@
 // rap-illusion end to end: the default picture, and one clear line (no file,
 // no crash) for each kind of bad input.
+#include "rapMath.h"
 #include "rapProgramFixture.h"
 #include "rapTestImages.h"
 #include "rapTestPolyData.h"
@@ -149,9 +150,9 @@ TEST_F(RapIllusionProgram, MeshFileWithCrestLinesOrTheUsersCurves)
   for (int i = 0; i <= n; ++i)
   {
     // On the surface: the ring of flower points nearest to theta = 0.6 rad.
-    const double phi = 2.0 * 3.14159265358979 * (i % n) / n;
+    const double phi = 2.0 * rap::Pi * (i % n) / n;
     const vtkIdType ring = 1 + static_cast<vtkIdType>(12 - 1) * flower->GetPhiResolution() +
-      static_cast<vtkIdType>(std::lround(phi / (2.0 * 3.14159265358979) * flower->GetPhiResolution())) %
+      static_cast<vtkIdType>(std::lround(phi / (2.0 * rap::Pi) * flower->GetPhiResolution())) %
         flower->GetPhiResolution();
     if (i < n)
     {

@@ -3,6 +3,7 @@
 // Shapes are generated: a flat blade, a plate lying flat, an elongated
 // animal-like body on legs, a statue-like figure with a clear up axis. The
 // pictures are decoded (band classes, motion direction), not only counted.
+#include "rapMath.h"
 #include "rapItemBuffer.h"
 #include "rapPatterns.h"
 #include "rapTestImages.h"
@@ -47,7 +48,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 struct Part
 {

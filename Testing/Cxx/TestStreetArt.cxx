@@ -5,6 +5,7 @@
 // the decoded motion and the four RAP bands after the projection, the photo
 // composite, the PNG's print scale and paper tiles, and the program's
 // options. The pictures are written to the build folder to be looked at.
+#include "rapMath.h"
 #include "rapPatterns.h"
 #include "rapProgramFixture.h"
 #include "rapScaledPNG.h"
@@ -40,7 +41,7 @@ using namespace rap;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 cv::Mat View(vtkImageData* image)
 {

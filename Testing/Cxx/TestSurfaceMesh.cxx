@@ -1,4 +1,5 @@
 // rap::SurfaceMesh: connectivity, validation, vertex frames, transport, indices.
+#include "rapMath.h"
 #include "rapSurfaceMesh.h"
 #include "rapTestMeshes.h"
 
@@ -14,7 +15,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 // Power representation of the tangent projection of a constant 3D vector.
 std::vector<std::complex<double>> ProjectedConstant(

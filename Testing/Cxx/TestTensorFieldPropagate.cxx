@@ -1,5 +1,6 @@
 // vtkTensorFieldPropagate: curves on port 1, vector and tensor arrays, output
 // arrays, invariances in a VTK pipeline, and every kind of bad input.
+#include "rapMath.h"
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
@@ -39,7 +40,7 @@ using rap::test::ToPolyData;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 
 vtkSmartPointer<vtkPolyData> Polylines(const std::vector<std::vector<Vec3>>& lines)

@@ -5,6 +5,7 @@
 // edge, two cones touching at the tip, and 179-degree needles. Each must run,
 // say in one line per stage what was repaired, keep one tuple per input point
 // and cell, join its seams, and keep Poincare-Hopf exact where it is closed.
+#include "rapMath.h"
 #include "rapPolyData.h"
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
@@ -38,7 +39,7 @@ using rap::test::ToPolyData;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 constexpr double kDegree = kPi / 180.0;
 
 // What the three stages made of one input, and what each said.

@@ -1,4 +1,5 @@
 #include "rapTestImages.h"
+#include "rapMath.h"
 
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -21,7 +22,7 @@ namespace test
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 }
 
 RGBImage FromImageData(vtkImageData* image)

@@ -1,4 +1,5 @@
 #include "rapTestMeshes.h"
+#include "rapMath.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ namespace test
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 }
 
 SurfaceMesh MeshData::Build() const

@@ -1,4 +1,5 @@
 #include "rapTestShapes.h"
+#include "rapMath.h"
 
 #include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
@@ -25,7 +26,7 @@ namespace test
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 // Boxy parts posed as a file might hold them: turned 35 degrees about x and
 // -30 about y, so that a view along -z sees three faces, not one.

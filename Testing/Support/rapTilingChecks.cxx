@@ -1,4 +1,5 @@
 #include "rapTilingChecks.h"
+#include "rapMath.h"
 
 #include <Eigen/Dense>
 
@@ -12,7 +13,7 @@ namespace test
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 
 double DistanceToInteger(double x)
 {
