@@ -439,6 +439,7 @@ int vtkRAPOrient::RequestData(
   this->SetProgressText("arrays");
   this->UpdateProgress(0.9);
   this->WriteOutputs(*kept, input, curveEdges, outputVector);
+  tiling.Release(); // all read: the later stages need not run beside it
   this->StepSeconds[7] = SecondsSince(clock);
   this->UpdateProgress(1.0);
   release.Keep();

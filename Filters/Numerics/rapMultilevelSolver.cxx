@@ -13,7 +13,13 @@ namespace rap
 
 struct MultilevelSolver::Level
 {
+  // The matrix, or with Mirrored only its first half of the rows (the double
+  // cover's form, see SetupMirrored): row i + h is then row i conjugated with
+  // its columns moved by h (mod 2 h), and Split gives per stored row its
+  // first entry with a column of h or more.
   Matrix A;
+  bool Mirrored = false;
+  BigVector<int> Split;
   Eigen::VectorXd InverseDiagonal;
   // Per row, the end of its entries left of the diagonal (columns below the
   // row's index): rows are sorted by column, so these come first. Empty
@@ -30,40 +36,148 @@ using Complex = MultilevelSolver::Complex;
 using Matrix = MultilevelSolver::Matrix;
 using Vector = MultilevelSolver::Vector;
 
-Eigen::VectorXd DiagonalOf(const Matrix& a)
+/**
+ * The rows of a level's matrix in increasing column order: those stored, or,
+ * for a mirrored level (Half > 0), the stored half and its mirror. For a
+ * mirrored row i + h the stored row i is read from Split[i] to its end, then
+ * from its start: its columns moved by h, its values conjugated (the
+ * diagonal, real, as it is), the order in which the whole matrix would store
+ * them. Entries are numbered as in the whole matrix (q), so per-entry tables
+ * (strong connections) keep their layout.
+ */
+struct RowView
+{
+  const int* Outer;
+  const int* Inner;
+  const Complex* Value;
+  int Stored;   // stored rows
+  int Half = 0; // mirrored: h = Stored; 0: plain
+  const int* Split = nullptr;
+
+  explicit RowView(const Matrix& a)
+    : Outer(a.outerIndexPtr())
+    , Inner(a.innerIndexPtr())
+    , Value(a.valuePtr())
+    , Stored(static_cast<int>(a.rows()))
+  {}
+  RowView(const Matrix& a, const BigVector<int>& split)
+    : RowView(a)
+  {
+    this->Half = this->Stored;
+    this->Split = split.data();
+  }
+  int Size() const { return this->Half > 0 ? 2 * this->Half : this->Stored; }
+  int Entries() const { return (this->Half > 0 ? 2 : 1) * this->Outer[this->Stored]; }
+  /** Where row i starts in the whole matrix's storage. */
+  int Begin(int i) const
+  {
+    return i < this->Stored ? this->Outer[i]
+                            : this->Outer[this->Stored] + this->Outer[i - this->Half];
+  }
+  /** f(q, column, value) for each entry of row i, in increasing column order. */
+  template<class F>
+  void ForEach(int i, F&& f) const
+  {
+    if (i < this->Stored)
+    {
+      for (int p = this->Outer[i]; p < this->Outer[i + 1]; ++p)
+      {
+        f(p, this->Inner[p], this->Value[p]);
+      }
+      return;
+    }
+    const int r = i - this->Half;
+    int q = this->Begin(i);
+    for (int p = this->Split[r]; p < this->Outer[r + 1]; ++p)
+    {
+      f(q++, this->Inner[p] - this->Half, std::conj(this->Value[p]));
+    }
+    for (int p = this->Outer[r]; p < this->Split[r]; ++p)
+    {
+      f(q++,
+        this->Inner[p] + this->Half,
+        this->Inner[p] == r ? this->Value[p] : std::conj(this->Value[p]));
+    }
+  }
+};
+
+RowView ViewOf(const Matrix& a, bool mirrored, const BigVector<int>& split)
+{
+  return mirrored ? RowView(a, split) : RowView(a);
+}
+
+/** The whole matrix of a view (a mirrored level where it has to be whole: a single level,
+ * smoothing). */
+Matrix Whole(const RowView& rows)
+{
+  const int n = rows.Size();
+  Matrix whole(n, n);
+  ResizeFreshEntries(whole, rows.Entries());
+  int* outer = whole.outerIndexPtr();
+  int* inner = whole.innerIndexPtr();
+  Complex* value = whole.valuePtr();
+  for (int i = 0; i < n; ++i)
+  {
+    outer[i] = rows.Begin(i);
+    rows.ForEach(i, [&](int q, int j, const Complex& v) {
+      inner[q] = j;
+      value[q] = v;
+    });
+  }
+  outer[n] = rows.Entries();
+  return whole;
+}
+
+/**
+ * y = A x for a mirrored level, with the operations of Eigen's row-major
+ * product (each row's sum from zero in storage order, then added to a zero
+ * times one), so that y has the bits that A x with the whole matrix has.
+ */
+void MultiplyMirrored(const RowView& rows, const Vector& x, Vector& y)
+{
+  const int n = rows.Size();
+  ResizeFreshDense(y, n);
+  const Complex* xs = x.data();
+  Complex* ys = y.data();
+  const Complex one(1.0);
+  for (int i = 0; i < n; ++i)
+  {
+    Complex sum(0);
+    rows.ForEach(i, [&](int, int j, const Complex& v) { sum += v * xs[j]; });
+    Complex out(0);
+    out += one * sum;
+    ys[i] = out;
+  }
+}
+
+Eigen::VectorXd DiagonalOf(const RowView& a)
 {
   Eigen::VectorXd d;
-  ResizeFreshDense(d, a.rows());
+  ResizeFreshDense(d, a.Size());
   d.setZero();
-  for (int i = 0; i < a.rows(); ++i)
+  for (int i = 0; i < a.Size(); ++i)
   {
-    for (int p = a.outerIndexPtr()[i]; p < a.outerIndexPtr()[i + 1]; ++p)
-    {
-      if (a.innerIndexPtr()[p] == i)
+    a.ForEach(i, [&](int, int j, const Complex& v) {
+      if (j == i)
       {
-        d[i] = a.valuePtr()[p].real();
+        d[i] = v.real();
       }
-    }
+    });
   }
   return d;
 }
 
-// Strong connections: entry p of row i (column j != i) with
+// Strong connections: entry q of row i (column j != i) with
 // |a_ij|^2 >= threshold^2 a_ii a_jj.
-BigVector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal, double threshold)
+BigVector<char> StrongEntries(const RowView& a, const Eigen::VectorXd& diagonal, double threshold)
 {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const Complex* value = a.valuePtr();
-  BigVector<char> strong(static_cast<size_t>(a.nonZeros()), 0);
+  BigVector<char> strong(static_cast<size_t>(a.Entries()), 0);
   const double t2 = threshold * threshold;
-  for (int i = 0; i < a.rows(); ++i)
+  for (int i = 0; i < a.Size(); ++i)
   {
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
-    {
-      const int j = inner[p];
-      strong[p] = j != i && std::norm(value[p]) >= t2 * diagonal[i] * diagonal[j];
-    }
+    a.ForEach(i, [&](int q, int j, const Complex& v) {
+      strong[q] = j != i && std::norm(v) >= t2 * diagonal[i] * diagonal[j];
+    });
   }
   return strong;
 }
@@ -72,15 +186,14 @@ BigVector<char> StrongEntries(const Matrix& a, const Eigen::VectorXd& diagonal, 
 // and phase per row; returns the number of aggregates.
 // Long by design: the three passes (roots, joins, the rest) share the
 // aggregate and phase tables and the transport rule.
-int Aggregate(const Matrix& a, const BigVector<char>& strong, BigVector<int>& aggregate,
+int Aggregate(const RowView& a,
+  const BigVector<char>& strong,
+  BigVector<int>& aggregate,
   BigVector<Complex>& phase)
 {
-  const int n = static_cast<int>(a.rows());
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const Complex* value = a.valuePtr();
-  // Transport from row i to its column j along entry p: z_j = this * z_i.
-  auto transport = [&](int p) { return -std::conj(value[p]) / std::abs(value[p]); };
+  const int n = a.Size();
+  // Transport from row i to its column j along entry a_ij: z_j = this * z_i.
+  auto transport = [](const Complex& v) { return -std::conj(v) / std::abs(v); };
 
   aggregate.assign(n, -1);
   phase.assign(n, Complex(1.0));
@@ -94,27 +207,26 @@ int Aggregate(const Matrix& a, const BigVector<char>& strong, BigVector<int>& ag
     }
     bool free = true;
     bool any = false;
-    for (int p = outer[i]; p < outer[i + 1] && free; ++p)
-    {
-      if (strong[p])
+    a.ForEach(i, [&](int q, int j, const Complex&) {
+      // (Past the first taken neighbour nothing changes: the row is no root.)
+      if (free && strong[q])
       {
         any = true;
-        free = aggregate[inner[p]] < 0;
+        free = aggregate[j] < 0;
       }
-    }
+    });
     if (!free || !any)
     {
       continue;
     }
     aggregate[i] = count;
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
-    {
-      if (strong[p])
+    a.ForEach(i, [&](int q, int j, const Complex& v) {
+      if (strong[q])
       {
-        aggregate[inner[p]] = count;
-        phase[inner[p]] = transport(p);
+        aggregate[j] = count;
+        phase[j] = transport(v);
       }
-    }
+    });
     ++count;
   }
   // Pass 2: join the strongest neighbour's aggregate (from pass 1 only, so
@@ -127,21 +239,21 @@ int Aggregate(const Matrix& a, const BigVector<char>& strong, BigVector<int>& ag
       continue;
     }
     int best = -1;
+    Complex bestValue(0.0);
     double bestStrength = 0.0;
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
-    {
-      if (strong[p] && first[inner[p]] >= 0 && std::norm(value[p]) > bestStrength)
+    a.ForEach(i, [&](int q, int j, const Complex& v) {
+      if (strong[q] && first[j] >= 0 && std::norm(v) > bestStrength)
       {
-        best = p;
-        bestStrength = std::norm(value[p]);
+        best = j;
+        bestValue = v;
+        bestStrength = std::norm(v);
       }
-    }
+    });
     if (best >= 0)
     {
-      const int j = inner[best];
-      aggregate[i] = first[j];
+      aggregate[i] = first[best];
       // Row i, column j: z_i = (-a_ij / |a_ij|) z_j.
-      phase[i] = -value[best] / std::abs(value[best]) * phase[j];
+      phase[i] = -bestValue / std::abs(bestValue) * phase[best];
     }
   }
   // Pass 3: what is left forms aggregates of its own.
@@ -153,14 +265,13 @@ int Aggregate(const Matrix& a, const BigVector<char>& strong, BigVector<int>& ag
     }
     aggregate[i] = count;
     phase[i] = 1.0;
-    for (int p = outer[i]; p < outer[i + 1]; ++p)
-    {
-      if (strong[p] && aggregate[inner[p]] < 0)
+    a.ForEach(i, [&](int q, int j, const Complex& v) {
+      if (strong[q] && aggregate[j] < 0)
       {
-        aggregate[inner[p]] = count;
-        phase[inner[p]] = transport(p);
+        aggregate[j] = count;
+        phase[j] = transport(v);
       }
-    }
+    });
     ++count;
   }
   return count;
@@ -352,13 +463,12 @@ Matrix AdjointOf(const Matrix& p)
 }
 
 /** Galerkin product R A P (R = P^H), row by row with a sparse accumulator. */
-Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
+Matrix GalerkinProduct(const Matrix& r, const RowView& a, const Matrix& p)
 {
   const int nc = static_cast<int>(r.rows());
   const int *rOuter = r.outerIndexPtr(), *rInner = r.innerIndexPtr();
-  const int *aOuter = a.outerIndexPtr(), *aInner = a.innerIndexPtr();
   const int *pOuter = p.outerIndexPtr(), *pInner = p.innerIndexPtr();
-  const Complex *rValue = r.valuePtr(), *aValue = a.valuePtr(), *pValue = p.valuePtr();
+  const Complex *rValue = r.valuePtr(), *pValue = p.valuePtr();
   // Symbolic pass: the exact number of entries per coarse row.
   BigVector<int> position(nc, -1);
   BigVector<int> counts(nc + 1, 0);
@@ -367,10 +477,7 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
     int count = 0;
     for (int x = rOuter[row]; x < rOuter[row + 1]; ++x)
     {
-      const int i = rInner[x];
-      for (int y = aOuter[i]; y < aOuter[i + 1]; ++y)
-      {
-        const int j = aInner[y];
+      a.ForEach(rInner[x], [&](int, int j, const Complex&) {
         for (int z = pOuter[j]; z < pOuter[j + 1]; ++z)
         {
           if (position[pInner[z]] != row)
@@ -379,7 +486,7 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
             ++count;
           }
         }
-      }
+      });
     }
     counts[row + 1] = counts[row] + count;
   }
@@ -397,11 +504,8 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
     cOuter[row] = begin;
     for (int x = rOuter[row]; x < rOuter[row + 1]; ++x)
     {
-      const int i = rInner[x];
-      for (int y = aOuter[i]; y < aOuter[i + 1]; ++y)
-      {
-        const Complex ra = rValue[x] * aValue[y];
-        const int j = aInner[y];
+      a.ForEach(rInner[x], [&](int, int j, const Complex& v) {
+        const Complex ra = rValue[x] * v;
         for (int z = pOuter[j]; z < pOuter[j + 1]; ++z)
         {
           const int column = pInner[z];
@@ -416,7 +520,7 @@ Matrix GalerkinProduct(const Matrix& r, const Matrix& a, const Matrix& p)
             cValue[position[column]] += ra * pValue[z];
           }
         }
-      }
+      });
     }
     SortRow(cInner, cValue, begin, fill, scratch);
   }
@@ -532,6 +636,121 @@ void BackwardSweep(
     xs[i] += s * inverseDiagonal[i];
   }
 }
+
+/**
+ * ForwardSweepWithResidual on a mirrored level (rows sorted): the lower
+ * entries of row i + h are those of the stored row i from its Split on and
+ * then those below its diagonal (LowerEnd), in this order, as in the whole
+ * matrix's row.
+ */
+void ForwardSweepMirrored(const RowView& a,
+  const Eigen::VectorXd& inverseDiagonal,
+  const BigVector<int>& lowerEnd,
+  const Vector& b,
+  Vector& x,
+  Vector& r)
+{
+  const int h = a.Half;
+  const int* outer = a.Outer;
+  const int* inner = a.Inner;
+  const Complex* value = a.Value;
+  const int* split = a.Split;
+  Complex* xs = x.data();
+  Complex* rs = r.data();
+  for (int i = 0; i < h; ++i)
+  {
+    const int end = lowerEnd[i];
+    Complex s = b[i];
+    for (int p = outer[i]; p < end; ++p)
+    {
+      s -= value[p] * xs[inner[p]];
+    }
+    const Complex xi = s * inverseDiagonal[i];
+    xs[i] = xi;
+    rs[i] = 0.0;
+    for (int p = outer[i]; p < end; ++p)
+    {
+      rs[inner[p]] -= std::conj(value[p]) * xi;
+    }
+  }
+  for (int k = 0; k < h; ++k)
+  {
+    const int i = k + h;
+    Complex s = b[i];
+    for (int p = split[k]; p < outer[k + 1]; ++p)
+    {
+      s -= std::conj(value[p]) * xs[inner[p] - h];
+    }
+    for (int p = outer[k]; p < lowerEnd[k]; ++p)
+    {
+      s -= std::conj(value[p]) * xs[inner[p] + h];
+    }
+    const Complex xi = s * inverseDiagonal[i];
+    xs[i] = xi;
+    rs[i] = 0.0;
+    // The mirrored entry's conjugate is the stored value.
+    for (int p = split[k]; p < outer[k + 1]; ++p)
+    {
+      rs[inner[p] - h] -= value[p] * xi;
+    }
+    for (int p = outer[k]; p < lowerEnd[k]; ++p)
+    {
+      rs[inner[p] + h] -= value[p] * xi;
+    }
+  }
+}
+
+// BackwardSweep on a mirrored level.
+void BackwardSweepMirrored(const RowView& a,
+  const Eigen::VectorXd& inverseDiagonal,
+  const Vector& b,
+  Vector& x)
+{
+  const int n = a.Size();
+  Complex* xs = x.data();
+  for (int k = 0; k < n; ++k)
+  {
+    const int i = n - 1 - k;
+    Complex s = b[i];
+    a.ForEach(i, [&](int, int j, const Complex& v) { s -= v * xs[j]; });
+    xs[i] += s * inverseDiagonal[i];
+  }
+}
+
+/** r = b - A x on a mirrored level, as Eigen forms it (r = b, then r += -1 times each row's sum).
+ */
+void ResidualMirrored(const RowView& rows, const Vector& b, const Vector& x, Vector& r)
+{
+  const int n = rows.Size();
+  ResizeFreshDense(r, n);
+  const Complex* xs = x.data();
+  const Complex minusOne(-1.0);
+  for (int i = 0; i < n; ++i)
+  {
+    Complex sum(0);
+    rows.ForEach(i, [&](int, int j, const Complex& v) { sum += v * xs[j]; });
+    Complex out = b[i];
+    out += minusOne * sum;
+    r[i] = out;
+  }
+}
+
+// Per stored row of a mirrored level, its first entry with a column of h or more.
+BigVector<int> Splits(const Matrix& top)
+{
+  const int h = static_cast<int>(top.rows());
+  BigVector<int> split(h);
+  for (int i = 0; i < h; ++i)
+  {
+    int p = top.outerIndexPtr()[i];
+    while (p < top.outerIndexPtr()[i + 1] && top.innerIndexPtr()[p] < h)
+    {
+      ++p;
+    }
+    split[i] = p;
+  }
+  return split;
+}
 }
 
 MultilevelSolver::MultilevelSolver() = default;
@@ -539,10 +758,17 @@ MultilevelSolver::~MultilevelSolver() = default;
 
 int MultilevelSolver::LevelSize(int l) const
 {
-  return static_cast<int>(this->Levels[l]->A.rows());
+  const Level& level = *this->Levels[l];
+  return static_cast<int>(level.A.rows()) * (level.Mirrored ? 2 : 1);
 }
 
 long long MultilevelSolver::LevelNonZeros(int l) const
+{
+  const Level& level = *this->Levels[l];
+  return level.A.nonZeros() * (level.Mirrored ? 2 : 1);
+}
+
+long long MultilevelSolver::LevelStoredNonZeros(int l) const
 {
   return this->Levels[l]->A.nonZeros();
 }
@@ -558,10 +784,55 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
   a.makeCompressed();
   auto level = std::make_unique<Level>();
   level->A.swap(a); // Eigen 3.4 sparse matrices have no move assignment
+  return this->BuildLevels(std::move(level), error);
+}
+
+bool MultilevelSolver::SetupMirrored(Matrix&& top, std::string& error)
+{
+  this->Levels.clear();
+  if (top.rows() == 0 || top.cols() != 2 * top.rows())
+  {
+    error = "the mirrored system matrix is empty or not h x 2h";
+    return false;
+  }
+  top.makeCompressed();
+  auto level = std::make_unique<Level>();
+  level->A.swap(top);
+  std::vector<std::pair<int, Complex>> scratch;
+  if (LowerEnds(level->A).empty())
+  {
+    for (int i = 0; i < level->A.rows(); ++i)
+    {
+      SortRow(level->A.innerIndexPtr(),
+        level->A.valuePtr(),
+        level->A.outerIndexPtr()[i],
+        level->A.outerIndexPtr()[i + 1],
+        scratch);
+    }
+  }
+  level->Mirrored = true;
+  level->Split = Splits(level->A);
+  if (this->Settings.SmoothProlongation || 2 * level->A.rows() <= this->Settings.CoarsestSize ||
+      this->Settings.MaximumLevels <= 1 || LowerEnds(level->A).empty())
+  {
+    // Where the whole matrix is needed anyway (smoothing reads it whole, a
+    // single level is factorised, a row repeats a column: the mirrored
+    // sweeps need sorted rows): expand it.
+    Matrix whole = Whole(RowView(level->A, level->Split));
+    level->A.swap(whole);
+    level->Mirrored = false;
+    level->Split.clear();
+  }
+  return this->BuildLevels(std::move(level), error);
+}
+
+bool MultilevelSolver::BuildLevels(std::unique_ptr<Level> level, std::string& error)
+{
   double threshold = this->Settings.StrengthThreshold;
   while (true)
   {
-    const Eigen::VectorXd diagonal = DiagonalOf(level->A);
+    const RowView rows = ViewOf(level->A, level->Mirrored, level->Split);
+    const Eigen::VectorXd diagonal = DiagonalOf(rows);
     ResizeFreshDense(level->InverseDiagonal, diagonal.size());
     level->InverseDiagonal = diagonal.cwiseInverse();
     if (!level->InverseDiagonal.allFinite() || (diagonal.array() <= 0.0).any())
@@ -570,7 +841,7 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
       this->Levels.clear();
       return false;
     }
-    const int n = static_cast<int>(level->A.rows());
+    const int n = rows.Size();
     const bool last = n <= this->Settings.CoarsestSize ||
       static_cast<int>(this->Levels.size()) + 1 >= this->Settings.MaximumLevels;
     BigVector<char> strong;
@@ -578,12 +849,19 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
     BigVector<Complex> phase;
     if (!last)
     {
-      strong = StrongEntries(level->A, diagonal, threshold);
+      strong = StrongEntries(rows, diagonal, threshold);
     }
-    const int coarse = last ? n : Aggregate(level->A, strong, aggregate, phase);
+    const int coarse = last ? n : Aggregate(rows, strong, aggregate, phase);
     if (last || coarse > 0.8 * n)
     {
       // Coarsest level (or coarsening stalled): factorise.
+      if (level->Mirrored)
+      {
+        Matrix whole = Whole(rows);
+        level->A.swap(whole);
+        level->Mirrored = false;
+        level->Split.clear();
+      }
       this->Coarsest.compute(Eigen::SparseMatrix<Complex>(level->A));
       this->Levels.push_back(std::move(level));
       if (this->Coarsest.info() != Eigen::Success)
@@ -602,7 +880,7 @@ bool MultilevelSolver::Setup(Matrix&& a, std::string& error)
     auto next = std::make_unique<Level>();
     // P^H as rows only for the Galerkin product: the V-cycle restricts with
     // P's adjoint directly, so the copy is not kept (less memory at the peak).
-    Matrix c = GalerkinProduct(AdjointOf(level->P), level->A, level->P);
+    Matrix c = GalerkinProduct(AdjointOf(level->P), rows, level->P);
     next->A.swap(c);
     ResizeFreshDense(level->Residual, n);
     ResizeFreshDense(level->CoarseRhs, coarse);
@@ -623,11 +901,52 @@ void MultilevelSolver::VCycle(int l, const Vector& b, Vector& x)
     x = this->Coarsest.solve(b);
     return;
   }
-  ForwardSweepWithResidual(level.A, level.InverseDiagonal, level.LowerEnd, b, x, level.Residual);
+  if (level.Mirrored)
+  {
+    ForwardSweepMirrored(
+      RowView(level.A, level.Split), level.InverseDiagonal, level.LowerEnd, b, x, level.Residual);
+  }
+  else
+  {
+    ForwardSweepWithResidual(level.A, level.InverseDiagonal, level.LowerEnd, b, x, level.Residual);
+  }
   level.CoarseRhs.noalias() = level.P.adjoint() * level.Residual;
   this->VCycle(l + 1, level.CoarseRhs, level.CoarseX);
   x.noalias() += level.P * level.CoarseX;
-  BackwardSweep(level.A, level.InverseDiagonal, b, x);
+  if (level.Mirrored)
+  {
+    BackwardSweepMirrored(RowView(level.A, level.Split), level.InverseDiagonal, b, x);
+  }
+  else
+  {
+    BackwardSweep(level.A, level.InverseDiagonal, b, x);
+  }
+}
+
+void MultilevelSolver::Multiply(int l, const Vector& x, Vector& y) const
+{
+  const Level& level = *this->Levels[l];
+  if (level.Mirrored)
+  {
+    MultiplyMirrored(RowView(level.A, level.Split), x, y);
+  }
+  else
+  {
+    y.noalias() = level.A * x;
+  }
+}
+
+void MultilevelSolver::Residual(int l, const Vector& b, const Vector& x, Vector& r) const
+{
+  const Level& level = *this->Levels[l];
+  if (level.Mirrored)
+  {
+    ResidualMirrored(RowView(level.A, level.Split), b, x, r);
+  }
+  else
+  {
+    r.noalias() = b - level.A * x;
+  }
 }
 
 void MultilevelSolver::Precondition(const Vector& r, Vector& z)
@@ -639,7 +958,7 @@ void MultilevelSolver::Precondition(const Vector& r, Vector& z)
 Eigen::MatrixXcd MultilevelSolver::CoarseEigenvectors(const Eigen::VectorXd& mass, int count)
 {
   const int levels = this->NumberOfLevels();
-  if (levels < 2 || mass.size() != this->Levels[0]->A.rows())
+  if (levels < 2 || mass.size() != this->LevelSize(0))
   {
     return Eigen::MatrixXcd();
   }
@@ -715,7 +1034,8 @@ void MultilevelSolver::CoarseStart(const Vector& b, Vector& x)
   {
     Level& level = *this->Levels[l];
     Vector fine = level.P * current;
-    Vector residual = rhs[l] - level.A * fine;
+    Vector residual;
+    this->Residual(l, rhs[l], fine, residual);
     Vector correction(fine.size());
     this->VCycle(l, residual, correction);
     current = fine + correction;
@@ -730,12 +1050,11 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   this->LastIterations = 0;
   this->LastResidual = 0.0;
   this->LastConverged = false;
-  if (this->Levels.empty() || b.size() != this->Levels[0]->A.rows())
+  if (this->Levels.empty() || b.size() != this->LevelSize(0))
   {
     error = "the solver has no hierarchy for a system of this size";
     return false;
   }
-  const Matrix& a = this->Levels[0]->A;
   const int n = static_cast<int>(b.size());
   if (start == Start::Coarse)
   {
@@ -771,7 +1090,7 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   }
   else
   {
-    r.noalias() = b - a * x;
+    this->Residual(0, b, x, r);
   }
   this->LastResidual = r.norm() / bNorm;
   if (this->LastResidual <= this->Settings.Tolerance)
@@ -784,7 +1103,7 @@ bool MultilevelSolver::Solve(const Vector& b, Vector& x, Start start, std::strin
   double rz = r.dot(z).real();
   for (int it = 1; it <= this->Settings.MaximumIterations; ++it)
   {
-    ap.noalias() = a * p;
+    this->Multiply(0, p, ap);
     const double pap = p.dot(ap).real();
     if (!(pap > 0.0) || !(rz > 0.0))
     {

@@ -107,6 +107,19 @@ public:
   bool Setup(Matrix&& a, std::string& error);
 
   /**
+   * Setup for a Hermitian A of the double cover's form [B C; conj(C) conj(B)]
+   * (n = 2 h unknowns; row i + h is row i conjugated, with its columns moved
+   * by h, mod n), given only its first h rows (`top`, h x n; takes its
+   * storage). The finest level keeps only them (half its memory: the
+   * largest buffer of a big solve) and reads the other rows as their mirror
+   * in the order the whole matrix would store them, so the hierarchy, the
+   * products, the sweeps and every Solve give the same bits as Setup with
+   * the whole matrix. The whole matrix is formed where it is needed anyway
+   * (SmoothProlongation, a single level, a row that repeats a column).
+   */
+  bool SetupMirrored(Matrix&& top, std::string& error);
+
+  /**
    * Solve A x = b. Returns false on a breakdown (A not positive definite);
    * reaching MaximumIterations is not an error: see Converged().
    */
@@ -134,15 +147,21 @@ public:
   Eigen::MatrixXcd CoarseEigenvectors(const Eigen::VectorXd& mass, int count);
 
   int NumberOfLevels() const { return static_cast<int>(this->Levels.size()); }
-  /** Unknowns and stored non-zeros of level l (0 is the finest). */
+  /** Unknowns and non-zeros of level l (0 is the finest). */
   int LevelSize(int l) const;
   long long LevelNonZeros(int l) const;
+  /** Non-zeros stored for level l: half of LevelNonZeros for SetupMirrored's finest level. */
+  long long LevelStoredNonZeros(int l) const;
   int Iterations() const { return this->LastIterations; }
   double RelativeResidual() const { return this->LastResidual; }
   bool Converged() const { return this->LastConverged; }
 
 private:
   struct Level;
+  bool BuildLevels(std::unique_ptr<Level> finest, std::string& error);
+  /** y = A_l x and r = b - A_l x, with the bits of Eigen's products (mirrored or not). */
+  void Multiply(int l, const Vector& x, Vector& y) const;
+  void Residual(int l, const Vector& b, const Vector& x, Vector& r) const;
   void VCycle(int l, const Vector& b, Vector& x);
   void CoarseStart(const Vector& b, Vector& x);
 

@@ -323,7 +323,14 @@ bool OrientedTiling::ComputeStripes(const SurfaceMesh& mesh,
   {
     skip[f] = this->Orient.IsBranchFace(f);
   }
-  return this->Stripes.Compute(mesh, oriented, turns, skip, options.Stripes, error, parallelFor);
+  // Moved in: the stripes free them before their solves.
+  return this->Stripes.Compute(mesh,
+    std::move(oriented),
+    std::move(turns),
+    std::move(skip),
+    options.Stripes,
+    error,
+    parallelFor);
 }
 
 void OrientedTiling::ComputeCoordinates(
@@ -351,6 +358,21 @@ void OrientedTiling::ComputeCoordinates(
       }
     }
   });
+}
+
+void OrientedTiling::Release()
+{
+  // Fresh objects and empty vectors (clear alone keeps the storage).
+  this->Orient = Orientation();
+  this->Flow = FlowRegions();
+  this->Stripes = StripeParameterization();
+  BigVector<int>().swap(this->VertexMotion);
+  BigVector<int>().swap(this->Indices);
+  BigVector<int>().swap(this->References);
+  BigVector<char>().swap(this->Singular);
+  std::vector<char>().swap(this->NearSingular);
+  BigVector<std::array<Eigen::Vector2d, 3>>().swap(this->UV);
+  std::vector<int>().swap(this->Source);
 }
 
 int OrientedTiling::MotionBranch(int f, int k) const

@@ -60,6 +60,15 @@ public:
     const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
     const ParallelFor& parallelFor = SequentialFor);
 
+  /**
+   * Free everything the last Compute built (the orientation, the motion
+   * regions, the stripes and the per-face tables), as before a first
+   * Compute, for a caller that has read what it needs (vtkRAPOrient once its
+   * outputs are written: at 1M vertices these are several hundred MB that
+   * the later stages would otherwise run beside).
+   */
+  void Release();
+
   const Orientation& GetOrientation() const { return this->Orient; }
   const FlowRegions& GetFlowRegions() const { return this->Flow; }
   const StripeParameterization& GetStripes() const { return this->Stripes; }

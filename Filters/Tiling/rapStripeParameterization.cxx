@@ -138,9 +138,9 @@ StripeParameterization::Link StripeParameterization::MakeLink(
 }
 
 bool StripeParameterization::Compute(const SurfaceMesh& mesh,
-  const std::vector<Vec3>& directions,
-  const std::vector<int>& quarterTurns,
-  const std::vector<char>& skipFaces,
+  std::vector<Vec3> directions,
+  std::vector<int> quarterTurns,
+  std::vector<char> skipFaces,
   const Options& options,
   std::string& error,
   const ParallelFor& parallelFor)
@@ -166,12 +166,17 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
   }
   this->Frequency = rap::TwoPi / options.Spacing;
   this->SetFrames(mesh, directions, quarterTurns);
+  // What is read is freed before the solves (their memory is the peak).
+  std::vector<Vec3>().swap(directions);
+  std::vector<int>().swap(quarterTurns);
   Couplings c{ mesh, options };
   this->EdgeWeights(mesh, skipFaces, c.Weight);
+  std::vector<char>().swap(skipFaces);
   VertexEdgeLists(mesh, c);
   this->FindProblems(c);
   this->Problems = static_cast<int>(c.Nodes.size());
   GroupLinks(c);
+  BigVector<int>().swap(c.NodeProblem); // the solves read each problem's nodes instead
   if (!this->SolveProblems(c, parallelFor, error))
   {
     return false;
@@ -470,9 +475,10 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
 double StripeParameterization::MultilevelBytes(const Couplings& c, int p)
 {
   // The level-0 matrix (a complex value and a column per entry: the
-  // diagonal and one coupling per edge at the node's vertex, per copy),
-  // about half as much again for the coarser levels and the prolongations,
-  // and about ten fine-level vectors (the mass, the inverse diagonal, the
+  // diagonal and one coupling per edge at the node's vertex; one copy's
+  // rows only, see AssembleMultilevel), about half as much as the whole
+  // level-0 matrix again for the coarser levels and the prolongations, and
+  // about ten fine-level vectors (the mass, the inverse diagonal, the
   // V-cycle's residual, CG's three and inverse iteration's two, the
   // assembly's scratch).
   double entries = 0.0;
@@ -484,7 +490,7 @@ double StripeParameterization::MultilevelBytes(const Couplings& c, int p)
   const double copies = c.Doubled[p] ? 2.0 : 1.0;
   const double unknowns = copies * static_cast<double>(c.Nodes[p].size());
   constexpr double entryBytes = sizeof(Complex) + sizeof(int);
-  return 1.5 * entryBytes * copies * entries + 10.0 * sizeof(Complex) * unknowns;
+  return (1.0 + 0.5 * copies) * entryBytes * entries + 10.0 * sizeof(Complex) * unknowns;
 }
 
 void StripeParameterization::AssembleDirect(const Couplings& c,
@@ -686,22 +692,29 @@ void StripeParameterization::AssembleMultilevel(const Couplings& c,
 {
   // K = A + sigma M, Hermitian, both triangles, as compressed rows written
   // in place: the counts give each row's room, the diagonal comes first, the
-  // couplings are scattered in, and each row is then sorted by column.
+  // couplings are scattered in, and each row is then sorted by column. The
+  // double cover's K is [B C; conj(C) conj(B)] (each coupling's mirror in the
+  // other copy has the conjugate entries: polar(w, -omega) is
+  // conj(polar(w, omega)) bit for bit), so only its first m rows are made,
+  // for MultilevelSolver::SetupMirrored: half the memory of the largest
+  // matrix of the solve.
   Eigen::VectorXd diagonal;
   BigVector<int> count;
   MultilevelDiagonal(c, p, doubled, diagonal, mass, count);
   const int n = static_cast<int>(diagonal.size());
-  for (int i = 0; i < n; ++i)
+  const int rows = doubled ? n / 2 : n;
+  for (int i = 0; i < rows; ++i)
   {
     count[i + 1] += count[i] + 1; // and the diagonal
   }
-  matrix.resize(n, n);
-  ResizeFreshEntries(matrix, count[n]);
+  matrix.resize(rows, n);
+  ResizeFreshEntries(matrix, count[rows]);
   int* outer = matrix.outerIndexPtr();
   int* inner = matrix.innerIndexPtr();
   Complex* value = matrix.valuePtr();
-  std::copy(count.begin(), count.end(), outer);
-  for (int i = 0; i < n; ++i)
+  std::copy(count.begin(), count.begin() + rows + 1, outer);
+  count.resize(rows + 1);
+  for (int i = 0; i < rows; ++i)
   {
     inner[count[i]] = i;
     value[count[i]++] = diagonal[i];
@@ -709,10 +722,16 @@ void StripeParameterization::AssembleMultilevel(const Couplings& c,
   this->ForEachCoupling(c, p, doubled, [&](int a, int b, double w, double omega) {
     // Energy w |y_B - R y_A|^2: entry -w R at (B, A), -w conj(R) at (A, B).
     const Complex r = std::polar(w, omega);
-    inner[count[b]] = a;
-    value[count[b]++] = -r;
-    inner[count[a]] = b;
-    value[count[a]++] = -std::conj(r);
+    if (b < rows)
+    {
+      inner[count[b]] = a;
+      value[count[b]++] = -r;
+    }
+    if (a < rows)
+    {
+      inner[count[a]] = b;
+      value[count[a]++] = -std::conj(r);
+    }
   });
   SortRowsByColumn(matrix);
 }
@@ -732,7 +751,9 @@ bool StripeParameterization::SolveMultilevel(const Couplings& c,
   solver.GetOptions().Tolerance = c.Settings.Tolerance;
   solver.GetOptions().MaximumIterations = std::max(c.Settings.SolverIterations, 1);
   solver.GetOptions().SmoothProlongation = c.Settings.SmoothProlongation;
-  if (!solver.Setup(std::move(matrix), error))
+  const bool ready = doubled ? solver.SetupMirrored(std::move(matrix), error)
+                             : solver.Setup(std::move(matrix), error);
+  if (!ready)
   {
     error = "stripe parameterisation: " + error;
     return false;

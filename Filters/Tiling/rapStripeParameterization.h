@@ -150,14 +150,16 @@ public:
   /**
    * directions: one unit tangent vector per vertex. quarterTurns: one per half-edge
    * (3 f + k), 0 to 3. skipFaces: per face, non-zero to leave its cotangent
-   * weights out (branch faces of the field), or empty. The independent
+   * weights out (branch faces of the field), or empty. The three are taken
+   * by value and freed once read, before the solves (move them in: on big
+   * meshes the solves are the peak of memory). The independent
    * problems (such as the u and v sheets) are solved through parallelFor,
    * largest first; the result does not depend on it.
    */
   bool Compute(const SurfaceMesh& mesh,
-    const std::vector<Vec3>& directions,
-    const std::vector<int>& quarterTurns,
-    const std::vector<char>& skipFaces,
+    std::vector<Vec3> directions,
+    std::vector<int> quarterTurns,
+    std::vector<char> skipFaces,
     const Options& options,
     std::string& error,
     const ParallelFor& parallelFor = SequentialFor);

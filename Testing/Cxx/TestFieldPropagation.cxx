@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 using namespace rap;
@@ -735,6 +736,100 @@ TEST(MultilevelSolver, AgreesWithTheDirectSolverInFewIterations)
     EXPECT_EQ(solver.Iterations(), 3);
     EXPECT_LT((x - reference).norm(), 0.5 * reference.norm());
   }
+}
+
+// SetupMirrored keeps only the first half of a double cover's rows, the
+// stripes' largest buffer: the hierarchy and every solve must have exactly the
+// bits that Setup with the whole matrix gives. The matrix: a connection
+// Laplacian of a torus doubled (y and conj(y)), with the couplings of a
+// band of edges crossing between the copies (a cut: the stripes' half-index
+// case), its rows as setFromTriplets sorts them.
+TEST(MultilevelSolver, MirroredDoubleCoverGivesTheBitsOfTheWholeMatrix)
+{
+  const SurfaceMesh mesh = Torus(80, 40).Build();
+  const FieldConnection frames(mesh);
+  const int h = mesh.NumberOfVertices();
+  std::vector<Eigen::Triplet<Complex>> entries;
+  for (int v = 0; v < h; ++v)
+  {
+    double diagonal = 1e-3 * mesh.VertexArea(v);
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      const int w = frames.Neighbour(s);
+      diagonal += frames.Weight(s);
+      // The angle from the edge's ends: (v, w) and (w, v) conjugate, and
+      // across the copies (v, w + h) and (w, v + h) equal (so that the whole
+      // is Hermitian).
+      const int lo = std::min(v, w), hi = std::max(v, w);
+      const double angle = std::fmod(0.37 * lo + 0.11 * hi, 6.0) - 3.0;
+      const bool cut = (lo % 80 < 3) != (hi % 80 < 3); // a band of crossing edges
+      const Complex r = std::polar(frames.Weight(s), v == lo || cut ? angle : -angle);
+      const int column = cut ? w + h : w;
+      entries.emplace_back(v, column, -r);
+      entries.emplace_back(v + h, (column + h) % (2 * h), -std::conj(r));
+    }
+    entries.emplace_back(v, v, diagonal);
+    entries.emplace_back(v + h, v + h, diagonal);
+  }
+  MultilevelSolver::Matrix whole(2 * h, 2 * h);
+  whole.setFromTriplets(entries.begin(), entries.end());
+  ASSERT_EQ((MultilevelSolver::Matrix(whole.adjoint()) - whole).norm(), 0.0); // Hermitian
+  const MultilevelSolver::Vector b = MultilevelSolver::Vector::Random(2 * h);
+  const MultilevelSolver::Vector guess = MultilevelSolver::Vector::Random(2 * h);
+  auto same = [](const MultilevelSolver::Vector& x, const MultilevelSolver::Vector& y) {
+    return x.size() == y.size() &&
+           std::equal(
+             x.data(), x.data() + x.size(), y.data(), [](const Complex& p, const Complex& q) {
+               return std::memcmp(&p, &q, sizeof(Complex)) == 0;
+             });
+  };
+  for (bool smooth : { false, true }) // smoothing reads the whole matrix: formed then
+  {
+    SCOPED_TRACE(smooth ? "smoothed aggregation" : "plain aggregation");
+    MultilevelSolver plain, mirrored;
+    for (MultilevelSolver* solver : { &plain, &mirrored })
+    {
+      solver->GetOptions().CoarsestSize = 200;
+      solver->GetOptions().Tolerance = 1e-8;
+      solver->GetOptions().MaximumIterations = 6;
+      solver->GetOptions().SmoothProlongation = smooth;
+    }
+    std::string error;
+    MultilevelSolver::Matrix copy = whole;
+    ASSERT_TRUE(plain.Setup(std::move(copy), error)) << error;
+    MultilevelSolver::Matrix top = whole.topRows(h);
+    ASSERT_TRUE(mirrored.SetupMirrored(std::move(top), error)) << error;
+    ASSERT_GE(plain.NumberOfLevels(), 3);
+    ASSERT_EQ(mirrored.NumberOfLevels(), plain.NumberOfLevels());
+    for (int l = 0; l < plain.NumberOfLevels(); ++l)
+    {
+      EXPECT_EQ(mirrored.LevelSize(l), plain.LevelSize(l));
+      EXPECT_EQ(mirrored.LevelNonZeros(l), plain.LevelNonZeros(l));
+    }
+    EXPECT_EQ(mirrored.LevelStoredNonZeros(0), smooth ? whole.nonZeros() : whole.nonZeros() / 2);
+    for (auto start : { MultilevelSolver::Start::Zero,
+           MultilevelSolver::Start::Guess,
+           MultilevelSolver::Start::Coarse })
+    {
+      MultilevelSolver::Vector x = guess, y = guess;
+      ASSERT_TRUE(plain.Solve(b, x, start, error)) << error;
+      ASSERT_TRUE(mirrored.Solve(b, y, start, error)) << error;
+      EXPECT_EQ(mirrored.Iterations(), plain.Iterations());
+      EXPECT_EQ(mirrored.RelativeResidual(), plain.RelativeResidual());
+      EXPECT_TRUE(same(x, y));
+      EXPECT_LT((whole * x - b).norm(), 0.1 * b.norm()); // and it solves
+    }
+    MultilevelSolver::Vector z, zm;
+    plain.Precondition(b, z);
+    mirrored.Precondition(b, zm);
+    EXPECT_TRUE(same(z, zm));
+  }
+  // Not h x 2h: refused with the reason.
+  MultilevelSolver solver;
+  std::string error;
+  MultilevelSolver::Matrix square = whole;
+  EXPECT_FALSE(solver.SetupMirrored(std::move(square), error));
+  EXPECT_NE(error.find("h x 2h"), std::string::npos);
 }
 
 TEST(FieldPropagation, MultilevelAndDirectSolversGiveTheSameField)
