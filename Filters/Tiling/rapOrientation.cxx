@@ -69,10 +69,12 @@ bool Orientation::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& dire
         this->HalfEdgeMatchings[h] - this->VertexBranches[mesh.To(h)], this->N);
   }
   this->FindCuts(mesh);
-  this->Blocked.clear();
-  this->Stamp.clear();
-  this->FaceLocal.clear();
-  this->VertexLocal.clear();
+  // The work arrays' storage too (clear would keep it, beside the stripe
+  // solve that follows at the peak of memory).
+  BigVector<char>().swap(this->Blocked);
+  BigVector<int>().swap(this->Stamp);
+  BigVector<int>().swap(this->FaceLocal);
+  BigVector<int>().swap(this->VertexLocal);
   return true;
 }
 

@@ -63,13 +63,16 @@ struct StripeParameterization::Couplings
 {
   const SurfaceMesh& Mesh;
   const Options& Settings;
+  // Per node, the start of inverse iteration: kept in Psi (the same
+  // numbering), which each problem's solve then overwrites with its result
+  // (no node is in two problems), so that it takes no vector of its own.
+  BigVector<Complex>& Start;
   BigVector<double> Weight;          // per edge
   BigVector<int> EdgeStart;          // per vertex, into VertexEdges
   BigVector<int> VertexEdges;        // the edges at each vertex
   BigVector<int> NodeProblem;        // per node, its problem (-1: unused vertex)
   BigVector<int> Local;              // per node, its index in its problem
   BigVector<char> Label;             // per node, conjugated unknown
-  BigVector<Complex> Start;          // per node, the start of inverse iteration
   std::vector<BigVector<int>> Nodes; // per problem, its nodes
   std::vector<char> Doubled;         // per problem, solved as the double cover
   BigVector<int> ProblemLinks;       // link indices, problem by problem
@@ -169,7 +172,7 @@ bool StripeParameterization::Compute(const SurfaceMesh& mesh,
   // What is read is freed before the solves (their memory is the peak).
   std::vector<Vec3>().swap(directions);
   std::vector<int>().swap(quarterTurns);
-  Couplings c{ mesh, options };
+  Couplings c{ mesh, options, this->Psi };
   this->EdgeWeights(mesh, skipFaces, c.Weight);
   std::vector<char>().swap(skipFaces);
   VertexEdgeLists(mesh, c);
@@ -408,7 +411,6 @@ bool StripeParameterization::SolveProblems(const Couplings& c,
   // Options::ParallelMemoryBudget.
   const Options& options = c.Settings;
   const int np = static_cast<int>(c.Nodes.size());
-  AssignFresh(this->Psi, 2 * static_cast<size_t>(c.Mesh.NumberOfVertices()), Complex(0.0, 0.0));
   std::vector<std::string> errors(np);
   std::vector<int> iterations(np, 0);
   std::vector<char> multilevel(np, 0);

@@ -414,6 +414,19 @@ TEST(StripeTiling, SameStripesForAnyScheduleOfTheSolves)
       OrientedTiling::Options run = options;
       run.Stripes.ParallelMemoryBudget = k == 3 ? 0.0 : options.Stripes.ParallelMemoryBudget;
       std::string error;
+      if (k == 2)
+      {
+        // Released after a Compute with another spacing, a tiling is empty
+        // and the next Compute sees nothing of that run (vtkRAPOrient
+        // releases its tiling after every update).
+        OrientedTiling::Options other = run;
+        other.Stripes.Spacing = 0.3;
+        ASSERT_TRUE(tilings[k].Compute(mesh, directions, {}, other, error, schedules[k])) << error;
+        ASSERT_GT(tilings[k].GetStripes().NumberOfProblems(), 0);
+        tilings[k].Release();
+        EXPECT_EQ(tilings[k].GetStripes().NumberOfProblems(), 0);
+        EXPECT_EQ(tilings[k].NumberOfSingularFaces(), 0);
+      }
       ASSERT_TRUE(tilings[k].Compute(mesh, directions, {}, run, error, schedules[k])) << error;
       EXPECT_EQ(tilings[k].GetStripes().SolvedOneAfterAnother(),
         k == 3 && tilings[k].GetStripes().NumberOfMultilevelProblems() > 0)
