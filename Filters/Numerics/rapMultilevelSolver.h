@@ -43,6 +43,9 @@
  * the prolongations and coarse matrices, the largest fresh buffers of Setup,
  * get their entries' storage fresh, with huge-page advice before its first
  * touch and without Eigen's zero fill (ResizeFreshEntries, rapHugePages.h).
+ * A double cover's matrix [B C; conj(C) conj(B)] can be given as its first
+ * half of the rows (SetupMirrored): the finest level then reads the others
+ * as their mirror, in the whole matrix's order, for the same bits.
  */
 #ifndef rapMultilevelSolver_h
 #define rapMultilevelSolver_h

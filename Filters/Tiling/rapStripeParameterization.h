@@ -37,7 +37,9 @@
  *    coboundary, as for sign flips along salient curves) the problem is a
  *    complex Hermitian system on its nodes; otherwise (half-index
  *    singularities, cuts) its double cover, y and conj(y) as separate
- *    unknowns, is, and the conjugate-symmetric part of each solution is kept.
+ *    unknowns, is, and the conjugate-symmetric part of each solution is kept
+ *    (its matrix is assembled as its first half of the rows only, for
+ *    MultilevelSolver::SetupMirrored: the same bits, half the memory).
  *    Either has the entries -w exp(i theta) of a connection Laplacian, which
  *    rap::MultilevelSolver's transport-aware aggregation expects. Each solve
  *    runs at most SolverIterations (4) preconditioned CG iterations (or to
@@ -53,7 +55,7 @@
  * solved through the ParallelFor given to Compute (rap::SMPFor from
  * vtkRAPOrient: VTK's one thread pool), or one after the other where their
  * estimated memory together exceeds Options::ParallelMemoryBudget (1 GiB:
- * meshes of about 700k vertices and more); each problem's result depends on
+ * meshes of about 900k vertices and more); each problem's result depends on
  * it alone, so the output does not depend on the scheduling.
  *
  * Coordinates: u = arg(psi_u) / 2 pi, v = arg(psi_v) / 2 pi, one tile per unit
@@ -140,7 +142,8 @@ public:
      * above it they are solved one after the other, so that only one
      * problem's matrices, hierarchy and vectors are alive at a time (at 1M
      * vertices each sheet, a double cover of about 1.9M complex unknowns,
-     * takes about 700 MB). The result is the same either way.
+     * takes about 550 MB, its level-0 matrix stored as half). The result is
+     * the same either way.
      */
     double ParallelMemoryBudget = 1024.0 * 1024.0 * 1024.0;
     /** The direct solver; empty means NewDirectSolver(). */
