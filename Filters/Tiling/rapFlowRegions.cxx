@@ -272,102 +272,8 @@ bool CheckInputs(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirection
 }
 }
 
-void FlowRegions::Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options,
-  const ParallelFor& parallelFor)
+void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
 {
-  // A small region that joined a neighbour gave up the turn of the curves on
-  // its boundary (a pocket between a curve and a cut one cell or so away from
-  // it keeps its curve only as a region of its own). The cuts are chosen
-  // again with the cut edges of such pockets as dear as curve edges, so that
-  // they go around where they can, while that keeps more curve length.
-  struct Kept
-  {
-    BigVector<int> Turns, Regions;
-    BigVector<char> Deferred, Continues;
-    int RegionCount = 0, MergedCount = 0, TerminalCount = 0;
-    double Agreement = -1.0;
-  } best;
-  for (int replan = 0; this->MergedCount > 0 && this->Agreement < 1.0; ++replan)
-  {
-    if (replan >= options.Replans)
-    {
-      break;
-    }
-    bool more = false;
-    if (this->Avoid.empty())
-    {
-      this->Avoid.assign(mesh.NumberOfEdges(), 0);
-    }
-    for (size_t e = 0; e < this->Pockets.size(); ++e)
-    {
-      more = more || (this->Pockets[e] && !this->Avoid[e]);
-      this->Avoid[e] = static_cast<char>(this->Avoid[e] || this->Pockets[e]);
-    }
-    if (!more)
-    {
-      break;
-    }
-    if (this->Agreement > best.Agreement)
-    {
-      best.Turns = this->Turns;
-      best.Regions = this->Regions;
-      best.Deferred = this->Deferred;
-      best.Continues = this->Continues;
-      best.RegionCount = this->RegionCount;
-      best.MergedCount = this->MergedCount;
-      best.TerminalCount = this->TerminalCount;
-      best.Agreement = this->Agreement;
-    }
-    this->Plan(mesh, field, curveEdges, options, parallelFor);
-  }
-  if (this->Agreement <= best.Agreement)
-  {
-    this->Turns = std::move(best.Turns);
-    this->Regions = std::move(best.Regions);
-    this->Deferred = std::move(best.Deferred);
-    this->Continues = std::move(best.Continues);
-    this->RegionCount = best.RegionCount;
-    this->MergedCount = best.MergedCount;
-    this->TerminalCount = best.TerminalCount;
-    this->Summarise(mesh);
-  }
-}
-
-bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
-  const std::vector<char>& holes, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
-  const ParallelFor& parallelFor)
-{
-  const int nf = mesh.NumberOfFaces();
-  if (!CheckInputs(mesh, faceDirections, holes, field, curveEdges, options, error))
-  {
-    return false;
-  }
-  this->N = options.Symmetry;
-  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
-  this->Directions.assign(faceDirections.begin(), faceDirections.end());
-  this->Holes.assign(nf, 0);
-  for (int f = 0; f < nf && !holes.empty(); ++f)
-  {
-    this->Holes[f] = holes[f] != 0;
-  }
-  this->MakeLinks(mesh, curveEdges, turn);
-  this->Avoid.clear();
-  this->Plan(mesh, field, curveEdges, options, parallelFor);
-  this->Replan(mesh, field, curveEdges, options, parallelFor);
-  this->Avoid.clear();
-  this->Pockets.clear();
-  return true;
-}
-
-void FlowRegions::Plan(const SurfaceMesh& mesh,
-  const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges,
-  const Options& options,
-  const ParallelFor& parallelFor)
-{
-  this->ChooseCuts(mesh, field, curveEdges, options, parallelFor);
   this->Propagate(mesh);
   this->FindRegions(mesh);
   this->MergedCount = 0;
@@ -805,8 +711,11 @@ struct RouteScratch
 // Long by design: one label-setting search over (vertex, incoming spoke)
 // states whose inline heap, pruning bound and path read-back share the state
 // table and the scratch buffers; split, the hot loop would pass them all.
+// read: the vertices whose edges' costs the search reads (those it
+// expands) are added to it.
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
-  const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch)
+  const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch,
+  std::vector<int>& read)
 {
   const std::vector<int>& of = *cost.Of;
   std::vector<int>& local = scratch.Local;
@@ -866,6 +775,10 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
     const int at = local[s.Vertex];
     const int first = scratch.SlotStart[at] + 1;
     const int count = mesh.NumberOfSpokes(s.Vertex);
+    if (!scratch.Known[at])
+    {
+      read.push_back(s.Vertex);
+    }
     scratch.KnowSpokes(mesh, s.Vertex);
     const Vec3* spokeDirection = scratch.SpokeDirection.data() + first;
     const double* spokeLength = scratch.SpokeLength.data() + first;
@@ -1099,15 +1012,15 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
 // The Steiner forest's bridges (Mehlhorn): the terminals' (and the
 // boundary's) Voronoi cells on the mesh edges (cells), then the cheapest
 // edges between two cells in Kruskal order, merging while either side's
-// holonomy is not yet zero (and it has no boundary). Returns the chosen
-// bridge edges in order; holdsEnd: per super-node root, whether its merged
-// component holds a curve end; components: the merges.
+// holonomy is not yet zero (and it has no boundary), with each edge's cost
+// given (edgeCost: CutCost's, made once). Returns the chosen bridge edges in
+// order; holdsEnd: per super-node root, whether its merged component holds a
+// curve end; components: the merges.
 std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
-  const CutCost& cost,
+  const std::vector<double>& edgeCost,
   const FlowTerminals& nodes,
   int n,
-  const ParallelFor& parallelFor,
   EdgeDijkstra& cells,
   UnionFind& components,
   std::vector<char>& holdsEnd)
@@ -1124,15 +1037,6 @@ std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
       sourceIds.push_back(r);
     }
   }
-  // Each edge's cost once (the search meets an edge from both ends, the
-  // bridges below once more).
-  std::vector<double> edgeCost(ne);
-  parallelFor(ne, [&](int first, int last) {
-    for (int e = first; e < last; ++e)
-    {
-      edgeCost[e] = cost(e);
-    }
-  });
   cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
   struct Bridge
   {
@@ -1203,25 +1107,41 @@ std::vector<int> BridgePath(const SurfaceMesh& mesh, const EdgeDijkstra& cells, 
   return path;
 }
 
+// A route an earlier plan found for a bridge path, and the vertices its
+// searches read (the costs of their edges made the route).
+struct KnownRoute
+{
+  std::vector<int> Routed;
+  std::vector<int> Read;
+};
+
 // Each chosen bridge with the shortest paths behind it joins two terminals
 // (or one and the boundary), routed again with the turn-aware cost until it
 // settles (the first route may lie further off than one corridor). The
 // routes are independent (each reads the costs and the search only), so they
 // run in parallel, each chunk with scratch from a pool (per-vertex tables
-// reset after every call: any scratch gives the same route). Returns per
-// bridge its route's vertices; ends: its two super-nodes.
+// reset after every call: any scratch gives the same route). A bridge path
+// that an earlier plan routed with the same costs around it (known) takes
+// that route. Returns per bridge its route's vertices; ends: its two
+// super-nodes; paths, read: per bridge routed here (not known) its path and
+// the vertices its searches read (empty for a known one).
 std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const CutCost& cost,
   const FlowTerminals& nodes,
   const EdgeDijkstra& cells,
   const std::vector<int>& chosen,
+  const std::map<std::vector<int>, KnownRoute>& known,
   const ParallelFor& parallelFor,
-  std::vector<std::pair<int, int>>& ends)
+  std::vector<std::pair<int, int>>& ends,
+  std::vector<std::vector<int>>& paths,
+  std::vector<std::vector<int>>& read)
 {
   const int routeCount = static_cast<int>(chosen.size());
   std::vector<std::vector<int>> routes(routeCount);
   ends.assign(routeCount, { -1, -1 });
+  paths.assign(routeCount, {});
+  read.assign(routeCount, {});
   std::vector<std::unique_ptr<RouteScratch>> pool;
   std::mutex poolMutex;
   parallelFor(routeCount, [&](int first, int last) {
@@ -1240,12 +1160,19 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
     }
     for (int r = first; r < last; ++r)
     {
-      const std::vector<int> path = BridgePath(mesh, cells, chosen[r]);
+      std::vector<int> path = BridgePath(mesh, cells, chosen[r]);
       const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
-      std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch);
+      ends[r] = { a, b };
+      const auto it = known.find(path);
+      if (it != known.end())
+      {
+        routes[r] = it->second.Routed;
+        continue;
+      }
+      std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch, read[r]);
       for (int pass = 0; pass < 3; ++pass)
       {
-        std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, *scratch);
+        std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, *scratch, read[r]);
         if (again == routed)
         {
           break;
@@ -1253,7 +1180,7 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
         routed.swap(again);
       }
       routes[r] = std::move(routed);
-      ends[r] = { a, b };
+      paths[r] = std::move(path);
     }
     std::lock_guard<std::mutex> lock(poolMutex);
     pool.push_back(std::move(scratch));
@@ -1263,47 +1190,115 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
 
 }
 
+// What the cut choice keeps from plan to plan: what the edges that re-plans
+// avoid do not change (the spoke table, the terminals after the
+// continuations and the cuts these made, the searches from the curves and
+// their ends, the edge costs off the avoided edges), and the routes found so
+// far with the vertices their searches read, so that a re-plan searches
+// again only the routes with a newly avoided edge around them.
+struct CutPlanning
+{
+  bool Ready = false;
+  int TerminalCount = 0; // before the continuations
+  std::unique_ptr<SpokeTable> Spokes;
+  FlowTerminals Nodes; // after the continuations
+  EdgeDijkstra Nearest;
+  CutCost Cost;
+  BigVector<char> Deferred, Continues; // the continuations' edges
+  std::vector<double> EdgeCost;        // empty until the first bridges
+  BigVector<char> Costed;              // per edge: avoided when EdgeCost was made
+  std::map<std::vector<int>, KnownRoute> Routes; // by bridge path
+};
+
 void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   const std::vector<Vec3>& field,
   const std::vector<signed char>& curveEdges,
   const Options& options,
-  const ParallelFor& parallelFor)
+  const ParallelFor& parallelFor,
+  CutPlanning& planning)
 {
   const int ne = mesh.NumberOfEdges();
-  this->Deferred.assign(ne, 0);
-  this->Continues.assign(ne, 0);
-  this->TerminalCount = 0;
-  if (this->N == 1)
+  if (!planning.Ready)
   {
-    return;
+    planning.Ready = true;
+    this->Deferred.assign(ne, 0);
+    this->Continues.assign(ne, 0);
+    FlowTerminals& nodes = planning.Nodes;
+    if (this->N != 1)
+    {
+      nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
+      planning.TerminalCount = nodes.TerminalCount;
+    }
+    if (nodes.TerminalCount > 0)
+    {
+      planning.Spokes.reset(new SpokeTable(mesh));
+      planning.Cost = MakeCutCost(mesh, *planning.Spokes, field, curveEdges, options, nodes,
+        this->N, parallelFor, planning.Nearest);
+      if (options.ContinuationLength > 0.0)
+      {
+        this->TraceContinuations(mesh, field, curveEdges, options, nodes, planning.Nearest);
+      }
+    }
+    planning.Deferred = this->Deferred;
+    planning.Continues = this->Continues;
   }
-  FlowTerminals nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
-  this->TerminalCount = nodes.TerminalCount;
+  else
+  {
+    this->Deferred = planning.Deferred;
+    this->Continues = planning.Continues;
+  }
+  this->TerminalCount = planning.TerminalCount;
+  const FlowTerminals& nodes = planning.Nodes;
   if (nodes.TerminalCount == 0)
   {
     return;
   }
-  const SpokeTable spokes(mesh);
-  EdgeDijkstra nearest; // from the curves, within CurveClearance
-  CutCost cost =
-    MakeCutCost(mesh, spokes, field, curveEdges, options, nodes, this->N, parallelFor, nearest);
+  const SpokeTable& spokes = *planning.Spokes;
+  CutCost& cost = planning.Cost;
   cost.Avoid = this->Avoid.empty() ? nullptr : &this->Avoid;
-  if (options.ContinuationLength > 0.0)
+  // Each edge's cost once (the search meets an edge from both ends, the
+  // bridges once more); again only where the edges avoided grew, and the
+  // routes that read those go.
+  std::vector<double>& edgeCost = planning.EdgeCost;
+  if (edgeCost.empty())
   {
-    this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);
-    if (nodes.TerminalCount == 0)
+    edgeCost.resize(ne);
+    parallelFor(ne, [&](int first, int last) {
+      for (int e = first; e < last; ++e)
+      {
+        edgeCost[e] = cost(e);
+      }
+    });
+    planning.Costed.assign(ne, 0);
+  }
+  std::vector<char> dear(mesh.NumberOfVertices(), 0);
+  bool grew = false;
+  for (int e = 0; e < ne && cost.Avoid; ++e)
+  {
+    if (this->Avoid[e] && !planning.Costed[e])
     {
-      return;
+      planning.Costed[e] = 1;
+      edgeCost[e] = cost(e);
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      dear[mesh.From(h)] = dear[mesh.To(h)] = 1;
+      grew = true;
     }
+  }
+  for (auto it = planning.Routes.begin(); grew && it != planning.Routes.end();)
+  {
+    const std::vector<int>& read = it->second.Read;
+    const bool stale = std::any_of(read.begin(), read.end(), [&](int v) { return dear[v]; });
+    it = stale ? planning.Routes.erase(it) : std::next(it);
   }
   EdgeDijkstra cells;
   UnionFind components(mesh.NumberOfVertices() + 1);
   std::vector<char> holdsEnd;
   const std::vector<int> chosen =
-    ChooseBridges(mesh, spokes, cost, nodes, this->N, parallelFor, cells, components, holdsEnd);
+    ChooseBridges(mesh, spokes, edgeCost, nodes, this->N, cells, components, holdsEnd);
   std::vector<std::pair<int, int>> ends;
-  const std::vector<std::vector<int>> routes =
-    RouteBridges(mesh, spokes, cost, nodes, cells, chosen, parallelFor, ends);
+  std::vector<std::vector<int>> paths, read;
+  const std::vector<std::vector<int>> routes = RouteBridges(
+    mesh, spokes, cost, nodes, cells, chosen, planning.Routes, parallelFor, ends, paths, read);
   // The routes are crossed last by the propagation, marked in the order of
   // the bridges.
   for (size_t r = 0; r < routes.size(); ++r)
@@ -1317,7 +1312,113 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
       this->Deferred[mesh.EdgeOf(g)] = 1;
       this->Continues[mesh.EdgeOf(g)] = static_cast<char>(this->Continues[mesh.EdgeOf(g)] || kind);
     }
+    if (options.Replans > 0 && !read[r].empty())
+    {
+      std::vector<int>& vertices = read[r];
+      std::sort(vertices.begin(), vertices.end());
+      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+      planning.Routes[paths[r]] = { routed, std::move(vertices) };
+    }
   }
+}
+
+void FlowRegions::Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options,
+  const ParallelFor& parallelFor, CutPlanning& planning)
+{
+  // A small region that joined a neighbour gave up the turn of the curves on
+  // its boundary (a pocket between a curve and a cut one cell or so away from
+  // it keeps its curve only as a region of its own). The cuts are chosen
+  // again with the cut edges of such pockets as dear as curve edges, so that
+  // they go around where they can, while that keeps more curve length.
+  struct Kept
+  {
+    BigVector<int> Turns, Regions;
+    BigVector<char> Deferred, Continues;
+    int RegionCount = 0, MergedCount = 0, TerminalCount = 0;
+    double Agreement = -1.0;
+  } best;
+  for (int replan = 0; this->MergedCount > 0 && this->Agreement < 1.0; ++replan)
+  {
+    if (replan >= options.Replans)
+    {
+      break;
+    }
+    bool more = false;
+    if (this->Avoid.empty())
+    {
+      this->Avoid.assign(mesh.NumberOfEdges(), 0);
+    }
+    for (size_t e = 0; e < this->Pockets.size(); ++e)
+    {
+      more = more || (this->Pockets[e] && !this->Avoid[e]);
+      this->Avoid[e] = static_cast<char>(this->Avoid[e] || this->Pockets[e]);
+    }
+    if (!more)
+    {
+      break;
+    }
+    if (this->Agreement > best.Agreement)
+    {
+      best.Turns = this->Turns;
+      best.Regions = this->Regions;
+      best.Deferred = this->Deferred;
+      best.Continues = this->Continues;
+      best.RegionCount = this->RegionCount;
+      best.MergedCount = this->MergedCount;
+      best.TerminalCount = this->TerminalCount;
+      best.Agreement = this->Agreement;
+    }
+    // The same cuts as the plan before make the same plan again (its
+    // pockets are avoided already): the plans end here, with that plan.
+    const BigVector<char> deferred = this->Deferred, continues = this->Continues;
+    this->ChooseCuts(mesh, field, curveEdges, options, parallelFor, planning);
+    if (this->Deferred == deferred && this->Continues == continues)
+    {
+      break;
+    }
+    this->Plan(mesh, options);
+  }
+  if (this->Agreement <= best.Agreement)
+  {
+    this->Turns = std::move(best.Turns);
+    this->Regions = std::move(best.Regions);
+    this->Deferred = std::move(best.Deferred);
+    this->Continues = std::move(best.Continues);
+    this->RegionCount = best.RegionCount;
+    this->MergedCount = best.MergedCount;
+    this->TerminalCount = best.TerminalCount;
+    this->Summarise(mesh);
+  }
+}
+
+bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
+  const std::vector<char>& holes, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
+  const ParallelFor& parallelFor)
+{
+  const int nf = mesh.NumberOfFaces();
+  if (!CheckInputs(mesh, faceDirections, holes, field, curveEdges, options, error))
+  {
+    return false;
+  }
+  this->N = options.Symmetry;
+  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
+  this->Directions.assign(faceDirections.begin(), faceDirections.end());
+  this->Holes.assign(nf, 0);
+  for (int f = 0; f < nf && !holes.empty(); ++f)
+  {
+    this->Holes[f] = holes[f] != 0;
+  }
+  this->MakeLinks(mesh, curveEdges, turn);
+  this->Avoid.clear();
+  CutPlanning planning;
+  this->ChooseCuts(mesh, field, curveEdges, options, parallelFor, planning);
+  this->Plan(mesh, options);
+  this->Replan(mesh, field, curveEdges, options, parallelFor, planning);
+  this->Avoid.clear();
+  this->Pockets.clear();
+  return true;
 }
 
 // Long by design: the breadth-first sweep, the holes' turns and the region

@@ -81,6 +81,7 @@ namespace rap
 
 struct FlowTerminals;
 struct EdgeDijkstra;
+struct CutPlanning;
 
 class VTKRAPFILTERS_EXPORT FlowRegions
 {
@@ -167,21 +168,22 @@ private:
   void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
   /**
    * Plan again with the cut edges of pockets that lost curve length in a
-   * join as dear as curve edges (Options::Replans times at most), keeping
-   * the plan that keeps the most curve length.
+   * join as dear as curve edges (Options::Replans times at most, and no more
+   * once the cuts come out as before), keeping the plan that keeps the most
+   * curve length.
    */
   void Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options,
-    const ParallelFor& parallelFor);
-  /** Cuts, turns, regions, the joins of small ones and Summarise, avoiding Avoid's edges. */
-  void Plan(const SurfaceMesh& mesh,
-    const std::vector<Vec3>& field,
-    const std::vector<signed char>& curveEdges,
-    const Options& options,
-    const ParallelFor& parallelFor);
+    const ParallelFor& parallelFor, CutPlanning& planning);
+  /** For the chosen cuts: turns, regions, the joins of small ones and Summarise. */
+  void Plan(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * The cuts (Deferred, Continues), avoiding Avoid's edges; planning keeps
+   * what the next plan's cuts can reuse (what Avoid does not change).
+   */
   void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options,
-    const ParallelFor& parallelFor);
+    const ParallelFor& parallelFor, CutPlanning& planning);
   void TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
     const EdgeDijkstra& nearest);
