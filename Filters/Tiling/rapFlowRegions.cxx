@@ -284,7 +284,6 @@ void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
   std::iota(this->PartSets.begin(), this->PartSets.end(), 0);
   for (int pass = 0; pass < 20 && this->MergeSmallRegions(mesh, options); ++pass)
   {
-    this->FindRegions(mesh);
   }
   if (this->MergedCount > 0 && this->TurnRegions(mesh))
   {
@@ -1534,6 +1533,7 @@ void FlowRegions::FindRegions(const SurfaceMesh& mesh)
       this->Regions[f] = id[r];
     }
   }
+  this->PatternedRegionCount = this->RegionCount;
   for (bool changed = true; changed;)
   {
     changed = false;
@@ -1678,6 +1678,7 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     first[this->Regions[f]] = f;
   }
   std::vector<char> touched(this->RegionCount, 0);
+  std::vector<int> turned;
   bool merged = false;
   for (int s : order)
   {
@@ -1721,8 +1722,63 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     touched[s] = touched[best / this->N] = 1;
     ++this->MergedCount;
     merged = true;
+    turned.push_back(s);
+  }
+  if (merged)
+  {
+    this->JoinTurnedRegions(mesh, turned, faces);
   }
   return merged;
+}
+
+void FlowRegions::JoinTurnedRegions(
+  const SurfaceMesh& mesh, const std::vector<int>& turned, const std::vector<std::vector<int>>& faces)
+{
+  // A region turned as a whole keeps the motion continuous inside and can
+  // only become continuous with its neighbours: the new regions are unions
+  // of the old ones, joined across the turned regions' boundary links. Their
+  // numbers as FindRegions gives them: the patterned regions in order of
+  // their first face (the smallest old number in each union: old numbers
+  // follow the first faces too), then the regions of holes alone, in order.
+  UnionFind sets(this->RegionCount);
+  for (int s : turned)
+  {
+    for (int f : faces[s])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int h = 3 * f + k;
+        if (this->Wanted[h] < 0)
+        {
+          continue;
+        }
+        const int r = this->Regions[SurfaceMesh::FaceOf(mesh.Twin(h))];
+        if (r != s && this->MotionTurn(mesh, h) == 0)
+        {
+          sets.Join(s, r);
+        }
+      }
+    }
+  }
+  std::vector<int> id(this->RegionCount, -1), root(this->RegionCount, -1);
+  int count = 0;
+  for (int r = 0; r < this->PatternedRegionCount; ++r)
+  {
+    int& n = root[sets.Find(r)];
+    n = n < 0 ? count++ : n;
+    id[r] = n;
+  }
+  const int patterned = count;
+  for (int r = this->PatternedRegionCount; r < this->RegionCount; ++r)
+  {
+    id[r] = count++;
+  }
+  for (int& r : this->Regions)
+  {
+    r = id[r];
+  }
+  this->RegionCount = count;
+  this->PatternedRegionCount = patterned;
 }
 
 void FlowRegions::Summarise(const SurfaceMesh& mesh)

@@ -189,7 +189,14 @@ private:
     const EdgeDijkstra& nearest);
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
+  /** One pass of joins of the small regions (Regions updated); false when none joined. */
   bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * Regions after the given regions (with their faces) turned: what
+   * FindRegions would give, from the unions across their boundaries only.
+   */
+  void JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<int>& turned,
+    const std::vector<std::vector<int>>& faces);
   /**
    * The join of small region s (its faces): the neighbour and the turn,
    * neighbour * N + turn (-1: none), that keeps the most curve length on its
@@ -208,6 +215,8 @@ private:
 
   int N = 2;
   int RegionCount = 0;
+  // Regions with patterned faces: numbers 0 to this - 1 (then those of holes alone).
+  int PatternedRegionCount = 0;
   int TerminalCount = 0;
   int MergedCount = 0;
   double CutTotal = 0.0;
