@@ -990,7 +990,16 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
       ends.push_back(v);
     }
   }
-  auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
+  // The edges' lengths once, in order (the searches would fetch each edge's
+  // end points from the faces at every relaxation: a cache miss each).
+  std::vector<double> lengths(mesh.NumberOfEdges());
+  parallelFor(mesh.NumberOfEdges(), [&](int first, int last) {
+    for (int e = first; e < last; ++e)
+    {
+      lengths[e] = EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e));
+    }
+  });
+  auto length = [&](int e) { return lengths[e]; };
   // The two searches are independent (each writes its own tables): side by
   // side through parallelFor, the same result as one after the other.
   EdgeDijkstra fromEnds;
