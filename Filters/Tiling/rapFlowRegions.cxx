@@ -1128,11 +1128,11 @@ struct KnownRoute
 // settles (the first route may lie further off than one corridor). The
 // routes are independent (each reads the costs and the search only), so they
 // run in parallel, each chunk with scratch from a pool (per-vertex tables
-// reset after every call: any scratch gives the same route). A bridge path
-// that an earlier plan routed with the same costs around it (known) takes
-// that route. Returns per bridge its route's vertices; ends: its two
-// super-nodes; paths, read: per bridge routed here (not known) its path and
-// the vertices its searches read (empty for a known one).
+// reset after every call: any scratch gives the same route). A path that
+// an earlier plan routed with the same costs around it (known) takes that
+// route without a search. Returns per bridge its route's vertices; ends: its
+// two super-nodes; searched: per bridge the paths it routed with a search,
+// each with its route and the vertices the search read.
 std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const CutCost& cost,
@@ -1142,14 +1142,12 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const std::map<std::vector<int>, KnownRoute>& known,
   const ParallelFor& parallelFor,
   std::vector<std::pair<int, int>>& ends,
-  std::vector<std::vector<int>>& paths,
-  std::vector<std::vector<int>>& read)
+  std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>>& searched)
 {
   const int routeCount = static_cast<int>(chosen.size());
   std::vector<std::vector<int>> routes(routeCount);
   ends.assign(routeCount, { -1, -1 });
-  paths.assign(routeCount, {});
-  read.assign(routeCount, {});
+  searched.assign(routeCount, {});
   std::vector<std::unique_ptr<RouteScratch>> pool;
   std::mutex poolMutex;
   parallelFor(routeCount, [&](int first, int last) {
@@ -1168,27 +1166,37 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
     }
     for (int r = first; r < last; ++r)
     {
-      std::vector<int> path = BridgePath(mesh, cells, chosen[r]);
-      const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
+      std::vector<int> input = BridgePath(mesh, cells, chosen[r]);
+      const int a = nodes.Of[input.front()], b = nodes.Of[input.back()];
       ends[r] = { a, b };
-      const auto it = known.find(path);
-      if (it != known.end())
-      {
-        routes[r] = it->second.Routed;
-        continue;
-      }
-      std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch, read[r]);
+      auto route = [&](const std::vector<int>& path) {
+        const auto it = known.find(path);
+        if (it != known.end())
+        {
+          return it->second.Routed;
+        }
+        KnownRoute found;
+        found.Routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch, found.Read);
+        searched[r].emplace_back(path, found);
+        return found.Routed;
+      };
+      std::vector<int> routed = route(input);
       for (int pass = 0; pass < 3; ++pass)
       {
-        std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, *scratch, read[r]);
+        // Routed again; the same search when it came out as it went in.
+        if (routed == input)
+        {
+          break;
+        }
+        std::vector<int> again = route(routed);
         if (again == routed)
         {
           break;
         }
+        input.swap(routed);
         routed.swap(again);
       }
       routes[r] = std::move(routed);
-      paths[r] = std::move(path);
     }
     std::lock_guard<std::mutex> lock(poolMutex);
     pool.push_back(std::move(scratch));
@@ -1304,9 +1312,9 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   const std::vector<int> chosen =
     ChooseBridges(mesh, spokes, edgeCost, nodes, this->N, cells, components, holdsEnd);
   std::vector<std::pair<int, int>> ends;
-  std::vector<std::vector<int>> paths, read;
+  std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>> searched;
   const std::vector<std::vector<int>> routes = RouteBridges(
-    mesh, spokes, cost, nodes, cells, chosen, planning.Routes, parallelFor, ends, paths, read);
+    mesh, spokes, cost, nodes, cells, chosen, planning.Routes, parallelFor, ends, searched);
   // The routes are crossed last by the propagation, marked in the order of
   // the bridges.
   for (size_t r = 0; r < routes.size(); ++r)
@@ -1320,12 +1328,12 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
       this->Deferred[mesh.EdgeOf(g)] = 1;
       this->Continues[mesh.EdgeOf(g)] = static_cast<char>(this->Continues[mesh.EdgeOf(g)] || kind);
     }
-    if (options.Replans > 0 && !read[r].empty())
+    for (auto& call : searched[r])
     {
-      std::vector<int>& vertices = read[r];
-      std::sort(vertices.begin(), vertices.end());
-      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-      planning.Routes[paths[r]] = { routed, std::move(vertices) };
+      if (options.Replans > 0)
+      {
+        planning.Routes[std::move(call.first)] = std::move(call.second);
+      }
     }
   }
 }
