@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <numeric>
 #include <set>
 #include <thread>
 
@@ -568,6 +569,29 @@ TEST(FlowRegions, SmallRegionsJoinTheirNeighbour)
   EXPECT_NEAR(join.CurveAgreement(), 0.5, 1e-9);
 }
 
+// Layout number layout of ten short staggered curves along the rows of an
+// n x n grid, one to a few rows apart (pseudo-random, the same every run).
+std::vector<signed char> CloseCurves(const SurfaceMesh& mesh, int n, int layout)
+{
+  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+  unsigned state = 12345u * static_cast<unsigned>(layout);
+  auto draw = [&state](int m) {
+    state = state * 1103515245u + 12345u;
+    return static_cast<int>((state >> 16) % static_cast<unsigned>(m));
+  };
+  for (int c = 0; c < 10; ++c)
+  {
+    const int j = 4 + draw(28), i0 = 2 + draw(20), length = 6 + draw(12);
+    std::vector<int> path;
+    for (int i = i0; i <= std::min(n - 2, i0 + length); ++i)
+    {
+      path.push_back(GridId(n, i, j));
+    }
+    AddCurve(mesh, path, curves);
+  }
+  return curves;
+}
+
 TEST(FlowRegions, PocketsBetweenCloseCurvesAndCutsKeepTheCurvesTurn)
 {
   // Short staggered crest-like curves one to a few edges apart on a bumpy
@@ -589,22 +613,7 @@ TEST(FlowRegions, PocketsBetweenCloseCurvesAndCutsKeepTheCurvesTurn)
   double sum = 0.0;
   for (int layout = 1; layout <= 12; ++layout)
   {
-    std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
-    unsigned state = 12345u * static_cast<unsigned>(layout);
-    auto draw = [&state](int m) {
-      state = state * 1103515245u + 12345u;
-      return static_cast<int>((state >> 16) % static_cast<unsigned>(m));
-    };
-    for (int c = 0; c < 10; ++c)
-    {
-      const int j = 4 + draw(28), i0 = 2 + draw(20), length = 6 + draw(12);
-      std::vector<int> path;
-      for (int i = i0; i <= std::min(n - 2, i0 + length); ++i)
-      {
-        path.push_back(GridId(n, i, j));
-      }
-      AddCurve(mesh, path, curves);
-    }
+    const std::vector<signed char> curves = CloseCurves(mesh, n, layout);
     FlowRegions flow;
     std::string error;
     ASSERT_TRUE(flow.Compute(
@@ -638,6 +647,82 @@ TEST(FlowRegions, PocketsBetweenCloseCurvesAndCutsKeepTheCurvesTurn)
     }
   }
   EXPECT_GE(sum / 12.0, 0.998);
+}
+
+TEST(FlowRegions, ReplansKeepTheBestPlanAndTheRegionsAreTheContinuousParts)
+{
+  // The pocket layouts again, each planned with 0, 1 and 2 re-plans. More
+  // re-plans never keep less curve length (the best plan is kept, and the
+  // first plans are the same: a re-plan reuses the earlier plans' searches
+  // and routes where the newly avoided edges cannot change them). Whatever
+  // the joins of small regions did, the regions are the parts of the mesh
+  // joined by links across which the motion continues, numbered in order of
+  // their first face: found here by brute force from the motions alone.
+  const int n = 36;
+  const SurfaceMesh mesh = BumpyGrid(n, 0.08).Build();
+  const Field wavy = [](const Vec3& p) {
+    return Vec3(1.0, 0.25 * std::sin(5.0 * p.y() + 3.0 * p.x()), 0.0);
+  };
+  FlowRegions::Options options = Tiles(1.5 / n);
+  int replanned = 0;
+  for (int layout = 1; layout <= 12; ++layout)
+  {
+    const std::vector<signed char> curves = CloseCurves(mesh, n, layout);
+    double agreement = -1.0;
+    for (int replans = 0; replans <= 2; ++replans)
+    {
+      options.Replans = replans;
+      FlowRegions flow;
+      std::string error;
+      ASSERT_TRUE(flow.Compute(
+        mesh, FaceField(mesh, wavy), {}, VertexField(mesh, wavy), curves, options, error))
+        << error;
+      EXPECT_GE(flow.CurveAgreement(), agreement) << "layout " << layout << ", " << replans;
+      replanned += flow.CurveAgreement() > agreement && replans > 0;
+      agreement = flow.CurveAgreement();
+      // Brute force: join the faces across every interior edge where the
+      // motion carried over the hinge is nearer the other face's motion than
+      // its opposite.
+      const int nf = mesh.NumberOfFaces();
+      std::vector<int> parent(nf);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&parent](int a) {
+        while (parent[a] != a)
+        {
+          a = parent[a] = parent[parent[a]];
+        }
+        return a;
+      };
+      for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+      {
+        const int h = mesh.EdgeHalfEdgeOf(e);
+        if (mesh.Twin(h) < 0)
+        {
+          continue;
+        }
+        const int f = SurfaceMesh::FaceOf(h), g = SurfaceMesh::FaceOf(mesh.Twin(h));
+        const Vec3 edge = (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).normalized();
+        const Vec3 a = flow.Motion(mesh, f);
+        const Vec3 carried = a.dot(edge) * edge +
+          a.dot(mesh.FaceNormal(f).cross(edge)) * mesh.FaceNormal(g).cross(edge);
+        if (carried.dot(flow.Motion(mesh, g)) > 0.0)
+        {
+          parent[find(f)] = find(g);
+        }
+      }
+      std::vector<int> number(nf, -1);
+      int count = 0;
+      for (int f = 0; f < nf; ++f)
+      {
+        int& r = number[find(f)];
+        r = r < 0 ? count++ : r;
+        ASSERT_EQ(flow.FaceRegion(f), r) << "layout " << layout << ", " << replans << ", face " << f;
+      }
+      EXPECT_EQ(flow.NumberOfRegions(), count) << "layout " << layout << ", " << replans;
+    }
+  }
+  // The re-plans gained somewhere (else this would not test them).
+  EXPECT_GT(replanned, 0);
 }
 
 TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
