@@ -173,11 +173,13 @@ struct VertexHeap
 };
 
 // Multi-source Dijkstra on the mesh edges. cost(e) >= 0; sources start at 0.
+// A search run again reuses its tables (and its heap's).
 struct EdgeDijkstra
 {
   std::vector<double> Distance;
   std::vector<int> Source;
   std::vector<int> ParentEdge;
+  VertexHeap Heap;
 
   template <class Cost>
   void Run(const SurfaceMesh& mesh, const SpokeTable& spokes, const std::vector<int>& sources,
@@ -187,7 +189,7 @@ struct EdgeDijkstra
     this->Distance.assign(nv, HUGE_VAL);
     this->Source.assign(nv, -1);
     this->ParentEdge.assign(nv, -1);
-    VertexHeap heap;
+    VertexHeap& heap = this->Heap;
     heap.Reset(nv, this->Distance.data());
     for (size_t k = 0; k < sources.size(); ++k)
     {
@@ -1132,7 +1134,8 @@ struct KnownRoute
 // an earlier plan routed with the same costs around it (known) takes that
 // route without a search. Returns per bridge its route's vertices; ends: its
 // two super-nodes; searched: per bridge the paths it routed with a search,
-// each with its route and the vertices the search read.
+// each with its route and the vertices the search read; pool: the scratch
+// (kept for the next plan's routes).
 std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const CutCost& cost,
@@ -1141,6 +1144,7 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const std::vector<int>& chosen,
   const std::map<std::vector<int>, KnownRoute>& known,
   const ParallelFor& parallelFor,
+  std::vector<std::unique_ptr<RouteScratch>>& pool,
   std::vector<std::pair<int, int>>& ends,
   std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>>& searched)
 {
@@ -1148,7 +1152,6 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   std::vector<std::vector<int>> routes(routeCount);
   ends.assign(routeCount, { -1, -1 });
   searched.assign(routeCount, {});
-  std::vector<std::unique_ptr<RouteScratch>> pool;
   std::mutex poolMutex;
   parallelFor(routeCount, [&](int first, int last) {
     std::unique_ptr<RouteScratch> scratch;
@@ -1223,7 +1226,10 @@ struct CutPlanning
   BigVector<char> Deferred, Continues; // the continuations' edges
   std::vector<double> EdgeCost;        // empty until the first bridges
   BigVector<char> Costed;              // per edge: avoided when EdgeCost was made
-  std::map<std::vector<int>, KnownRoute> Routes; // by bridge path
+  std::map<std::vector<int>, KnownRoute> Routes; // by the path routed
+  // Buffers: the search for the bridges, the routes' scratch.
+  EdgeDijkstra Cells;
+  std::vector<std::unique_ptr<RouteScratch>> Scratch;
 };
 
 void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
@@ -1303,10 +1309,10 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   for (auto it = planning.Routes.begin(); grew && it != planning.Routes.end();)
   {
     const std::vector<int>& read = it->second.Read;
-    const bool stale = std::any_of(read.begin(), read.end(), [&](int v) { return dear[v]; });
+    bool stale = std::any_of(read.begin(), read.end(), [&](int v) { return dear[v]; });
     it = stale ? planning.Routes.erase(it) : std::next(it);
   }
-  EdgeDijkstra cells;
+  EdgeDijkstra& cells = planning.Cells;
   UnionFind components(mesh.NumberOfVertices() + 1);
   std::vector<char> holdsEnd;
   const std::vector<int> chosen =
@@ -1314,7 +1320,8 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   std::vector<std::pair<int, int>> ends;
   std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>> searched;
   const std::vector<std::vector<int>> routes = RouteBridges(
-    mesh, spokes, cost, nodes, cells, chosen, planning.Routes, parallelFor, ends, searched);
+    mesh, spokes, cost, nodes, cells, chosen, planning.Routes, parallelFor, planning.Scratch, ends,
+    searched);
   // The routes are crossed last by the propagation, marked in the order of
   // the bridges.
   for (size_t r = 0; r < routes.size(); ++r)
