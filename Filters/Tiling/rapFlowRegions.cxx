@@ -714,9 +714,13 @@ struct RouteScratch
 // table and the scratch buffers; split, the hot loop would pass them all.
 // read: the vertices whose edges' costs the search reads (those it
 // expands) are added to it.
+// bound: a cost that the route found is known not to exceed (the cost of a
+// path in the searched vertices from a to b, made as the search makes it):
+// states dearer than that are not kept (they would never be expanded: the
+// same route). found: the route's cost (HUGE_VAL where the path is returned).
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch,
-  std::vector<int>& read)
+  std::vector<int>& read, double bound, double& foundCost)
 {
   const std::vector<int>& of = *cost.Of;
   std::vector<int>& local = scratch.Local;
@@ -736,7 +740,7 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   const std::greater<Item> later;
   auto push = [&](int v, int back, int e, int previous, double c) {
     const int at = slot(v, back);
-    if (scratch.Best[at] >= 0 && states[scratch.Best[at]].Cost <= c)
+    if (c > bound || (scratch.Best[at] >= 0 && states[scratch.Best[at]].Cost <= c))
     {
       return;
     }
@@ -808,7 +812,7 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       // edge can cost is dropped before its cost is made (push would drop it).
       const int target = slot(w, spokes.BackIndex(s.Vertex, k));
       const double least = of0 == of[w] ? s.Cost : s.Cost + spokeLength[k] * cheapest;
-      if (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least)
+      if (least > bound || (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least))
       {
         continue;
       }
@@ -826,10 +830,12 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   {
     local[v] = -1;
   }
+  foundCost = HUGE_VAL;
   if (found < 0)
   {
     return path;
   }
+  foundCost = states[found].Cost;
   std::vector<int> routed;
   for (int s = found; s >= 0; s = states[s].Previous)
   {
@@ -1123,6 +1129,7 @@ struct KnownRoute
 {
   std::vector<int> Routed;
   std::vector<int> Read;
+  double Cost = HUGE_VAL;
 };
 
 // Each chosen bridge with the shortest paths behind it joins two terminals
@@ -1172,14 +1179,20 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
       std::vector<int> input = BridgePath(mesh, cells, chosen[r]);
       const int a = nodes.Of[input.front()], b = nodes.Of[input.back()];
       ends[r] = { a, b };
+      // The route of a path (its cost: the next search's bound: the route
+      // is a path there).
+      double routedCost = HUGE_VAL;
       auto route = [&](const std::vector<int>& path) {
         const auto it = known.find(path);
         if (it != known.end())
         {
+          routedCost = it->second.Cost;
           return it->second.Routed;
         }
         KnownRoute found;
-        found.Routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch, found.Read);
+        found.Routed =
+          RoutePath(mesh, spokes, cost, path, a, b, *scratch, found.Read, routedCost, found.Cost);
+        routedCost = found.Cost;
         searched[r].emplace_back(path, found);
         return found.Routed;
       };
