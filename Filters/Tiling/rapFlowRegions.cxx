@@ -284,6 +284,8 @@ void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
   this->Parts.assign(this->Regions.begin(), this->Regions.end());
   this->PartSets = std::vector<int>(this->RegionCount);
   std::iota(this->PartSets.begin(), this->PartSets.end(), 0);
+  this->RegionArea.clear();
+  this->RegionPerimeter.clear();
   for (int pass = 0; pass < 20 && this->MergeSmallRegions(mesh, options); ++pass)
   {
   }
@@ -293,6 +295,8 @@ void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
   }
   this->Parts.clear();
   this->PartSets.clear();
+  this->RegionArea.clear();
+  this->RegionPerimeter.clear();
   this->Summarise(mesh);
 }
 
@@ -1598,17 +1602,28 @@ void FlowRegions::FindRegions(const SurfaceMesh& mesh)
 
 namespace
 {
-// The regions below the minimum area or width (2 area / perimeter), smallest
-// first, and their faces; false when there are none.
-bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
-  const FlowRegions::Options& options, std::vector<int>& order,
-  std::vector<std::vector<int>>& faces)
+// Each region's area and perimeter (of the count regions), summed in face
+// order; or only those of the regions flagged in only (the others are kept).
+void MeasureRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
+  const std::vector<char>* only, std::vector<double>& area, std::vector<double>& perimeter)
 {
   const int nf = mesh.NumberOfFaces();
-  std::vector<double> area(count, 0.0), perimeter(count, 0.0);
+  area.resize(count, 0.0);
+  perimeter.resize(count, 0.0);
+  for (int r = 0; r < count; ++r)
+  {
+    if (!only || (*only)[r])
+    {
+      area[r] = perimeter[r] = 0.0;
+    }
+  }
   for (int f = 0; f < nf; ++f)
   {
     const int r = regions[f];
+    if (only && !(*only)[r])
+    {
+      continue;
+    }
     area[r] += mesh.FaceArea(f);
     for (int k = 0; k < 3; ++k)
     {
@@ -1619,6 +1634,16 @@ bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, in
       }
     }
   }
+}
+
+// The regions below the minimum area or width (2 area / perimeter), smallest
+// first, and their faces; false when there are none.
+bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
+  const std::vector<double>& area, const std::vector<double>& perimeter,
+  const FlowRegions::Options& options, std::vector<int>& order,
+  std::vector<std::vector<int>>& faces)
+{
+  const int nf = mesh.NumberOfFaces();
   auto small = [&](int r) {
     return area[r] < options.MinimumRegionArea ||
       (perimeter[r] > 0.0 && 2.0 * area[r] / perimeter[r] < options.MinimumRegionWidth);
@@ -1635,9 +1660,14 @@ bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, in
     return false;
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
+  std::vector<char> isSmall(count, 0);
+  for (int r : order)
+  {
+    isSmall[r] = 1;
+  }
   for (int f = 0; f < nf; ++f)
   {
-    if (small(regions[f]))
+    if (isSmall[regions[f]])
     {
       faces[regions[f]].push_back(f);
     }
@@ -1700,7 +1730,13 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
   // Per small region its faces, smallest first.
   std::vector<int> order;
   std::vector<std::vector<int>> faces(this->RegionCount);
-  if (!FindSmallRegions(mesh, this->Regions, this->RegionCount, options, order, faces))
+  if (this->RegionArea.empty())
+  {
+    MeasureRegions(
+      mesh, this->Regions, this->RegionCount, nullptr, this->RegionArea, this->RegionPerimeter);
+  }
+  if (!FindSmallRegions(mesh, this->Regions, this->RegionCount, this->RegionArea,
+        this->RegionPerimeter, options, order, faces))
   {
     return false;
   }
@@ -1814,6 +1850,24 @@ void FlowRegions::JoinTurnedRegions(
   {
     r = id[r];
   }
+  // The sizes: those of the regions that joined none made again (in face
+  // order, as a new measure would), the others' kept.
+  std::vector<double> area(count), perimeter(count);
+  std::vector<int> members(count, 0);
+  for (int r = 0; r < this->RegionCount; ++r)
+  {
+    ++members[id[r]];
+    area[id[r]] = this->RegionArea[r];
+    perimeter[id[r]] = this->RegionPerimeter[r];
+  }
+  std::vector<char> joined(count, 0);
+  for (int r = 0; r < count; ++r)
+  {
+    joined[r] = members[r] > 1;
+  }
+  this->RegionArea.swap(area);
+  this->RegionPerimeter.swap(perimeter);
+  MeasureRegions(mesh, this->Regions, count, &joined, this->RegionArea, this->RegionPerimeter);
   this->RegionCount = count;
   this->PatternedRegionCount = patterned;
 }

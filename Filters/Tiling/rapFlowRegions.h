@@ -240,6 +240,10 @@ private:
   // sets of those that joined (union-find parents).
   std::vector<int> Parts;
   std::vector<int> PartSets;
+  // While small regions join: per region its area and perimeter (made once,
+  // then again only for the regions that joined others).
+  std::vector<double> RegionArea;
+  std::vector<double> RegionPerimeter;
   // Per edge: a cut edge of a small region that joined a neighbour and lost
   // curve length by it (Pockets, made by each plan), and the edges the next
   // plan's cuts avoid (those of the earlier plans).
