@@ -64,6 +64,12 @@
  * keeps the most curve length (CurveAgreement) is kept, so a replan never
  * keeps less than the first plan. (The streamline continuations are traced
  * as before; only the paths the forest chooses and routes see the cost.)
+ * A replan costs a fraction of the first plan, with the same result as
+ * planning from scratch: what the dearer edges cannot change is made once
+ * (the terminals, the continuations, the searches from the curves, the edge
+ * costs off those edges), a route is searched again only where its search
+ * read a newly dear edge, and the replans stop when the cuts come out as
+ * before (the same plan again).
  */
 #ifndef rapFlowRegions_h
 #define rapFlowRegions_h
