@@ -816,7 +816,8 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       // edge can cost is dropped before its cost is made (push would drop it).
       const int target = slot(w, spokes.BackIndex(s.Vertex, k));
       const double least = of0 == of[w] ? s.Cost : s.Cost + spokeLength[k] * cheapest;
-      if (least > bound || (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least))
+      if (least > bound ||
+        (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least))
       {
         continue;
       }
@@ -1804,8 +1805,8 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
   return merged;
 }
 
-void FlowRegions::JoinTurnedRegions(
-  const SurfaceMesh& mesh, const std::vector<int>& turned, const std::vector<std::vector<int>>& faces)
+void FlowRegions::JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<int>& turned,
+  const std::vector<std::vector<int>>& faces)
 {
   // A region turned as a whole keeps the motion continuous inside and can
   // only become continuous with its neighbours: the new regions are unions

@@ -716,7 +716,8 @@ TEST(FlowRegions, ReplansKeepTheBestPlanAndTheRegionsAreTheContinuousParts)
       {
         int& r = number[find(f)];
         r = r < 0 ? count++ : r;
-        ASSERT_EQ(flow.FaceRegion(f), r) << "layout " << layout << ", " << replans << ", face " << f;
+        ASSERT_EQ(flow.FaceRegion(f), r)
+          << "layout " << layout << ", " << replans << ", face " << f;
       }
       EXPECT_EQ(flow.NumberOfRegions(), count) << "layout " << layout << ", " << replans;
     }
