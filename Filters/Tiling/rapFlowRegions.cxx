@@ -173,11 +173,13 @@ struct VertexHeap
 };
 
 // Multi-source Dijkstra on the mesh edges. cost(e) >= 0; sources start at 0.
+// A search run again reuses its tables (and its heap's).
 struct EdgeDijkstra
 {
   std::vector<double> Distance;
   std::vector<int> Source;
   std::vector<int> ParentEdge;
+  VertexHeap Heap;
 
   template <class Cost>
   void Run(const SurfaceMesh& mesh, const SpokeTable& spokes, const std::vector<int>& sources,
@@ -187,7 +189,7 @@ struct EdgeDijkstra
     this->Distance.assign(nv, HUGE_VAL);
     this->Source.assign(nv, -1);
     this->ParentEdge.assign(nv, -1);
-    VertexHeap heap;
+    VertexHeap& heap = this->Heap;
     heap.Reset(nv, this->Distance.data());
     for (size_t k = 0; k < sources.size(); ++k)
     {
@@ -272,102 +274,8 @@ bool CheckInputs(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirection
 }
 }
 
-void FlowRegions::Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options,
-  const ParallelFor& parallelFor)
+void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
 {
-  // A small region that joined a neighbour gave up the turn of the curves on
-  // its boundary (a pocket between a curve and a cut one cell or so away from
-  // it keeps its curve only as a region of its own). The cuts are chosen
-  // again with the cut edges of such pockets as dear as curve edges, so that
-  // they go around where they can, while that keeps more curve length.
-  struct Kept
-  {
-    BigVector<int> Turns, Regions;
-    BigVector<char> Deferred, Continues;
-    int RegionCount = 0, MergedCount = 0, TerminalCount = 0;
-    double Agreement = -1.0;
-  } best;
-  for (int replan = 0; this->MergedCount > 0 && this->Agreement < 1.0; ++replan)
-  {
-    if (replan >= options.Replans)
-    {
-      break;
-    }
-    bool more = false;
-    if (this->Avoid.empty())
-    {
-      this->Avoid.assign(mesh.NumberOfEdges(), 0);
-    }
-    for (size_t e = 0; e < this->Pockets.size(); ++e)
-    {
-      more = more || (this->Pockets[e] && !this->Avoid[e]);
-      this->Avoid[e] = static_cast<char>(this->Avoid[e] || this->Pockets[e]);
-    }
-    if (!more)
-    {
-      break;
-    }
-    if (this->Agreement > best.Agreement)
-    {
-      best.Turns = this->Turns;
-      best.Regions = this->Regions;
-      best.Deferred = this->Deferred;
-      best.Continues = this->Continues;
-      best.RegionCount = this->RegionCount;
-      best.MergedCount = this->MergedCount;
-      best.TerminalCount = this->TerminalCount;
-      best.Agreement = this->Agreement;
-    }
-    this->Plan(mesh, field, curveEdges, options, parallelFor);
-  }
-  if (this->Agreement <= best.Agreement)
-  {
-    this->Turns = std::move(best.Turns);
-    this->Regions = std::move(best.Regions);
-    this->Deferred = std::move(best.Deferred);
-    this->Continues = std::move(best.Continues);
-    this->RegionCount = best.RegionCount;
-    this->MergedCount = best.MergedCount;
-    this->TerminalCount = best.TerminalCount;
-    this->Summarise(mesh);
-  }
-}
-
-bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
-  const std::vector<char>& holes, const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
-  const ParallelFor& parallelFor)
-{
-  const int nf = mesh.NumberOfFaces();
-  if (!CheckInputs(mesh, faceDirections, holes, field, curveEdges, options, error))
-  {
-    return false;
-  }
-  this->N = options.Symmetry;
-  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
-  this->Directions.assign(faceDirections.begin(), faceDirections.end());
-  this->Holes.assign(nf, 0);
-  for (int f = 0; f < nf && !holes.empty(); ++f)
-  {
-    this->Holes[f] = holes[f] != 0;
-  }
-  this->MakeLinks(mesh, curveEdges, turn);
-  this->Avoid.clear();
-  this->Plan(mesh, field, curveEdges, options, parallelFor);
-  this->Replan(mesh, field, curveEdges, options, parallelFor);
-  this->Avoid.clear();
-  this->Pockets.clear();
-  return true;
-}
-
-void FlowRegions::Plan(const SurfaceMesh& mesh,
-  const std::vector<Vec3>& field,
-  const std::vector<signed char>& curveEdges,
-  const Options& options,
-  const ParallelFor& parallelFor)
-{
-  this->ChooseCuts(mesh, field, curveEdges, options, parallelFor);
   this->Propagate(mesh);
   this->FindRegions(mesh);
   this->MergedCount = 0;
@@ -376,9 +284,10 @@ void FlowRegions::Plan(const SurfaceMesh& mesh,
   this->Parts.assign(this->Regions.begin(), this->Regions.end());
   this->PartSets = std::vector<int>(this->RegionCount);
   std::iota(this->PartSets.begin(), this->PartSets.end(), 0);
+  this->RegionArea.clear();
+  this->RegionPerimeter.clear();
   for (int pass = 0; pass < 20 && this->MergeSmallRegions(mesh, options); ++pass)
   {
-    this->FindRegions(mesh);
   }
   if (this->MergedCount > 0 && this->TurnRegions(mesh))
   {
@@ -386,6 +295,8 @@ void FlowRegions::Plan(const SurfaceMesh& mesh,
   }
   this->Parts.clear();
   this->PartSets.clear();
+  this->RegionArea.clear();
+  this->RegionPerimeter.clear();
   this->Summarise(mesh);
 }
 
@@ -805,8 +716,15 @@ struct RouteScratch
 // Long by design: one label-setting search over (vertex, incoming spoke)
 // states whose inline heap, pruning bound and path read-back share the state
 // table and the scratch buffers; split, the hot loop would pass them all.
+// read: the vertices whose edges' costs the search reads (those it
+// expands) are added to it.
+// bound: a cost that the route found is known not to exceed (the cost of a
+// path in the searched vertices from a to b, made as the search makes it):
+// states dearer than that are not kept (they would never be expanded: the
+// same route). found: the route's cost (HUGE_VAL where the path is returned).
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
-  const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch)
+  const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch,
+  std::vector<int>& read, double bound, double& foundCost)
 {
   const std::vector<int>& of = *cost.Of;
   std::vector<int>& local = scratch.Local;
@@ -826,7 +744,7 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   const std::greater<Item> later;
   auto push = [&](int v, int back, int e, int previous, double c) {
     const int at = slot(v, back);
-    if (scratch.Best[at] >= 0 && states[scratch.Best[at]].Cost <= c)
+    if (c > bound || (scratch.Best[at] >= 0 && states[scratch.Best[at]].Cost <= c))
     {
       return;
     }
@@ -866,6 +784,10 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
     const int at = local[s.Vertex];
     const int first = scratch.SlotStart[at] + 1;
     const int count = mesh.NumberOfSpokes(s.Vertex);
+    if (!scratch.Known[at])
+    {
+      read.push_back(s.Vertex);
+    }
     scratch.KnowSpokes(mesh, s.Vertex);
     const Vec3* spokeDirection = scratch.SpokeDirection.data() + first;
     const double* spokeLength = scratch.SpokeLength.data() + first;
@@ -894,7 +816,8 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       // edge can cost is dropped before its cost is made (push would drop it).
       const int target = slot(w, spokes.BackIndex(s.Vertex, k));
       const double least = of0 == of[w] ? s.Cost : s.Cost + spokeLength[k] * cheapest;
-      if (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least)
+      if (least > bound ||
+        (scratch.Best[target] >= 0 && states[scratch.Best[target]].Cost <= least))
       {
         continue;
       }
@@ -912,10 +835,12 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   {
     local[v] = -1;
   }
+  foundCost = HUGE_VAL;
   if (found < 0)
   {
     return path;
   }
+  foundCost = states[found].Cost;
   std::vector<int> routed;
   for (int s = found; s >= 0; s = states[s].Previous)
   {
@@ -1078,7 +1003,16 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
       ends.push_back(v);
     }
   }
-  auto length = [&](int e) { return EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e)); };
+  // The edges' lengths once, in order (the searches would fetch each edge's
+  // end points from the faces at every relaxation: a cache miss each).
+  std::vector<double> lengths(mesh.NumberOfEdges());
+  parallelFor(mesh.NumberOfEdges(), [&](int first, int last) {
+    for (int e = first; e < last; ++e)
+    {
+      lengths[e] = EdgeLength(mesh, mesh.EdgeHalfEdgeOf(e));
+    }
+  });
+  auto length = [&](int e) { return lengths[e]; };
   // The two searches are independent (each writes its own tables): side by
   // side through parallelFor, the same result as one after the other.
   EdgeDijkstra fromEnds;
@@ -1099,15 +1033,15 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
 // The Steiner forest's bridges (Mehlhorn): the terminals' (and the
 // boundary's) Voronoi cells on the mesh edges (cells), then the cheapest
 // edges between two cells in Kruskal order, merging while either side's
-// holonomy is not yet zero (and it has no boundary). Returns the chosen
-// bridge edges in order; holdsEnd: per super-node root, whether its merged
-// component holds a curve end; components: the merges.
+// holonomy is not yet zero (and it has no boundary), with each edge's cost
+// given (edgeCost: CutCost's, made once). Returns the chosen bridge edges in
+// order; holdsEnd: per super-node root, whether its merged component holds a
+// curve end; components: the merges.
 std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
-  const CutCost& cost,
+  const std::vector<double>& edgeCost,
   const FlowTerminals& nodes,
   int n,
-  const ParallelFor& parallelFor,
   EdgeDijkstra& cells,
   UnionFind& components,
   std::vector<char>& holdsEnd)
@@ -1124,15 +1058,6 @@ std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
       sourceIds.push_back(r);
     }
   }
-  // Each edge's cost once (the search meets an edge from both ends, the
-  // bridges below once more).
-  std::vector<double> edgeCost(ne);
-  parallelFor(ne, [&](int first, int last) {
-    for (int e = first; e < last; ++e)
-    {
-      edgeCost[e] = cost(e);
-    }
-  });
   cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
   struct Bridge
   {
@@ -1203,26 +1128,42 @@ std::vector<int> BridgePath(const SurfaceMesh& mesh, const EdgeDijkstra& cells, 
   return path;
 }
 
+// A route an earlier plan found for a bridge path, and the vertices its
+// searches read (the costs of their edges made the route).
+struct KnownRoute
+{
+  std::vector<int> Routed;
+  std::vector<int> Read;
+  double Cost = HUGE_VAL;
+};
+
 // Each chosen bridge with the shortest paths behind it joins two terminals
 // (or one and the boundary), routed again with the turn-aware cost until it
 // settles (the first route may lie further off than one corridor). The
 // routes are independent (each reads the costs and the search only), so they
 // run in parallel, each chunk with scratch from a pool (per-vertex tables
-// reset after every call: any scratch gives the same route). Returns per
-// bridge its route's vertices; ends: its two super-nodes.
+// reset after every call: any scratch gives the same route). A path that
+// an earlier plan routed with the same costs around it (known) takes that
+// route without a search. Returns per bridge its route's vertices; ends: its
+// two super-nodes; searched: per bridge the paths it routed with a search,
+// each with its route and the vertices the search read; pool: the scratch
+// (kept for the next plan's routes).
 std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const CutCost& cost,
   const FlowTerminals& nodes,
   const EdgeDijkstra& cells,
   const std::vector<int>& chosen,
+  const std::map<std::vector<int>, KnownRoute>& known,
   const ParallelFor& parallelFor,
-  std::vector<std::pair<int, int>>& ends)
+  std::vector<std::unique_ptr<RouteScratch>>& pool,
+  std::vector<std::pair<int, int>>& ends,
+  std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>>& searched)
 {
   const int routeCount = static_cast<int>(chosen.size());
   std::vector<std::vector<int>> routes(routeCount);
   ends.assign(routeCount, { -1, -1 });
-  std::vector<std::unique_ptr<RouteScratch>> pool;
+  searched.assign(routeCount, {});
   std::mutex poolMutex;
   parallelFor(routeCount, [&](int first, int last) {
     std::unique_ptr<RouteScratch> scratch;
@@ -1240,20 +1181,43 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
     }
     for (int r = first; r < last; ++r)
     {
-      const std::vector<int> path = BridgePath(mesh, cells, chosen[r]);
-      const int a = nodes.Of[path.front()], b = nodes.Of[path.back()];
-      std::vector<int> routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch);
+      std::vector<int> input = BridgePath(mesh, cells, chosen[r]);
+      const int a = nodes.Of[input.front()], b = nodes.Of[input.back()];
+      ends[r] = { a, b };
+      // The route of a path (its cost: the next search's bound: the route
+      // is a path there).
+      double routedCost = HUGE_VAL;
+      auto route = [&](const std::vector<int>& path) {
+        const auto it = known.find(path);
+        if (it != known.end())
+        {
+          routedCost = it->second.Cost;
+          return it->second.Routed;
+        }
+        KnownRoute found;
+        found.Routed =
+          RoutePath(mesh, spokes, cost, path, a, b, *scratch, found.Read, routedCost, found.Cost);
+        routedCost = found.Cost;
+        searched[r].emplace_back(path, found);
+        return found.Routed;
+      };
+      std::vector<int> routed = route(input);
       for (int pass = 0; pass < 3; ++pass)
       {
-        std::vector<int> again = RoutePath(mesh, spokes, cost, routed, a, b, *scratch);
+        // Routed again; the same search when it came out as it went in.
+        if (routed == input)
+        {
+          break;
+        }
+        std::vector<int> again = route(routed);
         if (again == routed)
         {
           break;
         }
+        input.swap(routed);
         routed.swap(again);
       }
       routes[r] = std::move(routed);
-      ends[r] = { a, b };
     }
     std::lock_guard<std::mutex> lock(poolMutex);
     pool.push_back(std::move(scratch));
@@ -1263,47 +1227,119 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
 
 }
 
+// What the cut choice keeps from plan to plan: what the edges that re-plans
+// avoid do not change (the spoke table, the terminals after the
+// continuations and the cuts these made, the searches from the curves and
+// their ends, the edge costs off the avoided edges), and the routes found so
+// far with the vertices their searches read, so that a re-plan searches
+// again only the routes with a newly avoided edge around them.
+struct CutPlanning
+{
+  bool Ready = false;
+  int TerminalCount = 0; // before the continuations
+  std::unique_ptr<SpokeTable> Spokes;
+  FlowTerminals Nodes; // after the continuations
+  EdgeDijkstra Nearest;
+  CutCost Cost;
+  BigVector<char> Deferred, Continues; // the continuations' edges
+  std::vector<double> EdgeCost;        // empty until the first bridges
+  BigVector<char> Costed;              // per edge: avoided when EdgeCost was made
+  std::map<std::vector<int>, KnownRoute> Routes; // by the path routed
+  // Buffers: the search for the bridges, the routes' scratch.
+  EdgeDijkstra Cells;
+  std::vector<std::unique_ptr<RouteScratch>> Scratch;
+};
+
 void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   const std::vector<Vec3>& field,
   const std::vector<signed char>& curveEdges,
   const Options& options,
-  const ParallelFor& parallelFor)
+  const ParallelFor& parallelFor,
+  CutPlanning& planning)
 {
   const int ne = mesh.NumberOfEdges();
-  this->Deferred.assign(ne, 0);
-  this->Continues.assign(ne, 0);
-  this->TerminalCount = 0;
-  if (this->N == 1)
+  if (!planning.Ready)
   {
-    return;
+    planning.Ready = true;
+    this->Deferred.assign(ne, 0);
+    this->Continues.assign(ne, 0);
+    FlowTerminals& nodes = planning.Nodes;
+    if (this->N != 1)
+    {
+      nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
+      planning.TerminalCount = nodes.TerminalCount;
+    }
+    if (nodes.TerminalCount > 0)
+    {
+      planning.Spokes.reset(new SpokeTable(mesh));
+      planning.Cost = MakeCutCost(mesh, *planning.Spokes, field, curveEdges, options, nodes,
+        this->N, parallelFor, planning.Nearest);
+      if (options.ContinuationLength > 0.0)
+      {
+        this->TraceContinuations(mesh, field, curveEdges, options, nodes, planning.Nearest);
+      }
+    }
+    planning.Deferred = this->Deferred;
+    planning.Continues = this->Continues;
   }
-  FlowTerminals nodes = FindFlowTerminals(mesh, this->Holes, this->Wanted, curveEdges, this->N);
-  this->TerminalCount = nodes.TerminalCount;
+  else
+  {
+    this->Deferred = planning.Deferred;
+    this->Continues = planning.Continues;
+  }
+  this->TerminalCount = planning.TerminalCount;
+  const FlowTerminals& nodes = planning.Nodes;
   if (nodes.TerminalCount == 0)
   {
     return;
   }
-  const SpokeTable spokes(mesh);
-  EdgeDijkstra nearest; // from the curves, within CurveClearance
-  CutCost cost =
-    MakeCutCost(mesh, spokes, field, curveEdges, options, nodes, this->N, parallelFor, nearest);
+  const SpokeTable& spokes = *planning.Spokes;
+  CutCost& cost = planning.Cost;
   cost.Avoid = this->Avoid.empty() ? nullptr : &this->Avoid;
-  if (options.ContinuationLength > 0.0)
+  // Each edge's cost once (the search meets an edge from both ends, the
+  // bridges once more); again only where the edges avoided grew, and the
+  // routes that read those go.
+  std::vector<double>& edgeCost = planning.EdgeCost;
+  if (edgeCost.empty())
   {
-    this->TraceContinuations(mesh, field, curveEdges, options, nodes, nearest);
-    if (nodes.TerminalCount == 0)
+    edgeCost.resize(ne);
+    parallelFor(ne, [&](int first, int last) {
+      for (int e = first; e < last; ++e)
+      {
+        edgeCost[e] = cost(e);
+      }
+    });
+    planning.Costed.assign(ne, 0);
+  }
+  std::vector<char> dear(mesh.NumberOfVertices(), 0);
+  bool grew = false;
+  for (int e = 0; e < ne && cost.Avoid; ++e)
+  {
+    if (this->Avoid[e] && !planning.Costed[e])
     {
-      return;
+      planning.Costed[e] = 1;
+      edgeCost[e] = cost(e);
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      dear[mesh.From(h)] = dear[mesh.To(h)] = 1;
+      grew = true;
     }
   }
-  EdgeDijkstra cells;
+  for (auto it = planning.Routes.begin(); grew && it != planning.Routes.end();)
+  {
+    const std::vector<int>& read = it->second.Read;
+    bool stale = std::any_of(read.begin(), read.end(), [&](int v) { return dear[v]; });
+    it = stale ? planning.Routes.erase(it) : std::next(it);
+  }
+  EdgeDijkstra& cells = planning.Cells;
   UnionFind components(mesh.NumberOfVertices() + 1);
   std::vector<char> holdsEnd;
   const std::vector<int> chosen =
-    ChooseBridges(mesh, spokes, cost, nodes, this->N, parallelFor, cells, components, holdsEnd);
+    ChooseBridges(mesh, spokes, edgeCost, nodes, this->N, cells, components, holdsEnd);
   std::vector<std::pair<int, int>> ends;
-  const std::vector<std::vector<int>> routes =
-    RouteBridges(mesh, spokes, cost, nodes, cells, chosen, parallelFor, ends);
+  std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>> searched;
+  const std::vector<std::vector<int>> routes = RouteBridges(
+    mesh, spokes, cost, nodes, cells, chosen, planning.Routes, parallelFor, planning.Scratch, ends,
+    searched);
   // The routes are crossed last by the propagation, marked in the order of
   // the bridges.
   for (size_t r = 0; r < routes.size(); ++r)
@@ -1317,7 +1353,113 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
       this->Deferred[mesh.EdgeOf(g)] = 1;
       this->Continues[mesh.EdgeOf(g)] = static_cast<char>(this->Continues[mesh.EdgeOf(g)] || kind);
     }
+    for (auto& call : searched[r])
+    {
+      if (options.Replans > 0)
+      {
+        planning.Routes[std::move(call.first)] = std::move(call.second);
+      }
+    }
   }
+}
+
+void FlowRegions::Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options,
+  const ParallelFor& parallelFor, CutPlanning& planning)
+{
+  // A small region that joined a neighbour gave up the turn of the curves on
+  // its boundary (a pocket between a curve and a cut one cell or so away from
+  // it keeps its curve only as a region of its own). The cuts are chosen
+  // again with the cut edges of such pockets as dear as curve edges, so that
+  // they go around where they can, while that keeps more curve length.
+  struct Kept
+  {
+    BigVector<int> Turns, Regions;
+    BigVector<char> Deferred, Continues;
+    int RegionCount = 0, MergedCount = 0, TerminalCount = 0;
+    double Agreement = -1.0;
+  } best;
+  for (int replan = 0; this->MergedCount > 0 && this->Agreement < 1.0; ++replan)
+  {
+    if (replan >= options.Replans)
+    {
+      break;
+    }
+    bool more = false;
+    if (this->Avoid.empty())
+    {
+      this->Avoid.assign(mesh.NumberOfEdges(), 0);
+    }
+    for (size_t e = 0; e < this->Pockets.size(); ++e)
+    {
+      more = more || (this->Pockets[e] && !this->Avoid[e]);
+      this->Avoid[e] = static_cast<char>(this->Avoid[e] || this->Pockets[e]);
+    }
+    if (!more)
+    {
+      break;
+    }
+    if (this->Agreement > best.Agreement)
+    {
+      best.Turns = this->Turns;
+      best.Regions = this->Regions;
+      best.Deferred = this->Deferred;
+      best.Continues = this->Continues;
+      best.RegionCount = this->RegionCount;
+      best.MergedCount = this->MergedCount;
+      best.TerminalCount = this->TerminalCount;
+      best.Agreement = this->Agreement;
+    }
+    // The same cuts as the plan before make the same plan again (its
+    // pockets are avoided already): the plans end here, with that plan.
+    const BigVector<char> deferred = this->Deferred, continues = this->Continues;
+    this->ChooseCuts(mesh, field, curveEdges, options, parallelFor, planning);
+    if (this->Deferred == deferred && this->Continues == continues)
+    {
+      break;
+    }
+    this->Plan(mesh, options);
+  }
+  if (this->Agreement <= best.Agreement)
+  {
+    this->Turns = std::move(best.Turns);
+    this->Regions = std::move(best.Regions);
+    this->Deferred = std::move(best.Deferred);
+    this->Continues = std::move(best.Continues);
+    this->RegionCount = best.RegionCount;
+    this->MergedCount = best.MergedCount;
+    this->TerminalCount = best.TerminalCount;
+    this->Summarise(mesh);
+  }
+}
+
+bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& faceDirections,
+  const std::vector<char>& holes, const std::vector<Vec3>& field,
+  const std::vector<signed char>& curveEdges, const Options& options, std::string& error,
+  const ParallelFor& parallelFor)
+{
+  const int nf = mesh.NumberOfFaces();
+  if (!CheckInputs(mesh, faceDirections, holes, field, curveEdges, options, error))
+  {
+    return false;
+  }
+  this->N = options.Symmetry;
+  const int turn = options.BoundaryTurn < 0 ? this->N / 2 : Mod(options.BoundaryTurn, this->N);
+  this->Directions.assign(faceDirections.begin(), faceDirections.end());
+  this->Holes.assign(nf, 0);
+  for (int f = 0; f < nf && !holes.empty(); ++f)
+  {
+    this->Holes[f] = holes[f] != 0;
+  }
+  this->MakeLinks(mesh, curveEdges, turn);
+  this->Avoid.clear();
+  CutPlanning planning;
+  this->ChooseCuts(mesh, field, curveEdges, options, parallelFor, planning);
+  this->Plan(mesh, options);
+  this->Replan(mesh, field, curveEdges, options, parallelFor, planning);
+  this->Avoid.clear();
+  this->Pockets.clear();
+  return true;
 }
 
 // Long by design: the breadth-first sweep, the holes' turns and the region
@@ -1433,6 +1575,7 @@ void FlowRegions::FindRegions(const SurfaceMesh& mesh)
       this->Regions[f] = id[r];
     }
   }
+  this->PatternedRegionCount = this->RegionCount;
   for (bool changed = true; changed;)
   {
     changed = false;
@@ -1460,17 +1603,28 @@ void FlowRegions::FindRegions(const SurfaceMesh& mesh)
 
 namespace
 {
-// The regions below the minimum area or width (2 area / perimeter), smallest
-// first, and their faces; false when there are none.
-bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
-  const FlowRegions::Options& options, std::vector<int>& order,
-  std::vector<std::vector<int>>& faces)
+// Each region's area and perimeter (of the count regions), summed in face
+// order; or only those of the regions flagged in only (the others are kept).
+void MeasureRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
+  const std::vector<char>* only, std::vector<double>& area, std::vector<double>& perimeter)
 {
   const int nf = mesh.NumberOfFaces();
-  std::vector<double> area(count, 0.0), perimeter(count, 0.0);
+  area.resize(count, 0.0);
+  perimeter.resize(count, 0.0);
+  for (int r = 0; r < count; ++r)
+  {
+    if (!only || (*only)[r])
+    {
+      area[r] = perimeter[r] = 0.0;
+    }
+  }
   for (int f = 0; f < nf; ++f)
   {
     const int r = regions[f];
+    if (only && !(*only)[r])
+    {
+      continue;
+    }
     area[r] += mesh.FaceArea(f);
     for (int k = 0; k < 3; ++k)
     {
@@ -1481,6 +1635,16 @@ bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, in
       }
     }
   }
+}
+
+// The regions below the minimum area or width (2 area / perimeter), smallest
+// first, and their faces; false when there are none.
+bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, int count,
+  const std::vector<double>& area, const std::vector<double>& perimeter,
+  const FlowRegions::Options& options, std::vector<int>& order,
+  std::vector<std::vector<int>>& faces)
+{
+  const int nf = mesh.NumberOfFaces();
   auto small = [&](int r) {
     return area[r] < options.MinimumRegionArea ||
       (perimeter[r] > 0.0 && 2.0 * area[r] / perimeter[r] < options.MinimumRegionWidth);
@@ -1497,9 +1661,14 @@ bool FindSmallRegions(const SurfaceMesh& mesh, const BigVector<int>& regions, in
     return false;
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
+  std::vector<char> isSmall(count, 0);
+  for (int r : order)
+  {
+    isSmall[r] = 1;
+  }
   for (int f = 0; f < nf; ++f)
   {
-    if (small(regions[f]))
+    if (isSmall[regions[f]])
     {
       faces[regions[f]].push_back(f);
     }
@@ -1562,7 +1731,13 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
   // Per small region its faces, smallest first.
   std::vector<int> order;
   std::vector<std::vector<int>> faces(this->RegionCount);
-  if (!FindSmallRegions(mesh, this->Regions, this->RegionCount, options, order, faces))
+  if (this->RegionArea.empty())
+  {
+    MeasureRegions(
+      mesh, this->Regions, this->RegionCount, nullptr, this->RegionArea, this->RegionPerimeter);
+  }
+  if (!FindSmallRegions(mesh, this->Regions, this->RegionCount, this->RegionArea,
+        this->RegionPerimeter, options, order, faces))
   {
     return false;
   }
@@ -1577,6 +1752,7 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     first[this->Regions[f]] = f;
   }
   std::vector<char> touched(this->RegionCount, 0);
+  std::vector<int> turned;
   bool merged = false;
   for (int s : order)
   {
@@ -1620,8 +1796,81 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     touched[s] = touched[best / this->N] = 1;
     ++this->MergedCount;
     merged = true;
+    turned.push_back(s);
+  }
+  if (merged)
+  {
+    this->JoinTurnedRegions(mesh, turned, faces);
   }
   return merged;
+}
+
+void FlowRegions::JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<int>& turned,
+  const std::vector<std::vector<int>>& faces)
+{
+  // A region turned as a whole keeps the motion continuous inside and can
+  // only become continuous with its neighbours: the new regions are unions
+  // of the old ones, joined across the turned regions' boundary links. Their
+  // numbers as FindRegions gives them: the patterned regions in order of
+  // their first face (the smallest old number in each union: old numbers
+  // follow the first faces too), then the regions of holes alone, in order.
+  UnionFind sets(this->RegionCount);
+  for (int s : turned)
+  {
+    for (int f : faces[s])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int h = 3 * f + k;
+        if (this->Wanted[h] < 0)
+        {
+          continue;
+        }
+        const int r = this->Regions[SurfaceMesh::FaceOf(mesh.Twin(h))];
+        if (r != s && this->MotionTurn(mesh, h) == 0)
+        {
+          sets.Join(s, r);
+        }
+      }
+    }
+  }
+  std::vector<int> id(this->RegionCount, -1), root(this->RegionCount, -1);
+  int count = 0;
+  for (int r = 0; r < this->PatternedRegionCount; ++r)
+  {
+    int& n = root[sets.Find(r)];
+    n = n < 0 ? count++ : n;
+    id[r] = n;
+  }
+  const int patterned = count;
+  for (int r = this->PatternedRegionCount; r < this->RegionCount; ++r)
+  {
+    id[r] = count++;
+  }
+  for (int& r : this->Regions)
+  {
+    r = id[r];
+  }
+  // The sizes: those of the regions that joined none made again (in face
+  // order, as a new measure would), the others' kept.
+  std::vector<double> area(count), perimeter(count);
+  std::vector<int> members(count, 0);
+  for (int r = 0; r < this->RegionCount; ++r)
+  {
+    ++members[id[r]];
+    area[id[r]] = this->RegionArea[r];
+    perimeter[id[r]] = this->RegionPerimeter[r];
+  }
+  std::vector<char> joined(count, 0);
+  for (int r = 0; r < count; ++r)
+  {
+    joined[r] = members[r] > 1;
+  }
+  this->RegionArea.swap(area);
+  this->RegionPerimeter.swap(perimeter);
+  MeasureRegions(mesh, this->Regions, count, &joined, this->RegionArea, this->RegionPerimeter);
+  this->RegionCount = count;
+  this->PatternedRegionCount = patterned;
 }
 
 void FlowRegions::Summarise(const SurfaceMesh& mesh)

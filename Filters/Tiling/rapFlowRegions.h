@@ -64,6 +64,12 @@
  * keeps the most curve length (CurveAgreement) is kept, so a replan never
  * keeps less than the first plan. (The streamline continuations are traced
  * as before; only the paths the forest chooses and routes see the cost.)
+ * A replan costs a fraction of the first plan, with the same result as
+ * planning from scratch: what the dearer edges cannot change is made once
+ * (the terminals, the continuations, the searches from the curves, the edge
+ * costs off those edges), a route is searched again only where its search
+ * read a newly dear edge, and the replans stop when the cuts come out as
+ * before (the same plan again).
  */
 #ifndef rapFlowRegions_h
 #define rapFlowRegions_h
@@ -81,6 +87,7 @@ namespace rap
 
 struct FlowTerminals;
 struct EdgeDijkstra;
+struct CutPlanning;
 
 class VTKRAPFILTERS_EXPORT FlowRegions
 {
@@ -167,27 +174,35 @@ private:
   void MakeLinks(const SurfaceMesh& mesh, const std::vector<signed char>& curveEdges, int turn);
   /**
    * Plan again with the cut edges of pockets that lost curve length in a
-   * join as dear as curve edges (Options::Replans times at most), keeping
-   * the plan that keeps the most curve length.
+   * join as dear as curve edges (Options::Replans times at most, and no more
+   * once the cuts come out as before), keeping the plan that keeps the most
+   * curve length.
    */
   void Replan(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options,
-    const ParallelFor& parallelFor);
-  /** Cuts, turns, regions, the joins of small ones and Summarise, avoiding Avoid's edges. */
-  void Plan(const SurfaceMesh& mesh,
-    const std::vector<Vec3>& field,
-    const std::vector<signed char>& curveEdges,
-    const Options& options,
-    const ParallelFor& parallelFor);
+    const ParallelFor& parallelFor, CutPlanning& planning);
+  /** For the chosen cuts: turns, regions, the joins of small ones and Summarise. */
+  void Plan(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * The cuts (Deferred, Continues), avoiding Avoid's edges; planning keeps
+   * what the next plan's cuts can reuse (what Avoid does not change).
+   */
   void ChooseCuts(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options,
-    const ParallelFor& parallelFor);
+    const ParallelFor& parallelFor, CutPlanning& planning);
   void TraceContinuations(const SurfaceMesh& mesh, const std::vector<Vec3>& field,
     const std::vector<signed char>& curveEdges, const Options& options, FlowTerminals& nodes,
     const EdgeDijkstra& nearest);
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
+  /** One pass of joins of the small regions (Regions updated); false when none joined. */
   bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * Regions after the given regions (with their faces) turned: what
+   * FindRegions would give, from the unions across their boundaries only.
+   */
+  void JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<int>& turned,
+    const std::vector<std::vector<int>>& faces);
   /**
    * The join of small region s (its faces): the neighbour and the turn,
    * neighbour * N + turn (-1: none), that keeps the most curve length on its
@@ -206,6 +221,8 @@ private:
 
   int N = 2;
   int RegionCount = 0;
+  // Regions with patterned faces: numbers 0 to this - 1 (then those of holes alone).
+  int PatternedRegionCount = 0;
   int TerminalCount = 0;
   int MergedCount = 0;
   double CutTotal = 0.0;
@@ -229,6 +246,10 @@ private:
   // sets of those that joined (union-find parents).
   std::vector<int> Parts;
   std::vector<int> PartSets;
+  // While small regions join: per region its area and perimeter (made once,
+  // then again only for the regions that joined others).
+  std::vector<double> RegionArea;
+  std::vector<double> RegionPerimeter;
   // Per edge: a cut edge of a small region that joined a neighbour and lost
   // curve length by it (Pockets, made by each plan), and the edges the next
   // plan's cuts avoid (those of the earlier plans).
