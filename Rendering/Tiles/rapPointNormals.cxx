@@ -1,5 +1,7 @@
 #include "rapPointNormals.h"
 
+#include "rapArrayRanges.h"
+
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -48,14 +50,16 @@ std::vector<Eigen::Vector3d> UnitPointNormals(vtkPolyData* mesh, bool useGiven)
   {
     return unit;
   }
-  for (size_t i = 0; i < unit.size(); ++i)
-  {
-    Eigen::Vector3d v;
-    normals->GetTuple(static_cast<vtkIdType>(i), v.data());
-    const double length = v.norm();
-    unit[i] = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(v / length)
-                                                    : Eigen::Vector3d::Zero();
-  }
+  rap::DispatchArray(normals, [&unit](auto* typed) {
+    size_t i = 0;
+    for (const auto n : vtk::DataArrayTupleRange<3>(typed))
+    {
+      const Eigen::Vector3d v(n[0], n[1], n[2]);
+      const double length = v.norm();
+      unit[i++] = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(v / length)
+                                                        : Eigen::Vector3d::Zero();
+    }
+  });
   return unit;
 }
 }
