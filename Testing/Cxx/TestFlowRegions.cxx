@@ -3,6 +3,7 @@
 // boundary, for line and cross fields; the cuts that continue open curves
 // follow the field.
 #include "rapFlowRegions.h"
+#include "rapMath.h"
 #include "rapOrientedTiling.h"
 #include "rapStreamline.h"
 #include "rapTestMeshes.h"
@@ -22,7 +23,7 @@ using namespace rap::test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = rap::Pi;
 using Field = std::function<Vec3(const Vec3&)>;
 
 std::vector<Vec3> VertexField(const SurfaceMesh& mesh, const Field& field)
