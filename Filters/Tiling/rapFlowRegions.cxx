@@ -1250,6 +1250,51 @@ struct CutPlanning
   std::vector<std::unique_ptr<RouteScratch>> Scratch;
 };
 
+namespace {
+// Each edge's cost once (the search meets an edge from both ends, the
+// bridges once more); again only where the edges avoided grew, and the
+// routes whose searches read those go.
+void UpdateEdgeCosts(const SurfaceMesh& mesh,
+  const BigVector<char>& avoid,
+  const ParallelFor& parallelFor,
+  CutPlanning& planning)
+{
+  const int ne = mesh.NumberOfEdges();
+  const CutCost& cost = planning.Cost;
+  std::vector<double>& edgeCost = planning.EdgeCost;
+  if (edgeCost.empty())
+  {
+    edgeCost.resize(ne);
+    parallelFor(ne, [&](int first, int last) {
+      for (int e = first; e < last; ++e)
+      {
+        edgeCost[e] = cost(e);
+      }
+    });
+    planning.Costed.assign(ne, 0);
+  }
+  std::vector<char> dear(mesh.NumberOfVertices(), 0);
+  bool grew = false;
+  for (int e = 0; e < ne && cost.Avoid; ++e)
+  {
+    if (avoid[e] && !planning.Costed[e])
+    {
+      planning.Costed[e] = 1;
+      edgeCost[e] = cost(e);
+      const int h = mesh.EdgeHalfEdgeOf(e);
+      dear[mesh.From(h)] = dear[mesh.To(h)] = 1;
+      grew = true;
+    }
+  }
+  for (auto it = planning.Routes.begin(); grew && it != planning.Routes.end();)
+  {
+    const std::vector<int>& read = it->second.Read;
+    bool stale = std::any_of(read.begin(), read.end(), [&](int v) { return dear[v]; });
+    it = stale ? planning.Routes.erase(it) : std::next(it);
+  }
+}
+}
+
 void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   const std::vector<Vec3>& field,
   const std::vector<signed char>& curveEdges,
@@ -1296,40 +1341,8 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   const SpokeTable& spokes = *planning.Spokes;
   CutCost& cost = planning.Cost;
   cost.Avoid = this->Avoid.empty() ? nullptr : &this->Avoid;
-  // Each edge's cost once (the search meets an edge from both ends, the
-  // bridges once more); again only where the edges avoided grew, and the
-  // routes that read those go.
-  std::vector<double>& edgeCost = planning.EdgeCost;
-  if (edgeCost.empty())
-  {
-    edgeCost.resize(ne);
-    parallelFor(ne, [&](int first, int last) {
-      for (int e = first; e < last; ++e)
-      {
-        edgeCost[e] = cost(e);
-      }
-    });
-    planning.Costed.assign(ne, 0);
-  }
-  std::vector<char> dear(mesh.NumberOfVertices(), 0);
-  bool grew = false;
-  for (int e = 0; e < ne && cost.Avoid; ++e)
-  {
-    if (this->Avoid[e] && !planning.Costed[e])
-    {
-      planning.Costed[e] = 1;
-      edgeCost[e] = cost(e);
-      const int h = mesh.EdgeHalfEdgeOf(e);
-      dear[mesh.From(h)] = dear[mesh.To(h)] = 1;
-      grew = true;
-    }
-  }
-  for (auto it = planning.Routes.begin(); grew && it != planning.Routes.end();)
-  {
-    const std::vector<int>& read = it->second.Read;
-    bool stale = std::any_of(read.begin(), read.end(), [&](int v) { return dear[v]; });
-    it = stale ? planning.Routes.erase(it) : std::next(it);
-  }
+  UpdateEdgeCosts(mesh, this->Avoid, parallelFor, planning);
+  const std::vector<double>& edgeCost = planning.EdgeCost;
   EdgeDijkstra& cells = planning.Cells;
   UnionFind components(mesh.NumberOfVertices() + 1);
   std::vector<char> holdsEnd;
@@ -1777,18 +1790,9 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     {
       curve += t == delta ? 0.0 : kept[t];
     }
-    for (int f : faces[s])
+    if (curve > 0.0)
     {
-      for (int k = 0; k < 3 && curve > 0.0; ++k)
-      {
-        const int h = 3 * f + k;
-        const int t = mesh.Twin(h);
-        if (t >= 0 && this->Wanted[t] >= 0 && !this->OnCurve[mesh.EdgeOf(h)] &&
-            this->Regions[SurfaceMesh::FaceOf(t)] != s)
-        {
-          this->Pockets[mesh.EdgeOf(h)] = 1;
-        }
-      }
+      this->MarkPocket(mesh, s, faces[s]);
     }
     // The joined region's part goes with its neighbour's from now on.
     const int a = this->PartOf(faces[s][0]), b = this->PartOf(first[best / this->N]);
@@ -1803,6 +1807,23 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     this->JoinTurnedRegions(mesh, turned, faces);
   }
   return merged;
+}
+
+void FlowRegions::MarkPocket(const SurfaceMesh& mesh, int region, const std::vector<int>& faces)
+{
+  for (int f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int h = 3 * f + k;
+      const int t = mesh.Twin(h);
+      if (t >= 0 && this->Wanted[t] >= 0 && !this->OnCurve[mesh.EdgeOf(h)] &&
+          this->Regions[SurfaceMesh::FaceOf(t)] != region)
+      {
+        this->Pockets[mesh.EdgeOf(h)] = 1;
+      }
+    }
+  }
 }
 
 void FlowRegions::JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<int>& turned,
