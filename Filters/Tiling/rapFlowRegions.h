@@ -203,7 +203,9 @@ private:
    */
   void JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<int>& turned,
     const std::vector<std::vector<int>>& faces);
-  /** The cut edges of a small region that joined a neighbour (Pockets): what the next plan avoids.
+  /**
+   * The cut edges of a small region that joined a neighbour (Pockets): what
+   * the next plan avoids.
    */
   void MarkPocket(const SurfaceMesh& mesh, int region, const std::vector<int>& faces);
   /**
