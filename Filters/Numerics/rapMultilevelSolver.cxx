@@ -528,6 +528,37 @@ Matrix GalerkinProduct(const Matrix& r, const RowView& a, const Matrix& p)
   return c;
 }
 
+// Rows 0 to rows - 1 of ForwardSweepWithResidual on rows sorted by column
+// (lowerEnd: where each row's entries left of the diagonal end): the whole
+// matrix's sweep, and the stored first half of a mirrored one.
+inline void SweepSortedRows(int rows,
+  const int* outer,
+  const int* inner,
+  const Complex* value,
+  const BigVector<int>& lowerEnd,
+  const Eigen::VectorXd& inverseDiagonal,
+  const Vector& b,
+  Complex* xs,
+  Complex* rs)
+{
+  for (int i = 0; i < rows; ++i)
+  {
+    const int end = lowerEnd[i];
+    Complex s = b[i];
+    for (int p = outer[i]; p < end; ++p)
+    {
+      s -= value[p] * xs[inner[p]];
+    }
+    const Complex xi = s * inverseDiagonal[i];
+    xs[i] = xi;
+    rs[i] = 0.0;
+    for (int p = outer[i]; p < end; ++p)
+    {
+      rs[inner[p]] -= std::conj(value[p]) * xi;
+    }
+  }
+}
+
 /**
  * Forward Gauss-Seidel sweep from x = 0, and the residual r = b - A x after it
  * in the same pass. After row i's update, b_i - sum_{j <= i} a_ij x_j = 0, so
@@ -574,22 +605,7 @@ void ForwardSweepWithResidual(const Matrix& a,
     return;
   }
   // The same entries in the same order, without a test per entry.
-  for (int i = 0; i < n; ++i)
-  {
-    const int end = lowerEnd[i];
-    Complex s = b[i];
-    for (int p = outer[i]; p < end; ++p)
-    {
-      s -= value[p] * xs[inner[p]];
-    }
-    const Complex xi = s * inverseDiagonal[i];
-    xs[i] = xi;
-    rs[i] = 0.0;
-    for (int p = outer[i]; p < end; ++p)
-    {
-      rs[inner[p]] -= std::conj(value[p]) * xi;
-    }
-  }
+  SweepSortedRows(n, outer, inner, value, lowerEnd, inverseDiagonal, b, xs, rs);
 }
 
 // Where each row's entries left of the diagonal end, or empty when a row is
@@ -657,22 +673,7 @@ void ForwardSweepMirrored(const RowView& a,
   const int* split = a.Split;
   Complex* xs = x.data();
   Complex* rs = r.data();
-  for (int i = 0; i < h; ++i)
-  {
-    const int end = lowerEnd[i];
-    Complex s = b[i];
-    for (int p = outer[i]; p < end; ++p)
-    {
-      s -= value[p] * xs[inner[p]];
-    }
-    const Complex xi = s * inverseDiagonal[i];
-    xs[i] = xi;
-    rs[i] = 0.0;
-    for (int p = outer[i]; p < end; ++p)
-    {
-      rs[inner[p]] -= std::conj(value[p]) * xi;
-    }
-  }
+  SweepSortedRows(h, outer, inner, value, lowerEnd, inverseDiagonal, b, xs, rs);
   for (int k = 0; k < h; ++k)
   {
     const int i = k + h;
