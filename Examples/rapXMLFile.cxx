@@ -121,6 +121,23 @@ std::string CheckHeader(const Bytes& data, std::uint64_t from, int word, bool bi
     return "its header declares " + std::to_string(blocks) + " compressed blocks, more than the " +
       std::to_string(left) + " bytes after it can describe";
   }
+  // VTK's parser finds a block by dividing by the block size once the sizes
+  // add up to any data (an arithmetic exception, found by fuzzing), and
+  // takes the last block's size as it comes.
+  if (blocks > 0 && blockSize == 0)
+  {
+    return "its header declares " + std::to_string(blocks) + " compressed blocks of 0 bytes";
+  }
+  if (blocks == 0 && lastSize != 0)
+  {
+    return "its header declares a last block of " + std::to_string(lastSize) +
+           " bytes but no blocks";
+  }
+  if (lastSize > blockSize)
+  {
+    return "its header declares a last block of " + std::to_string(lastSize) +
+           " bytes, larger than its blocks (" + std::to_string(blockSize) + " bytes)";
+  }
   if (blockSize > kLargestBlock || lastSize > kLargestBlock)
   {
     return "its header declares blocks of " + std::to_string(std::max(blockSize, lastSize)) +

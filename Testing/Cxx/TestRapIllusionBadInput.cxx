@@ -284,7 +284,8 @@ TEST_F(RapIllusionBadInput, CompressedBlocksLargerThanTheFileAreRefused)
 {
   // VTK's XML parser allocates each compressed block as the array's header
   // says: one damaged word of a 64-bit header asked for a terabyte
-  // (std::bad_alloc, the program aborted), of a 32-bit one for gigabytes.
+  // (std::bad_alloc, the program aborted), of a 32-bit one for gigabytes;
+  // and it divides by the block size.
   struct Damage
   {
     const char* Header;
@@ -297,6 +298,13 @@ TEST_F(RapIllusionBadInput, CompressedBlocksLargerThanTheFileAreRefused)
     { "UInt32", 3, 2431454014u, "compressed bytes, but the file holds" },
     { "UInt64", 1, std::uint64_t(1) << 33, "(more than 1 GiB)" },
     { "UInt32", 0, 4000000000u, "compressed blocks, more than the" },
+    // Block sizes that do not add up: VTK's parser divides by the block
+    // size (SIGFPE, found by fuzzing). The flower's points have 3 blocks of
+    // 32768 bytes, the last of 31256.
+    { "UInt32", 1, 0, "compressed blocks of 0 bytes" },
+    { "UInt64", 1, 0, "compressed blocks of 0 bytes" },
+    { "UInt32", 0, 0, "bytes but no blocks" },
+    { "UInt32", 2, 40000, "larger than its blocks (32768 bytes)" },
   };
   for (const Damage& d : cases)
   {
