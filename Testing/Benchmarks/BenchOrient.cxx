@@ -5,7 +5,9 @@
 // its continuation; --curves K for another number). Not a test: it prints,
 // it never fails on time.
 //
-//   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex counts...]
+//   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex
+//   counts...] bench-orient --shape scanned-organic [--repeat 3] [--reuse]
+//   [vertex count]
 //
 // --only runs just that filter, once per size, and prints its time, its CPU
 // time (user and system, all threads: steadier than wall time on a shared
@@ -28,18 +30,33 @@
 // angle (degrees) between grad u and the field, median period / RAP size,
 // percent singular faces. Last, the process's peak resident memory so far
 // (MiB; peaks only grow, so give one size per run to measure one size's).
+//
+// --shape NAME (one of rap::test::ShapeName's, e.g. scanned-organic; 100000
+// vertices unless a count is given) times vtkRAPOrient on that generated
+// shape as the default chain gives it the field: its crest lines, the line
+// field vtkTensorFieldPropagate makes from them, the default RAP size. It
+// prints the medians of each of vtkRAPOrient's steps (GetStepSeconds) over
+// --repeat updates of a fresh filter, and the whole update; with --reuse one
+// filter with ReuseMesh on is updated alternately without the first crest
+// line and with all of them (a curve edit, the mesh kept), and the updates
+// after the first are timed. Only the filter's public API is used, so the
+// same program can time another build's library (LD_LIBRARY_PATH).
 #include "rapMath.h"
 #include "rapOrientedTiling.h"
-#include "vtkFlowAdjust.h"
 #include "rapPolyData.h"
 #include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
+#include "rapTestShapes.h"
 #include "rapTilingChecks.h"
+#include "vtkFlowAdjust.h"
 #include "vtkRAPOrient.h"
 #include "vtkTensorFieldPropagate.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCrestLines.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
@@ -169,6 +186,94 @@ double ConnectedComponentsSeconds()
   cv::connectedComponents(mask, labels, 8, CV_32S);
   return Seconds(start);
 }
+
+// The curves without their first line (the same points and arrays).
+vtkSmartPointer<vtkPolyData> WithoutFirstLine(vtkPolyData* curves)
+{
+  vtkNew<vtkCellArray> fewer;
+  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (it->GoToFirstCell(), it->GoToNextCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    fewer->InsertNextCell(n, ids);
+  }
+  auto before = vtkSmartPointer<vtkPolyData>::New();
+  before->SetPoints(curves->GetPoints());
+  before->GetPointData()->ShallowCopy(curves->GetPointData());
+  before->SetLines(fewer);
+  return before;
+}
+
+// --shape: vtkRAPOrient's steps on a generated shape with the chain's field.
+int ShapeOrient(const std::string& name, long vertices, int repeat, bool reuse)
+{
+  const std::vector<test::Shape>& shapes = test::AllShapes();
+  const auto shape = std::find_if(
+    shapes.begin(), shapes.end(), [&](test::Shape s) { return name == test::ShapeName(s); });
+  if (shape == shapes.end())
+  {
+    std::fprintf(stderr, "bench-orient: no shape '%s'\n", name.c_str());
+    return 2;
+  }
+  vtkSmartPointer<vtkPolyData> mesh = test::MakeShape(*shape, static_cast<int>(vertices));
+  vtkNew<vtkCrestLines> crest;
+  crest->SetInputData(mesh);
+  crest->Update();
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(mesh);
+  propagate->SetCurvesConnection(crest->GetOutputPort());
+  propagate->Update();
+  vtkPolyData* curves = crest->GetOutput();
+  vtkPolyData* field = propagate->GetOutput();
+  const vtkSmartPointer<vtkPolyData> fewer = WithoutFirstLine(curves);
+  std::printf("%s, %lld vertices, %lld crest lines; vtkRAPOrient %s, medians "
+              "of %d updates, "
+              "seconds\n",
+    name.c_str(),
+    static_cast<long long>(field->GetNumberOfPoints()),
+    static_cast<long long>(curves->GetNumberOfLines()),
+    reuse ? "with its mesh kept, a crest line removed or put back" : "fresh",
+    repeat);
+  const int steps = vtkRAPOrient::GetNumberOfSteps();
+  std::vector<std::vector<double>> stepTimes(steps);
+  std::vector<double> totals;
+  vtkNew<vtkRAPOrient> kept;
+  kept->ReuseMeshOn();
+  for (int r = 0; r < repeat + (reuse ? 1 : 0); ++r)
+  {
+    vtkNew<vtkRAPOrient> fresh;
+    vtkRAPOrient* orient = reuse ? kept.Get() : fresh.Get();
+    orient->SetInputData(field);
+    orient->SetCurvesData(reuse && r % 2 == 0 ? fewer.Get() : curves);
+    const auto start = std::chrono::steady_clock::now();
+    orient->Update();
+    const double seconds = Seconds(start);
+    if (orient->GetOutput()->GetNumberOfPoints() != field->GetNumberOfPoints())
+    {
+      std::fprintf(stderr, "bench-orient: vtkRAPOrient failed\n");
+      return 1;
+    }
+    if (reuse && r == 0)
+    {
+      continue; // the first update builds the kept mesh
+    }
+    totals.push_back(seconds);
+    for (int i = 0; i < steps; ++i)
+    {
+      stepTimes[i].push_back(orient->GetStepSeconds(i));
+    }
+  }
+  for (int i = 0; i < steps; ++i)
+  {
+    std::printf("%s %.3f; ", vtkRAPOrient::GetStepName(i), Median(stepTimes[i]));
+  }
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("update %.3f; peak %.0f MiB\n", Median(totals), usage.ru_maxrss / 1024.0);
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -176,9 +281,20 @@ int main(int argc, char* argv[])
   std::vector<long> sizes;
   int repeat = 3;
   int curveCount = 8;
-  std::string only;
+  std::string only, shapeName;
+  bool reuse = false;
   for (int i = 1; i < argc; ++i)
   {
+    if (std::strcmp(argv[i], "--shape") == 0 && i + 1 < argc)
+    {
+      shapeName = argv[++i];
+      continue;
+    }
+    if (std::strcmp(argv[i], "--reuse") == 0)
+    {
+      reuse = true;
+      continue;
+    }
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc)
     {
       repeat = std::max(1, std::atoi(argv[++i]));
@@ -199,10 +315,17 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(
-        stderr, "usage: bench-orient [--repeat 3] [--curves 8] [--only orient|propagate|flow] [vertex counts...]\n");
+      std::fprintf(stderr,
+        "usage: bench-orient [--repeat 3] [--curves 8] "
+        "[--only orient|propagate|flow] [vertex "
+        "counts...]\n       bench-orient --shape NAME "
+        "[--repeat 3] [--reuse] [vertex count]\n");
       return 2;
     }
+  }
+  if (!shapeName.empty())
+  {
+    return ShapeOrient(shapeName, sizes.empty() ? 100000 : sizes[0], repeat, reuse);
   }
   if (sizes.empty())
   {
