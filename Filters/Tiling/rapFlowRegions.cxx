@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -627,6 +628,7 @@ struct RouteScratch
 {
   explicit RouteScratch(int vertices)
     : Local(vertices, -1)
+    , CostAt(vertices, -1)
   {
   }
   std::vector<int> Local;
@@ -646,6 +648,42 @@ struct RouteScratch
   std::vector<Vec3> SpokeDirection;
   std::vector<double> SpokeLength;
   std::vector<char> Known; // per searched vertex
+  // Edge costs made by the searches since ForgetCosts, per state and spoke:
+  // the cost of leaving vertex v, reached along its spoke back (-1: a
+  // start), by its spoke k is a function of (v, back, k) alone (the edge's
+  // direction, the previous edge's and the cost's tables), so a route that
+  // is searched again around its first route (and the other routes of the
+  // same plan) meets the same values. Per mesh vertex its row block in Costs
+  // (-1: none); NaN: not made yet.
+  std::vector<int> CostAt;
+  std::vector<int> CostVertices;
+  std::vector<double> Costs;
+
+  // The costs of vertex v's spokes k when reached along spoke back.
+  double* CostRow(const SurfaceMesh& mesh, int v, int back)
+  {
+    const int spokes = mesh.NumberOfSpokes(v);
+    int at = this->CostAt[v];
+    if (at < 0)
+    {
+      at = static_cast<int>(this->Costs.size());
+      this->CostAt[v] = at;
+      this->CostVertices.push_back(v);
+      this->Costs.resize(this->Costs.size() + static_cast<size_t>(spokes + 1) * spokes,
+        std::numeric_limits<double>::quiet_NaN());
+    }
+    return this->Costs.data() + at + static_cast<size_t>(back + 1) * spokes;
+  }
+  // For another cost (a plan with other edges avoided), or to bound memory.
+  void ForgetCosts()
+  {
+    for (int v : this->CostVertices)
+    {
+      this->CostAt[v] = -1;
+    }
+    this->CostVertices.clear();
+    this->Costs.clear();
+  }
 
   // The searched vertices (the path and eight rings of neighbours around
   // it) and their state slots. States: (vertex, the edge it was reached by);
@@ -804,6 +842,10 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       const int from = mesh.From(h) == s.Vertex ? mesh.To(h) : mesh.From(h);
       previousDirection = (mesh.Point(s.Vertex) - mesh.Point(from)).normalized();
     }
+    // The state's slot fixes its previous direction but where it was not
+    // reached along a spoke of its own: no remembered costs there.
+    double* known =
+      s.Edge < 0 || s.Slot >= first ? scratch.CostRow(mesh, s.Vertex, s.Slot - first) : nullptr;
     const int of0 = of[s.Vertex];
     for (int k = 0; k < count; ++k)
     {
@@ -821,13 +863,21 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       {
         continue;
       }
-      const int e = spokes.Edge(s.Vertex, k);
-      const Vec3& d = spokeDirection[k];
-      const Vec3 mean = (previousDirection + d).normalized();
-      const double c =
-        of0 == of[w]
+      double c = known ? known[k] : std::numeric_limits<double>::quiet_NaN();
+      if (std::isnan(c))
+      {
+        const int e = spokes.Edge(s.Vertex, k);
+        const Vec3& d = spokeDirection[k];
+        const Vec3 mean = (previousDirection + d).normalized();
+        c = of0 == of[w]
           ? 0.0
           : cost.OfLength(e, s.Vertex, w, spokeLength[k], mean.allFinite() ? mean : d, false);
+        if (known)
+        {
+          known[k] = c;
+        }
+      }
+      const int e = spokes.Edge(s.Vertex, k);
       push(w, spokes.BackIndex(s.Vertex, k), e, top.second, s.Cost + c);
     }
   }
@@ -1148,6 +1198,10 @@ struct KnownRoute
 // two super-nodes; searched: per bridge the paths it routed with a search,
 // each with its route and the vertices the search read; pool: the scratch
 // (kept for the next plan's routes).
+// The most edge costs a route scratch keeps between the routes of one plan
+// (8 MiB: a corridor takes a few thousand).
+constexpr size_t kRememberedCosts = size_t(1) << 20;
+
 std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const CutCost& cost,
@@ -1179,8 +1233,13 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
     {
       scratch.reset(new RouteScratch(mesh.NumberOfVertices()));
     }
+    scratch->ForgetCosts(); // an earlier plan's, with other edges avoided
     for (int r = first; r < last; ++r)
     {
+      if (scratch->Costs.size() > kRememberedCosts)
+      {
+        scratch->ForgetCosts();
+      }
       std::vector<int> input = BridgePath(mesh, cells, chosen[r]);
       const int a = nodes.Of[input.front()], b = nodes.Of[input.back()];
       ends[r] = { a, b };
