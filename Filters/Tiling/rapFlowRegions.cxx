@@ -519,7 +519,7 @@ struct CutCost
   // The same, for edge e from i to j (either way) of the given length.
   double OfLength(int e, int i, int j, double length, const Vec3& dir, bool squared) const
   {
-    if ((!this->Curves->empty() && (*this->Curves)[e]) || (this->Avoid && (*this->Avoid)[e]))
+    if (this->Dear(e))
     {
       return length * this->CurveWeight;
     }
@@ -537,6 +537,12 @@ struct CutCost
           std::min(1.0, end / this->CurveClearance);
     }
     return length * factor;
+  }
+  // Edge e costs CurveWeight per unit length in any direction: a curve
+  // edge, or one the plan avoids.
+  bool Dear(int e) const
+  {
+    return (!this->Curves->empty() && (*this->Curves)[e]) || (this->Avoid && (*this->Avoid)[e]);
   }
   double operator()(int e) const
   {
@@ -650,11 +656,12 @@ struct RouteScratch
   std::vector<char> Known; // per searched vertex
   // Edge costs made by the searches since ForgetCosts, per state and spoke:
   // the cost of leaving vertex v, reached along its spoke back (-1: a
-  // start), by its spoke k is a function of (v, back, k) alone (the edge's
-  // direction, the previous edge's and the cost's tables), so a route that
-  // is searched again around its first route (and the other routes of the
-  // same plan) meets the same values. Per mesh vertex its row block in Costs
-  // (-1: none); NaN: not made yet.
+  // start), by its spoke k off the Dear edges is a function of (v, back, k)
+  // alone (the edge's direction, the previous edge's and the cost's tables,
+  // the same in every plan), so a route that is searched again around its
+  // first route, the other routes and the next plans' routes meet the same
+  // values. Per mesh vertex its row block in Costs (-1: none); NaN: not
+  // made yet.
   std::vector<int> CostAt;
   std::vector<int> CostVertices;
   std::vector<double> Costs;
@@ -674,7 +681,7 @@ struct RouteScratch
     }
     return this->Costs.data() + at + static_cast<size_t>(back + 1) * spokes;
   }
-  // For another cost (a plan with other edges avoided), or to bound memory.
+  // To bound the memory (kRememberedCosts).
   void ForgetCosts()
   {
     for (int v : this->CostVertices)
@@ -863,21 +870,28 @@ std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
       {
         continue;
       }
-      double c = known ? known[k] : std::numeric_limits<double>::quiet_NaN();
-      if (std::isnan(c))
+      // cost.OfLength(e, s.Vertex, w, ...): what it gives a Dear edge, or
+      // the remembered cost.
+      const int e = spokes.Edge(s.Vertex, k);
+      double c = 0.0;
+      if (of0 != of[w] && cost.Dear(e))
       {
-        const int e = spokes.Edge(s.Vertex, k);
-        const Vec3& d = spokeDirection[k];
-        const Vec3 mean = (previousDirection + d).normalized();
-        c = of0 == of[w]
-          ? 0.0
-          : cost.OfLength(e, s.Vertex, w, spokeLength[k], mean.allFinite() ? mean : d, false);
-        if (known)
+        c = spokeLength[k] * cost.CurveWeight;
+      }
+      else if (of0 != of[w])
+      {
+        c = known ? known[k] : std::numeric_limits<double>::quiet_NaN();
+        if (std::isnan(c))
         {
-          known[k] = c;
+          const Vec3& d = spokeDirection[k];
+          const Vec3 mean = (previousDirection + d).normalized();
+          c = cost.OfLength(e, s.Vertex, w, spokeLength[k], mean.allFinite() ? mean : d, false);
+          if (known)
+          {
+            known[k] = c;
+          }
         }
       }
-      const int e = spokes.Edge(s.Vertex, k);
       push(w, spokes.BackIndex(s.Vertex, k), e, top.second, s.Cost + c);
     }
   }
@@ -1187,6 +1201,10 @@ struct KnownRoute
   double Cost = HUGE_VAL;
 };
 
+// The most edge costs a route scratch keeps between routes (8 MiB; a
+// corridor takes a few thousand): past that it starts again.
+constexpr size_t kRememberedCosts = size_t(1) << 20;
+
 // Each chosen bridge with the shortest paths behind it joins two terminals
 // (or one and the boundary), routed again with the turn-aware cost until it
 // settles (the first route may lie further off than one corridor). The
@@ -1198,10 +1216,6 @@ struct KnownRoute
 // two super-nodes; searched: per bridge the paths it routed with a search,
 // each with its route and the vertices the search read; pool: the scratch
 // (kept for the next plan's routes).
-// The most edge costs a route scratch keeps between the routes of one plan
-// (8 MiB: a corridor takes a few thousand).
-constexpr size_t kRememberedCosts = size_t(1) << 20;
-
 std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const CutCost& cost,
@@ -1233,7 +1247,6 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
     {
       scratch.reset(new RouteScratch(mesh.NumberOfVertices()));
     }
-    scratch->ForgetCosts(); // an earlier plan's, with other edges avoided
     for (int r = first; r < last; ++r)
     {
       if (scratch->Costs.size() > kRememberedCosts)
