@@ -5,9 +5,8 @@
 // its continuation; --curves K for another number). Not a test: it prints,
 // it never fails on time.
 //
-//   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate] [vertex
-//   counts...] bench-orient --shape scanned-organic [--repeat 3] [--reuse]
-//   [vertex count]
+//   bench-orient [--repeat 3] [--curves 8] [--only orient|propagate|flow] [vertex counts...]
+//   bench-orient --shape scanned-organic [--repeat 3] [--reuse] [vertex count]
 //
 // --only runs just that filter, once per size, and prints its time, its CPU
 // time (user and system, all threads: steadier than wall time on a shared
@@ -274,55 +273,73 @@ int ShapeOrient(const std::string& name, long vertices, int repeat, bool reuse)
   std::printf("update %.3f; peak %.0f MiB\n", Median(totals), usage.ru_maxrss / 1024.0);
   return 0;
 }
-}
 
-int main(int argc, char* argv[])
+// The command line (see the header); false after printing the usage.
+struct Arguments
 {
-  std::vector<long> sizes;
-  int repeat = 3;
-  int curveCount = 8;
-  std::string only, shapeName;
-  bool reuse = false;
+  std::vector<long> Sizes;
+  int Repeat = 3;
+  int CurveCount = 8;
+  std::string Only, ShapeName;
+  bool Reuse = false;
+};
+
+bool ParseArguments(int argc, char* argv[], Arguments& args)
+{
   for (int i = 1; i < argc; ++i)
   {
     if (std::strcmp(argv[i], "--shape") == 0 && i + 1 < argc)
     {
-      shapeName = argv[++i];
-      continue;
+      args.ShapeName = argv[++i];
     }
-    if (std::strcmp(argv[i], "--reuse") == 0)
+    else if (std::strcmp(argv[i], "--reuse") == 0)
     {
-      reuse = true;
-      continue;
+      args.Reuse = true;
     }
-    if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc)
+    else if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc)
     {
-      repeat = std::max(1, std::atoi(argv[++i]));
+      args.Repeat = std::max(1, std::atoi(argv[++i]));
     }
     else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc &&
       (std::strcmp(argv[i + 1], "orient") == 0 || std::strcmp(argv[i + 1], "propagate") == 0 ||
         std::strcmp(argv[i + 1], "flow") == 0))
     {
-      only = argv[++i];
+      args.Only = argv[++i];
     }
     else if (std::strcmp(argv[i], "--curves") == 0 && i + 1 < argc)
     {
-      curveCount = std::max(0, std::atoi(argv[++i]));
+      args.CurveCount = std::max(0, std::atoi(argv[++i]));
     }
     else if (std::atol(argv[i]) > 0)
     {
-      sizes.push_back(std::atol(argv[i]));
+      args.Sizes.push_back(std::atol(argv[i]));
     }
     else
     {
       std::fprintf(stderr,
-        "usage: bench-orient [--repeat 3] [--curves 8] "
-        "[--only orient|propagate|flow] [vertex "
-        "counts...]\n       bench-orient --shape NAME "
-        "[--repeat 3] [--reuse] [vertex count]\n");
-      return 2;
+        "usage: bench-orient [--repeat 3] [--curves 8] [--only orient|propagate|flow] "
+        "[vertex counts...]\n"
+        "       bench-orient --shape NAME [--repeat 3] [--reuse] [vertex count]\n");
+      return false;
     }
   }
+  return true;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Arguments args;
+  if (!ParseArguments(argc, argv, args))
+  {
+    return 2;
+  }
+  std::vector<long>& sizes = args.Sizes;
+  const int repeat = args.Repeat;
+  const int curveCount = args.CurveCount;
+  const std::string& only = args.Only;
+  const std::string& shapeName = args.ShapeName;
+  const bool reuse = args.Reuse;
   if (!shapeName.empty())
   {
     return ShapeOrient(shapeName, sizes.empty() ? 100000 : sizes[0], repeat, reuse);
