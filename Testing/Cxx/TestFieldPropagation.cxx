@@ -28,19 +28,6 @@ constexpr double kDegree = kPi / 180.0;
 using Complex = std::complex<double>;
 using Solver = FieldPropagation::Solver;
 
-int NearestVertex(const SurfaceMesh& mesh, const Vec3& p)
-{
-  int best = 0;
-  for (int v = 1; v < mesh.NumberOfVertices(); ++v)
-  {
-    if ((mesh.Point(v) - p).squaredNorm() < (mesh.Point(best) - p).squaredNorm())
-    {
-      best = v;
-    }
-  }
-  return best;
-}
-
 // Rasterise a parametric curve: samples every `step` in t, each at its
 // nearest vertex with the curve's tangent (what vtkTensorFieldPropagate does
 // with snapped polylines).

@@ -446,6 +446,19 @@ void FlipOrientation(MeshData& mesh)
   }
 }
 
+int NearestVertex(const SurfaceMesh& mesh, const Vec3& p)
+{
+  int best = 0;
+  for (int v = 1; v < mesh.NumberOfVertices(); ++v)
+  {
+    if ((mesh.Point(v) - p).squaredNorm() < (mesh.Point(best) - p).squaredNorm())
+    {
+      best = v;
+    }
+  }
+  return best;
+}
+
 void Transform(MeshData& mesh, const Eigen::Matrix3d& rotation, const Vec3& translation)
 {
   for (Vec3& p : mesh.Points)

@@ -90,6 +90,10 @@ void AddNoise(MeshData& mesh, double sigma, unsigned seed = 1);
 /** Reverse every triangle (outward normals become inward). */
 void FlipOrientation(MeshData& mesh);
 
+/** The vertex of mesh nearest to p (the first of equally near ones), by brute
+ * force. */
+int NearestVertex(const SurfaceMesh& mesh, const Vec3& p);
+
 } // namespace test
 } // namespace rap
 
