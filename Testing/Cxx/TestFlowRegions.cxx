@@ -153,6 +153,90 @@ FlowRegions::Options Tiles(double tile)
 }
 
 const Field kAlongX = [](const Vec3&) { return Vec3(1.0, 0.0, 0.0); };
+
+// flow.Compute with field's directions on the faces and at the vertices.
+bool ComputeWithField(FlowRegions& flow, const SurfaceMesh& mesh, const Field& field,
+  const std::vector<char>& holes, const std::vector<signed char>& curves,
+  const FlowRegions::Options& options, std::string& error,
+  const ParallelFor& parallelFor = SequentialFor)
+{
+  return flow.Compute(mesh, FaceField(mesh, field), holes, VertexField(mesh, field), curves,
+    options, error, parallelFor);
+}
+
+// The curve edges between faces on different sides: side(the sum of a face's
+// corners) differs across them (a closed mesh: every edge has two faces).
+std::vector<signed char> CurvesBetweenSides(
+  const SurfaceMesh& mesh, const std::function<int(const Vec3&)>& side)
+{
+  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
+    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
+    curves[e] = side(mesh.Point(a[0]) + mesh.Point(a[1]) + mesh.Point(a[2])) !=
+        side(mesh.Point(b[0]) + mesh.Point(b[1]) + mesh.Point(b[2]))
+      ? 1
+      : 0;
+  }
+  return curves;
+}
+
+// The faces at a sphere's poles (|z| > 0.99 at their first corner), where
+// the latitudes turn too fast to tile.
+std::vector<char> PoleHoles(const SurfaceMesh& mesh)
+{
+  std::vector<char> holes(mesh.NumberOfFaces(), 0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    holes[f] = std::abs(mesh.Point(mesh.Face(f)[0]).z()) > 0.99;
+  }
+  return holes;
+}
+
+// A PlaneGrid(n) whose curves run along its rows and columns, with the
+// field along x.
+struct GridCase
+{
+  explicit GridCase(int n)
+    : N(n)
+    , Mesh(PlaneGrid(n).Build())
+  {
+  }
+
+  // The curve along row j from column i0 to column i1.
+  void AddRow(int i0, int i1, int j)
+  {
+    std::vector<int> path;
+    for (int i = i0; i <= i1; ++i)
+    {
+      path.push_back(GridId(this->N, i, j));
+    }
+    AddCurve(this->Mesh, path, this->Curves);
+  }
+
+  // The curve along column i from row j0 to row j1.
+  void AddColumn(int i, int j0, int j1)
+  {
+    std::vector<int> path;
+    for (int j = j0; j <= j1; ++j)
+    {
+      path.push_back(GridId(this->N, i, j));
+    }
+    AddCurve(this->Mesh, path, this->Curves);
+  }
+
+  bool Compute(FlowRegions& flow, const FlowRegions::Options& options)
+  {
+    return ComputeWithField(flow, this->Mesh, kAlongX, {}, this->Curves, options, this->Error);
+  }
+
+  int N;
+  SurfaceMesh Mesh;
+  std::vector<signed char> Curves;
+  std::string Error;
+};
 }
 
 TEST(FlowRegions, ClosedCurveOnASphere)
@@ -162,17 +246,9 @@ TEST(FlowRegions, ClosedCurveOnASphere)
   const SurfaceMesh mesh = Icosphere(4).Build();
   const Vec3 axis = Vec3(0.03, 0.02, 1.0).normalized();
   const Field latitudes = [axis](const Vec3& p) { return Vec3(axis.cross(p)); };
-  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+  const std::vector<signed char> curves =
+    CurvesBetweenSides(mesh, [](const Vec3& corners) { return corners.z() > 0.0 ? 1 : 0; });
   std::vector<char> holes(mesh.NumberOfFaces(), 0);
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    const int h = mesh.EdgeHalfEdgeOf(e);
-    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
-    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
-    const double za = mesh.Point(a[0]).z() + mesh.Point(a[1]).z() + mesh.Point(a[2]).z();
-    const double zb = mesh.Point(b[0]).z() + mesh.Point(b[1]).z() + mesh.Point(b[2]).z();
-    curves[e] = (za > 0.0) != (zb > 0.0) ? 1 : 0;
-  }
   for (int f = 0; f < mesh.NumberOfFaces(); ++f)
   {
     // The poles, where the field turns too fast to tile.
@@ -183,9 +259,7 @@ TEST(FlowRegions, ClosedCurveOnASphere)
   }
   FlowRegions flow;
   std::string error;
-  ASSERT_TRUE(flow.Compute(mesh, FaceField(mesh, latitudes), holes, VertexField(mesh, latitudes),
-    curves, Tiles(0.1), error))
-    << error;
+  ASSERT_TRUE(ComputeWithField(flow, mesh, latitudes, holes, curves, Tiles(0.1), error)) << error;
   EXPECT_EQ(flow.NumberOfTerminals(), 0);
   EXPECT_TRUE(flow.CutEdges().empty());
   EXPECT_EQ(flow.NumberOfRegions(), 2);
@@ -199,26 +273,16 @@ TEST(FlowRegions, OpenCurveOnAPlaneContinuesAlongTheField)
   // A segment along x in the middle of a plane, the field along x: the
   // motion must turn across the whole segment, so the turn continues from its
   // ends along the field (here: straight on, to the boundary).
-  const int n = 40;
-  const SurfaceMesh mesh = PlaneGrid(n).Build();
-  std::vector<int> path;
-  for (int i = 12; i <= 28; ++i)
-  {
-    path.push_back(GridId(n, i, 20));
-  }
-  std::vector<signed char> curves;
-  AddCurve(mesh, path, curves);
+  GridCase grid(40);
+  grid.AddRow(12, 28, 20);
   FlowRegions flow;
-  std::string error;
-  ASSERT_TRUE(flow.Compute(
-    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, Tiles(0.1), error))
-    << error;
+  ASSERT_TRUE(grid.Compute(flow, Tiles(0.1))) << grid.Error;
   EXPECT_EQ(flow.NumberOfTerminals(), 2);
   EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
-  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_DOUBLE_EQ(OppositeShare(grid.Mesh, flow, grid.Curves), 1.0);
   EXPECT_EQ(flow.NumberOfRegions(), 2);
   // The continuations run on along y = 0.5 to the two sides of the plane.
-  const std::vector<Vec3> points = ContinuationPoints(mesh, flow);
+  const std::vector<Vec3> points = ContinuationPoints(grid.Mesh, flow);
   ASSERT_FALSE(points.empty());
   double xmin = 1.0, xmax = 0.0;
   for (const Vec3& p : points)
@@ -230,7 +294,7 @@ TEST(FlowRegions, OpenCurveOnAPlaneContinuesAlongTheField)
   EXPECT_NEAR(xmin, 0.0, 1e-9);
   EXPECT_NEAR(xmax, 1.0, 1e-9);
   EXPECT_NEAR(flow.CutLength(), 0.6, 1e-9);
-  ExpectContinuousRegions(mesh, flow, curves);
+  ExpectContinuousRegions(grid.Mesh, flow, grid.Curves);
 }
 
 TEST(FlowRegions, ContinuationsFollowAFieldAcrossTheMeshEdges)
@@ -276,9 +340,7 @@ TEST(FlowRegions, ContinuationsFollowAFieldAcrossTheMeshEdges)
   AddCurve(mesh, path, curves);
   FlowRegions flow;
   std::string error;
-  ASSERT_TRUE(flow.Compute(
-    mesh, FaceField(mesh, field), {}, VertexField(mesh, field), curves, Tiles(0.1), error))
-    << error;
+  ASSERT_TRUE(ComputeWithField(flow, mesh, field, {}, curves, Tiles(0.1), error)) << error;
   EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
   const std::vector<Vec3> points = ContinuationPoints(mesh, flow);
   ASSERT_GT(points.size(), 20u);
@@ -340,12 +402,7 @@ TEST(FlowRegions, OpenCurveOnASphereClosesAlongItsLatitude)
   for (int k = 0; k <= 400; ++k)
   {
     const double phi = (2.0 * kPi / 3.0) * k / 400.0;
-    const Vec3 x(r * std::cos(phi), r * std::sin(phi), z);
-    int best = 0;
-    for (int v = 1; v < mesh.NumberOfVertices(); ++v)
-    {
-      best = (mesh.Point(v) - x).squaredNorm() < (mesh.Point(best) - x).squaredNorm() ? v : best;
-    }
+    const int best = NearestVertex(mesh, Vec3(r * std::cos(phi), r * std::sin(phi), z));
     if (path.empty() || path.back() != best)
     {
       // Grid neighbours along the latitude are mesh neighbours on this mesh.
@@ -372,16 +429,10 @@ TEST(FlowRegions, OpenCurveOnASphereClosesAlongItsLatitude)
   }
   std::vector<signed char> curves;
   AddCurve(mesh, path, curves);
-  std::vector<char> holes(mesh.NumberOfFaces(), 0);
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    holes[f] = std::abs(mesh.Point(mesh.Face(f)[0]).z()) > 0.99;
-  }
+  const std::vector<char> holes = PoleHoles(mesh);
   FlowRegions flow;
   std::string error;
-  ASSERT_TRUE(flow.Compute(mesh, FaceField(mesh, latitudes), holes, VertexField(mesh, latitudes),
-    curves, Tiles(0.1), error))
-    << error;
+  ASSERT_TRUE(ComputeWithField(flow, mesh, latitudes, holes, curves, Tiles(0.1), error)) << error;
   EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
   EXPECT_EQ(flow.NumberOfRegions(), 2);
   const std::vector<Vec3> points = ContinuationPoints(mesh, flow);
@@ -400,26 +451,16 @@ TEST(FlowRegions, CurveEndingAtTheBoundary)
 {
   // A segment from the boundary x = 0 to the middle: only its inner end
   // needs a continuation, which runs on along the field to x = 1.
-  const int n = 40;
-  const SurfaceMesh mesh = PlaneGrid(n).Build();
-  std::vector<int> path;
-  for (int i = 0; i <= 20; ++i)
-  {
-    path.push_back(GridId(n, i, 13));
-  }
-  std::vector<signed char> curves;
-  AddCurve(mesh, path, curves);
+  GridCase grid(40);
+  grid.AddRow(0, 20, 13);
   FlowRegions flow;
-  std::string error;
-  ASSERT_TRUE(flow.Compute(
-    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, Tiles(0.1), error))
-    << error;
+  ASSERT_TRUE(grid.Compute(flow, Tiles(0.1))) << grid.Error;
   EXPECT_EQ(flow.NumberOfTerminals(), 1);
-  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_DOUBLE_EQ(OppositeShare(grid.Mesh, flow, grid.Curves), 1.0);
   EXPECT_EQ(flow.NumberOfRegions(), 2);
-  for (const Vec3& p : ContinuationPoints(mesh, flow))
+  for (const Vec3& p : ContinuationPoints(grid.Mesh, flow))
   {
-    EXPECT_NEAR(p.y(), 13.0 / n, 1e-9);
+    EXPECT_NEAR(p.y(), 13.0 / grid.N, 1e-9);
     EXPECT_GE(p.x(), 0.5 - 1e-9);
   }
   EXPECT_NEAR(flow.CutLength(), 0.5, 1e-9);
@@ -430,28 +471,17 @@ TEST(FlowRegions, TwoCrossingOpenCurves)
   // Two segments crossing in a "+" on a plane, with a cross field along the
   // grid (each segment along an arm): a half turn across both, everywhere.
   // The four ends pair up, each continuing along its own arm to the boundary.
-  const int n = 40;
-  const SurfaceMesh mesh = PlaneGrid(n).Build();
-  std::vector<signed char> curves;
-  std::vector<int> horizontal, vertical;
-  for (int k = 10; k <= 30; ++k)
-  {
-    horizontal.push_back(GridId(n, k, 20));
-    vertical.push_back(GridId(n, 20, k));
-  }
-  AddCurve(mesh, horizontal, curves);
-  AddCurve(mesh, vertical, curves);
+  GridCase grid(40);
+  grid.AddRow(10, 30, 20);
+  grid.AddColumn(20, 10, 30);
   FlowRegions::Options options = Tiles(0.1);
   options.Symmetry = 4;
   FlowRegions flow;
-  std::string error;
-  ASSERT_TRUE(flow.Compute(
-    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, options, error))
-    << error;
+  ASSERT_TRUE(grid.Compute(flow, options)) << grid.Error;
   EXPECT_EQ(flow.NumberOfTerminals(), 4); // the crossing has four curve edges: even
-  EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), 1.0);
+  EXPECT_DOUBLE_EQ(OppositeShare(grid.Mesh, flow, grid.Curves), 1.0);
   EXPECT_EQ(flow.NumberOfRegions(), 4);
-  for (const Vec3& p : ContinuationPoints(mesh, flow))
+  for (const Vec3& p : ContinuationPoints(grid.Mesh, flow))
   {
     // On the lines x = 0.5 or y = 0.5, beyond the segments.
     const bool onX = std::abs(p.y() - 0.5) < 1e-9 && std::abs(p.x() - 0.5) >= 0.25 - 1e-9;
@@ -465,23 +495,15 @@ TEST(FlowRegions, CrossFieldQuarterTurnAcrossACurve)
 {
   // A cross field along the grid and a segment along x, with a quarter turn
   // wanted across it (counter-clockwise from its left to its right side).
-  const int n = 40;
-  const SurfaceMesh mesh = PlaneGrid(n).Build();
-  std::vector<int> path;
-  for (int i = 0; i <= 40; ++i)
-  {
-    path.push_back(GridId(n, i, 20)); // running +x: its left side is y > 0.5
-  }
-  std::vector<signed char> curves;
-  AddCurve(mesh, path, curves);
+  GridCase grid(40);
+  grid.AddRow(0, 40, 20); // running +x: its left side is y > 0.5
+  const SurfaceMesh& mesh = grid.Mesh;
+  const std::vector<signed char>& curves = grid.Curves;
   FlowRegions::Options options = Tiles(0.1);
   options.Symmetry = 4;
   options.BoundaryTurn = 1;
   FlowRegions flow;
-  std::string error;
-  ASSERT_TRUE(flow.Compute(
-    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, options, error))
-    << error;
+  ASSERT_TRUE(grid.Compute(flow, options)) << grid.Error;
   EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
   EXPECT_EQ(flow.NumberOfRegions(), 2);
   EXPECT_TRUE(flow.CutEdges().empty());
@@ -511,21 +533,10 @@ TEST(FlowRegions, SectorsOfASphereWithAFieldAcrossTheirMeet)
   auto sector = [](const Vec3& p) {
     return static_cast<int>((std::atan2(p.y(), p.x()) + kPi) / (2.0 * kPi / 3.0)) % 3;
   };
-  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
-  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
-  {
-    const int h = mesh.EdgeHalfEdgeOf(e);
-    const Triangle& a = mesh.Face(SurfaceMesh::FaceOf(h));
-    const Triangle& b = mesh.Face(SurfaceMesh::FaceOf(mesh.Twin(h)));
-    curves[e] = sector(mesh.Point(a[0]) + mesh.Point(a[1]) + mesh.Point(a[2])) !=
-        sector(mesh.Point(b[0]) + mesh.Point(b[1]) + mesh.Point(b[2]))
-      ? 1
-      : 0;
-  }
+  const std::vector<signed char> curves = CurvesBetweenSides(mesh, sector);
   FlowRegions flow;
   std::string error;
-  ASSERT_TRUE(flow.Compute(mesh, FaceField(mesh, latitudes), {}, VertexField(mesh, latitudes),
-    curves, FlowRegions::Options(), error))
+  ASSERT_TRUE(ComputeWithField(flow, mesh, latitudes, {}, curves, FlowRegions::Options(), error))
     << error;
   EXPECT_EQ(flow.NumberOfTerminals(), 2);
   EXPECT_DOUBLE_EQ(flow.CurveAgreement(), 1.0);
@@ -543,26 +554,15 @@ TEST(FlowRegions, SmallRegionsJoinTheirNeighbour)
   // Two parallel segments two edges apart on a plane along the field: the
   // strip between them is narrower than the minimum width and joins one side
   // (the paper's edge collapse); with no minimum it stays a region of its own.
-  const int n = 40;
-  const SurfaceMesh mesh = PlaneGrid(n).Build();
-  std::vector<signed char> curves;
-  std::vector<int> a, b;
-  for (int i = 0; i <= 40; ++i)
-  {
-    a.push_back(GridId(n, i, 20));
-    b.push_back(GridId(n, i, 22));
-  }
-  AddCurve(mesh, a, curves);
-  AddCurve(mesh, b, curves);
-  std::string error;
+  GridCase grid(40);
+  grid.AddRow(0, 40, 20);
+  grid.AddRow(0, 40, 22);
   FlowRegions keep, join;
   FlowRegions::Options none;
-  ASSERT_TRUE(keep.Compute(
-    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, none, error));
+  ASSERT_TRUE(grid.Compute(keep, none));
   EXPECT_EQ(keep.NumberOfRegions(), 3);
   EXPECT_EQ(keep.NumberOfMergedRegions(), 0);
-  ASSERT_TRUE(join.Compute(
-    mesh, FaceField(mesh, kAlongX), {}, VertexField(mesh, kAlongX), curves, Tiles(0.2), error));
+  ASSERT_TRUE(grid.Compute(join, Tiles(0.2)));
   EXPECT_EQ(join.NumberOfRegions(), 2);
   EXPECT_EQ(join.NumberOfMergedRegions(), 1);
   // One of the two curves still turns the motion; the other, two edges off,
@@ -617,9 +617,7 @@ TEST(FlowRegions, PocketsBetweenCloseCurvesAndCutsKeepTheCurvesTurn)
     const std::vector<signed char> curves = CloseCurves(mesh, n, layout);
     FlowRegions flow;
     std::string error;
-    ASSERT_TRUE(flow.Compute(
-      mesh, FaceField(mesh, wavy), {}, VertexField(mesh, wavy), curves, options, error))
-      << error;
+    ASSERT_TRUE(ComputeWithField(flow, mesh, wavy, {}, curves, options, error)) << error;
     EXPECT_GE(flow.CurveAgreement(), 0.99) << "layout " << layout;
     EXPECT_DOUBLE_EQ(OppositeShare(mesh, flow, curves), flow.CurveAgreement()) << layout;
     sum += flow.CurveAgreement();
@@ -675,9 +673,7 @@ TEST(FlowRegions, ReplansKeepTheBestPlanAndTheRegionsAreTheContinuousParts)
       options.Replans = replans;
       FlowRegions flow;
       std::string error;
-      ASSERT_TRUE(flow.Compute(
-        mesh, FaceField(mesh, wavy), {}, VertexField(mesh, wavy), curves, options, error))
-        << error;
+      ASSERT_TRUE(ComputeWithField(flow, mesh, wavy, {}, curves, options, error)) << error;
       EXPECT_GE(flow.CurveAgreement(), agreement) << "layout " << layout << ", " << replans;
       replanned += flow.CurveAgreement() > agreement && replans > 0;
       agreement = flow.CurveAgreement();
@@ -744,14 +740,6 @@ TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
   const SurfaceMesh mesh = data.Build();
   const Vec3 axis = Vec3::UnitZ();
   const Field latitudes = [axis](const Vec3& p) { return Vec3(axis.cross(p)); };
-  auto nearest = [&mesh](const Vec3& x) {
-    int best = 0;
-    for (int v = 1; v < mesh.NumberOfVertices(); ++v)
-    {
-      best = (mesh.Point(v) - x).squaredNorm() < (mesh.Point(best) - x).squaredNorm() ? v : best;
-    }
-    return best;
-  };
   // The mesh path from a to b with the fewest edges (breadth first).
   auto join = [&mesh](int a, int b) {
     std::vector<int> parent(mesh.NumberOfVertices(), -1), queue(1, a);
@@ -781,11 +769,11 @@ TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
   {
     const double z = -0.6 + 0.24 * arc, r = std::sqrt(1.0 - z * z);
     const double phi0 = 1.1 * arc, phi1 = phi0 + 1.2 + 0.2 * arc;
-    std::vector<int> path(1, nearest(Vec3(r * std::cos(phi0), r * std::sin(phi0), z)));
+    std::vector<int> path(1, NearestVertex(mesh, Vec3(r * std::cos(phi0), r * std::sin(phi0), z)));
     for (int k = 1; k <= 40; ++k)
     {
       const double phi = phi0 + (phi1 - phi0) * k / 40.0;
-      const int v = nearest(Vec3(r * std::cos(phi), r * std::sin(phi), z));
+      const int v = NearestVertex(mesh, Vec3(r * std::cos(phi), r * std::sin(phi), z));
       if (v != path.back())
       {
         for (int w : join(path.back(), v))
@@ -796,11 +784,7 @@ TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
     }
     AddCurve(mesh, path, curves);
   }
-  std::vector<char> holes(mesh.NumberOfFaces(), 0);
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    holes[f] = std::abs(mesh.Point(mesh.Face(f)[0]).z()) > 0.99;
-  }
+  const std::vector<char> holes = PoleHoles(mesh);
   const ParallelFor threaded = [](int count, const std::function<void(int, int)>& body) {
     std::vector<std::pair<int, int>> chunks;
     for (int begin = 0, size = 1; begin < count; begin += size, size = size % 3 + 1)
@@ -825,22 +809,10 @@ TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
     options.ContinuationLength = continuation;
     FlowRegions sequential, parallel;
     std::string error;
-    ASSERT_TRUE(sequential.Compute(mesh,
-      FaceField(mesh, latitudes),
-      holes,
-      VertexField(mesh, latitudes),
-      curves,
-      options,
-      error))
+    ASSERT_TRUE(ComputeWithField(sequential, mesh, latitudes, holes, curves, options, error))
       << error;
-    ASSERT_TRUE(parallel.Compute(mesh,
-      FaceField(mesh, latitudes),
-      holes,
-      VertexField(mesh, latitudes),
-      curves,
-      options,
-      error,
-      threaded))
+    ASSERT_TRUE(
+      ComputeWithField(parallel, mesh, latitudes, holes, curves, options, error, threaded))
       << error;
     // Routes were made: the twelve open ends (and the poles' holes) are joined by cuts.
     EXPECT_GE(sequential.NumberOfTerminals(), 12);
