@@ -21,9 +21,11 @@ add_library(rapTestSupport STATIC
   Support/rapTestFields.cxx
   Support/rapTestIllusion.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
-# rapTestFields decodes bricks with rapBrickTexture (OpenCV types).
+# rapTestFields decodes bricks with rapBrickTexture (OpenCV types);
+# rapTestIllusion's live window has a trackball-camera style.
 target_link_libraries(rapTestSupport PUBLIC
   RAP::Filters RAP::Rendering GTest::gtest VTK::IOImage VTK::RenderingCore opencv_core
+  VTK::InteractionStyle
   PRIVATE VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling
   VTK::CommonComputationalGeometry)
 

@@ -35,6 +35,7 @@
 // Usage: bench-illusion-cache [--vertices N] [--size WxH] [--repeat R]
 //   defaults: 50000 vertices (about 100k triangles), 1920x1080, 3 repeats.
 //   Needs an X display (xvfb-run) like the illusion itself.
+#include "rapTestIllusion.h"
 #include "rapTestShapes.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPInteractiveView.h"
@@ -43,13 +44,11 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
@@ -191,15 +190,10 @@ int main(int argc, char* argv[])
   }
   // The interactive view's camera stop, in a window of the same size.
   {
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetSize(width, height);
-    vtkNew<vtkRenderWindowInteractor> interactor;
-    interactor->SetRenderWindow(window);
-    vtkNew<vtkInteractorStyleTrackballCamera> style;
-    interactor->SetInteractorStyle(style);
-    vtkNew<vtkRAPInteractiveView> view;
-    view->SetInteractor(interactor);
+    rap::test::InteractiveWindow live;
+    live.Window->SetOffScreenRendering(1);
+    live.Open(width, height);
+    vtkRAPInteractiveView* view = live.View;
     view->GetIllusion()->SetInputData(mesh);
     if (!view->Initialize())
     {

@@ -29,7 +29,6 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -184,18 +183,17 @@ int PointsOnTheRidge(vtkPolyData* curves)
 }
 }
 
-class RapCurveDesign : public ProgramTest
+class RapCurveDesign
+  : public ProgramTest
+  , protected InteractiveWindow
 {
 protected:
   void SetUp() override
   {
     ProgramTest::SetUp();
     this->Mesh = this->MakeMesh();
-    this->Window->SetSize(kWidth, kHeight);
     this->Window->SetMultiSamples(0);
-    this->Interactor->SetRenderWindow(this->Window);
-    this->Interactor->SetInteractorStyle(this->Style);
-    this->View->SetInteractor(this->Interactor);
+    this->Open(kWidth, kHeight);
     vtkRAPIllusion* illusion = this->View->GetIllusion();
     illusion->SetInputData(this->Mesh);
     illusion->SetRAPSize(20);
@@ -303,10 +301,6 @@ protected:
 
   vtkSmartPointer<vtkPolyData> Mesh;
   int Shift = 0; // the shift key held in the mouse events
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderWindowInteractor> Interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> Style;
-  vtkNew<vtkRAPInteractiveView> View;
 };
 
 // Pairs of points on the two sides of the ridge (x = -+0.2), away from the
@@ -504,17 +498,12 @@ TEST_F(RapCurveDesign, SavedCurvesComeBackThroughTheProgram)
   EXPECT_EQ(fresh->GetNumberOfCurves(), curves->GetNumberOfLines());
 
   // 'o' loads them into a view that starts from the crest lines again.
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(kWidth, kHeight);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  interactor->SetInteractorStyle(style);
-  vtkNew<vtkRAPInteractiveView> other;
-  other->SetInteractor(interactor);
+  InteractiveWindow live;
+  live.Open(kWidth, kHeight);
+  vtkRAPInteractiveView* other = live.View;
   other->GetIllusion()->SetInputData(this->Mesh);
   other->GetIllusion()->SetRAPSize(20);
-  interactor->Initialize();
+  live.Interactor->Initialize();
   ASSERT_TRUE(other->Initialize());
   other->SetCurvesFileName(file.c_str());
   ASSERT_TRUE(other->HandleKey('o'));

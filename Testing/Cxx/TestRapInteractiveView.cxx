@@ -19,7 +19,6 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -67,17 +66,16 @@ double CornerGreyShare(const RGBImage& image)
 }
 }
 
-class RapInteractiveView : public ::testing::Test
+class RapInteractiveView
+  : public ::testing::Test
+  , protected InteractiveWindow
 {
 protected:
   void SetUp() override
   {
     this->Mesh = MakeShape(Shape::NoisyBlob, 3000);
-    this->Window->SetSize(kWidth, kHeight);
     this->Window->SetMultiSamples(0);
-    this->Interactor->SetRenderWindow(this->Window);
-    this->Interactor->SetInteractorStyle(this->Style);
-    this->View->SetInteractor(this->Interactor);
+    this->Open(kWidth, kHeight);
     vtkRAPIllusion* illusion = this->View->GetIllusion();
     illusion->SetInputData(this->Mesh);
     illusion->SetRAPSize(20);
@@ -130,10 +128,6 @@ protected:
   }
 
   vtkSmartPointer<vtkPolyData> Mesh;
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderWindowInteractor> Interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> Style;
-  vtkNew<vtkRAPInteractiveView> View;
   bool DragShowedPicture = true;
 };
 
@@ -283,14 +277,10 @@ TEST_F(RapInteractiveView, AFailedUpdateSaysWhyAndResetRecovers)
 // nothing crashes afterwards (keys, a drag).
 TEST(RapInteractiveViewBadInput, MissingArraySaysWhy)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(200, 150);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  interactor->SetInteractorStyle(style);
-  vtkNew<vtkRAPInteractiveView> view;
-  view->SetInteractor(interactor);
+  InteractiveWindow live;
+  live.Open(200, 150);
+  vtkRenderWindowInteractor* interactor = live.Interactor;
+  vtkRAPInteractiveView* view = live.View;
   view->GetIllusion()->SetInputData(MakeShape(Shape::NoisyBlob, 1000));
   view->GetIllusion()->SetFieldSource(vtkRAPIllusion::FIELD_VECTORS);
   view->GetIllusion()->SetFieldArrayName("Nope");

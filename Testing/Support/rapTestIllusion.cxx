@@ -15,5 +15,13 @@ std::map<std::string, bool> StagesExecuted(vtkRAPIllusion* illusion)
   return executed;
 }
 
+void InteractiveWindow::Open(int width, int height)
+{
+  this->Window->SetSize(width, height);
+  this->Interactor->SetRenderWindow(this->Window);
+  this->Interactor->SetInteractorStyle(this->Style);
+  this->View->SetInteractor(this->Interactor);
+}
+
 } // namespace test
 } // namespace rap
