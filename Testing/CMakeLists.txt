@@ -19,7 +19,8 @@ add_library(rapTestSupport STATIC
   Support/rapTestMessages.cxx
   Support/rapTestShapes.cxx
   Support/rapTestFields.cxx
-  Support/rapTestIllusion.cxx)
+  Support/rapTestIllusion.cxx
+  Support/rapTestChain.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 # rapTestFields decodes bricks with rapBrickTexture (OpenCV types);
 # rapTestIllusion's live window has a trackball-camera style.

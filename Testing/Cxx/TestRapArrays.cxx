@@ -3,6 +3,7 @@
 // association and shape; the sign rule and the tile-frame rule that orient
 // and the mapper share (rapTileFrame) against brute force.
 #include "rapMath.h"
+#include "rapTestChain.h"
 #include "vtkRAPArrays.h"
 
 #include "rapTileFrame.h"
@@ -75,12 +76,9 @@ TEST(RapArrays, TableIsComplete)
 // adjustment on the flower.
 TEST(RapArrays, EveryStageWritesTheContract)
 {
-  vtkNew<vtkRAPFlowerSource> flower;
-  flower->SetThetaResolution(24);
-  flower->SetPhiResolution(48);
-  flower->OutputTrianglesOn();
-  vtkNew<vtkCrestLines> crests;
-  crests->SetInputConnection(flower->GetOutputPort());
+  rap::test::FlowerCrestLines chain;
+  vtkRAPFlowerSource* flower = chain.Flower;
+  vtkCrestLines* crests = chain.Crests;
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputConnection(flower->GetOutputPort());
   propagate->SetCurvesConnection(crests->GetOutputPort());

@@ -1,12 +1,13 @@
 // vtkTensorFieldPropagate: curves on port 1, vector and tensor arrays, output
 // arrays, invariances in a VTK pipeline, and every kind of bad input.
+#include "rapCurveSnap.h"
 #include "rapMath.h"
+#include "rapPolyData.h"
+#include "rapTestChain.h"
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
 #include "rapTestShapes.h"
-#include "rapCurveSnap.h"
-#include "rapPolyData.h"
 #include "vtkCrestLines.h"
 #include "vtkRAPFlowerSource.h"
 #include "vtkTensorFieldPropagate.h"
@@ -931,12 +932,9 @@ TEST(TensorFieldPropagate, ACurveEditReusesTheSurfaceAndStartsFromTheLastField)
 // array of the wrong shape is one error naming the stage and the array.
 TEST(TensorFieldPropagate, RenamedInputArraysGiveTheSameOutput)
 {
-  vtkNew<vtkRAPFlowerSource> flower;
-  flower->SetThetaResolution(24);
-  flower->SetPhiResolution(48);
-  flower->OutputTrianglesOn();
-  vtkNew<vtkCrestLines> crests;
-  crests->SetInputConnection(flower->GetOutputPort());
+  rap::test::FlowerCrestLines chain;
+  vtkRAPFlowerSource* flower = chain.Flower;
+  vtkCrestLines* crests = chain.Crests;
   crests->Update();
   vtkPolyData* curves = crests->GetOutput();
   ASSERT_GT(curves->GetNumberOfLines(), 2);
