@@ -42,8 +42,7 @@ void Disk(int w, int h, double r, cv::Mat& mask, cv::Mat& direction)
 
 double Correlation(const cv::Mat& a, int dx, int dy, const cv::Mat& mask)
 {
-  double sab = 0, saa = 0, sbb = 0, sa = 0, sb = 0;
-  int n = 0;
+  rap::test::PairCorrelation correlation;
   for (int y = 10; y + dy < a.rows - 10; ++y)
   {
     for (int x = 10; x + dx < a.cols - 10; ++x)
@@ -52,17 +51,10 @@ double Correlation(const cv::Mat& a, int dx, int dy, const cv::Mat& mask)
       {
         continue;
       }
-      const double u = a.at<float>(y, x), v = a.at<float>(y + dy, x + dx);
-      sa += u;
-      sb += v;
-      sab += u * v;
-      saa += u * u;
-      sbb += v * v;
-      ++n;
+      correlation.Add(a.at<float>(y, x), a.at<float>(y + dy, x + dx));
     }
   }
-  const double cov = sab / n - (sa / n) * (sb / n);
-  return cov / std::sqrt((saa / n - (sa / n) * (sa / n)) * (sbb / n - (sb / n) * (sb / n)));
+  return correlation.Value();
 }
 }
 

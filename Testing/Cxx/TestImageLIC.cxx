@@ -2,9 +2,10 @@
 // not across it, a circular field gives circles, the noise input and the
 // contrast modes do what they say, the filter reproduces vtkRAPIllusion's
 // LIC, and the blend multiplies by the LIC intensity.
-#include "rapMath.h"
 #include "rapImageEnhancements.h"
+#include "rapMath.h"
 #include "rapTestFields.h"
+#include "rapTestImages.h"
 #include "rapTestMessages.h"
 #include "vtkImageLIC.h"
 #include "vtkImageRAPLICBlend.h"
@@ -77,8 +78,7 @@ double Correlation(const Plane& p, double lag,
   const std::function<std::array<double, 2>(double, double)>& direction,
   const std::function<bool(int, int)>& keep)
 {
-  double sa = 0, sb = 0, sab = 0, saa = 0, sbb = 0;
-  int n = 0;
+  rap::test::PairCorrelation correlation;
   for (int y = 20; y < p.Height - 20; ++y)
   {
     for (int x = 20; x < p.Width - 20; ++x)
@@ -93,17 +93,10 @@ double Correlation(const Plane& p, double lag,
       {
         continue;
       }
-      const double u = p.At(x, y), v = p.Sample(sx, sy);
-      sa += u;
-      sb += v;
-      sab += u * v;
-      saa += u * u;
-      sbb += v * v;
-      ++n;
+      correlation.Add(p.At(x, y), p.Sample(sx, sy));
     }
   }
-  const double cov = sab / n - sa / n * sb / n;
-  return cov / std::sqrt((saa / n - sa / n * sa / n) * (sbb / n - sb / n * sb / n));
+  return correlation.Value();
 }
 
 /** Lag (pixels, interpolated) at which the correlation along direction falls to 1/2. */

@@ -238,6 +238,23 @@ double AngleDifference(double a, double b)
   return d > kPi ? 2.0 * kPi - d : d;
 }
 
+void PairCorrelation::Add(double u, double v)
+{
+  this->Sa += u;
+  this->Sb += v;
+  this->Sab += u * v;
+  this->Saa += u * u;
+  this->Sbb += v * v;
+  ++this->N;
+}
+
+double PairCorrelation::Value() const
+{
+  const double n = this->N, ma = this->Sa / n, mb = this->Sb / n;
+  const double cov = this->Sab / n - ma * mb;
+  return cov / std::sqrt((this->Saa / n - ma * ma) * (this->Sbb / n - mb * mb));
+}
+
 double Median(std::vector<double> values)
 {
   if (values.empty())

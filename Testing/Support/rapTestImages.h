@@ -76,6 +76,18 @@ double DifferentShare(vtkImageData* a, vtkImageData* b, int threshold = 24);
 /** Smallest absolute difference of two angles, radians. */
 double AngleDifference(double a, double b);
 
+/** Pearson's correlation of pairs of values, summed one pair at a time. */
+struct PairCorrelation
+{
+  void Add(double u, double v);
+  /** The correlation of the pairs added (NaN with none, or with a constant
+   * side). */
+  double Value() const;
+
+  double Sa = 0.0, Sb = 0.0, Sab = 0.0, Saa = 0.0, Sbb = 0.0;
+  int N = 0;
+};
+
 /** Median of values (copy). */
 double Median(std::vector<double> values);
 
