@@ -20,7 +20,8 @@ add_library(rapTestSupport STATIC
   Support/rapTestShapes.cxx
   Support/rapTestFields.cxx
   Support/rapTestIllusion.cxx
-  Support/rapTestChain.cxx)
+  Support/rapTestChain.cxx
+  Support/rapBenchTiming.cxx)
 target_include_directories(rapTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 # rapTestFields decodes bricks with rapBrickTexture (OpenCV types);
 # rapTestIllusion's live window has a trackball-camera style.
@@ -249,6 +250,6 @@ target_link_libraries(bench-illusion-cache PRIVATE rapTestSupport VTK::CommonSys
 vtk_module_autoinit(TARGETS bench-illusion-cache MODULES RAP::Rendering VTK::RenderingOpenGL2
   VTK::InteractionStyle)
 add_executable(bench-image Benchmarks/BenchImage.cxx)
-target_link_libraries(bench-image PRIVATE RAP::Rendering VTK::ImagingGeneral)
+target_link_libraries(bench-image PRIVATE rapTestSupport RAP::Rendering VTK::ImagingGeneral)
 add_executable(bench-curvatures Benchmarks/BenchCurvatures.cxx)
-target_link_libraries(bench-curvatures PRIVATE RAP::Filters VTK::FiltersGeneral)
+target_link_libraries(bench-curvatures PRIVATE rapTestSupport RAP::Filters VTK::FiltersGeneral)

@@ -19,6 +19,7 @@
 // baseline.
 //
 //   bench-curvatures [repetitions (default 5)] [largest size (default 1000000)]
+#include "rapBenchTiming.h"
 #include "rapPolyData.h"
 #include "vtkCrestLines.h"
 #include "vtkPrincipalCurvatures.h"
@@ -31,7 +32,6 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,22 +39,10 @@
 #include <string>
 #include <vector>
 
+using namespace rap::test;
+
 namespace
 {
-double Seconds(const std::function<void()>& run)
-{
-  const auto start = std::chrono::steady_clock::now();
-  run();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 vtkSmartPointer<vtkPolyData> Flower(long points)
 {
   // (ThetaResolution - 1) * PhiResolution + 2 points, PhiResolution = 2 ThetaResolution.
@@ -66,14 +54,6 @@ vtkSmartPointer<vtkPolyData> Flower(long points)
   flower->Update();
   return flower->GetOutput();
 }
-
-struct Candidate
-{
-  std::string Name;
-  std::function<void()> Run;
-  std::vector<double> Times;
-  std::vector<double> Ratios;
-};
 }
 
 int main(int argc, char* argv[])
@@ -136,26 +116,12 @@ int main(int argc, char* argv[])
         [&] { crests(withCurvatures); }, {}, {} },
       { "vtkCrestLines alone (computes curvatures)", [&] { crests(mesh); }, {}, {} },
     };
-    std::vector<double> baseTimes;
-    for (int r = 0; r < repetitions; ++r)
-    {
-      const double base = Seconds(baseline);
-      baseTimes.push_back(base);
-      for (Candidate& c : candidates)
-      {
-        c.Times.push_back(Seconds(c.Run));
-        c.Ratios.push_back(c.Times.back() / base);
-      }
-    }
+    const std::vector<double> baseTimes = TimeInterleaved(baseline, candidates, repetitions);
 
     std::printf("\n%lld points, %lld triangles (%ld crest lines)\n",
       static_cast<long long>(mesh->GetNumberOfPoints()),
       static_cast<long long>(mesh->GetNumberOfPolys()), lines);
-    std::printf("  %-58s %8.3f s   baseline\n", "vtkCurvatures (mean curvature)", Median(baseTimes));
-    for (const Candidate& c : candidates)
-    {
-      std::printf("  %-58s %8.3f s   %5.2fx\n", c.Name.c_str(), Median(c.Times), Median(c.Ratios));
-    }
+    PrintTimes("vtkCurvatures (mean curvature)", baseTimes, candidates);
   }
   return 0;
 }

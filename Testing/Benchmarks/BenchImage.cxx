@@ -18,6 +18,7 @@
 // median time of each and the median of the per-repetition ratios.
 //
 //   bench-image [repetitions (default 5)] [half length L (default 10)]
+#include "rapBenchTiming.h"
 #include "vtkImageBackgroundFlow.h"
 #include "vtkImageDepthUnsharpMask.h"
 #include "vtkImageGoochTone.h"
@@ -35,7 +36,6 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,23 +44,11 @@
 #include <string>
 #include <vector>
 
+using namespace rap::test;
+
 namespace
 {
 constexpr int kWidth = 1920, kHeight = 1080;
-
-double Seconds(const std::function<void()>& run)
-{
-  const auto start = std::chrono::steady_clock::now();
-  run();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 /** kWidth x kHeight points with one array of the given components from f(x, y, tuple). */
 vtkSmartPointer<vtkImageData> Image(
@@ -102,14 +90,6 @@ void UseValues(vtkAlgorithm* filter)
 {
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Values");
 }
-
-struct Candidate
-{
-  std::string Name;
-  std::function<void()> Run;
-  std::vector<double> Times;
-  std::vector<double> Ratios;
-};
 
 /** The images the filters read: the field as vectors and as tensors, noise, a picture of a disk. */
 struct Inputs
@@ -239,23 +219,8 @@ int main(int argc, char* argv[])
     smooth->Update();
   };
   std::vector<Candidate> candidates = Candidates(in, half);
-  std::vector<double> baseTimes;
-  for (int r = 0; r < repetitions; ++r)
-  {
-    const double base = Seconds(baseline);
-    baseTimes.push_back(base);
-    for (Candidate& c : candidates)
-    {
-      c.Times.push_back(Seconds(c.Run));
-      c.Ratios.push_back(c.Times.back() / base);
-    }
-  }
-  std::printf("  %-58s %8.3f s   baseline\n",
-    ("vtkImageGaussianSmooth, 2D, kernel " + std::to_string(2 * half + 1)).c_str(),
-    Median(baseTimes));
-  for (const Candidate& c : candidates)
-  {
-    std::printf("  %-58s %8.3f s   %5.2fx\n", c.Name.c_str(), Median(c.Times), Median(c.Ratios));
-  }
+  const std::vector<double> baseTimes = TimeInterleaved(baseline, candidates, repetitions);
+  PrintTimes(
+    "vtkImageGaussianSmooth, 2D, kernel " + std::to_string(2 * half + 1), baseTimes, candidates);
   return 0;
 }
