@@ -123,6 +123,20 @@ vtkSmartPointer<vtkPolyData> Flower()
   flower->Update();
   return flower->GetOutput();
 }
+
+// The default flower as a mesh, and its principal curvatures (no smoothing).
+struct FlowerCurvatures
+{
+  PolyDataMesh Converted;
+  PrincipalCurvatures Curvatures;
+};
+
+void ComputeFlowerCurvatures(FlowerCurvatures& out)
+{
+  std::string error;
+  ASSERT_TRUE(out.Converted.Build(Flower(), error)) << error;
+  out.Curvatures.Compute(out.Converted.Mesh);
+}
 }
 
 TEST(CrestLines, EllipsoidRidgeIsItsShortestAxisSection)
@@ -376,18 +390,14 @@ TEST(CrestLines, NoisyRoundedBoxKeepsItsLines)
 
 TEST(CrestLines, PointsLieOnMeshEdgesAndSegmentsInTriangles)
 {
-  Crests crests;
+  FlowerCurvatures flower;
+  ASSERT_NO_FATAL_FAILURE(ComputeFlowerCurvatures(flower));
   CrestLines::Options options;
   options.FeatureEdges = true;
   options.FeatureAngle = 30.0;
-  vtkSmartPointer<vtkPolyData> flower = Flower();
-  PolyDataMesh converted;
-  std::string error;
-  ASSERT_TRUE(converted.Build(flower, error)) << error;
-  crests.Curvatures.Compute(converted.Mesh);
-  crests.Lines.Extract(converted.Mesh, &crests.Curvatures.Field(), options);
-  const SurfaceMesh& mesh = converted.Mesh;
-  const CrestLines& lines = crests.Lines;
+  CrestLines lines;
+  lines.Extract(flower.Converted.Mesh, &flower.Curvatures.Field(), options);
+  const SurfaceMesh& mesh = flower.Converted.Mesh;
   ASSERT_GT(lines.Lines().size(), 8u);
   for (size_t i = 0; i < lines.Points().size(); ++i)
   {
@@ -440,16 +450,12 @@ TEST(CrestLines, FlowerPetalsAreRidgesAndGapsAreValleys)
   // vtkRAPFlowerSource puts its petal tips at azimuths k pi / 4 and creased
   // gaps at pi / 8 + k pi / 4. The eight strongest ridges each reach out to
   // a different petal tip; the eight strongest valleys run along the gaps.
-  vtkSmartPointer<vtkPolyData> flower = Flower();
-  PolyDataMesh converted;
-  std::string error;
-  ASSERT_TRUE(converted.Build(flower, error)) << error;
-  PrincipalCurvatures curvatures;
-  curvatures.Compute(converted.Mesh);
+  FlowerCurvatures flower;
+  ASSERT_NO_FATAL_FAILURE(ComputeFlowerCurvatures(flower));
   CrestLines lines;
   CrestLines::Options options;
   options.MinimumStrength = 1.0;
-  lines.Extract(converted.Mesh, &curvatures.Field(), options);
+  lines.Extract(flower.Converted.Mesh, &flower.Curvatures.Field(), options);
   auto sector = [](const Vec3& p, double offset, double& deviation) {
     const double q = (std::atan2(p.y(), p.x()) - offset) / (kPi / 4.0);
     deviation = std::abs(q - std::round(q)) * 45.0;
@@ -494,20 +500,18 @@ TEST(CrestLines, FlowerPetalsAreRidgesAndGapsAreValleys)
 
 TEST(CrestLines, ThresholdsDropWeakAndShortLines)
 {
-  vtkSmartPointer<vtkPolyData> flower = Flower();
-  PolyDataMesh converted;
-  std::string error;
-  ASSERT_TRUE(converted.Build(flower, error)) << error;
-  PrincipalCurvatures curvatures;
-  curvatures.Compute(converted.Mesh);
+  FlowerCurvatures flower;
+  ASSERT_NO_FATAL_FAILURE(ComputeFlowerCurvatures(flower));
+  const SurfaceMesh& mesh = flower.Converted.Mesh;
+  const PrincipalCurvatures& curvatures = flower.Curvatures;
   CrestLines all, strong, longOnes;
   CrestLines::Options options;
-  all.Extract(converted.Mesh, &curvatures.Field(), options);
+  all.Extract(mesh, &curvatures.Field(), options);
   options.MinimumStrength = 10.0;
-  strong.Extract(converted.Mesh, &curvatures.Field(), options);
+  strong.Extract(mesh, &curvatures.Field(), options);
   options.MinimumStrength = 0.0;
   options.MinimumLength = 1.0;
-  longOnes.Extract(converted.Mesh, &curvatures.Field(), options);
+  longOnes.Extract(mesh, &curvatures.Field(), options);
   size_t strongCount = 0, longCount = 0;
   for (const CrestLines::Line& line : all.Lines())
   {
@@ -524,7 +528,7 @@ TEST(CrestLines, ThresholdsDropWeakAndShortLines)
   }
   options.Ridges = false;
   CrestLines valleys;
-  valleys.Extract(converted.Mesh, &curvatures.Field(), options);
+  valleys.Extract(mesh, &curvatures.Field(), options);
   for (const CrestLines::Line& line : valleys.Lines())
   {
     EXPECT_EQ(line.Type, CrestLines::Valley);
