@@ -363,19 +363,8 @@ TEST(RAPOrient, OppositeDirectionsAcrossASalientCurve)
   auto sphere = ToPolyData(Icosphere(5));
   AddPointField(sphere, "FieldDirection", kLatitudes);
   // The equator as a user polyline (not on the mesh edges: it gets snapped).
-  vtkNew<vtkPolyData> curve;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> line;
-  const int n = 300;
-  line->InsertNextCell(n + 1);
-  for (int i = 0; i <= n; ++i)
-  {
-    const double a = 2.0 * kPi * i / n;
-    points->InsertNextPoint(std::cos(a), std::sin(a), 0.0);
-    line->InsertCellPoint(i % n);
-  }
-  curve->SetPoints(points);
-  curve->SetLines(line);
+  vtkSmartPointer<vtkPolyData> curve =
+    ClosedPolyline(300, [](double a) { return Vec3(std::cos(a), std::sin(a), 0.0); });
   vtkNew<vtkRAPOrient> orient;
   orient->SetCurvesData(curve);
   auto out = RunOrient(orient, sphere);
@@ -814,24 +803,8 @@ TEST(RAPOrient, PointsOfEachFaceGiveTheTilesOfTheWeldedMesh)
   soup->SetPolys(cells);
   soup->GetPointData()->AddArray(field);
   // A salient curve round the outer equator, as points between vertices.
-  vtkNew<vtkPolyData> curve;
-  {
-    vtkNew<vtkPoints> p;
-    vtkNew<vtkCellArray> line;
-    const int n = 200;
-    line->InsertNextCell(n + 1);
-    for (int k = 0; k <= n; ++k)
-    {
-      const double a = 2.0 * kPi * (k % n) / n;
-      line->InsertCellPoint(k % n);
-      if (k < n)
-      {
-        p->InsertNextPoint(1.35 * std::cos(a), 1.35 * std::sin(a), 0.0);
-      }
-    }
-    curve->SetPoints(p);
-    curve->SetLines(line);
-  }
+  vtkSmartPointer<vtkPolyData> curve =
+    ClosedPolyline(200, [](double a) { return Vec3(1.35 * std::cos(a), 1.35 * std::sin(a), 0.0); });
   for (bool withCurve : { false, true })
   {
     SCOPED_TRACE(withCurve ? "with a curve" : "no curve");

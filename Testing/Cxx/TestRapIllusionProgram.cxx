@@ -141,27 +141,17 @@ TEST_F(RapIllusionProgram, MeshFileWithCrestLinesOrTheUsersCurves)
   ASSERT_EQ(r.Status, 0) << r.Err;
   EXPECT_TRUE(this->Exists("crest.png"));
 
-  vtkNew<vtkPolyData> circle;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> line;
   flower->Update();
-  const int n = 64;
-  line->InsertNextCell(n + 1);
-  for (int i = 0; i <= n; ++i)
-  {
-    // On the surface: the ring of flower points nearest to theta = 0.6 rad.
-    const double phi = 2.0 * rap::Pi * (i % n) / n;
-    const vtkIdType ring = 1 + static_cast<vtkIdType>(12 - 1) * flower->GetPhiResolution() +
-      static_cast<vtkIdType>(std::lround(phi / (2.0 * rap::Pi) * flower->GetPhiResolution())) %
-        flower->GetPhiResolution();
-    if (i < n)
+  vtkSmartPointer<vtkPolyData> circle = test::ClosedPolyline(64,
+    [&flower](double phi)
     {
-      points->InsertNextPoint(flower->GetOutput()->GetPoint(ring));
-    }
-    line->InsertCellPoint(i % n);
-  }
-  circle->SetPoints(points);
-  circle->SetLines(line);
+      // On the surface: the ring of flower points nearest to theta = 0.6 rad.
+      const vtkIdType ring = 1 + static_cast<vtkIdType>(12 - 1) * flower->GetPhiResolution() +
+        static_cast<vtkIdType>(std::lround(phi / (2.0 * rap::Pi) * flower->GetPhiResolution())) %
+          flower->GetPhiResolution();
+      const double* p = flower->GetOutput()->GetPoint(ring);
+      return Vec3(p[0], p[1], p[2]);
+    });
   writer->SetInputData(circle);
   writer->SetFileName((this->Dir + "/circle.vtp").c_str());
   ASSERT_EQ(writer->Write(), 1);

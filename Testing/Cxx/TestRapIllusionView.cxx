@@ -840,21 +840,8 @@ TEST(IllusionView, EveryFieldTypeRendersOrSaysWhyNot)
   const auto turning = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
   AddPointField(mesh, "v", turning, 3);
   AddPointField(mesh, "t", turning, 9);
-  vtkNew<vtkPolyData> loop;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> line;
-  line->InsertNextCell(65);
-  for (int k = 0; k <= 64; ++k)
-  {
-    const double a = 2 * kPi * (k % 64) / 64;
-    if (k < 64)
-    {
-      points->InsertNextPoint(1.0 * std::cos(a), 0.7 * std::sin(a), 0.0);
-    }
-    line->InsertCellPoint(k % 64);
-  }
-  loop->SetPoints(points);
-  loop->SetLines(line);
+  vtkSmartPointer<vtkPolyData> loop =
+    ClosedPolyline(64, [](double a) { return Vec3(1.0 * std::cos(a), 0.7 * std::sin(a), 0.0); });
 
   const int sources[] = { vtkRAPIllusion::FIELD_VECTORS, vtkRAPIllusion::FIELD_TENSORS,
     vtkRAPIllusion::FIELD_CREST, vtkRAPIllusion::FIELD_CURVATURE, vtkRAPIllusion::FIELD_CURVES };

@@ -1,10 +1,12 @@
 #include "rapTestPolyData.h"
+#include "rapMath.h"
 
 #include "vtkArrowSource.h"
 #include "vtkCellArray.h"
 #include "vtkCylinderSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkParametricBoy.h"
 #include "vtkParametricEllipsoid.h"
 #include "vtkParametricFunctionSource.h"
@@ -39,6 +41,26 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh, bool floatPoints)
   poly->SetPoints(points);
   poly->SetPolys(cells);
   return poly;
+}
+
+vtkSmartPointer<vtkPolyData> ClosedPolyline(int n, const std::function<Vec3(double)>& point)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(n + 1);
+  for (int k = 0; k <= n; ++k)
+  {
+    if (k < n)
+    {
+      const Vec3 p = point(2.0 * rap::Pi * k / n);
+      points->InsertNextPoint(p.x(), p.y(), p.z());
+    }
+    line->InsertCellPoint(k % n);
+  }
+  auto curve = vtkSmartPointer<vtkPolyData>::New();
+  curve->SetPoints(points);
+  curve->SetLines(line);
+  return curve;
 }
 
 vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,

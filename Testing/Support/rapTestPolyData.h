@@ -28,6 +28,13 @@ vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,
   const std::function<Vec3(const Vec3&)>& field, int components = 3, bool useFloat = false);
 
 /**
+ * A closed polyline (as a user draws a salient curve) through the n points
+ * point(2 pi k / n), k = 0 .. n - 1, in float: one line cell of n + 1 ids,
+ * the last the first again.
+ */
+vtkSmartPointer<vtkPolyData> ClosedPolyline(int n, const std::function<Vec3(double)>& point);
+
+/**
  * Meshes like users' data, made by VTK's own sources (any VTK viewer shows
  * them; before the repair the vtkRAP filters refused them):
  *  - ParametricSurface("Ellipsoid" | "Torus" | "Boy" | "SuperEllipsoid"):
