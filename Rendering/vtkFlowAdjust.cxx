@@ -72,20 +72,6 @@ void Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
   }
 }
 
-Eigen::Matrix4d CameraMatrix(vtkCamera* camera, double aspect)
-{
-  vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
-  Eigen::Matrix4d matrix;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      matrix(i, j) = m->GetElement(i, j);
-    }
-  }
-  return matrix;
-}
-
 // Per cell, its motion turned by each of the turns, as a unit vector on
 // screen (zero where the cell has no motion or it does not show).
 struct ScreenMotions
@@ -510,8 +496,9 @@ struct Picture
       1.0, static_cast<double>(maximumBufferSize) / std::max(imageSize[0], imageSize[1]));
     const int size[2] = { std::max(1, static_cast<int>(std::lround(this->Scale * imageSize[0]))),
       std::max(1, static_cast<int>(std::lround(this->Scale * imageSize[1]))) };
-    const Eigen::Matrix4d matrix =
-      CameraMatrix(camera, static_cast<double>(imageSize[0]) / imageSize[1]);
+    vtkMatrix4x4* composite = camera->GetCompositeProjectionTransformMatrix(
+      static_cast<double>(imageSize[0]) / imageSize[1], -1, 1);
+    const Eigen::Matrix4d matrix = rap::ItemBuffer::Matrix(composite->GetData());
     std::vector<Vec3> points;
     rap::ReadPoints(input->GetPoints(), points);
     rap::ScreenScene& scene = this->Scene;

@@ -7,6 +7,11 @@
 namespace rap
 {
 
+Eigen::Matrix4d ItemBuffer::Matrix(const double rowMajor[16])
+{
+  return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(rowMajor);
+}
+
 ItemBuffer::ScreenPoint ItemBuffer::ProjectPoint(
   const Eigen::Vector3d& point, const Eigen::Matrix4d& matrix, int width, int height)
 {

@@ -39,6 +39,13 @@ public:
     bool Valid = false;
   };
 
+  /**
+   * The 4 x 4 matrix of 16 row-major values, as vtkMatrix4x4::GetData()
+   * gives them: the projection matrix of a camera's
+   * GetCompositeProjectionTransformMatrix(aspect, -1, 1).
+   */
+  static Eigen::Matrix4d Matrix(const double rowMajor[16]);
+
   /** Project points by matrix (row-major 4 x 4) into a width x height picture. */
   static std::vector<ScreenPoint> Project(const std::vector<Eigen::Vector3d>& points,
     const Eigen::Matrix4d& matrix, int width, int height);

@@ -204,20 +204,6 @@ void BandBox(const RGBImage& image, double& width, double& height, double& cover
   covered = static_cast<double>(count) / (static_cast<double>(image.Width) * image.Height);
 }
 
-Eigen::Matrix4d CompositeMatrix(vtkCamera* camera, double aspect)
-{
-  vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
-  Eigen::Matrix4d matrix;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      matrix(i, j) = m->GetElement(i, j);
-    }
-  }
-  return matrix;
-}
-
 // What the picture shows, pixel by pixel: the processed mesh rasterised
 // with the illusion's camera.
 struct PictureItems
@@ -232,7 +218,9 @@ struct PictureItems
 void RasterizeProcessedMesh(vtkRAPIllusion* illusion, int w, int h, PictureItems& items)
 {
   vtkPolyData* mesh = illusion->GetProcessedMesh();
-  items.Matrix = CompositeMatrix(illusion->GetCamera(), static_cast<double>(w) / h);
+  vtkMatrix4x4* composite =
+    illusion->GetCamera()->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
+  items.Matrix = ItemBuffer::Matrix(composite->GetData());
   items.Points.resize(mesh->GetNumberOfPoints());
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
