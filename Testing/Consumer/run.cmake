@@ -1,12 +1,7 @@
 # cmake -DRAP_BUILD_DIR=... -DWORK_DIR=... -P run.cmake
 # Installs the build into a scratch prefix, then configures, builds and runs
 # Testing/Consumer against it.
-file(REMOVE_RECURSE "${WORK_DIR}")
-execute_process(COMMAND "${CMAKE_COMMAND}" --install "${RAP_BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
-  OUTPUT_QUIET RESULT_VARIABLE result)
-if (NOT result EQUAL 0)
-  message(FATAL_ERROR "cmake --install failed")
-endif ()
+include("${CMAKE_CURRENT_LIST_DIR}/../InstallPrefix.cmake")
 # A sanitized vtkRAP needs a sanitized consumer (the runtime must come first).
 set(flags "")
 if (RAP_SANITIZE)

@@ -9,12 +9,7 @@
 # the slow unwinder: the suppressions name VTK's own functions. A request for
 # an impossible amount of memory returns null, as malloc does for the program
 # (VTK's arrays then fail with an error), instead of ending the run.
-file(REMOVE_RECURSE "${WORK_DIR}")
-execute_process(COMMAND "${CMAKE_COMMAND}" --install "${RAP_BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
-  OUTPUT_QUIET RESULT_VARIABLE result)
-if (NOT result EQUAL 0)
-  message(FATAL_ERROR "cmake --install failed")
-endif ()
+include("${CMAKE_CURRENT_LIST_DIR}/../InstallPrefix.cmake")
 execute_process(COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_LIST_DIR}" -B "${WORK_DIR}/build"
     "-DCMAKE_CXX_COMPILER=${CLANGXX}" "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix"
     "-DRAP_SOURCE_DIR=${RAP_SOURCE_DIR}" "-DPython3_EXECUTABLE=${Python3_EXECUTABLE}"
