@@ -481,10 +481,7 @@ bool ReadField(const rap::PolyDataMesh& pmesh, vtkDataArray* array, int symmetry
   return true;
 }
 
-// The curves as the mesh edges they run along (rap::CurveEdges):
-// curveEdges[e] is +1 where a curve runs along edge e's half-edge
-// mesh.EdgeHalfEdgeOf(e), -1 where it runs against it; gaps counts where a
-// curve was split. False with an error for curves too far from the surface.
+// The curves as the mesh edges they run along: see the header.
 bool SnapCurves(const rap::PolyDataMesh& pmesh,
   vtkPolyData* curves,
   double curveTolerance,
