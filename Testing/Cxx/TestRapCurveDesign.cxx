@@ -243,15 +243,6 @@ protected:
     this->Event(vtkCommand::LeftButtonReleaseEvent, to);
   }
 
-  void Key(char key)
-  {
-    const char text[2] = { key, '\0' };
-    this->Interactor->SetKeyEventInformation(0, 0, key, 0, text);
-    this->Interactor->InvokeEvent(vtkCommand::KeyPressEvent);
-    this->Interactor->InvokeEvent(vtkCommand::CharEvent);
-    this->Interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
-  }
-
   // The decoded motion angle in a square window of the picture about the
   // roof's point (x, y); NaN when too few pixels decode.
   double MotionAt(const RGBImage& picture, double x, double y)

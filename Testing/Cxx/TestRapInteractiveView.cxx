@@ -100,15 +100,6 @@ protected:
     return during;
   }
 
-  void Key(char key)
-  {
-    const char text[2] = { key, '\0' };
-    this->Interactor->SetKeyEventInformation(0, 0, key, 0, text);
-    this->Interactor->InvokeEvent(vtkCommand::KeyPressEvent);
-    this->Interactor->InvokeEvent(vtkCommand::CharEvent);
-    this->Interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
-  }
-
   // A fresh illusion with the view's settings, through a copy of its camera.
   vtkSmartPointer<vtkImageData> Fresh(bool background = true)
   {

@@ -2,6 +2,8 @@
 
 #include "vtkRAPIllusion.h"
 
+#include "vtkCommand.h"
+
 namespace rap {
 namespace test {
 
@@ -21,6 +23,15 @@ void InteractiveWindow::Open(int width, int height)
   this->Interactor->SetRenderWindow(this->Window);
   this->Interactor->SetInteractorStyle(this->Style);
   this->View->SetInteractor(this->Interactor);
+}
+
+void InteractiveWindow::Key(char key)
+{
+  const char text[2] = { key, '\0' };
+  this->Interactor->SetKeyEventInformation(0, 0, key, 0, text);
+  this->Interactor->InvokeEvent(vtkCommand::KeyPressEvent);
+  this->Interactor->InvokeEvent(vtkCommand::CharEvent);
+  this->Interactor->InvokeEvent(vtkCommand::KeyReleaseEvent);
 }
 
 } // namespace test

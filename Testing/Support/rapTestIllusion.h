@@ -30,6 +30,8 @@ std::map<std::string, bool> StagesExecuted(vtkRAPIllusion* illusion);
 struct InteractiveWindow
 {
   void Open(int width, int height);
+  /** A key typed, as the X server sends it: press, char and release events. */
+  void Key(char key);
 
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;
