@@ -1085,6 +1085,14 @@ struct TwoSheets
       this->Curve->GetPointData()->AddArray(weight);
     }
   }
+
+  // orient with curve (the sheets' own by default), RAP size 0.1, run on the sheets.
+  vtkSmartPointer<vtkPolyData> Orient(vtkRAPOrient* orient, vtkPolyData* curve = nullptr) const
+  {
+    orient->SetCurvesData(curve ? curve : this->Curve.GetPointer());
+    orient->SetRAPSize(0.1);
+    return RunOrient(orient, this->Surface);
+  }
 };
 
 TEST(RAPOrient, CurvesThatCarryTheirMeshLocationStayOnTheirSheet)
@@ -1092,9 +1100,7 @@ TEST(RAPOrient, CurvesThatCarryTheirMeshLocationStayOnTheirSheet)
   TwoSheets sheets(true);
   vtkNew<vtkRAPOrient> orient;
   MessageLog log(orient);
-  orient->SetCurvesData(sheets.Curve);
-  orient->SetRAPSize(0.1);
-  auto out = RunOrient(orient, sheets.Surface);
+  auto out = sheets.Orient(orient);
   ASSERT_TRUE(log.Errors.empty()) << log.Errors;
   EXPECT_EQ(log.Warnings, "");
   EXPECT_EQ(orient->GetNumberOfCurveGaps(), 0);
@@ -1125,9 +1131,7 @@ TEST(RAPOrient, ACurveThatJumpsBetweenSheetsIsSplitWithOneWarning)
   TwoSheets sheets(false);
   vtkNew<vtkRAPOrient> orient;
   MessageLog log(orient);
-  orient->SetCurvesData(sheets.Curve);
-  orient->SetRAPSize(0.1);
-  auto out = RunOrient(orient, sheets.Surface);
+  auto out = sheets.Orient(orient);
   ASSERT_TRUE(log.Errors.empty()) << log.Errors;
   ASSERT_EQ(out->GetNumberOfPoints(), sheets.Surface->GetNumberOfPoints());
   const int gaps = orient->GetNumberOfCurveGaps();
@@ -1157,9 +1161,7 @@ TEST(RAPOrient, ACurveThatJumpsBetweenSheetsIsSplitWithOneWarning)
   }
   vtkNew<vtkRAPOrient> again;
   MessageLog log2(again);
-  again->SetCurvesData(moved.Curve);
-  again->SetRAPSize(0.1);
-  RunOrient(again, sheets.Surface);
+  sheets.Orient(again, moved.Curve);
   EXPECT_TRUE(log2.Errors.empty()) << log2.Errors;
   EXPECT_EQ(again->GetNumberOfCurveGaps(), gaps);
 }
@@ -1171,9 +1173,7 @@ TEST(RAPOrient, RenamedInputArraysGiveTheSameOutput)
 {
   TwoSheets sheets(true);
   vtkNew<vtkRAPOrient> byDefault;
-  byDefault->SetCurvesData(sheets.Curve);
-  byDefault->SetRAPSize(0.1);
-  auto expected = RunOrient(byDefault, sheets.Surface);
+  auto expected = sheets.Orient(byDefault);
   ASSERT_GT(expected->GetNumberOfPoints(), 0);
   ASSERT_EQ(byDefault->GetNumberOfCurveGaps(), 0);
 
