@@ -16,7 +16,8 @@
  *
  * Curves (vtkCrestLines output; the curves port of vtkTensorFieldPropagate
  * and vtkRAPOrient, and of vtkRAPIllusion):
- * - CREST_TYPE, cell "CrestType" (int): 1 ridge, 2 valley, 3 feature edge;
+ * - CREST_TYPE, cell "CrestType" (int): 1 ridge, 2 valley, 3 feature edge (0:
+ *   a curve drawn in vtkRAPInteractiveView);
  * - CREST_STRENGTH, cell "CrestStrength": the integral of |k| along the line;
  * - CREST_LENGTH, cell "CrestLength": the line's length;
  * - CURVE_ID, cell "CurveId" (int): 0, 1, ... strongest first;
@@ -89,7 +90,8 @@
  *
  * From Python: vtkRAPArrays.GetName(vtkRAPArrays.RAP_DIRECTION).
  *
- * @sa vtkCrestLines vtkTensorFieldPropagate vtkRAPOrient vtkFlowAdjust vtkRAPMapper
+ * @sa vtkCrestLines vtkTensorFieldPropagate vtkRAPOrient vtkFlowAdjust
+ * vtkRAPMapper
  */
 #ifndef vtkRAPArrays_h
 #define vtkRAPArrays_h

@@ -429,6 +429,7 @@ vtkRAPIllusion::vtkRAPIllusion()
   , TileSizeTolerance(1.0)
   , RefineEdgeLength(0.0125)
   , NumberOfRefinedTriangles(0)
+  , ReuseMesh(false)
   , CacheStale(false)
   , Internals(new vtkInternals)
 {
@@ -1257,6 +1258,7 @@ bool vtkRAPIllusion::RunOrient(
   // TileSizeTolerance.
   this->BeginStage("orient");
   vtkRAPOrient* orient = I->Orient;
+  orient->SetReuseMesh(this->ReuseMesh);
   orient->SetInputData(fieldMesh);
   orient->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fieldName.c_str());
@@ -1721,5 +1723,6 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
   os << indent << "TileSizeTolerance: " << this->TileSizeTolerance << "\n";
   os << indent << "RefineEdgeLength: " << this->RefineEdgeLength << "\n";
+  os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";
   os << indent << "FailedStage: " << this->FailedStage << "\n";
 }

@@ -356,6 +356,23 @@ public:
   vtkSetClampMacro(RefineEdgeLength, double, 0.0, 1.0);
   vtkGetMacro(RefineEdgeLength, double);
   ///@}
+  ///@{
+  /**
+   * Keep the orientation stage's surface structures between updates
+   * (vtkRAPOrient::ReuseMesh, default off): after a change of the curves or
+   * the field on the same surface (a curve edit) the orientation reads its
+   * repaired half-edge mesh, quad count and curve snapper instead of making
+   * them again. The picture is the one a fresh object gives, bit for bit.
+   * Off by default because the kept structures stay resident after the
+   * update (about 50 MiB at 100k vertices, 360 MiB at 1M), which lifts a
+   * one-shot chain's peak; vtkRAPInteractiveView turns it on. The
+   * propagation keeps its own mesh either way (vtkTensorFieldPropagate's
+   * ReuseMesh, on by default).
+   */
+  vtkSetMacro(ReuseMesh, bool);
+  vtkGetMacro(ReuseMesh, bool);
+  vtkBooleanMacro(ReuseMesh, bool);
+  ///@}
   /** Triangles of the refined copy the last update tiled (0 when the mesh was not refined). */
   vtkGetMacro(NumberOfRefinedTriangles, vtkIdType);
   /** Drop the cached stages and the offscreen window (see the class description). */
@@ -552,6 +569,7 @@ protected:
   double TileSizeTolerance;
   double RefineEdgeLength;
   vtkIdType NumberOfRefinedTriangles;
+  bool ReuseMesh;
   bool CacheStale;
   struct vtkInternals;
   vtkInternals* Internals;

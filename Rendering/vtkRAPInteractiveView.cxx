@@ -9,6 +9,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDijkstraGraphGeodesicPath.h"
 #include "vtkDoubleArray.h"
@@ -234,6 +235,11 @@ struct vtkRAPCurveEditor
   };
   using Polyline = std::vector<CurvePoint>;
   std::vector<Polyline> Kept;
+  // The cell data of the curves the kept ones came from (crest lines'
+  // CrestType, CrestStrength, ..., a loaded file's arrays), and each kept
+  // curve's cell there (-1: a drawn curve, which gets zeros).
+  vtkNew<vtkCellData> KeptCellData;
+  std::vector<vtkIdType> KeptCells;
   std::vector<std::vector<vtkIdType>> Controls; // of each drawn curve
   std::vector<std::vector<vtkIdType>> Paths;    // its surface vertices, in order
   bool Drawing = false;       // the last drawn curve is being drawn (not yet a curve)
@@ -321,6 +327,7 @@ struct vtkRAPCurveEditor
         if (line.size() >= 2)
         {
           this->Kept.push_back(line);
+          this->KeptCells.push_back(-1);
         }
       }
       this->Controls.clear();
@@ -604,6 +611,8 @@ struct vtkRAPCurveEditor
   void KeepCurves(vtkPolyData* curves)
   {
     this->Kept.clear();
+    this->KeptCells.clear();
+    this->KeptCellData->Initialize();
     this->Controls.clear();
     this->Paths.clear();
     this->Drawing = false;
@@ -621,10 +630,12 @@ struct vtkRAPCurveEditor
     {
       edges = weights = nullptr;
     }
+    this->KeptCellData->DeepCopy(curves->GetCellData());
     vtkIdType count;
     const vtkIdType* ids;
     vtkCellArray* lines = curves->GetLines();
-    for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+    vtkIdType cell = curves->GetNumberOfVerts(); // the lines' cells follow the vertices'
+    for (lines->InitTraversal(); lines->GetNextCell(count, ids); ++cell)
     {
       Polyline line(count);
       for (vtkIdType i = 0; i < count; ++i)
@@ -640,6 +651,7 @@ struct vtkRAPCurveEditor
         }
       }
       this->Kept.push_back(line);
+      this->KeptCells.push_back(cell);
     }
   }
 
@@ -686,6 +698,29 @@ struct vtkRAPCurveEditor
     this->Curves->Initialize();
     this->Curves->SetPoints(points);
     this->Curves->SetLines(lines);
+    // The kept curves' cell data come with them (zeros for drawn curves).
+    if (this->KeptCellData->GetNumberOfArrays() > 0)
+    {
+      vtkCellData* data = this->Curves->GetCellData();
+      data->CopyAllocate(this->KeptCellData, lines->GetNumberOfCells());
+      vtkIdType cell = 0;
+      for (vtkIdType source : this->KeptCells)
+      {
+        if (source >= 0)
+        {
+          data->CopyData(this->KeptCellData, source, cell);
+        }
+        else
+        {
+          data->NullData(cell);
+        }
+        ++cell;
+      }
+      for (; cell < lines->GetNumberOfCells(); ++cell)
+      {
+        data->NullData(cell);
+      }
+    }
     if (located)
     {
       this->Curves->GetPointData()->AddArray(edges);
@@ -880,6 +915,9 @@ vtkRAPInteractiveView::vtkRAPInteractiveView()
   // Zooms within a factor 1.5 keep the tiles (the mapper keeps the patterns
   // within a factor sqrt(2) of the RAP size on screen meanwhile).
   I->Illusion->SetTileSizeTolerance(1.5);
+  // A curve edit re-runs the orientation on the same surface: its mesh
+  // structures are kept (the propagation keeps its own).
+  I->Illusion->ReuseMeshOn();
   // The drag-time view: the illusion's own scene (mid-grey, no specular).
   I->Renderer->SetBackground(0.5, 0.5, 0.5);
   I->Actor->SetMapper(I->Mapper);
@@ -1294,6 +1332,7 @@ bool vtkRAPInteractiveView::RemoveCurve(vtkIdType cell)
   if (cell < kept)
   {
     E.Kept.erase(E.Kept.begin() + cell);
+    E.KeptCells.erase(E.KeptCells.begin() + cell);
   }
   else
   {

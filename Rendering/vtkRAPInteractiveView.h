@@ -93,10 +93,11 @@
  * Each edit of the curves (a removal, a finished curve, a moved or deleted
  * point of a finished curve, a load) updates the picture at once through
  * the illusion's cached chain: the curves changed, so the propagation (its
- * mesh structures kept, vtkTensorFieldPropagate ReuseMesh), the orientation,
- * the flow adjustment, the render and the enhancements run; the view and the
- * surface's structures are reused. The saved .vtp holds the curves as
- * polylines, which `rap-illusion --field curves:FILE` and LoadCurves read
+ * mesh structures kept, vtkTensorFieldPropagate ReuseMesh), the orientation
+ * (its mesh structures kept too: the view turns on vtkRAPIllusion's
+ * ReuseMesh), the flow adjustment, the render and the enhancements run; the
+ * view and the surface's structures are reused. The saved .vtp holds the curves
+ * as polylines, which `rap-illusion --field curves:FILE` and LoadCurves read
  * back (drawn curves come back as plain polylines, without their points).
  *
  * The curves keep their places on the surface through the edits: the crest
@@ -108,6 +109,10 @@
  * and so does the saved .vtp. vtkTensorFieldPropagate and vtkRAPOrient then
  * take each segment's face from them instead of searching the surface for
  * every curve point (rap::ReadCurveLocations checks each against the mesh).
+ * The curves' cell arrays stay with them too: a crest line that an edit
+ * leaves keeps its CrestType, CrestStrength, CrestLength and CurveId (and a
+ * loaded file's curves their own cell arrays), in GetCurves() and in the
+ * saved .vtp; a drawn curve has zeros there (CrestType 0: no crest).
  *
  * Failures: a failed update (the surface covers no pixel, say) leaves the
  * mapper view on screen and puts the illusion's "<stage>: <reason>" on the

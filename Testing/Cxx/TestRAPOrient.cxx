@@ -1329,48 +1329,6 @@ TEST_F(RAPOrientBadInput, EmptyMesh)
   Expect(empty, "the mesh is empty");
 }
 
-namespace {
-// Two outputs the same bit for bit: points, cells and every point and cell
-// array's bytes.
-void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what)
-{
-  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << what;
-  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << what;
-  auto sameBytes = [&](vtkDataArray* x, vtkDataArray* y, const std::string& name) {
-    ASSERT_TRUE(x && y) << what << " " << name;
-    ASSERT_EQ(x->GetDataType(), y->GetDataType()) << what << " " << name;
-    ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues()) << what << " " << name;
-    const size_t bytes = static_cast<size_t>(x->GetNumberOfValues()) * x->GetDataTypeSize();
-    EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0), bytes), 0)
-      << what << " " << name;
-  };
-  if (a->GetNumberOfPoints() > 0)
-  {
-    sameBytes(a->GetPoints()->GetData(), b->GetPoints()->GetData(), "points");
-  }
-  vtkCellArray* cellsA[4] = { a->GetVerts(), a->GetLines(), a->GetPolys(), a->GetStrips() };
-  vtkCellArray* cellsB[4] = { b->GetVerts(), b->GetLines(), b->GetPolys(), b->GetStrips() };
-  for (int k = 0; k < 4; ++k)
-  {
-    sameBytes(cellsA[k]->GetConnectivityArray(), cellsB[k]->GetConnectivityArray(), "cells");
-    sameBytes(cellsA[k]->GetOffsetsArray(), cellsB[k]->GetOffsetsArray(), "offsets");
-  }
-  for (int which = 0; which < 2; ++which)
-  {
-    vtkDataSetAttributes* x = which == 0 ? static_cast<vtkDataSetAttributes*>(a->GetPointData())
-                                         : static_cast<vtkDataSetAttributes*>(a->GetCellData());
-    vtkDataSetAttributes* y = which == 0 ? static_cast<vtkDataSetAttributes*>(b->GetPointData())
-                                         : static_cast<vtkDataSetAttributes*>(b->GetCellData());
-    ASSERT_EQ(x->GetNumberOfArrays(), y->GetNumberOfArrays()) << what;
-    for (int i = 0; i < x->GetNumberOfArrays(); ++i)
-    {
-      const std::string name = x->GetArrayName(i) ? x->GetArrayName(i) : "";
-      sameBytes(x->GetArray(i), y->GetArray(name.c_str()), name);
-    }
-  }
-}
-}
-
 // ReuseMesh (on here): on a scanned-looking surface with hundreds of crest lines, an
 // update after the curves and the field changed (a crest line removed, the
 // rest without their mesh locations, so snapped through the kept index, and

@@ -27,7 +27,9 @@
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -436,6 +438,16 @@ TEST_F(RapCurveDesign, SavedCurvesComeBackThroughTheProgram)
   ASSERT_STREQ(this->View->GetIllusion()->GetFailedStage(), "") << this->View->GetStatusText();
   vtkPolyData* curves = this->View->GetCurves();
   ASSERT_GT(curves->GetNumberOfLines(), 0);
+  // The crest lines left keep their type; the drawn curve (the last cell)
+  // is none (0).
+  vtkDataArray* types = curves->GetCellData()->GetArray("CrestType");
+  ASSERT_NE(types, nullptr);
+  ASSERT_EQ(types->GetNumberOfTuples(), curves->GetNumberOfLines());
+  for (vtkIdType cell = 0; cell + 1 < curves->GetNumberOfLines(); ++cell)
+  {
+    EXPECT_GE(types->GetTuple1(cell), 1.0) << cell;
+  }
+  EXPECT_EQ(types->GetTuple1(curves->GetNumberOfLines() - 1), 0.0);
 
   const std::string file = this->Dir + "/edited.vtp";
   this->View->SetCurvesFileName(file.c_str());
@@ -463,8 +475,14 @@ TEST_F(RapCurveDesign, SavedCurvesComeBackThroughTheProgram)
       EXPECT_EQ(vtkMath::Distance2BetweenPoints(a, b), 0.0);
     }
   }
-  // With their places on the surface.
+  // With their places on the surface and their cell arrays.
   EXPECT_EQ(UnlocatedPoints(read, this->Mesh), 0);
+  vtkDataArray* readTypes = read->GetCellData()->GetArray("CrestType");
+  ASSERT_NE(readTypes, nullptr);
+  for (vtkIdType cell = 0; cell < curves->GetNumberOfLines(); ++cell)
+  {
+    EXPECT_EQ(readTypes->GetTuple1(cell), types->GetTuple1(cell)) << cell;
+  }
 
   // The program reads them back: its picture is a fresh illusion's with the
   // view's curves.
@@ -614,10 +632,19 @@ TEST_F(RapCurveDesignDense, AClickRemovesACrestOnlyOnIt)
       continue;
     }
     before->GetCellPoints(cell, n1, ids1);
-    after->GetCellPoints(kept++, n2, ids2);
+    after->GetCellPoints(kept, n2, ids2);
     ASSERT_EQ(n1, n2) << cell;
     EXPECT_EQ(
       vtkMath::Distance2BetweenPoints(before->GetPoint(ids1[0]), after->GetPoint(ids2[0])), 0.0);
+    // With their cell arrays (vtkCrestLines' CrestType, CrestStrength, ...).
+    for (const char* name : { "CrestType", "CrestStrength", "CrestLength", "CurveId" })
+    {
+      vtkDataArray* was = before->GetCellData()->GetArray(name);
+      vtkDataArray* is = after->GetCellData()->GetArray(name);
+      ASSERT_TRUE(was && is) << name;
+      EXPECT_EQ(was->GetTuple1(cell), is->GetTuple1(kept)) << name << " of crest " << cell;
+    }
+    ++kept;
   }
   EXPECT_EQ(UnlocatedPoints(after, this->Mesh), 0);
   EXPECT_EQ(this->View->GetIllusion()->GetNumberOfCurves(), crests - 1);

@@ -4,6 +4,7 @@
 // a fresh object with the same settings gives.
 #include "rapTestIllusion.h"
 #include "rapTestImages.h"
+#include "rapTestPolyData.h"
 #include "rapTestShapes.h"
 #include "vtkRAPIllusion.h"
 #include "vtkRAPMapper.h"
@@ -229,4 +230,57 @@ TEST_F(RapIllusionCache, ReusedStagesKeepTheirWarnings)
   EXPECT_FALSE(text.empty());
   EXPECT_EQ(text, illusion->GetWarningText());
   EXPECT_FALSE(StagesExecuted(illusion)["propagate"]);
+}
+
+// ReuseMesh (what vtkRAPInteractiveView turns on): after the curves change
+// on the same surface (a crest line removed, the rest without their mesh
+// locations, as a curve edit gives them), the orientation runs again on its
+// kept surface structures, and the processed mesh and the picture are a
+// fresh object's (without ReuseMesh), array for array.
+TEST_F(RapIllusionCache, ReusedMeshGivesAFreshObjectsPicture)
+{
+  auto crests = NewIllusion(this->Mesh);
+  crests->Update();
+  ASSERT_STREQ(crests->GetFailedStage(), "") << crests->GetLastErrorText();
+  vtkNew<vtkPolyData> curvesA;
+  curvesA->DeepCopy(crests->GetSalientCurves());
+  ASSERT_GT(curvesA->GetNumberOfLines(), 3);
+  vtkNew<vtkPolyData> curvesB; // all lines but the first, points alone
+  {
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIdList> ids;
+    vtkCellArray* source = curvesA->GetLines();
+    source->InitTraversal();
+    source->GetNextCell(ids);
+    while (source->GetNextCell(ids))
+    {
+      lines->InsertNextCell(ids);
+    }
+    curvesB->SetPoints(curvesA->GetPoints());
+    curvesB->SetLines(lines);
+  }
+  auto curvesIllusion = [&](vtkPolyData* curves) {
+    auto illusion = NewIllusion(this->Mesh);
+    illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);
+    illusion->SetCurvesData(curves);
+    return illusion;
+  };
+  auto kept = curvesIllusion(curvesA);
+  kept->ReuseMeshOn();
+  kept->Update();
+  ASSERT_STREQ(kept->GetFailedStage(), "") << kept->GetLastErrorText();
+  kept->SetCurvesData(curvesB);
+  kept->Update();
+  ASSERT_STREQ(kept->GetFailedStage(), "") << kept->GetLastErrorText();
+  auto ran = StagesExecuted(kept);
+  EXPECT_TRUE(ran["propagate"]);
+  EXPECT_TRUE(ran["orient"]);
+
+  auto fresh = curvesIllusion(curvesB);
+  fresh->Update();
+  ASSERT_STREQ(fresh->GetFailedStage(), "") << fresh->GetLastErrorText();
+  EXPECT_EQ(kept->GetNumberOfRegions(), fresh->GetNumberOfRegions());
+  EXPECT_EQ(kept->GetOppositeShare(), fresh->GetOppositeShare());
+  ExpectSameBits(kept->GetProcessedMesh(), fresh->GetProcessedMesh(), "processed mesh");
+  EXPECT_EQ(DifferentShare(Picture(kept), Picture(fresh)), 0.0);
 }

@@ -3,6 +3,7 @@
 
 #include "vtkArrowSource.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCylinderSource.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -17,6 +18,10 @@
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 #include "vtkStripper.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
 
 namespace rap
 {
@@ -161,6 +166,44 @@ vtkSmartPointer<vtkPolyData> StrippedSphere()
   stripper->SetInputConnection(sphere->GetOutputPort());
   stripper->Update();
   return stripper->GetOutput();
+}
+
+void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what)
+{
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << what;
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << what;
+  auto sameBytes = [&](vtkDataArray* x, vtkDataArray* y, const std::string& name) {
+    ASSERT_TRUE(x && y) << what << " " << name;
+    ASSERT_EQ(x->GetDataType(), y->GetDataType()) << what << " " << name;
+    ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues()) << what << " " << name;
+    const size_t bytes = static_cast<size_t>(x->GetNumberOfValues()) * x->GetDataTypeSize();
+    EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0), bytes), 0)
+      << what << " " << name;
+  };
+  if (a->GetNumberOfPoints() > 0)
+  {
+    sameBytes(a->GetPoints()->GetData(), b->GetPoints()->GetData(), "points");
+  }
+  vtkCellArray* cellsA[4] = { a->GetVerts(), a->GetLines(), a->GetPolys(), a->GetStrips() };
+  vtkCellArray* cellsB[4] = { b->GetVerts(), b->GetLines(), b->GetPolys(), b->GetStrips() };
+  for (int k = 0; k < 4; ++k)
+  {
+    sameBytes(cellsA[k]->GetConnectivityArray(), cellsB[k]->GetConnectivityArray(), "cells");
+    sameBytes(cellsA[k]->GetOffsetsArray(), cellsB[k]->GetOffsetsArray(), "offsets");
+  }
+  for (int which = 0; which < 2; ++which)
+  {
+    vtkDataSetAttributes* x = which == 0 ? static_cast<vtkDataSetAttributes*>(a->GetPointData())
+                                         : static_cast<vtkDataSetAttributes*>(a->GetCellData());
+    vtkDataSetAttributes* y = which == 0 ? static_cast<vtkDataSetAttributes*>(b->GetPointData())
+                                         : static_cast<vtkDataSetAttributes*>(b->GetCellData());
+    ASSERT_EQ(x->GetNumberOfArrays(), y->GetNumberOfArrays()) << what;
+    for (int i = 0; i < x->GetNumberOfArrays(); ++i)
+    {
+      const std::string name = x->GetArrayName(i) ? x->GetArrayName(i) : "";
+      sameBytes(x->GetArray(i), y->GetArray(name.c_str()), name);
+    }
+  }
 }
 
 } // namespace test

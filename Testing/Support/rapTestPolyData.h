@@ -54,6 +54,13 @@ vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution = 40);
 vtkSmartPointer<vtkPolyData> StrippedSphere();
 vtkSmartPointer<vtkPolyData> LineOnly();
 
+/**
+ * Expect a and b the same bit for bit (gtest failures naming what): the
+ * points, the cells and the bytes of every point and cell array (b has each
+ * of a's arrays, of the same type, under the same name).
+ */
+void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what);
+
 } // namespace test
 } // namespace rap
 
