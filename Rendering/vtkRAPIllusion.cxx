@@ -346,8 +346,14 @@ struct vtkRAPIllusion::vtkInternals
   // The last frame's depth buffer, as CheckCoverage read it, for Enhance.
   vtkNew<vtkFloatArray> Depth;
   // Enhance's second pass (the motion directions as colours) for the mesh it
-  // was made for, and the enhancement filters.
+  // was made for, in a window of its own without multisampling (a pixel is
+  // one face's colour, not a blend of the silhouette's samples, and
+  // llvmpipe draws it in a fraction of the picture's time), sharing the
+  // picture's camera; and the enhancement filters.
+  vtkNew<vtkRenderer> MotionRenderer;
+  vtkNew<vtkActor> MotionActor;
   vtkNew<vtkPolyDataMapper> MotionMapper;
+  vtkSmartPointer<vtkRenderWindow> MotionWindow;
   vtkNew<vtkPolyData> MotionPass;
   vtkNew<vtkUnsignedCharArray> MotionColours;
   vtkSmartPointer<vtkPolyData> MotionMesh;
@@ -366,6 +372,10 @@ struct vtkRAPIllusion::vtkInternals
     this->Actor->GetProperty()->SetSpecular(0.0);
     this->Renderer->SetBackground(0.5, 0.5, 0.5);
     this->Renderer->AddActor(this->Actor);
+    this->MotionActor->SetMapper(this->MotionMapper);
+    this->MotionActor->GetProperty()->LightingOff();
+    this->MotionRenderer->SetBackground(0.0, 0.0, 0.0);
+    this->MotionRenderer->AddActor(this->MotionActor);
   }
 
   std::string* Warnings(const std::string& stage)
@@ -635,11 +645,11 @@ double vtkRAPIllusion::EstimatePictureBytes() const
 {
   // Bytes per pixel: the slope of rap-illusion's peak resident memory
   // between 1024x1024 and 3072x3072 pictures (Mesa llvmpipe, Debian 12):
-  // 62 for the window's multisampled buffers and the read-back pictures, 40
-  // more for the enhancements' depth and flow read-backs and their images;
-  // rounded up.
+  // 62 for the window's multisampled buffers and the read-back pictures, 61
+  // more (123 in all) for the enhancements' motion window, their depth and
+  // flow read-backs and their images; rounded up.
   const double render = 64.0;
-  const double enhance = (this->BackgroundFlow || this->UnsharpMask || this->LIC) ? 40.0 : 0.0;
+  const double enhance = (this->BackgroundFlow || this->UnsharpMask || this->LIC) ? 64.0 : 0.0;
   const double pixels = static_cast<double>(this->ImageSize[0]) * this->ImageSize[1];
   return pixels * (render + enhance);
 }
@@ -1233,6 +1243,23 @@ bool vtkRAPIllusion::PrepareWindow()
     I->Window->AddRenderer(I->Renderer);
   }
   I->Window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+  const bool motionPass = this->BackgroundFlow || this->UnsharpMask || this->LIC;
+  if (motionPass && !I->MotionWindow)
+  {
+    std::string windowError;
+    I->MotionWindow = rap::NewOffscreenRenderWindow(windowError);
+    if (!I->MotionWindow)
+    {
+      this->Fail("cannot render: " + windowError);
+      return false;
+    }
+    I->MotionWindow->SetMultiSamples(0);
+    I->MotionWindow->AddRenderer(I->MotionRenderer);
+  }
+  if (I->MotionWindow)
+  {
+    I->MotionWindow->SetSize(this->ImageSize[0], this->ImageSize[1]);
+  }
   return true;
 }
 
@@ -1538,17 +1565,9 @@ vtkSmartPointer<vtkImageData> vtkRAPIllusion::RenderMotionImage(vtkPolyData* mes
     px[2] = 255;
   }
   I->MotionColours->Modified();
-  vtkMapper* rapMapper = I->Actor->GetMapper();
-  I->Actor->SetMapper(I->MotionMapper);
-  I->Actor->GetProperty()->LightingOff();
-  double background[3];
-  I->Renderer->GetBackground(background);
-  I->Renderer->SetBackground(0.0, 0.0, 0.0);
-  I->Window->Render();
-  vtkSmartPointer<vtkImageData> flowImage = GrabRGB(I->Window);
-  I->Actor->SetMapper(rapMapper);
-  I->Actor->GetProperty()->LightingOn();
-  I->Renderer->SetBackground(background);
+  I->MotionRenderer->SetActiveCamera(camera);
+  I->MotionWindow->Render();
+  vtkSmartPointer<vtkImageData> flowImage = GrabRGB(I->MotionWindow);
 
   return DecodeMotionImage(flowImage, w, h);
 }

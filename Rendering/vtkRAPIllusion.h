@@ -444,7 +444,8 @@ protected:
   void Enhance(vtkPolyData* mesh, vtkImageData* picture);
   /**
    * Enhance's second pass: the mesh rendered with each pixel's projected
-   * motion direction, as an image of the picture's size with the float
+   * motion direction (in a window of its own, without multisampling, with
+   * the picture's camera), as an image of the picture's size with the float
    * 2-vectors "Direction" (unit, zero off the surface) and the scalars
    * "Mask" (255 on the surface).
    */
