@@ -46,6 +46,7 @@
 #include "vtkCellArray.h"
 #include "vtkIdList.h"
 
+#include "rapItemBuffer.h"
 #include "rapMessageObserver.h"
 #include "rapOffscreenWindow.h"
 #include "rapOpposition.h"
@@ -1514,14 +1515,7 @@ vtkSmartPointer<vtkImageData> vtkRAPIllusion::RenderMotionImage(vtkPolyData* mes
   vtkCamera* camera = I->Renderer->GetActiveCamera();
   vtkMatrix4x4* m =
     camera->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
-  Eigen::Matrix4d matrix;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      matrix(i, j) = m->GetElement(i, j);
-    }
-  }
+  const Eigen::Matrix4d matrix = rap::ItemBuffer::Matrix(m->GetData());
   // The mesh, its normals and the second pass's mapper are kept while the
   // mesh stays: a new view uploads only the colours below.
   if (I->MotionMesh.GetPointer() != mesh || I->MotionMeshTime != mesh->GetMTime())

@@ -397,14 +397,7 @@ struct vtkRAPCurveEditor
     }
     vtkMatrix4x4* m =
       camera->GetCompositeProjectionTransformMatrix(static_cast<double>(size[0]) / size[1], -1, 1);
-    Eigen::Matrix4d matrix;
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = 0; j < 4; ++j)
-      {
-        matrix(i, j) = m->GetElement(i, j);
-      }
-    }
+    const Eigen::Matrix4d matrix = rap::ItemBuffer::Matrix(m->GetData());
     if (this->HaveBuffer && matrix == this->Matrix && size[0] == this->Size[0] &&
         size[1] == this->Size[1])
     {
