@@ -1128,6 +1128,10 @@ bool vtkRAPIllusion::RunPropagation(
   }
   this->BeginStage("propagate");
   vtkTensorFieldPropagate* propagate = I->Propagate;
+  // Its mesh structures stay for the next update only where asked
+  // (ReuseMesh): a one-shot chain frees them before the orientation, whose
+  // stripe solve is the chain's peak.
+  propagate->SetReuseMesh(this->ReuseMesh);
   propagate->SetInputData(surface);
   propagate->SetSymmetry(symmetry);
   // A surface without crests (a sphere, a plane) still gets a field: the

@@ -358,16 +358,18 @@ public:
   ///@}
   ///@{
   /**
-   * Keep the orientation stage's surface structures between updates
-   * (vtkRAPOrient::ReuseMesh, default off): after a change of the curves or
-   * the field on the same surface (a curve edit) the orientation reads its
-   * repaired half-edge mesh, quad count and curve snapper instead of making
-   * them again. The picture is the one a fresh object gives, bit for bit.
-   * Off by default because the kept structures stay resident after the
-   * update (about 50 MiB at 100k vertices, 360 MiB at 1M), which lifts a
-   * one-shot chain's peak; vtkRAPInteractiveView turns it on. The
-   * propagation keeps its own mesh either way (vtkTensorFieldPropagate's
-   * ReuseMesh, on by default).
+   * Keep the propagation's and the orientation's surface structures
+   * between updates (their ReuseMesh, vtkTensorFieldPropagate's and
+   * vtkRAPOrient's; default off): after a change of the curves or the field
+   * on the same surface (a curve edit) the two stages read their repaired
+   * half-edge meshes, the propagation's intrinsic connection and curve
+   * index, the orientation's quad count and curve snapper, instead of
+   * making them again. The picture is the one a fresh object gives, bit for
+   * bit. Off by default because the kept structures stay resident (the
+   * orientation's about 50 MiB at 100k vertices, 360 MiB at 1M; the
+   * propagation's are held through the orientation, whose stripe solve is
+   * a one-shot chain's peak); vtkRAPInteractiveView turns it on. A camera
+   * or picture change reuses the stages' outputs either way.
    */
   vtkSetMacro(ReuseMesh, bool);
   vtkGetMacro(ReuseMesh, bool);

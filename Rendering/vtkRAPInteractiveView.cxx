@@ -908,8 +908,8 @@ vtkRAPInteractiveView::vtkRAPInteractiveView()
   // Zooms within a factor 1.5 keep the tiles (the mapper keeps the patterns
   // within a factor sqrt(2) of the RAP size on screen meanwhile).
   I->Illusion->SetTileSizeTolerance(1.5);
-  // A curve edit re-runs the orientation on the same surface: its mesh
-  // structures are kept (the propagation keeps its own).
+  // A curve edit re-runs the propagation and the orientation on the same
+  // surface: their mesh structures are kept.
   I->Illusion->ReuseMeshOn();
   // The drag-time view: the illusion's own scene (mid-grey, no specular).
   I->Renderer->SetBackground(0.5, 0.5, 0.5);

@@ -93,9 +93,9 @@
  * Each edit of the curves (a removal, a finished curve, a moved or deleted
  * point of a finished curve, a load) updates the picture at once through
  * the illusion's cached chain: the curves changed, so the propagation (its
- * mesh structures kept, vtkTensorFieldPropagate ReuseMesh), the orientation
- * (its mesh structures kept too: the view turns on vtkRAPIllusion's
- * ReuseMesh), the flow adjustment, the render and the enhancements run; the
+ * mesh structures kept), the orientation (its mesh structures kept too: the
+ * view turns on vtkRAPIllusion's ReuseMesh, which keeps both), the flow
+ * adjustment, the render and the enhancements run; the
  * view and the surface's structures are reused. The saved .vtp holds the curves
  * as polylines, which `rap-illusion --field curves:FILE` and LoadCurves read
  * back (drawn curves come back as plain polylines, without their points).
