@@ -1235,35 +1235,29 @@ bool vtkRAPIllusion::PrepareWindow()
 {
   vtkInternals* I = this->Internals;
   this->SetProgressText("render");
-  if (!I->Window)
-  {
-    std::string windowError;
-    I->Window = rap::NewOffscreenRenderWindow(windowError);
-    if (!I->Window)
+  // Offscreen windows: the picture's with 8-sample multisampling, and the
+  // motion pass's without (made once the enhancements need it).
+  std::string windowError;
+  auto prepare = [&](vtkSmartPointer<vtkRenderWindow>& window, int samples, vtkRenderer* renderer) {
+    if (!window)
     {
-      this->Fail("cannot render: " + windowError);
-      return false;
+      window = rap::NewOffscreenRenderWindow(windowError);
+      if (!window)
+      {
+        return false;
+      }
+      window->SetMultiSamples(samples);
+      window->AddRenderer(renderer);
     }
-    I->Window->SetMultiSamples(8);
-    I->Window->AddRenderer(I->Renderer);
-  }
-  I->Window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+    window->SetSize(this->ImageSize[0], this->ImageSize[1]);
+    return true;
+  };
   const bool motionPass = this->BackgroundFlow || this->UnsharpMask || this->LIC;
-  if (motionPass && !I->MotionWindow)
+  if (!prepare(I->Window, 8, I->Renderer) ||
+    (motionPass && !prepare(I->MotionWindow, 0, I->MotionRenderer)))
   {
-    std::string windowError;
-    I->MotionWindow = rap::NewOffscreenRenderWindow(windowError);
-    if (!I->MotionWindow)
-    {
-      this->Fail("cannot render: " + windowError);
-      return false;
-    }
-    I->MotionWindow->SetMultiSamples(0);
-    I->MotionWindow->AddRenderer(I->MotionRenderer);
-  }
-  if (I->MotionWindow)
-  {
-    I->MotionWindow->SetSize(this->ImageSize[0], this->ImageSize[1]);
+    this->Fail("cannot render: " + windowError);
+    return false;
   }
   return true;
 }

@@ -129,19 +129,7 @@ PropagateRun Propagate(vtkPolyData* mesh, vtkPolyData* curves)
 // (the surface kept, vtkTensorFieldPropagate::ReuseMesh) is timed.
 PropagateRun EditPropagate(vtkPolyData* mesh, vtkPolyData* curves)
 {
-  vtkNew<vtkCellArray> fewer;
-  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
-  for (it->GoToFirstCell(), it->GoToNextCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    fewer->InsertNextCell(n, ids);
-  }
-  vtkNew<vtkPolyData> before;
-  before->SetPoints(curves->GetPoints());
-  before->GetPointData()->ShallowCopy(curves->GetPointData());
-  before->SetLines(fewer);
+  const vtkSmartPointer<vtkPolyData> before = rap::test::WithoutFirstLine(curves, true);
   vtkNew<vtkTensorFieldPropagate> propagate;
   propagate->SetInputData(mesh);
   propagate->SetCurvesData(before);

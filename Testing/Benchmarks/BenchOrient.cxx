@@ -186,25 +186,6 @@ double ConnectedComponentsSeconds()
   return Seconds(start);
 }
 
-// The curves without their first line (the same points and arrays).
-vtkSmartPointer<vtkPolyData> WithoutFirstLine(vtkPolyData* curves)
-{
-  vtkNew<vtkCellArray> fewer;
-  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
-  for (it->GoToFirstCell(), it->GoToNextCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    fewer->InsertNextCell(n, ids);
-  }
-  auto before = vtkSmartPointer<vtkPolyData>::New();
-  before->SetPoints(curves->GetPoints());
-  before->GetPointData()->ShallowCopy(curves->GetPointData());
-  before->SetLines(fewer);
-  return before;
-}
-
 // --shape: vtkRAPOrient's steps on a generated shape with the chain's field.
 int ShapeOrient(const std::string& name, long vertices, int repeat, bool reuse)
 {
@@ -226,7 +207,7 @@ int ShapeOrient(const std::string& name, long vertices, int repeat, bool reuse)
   propagate->Update();
   vtkPolyData* curves = crest->GetOutput();
   vtkPolyData* field = propagate->GetOutput();
-  const vtkSmartPointer<vtkPolyData> fewer = WithoutFirstLine(curves);
+  const vtkSmartPointer<vtkPolyData> fewer = rap::test::WithoutFirstLine(curves, true);
   std::printf("%s, %lld vertices, %lld crest lines; vtkRAPOrient %s, medians "
               "of %d updates, "
               "seconds\n",

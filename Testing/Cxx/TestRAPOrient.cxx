@@ -1345,22 +1345,7 @@ TEST(RAPOrient, ReusedMeshGivesAFreshFiltersOutput)
   curvesA->DeepCopy(crests->GetOutput());
   ASSERT_GT(curvesA->GetNumberOfLines(), 20);
   // Curves B: all lines but the first, without their mesh locations.
-  vtkNew<vtkPolyData> curvesB;
-  {
-    vtkNew<vtkCellArray> lines;
-    auto it = vtk::TakeSmartPointer(curvesA->GetLines()->NewIterator());
-    bool first = true;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      if (!first)
-      {
-        lines->InsertNextCell(it->GetCurrentCell());
-      }
-      first = false;
-    }
-    curvesB->SetPoints(curvesA->GetPoints());
-    curvesB->SetLines(lines);
-  }
+  vtkSmartPointer<vtkPolyData> curvesB = WithoutFirstLine(curvesA, false);
   auto field = [&](vtkPolyData* curves) {
     vtkNew<vtkTensorFieldPropagate> propagate;
     propagate->SetInputData(input);

@@ -245,20 +245,8 @@ TEST_F(RapIllusionCache, ReusedMeshGivesAFreshObjectsPicture)
   vtkNew<vtkPolyData> curvesA;
   curvesA->DeepCopy(crests->GetSalientCurves());
   ASSERT_GT(curvesA->GetNumberOfLines(), 3);
-  vtkNew<vtkPolyData> curvesB; // all lines but the first, points alone
-  {
-    vtkNew<vtkCellArray> lines;
-    vtkNew<vtkIdList> ids;
-    vtkCellArray* source = curvesA->GetLines();
-    source->InitTraversal();
-    source->GetNextCell(ids);
-    while (source->GetNextCell(ids))
-    {
-      lines->InsertNextCell(ids);
-    }
-    curvesB->SetPoints(curvesA->GetPoints());
-    curvesB->SetLines(lines);
-  }
+  // All lines but the first, the points alone.
+  vtkSmartPointer<vtkPolyData> curvesB = WithoutFirstLine(curvesA, false);
   auto curvesIllusion = [&](vtkPolyData* curves) {
     auto illusion = NewIllusion(this->Mesh);
     illusion->SetFieldSource(vtkRAPIllusion::FIELD_CURVES);

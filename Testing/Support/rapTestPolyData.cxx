@@ -3,6 +3,7 @@
 
 #include "vtkArrowSource.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCylinderSource.h"
 #include "vtkDoubleArray.h"
@@ -204,6 +205,27 @@ void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what)
       sameBytes(x->GetArray(i), y->GetArray(name.c_str()), name);
     }
   }
+}
+
+vtkSmartPointer<vtkPolyData> WithoutFirstLine(vtkPolyData* curves, bool keepPointData)
+{
+  vtkNew<vtkCellArray> fewer;
+  auto it = vtk::TakeSmartPointer(curves->GetLines()->NewIterator());
+  for (it->GoToFirstCell(), it->GoToNextCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    fewer->InsertNextCell(n, ids);
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(curves->GetPoints());
+  if (keepPointData)
+  {
+    result->GetPointData()->ShallowCopy(curves->GetPointData());
+  }
+  result->SetLines(fewer);
+  return result;
 }
 
 } // namespace test

@@ -61,6 +61,13 @@ vtkSmartPointer<vtkPolyData> LineOnly();
  */
 void ExpectSameBits(vtkPolyData* a, vtkPolyData* b, const std::string& what);
 
+/**
+ * The curves without their first line, as a curve edit that removes it
+ * gives them: the same points, the other lines, and the point arrays too
+ * when keepPointData (off: the points alone, without their mesh locations).
+ */
+vtkSmartPointer<vtkPolyData> WithoutFirstLine(vtkPolyData* curves, bool keepPointData);
+
 } // namespace test
 } // namespace rap
 
