@@ -441,6 +441,7 @@ vtkRAPIllusion::vtkRAPIllusion()
   , RefineEdgeLength(0.0125)
   , NumberOfRefinedTriangles(0)
   , ReuseMesh(false)
+  , MeshReused(false)
   , CacheStale(false)
   , Internals(new vtkInternals)
 {
@@ -1272,6 +1273,7 @@ void vtkRAPIllusion::ClearResults()
   this->VisibleCurveLength = this->NeutralShare = 0.0;
   this->NumberOfRegions = 0;
   this->NumberOfRefinedTriangles = 0;
+  this->MeshReused = false;
   this->Internals->Refined = false;
   this->StageTimes.clear();
 }
@@ -1307,6 +1309,17 @@ bool vtkRAPIllusion::RunOrient(
   I->HaveTiles = true;
   this->ProcessedMesh->ShallowCopy(orient->GetOutput());
   this->NumberOfRegions = orient->GetNumberOfRegions();
+  bool executed = false, reused = true;
+  for (const StageTime& stage : this->StageTimes)
+  {
+    const bool propagation = stage.Name == "propagate", orientation = stage.Name == "orient";
+    if (stage.Executed && (propagation || orientation))
+    {
+      executed = true;
+      reused = reused && (propagation ? I->Propagate->GetMeshReused() : I->Orient->GetMeshReused());
+    }
+  }
+  this->MeshReused = executed && reused;
   return true;
 }
 
@@ -1735,5 +1748,6 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TileSizeTolerance: " << this->TileSizeTolerance << "\n";
   os << indent << "RefineEdgeLength: " << this->RefineEdgeLength << "\n";
   os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";
+  os << indent << "MeshReused: " << this->MeshReused << "\n";
   os << indent << "FailedStage: " << this->FailedStage << "\n";
 }

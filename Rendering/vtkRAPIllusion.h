@@ -374,6 +374,12 @@ public:
   vtkSetMacro(ReuseMesh, bool);
   vtkGetMacro(ReuseMesh, bool);
   vtkBooleanMacro(ReuseMesh, bool);
+  /**
+   * Whether the surface stages that executed in the last update (the
+   * propagation, the orientation) all read their kept mesh structures
+   * instead of building them; false when neither executed.
+   */
+  vtkGetMacro(MeshReused, bool);
   ///@}
   /** Triangles of the refined copy the last update tiled (0 when the mesh was not refined). */
   vtkGetMacro(NumberOfRefinedTriangles, vtkIdType);
@@ -573,6 +579,7 @@ protected:
   double RefineEdgeLength;
   vtkIdType NumberOfRefinedTriangles;
   bool ReuseMesh;
+  bool MeshReused;
   bool CacheStale;
   struct vtkInternals;
   vtkInternals* Internals;

@@ -235,8 +235,9 @@ TEST_F(RapIllusionCache, ReusedStagesKeepTheirWarnings)
 // ReuseMesh (what vtkRAPInteractiveView turns on): after the curves change
 // on the same surface (a crest line removed, the rest without their mesh
 // locations, as a curve edit gives them), the orientation runs again on its
-// kept surface structures, and the processed mesh and the picture are a
-// fresh object's (without ReuseMesh), array for array.
+// kept surface structures (GetMeshReused), and the processed mesh and the
+// picture are a fresh object's (without ReuseMesh, which builds them each
+// time), array for array.
 TEST_F(RapIllusionCache, ReusedMeshGivesAFreshObjectsPicture)
 {
   auto crests = NewIllusion(this->Mesh);
@@ -263,6 +264,7 @@ TEST_F(RapIllusionCache, ReusedMeshGivesAFreshObjectsPicture)
   auto ran = StagesExecuted(kept);
   EXPECT_TRUE(ran["propagate"]);
   EXPECT_TRUE(ran["orient"]);
+  EXPECT_TRUE(kept->GetMeshReused()) << "both stages read their kept meshes";
 
   auto fresh = curvesIllusion(curvesB);
   fresh->Update();
@@ -271,4 +273,12 @@ TEST_F(RapIllusionCache, ReusedMeshGivesAFreshObjectsPicture)
   EXPECT_EQ(kept->GetOppositeShare(), fresh->GetOppositeShare());
   ExpectSameBits(kept->GetProcessedMesh(), fresh->GetProcessedMesh(), "processed mesh");
   EXPECT_EQ(DifferentShare(Picture(kept), Picture(fresh)), 0.0);
+
+  // Without ReuseMesh the stages build their meshes at every update.
+  EXPECT_FALSE(fresh->GetMeshReused());
+  fresh->SetCurvesData(curvesA);
+  fresh->Update();
+  ASSERT_STREQ(fresh->GetFailedStage(), "") << fresh->GetLastErrorText();
+  EXPECT_TRUE(StagesExecuted(fresh)["orient"]);
+  EXPECT_FALSE(fresh->GetMeshReused());
 }
