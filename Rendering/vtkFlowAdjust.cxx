@@ -31,7 +31,6 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <type_traits>
 #include <string>
 #include <unordered_map>

@@ -234,12 +234,17 @@ struct vtkRAPCurveEditor
     double Weight = 0.0;
   };
   using Polyline = std::vector<CurvePoint>;
-  std::vector<Polyline> Kept;
-  // The cell data of the curves the kept ones came from (crest lines'
-  // CrestType, CrestStrength, ..., a loaded file's arrays), and each kept
-  // curve's cell there (-1: a drawn curve, which gets zeros).
+  // A kept curve: its points, and its cell in KeptCellData, the cell data
+  // of the curves the kept ones came from (crest lines' CrestType,
+  // CrestStrength, ..., a loaded file's arrays); -1: a drawn curve, which
+  // gets zeros.
+  struct KeptCurve
+  {
+    Polyline Points;
+    vtkIdType Cell = -1;
+  };
+  std::vector<KeptCurve> Kept;
   vtkNew<vtkCellData> KeptCellData;
-  std::vector<vtkIdType> KeptCells;
   std::vector<std::vector<vtkIdType>> Controls; // of each drawn curve
   std::vector<std::vector<vtkIdType>> Paths;    // its surface vertices, in order
   bool Drawing = false;       // the last drawn curve is being drawn (not yet a curve)
@@ -305,9 +310,9 @@ struct vtkRAPCurveEditor
       // one being drawn is dropped, and nothing is hovered or moved. The
       // kept curves' surface locations were the old surface's: unknown now
       // (the propagation and the orientation snap them again).
-      for (Polyline& line : this->Kept)
+      for (KeptCurve& curve : this->Kept)
       {
-        for (CurvePoint& p : line)
+        for (CurvePoint& p : curve.Points)
         {
           p.Edge[0] = p.Edge[1] = -1;
         }
@@ -326,8 +331,7 @@ struct vtkRAPCurveEditor
         }
         if (line.size() >= 2)
         {
-          this->Kept.push_back(line);
-          this->KeptCells.push_back(-1);
+          this->Kept.push_back({ line, -1 });
         }
       }
       this->Controls.clear();
@@ -604,7 +608,6 @@ struct vtkRAPCurveEditor
   void KeepCurves(vtkPolyData* curves)
   {
     this->Kept.clear();
-    this->KeptCells.clear();
     this->KeptCellData->Initialize();
     this->Controls.clear();
     this->Paths.clear();
@@ -643,8 +646,7 @@ struct vtkRAPCurveEditor
           line[i].Weight = weights->GetComponent(ids[i], 0);
         }
       }
-      this->Kept.push_back(line);
-      this->KeptCells.push_back(cell);
+      this->Kept.push_back({ line, cell });
     }
   }
 
@@ -672,10 +674,10 @@ struct vtkRAPCurveEditor
       weights->InsertNextValue(w);
       located = located || a >= 0;
     };
-    for (const Polyline& line : this->Kept)
+    for (const KeptCurve& curve : this->Kept)
     {
-      lines->InsertNextCell(static_cast<int>(line.size()));
-      for (const CurvePoint& p : line)
+      lines->InsertNextCell(static_cast<int>(curve.Points.size()));
+      for (const CurvePoint& p : curve.Points)
       {
         add(p.X.data(), p.Edge[0], p.Edge[1], p.Weight);
       }
@@ -697,11 +699,11 @@ struct vtkRAPCurveEditor
       vtkCellData* data = this->Curves->GetCellData();
       data->CopyAllocate(this->KeptCellData, lines->GetNumberOfCells());
       vtkIdType cell = 0;
-      for (vtkIdType source : this->KeptCells)
+      for (const KeptCurve& curve : this->Kept)
       {
-        if (source >= 0)
+        if (curve.Cell >= 0)
         {
-          data->CopyData(this->KeptCellData, source, cell);
+          data->CopyData(this->KeptCellData, curve.Cell, cell);
         }
         else
         {
@@ -1325,7 +1327,6 @@ bool vtkRAPInteractiveView::RemoveCurve(vtkIdType cell)
   if (cell < kept)
   {
     E.Kept.erase(E.Kept.begin() + cell);
-    E.KeptCells.erase(E.KeptCells.begin() + cell);
   }
   else
   {

@@ -399,13 +399,6 @@ vtkDataArray* FindInputArray(vtkRAPMapper* self,
            : nullptr;
 }
 
-// The input's point normals, or smooth ones computed on the input topology
-// (no splitting, no reordering, so that cell corners keep their order).
-vtkDataArray* FindNormals(vtkPolyData* input, RenderArrays& arrays)
-{
-  return rap::PointNormals(input, arrays.ComputedNormals);
-}
-
 // The point texture coordinates if they are usable as RAP coordinates.
 vtkDataArray* FindTCoords(vtkRAPMapper* self, vtkPolyData* input)
 {
@@ -451,7 +444,9 @@ bool FindRenderArrays(vtkRAPMapper* self,
   in.Sign = ContiguousValues(find(vtkRAPMapper::SIGN_ARRAY), 1, arrays.Sign);
   in.SignOnPoints = onPoints;
   in.Singular = ContiguousValues(find(vtkRAPMapper::SINGULAR_ARRAY), 1, arrays.Singular);
-  vtkDataArray* normals = FindNormals(input, arrays);
+  // The input's point normals, or smooth ones computed on the input
+  // topology (no splitting, no reordering: cell corners keep their order).
+  vtkDataArray* normals = rap::PointNormals(input, arrays.ComputedNormals);
   if (!normals)
   {
     return false;

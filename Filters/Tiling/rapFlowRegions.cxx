@@ -1944,8 +1944,9 @@ void FlowRegions::JoinTurnedRegions(const SurfaceMesh& mesh, const std::vector<i
   {
     r = id[r];
   }
-  // The sizes: those of the regions that joined none made again (in face
-  // order, as a new measure would), the others' kept.
+  // The sizes: those of the regions that joined others measured again (in
+  // face order, as a new measure would); the others' kept (a region's
+  // perimeter does not change when two other regions join).
   std::vector<double> area(count), perimeter(count);
   std::vector<int> members(count, 0);
   for (int r = 0; r < this->RegionCount; ++r)
