@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <numeric>
 
 namespace rap
@@ -38,24 +39,14 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   this->OrientSeconds = Since(start);
   this->StripeSeconds = this->CoordinateSeconds = this->FlowSeconds = 0.0;
   this->UV.clear();
-  if (options.FieldAligned)
-  {
-    start = std::chrono::steady_clock::now();
-    if (!this->ComputeStripes(mesh, options, error, parallelFor))
-    {
-      return false;
-    }
-    this->StripeSeconds = Since(start);
-    start = std::chrono::steady_clock::now();
-    this->UV.resize(nf);
-    this->ComputeCoordinates(mesh, parallelFor, false);
-    this->CoordinateSeconds = Since(start);
-  }
 
   // The motion: each patterned face's tile direction turned by FlowRegions.
-  start = std::chrono::steady_clock::now();
+  // The regions read only the orientation (the tiles' directions, the
+  // field's singular faces as holes), not the stripes, so they are found on
+  // a thread of their own while the stripes solve: each is mostly one serial
+  // search or solve, and together they were half of vtkRAPOrient's time.
   std::vector<Vec3> tiles(nf, Vec3::Zero());
-  std::vector<char> holes(this->Singular.begin(), this->Singular.end());
+  const std::vector<char> holes(this->Singular.begin(), this->Singular.end());
   parallelFor(nf, [&](int first, int last) {
     for (int f = first; f < last; ++f)
     {
@@ -65,11 +56,33 @@ bool OrientedTiling::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& d
   });
   FlowRegions::Options flow = options.Flow;
   flow.Symmetry = n;
-  if (!this->Flow.Compute(mesh, tiles, holes, directions, curveEdges, flow, error, parallelFor))
+  std::string flowError;
+  std::future<bool> regions = std::async(std::launch::async, [&]() {
+    const auto flowStart = std::chrono::steady_clock::now();
+    const bool found =
+      this->Flow.Compute(mesh, tiles, holes, directions, curveEdges, flow, flowError, parallelFor);
+    this->FlowSeconds = Since(flowStart);
+    return found;
+  });
+  bool striped = true;
+  if (options.FieldAligned)
   {
+    start = std::chrono::steady_clock::now();
+    striped = this->ComputeStripes(mesh, options, error, parallelFor);
+    this->StripeSeconds = Since(start);
+    if (striped)
+    {
+      start = std::chrono::steady_clock::now();
+      this->UV.resize(nf);
+      this->ComputeCoordinates(mesh, parallelFor, false);
+      this->CoordinateSeconds = Since(start);
+    }
+  }
+  if (!regions.get() || !striped)
+  {
+    error = striped ? flowError : error;
     return false;
   }
-  this->FlowSeconds = Since(start);
   if (options.FieldAligned)
   {
     start = std::chrono::steady_clock::now();
@@ -198,19 +211,64 @@ void OrientedTiling::ComputeVertexMotion(const SurfaceMesh& mesh)
   }
 }
 
-// Long by design: each pass's snapshot of patterned faces, the unfolding of
-// a face's third corner and the check that its neighbours move alike are one
-// loop over the same face tables.
+// The patterned neighbour whose stripes face f continues (edge: f's edge
+// to it), or -1: the lowest-index one that moves as f itself does (f's own
+// region's motion); else, where the patterned neighbours all move alike, the
+// lowest-index one (a face between neighbours that move different ways, on a
+// curve or a cut, and moving like none of them, keeps no pattern). Motions
+// are compared in the neighbour's plane (across a crease too).
+int OrientedTiling::WindingSource(const SurfaceMesh& mesh, int f, int& edge) const
+{
+  auto alike = [&](const Vec3& a, int from, int g) {
+    return TurnIntoPlane(a, mesh.FaceNormal(from), mesh.FaceNormal(g))
+             .dot(this->FaceDirection(mesh, g)) > 0.0;
+  };
+  const Vec3 own = this->FaceDirection(mesh, f);
+  int best = -1, lowest = -1, lowestEdge = -1;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int twin = mesh.Twin(3 * f + k);
+    const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
+    if (g < 0 || this->Singular[g])
+    {
+      continue;
+    }
+    if (lowest < 0 || g < lowest)
+    {
+      lowest = g;
+      lowestEdge = k;
+    }
+    if ((best < 0 || g < best) && alike(own, f, g))
+    {
+      best = g;
+      edge = k;
+    }
+  }
+  if (best >= 0 || lowest < 0)
+  {
+    return best;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const int twin = mesh.Twin(3 * f + k);
+    const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
+    if (g >= 0 && !this->Singular[g] && !alike(this->FaceDirection(mesh, g), g, lowest))
+    {
+      return -1;
+    }
+  }
+  edge = lowestEdge;
+  return lowest;
+}
+
 void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
 {
   // A face where only the stripes wind (the field has a direction and index
   // 0 there) continues the stripes of its patterned neighbour across their
   // shared edge: the neighbour's affine (u, v) at the unfolded third corner.
-  // Neighbours are the faces patterned before each pass (the lowest index
-  // wins), so the result does not depend on the order; eight passes reach
-  // over small clusters. The seam moves to the face's other two edges. A
-  // face between neighbours that move different ways (on a curve or a cut)
-  // stays without a pattern.
+  // Neighbours are the faces patterned before each pass (WindingSource
+  // chooses), so the result does not depend on the order; eight passes reach
+  // over small clusters. The seam moves to the face's other two edges.
   const int nf = mesh.NumberOfFaces();
   for (int pass = 0; pass < 8; ++pass)
   {
@@ -221,31 +279,9 @@ void OrientedTiling::FillStripeWindings(const SurfaceMesh& mesh)
       {
         continue;
       }
-      int best = -1, edge = -1;
-      for (int k = 0; k < 3; ++k)
-      {
-        const int twin = mesh.Twin(3 * f + k);
-        const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
-        if (g >= 0 && !this->Singular[g] && (best < 0 || g < best))
-        {
-          best = g;
-          edge = k;
-        }
-      }
-      // Not across a turn of the motion (a curve or a cut next to the face):
-      // every patterned neighbour must move the neighbour's way, compared in
-      // the neighbour's plane (across a crease too).
-      bool agree = best >= 0;
-      for (int k = 0; k < 3 && agree; ++k)
-      {
-        const int twin = mesh.Twin(3 * f + k);
-        const int g = twin >= 0 ? SurfaceMesh::FaceOf(twin) : -1;
-        agree =
-          g < 0 || this->Singular[g] ||
-          TurnIntoPlane(this->FaceDirection(mesh, g), mesh.FaceNormal(g), mesh.FaceNormal(best))
-              .dot(this->FaceDirection(mesh, best)) > 0.0;
-      }
-      if (agree)
+      int edge = -1;
+      const int best = this->WindingSource(mesh, f, edge);
+      if (best >= 0)
       {
         fills.push_back({ f, edge, best });
       }

@@ -15,10 +15,13 @@
  * rap::FlowRegions turns each patterned face's motion (a multiple of 2 pi / N)
  * so that it is continuous inside regions and turned across the salient
  * curves, open ones included, and the face gets its corners' (u, v) on one
- * branch from the stripes for that motion: u runs along the motion. A face
- * where only the stripes wind continues a patterned neighbour's stripes and
- * motion across their shared edge, so that only true singularities of the
- * field stay without a pattern.
+ * branch from the stripes for that motion: u runs along the motion. The
+ * regions read only the orientation (the field's singular faces are their
+ * holes), so they are found on a thread of their own while the stripes solve.
+ * A face where only the stripes wind continues the stripes and motion of a
+ * patterned neighbour that moves as it does (else of one where all its
+ * neighbours move alike) across their shared edge, so that only true
+ * singularities of the field stay without a pattern.
  */
 #ifndef rapOrientedTiling_h
 #define rapOrientedTiling_h
@@ -97,7 +100,11 @@ public:
   int NumberOfSingularFaces() const;
 
   ///@{
-  /** Wall-clock seconds of the last Compute's stages. */
+  /**
+   * Wall-clock seconds of the last Compute's stages. FlowSeconds overlaps
+   * StripeSeconds and CoordinateSeconds' first part: the motion's regions
+   * are found beside the stripes.
+   */
   double OrientSeconds = 0.0;
   double StripeSeconds = 0.0;
   double FlowSeconds = 0.0;
@@ -114,6 +121,7 @@ private:
     std::string& error,
     const ParallelFor& parallelFor);
   void ComputeCoordinates(const SurfaceMesh& mesh, const ParallelFor& parallelFor, bool motion);
+  int WindingSource(const SurfaceMesh& mesh, int f, int& edge) const;
   void FillStripeWindings(const SurfaceMesh& mesh);
 
   Orientation Orient;

@@ -316,7 +316,9 @@ vtkSmartPointer<vtkPolyData> QuadBox(int n, std::vector<char>& corners)
 // of the field) continues its first triangle's tiles, and stripe windings
 // next to a crease continue their neighbours' tiles; before, such quads went
 // grey too (the program's picture of the 3 x 3 box: 25 of 54 quads grey, 13
-// after).
+// after). A stripe winding continues the neighbour that moves as it does
+// (before, only one whose neighbours all moved alike: 11 of 54 and 15 of 96
+// grey here, now 9 and 4).
 TEST(RAPOrient, CoarseQuadBoxHasPatternsAwayFromSingularities)
 {
   for (int n : { 3, 4 })
@@ -354,7 +356,7 @@ TEST(RAPOrient, CoarseQuadBoxHasPatternsAwayFromSingularities)
       grey,
       6 * n * n,
       greyAwayFromCorners);
-    EXPECT_LE(grey, 0.22 * 6 * n * n) << n;
+    EXPECT_LE(grey, 0.18 * 6 * n * n) << n;
   }
 }
 

@@ -724,9 +724,10 @@ TEST(IllusionView, CoarseMeshesAreRefinedForTheFieldAndTheTiles)
     farthest = std::max(farthest, std::sqrt(d2));
   }
   EXPECT_LT(farthest, 1e-9 * coarse->GetLength());
-  // Facets at singularities were grey slabs; split, they are specks. And
-  // the regions follow the curves, not the facets.
-  EXPECT_GT(grey[0], 0.03);
+  // Facets at singularities are grey slabs (those where only the stripes
+  // wind continue a neighbour's); split, they are specks. And the regions
+  // follow the curves, not the facets.
+  EXPECT_LT(grey[1], grey[0]);
   EXPECT_LT(grey[1], 0.01);
   EXPECT_GE(refined->GetOppositeShare(), 0.8);
   EXPECT_GT(refined->GetOppositeShare(), plain->GetOppositeShare());
