@@ -63,6 +63,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <utility>
 #include <vector>
 
@@ -321,6 +322,11 @@ struct vtkRAPIllusion::vtkInternals
   vtkPolyData* AutoViewCurves = nullptr;
   vtkMTimeType AutoViewCurvesTime = 0;
   rap::ViewDirection AutoView;
+  // The automatic view being chosen on a thread of its own (it reads Scene,
+  // which must outlive it and not change meanwhile), and its curves.
+  std::future<rap::ViewDirection> PendingView;
+  vtkPolyData* PendingViewCurves = nullptr;
+  vtkMTimeType PendingViewCurvesTime = 0;
   // The stages, and each one's warnings from its last execution.
   vtkNew<vtkPrincipalCurvatures> Curvatures;
   vtkNew<vtkCrestLines> Crest;
@@ -834,39 +840,64 @@ std::vector<std::array<Eigen::Vector3d, 2>> CurveSideNormals(vtkPolyData* curves
 }
 }
 
+void vtkRAPIllusion::StartAutomaticView(vtkPolyData* curves)
+{
+  vtkInternals* I = this->Internals;
+  const vtkMTimeType curvesTime = curves ? curves->GetMTime() : 0;
+  if ((I->HaveAutoView && I->AutoViewCurves == curves && I->AutoViewCurvesTime == curvesTime) ||
+    (I->PendingView.valid() && I->PendingViewCurves == curves &&
+      I->PendingViewCurvesTime == curvesTime))
+  {
+    return;
+  }
+  if (I->PendingView.valid())
+  {
+    I->PendingView.wait(); // it reads the scene that changes below
+  }
+  rap::ViewScene& scene = I->Scene;
+  vtkNew<vtkIdList> cell;
+  scene.Curves.clear();
+  vtkCellArray* lines = curves ? curves->GetLines() : nullptr;
+  for (lines ? lines->InitTraversal() : void(); lines && lines->GetNextCell(cell);)
+  {
+    for (vtkIdType k = 1; k < cell->GetNumberOfIds(); ++k)
+    {
+      std::array<Eigen::Vector3d, 2> segment;
+      curves->GetPoint(cell->GetId(k - 1), segment[0].data());
+      curves->GetPoint(cell->GetId(k), segment[1].data());
+      scene.Curves.push_back(segment);
+    }
+  }
+  scene.CurveSides = CurveSideNormals(curves, scene, I->Crest->GetSurfaceEdgeArrayName());
+  // The choice itself reads only the scene (no VTK object), so it runs
+  // beside the main thread's stages.
+  I->PendingViewCurves = curves;
+  I->PendingViewCurvesTime = curvesTime;
+  const rap::ViewScene* chosenFor = &scene;
+  I->PendingView = std::async(std::launch::async, [chosenFor]() {
+    return rap::ChooseView(*chosenFor, rap::AutomaticViewCandidates(), rap::ViewOptions(),
+      rap::SMPFor)
+      .View;
+  });
+}
+
 void vtkRAPIllusion::PlaceCamera(vtkCamera* camera, vtkPolyData* curves)
 {
   vtkInternals* I = this->Internals;
   rap::ViewScene& scene = I->Scene;
   rap::ViewDirection view = rap::AxisView(static_cast<rap::ViewAxis>(this->View));
   const vtkMTimeType curvesTime = curves ? curves->GetMTime() : 0;
-  if (this->View == VIEW_AUTO && I->HaveAutoView && I->AutoViewCurves == curves &&
-    I->AutoViewCurvesTime == curvesTime)
+  if (this->View == VIEW_AUTO)
   {
-    view = I->AutoView;
-  }
-  else if (this->View == VIEW_AUTO)
-  {
-    vtkNew<vtkIdList> cell;
-    scene.Curves.clear();
-    vtkCellArray* lines = curves ? curves->GetLines() : nullptr;
-    for (lines ? lines->InitTraversal() : void(); lines && lines->GetNextCell(cell);)
+    this->StartAutomaticView(curves);
+    if (I->PendingView.valid())
     {
-      for (vtkIdType k = 1; k < cell->GetNumberOfIds(); ++k)
-      {
-        std::array<Eigen::Vector3d, 2> segment;
-        curves->GetPoint(cell->GetId(k - 1), segment[0].data());
-        curves->GetPoint(cell->GetId(k), segment[1].data());
-        scene.Curves.push_back(segment);
-      }
+      I->AutoView = I->PendingView.get();
+      I->HaveAutoView = true;
+      I->AutoViewCurves = curves;
+      I->AutoViewCurvesTime = curvesTime;
     }
-    scene.CurveSides = CurveSideNormals(curves, scene, I->Crest->GetSurfaceEdgeArrayName());
-    view = rap::ChooseView(scene, rap::AutomaticViewCandidates(), rap::ViewOptions(), rap::SMPFor)
-             .View;
-    I->AutoView = view;
-    I->HaveAutoView = true;
-    I->AutoViewCurves = curves;
-    I->AutoViewCurvesTime = curvesTime;
+    view = I->AutoView;
   }
   // The user's turns on top, as vtkCamera makes them.
   camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -1156,6 +1187,12 @@ bool vtkRAPIllusion::RunPropagation(
     curves = I->RefineCurves;
   }
   propagate->SetCurvesData(curves);
+  // The automatic view needs the curves, not the field: it is chosen beside
+  // the propagation.
+  if (this->View == VIEW_AUTO && !this->UserCamera)
+  {
+    this->StartAutomaticView(curves);
+  }
   const std::string error = this->RunStage(propagate, 0.1, 0.3);
   if (!error.empty())
   {
@@ -1379,6 +1416,13 @@ int vtkRAPIllusion::RequestData(
     this->CacheStale = false;
   }
   vtkInternals* I = this->Internals;
+  if (I->PendingView.valid())
+  {
+    // A view the last update started and did not read (it failed after
+    // starting it): done with before the scene may change.
+    I->PendingView.wait();
+    I->PendingView = std::future<rap::ViewDirection>();
+  }
   vtkPolyData* userInput = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   this->ProcessedMesh = vtkSmartPointer<vtkPolyData>::New();

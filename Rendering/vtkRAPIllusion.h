@@ -531,6 +531,13 @@ protected:
    * framing and Zoom.
    */
   void PlaceCamera(vtkCamera* camera, vtkPolyData* curves);
+  /**
+   * Start choosing the automatic view for these curves (the surface and the
+   * curves are all it reads) on a thread of its own, unless the last choice
+   * was for them; RunPropagation starts it beside the propagation, and
+   * PlaceCamera waits for it (or starts it, for the other field sources).
+   */
+  void StartAutomaticView(vtkPolyData* curves);
   /** Keep the chain's camera in the user's coordinates (GetCamera, "RAPCamera"). */
   void RecordCamera(vtkCamera* camera, const double centre[3], double scale);
   /**
