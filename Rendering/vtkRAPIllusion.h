@@ -30,7 +30,9 @@
  * along the motion seen on screen (across the bands, rap::ScreenMotion, as
  * vtkFlowAdjust judges it).
  *
- * The view (stage "view", after the field so that the salient curves count):
+ * The view (stage "view", after the field so that the salient curves count;
+ * the automatic choice, which needs the curves but not the field, runs on a
+ * thread of its own beside the propagation):
  * VIEW_AUTO (default) chooses the direction by a measured criterion over 48
  * candidates that keep the model's +Y axis up (projected area and the visible
  * share of the salient curves' length, from low-resolution item buffers,
