@@ -262,8 +262,9 @@ public:
    * that the kept one fits: ReuseMesh), 1 "field", 2
    * "curves" (following them along the edges), 3 "orientation" (the tiles'
    * signs, rap::Orientation), 4 "stripes" (rap::StripeParameterization), 5
-   * "coordinates" (per-face (u, v)), 6 "flow regions" (rap::FlowRegions), 7
-   * "arrays" (the outputs). Step i out of GetNumberOfSteps().
+   * "coordinates" (per-face (u, v)), 6 "flow regions" (rap::FlowRegions, on
+   * a thread of its own beside steps 4 and 5, so the steps' sum exceeds the
+   * update), 7 "arrays" (the outputs). Step i out of GetNumberOfSteps().
    */
   static int GetNumberOfSteps();
   static const char* GetStepName(int i);
