@@ -6,8 +6,9 @@
 //    opposite ways on screen (over 120 degrees apart), with the flow
 //    adjustment and without it (the same view), and the share moving the
 //    same way (under 60 degrees);
-//  - regions (vtkRAPOrient's), grey: share of the visible surface's pixels
-//    without a pattern;
+//  - regions (vtkRAPOrient's), tiny: those of at most 10 cells of the
+//    processed mesh (the "handful": what the joins of small regions
+//    leave), grey: share of the visible surface's pixels without a pattern;
 //  - each stage's wall time and its ratio to the propagate stage of the same
 //    run, and the total.
 // With --baselines it then measures, in the same process and on the same
@@ -42,6 +43,7 @@
 #include "rapTestPolyData.h"
 #include "rapTestShapes.h"
 #include "vtkCrestLines.h"
+#include "vtkRAPArrays.h"
 #include "vtkRAPIllusion.h"
 #include "vtkTensorFieldPropagate.h"
 
@@ -49,6 +51,8 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
@@ -90,6 +94,33 @@ double PeakMiB()
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0; // KiB on Linux
+}
+
+// The regions of at most `cells` cells in the processed mesh's region ids
+// (vtkRAPOrient's; -1, no region, not counted); 0 without the array.
+int TinyRegions(vtkPolyData* mesh, int cells)
+{
+  vtkDataArray* ids =
+    mesh ? mesh->GetCellData()->GetArray(vtkRAPArrays::GetName(vtkRAPArrays::REGION_ID)) : nullptr;
+  if (!ids)
+  {
+    return 0;
+  }
+  std::map<long long, int> count;
+  for (vtkIdType c = 0; c < ids->GetNumberOfTuples(); ++c)
+  {
+    const long long r = static_cast<long long>(ids->GetComponent(c, 0));
+    if (r >= 0)
+    {
+      ++count[r];
+    }
+  }
+  int tiny = 0;
+  for (const auto& kv : count)
+  {
+    tiny += kv.second <= cells ? 1 : 0;
+  }
+  return tiny;
 }
 
 struct PropagateRun
@@ -372,8 +403,9 @@ int main(int argc, char* argv[])
   }
   if (!generate && !propagateOnly)
   {
-    std::printf("%-15s %8s %6s %7s %9s %9s %8s %6s | %s\n", "shape", "vertices", "curves",
-      "regions", "opposite", "unadjust", "aligned", "grey", "stage seconds (ratio to propagate)");
+    std::printf("%-15s %8s %6s %7s %5s %9s %9s %8s %6s | %s\n", "shape", "vertices", "curves",
+      "regions", "tiny", "opposite", "unadjust", "aligned", "grey",
+      "stage seconds (ratio to propagate)");
   }
   for (rap::test::Shape shape : rap::test::AllShapes())
   {
@@ -438,9 +470,10 @@ int main(int argc, char* argv[])
       seconds[illusion->GetStageName(s)] += illusion->GetStageSeconds(s);
     }
     const double propagate = seconds["propagate"];
-    std::printf("%-15s %8lld %6lld %7d %9.3f %9.3f %8.3f %6.3f |", name,
+    const int tiny = TinyRegions(illusion->GetProcessedMesh(), 10);
+    std::printf("%-15s %8lld %6lld %7d %5d %9.3f %9.3f %8.3f %6.3f |", name,
       static_cast<long long>(mesh->GetNumberOfPoints()),
-      static_cast<long long>(illusion->GetNumberOfCurves()), illusion->GetNumberOfRegions(),
+      static_cast<long long>(illusion->GetNumberOfCurves()), illusion->GetNumberOfRegions(), tiny,
       illusion->GetOppositeShare(), illusion->GetUnadjustedOppositeShare(),
       illusion->GetAlignedShare(), illusion->GetNeutralShare());
     static const char* const stages[] = { "crest lines", "propagate", "orient", "flow adjust",
@@ -460,7 +493,8 @@ int main(int argc, char* argv[])
     std::string result = std::string("result shape=") + name +
       " vertices=" + std::to_string(mesh->GetNumberOfPoints()) +
       " curves=" + std::to_string(illusion->GetNumberOfCurves()) +
-      " regions=" + std::to_string(illusion->GetNumberOfRegions());
+      " regions=" + std::to_string(illusion->GetNumberOfRegions()) +
+      " tiny=" + std::to_string(tiny);
     auto add = [&result](const std::string& key, double value) {
       char text[64];
       std::snprintf(text, sizeof(text), " %s=%.4g", key.c_str(), value);
