@@ -60,11 +60,17 @@ rap::OrientedTiling::Options TilingOptions(
   options.Orient.Symmetry = n;
   options.Flow.BoundaryTurn = static_cast<int>(std::lround(turnUnits));
   // Regions and cuts at the scale of the tiles (defaults: no region smaller
-  // than a tile or narrower than a third of one); cuts kept 1.5 tiles off the
-  // curves, continuations traced for up to 60 tiles.
+  // than a tile or narrower than a third of one where joining keeps the
+  // curves' turn, none smaller than a quarter of a tile or narrower than a
+  // tenth at all); cuts kept 1.5 tiles off the curves, continuations traced
+  // for up to 60 tiles.
   const double tile = quadCells ? 2.0 * meanEdgeLength : self->GetUsedRAPSize();
   options.Flow.MinimumRegionArea = self->GetMinimumRegionArea() * tile * tile;
   options.Flow.MinimumRegionWidth = self->GetMinimumRegionWidth() * tile;
+  // Too small to show a pattern whatever it costs: a quarter of the
+  // smallest region, a third of the narrowest.
+  options.Flow.TinyRegionArea = 0.25 * options.Flow.MinimumRegionArea;
+  options.Flow.TinyRegionWidth = options.Flow.MinimumRegionWidth / 3.0;
   options.Flow.CurveClearance = 1.5 * tile;
   options.Flow.NearCurveCost = 8.0;
   options.Flow.ContinuationLength = 60.0 * tile;

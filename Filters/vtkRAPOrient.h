@@ -33,7 +33,11 @@
  * meet another end, a +-1/2 or +-1/4 singularity (which needs a cut of its own
  * too) or the boundary; the cuts are reported on output port 1. Regions (cells
  * joined across edges where the motion is continuous) smaller than
- * MinimumRegionArea or narrower than MinimumRegionWidth join a neighbour.
+ * MinimumRegionArea or narrower than MinimumRegionWidth join a neighbour
+ * where that keeps the curves' turn; those smaller than a quarter of
+ * MinimumRegionArea or narrower than a third of MinimumRegionWidth join one
+ * in any case (a pocket of a few cells beside a curve shows a speck of a
+ * tile, not a side that moves).
  *
  * Tiling (TilingMode): QUAD_CELLS, the paper's one RAP per quad: per-quad
  * direction slice in the quad's own (s, t) frame, corners (0,0) (1,0) (1,1)
@@ -206,8 +210,11 @@ public:
   /**
    * Regions smaller than this many tile areas (default 1), or narrower than
    * this many tile lengths (default 0.3; width = 2 area / perimeter), join
-   * their neighbour with the longest shared boundary. The tile is RAPSize for
-   * field-aligned tiling, two mean edge lengths for one RAP per quad.
+   * their neighbour with the longest shared boundary where no turn of whole
+   * regions gives the curves on their boundary their turn back; regions below
+   * a quarter of this area or a third of this width join one in any case.
+   * The tile is RAPSize for field-aligned tiling, two mean edge lengths for
+   * one RAP per quad.
    */
   vtkSetClampMacro(MinimumRegionArea, double, 0.0, 1e6);
   vtkGetMacro(MinimumRegionArea, double);

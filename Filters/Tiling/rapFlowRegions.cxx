@@ -294,11 +294,41 @@ void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
   {
     this->FindRegions(mesh);
   }
+  const int joined = this->MergedCount;
+  this->JoinTinyRegions(mesh, options);
+  if (this->MergedCount > joined && this->TurnRegions(mesh))
+  {
+    // A sliver between two curves that joined one side took both curves'
+    // turn; turning the other side gives one back (the tiny ones go with
+    // the parts they continue, so none is split off again, but for those a
+    // turn of the parts would leave alone: joined once more).
+    this->FindRegions(mesh);
+    this->JoinTinyRegions(mesh, options);
+  }
   this->Parts.clear();
   this->PartSets.clear();
   this->RegionArea.clear();
   this->RegionPerimeter.clear();
   this->Summarise(mesh);
+}
+
+void FlowRegions::JoinTinyRegions(const SurfaceMesh& mesh, const Options& options)
+{
+  // After the turns of whole parts, which split small regions off again
+  // where that gives curves their turn back: the tiny ones join for good
+  // (no turns of parts after these joins).
+  if (options.TinyRegionArea <= 0.0 && options.TinyRegionWidth <= 0.0)
+  {
+    return;
+  }
+  Options tiny = options;
+  tiny.MinimumRegionArea = options.TinyRegionArea;
+  tiny.MinimumRegionWidth = options.TinyRegionWidth;
+  this->RegionArea.clear();
+  this->RegionPerimeter.clear();
+  for (int pass = 0; pass < 50 && this->MergeSmallRegions(mesh, tiny, true); ++pass)
+  {
+  }
 }
 
 int FlowRegions::PartOf(int f)
@@ -1806,7 +1836,7 @@ long long FlowRegions::ChooseJoin(
   return best;
 }
 
-bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& options)
+bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& options, bool crowd)
 {
   if (this->N == 1 || (options.MinimumRegionArea <= 0.0 && options.MinimumRegionWidth <= 0.0))
   {
@@ -1831,12 +1861,11 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
   // some neighbour, the one that keeps the most curve length on the region's
   // boundary (a turn, not the neighbour, decides that), then the neighbour
   // with the longest shared boundary.
-  std::vector<int> first(this->RegionCount, -1);
-  for (int f = nf - 1; f >= 0; --f)
+  std::vector<char> touched(this->RegionCount, 0), isSmall(touched.size(), 0);
+  for (int r : order)
   {
-    first[this->Regions[f]] = f;
+    isSmall[r] = 1;
   }
-  std::vector<char> touched(this->RegionCount, 0);
   std::vector<int> turned;
   bool merged = false;
   for (int s : order)
@@ -1866,10 +1895,14 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     {
       this->MarkPocket(mesh, s, faces[s]);
     }
-    // The joined region's part goes with its neighbour's from now on.
-    const int a = this->PartOf(faces[s][0]), b = this->PartOf(first[best / this->N]);
-    this->PartSets[std::max(a, b)] = std::min(a, b);
-    touched[s] = touched[best / this->N] = 1;
+    // The joined region's part goes with those of the neighbour's faces it
+    // now continues from now on (the neighbour may span several parts: its
+    // first face's part need not be one it borders, and a turn of the others
+    // would split it off again).
+    this->JoinContinuedParts(mesh, faces[s], static_cast<int>(best / this->N));
+    // The neighbour must not turn later in the pass (a small one could).
+    touched[s] = 1;
+    touched[best / this->N] = touched[best / this->N] || !crowd || isSmall[best / this->N];
     ++this->MergedCount;
     merged = true;
     turned.push_back(s);
@@ -1879,6 +1912,24 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
     this->JoinTurnedRegions(mesh, turned, faces);
   }
   return merged;
+}
+
+void FlowRegions::JoinContinuedParts(
+  const SurfaceMesh& mesh, const std::vector<int>& faces, int region)
+{
+  for (int f : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int h = 3 * f + k;
+      if (this->Wanted[h] >= 0 && this->MotionTurn(mesh, h) == 0 &&
+        this->Regions[SurfaceMesh::FaceOf(mesh.Twin(h))] == region)
+      {
+        const int a = this->PartOf(f), b = this->PartOf(SurfaceMesh::FaceOf(mesh.Twin(h)));
+        this->PartSets[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
 }
 
 void FlowRegions::MarkPocket(const SurfaceMesh& mesh, int region, const std::vector<int>& faces)

@@ -51,7 +51,11 @@
  * paper's edge collapse: no region of a handful of faces); then whole
  * regions turn where that gives curves back their turn (a sliver between two
  * curves joined to one side leaves both without; turning the other side
- * restores one).
+ * restores one). Last, a region that is still too small to show a pattern
+ * (below TinyRegionArea or TinyRegionWidth: a pocket of a few faces between a
+ * curve and a cut, which the joins above keep for the curve's turn) joins its
+ * neighbour in the same way, whatever curve length that costs: on screen it
+ * is a speck of a tile, not a side of the curve that a viewer sees moving.
  *
  * A join cannot give a curve its turn back where the small region is a
  * pocket between the curve and a cut a cell or so away (on a mesh whose
@@ -115,6 +119,12 @@ public:
     double MinimumRegionArea = 0.0;
     /** Regions narrower than this (2 area / perimeter) join a neighbour (0: none). */
     double MinimumRegionWidth = 0.0;
+    /**
+     * Regions smaller or narrower than these are joined to a neighbour last
+     * even where that costs curve length (0: none; see the class description).
+     */
+    double TinyRegionArea = 0.0;
+    double TinyRegionWidth = 0.0;
     /**
      * Times the cuts are chosen again around the pockets whose joins lost
      * curve length (0: never; see the class description).
@@ -195,8 +205,19 @@ private:
     const EdgeDijkstra& nearest);
   void Propagate(const SurfaceMesh& mesh);
   void FindRegions(const SurfaceMesh& mesh);
-  /** One pass of joins of the small regions (Regions updated); false when none joined. */
-  bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * One pass of joins of the small regions (Regions updated); false when none
+   * joined. crowd: any number of them may join one neighbour that is not
+   * small itself in a pass (it does not turn), not only one.
+   */
+  bool MergeSmallRegions(const SurfaceMesh& mesh, const Options& options, bool crowd = false);
+  /** The joins of the regions below TinyRegionArea or TinyRegionWidth, after all others. */
+  void JoinTinyRegions(const SurfaceMesh& mesh, const Options& options);
+  /**
+   * The parts of region's faces that faces (a region that joined region)
+   * now continues, joined to its part.
+   */
+  void JoinContinuedParts(const SurfaceMesh& mesh, const std::vector<int>& faces, int region);
   /**
    * Regions after the given regions (with their faces) turned: what
    * FindRegions would give, from the unions across their boundaries only.

@@ -570,6 +570,38 @@ TEST(FlowRegions, SmallRegionsJoinTheirNeighbour)
   EXPECT_NEAR(join.CurveAgreement(), 0.5, 1e-9);
 }
 
+TEST(FlowRegions, TinyRegionsJoinWhateverTheCurvesLose)
+{
+  // The strip between two parallel segments two edges apart (width 2 area /
+  // perimeter = 0.048 on the unit grid) without the joins that keep curves'
+  // turns: below TinyRegionWidth it joins a side although one curve loses
+  // its turn; just above it, it stays a region of its own.
+  GridCase grid(40);
+  grid.AddRow(0, 40, 20);
+  grid.AddRow(0, 40, 22);
+  FlowRegions::Options options;
+  options.TinyRegionWidth = 0.05;
+  FlowRegions join, keep;
+  ASSERT_TRUE(grid.Compute(join, options));
+  EXPECT_EQ(join.NumberOfRegions(), 2);
+  EXPECT_EQ(join.NumberOfMergedRegions(), 1);
+  EXPECT_NEAR(join.CurveAgreement(), 0.5, 1e-9);
+  options.TinyRegionWidth = 0.045;
+  ASSERT_TRUE(grid.Compute(keep, options));
+  EXPECT_EQ(keep.NumberOfRegions(), 3);
+  EXPECT_EQ(keep.NumberOfMergedRegions(), 0);
+  EXPECT_DOUBLE_EQ(keep.CurveAgreement(), 1.0);
+  // By area alone: the strip's 0.05 is below 0.06, not below 0.04.
+  options.TinyRegionWidth = 0.0;
+  for (const double area : { 0.06, 0.04 })
+  {
+    options.TinyRegionArea = area;
+    FlowRegions flow;
+    ASSERT_TRUE(grid.Compute(flow, options));
+    EXPECT_EQ(flow.NumberOfRegions(), area > 0.05 ? 2 : 3) << area;
+  }
+}
+
 // Layout number layout of ten short staggered curves along the rows of an
 // n x n grid, one to a few rows apart (pseudo-random, the same every run).
 std::vector<signed char> CloseCurves(const SurfaceMesh& mesh, int n, int layout)

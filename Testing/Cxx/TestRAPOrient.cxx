@@ -21,6 +21,7 @@
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -1430,4 +1431,131 @@ TEST(RAPOrient, ReusedMeshGivesAFreshFiltersOutput)
   const auto released = run(kept, fieldB, curvesB);
   EXPECT_FALSE(kept->GetMeshReused());
   expectFresh(released, fieldB, curvesB, "after ReleaseCache");
+}
+
+namespace
+{
+// Per region of the output's RegionId: its area and its perimeter (the length
+// of the cell edges it shares with other regions), by brute force over the
+// output's triangles.
+void MeasureOutputRegions(
+  vtkPolyData* out, std::vector<double>& area, std::vector<double>& perimeter)
+{
+  vtkDataArray* ids = out->GetCellData()->GetArray("RegionId");
+  ASSERT_NE(ids, nullptr);
+  const int count = static_cast<int>(ids->GetRange()[1]) + 1;
+  area.assign(count, 0.0);
+  perimeter.assign(count, 0.0);
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<vtkIdType>> edges;
+  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* pts;
+    it->GetCurrentCell(n, pts);
+    ASSERT_EQ(n, 3);
+    const vtkIdType c = it->GetCurrentCellId();
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      out->GetPoint(pts[k], p[k]);
+      edges[{ std::min(pts[k], pts[(k + 1) % 3]), std::max(pts[k], pts[(k + 1) % 3]) }]
+        .push_back(c);
+    }
+    const Vec3 a(p[0][0], p[0][1], p[0][2]), b(p[1][0], p[1][1], p[1][2]),
+      d(p[2][0], p[2][1], p[2][2]);
+    area[static_cast<int>(ids->GetComponent(c, 0))] += 0.5 * (b - a).cross(d - a).norm();
+  }
+  for (const auto& e : edges)
+  {
+    if (e.second.size() != 2)
+    {
+      continue;
+    }
+    const int r = static_cast<int>(ids->GetComponent(e.second[0], 0));
+    const int s = static_cast<int>(ids->GetComponent(e.second[1], 0));
+    if (r != s)
+    {
+      double p[3], q[3];
+      out->GetPoint(e.first.first, p);
+      out->GetPoint(e.first.second, q);
+      const double length = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+      perimeter[r] += length;
+      perimeter[s] += length;
+    }
+  }
+}
+}
+
+// On a scanned-looking surface (bumpy, noisy, subdivided, hundreds of crest
+// lines, tiles ten edges long as in a 1080p picture), cuts from the many close
+// curve ends leave pockets of a few cells between a curve and a cut, which the
+// joins of small regions keep where joining them takes the curve's turn away.
+// No region is left smaller than a quarter of the minimum area or narrower
+// than a third of the minimum width (the sizes below which a region cannot
+// show a pattern, joined whatever that costs; 120 of 137 regions were, before
+// that rule), while without any joins such regions are there, and most of
+// the curve length keeps its turn.
+TEST(RAPOrient, NoRegionIsTooSmallToShowAPatternOnAScannedSurface)
+{
+  vtkSmartPointer<vtkPolyData> input = MakeShape(Shape::ScannedOrganic, 20000);
+  vtkNew<vtkCrestLines> crests;
+  crests->SetInputData(input);
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  propagate->SetInputData(input);
+  propagate->SetCurvesConnection(crests->GetOutputPort());
+  propagate->Update();
+  ASSERT_GT(crests->GetOutput()->GetNumberOfLines(), 100);
+  // The mean edge length, for tiles ten edges long.
+  double sum = 0.0;
+  vtkIdType edgeCount = 0;
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* pts;
+    it->GetCurrentCell(n, pts);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double p[3], q[3];
+      input->GetPoint(pts[k], p);
+      input->GetPoint(pts[(k + 1) % n], q);
+      sum += std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
+      ++edgeCount;
+    }
+  }
+  const double tile = 10.0 * sum / static_cast<double>(edgeCount);
+  auto run = [&](double minimumArea, double minimumWidth, std::vector<double>& area,
+               std::vector<double>& perimeter) {
+    vtkNew<vtkRAPOrient> orient;
+    orient->SetInputConnection(propagate->GetOutputPort());
+    orient->SetCurvesConnection(crests->GetOutputPort());
+    orient->SetRAPSize(tile);
+    orient->SetMinimumRegionArea(minimumArea);
+    orient->SetMinimumRegionWidth(minimumWidth);
+    orient->Update();
+    MeasureOutputRegions(orient->GetOutput(), area, perimeter);
+    EXPECT_EQ(static_cast<int>(area.size()), orient->GetNumberOfRegions());
+    return orient->GetBoundaryAgreement();
+  };
+  auto tooSmall = [&](const std::vector<double>& area, const std::vector<double>& perimeter) {
+    int count = 0;
+    for (size_t r = 0; r < area.size(); ++r)
+    {
+      const double width = perimeter[r] > 0.0 ? 2.0 * area[r] / perimeter[r] : HUGE_VAL;
+      count += area[r] > 0.0 && (area[r] < 0.25 * tile * tile || width < 0.1 * tile);
+    }
+    return count;
+  };
+  std::vector<double> area, perimeter;
+  run(0.0, 0.0, area, perimeter);
+  const int unjoined = tooSmall(area, perimeter);
+  EXPECT_GT(unjoined, 10);
+  // The defaults: one tile, 0.3 tiles.
+  const double agreement = run(1.0, 0.3, area, perimeter);
+  EXPECT_EQ(tooSmall(area, perimeter), 0) << "of " << area.size() << " regions; without joins "
+                                          << unjoined;
+  // Measured: 0.82 (0.96 with the pockets kept as regions of their own:
+  // their curve edges are a seventh of the curve length here).
+  EXPECT_GE(agreement, 0.75);
 }
