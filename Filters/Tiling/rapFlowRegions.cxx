@@ -299,9 +299,9 @@ void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
   if (this->MergedCount > joined && this->TurnRegions(mesh))
   {
     // A sliver between two curves that joined one side took both curves'
-    // turn; turning the other side gives one back (the tiny ones go with
-    // the parts they continue, so none is split off again, but for those a
-    // turn of the parts would leave alone: joined once more).
+    // turn; turning the other side gives one back. Each tiny region went
+    // with the parts of the faces it continues, so the turns keep it with
+    // them; any that they leave tiny joins once more.
     this->FindRegions(mesh);
     this->JoinTinyRegions(mesh, options);
   }
