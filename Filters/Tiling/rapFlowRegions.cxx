@@ -1842,7 +1842,6 @@ bool FlowRegions::MergeSmallRegions(const SurfaceMesh& mesh, const Options& opti
   {
     return false;
   }
-  const int nf = mesh.NumberOfFaces();
   // Per small region its faces, smallest first.
   std::vector<int> order;
   std::vector<std::vector<int>> faces(this->RegionCount);
