@@ -170,7 +170,7 @@ void OrientedTiling::MarkNearSingular(const SurfaceMesh& mesh)
       vertexNear[mesh.Face(f)[k]] = 1;
     }
   }
-  this->NearSingular.assign(nf, 0);
+  this->NearSingular.assign(this->Singular.size(), 0);
   for (int f = 0; f < nf; ++f)
   {
     const Triangle& t = mesh.Face(f);
