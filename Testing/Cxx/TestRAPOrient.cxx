@@ -2,6 +2,7 @@
 // opposite directions across a salient curve, one RAP per quad, cuts,
 // float and double input, and every kind of bad input.
 #include "rapMath.h"
+#include "rapPolyData.h"
 #include "rapTestMeshes.h"
 #include "rapTestMessages.h"
 #include "rapTestPolyData.h"
@@ -1436,52 +1437,30 @@ TEST(RAPOrient, ReusedMeshGivesAFreshFiltersOutput)
 namespace
 {
 // Per region of the output's RegionId: its area and its perimeter (the length
-// of the cell edges it shares with other regions), by brute force over the
-// output's triangles.
+// of the mesh edges it shares with other regions), over the output's faces.
 void MeasureOutputRegions(
   vtkPolyData* out, std::vector<double>& area, std::vector<double>& perimeter)
 {
   vtkDataArray* ids = out->GetCellData()->GetArray("RegionId");
   ASSERT_NE(ids, nullptr);
-  const int count = static_cast<int>(ids->GetRange()[1]) + 1;
-  area.assign(count, 0.0);
-  perimeter.assign(count, 0.0);
-  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<vtkIdType>> edges;
-  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  PolyDataMesh built;
+  std::string error;
+  ASSERT_TRUE(built.Build(out, error)) << error;
+  const SurfaceMesh& mesh = built.Mesh;
+  auto region = [&](int f) { return static_cast<int>(ids->GetComponent(built.FaceCell[f], 0)); };
+  area.assign(static_cast<int>(ids->GetRange()[1]) + 1, 0.0);
+  perimeter.assign(area.size(), 0.0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
   {
-    vtkIdType n;
-    const vtkIdType* pts;
-    it->GetCurrentCell(n, pts);
-    ASSERT_EQ(n, 3);
-    const vtkIdType c = it->GetCurrentCellId();
-    double p[3][3];
+    area[region(f)] += mesh.FaceArea(f);
     for (int k = 0; k < 3; ++k)
     {
-      out->GetPoint(pts[k], p[k]);
-      edges[{ std::min(pts[k], pts[(k + 1) % 3]), std::max(pts[k], pts[(k + 1) % 3]) }]
-        .push_back(c);
-    }
-    const Vec3 a(p[0][0], p[0][1], p[0][2]), b(p[1][0], p[1][1], p[1][2]),
-      d(p[2][0], p[2][1], p[2][2]);
-    area[static_cast<int>(ids->GetComponent(c, 0))] += 0.5 * (b - a).cross(d - a).norm();
-  }
-  for (const auto& e : edges)
-  {
-    if (e.second.size() != 2)
-    {
-      continue;
-    }
-    const int r = static_cast<int>(ids->GetComponent(e.second[0], 0));
-    const int s = static_cast<int>(ids->GetComponent(e.second[1], 0));
-    if (r != s)
-    {
-      double p[3], q[3];
-      out->GetPoint(e.first.first, p);
-      out->GetPoint(e.first.second, q);
-      const double length = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
-      perimeter[r] += length;
-      perimeter[s] += length;
+      const int h = 3 * f + k;
+      const int t = mesh.Twin(h);
+      if (t >= 0 && region(SurfaceMesh::FaceOf(t)) != region(f))
+      {
+        perimeter[region(f)] += (mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h))).norm();
+      }
     }
   }
 }
@@ -1506,25 +1485,11 @@ TEST(RAPOrient, NoRegionIsTooSmallToShowAPatternOnAScannedSurface)
   propagate->SetCurvesConnection(crests->GetOutputPort());
   propagate->Update();
   ASSERT_GT(crests->GetOutput()->GetNumberOfLines(), 100);
-  // The mean edge length, for tiles ten edges long.
-  double sum = 0.0;
-  vtkIdType edgeCount = 0;
-  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* pts;
-    it->GetCurrentCell(n, pts);
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      double p[3], q[3];
-      input->GetPoint(pts[k], p);
-      input->GetPoint(pts[(k + 1) % n], q);
-      sum += std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
-      ++edgeCount;
-    }
-  }
-  const double tile = 10.0 * sum / static_cast<double>(edgeCount);
+  // Tiles ten mean edges long.
+  PolyDataMesh surface;
+  std::string error;
+  ASSERT_TRUE(surface.Build(input, error)) << error;
+  const double tile = 10.0 * surface.Mesh.MeanEdgeLength();
   auto run = [&](double minimumArea, double minimumWidth, std::vector<double>& area,
                std::vector<double>& perimeter) {
     vtkNew<vtkRAPOrient> orient;
