@@ -143,6 +143,21 @@ void SurfaceMesh::CompleteGeometry()
   }
 }
 
+bool SurfaceMesh::MovePoints(std::vector<Vec3> points)
+{
+  if (points.size() != this->Points.size())
+  {
+    return false;
+  }
+  this->Points = std::move(points);
+  this->BuildFaceGeometry();
+  if (this->Level == BuildLevel::Full)
+  {
+    this->BuildVertexGeometry();
+  }
+  return true;
+}
+
 bool SurfaceMesh::BuildConnectivity(std::string& error)
 {
   const int nf = this->NumberOfFaces();

@@ -96,6 +96,15 @@ public:
   /** Compute what a Topology build left out; nothing to do after a Full one. */
   void CompleteGeometry();
 
+  /**
+   * Move every vertex (points has one per vertex; false and nothing changed
+   * otherwise) and recompute the geometry of the build level, keeping the
+   * connectivity: a smoothed copy of a mesh, for instance. Triangles that the
+   * move makes degenerate stay, with zero area and a zero normal (so a Full
+   * build's cotangent weights want a move that keeps every triangle whole).
+   */
+  bool MovePoints(std::vector<Vec3> points);
+
   int NumberOfVertices() const { return static_cast<int>(this->Points.size()); }
   int NumberOfFaces() const { return static_cast<int>(this->Triangles.size()); }
   int NumberOfEdges() const { return static_cast<int>(this->EdgeHalfEdge.size()); }

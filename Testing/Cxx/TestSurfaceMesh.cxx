@@ -314,6 +314,48 @@ TEST(SurfaceMesh, TopologyBuildIsAPrefixOfTheFullBuild)
   }
 }
 
+TEST(SurfaceMesh, MovedPointsGiveTheGeometryOfAFreshBuild)
+{
+  // MovePoints keeps the connectivity and recomputes the build level's
+  // geometry: the same numbers as a fresh build on the moved points.
+  for (const SurfaceMesh::BuildLevel level :
+    { SurfaceMesh::BuildLevel::Topology, SurfaceMesh::BuildLevel::Full })
+  {
+    const MeshData before = Torus(24, 12);
+    MeshData after = before;
+    AddNoise(after, 0.01, 3);
+    SurfaceMesh moved, fresh;
+    std::string error;
+    ASSERT_TRUE(moved.Build(before.Points, before.Triangles, error, level)) << error;
+    ASSERT_TRUE(fresh.Build(after.Points, after.Triangles, error, level)) << error;
+    EXPECT_FALSE(moved.MovePoints(std::vector<Vec3>(before.Points.size() - 1)));
+    EXPECT_EQ(moved.Point(0), before.Points[0]); // a wrong size changes nothing
+    const double unmoved = moved.MeanEdgeLength();
+    ASSERT_TRUE(moved.MovePoints(after.Points));
+    EXPECT_EQ(moved.GetBuildLevel(), level);
+    EXPECT_NE(moved.MeanEdgeLength(), unmoved);
+    EXPECT_EQ(moved.MeanEdgeLength(), fresh.MeanEdgeLength());
+    for (int f = 0; f < fresh.NumberOfFaces(); ++f)
+    {
+      ASSERT_EQ(moved.FaceNormal(f), fresh.FaceNormal(f));
+      ASSERT_EQ(moved.FaceArea(f), fresh.FaceArea(f));
+    }
+    if (level == SurfaceMesh::BuildLevel::Full)
+    {
+      for (int v = 0; v < fresh.NumberOfVertices(); ++v)
+      {
+        ASSERT_EQ(moved.VertexNormal(v), fresh.VertexNormal(v));
+        ASSERT_EQ(moved.VertexArea(v), fresh.VertexArea(v));
+        ASSERT_EQ(moved.AngleSum(v), fresh.AngleSum(v));
+      }
+      for (int e = 0; e < fresh.NumberOfEdges(); ++e)
+      {
+        ASSERT_EQ(moved.CotanWeight(e), fresh.CotanWeight(e));
+      }
+    }
+  }
+}
+
 TEST(SurfaceMesh, HugePageMemoryIsAlignedAndUsable)
 {
   // Big blocks are 2 MiB-aligned (huge pages can back all of them), small
