@@ -18,6 +18,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkWindowedSincPolyDataFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -153,6 +155,8 @@ vtkCrestLines::vtkCrestLines()
   , MinimumStrength(1.0)
   , MinimumLength(0.0)
   , SmoothingIterations(2)
+  , Scale(0.0)
+  , Smoothed(false)
   , TypeArrayName(nullptr)
   , StrengthArrayName(nullptr)
   , LengthArrayName(nullptr)
@@ -197,6 +201,62 @@ void vtkCrestLines::SetModeToFeatureEdges()
 
 namespace
 {
+/**
+ * mesh's vertices low-pass filtered to bumps of about scale (world units)
+ * with vtkWindowedSincPolyDataFilter. Its pass band is a normalised Laplacian
+ * eigenvalue: a bump of width w on edges of length h sits near (h / w)^2, so
+ * 5 (h / scale)^2 keeps bumps wider than about scale. A band that narrow
+ * wants a filter of degree about scale / h, hence the iterations.
+ */
+std::vector<rap::Vec3> LowPass(const rap::SurfaceMesh& mesh, double scale)
+{
+  const double h = mesh.MeanEdgeLength();
+  const int nv = mesh.NumberOfVertices();
+  const int nf = mesh.NumberOfFaces();
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(nv);
+  std::copy_n(mesh.GetPoints().data()->data(), 3 * static_cast<size_t>(nv),
+    coordinates->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  vtkNew<vtkTypeInt32Array> offsets, connectivity;
+  offsets->SetNumberOfTuples(nf + 1);
+  connectivity->SetNumberOfTuples(3 * static_cast<vtkIdType>(nf));
+  for (int f = 0; f <= nf; ++f)
+  {
+    offsets->SetValue(f, 3 * f);
+  }
+  std::copy_n(mesh.GetTriangles().data()->data(), 3 * static_cast<size_t>(nf),
+    connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> triangles;
+  triangles->SetData(offsets, connectivity);
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(points);
+  surface->SetPolys(triangles);
+
+  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+  smooth->SetInputData(surface);
+  const double ratio = h / scale;
+  smooth->SetPassBand(std::min(0.1, 5.0 * ratio * ratio));
+  smooth->SetNumberOfIterations(std::max(20, std::min(200, static_cast<int>(std::ceil(1.5 / ratio)))));
+  smooth->NormalizeCoordinatesOn(); // as the filter's documentation advises
+  smooth->BoundarySmoothingOn();
+  smooth->FeatureEdgeSmoothingOff();
+  smooth->Update();
+  std::vector<rap::Vec3> moved(nv);
+  vtkPoints* out = smooth->GetOutput()->GetPoints();
+  if (!out || out->GetNumberOfPoints() != nv)
+  {
+    return {};
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    out->GetPoint(v, moved[v].data());
+  }
+  return moved;
+}
+
 // The input's six curvature arrays (input arrays 0-5) into given, per mesh
 // vertex of converted: present false (and given untouched) unless all six
 // are there in the contract's shape; false with an error for a misshapen one
@@ -258,6 +318,7 @@ int vtkCrestLines::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->ComputedCurvatures = false;
+  this->Smoothed = false;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     return 1; // nothing in, nothing out
@@ -292,6 +353,7 @@ int vtkCrestLines::RequestData(
   const bool crests = this->ExtractRidges || this->ExtractValleys;
   const rap::CurvatureField* field = nullptr;
   rap::CurvatureField given;
+  rap::SurfaceMesh smoothed; // the copy of Scale, when there is one
   if (crests)
   {
     bool present = false;
@@ -306,10 +368,19 @@ int vtkCrestLines::RequestData(
     }
     else
     {
+      if (this->Scale > 2.0 * converted.Mesh.MeanEdgeLength())
+      {
+        std::vector<rap::Vec3> moved = LowPass(converted.Mesh, this->Scale);
+        if (!moved.empty())
+        {
+          smoothed = converted.Mesh;
+          this->Smoothed = smoothed.MovePoints(std::move(moved));
+        }
+      }
       this->Curvatures->SetSmoothingIterations(this->SmoothingIterations);
       this->Curvatures->SetComputeDerivatives(true);
-      this->Curvatures->Compute(
-        converted.Mesh, rap::SMPFor, [this](double f) { this->UpdateProgress(0.2 + 0.6 * f); });
+      this->Curvatures->Compute(this->Smoothed ? smoothed : converted.Mesh, rap::SMPFor,
+        [this](double f) { this->UpdateProgress(0.2 + 0.6 * f); });
       field = &this->Curvatures->Field();
       this->ComputedCurvatures = true;
     }
@@ -324,7 +395,7 @@ int vtkCrestLines::RequestData(
   options.MinimumStrength = this->MinimumStrength;
   options.MinimumLength = this->MinimumLength;
   rap::CrestLines& core = *this->Crests;
-  core.Extract(converted.Mesh, field, options);
+  core.Extract(converted.Mesh, field, options, this->Smoothed ? &smoothed : nullptr);
 
   WriteCurves(core, converted, names, output);
   this->UpdateProgress(1.0);
@@ -343,6 +414,8 @@ void vtkCrestLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumStrength: " << this->MinimumStrength << "\n";
   os << indent << "MinimumLength: " << this->MinimumLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "Smoothed: " << onOff(this->Smoothed) << "\n";
   os << indent << "TypeArrayName: " << name(this->TypeArrayName) << "\n";
   os << indent << "StrengthArrayName: " << name(this->StrengthArrayName) << "\n";
   os << indent << "LengthArrayName: " << name(this->LengthArrayName) << "\n";

@@ -134,6 +134,28 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The size, in world units, of the smallest crest worth a line (default 0:
+   * the mesh's own, every crest its curvature resolves). When it is more than
+   * twice the mean edge length and the curvatures are computed here, they
+   * are computed on a copy of the surface low-pass filtered to that size
+   * (vtkWindowedSincPolyDataFilter, Taubin's windowed-sinc smoothing, with a
+   * pass band that keeps bumps wider than about Scale): noise, scan texture
+   * and bumps narrower than Scale lose their crests, and the crests of the
+   * larger forms come out whole instead of in pieces. The lines are laid on
+   * the input surface at the same edge locations (SurfaceEdge and
+   * SurfaceEdgeWeight name the same edges), and their lengths and tangents
+   * are the input's. Feature edges are always the input's own. A picture
+   * wants the scale of its patterns: vtkRAPIllusion sets it from RAPSize.
+   */
+  vtkSetClampMacro(Scale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  /** Whether the last update found its crests on a smoothed copy (see Scale). */
+  vtkGetMacro(Smoothed, bool);
+
+  ///@{
   /** Output array names (defaults in the class description). */
   vtkSetStringMacro(TypeArrayName);
   vtkGetStringMacro(TypeArrayName);
@@ -170,6 +192,8 @@ protected:
   double MinimumStrength;
   double MinimumLength;
   int SmoothingIterations;
+  double Scale;
+  bool Smoothed;
   char* TypeArrayName;
   char* StrengthArrayName;
   char* LengthArrayName;

@@ -165,6 +165,11 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Lines shorter than this (world units) are dropped.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The size (world units) of the smallest crest worth a line; 0: every crest of the mesh as it is. Above twice the mean edge, the crests are found on a copy of the surface smoothed to that size (windowed-sinc), so that scan texture and noise make none, and laid back on the surface's own edges. For a picture, about one or two RAPs on the surface.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations"
                          number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="1000"/>

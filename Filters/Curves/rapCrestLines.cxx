@@ -8,9 +8,10 @@
 namespace rap
 {
 
-void CrestLines::Extract(
-  const SurfaceMesh& mesh, const CurvatureField* field, const Options& options)
+void CrestLines::Extract(const SurfaceMesh& mesh, const CurvatureField* field,
+  const Options& options, const SurfaceMesh* crestGeometry)
 {
+  const SurfaceMesh& crestMesh = crestGeometry ? *crestGeometry : mesh;
   this->OutPoints.clear();
   this->OutLocations.clear();
   this->OutTangents.clear();
@@ -20,18 +21,42 @@ void CrestLines::Extract(
   {
     this->ExtractFeatureEdges(mesh, options.FeatureAngle * rap::Pi / 180.0, featureVertex);
   }
-  if (field && field->Size() == mesh.NumberOfVertices())
+  if (field && field->Size() == mesh.NumberOfVertices() &&
+    crestMesh.NumberOfVertices() == mesh.NumberOfVertices() &&
+    crestMesh.NumberOfFaces() == mesh.NumberOfFaces())
   {
     if (options.Ridges)
     {
-      this->ExtractCrests(mesh, *field, Ridge, featureVertex);
+      this->ExtractCrests(crestMesh, *field, Ridge, featureVertex);
     }
     if (options.Valleys)
     {
-      this->ExtractCrests(mesh, *field, Valley, featureVertex);
+      this->ExtractCrests(crestMesh, *field, Valley, featureVertex);
     }
   }
+  if (crestGeometry)
+  {
+    this->PlaceOn(mesh);
+  }
   this->Finish(options);
+}
+
+void CrestLines::PlaceOn(const SurfaceMesh& mesh)
+{
+  for (size_t i = 0; i < this->OutPoints.size(); ++i)
+  {
+    const Location& where = this->OutLocations[i];
+    this->OutPoints[i] =
+      (1.0 - where.Weight) * mesh.Point(where.A) + where.Weight * mesh.Point(where.B);
+  }
+  for (Line& line : this->OutLines)
+  {
+    line.Length = 0.0;
+    for (size_t i = 1; i < line.PointIds.size(); ++i)
+    {
+      line.Length += (this->OutPoints[line.PointIds[i]] - this->OutPoints[line.PointIds[i - 1]]).norm();
+    }
+  }
 }
 
 // Long by design: its two steps (zero crossings on the edges, then the

@@ -89,8 +89,16 @@ public:
   /**
    * Extract the lines. field may be null when only feature edges are asked
    * for; otherwise it must hold one value per mesh vertex.
+   *
+   * crestGeometry, when given, is mesh with its vertices moved (a smoothed
+   * copy: SurfaceMesh::MovePoints), and field is its curvature: the crests
+   * are found there, at the scale the smoothing left, and then laid on mesh
+   * itself at the same edge locations (same edges, same weights), where
+   * lengths, tangents and MinimumLength are measured. Feature edges are
+   * always mesh's own (a smoothed crease has no dihedral angle left).
    */
-  void Extract(const SurfaceMesh& mesh, const CurvatureField* field, const Options& options);
+  void Extract(const SurfaceMesh& mesh, const CurvatureField* field, const Options& options,
+    const SurfaceMesh* crestGeometry = nullptr);
 
   const std::vector<Vec3>& Points() const { return this->OutPoints; }
   const std::vector<Location>& Locations() const { return this->OutLocations; }
@@ -119,6 +127,9 @@ private:
   // Chains segments into lines of the given type, breaking at nodes that do
   // not have exactly two segments; appends points and lines.
   void Chain(const std::vector<Node>& nodes, const std::vector<Segment>& segments, LineType type);
+  // Points and line lengths of the lines found so far, from their locations
+  // on mesh (the crests of a smoothed copy, laid back on the mesh).
+  void PlaceOn(const SurfaceMesh& mesh);
   // Thresholds, sorting, and the points and tangents the kept lines use.
   void Finish(const Options& options);
 

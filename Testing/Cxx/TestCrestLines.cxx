@@ -20,6 +20,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkGeometryFilter.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -30,6 +31,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <set>
@@ -720,6 +722,149 @@ TEST(vtkCrestLines, FeatureEdgeMode)
     box->GetPoint(static_cast<vtkIdType>(edges->GetComponent(p, 0)), y);
     EXPECT_EQ(x[2], y[2]);
   }
+}
+
+namespace
+{
+// The length of a vtkCrestLines output's ridge segments that run along
+// each rounded edge of RoundedBox (on the quadrant's diagonal, |z| < 0.75),
+// and of all its other segments.
+struct BoxRidges
+{
+  double Corner[4] = { 0.0, 0.0, 0.0, 0.0 };
+  double Elsewhere = 0.0;
+  vtkIdType Lines = 0;
+};
+
+BoxRidges MeasureBoxRidges(vtkPolyData* out)
+{
+  BoxRidges ridges;
+  ridges.Lines = out->GetNumberOfLines();
+  vtkDataArray* types = out->GetCellData()->GetArray("CrestType");
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType l = 0; l < ridges.Lines; ++l)
+  {
+    out->GetCellPoints(l, ids);
+    for (vtkIdType i = 1; i < ids->GetNumberOfIds(); ++i)
+    {
+      const Vec3 a(out->GetPoint(ids->GetId(i - 1))), b(out->GetPoint(ids->GetId(i)));
+      const Vec3 p = 0.5 * (a + b);
+      const int corner = (p.x() > 0.0 ? 1 : 0) + (p.y() > 0.0 ? 2 : 0);
+      if (types->GetTuple1(l) == vtkCrestLines::RIDGE && std::abs(p.z()) < 0.75 &&
+        OffDiagonal(p) < 0.1)
+      {
+        ridges.Corner[corner] += (b - a).norm();
+      }
+      else
+      {
+        ridges.Elsewhere += (b - a).norm();
+      }
+    }
+  }
+  return ridges;
+}
+}
+
+TEST(vtkCrestLines, ScaleFindsTheCrestsOfTheFormUnderScanTexture)
+{
+  // The rounded box with vertex noise of 0.3 of its edge length: a scan's
+  // texture. At the mesh's own scale its crest lines follow the texture, in
+  // pieces; at the scale of the form (Scale: a quarter of the box) the four
+  // rounded edges are whole ridges again (1.5 long each where |z| < 0.75, as
+  // on the clean box), and the lines lie on the input's own edges.
+  MeshData data = RoundedBox(24, 6.0);
+  const double h = data.Build().MeanEdgeLength();
+  AddNoise(data, 0.3 * h, 7);
+  vtkSmartPointer<vtkPolyData> surface = ToPolyData(data);
+  const FilterRun fine = RunCrestLines(surface);
+  vtkNew<vtkCrestLines> filter;
+  filter->SetInputData(surface);
+  filter->SetScale(0.5);
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_TRUE(filter->GetSmoothed());
+  const BoxRidges textured = MeasureBoxRidges(fine.Output), formed = MeasureBoxRidges(out);
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    std::printf("corner %d: ridges %.3f at the mesh's scale, %.3f at the form's\n", corner,
+      textured.Corner[corner], formed.Corner[corner]);
+  }
+  std::printf("mean edge %.4f; elsewhere %.3f in %lld lines, then %.3f in %lld\n", h,
+    textured.Elsewhere, static_cast<long long>(textured.Lines), formed.Elsewhere,
+    static_cast<long long>(formed.Lines));
+  double weakest = 1.5;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    EXPECT_GT(formed.Corner[corner], 0.9 * 1.5) << "corner " << corner;
+    weakest = std::min(weakest, textured.Corner[corner]);
+  }
+  EXPECT_LT(weakest, 0.5 * 1.5) << "the texture should break a rounded edge's ridge";
+  EXPECT_LT(2 * formed.Lines, textured.Lines);
+
+  // Every point is where its edge location says on the input (not on the
+  // smoothed copy), the tangents are unit and the lengths are the input's.
+  vtkDataArray* edges = out->GetPointData()->GetArray("SurfaceEdge");
+  vtkDataArray* weights = out->GetPointData()->GetArray("SurfaceEdgeWeight");
+  vtkDataArray* tangents = out->GetPointData()->GetArray("CrestTangent");
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    const double w = weights->GetTuple1(p);
+    const Vec3 at =
+      (1.0 - w) * Vec3(surface->GetPoint(static_cast<vtkIdType>(edges->GetComponent(p, 0)))) +
+      w * Vec3(surface->GetPoint(static_cast<vtkIdType>(edges->GetComponent(p, 1))));
+    EXPECT_LT((at - Vec3(out->GetPoint(p))).norm(), 1e-12);
+    EXPECT_NEAR(Vec3(tangents->GetTuple3(p)).norm(), 1.0, 1e-9);
+  }
+  vtkDataArray* lengths = out->GetCellData()->GetArray("CrestLength");
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType l = 0; l < out->GetNumberOfLines(); ++l)
+  {
+    out->GetCellPoints(l, ids);
+    double length = 0.0;
+    for (vtkIdType i = 1; i < ids->GetNumberOfIds(); ++i)
+    {
+      length +=
+        (Vec3(out->GetPoint(ids->GetId(i))) - Vec3(out->GetPoint(ids->GetId(i - 1)))).norm();
+    }
+    EXPECT_NEAR(lengths->GetTuple1(l), length, 1e-9 * length);
+  }
+
+  // A scale under two mean edges changes nothing.
+  const FilterRun small = RunCrestLines(surface, [h](vtkCrestLines* f) { f->SetScale(1.5 * h); });
+  ASSERT_EQ(small.Output->GetNumberOfPoints(), fine.Output->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < small.Output->GetNumberOfPoints(); ++p)
+  {
+    EXPECT_EQ(Vec3(small.Output->GetPoint(p)), Vec3(fine.Output->GetPoint(p)));
+  }
+}
+
+TEST(vtkCrestLines, ScaleKeepsTheInputsFeatureEdges)
+{
+  // Feature edges come from the input's dihedral angles, which a smoothed
+  // copy no longer has: with a large Scale the box's sharp edges are all
+  // still there, as vertex chains of the input.
+  vtkSmartPointer<vtkPolyData> box = ToPolyData(RoundedBox(16, 6.0));
+  auto featureLength = [](vtkPolyData* out) {
+    double length = 0.0;
+    vtkDataArray* types = out->GetCellData()->GetArray("CrestType");
+    vtkDataArray* lengths = out->GetCellData()->GetArray("CrestLength");
+    for (vtkIdType l = 0; l < out->GetNumberOfLines(); ++l)
+    {
+      length += types->GetTuple1(l) == vtkCrestLines::FEATURE_EDGE ? lengths->GetTuple1(l) : 0.0;
+    }
+    return length;
+  };
+  const FilterRun plain =
+    RunCrestLines(box, [](vtkCrestLines* f) { f->ExtractFeatureEdgesOn(); f->SetFeatureAngle(40.0); });
+  vtkNew<vtkCrestLines> scaled;
+  scaled->SetInputData(box);
+  scaled->ExtractFeatureEdgesOn();
+  scaled->SetFeatureAngle(40.0);
+  scaled->SetScale(0.5);
+  scaled->Update();
+  EXPECT_TRUE(scaled->GetSmoothed());
+  ASSERT_GT(featureLength(plain.Output), 0.0);
+  EXPECT_NEAR(featureLength(scaled->GetOutput()), featureLength(plain.Output), 1e-12);
 }
 
 TEST(vtkCrestLines, FlatRegionGivesEmptyOutputWithoutError)
