@@ -287,6 +287,7 @@ bool Configure(vtkRAPIllusion* illusion, const Options& o, const Reporter& repor
   }
   illusion->SetTilingMode(o.Tiling);
   illusion->SetRefineEdgeLength(o.Refine);
+  illusion->SetCrestScale(o.CrestScale);
   illusion->SetRAPSize(o.RAPSize);
   illusion->SetImageSize(o.Size[0], o.Size[1]);
   illusion->SetView(o.View);

@@ -432,6 +432,17 @@ const std::vector<OptionRow>& Table()
       nullptr,
       true },
     { G::Field,
+      "--crest-scale",
+      "RAPS",
+      "find crest lines at the scale of RAPS patterns on\n"
+      "screen (default 1.5): narrower bumps (scan texture,\n"
+      "noise) make none, and lines shorter than half that\n"
+      "are dropped; 0: every crest of the mesh as it is",
+      Number(&Options::CrestScale, Range{ 0, 1000 }, "a number of RAPs between 0 and 1000"),
+      nullptr,
+      nullptr,
+      true },
+    { G::Field,
       "--rap-size",
       "PX",
       "RAP length on screen in pixels (default 48)",

@@ -63,6 +63,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <utility>
 #include <vector>
@@ -445,6 +446,7 @@ vtkRAPIllusion::vtkRAPIllusion()
   , MemoryLimit(0.0)
   , TileSizeTolerance(1.0)
   , RefineEdgeLength(0.0125)
+  , CrestScale(1.5)
   , NumberOfRefinedTriangles(0)
   , ReuseMesh(false)
   , MeshReused(false)
@@ -1139,6 +1141,22 @@ bool vtkRAPIllusion::RunPropagation(
   {
     this->BeginStage("crest lines");
     I->Crest->SetInputData(input);
+    // One RAP on the surface before the view exists: the framing fits the
+    // silhouette, which for most models spans about 0.72 of the bounding-box
+    // diagonal (48-pixel RAPs of the default picture come to about 3.7% of
+    // it), to FrameFill of the picture. Zoom and the camera leave it alone
+    // (they are the view's), and, as for the tiles, a change within
+    // TileSizeTolerance keeps the lines there are.
+    const double pixels = std::max(1, std::min(this->ImageSize[0], this->ImageSize[1]));
+    const double rap = this->RAPSize * 0.72 * input->GetLength() / (this->FrameFill * pixels);
+    const double wanted = this->CrestScale * rap, used = I->Crest->GetScale();
+    const double change = wanted > 0.0 && used > 0.0 ? std::max(wanted / used, used / wanted)
+                                                     : (wanted == used ? 1.0 : VTK_DOUBLE_MAX);
+    if (change > 1.0 + 1e-9 && change > this->TileSizeTolerance)
+    {
+      I->Crest->SetScale(wanted);
+      I->Crest->SetMinimumLength(0.5 * wanted);
+    }
     // A surface without crests (a sphere) gives no curves, and that is fine.
     const std::string error = this->RunStage(I->Crest, 0.0, 0.1, true);
     if (!error.empty())
@@ -1399,6 +1417,16 @@ void vtkRAPIllusion::ExportMesh(vtkPolyData* mesh, vtkPolyData* userInput,
   this->ProcessedMesh->SetPoints(
     I->Refined ? I->Frame.ToUser(mesh->GetPoints()).GetPointer() : userInput->GetPoints());
   this->RecordCamera(I->Renderer->GetActiveCamera(), I->Frame.Centre, I->Frame.Scale);
+  if (this->FieldSource == FIELD_CREST)
+  {
+    // What vtkCrestLines needs to find the same crest lines on the export.
+    vtkNew<vtkDoubleArray> crest;
+    crest->SetName("RAPCrestScale");
+    crest->SetNumberOfValues(2);
+    crest->SetValue(0, I->Crest->GetScale() * I->Frame.Scale);
+    crest->SetValue(1, I->Crest->GetMinimumLength() * I->Frame.Scale);
+    this->ProcessedMesh->GetFieldData()->AddArray(crest);
+  }
   for (const auto& array : lengthArrays)
   {
     ScaleArray(this->ProcessedMesh, array.first.c_str(), std::pow(I->Frame.Scale, array.second));
@@ -1791,6 +1819,7 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
   os << indent << "TileSizeTolerance: " << this->TileSizeTolerance << "\n";
   os << indent << "RefineEdgeLength: " << this->RefineEdgeLength << "\n";
+  os << indent << "CrestScale: " << this->CrestScale << "\n";
   os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";
   os << indent << "MeshReused: " << this->MeshReused << "\n";
   os << indent << "FailedStage: " << this->FailedStage << "\n";

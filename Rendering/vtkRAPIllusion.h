@@ -344,10 +344,34 @@ public:
    * How far the tiles' wanted size on the surface may drift (a factor, at
    * least 1, default 1) before a camera or picture-size change re-tiles the
    * surface; within it the cached tiles are drawn, and their on-screen size
-   * follows the camera (an interactive view may allow 1.5 or 2).
+   * follows the camera (an interactive view may allow 1.5 or 2). The crest
+   * lines' scale (CrestScale) follows a picture-size or RAPSize change under
+   * the same rule.
    */
   vtkSetClampMacro(TileSizeTolerance, double, 1.0, 1e6);
   vtkGetMacro(TileSizeTolerance, double);
+  ///@}
+  ///@{
+  /**
+   * The scale of the crest lines (FieldSource FIELD_CREST), in RAPs of the
+   * picture (default 1.5): vtkCrestLines' Scale is CrestScale RAPs on the
+   * surface, estimated before the view from RAPSize, the picture's smaller
+   * side, FrameFill and the bounding-box diagonal (at Zoom 1: the camera
+   * and Zoom are the view's and leave the curves alone), and its
+   * MinimumLength half that. Crests of bumps narrower than that, and
+   * shorter lines, are ones a pattern cannot show opposite flows across: on
+   * scanned and fine meshes the crest lines then follow the forms a viewer
+   * sees instead of the scan's texture, in lines long enough to separate
+   * regions. 0 gives the crest lines of the mesh as it is (the filter's
+   * defaults). A change of RAPSize or of the picture size that moves the
+   * scale by more than TileSizeTolerance finds the crest lines again (and
+   * so the field). The processed mesh carries
+   * the two lengths used, in the input's units, as the field array
+   * "RAPCrestScale" (Scale, MinimumLength), so that vtkCrestLines finds the
+   * same lines on it.
+   */
+  vtkSetClampMacro(CrestScale, double, 0.0, 1e3);
+  vtkGetMacro(CrestScale, double);
   ///@}
   ///@{
   /**
@@ -586,6 +610,7 @@ protected:
   double MemoryLimit;
   double TileSizeTolerance;
   double RefineEdgeLength;
+  double CrestScale;
   vtkIdType NumberOfRefinedTriangles;
   bool ReuseMesh;
   bool MeshReused;

@@ -33,7 +33,7 @@
 //
 // Usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]
 //                       [--cache DIR [--generate]] [--baselines]
-//                       [--propagate-only] [--repeat N]
+//                       [--propagate-only] [--repeat N] [--crest-scale RAPS]
 //   --write DIR also writes DIR/NAME.png (the picture), DIR/NAME.vtp (the
 //   processed mesh) and DIR/NAME-input.vtp (the shape as generated).
 //   --cache DIR reads the shape from DIR/NAME-N.vtp, making and writing it
@@ -347,6 +347,7 @@ int main(int argc, char* argv[])
   std::string only, write, cache;
   bool generate = false, baselines = false, propagateOnly = false;
   int repeat = 1;
+  double crestScale = -1.0; // -1: vtkRAPIllusion's default
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -387,12 +388,16 @@ int main(int argc, char* argv[])
     {
       repeat = std::max(1, std::atoi(argv[++i]));
     }
+    else if (arg == "--crest-scale" && more)
+    {
+      crestScale = std::max(0.0, std::atof(argv[++i]));
+    }
     else
     {
       std::fprintf(stderr,
         "usage: bench-illusion [--size WxH] [--vertices N] [--shape NAME] [--write DIR]\n"
         "                      [--cache DIR [--generate]] [--baselines] [--propagate-only]\n"
-        "                      [--repeat N]\n");
+        "                      [--repeat N] [--crest-scale RAPS]\n");
       return 2;
     }
   }
@@ -455,6 +460,10 @@ int main(int argc, char* argv[])
     vtkNew<vtkRAPIllusion> illusion;
     illusion->SetInputData(mesh);
     illusion->SetImageSize(width, height);
+    if (crestScale >= 0.0)
+    {
+      illusion->SetCrestScale(crestScale); // e.g. 0 for the crest lines of the mesh as it is
+    }
     const auto start = Clock::now();
     illusion->Update();
     const double total = Since(start);

@@ -542,6 +542,7 @@ protected:
   void Configure(vtkRAPIllusion* illusion) override
   {
     illusion->SetView(vtkRAPIllusion::VIEW_AUTO);
+    illusion->SetCrestScale(0.0); // every crest of the scan: dense ones
   }
 
   // The pixels of the window's middle (a third each way: the surface) on a

@@ -184,10 +184,16 @@ TEST_F(RapIllusionProgram, ExportCarriesTheFinalMotionAndTheMeasure)
   EXPECT_EQ(motion->GetNumberOfTuples(), exported->GetNumberOfCells());
   ASSERT_NE(exported->GetPointData()->GetArray("RAPDirection"), nullptr);
 
-  // The curves on the mesh (as vtkRAPOrient snaps the crest lines) and the
-  // program's camera, which the export carries.
+  // The curves on the mesh (as vtkRAPOrient snaps the crest lines, found at
+  // the program's scale) and the program's camera, both of which the export
+  // carries.
+  vtkDataArray* crestScale = exported->GetFieldData()->GetArray("RAPCrestScale");
+  ASSERT_NE(crestScale, nullptr);
+  ASSERT_EQ(crestScale->GetNumberOfValues(), 2);
   vtkNew<vtkCrestLines> crest;
   crest->SetInputData(exported);
+  crest->SetScale(crestScale->GetComponent(0, 0));
+  crest->SetMinimumLength(crestScale->GetComponent(1, 0));
   vtkNew<vtkRAPOrient> orient;
   orient->SetInputData(exported);
   orient->SetCurvesConnection(crest->GetOutputPort());

@@ -655,6 +655,46 @@ TEST(IllusionView, CreasedModelsShowOppositeFlowsAlongTheirCreases)
   }
 }
 
+TEST(IllusionView, ScannedSurfacesGetCrestLinesAtThePatternsScale)
+{
+  // A scanned-looking surface (bumps and texture at every scale): its crest
+  // lines at the mesh's own scale are many and short, closer together than a
+  // pattern, and the picture cannot show their sides moving apart; at the
+  // default CrestScale they follow the forms, and the picture shows it.
+  vtkSmartPointer<vtkPolyData> scan = MakeShape(Shape::ScannedOrganic, 20000);
+  EXPECT_EQ(vtkNew<vtkRAPIllusion>()->GetCrestScale(), 1.5); // the default
+  double share[2], curves[2];
+  for (int run = 0; run < 2; ++run)
+  {
+    vtkNew<vtkRAPIllusion> illusion;
+    illusion->SetInputData(scan);
+    illusion->SetImageSize(640, 360);
+    illusion->SetCrestScale(run == 0 ? 0.0 : 1.5);
+    illusion->SetShadingMode(vtkRAPMapper::NONE); // pure bands, for the decode
+    illusion->Update();
+    ASSERT_STREQ(illusion->GetFailedStage(), "") << illusion->GetLastErrorText();
+    share[run] = illusion->GetOppositeShare();
+    curves[run] = static_cast<double>(illusion->GetNumberOfCurves());
+    std::printf("crest scale %.1f: %lld curves, opposite %.3f, aligned %.3f, grey %.4f\n",
+      illusion->GetCrestScale(), static_cast<long long>(illusion->GetNumberOfCurves()),
+      share[run], illusion->GetAlignedShare(), illusion->GetNeutralShare());
+    EXPECT_GT(illusion->GetVisibleCurveLength(), 100.0);
+    EXPECT_LT(illusion->GetNeutralShare(), 0.02);
+    const RGBImage image = FromImageData(illusion->GetOutput());
+    // Blocks of half a RAP (48 pixels here).
+    const std::vector<double> errors = MotionErrors(illusion, image, 24);
+    std::printf("  motion error median %.1f of %zu\n", Median(errors), errors.size());
+    if (run == 1)
+    {
+      EXPECT_GE(errors.size(), 30u);
+      EXPECT_LT(Median(errors), 20.0);
+    }
+  }
+  EXPECT_GE(share[1], 0.8);
+  EXPECT_GT(share[1], share[0] + 0.05);
+  EXPECT_LT(2.0 * curves[1], curves[0]);
+}
+
 // A low-poly sphere (18 x 10 facets) with its points moved in and out by up
 // to 1.5% of the radius, as a coarse scanned or modelled mesh.
 vtkSmartPointer<vtkPolyData> CoarseNoisySphere()
