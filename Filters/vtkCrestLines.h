@@ -19,6 +19,11 @@
  * SmoothingIterations (default 2; vtkPrincipalCurvatures' default is 0, so
  * give it the same value upstream to get the same lines).
  *
+ * Scale (world units, default 0) asks for the crests of the form rather than
+ * of the mesh: on scanned or fine meshes the curvatures are then computed on a
+ * copy smoothed to that size, and the lines found there are laid back on the
+ * input's own edges (see SetScale).
+ *
  * Feature-edge mode, for CAD-like meshes with sharp edges: ExtractFeatureEdges
  * adds the chains of edges whose dihedral angle exceeds FeatureAngle; with
  * ExtractRidges and ExtractValleys off it is the only mode.
