@@ -237,9 +237,11 @@ std::vector<rap::Vec3> LowPass(const rap::SurfaceMesh& mesh, double scale)
 
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;
   smooth->SetInputData(surface);
-  const double ratio = h / scale;
+  // Bumps of up to 70 edges: a narrower band than 0.001 is one the filter
+  // cannot make in its 200 iterations ("no optimal offset").
+  const double ratio = std::max(h / scale, 1.0 / 70.0);
   smooth->SetPassBand(std::min(0.1, 5.0 * ratio * ratio));
-  smooth->SetNumberOfIterations(std::max(20, std::min(200, static_cast<int>(std::ceil(1.5 / ratio)))));
+  smooth->SetNumberOfIterations(std::max(20, static_cast<int>(std::ceil(1.5 / ratio))));
   smooth->NormalizeCoordinatesOn(); // as the filter's documentation advises
   smooth->BoundarySmoothingOn();
   smooth->FeatureEdgeSmoothingOff();

@@ -150,8 +150,11 @@ public:
    * larger forms come out whole instead of in pieces. The lines are laid on
    * the input surface at the same edge locations (SurfaceEdge and
    * SurfaceEdgeWeight name the same edges), and their lengths and tangents
-   * are the input's. Feature edges are always the input's own. A picture
-   * wants the scale of its patterns: vtkRAPIllusion sets it from RAPSize.
+   * are the input's. Feature edges are always the input's own. The
+   * smoothing stops at bumps of about 70 mean edges (the narrowest pass band
+   * the filter makes in its iterations), so a larger Scale smooths no more.
+   * A picture wants the scale of its patterns: vtkRAPIllusion sets it from
+   * RAPSize.
    */
   vtkSetClampMacro(Scale, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Scale, double);
