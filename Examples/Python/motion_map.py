@@ -62,26 +62,32 @@ def main(argv):
     mesh = read(args[0] if args else None)
     width, height = 1600, 900
 
+    # The program's default view: vtkRAPIllusion's automatic view direction
+    # and silhouette framing for a picture of this aspect ratio (a small
+    # picture is enough: the camera depends on the aspect ratio, not the
+    # size), and its crest lines' scale (RAPs an eighth the size on a picture
+    # an eighth the size: the same lengths on the surface).
+    illusion = vtkrap.vtkRAPIllusion()
+    illusion.SetInputData(mesh)
+    illusion.SetImageSize(width // 8, height // 8)
+    illusion.SetRAPSize(illusion.GetRAPSize() / 8)
+    illusion.SetBackgroundFlow(False)
+    illusion.Update()
+    if illusion.GetFailedStage():
+        print("motion_map: %s: %s" % (illusion.GetFailedStage(), illusion.GetLastErrorText()))
+        return 1
+    scale = illusion.GetProcessedMesh().GetFieldData().GetArray("RAPCrestScale")
+
     crest = vtkrap.vtkCrestLines()
     crest.SetInputData(mesh)
+    crest.SetScale(scale.GetValue(0))
+    crest.SetMinimumLength(scale.GetValue(1))
     propagate = vtkrap.vtkTensorFieldPropagate()
     propagate.SetInputData(mesh)
     propagate.SetCurvesConnection(crest.GetOutputPort())
     orient = vtkrap.vtkRAPOrient()
     orient.SetInputConnection(propagate.GetOutputPort())
     orient.SetCurvesConnection(crest.GetOutputPort())
-
-    # The program's default view: vtkRAPIllusion's automatic view direction
-    # and silhouette framing for a picture of this aspect ratio (a small
-    # picture is enough: the camera depends on the aspect ratio, not the size).
-    illusion = vtkrap.vtkRAPIllusion()
-    illusion.SetInputData(mesh)
-    illusion.SetImageSize(width // 8, height // 8)
-    illusion.SetBackgroundFlow(False)
-    illusion.Update()
-    if illusion.GetFailedStage():
-        print("motion_map: %s: %s" % (illusion.GetFailedStage(), illusion.GetLastErrorText()))
-        return 1
 
     renderer = vtkRenderer()
     renderer.SetBackground(0.5, 0.5, 0.5)
