@@ -52,9 +52,10 @@ void CrestLines::PlaceOn(const SurfaceMesh& mesh)
   for (Line& line : this->OutLines)
   {
     line.Length = 0.0;
-    for (size_t i = 1; i < line.PointIds.size(); ++i)
+    const std::vector<int>& ids = line.PointIds;
+    for (size_t i = 1; i < ids.size(); ++i)
     {
-      line.Length += (this->OutPoints[line.PointIds[i]] - this->OutPoints[line.PointIds[i - 1]]).norm();
+      line.Length += (this->OutPoints[ids[i]] - this->OutPoints[ids[i - 1]]).norm();
     }
   }
 }

@@ -657,12 +657,12 @@ FlowTerminals FindFlowTerminals(const SurfaceMesh& mesh, const BigVector<char>& 
 // running a long way on one and then on the other (a staircase). Searched
 // within a few edge rings of the given path; returns the vertices in order,
 // or the given path if nothing better is found.
-// What RoutePath keeps between calls, so that a call costs its own
-// neighbourhood, not the mesh: per mesh vertex its index among the searched
-// vertices (-1 outside; reset after each call), and buffers.
 // The rings of neighbours around a path that its route search may use.
 constexpr int kCorridorRings = 8;
 
+// What RoutePath keeps between calls, so that a call costs its own
+// neighbourhood, not the mesh: per mesh vertex its index among the searched
+// vertices (-1 outside; reset after each call), and buffers.
 struct RouteScratch
 {
   explicit RouteScratch(int vertices)
@@ -1314,8 +1314,8 @@ std::vector<std::vector<int>> RouteBridges(const SurfaceMesh& mesh,
           return it->second.Routed;
         }
         KnownRoute found;
-        found.Routed = RoutePath(
-          mesh, spokes, cost, path, a, b, *scratch, found.Read, routedCost, found.Cost, found.Reach);
+        found.Routed = RoutePath(mesh, spokes, cost, path, a, b, *scratch, found.Read,
+          routedCost, found.Cost, found.Reach);
         routedCost = found.Cost;
         reach = found.Reach;
         searched[r].emplace_back(path, found);

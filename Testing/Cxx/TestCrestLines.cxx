@@ -854,8 +854,10 @@ TEST(vtkCrestLines, ScaleKeepsTheInputsFeatureEdges)
     }
     return length;
   };
-  const FilterRun plain =
-    RunCrestLines(box, [](vtkCrestLines* f) { f->ExtractFeatureEdgesOn(); f->SetFeatureAngle(40.0); });
+  const FilterRun plain = RunCrestLines(box, [](vtkCrestLines* f) {
+    f->ExtractFeatureEdgesOn();
+    f->SetFeatureAngle(40.0);
+  });
   vtkNew<vtkCrestLines> scaled;
   scaled->SetInputData(box);
   scaled->ExtractFeatureEdgesOn();
