@@ -18,7 +18,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkTypeInt32Array.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
 #include <algorithm>
@@ -202,39 +201,18 @@ void vtkCrestLines::SetModeToFeatureEdges()
 namespace
 {
 /**
- * mesh's vertices low-pass filtered to bumps of about scale (world units)
+ * converted's vertices low-pass filtered to bumps of about scale (world units)
  * with vtkWindowedSincPolyDataFilter. Its pass band is a normalised Laplacian
  * eigenvalue: a bump of width w on edges of length h sits near (h / w)^2, so
  * 5 (h / scale)^2 keeps bumps wider than about scale. A band that narrow
  * wants a filter of degree about scale / h, hence the iterations.
  */
-std::vector<rap::Vec3> LowPass(const rap::SurfaceMesh& mesh, double scale)
+std::vector<rap::Vec3> LowPass(const rap::PolyDataMesh& converted, double scale)
 {
+  const rap::SurfaceMesh& mesh = converted.Mesh;
   const double h = mesh.MeanEdgeLength();
   const int nv = mesh.NumberOfVertices();
-  const int nf = mesh.NumberOfFaces();
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(nv);
-  std::copy_n(mesh.GetPoints().data()->data(), 3 * static_cast<size_t>(nv),
-    coordinates->GetPointer(0));
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  vtkNew<vtkTypeInt32Array> offsets, connectivity;
-  offsets->SetNumberOfTuples(nf + 1);
-  connectivity->SetNumberOfTuples(3 * static_cast<vtkIdType>(nf));
-  for (int f = 0; f <= nf; ++f)
-  {
-    offsets->SetValue(f, 3 * f);
-  }
-  std::copy_n(mesh.GetTriangles().data()->data(), 3 * static_cast<size_t>(nf),
-    connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> triangles;
-  triangles->SetData(offsets, connectivity);
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(points);
-  surface->SetPolys(triangles);
-
+  vtkSmartPointer<vtkPolyData> surface = converted.NewTrianglePolyData();
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;
   smooth->SetInputData(surface);
   // Bumps of up to 70 edges: a narrower band than 0.001 is one the filter
@@ -372,7 +350,7 @@ int vtkCrestLines::RequestData(
     {
       if (this->Scale > 2.0 * converted.Mesh.MeanEdgeLength())
       {
-        std::vector<rap::Vec3> moved = LowPass(converted.Mesh, this->Scale);
+        std::vector<rap::Vec3> moved = LowPass(converted, this->Scale);
         if (!moved.empty())
         {
           smoothed = converted.Mesh;
