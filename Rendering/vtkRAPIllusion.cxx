@@ -63,7 +63,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <future>
 #include <utility>
 #include <vector>

@@ -651,15 +651,15 @@ FlowTerminals FindFlowTerminals(const SurfaceMesh& mesh, const BigVector<char>& 
   return nodes;
 }
 
+// The rings of neighbours around a path that its route search may use.
+constexpr int kCorridorRings = 8;
+
 // The cheapest path from super-node a to super-node b with the cost of each
 // edge taken along the mean of its direction and the previous edge's, so
 // that a path along the field alternates its mesh edges finely rather than
 // running a long way on one and then on the other (a staircase). Searched
-// within a few edge rings of the given path; returns the vertices in order,
-// or the given path if nothing better is found.
-// The rings of neighbours around a path that its route search may use.
-constexpr int kCorridorRings = 8;
-
+// within kCorridorRings edge rings of the given path; returns the vertices
+// in order, or the given path if nothing better is found.
 // What RoutePath keeps between calls, so that a call costs its own
 // neighbourhood, not the mesh: per mesh vertex its index among the searched
 // vertices (-1 outside; reset after each call), and buffers.
@@ -804,6 +804,8 @@ struct RouteScratch
 // path in the searched vertices from a to b, made as the search makes it):
 // states dearer than that are not kept (they would never be expanded: the
 // same route). found: the route's cost (HUGE_VAL where the path is returned).
+// reach: the farthest ring of the corridor that the route uses (0: all on
+// the path).
 std::vector<int> RoutePath(const SurfaceMesh& mesh, const SpokeTable& spokes,
   const CutCost& cost, const std::vector<int>& path, int a, int b, RouteScratch& scratch,
   std::vector<int>& read, double bound, double& foundCost, int& reach)
