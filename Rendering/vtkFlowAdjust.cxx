@@ -3,6 +3,7 @@
 #include "vtkRAPArrays.h"
 #include "rapArrayRanges.h"
 #include "rapFlowAdjust.h"
+#include "rapHugePages.h"
 #include "rapItemBuffer.h"
 #include "rapMeshRepair.h"
 #include "rapOpposition.h"
@@ -31,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <type_traits>
 #include <string>
 #include <unordered_map>
@@ -76,7 +78,9 @@ void Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
 struct ScreenMotions
 {
   int Turns = 2;
-  std::vector<Vec2> Values; // cell * Turns + turn
+  // cell * Turns + turn; huge-page memory: a fresh filter's first view
+  // touches it first, at about half the cost of ordinary pages.
+  rap::BigVector<Vec2> Values;
 
   const Vec2& Of(vtkIdType cell, int turn) const { return this->Values[cell * this->Turns + turn]; }
 };
@@ -247,17 +251,13 @@ std::vector<vtkIdType> SamePlace(vtkPolyData* curves, vtkPolyData* surface)
 // The curve lines' segments that are edges of the surface (the lines share
 // the surface's points, as vtkRAPOrient's output port 2 does), each with the
 // cells on its two sides: the curves' segments first (few), then one pass
-// over the polygons' edges to find the two cells of each; points at one
-// place are one point here (SamePlace).
-std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface)
+// over the polygons' edges to find the two cells of each; point p counts as
+// point same[p].
+std::vector<rap::CurveEdge> CurveEdgesAs(
+  vtkPolyData* curves, vtkPolyData* surface, const std::vector<vtkIdType>& same)
 {
   std::vector<rap::CurveEdge> result;
-  if (!curves || !curves->GetLines() || curves->GetNumberOfLines() == 0)
-  {
-    return result;
-  }
   const vtkIdType np = surface->GetNumberOfPoints();
-  const std::vector<vtkIdType> same = SamePlace(curves, surface);
   std::unordered_map<long long, size_t> index;
   auto key = [np, &same](vtkIdType a, vtkIdType b) {
     a = same[a];
@@ -304,6 +304,29 @@ std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface
         (e.Left < 0 ? e.Left : e.Right) = static_cast<int>(cell);
       }
     }
+  }
+  return result;
+}
+
+// CurveEdgesAs with points at one place as one point (SamePlace), as a mesh
+// with seams needs. The weld's search visits every surface point, so it is
+// made only where the points as they are leave a segment without a cell on
+// each side (a seam, or the mesh boundary, along a curve): where every
+// segment has its two cells, the curves run on a stretch of the mesh
+// without seams, and the weld finds the same two.
+std::vector<rap::CurveEdge> CurveEdges(vtkPolyData* curves, vtkPolyData* surface)
+{
+  if (!curves || !curves->GetLines() || curves->GetNumberOfLines() == 0)
+  {
+    return {};
+  }
+  std::vector<vtkIdType> same(surface->GetNumberOfPoints());
+  std::iota(same.begin(), same.end(), vtkIdType(0));
+  std::vector<rap::CurveEdge> result = CurveEdgesAs(curves, surface, same);
+  if (std::any_of(result.begin(), result.end(),
+        [](const rap::CurveEdge& e) { return e.Left < 0 || e.Right < 0; }))
+  {
+    result = CurveEdgesAs(curves, surface, SamePlace(curves, surface));
   }
   return result;
 }
