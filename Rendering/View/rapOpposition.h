@@ -23,6 +23,7 @@
 #ifndef rapOpposition_h
 #define rapOpposition_h
 
+#include "rapHugePages.h" // for BigVector
 #include "rapItemBuffer.h"
 #include "vtkRAPRenderingModule.h" // for export macro
 
@@ -67,7 +68,8 @@ struct VTKRAPRENDERING_EXPORT ScreenScene
   const ItemBuffer* Buffer = nullptr;
   std::vector<int> ItemCell;
   std::vector<int> CellRegion;
-  std::vector<ItemBuffer::ScreenPoint> CellCentre;
+  // Huge-page memory (rapHugePages.h): one per cell, first touched here.
+  BigVector<ItemBuffer::ScreenPoint> CellCentre;
   std::vector<ItemBuffer::ScreenPoint> Points;
   /** DepthRange(*Buffer), or negative: computed when needed. */
   double Depths = -1.0;
