@@ -52,6 +52,14 @@ void Triangulate(vtkPolyData* input, std::vector<std::array<int, 3>>& triangles,
   std::vector<vtkIdType>& triangleCell)
 {
   vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  size_t count = 0; // n - 2 triangles per polygon or strip of n points
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    count += static_cast<size_t>(
+      std::max<vtkIdType>(0, cells->GetNumberOfConnectivityIds() - 2 * cells->GetNumberOfCells()));
+  }
+  triangles.reserve(count);
+  triangleCell.reserve(count);
   for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
   {
     const bool strips = cells == input->GetStrips();
@@ -134,9 +142,17 @@ ScreenMotions ProjectMotions(const std::vector<Vec3>& points,
         continue;
       }
       m.normalize();
-      for (int k = 0; k < turns; ++k)
+      // A half turn is the negated motion, on screen too (ScreenMotion is
+      // linear before its normalisation): only turns below it are projected.
+      const int half = std::max(1, turns / 2);
+      for (int k = 0; k < half; ++k)
       {
-        result.Values[c * turns + k] = rap::ScreenMotion(jacobian, normal, rap::Turned(m, normal, k, turns));
+        const Vec2 s = rap::ScreenMotion(jacobian, normal, rap::Turned(m, normal, k, turns));
+        result.Values[c * turns + k] = s;
+        if (turns > 1)
+        {
+          result.Values[c * turns + k + half] = -s;
+        }
       }
     }
   });
