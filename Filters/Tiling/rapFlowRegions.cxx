@@ -198,6 +198,96 @@ struct EdgeDijkstra
       this->Source[sources[k]] = sourceIds.empty() ? sources[k] : sourceIds[k];
       heap.Update(sources[k]);
     }
+    this->Settle(mesh, spokes, cost, limit);
+  }
+
+  /**
+   * The search again after the costs of the edges raised went up (never
+   * down): only the vertices whose path crossed one of them are searched
+   * again, from their neighbours outside that set. The others keep their
+   * distance, source and parent edge, which no dearer edge can better; the
+   * distances are those of a search from scratch (sources and parents may
+   * differ between paths of exactly equal cost).
+   */
+  template <class Cost>
+  void Raise(const SurfaceMesh& mesh, const SpokeTable& spokes, const std::vector<int>& raised,
+    const Cost& cost)
+  {
+    const int nv = mesh.NumberOfVertices();
+    std::vector<char> isRaised(static_cast<size_t>(mesh.NumberOfEdges()), 0);
+    for (int e : raised)
+    {
+      isRaised[e] = 1;
+    }
+    // Per vertex: 1 where its path crosses a raised edge, 2 where not (0:
+    // not known yet), found up the parent edges once per vertex.
+    std::vector<char> state(nv, 0);
+    std::vector<int> chain;
+    for (int v = 0; v < nv; ++v)
+    {
+      int at = v;
+      while (state[at] == 0)
+      {
+        const int e = this->ParentEdge[at];
+        if (e < 0 || isRaised[e])
+        {
+          state[at] = e < 0 ? 2 : 1;
+          break;
+        }
+        chain.push_back(at);
+        const int h = mesh.EdgeHalfEdgeOf(e);
+        at = mesh.From(h) == at ? mesh.To(h) : mesh.From(h);
+      }
+      for (int c : chain)
+      {
+        state[c] = state[at];
+      }
+      chain.clear();
+    }
+    VertexHeap& heap = this->Heap;
+    heap.Reset(nv, this->Distance.data());
+    for (int v = 0; v < nv; ++v)
+    {
+      if (state[v] == 1)
+      {
+        this->Distance[v] = HUGE_VAL;
+        this->Source[v] = -1;
+        this->ParentEdge[v] = -1;
+      }
+    }
+    for (int v = 0; v < nv; ++v)
+    {
+      if (state[v] != 1)
+      {
+        continue;
+      }
+      const int first = spokes.Start[v];
+      const int count = spokes.Start[v + 1] - first;
+      for (int k = 0; k < count; ++k)
+      {
+        const int u = mesh.Spoke(v, k);
+        const double d = this->Distance[u] + cost(spokes.Edges[first + k]);
+        if (state[u] == 2 && d < this->Distance[v])
+        {
+          this->Distance[v] = d;
+          this->Source[v] = this->Source[u];
+          this->ParentEdge[v] = spokes.Edges[first + k];
+        }
+      }
+      if (this->Distance[v] < HUGE_VAL)
+      {
+        heap.Update(v);
+      }
+    }
+    this->Settle(mesh, spokes, cost, HUGE_VAL);
+  }
+
+private:
+  // Dijkstra's loop over the heap as it is.
+  template <class Cost>
+  void Settle(const SurfaceMesh& mesh, const SpokeTable& spokes, const Cost& cost, double limit)
+  {
+    VertexHeap& heap = this->Heap;
     while (!heap.Empty())
     {
       const int i = heap.Pop();
@@ -1145,7 +1235,9 @@ CutCost MakeCutCost(const SurfaceMesh& mesh,
 // holonomy is not yet zero (and it has no boundary), with each edge's cost
 // given (edgeCost: CutCost's, made once). Returns the chosen bridge edges in
 // order; holdsEnd: per super-node root, whether its merged component holds a
-// curve end; components: the merges.
+// curve end; components: the merges. raised: when cells holds the search of
+// the same sources before the costs of these edges went up (a replan), the
+// search is only made again where they change it (EdgeDijkstra::Raise).
 std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
   const SpokeTable& spokes,
   const std::vector<double>& edgeCost,
@@ -1153,7 +1245,8 @@ std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
   int n,
   EdgeDijkstra& cells,
   UnionFind& components,
-  std::vector<char>& holdsEnd)
+  std::vector<char>& holdsEnd,
+  const std::vector<int>* raised = nullptr)
 {
   const int nv = mesh.NumberOfVertices();
   const int ne = mesh.NumberOfEdges();
@@ -1167,7 +1260,14 @@ std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
       sourceIds.push_back(r);
     }
   }
-  cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
+  if (raised && cells.Distance.size() == static_cast<size_t>(nv))
+  {
+    cells.Raise(mesh, spokes, *raised, [&](int e) { return edgeCost[e]; });
+  }
+  else
+  {
+    cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
+  }
   struct Bridge
   {
     double Cost;
@@ -1370,6 +1470,10 @@ struct CutPlanning
   BigVector<char> Deferred, Continues; // the continuations' edges
   std::vector<double> EdgeCost;        // empty until the first bridges
   BigVector<char> Costed;              // per edge: avoided when EdgeCost was made
+  // The edges whose cost the last UpdateEdgeCosts raised, and whether Cells
+  // holds the search with the costs before (then only those need it again).
+  std::vector<int> Raised;
+  bool CellsBeforeRaise = false;
   std::map<std::vector<int>, KnownRoute> Routes; // by the path routed
   // Buffers: the search for the bridges, the routes' scratch.
   EdgeDijkstra Cells;
@@ -1401,12 +1505,18 @@ void UpdateEdgeCosts(const SurfaceMesh& mesh,
   }
   std::vector<char> dear(mesh.NumberOfVertices(), 0);
   bool grew = false;
+  planning.Raised.clear();
   for (int e = 0; e < ne && cost.Avoid; ++e)
   {
     if (avoid[e] && !planning.Costed[e])
     {
       planning.Costed[e] = 1;
+      const double before = edgeCost[e];
       edgeCost[e] = cost(e);
+      planning.Raised.push_back(e);
+      // Avoiding an edge only ever raises its cost; were it to fall, the
+      // bridges' search would have to start again.
+      planning.CellsBeforeRaise = planning.CellsBeforeRaise && edgeCost[e] >= before;
       const int h = mesh.EdgeHalfEdgeOf(e);
       dear[mesh.From(h)] = dear[mesh.To(h)] = 1;
       grew = true;
@@ -1472,8 +1582,11 @@ void FlowRegions::ChooseCuts(const SurfaceMesh& mesh,
   EdgeDijkstra& cells = planning.Cells;
   UnionFind components(mesh.NumberOfVertices() + 1);
   std::vector<char> holdsEnd;
-  const std::vector<int> chosen =
-    ChooseBridges(mesh, spokes, edgeCost, nodes, this->N, cells, components, holdsEnd);
+  const std::vector<int>* raised =
+    planning.CellsBeforeRaise && options.ReuseSearch ? &planning.Raised : nullptr;
+  const std::vector<int> chosen = ChooseBridges(
+    mesh, spokes, edgeCost, nodes, this->N, cells, components, holdsEnd, raised);
+  planning.CellsBeforeRaise = true;
   std::vector<std::pair<int, int>> ends;
   std::vector<std::vector<std::pair<std::vector<int>, KnownRoute>>> searched;
   const std::vector<std::vector<int>> routes = RouteBridges(

@@ -71,9 +71,10 @@
  * A replan costs a fraction of the first plan, with the same result as
  * planning from scratch: what the dearer edges cannot change is made once
  * (the terminals, the continuations, the searches from the curves, the edge
- * costs off those edges), a route is searched again only where its search
- * read a newly dear edge, and the replans stop when the cuts come out as
- * before (the same plan again).
+ * costs off those edges), the bridges' search is made again only for the
+ * vertices whose path crossed a newly dear edge (ReuseSearch), a route is
+ * searched again only where its search read one, and the replans stop when
+ * the cuts come out as before (the same plan again).
  */
 #ifndef rapFlowRegions_h
 #define rapFlowRegions_h
@@ -130,6 +131,12 @@ public:
      * curve length (0: never; see the class description).
      */
     int Replans = 2;
+    /**
+     * Whether a replan searches the bridges again only where the dearer
+     * edges change the search (true), or all over (false: the same
+     * distances, for comparison; see the class description).
+     */
+    bool ReuseSearch = true;
   };
 
   /**

@@ -7,6 +7,11 @@
 #include "rapOrientedTiling.h"
 #include "rapStreamline.h"
 #include "rapTestMeshes.h"
+#include "rapTestShapes.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
 
@@ -604,7 +609,7 @@ TEST(FlowRegions, TinyRegionsJoinWhateverTheCurvesLose)
 
 // Layout number layout of ten short staggered curves along the rows of an
 // n x n grid, one to a few rows apart (pseudo-random, the same every run).
-std::vector<signed char> CloseCurves(const SurfaceMesh& mesh, int n, int layout)
+std::vector<signed char> CloseCurves(const SurfaceMesh& mesh, int n, int layout, int count = 10)
 {
   std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
   unsigned state = 12345u * static_cast<unsigned>(layout);
@@ -612,9 +617,9 @@ std::vector<signed char> CloseCurves(const SurfaceMesh& mesh, int n, int layout)
     state = state * 1103515245u + 12345u;
     return static_cast<int>((state >> 16) % static_cast<unsigned>(m));
   };
-  for (int c = 0; c < 10; ++c)
+  for (int c = 0; c < count; ++c)
   {
-    const int j = 4 + draw(28), i0 = 2 + draw(20), length = 6 + draw(12);
+    const int j = 4 + draw(n - 8), i0 = 2 + draw(n - 16), length = 6 + draw(12);
     std::vector<int> path;
     for (int i = i0; i <= std::min(n - 2, i0 + length); ++i)
     {
@@ -753,6 +758,64 @@ TEST(FlowRegions, ReplansKeepTheBestPlanAndTheRegionsAreTheContinuousParts)
   }
   // The re-plans gained somewhere (else this would not test them).
   EXPECT_GT(replanned, 0);
+}
+
+TEST(FlowRegions, ReplansSearchAgainOnlyWhereTheDearerEdgesChangeTheSearch)
+{
+  // A generated scan (rap::test::ScannedOrganic, 8k vertices) whose
+  // sharpest edges are the curves: many short pieces a cell or so apart, as
+  // crest lines of scan texture are, and so many pockets, whose dear edges
+  // lie on the search paths of many vertices. The bridges' search of a
+  // re-plan made again only behind the edges that became dear (ReuseSearch)
+  // gives the plan that searching the whole mesh again gives, face by face.
+  vtkSmartPointer<vtkPolyData> poly = MakeShape(Shape::ScannedOrganic, 8000);
+  MeshData data;
+  for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p)
+  {
+    data.Points.emplace_back(poly->GetPoint(p));
+  }
+  const vtkIdType* ids;
+  vtkIdType count;
+  auto polys = vtk::TakeSmartPointer(poly->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  {
+    polys->GetCurrentCell(count, ids);
+    data.Triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]),
+      static_cast<int>(ids[2]) });
+  }
+  const SurfaceMesh mesh = data.Build();
+  std::vector<signed char> curves(mesh.NumberOfEdges(), 0);
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    curves[e] = mesh.Twin(h) >= 0 &&
+        mesh.FaceNormal(SurfaceMesh::FaceOf(h))
+            .dot(mesh.FaceNormal(SurfaceMesh::FaceOf(mesh.Twin(h)))) < std::cos(0.35)
+      ? 1
+      : 0;
+  }
+  const Field latitudes = [](const Vec3& p) { return Vec3(-p.y(), p.x(), 0.0); };
+  FlowRegions::Options options = Tiles(1.5 * mesh.MeanEdgeLength());
+  FlowRegions flow[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    options.ReuseSearch = k == 0;
+    std::string error;
+    ASSERT_TRUE(ComputeWithField(flow[k], mesh, latitudes, {}, curves, options, error)) << error;
+  }
+  std::printf("%d terminals, %d merged regions, agreement %.4f\n", flow[0].NumberOfTerminals(),
+    flow[0].NumberOfMergedRegions(), flow[0].CurveAgreement());
+  EXPECT_EQ(flow[0].CurveAgreement(), flow[1].CurveAgreement());
+  EXPECT_EQ(flow[0].CutLength(), flow[1].CutLength());
+  EXPECT_EQ(flow[0].CutEdges(), flow[1].CutEdges());
+  ASSERT_EQ(flow[0].NumberOfRegions(), flow[1].NumberOfRegions());
+  int differ = 0;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    differ += flow[0].FaceTurn(f) != flow[1].FaceTurn(f) ||
+              flow[0].FaceRegion(f) != flow[1].FaceRegion(f);
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(FlowRegions, ParallelRoutesGiveTheSequentialResult)
