@@ -626,14 +626,21 @@ struct Measured
     auto motion = [&](const std::vector<int>& t) {
       return CellMotions(cellRegion, this->Patterned, picture.Motions, t);
     };
-    this->Before = rap::MeasureOpposition(picture.Scene, motion(none), curveEdges, measure);
-    this->After = rap::MeasureOpposition(
-      picture.Scene, motion(this->Turns), curveEdges, measure, &this->Angles);
-    if (this->After.OppositeShare() < this->Before.OppositeShare())
+    // No turns (one region, or none chosen) measure what none do: one
+    // measure then, as when the turns are dropped.
+    std::vector<double> unturned;
+    this->Before =
+      rap::MeasureOpposition(picture.Scene, motion(none), curveEdges, measure, &unturned);
+    if (this->Turns != none)
     {
-      this->Turns = none;
       this->After = rap::MeasureOpposition(
         picture.Scene, motion(this->Turns), curveEdges, measure, &this->Angles);
+    }
+    if (this->Turns == none || this->After.OppositeShare() < this->Before.OppositeShare())
+    {
+      this->Turns = none;
+      this->After = this->Before;
+      this->Angles = std::move(unturned);
     }
   }
 };
