@@ -265,7 +265,9 @@ bool FieldConnection::DirectionAngle(int v, const Vec3& direction, double& angle
   Vec3 b1, b2;
   mesh.TangentBasis(v, b1, b2);
   const double x = direction.dot(b1), y = direction.dot(b2);
-  if (!(std::hypot(x, y) > 1e-12 * direction.norm()))
+  // |(x, y)| > 1e-12 |direction|, squared: std::hypot's care for overflow
+  // costs more than the rest of this test on every vertex of a field.
+  if (!(x * x + y * y > 1e-24 * direction.squaredNorm()))
   {
     return false;
   }
