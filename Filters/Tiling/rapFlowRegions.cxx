@@ -400,6 +400,7 @@ void FlowRegions::Plan(const SurfaceMesh& mesh, const Options& options)
   this->RegionArea.clear();
   this->RegionPerimeter.clear();
   this->Summarise(mesh);
+  this->PlanAgreementValues.push_back(this->Agreement);
 }
 
 void FlowRegions::JoinTinyRegions(const SurfaceMesh& mesh, const Options& options)
@@ -1250,22 +1251,22 @@ std::vector<int> ChooseBridges(const SurfaceMesh& mesh,
 {
   const int nv = mesh.NumberOfVertices();
   const int ne = mesh.NumberOfEdges();
-  std::vector<int> sources, sourceIds;
-  for (int v = 0; v < nv; ++v)
-  {
-    const int r = nodes.Of[v];
-    if (mesh.IsUsedVertex(v) && (nodes.Terminal[r] || r == nodes.Sink))
-    {
-      sources.push_back(v);
-      sourceIds.push_back(r);
-    }
-  }
   if (raised && cells.Distance.size() == static_cast<size_t>(nv))
   {
     cells.Raise(mesh, spokes, *raised, [&](int e) { return edgeCost[e]; });
   }
   else
   {
+    std::vector<int> sources, sourceIds;
+    for (int v = 0; v < nv; ++v)
+    {
+      const int r = nodes.Of[v];
+      if (mesh.IsUsedVertex(v) && (nodes.Terminal[r] || r == nodes.Sink))
+      {
+        sources.push_back(v);
+        sourceIds.push_back(r);
+      }
+    }
     cells.Run(mesh, spokes, sources, sourceIds, [&](int e) { return edgeCost[e]; });
   }
   struct Bridge
@@ -1705,6 +1706,7 @@ bool FlowRegions::Compute(const SurfaceMesh& mesh, const std::vector<Vec3>& face
   }
   this->MakeLinks(mesh, curveEdges, turn);
   this->Avoid.clear();
+  this->PlanAgreementValues.clear();
   CutPlanning planning;
   this->ChooseCuts(mesh, field, curveEdges, options, parallelFor, planning);
   this->Plan(mesh, options);

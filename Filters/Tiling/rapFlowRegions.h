@@ -182,6 +182,11 @@ public:
 
   /** Share of the curves' length (between patterned faces) that has the wanted turn (1 without). */
   double CurveAgreement() const { return this->Agreement; }
+  /**
+   * CurveAgreement of each plan the last Compute made, the first plan and
+   * then its replans in order (the kept one is the largest; see Replans).
+   */
+  const std::vector<double>& PlanAgreements() const { return this->PlanAgreementValues; }
   /** Terminals found (open curve ends, odd junctions, fractional singularities). */
   int NumberOfTerminals() const { return this->TerminalCount; }
   /** Regions that were joined to a neighbour for being too small or narrow (in the kept plan). */
@@ -260,6 +265,7 @@ private:
   int MergedCount = 0;
   double CutTotal = 0.0;
   double Agreement = 1.0;
+  std::vector<double> PlanAgreementValues;
   BigVector<Vec3> Directions;
   BigVector<char> Holes;
   // Per half-edge h (a link): the wanted turn index from FaceOf(h) to its

@@ -805,6 +805,9 @@ TEST(FlowRegions, ReplansSearchAgainOnlyWhereTheDearerEdgesChangeTheSearch)
   }
   std::printf("%d terminals, %d merged regions, agreement %.4f\n", flow[0].NumberOfTerminals(),
     flow[0].NumberOfMergedRegions(), flow[0].CurveAgreement());
+  // Every plan alike, not only the kept one (a worse replan is not kept).
+  EXPECT_GT(flow[0].PlanAgreements().size(), 1u);
+  EXPECT_EQ(flow[0].PlanAgreements(), flow[1].PlanAgreements());
   EXPECT_EQ(flow[0].CurveAgreement(), flow[1].CurveAgreement());
   EXPECT_EQ(flow[0].CutLength(), flow[1].CutLength());
   EXPECT_EQ(flow[0].CutEdges(), flow[1].CutEdges());
