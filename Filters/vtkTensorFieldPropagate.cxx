@@ -43,6 +43,7 @@ struct vtkTensorFieldPropagate::Core
 vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   : Symmetry(2)
   , Fallback(FALLBACK_SMOOTHEST)
+  , ResolveZeroLines(false)
   , SoftGuidance(true)
   , SmoothingWeight(1.0)
   , CurveTolerance(0.01)
@@ -57,6 +58,8 @@ vtkTensorFieldPropagate::vtkTensorFieldPropagate()
   , NumberOfConstrainedPoints(0)
   , NumberOfIterations(0)
   , NumberOfIntrinsicFlips(0)
+  , NumberOfZeroLines(0)
+  , NumberOfZeroLinePoints(0)
   , NumberOfCurveSegments(0)
   , NumberOfLocatedCurveSegments(0)
   , CurveSeconds(0.0)
@@ -463,6 +466,7 @@ void vtkTensorFieldPropagate::SetCoreOptions(Core& core) const
     : (this->Fallback == FALLBACK_PRINCIPAL_CURVATURE ? rap::FieldPropagation::Fallback::Curvature
                                                       : rap::FieldPropagation::Fallback::Smoothest);
   options.SoftGuidance = this->SoftGuidance;
+  options.ResolveZeroLines = this->ResolveZeroLines;
   options.SmoothingWeight = this->SmoothingWeight;
   options.Method = this->Solver == SOLVER_DIRECT
     ? rap::FieldPropagation::Solver::Direct
@@ -482,6 +486,8 @@ int vtkTensorFieldPropagate::RequestData(
   this->NumberOfConstrainedPoints = 0;
   this->NumberOfIterations = 0;
   this->NumberOfIntrinsicFlips = 0;
+  this->NumberOfZeroLines = 0;
+  this->NumberOfZeroLinePoints = 0;
   this->NumberOfCurveSegments = this->NumberOfLocatedCurveSegments = 0;
   this->CurveSeconds = this->SolveSeconds = 0.0;
   if (this->Symmetry != 1 && this->Symmetry != 2 && this->Symmetry != 4)
@@ -542,6 +548,8 @@ int vtkTensorFieldPropagate::RequestData(
   this->NumberOfConstrainedPoints = core.Propagation->GetStatistics().ConstrainedVertices;
   this->NumberOfIterations = core.Propagation->GetStatistics().Iterations;
   this->NumberOfIntrinsicFlips = core.Propagation->GetStatistics().IntrinsicFlips;
+  this->NumberOfZeroLines = core.Propagation->GetStatistics().ZeroLines;
+  this->NumberOfZeroLinePoints = core.Propagation->GetStatistics().ZeroLineVertices;
   const rap::FieldPropagation::Statistics& statistics = core.Propagation->GetStatistics();
   this->SolveSeconds =
     statistics.AssemblySeconds + statistics.SetupSeconds + statistics.SolveSeconds;
@@ -561,6 +569,7 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Fallback: " << fallbacks[this->Fallback] << "\n";
   const char* mask = this->GetConstraintMaskArrayName();
   os << indent << "ConstraintMaskArrayName: " << (mask ? mask : "(none)") << "\n";
+  os << indent << "ResolveZeroLines: " << (this->ResolveZeroLines ? "On" : "Off") << "\n";
   os << indent << "SoftGuidance: " << (this->SoftGuidance ? "On" : "Off") << "\n";
   os << indent << "SmoothingWeight: " << this->SmoothingWeight << "\n";
   os << indent << "CurveTolerance: " << this->CurveTolerance << "\n";
@@ -579,6 +588,8 @@ void vtkTensorFieldPropagate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfConstrainedPoints: " << this->NumberOfConstrainedPoints << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "NumberOfIntrinsicFlips: " << this->NumberOfIntrinsicFlips << "\n";
+  os << indent << "NumberOfZeroLines: " << this->NumberOfZeroLines << "\n";
+  os << indent << "NumberOfZeroLinePoints: " << this->NumberOfZeroLinePoints << "\n";
   os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
   os << indent << "SolveSeconds: " << this->SolveSeconds << "\n";
   os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";

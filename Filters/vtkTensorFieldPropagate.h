@@ -184,6 +184,28 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Turn line and cross fields from curves continuously across their zero
+   * lines (default off). Where every constraint is the same direction up to
+   * transport, as on a flat face between perpendicular curves (a CAD part's
+   * face with crease lines on its sides), the propagated power form is real
+   * and vanishes along a line, across which the direction jumps by 90
+   * degrees (lines; 45 for crosses). On: around such a line the field turns
+   * through the middle direction instead (rap::FieldPropagation::
+   * ResolveZeroLines); the constraints and everything away from the lines
+   * stay as they are, and no edge is made to jump that did not. Vector
+   * fields and fields from data are never changed. Off by default because
+   * the picture is a trade: a continuous field fans around the corners of
+   * such faces, and vtkRAPOrient's tiles then stretch with the fans (7-8% of
+   * a creased box's cells by more than 1.5 times, against 0.5-1% where
+   * each side of the jump keeps straight tiles up to a seam).
+   */
+  vtkSetMacro(ResolveZeroLines, bool);
+  vtkGetMacro(ResolveZeroLines, bool);
+  vtkBooleanMacro(ResolveZeroLines, bool);
+  ///@}
+
+  ///@{
   /** Smoothness against soft guidance; 0 reproduces the guidance (default 1). */
   vtkSetClampMacro(SmoothingWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SmoothingWeight, double);
@@ -264,6 +286,15 @@ public:
 
   ///@{
   /**
+   * About the last update: zero lines made continuous (ResolveZeroLines;
+   * counted in pieces, a line's part between curves), and the points changed.
+   */
+  vtkGetMacro(NumberOfZeroLines, int);
+  vtkGetMacro(NumberOfZeroLinePoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * About the last update's curves: their segments of non-zero length, and
    * those of them whose face came from the points' mesh locations
    * (SurfaceEdge, SurfaceEdgeWeight), sampled among the faces around it
@@ -322,6 +353,7 @@ protected:
 
   int Symmetry;
   int Fallback;
+  bool ResolveZeroLines;
   bool SoftGuidance;
   double SmoothingWeight;
   double CurveTolerance;
@@ -337,6 +369,8 @@ protected:
   vtkIdType NumberOfConstrainedPoints;
   int NumberOfIterations;
   int NumberOfIntrinsicFlips;
+  int NumberOfZeroLines;
+  vtkIdType NumberOfZeroLinePoints;
   vtkIdType NumberOfCurveSegments;
   vtkIdType NumberOfLocatedCurveSegments;
   double CurveSeconds;

@@ -246,6 +246,12 @@
         <BooleanDomain name="bool"/>
         <Documentation>Use the guidance array softly where it is not a hard constraint.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ResolveZeroLines" command="SetResolveZeroLines"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn line and cross fields from curves continuously across their zero lines (flat faces between perpendicular curves), where they would jump by 90 degrees; the tiles then bend with the field.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SmoothingWeight" command="SetSmoothingWeight"
                             number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>

@@ -4,6 +4,7 @@
 
 #include "rapHugePages.h"
 #include "rapMultilevelSolver.h"
+#include "rapUnionFind.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <queue>
 
 namespace rap
 {
@@ -605,6 +607,11 @@ bool FieldPropagation::Solve(std::string& error)
   {
     return false;
   }
+  if (this->Settings.ResolveZeroLines && n % 2 == 0 && this->DataVectors.empty() &&
+    this->DataTensors.empty())
+  {
+    this->Stats.ZeroLineVertices = this->ResolveZeroLines(unknown);
+  }
   for (const std::vector<int>& vertices : smoothest)
   {
     if (!this->SolveSmoothest(vertices, error))
@@ -614,6 +621,247 @@ bool FieldPropagation::Solve(std::string& error)
   }
   this->Report(1.0);
   return true;
+}
+
+namespace
+{
+// See FieldPropagation::ResolveZeroLines.
+constexpr double ZeroLineBandMagnitude = 0.9;
+}
+
+int FieldPropagation::ResolveZeroLines(const std::vector<char>& unknown)
+{
+  const SurfaceMesh& mesh = this->Mesh;
+  const FieldConnection& frames = this->Frames;
+  const int nv = mesh.NumberOfVertices();
+  const int n = this->Settings.Symmetry;
+  const double tiny = 1e-12;
+  // The magnitude of a decided field (the largest: the constraints'), and
+  // the share of it below which the band around a line lies.
+  std::vector<double> magnitude(nv);
+  double decided = 0.0;
+  for (int v = 0; v < nv; ++v)
+  {
+    magnitude[v] = std::abs(this->Z[v]);
+    decided = std::max(decided, magnitude[v]);
+  }
+  const double undecided = ZeroLineBandMagnitude * decided;
+  auto transported = [&](int spoke, Complex z) {
+    return std::polar(1.0, n * frames.Transport(spoke)) * z;
+  };
+  // Jump spokes: neighbours more than 120 degrees apart in power form, or
+  // an unknown at zero (a line through vertices) and its neighbours, at
+  // least one of them an unknown; joined into lines through their ends (the
+  // line crosses a triangle through two of its edges, which share a vertex).
+  UnionFind lines(nv);
+  std::vector<char> onJump(nv, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    const double rv = magnitude[v];
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      const int w = frames.Neighbour(s);
+      const double rw = magnitude[w];
+      // Between two decided vertices there is no zero line (nor a band).
+      if (w <= v || (!unknown[v] && !unknown[w]) || (rv >= undecided && rw >= undecided))
+      {
+        continue;
+      }
+      if ((rv < tiny && unknown[v]) || (rw < tiny && unknown[w]) ||
+        std::real(std::conj(this->Z[w]) * transported(s, this->Z[v])) < -0.5 * rv * rw)
+      {
+        lines.Join(v, w);
+        onJump[v] = onJump[w] = 1;
+      }
+    }
+  }
+  // Lines with enough jumps (counted at their ends), and their extent.
+  std::vector<int> line(nv, -1);
+  std::vector<int> ends(nv, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    ends[lines.Find(v)] += onJump[v];
+  }
+  std::vector<Eigen::AlignedBox3d> extent;
+  std::vector<int> root(nv, -1);
+  for (int v = 0; v < nv; ++v)
+  {
+    const int r = lines.Find(v);
+    if (!onJump[v] || ends[r] < this->Settings.ZeroLineMinimumEdges)
+    {
+      continue;
+    }
+    if (root[r] < 0)
+    {
+      root[r] = static_cast<int>(extent.size());
+      extent.emplace_back();
+    }
+    line[v] = root[r];
+    extent[line[v]].extend(mesh.Point(v));
+  }
+  const int count = static_cast<int>(extent.size());
+  if (count == 0)
+  {
+    return 0;
+  }
+  std::vector<double> reach(count);
+  for (int l = 0; l < count; ++l)
+  {
+    reach[l] = 0.5 * extent[l].diagonal().norm();
+  }
+  // The band of each line: the vertices nearer to it than to any other line,
+  // within its reach and undecided (multi-source Dijkstra along the
+  // operator's edges, through the unknowns whose magnitude is below
+  // ZeroLineBandMagnitude of the constraints': the band does not leak over a
+  // rim where the field is decided, around the cone points of a box's
+  // corners).
+  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (line[v] >= 0)
+    {
+      distance[v] = 0.0;
+      queue.emplace(0.0, v);
+    }
+  }
+  while (!queue.empty())
+  {
+    const Item item = queue.top();
+    queue.pop();
+    const int v = item.second;
+    // The band stops at constraints: what lies beyond a curve is another face.
+    if (item.first > distance[v] || !unknown[v])
+    {
+      continue;
+    }
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      const int w = frames.Neighbour(s);
+      const double d = item.first + (mesh.Point(w) - mesh.Point(v)).norm();
+      if (d < distance[w] && d < reach[line[v]] && magnitude[w] < undecided)
+      {
+        distance[w] = d;
+        line[w] = line[v];
+        queue.emplace(d, w);
+      }
+    }
+  }
+  // The axis followed through the real-like unknowns of each band (z within
+  // 30 degrees of +-ref after transport), from each of its line's vertices
+  // not reached yet: one piece per face a line crosses, as the axis is not
+  // followed through constraints (that would lead it around the singular
+  // corners where lines meet the curves, or the cone points of a box).
+  std::vector<Complex> ref(nv, 0.0);
+  std::vector<int> piece(nv, -1);
+  std::vector<int> order;
+  int pieces = 0;
+  for (int v0 = 0; v0 < nv; ++v0)
+  {
+    if (line[v0] < 0 || piece[v0] >= 0 || distance[v0] > 0.0 || !unknown[v0] ||
+      magnitude[v0] < tiny)
+    {
+      continue;
+    }
+    const int l = line[v0];
+    const int p = pieces++;
+    ref[v0] = this->Z[v0] / magnitude[v0];
+    piece[v0] = p;
+    const std::size_t first = order.size();
+    order.push_back(v0);
+    for (std::size_t k = first; k < order.size(); ++k)
+    {
+      const int v = order[k];
+      for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+      {
+        const int w = frames.Neighbour(s);
+        if (line[w] != l || !unknown[w] || piece[w] >= 0)
+        {
+          continue;
+        }
+        const double r = magnitude[w];
+        // At a zero the axis continues the neighbour's.
+        const Complex u = r < tiny ? transported(s, ref[v]) : this->Z[w] / r;
+        const Complex relative = std::conj(u) * transported(s, ref[v]);
+        if (std::abs(std::imag(relative)) < 0.5)
+        {
+          ref[w] = std::real(relative) > 0.0 ? u : -u;
+          piece[w] = p;
+          order.push_back(w);
+        }
+      }
+    }
+  }
+  // The lift: z + i t (m^2 - |z|^2) / m ref, m the band's edge value, so that
+  // it is continuous where the band ends (|z| = m), and at the end of the
+  // line's reach through the taper t.
+  std::vector<Complex> lifted(this->Z.begin(), this->Z.end());
+  for (const int v : order)
+  {
+    const double r = magnitude[v];
+    const double taper = 0.5 * (1.0 + std::cos(Pi * distance[v] / reach[line[v]]));
+    const double lift = taper * std::max(0.0, undecided * undecided - r * r) / undecided;
+    lifted[v] += Complex(0.0, lift) * ref[v];
+  }
+  // Do no harm: a vertex keeps its lift only where no edge at it jumps (turns
+  // by more than 120 degrees in power form, 60 for lines) clearly more than
+  // it did before; the others are peeled off one by one (each peel checks
+  // its neighbours again). That undoes what the lift would break: where a
+  // piece's axis turned around a loop (a line that ends inside the surface)
+  // its two signs meet, and beside a corner where the field turns quickly
+  // a lifted vertex would jump against its decided neighbour. What is
+  // peeled keeps its jump, as before.
+  std::vector<char> isLifted(nv, 0);
+  for (const int v : order)
+  {
+    isLifted[v] = lifted[v] != this->Z[v];
+  }
+  auto value = [&](int v) { return isLifted[v] ? lifted[v] : this->Z[v]; };
+  auto cosine = [&](int s, Complex a, Complex b) {
+    const double ra = std::abs(a), rb = std::abs(b);
+    return ra < tiny || rb < tiny ? -1.0 : std::real(std::conj(b) * transported(s, a)) / (ra * rb);
+  };
+  std::vector<int> check(order.begin(), order.end());
+  while (!check.empty())
+  {
+    const int v = check.back();
+    check.pop_back();
+    if (!isLifted[v])
+    {
+      continue;
+    }
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      const int w = frames.Neighbour(s);
+      const double now = cosine(s, value(v), value(w));
+      if (now < -0.5 && now < cosine(s, this->Z[v], this->Z[w]) - 0.05)
+      {
+        isLifted[v] = 0;
+        for (int t = frames.SpokeBegin(v); t < frames.SpokeBegin(v + 1); ++t)
+        {
+          if (isLifted[frames.Neighbour(t)])
+          {
+            check.push_back(frames.Neighbour(t));
+          }
+        }
+        break;
+      }
+    }
+  }
+  int changed = 0;
+  std::vector<char> resolved(pieces, 0);
+  for (const int v : order)
+  {
+    if (isLifted[v])
+    {
+      this->Z[v] = lifted[v];
+      resolved[piece[v]] = 1;
+      ++changed;
+    }
+  }
+  this->Stats.ZeroLines = static_cast<int>(std::count(resolved.begin(), resolved.end(), 1));
+  return changed;
 }
 
 bool FieldPropagation::SolveLinear(const std::vector<char>& unknown,

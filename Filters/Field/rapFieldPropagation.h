@@ -98,6 +98,14 @@ public:
     int MaximumIterations = 500;
     /** Smoothest fallback: the block size of its eigen-solver (rap::SmallestEigenvector). */
     int SmoothestBlockSize = 1;
+    /**
+     * Lines and crosses from curves: turn the field continuously across its
+     * zero lines instead of jumping there (see ResolveZeroLines below; off by
+     * default: a continuous field, but its turns bend the tiles).
+     */
+    bool ResolveZeroLines = false;
+    /** Jump edges a zero line needs before it is resolved (fewer: singular points). */
+    int ZeroLineMinimumEdges = 12;
   };
 
   struct Statistics
@@ -107,6 +115,13 @@ public:
     /** Edges flipped to make the operator's triangulation intrinsic Delaunay. */
     int IntrinsicFlips = 0;
     int FallbackComponents = 0;
+    /**
+     * Zero lines turned continuous (see ResolveZeroLines), counted in pieces
+     * (a line's part between constraints: one per face of a creased box), and
+     * the vertices changed.
+     */
+    int ZeroLines = 0;
+    int ZeroLineVertices = 0;
     bool UsedMultilevel = false;
     int Levels = 0;
     /** CG iterations, plus the eigen-solver's for smoothest components (direct ones too). */
@@ -187,6 +202,32 @@ private:
   bool SolveLinear(const std::vector<char>& unknown, const std::vector<Complex>& guide,
     const std::vector<double>& guideWeight, std::string& error);
   bool SolveSmoothest(const std::vector<int>& vertices, std::string& error);
+  /**
+   * Zero lines. Where every constraint is the same real value up to
+   * transport (a flat face between perpendicular curves: a CAD part's face
+   * with crease lines on its sides), the Dirichlet solution is real too, and
+   * its zero set is a line, not isolated points: across it z changes sign, so
+   * the direction jumps by pi / N (90 degrees for lines) and the tiles break
+   * along a ragged seam. A line of at least ZeroLineMinimumEdges such jumps
+   * (transported neighbours more than 120 degrees apart in power form, or an
+   * unknown at zero) is resolved in its band: the unknowns within half the
+   * line's extent whose magnitude is below 0.9 of the constraints' (the
+   * field is undecided there; the band stops at constraints and at decided
+   * vertices, so it does not leak over a rim or around a box's corner).
+   * There the field's own axis ref is followed continuously (z = x ref, x
+   * real, through the real-like vertices: within 30 degrees of +-ref after
+   * transport), and z gets the lift i t (m^2 - |z|^2) / m ref, m = 0.9 of the
+   * constraints' magnitude and t a cosine taper from 1 on the line to 0 at
+   * the end of its reach: the direction turns through the middle direction
+   * continuously, and the lift vanishes where the band ends. Do no harm: a
+   * vertex whose lift would make an edge at it jump clearly more than it did
+   * (where the axis turned around a loop, a line that ends inside the
+   * surface, or beside a corner where the field turns quickly) is peeled
+   * off, one by one, and keeps its value. Only for even N without data: a
+   * vector field's reversal is meaningful, and a data field's zero line is
+   * the data's. Returns the unknowns changed.
+   */
+  int ResolveZeroLines(const std::vector<char>& unknown);
   void Warn(const std::string& text);
   void Report(double fraction) const;
 

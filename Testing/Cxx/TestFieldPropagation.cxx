@@ -999,3 +999,269 @@ TEST(FieldPropagation, SmoothestFieldMovesWithTheMesh)
     EXPECT_LT(largest, 1e-4 * kDegree) << (method == Solver::Direct ? "direct" : "multilevel");
   }
 }
+
+namespace
+{
+// Per edge between two unknown vertices that keep(v) accepts: the largest
+// turn of the field along it (as N-direction fields; the domains below are
+// flat where they are measured, so no transport is needed).
+template <typename Keep>
+double WorstEdgeTurn(
+  const FieldPropagation& propagation, const SurfaceMesh& mesh, int symmetry, Keep keep)
+{
+  double worst = 0.0;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int a = mesh.From(h), b = mesh.To(h);
+    if (!propagation.IsConstrained(a) && !propagation.IsConstrained(b) && keep(a) && keep(b))
+    {
+      const double turn = FieldAngle(propagation.Direction(a), propagation.Direction(b), symmetry);
+      worst = std::max(worst, turn);
+    }
+  }
+  return worst;
+}
+
+// Per spoke the cosine of the transported neighbours' power-form angle (-1
+// at a zero): below -0.5 (120 degrees; 60 for lines) a jump, what
+// ResolveZeroLines looks for.
+std::vector<double> SpokeCosines(const FieldPropagation& propagation, int symmetry)
+{
+  const FieldConnection& frames = propagation.Connection();
+  const std::vector<Complex>& z = propagation.Field();
+  const int nv = static_cast<int>(z.size());
+  std::vector<double> cosines(frames.SpokeBegin(nv), -1.0);
+  for (int v = 0; v < nv; ++v)
+  {
+    for (int s = frames.SpokeBegin(v); s < frames.SpokeBegin(v + 1); ++s)
+    {
+      const Complex a = std::polar(1.0, symmetry * frames.Transport(s)) * z[v];
+      const Complex b = z[frames.Neighbour(s)];
+      if (std::abs(a) > 1e-12 && std::abs(b) > 1e-12)
+      {
+        cosines[s] = std::real(std::conj(b) * a) / (std::abs(a) * std::abs(b));
+      }
+    }
+  }
+  return cosines;
+}
+
+// The square's four sides as curves, each with its own direction: a CAD
+// face between crease lines.
+void AddSquareSides(FieldPropagation& propagation, const SurfaceMesh& mesh)
+{
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const Vec3& p = mesh.Point(v);
+    if (p.y() < 1e-9 || p.y() > 1.0 - 1e-9)
+    {
+      propagation.AddCurveSample(v, Vec3::UnitX());
+    }
+    if (p.x() < 1e-9 || p.x() > 1.0 - 1e-9)
+    {
+      propagation.AddCurveSample(v, Vec3::UnitY());
+    }
+  }
+}
+}
+
+// A flat face between perpendicular curves: the constraints are +1 and -1 in
+// power form, so the Dirichlet solution is real and vanishes along the
+// diagonals, across which the line field jumps by 90 degrees. Resolved, it
+// turns continuously there, and nothing changes where the field is decided.
+TEST(FieldPropagation, ZeroLinesOfAFlatFaceTurnContinuously)
+{
+  const SurfaceMesh mesh = PlaneGrid(40).Build();
+  auto awayFromCorners = [&](int v) {
+    const Vec3& p = mesh.Point(v);
+    const double x = std::min(p.x(), 1.0 - p.x()), y = std::min(p.y(), 1.0 - p.y());
+    return std::hypot(x, y) > 0.2;
+  };
+  auto faceAwayFromCorners = [&](int f) {
+    const Triangle& t = mesh.Face(f);
+    return awayFromCorners(t[0]) && awayFromCorners(t[1]) && awayFromCorners(t[2]);
+  };
+  std::vector<Complex> before, after;
+  for (bool resolve : { false, true })
+  {
+    FieldPropagation propagation(mesh);
+    EXPECT_FALSE(propagation.GetOptions().ResolveZeroLines); // off by default
+    propagation.GetOptions().ResolveZeroLines = resolve;
+    AddSquareSides(propagation, mesh);
+    std::string error;
+    ASSERT_TRUE(propagation.Solve(error)) << error;
+    const double worst = WorstEdgeTurn(propagation, mesh, 2, awayFromCorners);
+    const FieldPropagation::Statistics& stats = propagation.GetStatistics();
+    if (!resolve)
+    {
+      // The problem is real: a 90 degree jump across one edge.
+      EXPECT_GT(worst, 80.0 * kDegree);
+      EXPECT_EQ(stats.ZeroLines, 0);
+      before = propagation.Field();
+    }
+    else
+    {
+      // The diagonals cross at the centre: one line, turned through 45
+      // degrees there, by at most a few degrees per edge (1/40 long).
+      EXPECT_EQ(stats.ZeroLines, 1);
+      EXPECT_GT(stats.ZeroLineVertices, 200);
+      EXPECT_LT(worst, 12.0 * kDegree);
+      after = propagation.Field();
+      // Singular only at the corners, where the curves meet at right angles.
+      for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+      {
+        if (faceAwayFromCorners(f))
+        {
+          EXPECT_EQ(propagation.FaceIndex(f), 0) << f;
+        }
+      }
+      for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+      {
+        if (mesh.IsBoundaryVertex(v) && awayFromCorners(v))
+        {
+          // The curves' directions are kept exactly.
+          const Vec3& p = mesh.Point(v);
+          const bool alongX = p.y() < 1e-9 || p.y() > 1.0 - 1e-9;
+          EXPECT_LT(FieldAngle(propagation.Direction(v), alongX ? Vec3::UnitX() : Vec3::UnitY(), 2),
+            1e-9);
+        }
+      }
+    }
+  }
+  // Where the field was decided (|z| at least 0.9 of the constraints'), or is
+  // a constraint, it is the same bit for bit; inside the band it changed.
+  int changed = 0;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (std::abs(before[v]) >= 0.9)
+    {
+      EXPECT_EQ(after[v], before[v]) << v;
+    }
+    changed += after[v] != before[v];
+  }
+  EXPECT_GT(changed, 200);
+}
+
+// The same on every face of a creased box whose 12 crease edges are the
+// curves (the CAD part): each face's zero lines turn continuously, and the
+// bands stop at the creases, not around the box's corners (cone points).
+TEST(FieldPropagation, ZeroLinesOfACreasedBoxTurnContinuouslyOnEveryFace)
+{
+  const SurfaceMesh mesh = CreasedBox(12).Build();
+  std::vector<char> nearCrease(mesh.NumberOfVertices(), 0);
+  FieldPropagation off(mesh), on(mesh);
+  on.GetOptions().ResolveZeroLines = true;
+  for (int e = 0; e < mesh.NumberOfEdges(); ++e)
+  {
+    const int h = mesh.EdgeHalfEdgeOf(e);
+    const int t = mesh.Twin(h);
+    if (t < 0 ||
+      mesh.FaceNormal(SurfaceMesh::FaceOf(h)).dot(mesh.FaceNormal(SurfaceMesh::FaceOf(t))) > 0.5)
+    {
+      continue;
+    }
+    const Vec3 d = mesh.Point(mesh.To(h)) - mesh.Point(mesh.From(h));
+    for (FieldPropagation* p : { &off, &on })
+    {
+      p->AddCurveSample(mesh.From(h), d);
+      p->AddCurveSample(mesh.To(h), d);
+    }
+  }
+  std::string error;
+  ASSERT_TRUE(off.Solve(error)) << error;
+  ASSERT_TRUE(on.Solve(error)) << error;
+  // Away from the box's corners (a fifth of its size; they are singular).
+  std::vector<Vec3> corners;
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (off.Magnitude(v) < 0.5 && off.IsConstrained(v))
+    {
+      corners.push_back(mesh.Point(v));
+    }
+  }
+  EXPECT_EQ(corners.size(), 8u);
+  auto awayFromCorners = [&](int v) {
+    for (const Vec3& c : corners)
+    {
+      if ((mesh.Point(v) - c).norm() < 0.3)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  EXPECT_GT(WorstEdgeTurn(off, mesh, 2, awayFromCorners), 80.0 * kDegree);
+  EXPECT_GE(on.GetStatistics().ZeroLines, 6);
+  // Turned through the middle direction over the faces' undecided parts: at
+  // most 30 degrees per edge of this coarse box (12 edges a side).
+  EXPECT_LT(WorstEdgeTurn(on, mesh, 2, awayFromCorners), 30.0 * kDegree);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const Triangle& t = mesh.Face(f);
+    if (awayFromCorners(t[0]) && awayFromCorners(t[1]) && awayFromCorners(t[2]))
+    {
+      EXPECT_EQ(on.FaceIndex(f), 0) << f;
+    }
+  }
+  const std::vector<double> before = SpokeCosines(off, 2), after = SpokeCosines(on, 2);
+  for (std::size_t s = 0; s < before.size(); ++s)
+  {
+    EXPECT_GE(after[s], std::min(-0.5, before[s] - 0.05)) << "spoke " << s;
+  }
+}
+
+// Curved surfaces have isolated singular points, not lines: nothing changes.
+// Where a line is resolved among them (two great circles crossing: each
+// octant is a triangle of right-angled corners), no edge jumps that did not
+// before (the lift is peeled off where it would).
+TEST(FieldPropagation, ZeroLinesLeaveIsolatedSingularitiesAloneAndMakeNoNewJumps)
+{
+  MeshData data = Icosphere(4);
+  AddNoise(data, 0.01, 3);
+  const SurfaceMesh mesh = data.Build();
+  for (int circles : { 1, 2 })
+  {
+    for (int n : { 2, 4 })
+    {
+      FieldPropagation off(mesh), on(mesh);
+      on.GetOptions().ResolveZeroLines = true;
+      for (FieldPropagation* p : { &off, &on })
+      {
+        p->GetOptions().Symmetry = n;
+        AddCurve(
+          *p, mesh, [](double t) { return Vec3(std::cos(t), std::sin(t), 0.0); }, 0.0,
+          2.0 * kPi, 400);
+        if (circles == 2)
+        {
+          AddCurve(
+            *p, mesh, [](double t) { return Vec3(std::cos(t), 0.0, std::sin(t)); }, 0.0,
+            2.0 * kPi, 400);
+        }
+      }
+      std::string error;
+      ASSERT_TRUE(off.Solve(error)) << error;
+      ASSERT_TRUE(on.Solve(error)) << error;
+      if (circles == 1)
+      {
+        // The poles' singularities: isolated zeros.
+        EXPECT_EQ(on.GetStatistics().ZeroLines, 0) << "N = " << n;
+        EXPECT_EQ(on.Field(), off.Field()) << "N = " << n;
+        continue;
+      }
+      // No edge jumps clearly more than before (the rule's 0.05 of slack).
+      const std::vector<double> before = SpokeCosines(off, n), after = SpokeCosines(on, n);
+      int removed = 0;
+      for (std::size_t s = 0; s < before.size(); ++s)
+      {
+        EXPECT_GE(after[s], std::min(-0.5, before[s] - 0.05)) << "spoke " << s << ", N = " << n;
+        removed += before[s] < -0.5 && after[s] >= -0.5;
+      }
+      if (n == 2)
+      {
+        EXPECT_GT(on.GetStatistics().ZeroLines, 0);
+        EXPECT_GT(removed, 0);
+      }
+    }
+  }
+}

@@ -1031,3 +1031,59 @@ TEST(TensorFieldPropagate, RenamedInputArraysGiveTheSameOutput)
                            "components; expected 1 (input array 3, SurfaceEdgeWeight)"))
     << log.Errors;
 }
+
+// ResolveZeroLines reaches the core, and the output arrays show it: a flat
+// square between four perpendicular polylines (a CAD face between its crease
+// lines) jumps by 90 degrees along its diagonals when off (the default), and
+// turns continuously when on.
+TEST(TensorFieldPropagate, ResolveZeroLinesTurnsAFlatFaceContinuously)
+{
+  auto plane = ToPolyData(rap::test::PlaneGrid(40));
+  auto sides = Polylines({ { Vec3(0, 0, 0), Vec3(1, 0, 0) }, { Vec3(1, 0, 0), Vec3(1, 1, 0) },
+    { Vec3(1, 1, 0), Vec3(0, 1, 0) }, { Vec3(0, 1, 0), Vec3(0, 0, 0) } });
+  vtkNew<vtkTensorFieldPropagate> propagate;
+  EXPECT_FALSE(propagate->GetResolveZeroLines());
+  propagate->SetInputData(plane);
+  propagate->SetCurvesData(sides);
+  for (bool on : { false, true })
+  {
+    propagate->SetResolveZeroLines(on);
+    propagate->Update();
+    vtkPolyData* out = propagate->GetOutput();
+    vtkDataArray* direction = out->GetPointData()->GetArray("FieldDirection");
+    ASSERT_NE(direction, nullptr);
+    // The largest turn along an edge a fifth of the side or more from the corners.
+    double worst = 0.0;
+    auto inside = [&](vtkIdType i) {
+      const Vec3 p(out->GetPoint(i));
+      const double x = std::min(p.x(), 1.0 - p.x()), y = std::min(p.y(), 1.0 - p.y());
+      return std::hypot(x, y) > 0.2 && x > 1e-9 && y > 1e-9;
+    };
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      out->GetCellPoints(c, n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const vtkIdType a = ids[k], b = ids[(k + 1) % n];
+        if (inside(a) && inside(b))
+        {
+          worst = std::max(worst, FieldAngle(Tuple3(direction, a), Tuple3(direction, b), 2));
+        }
+      }
+    }
+    if (on)
+    {
+      EXPECT_EQ(propagate->GetNumberOfZeroLines(), 1);
+      EXPECT_GT(propagate->GetNumberOfZeroLinePoints(), 200);
+      EXPECT_LT(worst, 15.0 * kDegree);
+    }
+    else
+    {
+      EXPECT_EQ(propagate->GetNumberOfZeroLines(), 0);
+      EXPECT_EQ(propagate->GetNumberOfZeroLinePoints(), 0);
+      EXPECT_GT(worst, 80.0 * kDegree);
+    }
+  }
+}
