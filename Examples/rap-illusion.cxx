@@ -287,6 +287,7 @@ bool Configure(vtkRAPIllusion* illusion, const Options& o, const Reporter& repor
   }
   illusion->SetTilingMode(o.Tiling);
   illusion->SetRefineEdgeLength(o.Refine);
+  illusion->SetResolveZeroLines(o.ResolveZeroLines);
   illusion->SetCrestScale(o.CrestScale);
   illusion->SetRAPSize(o.RAPSize);
   illusion->SetImageSize(o.Size[0], o.Size[1]);

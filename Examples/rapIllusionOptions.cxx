@@ -432,6 +432,16 @@ const std::vector<OptionRow>& Table()
       nullptr,
       true },
     { G::Field,
+      "--resolve-zero-lines",
+      nullptr,
+      "turn the field continuously where it would jump\n"
+      "by 90 degrees (flat faces between perpendicular\n"
+      "creases); the tiles then fan around their corners",
+      Switch(&Options::ResolveZeroLines, true),
+      nullptr,
+      nullptr,
+      true },
+    { G::Field,
       "--crest-scale",
       "RAPS",
       "find crest lines at the scale of RAPS patterns on\n"

@@ -57,6 +57,7 @@ struct IllusionOptions
   int Pattern = -1;      ///< vtkRAPPatternSource type; -1: the symmetry's own
   int Tiling = vtkRAPOrient::AUTOMATIC;
   double Refine = 0.0125; ///< vtkRAPIllusion::RefineEdgeLength
+  bool ResolveZeroLines = false; ///< vtkRAPIllusion::ResolveZeroLines
   double CrestScale = 1.5; ///< vtkRAPIllusion::CrestScale
   double RAPSize = 48.0;
   bool FlowAdjust = true, Background = true, Unsharp = false, LIC = false, LICOnly = false;

@@ -431,6 +431,7 @@ vtkRAPIllusion::vtkRAPIllusion()
   , Zoom(1.0)
   , ShadingMode(vtkRAPMapper::PHONG)
   , FlowAdjust(true)
+  , ResolveZeroLines(false)
   , BackgroundFlow(true)
   , UnsharpMask(false)
   , LIC(false)
@@ -1183,6 +1184,7 @@ bool vtkRAPIllusion::RunPropagation(
   propagate->SetReuseMesh(this->ReuseMesh);
   propagate->SetInputData(surface);
   propagate->SetSymmetry(symmetry);
+  propagate->SetResolveZeroLines(this->ResolveZeroLines);
   // A surface without crests (a sphere, a plane) still gets a field: the
   // smoothest one.
   curves = this->NumberOfCurves > 0 ? curves : nullptr;
@@ -1818,6 +1820,7 @@ void vtkRAPIllusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MemoryLimit: " << this->MemoryLimit << " MiB\n";
   os << indent << "TileSizeTolerance: " << this->TileSizeTolerance << "\n";
   os << indent << "RefineEdgeLength: " << this->RefineEdgeLength << "\n";
+  os << indent << "ResolveZeroLines: " << (this->ResolveZeroLines ? "On" : "Off") << "\n";
   os << indent << "CrestScale: " << this->CrestScale << "\n";
   os << indent << "ReuseMesh: " << (this->ReuseMesh ? "On" : "Off") << "\n";
   os << indent << "MeshReused: " << this->MeshReused << "\n";

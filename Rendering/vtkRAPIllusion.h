@@ -382,6 +382,18 @@ public:
   vtkSetClampMacro(RefineEdgeLength, double, 0.0, 1.0);
   vtkGetMacro(RefineEdgeLength, double);
   ///@}
+
+  ///@{
+  /**
+   * vtkTensorFieldPropagate's ResolveZeroLines for the field from curves
+   * (default off): the field turns continuously where it would jump by 90
+   * degrees (flat faces between perpendicular crease lines), and the tiles
+   * then fan around such faces' corners instead of meeting at a seam.
+   */
+  vtkSetMacro(ResolveZeroLines, bool);
+  vtkGetMacro(ResolveZeroLines, bool);
+  vtkBooleanMacro(ResolveZeroLines, bool);
+  ///@}
   ///@{
   /**
    * Keep the propagation's and the orientation's surface structures
@@ -589,6 +601,7 @@ protected:
   double ViewUp[3];
   int ShadingMode;
   bool FlowAdjust;
+  bool ResolveZeroLines;
   bool BackgroundFlow;
   bool UnsharpMask;
   bool LIC;

@@ -3,6 +3,7 @@
 #include "rapMath.h"
 #include "rapProgramFixture.h"
 #include "rapTestImages.h"
+#include "rapTestMeshes.h"
 #include "rapTestPolyData.h"
 #include "vtkCrestLines.h"
 #include "vtkFlowAdjust.h"
@@ -106,7 +107,7 @@ TEST_F(RapIllusionProgram, OptionsShapeThePicture)
   const test::ProgramResult help = this->Run("--help");
   EXPECT_EQ(help.Status, 0);
   for (const char* option : { "--output", "--size", "--view", "--azimuth", "--elevation", "--roll",
-         "--zoom", "--tiling",
+         "--zoom", "--tiling", "--resolve-zero-lines",
          "--field", "--symmetry", "--pattern", "--rap-size", "--no-flow-adjust",
          "--no-background", "--shading", "--unsharp", "--lic", "--export" })
   {
@@ -375,4 +376,64 @@ TEST_F(RapIllusionProgram, UnwritableOutputLeavesNoFile)
 {
   this->ExpectCleanFailure(
     "-o missing-dir/out.png", "write", "cannot write 'missing-dir/out.png'");
+}
+
+namespace
+{
+// Edges of the exported mesh whose two FieldDirection vectors are more than
+// 60 degrees apart (as lines).
+int FieldJumps(const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* mesh = reader->GetOutput();
+  vtkDataArray* direction = mesh->GetPointData()->GetArray("FieldDirection");
+  if (!direction)
+  {
+    return -1;
+  }
+  int jumps = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      Vec3 a, b;
+      direction->GetTuple(ids[k], a.data());
+      direction->GetTuple(ids[(k + 1) % n], b.data());
+      jumps += a.norm() > 0.5 && b.norm() > 0.5 && std::abs(a.dot(b)) < 0.5 * a.norm() * b.norm();
+    }
+  }
+  return jumps;
+}
+}
+
+// --resolve-zero-lines on a thin plate (a CAD face between perpendicular
+// crease lines): the field of the default chain jumps by 90 degrees along its
+// zero lines without it, and turns continuously with it.
+TEST_F(RapIllusionProgram, ResolveZeroLinesMakesAPlatesFieldContinuous)
+{
+  test::MeshData plate = test::Cube(24);
+  for (Vec3& p : plate.Points)
+  {
+    p = Vec3(1.0 * p.x(), 0.6 * p.y(), 0.04 * p.z());
+  }
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(test::ToPolyData(plate));
+  writer->SetFileName((this->Dir + "/plate.vtp").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  test::ProgramResult r =
+    this->Run("-q plate.vtp --size 480x270 --view -z -o off.png --export off.vtp");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  r = this->Run(
+    "-q plate.vtp --size 480x270 --view -z --resolve-zero-lines -o on.png --export on.vtp");
+  ASSERT_EQ(r.Status, 0) << r.Err;
+  const int off = FieldJumps(this->Dir + "/off.vtp"), on = FieldJumps(this->Dir + "/on.vtp");
+  std::printf("plate: %d edges jump by over 60 degrees, %d with --resolve-zero-lines\n", off, on);
+  EXPECT_GT(off, 50);
+  EXPECT_LT(3 * on, off);
+  EXPECT_TRUE(this->Exists("on.png"));
 }
