@@ -394,19 +394,12 @@ int FieldJumps(const std::string& file)
     return -1;
   }
   int jumps = 0;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(c, n, ids);
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      Vec3 a, b;
-      direction->GetTuple(ids[k], a.data());
-      direction->GetTuple(ids[(k + 1) % n], b.data());
-      jumps += a.norm() > 0.5 && b.norm() > 0.5 && std::abs(a.dot(b)) < 0.5 * a.norm() * b.norm();
-    }
-  }
+  test::ForEachCellEdge(mesh, [&](vtkIdType i, vtkIdType j) {
+    Vec3 a, b;
+    direction->GetTuple(i, a.data());
+    direction->GetTuple(j, b.data());
+    jumps += a.norm() > 0.5 && b.norm() > 0.5 && std::abs(a.dot(b)) < 0.5 * a.norm() * b.norm();
+  });
   return jumps;
 }
 }

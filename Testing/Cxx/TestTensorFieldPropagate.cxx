@@ -1059,20 +1059,12 @@ TEST(TensorFieldPropagate, ResolveZeroLinesTurnsAFlatFaceContinuously)
       const double x = std::min(p.x(), 1.0 - p.x()), y = std::min(p.y(), 1.0 - p.y());
       return std::hypot(x, y) > 0.2 && x > 1e-9 && y > 1e-9;
     };
-    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      out->GetCellPoints(c, n, ids);
-      for (vtkIdType k = 0; k < n; ++k)
+    rap::test::ForEachCellEdge(out, [&](vtkIdType a, vtkIdType b) {
+      if (inside(a) && inside(b))
       {
-        const vtkIdType a = ids[k], b = ids[(k + 1) % n];
-        if (inside(a) && inside(b))
-        {
-          worst = std::max(worst, FieldAngle(Tuple3(direction, a), Tuple3(direction, b), 2));
-        }
+        worst = std::max(worst, FieldAngle(Tuple3(direction, a), Tuple3(direction, b), 2));
       }
-    }
+    });
     if (on)
     {
       EXPECT_EQ(propagate->GetNumberOfZeroLines(), 1);

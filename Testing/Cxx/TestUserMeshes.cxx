@@ -211,27 +211,19 @@ void ExpectContinuousAcrossSeams(const StageRun& run, vtkPolyData* input)
     seam[pair.first] = seam[pair.second] = 1;
   }
   std::vector<double> all, across;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    input->GetCellPoints(c, n, ids);
-    for (vtkIdType k = 0; k < n; ++k)
+  rap::test::ForEachCellEdge(input, [&](vtkIdType a, vtkIdType b) {
+    const Vec3 da = Tuple3(direction, a), db = Tuple3(direction, b);
+    if (a == b || da.norm() == 0.0 || db.norm() == 0.0)
     {
-      const vtkIdType a = ids[k], b = ids[(k + 1) % n];
-      const Vec3 da = Tuple3(direction, a), db = Tuple3(direction, b);
-      if (a == b || da.norm() == 0.0 || db.norm() == 0.0)
-      {
-        continue;
-      }
-      const double angle = std::acos(std::min(1.0, std::abs(da.dot(db)))) / kDegree;
-      all.push_back(angle);
-      if (seam[a] != seam[b])
-      {
-        across.push_back(angle);
-      }
+      return;
     }
-  }
+    const double angle = std::acos(std::min(1.0, std::abs(da.dot(db)))) / kDegree;
+    all.push_back(angle);
+    if (seam[a] != seam[b])
+    {
+      across.push_back(angle);
+    }
+  });
   ASSERT_FALSE(across.empty());
   std::sort(all.begin(), all.end());
   std::sort(across.begin(), across.end());

@@ -49,6 +49,20 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const MeshData& mesh, bool floatPoints)
   return poly;
 }
 
+void ForEachCellEdge(vtkPolyData* poly, const std::function<void(vtkIdType, vtkIdType)>& edge)
+{
+  for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    poly->GetCellPoints(c, n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      edge(ids[k], ids[(k + 1) % n]);
+    }
+  }
+}
+
 vtkSmartPointer<vtkPolyData> ClosedPolyline(int n, const std::function<Vec3(double)>& point)
 {
   vtkNew<vtkPoints> points;

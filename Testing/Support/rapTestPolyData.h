@@ -5,6 +5,7 @@
 #include "rapTestMeshes.h"
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <functional>
 #include <string>
@@ -33,6 +34,9 @@ vtkDataArray* AddPointField(vtkPolyData* poly, const char* name,
  * the last the first again.
  */
 vtkSmartPointer<vtkPolyData> ClosedPolyline(int n, const std::function<Vec3(double)>& point);
+
+/** Every edge of every polygon of poly, in cell order (a shared edge twice). */
+void ForEachCellEdge(vtkPolyData* poly, const std::function<void(vtkIdType, vtkIdType)>& edge);
 
 /**
  * Meshes like users' data, made by VTK's own sources (any VTK viewer shows
